@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+# C as well as C++: VTK's CMake config needs C for its MPI checks (NOTES.md).
+project(ancf_plate VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ANCF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANCF_WERROR "Treat warnings as errors" ON)
+option(ANCF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ANCF_OPENMP "Assemble elements in parallel with OpenMP" ON)
+
+add_library(ancf_warnings INTERFACE)
+target_compile_options(ancf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
+  -Wdouble-promotion -Wformat=2 $<$<BOOL:${ANCF_WERROR}>:-Werror>)
+if(ANCF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+if(ANCF_OPENMP)
+  find_package(OpenMP)
+endif()
+
+enable_testing()
+add_subdirectory(core)
+add_subdirectory(app)
+if(ANCF_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

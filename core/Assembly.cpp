@@ -1,0 +1,216 @@
+// Assembly of Eq. 20–22 and the generalized external forces Q_e = ∫ Sᵀ f.
+#include "Assembly.hpp"
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "Errors.hpp"
+#include "Quadrature.hpp"
+#include "ShapeFunctions.hpp"
+
+namespace ancf {
+
+namespace {
+
+Mat3 skew(const Vec3& v) {
+  Mat3 s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
+void scatterVector(const Mesh& mesh, int el, const Vec48& local, double s, VecX& global) {
+  for (int j = 0; j < 4; ++j)
+    global.segment<12>(12 * mesh.elements[el].nodes[j]) += s * local.segment<12>(12 * j);
+}
+
+}  // namespace
+
+SystemPattern::SystemPattern(const Model& m) {
+  const int nf = m.freeCount();
+  std::vector<std::map<int, int>> cols(nf);  // column → (row → slot later)
+  for (int el = 0; el < m.mesh.elementCount(); ++el)
+    for (int i = 0; i < 48; ++i) {
+      const int fi = m.freeIndex[m.mesh.globalDof(el, i)];
+      if (fi < 0) continue;
+      for (int j = 0; j < 48; ++j) {
+        const int fj = m.freeIndex[m.mesh.globalDof(el, j)];
+        if (fj >= 0) cols[fj].emplace(fi, 0);
+      }
+    }
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int c = 0; c < nf; ++c)
+    for (auto& [r, unused] : cols[c]) trip.emplace_back(r, c, 0.0);
+  matrix.resize(nf, nf);
+  matrix.setFromTriplets(trip.begin(), trip.end());
+  matrix.makeCompressed();
+  // Value index of (r, c): position of r within column c.
+  slots.assign(m.mesh.elementCount(), std::vector<int>(48 * 48, -1));
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  for (int el = 0; el < m.mesh.elementCount(); ++el)
+    for (int j = 0; j < 48; ++j) {
+      const int fj = m.freeIndex[m.mesh.globalDof(el, j)];
+      if (fj < 0) continue;
+      for (int i = 0; i < 48; ++i) {
+        const int fi = m.freeIndex[m.mesh.globalDof(el, i)];
+        if (fi < 0) continue;
+        const int* begin = inner + outer[fj];
+        const int* end = inner + outer[fj + 1];
+        const int* pos = std::lower_bound(begin, end, fi);
+        slots[el][48 * j + i] = static_cast<int>(pos - inner);
+      }
+    }
+}
+
+double loadScale(const Load& l, double t, bool statics) {
+  if (l.scale) return (*l.scale)(t);
+  return statics ? t : 1.0;
+}
+
+VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
+                   std::vector<Mat48>* dQde, double* gravityPotential) {
+  const Mesh& mesh = m.mesh;
+  VecX Q = VecX::Zero(m.dofCount());
+  double Vg = 0;
+  for (const Load& l : m.loads) {
+    const double s = loadScale(l, t, statics);
+    switch (l.kind) {
+      case Load::Kind::Gravity:
+        for (int el = 0; el < mesh.elementCount(); ++el) {
+          const Vec16& mi = m.elements[el].massMoments;
+          Vec48 q;
+          for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) = mi(i) * l.vector;
+          scatterVector(mesh, el, q, s, Q);
+          const Mat3x16 E = mesh.gather(el, e);
+          Vg -= s * l.vector.dot(E * mi);
+        }
+        break;
+      case Load::Kind::Point: {
+        ShapeValues sv = shapeFunctions(mesh.elements[l.element].size, l.xi, l.eta, 0.0);
+        Vec48 q;
+        for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) = sv.S(i) * l.vector;
+        scatterVector(mesh, l.element, q, s, Q);
+        break;
+      }
+      case Load::Kind::Line: {
+        const ElementReference& ref = m.elements[l.element];
+        const GaussRule& g = gaussRule01(6);
+        Vec48 q = Vec48::Zero();
+        for (size_t k = 0; k < g.x.size(); ++k) {
+          const double u = g.x[k];
+          double xi, eta;
+          int dir;  // 0: along ξ, 1: along η
+          switch (l.edge) {
+            case 0: xi = u; eta = 0; dir = 0; break;
+            case 1: xi = 1; eta = u; dir = 1; break;
+            case 2: xi = 1 - u; eta = 1; dir = 0; break;
+            default: xi = 0; eta = 1 - u; dir = 1; break;
+          }
+          ShapeValues sv = shapeFunctions(ref.size, xi, eta, 0.0);
+          const Mat3 J0 = gradient(sv, ref.E0);
+          const double len = (dir == 0 ? ref.size.a : ref.size.b) * J0.col(dir).norm();
+          for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) += g.w[k] * len * sv.S(i) * l.vector;
+        }
+        scatterVector(mesh, l.element, q, s, Q);
+        break;
+      }
+      case Load::Kind::Pressure: {
+        const GaussRule& g = gaussRule01(std::max(4, m.quadrature.inPlane));
+        for (int el : l.elements) {
+          const ElementReference& ref = m.elements[el];
+          const Mat3x16 E = l.follower ? mesh.gather(el, e) : ref.E0;
+          const double ab = ref.size.a * ref.size.b;
+          Vec48 q = Vec48::Zero();
+          Mat48 dq = Mat48::Zero();
+          for (size_t i = 0; i < g.x.size(); ++i)
+            for (size_t j = 0; j < g.x.size(); ++j) {
+              ShapeValues sv = shapeFunctions(ref.size, g.x[i], g.x[j], 0.0);
+              const Mat3 J = gradient(sv, E);
+              const Vec3 rx = J.col(0), ry = J.col(1);
+              const Vec3 n = rx.cross(ry);  // n dA = (r_x × r_y) dx dy
+              const double w = g.w[i] * g.w[j] * ab * l.pressure;
+              for (int a = 0; a < 16; ++a) q.segment<3>(3 * a) += w * sv.S(a) * n;
+              if (l.follower && dQde) {
+                const Mat3 Sy = skew(ry), Sx = skew(rx);
+                for (int a = 0; a < 16; ++a)
+                  for (int k = 0; k < 16; ++k)
+                    dq.block<3, 3>(3 * a, 3 * k) +=
+                        w * sv.S(a) * (-sv.dS(k, 0) * Sy + sv.dS(k, 1) * Sx);
+              }
+            }
+          scatterVector(mesh, el, q, s, Q);
+          if (l.follower && dQde) (*dQde)[el] += s * dq;
+        }
+        break;
+      }
+    }
+  }
+  if (gravityPotential) *gravityPotential = Vg;
+  return Q;
+}
+
+void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
+              const AssemblyRequest& req, AssemblyResult& out) {
+  const Mesh& mesh = m.mesh;
+  const int ne = mesh.elementCount();
+  const int n = m.dofCount();
+  const bool damp = req.velocity && (m.damping.mass != 0 || m.damping.stiffness != 0);
+  const bool follower = req.wantMatrix && m.hasFollowerLoads();
+  std::vector<Mat48> dQde;
+  if (follower) dQde.assign(ne, Mat48::Zero());
+  out.Qe = externalForce(m, e, req.time, req.statics, follower ? &dQde : nullptr,
+                         &out.gravityPotential);
+  out.Qk = VecX::Zero(n);
+  out.Qd = VecX::Zero(n);
+  std::vector<double> Ue(ne, 0.0);
+  std::vector<Vec48> Qe(ne), Qde(ne);
+  std::vector<Mat48> Ke(req.wantMatrix ? ne : 0);
+  std::optional<InvertedElementError> inverted;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int el = 0; el < ne; ++el) {
+    try {
+      const Mat3x16 E = mesh.gather(el, e);
+      Mat48* K = req.wantMatrix ? &Ke[el] : nullptr;
+      elasticTerms(m.elements[el], m.material, E, &Ue[el], &Qe[el], K, el);
+      if (damp && m.damping.stiffness != 0) {
+        const Mat3x16 V = mesh.gather(el, *req.velocity);
+        Qde[el] = m.damping.stiffness *
+                  (K ? Vec48((*K) * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V));
+      }
+    } catch (const InvertedElementError& err) {
+#pragma omp critical
+      if (!inverted) inverted.emplace(err);
+    }
+  }
+  if (inverted) throw *inverted;
+  out.strainEnergy = 0;
+  for (int el = 0; el < ne; ++el) {
+    out.strainEnergy += Ue[el];
+    scatterVector(mesh, el, Qe[el], 1.0, out.Qk);
+    if (damp && m.damping.stiffness != 0) scatterVector(mesh, el, Qde[el], 1.0, out.Qd);
+  }
+  if (damp && m.damping.mass != 0) out.Qd += m.damping.mass * massTimes(m, *req.velocity);
+  if (!std::isfinite(out.strainEnergy) || !out.Qk.allFinite() || !out.Qe.allFinite())
+    throw NumericalError(NumericalError::Kind::NotFinite,
+                         "the elastic or external forces are not finite (NaN or Inf)");
+  if (req.wantMatrix) {
+    if (out.A.rows() != pattern.matrix.rows() || out.A.nonZeros() != pattern.matrix.nonZeros())
+      out.A = pattern.matrix;
+    double* val = out.A.valuePtr();
+    std::fill(val, val + out.A.nonZeros(), 0.0);
+    for (int el = 0; el < ne; ++el) {
+      Mat48 Ael = req.kK * Ke[el] + req.kM * expandMass(*m.elements[el].scalarMass);
+      if (follower) Ael -= req.kK * dQde[el];
+      const std::vector<int>& sl = pattern.slots[el];
+      for (int j = 0; j < 48; ++j)
+        for (int i = 0; i < 48; ++i) {
+          const int s = sl[48 * j + i];
+          if (s >= 0) val[s] += Ael(i, j);
+        }
+    }
+  }
+}
+
+}  // namespace ancf

@@ -1,0 +1,54 @@
+// Global assembly of the equations of motion M ë + Q_k(e) + Q_d(e, ė) = Q_e(e, t)
+// (Mikkola & Shabana 2000, Eq. 20–22) over all coordinates, and of the combined matrix
+// A = k_K (K − ∂Q_e/∂e) + k_M M on the free coordinates only (constraints eliminated), the
+// way Chrono's elements return K, R and M already weighted by the integrator's factors.
+#pragma once
+#include <Eigen/Sparse>
+#include <vector>
+
+#include "Model.hpp"
+
+namespace ancf {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+/// What to assemble. Forces are always computed; the matrix only when wantMatrix.
+struct AssemblyRequest {
+  double time = 0;              ///< t (dynamics) or pseudo-time τ ∈ [0, 1] (statics)
+  bool statics = false;         ///< loads without a scale function grow as τ
+  const VecX* velocity = nullptr;  ///< ė, for the damping force; null: no damping force
+  bool wantMatrix = false;
+  double kK = 1;                ///< factor on K − ∂Q_e/∂e
+  double kM = 0;                ///< factor on M
+};
+
+struct AssemblyResult {
+  double strainEnergy = 0;  ///< U [J]
+  VecX Qk;                  ///< elastic force +∂U/∂e, all coordinates
+  VecX Qd;                  ///< damping force α M ė + β K ė
+  VecX Qe;                  ///< external generalized force
+  double gravityPotential = 0;  ///< −Σ scale g · ∫ρ r dV [J]
+  SparseMatrix A;           ///< free × free, when requested
+};
+
+/// Sparsity pattern of the free × free system and where each element entry goes.
+class SystemPattern {
+ public:
+  explicit SystemPattern(const Model& m);
+  SparseMatrix matrix;                   ///< pattern with zero values
+  std::vector<std::vector<int>> slots;   ///< per element: 48×48 value indices, −1 = constrained
+};
+
+/// Assemble forces (and optionally the matrix into pattern's copy). Elements run in
+/// parallel (OpenMP) when available. Throws InvertedElementError, NumericalError(NotFinite).
+void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
+              const AssemblyRequest& req, AssemblyResult& out);
+
+/// Load multiplier of load l at time / pseudo-time t.
+double loadScale(const Load& l, double t, bool statics);
+
+/// External force of all loads at (e, t), and optionally each element's ∂Q_e/∂e.
+VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
+                   std::vector<Mat48>* dQde = nullptr, double* gravityPotential = nullptr);
+
+}  // namespace ancf

@@ -1,0 +1,54 @@
+// Typed errors with a clear sentence. Numerical trouble carries where and when it happened.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace ancf {
+
+/// A scene or request that cannot be used as given (bad key, wrong type, out of range).
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Numerical trouble in an analysis: NaN/Inf, a diverging Newton iteration, an inverted
+/// element, energy growing past its bound. The message is a full sentence.
+class NumericalError : public std::runtime_error {
+ public:
+  enum class Kind { NotFinite, InvertedElement, NewtonDiverged, EnergyGrowth, StepTooSmall, Unstable };
+  NumericalError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
+  Kind kind() const { return kind_; }
+  static const char* kindName(Kind k) {
+    switch (k) {
+      case Kind::NotFinite: return "not_finite";
+      case Kind::InvertedElement: return "inverted_element";
+      case Kind::NewtonDiverged: return "newton_diverged";
+      case Kind::EnergyGrowth: return "energy_growth";
+      case Kind::StepTooSmall: return "step_too_small";
+      case Kind::Unstable: return "unstable_step";
+    }
+    return "unknown";
+  }
+
+ private:
+  Kind kind_;
+};
+
+/// det F ≤ 0 at a quadrature point of an element.
+class InvertedElementError : public NumericalError {
+ public:
+  InvertedElementError(int el, double x, double y, double z, double det)
+      : NumericalError(Kind::InvertedElement, message(el, x, y, z, det)),
+        element(el), xi(x), eta(y), zeta(z), detF(det) {}
+  int element;
+  double xi, eta, zeta, detF;
+
+ private:
+  static std::string message(int el, double xi, double eta, double zeta, double detF) {
+    return "element " + std::to_string(el) + " is inverted: det F = " + std::to_string(detF) +
+           " at (xi, eta, zeta) = (" + std::to_string(xi) + ", " + std::to_string(eta) + ", " +
+           std::to_string(zeta) + ")";
+  }
+};
+
+}  // namespace ancf

@@ -1,0 +1,30 @@
+// External loads as generalized forces Q_e = ∫ Sᵀ f (Mikkola & Shabana 2000, Eq. 20):
+// gravity (exact, from m_i = ∫ ρ S_i dV0), a point force at a material point of the
+// mid-surface, a line load along an element edge (per unit reference length), and surface
+// pressure on the mid-surface, in a fixed direction or following the deformed normal
+// r_x × r_y (with its load stiffness).
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "TimeFunction.hpp"
+#include "Types.hpp"
+
+namespace ancf {
+
+struct Load {
+  enum class Kind { Gravity, Point, Line, Pressure };
+  Kind kind = Kind::Gravity;
+  Vec3 vector = Vec3::Zero();  ///< g [m/s²], point force [N] or line load [N/m]
+  double pressure = 0;         ///< [Pa]; positive along +n (fixed n0 = r_x0 × r_y0 or follower n)
+  bool follower = false;
+  int element = 0;             ///< Point: element of the material point; Line: element of the edge
+  double xi = 0, eta = 0;      ///< Point: location in the element
+  int edge = 0;                ///< Line: 0 = AB (η=0), 1 = BC (ξ=1), 2 = CD (η=1), 3 = DA (ξ=0)
+  std::vector<int> elements;   ///< Pressure: loaded elements
+  /// Multiplier of the load in time (dynamics) or in pseudo-time τ ∈ [0, 1] (statics).
+  /// Absent: 1 in dynamics, τ in statics.
+  std::optional<TimeFunction> scale;
+};
+
+}  // namespace ancf

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(ancf_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ancf_core GTest::gtest_main ancf_warnings)
+  target_compile_definitions(${name} PRIVATE
+    ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+ancf_test(test_element test_shape_functions.cpp test_element.cpp)

@@ -1,0 +1,200 @@
+// Element mass, gravity, elastic force and tangent against independent truth: the closed
+// forms of NOTES.md, rigid-body invariance, finite differences of U and Q_k, and the paper's
+// one-element pendulum at t = 0.
+#include <gtest/gtest.h>
+
+#include "Assembly.hpp"
+#include "Element.hpp"
+#include "Integrators.hpp"
+#include "Model.hpp"
+#include "ShapeFunctions.hpp"
+#include "TestHelpers.hpp"
+
+using namespace ancf;
+using namespace ancf::test;
+
+namespace {
+const ElementSize kSize{0.3, 0.2, 0.02};
+const Material kMat{2.0e7, 0.3, 7810.0};
+
+ElementReference flatRef(QuadratureOrder q = {}) {
+  return makeElementReference(kSize, flatElement(kSize), kMat, q);
+}
+
+/// A curved, rotated reference: a cylindrical patch placed at an angle.
+Mat3x16 curvedReference() {
+  Mat3x16 E0 = flatElement(kSize);
+  const double R = 0.5;
+  for (int j = 0; j < 4; ++j) {
+    const double x = E0(0, 4 * j), y = E0(1, 4 * j);
+    const double th = x / R;
+    E0.col(4 * j) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
+    E0.col(4 * j + 1) = Vec3(std::cos(th), 0, std::sin(th));
+    E0.col(4 * j + 2) = Vec3(0, 1, 0);
+    E0.col(4 * j + 3) = Vec3(-std::sin(th), 0, std::cos(th));
+  }
+  return rotation(0.7, Vec3(1, 2, 3)) * E0;
+}
+}  // namespace
+
+TEST(MassMatrix, MatchesClosedFormOfNotes) {
+  const ElementSize s{0.3, 0.2, 0.02};
+  const double rho = 7810, m = rho * s.a * s.b * s.t;
+  const Mat16 M = *scalarMassMatrix(s, flatElement(s), rho) / m;
+  const double a = s.a, b = s.b, t = s.t;
+  EXPECT_NEAR(M(0, 0), 1727.0 / 12600, 1e-14);
+  EXPECT_NEAR(M(0, 1), 461 * a / 25200, 1e-14);
+  EXPECT_NEAR(M(0, 2), 461 * b / 25200, 1e-14);
+  EXPECT_NEAR(M(1, 1), a * a / 315, 1e-15);
+  EXPECT_NEAR(M(2, 2), b * b / 315, 1e-15);
+  EXPECT_NEAR(M(1, 2), a * b / 400, 1e-15);
+  EXPECT_NEAR(M(3, 3), t * t / 108, 1e-16);
+  EXPECT_NEAR(M(0, 4), 613.0 / 12600, 1e-14);
+  EXPECT_NEAR(M(0, 12), 613.0 / 12600, 1e-14);
+  EXPECT_NEAR(M(0, 8), 197.0 / 12600, 1e-14);
+  const int rz[4] = {3, 7, 11, 15};
+  const double block[4][4] = {{4, 2, 1, 2}, {2, 4, 2, 1}, {1, 2, 4, 2}, {2, 1, 2, 4}};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(M(rz[i], rz[j]), t * t / 432 * block[i][j], 1e-16);
+    for (int k = 0; k < 16; ++k)
+      if (k % 4 != 3) {
+        EXPECT_NEAR(M(rz[i], k), 0.0, 1e-16) << "r_z couples to " << k;
+      }
+  }
+  double sumRR = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) sumRR += M(4 * i, 4 * j);
+  EXPECT_NEAR(sumRR, 1.0, 1e-13);  // total mass
+  EXPECT_NEAR((M - M.transpose()).norm(), 0.0, 1e-16);
+}
+
+TEST(MassMatrix, RigidlyPlacedReferenceHasTheSameMass) {
+  const Mat3x16 E0 = rigidlyMoved(flatElement(kSize), rotation(1.1, Vec3(0.3, -1, 2)), Vec3(1, 2, 3));
+  const Mat16 M1 = *scalarMassMatrix(kSize, flatElement(kSize), 1000);
+  const Mat16 M2 = *scalarMassMatrix(kSize, E0, 1000);
+  EXPECT_LT((M1 - M2).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(Gravity, MatchesClosedFormOfNotes) {
+  const ElementReference ref = flatRef();
+  const double m = kMat.rho * kSize.a * kSize.b * kSize.t, a = kSize.a, b = kSize.b;
+  const double expect[16] = {0.25, a / 24, b / 24, 0, 0.25, -a / 24, b / 24, 0,
+                             0.25, -a / 24, -b / 24, 0, 0.25, a / 24, -b / 24, 0};
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(ref.massMoments(i) / m, expect[i], 1e-14) << i;
+}
+
+TEST(ElasticForce, ZeroUnderRigidMotionIncludingManyTurns) {
+  const ElementReference ref = flatRef();
+  for (double angle : {0.3, 2 * M_PI, 7 * 2 * M_PI + 0.9, 1000 * 2 * M_PI + 2.5}) {
+    const Mat3x16 E = rigidlyMoved(ref.E0, rotation(angle, Vec3(1, -2, 0.5)), Vec3(5, -3, 2));
+    double U;
+    Vec48 Q;
+    elasticTerms(ref, kMat, E, &U, &Q, nullptr);
+    const double Qscale = kMat.E * kSize.b * kSize.t;  // force per unit strain
+    EXPECT_LT(std::abs(U), 1e-12 * kMat.E * ref.volume) << angle;
+    EXPECT_LT(Q.cwiseAbs().maxCoeff(), 1e-10 * Qscale) << angle;
+  }
+}
+
+TEST(ElasticForce, ZeroForCurvedReferenceMovedRigidly) {
+  const Mat3x16 E0 = curvedReference();
+  const ElementReference ref = makeElementReference(kSize, E0, kMat, {});
+  const Mat3x16 E = rigidlyMoved(E0, rotation(4.0, Vec3(0, 1, 1)), Vec3(0.1, 0.2, 0.3));
+  double U;
+  Vec48 Q;
+  elasticTerms(ref, kMat, E, &U, &Q, nullptr);
+  EXPECT_LT(std::abs(U), 1e-10 * kMat.E * ref.volume);
+  EXPECT_LT(Q.cwiseAbs().maxCoeff(), 1e-9 * kMat.E * kSize.b * kSize.t);
+}
+
+TEST(ElasticForce, UniaxialStretchEnergyMatchesClosedForm) {
+  // r = (λ x, y, z) with the other gradients unchanged: ε_xx = (λ² − 1)/2, others 0,
+  // so U = ½ (λ_L + 2μ) ε_xx² V exactly for any quadrature.
+  const ElementReference ref = flatRef({2, 2});
+  Mat3x16 E = ref.E0;
+  const double s = 1.2;
+  for (int j = 0; j < 4; ++j) {
+    E(0, 4 * j) *= s;
+    E(0, 4 * j + 1) = s;
+  }
+  double U;
+  elasticTerms(ref, kMat, E, &U, nullptr, nullptr);
+  const double exx = 0.5 * (s * s - 1);
+  EXPECT_NEAR(U, 0.5 * (kMat.lambda() + 2 * kMat.mu()) * exx * exx * ref.volume, 1e-9 * U);
+}
+
+class ElementDerivatives : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ElementDerivatives, ForceIsGradientOfEnergyAndTangentIsGradientOfForce) {
+  const bool curved = GetParam();
+  const Mat3x16 E0 = curved ? curvedReference() : flatElement(kSize);
+  const ElementReference ref = makeElementReference(kSize, E0, kMat, {5, 3});
+  const Mat3x16 E = perturbed(rigidlyMoved(E0, rotation(0.8, Vec3(1, 1, 0)), Vec3(0.2, 0, 0)), 0.04, 7);
+  double U;
+  Vec48 Q;
+  Mat48 K;
+  elasticTerms(ref, kMat, E, &U, &Q, &K);
+  const Vec48 e = asVector(E);
+  const double h = 1e-6;
+  Vec48 Qfd;
+  Mat48 Kfd;
+  for (int i = 0; i < 48; ++i) {
+    Vec48 ep = e, em = e;
+    ep(i) += h;
+    em(i) -= h;
+    double Up, Um;
+    Vec48 Qp, Qm;
+    elasticTerms(ref, kMat, asNodalMatrix(ep), &Up, &Qp, nullptr);
+    elasticTerms(ref, kMat, asNodalMatrix(em), &Um, &Qm, nullptr);
+    Qfd(i) = (Up - Um) / (2 * h);
+    Kfd.col(i) = (Qp - Qm) / (2 * h);
+  }
+  EXPECT_LT((Q - Qfd).norm(), 1e-6 * Q.norm());
+  EXPECT_LT((K - Kfd).norm(), 1e-6 * K.norm());
+  EXPECT_LT((K - K.transpose()).norm(), 1e-12 * K.norm());
+  // K v without K.
+  Vec48 v;
+  for (int i = 0; i < 48; ++i) v(i) = std::sin(0.7 * i);
+  const Vec48 Kv = tangentTimes(ref, kMat, E, asNodalMatrix(v));
+  EXPECT_LT((Kv - K * v).norm(), 1e-11 * (K * v).norm());
+}
+
+INSTANTIATE_TEST_SUITE_P(FlatAndCurved, ElementDerivatives, ::testing::Values(false, true));
+
+TEST(ElasticForce, InvertedElementIsReported) {
+  const ElementReference ref = flatRef();
+  Mat3x16 E = ref.E0;
+  for (int j = 0; j < 4; ++j) E.col(4 * j + 3) *= -1;  // r_z flipped: det F < 0 everywhere
+  try {
+    elasticTerms(ref, kMat, E, nullptr, nullptr, nullptr, 5);
+    FAIL() << "no exception";
+  } catch (const InvertedElementError& err) {
+    EXPECT_EQ(err.element, 5);
+    EXPECT_LT(err.detF, 0);
+    EXPECT_NE(std::string(err.what()).find("element 5 is inverted"), std::string::npos);
+  }
+}
+
+TEST(Pendulum, InitialAccelerationsOfTheCorners) {
+  // NOTES.md: r_A fixed, released flat at rest under gravity along −z: corner C accelerates at
+  // −(25/28) g, corners B and D at −(19/14) g, whatever E.
+  for (double E : {1e5, 2e11}) {
+    Model m;
+    m.mesh = gridMesh(1, 1, 0.3, 0.3, 0.01);
+    m.material = {E, 0.3, 7810};
+    for (int c = 0; c < 3; ++c) m.prescribed.push_back({c, {}});
+    Load g;
+    g.kind = Load::Kind::Gravity;
+    g.vector = Vec3(0, 0, -9.81);
+    m.loads.push_back(g);
+    m.finalize();
+    State s = initialState(m);
+    ExplicitIntegrator integ(m);
+    integ.initialize(s);
+    const auto& nodes = m.mesh.elements[0].nodes;  // grid ids: A 0, B 1, C 3, D 2
+    EXPECT_NEAR(s.a[12 * nodes[C] + 2], -25.0 / 28.0 * 9.81, 1e-10);
+    EXPECT_NEAR(s.a[12 * nodes[B] + 2], -19.0 / 14.0 * 9.81, 1e-10);
+    EXPECT_NEAR(s.a[12 * nodes[D] + 2], -19.0 / 14.0 * 9.81, 1e-10);
+    EXPECT_NEAR(s.a.head(3).norm(), 0.0, 1e-15);
+  }
+}
