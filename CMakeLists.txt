@@ -14,10 +14,11 @@ option(ANCF_WERROR "Treat warnings as errors" ON)
 option(ANCF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANCF_OPENMP "Assemble elements in parallel with OpenMP" ON)
 
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
 add_library(ancf_warnings INTERFACE)
 target_compile_options(ancf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
-  -Wdouble-promotion -Wformat=2 $<$<BOOL:${ANCF_WERROR}>:-Werror>)
+  -Wdouble-promotion -Wformat=2 -Wno-restrict $<$<BOOL:${ANCF_WERROR}>:-Werror>)
 if(ANCF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

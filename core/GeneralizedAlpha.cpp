@@ -95,6 +95,8 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     rep.residual = rel;
     rep.newtonIterations = it;
     if (rel <= ns_.tolerance) {
+      prevRn_ = std::move(Rn_);
+      prevForces_ = std::move(forces_);
       Rn_ = Rn1;
       forces_ = std::move(out);
       errEst_ = h * h * (beta_ - 1.0 / 6.0) * (n.a - s.a);

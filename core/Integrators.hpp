@@ -70,6 +70,11 @@ class GeneralizedAlpha : public Integrator {
   /// Local error estimate of the last step (free coordinates), before scaling.
   const VecX& lastErrorEstimate() const { return errEst_; }
   double beta() const { return beta_; }
+  /// Forget the last accepted step (the caller goes back to the state before it).
+  void undoLastStep() {
+    Rn_ = prevRn_;
+    forces_ = prevForces_;
+  }
 
  private:
   GeneralizedAlpha(const Model& m, double am, double af, NewtonSettings ns);
@@ -79,6 +84,8 @@ class GeneralizedAlpha : public Integrator {
   std::shared_ptr<SystemPattern> pattern_;
   std::shared_ptr<LinearSolver> solver_;
   VecX Rn_;  ///< R = Q_k + Q_d − Q_e at the last accepted state, all coordinates
+  VecX prevRn_;
+  AssemblyResult prevForces_;
   VecX errEst_;
 };
 
@@ -112,13 +119,19 @@ void solveStatic(const Model& m, State& s, const StaticSettings& st, F&& onStep)
   LinearSolver solver(!m.hasFollowerLoads());
   AssemblyResult forces;
   double tau = 0, dtau = 1.0 / st.steps;
+  // Secant predictor: extrapolate the last converged increment to the next load level.
+  VecX previous = s.e;
+  double previousTau = 0;
   int cutbacks = 0;
   while (tau < 1.0 - 1e-12) {
     const double target = std::min(1.0, tau + dtau);
     State trial = s;
+    if (tau > previousTau) trial.e += (target - tau) / (tau - previousTau) * (s.e - previous);
     StaticStepReport rep;
     std::string history;
     if (staticNewton(m, pattern, solver, trial, target, st, rep, forces, &history)) {
+      previous = s.e;
+      previousTau = tau;
       s = trial;
       tau = target;
       onStep(s, rep, forces);
@@ -130,7 +143,7 @@ void solveStatic(const Model& m, State& s, const StaticSettings& st, F&& onStep)
                              "static Newton did not converge from load level " +
                                  std::to_string(tau) + " to " + std::to_string(target) +
                                  " after " + std::to_string(st.maxCutbacks) +
-                                 " step halvings; residual history: " + history);
+                                 " step halvings; relative residuals of the last try: " + history);
       dtau *= 0.5;
     }
   }

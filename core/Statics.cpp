@@ -18,6 +18,14 @@ double freeResidual(const Model& m, const AssemblyResult& r, VecX& rf) {
   return rf.norm();
 }
 
+/// Force scale of the equilibrium: the applied loads, or the reactions where loads are zero
+/// (prescribed displacements).
+double forceScale(const Model& m, const AssemblyResult& r) {
+  double reaction = 0;
+  for (const PrescribedCoordinate& p : m.prescribed) reaction += std::pow(r.Qk[p.dof] - r.Qe[p.dof], 2);
+  return std::max({r.Qe.norm(), std::sqrt(reaction), 1e-30});
+}
+
 }  // namespace
 
 bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s,
@@ -38,7 +46,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
     assemble(m, pattern, s.e, req, forces);
     for (int it = 0; it <= st.newton.maxIterations; ++it) {
       const double rn = freeResidual(m, forces, rf);
-      const double scale = std::max({forces.Qe.norm(), forces.Qk.norm(), 1e-30});
+      const double scale = forceScale(m, forces);
       const double rel = rn / scale;
       hist << (it ? ", " : "") << rel;
       rep.newtonIterations = it;
@@ -51,31 +59,57 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       if (it == st.newton.maxIterations) break;
       if (!solver.factorize(forces.A)) break;
       const VecX dx = solver.solve(-rf);
-      // Backtracking line search: accept the first step length that reduces ‖R‖.
-      double alpha = 1.0;
+      // Line search on the energy slope s(α) = Δ·R(e + αΔ) (Crisfield): the full step when
+      // |s(1)| ≤ ½|s(0)| or the energy still decreases there, else the Illinois secant on the
+      // bracket [0, 1], at most 6 trials, never shorter than 1/20.
       State trial = s;
       AssemblyResult trialForces;
-      bool accepted = false;
-      for (int ls = 0; ls < (st.lineSearch ? 8 : 1); ++ls) {
+      auto slopeAt = [&](double alpha, double& slope) {
         trial.e = s.e;
         for (int i = 0; i < m.freeCount(); ++i) trial.e[m.freeDofs[i]] += alpha * dx[i];
         try {
           assemble(m, pattern, trial.e, forcesOnly, trialForces);
-          VecX tr;
-          if (!st.lineSearch || freeResidual(m, trialForces, tr) < (1 - 1e-4 * alpha) * rn) {
-            accepted = true;
-            break;
-          }
         } catch (const NumericalError&) {
-          // inverted or non-finite trial: shorten the step
+          return false;  // inverted or non-finite: too long
         }
-        alpha *= 0.5;
+        VecX tr;
+        freeResidual(m, trialForces, tr);
+        slope = dx.dot(tr);
+        return true;
+      };
+      const double s0 = dx.dot(rf);
+      double alpha = 1.0;
+      if (st.lineSearch && s0 < 0) {
+        double s1 = 0;
+        double aLo = 0, sLo = s0, aHi = 1.0, sHi = 0;
+        bool ok = slopeAt(1.0, s1);
+        while (!ok && aHi > 0.05) {  // shorten until the trial state is valid
+          aHi *= 0.5;
+          ok = slopeAt(aHi, s1);
+        }
+        sHi = s1;
+        alpha = aHi;
+        if (ok && sHi > 0 && std::abs(sHi) > 0.5 * std::abs(s0)) {
+          int side = 0;
+          for (int ls = 0; ls < 6; ++ls) {
+            alpha = std::max(0.05, aLo - sLo * (aHi - aLo) / (sHi - sLo));
+            double sa = 0;
+            if (!slopeAt(alpha, sa)) break;
+            if (std::abs(sa) <= 0.5 * std::abs(s0)) break;
+            if (sa > 0) {
+              aHi = alpha, sHi = sa;
+              if (side == -1) sLo *= 0.5;
+              side = -1;
+            } else {
+              aLo = alpha, sLo = sa;
+              if (side == 1) sHi *= 0.5;
+              side = 1;
+            }
+          }
+        }
       }
-      if (!accepted) {
-        // No decrease along the Newton direction: take the full step anyway unless it fails.
-        trial.e = s.e;
-        for (int i = 0; i < m.freeCount(); ++i) trial.e[m.freeDofs[i]] += dx[i];
-      }
+      trial.e = s.e;
+      for (int i = 0; i < m.freeCount(); ++i) trial.e[m.freeDofs[i]] += alpha * dx[i];
       s.e = trial.e;
       assemble(m, pattern, s.e, req, forces);
     }

@@ -1,0 +1,195 @@
+#include "Cli.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "Eval.hpp"
+#include "Run.hpp"
+#include "Scene.hpp"
+
+namespace ancf::cli {
+
+namespace {
+
+const char* kUsage =
+    "usage: ancf COMMAND [options]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENE [--out DIR] [--set key=value ...]   run the scene's analysis\n"
+    "  eval REQUEST.json | -                          evaluate one element (JSON in, JSON out)\n"
+    "  validate SCENE [--set key=value ...]           check a scene\n"
+    "  schema                                         print the scene format reference (markdown)\n"
+    "\n"
+    "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error,\n"
+    "2 bad scene or request, 3 failed analysis, 4 internal error.\n";
+
+const char* kRunHelp =
+    "usage: ancf run SCENE [--out DIR] [--set key=value ...] [--quiet]\n"
+    "\n"
+    "Runs the scene's analysis (kinematic, static, explicit or implicit) and writes into DIR\n"
+    "(default: out/<scene file name>):\n"
+    "  points.csv    t,NAME_x,NAME_y,NAME_z,... one row per output step, one triple per tracked point\n"
+    "  energy.csv    t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error [J]\n"
+    "  summary.json  steps, Newton iterations, wall time, energy error, how the run ended\n"
+    "--set overrides any scene value by its JSON path, e.g. --set analysis.dt=5e-4 or\n"
+    "--set 'loads[0].g=[0,0,-1.62]'. A progress line goes to stderr when it is a terminal\n"
+    "(--quiet: none). Exit 3 when the analysis stops on numerical trouble; the files written\n"
+    "up to then are complete and summary.json says what happened.\n";
+
+const char* kEvalHelp =
+    "usage: ancf eval REQUEST.json | -\n"
+    "\n"
+    "Evaluates one Mikkola-Shabana plate element. The request:\n"
+    "  {\"element\": {\"a\": .., \"b\": .., \"t\": ..}, \"material\": {\"E\": .., \"nu\": .., \"rho\": ..},\n"
+    "   \"quadrature\": {\"in_plane\": 5, \"thickness\": 3}, \"e\": [48 numbers], \"e0\": [48 numbers],\n"
+    "   \"compute\": [\"mass\", \"force\", \"energy\", \"stiffness\", \"fundamental_form\"],\n"
+    "   \"points\": [[xi, eta], ...]}\n"
+    "e0 is optional (default: flat, node A at the origin, identity gradients); points only for\n"
+    "fundamental_form. Layout of e: nodes A, B, C, D, each [r, r_x, r_y, r_z]. Prints one JSON\n"
+    "object: mass and stiffness as 48 rows of 48, force (Q_k = +dU/de) as 48 numbers, energy (U),\n"
+    "fundamental_form as [{\"xi\", \"eta\", \"E\", \"F\", \"G\"}], with full double precision.\n";
+
+const char* kValidateHelp =
+    "usage: ancf validate SCENE [--set key=value ...]\n"
+    "\n"
+    "Checks a scene against the format (docs/scene-format.md) and builds its model. Prints every\n"
+    "problem with its JSON path, or that the scene is fine. Exit 2 when it is not.\n";
+
+const char* kSchemaHelp =
+    "usage: ancf schema\n"
+    "\n"
+    "Prints the reference of the scene format (the text of docs/scene-format.md).\n";
+
+bool wantsHelp(const std::vector<std::string>& a) {
+  for (const std::string& s : a)
+    if (s == "--help" || s == "-h") return true;
+  return false;
+}
+
+struct SceneArgs {
+  std::string scene, outDir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allowOut, std::ostream& err) {
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i] == "--set" && i + 1 < a.size()) {
+      sa.sets.push_back(a[++i]);
+    } else if (a[i].rfind("--set=", 0) == 0) {
+      sa.sets.push_back(a[i].substr(6));
+    } else if (allowOut && a[i] == "--out" && i + 1 < a.size()) {
+      sa.outDir = a[++i];
+    } else if (allowOut && a[i] == "--quiet") {
+      sa.quiet = true;
+    } else if (!a[i].empty() && a[i][0] == '-') {
+      err << "ancf " << a[0] << ": unknown option " << a[i] << " (see 'ancf " << a[0] << " --help')\n";
+      return false;
+    } else if (sa.scene.empty()) {
+      sa.scene = a[i];
+    } else {
+      err << "ancf " << a[0] << ": one scene at a time (got " << sa.scene << " and " << a[i] << ")\n";
+      return false;
+    }
+  }
+  if (sa.scene.empty()) {
+    err << "ancf " << a[0] << ": no scene given (see 'ancf " << a[0] << " --help')\n";
+    return false;
+  }
+  return true;
+}
+
+int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) return out << kRunHelp, Ok;
+  SceneArgs sa;
+  if (!parseSceneArgs(a, sa, true, err)) return Usage;
+  const Scene sc = loadSceneFile(sa.scene, sa.sets);
+  if (sa.outDir.empty()) sa.outDir = "out/" + std::filesystem::path(sa.scene).stem().string();
+  RunOptions opt;
+  opt.outDir = sa.outDir;
+  opt.progress = !sa.quiet;
+  const RunSummary s = runScene(sc, opt);
+  for (const std::string& w : s.warnings) err << "warning: " << w << "\n";
+  if (!s.ok()) {
+    err << "ancf run: the analysis failed: " << s.message << "\n"
+        << "results up to then are in " << sa.outDir << "\n";
+    return AnalysisFailed;
+  }
+  out << sc.name << ": " << s.analysis << " analysis completed, " << s.steps << " steps, "
+      << s.newtonIterations << " Newton iterations, " << s.wallSeconds << " s; max energy error "
+      << s.maxEnergyError << "; results in " << sa.outDir << "\n";
+  return Ok;
+}
+
+int cmdValidate(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) return out << kValidateHelp, Ok;
+  SceneArgs sa;
+  if (!parseSceneArgs(a, sa, false, err)) return Usage;
+  const Scene sc = loadSceneFile(sa.scene, sa.sets);
+  out << sa.scene << ": the scene is fine (" << sc.model.mesh.elementCount() << " elements, "
+      << sc.model.dofCount() << " coordinates, " << sc.model.freeCount() << " free; "
+      << AnalysisSettings::kindName(sc.analysis.kind) << " analysis)\n";
+  return Ok;
+}
+
+int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) return out << kEvalHelp, Ok;
+  if (a.size() != 2) {
+    err << "ancf eval: give one request file, or - for standard input (see 'ancf eval --help')\n";
+    return Usage;
+  }
+  std::stringstream ss;
+  std::string source = a[1];
+  if (a[1] == "-") {
+    ss << in.rdbuf();
+    source = "<stdin>";
+  } else {
+    std::ifstream f(a[1]);
+    if (!f) {
+      err << "ancf eval: cannot open " << a[1] << "\n";
+      return BadScene;
+    }
+    ss << f.rdbuf();
+  }
+  const Json reply = evaluateElementRequest(parseJsonText(ss.str(), source));
+  out << reply.dump() << "\n";
+  return Ok;
+}
+
+}  // namespace
+
+int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    (args.empty() ? err : out) << kUsage;
+    return args.empty() ? Usage : Ok;
+  }
+  const std::string& cmd = args[0];
+  try {
+    if (cmd == "run") return cmdRun(args, out, err);
+    if (cmd == "eval") return cmdEval(args, in, out, err);
+    if (cmd == "validate") return cmdValidate(args, out, err);
+    if (cmd == "schema") {
+      if (wantsHelp(args)) return out << kSchemaHelp, Ok;
+      out << sceneFormatMarkdown();
+      return Ok;
+    }
+    err << "ancf: unknown command \"" << cmd << "\"";
+    for (const char* c : {"run", "eval", "validate", "schema"})
+      if (editDistance(cmd, c) <= 2) err << "; did you mean \"" << c << "\"?";
+    err << "\n" << kUsage;
+    return Usage;
+  } catch (const SceneError& e) {
+    err << e.what() << "\n";
+    return BadScene;
+  } catch (const NumericalError& e) {
+    err << "ancf " << cmd << ": " << e.what() << "\n";
+    return AnalysisFailed;
+  } catch (const std::exception& e) {
+    err << "ancf " << cmd << ": internal error: " << e.what() << "\n";
+    return Internal;
+  }
+}
+
+}  // namespace ancf::cli

@@ -1,0 +1,133 @@
+// Element evaluation on request (Mikkola & Shabana 2000, Eq. 10, 13, 17; tangent of Q_k).
+#include "Eval.hpp"
+
+#include "Element.hpp"
+#include "MidSurface.hpp"
+#include "Scene.hpp"
+
+namespace ancf {
+
+const std::vector<SpecRule>& evalRules() {
+  static const std::vector<SpecRule> rules = [] {
+    using T = SpecRule::Type;
+    std::vector<SpecRule> r;
+    auto add = [&](std::string p, T t, bool required, std::string doc) -> SpecRule& {
+      SpecRule s;
+      s.path = std::move(p);
+      s.type = t;
+      s.required = required;
+      s.doc = std::move(doc);
+      r.push_back(s);
+      return r.back();
+    };
+    add("element", T::Object, true, "element size");
+    for (const char* k : {"element.a", "element.b", "element.t"}) {
+      auto& s = add(k, T::Number, true, "element size [m]");
+      s.min = 0;
+      s.minExclusive = true;
+    }
+    add("material", T::Object, true, "material");
+    auto& E = add("material.E", T::Number, true, "Young's modulus [Pa]");
+    E.min = 0;
+    E.minExclusive = true;
+    auto& nu = add("material.nu", T::Number, true, "Poisson's ratio");
+    nu.min = 0;
+    nu.max = 0.4999999;
+    auto& rho = add("material.rho", T::Number, true, "density [kg/m³]");
+    rho.min = 0;
+    rho.minExclusive = true;
+    add("quadrature", T::Object, false, "Gauss orders").defaultValue = Json::object();
+    auto& qi = add("quadrature.in_plane", T::Integer, false, "points per in-plane direction");
+    qi.min = 2;
+    qi.max = 10;
+    qi.defaultValue = 5;
+    auto& qt = add("quadrature.thickness", T::Integer, false, "points through the thickness");
+    qt.min = 2;
+    qt.max = 5;
+    qt.defaultValue = 3;
+    add("e", T::NumberArray, true, "48 nodal coordinates").length = 48;
+    add("e0", T::NumberArray, false, "48 reference nodal coordinates").length = 48;
+    auto& c = add("compute", T::StringArray, true, "what to compute");
+    c.choices = {"mass", "force", "energy", "stiffness", "fundamental_form"};
+    add("points", T::NumberRows, false, "[xi, eta] pairs for fundamental_form").length = 2;
+    return r;
+  }();
+  return rules;
+}
+
+Json evaluateElementRequest(const Json& request) {
+  std::vector<SceneIssue> issues = validateAgainst(evalRules(), request);
+  if (issues.empty()) {
+    bool wantsFF = false;
+    for (const Json& c : request["compute"]) wantsFF = wantsFF || c == "fundamental_form";
+    if (wantsFF && !request.contains("points"))
+      issues.push_back({"points", "required when compute has \"fundamental_form\""});
+    if (request.contains("points"))
+      for (size_t i = 0; i < request["points"].size(); ++i)
+        for (int k = 0; k < 2; ++k) {
+          const double v = request["points"][i][k];
+          if (v < 0 || v > 1)
+            issues.push_back({"points[" + std::to_string(i) + "][" + std::to_string(k) + "]",
+                              "expected a number in [0, 1], got " + Json(v).dump()});
+        }
+  }
+  if (!issues.empty()) throw SceneLoadError("eval request", issues);
+  const Json req = withDefaultsAgainst(evalRules(), request);
+  const ElementSize size{req["element"]["a"], req["element"]["b"], req["element"]["t"]};
+  const Material mat{req["material"]["E"], req["material"]["nu"], req["material"]["rho"]};
+  const QuadratureOrder q{req["quadrature"]["in_plane"], req["quadrature"]["thickness"]};
+  Vec48 e, e0;
+  for (int i = 0; i < 48; ++i) e(i) = req["e"][i];
+  if (req.contains("e0")) {
+    for (int i = 0; i < 48; ++i) e0(i) = req["e0"][i];
+  } else {
+    e0 = asVector(gridMesh(1, 1, size.a, size.b, size.t).referenceOf(0));
+  }
+  const ElementReference ref = makeElementReference(size, asNodalMatrix(e0), mat, q);
+  bool wantU = false, wantQ = false, wantK = false;
+  Json out = Json::object();
+  for (const Json& c : req["compute"]) {
+    if (c == "energy") wantU = true;
+    if (c == "force") wantQ = true;
+    if (c == "stiffness") wantK = true;
+    if (c == "mass") {
+      const Mat48 M = expandMass(*ref.scalarMass);
+      Json rows = Json::array();
+      for (int i = 0; i < 48; ++i) {
+        Json row = Json::array();
+        for (int j = 0; j < 48; ++j) row.push_back(M(i, j));
+        rows.push_back(row);
+      }
+      out["mass"] = rows;
+    }
+    if (c == "fundamental_form") {
+      Json list = Json::array();
+      for (const Json& p : req["points"]) {
+        const FundamentalForm f = fundamentalForm(size, asNodalMatrix(e), p[0], p[1]);
+        list.push_back({{"xi", p[0]}, {"eta", p[1]}, {"E", f.E}, {"F", f.F}, {"G", f.G}});
+      }
+      out["fundamental_form"] = list;
+    }
+  }
+  if (wantU || wantQ || wantK) {
+    double U = 0;
+    Vec48 Q;
+    Mat48 K;
+    elasticTerms(ref, mat, asNodalMatrix(e), wantU ? &U : nullptr, wantQ ? &Q : nullptr,
+                 wantK ? &K : nullptr, 0);
+    if (wantU) out["energy"] = U;
+    if (wantQ) out["force"] = std::vector<double>(Q.data(), Q.data() + 48);
+    if (wantK) {
+      Json rows = Json::array();
+      for (int i = 0; i < 48; ++i) {
+        Json row = Json::array();
+        for (int j = 0; j < 48; ++j) row.push_back(K(i, j));
+        rows.push_back(row);
+      }
+      out["stiffness"] = rows;
+    }
+  }
+  return out;
+}
+
+}  // namespace ancf

@@ -1,0 +1,117 @@
+// Sampling of Eq. 9–10 and the strain/stress fields on the mid-surface.
+#include "MidSurface.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+#include "ShapeFunctions.hpp"
+
+namespace ancf {
+
+FundamentalForm fundamentalForm(const ElementSize& size, const Mat3x16& En, double xi, double eta) {
+  const ShapeValues sv = shapeFunctions(size, xi, eta, 0.0);
+  const Mat3 J = gradient(sv, En);
+  FundamentalForm f;
+  f.r = position(sv, En);
+  f.rx = J.col(0);
+  f.ry = J.col(1);
+  f.rz = J.col(2);
+  f.E = f.rx.dot(f.rx);
+  f.F = f.rx.dot(f.ry);
+  f.G = f.ry.dot(f.ry);
+  return f;
+}
+
+MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta) {
+  const ElementReference& ref = m.elements[el];
+  const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
+  const Mat3 J = gradient(sv, m.mesh.gather(el, e));
+  const Mat3 J0 = gradient(sv, ref.E0);
+  MaterialPointStress s;
+  s.F = J * J0.inverse();
+  s.greenStrain = 0.5 * (s.F.transpose() * s.F - Mat3::Identity());
+  const double lam = m.material.lambda(), mu = m.material.mu();
+  s.pk2 = lam * s.greenStrain.trace() * Mat3::Identity() + 2 * mu * s.greenStrain;
+  const double detF = s.F.determinant();
+  const Mat3 sigma = s.F * s.pk2 * s.F.transpose() / detF;
+  const Mat3 dev = sigma - sigma.trace() / 3.0 * Mat3::Identity();
+  s.vonMises = std::sqrt(1.5 * dev.squaredNorm());
+  return s;
+}
+
+const std::vector<std::string>& surfaceFieldNames() {
+  static const std::vector<std::string> names = {
+      "E", "F", "G", "norm_rx", "norm_ry", "norm_rz", "rx_dot_ry", "ry_dot_rz", "rx_dot_rz",
+      "strain_xx", "strain_yy", "strain_zz", "strain_xy", "strain_yz", "strain_xz",
+      "von_mises", "displacement"};
+  return names;
+}
+
+const std::vector<double>& SampledSurface::field(const std::string& name) const {
+  for (size_t i = 0; i < fieldNames.size(); ++i)
+    if (fieldNames[i] == name) return fields[i];
+  throw std::out_of_range("no sampled field named \"" + name + "\"");
+}
+
+SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zeta) {
+  if (n < 2) throw std::invalid_argument("sampling needs at least 2 points per edge");
+  SampledSurface out;
+  out.fieldNames = surfaceFieldNames();
+  const size_t nf = out.fieldNames.size();
+  out.fields.assign(nf, {});
+  std::vector<int> count;
+  double meshSize = 0;
+  for (const MeshElement& el : m.mesh.elements) meshSize = std::max({meshSize, el.size.a, el.size.b});
+  const double quantum = 1e-7 * meshSize;
+  std::map<std::tuple<long long, long long, long long>, int> weld;
+  std::vector<double> values(nf);
+  for (int el = 0; el < m.mesh.elementCount(); ++el) {
+    const ElementReference& ref = m.elements[el];
+    const Mat3x16 En = m.mesh.gather(el, e);
+    std::vector<int> ids(n * n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double xi = double(i) / (n - 1), eta = double(j) / (n - 1);
+        const ShapeValues sv0 = shapeFunctions(ref.size, xi, eta, 0.0);
+        const Vec3 X0 = position(sv0, ref.E0);
+        const auto key = std::make_tuple(std::llround(X0.x() / quantum), std::llround(X0.y() / quantum),
+                                         std::llround(X0.z() / quantum));
+        const FundamentalForm f = fundamentalForm(ref.size, En, xi, eta);
+        const MaterialPointStress s = stressAt(m, e, el, xi, eta, zeta);
+        const Mat3& eps = s.greenStrain;
+        values = {f.E, f.F, f.G, f.rx.norm(), f.ry.norm(), f.rz.norm(), f.rx.dot(f.ry),
+                  f.ry.dot(f.rz), f.rx.dot(f.rz), eps(0, 0), eps(1, 1), eps(2, 2), eps(0, 1),
+                  eps(1, 2), eps(0, 2), s.vonMises, (f.r - X0).norm()};
+        auto it = weld.find(key);
+        int id;
+        if (it == weld.end()) {
+          id = out.pointCount();
+          weld.emplace(key, id);
+          out.points.insert(out.points.end(), {f.r.x(), f.r.y(), f.r.z()});
+          for (size_t k = 0; k < nf; ++k) out.fields[k].push_back(values[k]);
+          count.push_back(1);
+          out.sourceElement.push_back(el);
+          out.sourceXi.push_back(xi);
+          out.sourceEta.push_back(eta);
+        } else {
+          id = it->second;
+          for (size_t k = 0; k < nf; ++k) out.fields[k][id] += values[k];
+          ++count[id];
+        }
+        ids[i + n * j] = id;
+      }
+    for (int j = 0; j + 1 < n; ++j)
+      for (int i = 0; i + 1 < n; ++i) {
+        const int a = ids[i + n * j], b = ids[i + 1 + n * j], c = ids[i + 1 + n * (j + 1)],
+                  d = ids[i + n * (j + 1)];
+        out.triangles.insert(out.triangles.end(), {a, b, c, a, c, d});
+      }
+  }
+  for (size_t k = 0; k < nf; ++k)
+    for (int p = 0; p < out.pointCount(); ++p) out.fields[k][p] /= count[p];
+  return out;
+}
+
+}  // namespace ancf

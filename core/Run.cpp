@@ -1,0 +1,372 @@
+// The analysis driver: kinematic, static, explicit and implicit runs with output stepping,
+// energy accounting (trapezoidal work integrals) and the numerical-trouble checks.
+#include "Run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+#include "Integrators.hpp"
+
+namespace ancf {
+
+namespace fs = std::filesystem;
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+Json RunSummary::toJson() const {
+  Json j;
+  j["scene"] = scene;
+  j["analysis"] = analysis;
+  j["status"] = status;
+  j["message"] = message;
+  if (!failureKind.empty()) j["failure"] = failureKind;
+  j["t_reached"] = tReached;
+  j["steps"] = steps;
+  j["rejected_steps"] = rejectedSteps;
+  j["newton_iterations"] = newtonIterations;
+  j["newton_iterations_per_step"] = steps > 0 ? double(newtonIterations) / double(steps) : 0.0;
+  j["wall_seconds"] = wallSeconds;
+  j["energy_error_max"] = maxEnergyError;
+  j["energy_error_final"] = finalEnergyError;
+  if (stableStep > 0) j["stable_step_estimate"] = stableStep;
+  j["dofs"] = dofs;
+  j["free_dofs"] = freeDofs;
+  j["elements"] = elements;
+  j["warnings"] = warnings;
+  return j;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+/// Writes points.csv and energy.csv row by row (each row flushed whole).
+class OutputWriter {
+ public:
+  OutputWriter(const Scene& sc, const std::string& dir) : sc_(sc) {
+    if (dir.empty()) return;
+    fs::create_directories(dir);
+    points_.open(dir + "/points.csv", std::ios::trunc);
+    energy_.open(dir + "/energy.csv", std::ios::trunc);
+    if (!points_ || !energy_) throw std::runtime_error("cannot write into " + dir);
+    std::string h = "t";
+    for (const TrackedPoint& p : sc.output.points) h += "," + p.name + "_x," + p.name + "_y," + p.name + "_z";
+    points_ << h << "\n" << std::flush;
+    energy_ << "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error\n" << std::flush;
+  }
+  void write(const State& s, const EnergyRow& er) {
+    if (!points_.is_open()) return;
+    std::string row = num(s.t);
+    for (const TrackedPoint& p : sc_.output.points) {
+      const Vec3 r = materialPosition(sc_.model, s.e, p.element, p.xi, p.eta, p.zeta);
+      row += "," + num(r.x()) + "," + num(r.y()) + "," + num(r.z());
+    }
+    points_ << row << "\n" << std::flush;
+    energy_ << num(er.t) << "," << num(er.kinetic) << "," << num(er.strain) << "," << num(er.gravity) << ","
+            << num(er.externalWork) << "," << num(er.constraintWork) << "," << num(er.dissipated) << ","
+            << num(er.total) << "," << num(er.error) << "\n"
+            << std::flush;
+  }
+
+ private:
+  const Scene& sc_;
+  std::ofstream points_, energy_;
+};
+
+/// Energy balance T + U + V_g − W_ext − W_c + D. Work integrals are trapezoidal over the
+/// coordinate increments (W = ∫ Q · de), so statics and dynamics are accounted alike; gravity
+/// counts as a potential where its scale is constant in time (dynamics), as work otherwise.
+class EnergyAccount {
+ public:
+  EnergyAccount(const Model& m, bool statics) : m_(m), statics_(statics) {
+    for (const Load& l : m.loads)
+      if (l.kind == Load::Kind::Gravity) {
+        gravityLoads_.push_back(l);
+        if (statics || (l.scale && l.scale->kind != TimeFunction::Kind::Constant)) gravityAsWork_ = true;
+      }
+  }
+  EnergyRow update(const State& s, const AssemblyResult& f) {
+    const VecX Qwork = gravityAsWork_ ? f.Qe : VecX(f.Qe - gravityForce(s.t));
+    VecX reaction;
+    if (!m_.prescribed.empty()) {
+      const VecX r = (statics_ ? VecX::Zero(m_.dofCount()) : massTimes(m_, s.a)) + f.Qk + f.Qd - f.Qe;
+      reaction = VecX::Zero(m_.dofCount());
+      for (const PrescribedCoordinate& p : m_.prescribed) reaction[p.dof] = r[p.dof];
+    }
+    const double pDamp = f.Qd.dot(s.v);
+    if (haveStart_) {
+      const VecX de = s.e - ePrev_;
+      wExt_ += 0.5 * (Qwork + QworkPrev_).dot(de);
+      if (reaction.size()) wCon_ += 0.5 * (reaction + reactionPrev_).dot(de);
+      dis_ += 0.5 * (s.t - tPrev_) * (pDamp + pDampPrev_);
+    }
+    ePrev_ = s.e;
+    QworkPrev_ = Qwork;
+    reactionPrev_ = reaction;
+    tPrev_ = s.t;
+    pDampPrev_ = pDamp;
+    EnergyRow r;
+    r.t = s.t;
+    r.kinetic = kineticEnergy(m_, s.v);
+    r.strain = f.strainEnergy;
+    r.gravity = f.gravityPotential;
+    r.externalWork = wExt_;
+    r.constraintWork = wCon_;
+    r.dissipated = dis_;
+    r.total = r.kinetic + r.strain + (gravityAsWork_ ? 0.0 : r.gravity) - r.externalWork - r.constraintWork + r.dissipated;
+    if (!haveStart_) {
+      total0_ = r.total;
+      gravity0_ = r.gravity;
+      haveStart_ = true;
+    }
+    scale_ = std::max({scale_, r.kinetic + r.strain + std::abs(r.gravity - gravity0_) +
+                                   std::abs(r.externalWork) + std::abs(r.constraintWork) + r.dissipated});
+    r.error = scale_ > 0 ? (r.total - total0_) / scale_ : 0.0;
+    last_ = r;
+    return r;
+  }
+  double scale() const { return scale_; }
+  const EnergyRow& last() const { return last_; }
+
+ private:
+  VecX gravityForce(double t) const {
+    VecX Q = VecX::Zero(m_.dofCount());
+    for (const Load& l : gravityLoads_) {
+      const double s = loadScale(l, t, false);
+      for (int el = 0; el < m_.mesh.elementCount(); ++el)
+        for (int j = 0; j < 4; ++j)
+          for (int k = 0; k < 4; ++k)
+            Q.segment<3>(12 * m_.mesh.elements[el].nodes[j] + 3 * k) +=
+                s * m_.elements[el].massMoments(4 * j + k) * l.vector;
+    }
+    return Q;
+  }
+  const Model& m_;
+  bool statics_;
+  std::vector<Load> gravityLoads_;
+  bool gravityAsWork_ = false, haveStart_ = false;
+  VecX ePrev_, QworkPrev_, reactionPrev_;
+  double tPrev_ = 0, pDampPrev_ = 0;
+  double wExt_ = 0, wCon_ = 0, dis_ = 0, total0_ = 0, gravity0_ = 0, scale_ = 0;
+  EnergyRow last_;
+};
+
+class Progress {
+ public:
+  explicit Progress(bool on) : on_(on && isatty(2)) {}
+  void show(const std::string& line) {
+    if (!on_) return;
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    std::fprintf(stderr, "\r%-78s", line.c_str());
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void done() {
+    if (on_ && shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool on_;
+  bool shown_ = false;
+  Clock::time_point last_{};
+};
+
+std::string fmt(double v, int prec = 4) {
+  std::ostringstream os;
+  os << std::setprecision(prec) << v;
+  return os.str();
+}
+
+}  // namespace
+
+RunSummary runScene(const Scene& sc, const RunOptions& opt) {
+  const Model& m = sc.model;
+  const AnalysisSettings& an = sc.analysis;
+  RunSummary sum;
+  sum.scene = sc.name.empty() ? sc.source : sc.name;
+  sum.analysis = AnalysisSettings::kindName(an.kind);
+  sum.dofs = m.dofCount();
+  sum.freeDofs = m.freeCount();
+  sum.elements = m.mesh.elementCount();
+  const auto start = Clock::now();
+  OutputWriter writer(sc, opt.outDir);
+  EnergyAccount energy(m, an.kind == AnalysisSettings::Kind::Static);
+  Progress progress(opt.progress);
+  State last = initialState(m);
+  // Account every accepted step; write rows at output times.
+  auto account = [&](const State& s, const AssemblyResult& f) { return energy.update(s, f); };
+  auto write = [&](const State& s) {
+    const EnergyRow& row = energy.last();
+    sum.maxEnergyError = std::max(sum.maxEnergyError, std::abs(row.error));
+    sum.finalEnergyError = row.error;
+    writer.write(s, row);
+    if (opt.onOutput) opt.onOutput(s, row);
+    return row;
+  };
+  auto emit = [&](const State& s, const AssemblyResult& f) {
+    account(s, f);
+    return write(s);
+  };
+  auto finish = [&]() {
+    sum.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    progress.done();
+    if (!opt.outDir.empty()) writeFileAtomically(opt.outDir + "/summary.json", sum.toJson().dump(2) + "\n");
+    return sum;
+  };
+  try {
+    switch (an.kind) {
+      case AnalysisSettings::Kind::Kinematic: {
+        // The given shape only: no material terms, no solve.
+        AssemblyResult f;
+        f.Qk = f.Qd = f.Qe = VecX::Zero(m.dofCount());
+        emit(last, f);
+        break;
+      }
+      case AnalysisSettings::Kind::Static: {
+        StaticSettings st;
+        st.steps = an.steps;
+        st.maxCutbacks = an.maxCutbacks;
+        st.lineSearch = an.lineSearch;
+        st.newton = {an.newtonTol, an.newtonMaxIter};
+        {
+          SystemPattern pattern(m);
+          AssemblyResult f;
+          AssemblyRequest req;
+          req.statics = true;
+          assemble(m, pattern, last.e, req, f);
+          emit(last, f);
+        }
+        solveStatic(m, last, st, [&](const State& s, const StaticStepReport& rep, const AssemblyResult& f) {
+          ++sum.steps;
+          sum.newtonIterations += rep.newtonIterations;
+          sum.tReached = s.t;
+          emit(s, f);
+          progress.show("static: load " + fmt(s.t) + " of 1, " + std::to_string(rep.newtonIterations) + " Newton iterations");
+        });
+        break;
+      }
+      case AnalysisSettings::Kind::Explicit:
+      case AnalysisSettings::Kind::Implicit: {
+        std::unique_ptr<Integrator> integ;
+        GeneralizedAlpha* ga = nullptr;
+        const NewtonSettings ns{an.newtonTol, an.newtonMaxIter};
+        if (an.kind == AnalysisSettings::Kind::Explicit) {
+          if (an.stability != "off") {
+            const double w2 = maxEigenFrequencySquared(m, last.e, 0.0);
+            sum.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
+            if (sum.stableStep > 0 && an.dt > sum.stableStep) {
+              const std::string msg = "the time step dt = " + fmt(an.dt) + " s exceeds the stable step 2/omega_max = " +
+                                      fmt(sum.stableStep) + " s estimated at t = 0; use dt <= " + fmt(0.8 * sum.stableStep) +
+                                      " s, or the implicit analysis";
+              if (an.stability == "refuse") throw NumericalError(NumericalError::Kind::Unstable, msg);
+              sum.warnings.push_back(msg);
+            } else if (sum.stableStep > 0 && an.dt > 0.8 * sum.stableStep) {
+              sum.warnings.push_back("dt = " + fmt(an.dt) + " s is above 80% of the stable step estimate " + fmt(sum.stableStep) +
+                                     " s; large deformation stiffens the plate and may lower it further");
+            }
+          }
+          integ = std::make_unique<ExplicitIntegrator>(m);
+        } else {
+          auto g = std::make_unique<GeneralizedAlpha>(an.scheme == "hht" ? GeneralizedAlpha::hht(m, an.alpha, ns)
+                                                                         : GeneralizedAlpha::chungHulbert(m, an.rhoInf, ns));
+          ga = g.get();
+          integ = std::move(g);
+        }
+        integ->initialize(last);
+        emit(last, integ->forces());
+        const double tEnd = an.tEnd, interval = sc.output.interval;
+        const bool adaptive = ga && an.adaptive;
+        long outIndex = 1;
+        double h = an.dt;
+        // Error scale per coordinate: positions relative to the mesh size, gradients absolute.
+        double L = 0;
+        for (const MeshElement& el : m.mesh.elements) L = std::max({L, el.size.a, el.size.b});
+        while (last.t < tEnd - 1e-12 * tEnd) {
+          const double nextOut = std::min(tEnd, outIndex * interval);
+          // Fixed steps land on k dt exactly (no drift of t by rounding).
+          const double target = adaptive ? std::min(last.t + h, nextOut) : std::min(tEnd, (sum.steps + 1) * an.dt);
+          const double step = target - last.t;
+          State trial = last;
+          StepReport rep;
+          try {
+            rep = integ->step(trial, step);
+          } catch (const NumericalError& err) {
+            if (!adaptive || step <= an.dtMin) throw;
+            ++sum.rejectedSteps;
+            h = std::max(an.dtMin, 0.25 * step);
+            continue;
+          }
+          if (adaptive) {
+            const VecX& est = ga->lastErrorEstimate();
+            double err = 0;
+            for (int i = 0; i < m.dofCount(); ++i) {
+              const bool positionDof = (i % 12) < 3;
+              err = std::max(err, std::abs(est[i]) / (an.errorTol * (positionDof ? L : 1.0)));
+            }
+            const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -1.0 / 3.0), 0.2, 2.0);
+            if (err > 1.0 && step > an.dtMin * (1 + 1e-9)) {
+              ++sum.rejectedSteps;
+              h = std::max(an.dtMin, step * factor);
+              ga->undoLastStep();
+              continue;
+            }
+            h = std::clamp(step * factor, an.dtMin, an.dtMax);
+          }
+          last = std::move(trial);
+          last.t = target;
+          ++sum.steps;
+          sum.newtonIterations += rep.newtonIterations;
+          sum.tReached = last.t;
+          if (!last.e.allFinite())
+            throw NumericalError(NumericalError::Kind::NotFinite, "the coordinates became NaN or Inf at t = " + fmt(last.t));
+          account(last, integ->forces());
+          if (last.t >= nextOut - 1e-9 * std::max(an.dt, 1e-300) || last.t >= tEnd - 1e-12 * tEnd) {
+            const EnergyRow row = write(last);
+            while (outIndex * interval <= last.t + 1e-9 * an.dt) ++outIndex;
+            if (an.energyBound > 0 && energy.scale() > 0 && row.error > an.energyBound)
+              throw NumericalError(NumericalError::Kind::EnergyGrowth,
+                                   "the total energy grew by " + fmt(100 * row.error, 3) + "% of the energy scale by t = " +
+                                       fmt(last.t) + " s (bound " + fmt(100 * an.energyBound, 3) +
+                                       "%): the step is too long for this motion");
+          }
+          progress.show(std::string(sum.analysis) + ": t = " + fmt(last.t) + " of " + fmt(tEnd) + " s, step " +
+                        std::to_string(sum.steps) + (ga ? ", Newton " + fmt(double(sum.newtonIterations) / sum.steps, 3) + "/step" : ""));
+        }
+        break;
+      }
+    }
+  } catch (const NumericalError& err) {
+    sum.status = "failed";
+    sum.failureKind = NumericalError::kindName(err.kind());
+    sum.message = std::string(err.what()) + " (last good state: t = " + fmt(last.t) + ")";
+  }
+  return finish();
+}
+
+}  // namespace ancf

@@ -1,0 +1,312 @@
+// Scene → Model: mesh, material, quadrature, initial state, constraints, loads, damping,
+// analysis and output settings. Semantic checks (ids in range, empty selections) are
+// reported with the JSON path, like the format errors.
+#include "Scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace ancf {
+
+namespace {
+
+Vec3 vec3(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
+
+TimeFunction timeFunction(const Json& j) {
+  TimeFunction f;
+  const std::string k = j["kind"];
+  if (k == "constant") f.kind = TimeFunction::Kind::Constant;
+  else if (k == "linear") f.kind = TimeFunction::Kind::Linear;
+  else if (k == "ramp") f.kind = TimeFunction::Kind::Ramp;
+  else f.kind = TimeFunction::Kind::Sine;
+  f.value = j.value("value", 0.0);
+  f.rate = j.value("rate", 0.0);
+  f.to = j.value("to", 1.0);
+  f.duration = j.value("duration", 1.0);
+  f.amplitude = j.value("amplitude", 0.0);
+  f.frequency = j.value("frequency", 0.0);
+  f.phase = j.value("phase", 0.0);
+  return f;
+}
+
+Mesh buildMesh(const Json& m, std::vector<SceneIssue>& issues) {
+  if (m["kind"] == "grid")
+    return gridMesh(m["nx"], m["ny"], m["Lx"], m["Ly"], m["thickness"], vec3(m["origin"]));
+  Mesh mesh;
+  for (const Json& row : m["nodes"]) {
+    NodalCoordinates n;
+    for (int k = 0; k < 12; ++k) n(k) = row[k].get<double>();
+    mesh.nodes.push_back(n);
+  }
+  const double t = m["thickness"];
+  for (size_t i = 0; i < m["elements"].size(); ++i) {
+    const Json& e = m["elements"][i];
+    MeshElement el;
+    for (int k = 0; k < 4; ++k) {
+      el.nodes[k] = e["nodes"][k];
+      if (el.nodes[k] >= mesh.nodeCount())
+        issues.push_back({"mesh.elements[" + std::to_string(i) + "].nodes[" + std::to_string(k) + "]",
+                          "node " + std::to_string(el.nodes[k]) + " does not exist (there are " +
+                              std::to_string(mesh.nodeCount()) + " nodes)"});
+    }
+    el.size = {e["a"], e["b"], e.value("thickness", t)};
+    mesh.elements.push_back(el);
+  }
+  return mesh;
+}
+
+int vectorIndex(const std::string& name) {
+  static const std::map<std::string, int> v = {{"r", 0}, {"r_x", 1}, {"r_y", 2}, {"r_z", 3}};
+  return v.at(name);
+}
+
+}  // namespace
+
+const char* AnalysisSettings::kindName(Kind k) {
+  switch (k) {
+    case Kind::Kinematic: return "kinematic";
+    case Kind::Static: return "static";
+    case Kind::Explicit: return "explicit";
+    case Kind::Implicit: return "implicit";
+  }
+  return "?";
+}
+
+SceneLoadError::SceneLoadError(const std::string& source, std::vector<SceneIssue> list)
+    : SceneError([&] {
+        std::string s = source + ": " + std::to_string(list.size()) +
+                        (list.size() == 1 ? " problem" : " problems");
+        for (const SceneIssue& i : list) s += "\n  " + i.str();
+        return s;
+      }()),
+      issues(std::move(list)) {}
+
+Json parseJsonText(const std::string& text, const std::string& source) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // Line and column of the byte where parsing stopped.
+    size_t line = 1, col = 1;
+    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    std::string what = e.what();
+    const size_t p = what.find("parse error");
+    throw SceneLoadError(source, {{"", "invalid JSON at line " + std::to_string(line) + ", column " +
+                                           std::to_string(col) + ": " + (p == std::string::npos ? what : what.substr(p))}});
+  }
+}
+
+Scene loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneLoadError(path, {{"", "cannot open the file"}});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return sceneFromJson(parseJsonText(ss.str(), path), path, overrides);
+}
+
+Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) {
+    try {
+      applyOverride(j, o);
+    } catch (const SceneError& e) {
+      throw SceneLoadError(source, {{"", e.what()}});
+    }
+  }
+  std::vector<SceneIssue> issues = validateScene(j);
+  if (!issues.empty()) throw SceneLoadError(source, issues);
+  j = withDefaults(j);
+
+  Scene sc;
+  sc.source = source;
+  sc.json = j;
+  sc.name = j["name"];
+  sc.description = j["description"];
+  Model& m = sc.model;
+  m.mesh = buildMesh(j["mesh"], issues);
+  const int nn = m.mesh.nodeCount(), ne = m.mesh.elementCount();
+  if (j.contains("material"))
+    m.material = {j["material"]["E"], j["material"]["nu"], j["material"]["rho"]};
+  else if (j["analysis"]["kind"] != "kinematic")
+    issues.push_back({"material", "required key is missing (a " + j["analysis"]["kind"].get<std::string>() +
+                                      " analysis needs E, nu and rho)"});
+  else
+    m.material = {1.0, 0.0, 1.0};
+  m.quadrature = {j["quadrature"]["in_plane"], j["quadrature"]["thickness"]};
+
+  // Initial state.
+  m.initialPositions = m.mesh.referenceVector();
+  m.initialVelocities = VecX::Zero(m.mesh.dofCount());
+  if (j["initial"].contains("velocity")) {
+    const Vec3 v = vec3(j["initial"]["velocity"]);
+    for (int n = 0; n < nn; ++n) m.initialVelocities.segment<3>(12 * n) = v;
+  }
+  for (size_t i = 0; i < j["initial"]["nodes"].size(); ++i) {
+    const Json& in = j["initial"]["nodes"][i];
+    const int node = in["node"];
+    if (node >= nn) {
+      issues.push_back({"initial.nodes[" + std::to_string(i) + "].node",
+                        "node " + std::to_string(node) + " does not exist (there are " + std::to_string(nn) + " nodes)"});
+      continue;
+    }
+    for (int k = 0; k < 12; ++k) {
+      if (in.contains("e")) m.initialPositions[12 * node + k] = in["e"][k];
+      if (in.contains("v")) m.initialVelocities[12 * node + k] = in["v"][k];
+    }
+  }
+
+  // Constraints.
+  double meshSize = 0;
+  for (const NodalCoordinates& n : m.mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
+  for (const MeshElement& el : m.mesh.elements) meshSize = std::max({meshSize, el.size.a, el.size.b});
+  for (size_t i = 0; i < j["constraints"].size(); ++i) {
+    const Json& c = j["constraints"][i];
+    const std::string path = "constraints[" + std::to_string(i) + "]";
+    std::vector<int> nodes;
+    if (c.contains("nodes")) {
+      for (size_t k = 0; k < c["nodes"].size(); ++k) {
+        const int n = c["nodes"][k];
+        if (n >= nn) issues.push_back({path + ".nodes[" + std::to_string(k) + "]", "node " + std::to_string(n) + " does not exist (there are " + std::to_string(nn) + " nodes)"});
+        else nodes.push_back(n);
+      }
+    }
+    if (c.contains("where")) {
+      for (int n = 0; n < nn; ++n) {
+        bool match = true;
+        int comp = 0;
+        for (const char* key : {"x", "y", "z"}) {
+          if (c["where"].contains(key) &&
+              std::abs(m.mesh.nodes[n](comp) - c["where"][key].get<double>()) > 1e-9 * meshSize)
+            match = false;
+          ++comp;
+        }
+        if (match) nodes.push_back(n);
+      }
+      if (c["where"].empty()) issues.push_back({path + ".where", "give at least one of x, y, z"});
+    }
+    if (!c.contains("nodes") && !c.contains("where"))
+      issues.push_back({path, "say which nodes: give \"nodes\" or \"where\""});
+    else if (nodes.empty())
+      issues.push_back({path, "selects no node"});
+    std::vector<std::string> fix;
+    if (c.contains("type")) {
+      const std::string t = c["type"];
+      fix = t == "spherical" ? std::vector<std::string>{"r"}
+          : t == "clamp"     ? std::vector<std::string>{"r", "r_x", "r_y"}
+                             : std::vector<std::string>{"r", "r_x", "r_y", "r_z"};
+    }
+    if (c.contains("fix"))
+      for (const Json& f : c["fix"]) fix.push_back(f);
+    if (fix.empty()) issues.push_back({path, "say what to fix: give \"type\" or \"fix\""});
+    const TimeFunction offset = c.contains("motion") ? timeFunction(c["motion"]) : TimeFunction{};
+    for (int n : nodes)
+      for (const std::string& f : fix) {
+        const size_t dot = f.find('.');
+        const int q = vectorIndex(f.substr(0, dot));
+        for (int comp = 0; comp < 3; ++comp) {
+          if (dot != std::string::npos && f[dot + 1] - 'x' != comp) continue;
+          const int dof = 12 * n + 3 * q + comp;
+          bool dup = false;
+          for (const PrescribedCoordinate& p : m.prescribed) dup = dup || p.dof == dof;
+          if (!dup) m.prescribed.push_back({dof, offset});
+        }
+      }
+  }
+
+  // Loads.
+  for (size_t i = 0; i < j["loads"].size(); ++i) {
+    const Json& l = j["loads"][i];
+    const std::string path = "loads[" + std::to_string(i) + "]";
+    Load load;
+    const std::string kind = l["kind"];
+    if (l.contains("scale")) load.scale = timeFunction(l["scale"]);
+    if (kind == "gravity") {
+      load.kind = Load::Kind::Gravity;
+      load.vector = vec3(l["g"]);
+    } else if (kind == "point" || kind == "line") {
+      load.kind = kind == "point" ? Load::Kind::Point : Load::Kind::Line;
+      load.vector = vec3(l["force"]);
+      load.element = l["element"];
+      if (load.element >= ne) issues.push_back({path + ".element", "element " + std::to_string(load.element) + " does not exist (there are " + std::to_string(ne) + " elements)"});
+      if (kind == "point") {
+        load.xi = l["xi"];
+        load.eta = l["eta"];
+      } else {
+        const std::string e = l["edge"];
+        load.edge = e == "AB" ? 0 : e == "BC" ? 1 : e == "CD" ? 2 : 3;
+      }
+    } else {
+      load.kind = Load::Kind::Pressure;
+      load.pressure = l["pressure"];
+      load.follower = l["follower"];
+      if (l.contains("elements")) {
+        for (size_t k = 0; k < l["elements"].size(); ++k) {
+          const int e = l["elements"][k];
+          if (e >= ne) issues.push_back({path + ".elements[" + std::to_string(k) + "]", "element " + std::to_string(e) + " does not exist (there are " + std::to_string(ne) + " elements)"});
+          else load.elements.push_back(e);
+        }
+      } else {
+        for (int e = 0; e < ne; ++e) load.elements.push_back(e);
+      }
+    }
+    m.loads.push_back(load);
+  }
+  m.damping = {j["damping"]["mass"], j["damping"]["stiffness"]};
+
+  // Analysis.
+  const Json& a = j["analysis"];
+  AnalysisSettings& an = sc.analysis;
+  const std::string kind = a["kind"];
+  an.kind = kind == "kinematic" ? AnalysisSettings::Kind::Kinematic
+          : kind == "static"    ? AnalysisSettings::Kind::Static
+          : kind == "explicit"  ? AnalysisSettings::Kind::Explicit
+                                : AnalysisSettings::Kind::Implicit;
+  an.tEnd = a.value("t_end", 0.0);
+  an.dt = a.value("dt", 0.0);
+  an.steps = a.value("steps", 10);
+  an.maxCutbacks = a.value("max_cutbacks", 8);
+  an.lineSearch = a.value("line_search", true);
+  an.scheme = a.value("scheme", std::string("generalized_alpha"));
+  an.rhoInf = a.value("rho_inf", 0.8);
+  an.alpha = a.value("alpha", -0.1);
+  an.newtonTol = a.value("newton_tol", 1e-8);
+  an.newtonMaxIter = a.value("newton_max_iter", 20);
+  an.adaptive = a.value("adaptive", false);
+  an.errorTol = a.value("error_tol", 1e-5);
+  an.stability = a.value("stability", std::string("refuse"));
+  an.energyBound = a.value("energy_bound", 0.05);
+  if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
+    issues.push_back({"analysis.dt", "the step " + std::to_string(an.dt) + " s is longer than t_end = " + std::to_string(an.tEnd) + " s"});
+
+  // Output.
+  const Json& o = j["output"];
+  OutputSettings& out = sc.output;
+  const bool dynamic = an.kind == AnalysisSettings::Kind::Explicit || an.kind == AnalysisSettings::Kind::Implicit;
+  out.interval = o.contains("interval") ? o["interval"].get<double>() : (dynamic ? an.tEnd / 200 : 0.0);
+  if (dynamic) out.interval = std::max(out.interval, an.dt);
+  an.dtMin = a.contains("dt_min") ? a["dt_min"].get<double>() : an.dt * 1e-4;
+  an.dtMax = a.contains("dt_max") ? a["dt_max"].get<double>() : std::max(out.interval, an.dt);
+  out.sampling = o["sampling"];
+  for (size_t i = 0; i < o["points"].size(); ++i) {
+    const Json& p = o["points"][i];
+    TrackedPoint tp{p["name"], p["element"], p["xi"], p["eta"], p["zeta"]};
+    if (tp.element >= ne) issues.push_back({"output.points[" + std::to_string(i) + "].element", "element " + std::to_string(tp.element) + " does not exist (there are " + std::to_string(ne) + " elements)"});
+    for (const TrackedPoint& q : out.points)
+      if (q.name == tp.name) issues.push_back({"output.points[" + std::to_string(i) + "].name", "the name \"" + tp.name + "\" is used twice"});
+    out.points.push_back(tp);
+  }
+  if (!issues.empty()) throw SceneLoadError(source, issues);
+  try {
+    m.finalize();
+  } catch (const InvertedElementError& e) {
+    throw SceneLoadError(source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
+  } catch (const SceneError& e) {
+    throw SceneLoadError(source, {{"", e.what()}});
+  }
+  if (dynamic && m.freeCount() == 0) throw SceneLoadError(source, {{"constraints", "every coordinate is constrained: nothing to solve"}});
+  return sc;
+}
+
+}  // namespace ancf

@@ -1,0 +1,58 @@
+// The scene format, version 1: one rule per JSON path (the PolyFEM way). A scene is validated
+// against all rules, every error is reported (JSON path, what was expected, "did you mean"
+// for unknown keys), and only then are defaults filled in. docs/scene-format.md is generated
+// from these rules (`ancf schema`) and a test keeps the two identical.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace ancf {
+
+using Json = nlohmann::json;
+
+struct SpecRule {
+  enum class Type { Object, ObjectArray, Number, Integer, String, Bool, NumberArray, IntArray, StringArray, NumberRows };
+  std::string path;  ///< dotted, with [] for array items: "loads[].kind"
+  Type type;
+  bool required = false;
+  Json defaultValue;  ///< null: no default
+  double min = -1e300, max = 1e300;
+  bool minExclusive = false;
+  int length = 0;     ///< fixed length of NumberArray / IntArray / NumberRows rows (0: any)
+  std::vector<std::string> choices;  ///< allowed strings (String); empty: any
+  std::vector<std::string> when;     ///< applies only when the sibling "kind" is one of these
+  std::string doc;
+};
+
+/// All rules of scene format version 1.
+const std::vector<SpecRule>& sceneRules();
+
+/// One problem found in a scene: its JSON path (e.g. "loads[1].force") and the sentence.
+struct SceneIssue {
+  std::string path;
+  std::string message;
+  std::string str() const { return (path.empty() ? std::string("(scene)") : path) + ": " + message; }
+};
+
+/// Every problem of a JSON document against a rule set (empty when valid), and its defaults.
+std::vector<SceneIssue> validateAgainst(const std::vector<SpecRule>& rules, const Json& doc);
+Json withDefaultsAgainst(const std::vector<SpecRule>& rules, const Json& doc);
+
+/// Every problem of the scene against the rules (empty when valid).
+std::vector<SceneIssue> validateScene(const Json& scene);
+
+/// A copy of a valid scene with every applicable default filled in.
+Json withDefaults(const Json& scene);
+
+/// The markdown reference of the format (docs/scene-format.md).
+std::string sceneFormatMarkdown();
+
+/// Levenshtein distance, for "did you mean".
+int editDistance(const std::string& a, const std::string& b);
+
+/// Apply `--set path=value` (dotted path with [i] or .i for array items; value parsed as
+/// JSON, or taken as a string where it is not JSON). Throws SceneError for a bad path.
+void applyOverride(Json& scene, const std::string& assignment);
+
+}  // namespace ancf
