@@ -94,7 +94,7 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     if (r0 < 0) r0 = rel;
     rep.residual = rel;
     rep.newtonIterations = it;
-    if (rel <= ns_.tolerance) {
+    auto accept = [&]() {
       prevRn_ = std::move(Rn_);
       prevForces_ = std::move(forces_);
       Rn_ = Rn1;
@@ -102,12 +102,18 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
       errEst_ = h * h * (beta_ - 1.0 / 6.0) * (n.a - s.a);
       s = std::move(n);
       return rep;
-    }
+    };
+    if (rel <= ns_.tolerance) return accept();
     if (it == ns_.maxIterations || (it > 3 && rel > 1e3 * std::max(r0, 1e-12))) break;
     if (!solver_->factorize(out.A))
       throw NumericalError(NumericalError::Kind::NewtonDiverged,
                            "the Newton matrix is singular at t = " + std::to_string(n.t));
     const VecX da = solver_->solve(-rf);
+    // Converged also where the residual sits at its roundoff floor: the position increment
+    // β h² Δa is then at the roundoff level of the coordinates.
+    double emax = 1.0;
+    for (int i = 0; i < nf; ++i) emax = std::max(emax, std::abs(n.e[m.freeDofs[i]]));
+    if (it > 0 && rel <= 1e-3 && beta_ * h * h * da.cwiseAbs().maxCoeff() <= 1e-13 * emax) return accept();
     for (int i = 0; i < nf; ++i) n.a[m.freeDofs[i]] += da[i];
     kinematics(n);
   }

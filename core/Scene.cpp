@@ -165,9 +165,11 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
     const Json& c = j["constraints"][i];
     const std::string path = "constraints[" + std::to_string(i) + "]";
     std::vector<int> nodes;
+    bool badId = false;
     if (c.contains("nodes")) {
       for (size_t k = 0; k < c["nodes"].size(); ++k) {
         const int n = c["nodes"][k];
+        if (n >= nn) badId = true;
         if (n >= nn) issues.push_back({path + ".nodes[" + std::to_string(k) + "]", "node " + std::to_string(n) + " does not exist (there are " + std::to_string(nn) + " nodes)"});
         else nodes.push_back(n);
       }
@@ -188,7 +190,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
     }
     if (!c.contains("nodes") && !c.contains("where"))
       issues.push_back({path, "say which nodes: give \"nodes\" or \"where\""});
-    else if (nodes.empty())
+    else if (nodes.empty() && !badId)
       issues.push_back({path, "selects no node"});
     std::vector<std::string> fix;
     if (c.contains("type")) {

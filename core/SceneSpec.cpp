@@ -18,6 +18,7 @@ using T = SpecRule::Type;
 struct RuleBuilder {
   std::vector<SpecRule> rules;
   SpecRule& add(std::string path, T type, std::string doc) {
+    if (rules.size() == rules.capacity()) throw std::logic_error("RuleBuilder: reserve more rules");
     SpecRule r;
     r.path = std::move(path);
     r.type = type;
@@ -66,6 +67,7 @@ struct RuleBuilder {
 
 std::vector<SpecRule> makeRules() {
   RuleBuilder b;
+  b.rules.reserve(512);  // references returned by add() stay valid
   auto& ver = b.add("version", T::Integer, "Scene format version; must be 1.");
   ver.required = true;
   ver.min = 1;
@@ -381,6 +383,13 @@ class Validator {
     std::vector<const SpecRule*> children;
     for (const SpecRule& r : rules_)
       if (parentOf(r.path) == rp) children.push_back(&r);
+    // An invalid kind is reported once; the keys that depend on it are not judged then.
+    bool kindKnown = true;
+    for (const SpecRule* r : children)
+      if (leafOf(r->path) == "kind" && !r->choices.empty() &&
+          std::find(r->choices.begin(), r->choices.end(), kind) == r->choices.end())
+        kindKnown = false;
+    auto applies = [&](const SpecRule& r) { return !kindKnown ? true : Validator::applies(r, kind); };
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       const std::string key = it.key();
       const SpecRule* rule = nullptr;
@@ -390,11 +399,11 @@ class Validator {
       if (!rule) {
         std::vector<std::string> names;
         for (const SpecRule* r : children)
-          if (applies(*r, kind)) names.push_back(leafOf(r->path));
+          if (applies(*r)) names.push_back(leafOf(r->path));
         issues.push_back({cp, "unknown key" + suggestion(key, names)});
         continue;
       }
-      if (!applies(*rule, kind)) {
+      if (!applies(*rule)) {
         issues.push_back({cp, "applies only when " + join(path, "kind") + " is " + quoted(rule->when) +
                                   ", not \"" + kind + "\""});
         continue;
@@ -402,7 +411,7 @@ class Validator {
       checkValue(*rule, it.value(), cp);
     }
     for (const SpecRule* r : children)
-      if (r->required && applies(*r, kind) && !obj.contains(leafOf(r->path)))
+      if (r->required && (r->when.empty() || kindKnown) && applies(*r) && !obj.contains(leafOf(r->path)))
         issues.push_back({join(path, leafOf(r->path)), "required key is missing (" + r->doc + ")"});
   }
 

@@ -59,6 +59,14 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       if (it == st.newton.maxIterations) break;
       if (!solver.factorize(forces.A)) break;
       const VecX dx = solver.solve(-rf);
+      // Converged also where the residual sits at its roundoff floor (stiff membranes far from
+      // the origin): the Newton increment is then at the roundoff level of the coordinates.
+      double emax = 1.0;
+      for (int i = 0; i < m.freeCount(); ++i) emax = std::max(emax, std::abs(s.e[m.freeDofs[i]]));
+      if (it > 0 && rel <= 1e-3 && dx.cwiseAbs().maxCoeff() <= 1e-13 * emax) {
+        if (history) *history = hist.str() + " (increment at roundoff)";
+        return true;
+      }
       // Line search on the energy slope s(α) = Δ·R(e + αΔ) (Crisfield): the full step when
       // |s(1)| ≤ ½|s(0)| or the energy still decreases there, else the Illinois secant on the
       // bracket [0, 1], at most 6 trials, never shorter than 1/20.

@@ -1,0 +1,166 @@
+// The `ancf` command line: eval against the closed forms of NOTES.md, run's files and exit
+// codes, validate and help. Runs the real binary where the process boundary matters.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "Cli.hpp"
+#include "Eval.hpp"
+#include "SceneSpec.hpp"
+
+using namespace ancf;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result ancfCli(const std::vector<std::string>& args, const std::string& input = "") {
+  std::istringstream in(input);
+  std::ostringstream out, err;
+  const int code = cli::run(args, in, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string scene(const std::string& name) { return std::string(ANCF_SOURCE_DIR) + "/scenes/" + name + ".json"; }
+std::string outDir(const std::string& name) { return std::string(ANCF_BINARY_DIR) + "/test-out/" + name; }
+
+Json flatRequest(const std::vector<std::string>& compute) {
+  Json e = Json::array();
+  const double a = 0.3, b = 0.2;
+  const double pos[4][2] = {{0, 0}, {a, 0}, {a, b}, {0, b}};
+  for (auto& p : pos)
+    for (double v : {p[0], p[1], 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}) e.push_back(v);
+  return {{"element", {{"a", a}, {"b", b}, {"t", 0.02}}},
+          {"material", {{"E", 1e6}, {"nu", 0.3}, {"rho", 7810}}},
+          {"e", e},
+          {"compute", compute},
+          {"points", {{0.5, 0.5}}}};
+}
+
+std::string readFile(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(Cli, EvalMassMatchesClosedFormAndReferenceIsStressFree) {
+  const Result r = ancfCli({"eval", "-"}, flatRequest({"mass", "force", "energy", "stiffness", "fundamental_form"}).dump());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  const double m = 7810 * 0.3 * 0.2 * 0.02;
+  EXPECT_NEAR(j["mass"][0][0].get<double>() / m, 1727.0 / 12600, 1e-14);
+  EXPECT_NEAR(j["mass"][0][3].get<double>() / m, 461 * 0.3 / 25200, 1e-14);   // r_A – r_x,A
+  EXPECT_NEAR(j["mass"][0][24].get<double>() / m, 197.0 / 12600, 1e-14);      // r_A – r_C
+  EXPECT_NEAR(j["mass"][9][9].get<double>() / m, 0.02 * 0.02 / 108, 1e-16);   // r_z – r_z
+  EXPECT_EQ(j["mass"].size(), 48u);
+  EXPECT_EQ(j["stiffness"][47].size(), 48u);
+  EXPECT_NEAR(j["energy"].get<double>(), 0.0, 1e-20);
+  for (const Json& q : j["force"]) EXPECT_NEAR(q.get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(j["fundamental_form"][0]["E"].get<double>(), 1.0, 1e-15);
+  EXPECT_NEAR(j["fundamental_form"][0]["F"].get<double>(), 0.0, 1e-15);
+  EXPECT_NEAR(j["stiffness"][3][7].get<double>(), j["stiffness"][7][3].get<double>(), 1e-9);
+}
+
+TEST(Cli, EvalPrintsFullPrecisionAndStretchEnergy) {
+  Json req = flatRequest({"energy"});
+  for (int n = 0; n < 4; ++n) {  // r = (1.2 x, y, z)
+    req["e"][12 * n] = req["e"][12 * n].get<double>() * 1.2;
+    req["e"][12 * n + 3] = 1.2;
+  }
+  const Result r = ancfCli({"eval", "-"}, req.dump());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const double U = Json::parse(r.out)["energy"];
+  const double lam = 1e6 * 0.3 / (1.3 * 0.4), mu = 1e6 / 2.6, exx = 0.5 * (1.44 - 1);
+  EXPECT_NEAR(U, 0.5 * (lam + 2 * mu) * exx * exx * 0.3 * 0.2 * 0.02, 1e-12 * U);
+  // Printed with full precision: the text parses back to the in-process double, bit for bit.
+  EXPECT_EQ(U, evaluateElementRequest(req)["energy"].get<double>());
+}
+
+TEST(Cli, EvalReportsBadRequestsWithPaths) {
+  Json req = flatRequest({"mass", "forces"});
+  req["e"].erase(0);
+  req["materal"] = req["material"];
+  req.erase("material");
+  const Result r = ancfCli({"eval", "-"}, req.dump());
+  EXPECT_EQ(r.code, cli::BadScene);
+  EXPECT_NE(r.err.find("compute[1]: expected one of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean \"force\"?"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("e: expected 48 numbers"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("materal: unknown key; did you mean \"material\"?"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("material: required key is missing"), std::string::npos) << r.err;
+  const Result np = ancfCli({"eval", "-"}, [] {
+    Json q = flatRequest({"fundamental_form"});
+    q.erase("points");
+    return q.dump();
+  }());
+  EXPECT_NE(np.err.find("points: required when compute has \"fundamental_form\""), std::string::npos) << np.err;
+}
+
+TEST(Cli, RunWritesPointsEnergyAndSummary) {
+  const std::string dir = outDir("pendulum-short");
+  std::filesystem::remove_all(dir);
+  const Result r = ancfCli({"run", scene("pendulum-1element"), "--out", dir, "--set", "analysis.t_end=0.05", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream points(readFile(dir + "/points.csv"));
+  std::string line;
+  std::getline(points, line);
+  EXPECT_EQ(line, "t,H_x,H_y,H_z");
+  int rows = 0;
+  while (std::getline(points, line)) ++rows;
+  EXPECT_EQ(rows, 11);  // t = 0, 0.005, …, 0.05
+  std::istringstream energy(readFile(dir + "/energy.csv"));
+  std::getline(energy, line);
+  EXPECT_EQ(line, "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error");
+  const Json s = Json::parse(readFile(dir + "/summary.json"));
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["steps"], 100);
+  EXPECT_GE(s["newton_iterations"].get<int>(), 100);
+  EXPECT_GT(s["wall_seconds"].get<double>(), 0.0);
+  EXPECT_LT(s["energy_error_max"].get<double>(), 1e-4);
+}
+
+TEST(Cli, ExitCodesAreDistinct) {
+  EXPECT_EQ(ancfCli({}).code, cli::Usage);
+  const Result unknown = ancfCli({"rnu"});
+  EXPECT_EQ(unknown.code, cli::Usage);
+  EXPECT_NE(unknown.err.find("did you mean \"run\"?"), std::string::npos);
+  const Result bad = ancfCli({"validate", scene("pendulum-1element"), "--set", "material.E=-1"});
+  EXPECT_EQ(bad.code, cli::BadScene);
+  EXPECT_NE(bad.err.find("material.E: expected a number > 0, got -1"), std::string::npos) << bad.err;
+  const Result failed = ancfCli({"run", scene("pendulum-3element"), "--out", outDir("p3-fails"), "--set", "analysis.t_end=0.6", "--quiet"});
+  EXPECT_EQ(failed.code, cli::AnalysisFailed);
+  EXPECT_NE(failed.err.find("is inverted"), std::string::npos) << failed.err;
+  EXPECT_EQ(ancfCli({"validate", "/nonexistent.json"}).code, cli::BadScene);
+  EXPECT_EQ(ancfCli({"run", scene("pendulum-1element"), "--frobnicate"}).code, cli::Usage);
+}
+
+TEST(Cli, ValidateAndHelpAndSchema) {
+  const Result ok = ancfCli({"validate", scene("pendulum-3element")});
+  EXPECT_EQ(ok.code, 0);
+  EXPECT_NE(ok.out.find("the scene is fine (3 elements, 96 coordinates, 93 free"), std::string::npos) << ok.out;
+  for (const char* c : {"run", "eval", "validate", "schema"}) {
+    const Result h = ancfCli({c, "--help"});
+    EXPECT_EQ(h.code, 0) << c;
+    EXPECT_EQ(h.out.find(std::string("usage: ancf ") + c), 0u) << c;
+  }
+  EXPECT_EQ(ancfCli({"schema"}).out, sceneFormatMarkdown());
+}
+
+TEST(Cli, BinaryRunsWithoutATerminalOrDisplay) {
+  const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
+  const std::string req = outDir("req.json");
+  std::filesystem::create_directories(outDir(""));
+  std::ofstream(req) << flatRequest({"energy"}).dump();
+  const std::string cmd = "env -u DISPLAY " + bin + " eval " + req + " > " + outDir("reply.json") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_NEAR(Json::parse(readFile(outDir("reply.json")))["energy"].get<double>(), 0.0, 1e-20);
+}

@@ -1,0 +1,217 @@
+// The scene loader: every documented error message is pinned here (JSON path, what was
+// expected, "did you mean"), the generated format reference matches docs/scene-format.md,
+// and the shipped scenes load.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "Scene.hpp"
+
+using namespace ancf;
+
+namespace {
+
+Json minimal() {
+  return Json::parse(R"({
+    "version": 1,
+    "mesh": {"kind": "grid", "nx": 2, "ny": 1, "Lx": 1, "Ly": 0.5, "thickness": 0.01},
+    "material": {"E": 1e6, "nu": 0.3, "rho": 1000},
+    "constraints": [{"where": {"x": 0}, "type": "clamp"}],
+    "loads": [{"kind": "gravity", "g": [0, 0, -9.81]}],
+    "analysis": {"kind": "implicit", "t_end": 0.1, "dt": 0.01},
+    "output": {"points": [{"name": "P", "element": 1, "xi": 1, "eta": 1}]}
+  })");
+}
+
+/// All messages of a scene that must fail, one string per problem.
+std::vector<std::string> problems(const Json& j, const std::vector<std::string>& sets = {}) {
+  try {
+    sceneFromJson(j, "test.json", sets);
+  } catch (const SceneLoadError& e) {
+    std::vector<std::string> out;
+    for (const SceneIssue& i : e.issues) out.push_back(i.str());
+    return out;
+  }
+  return {};
+}
+
+std::string readFile(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(Scene, MinimalSceneLoadsWithDefaults) {
+  const Scene sc = sceneFromJson(minimal());
+  EXPECT_EQ(sc.model.mesh.elementCount(), 2);
+  EXPECT_EQ(sc.model.quadrature.inPlane, 5);
+  EXPECT_EQ(sc.model.quadrature.thickness, 3);
+  EXPECT_EQ(sc.analysis.scheme, "generalized_alpha");
+  EXPECT_DOUBLE_EQ(sc.analysis.rhoInf, 0.8);
+  EXPECT_EQ(sc.model.prescribed.size(), 2u * 9u);  // 2 nodes at x = 0, r r_x r_y
+  EXPECT_DOUBLE_EQ(sc.output.interval, 0.01);      // t_end/200 raised to dt
+}
+
+TEST(Scene, UnknownKeyGetsDidYouMean) {
+  Json j = minimal();
+  j["analysis"]["tend"] = 1;
+  j["loads"][0]["gg"] = 1;
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], "analysis.tend: unknown key; did you mean \"t_end\"?");
+  EXPECT_EQ(p[1], "loads[0].gg: unknown key; did you mean \"g\"?");
+}
+
+TEST(Scene, UnknownKeyFarFromAnyGetsNoSuggestion) {
+  Json j = minimal();
+  j["material"]["colour"] = "red";
+  EXPECT_EQ(problems(j), std::vector<std::string>{"material.colour: unknown key"});
+}
+
+TEST(Scene, WrongTypesAndRangesSayWhatWasExpected) {
+  Json j = minimal();
+  j["mesh"]["nx"] = 0.5;
+  j["material"]["nu"] = 0.5;
+  j["analysis"]["dt"] = -1;
+  j["loads"][0]["g"] = Json::array({0, 0});
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], "analysis.dt: expected a number > 0, got -1");
+  EXPECT_EQ(p[1], "loads[0].g: expected 3 numbers, got [0,0]");
+  EXPECT_EQ(p[2], "material.nu: expected a number in [0, 0.5], got 0.5");
+  EXPECT_EQ(p[3], "mesh.nx: expected an integer ≥ 1, got 0.5");
+}
+
+TEST(Scene, BadChoiceSuggestsTheNearestValue) {
+  Json j = minimal();
+  j["analysis"]["kind"] = "implict";
+  j["constraints"][0]["type"] = "clmp";
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].find("analysis.kind: expected one of \"kinematic\", \"static\", \"explicit\""), 0u);
+  EXPECT_NE(p[0].find("did you mean \"implicit\"?"), std::string::npos);
+  EXPECT_EQ(p[1], "constraints[0].type: expected one of \"spherical\", \"clamp\", \"clamp_normal\", got \"clmp\"; did you mean \"clamp\"?");
+}
+
+TEST(Scene, MissingRequiredKeys) {
+  Json j = minimal();
+  j["mesh"].erase("Lx");
+  j.erase("version");
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], "mesh.Lx: required key is missing (Plate length along x [m].)");
+  EXPECT_EQ(p[1], "version: required key is missing (Scene format version; must be 1.)");
+}
+
+TEST(Scene, KeyOfAnotherKindIsRejected) {
+  Json j = minimal();
+  j["analysis"]["steps"] = 5;
+  EXPECT_EQ(problems(j), std::vector<std::string>{
+                             "analysis.steps: applies only when analysis.kind is \"static\", not \"implicit\""});
+}
+
+TEST(Scene, MaterialIsRequiredExceptForKinematic) {
+  Json j = minimal();
+  j.erase("material");
+  EXPECT_EQ(problems(j), std::vector<std::string>{"material: required key is missing (a implicit analysis needs E, nu and rho)"});
+}
+
+TEST(Scene, IdsOutOfRangeNameTheirPath) {
+  Json j = minimal();
+  j["output"]["points"][0]["element"] = 7;
+  j["loads"].push_back({{"kind", "point"}, {"element", 3}, {"xi", 0.5}, {"eta", 0.5}, {"force", {0, 0, 1}}});
+  j["constraints"].push_back({{"nodes", {99}}, {"type", "spherical"}});
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0], "constraints[1].nodes[0]: node 99 does not exist (there are 6 nodes)");
+  EXPECT_EQ(p[1], "loads[1].element: element 3 does not exist (there are 2 elements)");
+  EXPECT_EQ(p[2], "output.points[0].element: element 7 does not exist (there are 2 elements)");
+}
+
+TEST(Scene, EmptySelectionAndMissingFix) {
+  Json j = minimal();
+  j["constraints"][0]["where"]["x"] = 5.0;
+  j["constraints"].push_back({{"nodes", {0}}});
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], "constraints[0]: selects no node");
+  EXPECT_EQ(p[1], "constraints[1]: say what to fix: give \"type\" or \"fix\"");
+}
+
+TEST(Scene, InvalidJsonGivesLineAndColumn) {
+  try {
+    parseJsonText("{\n  \"version\": 1,\n  \"mesh\": {,\n}", "bad.json");
+    FAIL();
+  } catch (const SceneLoadError& e) {
+    ASSERT_EQ(e.issues.size(), 1u);
+    EXPECT_EQ(e.issues[0].message.substr(0, 34), "invalid JSON at line 3, column 12:");
+  }
+}
+
+TEST(Scene, InvertedReferenceMeshIsReported) {
+  Json j = minimal();
+  j["mesh"] = Json::parse(R"({"kind": "nodes", "thickness": 0.01,
+    "nodes": [[0,0,0, 1,0,0, 0,1,0, 0,0,-1], [1,0,0, 1,0,0, 0,1,0, 0,0,-1],
+              [1,1,0, 1,0,0, 0,1,0, 0,0,-1], [0,1,0, 1,0,0, 0,1,0, 0,0,-1]],
+    "elements": [{"nodes": [0,1,2,3], "a": 1, "b": 1}]})");
+  j["constraints"] = Json::array();
+  j["output"]["points"][0]["element"] = 0;
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].substr(0, 59), "mesh: the reference mesh is invalid: element 0 is inverted:");
+}
+
+TEST(Scene, OverridesByJsonPath) {
+  const Scene sc = sceneFromJson(minimal(), "t", {"analysis.dt=0.005", "loads[0].g=[0,0,-1.62]", "name=moon"});
+  EXPECT_DOUBLE_EQ(sc.analysis.dt, 0.005);
+  EXPECT_DOUBLE_EQ(sc.model.loads[0].vector.z(), -1.62);
+  EXPECT_EQ(sc.name, "moon");
+  // null removes a key, so another analysis kind can be chosen from the command line.
+  const Scene st = sceneFromJson(minimal(), "t", {"analysis.kind=static", "analysis.t_end=null", "analysis.dt=null"});
+  EXPECT_EQ(st.analysis.kind, AnalysisSettings::Kind::Static);
+  EXPECT_EQ(problems(minimal(), {"loads[3].g=1"}),
+            std::vector<std::string>{"(scene): --set loads[3].g: loads has 1 items, so index 3 does not exist"});
+  EXPECT_EQ(problems(minimal(), {"analysis.dt"}),
+            std::vector<std::string>{"(scene): --set expects path=value, got \"analysis.dt\""});
+}
+
+TEST(Scene, FormatReferenceMatchesDocs) {
+  const std::string doc = readFile(std::string(ANCF_SOURCE_DIR) + "/docs/scene-format.md");
+  if (doc != sceneFormatMarkdown()) {
+    const std::string fresh = std::string(ANCF_BINARY_DIR) + "/scene-format.md";
+    std::ofstream(fresh) << sceneFormatMarkdown();
+    FAIL() << "docs/scene-format.md is out of date; the current text is in " << fresh
+           << " (regenerate with: build/app/ancf schema > docs/scene-format.md)";
+  }
+}
+
+TEST(Scene, EveryRuleIsDocumented) {
+  for (const SpecRule& r : sceneRules()) EXPECT_FALSE(r.doc.empty()) << r.path;
+}
+
+TEST(Scene, ShippedScenesLoad) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(ANCF_SOURCE_DIR) + "/scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW(loadSceneFile(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 4);
+}
+
+TEST(Scene, PendulumScenesTrackCornerH) {
+  for (const char* name : {"pendulum-1element", "pendulum-3element"}) {
+    const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/" + name + ".json");
+    ASSERT_EQ(sc.output.points.size(), 1u);
+    const TrackedPoint& h = sc.output.points[0];
+    EXPECT_EQ(h.name, "H");
+    // H is the corner opposite the joint at the origin.
+    const Vec3 r = materialPosition(sc.model, sc.model.initialPositions, h.element, h.xi, h.eta, 0);
+    EXPECT_NEAR((r - Vec3(0.3, name[9] == '1' ? 0.3 : 0.6, 0)).norm(), 0.0, 1e-14) << name;
+  }
+}

@@ -1,0 +1,57 @@
+// Statics against published and closed-form truth: Sze, Liu & Lo (2004) test 3.1, the
+// cantilever strip under end shear (NOTES.md), and small-load beam theory.
+#include <gtest/gtest.h>
+
+#include "Run.hpp"
+#include "Scene.hpp"
+
+using namespace ancf;
+
+namespace {
+
+struct Tip {
+  double tau, U, W;
+};
+
+std::vector<Tip> runStrip(const std::vector<std::string>& sets) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-cantilever-strip.json", sets);
+  std::vector<Tip> out;
+  RunOptions o;
+  o.onOutput = [&](const State& s, const EnergyRow&) {
+    const TrackedPoint& p = sc.output.points[0];
+    const Vec3 r = materialPosition(sc.model, s.e, p.element, p.xi, p.eta, 0);
+    out.push_back({s.t, r.x() - 10.0, r.z()});
+  };
+  const RunSummary sum = runScene(sc, o);
+  EXPECT_TRUE(sum.ok()) << sum.message;
+  EXPECT_LT(sum.maxEnergyError, 2e-3);  // trapezoidal work of the load steps
+  return out;
+}
+
+}  // namespace
+
+TEST(SzeStrip, TipDisplacementWithinOnePercentOfTheElasticaAtPmax) {
+  const std::vector<Tip> tips = runStrip({});
+  ASSERT_FALSE(tips.empty());
+  const Tip& end = tips.back();
+  ASSERT_NEAR(end.tau, 1.0, 1e-12);
+  EXPECT_NEAR(-end.U, 3.2894, 0.01 * 3.2894);
+  EXPECT_NEAR(end.W, 6.6996, 0.01 * 6.6996);
+  // Sze's S4R values at P/P_max = 0.25, 0.5, 0.75 (within 2 %: a different element).
+  const double tau[3] = {0.25, 0.5, 0.75}, mU[3] = {0.563, 1.604, 2.541}, W[3] = {3.015, 4.933, 6.031};
+  for (int k = 0; k < 3; ++k) {
+    const Tip* t = nullptr;
+    for (const Tip& x : tips)
+      if (std::abs(x.tau - tau[k]) < 1e-9) t = &x;
+    ASSERT_NE(t, nullptr) << "no output at tau = " << tau[k];
+    EXPECT_NEAR(-t->U, mU[k], 0.02 * mU[k]) << tau[k];
+    EXPECT_NEAR(t->W, W[k], 0.02 * W[k]) << tau[k];
+  }
+}
+
+TEST(SzeStrip, SmallLoadMatchesBeamTheory) {
+  // P = 4e-4 (P L²/EI = 4e-4): W = P L³ / (3 E I) within 1 %, U of second order.
+  const std::vector<Tip> tips = runStrip({"loads[0].force=[0,0,0.0004]", "analysis.steps=1"});
+  const double EI = 1.2e6 * std::pow(0.1, 3) / 12.0;
+  EXPECT_NEAR(tips.back().W, 4e-4 * 1000 / (3 * EI), 0.01 * 4e-4 * 1000 / (3 * EI));
+}
