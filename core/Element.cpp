@@ -1,7 +1,7 @@
 // Mikkola & Shabana 2000: mass (Eq. 11–13), elastic force (Eq. 14–17) in the continuum form
 // Q_k = ∫ P : ∂F/∂e dV0 with P = F S (first Piola–Kirchhoff), and its tangent
-// K = ∫ Bᵀ C B dV0 (material) + ∫ (G S Gᵀ) ⊗ I₃ dV0 (geometric), which is the paper's
-// K1..K6 form of Eq. 19 written without the b_i matrices.
+// K = ∂Q_k/∂e, material plus geometric parts, in 3×3 blocks per pair of shape functions (see
+// elasticTerms); the paper's K1..K6 of Eq. 19 is the same derivative written with b_i matrices.
 #include "Element.hpp"
 
 #include <cmath>
@@ -129,18 +129,7 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
   const double lam = mat.lambda(), mu = mat.mu();
   double energy = 0;
   Mat3x16 Qm = Mat3x16::Zero();
-  Mat16 Kg;
-  if (K) {
-    K->setZero();
-    Kg.setZero();
-  }
-  Eigen::Matrix<double, 6, 6> Cv = Eigen::Matrix<double, 6, 6>::Zero();
-  Cv.topLeftCorner<3, 3>().setConstant(lam);
-  for (int i = 0; i < 3; ++i) {
-    Cv(i, i) = lam + 2 * mu;
-    Cv(i + 3, i + 3) = mu;
-  }
-  Eigen::Matrix<double, 6, 48> Bm;
+  if (K) K->setZero();
   for (const QuadraturePoint& p : ref.points) {
     const Mat3 F = E * p.G;
     const double detF = F.determinant();
@@ -152,30 +141,27 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
     if (U) energy += w * (0.5 * lam * tr * tr + mu * eps.squaredNorm());
     if (Q) Qm.noalias() += w * (F * S) * p.G.transpose();
     if (K) {
-      Kg.noalias() += w * p.G * S * p.G.transpose();
-      for (int k = 0; k < 16; ++k) {
-        const double g0 = p.G(k, 0), g1 = p.G(k, 1), g2 = p.G(k, 2);
-        for (int d = 0; d < 3; ++d) {
-          const double f0 = F(d, 0), f1 = F(d, 1), f2 = F(d, 2);
-          const int col = 3 * k + d;
-          Bm(0, col) = f0 * g0;
-          Bm(1, col) = f1 * g1;
-          Bm(2, col) = f2 * g2;
-          Bm(3, col) = f0 * g1 + f1 * g0;
-          Bm(4, col) = f1 * g2 + f2 * g1;
-          Bm(5, col) = f0 * g2 + f2 * g0;
+      // With g_k = row k of G and h_k = F g_k, the 3×3 block (k, l) of the tangent is
+      //   λ h_k h_lᵀ + μ h_l h_kᵀ + μ (g_k·g_l) F Fᵀ   (material part, isotropic SVK)
+      //   + (g_kᵀ S g_l) I                           (geometric part).
+      const Mat3x16 H = F * p.G.transpose();
+      const Mat16 GG = p.G * p.G.transpose();
+      const Mat16 GSG = p.G * S * p.G.transpose();
+      const Mat3 FFt = mu * F * F.transpose();
+      const Mat3x16 Hl = (w * lam) * H, Hm = (w * mu) * H;
+      for (int l = 0; l < 16; ++l)
+        for (int k = 0; k <= l; ++k) {
+          Mat3 blk = Hl.col(k) * H.col(l).transpose() + Hm.col(l) * H.col(k).transpose() + (w * GG(k, l)) * FFt;
+          blk.diagonal().array() += w * GSG(k, l);
+          K->block<3, 3>(3 * k, 3 * l) += blk;
         }
-      }
-      const Eigen::Matrix<double, 6, 48> CB = (w * Cv) * Bm;
-      K->noalias() += Bm.transpose() * CB;
     }
   }
   if (U) *U = energy;
   if (Q) *Q = asVector(Qm);
   if (K) {
-    for (int i = 0; i < 16; ++i)
-      for (int k = 0; k < 16; ++k)
-        for (int c = 0; c < 3; ++c) (*K)(3 * i + c, 3 * k + c) += Kg(i, k);
+    for (int l = 0; l < 16; ++l)
+      for (int k = 0; k < l; ++k) K->block<3, 3>(3 * l, 3 * k) = K->block<3, 3>(3 * k, 3 * l).transpose();
   }
 }
 

@@ -1,0 +1,77 @@
+// Cost of one element evaluation (force only; force and tangent) for the quadrature orders a
+// user can choose, and of a global assembly. Run: build/tests/bench/bench_element
+#include <benchmark/benchmark.h>
+
+#include "Assembly.hpp"
+#include "Element.hpp"
+#include "Mesh.hpp"
+#include "Model.hpp"
+
+using namespace ancf;
+
+namespace {
+
+Mat3x16 deformed(const Mat3x16& E0) {
+  Mat3x16 E = E0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 16; ++j) E(i, j) += 0.03 * std::sin(1.7 * i + 0.9 * j);
+  return E;
+}
+
+void elementForce(benchmark::State& st) {
+  const ElementSize s{0.3, 0.3, 0.01};
+  const Material mat{1e5, 0.3, 7810};
+  const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
+  const Mat3x16 E0 = gridMesh(1, 1, s.a, s.b, s.t).referenceOf(0);
+  const ElementReference ref = makeElementReference(s, E0, mat, q);
+  const Mat3x16 E = deformed(E0);
+  double U;
+  Vec48 Q;
+  for (auto _ : st) {
+    elasticTerms(ref, mat, E, &U, &Q, nullptr);
+    benchmark::DoNotOptimize(Q.data());
+  }
+}
+
+void elementForceAndTangent(benchmark::State& st) {
+  const ElementSize s{0.3, 0.3, 0.01};
+  const Material mat{1e5, 0.3, 7810};
+  const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
+  const Mat3x16 E0 = gridMesh(1, 1, s.a, s.b, s.t).referenceOf(0);
+  const ElementReference ref = makeElementReference(s, E0, mat, q);
+  const Mat3x16 E = deformed(E0);
+  double U;
+  Vec48 Q;
+  Mat48 K;
+  for (auto _ : st) {
+    elasticTerms(ref, mat, E, &U, &Q, &K);
+    benchmark::DoNotOptimize(K.data());
+  }
+}
+
+void assembly(benchmark::State& st) {
+  Model m;
+  const int n = static_cast<int>(st.range(0));
+  m.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
+  m.material = {1e6, 0.3, 1000};
+  for (int c = 0; c < 9; ++c) m.prescribed.push_back({c, {}});
+  m.finalize();
+  SystemPattern p(m);
+  VecX e = m.initialPositions;
+  for (int i = 0; i < e.size(); ++i) e[i] += 1e-3 * std::sin(0.3 * i);
+  AssemblyRequest req;
+  req.wantMatrix = st.range(1) != 0;
+  AssemblyResult out;
+  for (auto _ : st) {
+    assemble(m, p, e, req, out);
+    benchmark::DoNotOptimize(out.Qk.data());
+  }
+  st.counters["elements"] = n * n;
+}
+
+}  // namespace
+
+BENCHMARK(elementForce)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceAndTangent)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(assembly)->Args({16, 0})->Args({16, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
