@@ -32,6 +32,7 @@ endif()
 
 enable_testing()
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 if(ANCF_BUILD_TESTS)
   add_subdirectory(tests)

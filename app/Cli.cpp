@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "Eval.hpp"
+#include "RenderCommands.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
 
@@ -17,7 +18,9 @@ const char* kUsage =
     "usage: ancf COMMAND [options]\n"
     "\n"
     "commands:\n"
-    "  run SCENE [--out DIR] [--set key=value ...]   run the scene's analysis\n"
+    "  run SCENE [--out DIR] [--vtk DIR] [--plots] [--set key=value ...]\n"
+    "                                                 run the scene's analysis\n"
+    "  render SCENE --png FILE | --movie FILE         render headless (OSMesa)\n"
     "  eval REQUEST.json | -                          evaluate one element (JSON in, JSON out)\n"
     "  validate SCENE [--set key=value ...]           check a scene\n"
     "  schema                                         print the scene format reference (markdown)\n"
@@ -26,13 +29,17 @@ const char* kUsage =
     "2 bad scene or request, 3 failed analysis, 4 internal error.\n";
 
 const char* kRunHelp =
-    "usage: ancf run SCENE [--out DIR] [--set key=value ...] [--quiet]\n"
+    "usage: ancf run SCENE [--out DIR] [--vtk DIR] [--plots] [--set key=value ...] [--quiet]\n"
     "\n"
     "Runs the scene's analysis (kinematic, static, explicit or implicit) and writes into DIR\n"
     "(default: out/<scene file name>):\n"
     "  points.csv    t,NAME_x,NAME_y,NAME_z,... one row per output step, one triple per tracked point\n"
     "  energy.csv    t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error [J]\n"
     "  summary.json  steps, Newton iterations, wall time, energy error, how the run ended\n"
+    "--vtk DIR writes one surface_NNNNN.vtp (mid-surface with all fields) and nodes_NNNNN.vtp\n"
+    "(nodes with r_x, r_y, r_z vectors) per output step and run.pvd, which ParaView opens as a\n"
+    "time series. --plots writes PNG plots with their CSV into DIR/plots: each tracked point\n"
+    "against time, the energies, and the profile of output.profile.\n"
     "--set overrides any scene value by its JSON path, e.g. --set analysis.dt=5e-4 or\n"
     "--set 'loads[0].g=[0,0,-1.62]'. A progress line goes to stderr when it is a terminal\n"
     "(--quiet: none). Exit 3 when the analysis stops on numerical trouble; the files written\n"
@@ -69,9 +76,9 @@ bool wantsHelp(const std::vector<std::string>& a) {
 }
 
 struct SceneArgs {
-  std::string scene, outDir;
+  std::string scene, outDir, vtkDir;
   std::vector<std::string> sets;
-  bool quiet = false;
+  bool quiet = false, plots = false;
 };
 
 bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allowOut, std::ostream& err) {
@@ -84,6 +91,10 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allow
       sa.outDir = a[++i];
     } else if (allowOut && a[i] == "--quiet") {
       sa.quiet = true;
+    } else if (allowOut && a[i] == "--vtk" && i + 1 < a.size()) {
+      sa.vtkDir = a[++i];
+    } else if (allowOut && a[i] == "--plots") {
+      sa.plots = true;
     } else if (!a[i].empty() && a[i][0] == '-') {
       err << "ancf " << a[0] << ": unknown option " << a[i] << " (see 'ancf " << a[0] << " --help')\n";
       return false;
@@ -110,7 +121,7 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   RunOptions opt;
   opt.outDir = sa.outDir;
   opt.progress = !sa.quiet;
-  const RunSummary s = runScene(sc, opt);
+  const RunSummary s = runWithExtras(sc, opt, {sa.vtkDir, sa.plots}, err);
   for (const std::string& w : s.warnings) err << "warning: " << w << "\n";
   if (!s.ok()) {
     err << "ancf run: the analysis failed: " << s.message << "\n"
@@ -170,13 +181,17 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
     if (cmd == "run") return cmdRun(args, out, err);
     if (cmd == "eval") return cmdEval(args, in, out, err);
     if (cmd == "validate") return cmdValidate(args, out, err);
+    if (cmd == "render") {
+      if (wantsHelp(args)) return out << kRenderHelp, Ok;
+      return renderCommand(args, out, err);
+    }
     if (cmd == "schema") {
       if (wantsHelp(args)) return out << kSchemaHelp, Ok;
       out << sceneFormatMarkdown();
       return Ok;
     }
     err << "ancf: unknown command \"" << cmd << "\"";
-    for (const char* c : {"run", "eval", "validate", "schema"})
+    for (const char* c : {"run", "render", "eval", "validate", "schema"})
       if (editDistance(cmd, c) <= 2) err << "; did you mean \"" << c << "\"?";
     err << "\n" << kUsage;
     return Usage;

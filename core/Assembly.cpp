@@ -168,7 +168,7 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
   std::vector<Vec48> Qe(ne), Qde(ne);
   std::vector<Mat48> Ke(req.wantMatrix ? ne : 0);
   std::optional<InvertedElementError> inverted;
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) if (ne >= 16)
   for (int el = 0; el < ne; ++el) {
     try {
       const Mat3x16 E = mesh.gather(el, e);

@@ -291,6 +291,12 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   an.dtMin = a.contains("dt_min") ? a["dt_min"].get<double>() : an.dt * 1e-4;
   an.dtMax = a.contains("dt_max") ? a["dt_max"].get<double>() : std::max(out.interval, an.dt);
   out.sampling = o["sampling"];
+  if (o.contains("profile")) {
+    const Json& pf = o["profile"];
+    out.profile = {true, pf["element"], pf["along"], pf["at"], pf.value("time", -1.0)};
+    if (out.profile.element >= ne)
+      issues.push_back({"output.profile.element", "element " + std::to_string(out.profile.element) + " does not exist (there are " + std::to_string(ne) + " elements)"});
+  }
   for (size_t i = 0; i < o["points"].size(); ++i) {
     const Json& p = o["points"][i];
     TrackedPoint tp{p["name"], p["element"], p["xi"], p["eta"], p["zeta"]};

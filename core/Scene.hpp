@@ -27,8 +27,18 @@ struct AnalysisSettings {
   static const char* kindName(Kind k);
 };
 
+/// A line of the mid-surface for profile plots (Figs. 3–5, 11–13).
+struct ProfileSettings {
+  bool enabled = false;
+  int element = 0;
+  std::string along = "xi";
+  double at = 0.5;
+  double time = -1;  ///< < 0: the last output
+};
+
 struct OutputSettings {
   double interval = 0;
+  ProfileSettings profile;
   std::vector<TrackedPoint> points;
   int sampling = 9;
 };

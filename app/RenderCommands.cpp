@@ -1,0 +1,218 @@
+#include "RenderCommands.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "Cli.hpp"
+#include "Movie.hpp"
+#include "Offscreen.hpp"
+#include "Plots.hpp"
+#include "Scene.hpp"
+#include "VtkExport.hpp"
+
+namespace ancf::cli {
+
+const char* kRenderHelp =
+    "usage: ancf render SCENE (--png FILE | --movie FILE.mp4|FILE.ogv) [options]\n"
+    "\n"
+    "Runs the scene and renders its deformed mid-surface headless (OSMesa; no X server, DISPLAY\n"
+    "may be unset), colored by a field with a scalar bar and an annotation (scene, time, field).\n"
+    "  --png FILE          one picture: the state at --time (default: the last output)\n"
+    "  --movie FILE        every output step as a frame, streamed to ffmpeg (libx264 / libtheora)\n"
+    "  --size WxH          image size (default 1280x720)\n"
+    "  --field NAME        E (default), F, G, norm_rx, norm_ry, norm_rz, rx_dot_ry, ry_dot_rz,\n"
+    "                      rx_dot_rz, strain_xx ... strain_xz, von_mises, displacement\n"
+    "  --range LO,HI       fixed color range (default: the field's range over the whole run)\n"
+    "  --camera NAME       iso (default), top, front, side; fitted to the whole run\n"
+    "  --fps N             movie frame rate (default 30)\n"
+    "  --time T            for --png: the output step nearest to T\n"
+    "  --sampling N        samples per element edge (default: output.sampling of the scene)\n"
+    "  --no-edges          hide element boundaries;  --gradients  show r_x, r_y, r_z arrows\n"
+    "  --out DIR           also write points.csv, energy.csv, summary.json there\n"
+    "  --set key=value     override a scene value by its JSON path (as for run)\n"
+    "The analysis runs first, keeping only the coordinates of each output step; the frames are\n"
+    "then rendered one at a time and streamed to the encoder, so that the camera and the color\n"
+    "range hold still over the movie. Exit 3 when the analysis failed: the frames up to the\n"
+    "failure are still rendered.\n";
+
+namespace {
+
+bool parseSize(const std::string& s, int& w, int& h) {
+  return std::sscanf(s.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0;
+}
+
+struct Progress {
+  bool on = isatty(2);
+  void show(const std::string& s) {
+    if (on) std::fprintf(stderr, "\r%-78s", s.c_str()), std::fflush(stderr);
+  }
+  void done() {
+    if (on) std::fprintf(stderr, "\n");
+  }
+};
+
+}  // namespace
+
+int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  std::string scenePath, png, movie, outDir;
+  std::vector<std::string> sets;
+  render::RenderOptions ro;
+  double fps = 30, time = -1;
+  bool fixedRange = false;
+  int sampling = 0;
+  for (size_t i = 1; i < a.size(); ++i) {
+    const std::string& o = a[i];
+    auto next = [&](std::string& v) {
+      if (i + 1 >= a.size()) return false;
+      v = a[++i];
+      return true;
+    };
+    std::string v;
+    if (o == "--png" && next(v)) png = v;
+    else if (o == "--movie" && next(v)) movie = v;
+    else if (o == "--out" && next(v)) outDir = v;
+    else if (o == "--set" && next(v)) sets.push_back(v);
+    else if (o == "--field" && next(v)) ro.field = v;
+    else if (o == "--camera" && next(v)) ro.camera = v;
+    else if (o == "--no-edges") ro.edges = false;
+    else if (o == "--gradients") ro.gradients = true;
+    else if (o == "--size" && next(v)) {
+      if (!parseSize(v, ro.width, ro.height)) return err << "ancf render: --size expects WxH, e.g. 1280x720\n", Usage;
+    } else if (o == "--range" && next(v)) {
+      if (std::sscanf(v.c_str(), "%lf,%lf", &ro.range[0], &ro.range[1]) != 2 || !(ro.range[1] > ro.range[0]))
+        return err << "ancf render: --range expects LO,HI with LO < HI\n", Usage;
+      fixedRange = true;
+      ro.autoRange = false;
+    } else if (o == "--fps" && next(v)) {
+      fps = std::atof(v.c_str());
+      if (!(fps > 0 && fps <= 240)) return err << "ancf render: --fps expects a number in (0, 240]\n", Usage;
+    } else if (o == "--time" && next(v)) {
+      time = std::atof(v.c_str());
+    } else if (o == "--sampling" && next(v)) {
+      sampling = std::atoi(v.c_str());
+      if (sampling < 2 || sampling > 64) return err << "ancf render: --sampling expects 2 to 64\n", Usage;
+    } else if (!o.empty() && o[0] == '-') {
+      return err << "ancf render: unknown or incomplete option " << o << " (see 'ancf render --help')\n", Usage;
+    } else if (scenePath.empty()) {
+      scenePath = o;
+    } else {
+      return err << "ancf render: one scene at a time\n", Usage;
+    }
+  }
+  if (scenePath.empty() || (png.empty() == movie.empty()))
+    return err << "ancf render: give a scene and one of --png FILE or --movie FILE (see 'ancf render --help')\n", Usage;
+  if (ro.camera != "iso" && ro.camera != "top" && ro.camera != "front" && ro.camera != "side")
+    return err << "ancf render: --camera is iso, top, front or side, not \"" << ro.camera << "\"\n", Usage;
+  const Scene sc = loadSceneFile(scenePath, sets);
+  ro.sampling = sampling ? sampling : sc.output.sampling;
+  ro.title = sc.name.empty() ? std::filesystem::path(scenePath).stem().string() : sc.name;
+
+  // Pass 1: the analysis, keeping the coordinates of each output step.
+  std::vector<VecX> states;
+  std::vector<double> times;
+  RunOptions opt;
+  opt.outDir = outDir;
+  opt.progress = true;
+  opt.onOutput = [&](const State& s, const EnergyRow&) {
+    states.push_back(s.e);
+    times.push_back(s.t);
+  };
+  const RunSummary sum = runScene(sc, opt);
+  if (!sum.ok()) err << "ancf render: the analysis failed: " << sum.message << "\n";
+  if (states.empty()) return AnalysisFailed;
+
+  // Pass 2: frames.
+  render::OffscreenRenderer r(sc.model, ro);
+  r.fitCamera(states);
+  if (!fixedRange) {
+    const auto range = r.fieldRange(states);
+    r.setRange(range[0], range[1]);
+  }
+  if (!png.empty()) {
+    size_t k = states.size() - 1;
+    if (time >= 0)
+      for (size_t i = 0; i < times.size(); ++i)
+        if (std::abs(times[i] - time) < std::abs(times[k] - time)) k = i;
+    render::writePng(r.render(states[k], times[k]), png);
+    out << "wrote " << png << " (t = " << times[k] << " s, " << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
+  } else {
+    render::MovieWriter mw(movie, ro.width, ro.height, fps);
+    Progress progress;
+    for (size_t i = 0; i < states.size(); ++i) {
+      mw.add(r.render(states[i], times[i]));
+      progress.show("render: frame " + std::to_string(i + 1) + " of " + std::to_string(states.size()));
+    }
+    progress.done();
+    mw.close();
+    out << "wrote " << movie << " (" << mw.frames() << " frames at " << fps << " fps, " << ro.width << "x" << ro.height
+        << ", field " << ro.field << ", " << std::filesystem::file_size(movie) << " bytes)\n";
+  }
+  return sum.ok() ? Ok : AnalysisFailed;
+}
+
+RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err) {
+  RunOptions opt = base;
+  std::unique_ptr<render::VtkSeriesWriter> vtk;
+  if (!extras.vtkDir.empty()) vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling);
+  std::vector<double> t;
+  std::vector<std::vector<double>> pts(3 * sc.output.points.size());
+  std::vector<render::Series> energy = {{"kinetic", {}}, {"strain", {}}, {"gravity", {}}, {"external_work", {}},
+                                        {"constraint_work", {}}, {"dissipated", {}}, {"total", {}}};
+  VecX profileState;
+  double profileTime = -1;
+  const ProfileSettings& pf = sc.output.profile;
+  opt.onOutput = [&](const State& s, const EnergyRow& e) {
+    if (base.onOutput) base.onOutput(s, e);
+    if (vtk) vtk->write(s.e, s.t);
+    if (!extras.plots) return;
+    t.push_back(s.t);
+    for (size_t k = 0; k < sc.output.points.size(); ++k) {
+      const TrackedPoint& p = sc.output.points[k];
+      const Vec3 r = materialPosition(sc.model, s.e, p.element, p.xi, p.eta, p.zeta);
+      for (int c = 0; c < 3; ++c) pts[3 * k + c].push_back(r[c]);
+    }
+    const double v[7] = {e.kinetic, e.strain, e.gravity, e.externalWork, e.constraintWork, e.dissipated, e.total};
+    for (int k = 0; k < 7; ++k) energy[k].y.push_back(v[k]);
+    if (pf.enabled && (pf.time < 0 || profileTime < 0 || std::abs(s.t - pf.time) < std::abs(profileTime - pf.time))) {
+      profileState = s.e;
+      profileTime = s.t;
+    }
+  };
+  const RunSummary sum = runScene(sc, opt);
+  if (extras.plots && !t.empty()) {
+    const std::string dir = (base.outDir.empty() ? std::string("out") : base.outDir) + "/plots";
+    std::filesystem::create_directories(dir);
+    const std::string title = sc.name.empty() ? sc.source : sc.name;
+    const std::string xName = sc.analysis.kind == AnalysisSettings::Kind::Static ? "load_factor" : "t";
+    const std::string xLabel = xName == "t" ? "t [s]" : "load factor";
+    for (size_t k = 0; k < sc.output.points.size(); ++k) {
+      const std::string& n = sc.output.points[k].name;
+      render::linePlot(dir + "/point_" + n + ".png", dir + "/point_" + n + ".csv", title + ": point " + n, xLabel,
+                       "position [m]", xName, t,
+                       {{n + "_x", pts[3 * k]}, {n + "_y", pts[3 * k + 1]}, {n + "_z", pts[3 * k + 2]}});
+    }
+    render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t, energy);
+    if (pf.enabled && profileState.size()) {
+      const render::Profile p = render::profileAlong(sc.model, profileState, pf.element, pf.along, pf.at, 101);
+      std::ostringstream where;
+      where << " along " << pf.along << " (" << (pf.along == "xi" ? "eta" : "xi") << " = " << pf.at << ") of element "
+            << pf.element << ", t = " << profileTime << " s";
+      render::linePlot(dir + "/profile_gradients.png", dir + "/profile_gradients.csv", "gradient components" + where.str(),
+                       pf.along, "component", pf.along, p.s, p.gradients);
+      render::linePlot(dir + "/profile_norms_dots.png", dir + "/profile_norms_dots.csv", "norms and dot products" + where.str(),
+                       pf.along, "value", pf.along, p.s, p.normsAndDots);
+      render::linePlot(dir + "/profile_fundamental_form.png", dir + "/profile_fundamental_form.csv",
+                       "E, F, G" + where.str(), pf.along, "value", pf.along, p.s, p.fundamentalForm);
+    }
+    err << "plots in " << dir << "\n";
+  }
+  return sum;
+}
+
+}  // namespace ancf::cli

@@ -1,0 +1,25 @@
+// The headless rendering side of the `ancf` command line: `ancf render` (PNG or movie) and the
+// `--vtk DIR` / `--plots` outputs of `ancf run`.
+#pragma once
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "Run.hpp"
+
+namespace ancf::cli {
+
+/// `ancf render SCENE (--png FILE | --movie FILE) [options]`.
+int renderCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+extern const char* kRenderHelp;
+
+/// Outputs of `ancf run` that need render/: VTK series and PNG plots.
+struct RunExtras {
+  std::string vtkDir;  ///< empty: none
+  bool plots = false;
+};
+
+/// Runs the scene with the extras attached; plots go to OUTDIR/plots.
+RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err);
+
+}  // namespace ancf::cli

@@ -1,0 +1,27 @@
+# VTK 9.1 (Debian, GLX build) rendered headless through OSMesa (NOTES.md). Depends on core only.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
+  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+  RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
+  IOXML IOImage IOLegacy)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_library(ancf_render STATIC OsMesaWindow.cpp SurfacePolyData.cpp Offscreen.cpp Movie.cpp VtkExport.cpp Plots.cpp)
+target_include_directories(ancf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# OSMesa first, so that its GL entry points win over the GLX/GLVND ones (NOTES.md).
+target_link_libraries(ancf_render PUBLIC PkgConfig::OSMESA ancf_core PRIVATE ${VTK_LIBRARIES} ancf_warnings)
+vtk_module_autoinit(TARGETS ancf_render MODULES ${VTK_LIBRARIES})
+# VTK's headers are not ours to fix.
+get_target_property(_vtk_inc VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(ancf_render SYSTEM PRIVATE ${_vtk_inc})
+
+# The GLX shim for headless executables (never for the GUI). Link with
+# ancf_headless_executable(target).
+add_library(ancf_glx_shim OBJECT GlxShim.cpp)
+target_link_libraries(ancf_glx_shim PRIVATE PkgConfig::OSMESA)
+function(ancf_headless_executable target)
+  target_sources(${target} PRIVATE $<TARGET_OBJECTS:ancf_glx_shim>)
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  target_link_libraries(${target} PRIVATE ancf_render)
+endfunction()

@@ -1,0 +1,64 @@
+#include "Movie.hpp"
+
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace ancf::render {
+
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+MovieWriter::MovieWriter(const std::string& path, int width, int height, double fps)
+    : path_(path), width_(width), height_(height) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string codec;
+  if (ext == ".mp4") codec = "-c:v libx264 -preset veryfast -crf 20 -pix_fmt yuv420p -movflags +faststart -f mp4";
+  else if (ext == ".ogv") codec = "-c:v libtheora -q:v 7 -pix_fmt yuv420p -f ogg";
+  else throw std::runtime_error("a movie must end in .mp4 or .ogv, not \"" + ext + "\"");
+  if (width % 2 || height % 2) throw std::runtime_error("movie frames need an even width and height");
+  tmp_ = path + ".tmp";
+  const std::string cmd = "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
+                          std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
+                          " -i - " + codec + " " + quote(tmp_);
+  pipe_ = popen(cmd.c_str(), "w");
+  if (!pipe_) throw std::runtime_error("cannot start ffmpeg (is the ffmpeg package installed?)");
+}
+
+MovieWriter::~MovieWriter() {
+  if (pipe_) {
+    pclose(pipe_);
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+}
+
+void MovieWriter::add(const Frame& f) {
+  if (!pipe_) throw std::runtime_error("the movie is closed");
+  if (f.width != width_ || f.height != height_) throw std::runtime_error("a frame of another size");
+  if (std::fwrite(f.rgb.data(), 1, f.rgb.size(), pipe_) != f.rgb.size())
+    throw std::runtime_error("ffmpeg stopped taking frames");
+  ++frames_;
+}
+
+void MovieWriter::close() {
+  if (!pipe_) return;
+  const int status = pclose(pipe_);
+  pipe_ = nullptr;
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+    throw std::runtime_error("ffmpeg failed to encode " + path_ + " (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+  }
+  std::filesystem::rename(tmp_, path_);
+}
+
+}  // namespace ancf::render

@@ -1,0 +1,70 @@
+// Headless rendering of a plate model through OSMesa (no X server, DISPLAY may be unset):
+// sampled mid-surfaces colored by a field (E, F, G, gradient norms and dot products, strain,
+// von Mises, displacement), a scalar bar, an annotation, optional element edges and nodal
+// gradient arrows. VTK stays private: this header is plain C++.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Model.hpp"
+
+namespace ancf::render {
+
+struct RenderOptions {
+  int width = 1280, height = 720;
+  std::string field = "E";         ///< one of surfaceFieldNames()
+  bool autoRange = true;           ///< false: use range
+  std::array<double, 2> range{0, 1};
+  std::string camera = "iso";      ///< iso, top, front, side
+  int sampling = 9;                ///< samples per element edge
+  bool edges = true;               ///< element boundaries
+  bool gradients = false;          ///< r_x, r_y, r_z arrows at the nodes
+  std::string title;               ///< first annotation line (scene name)
+};
+
+/// One RGB frame, rows from the top, 3 bytes per pixel.
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+};
+
+/// Renders frames of one model into an OSMesa buffer. Not thread-safe; one per thread.
+class OffscreenRenderer {
+ public:
+  OffscreenRenderer(const Model& model, RenderOptions options);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Sample the surface at coordinates e and render; the annotation shows time t.
+  const Frame& render(const VecX& e, double t);
+  /// Fit the camera to the bounds of the given states (call before a movie, so that it holds still).
+  void fitCamera(const std::vector<VecX>& states);
+  /// Fix the color range for the next frames (a movie keeps one range).
+  void setRange(double lo, double hi);
+  /// The field's range over the given states.
+  std::array<double, 2> fieldRange(const std::vector<VecX>& states) const;
+  /// Renderer string of the GL driver (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)").
+  std::string glRenderer() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Write a frame as PNG (atomically: temp file, then rename).
+void writePng(const Frame& f, const std::string& path);
+
+/// Mean absolute difference per channel in [0, 255] between two PNG files, and the fraction of
+/// pixels that differ by more than 16 in any channel. Throws where sizes differ or a file is
+/// missing.
+struct ImageDifference {
+  double meanAbs = 0;
+  double fractionChanged = 0;
+};
+ImageDifference comparePng(const std::string& a, const std::string& b);
+
+}  // namespace ancf::render

@@ -1,0 +1,57 @@
+#include "VtkExport.hpp"
+
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "Run.hpp"
+#include "SurfacePolyData.hpp"
+
+namespace ancf::render {
+
+namespace {
+
+void writePolyData(vtkPolyData* pd, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  w->SetFileName(tmp.c_str());
+  w->SetInputData(pd);
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) throw std::runtime_error("cannot write " + path);
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+void writeSurfaceVtp(const SampledSurface& s, const std::string& path) { writePolyData(toPolyData(s), path); }
+
+void writeNodesVtp(const Model& m, const VecX& e, const std::string& path) { writePolyData(nodalPoints(m, e), path); }
+
+VtkSeriesWriter::VtkSeriesWriter(const Model& m, std::string dir, int sampling)
+    : m_(m), dir_(std::move(dir)), sampling_(sampling) {
+  std::filesystem::create_directories(dir_);
+}
+
+void VtkSeriesWriter::write(const VecX& e, double t) {
+  std::ostringstream name;
+  name << std::setw(5) << std::setfill('0') << step_;
+  const std::string surf = "surface_" + name.str() + ".vtp", nodes = "nodes_" + name.str() + ".vtp";
+  writeSurfaceVtp(sampleMidSurface(m_, e, sampling_), dir_ + "/" + surf);
+  writeNodesVtp(m_, e, dir_ + "/" + nodes);
+  std::ostringstream ts;
+  ts << std::setprecision(17) << t;
+  entries_ += "    <DataSet timestep=\"" + ts.str() + "\" group=\"\" part=\"0\" file=\"" + surf + "\"/>\n";
+  entries_ += "    <DataSet timestep=\"" + ts.str() + "\" group=\"\" part=\"1\" file=\"" + nodes + "\"/>\n";
+  writeFileAtomically(collection(),
+                      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                      "  <Collection>\n" + entries_ + "  </Collection>\n</VTKFile>\n");
+  ++step_;
+}
+
+}  // namespace ancf::render
