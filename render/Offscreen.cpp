@@ -14,6 +14,7 @@
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -39,6 +40,7 @@ struct OffscreenRenderer::Impl {
   RenderOptions opt;
   std::unique_ptr<OsMesaWindow> win;
   vtkSmartPointer<vtkRenderer> renderer;
+  vtkSmartPointer<vtkPolyDataNormals> normals;
   vtkSmartPointer<vtkPolyDataMapper> surfaceMapper, edgeMapper, glyphMapper[3];
   vtkSmartPointer<vtkActor> surfaceActor, edgeActor, glyphActor[3];
   vtkSmartPointer<vtkGlyph3D> glyph[3];
@@ -66,7 +68,12 @@ struct OffscreenRenderer::Impl {
     lut->SetHueRange(0.667, 0.0);  // blue → red
     lut->SetNumberOfTableValues(256);
     lut->Build();
+    normals = vtkSmartPointer<vtkPolyDataNormals>::New();  // smooth shading of the curved sheet
+    normals->SplittingOff();
+    normals->ConsistencyOn();
+    normals->ComputePointNormalsOn();
     surfaceMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    surfaceMapper->SetInputConnection(normals->GetOutputPort());
     surfaceMapper->SetLookupTable(lut);
     surfaceMapper->SetScalarModeToUsePointFieldData();
     surfaceMapper->SelectColorArray(opt.field.c_str());
@@ -117,9 +124,9 @@ struct OffscreenRenderer::Impl {
     bar->SetTitle(opt.field.c_str());
     bar->SetNumberOfLabels(5);
     bar->SetLabelFormat("%-#6.3g");
-    bar->SetPosition(0.89, 0.12);
+    bar->SetPosition(0.89, 0.08);
     bar->SetWidth(0.07);
-    bar->SetHeight(0.76);
+    bar->SetHeight(0.74);
     bar->UnconstrainedFontSizeOn();
     bar->GetTitleTextProperty()->SetFontSize(std::max(12, opt.height / 32));
     bar->GetLabelTextProperty()->SetFontSize(std::max(10, opt.height / 45));
@@ -168,7 +175,7 @@ struct OffscreenRenderer::Impl {
   void setSurface(const VecX& e) {
     const SampledSurface s = sampleMidSurface(model, e, opt.sampling);
     auto pd = toPolyData(s);
-    surfaceMapper->SetInputData(pd);
+    normals->SetInputData(pd);
     if (opt.autoRange) {
       const auto& f = s.field(opt.field);
       double lo = *std::min_element(f.begin(), f.end()), hi = *std::max_element(f.begin(), f.end());

@@ -19,3 +19,11 @@ target_link_libraries(test_cli PRIVATE ancf_cli)
 ancf_headless_executable(test_cli)
 add_dependencies(test_cli ancf)
 add_subdirectory(bench)
+
+# render/ tests: headless, with DISPLAY unset so that a broken OSMesa path fails.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+add_executable(test_render test_render.cpp)
+target_link_libraries(test_render PRIVATE ancf_core GTest::gtest_main ancf_warnings ${VTK_LIBRARIES})
+target_compile_definitions(test_render PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+ancf_headless_executable(test_render)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

@@ -147,12 +147,30 @@ TEST(Cli, ValidateAndHelpAndSchema) {
   const Result ok = ancfCli({"validate", scene("pendulum-3element")});
   EXPECT_EQ(ok.code, 0);
   EXPECT_NE(ok.out.find("the scene is fine (3 elements, 96 coordinates, 93 free"), std::string::npos) << ok.out;
-  for (const char* c : {"run", "eval", "validate", "schema"}) {
+  for (const char* c : {"run", "render", "eval", "validate", "schema"}) {
     const Result h = ancfCli({c, "--help"});
     EXPECT_EQ(h.code, 0) << c;
     EXPECT_EQ(h.out.find(std::string("usage: ancf ") + c), 0u) << c;
   }
   EXPECT_EQ(ancfCli({"schema"}).out, sceneFormatMarkdown());
+}
+
+TEST(Cli, RenderAndExportHeadless) {
+  const std::string png = outDir("fig2a.png"), vtk = outDir("fig2a-vtk"), out = outDir("fig2a-run");
+  const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
+  const std::string cmd = "env -u DISPLAY " + bin + " render " + scene("fig2a-reconstruction") + " --png " + png +
+                          " --size 320x200 --field G > " + outDir("render.log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readFile(outDir("render.log"));
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const Result r = ancfCli({"run", scene("fig2a-reconstruction"), "--out", out, "--vtk", vtk, "--plots", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(vtk + "/run.pvd"));
+  EXPECT_TRUE(std::filesystem::exists(vtk + "/surface_00000.vtp"));
+  for (const char* f : {"profile_fundamental_form.png", "profile_fundamental_form.csv", "profile_gradients.png",
+                        "profile_norms_dots.png", "point_centre.png", "energy.png"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/plots/" + f)) << f;
+  EXPECT_EQ(ancfCli({"render", scene("fig2a-reconstruction")}).code, cli::Usage);
+  EXPECT_EQ(ancfCli({"render", scene("fig2a-reconstruction"), "--png", png, "--camera", "below"}).code, cli::Usage);
 }
 
 TEST(Cli, BinaryRunsWithoutATerminalOrDisplay) {

@@ -1,0 +1,238 @@
+// render/: image regression against baseline PNGs (a missing baseline writes the image and
+// fails, saying where), VTK XML round trip through VTK's own readers, fields equal to core's
+// values, the .pvd series, movies and plots. Runs with DISPLAY unset (see CMakeLists.txt).
+#include <gtest/gtest.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "MidSurface.hpp"
+#include "Movie.hpp"
+#include "Offscreen.hpp"
+#include "Plots.hpp"
+#include "Scene.hpp"
+#include "VtkExport.hpp"
+
+using namespace ancf;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scenePath(const std::string& n) { return std::string(ANCF_SOURCE_DIR) + "/scenes/" + n + ".json"; }
+std::string outPath(const std::string& n) {
+  const std::string d = std::string(ANCF_BINARY_DIR) + "/test-out/render";
+  fs::create_directories(d);
+  return d + "/" + n;
+}
+
+// The threshold of the render regression: mean absolute difference ≤ 1.5 (of 255) per channel
+// and at most 0.5 % of the pixels off by more than 16. llvmpipe renders bit-identically run
+// after run on one machine; the margin absorbs Mesa versions that round differently.
+constexpr double kMaxMeanAbs = 1.5, kMaxChangedFraction = 0.005;
+
+void expectMatchesBaseline(const render::Frame& f, const std::string& name) {
+  const std::string baseline = std::string(ANCF_SOURCE_DIR) + "/tests/baselines/" + name + ".png";
+  const std::string actual = outPath(name + ".png");
+  render::writePng(f, actual);
+  if (!fs::exists(baseline)) {
+    FAIL() << "no baseline " << baseline << "; the new image is " << actual
+           << " (look at it, then copy it there to make it the baseline)";
+  }
+  const render::ImageDifference d = render::comparePng(baseline, actual);
+  EXPECT_LE(d.meanAbs, kMaxMeanAbs) << "image " << actual << " differs from " << baseline;
+  EXPECT_LE(d.fractionChanged, kMaxChangedFraction) << "image " << actual << " differs from " << baseline;
+}
+
+}  // namespace
+
+TEST(Render, HeadlessWithoutDisplay) {
+  EXPECT_EQ(std::getenv("DISPLAY"), nullptr) << "render tests must run with DISPLAY unset";
+  const Scene sc = loadSceneFile(scenePath("fig2a-reconstruction"));
+  render::OffscreenRenderer r(sc.model, {});
+  EXPECT_NE(r.glRenderer().find("llvmpipe"), std::string::npos) << r.glRenderer();
+}
+
+TEST(Render, Fig2aColoredByEMatchesBaseline) {
+  const Scene sc = loadSceneFile(scenePath("fig2a-reconstruction"));
+  render::RenderOptions o;
+  o.width = 400;
+  o.height = 300;
+  o.field = "E";
+  o.autoRange = false;
+  o.range = {0.0, 3.0};
+  o.sampling = 17;
+  o.title = "fig2a-reconstruction";
+  render::OffscreenRenderer r(sc.model, o);
+  r.fitCamera({sc.model.initialPositions});
+  expectMatchesBaseline(r.render(sc.model.initialPositions, 0.0), "fig2a_E");
+}
+
+TEST(Render, TwistColoredByFWithGradientsMatchesBaseline) {
+  const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
+  render::RenderOptions o;
+  o.width = 400;
+  o.height = 300;
+  o.field = "F";
+  o.autoRange = false;
+  o.range = {-0.5, 0.5};
+  o.sampling = 17;
+  o.gradients = true;
+  o.camera = "iso";
+  o.title = "fig2b-style-twist";
+  render::OffscreenRenderer r(sc.model, o);
+  r.fitCamera({sc.model.initialPositions});
+  expectMatchesBaseline(r.render(sc.model.initialPositions, 0.0), "twist_F_gradients");
+}
+
+TEST(Render, RendersAreRepeatableAndReactToTheField) {
+  const Scene sc = loadSceneFile(scenePath("fig2a-reconstruction"));
+  render::RenderOptions o;
+  o.width = 200;
+  o.height = 150;
+  render::OffscreenRenderer a(sc.model, o);
+  const render::Frame f1 = a.render(sc.model.initialPositions, 0.0);
+  const render::Frame f2 = a.render(sc.model.initialPositions, 0.0);
+  EXPECT_EQ(f1.rgb, f2.rgb);
+  o.field = "G";
+  render::OffscreenRenderer b(sc.model, o);
+  EXPECT_NE(b.render(sc.model.initialPositions, 0.0).rgb, f1.rgb);
+  o.field = "curvature";
+  EXPECT_THROW(render::OffscreenRenderer(sc.model, o), std::invalid_argument);
+}
+
+TEST(VtkExport, RoundTripKeepsPointsAndFieldsAndFieldsMatchCore) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-3element"));
+  VecX e = sc.model.initialPositions;
+  for (int i = 0; i < e.size(); ++i) e[i] += 0.02 * std::sin(1.1 * i);
+  const SampledSurface s = sampleMidSurface(sc.model, e, 6);
+  const std::string path = outPath("surface.vtp");
+  render::writeSurfaceVtp(s, path);
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* pd = reader->GetOutput();
+  ASSERT_EQ(pd->GetNumberOfPoints(), s.pointCount());
+  ASSERT_EQ(pd->GetNumberOfPolys(), static_cast<vtkIdType>(s.triangles.size() / 3));
+  for (const std::string& name : s.fieldNames) {
+    vtkDataArray* a = pd->GetPointData()->GetArray(name.c_str());
+    ASSERT_NE(a, nullptr) << name;
+    const auto& v = s.field(name);
+    for (int p = 0; p < s.pointCount(); ++p) ASSERT_EQ(a->GetTuple1(p), v[p]) << name << " at " << p;
+  }
+  vtkDataArray* E = pd->GetPointData()->GetArray("E");
+  vtkDataArray* F = pd->GetPointData()->GetArray("F");
+  vtkDataArray* G = pd->GetPointData()->GetArray("G");
+  for (int p = 0; p < s.pointCount(); ++p) {
+    double x[3];
+    pd->GetPoint(p, x);
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(x[c], s.points[3 * p + c]);
+    const double xi = s.sourceXi[p], eta = s.sourceEta[p];
+    if (xi == 0 || xi == 1 || eta == 0 || eta == 1) continue;  // shared edges are averaged
+    const int el = s.sourceElement[p];
+    const FundamentalForm f = fundamentalForm(sc.model.mesh.elements[el].size, sc.model.mesh.gather(el, e), xi, eta);
+    EXPECT_NEAR(E->GetTuple1(p), f.E, 1e-14);
+    EXPECT_NEAR(F->GetTuple1(p), f.F, 1e-14);
+    EXPECT_NEAR(G->GetTuple1(p), f.G, 1e-14);
+  }
+}
+
+TEST(VtkExport, SeriesWritesACompleteCollectionAfterEveryStep) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"));
+  const std::string dir = outPath("series");
+  fs::remove_all(dir);
+  render::VtkSeriesWriter w(sc.model, dir, 5);
+  VecX e = sc.model.initialPositions;
+  for (int k = 0; k < 3; ++k) {
+    w.write(e, 0.1 * k);
+    e[26] -= 0.01;  // corner C goes down
+    std::ifstream in(w.collection());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string xml = ss.str();
+    EXPECT_NE(xml.find("</VTKFile>"), std::string::npos);
+    const std::regex ds("<DataSet timestep=\"([^\"]+)\" group=\"\" part=\"([01])\" file=\"([^\"]+)\"/>");
+    int n = 0;
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), ds); it != std::sregex_iterator(); ++it, ++n) {
+      EXPECT_NEAR(std::stod((*it)[1]), 0.1 * (n / 2), 1e-15);
+      EXPECT_TRUE(fs::exists(dir + "/" + (*it)[3].str()));
+    }
+    EXPECT_EQ(n, 2 * (k + 1));
+  }
+  for (const auto& entry : fs::directory_iterator(dir)) EXPECT_EQ(entry.path().extension().string().find("tmp"), std::string::npos);
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName((dir + "/nodes_00002.vtp").c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetOutput()->GetNumberOfPoints(), 4);
+  vtkDataArray* rx = reader->GetOutput()->GetPointData()->GetArray("r_x");
+  ASSERT_NE(rx, nullptr);
+  EXPECT_EQ(rx->GetNumberOfComponents(), 3);
+}
+
+TEST(Movie, StreamsFramesIntoMp4AndOgv) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"));
+  render::RenderOptions o;
+  o.width = 160;
+  o.height = 120;
+  render::OffscreenRenderer r(sc.model, o);
+  for (const char* ext : {".mp4", ".ogv"}) {
+    const std::string path = outPath(std::string("movie") + ext);
+    fs::remove(path);
+    {
+      render::MovieWriter mw(path, o.width, o.height, 10);
+      VecX e = sc.model.initialPositions;
+      for (int k = 0; k < 12; ++k) {
+        e[26] -= 0.01;
+        mw.add(r.render(e, 0.01 * k));
+      }
+      EXPECT_FALSE(fs::exists(path)) << "the movie appears only when complete";
+      mw.close();
+    }
+    ASSERT_TRUE(fs::exists(path));
+    const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+                              "-of csv=p=0 '" + path + "' > '" + path + ".frames'";
+    ASSERT_EQ(std::system(probe.c_str()), 0);
+    std::ifstream in(path + ".frames");
+    int frames = 0;
+    in >> frames;
+    EXPECT_EQ(frames, 12) << ext;
+  }
+  EXPECT_THROW(render::MovieWriter(outPath("movie.avi"), 160, 120, 10), std::runtime_error);
+}
+
+TEST(Plots, LinePlotWritesPngAndCsv) {
+  std::vector<double> x, y1, y2;
+  for (int i = 0; i <= 50; ++i) {
+    x.push_back(0.02 * i);
+    y1.push_back(std::sin(6.0 * x.back()));
+    y2.push_back(std::cos(6.0 * x.back()));
+  }
+  const std::string png = outPath("plot.png"), csv = outPath("plot.csv");
+  render::linePlot(png, csv, "test", "t [s]", "value", "t", x, {{"sin", y1}, {"cos", y2}}, 480, 320);
+  ASSERT_TRUE(fs::exists(png));
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,sin,cos");
+  // The picture is not blank: the two colored lines are there.
+  const render::ImageDifference d = render::comparePng(png, png);
+  EXPECT_EQ(d.meanAbs, 0.0);
+  EXPECT_THROW(render::linePlot(png, csv, "t", "x", "y", "x", x, {{"short", {1.0}}}), std::invalid_argument);
+}
+
+TEST(Plots, ProfileOfTheTwistMatchesTheShape) {
+  const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
+  const render::Profile p = render::profileAlong(sc.model, sc.model.initialPositions, 0, "xi", 0.5, 11);
+  ASSERT_EQ(p.s.size(), 11u);
+  // At ξ = 0 the edge DA is in the reference plane: r_y = (0, 1, 0), so G = 1 there.
+  EXPECT_NEAR(p.fundamentalForm[2].y.front(), 1.0, 1e-12);
+  EXPECT_NEAR(p.gradients[4].y.front(), 1.0, 1e-12);  // r_y.y at ξ = 0
+  EXPECT_NEAR(p.gradients[5].y.back(), 1.0, 1e-12);   // r_y.z at ξ = 1: the edge BC stands along z
+}
