@@ -33,6 +33,8 @@ const char* kRenderHelp =
     "  --fps N             movie frame rate (default 30)\n"
     "  --time T            for --png: the output step nearest to T\n"
     "  --sampling N        samples per element edge (default: output.sampling of the scene)\n"
+    "  --zeta Z            thickness coordinate of the strain and von Mises fields, -0.5..0.5\n"
+    "                      (default: output.zeta of the scene, 0 = mid-surface)\n"
     "  --no-edges          hide element boundaries;  --gradients  show r_x, r_y, r_z arrows\n"
     "  --out DIR           also write points.csv, energy.csv, summary.json there\n"
     "  --set key=value     override a scene value by its JSON path (as for run)\n"
@@ -66,6 +68,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   double fps = 30, time = -1;
   bool fixedRange = false;
   int sampling = 0;
+  double zeta = 2;  // unset
   for (size_t i = 1; i < a.size(); ++i) {
     const std::string& o = a[i];
     auto next = [&](std::string& v) {
@@ -94,6 +97,9 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
       if (!(fps > 0 && fps <= 240)) return err << "ancf render: --fps expects a number in (0, 240]\n", Usage;
     } else if (o == "--time" && next(v)) {
       time = std::atof(v.c_str());
+    } else if (o == "--zeta" && next(v)) {
+      zeta = std::atof(v.c_str());
+      if (!(zeta >= -0.5 && zeta <= 0.5)) return err << "ancf render: --zeta expects a number in [-0.5, 0.5]\n", Usage;
     } else if (o == "--sampling" && next(v)) {
       sampling = std::atoi(v.c_str());
       if (sampling < 2 || sampling > 64) return err << "ancf render: --sampling expects 2 to 64\n", Usage;
@@ -111,6 +117,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
     return err << "ancf render: --camera is iso, top, front or side, not \"" << ro.camera << "\"\n", Usage;
   const Scene sc = loadSceneFile(scenePath, sets);
   ro.sampling = sampling ? sampling : sc.output.sampling;
+  ro.zeta = zeta <= 0.5 ? zeta : sc.output.zeta;
   ro.title = sc.name.empty() ? std::filesystem::path(scenePath).stem().string() : sc.name;
 
   // Pass 1: the analysis, keeping the coordinates of each output step.
@@ -159,7 +166,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
 RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err) {
   RunOptions opt = base;
   std::unique_ptr<render::VtkSeriesWriter> vtk;
-  if (!extras.vtkDir.empty()) vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling);
+  if (!extras.vtkDir.empty()) vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling, sc.output.zeta);
   std::vector<double> t;
   std::vector<std::vector<double>> pts(3 * sc.output.points.size());
   std::vector<render::Series> energy = {{"kinetic", {}}, {"strain", {}}, {"gravity", {}}, {"external_work", {}},

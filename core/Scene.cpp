@@ -291,6 +291,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   an.dtMin = a.contains("dt_min") ? a["dt_min"].get<double>() : an.dt * 1e-4;
   an.dtMax = a.contains("dt_max") ? a["dt_max"].get<double>() : std::max(out.interval, an.dt);
   out.sampling = o["sampling"];
+  out.zeta = o["zeta"];
   if (o.contains("profile")) {
     const Json& pf = o["profile"];
     out.profile = {true, pf["element"], pf["along"], pf["at"], pf.value("time", -1.0)};

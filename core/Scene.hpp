@@ -41,6 +41,7 @@ struct OutputSettings {
   ProfileSettings profile;
   std::vector<TrackedPoint> points;
   int sampling = 9;
+  double zeta = 0;  ///< ζ of the strain and stress fields of sampled surfaces
 };
 
 struct Scene {

@@ -292,6 +292,10 @@ std::vector<SpecRule> makeRules() {
   pfat.max = 1;
   auto& pft = b.add("output.profile.time", T::Number, "Time of the profile [s]: the output step nearest to it; default the last.");
   pft.min = 0;
+  auto& oz = b.add("output.zeta", T::Number, "Thickness coordinate ζ at which the strain and von Mises fields of the sampled surface are evaluated (−½ bottom, 0 mid-surface, ½ top).");
+  oz.defaultValue = 0.0;
+  oz.min = -0.5;
+  oz.max = 0.5;
   auto& os = b.add("output.sampling", T::Integer, "Samples per element edge of the mid-surface fields (render and VTK export).");
   os.defaultValue = 9;
   os.min = 2;

@@ -173,7 +173,7 @@ struct OffscreenRenderer::Impl {
   }
 
   void setSurface(const VecX& e) {
-    const SampledSurface s = sampleMidSurface(model, e, opt.sampling);
+    const SampledSurface s = sampleMidSurface(model, e, opt.sampling, opt.zeta);
     auto pd = toPolyData(s);
     normals->SetInputData(pd);
     if (opt.autoRange) {
@@ -219,7 +219,7 @@ void OffscreenRenderer::setRange(double lo, double hi) {
 std::array<double, 2> OffscreenRenderer::fieldRange(const std::vector<VecX>& states) const {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const VecX& e : states) {
-    const SampledSurface s = sampleMidSurface(impl_->model, e, impl_->opt.sampling);
+    const SampledSurface s = sampleMidSurface(impl_->model, e, impl_->opt.sampling, impl_->opt.zeta);
     for (double v : s.field(impl_->opt.field)) {
       lo = std::min(lo, v);
       hi = std::max(hi, v);

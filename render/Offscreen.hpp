@@ -20,6 +20,7 @@ struct RenderOptions {
   std::array<double, 2> range{0, 1};
   std::string camera = "iso";      ///< iso, top, front, side
   int sampling = 9;                ///< samples per element edge
+  double zeta = 0;                 ///< ζ of the strain and von Mises fields
   bool edges = true;               ///< element boundaries
   bool gradients = false;          ///< r_x, r_y, r_z arrows at the nodes
   std::string title;               ///< first annotation line (scene name)

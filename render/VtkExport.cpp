@@ -33,8 +33,8 @@ void writeSurfaceVtp(const SampledSurface& s, const std::string& path) { writePo
 
 void writeNodesVtp(const Model& m, const VecX& e, const std::string& path) { writePolyData(nodalPoints(m, e), path); }
 
-VtkSeriesWriter::VtkSeriesWriter(const Model& m, std::string dir, int sampling)
-    : m_(m), dir_(std::move(dir)), sampling_(sampling) {
+VtkSeriesWriter::VtkSeriesWriter(const Model& m, std::string dir, int sampling, double zeta)
+    : m_(m), dir_(std::move(dir)), sampling_(sampling), zeta_(zeta) {
   std::filesystem::create_directories(dir_);
 }
 
@@ -42,7 +42,7 @@ void VtkSeriesWriter::write(const VecX& e, double t) {
   std::ostringstream name;
   name << std::setw(5) << std::setfill('0') << step_;
   const std::string surf = "surface_" + name.str() + ".vtp", nodes = "nodes_" + name.str() + ".vtp";
-  writeSurfaceVtp(sampleMidSurface(m_, e, sampling_), dir_ + "/" + surf);
+  writeSurfaceVtp(sampleMidSurface(m_, e, sampling_, zeta_), dir_ + "/" + surf);
   writeNodesVtp(m_, e, dir_ + "/" + nodes);
   std::ostringstream ts;
   ts << std::setprecision(17) << t;

@@ -15,7 +15,7 @@ void writeNodesVtp(const Model& m, const VecX& e, const std::string& path);
 
 class VtkSeriesWriter {
  public:
-  VtkSeriesWriter(const Model& m, std::string dir, int sampling);
+  VtkSeriesWriter(const Model& m, std::string dir, int sampling, double zeta = 0);
   void write(const VecX& e, double t);
   int steps() const { return step_; }
   std::string collection() const { return dir_ + "/run.pvd"; }
@@ -24,6 +24,7 @@ class VtkSeriesWriter {
   const Model& m_;
   std::string dir_;
   int sampling_;
+  double zeta_;
   int step_ = 0;
   std::string entries_;
 };
