@@ -230,9 +230,37 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
     } else if (kind == "point" || kind == "line") {
       load.kind = kind == "point" ? Load::Kind::Point : Load::Kind::Line;
       load.vector = vec3(l["force"]);
+      if (kind == "point" && l.contains("node")) {
+        // A node is the corner of any element that has it: ξ, η of that corner.
+        if (l.contains("element") || l.contains("xi") || l.contains("eta"))
+          issues.push_back({path, "give either \"node\" or \"element\", \"xi\" and \"eta\", not both"});
+        const int node = l["node"];
+        bool found = false;
+        const double cornerXi[4] = {0, 1, 1, 0}, cornerEta[4] = {0, 0, 1, 1};
+        for (int el = 0; el < ne && !found; ++el)
+          for (int c = 0; c < 4 && !found; ++c)
+            if (m.mesh.elements[el].nodes[c] == node) {
+              load.element = el;
+              load.xi = cornerXi[c];
+              load.eta = cornerEta[c];
+              found = true;
+            }
+        if (!found) issues.push_back({path + ".node", "node " + std::to_string(node) + " is in no element"});
+        m.loads.push_back(load);
+        continue;
+      }
+      if (!l.contains("element")) {
+        issues.push_back({path + ".element", kind == "point" ? "required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")"
+                                                             : "required key is missing (element of the edge)"});
+        continue;
+      }
       load.element = l["element"];
       if (load.element >= ne) issues.push_back({path + ".element", "element " + std::to_string(load.element) + " does not exist (there are " + std::to_string(ne) + " elements)"});
       if (kind == "point") {
+        if (!l.contains("xi") || !l.contains("eta")) {
+          issues.push_back({path, "a point load in an element needs \"xi\" and \"eta\""});
+          continue;
+        }
         load.xi = l["xi"];
         load.eta = l["eta"];
       } else {

@@ -162,17 +162,19 @@ std::vector<SpecRule> makeRules() {
   lf.length = 3;
   lf.required = true;
   lf.when = {"point", "line"};
-  auto& le = b.add("loads[].element", T::Integer, "Element of the point or edge.");
-  le.required = true;
+  auto& le = b.add("loads[].element", T::Integer, "Element of the edge (`line`), or of the material point (`point`, with xi and eta).");
   le.min = 0;
   le.when = {"point", "line"};
-  for (const char* k : {"loads[].xi", "loads[].eta"}) {
-    auto& r = b.add(k, T::Number, std::string("Material point, ") + (k[8] == 'x' ? "ξ" : "η") + " ∈ [0, 1].");
-    r.required = true;
-    r.min = 0;
-    r.max = 1;
-    r.when = {"point"};
+  auto& lxi = b.add("loads[].xi", T::Number, "Material point of `point`: ξ ∈ [0, 1] in `element`.");
+  auto& leta = b.add("loads[].eta", T::Number, "Material point of `point`: η ∈ [0, 1] in `element`.");
+  for (SpecRule* r : {&lxi, &leta}) {
+    r->min = 0;
+    r->max = 1;
+    r->when = {"point"};
   }
+  auto& lnode = b.add("loads[].node", T::Integer, "Node that `point` acts on, instead of element, xi, eta.");
+  lnode.min = 0;
+  lnode.when = {"point"};
   auto& ed = b.add("loads[].edge", T::String, "Edge: `AB` (η = 0), `BC` (ξ = 1), `CD` (η = 1), `DA` (ξ = 0).");
   ed.required = true;
   ed.choices = {"AB", "BC", "CD", "DA"};

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "Assembly.hpp"
 #include "Scene.hpp"
 
 using namespace ancf;
@@ -131,6 +132,26 @@ TEST(Scene, IdsOutOfRangeNameTheirPath) {
   EXPECT_EQ(p[0], "constraints[1].nodes[0]: node 99 does not exist (there are 6 nodes)");
   EXPECT_EQ(p[1], "loads[1].element: element 3 does not exist (there are 2 elements)");
   EXPECT_EQ(p[2], "output.points[0].element: element 7 does not exist (there are 2 elements)");
+}
+
+TEST(Scene, PointLoadAtANodeOrAtAMaterialPoint) {
+  Json j = minimal();
+  j["loads"].push_back({{"kind", "point"}, {"node", 5}, {"force", {0, 0, -2}}});
+  j["loads"].push_back({{"kind", "point"}, {"element", 0}, {"xi", 0.5}, {"eta", 0.5}, {"force", {1, 0, 0}}});
+  const Scene sc = sceneFromJson(j);
+  // Node 5 is corner C of element 1 (grid 2 × 1): the whole force lands on r of node 5.
+  Model only = sc.model;
+  only.loads = {sc.model.loads[1]};
+  const VecX Qn = externalForce(only, only.initialPositions, 0.0, false);
+  EXPECT_NEAR(Qn[12 * 5 + 2], -2.0, 1e-15);
+  EXPECT_NEAR(Qn.norm(), 2.0, 1e-14);
+  Json bad = minimal();
+  bad["loads"].push_back({{"kind", "point"}, {"node", 5}, {"element", 0}, {"force", {0, 0, 1}}});
+  bad["loads"].push_back({{"kind", "point"}, {"force", {0, 0, 1}}});
+  const auto p = problems(bad);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], "loads[1]: give either \"node\" or \"element\", \"xi\" and \"eta\", not both");
+  EXPECT_EQ(p[1], "loads[2].element: required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")");
 }
 
 TEST(Scene, EmptySelectionAndMissingFix) {
