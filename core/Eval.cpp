@@ -55,6 +55,20 @@ const std::vector<SpecRule>& evalRules() {
   return rules;
 }
 
+namespace {
+
+Json matrixRows(const Mat48& M) {
+  Json rows = Json::array();
+  for (int i = 0; i < 48; ++i) {
+    Json row = Json::array();
+    for (int j = 0; j < 48; ++j) row.push_back(M(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
 Json evaluateElementRequest(const Json& request) {
   std::vector<SceneIssue> issues = validateAgainst(evalRules(), request);
   if (issues.empty()) {
@@ -91,14 +105,7 @@ Json evaluateElementRequest(const Json& request) {
     if (c == "force") wantQ = true;
     if (c == "stiffness") wantK = true;
     if (c == "mass") {
-      const Mat48 M = expandMass(*ref.scalarMass);
-      Json rows = Json::array();
-      for (int i = 0; i < 48; ++i) {
-        Json row = Json::array();
-        for (int j = 0; j < 48; ++j) row.push_back(M(i, j));
-        rows.push_back(row);
-      }
-      out["mass"] = rows;
+      out["mass"] = matrixRows(expandMass(*ref.scalarMass));
     }
     if (c == "fundamental_form") {
       Json list = Json::array();
@@ -117,15 +124,7 @@ Json evaluateElementRequest(const Json& request) {
                  wantK ? &K : nullptr, 0);
     if (wantU) out["energy"] = U;
     if (wantQ) out["force"] = std::vector<double>(Q.data(), Q.data() + 48);
-    if (wantK) {
-      Json rows = Json::array();
-      for (int i = 0; i < 48; ++i) {
-        Json row = Json::array();
-        for (int j = 0; j < 48; ++j) row.push_back(K(i, j));
-        rows.push_back(row);
-      }
-      out["stiffness"] = rows;
-    }
+    if (wantK) out["stiffness"] = matrixRows(K);
   }
   return out;
 }

@@ -1,7 +1,10 @@
 // Small helpers shared by the tests: rotations, rigid placements, random perturbations.
 #pragma once
 #include <Eigen/Geometry>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "Mesh.hpp"
 #include "Types.hpp"
@@ -23,6 +26,13 @@ inline Mat3x16 rigidlyMoved(const Mat3x16& E0, const Mat3& R, const Vec3& c) {
 
 inline Mat3 rotation(double angle, Vec3 axis) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
 }
 
 inline Mat3x16 perturbed(const Mat3x16& E, double amp, unsigned seed) {

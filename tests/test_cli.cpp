@@ -10,8 +10,10 @@
 #include "Cli.hpp"
 #include "Eval.hpp"
 #include "SceneSpec.hpp"
+#include "TestHelpers.hpp"
 
 using namespace ancf;
+using ancf::test::readFile;
 
 namespace {
 
@@ -41,13 +43,6 @@ Json flatRequest(const std::vector<std::string>& compute) {
           {"e", e},
           {"compute", compute},
           {"points", {{0.5, 0.5}}}};
-}
-
-std::string readFile(const std::string& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 }  // namespace

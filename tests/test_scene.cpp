@@ -9,8 +9,10 @@
 
 #include "Assembly.hpp"
 #include "Scene.hpp"
+#include "TestHelpers.hpp"
 
 using namespace ancf;
+using ancf::test::readFile;
 
 namespace {
 
@@ -36,13 +38,6 @@ std::vector<std::string> problems(const Json& j, const std::vector<std::string>&
     return out;
   }
   return {};
-}
-
-std::string readFile(const std::string& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
