@@ -22,7 +22,7 @@ void writePolyData(vtkPolyData* pd, const std::string& path) {
   w->SetInputData(pd);
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
-  w->SetCompressorTypeToZLib();
+  w->SetCompressorTypeToNone();
   if (w->Write() != 1) throw std::runtime_error("cannot write " + path);
   std::filesystem::rename(tmp, path);
 }
