@@ -18,7 +18,9 @@ option(ANCF_OPENMP "Assemble elements in parallel with OpenMP" ON)
 add_library(ancf_warnings INTERFACE)
 target_compile_options(ancf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
-  -Wdouble-promotion -Wformat=2 -Wno-restrict $<$<BOOL:${ANCF_WERROR}>:-Werror>)
+  -Wdouble-promotion -Wformat=2 -Wno-restrict $<$<BOOL:${ANCF_WERROR}>:-Werror>
+  # GCC 12 with ASan reports maybe-uninitialized inside std::regex/std::function (false positives).
+  $<$<BOOL:${ANCF_SANITIZE}>:-Wno-maybe-uninitialized>)
 if(ANCF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

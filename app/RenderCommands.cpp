@@ -206,16 +206,17 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
     }
     render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t, energy);
     if (pf.enabled && profileState.size()) {
-      const render::Profile p = render::profileAlong(sc.model, profileState, pf.element, pf.along, pf.at, 101);
+      const render::Profile p = render::profileAlong(sc.model, profileState, pf.elements, pf.along, pf.at, 51);
       std::ostringstream where;
-      where << " along " << pf.along << " (" << (pf.along == "xi" ? "eta" : "xi") << " = " << pf.at << ") of element "
-            << pf.element << ", t = " << profileTime << " s";
+      where << " along " << pf.along << " (" << (pf.along == "xi" ? "eta" : "xi") << " = " << pf.at << "), elements";
+      for (int el : pf.elements) where << " " << el;
+      where << ", t = " << profileTime << " s";
       render::linePlot(dir + "/profile_gradients.png", dir + "/profile_gradients.csv", "gradient components" + where.str(),
-                       pf.along, "component", pf.along, p.s, p.gradients);
+                       "s [m]", "component", "s", p.s, p.gradients);
       render::linePlot(dir + "/profile_norms_dots.png", dir + "/profile_norms_dots.csv", "norms and dot products" + where.str(),
-                       pf.along, "value", pf.along, p.s, p.normsAndDots);
+                       "s [m]", "value", "s", p.s, p.normsAndDots);
       render::linePlot(dir + "/profile_fundamental_form.png", dir + "/profile_fundamental_form.csv",
-                       "E, F, G" + where.str(), pf.along, "value", pf.along, p.s, p.fundamentalForm);
+                       "E, F, G" + where.str(), "s [m]", "value", "s", p.s, p.fundamentalForm);
     }
     err << "plots in " << dir << "\n";
   }

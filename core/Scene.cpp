@@ -322,9 +322,14 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   out.zeta = o["zeta"];
   if (o.contains("profile")) {
     const Json& pf = o["profile"];
-    out.profile = {true, pf["element"], pf["along"], pf["at"], pf.value("time", -1.0)};
-    if (out.profile.element >= ne)
-      issues.push_back({"output.profile.element", "element " + std::to_string(out.profile.element) + " does not exist (there are " + std::to_string(ne) + " elements)"});
+    out.profile = {true, {}, pf["along"], pf["at"], pf.value("time", -1.0)};
+    if (pf.contains("element") == pf.contains("elements"))
+      issues.push_back({"output.profile", "give one of \"element\" or \"elements\""});
+    if (pf.contains("element")) out.profile.elements = {pf["element"].get<int>()};
+    if (pf.contains("elements")) out.profile.elements = pf["elements"].get<std::vector<int>>();
+    for (int el : out.profile.elements)
+      if (el >= ne)
+        issues.push_back({"output.profile", "element " + std::to_string(el) + " does not exist (there are " + std::to_string(ne) + " elements)"});
   }
   for (size_t i = 0; i < o["points"].size(); ++i) {
     const Json& p = o["points"][i];

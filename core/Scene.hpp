@@ -30,7 +30,7 @@ struct AnalysisSettings {
 /// A line of the mid-surface for profile plots (Figs. 3–5, 11–13).
 struct ProfileSettings {
   bool enabled = false;
-  int element = 0;
+  std::vector<int> elements;  ///< in order along the line
   std::string along = "xi";
   double at = 0.5;
   double time = -1;  ///< < 0: the last output

@@ -282,9 +282,8 @@ std::vector<SpecRule> makeRules() {
   pz.min = -0.5;
   pz.max = 0.5;
   b.add("output.profile", T::Object, "A line of the mid-surface along which `ancf run --plots` draws the gradients, their norms and dot products, and E, F, G (the paper's Figs. 3–5, 11–13).");
-  auto& pfe = b.add("output.profile.element", T::Integer, "Element of the line.");
-  pfe.required = true;
-  pfe.min = 0;
+  b.add("output.profile.element", T::Integer, "Element of the line (or give `elements`).").min = 0;
+  b.add("output.profile.elements", T::IntArray, "Elements the line runs through, in order, each from ξ (or η) = 0 to 1: a line across the plate, like line I of the paper's Fig. 6.").min = 0;
   auto& pfa = b.add("output.profile.along", T::String, "`xi`: ξ from 0 to 1 at η = `at`; `eta`: η from 0 to 1 at ξ = `at`.");
   pfa.defaultValue = "xi";
   pfa.choices = {"xi", "eta"};

@@ -229,10 +229,27 @@ TEST(Plots, LinePlotWritesPngAndCsv) {
 
 TEST(Plots, ProfileOfTheTwistMatchesTheShape) {
   const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
-  const render::Profile p = render::profileAlong(sc.model, sc.model.initialPositions, 0, "xi", 0.5, 11);
+  const render::Profile p = render::profileAlong(sc.model, sc.model.initialPositions, {0}, "xi", 0.5, 11);
   ASSERT_EQ(p.s.size(), 11u);
   // At ξ = 0 the edge DA is in the reference plane: r_y = (0, 1, 0), so G = 1 there.
   EXPECT_NEAR(p.fundamentalForm[2].y.front(), 1.0, 1e-12);
   EXPECT_NEAR(p.gradients[4].y.front(), 1.0, 1e-12);  // r_y.y at ξ = 0
   EXPECT_NEAR(p.gradients[5].y.back(), 1.0, 1e-12);   // r_y.z at ξ = 1: the edge BC stands along z
+}
+
+TEST(Plots, ProfileAcrossElementsIsContinuousAtTheNodes) {
+  // Line I of the three-element pendulum (along η through elements 0, 1, 2): at the shared
+  // nodes the gradients are the nodal ones, so the profile has no jump there (Figs. 11–13).
+  const Scene sc = loadSceneFile(scenePath("pendulum-3element"));
+  VecX e = sc.model.initialPositions;
+  for (int i = 0; i < e.size(); ++i) e[i] += 0.05 * std::sin(0.7 * i);
+  const render::Profile p = render::profileAlong(sc.model, e, {0, 1, 2}, "eta", 0.0, 21);
+  ASSERT_EQ(p.s.size(), 3u * 20u + 1u);
+  EXPECT_NEAR(p.s.back(), 0.6, 1e-12);
+  // Each sample's neighbours differ by O(1/samples): no jump anywhere, nodes included.
+  for (const render::Series& g : p.gradients)
+    for (size_t i = 1; i < g.y.size(); ++i) EXPECT_LT(std::abs(g.y[i] - g.y[i - 1]), 0.2) << g.name << " at " << i;
+  // At ξ = 0 (edge DA, through nodes 0, 2, 4, 6) the samples at the nodes equal the nodal r_y.
+  EXPECT_NEAR(p.gradients[4].y[20], e[12 * 2 + 7], 1e-12);  // r_y.y at node 2, s = 0.2
+  EXPECT_NEAR(p.gradients[3].y[40], e[12 * 4 + 6], 1e-12);  // r_y.x at node 4, s = 0.4
 }
