@@ -3,11 +3,18 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
+
+#include <array>
 
 #include "Cli.hpp"
 #include "Movie.hpp"
@@ -30,6 +37,7 @@ const char* kRenderHelp =
     "                      rx_dot_rz, strain_xx ... strain_xz, von_mises, displacement\n"
     "  --range LO,HI       fixed color range (default: the field's range over the whole run)\n"
     "  --camera NAME       iso (default), top, front, side; fitted to the whole run\n"
+    "  --view X0,X1,Y0,Y1,Z0,Z1  fit the camera to this box [m] instead\n"
     "  --fps N             movie frame rate (default 30)\n"
     "  --time T            for --png: the output step nearest to T\n"
     "  --sampling N        samples per element edge (default: output.sampling of the scene)\n"
@@ -38,9 +46,11 @@ const char* kRenderHelp =
     "  --no-edges          hide element boundaries;  --gradients  show r_x, r_y, r_z arrows\n"
     "  --out DIR           also write points.csv, energy.csv, summary.json there\n"
     "  --set key=value     override a scene value by its JSON path (as for run)\n"
-    "The analysis runs first, keeping only the coordinates of each output step; the frames are\n"
-    "then rendered one at a time and streamed to the encoder, so that the camera and the color\n"
-    "range hold still over the movie. Exit 3 when the analysis failed: the frames up to the\n"
+    "With --range and --view a movie streams: the solver runs in a worker thread and each output\n"
+    "step is rendered and encoded as it comes (at most 8 steps wait). Without them the analysis\n"
+    "runs first, keeping the coordinates of each output step (not frames), so that the camera\n"
+    "and the color range fitted to the whole run hold still; the frames are then rendered one at\n"
+    "a time and streamed to the encoder. Exit 3 when the analysis failed: the frames up to the\n"
     "failure are still rendered.\n";
 
 namespace {
@@ -59,6 +69,73 @@ struct Progress {
   }
 };
 
+/// The solver in a worker thread publishes each output step into a bounded queue (it holds the
+/// lock only to push); this thread renders and encodes them as they come.
+int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::array<double, 6>& view,
+                const std::string& movie, double fps, const std::string& outDir, std::ostream& out, std::ostream& err) {
+  render::OffscreenRenderer r(sc.model, ro);
+  r.fitCamera(view);
+  r.setRange(ro.range[0], ro.range[1]);
+  render::MovieWriter mw(movie, ro.width, ro.height, fps);
+  std::mutex mu;
+  std::condition_variable cv;
+  std::deque<std::pair<VecX, double>> queue;
+  bool done = false, abort = false;
+  std::exception_ptr solverError;
+  RunSummary sum;
+  std::thread solver([&] {
+    try {
+      RunOptions opt;
+      opt.outDir = outDir;
+      opt.onOutput = [&](const State& s, const EnergyRow&) {
+        std::unique_lock<std::mutex> lock(mu);
+        cv.wait(lock, [&] { return queue.size() < 8 || abort; });
+        if (abort) throw std::runtime_error("rendering stopped");
+        queue.emplace_back(s.e, s.t);
+        cv.notify_all();
+      };
+      sum = runScene(sc, opt);
+    } catch (...) {
+      solverError = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    done = true;
+    cv.notify_all();
+  });
+  Progress progress;
+  try {
+    for (;;) {
+      std::pair<VecX, double> item;
+      {
+        std::unique_lock<std::mutex> lock(mu);
+        cv.wait(lock, [&] { return !queue.empty() || done; });
+        if (queue.empty()) break;
+        item = std::move(queue.front());
+        queue.pop_front();
+        cv.notify_all();
+      }
+      mw.add(r.render(item.first, item.second));
+      progress.show("render: frame " + std::to_string(mw.frames()) + ", t = " + std::to_string(item.second) + " s");
+    }
+  } catch (...) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      abort = true;
+      cv.notify_all();
+    }
+    solver.join();
+    throw;
+  }
+  solver.join();
+  progress.done();
+  if (solverError) std::rethrow_exception(solverError);
+  if (!sum.ok()) err << "ancf render: the analysis failed: " << sum.message << "\n";
+  mw.close();
+  out << "wrote " << movie << " (" << mw.frames() << " frames at " << fps << " fps, " << ro.width << "x" << ro.height
+      << ", field " << ro.field << ", streamed, " << std::filesystem::file_size(movie) << " bytes)\n";
+  return sum.ok() ? Ok : AnalysisFailed;
+}
+
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
@@ -66,7 +143,8 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   std::vector<std::string> sets;
   render::RenderOptions ro;
   double fps = 30, time = -1;
-  bool fixedRange = false;
+  bool fixedRange = false, haveView = false;
+  std::array<double, 6> view{};
   int sampling = 0;
   double zeta = 2;  // unset
   for (size_t i = 1; i < a.size(); ++i) {
@@ -92,6 +170,11 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
         return err << "ancf render: --range expects LO,HI with LO < HI\n", Usage;
       fixedRange = true;
       ro.autoRange = false;
+    } else if (o == "--view" && next(v)) {
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &view[0], &view[1], &view[2], &view[3], &view[4], &view[5]) != 6 ||
+          !(view[1] >= view[0] && view[3] >= view[2] && view[5] >= view[4]))
+        return err << "ancf render: --view expects X0,X1,Y0,Y1,Z0,Z1 with X0 <= X1, Y0 <= Y1, Z0 <= Z1\n", Usage;
+      haveView = true;
     } else if (o == "--fps" && next(v)) {
       fps = std::atof(v.c_str());
       if (!(fps > 0 && fps <= 240)) return err << "ancf render: --fps expects a number in (0, 240]\n", Usage;
@@ -119,6 +202,8 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   ro.sampling = sampling ? sampling : sc.output.sampling;
   ro.zeta = zeta <= 0.5 ? zeta : sc.output.zeta;
   ro.title = sc.name.empty() ? std::filesystem::path(scenePath).stem().string() : sc.name;
+
+  if (!movie.empty() && fixedRange && haveView) return streamMovie(sc, ro, view, movie, fps, outDir, out, err);
 
   // Pass 1: the analysis, keeping the coordinates of each output step.
   std::vector<VecX> states;

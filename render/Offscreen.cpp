@@ -247,6 +247,12 @@ void OffscreenRenderer::fitCamera(const std::vector<VecX>& states) {
   impl_->cameraFixed = true;
 }
 
+void OffscreenRenderer::fitCamera(const std::array<double, 6>& bounds) {
+  impl_->makeCurrent();
+  impl_->placeCamera(bounds.data());
+  impl_->cameraFixed = true;
+}
+
 const Frame& OffscreenRenderer::render(const VecX& e, double t) {
   Impl& d = *impl_;
   d.makeCurrent();

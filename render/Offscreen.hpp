@@ -44,6 +44,8 @@ class OffscreenRenderer {
   const Frame& render(const VecX& e, double t);
   /// Fit the camera to the bounds of the given states (call before a movie, so that it holds still).
   void fitCamera(const std::vector<VecX>& states);
+  /// Fit the camera to a box (xmin, xmax, ymin, ymax, zmin, zmax) [m].
+  void fitCamera(const std::array<double, 6>& bounds);
   /// Fix the color range for the next frames (a movie keeps one range).
   void setRange(double lo, double hi);
   /// The field's range over the given states.

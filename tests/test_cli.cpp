@@ -164,6 +164,12 @@ TEST(Cli, RenderAndExportHeadless) {
   for (const char* f : {"profile_fundamental_form.png", "profile_fundamental_form.csv", "profile_gradients.png",
                         "profile_norms_dots.png", "point_centre.png", "energy.png"})
     EXPECT_TRUE(std::filesystem::exists(out + "/plots/" + f)) << f;
+  // A streamed movie: solver thread and renderer at once, one frame per output step.
+  const std::string mp4 = outDir("stream.mp4");
+  const Result m = ancfCli({"render", scene("pendulum-1element"), "--movie", mp4, "--size", "160x120", "--range", "0,3",
+                            "--view", "-0.7,0.7,-0.7,0.7,-0.8,0.2", "--set", "analysis.t_end=0.1"});
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.out.find("wrote " + mp4 + " (21 frames at 30 fps, 160x120, field E, streamed"), std::string::npos) << m.out;
   EXPECT_EQ(ancfCli({"render", scene("fig2a-reconstruction")}).code, cli::Usage);
   EXPECT_EQ(ancfCli({"render", scene("fig2a-reconstruction"), "--png", png, "--camera", "below"}).code, cli::Usage);
 }
