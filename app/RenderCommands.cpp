@@ -44,6 +44,8 @@ const char* kRenderHelp =
     "  --zeta Z            thickness coordinate of the strain and von Mises fields, -0.5..0.5\n"
     "                      (default: output.zeta of the scene, 0 = mid-surface)\n"
     "  --no-edges          hide element boundaries;  --gradients  show r_x, r_y, r_z arrows\n"
+    "  --thickness S       draw the top and bottom faces and the side walls, the thickness\n"
+    "                      exaggerated S times (1: true), instead of the mid-surface\n"
     "  --out DIR           also write points.csv, energy.csv, summary.json there\n"
     "  --set key=value     override a scene value by its JSON path (as for run)\n"
     "With --range and --view a movie streams: the solver runs in a worker thread and each output\n"
@@ -163,6 +165,10 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
     else if (o == "--camera" && next(v)) ro.camera = v;
     else if (o == "--no-edges") ro.edges = false;
     else if (o == "--gradients") ro.gradients = true;
+    else if (o == "--thickness" && next(v)) {
+      ro.thickness = std::atof(v.c_str());
+      if (!(ro.thickness > 0 && ro.thickness <= 1000)) return err << "ancf render: --thickness expects a factor in (0, 1000]\n", Usage;
+    }
     else if (o == "--size" && next(v)) {
       if (!parseSize(v, ro.width, ro.height)) return err << "ancf render: --size expects WxH, e.g. 1280x720\n", Usage;
     } else if (o == "--range" && next(v)) {

@@ -55,7 +55,7 @@ const std::vector<double>& SampledSurface::field(const std::string& name) const 
   throw std::out_of_range("no sampled field named \"" + name + "\"");
 }
 
-SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zeta) {
+SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zeta, double faceScale) {
   if (n < 2) throw std::invalid_argument("sampling needs at least 2 points per edge");
   SampledSurface out;
   out.fieldNames = surfaceFieldNames();
@@ -75,10 +75,17 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
       for (int i = 0; i < n; ++i) {
         const double xi = double(i) / (n - 1), eta = double(j) / (n - 1);
         const ShapeValues sv0 = shapeFunctions(ref.size, xi, eta, 0.0);
-        const Vec3 X0 = position(sv0, ref.E0);
+        Vec3 X0 = position(sv0, ref.E0);
+        Vec3 offset = Vec3::Zero();  // of the face layer from the mid-surface, current
+        if (faceScale > 0) {
+          const ShapeValues svz = shapeFunctions(ref.size, xi, eta, zeta);
+          X0 += faceScale * (position(svz, ref.E0) - X0);
+          offset = faceScale * (position(svz, En) - position(sv0, En));
+        }
         const auto key = std::make_tuple(std::llround(X0.x() / quantum), std::llround(X0.y() / quantum),
                                          std::llround(X0.z() / quantum));
-        const FundamentalForm f = fundamentalForm(ref.size, En, xi, eta);
+        FundamentalForm f = fundamentalForm(ref.size, En, xi, eta);
+        f.r += offset;
         const MaterialPointStress s = stressAt(m, e, el, xi, eta, zeta);
         const Mat3& eps = s.greenStrain;
         values = {f.E, f.F, f.G, f.rx.norm(), f.ry.norm(), f.rz.norm(), f.rx.dot(f.ry),

@@ -46,7 +46,10 @@ struct SampledSurface {
 const std::vector<std::string>& surfaceFieldNames();
 
 /// Sample every element on an n × n grid (n ≥ 2); stress and strain fields at ζ.
-/// Points on shared edges are welded (fields averaged there).
-SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zeta = 0.0);
+/// Points on shared edges are welded (fields averaged there). With faceScale > 0 the points lie
+/// on the layer ζ instead of the mid-surface, its offset from the mid-surface multiplied by
+/// faceScale (1: the true top or bottom face at ζ = ±½; more: an exaggerated thickness), and
+/// displacement is that layer's.
+SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zeta = 0.0, double faceScale = 0.0);
 
 }  // namespace ancf

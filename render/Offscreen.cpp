@@ -40,9 +40,9 @@ struct OffscreenRenderer::Impl {
   RenderOptions opt;
   std::unique_ptr<OsMesaWindow> win;
   vtkSmartPointer<vtkRenderer> renderer;
-  vtkSmartPointer<vtkPolyDataNormals> normals;
-  vtkSmartPointer<vtkPolyDataMapper> surfaceMapper, edgeMapper, glyphMapper[3];
-  vtkSmartPointer<vtkActor> surfaceActor, edgeActor, glyphActor[3];
+  vtkSmartPointer<vtkPolyDataNormals> normals, faceNormals[2];
+  vtkSmartPointer<vtkPolyDataMapper> surfaceMapper, edgeMapper, glyphMapper[3], faceMapper[2], wallMapper;
+  vtkSmartPointer<vtkActor> surfaceActor, edgeActor, glyphActor[3], faceActor[2], wallActor;
   vtkSmartPointer<vtkGlyph3D> glyph[3];
   vtkSmartPointer<vtkLookupTable> lut;
   vtkSmartPointer<vtkScalarBarActor> bar;
@@ -88,6 +88,30 @@ struct OffscreenRenderer::Impl {
     surfaceActor->GetProperty()->SetInterpolationToGouraud();
     surfaceActor->GetProperty()->BackfaceCullingOff();
     renderer->AddActor(surfaceActor);
+    if (opt.thickness > 0) {
+      surfaceActor->SetVisibility(false);
+      for (int k = 0; k < 2; ++k) {  // bottom (ζ = −½) and top (ζ = +½) faces, same coloring
+        faceNormals[k] = vtkSmartPointer<vtkPolyDataNormals>::New();
+        faceNormals[k]->SplittingOff();
+        faceNormals[k]->ConsistencyOn();
+        faceMapper[k] = vtkSmartPointer<vtkPolyDataMapper>::New();
+        faceMapper[k]->SetInputConnection(faceNormals[k]->GetOutputPort());
+        faceMapper[k]->SetLookupTable(lut);
+        faceMapper[k]->SetScalarModeToUsePointFieldData();
+        faceMapper[k]->SelectColorArray(opt.field.c_str());
+        faceMapper[k]->SetColorModeToMapScalars();
+        faceMapper[k]->UseLookupTableScalarRangeOn();
+        faceActor[k] = vtkSmartPointer<vtkActor>::New();
+        faceActor[k]->SetMapper(faceMapper[k]);
+        renderer->AddActor(faceActor[k]);
+      }
+      wallMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      wallMapper->ScalarVisibilityOff();
+      wallActor = vtkSmartPointer<vtkActor>::New();
+      wallActor->SetMapper(wallMapper);
+      wallActor->GetProperty()->SetColor(0.55, 0.57, 0.6);
+      renderer->AddActor(wallActor);
+    }
 
     edgeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     edgeMapper->ScalarVisibilityOff();
@@ -186,7 +210,13 @@ struct OffscreenRenderer::Impl {
       surfaceMapper->SetScalarRange(lo, hi);
       lut->SetRange(lo, hi);
     }
-    if (opt.edges) edgeMapper->SetInputData(elementEdges(model, e, std::max(2, opt.sampling)));
+    if (opt.thickness > 0) {
+      for (int k = 0; k < 2; ++k)
+        faceNormals[k]->SetInputData(toPolyData(sampleMidSurface(model, e, opt.sampling, k ? 0.5 : -0.5, opt.thickness)));
+      wallMapper->SetInputData(sideWalls(model, e, opt.sampling, opt.thickness));
+    }
+    if (opt.edges)
+      edgeMapper->SetInputData(elementEdges(model, e, std::max(2, opt.sampling), 0.5, opt.thickness));
     if (opt.gradients) {
       auto nodes = nodalPoints(model, e);
       double L = 0;

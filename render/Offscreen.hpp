@@ -23,6 +23,8 @@ struct RenderOptions {
   double zeta = 0;                 ///< ζ of the strain and von Mises fields
   bool edges = true;               ///< element boundaries
   bool gradients = false;          ///< r_x, r_y, r_z arrows at the nodes
+  double thickness = 0;            ///< > 0: draw the top and bottom faces (ζ = ±½) and the side
+                                   ///< walls instead of the mid-surface, thickness × this factor
   std::string title;               ///< first annotation line (scene name)
 };
 

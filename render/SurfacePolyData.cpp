@@ -5,6 +5,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 
+#include <map>
+
 #include "ShapeFunctions.hpp"
 
 namespace ancf::render {
@@ -33,7 +35,18 @@ vtkSmartPointer<vtkPolyData> toPolyData(const SampledSurface& s) {
   return pd;
 }
 
-vtkSmartPointer<vtkPolyData> elementEdges(const Model& m, const VecX& e, int samples) {
+namespace {
+
+/// Point of element el at (ξ, η) on the layer ζ, its offset from the mid-surface × faceScale.
+Vec3 layerPoint(const ElementSize& size, const Mat3x16& E, double xi, double eta, double zeta, double faceScale) {
+  const Vec3 mid = position(shapeFunctions(size, xi, eta, 0), E);
+  if (faceScale <= 0) return mid;
+  return mid + faceScale * (position(shapeFunctions(size, xi, eta, zeta), E) - mid);
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> elementEdges(const Model& m, const VecX& e, int samples, double zeta, double faceScale) {
   auto pts = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   for (int el = 0; el < m.mesh.elementCount(); ++el) {
@@ -46,13 +59,53 @@ vtkSmartPointer<vtkPolyData> elementEdges(const Model& m, const VecX& e, int sam
         const double u = double(k) / (samples - 1);
         const double xi = corners[c][0] + u * (corners[c + 1][0] - corners[c][0]);
         const double eta = corners[c][1] + u * (corners[c + 1][1] - corners[c][1]);
-        const Vec3 r = position(shapeFunctions(size, xi, eta, 0), E);
+        const Vec3 r = layerPoint(size, E, xi, eta, zeta, faceScale);
         lines->InsertCellPoint(pts->InsertNextPoint(r.data()));
       }
   }
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(pts);
   pd->SetLines(lines);
+  return pd;
+}
+
+vtkSmartPointer<vtkPolyData> sideWalls(const Model& m, const VecX& e, int samples, double faceScale) {
+  // Boundary edges: node pairs used by one element only. Edge c of an element runs from corner
+  // c to corner c + 1 (AB, BC, CD, DA).
+  std::map<std::pair<int, int>, int> uses;
+  for (const MeshElement& el : m.mesh.elements)
+    for (int c = 0; c < 4; ++c) {
+      const int a = el.nodes[c], b = el.nodes[(c + 1) % 4];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  const double corners[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int el = 0; el < m.mesh.elementCount(); ++el) {
+    const MeshElement& me = m.mesh.elements[el];
+    const Mat3x16 E = m.mesh.gather(el, e);
+    for (int c = 0; c < 4; ++c) {
+      const int a = me.nodes[c], b = me.nodes[(c + 1) % 4];
+      if (uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
+      vtkIdType prevTop = -1, prevBottom = -1;
+      for (int k = 0; k < samples; ++k) {
+        const double u = double(k) / (samples - 1);
+        const double xi = corners[c][0] + u * (corners[c + 1][0] - corners[c][0]);
+        const double eta = corners[c][1] + u * (corners[c + 1][1] - corners[c][1]);
+        const vtkIdType top = pts->InsertNextPoint(layerPoint(me.size, E, xi, eta, 0.5, faceScale).data());
+        const vtkIdType bottom = pts->InsertNextPoint(layerPoint(me.size, E, xi, eta, -0.5, faceScale).data());
+        if (k > 0) {
+          const vtkIdType q[4] = {prevBottom, bottom, top, prevTop};
+          quads->InsertNextCell(4, q);
+        }
+        prevTop = top;
+        prevBottom = bottom;
+      }
+    }
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(quads);
   return pd;
 }
 

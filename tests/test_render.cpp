@@ -18,6 +18,7 @@
 #include "Offscreen.hpp"
 #include "Plots.hpp"
 #include "Scene.hpp"
+#include "SurfacePolyData.hpp"
 #include "VtkExport.hpp"
 
 using namespace ancf;
@@ -106,6 +107,27 @@ TEST(Render, RendersAreRepeatableAndReactToTheField) {
   EXPECT_NE(b.render(sc.model.initialPositions, 0.0).rgb, f1.rgb);
   o.field = "curvature";
   EXPECT_THROW(render::OffscreenRenderer(sc.model, o), std::invalid_argument);
+}
+
+TEST(Render, ThicknessFacesAndSideWalls) {
+  Json j = Json::parse(R"({"version": 1,
+    "mesh": {"kind": "grid", "nx": 2, "ny": 1, "Lx": 0.6, "Ly": 0.3, "thickness": 0.02},
+    "analysis": {"kind": "kinematic"}})");
+  const Scene sc = sceneFromJson(j);
+  const VecX& e = sc.model.initialPositions;
+  // The top face of the flat plate lies at z = t/2 (× the exaggeration).
+  const SampledSurface top = sampleMidSurface(sc.model, e, 5, 0.5, 3.0);
+  for (int p = 0; p < top.pointCount(); ++p) ASSERT_NEAR(top.points[3 * p + 2], 3.0 * 0.01, 1e-15);
+  EXPECT_NEAR(*std::max_element(top.field("displacement").begin(), top.field("displacement").end()), 0.0, 1e-15);
+  // Walls along the 6 boundary edges (the shared edge has none), 4 quads each with 5 samples.
+  EXPECT_EQ(render::sideWalls(sc.model, e, 5, 1.0)->GetNumberOfPolys(), 6 * 4);
+  render::RenderOptions o;
+  o.width = 200;
+  o.height = 150;
+  render::OffscreenRenderer mid(sc.model, o);
+  o.thickness = 5;
+  render::OffscreenRenderer thick(sc.model, o);
+  EXPECT_NE(mid.render(e, 0).rgb, thick.render(e, 0).rgb);
 }
 
 TEST(VtkExport, RoundTripKeepsPointsAndFieldsAndFieldsMatchCore) {
