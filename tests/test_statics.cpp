@@ -1,5 +1,6 @@
 // Statics against published and closed-form truth: Sze, Liu & Lo (2004) test 3.1, the
-// cantilever strip under end shear (NOTES.md), and small-load beam theory.
+// cantilever strip under end shear (NOTES.md), small-load beam theory, and the clamped square
+// plate under pressure (Kirchhoff, and the Poisson-locking factor of NOTES.md).
 #include <gtest/gtest.h>
 
 #include "Run.hpp"
@@ -54,4 +55,24 @@ TEST(SzeStrip, SmallLoadMatchesBeamTheory) {
   const std::vector<Tip> tips = runStrip({"loads[0].force=[0,0,0.0004]", "analysis.steps=1"});
   const double EI = 1.2e6 * std::pow(0.1, 3) / 12.0;
   EXPECT_NEAR(tips.back().W, 4e-4 * 1000 / (3 * EI), 0.01 * 4e-4 * 1000 / (3 * EI));
+}
+
+TEST(ClampedPlate, CentreDeflectionMatchesKirchhoffAndThePoissonLockingFactor) {
+  // ν = 0: Kirchhoff within 1 % on 32 × 32 (no Poisson locking). ν = 0.3: the element's missing z²
+  // term makes bending stiffer by 1 / ((1 − 2ν)/(1 − ν)²) = 1 / 0.816 (NOTES.md), within 1 %.
+  for (double nu : {0.0, 0.3}) {
+    const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/clamped-plate-pressure.json",
+                                   {"material.nu=" + std::to_string(nu)});
+    const TrackedPoint& c = sc.output.points[0];
+    ASSERT_LT((materialPosition(sc.model, sc.model.initialPositions, c.element, c.xi, c.eta, 0) - Vec3(0.5, 0.5, 0)).norm(), 1e-14);
+    double w = 0;
+    RunOptions o;
+    o.onOutput = [&](const State& s, const EnergyRow&) { w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z(); };
+    const RunSummary sum = runScene(sc, o);
+    ASSERT_TRUE(sum.ok()) << sum.message;
+    const double D = 1e6 * 1e-6 / (12 * (1 - nu * nu));
+    const double kirchhoff = 0.00126532 * 1e-3 / D;
+    const double locking = (1 - 2 * nu) / ((1 - nu) * (1 - nu));
+    EXPECT_NEAR(w / kirchhoff, locking, 0.01 * locking) << "nu = " << nu;
+  }
 }
