@@ -1,7 +1,5 @@
 #include "RenderCommands.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -20,6 +18,7 @@
 #include "Movie.hpp"
 #include "Offscreen.hpp"
 #include "Plots.hpp"
+#include "ProgressLine.hpp"
 #include "Scene.hpp"
 #include "VtkExport.hpp"
 
@@ -61,16 +60,6 @@ bool parseSize(const std::string& s, int& w, int& h) {
   return std::sscanf(s.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0;
 }
 
-struct Progress {
-  bool on = isatty(2);
-  void show(const std::string& s) {
-    if (on) std::fprintf(stderr, "\r%-78s", s.c_str()), std::fflush(stderr);
-  }
-  void done() {
-    if (on) std::fprintf(stderr, "\n");
-  }
-};
-
 /// The solver in a worker thread publishes each output step into a bounded queue (it holds the
 /// lock only to push); this thread renders and encodes them as they come.
 int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::array<double, 6>& view,
@@ -104,7 +93,7 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
     done = true;
     cv.notify_all();
   });
-  Progress progress;
+  ProgressLine progress;
   try {
     for (;;) {
       std::pair<VecX, double> item;
@@ -241,7 +230,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
     out << "wrote " << png << " (t = " << times[k] << " s, " << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
   } else {
     render::MovieWriter mw(movie, ro.width, ro.height, fps);
-    Progress progress;
+    ProgressLine progress;
     for (size_t i = 0; i < states.size(); ++i) {
       mw.add(r.render(states[i], times[i]));
       progress.show("render: frame " + std::to_string(i + 1) + " of " + std::to_string(states.size()));

@@ -64,6 +64,17 @@ SystemPattern::SystemPattern(const Model& m) {
     }
 }
 
+VecX gravityForce(const Model& m, const Vec3& g) {
+  VecX Q = VecX::Zero(m.dofCount());
+  for (int el = 0; el < m.mesh.elementCount(); ++el) {
+    const Vec16& mi = m.elements[el].massMoments;
+    Vec48 q;
+    for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) = mi(i) * g;
+    scatterVector(m.mesh, el, q, 1.0, Q);
+  }
+  return Q;
+}
+
 double loadScale(const Load& l, double t, bool statics) {
   if (l.scale) return (*l.scale)(t);
   return statics ? t : 1.0;
@@ -77,16 +88,12 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
   for (const Load& l : m.loads) {
     const double s = loadScale(l, t, statics);
     switch (l.kind) {
-      case Load::Kind::Gravity:
-        for (int el = 0; el < mesh.elementCount(); ++el) {
-          const Vec16& mi = m.elements[el].massMoments;
-          Vec48 q;
-          for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) = mi(i) * l.vector;
-          scatterVector(mesh, el, q, s, Q);
-          const Mat3x16 E = mesh.gather(el, e);
-          Vg -= s * l.vector.dot(E * mi);
-        }
+      case Load::Kind::Gravity: {
+        const VecX Qg = s * gravityForce(m, l.vector);
+        Q += Qg;
+        Vg -= Qg.dot(e);
         break;
+      }
       case Load::Kind::Point: {
         ShapeValues sv = shapeFunctions(mesh.elements[l.element].size, l.xi, l.eta, 0.0);
         Vec48 q;

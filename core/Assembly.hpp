@@ -47,6 +47,10 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
 /// Load multiplier of load l at time / pseudo-time t.
 double loadScale(const Load& l, double t, bool statics);
 
+/// Generalized force of a uniform body acceleration g at unit scale: Q_g,i = m_i g with
+/// m_i = ∫ ρ S_i dV0 (exact). Its potential is V_g = −Q_g · e.
+VecX gravityForce(const Model& m, const Vec3& g);
+
 /// External force of all loads at (e, t), and optionally each element's ∂Q_e/∂e.
 VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
                    std::vector<Mat48>* dQde = nullptr, double* gravityPotential = nullptr);

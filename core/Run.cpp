@@ -2,8 +2,6 @@
 // energy accounting (trapezoidal work integrals) and the numerical-trouble checks.
 #include "Run.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +12,7 @@
 #include <sstream>
 
 #include "Integrators.hpp"
+#include "ProgressLine.hpp"
 
 namespace ancf {
 
@@ -106,6 +105,7 @@ class EnergyAccount {
     for (const Load& l : m.loads)
       if (l.kind == Load::Kind::Gravity) {
         gravityLoads_.push_back(l);
+        unitGravity_.push_back(ancf::gravityForce(m, l.vector));
         if (statics || (l.scale && l.scale->kind != TimeFunction::Kind::Constant)) gravityAsWork_ = true;
       }
   }
@@ -155,46 +155,18 @@ class EnergyAccount {
  private:
   VecX gravityForce(double t) const {
     VecX Q = VecX::Zero(m_.dofCount());
-    for (const Load& l : gravityLoads_) {
-      const double s = loadScale(l, t, false);
-      for (int el = 0; el < m_.mesh.elementCount(); ++el)
-        for (int j = 0; j < 4; ++j)
-          for (int k = 0; k < 4; ++k)
-            Q.segment<3>(12 * m_.mesh.elements[el].nodes[j] + 3 * k) +=
-                s * m_.elements[el].massMoments(4 * j + k) * l.vector;
-    }
+    for (size_t k = 0; k < gravityLoads_.size(); ++k) Q += loadScale(gravityLoads_[k], t, false) * unitGravity_[k];
     return Q;
   }
   const Model& m_;
   bool statics_;
   std::vector<Load> gravityLoads_;
+  std::vector<VecX> unitGravity_;  ///< Q_g of each gravity load at scale 1
   bool gravityAsWork_ = false, haveStart_ = false;
   VecX ePrev_, QworkPrev_, reactionPrev_;
   double tPrev_ = 0, pDampPrev_ = 0;
   double wExt_ = 0, wCon_ = 0, dis_ = 0, total0_ = 0, gravity0_ = 0, scale_ = 0;
   EnergyRow last_;
-};
-
-class Progress {
- public:
-  explicit Progress(bool on) : on_(on && isatty(2)) {}
-  void show(const std::string& line) {
-    if (!on_) return;
-    const auto now = Clock::now();
-    if (now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    std::fprintf(stderr, "\r%-78s", line.c_str());
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void done() {
-    if (on_ && shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool on_;
-  bool shown_ = false;
-  Clock::time_point last_{};
 };
 
 std::string fmt(double v, int prec = 4) {
@@ -217,7 +189,7 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
   const auto start = Clock::now();
   OutputWriter writer(sc, opt.outDir);
   EnergyAccount energy(m, an.kind == AnalysisSettings::Kind::Static);
-  Progress progress(opt.progress);
+  ProgressLine progress(opt.progress);
   State last = initialState(m);
   // Account every accepted step; write rows at output times.
   auto account = [&](const State& s, const AssemblyResult& f) { return energy.update(s, f); };
