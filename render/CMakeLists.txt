@@ -7,14 +7,18 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
-add_library(ancf_render STATIC OsMesaWindow.cpp SurfacePolyData.cpp Offscreen.cpp Movie.cpp VtkExport.cpp Plots.cpp)
+# ancf_render: the plate scene and VTK files, window-agnostic; safe for the GUI (no OSMesa).
+add_library(ancf_render STATIC SurfacePolyData.cpp SurfacePipeline.cpp VtkExport.cpp)
 target_include_directories(ancf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# OSMesa first, so that its GL entry points win over the GLX/GLVND ones (NOTES.md).
-target_link_libraries(ancf_render PUBLIC PkgConfig::OSMESA ancf_core PRIVATE ${VTK_LIBRARIES} ancf_warnings)
+target_link_libraries(ancf_render PUBLIC ancf_core ${VTK_LIBRARIES} PRIVATE ancf_warnings)
 vtk_module_autoinit(TARGETS ancf_render MODULES ${VTK_LIBRARIES})
-# VTK's headers are not ours to fix.
-get_target_property(_vtk_inc VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(ancf_render SYSTEM PRIVATE ${_vtk_inc})
+
+# ancf_render_headless: OSMesa windows, PNG frames, movies, plots. Only for headless programs.
+add_library(ancf_render_headless STATIC OsMesaWindow.cpp Offscreen.cpp Movie.cpp Plots.cpp)
+target_include_directories(ancf_render_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# OSMesa first, so that its GL entry points win over the GLX/GLVND ones (NOTES.md).
+target_link_libraries(ancf_render_headless PUBLIC PkgConfig::OSMESA ancf_render PRIVATE ${VTK_LIBRARIES} ancf_warnings)
+vtk_module_autoinit(TARGETS ancf_render_headless MODULES ${VTK_LIBRARIES})
 
 # The GLX shim for headless executables (never for the GUI). Link with
 # ancf_headless_executable(target).
@@ -23,5 +27,5 @@ target_link_libraries(ancf_glx_shim PRIVATE PkgConfig::OSMESA)
 function(ancf_headless_executable target)
   target_sources(${target} PRIVATE $<TARGET_OBJECTS:ancf_glx_shim>)
   set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
-  target_link_libraries(${target} PRIVATE ancf_render)
+  target_link_libraries(${target} PRIVATE ancf_render_headless)
 endfunction()
