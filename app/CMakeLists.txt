@@ -6,3 +6,10 @@ target_link_libraries(ancf_cli PUBLIC ancf_core ancf_render_headless PRIVATE anc
 add_executable(ancf ancf_main.cpp)
 target_link_libraries(ancf PRIVATE ancf_cli ancf_warnings)
 ancf_headless_executable(ancf)
+
+# The GUI: a separate executable that never loads the OSMesa shim (NOTES.md).
+if(TARGET ancf_ui)
+  add_executable(ancf-gui ancf_gui_main.cpp)
+  target_link_libraries(ancf-gui PRIVATE ancf_ui ancf_warnings)
+  target_compile_definitions(ancf-gui PRIVATE ANCF_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/fig2a-reconstruction.json")
+endif()

@@ -3,7 +3,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
   RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
-  IOXML IOImage IOLegacy)
+  IOXML IOImage IOLegacy InteractionStyle)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 

@@ -11,6 +11,7 @@
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkScalarBarActor.h>
+#include <vtkCoordinate.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
@@ -155,7 +156,8 @@ struct SurfacePipeline::Impl {
     text->GetTextProperty()->SetColor(0, 0, 0);
     text->GetTextProperty()->SetFontSize(std::max(12, opt.height / 40));
     text->GetTextProperty()->SetVerticalJustificationToTop();
-    text->SetDisplayPosition(12, opt.height - 12);
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();  // any window size
+    text->GetPositionCoordinate()->SetValue(0.01, 0.985);
     renderer->AddViewProp(text);
   }
 

@@ -27,3 +27,14 @@ target_link_libraries(test_render PRIVATE ancf_core GTest::gtest_main ancf_warni
 target_compile_definitions(test_render PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 ancf_headless_executable(test_render)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+# The GUI under Xvfb (Qt's offscreen platform cannot host QOpenGLWidget; NOTES.md).
+if(TARGET ancf_ui)
+  find_package(Qt6 COMPONENTS Test REQUIRED)
+  add_executable(test_ui test_ui.cpp)
+  target_link_libraries(test_ui PRIVATE ancf_ui Qt6::Test GTest::gtest ancf_warnings)
+  target_compile_definitions(test_ui PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME ui_under_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui>)
+  set_tests_properties(ui_under_xvfb PROPERTIES TIMEOUT 300)
+endif()

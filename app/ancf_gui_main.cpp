@@ -1,0 +1,32 @@
+// Entry point of the GUI: `ancf-gui [SCENE] [--set key=value ...]`; everything it does lives in ui/.
+#include <QApplication>
+#include <QMessageBox>
+#include <iostream>
+
+#include "MainWindow.hpp"
+#include "Scene.hpp"
+
+int main(int argc, char** argv) {
+  ancf::ui::useVtkSurfaceFormat();
+  QApplication app(argc, argv);
+  std::string path = ANCF_DEFAULT_SCENE;
+  std::vector<std::string> sets;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: ancf-gui [SCENE] [--set key=value ...]\n\nShows the scene's plate colored by a field; edit nodal "
+                   "coordinates in the table; Run starts the scene's analysis on a worker thread.\n";
+      return 0;
+    }
+    if (a == "--set" && i + 1 < argc) sets.push_back(argv[++i]);
+    else path = a;
+  }
+  try {
+    ancf::ui::MainWindow w(ancf::loadSceneFile(path, sets));
+    w.show();
+    return app.exec();
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}

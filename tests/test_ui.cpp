@@ -1,0 +1,108 @@
+// The GUI under Xvfb (CTest runs it through xvfb-run): the solver worker publishes snapshots
+// and stops on request; the window shows the colored plate, follows edits of nodal coordinates,
+// and runs an analysis on the worker thread while the UI takes the newest snapshot.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QImage>
+#include <QTest>
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "MainWindow.hpp"
+#include "Scene.hpp"
+#include "SolverWorker.hpp"
+
+using namespace ancf;
+
+namespace {
+
+std::string scenePath(const std::string& n) { return std::string(ANCF_SOURCE_DIR) + "/scenes/" + n + ".json"; }
+
+int distinctColors(const QImage& img) {
+  std::set<QRgb> colors;
+  for (int y = 0; y < img.height(); y += 2)
+    for (int x = 0; x < img.width(); x += 2) colors.insert(img.pixel(x, y));
+  return static_cast<int>(colors.size());
+}
+
+QImage shot(ui::MainWindow& w, const std::string& name) {
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+  QImage img = w.view()->grabFramebuffer();
+  const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
+  std::filesystem::create_directories(dir);
+  img.save(QString::fromStdString(dir + "/" + name + ".png"));
+  w.grab().save(QString::fromStdString(dir + "/" + name + "-window.png"));
+  return img;
+}
+
+}  // namespace
+
+TEST(SolverWorker, PublishesSnapshotsInOrderAndStopsOnRequest) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"});
+  ui::SolverWorker w;
+  w.start(sc);
+  long last = 0;
+  double lastT = -1;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(2)) {
+    const auto s = w.newest();
+    if (s) {
+      EXPECT_GE(s->serial, last);
+      EXPECT_GE(s->t, lastT);
+      last = s->serial;
+      lastT = s->t;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_TRUE(w.running());
+  EXPECT_GT(last, 5);
+  const auto t0 = std::chrono::steady_clock::now();
+  w.stop();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+  EXPECT_FALSE(w.running());
+  EXPECT_EQ(w.lastStatus(), "stopped");
+  ASSERT_NE(w.newest(), nullptr);
+  EXPECT_NEAR(w.newest()->t, 0.005 * (w.newest()->serial - 1), 1e-9);  // one per output step
+}
+
+TEST(Gui, ShowsTheColoredPlateAndFollowsEdits) {
+  ui::MainWindow w(loadSceneFile(scenePath("fig2a-reconstruction")));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  const QImage before = shot(w, "fig2a");
+  EXPECT_GT(distinctColors(before), 100) << "the view looks blank";
+  w.editor()->edit(0, 2, 0.4);  // r.z of node A up from −0.2
+  EXPECT_DOUBLE_EQ(w.shape()[2], 0.4);
+  const QImage after = shot(w, "fig2a-edited");
+  EXPECT_NE(before, after);
+  w.setField("G");
+  EXPECT_NE(shot(w, "fig2a-G"), after);
+  w.resetShape();
+  EXPECT_DOUBLE_EQ(w.shape()[2], -0.2);
+}
+
+TEST(Gui, RunsTheAnalysisOnAWorkerThread) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  const QImage start = shot(w, "pendulum-start");
+  w.runAnalysis();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (w.worker().running() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) QTest::qWait(20);
+  w.poll();
+  ASSERT_FALSE(w.worker().running());
+  ASSERT_NE(w.worker().newest(), nullptr);
+  EXPECT_NEAR(w.worker().newest()->t, 0.3, 1e-9);
+  EXPECT_NE(w.statusText().toStdString().find("completed"), std::string::npos) << w.statusText().toStdString();
+  EXPECT_NE(shot(w, "pendulum-0.3s"), start);
+}
+
+int main(int argc, char** argv) {
+  ui::useVtkSurfaceFormat();
+  QApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,107 @@
+#include "MainWindow.hpp"
+
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "MidSurface.hpp"
+
+namespace ancf::ui {
+
+namespace {
+
+render::RenderOptions viewOptions(const Scene& sc) {
+  render::RenderOptions o;
+  o.sampling = sc.output.sampling;
+  o.zeta = sc.output.zeta;
+  o.title = sc.name;
+  o.gradients = true;
+  return o;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scene_(std::move(scene)) {
+  setWindowTitle(QString("ancf: %1").arg(QString::fromStdString(scene_.name)));
+  shape_ = scene_.model.initialPositions;
+  view_ = new PlateView(scene_.model, viewOptions(scene_), this);
+  setCentralWidget(view_);
+
+  editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), this);
+  editor_->setCoordinates(shape_);
+  auto* dock = new QDockWidget("Nodal coordinates [r, r_x, r_y, r_z]", this);
+  dock->setWidget(editor_);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  connect(editor_, &NodeEditor::coordinateEdited, this, &MainWindow::setCoordinate);
+
+  auto* tools = addToolBar("Analysis");
+  tools->addAction("Run", this, &MainWindow::runAnalysis);
+  tools->addAction("Stop", this, &MainWindow::stopAnalysis);
+  tools->addAction("Reset shape", this, &MainWindow::resetShape);
+  tools->addSeparator();
+  tools->addWidget(new QLabel(" color by ", this));
+  field_ = new QComboBox(this);
+  for (const std::string& f : surfaceFieldNames()) field_->addItem(QString::fromStdString(f));
+  connect(field_, &QComboBox::currentTextChanged, this, &MainWindow::setField);
+  tools->addWidget(field_);
+  status_ = new QLabel(this);
+  statusBar()->addWidget(status_);
+  status_->setText(QString("%1: %2 elements, %3 analysis; edit coordinates below, or Run")
+                       .arg(QString::fromStdString(scene_.name))
+                       .arg(scene_.model.mesh.elementCount())
+                       .arg(AnalysisSettings::kindName(scene_.analysis.kind)));
+  view_->showState(shape_, 0.0);
+  connect(&timer_, &QTimer::timeout, this, &MainWindow::poll);
+  timer_.start(33);
+  resize(1100, 800);
+}
+
+MainWindow::~MainWindow() { worker_.stop(); }
+
+void MainWindow::setCoordinate(int node, int k, double value) {
+  if (worker_.running()) worker_.stop();  // the edit changes the initial shape
+  shape_[12 * node + k] = value;
+  view_->showState(shape_, 0.0);
+  status_->setText(QString("node %1 %2 = %3").arg(node).arg(NodeEditor::columnName(k)).arg(value, 0, 'g', 10));
+}
+
+void MainWindow::resetShape() {
+  worker_.stop();
+  shape_ = scene_.model.initialPositions;
+  editor_->setCoordinates(shape_);
+  view_->showState(shape_, 0.0);
+}
+
+void MainWindow::setField(const QString& field) {
+  view_->pipeline().setField(field.toStdString());
+  view_->showState(shownSerial_ > 0 && worker_.newest() ? worker_.newest()->e : shape_,
+                   shownSerial_ > 0 && worker_.newest() ? worker_.newest()->t : 0.0);
+}
+
+void MainWindow::runAnalysis() {
+  Scene run = scene_;
+  run.model.initialPositions = shape_;
+  shownSerial_ = 0;
+  worker_.start(run);
+  wasRunning_ = true;
+  status_->setText("running…");
+}
+
+void MainWindow::stopAnalysis() { worker_.stop(); }
+
+void MainWindow::poll() {
+  const auto snap = worker_.newest();
+  if (snap && snap->serial != shownSerial_) {
+    shownSerial_ = snap->serial;
+    view_->showState(snap->e, snap->t);
+    status_->setText(QString("t = %1 s, energy error %2").arg(snap->t, 0, 'f', 4).arg(snap->energy.error, 0, 'g', 3));
+  }
+  if (wasRunning_ && !worker_.running()) {
+    wasRunning_ = false;
+    status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
+  }
+}
+
+}  // namespace ancf::ui

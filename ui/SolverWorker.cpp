@@ -1,0 +1,54 @@
+#include "SolverWorker.hpp"
+
+namespace ancf::ui {
+
+namespace {
+struct StopRequested {};
+}  // namespace
+
+SolverWorker::~SolverWorker() { stop(); }
+
+void SolverWorker::start(const Scene& scene) {
+  stop();
+  scene_ = std::make_unique<Scene>(scene);
+  stopRequested_ = false;
+  running_ = true;
+  latest_.store(nullptr);
+  thread_ = std::thread([this] {
+    long serial = 0;
+    RunOptions opt;  // no files: the GUI shows, it does not write
+    opt.onOutput = [&](const State& s, const EnergyRow& row) {
+      if (stopRequested_.load()) throw StopRequested{};
+      auto snap = std::make_shared<Snapshot>();
+      snap->serial = ++serial;
+      snap->t = s.t;
+      snap->e = s.e;
+      snap->energy = row;
+      latest_.store(std::move(snap));
+    };
+    std::string status;
+    try {
+      const RunSummary sum = runScene(*scene_, opt);
+      status = sum.ok() ? "completed" : "failed: " + sum.message;
+    } catch (const StopRequested&) {
+      status = "stopped";
+    } catch (const std::exception& e) {
+      status = std::string("failed: ") + e.what();
+    }
+    status_.store(std::make_shared<const std::string>(status));
+    running_ = false;
+  });
+}
+
+void SolverWorker::stop() {
+  stopRequested_ = true;
+  if (thread_.joinable()) thread_.join();
+  running_ = false;
+}
+
+std::string SolverWorker::lastStatus() const {
+  const auto s = status_.load();
+  return s ? *s : std::string();
+}
+
+}  // namespace ancf::ui
