@@ -78,6 +78,17 @@ TEST(Gui, ShowsTheColoredPlateAndFollowsEdits) {
   EXPECT_DOUBLE_EQ(w.shape()[2], 0.4);
   const QImage after = shot(w, "fig2a-edited");
   EXPECT_NE(before, after);
+  // Drag a gradient component: middle button on the cell of node 2's r_x.z, 50 px to the right.
+  QWidget* vp = w.editor()->viewport();
+  const QRect cell = w.editor()->visualRect(w.editor()->model()->index(2, 5));
+  const QPointF p0 = cell.center(), p1 = p0 + QPointF(50, 0);
+  QMouseEvent press(QEvent::MouseButtonPress, p0, vp->mapToGlobal(p0), Qt::MiddleButton, Qt::MiddleButton, Qt::NoModifier);
+  QMouseEvent move(QEvent::MouseMove, p1, vp->mapToGlobal(p1), Qt::NoButton, Qt::MiddleButton, Qt::NoModifier);
+  QMouseEvent release(QEvent::MouseButtonRelease, p1, vp->mapToGlobal(p1), Qt::MiddleButton, Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(vp, &press);
+  QApplication::sendEvent(vp, &move);
+  QApplication::sendEvent(vp, &release);
+  EXPECT_NEAR(w.shape()[12 * 2 + 5], -1.0 + 0.5, 1e-12);  // r_x.z of node C was −1
   w.setField("G");
   EXPECT_NE(shot(w, "fig2a-G"), after);
   w.resetShape();

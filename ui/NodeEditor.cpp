@@ -1,6 +1,7 @@
 #include "NodeEditor.hpp"
 
 #include <QHeaderView>
+#include <QMouseEvent>
 
 namespace ancf::ui {
 
@@ -42,6 +43,31 @@ void NodeEditor::setCoordinates(const VecX& e) {
       else setItem(n, k, new QTableWidgetItem(text));
     }
   updating_ = false;
+}
+
+bool NodeEditor::viewportEvent(QEvent* event) {
+  auto* me = dynamic_cast<QMouseEvent*>(event);
+  if (me && event->type() == QEvent::MouseButtonPress &&
+      (me->button() == Qt::MiddleButton || (me->button() == Qt::LeftButton && (me->modifiers() & Qt::ControlModifier)))) {
+    const QModelIndex idx = indexAt(me->position().toPoint());
+    if (idx.isValid()) {
+      dragRow_ = idx.row();
+      dragColumn_ = idx.column();
+      dragStartValue_ = item(dragRow_, dragColumn_)->text().toDouble();
+      dragStartX_ = me->position().x();
+      return true;
+    }
+  }
+  if (me && event->type() == QEvent::MouseMove && dragRow_ >= 0) {
+    const double step = (me->modifiers() & Qt::ShiftModifier) ? 0.001 : 0.01;
+    edit(dragRow_, dragColumn_, dragStartValue_ + step * (me->position().x() - dragStartX_));
+    return true;
+  }
+  if (me && event->type() == QEvent::MouseButtonRelease && dragRow_ >= 0) {
+    dragRow_ = dragColumn_ = -1;
+    return true;
+  }
+  return QTableWidget::viewportEvent(event);
 }
 
 void NodeEditor::edit(int node, int k, double value) { item(node, k)->setText(QString::number(value, 'g', 17)); }
