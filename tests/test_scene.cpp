@@ -159,6 +159,52 @@ TEST(Scene, EmptySelectionAndMissingFix) {
   EXPECT_EQ(p[1], "constraints[1]: say what to fix: give \"type\" or \"fix\"");
 }
 
+TEST(Scene, EveryOtherSemanticMessage) {
+  auto one = [](Json j) {
+    const auto p = problems(j);
+    return p.size() == 1 ? p[0] : "(" + std::to_string(p.size()) + " problems)";
+  };
+  Json j = minimal();
+  j["mesh"] = Json::parse(R"({"kind": "nodes", "thickness": 0.01, "nodes": [[0,0,0, 1,0,0, 0,1,0, 0,0,1]],
+                              "elements": [{"nodes": [0, 1, 2, 3], "a": 1, "b": 1}]})");
+  j["constraints"] = Json::array();
+  j["output"]["points"] = Json::array();
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0], "mesh.elements[0].nodes[1]: node 1 does not exist (there are 1 nodes)");
+
+  j = minimal();
+  j["initial"]["nodes"] = {{{"node", 40}, {"e", std::vector<double>(12, 0.0)}}};
+  EXPECT_EQ(one(j), "initial.nodes[0].node: node 40 does not exist (there are 6 nodes)");
+  j = minimal();
+  j["constraints"][0]["where"] = Json::object();
+  EXPECT_EQ(problems(j).at(0), "constraints[0].where: give at least one of x, y, z");
+  j = minimal();
+  j["constraints"][0].erase("where");
+  EXPECT_EQ(one(j), "constraints[0]: say which nodes: give \"nodes\" or \"where\"");
+  j = minimal();
+  j["loads"].push_back({{"kind", "point"}, {"element", 0}, {"xi", 0.5}, {"force", {0, 0, 1}}});
+  EXPECT_EQ(one(j), "loads[1]: a point load in an element needs \"xi\" and \"eta\"");
+  j = minimal();
+  j["loads"].push_back({{"kind", "pressure"}, {"pressure", 1}, {"elements", {0, 9}}});
+  EXPECT_EQ(one(j), "loads[1].elements[1]: element 9 does not exist (there are 2 elements)");
+  j = minimal();
+  j["analysis"]["dt"] = 1.0;
+  EXPECT_EQ(one(j), "analysis.dt: the step 1.000000 s is longer than t_end = 0.100000 s");
+  j = minimal();
+  j["output"]["profile"] = {{"element", 0}, {"elements", {0, 1}}};
+  EXPECT_EQ(one(j), "output.profile: give one of \"element\" or \"elements\"");
+  j = minimal();
+  j["output"]["profile"] = {{"elements", {0, 5}}};
+  EXPECT_EQ(one(j), "output.profile: element 5 does not exist (there are 2 elements)");
+  j = minimal();
+  j["output"]["points"].push_back(j["output"]["points"][0]);
+  EXPECT_EQ(one(j), "output.points[1].name: the name \"P\" is used twice");
+  j = minimal();
+  j["constraints"] = {{{"where", {{"z", 0}}}, {"type", "clamp_normal"}}};
+  EXPECT_EQ(one(j), "constraints: every coordinate is constrained: nothing to solve");
+}
+
 TEST(Scene, InvalidJsonGivesLineAndColumn) {
   try {
     parseJsonText("{\n  \"version\": 1,\n  \"mesh\": {,\n}", "bad.json");
