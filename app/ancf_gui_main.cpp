@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
     else path = a;
   }
   try {
-    ancf::ui::MainWindow w(ancf::loadSceneFile(path, sets));
-    w.show();
+    auto* w = new ancf::ui::MainWindow(ancf::loadSceneFile(path, sets));
+    w->setAttribute(Qt::WA_DeleteOnClose);  // Open… replaces the window
+    w->show();
     return app.exec();
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";

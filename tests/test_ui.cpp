@@ -111,6 +111,23 @@ TEST(Gui, RunsTheAnalysisOnAWorkerThread) {
   EXPECT_NE(shot(w, "pendulum-0.3s"), start);
 }
 
+TEST(Gui, OpensAnotherSceneInANewWindow) {
+  ui::MainWindow w(loadSceneFile(scenePath("fig2a-reconstruction")));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.openScene(QString::fromStdString(scenePath("pendulum-3element")));
+  QApplication::processEvents();
+  EXPECT_FALSE(w.isVisible());
+  ui::MainWindow* opened = nullptr;
+  for (QWidget* tl : QApplication::topLevelWidgets())
+    if (auto* mw = qobject_cast<ui::MainWindow*>(tl); mw && mw != &w && mw->isVisible()) opened = mw;
+  ASSERT_NE(opened, nullptr);
+  EXPECT_EQ(opened->editor()->rowCount(), 8);  // the three-element pendulum has 8 nodes
+  EXPECT_EQ(opened->windowTitle(), "ancf: pendulum-3element");
+  opened->close();  // deletes itself
+  QApplication::processEvents();
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

@@ -37,6 +37,10 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   connect(editor_, &NodeEditor::coordinateEdited, this, &MainWindow::setCoordinate);
 
   auto* tools = addToolBar("Analysis");
+  tools->addAction("Open…", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a scene", QString(), "Scenes (*.json)");
+    if (!path.isEmpty()) openScene(path);
+  });
   tools->addAction("Run", this, &MainWindow::runAnalysis);
   tools->addAction("Stop", this, &MainWindow::stopAnalysis);
   tools->addAction("Reset shape", this, &MainWindow::resetShape);
@@ -59,6 +63,17 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
 }
 
 MainWindow::~MainWindow() { worker_.stop(); }
+
+void MainWindow::openScene(const QString& path) {
+  try {
+    auto* w = new MainWindow(loadSceneFile(path.toStdString()));
+    w->setAttribute(Qt::WA_DeleteOnClose);
+    w->show();
+    close();
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, "Cannot open the scene", QString::fromStdString(e.what()));
+  }
+}
 
 void MainWindow::setCoordinate(int node, int k, double value) {
   if (worker_.running()) worker_.stop();  // the edit changes the initial shape

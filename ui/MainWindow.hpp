@@ -29,6 +29,8 @@ class MainWindow : public QMainWindow {
   /// Back to the scene's initial shape.
   void resetShape();
   void setField(const QString& field);
+  /// Open another scene in a new window (this one closes); errors are shown, not thrown.
+  void openScene(const QString& path);
   /// Take the newest snapshot of the worker, if there is a new one (the timer calls this).
   void poll();
   QString statusText() const { return status_->text(); }
