@@ -63,6 +63,8 @@ struct SurfacePipeline::Impl {
     normals->SplittingOff();
     normals->ConsistencyOn();
     normals->ComputePointNormalsOn();
+    auto empty = vtkSmartPointer<vtkPolyData>::New();  // until the first update()
+    normals->SetInputData(empty);
     surfaceMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     surfaceMapper->SetInputConnection(normals->GetOutputPort());
     surfaceMapper->SetLookupTable(lut);
@@ -85,6 +87,7 @@ struct SurfacePipeline::Impl {
         faceNormals[k] = vtkSmartPointer<vtkPolyDataNormals>::New();
         faceNormals[k]->SplittingOff();
         faceNormals[k]->ConsistencyOn();
+        faceNormals[k]->SetInputData(empty);
         faceMapper[k] = vtkSmartPointer<vtkPolyDataMapper>::New();
         faceMapper[k]->SetInputConnection(faceNormals[k]->GetOutputPort());
         faceMapper[k]->SetLookupTable(lut);
@@ -98,6 +101,7 @@ struct SurfacePipeline::Impl {
       }
       wallMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
       wallMapper->ScalarVisibilityOff();
+      wallMapper->SetInputData(empty);
       wallActor = vtkSmartPointer<vtkActor>::New();
       wallActor->SetMapper(wallMapper);
       wallActor->GetProperty()->SetColor(0.55, 0.57, 0.6);
@@ -106,6 +110,7 @@ struct SurfacePipeline::Impl {
 
     edgeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     edgeMapper->ScalarVisibilityOff();
+    edgeMapper->SetInputData(empty);
     edgeActor = vtkSmartPointer<vtkActor>::New();
     edgeActor->SetMapper(edgeMapper);
     edgeActor->GetProperty()->SetColor(0.1, 0.1, 0.1);
@@ -124,6 +129,7 @@ struct SurfacePipeline::Impl {
       glyph[q]->SetScaleModeToScaleByVector();
       glyph[q]->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vec[q]);
       glyph[q]->OrientOn();
+      glyph[q]->SetInputData(empty);
       glyphMapper[q] = vtkSmartPointer<vtkPolyDataMapper>::New();
       glyphMapper[q]->SetInputConnection(glyph[q]->GetOutputPort());
       glyphMapper[q]->ScalarVisibilityOff();
