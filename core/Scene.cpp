@@ -308,7 +308,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   an.stability = a.value("stability", std::string("refuse"));
   an.energyBound = a.value("energy_bound", 0.05);
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
-    issues.push_back({"analysis.dt", "the step " + std::to_string(an.dt) + " s is longer than t_end = " + std::to_string(an.tEnd) + " s"});
+    issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
 
   // Output.
   const Json& o = j["output"];

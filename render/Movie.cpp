@@ -2,6 +2,8 @@
 
 #include <sys/wait.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -25,6 +27,10 @@ MovieWriter::MovieWriter(const std::string& path, int width, int height, double 
   else if (ext == ".ogv") codec = "-c:v libtheora -q:v 7 -pix_fmt yuv420p -f ogg";
   else throw std::runtime_error("a movie must end in .mp4 or .ogv, not \"" + ext + "\"");
   if (width % 2 || height % 2) throw std::runtime_error("movie frames need an even width and height");
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0)
+    throw std::runtime_error("ffmpeg is not installed (Debian: apt-get install ffmpeg); no movie can be written");
+  // A dead encoder must not kill us with SIGPIPE: a failed write reports it instead.
+  std::signal(SIGPIPE, SIG_IGN);
   tmp_ = path + ".tmp";
   const std::string cmd = "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
                           std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +

@@ -190,7 +190,7 @@ TEST(Scene, EveryOtherSemanticMessage) {
   EXPECT_EQ(one(j), "loads[1].elements[1]: element 9 does not exist (there are 2 elements)");
   j = minimal();
   j["analysis"]["dt"] = 1.0;
-  EXPECT_EQ(one(j), "analysis.dt: the step 1.000000 s is longer than t_end = 0.100000 s");
+  EXPECT_EQ(one(j), "analysis.dt: the step 1.0 s is longer than t_end = 0.1 s");
   j = minimal();
   j["output"]["profile"] = {{"element", 0}, {"elements", {0, 1}}};
   EXPECT_EQ(one(j), "output.profile: give one of \"element\" or \"elements\"");
