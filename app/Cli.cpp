@@ -26,7 +26,8 @@ const char* kUsage =
     "  schema                                         print the scene format reference (markdown)\n"
     "\n"
     "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error,\n"
-    "2 bad scene or request, 3 failed analysis, 4 internal error.\n";
+    "2 bad scene or request, 3 failed analysis, 4 other errors (a missing tool such as ffmpeg,\n"
+    "a file that cannot be written, an internal error).\n";
 
 const char* kRunHelp =
     "usage: ancf run SCENE [--out DIR] [--vtk DIR] [--plots] [--set key=value ...] [--quiet]\n"
@@ -201,8 +202,11 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   } catch (const NumericalError& e) {
     err << "ancf " << cmd << ": " << e.what() << "\n";
     return AnalysisFailed;
-  } catch (const std::exception& e) {
-    err << "ancf " << cmd << ": internal error: " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {  // e.g. an unknown field name
+    err << "ancf " << cmd << ": " << e.what() << "\n";
+    return Usage;
+  } catch (const std::exception& e) {  // a missing tool, an unwritable file, or a bug
+    err << "ancf " << cmd << ": " << e.what() << "\n";
     return Internal;
   }
 }

@@ -1,6 +1,6 @@
 // The `ancf` command line: run, eval, validate, schema (and render, where built with VTK).
 // Exit codes: 0 success, 1 usage error, 2 bad scene or request, 3 failed analysis,
-// 4 internal error.
+// 4 other errors (a missing tool, a file that cannot be written, an internal error).
 #pragma once
 #include <iosfwd>
 #include <string>

@@ -171,6 +171,9 @@ TEST(Cli, RenderAndExportHeadless) {
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_NE(m.out.find("wrote " + mp4 + " (21 frames at 30 fps, 160x120, field E, streamed"), std::string::npos) << m.out;
   EXPECT_EQ(ancfCli({"render", scene("fig2a-reconstruction")}).code, cli::Usage);
+  const Result field = ancfCli({"render", scene("fig2a-reconstruction"), "--png", png, "--field", "curvature"});
+  EXPECT_EQ(field.code, cli::Usage);
+  EXPECT_NE(field.err.find("unknown field \"curvature\"; the fields are E, F, G"), std::string::npos) << field.err;
   EXPECT_EQ(ancfCli({"render", scene("fig2a-reconstruction"), "--png", png, "--camera", "below"}).code, cli::Usage);
 }
 
