@@ -46,6 +46,7 @@ void GeneralizedAlpha::initialize(State& s) {
   if (m_.freeCount() > 0) {
     if (!solver_->factorize(forces_.A))
       throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
+    haveFactor_ = false;  // the solver now holds the mass matrix, not a Newton matrix
     VecX rf(m_.freeCount());
     for (int i = 0; i < m_.freeCount(); ++i) rf[i] = rhs[m_.freeDofs[i]];
     const VecX af = solver_->solve(rf);
@@ -75,10 +76,12 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
   req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m.damping.mass;
   const VecX Ma_n = massTimes(m, s.a);
   StepReport rep;
-  double r0 = -1;
+  double r0 = -1, prevRel = -1;
   AssemblyResult out;
+  bool fresh = !(ns_.reuseJacobian && haveFactor_ && factorStep_ == h);
   for (int it = 0; it <= ns_.maxIterations; ++it) {
     req.velocity = &n.v;
+    req.wantMatrix = fresh;
     assemble(m, *pattern_, n.e, req, out);
     const VecX Rn1 = out.Qk + out.Qd - out.Qe;
     const VecX res = (1 - am_) * massTimes(m, n.a) + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn_;
@@ -105,9 +108,22 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     };
     if (rel <= ns_.tolerance) return accept();
     if (it == ns_.maxIterations || (it > 3 && rel > 1e3 * std::max(r0, 1e-12))) break;
-    if (!solver_->factorize(out.A))
-      throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                           "the Newton matrix is singular at t = " + std::to_string(n.t));
+    if (!fresh && prevRel > 0 && rel > 0.1 * prevRel) {
+      // The kept matrix no longer contracts the residual fast enough: refresh it here.
+      fresh = true;
+      req.wantMatrix = true;
+      assemble(m, *pattern_, n.e, req, out);
+    }
+    if (fresh) {
+      ++rep.tangentEvaluations;
+      if (!solver_->factorize(out.A))
+        throw NumericalError(NumericalError::Kind::NewtonDiverged,
+                             "the Newton matrix is singular at t = " + std::to_string(n.t));
+      haveFactor_ = true;
+      factorStep_ = h;
+      fresh = !ns_.reuseJacobian;
+    }
+    prevRel = rel;
     const VecX da = solver_->solve(-rf);
     // Converged also where the residual sits at its roundoff floor: the position increment
     // β h² Δa is then at the roundoff level of the coordinates.

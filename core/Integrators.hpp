@@ -20,6 +20,7 @@ namespace ancf {
 
 struct StepReport {
   int newtonIterations = 0;
+  int tangentEvaluations = 0;  ///< assemblies and factorizations of the Newton matrix
   double residual = 0;  ///< final relative residual
 };
 
@@ -56,6 +57,9 @@ class ExplicitIntegrator : public Integrator {
 struct NewtonSettings {
   double tolerance = 1e-8;  ///< relative residual
   int maxIterations = 20;
+  /// Modified Newton: keep the factorized matrix across iterations and steps while it still
+  /// divides the residual by 10 each iteration; refresh it where it does not or h changed.
+  bool reuseJacobian = false;
 };
 
 class GeneralizedAlpha : public Integrator {
@@ -83,6 +87,8 @@ class GeneralizedAlpha : public Integrator {
   NewtonSettings ns_;
   std::shared_ptr<SystemPattern> pattern_;
   std::shared_ptr<LinearSolver> solver_;
+  bool haveFactor_ = false;
+  double factorStep_ = 0;  ///< the h of the factorized matrix (its factors depend on h)
   VecX Rn_;  ///< R = Q_k + Q_d − Q_e at the last accepted state, all coordinates
   VecX prevRn_;
   AssemblyResult prevForces_;
@@ -99,6 +105,7 @@ struct StaticSettings {
 struct StaticStepReport {
   double tau = 0;
   int newtonIterations = 0;
+  int tangentEvaluations = 0;
   double residual = 0;
 };
 

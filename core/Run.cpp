@@ -42,6 +42,7 @@ Json RunSummary::toJson() const {
   j["rejected_steps"] = rejectedSteps;
   j["newton_iterations"] = newtonIterations;
   j["newton_iterations_per_step"] = steps > 0 ? double(newtonIterations) / double(steps) : 0.0;
+  j["tangent_evaluations"] = tangentEvaluations;
   j["wall_seconds"] = wallSeconds;
   j["energy_error_max"] = maxEnergyError;
   j["energy_error_final"] = finalEnergyError;
@@ -237,6 +238,7 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
         solveStatic(m, last, st, [&](const State& s, const StaticStepReport& rep, const AssemblyResult& f) {
           ++sum.steps;
           sum.newtonIterations += rep.newtonIterations;
+          sum.tangentEvaluations += rep.tangentEvaluations;
           sum.tReached = s.t;
           emit(s, f);
           progress.show("static: load " + fmt(s.t) + " of 1, " + std::to_string(rep.newtonIterations) + " Newton iterations");
@@ -247,7 +249,7 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
       case AnalysisSettings::Kind::Implicit: {
         std::unique_ptr<Integrator> integ;
         GeneralizedAlpha* ga = nullptr;
-        const NewtonSettings ns{an.newtonTol, an.newtonMaxIter};
+        const NewtonSettings ns{an.newtonTol, an.newtonMaxIter, an.jacobian == "reuse"};
         if (an.kind == AnalysisSettings::Kind::Explicit) {
           if (an.stability != "off") {
             const double w2 = maxEigenFrequencySquared(m, last.e, 0.0);
@@ -314,6 +316,7 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
           last.t = target;
           ++sum.steps;
           sum.newtonIterations += rep.newtonIterations;
+          sum.tangentEvaluations += rep.tangentEvaluations;
           sum.tReached = last.t;
           if (!last.e.allFinite())
             throw NumericalError(NumericalError::Kind::NotFinite, "the coordinates became NaN or Inf at t = " + fmt(last.t));

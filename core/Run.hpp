@@ -29,7 +29,7 @@ struct RunSummary {
   std::string message;               ///< why it failed (a sentence), or empty
   std::string failureKind;
   double tReached = 0;
-  long steps = 0, rejectedSteps = 0, newtonIterations = 0;
+  long steps = 0, rejectedSteps = 0, newtonIterations = 0, tangentEvaluations = 0;
   double wallSeconds = 0;
   double maxEnergyError = 0, finalEnergyError = 0;
   double stableStep = 0;  ///< explicit: estimated 2/ω_max at t = 0 [s]

@@ -306,6 +306,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   an.adaptive = a.value("adaptive", false);
   an.errorTol = a.value("error_tol", 1e-5);
   an.stability = a.value("stability", std::string("refuse"));
+  an.jacobian = a.value("jacobian", std::string("fresh"));
   an.energyBound = a.value("energy_bound", 0.05);
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
     issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});

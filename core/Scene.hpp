@@ -23,6 +23,7 @@ struct AnalysisSettings {
   bool adaptive = false;
   double errorTol = 1e-5, dtMin = 0, dtMax = 0;
   std::string stability = "refuse";
+  std::string jacobian = "fresh";
   double energyBound = 0.05;
   static const char* kindName(Kind k);
 };

@@ -242,6 +242,13 @@ std::vector<SpecRule> makeRules() {
   ni.defaultValue = 20;
   ni.min = 1;
   ni.when = {"static", "implicit"};
+  auto& jac = b.add("analysis.jacobian", T::String,
+                    "`fresh`: full Newton, the tangent assembled and factorized every iteration; `reuse`: modified Newton, the factorized "
+                    "matrix kept across iterations and steps while it divides the residual by 10 each iteration (refreshed where it does "
+                    "not, or the step length changes): far fewer tangents, the same converged solution.");
+  jac.defaultValue = "fresh";
+  jac.choices = {"fresh", "reuse"};
+  jac.when = {"implicit"};
   auto& ad = b.add("analysis.adaptive", T::Bool, "Variable step with local error control (implicit only).");
   ad.defaultValue = false;
   ad.when = {"implicit"};

@@ -57,6 +57,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
         return true;
       }
       if (it == st.newton.maxIterations) break;
+      ++rep.tangentEvaluations;
       if (!solver.factorize(forces.A)) break;
       const VecX dx = solver.solve(-rf);
       // Converged also where the residual sits at its roundoff floor (stiff membranes far from

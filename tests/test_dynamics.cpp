@@ -152,6 +152,20 @@ TEST(Pendulum, ExplicitAndImplicitIntegratorsAgree) {
   EXPECT_LT(minZ, -0.3);  // it did swing down
 }
 
+TEST(Pendulum, ModifiedNewtonReachesTheSameSolutionWithFewerTangents) {
+  const Scene fresh = loadSceneFile(scenePath("pendulum-3element"));
+  const Scene reuse = loadSceneFile(scenePath("pendulum-3element"), {"analysis.jacobian=\"reuse\""});
+  const Recorded rf = record(fresh), rr = record(reuse);
+  ASSERT_TRUE(rf.summary.ok() && rr.summary.ok());
+  ASSERT_EQ(rf.states.size(), rr.states.size());
+  double maxDiff = 0;
+  for (size_t k = 0; k < rf.states.size(); ++k)
+    maxDiff = std::max(maxDiff, (cornerH(fresh, rf.states[k]) - cornerH(reuse, rr.states[k])).norm());
+  EXPECT_LT(maxDiff, 1e-6);  // both converge each step to the Newton tolerance
+  EXPECT_EQ(rf.summary.tangentEvaluations, rf.summary.newtonIterations);
+  EXPECT_LT(rr.summary.tangentEvaluations, rf.summary.tangentEvaluations / 4);
+}
+
 TEST(Pendulum, AdaptiveStepFollowsTheFineSolutionWithFewerSteps) {
   const Scene fine = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.6", "analysis.dt=1e-4", "analysis.rho_inf=1"});
   const Scene adap = loadSceneFile(scenePath("pendulum-1element"),
