@@ -61,36 +61,33 @@ TEST(Render, HeadlessWithoutDisplay) {
   EXPECT_NE(r.glRenderer().find("llvmpipe"), std::string::npos) << r.glRenderer();
 }
 
-TEST(Render, Fig2aColoredByEMatchesBaseline) {
-  const Scene sc = loadSceneFile(scenePath("fig2a-reconstruction"));
-  render::RenderOptions o;
+/// A kinematic scene's initial shape at 400×300 with a fixed range, against its baseline.
+static void expectSceneMatchesBaseline(const std::string& scene, render::RenderOptions o, const std::string& baseline) {
+  const Scene sc = loadSceneFile(scenePath(scene));
   o.width = 400;
   o.height = 300;
-  o.field = "E";
   o.autoRange = false;
-  o.range = {0.0, 3.0};
   o.sampling = 17;
-  o.title = "fig2a-reconstruction";
+  o.title = scene;
   render::OffscreenRenderer r(sc.model, o);
   r.fitCamera({sc.model.initialPositions});
-  expectMatchesBaseline(r.render(sc.model.initialPositions, 0.0), "fig2a_E");
+  expectMatchesBaseline(r.render(sc.model.initialPositions, 0.0), baseline);
+}
+
+TEST(Render, Fig2aColoredByEMatchesBaseline) {
+  render::RenderOptions o;
+  o.field = "E";
+  o.range = {0.0, 3.0};
+  expectSceneMatchesBaseline("fig2a-reconstruction", o, "fig2a_E");
 }
 
 TEST(Render, TwistColoredByFWithGradientsMatchesBaseline) {
-  const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
   render::RenderOptions o;
-  o.width = 400;
-  o.height = 300;
   o.field = "F";
-  o.autoRange = false;
   o.range = {-0.5, 0.5};
-  o.sampling = 17;
   o.gradients = true;
   o.camera = "iso";
-  o.title = "fig2b-style-twist";
-  render::OffscreenRenderer r(sc.model, o);
-  r.fitCamera({sc.model.initialPositions});
-  expectMatchesBaseline(r.render(sc.model.initialPositions, 0.0), "twist_F_gradients");
+  expectSceneMatchesBaseline("fig2b-style-twist", o, "twist_F_gradients");
 }
 
 TEST(Render, RendersAreRepeatableAndReactToTheField) {

@@ -18,22 +18,9 @@ Mat3x16 deformed(const Mat3x16& E0) {
   return E;
 }
 
-void elementForce(benchmark::State& st) {
-  const ElementSize s{0.3, 0.3, 0.01};
-  const Material mat{1e5, 0.3, 7810};
-  const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
-  const Mat3x16 E0 = gridMesh(1, 1, s.a, s.b, s.t).referenceOf(0);
-  const ElementReference ref = makeElementReference(s, E0, mat, q);
-  const Mat3x16 E = deformed(E0);
-  double U;
-  Vec48 Q;
-  for (auto _ : st) {
-    elasticTerms(ref, mat, E, &U, &Q, nullptr);
-    benchmark::DoNotOptimize(Q.data());
-  }
-}
-
-void elementForceAndTangent(benchmark::State& st) {
+/// One element of the paper's pendulum, deformed, for the quadrature order in the arguments;
+/// with a tangent where withTangent.
+void elementTerms(benchmark::State& st, bool withTangent) {
   const ElementSize s{0.3, 0.3, 0.01};
   const Material mat{1e5, 0.3, 7810};
   const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
@@ -44,10 +31,14 @@ void elementForceAndTangent(benchmark::State& st) {
   Vec48 Q;
   Mat48 K;
   for (auto _ : st) {
-    elasticTerms(ref, mat, E, &U, &Q, &K);
+    elasticTerms(ref, mat, E, &U, &Q, withTangent ? &K : nullptr);
+    benchmark::DoNotOptimize(Q.data());
     benchmark::DoNotOptimize(K.data());
   }
 }
+
+void elementForce(benchmark::State& st) { elementTerms(st, false); }
+void elementForceAndTangent(benchmark::State& st) { elementTerms(st, true); }
 
 void assembly(benchmark::State& st) {
   Model m;
