@@ -58,6 +58,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+struct StopRun {};  ///< thrown out of a static load step when RunOptions::stop is set
+
 std::string num(double v) {
   std::ostringstream os;
   os << std::setprecision(17) << v;
@@ -236,6 +238,7 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
           emit(last, f);
         }
         solveStatic(m, last, st, [&](const State& s, const StaticStepReport& rep, const AssemblyResult& f) {
+          if (opt.stop && opt.stop->load()) throw StopRun{};
           ++sum.steps;
           sum.newtonIterations += rep.newtonIterations;
           sum.tangentEvaluations += rep.tangentEvaluations;
@@ -282,6 +285,10 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
         double L = 0;
         for (const MeshElement& el : m.mesh.elements) L = std::max({L, el.size.a, el.size.b});
         while (last.t < tEnd - 1e-12 * tEnd) {
+          if (opt.stop && opt.stop->load()) {
+            sum.status = "stopped";
+            break;
+          }
           const double nextOut = std::min(tEnd, outIndex * interval);
           // Fixed steps land on k dt exactly (no drift of t by rounding).
           const double target = adaptive ? std::min(last.t + h, nextOut) : std::min(tEnd, (sum.steps + 1) * an.dt);
@@ -336,6 +343,8 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
         break;
       }
     }
+  } catch (const StopRun&) {
+    sum.status = "stopped";
   } catch (const NumericalError& err) {
     sum.status = "failed";
     sum.failureKind = NumericalError::kindName(err.kind());

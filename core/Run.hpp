@@ -4,6 +4,7 @@
 // the run ended). Numerical trouble stops the run with a sentence, keeps the last good state,
 // and leaves the files already written complete.
 #pragma once
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ struct EnergyRow {
 
 struct RunSummary {
   std::string scene, analysis;
-  std::string status = "completed";  ///< "completed" or "failed"
+  std::string status = "completed";  ///< "completed", "failed", or "stopped" (RunOptions::stop)
   std::string message;               ///< why it failed (a sentence), or empty
   std::string failureKind;
   double tReached = 0;
@@ -44,6 +45,8 @@ struct RunOptions {
   bool progress = false;  ///< a progress line on stderr
   /// Called at each output time with the state (after its row is written).
   std::function<void(const State&, const EnergyRow&)> onOutput;
+  /// Checked before every step: when it reads true the run ends as "stopped" (files complete).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Run the scene's analysis. Never throws for numerical trouble: the summary says so.

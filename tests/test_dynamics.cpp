@@ -178,6 +178,25 @@ TEST(Pendulum, AdaptiveStepFollowsTheFineSolutionWithFewerSteps) {
   EXPECT_LT((cornerH(fine, rf.states.back()) - cornerH(adap, ra.states.back())).norm(), 2e-3);
 }
 
+TEST(Run, StopsBeforeTheNextStepWhenAsked) {
+  const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/stopped";
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"));
+  std::atomic<bool> stop{false};
+  RunOptions o;
+  o.outDir = dir;
+  o.stop = &stop;
+  int outputs = 0;
+  o.onOutput = [&](const State&, const EnergyRow&) {
+    if (++outputs == 3) stop = true;
+  };
+  const RunSummary s = runScene(sc, o);
+  EXPECT_EQ(s.status, "stopped");
+  EXPECT_FALSE(s.ok());
+  EXPECT_NEAR(s.tReached, 0.01, 1e-12);  // outputs at 0, 0.005, 0.01
+  std::ifstream js(dir + "/summary.json");
+  EXPECT_EQ(Json::parse(js)["status"], "stopped");
+}
+
 TEST(Explicit, RefusesAStepAboveTheStableEstimate) {
   const Scene sc = loadSceneFile(scenePath("pendulum-1element"),
                                  {"analysis.kind=\"explicit\"", "analysis.scheme=null", "analysis.rho_inf=null", "analysis.dt=0.01"});

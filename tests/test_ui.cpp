@@ -47,7 +47,8 @@ TEST(SolverWorker, PublishesSnapshotsInOrderAndStopsOnRequest) {
   long last = 0;
   double lastT = -1;
   const auto start = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(2)) {
+  // Until six snapshots have come (no fixed time: sanitizer builds are slow).
+  while (last < 6 && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
     const auto s = w.newest();
     if (s) {
       EXPECT_GE(s->serial, last);
@@ -61,7 +62,7 @@ TEST(SolverWorker, PublishesSnapshotsInOrderAndStopsOnRequest) {
   EXPECT_GT(last, 5);
   const auto t0 = std::chrono::steady_clock::now();
   w.stop();
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(500));  // one step, not one output
   EXPECT_FALSE(w.running());
   EXPECT_EQ(w.lastStatus(), "stopped");
   ASSERT_NE(w.newest(), nullptr);

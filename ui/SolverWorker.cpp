@@ -2,10 +2,6 @@
 
 namespace ancf::ui {
 
-namespace {
-struct StopRequested {};
-}  // namespace
-
 SolverWorker::~SolverWorker() { stop(); }
 
 void SolverWorker::start(const Scene& scene) {
@@ -17,8 +13,8 @@ void SolverWorker::start(const Scene& scene) {
   thread_ = std::thread([this] {
     long serial = 0;
     RunOptions opt;  // no files: the GUI shows, it does not write
+    opt.stop = &stopRequested_;  // checked before every step
     opt.onOutput = [&](const State& s, const EnergyRow& row) {
-      if (stopRequested_.load()) throw StopRequested{};
       auto snap = std::make_shared<Snapshot>();
       snap->serial = ++serial;
       snap->t = s.t;
@@ -29,9 +25,7 @@ void SolverWorker::start(const Scene& scene) {
     std::string status;
     try {
       const RunSummary sum = runScene(*scene_, opt);
-      status = sum.ok() ? "completed" : "failed: " + sum.message;
-    } catch (const StopRequested&) {
-      status = "stopped";
+      status = sum.ok() ? "completed" : sum.status == "stopped" ? "stopped" : "failed: " + sum.message;
     } catch (const std::exception& e) {
       status = std::string("failed: ") + e.what();
     }
