@@ -75,6 +75,16 @@ VecX gravityForce(const Model& m, const Vec3& g) {
   return Q;
 }
 
+void SystemPattern::scatter(int element, const Mat48& local, SparseMatrix& into) const {
+  double* val = into.valuePtr();
+  const std::vector<int>& sl = slots[element];
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 48; ++i) {
+      const int s = sl[48 * j + i];
+      if (s >= 0) val[s] += local(i, j);
+    }
+}
+
 double loadScale(const Load& l, double t, bool statics) {
   if (l.scale) return (*l.scale)(t);
   return statics ? t : 1.0;
@@ -205,17 +215,11 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
   if (req.wantMatrix) {
     if (out.A.rows() != pattern.matrix.rows() || out.A.nonZeros() != pattern.matrix.nonZeros())
       out.A = pattern.matrix;
-    double* val = out.A.valuePtr();
-    std::fill(val, val + out.A.nonZeros(), 0.0);
+    std::fill(out.A.valuePtr(), out.A.valuePtr() + out.A.nonZeros(), 0.0);
     for (int el = 0; el < ne; ++el) {
       Mat48 Ael = req.kK * Ke[el] + req.kM * expandMass(*m.elements[el].scalarMass);
       if (follower) Ael -= req.kK * dQde[el];
-      const std::vector<int>& sl = pattern.slots[el];
-      for (int j = 0; j < 48; ++j)
-        for (int i = 0; i < 48; ++i) {
-          const int s = sl[48 * j + i];
-          if (s >= 0) val[s] += Ael(i, j);
-        }
+      pattern.scatter(el, Ael, out.A);
     }
   }
 }

@@ -37,6 +37,9 @@ class SystemPattern {
   explicit SystemPattern(const Model& m);
   SparseMatrix matrix;                   ///< pattern with zero values
   std::vector<std::vector<int>> slots;   ///< per element: 48×48 value indices, −1 = constrained
+  /// Add an element matrix into the values of a matrix with this pattern (constrained rows and
+  /// columns dropped).
+  void scatter(int element, const Mat48& local, SparseMatrix& into) const;
 };
 
 /// Assemble forces (and optionally the matrix into pattern's copy). Elements run in

@@ -11,15 +11,7 @@ namespace {
 
 SparseMatrix freeMass(const Model& m, const SystemPattern& p) {
   SparseMatrix M = p.matrix;
-  double* val = M.valuePtr();
-  for (int el = 0; el < m.mesh.elementCount(); ++el) {
-    const Mat48 Me = expandMass(*m.elements[el].scalarMass);
-    for (int j = 0; j < 48; ++j)
-      for (int i = 0; i < 48; ++i) {
-        const int s = p.slots[el][48 * j + i];
-        if (s >= 0) val[s] += Me(i, j);
-      }
-  }
+  for (int el = 0; el < m.mesh.elementCount(); ++el) p.scatter(el, expandMass(*m.elements[el].scalarMass), M);
   return M;
 }
 

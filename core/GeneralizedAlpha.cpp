@@ -84,12 +84,12 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     req.wantMatrix = fresh;
     assemble(m, *pattern_, n.e, req, out);
     const VecX Rn1 = out.Qk + out.Qd - out.Qe;
-    const VecX res = (1 - am_) * massTimes(m, n.a) + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn_;
+    const VecX Ma = massTimes(m, n.a);
+    const VecX res = (1 - am_) * Ma + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn_;
     VecX rf(nf);
     for (int i = 0; i < nf; ++i) rf[i] = res[m.freeDofs[i]];
     // Scale: the size of the terms that balance.
-    const double scale = std::max({(massTimes(m, n.a)).norm(), out.Qk.norm(), out.Qe.norm(),
-                                   Rn_.norm(), 1e-30});
+    const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn_.norm(), 1e-30});
     const double rel = rf.norm() / scale;
     if (!std::isfinite(rel))
       throw NumericalError(NumericalError::Kind::NotFinite,
