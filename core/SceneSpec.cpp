@@ -218,7 +218,7 @@ std::vector<SpecRule> makeRules() {
   mc.defaultValue = 8;
   mc.min = 0;
   mc.when = {"static"};
-  auto& ls = b.add("analysis.line_search", T::Bool, "Backtracking line search on the residual norm.");
+  auto& ls = b.add("analysis.line_search", T::Bool, "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials).");
   ls.defaultValue = true;
   ls.when = {"static"};
   auto& sc = b.add("analysis.scheme", T::String, "`generalized_alpha` (Chung–Hulbert, set by rho_inf) or `hht` (set by alpha).");
