@@ -15,12 +15,6 @@ SparseMatrix freeMass(const Model& m, const SystemPattern& p) {
   return M;
 }
 
-VecX restrictFree(const Model& m, const VecX& x) {
-  VecX y(m.freeCount());
-  for (int i = 0; i < m.freeCount(); ++i) y[i] = x[m.freeDofs[i]];
-  return y;
-}
-
 }  // namespace
 
 double maxEigenFrequencySquared(const Model& m, const VecX& e, double t) {
@@ -67,8 +61,7 @@ VecX ExplicitIntegrator::accelerations(const State& s, const VecX& vDamp) {
   const VecX rhs = forces_.Qe - forces_.Qk - forces_.Qd - massTimes(m_, ap);
   VecX a = ap;
   if (m_.freeCount() > 0) {
-    const VecX af = massSolver_.solve(restrictFree(m_, rhs));
-    for (int i = 0; i < m_.freeCount(); ++i) a[m_.freeDofs[i]] = af[i];
+    m_.setFree(a, massSolver_.solve(m_.freePart(rhs)));
   }
   return a;
 }

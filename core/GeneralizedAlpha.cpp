@@ -47,17 +47,13 @@ void GeneralizedAlpha::initialize(State& s) {
     if (!solver_->factorize(forces_.A))
       throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
     haveFactor_ = false;  // the solver now holds the mass matrix, not a Newton matrix
-    VecX rf(m_.freeCount());
-    for (int i = 0; i < m_.freeCount(); ++i) rf[i] = rhs[m_.freeDofs[i]];
-    const VecX af = solver_->solve(rf);
-    for (int i = 0; i < m_.freeCount(); ++i) a[m_.freeDofs[i]] = af[i];
+    m_.setFree(a, solver_->solve(m_.freePart(rhs)));
   }
   s.a = a;
 }
 
 StepReport GeneralizedAlpha::step(State& s, double h) {
   const Model& m = m_;
-  const int nf = m.freeCount();
   State n = s;
   n.t = s.t + h;
   // Predictor: a_{n+1} = a_n.
@@ -86,8 +82,7 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     const VecX Rn1 = out.Qk + out.Qd - out.Qe;
     const VecX Ma = massTimes(m, n.a);
     const VecX res = (1 - am_) * Ma + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn_;
-    VecX rf(nf);
-    for (int i = 0; i < nf; ++i) rf[i] = res[m.freeDofs[i]];
+    const VecX rf = m.freePart(res);
     // Scale: the size of the terms that balance.
     const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn_.norm(), 1e-30});
     const double rel = rf.norm() / scale;
@@ -127,10 +122,9 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     const VecX da = solver_->solve(-rf);
     // Converged also where the residual sits at its roundoff floor: the position increment
     // β h² Δa is then at the roundoff level of the coordinates.
-    double emax = 1.0;
-    for (int i = 0; i < nf; ++i) emax = std::max(emax, std::abs(n.e[m.freeDofs[i]]));
+    const double emax = std::max(1.0, m.freePart(n.e).lpNorm<Eigen::Infinity>());
     if (it > 0 && rel <= 1e-3 && beta_ * h * h * da.cwiseAbs().maxCoeff() <= 1e-13 * emax) return accept();
-    for (int i = 0; i < nf; ++i) n.a[m.freeDofs[i]] += da[i];
+    m.addFree(n.a, da);
     kinematics(n);
   }
   throw NumericalError(NumericalError::Kind::NewtonDiverged,

@@ -63,6 +63,20 @@ void Model::finalize() {
   }
 }
 
+VecX Model::freePart(const VecX& x) const {
+  VecX y(freeCount());
+  for (int i = 0; i < freeCount(); ++i) y[i] = x[freeDofs[i]];
+  return y;
+}
+
+void Model::setFree(VecX& x, const VecX& f) const {
+  for (int i = 0; i < freeCount(); ++i) x[freeDofs[i]] = f[i];
+}
+
+void Model::addFree(VecX& x, const VecX& f, double s) const {
+  for (int i = 0; i < freeCount(); ++i) x[freeDofs[i]] += s * f[i];
+}
+
 void Model::applyPrescribed(double t, VecX& e, VecX* v, VecX* a) const {
   for (size_t i = 0; i < prescribed.size(); ++i) {
     const PrescribedCoordinate& p = prescribed[i];

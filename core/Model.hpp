@@ -56,6 +56,12 @@ struct Model {
   /// or InvertedElementError (with the element index) for a bad reference mesh.
   void finalize();
 
+  /// The free coordinates of a global vector, in free order.
+  VecX freePart(const VecX& x) const;
+  /// x[free i] = f[i] (set) or x[free i] += s f[i] (add).
+  void setFree(VecX& x, const VecX& f) const;
+  void addFree(VecX& x, const VecX& f, double s = 1.0) const;
+
   /// Overwrite the prescribed coordinates of (e, v, a) with their values at time t.
   void applyPrescribed(double t, VecX& e, VecX* v, VecX* a) const;
 };

@@ -10,11 +10,7 @@ namespace ancf {
 namespace {
 
 double freeResidual(const Model& m, const AssemblyResult& r, VecX& rf) {
-  rf.resize(m.freeCount());
-  for (int i = 0; i < m.freeCount(); ++i) {
-    const int d = m.freeDofs[i];
-    rf[i] = r.Qk[d] - r.Qe[d];
-  }
+  rf = m.freePart(r.Qk - r.Qe);
   return rf.norm();
 }
 
@@ -62,8 +58,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       const VecX dx = solver.solve(-rf);
       // Converged also where the residual sits at its roundoff floor (stiff membranes far from
       // the origin): the Newton increment is then at the roundoff level of the coordinates.
-      double emax = 1.0;
-      for (int i = 0; i < m.freeCount(); ++i) emax = std::max(emax, std::abs(s.e[m.freeDofs[i]]));
+      const double emax = std::max(1.0, m.freePart(s.e).lpNorm<Eigen::Infinity>());
       if (it > 0 && rel <= 1e-3 && dx.cwiseAbs().maxCoeff() <= 1e-13 * emax) {
         if (history) *history = hist.str() + " (increment at roundoff)";
         return true;
@@ -75,7 +70,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       AssemblyResult trialForces;
       auto slopeAt = [&](double alpha, double& slope) {
         trial.e = s.e;
-        for (int i = 0; i < m.freeCount(); ++i) trial.e[m.freeDofs[i]] += alpha * dx[i];
+        m.addFree(trial.e, dx, alpha);
         try {
           assemble(m, pattern, trial.e, forcesOnly, trialForces);
         } catch (const NumericalError&) {
@@ -118,7 +113,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
         }
       }
       trial.e = s.e;
-      for (int i = 0; i < m.freeCount(); ++i) trial.e[m.freeDofs[i]] += alpha * dx[i];
+      m.addFree(trial.e, dx, alpha);
       s.e = trial.e;
       assemble(m, pattern, s.e, req, forces);
     }
