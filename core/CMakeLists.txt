@@ -1,9 +1,29 @@
 # The physics: Eigen and nlohmann-json only. No VTK, no Qt.
-add_library(ancf_core STATIC
-  Quadrature.cpp ShapeFunctions.cpp Element.cpp Mesh.cpp TimeFunction.cpp Model.cpp
-  Assembly.cpp LinearSolver.cpp ExplicitIntegrator.cpp GeneralizedAlpha.cpp Statics.cpp SceneSpec.cpp Scene.cpp MidSurface.cpp Run.cpp Eval.cpp)
-target_include_directories(ancf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ancf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ancf_warnings)
+# One object library per layer; a layer sees only its own folder and the layers it links, so
+# an include against the direction below fails to compile:
+#   base ← element ← model ← solve, sample ← scene ← run
+function(ancf_core_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;USES" ${ARGN})
+  add_library(ancf_${name} OBJECT ${L_SOURCES})
+  target_include_directories(ancf_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  target_link_libraries(ancf_${name} PUBLIC ${L_USES} PRIVATE ancf_warnings)
+endfunction()
+
+ancf_core_layer(base SOURCES base/AtomicFile.cpp base/Quadrature.cpp base/TimeFunction.cpp
+  USES Eigen3::Eigen)
+ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp USES ancf_base)
+ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp USES ancf_element)
+ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
+  solve/GeneralizedAlpha.cpp solve/Statics.cpp USES ancf_model)
 if(OpenMP_CXX_FOUND)
-  target_link_libraries(ancf_core PUBLIC OpenMP::OpenMP_CXX)
+  target_link_libraries(ancf_solve PUBLIC OpenMP::OpenMP_CXX)
 endif()
+ancf_core_layer(sample SOURCES sample/MidSurface.cpp USES ancf_model)
+ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/Eval.cpp
+  USES ancf_solve ancf_sample nlohmann_json::nlohmann_json)
+ancf_core_layer(run SOURCES run/Run.cpp USES ancf_scene)
+
+# The one library the rest of the project links.
+add_library(ancf_core STATIC)
+target_link_libraries(ancf_core PUBLIC ancf_base ancf_element ancf_model ancf_solve ancf_sample
+  ancf_scene ancf_run)

@@ -20,7 +20,7 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 MovieWriter::MovieWriter(const std::string& path, int width, int height, double fps)
-    : path_(path), width_(width), height_(height) {
+    : path_(path), file_(path), width_(width), height_(height) {
   const std::string ext = std::filesystem::path(path).extension().string();
   std::string codec;
   if (ext == ".mp4") codec = "-c:v libx264 -preset veryfast -crf 20 -pix_fmt yuv420p -movflags +faststart -f mp4";
@@ -31,10 +31,9 @@ MovieWriter::MovieWriter(const std::string& path, int width, int height, double 
     throw std::runtime_error("ffmpeg is not installed (Debian: apt-get install ffmpeg); no movie can be written");
   // A dead encoder must not kill us with SIGPIPE: a failed write reports it instead.
   std::signal(SIGPIPE, SIG_IGN);
-  tmp_ = path + ".tmp";
   const std::string cmd = "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
                           std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
-                          " -i - " + codec + " " + quote(tmp_);
+                          " -i - " + codec + " " + quote(file_.temporaryPath());
   pipe_ = popen(cmd.c_str(), "w");
   if (!pipe_) throw std::runtime_error("cannot start ffmpeg (is the ffmpeg package installed?)");
 }
@@ -42,8 +41,7 @@ MovieWriter::MovieWriter(const std::string& path, int width, int height, double 
 MovieWriter::~MovieWriter() {
   if (pipe_) {
     pclose(pipe_);
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
+    file_.discard();
   }
 }
 
@@ -60,11 +58,10 @@ void MovieWriter::close() {
   const int status = pclose(pipe_);
   pipe_ = nullptr;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
+    file_.discard();
     throw std::runtime_error("ffmpeg failed to encode " + path_ + " (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
   }
-  std::filesystem::rename(tmp_, path_);
+  file_.commit();
 }
 
 }  // namespace ancf::render

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "AtomicFile.hpp"
 #include "Offscreen.hpp"
 
 namespace ancf::render {
@@ -21,7 +22,8 @@ class MovieWriter {
   int frames() const { return frames_; }
 
  private:
-  std::string path_, tmp_;
+  std::string path_;
+  AtomicFile file_;  ///< ffmpeg writes its temporary file
   int width_, height_, frames_ = 0;
   FILE* pipe_ = nullptr;
 };

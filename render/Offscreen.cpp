@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "AtomicFile.hpp"
 #include "OsMesaWindow.hpp"
 #include "SurfacePipeline.hpp"
 
@@ -67,13 +68,13 @@ void writePng(const Frame& f, const std::string& path) {
   const size_t row = static_cast<size_t>(f.width) * 3;
   for (int y = 0; y < f.height; ++y)  // VTK images are bottom-up
     std::copy(f.rgb.begin() + (f.height - 1 - y) * row, f.rgb.begin() + (f.height - y) * row, dst + y * row);
-  const std::string tmp = path + ".tmp.png";
+  AtomicFile file(path, ".tmp.png");  // VTK's PNG writer wants the extension
   auto w = vtkSmartPointer<vtkPNGWriter>::New();
-  w->SetFileName(tmp.c_str());
+  w->SetFileName(file.temporaryPath().c_str());
   w->SetInputData(img);
   w->Write();
   if (w->GetErrorCode() != 0) throw std::runtime_error("cannot write " + path);
-  std::filesystem::rename(tmp, path);
+  file.commit();
 }
 
 ImageDifference comparePng(const std::string& a, const std::string& b) {

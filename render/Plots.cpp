@@ -18,7 +18,7 @@
 #include <stdexcept>
 
 #include "OsMesaWindow.hpp"
-#include "Run.hpp"
+#include "AtomicFile.hpp"
 #include "ShapeFunctions.hpp"
 
 namespace ancf::render {

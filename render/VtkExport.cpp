@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "Run.hpp"
+#include "AtomicFile.hpp"
 #include "SurfacePolyData.hpp"
 
 namespace ancf::render {
@@ -16,15 +16,15 @@ namespace ancf::render {
 namespace {
 
 void writePolyData(vtkPolyData* pd, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+  AtomicFile file(path);
   auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  w->SetFileName(tmp.c_str());
+  w->SetFileName(file.temporaryPath().c_str());
   w->SetInputData(pd);
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToNone();
   if (w->Write() != 1) throw std::runtime_error("cannot write " + path);
-  std::filesystem::rename(tmp, path);
+  file.commit();
 }
 
 }  // namespace

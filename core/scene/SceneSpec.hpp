@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "Errors.hpp"
+
 namespace ancf {
 
 using Json = nlohmann::json;
@@ -33,6 +35,13 @@ struct SceneIssue {
   std::string path;
   std::string message;
   std::string str() const { return (path.empty() ? std::string("(scene)") : path) + ": " + message; }
+};
+
+/// A scene that cannot be used: every problem, each with its JSON path.
+class SceneLoadError : public SceneError {
+ public:
+  SceneLoadError(const std::string& source, std::vector<SceneIssue> issues);
+  std::vector<SceneIssue> issues;
 };
 
 /// Every problem of a JSON document against a rule set (empty when valid), and its defaults.

@@ -3,14 +3,12 @@
 // A = k_K (K − ∂Q_e/∂e) + k_M M on the free coordinates only (constraints eliminated), the
 // way Chrono's elements return K, R and M already weighted by the integrator's factors.
 #pragma once
-#include <Eigen/Sparse>
 #include <vector>
 
 #include "Model.hpp"
+#include "SparseMatrix.hpp"
 
 namespace ancf {
-
-using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 /// What to assemble. Forces are always computed; the matrix only when wantMatrix.
 struct AssemblyRequest {

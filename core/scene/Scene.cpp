@@ -74,15 +74,6 @@ const char* AnalysisSettings::kindName(Kind k) {
   return "?";
 }
 
-SceneLoadError::SceneLoadError(const std::string& source, std::vector<SceneIssue> list)
-    : SceneError([&] {
-        std::string s = source + ": " + std::to_string(list.size()) +
-                        (list.size() == 1 ? " problem" : " problems");
-        for (const SceneIssue& i : list) s += "\n  " + i.str();
-        return s;
-      }()),
-      issues(std::move(list)) {}
-
 Json parseJsonText(const std::string& text, const std::string& source) {
   try {
     return Json::parse(text);

@@ -670,4 +670,13 @@ void applyOverride(Json& scene, const std::string& assignment) {
   *node = value;
 }
 
+SceneLoadError::SceneLoadError(const std::string& source, std::vector<SceneIssue> list)
+    : SceneError([&] {
+        std::string s = source + ": " + std::to_string(list.size()) +
+                        (list.size() == 1 ? " problem" : " problems");
+        for (const SceneIssue& i : list) s += "\n  " + i.str();
+        return s;
+      }()),
+      issues(std::move(list)) {}
+
 }  // namespace ancf

@@ -54,13 +54,6 @@ struct Scene {
   OutputSettings output;
 };
 
-/// A scene that cannot be used: every problem, each with its JSON path.
-class SceneLoadError : public SceneError {
- public:
-  SceneLoadError(const std::string& source, std::vector<SceneIssue> issues);
-  std::vector<SceneIssue> issues;
-};
-
 /// Validate, fill defaults, build. Throws SceneLoadError listing every problem.
 Scene sceneFromJson(Json j, const std::string& source = "<json>",
                     const std::vector<std::string>& overrides = {});

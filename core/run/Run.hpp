@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "AtomicFile.hpp"
 #include "Scene.hpp"
 
 namespace ancf {
@@ -51,8 +52,5 @@ struct RunOptions {
 
 /// Run the scene's analysis. Never throws for numerical trouble: the summary says so.
 RunSummary runScene(const Scene& scene, const RunOptions& options);
-
-/// Write text to path atomically (temp file, then rename).
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace ancf

@@ -1,0 +1,36 @@
+// Files that appear under their final name only when complete: written under a temporary
+// name beside the target, then renamed over it (rename is atomic within one file system), so
+// that a reader, or a run interrupted at any moment, never sees a partial file.
+#pragma once
+#include <string>
+
+namespace ancf {
+
+/// A file written under temporaryPath() and renamed to path() by commit(). Destroyed without
+/// commit(), it removes the temporary file (the old file at path(), if any, stays).
+class AtomicFile {
+ public:
+  /// suffix: appended to path for the temporary name (".tmp" by default; a writer that picks
+  /// its format by extension may want ".tmp.png").
+  explicit AtomicFile(std::string path, const std::string& suffix = ".tmp");
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  const std::string& path() const { return path_; }
+  const std::string& temporaryPath() const { return tmp_; }
+  /// Rename the finished temporary file over path(). Throws std::runtime_error with a sentence
+  /// where the temporary file is missing or cannot be renamed.
+  void commit();
+  /// Remove the temporary file (no-op when committed).
+  void discard() noexcept;
+
+ private:
+  std::string path_, tmp_;
+  bool done_ = false;
+};
+
+/// Write text to path atomically; throws std::runtime_error("cannot write …") on any failure.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace ancf
