@@ -47,7 +47,7 @@ TEST(Scene, MinimalSceneLoadsWithDefaults) {
   EXPECT_EQ(sc.model.mesh.elementCount(), 2);
   EXPECT_EQ(sc.model.quadrature.inPlane, 5);
   EXPECT_EQ(sc.model.quadrature.thickness, 3);
-  EXPECT_EQ(sc.analysis.scheme, "generalized_alpha");
+  EXPECT_EQ(sc.analysis.scheme, AnalysisSettings::Scheme::GeneralizedAlpha);
   EXPECT_DOUBLE_EQ(sc.analysis.rhoInf, 0.8);
   EXPECT_EQ(sc.model.prescribed.size(), 2u * 9u);  // 2 nodes at x = 0, r r_x r_y
   EXPECT_DOUBLE_EQ(sc.output.interval, 0.01);      // t_end/200 raised to dt

@@ -240,16 +240,16 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
       case AnalysisSettings::Kind::Implicit: {
         std::unique_ptr<Integrator> integ;
         GeneralizedAlpha* ga = nullptr;
-        const NewtonSettings ns{an.newtonTol, an.newtonMaxIter, an.jacobian == "reuse"};
+        const NewtonSettings ns{an.newtonTol, an.newtonMaxIter, an.jacobian == AnalysisSettings::Jacobian::Reuse};
         if (an.kind == AnalysisSettings::Kind::Explicit) {
-          if (an.stability != "off") {
+          if (an.stability != AnalysisSettings::Stability::Off) {
             const double w2 = maxEigenFrequencySquared(m, last.e, 0.0);
             sum.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
             if (sum.stableStep > 0 && an.dt > sum.stableStep) {
               const std::string msg = "the time step dt = " + fmt(an.dt) + " s exceeds the stable step 2/omega_max = " +
                                       fmt(sum.stableStep) + " s estimated at t = 0; use dt <= " + fmt(0.8 * sum.stableStep) +
                                       " s, or the implicit analysis";
-              if (an.stability == "refuse") throw NumericalError(NumericalError::Kind::Unstable, msg);
+              if (an.stability == AnalysisSettings::Stability::Refuse) throw NumericalError(NumericalError::Kind::Unstable, msg);
               sum.warnings.push_back(msg);
             } else if (sum.stableStep > 0 && an.dt > 0.8 * sum.stableStep) {
               sum.warnings.push_back("dt = " + fmt(an.dt) + " s is above 80% of the stable step estimate " + fmt(sum.stableStep) +
@@ -258,7 +258,7 @@ RunSummary runScene(const Scene& sc, const RunOptions& opt) {
           }
           integ = std::make_unique<ExplicitIntegrator>(m);
         } else {
-          auto g = std::make_unique<GeneralizedAlpha>(an.scheme == "hht" ? GeneralizedAlpha::hht(m, an.alpha, ns)
+          auto g = std::make_unique<GeneralizedAlpha>(an.scheme == AnalysisSettings::Scheme::HHT ? GeneralizedAlpha::hht(m, an.alpha, ns)
                                                                          : GeneralizedAlpha::chungHulbert(m, an.rhoInf, ns));
           ga = g.get();
           integ = std::move(g);

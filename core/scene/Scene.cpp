@@ -284,21 +284,27 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
           : kind == "static"    ? AnalysisSettings::Kind::Static
           : kind == "explicit"  ? AnalysisSettings::Kind::Explicit
                                 : AnalysisSettings::Kind::Implicit;
-  an.tEnd = a.value("t_end", 0.0);
-  an.dt = a.value("dt", 0.0);
-  an.steps = a.value("steps", 10);
-  an.maxCutbacks = a.value("max_cutbacks", 8);
-  an.lineSearch = a.value("line_search", true);
-  an.scheme = a.value("scheme", std::string("generalized_alpha"));
-  an.rhoInf = a.value("rho_inf", 0.8);
-  an.alpha = a.value("alpha", -0.1);
-  an.newtonTol = a.value("newton_tol", 1e-8);
-  an.newtonMaxIter = a.value("newton_max_iter", 20);
-  an.adaptive = a.value("adaptive", false);
-  an.errorTol = a.value("error_tol", 1e-5);
-  an.stability = a.value("stability", std::string("refuse"));
-  an.jacobian = a.value("jacobian", std::string("fresh"));
-  an.energyBound = a.value("energy_bound", 0.05);
+  // Every key that applies to this kind has its value here (defaults filled from the rules).
+  auto number = [&](const char* key) { return a.contains(key) ? a[key].get<double>() : 0.0; };
+  auto integer = [&](const char* key) { return a.contains(key) ? a[key].get<int>() : 0; };
+  an.tEnd = number("t_end");
+  an.dt = number("dt");
+  an.steps = integer("steps");
+  an.maxCutbacks = integer("max_cutbacks");
+  an.lineSearch = a.contains("line_search") && a["line_search"].get<bool>();
+  an.scheme = a.contains("scheme") && a["scheme"] == "hht" ? AnalysisSettings::Scheme::HHT : AnalysisSettings::Scheme::GeneralizedAlpha;
+  an.rhoInf = number("rho_inf");
+  an.alpha = number("alpha");
+  an.newtonTol = number("newton_tol");
+  an.newtonMaxIter = integer("newton_max_iter");
+  an.adaptive = a.contains("adaptive") && a["adaptive"].get<bool>();
+  an.errorTol = number("error_tol");
+  an.jacobian = a.contains("jacobian") && a["jacobian"] == "reuse" ? AnalysisSettings::Jacobian::Reuse : AnalysisSettings::Jacobian::Fresh;
+  const std::string stability = a.contains("stability") ? a["stability"].get<std::string>() : "refuse";
+  an.stability = stability == "warn" ? AnalysisSettings::Stability::Warn
+               : stability == "off"  ? AnalysisSettings::Stability::Off
+                                     : AnalysisSettings::Stability::Refuse;
+  an.energyBound = number("energy_bound");
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
     issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
 

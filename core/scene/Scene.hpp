@@ -10,21 +10,30 @@
 
 namespace ancf {
 
+/// The analysis block, parsed once into values and enums (defaults: docs/scene-format.md,
+/// filled by the rule table before this is read).
 struct AnalysisSettings {
   enum class Kind { Kinematic, Static, Explicit, Implicit };
+  /// Implicit scheme: Chung–Hulbert generalized-α (set by rhoInf) or HHT-α (set by alpha).
+  enum class Scheme { GeneralizedAlpha, HHT };
+  /// Newton matrix: assembled every iteration (full Newton) or kept while it contracts.
+  enum class Jacobian { Fresh, Reuse };
+  /// Explicit runs whose dt exceeds the stable-step estimate: refuse, warn, or no estimate.
+  enum class Stability { Refuse, Warn, Off };
   Kind kind = Kind::Kinematic;
   double tEnd = 0, dt = 0;
-  int steps = 10, maxCutbacks = 8;
-  bool lineSearch = true;
-  std::string scheme = "generalized_alpha";
-  double rhoInf = 0.8, alpha = -0.1;
-  double newtonTol = 1e-8;
-  int newtonMaxIter = 20;
+  int steps = 0, maxCutbacks = 0;
+  bool lineSearch = false;
+  Scheme scheme = Scheme::GeneralizedAlpha;
+  double rhoInf = 0, alpha = 0;
+  double newtonTol = 0;
+  int newtonMaxIter = 0;
+  Jacobian jacobian = Jacobian::Fresh;
   bool adaptive = false;
-  double errorTol = 1e-5, dtMin = 0, dtMax = 0;
-  std::string stability = "refuse";
-  std::string jacobian = "fresh";
-  double energyBound = 0.05;
+  double errorTol = 0, dtMin = 0, dtMax = 0;
+  Stability stability = Stability::Refuse;
+  double energyBound = 0;
+  bool dynamic() const { return kind == Kind::Explicit || kind == Kind::Implicit; }
   static const char* kindName(Kind k);
 };
 
