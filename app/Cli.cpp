@@ -1,11 +1,17 @@
 #include "Cli.hpp"
 
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "Eval.hpp"
+#include "Format.hpp"
+#include "ProgressObserver.hpp"
 #include "RenderCommands.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
@@ -18,8 +24,9 @@ const char* kUsage =
     "usage: ancf COMMAND [options]\n"
     "\n"
     "commands:\n"
-    "  run SCENE [--out DIR] [--vtk DIR] [--plots] [--set key=value ...]\n"
+    "  run SCENE [--out DIR] [--vtk DIR] [--plots] [--checkpoint-every T] [--set key=value ...]\n"
     "                                                 run the scene's analysis\n"
+    "  run --resume DIR [--set analysis.t_end=T]      continue a run from DIR/checkpoint.json\n"
     "  render SCENE --png FILE | --movie FILE         render headless (OSMesa)\n"
     "  eval REQUEST.json | -                          evaluate one element (JSON in, JSON out)\n"
     "  validate SCENE [--set key=value ...]           check a scene\n"
@@ -30,7 +37,8 @@ const char* kUsage =
     "a file that cannot be written, an internal error).\n";
 
 const char* kRunHelp =
-    "usage: ancf run SCENE [--out DIR] [--vtk DIR] [--plots] [--set key=value ...] [--quiet]\n"
+    "usage: ancf run SCENE [--out DIR] [--vtk DIR] [--plots] [--checkpoint-every T] [--set key=value ...] [--quiet]\n"
+    "       ancf run --resume DIR [--set analysis.t_end=T] [--quiet]\n"
     "\n"
     "Runs the scene's analysis (kinematic, static, explicit or implicit) and writes into DIR\n"
     "(default: out/<scene file name>):\n"
@@ -41,10 +49,18 @@ const char* kRunHelp =
     "(nodes with r_x, r_y, r_z vectors) per output step and run.pvd, which ParaView opens as a\n"
     "time series. --plots writes PNG plots with their CSV into DIR/plots: each tracked point\n"
     "against time, the energies, and the profile of output.profile.\n"
+    "--checkpoint-every T writes DIR/checkpoint.json (the scene and the whole state, exact to the\n"
+    "last bit) every T of simulated time (of load level in a static analysis) and when the run\n"
+    "ends, however it ends: completed, numerical trouble, SIGINT or SIGTERM. --resume DIR\n"
+    "continues that run to its t_end (or to the t_end given with --set) and appends to DIR's\n"
+    "points.csv and energy.csv: the files and the state are the same as those of a run that never\n"
+    "stopped (--vtk and --plots are not available with --resume).\n"
     "--set overrides any scene value by its JSON path, e.g. --set analysis.dt=5e-4 or\n"
     "--set 'loads[0].g=[0,0,-1.62]'. A progress line goes to stderr when it is a terminal\n"
     "(--quiet: none). Exit 3 when the analysis stops on numerical trouble; the files written\n"
-    "up to then are complete and summary.json says what happened.\n";
+    "up to then are complete and summary.json says what happened. SIGINT or SIGTERM stops the\n"
+    "run before its next Newton iteration (exit 130 or 143, files complete); a second one ends\n"
+    "the program at once.\n";
 
 const char* kEvalHelp =
     "usage: ancf eval REQUEST.json | -\n"
@@ -77,9 +93,10 @@ bool wantsHelp(const std::vector<std::string>& a) {
 }
 
 struct SceneArgs {
-  std::string scene, outDir, vtkDir;
+  std::string scene, outDir, vtkDir, resumeDir;
   std::vector<std::string> sets;
   bool quiet = false, plots = false;
+  double checkpointEvery = 0;
 };
 
 bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allowOut, std::ostream& err) {
@@ -96,6 +113,16 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allow
       sa.vtkDir = a[++i];
     } else if (allowOut && a[i] == "--plots") {
       sa.plots = true;
+    } else if (allowOut && a[i] == "--resume" && i + 1 < a.size()) {
+      sa.resumeDir = a[++i];
+    } else if (allowOut && a[i] == "--checkpoint-every" && i + 1 < a.size()) {
+      const std::string v = a[++i];
+      char* end = nullptr;
+      sa.checkpointEvery = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(sa.checkpointEvery > 0) || !std::isfinite(sa.checkpointEvery)) {
+        err << "ancf " << a[0] << ": --checkpoint-every takes a positive time, not \"" << v << "\"\n";
+        return false;
+      }
     } else if (!a[i].empty() && a[i][0] == '-') {
       err << "ancf " << a[0] << ": unknown option " << a[i] << " (see 'ancf " << a[0] << " --help')\n";
       return false;
@@ -106,6 +133,21 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allow
       return false;
     }
   }
+  if (!sa.resumeDir.empty()) {
+    if (!sa.scene.empty()) {
+      err << "ancf " << a[0] << ": --resume continues the scene of its checkpoint; give no scene (got " << sa.scene << ")\n";
+      return false;
+    }
+    if (!sa.outDir.empty() && sa.outDir != sa.resumeDir) {
+      err << "ancf " << a[0] << ": a resumed run writes into its own directory " << sa.resumeDir << ", not --out " << sa.outDir << "\n";
+      return false;
+    }
+    if (!sa.vtkDir.empty() || sa.plots) {
+      err << "ancf " << a[0] << ": --vtk and --plots are not available with --resume (their series would start at the checkpoint)\n";
+      return false;
+    }
+    return true;
+  }
   if (sa.scene.empty()) {
     err << "ancf " << a[0] << ": no scene given (see 'ancf " << a[0] << " --help')\n";
     return false;
@@ -113,17 +155,70 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allow
   return true;
 }
 
+/// SIGINT and SIGTERM ask a run to stop (before its next Newton iteration) while a guard is
+/// alive; the handler resets itself, so a second signal ends the program at once.
+std::atomic<bool> gStopRequested{false};
+volatile std::sig_atomic_t gStopSignal = 0;
+
+extern "C" void onStopSignal(int sig) {
+  gStopSignal = sig;
+  gStopRequested.store(true);
+}
+
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    gStopRequested = false;
+    gStopSignal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &oldInt_);
+    sigaction(SIGTERM, &sa, &oldTerm_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+  StopFlag flag() const { return &gStopRequested; }
+  int signal() const { return gStopSignal; }
+
+ private:
+  struct sigaction oldInt_ {}, oldTerm_ {};
+};
+
 int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) return out << kRunHelp, Ok;
   SceneArgs sa;
   if (!parseSceneArgs(a, sa, true, err)) return Usage;
-  const Scene sc = loadSceneFile(sa.scene, sa.sets);
+  const bool resuming = !sa.resumeDir.empty();
+  Checkpoint checkpoint;
+  if (resuming) {
+    checkpoint = readCheckpoint(sa.resumeDir + "/checkpoint.json");
+    sa.outDir = sa.resumeDir;
+    if (sa.checkpointEvery == 0) sa.checkpointEvery = checkpoint.every;
+    ++checkpoint.state.progress.resumes;
+  }
+  const Scene sc = resuming ? checkpointScene(checkpoint, sa.sets) : loadSceneFile(sa.scene, sa.sets);
   if (sa.outDir.empty()) sa.outDir = "out/" + std::filesystem::path(sa.scene).stem().string();
+  StopOnSignals signals;
+  ProgressObserver progress(!sa.quiet);
   RunOptions opt;
   opt.outDir = sa.outDir;
-  opt.progress = !sa.quiet;
-  const RunSummary s = runWithExtras(sc, opt, {sa.vtkDir, sa.plots}, err);
+  opt.stop = signals.flag();
+  opt.checkpointEvery = sa.checkpointEvery;
+  opt.observers.push_back(&progress);
+  const RunSummary s = runWithExtras(sc, opt, {sa.vtkDir, sa.plots}, err, resuming ? &checkpoint.state : nullptr);
   for (const std::string& w : s.warnings) err << "warning: " << w << "\n";
+  const std::string resumeHint = opt.checkpointEvery > 0 ? "; continue with: ancf run --resume " + sa.outDir : "";
+  if (s.status == "stopped") {
+    err << "ancf run: stopped" << (signals.signal() ? " by signal " + std::to_string(signals.signal()) : std::string())
+        << " at t = " << formatNumber(s.tReached) << "; the files in " << sa.outDir << " are complete" << resumeHint << "\n";
+    return signals.signal() ? 128 + signals.signal() : AnalysisFailed;
+  }
   if (!s.ok()) {
     err << "ancf run: the analysis failed: " << s.message << "\n"
         << "results up to then are in " << sa.outDir << "\n";

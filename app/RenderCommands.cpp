@@ -19,6 +19,7 @@
 #include "Offscreen.hpp"
 #include "Plots.hpp"
 #include "ProgressLine.hpp"
+#include "ProgressObserver.hpp"
 #include "Scene.hpp"
 #include "VtkExport.hpp"
 
@@ -205,7 +206,8 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   std::vector<double> times;
   RunOptions opt;
   opt.outDir = outDir;
-  opt.progress = true;
+  ProgressObserver runProgress;
+  opt.observers.push_back(&runProgress);
   opt.onOutput = [&](const State& s, const EnergyRow&) {
     states.push_back(s.e);
     times.push_back(s.t);
@@ -243,7 +245,8 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   return sum.ok() ? Ok : AnalysisFailed;
 }
 
-RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err) {
+RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err,
+                         const RunState* from) {
   RunOptions opt = base;
   std::unique_ptr<render::VtkSeriesWriter> vtk;
   if (!extras.vtkDir.empty()) vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling, sc.output.zeta);
@@ -271,7 +274,7 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
       profileTime = s.t;
     }
   };
-  const RunSummary sum = runScene(sc, opt);
+  const RunSummary sum = from ? resumeScene(sc, *from, opt) : runScene(sc, opt);
   if (extras.plots && !t.empty()) {
     const std::string dir = (base.outDir.empty() ? std::string("out") : base.outDir) + "/plots";
     std::filesystem::create_directories(dir);

@@ -19,7 +19,9 @@ struct RunExtras {
   bool plots = false;
 };
 
-/// Runs the scene with the extras attached; plots go to OUTDIR/plots.
-RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err);
+/// Runs the scene with the extras attached (from a checkpoint's state where from is given);
+/// plots go to OUTDIR/plots.
+RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err,
+                         const RunState* from = nullptr);
 
 }  // namespace ancf::cli

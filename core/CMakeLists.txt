@@ -14,14 +14,15 @@ ancf_core_layer(base SOURCES base/AtomicFile.cpp base/Quadrature.cpp base/TimeFu
 ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp USES ancf_base)
 ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
-  solve/GeneralizedAlpha.cpp solve/Statics.cpp USES ancf_model)
+  solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp USES ancf_model)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(ancf_solve PUBLIC OpenMP::OpenMP_CXX)
 endif()
 ancf_core_layer(sample SOURCES sample/MidSurface.cpp USES ancf_model)
 ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/Eval.cpp
   USES ancf_solve ancf_sample nlohmann_json::nlohmann_json)
-ancf_core_layer(run SOURCES run/Run.cpp USES ancf_scene)
+ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulation.cpp run/Outputs.cpp
+  run/Checkpoint.cpp run/Run.cpp USES ancf_scene)
 
 # The one library the rest of the project links.
 add_library(ancf_core STATIC)

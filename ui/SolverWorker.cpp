@@ -11,10 +11,10 @@ void SolverWorker::start(const Scene& scene) {
   running_ = true;
   latest_.store(nullptr);
   thread_ = std::thread([this] {
+    // The GUI shows, it does not write: no file observers, only the snapshot publisher.
     long serial = 0;
-    RunOptions opt;  // no files: the GUI shows, it does not write
-    opt.stop = &stopRequested_;  // checked before every step
-    opt.onOutput = [&](const State& s, const EnergyRow& row) {
+    FunctionObserver publisher;
+    publisher.onOutput = [&](const Simulation&, const State& s, const EnergyRow& row) {
       auto snap = std::make_shared<Snapshot>();
       snap->serial = ++serial;
       snap->t = s.t;
@@ -24,7 +24,9 @@ void SolverWorker::start(const Scene& scene) {
     };
     std::string status;
     try {
-      const RunSummary sum = runScene(*scene_, opt);
+      Simulation sim(*scene_, &stopRequested_);  // stop answers within one Newton iteration
+      sim.addObserver(publisher);
+      const RunSummary sum = sim.run();
       status = sum.ok() ? "completed" : sum.status == "stopped" ? "stopped" : "failed: " + sum.message;
     } catch (const std::exception& e) {
       status = std::string("failed: ") + e.what();

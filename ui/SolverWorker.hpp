@@ -7,8 +7,8 @@
 #include <string>
 #include <thread>
 
-#include "Run.hpp"
 #include "Scene.hpp"
+#include "Simulation.hpp"
 
 namespace ancf::ui {
 
@@ -29,7 +29,7 @@ class SolverWorker {
   /// Start the scene's analysis from its initial state (a copy of the scene is kept).
   /// Stops a run in progress first.
   void start(const Scene& scene);
-  /// Ask the run to stop before its next step and wait for it.
+  /// Ask the run to stop (within one Newton iteration) and wait for it.
   void stop();
   bool running() const { return running_.load(); }
   /// The newest snapshot, or null before the first.

@@ -86,16 +86,6 @@ void Model::applyPrescribed(double t, VecX& e, VecX* v, VecX* a) const {
   }
 }
 
-State initialState(const Model& m) {
-  State s;
-  s.t = 0;
-  s.e = m.initialPositions;
-  s.v = m.initialVelocities;
-  s.a = VecX::Zero(m.dofCount());
-  m.applyPrescribed(0.0, s.e, &s.v, &s.a);
-  return s;
-}
-
 VecX massTimes(const Model& m, const VecX& x) {
   VecX y = VecX::Zero(x.size());
   for (int el = 0; el < m.mesh.elementCount(); ++el) {

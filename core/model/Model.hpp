@@ -1,5 +1,5 @@
 // The constant model of a plate structure (mesh, material, quadrature, element reference
-// data, constraints, loads, damping) kept apart from the mutable State, so that a snapshot is
+// data, constraints, loads, damping) kept apart from the mutable State (solve/State.hpp), so that a snapshot is
 // one copy (the MuJoCo split). Constraints fix or prescribe individual nodal coordinates and
 // are eliminated exactly: the equations are solved on the free coordinates only.
 #pragma once
@@ -65,15 +65,6 @@ struct Model {
   /// Overwrite the prescribed coordinates of (e, v, a) with their values at time t.
   void applyPrescribed(double t, VecX& e, VecX* v, VecX* a) const;
 };
-
-/// The mutable part: time, coordinates, velocities, accelerations.
-struct State {
-  double t = 0;
-  VecX e, v, a;
-};
-
-/// Initial state of a model (e, ė as given, accelerations zero until an analysis sets them).
-State initialState(const Model& m);
 
 /// Mass-matrix product y = M x for global vectors (element by element, M̄ ⊗ I₃).
 VecX massTimes(const Model& m, const VecX& x);

@@ -1,56 +1,38 @@
-// Runs a scene's analysis and writes its results: points.csv (t and the tracked points),
-// energy.csv (kinetic, strain, gravity, work of loads and constraints, dissipated, total,
-// balance error) and summary.json (steps, Newton iterations, wall time, energy error, how
-// the run ended). Numerical trouble stops the run with a sentence, keeps the last good state,
+// Running a scene to its end with its files: a loop over Simulation::advance() with the
+// observers attached (points.csv, energy.csv, summary.json, checkpoint.json, and whatever the
+// caller adds). Numerical trouble stops the run with a sentence, keeps the last good state,
 // and leaves the files already written complete.
 #pragma once
-#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "AtomicFile.hpp"
-#include "Scene.hpp"
+#include "Checkpoint.hpp"
+#include "Outputs.hpp"
+#include "RunSummary.hpp"
+#include "Simulation.hpp"
 
 namespace ancf {
 
-/// One energy account at an output time [J].
-struct EnergyRow {
-  double t = 0;
-  double kinetic = 0, strain = 0, gravity = 0;
-  double externalWork = 0;    ///< work of the non-gravity loads since t = 0
-  double constraintWork = 0;  ///< work of the reactions of prescribed coordinates
-  double dissipated = 0;      ///< work of the damping forces
-  double total = 0;           ///< T + U + V_g − W_ext − W_c + D
-  double error = 0;           ///< (total − total at t = 0) / energy scale
-};
-
-struct RunSummary {
-  std::string scene, analysis;
-  std::string status = "completed";  ///< "completed", "failed", or "stopped" (RunOptions::stop)
-  std::string message;               ///< why it failed (a sentence), or empty
-  std::string failureKind;
-  double tReached = 0;
-  long steps = 0, rejectedSteps = 0, newtonIterations = 0, tangentEvaluations = 0;
-  double wallSeconds = 0;
-  double maxEnergyError = 0, finalEnergyError = 0;
-  double stableStep = 0;  ///< explicit: estimated 2/ω_max at t = 0 [s]
-  int dofs = 0, freeDofs = 0, elements = 0;
-  std::vector<std::string> warnings;
-  bool ok() const { return status == "completed"; }
-  Json toJson() const;
-};
-
 struct RunOptions {
-  std::string outDir;     ///< where to write the files; empty: write nothing
-  bool progress = false;  ///< a progress line on stderr
+  std::string outDir;  ///< where to write points.csv, energy.csv, summary.json; empty: nothing
   /// Called at each output time with the state (after its row is written).
   std::function<void(const State&, const EnergyRow&)> onOutput;
-  /// Checked before every step: when it reads true the run ends as "stopped" (files complete).
-  const std::atomic<bool>* stop = nullptr;
+  /// Polled before every step and inside every Newton iteration: when it reads true the run
+  /// ends as "stopped" (files complete, a last checkpoint written).
+  StopFlag stop = nullptr;
+  /// > 0: outDir/checkpoint.json every this much simulated time (load level in statics) and at
+  /// the end.
+  double checkpointEvery = 0;
+  std::vector<RunObserver*> observers;  ///< more observers, called after the files
 };
 
-/// Run the scene's analysis. Never throws for numerical trouble: the summary says so.
+/// Run the scene's analysis from its initial state. Never throws for numerical trouble: the
+/// summary says so. Throws std::runtime_error where a file cannot be written.
 RunSummary runScene(const Scene& scene, const RunOptions& options);
+
+/// Continue a run from a state (a checkpoint's) to the scene's t_end: the files in
+/// options.outDir are cut back to the rows that state had written and appended to.
+RunSummary resumeScene(const Scene& scene, const RunState& from, const RunOptions& options);
 
 }  // namespace ancf

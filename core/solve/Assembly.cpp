@@ -46,7 +46,7 @@ SystemPattern::SystemPattern(const Model& m) {
   matrix.setFromTriplets(trip.begin(), trip.end());
   matrix.makeCompressed();
   // Value index of (r, c): position of r within column c.
-  slots.assign(m.mesh.elementCount(), std::vector<int>(48 * 48, -1));
+  valueIndex.assign(m.mesh.elementCount(), std::vector<int>(48 * 48, -1));
   const int* outer = matrix.outerIndexPtr();
   const int* inner = matrix.innerIndexPtr();
   for (int el = 0; el < m.mesh.elementCount(); ++el)
@@ -59,7 +59,7 @@ SystemPattern::SystemPattern(const Model& m) {
         const int* begin = inner + outer[fj];
         const int* end = inner + outer[fj + 1];
         const int* pos = std::lower_bound(begin, end, fi);
-        slots[el][48 * j + i] = static_cast<int>(pos - inner);
+        valueIndex[el][48 * j + i] = static_cast<int>(pos - inner);
       }
     }
 }
@@ -77,7 +77,7 @@ VecX gravityForce(const Model& m, const Vec3& g) {
 
 void SystemPattern::scatter(int element, const Mat48& local, SparseMatrix& into) const {
   double* val = into.valuePtr();
-  const std::vector<int>& sl = slots[element];
+  const std::vector<int>& sl = valueIndex[element];
   for (int j = 0; j < 48; ++j)
     for (int i = 0; i < 48; ++i) {
       const int s = sl[48 * j + i];

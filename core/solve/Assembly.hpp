@@ -34,7 +34,7 @@ class SystemPattern {
  public:
   explicit SystemPattern(const Model& m);
   SparseMatrix matrix;                   ///< pattern with zero values
-  std::vector<std::vector<int>> slots;   ///< per element: 48×48 value indices, −1 = constrained
+  std::vector<std::vector<int>> valueIndex;  ///< per element: where each of its 48×48 entries goes in the values, −1 = constrained (not "slots": a Qt macro)
   /// Add an element matrix into the values of a matrix with this pattern (constrained rows and
   /// columns dropped).
   void scatter(int element, const Mat48& local, SparseMatrix& into) const;

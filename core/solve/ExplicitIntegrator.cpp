@@ -17,7 +17,7 @@ SparseMatrix freeMass(const Model& m, const SystemPattern& p) {
 
 }  // namespace
 
-double maxEigenFrequencySquared(const Model& m, const VecX& e, double t) {
+double maxEigenFrequencySquared(const Model& m, const VecX& e, double t, StopFlag stop) {
   if (m.freeCount() == 0) return 0;
   SystemPattern p(m);
   const SparseMatrix Mf = freeMass(m, p);
@@ -33,6 +33,7 @@ double maxEigenFrequencySquared(const Model& m, const VecX& e, double t) {
   for (int i = 0; i < x.size(); ++i) x[i] = 1.0 + 0.37 * std::sin(1.3 * i + 0.2);
   double lambda = 0;
   for (int it = 0; it < 1000; ++it) {
+    throwIfStopRequested(stop);
     const VecX Kx = r.A * x;
     const double next = x.dot(Kx) / x.dot(Mf * x);  // Rayleigh quotient
     const VecX y = ms.solve(Kx);

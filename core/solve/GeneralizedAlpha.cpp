@@ -3,30 +3,31 @@
 //   e_{n+1} = e_n + h v_n + h² [(½ − β) a_n + β a_{n+1}],  v_{n+1} = v_n + h [(1−γ) a_n + γ a_{n+1}],
 // with γ = ½ − α_m + α_f, β = ¼ (1 − α_m + α_f)². HHT-α is α_m = 0, α_f = −α.
 // R_n is kept for every coordinate, gradients included: a stress-free plate in free fall stays
-// rigid with numerical damping on.
+// rigid with numerical damping on. R_n travels in the State (State::residual), and so does the
+// point where modified Newton's kept matrix was assembled (State::newtonMatrix).
 #include <cmath>
+#include <stdexcept>
 
 #include "Errors.hpp"
+#include "Format.hpp"
 #include "Integrators.hpp"
 
 namespace ancf {
 
 GeneralizedAlpha::GeneralizedAlpha(const Model& m, double am, double af, NewtonSettings ns)
-    : m_(m), am_(am), af_(af), ns_(ns) {
+    : m_(m), am_(am), af_(af), ns_(ns), pattern_(m), solver_(!m.hasFollowerLoads()) {
   gamma_ = 0.5 - am + af;
   beta_ = 0.25 * (1 - am + af) * (1 - am + af);
-  pattern_ = std::make_shared<SystemPattern>(m);
-  solver_ = std::make_shared<LinearSolver>(!m.hasFollowerLoads());
 }
 
-GeneralizedAlpha GeneralizedAlpha::chungHulbert(const Model& m, double rho, NewtonSettings ns) {
+std::unique_ptr<GeneralizedAlpha> GeneralizedAlpha::chungHulbert(const Model& m, double rho, NewtonSettings ns) {
   if (!(rho >= 0 && rho <= 1)) throw std::invalid_argument("rho_inf must lie in [0, 1]");
-  return GeneralizedAlpha(m, (2 * rho - 1) / (rho + 1), rho / (rho + 1), ns);
+  return std::unique_ptr<GeneralizedAlpha>(new GeneralizedAlpha(m, (2 * rho - 1) / (rho + 1), rho / (rho + 1), ns));
 }
 
-GeneralizedAlpha GeneralizedAlpha::hht(const Model& m, double alpha, NewtonSettings ns) {
+std::unique_ptr<GeneralizedAlpha> GeneralizedAlpha::hht(const Model& m, double alpha, NewtonSettings ns) {
   if (!(alpha >= -1.0 / 3.0 && alpha <= 0)) throw std::invalid_argument("HHT alpha must lie in [-1/3, 0]");
-  return GeneralizedAlpha(m, 0.0, -alpha, ns);
+  return std::unique_ptr<GeneralizedAlpha>(new GeneralizedAlpha(m, 0.0, -alpha, ns));
 }
 
 void GeneralizedAlpha::initialize(State& s) {
@@ -37,23 +38,50 @@ void GeneralizedAlpha::initialize(State& s) {
   req.wantMatrix = true;
   req.kK = 0;
   req.kM = 1;
-  assemble(m_, *pattern_, s.e, req, forces_);
-  Rn_ = forces_.Qk + forces_.Qd - forces_.Qe;
+  assemble(m_, pattern_, s.e, req, forces_);
+  s.residual = forces_.Qk + forces_.Qd - forces_.Qe;
   VecX ap = VecX::Zero(m_.dofCount());
   for (const PrescribedCoordinate& p : m_.prescribed) ap[p.dof] = s.a[p.dof];
-  const VecX rhs = -Rn_ - massTimes(m_, ap);
+  const VecX rhs = -s.residual - massTimes(m_, ap);
   VecX a = ap;
+  factored_ = {};  // the solver is about to hold the mass matrix, not a Newton matrix
   if (m_.freeCount() > 0) {
-    if (!solver_->factorize(forces_.A))
+    if (!solver_.factorize(forces_.A))
       throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
-    haveFactor_ = false;  // the solver now holds the mass matrix, not a Newton matrix
-    m_.setFree(a, solver_->solve(m_.freePart(rhs)));
+    m_.setFree(a, solver_.solve(m_.freePart(rhs)));
   }
   s.a = a;
+  s.newtonMatrix = {};
+  errorEstimate_.resize(0);
+}
+
+AssemblyRequest GeneralizedAlpha::matrixRequest(double t, double h) const {
+  AssemblyRequest req;
+  req.time = t;
+  req.wantMatrix = true;
+  req.kK = (1 - af_) * (beta_ * h * h + gamma_ * h * m_.damping.stiffness);
+  req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m_.damping.mass;
+  return req;
+}
+
+void GeneralizedAlpha::useMatrixAt(const NewtonMatrixPoint& p) {
+  if (factored_.valid && factored_.t == p.t && factored_.h == p.h && factored_.e.size() == p.e.size() &&
+      factored_.e == p.e)
+    return;
+  // A restored State: rebuild the kept matrix where it was assembled (the same bits, since A
+  // depends on (e, t, h) only). Not counted as a tangent evaluation: it repeats one.
+  AssemblyResult out;
+  assemble(m_, pattern_, p.e, matrixRequest(p.t, p.h), out);
+  if (!solver_.factorize(out.A))
+    throw NumericalError(NumericalError::Kind::NewtonDiverged,
+                         "the kept Newton matrix is singular at t = " + formatNumber(p.t));
+  factored_ = p;
 }
 
 StepReport GeneralizedAlpha::step(State& s, double h) {
   const Model& m = m_;
+  if (s.residual.size() != m.dofCount())
+    throw std::logic_error("GeneralizedAlpha::step on a state that initialize() has not prepared");
   State n = s;
   n.t = s.t + h;
   // Predictor: a_{n+1} = a_n.
@@ -65,39 +93,38 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
   };
   m.applyPrescribed(n.t, n.e, &n.v, &n.a);
   kinematics(n);
-  AssemblyRequest req;
-  req.time = n.t;
-  req.wantMatrix = true;
-  req.kK = (1 - af_) * (beta_ * h * h + gamma_ * h * m.damping.stiffness);
-  req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m.damping.mass;
+  AssemblyRequest req = matrixRequest(n.t, h);
   const VecX Ma_n = massTimes(m, s.a);
+  const VecX& Rn = s.residual;
   StepReport rep;
   double r0 = -1, prevRel = -1;
   AssemblyResult out;
-  bool fresh = !(ns_.reuseJacobian && haveFactor_ && factorStep_ == h);
+  bool fresh = !(ns_.reuseJacobian && s.newtonMatrix.valid && s.newtonMatrix.h == h);
+  if (!fresh) useMatrixAt(s.newtonMatrix);
+  NewtonMatrixPoint kept = fresh ? NewtonMatrixPoint{} : s.newtonMatrix;  // the solver's matrix
   for (int it = 0; it <= ns_.maxIterations; ++it) {
+    throwIfStopRequested(ns_.stop);
     req.velocity = &n.v;
     req.wantMatrix = fresh;
-    assemble(m, *pattern_, n.e, req, out);
+    assemble(m, pattern_, n.e, req, out);
     const VecX Rn1 = out.Qk + out.Qd - out.Qe;
     const VecX Ma = massTimes(m, n.a);
-    const VecX res = (1 - am_) * Ma + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn_;
+    const VecX res = (1 - am_) * Ma + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn;
     const VecX rf = m.freePart(res);
     // Scale: the size of the terms that balance.
-    const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn_.norm(), 1e-30});
+    const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn.norm(), 1e-30});
     const double rel = rf.norm() / scale;
     if (!std::isfinite(rel))
       throw NumericalError(NumericalError::Kind::NotFinite,
-                           "the Newton residual became NaN or Inf at t = " + std::to_string(n.t));
+                           "the Newton residual became NaN or Inf at t = " + formatNumber(n.t));
     if (r0 < 0) r0 = rel;
     rep.residual = rel;
     rep.newtonIterations = it;
     auto accept = [&]() {
-      prevRn_ = std::move(Rn_);
-      prevForces_ = std::move(forces_);
-      Rn_ = Rn1;
+      n.residual = Rn1;
+      n.newtonMatrix = ns_.reuseJacobian ? std::move(kept) : NewtonMatrixPoint{};
       forces_ = std::move(out);
-      errEst_ = h * h * (beta_ - 1.0 / 6.0) * (n.a - s.a);
+      errorEstimate_ = h * h * (beta_ - 1.0 / 6.0) * (n.a - s.a);
       s = std::move(n);
       return rep;
     };
@@ -107,19 +134,22 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
       // The kept matrix no longer contracts the residual fast enough: refresh it here.
       fresh = true;
       req.wantMatrix = true;
-      assemble(m, *pattern_, n.e, req, out);
+      assemble(m, pattern_, n.e, req, out);
     }
     if (fresh) {
       ++rep.tangentEvaluations;
-      if (!solver_->factorize(out.A))
+      factored_ = {};
+      if (!solver_.factorize(out.A))
         throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                             "the Newton matrix is singular at t = " + std::to_string(n.t));
-      haveFactor_ = true;
-      factorStep_ = h;
+                             "the Newton matrix is singular at t = " + formatNumber(n.t));
+      if (ns_.reuseJacobian) {
+        kept = {true, n.t, h, n.e};
+        factored_ = kept;
+      }
       fresh = !ns_.reuseJacobian;
     }
     prevRel = rel;
-    const VecX da = solver_->solve(-rf);
+    const VecX da = solver_.solve(-rf);
     // Converged also where the residual sits at its roundoff floor: the position increment
     // β h² Δa is then at the roundoff level of the coordinates.
     const double emax = std::max(1.0, m.freePart(n.e).lpNorm<Eigen::Infinity>());
@@ -128,10 +158,10 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     kinematics(n);
   }
   throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                       "Newton did not converge in the step from t = " + std::to_string(s.t) +
-                           " to " + std::to_string(n.t) + " (relative residual " +
-                           std::to_string(r0) + " -> " + std::to_string(rep.residual) + " after " +
-                           std::to_string(rep.newtonIterations) + " iterations)");
+                       "Newton did not converge in the step from t = " + formatNumber(s.t) + " to " +
+                           formatNumber(n.t) + " (relative residual " + formatNumber(r0, 3) + " -> " +
+                           formatNumber(rep.residual, 3) + " after " + std::to_string(rep.newtonIterations) +
+                           " iterations)");
 }
 
 }  // namespace ancf

@@ -5,41 +5,51 @@
 //    2/ω_max from power iteration on M⁻¹K.
 //  - GeneralizedAlpha: Chung & Hulbert (1993) generalized-α, and HHT-α (Hilber, Hughes &
 //    Taylor 1977) as its α_m = 0 case, with Newton and the analytic tangent. The previous
-//    step's forces act on every coordinate (positions and gradients alike). Optional variable
-//    step with the local error estimate h²(β − 1/6)(a_{n+1} − a_n) (Zienkiewicz & Xie 1991).
+//    step's forces act on every coordinate (positions and gradients alike). Local error
+//    estimate h²(β − 1/6)(a_{n+1} − a_n) for a variable step (Zienkiewicz & Xie 1991).
+// An integrator keeps no memory of its own between steps: everything a step needs from the
+// past is in the State (solve/State.hpp), so stepping any State, restored or not, gives the
+// same result. Factorized matrices are caches that a step rebuilds when they do not belong to
+// the State it is given.
 #pragma once
 #include <memory>
-#include <optional>
-#include <string>
 
 #include "Assembly.hpp"
 #include "Errors.hpp"
 #include "LinearSolver.hpp"
+#include "State.hpp"
+#include "Stop.hpp"
 
 namespace ancf {
 
 struct StepReport {
   int newtonIterations = 0;
   int tangentEvaluations = 0;  ///< assemblies and factorizations of the Newton matrix
-  double residual = 0;  ///< final relative residual
+  double residual = 0;         ///< final relative residual
 };
 
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  /// Sets s.a consistent with the equations at s.t.
+  /// Sets s.a (and the integrator's part of s) consistent with the equations at s.t.
   virtual void initialize(State& s) = 0;
-  /// Advance s by h; on failure throws NumericalError and leaves s unchanged.
+  /// Advance s by h. On failure throws NumericalError (or StopRequested) and leaves s as it
+  /// was.
   virtual StepReport step(State& s, double h) = 0;
-  /// Forces at the current (last accepted) state.
+  /// Forces at the state that the last initialize() or successful step() produced.
   const AssemblyResult& forces() const { return forces_; }
+  /// Local error estimate of the last successful step, all coordinates (empty where the
+  /// scheme has none).
+  const VecX& lastErrorEstimate() const { return errorEstimate_; }
 
  protected:
   AssemblyResult forces_;
+  VecX errorEstimate_;
 };
 
-/// Largest eigenvalue ω² of M⁻¹K on the free coordinates at e (power iteration).
-double maxEigenFrequencySquared(const Model& m, const VecX& e, double t);
+/// Largest eigenvalue ω² of M⁻¹K on the free coordinates at e (power iteration, at most 1000
+/// iterations, each one checking stop).
+double maxEigenFrequencySquared(const Model& m, const VecX& e, double t, StopFlag stop = nullptr);
 
 class ExplicitIntegrator : public Integrator {
  public:
@@ -60,100 +70,31 @@ struct NewtonSettings {
   /// Modified Newton: keep the factorized matrix across iterations and steps while it still
   /// divides the residual by 10 each iteration; refresh it where it does not or h changed.
   bool reuseJacobian = false;
+  StopFlag stop = nullptr;  ///< checked before every iteration
 };
 
 class GeneralizedAlpha : public Integrator {
  public:
   /// rhoInf ∈ [0, 1]: spectral radius at infinite frequency (1: no numerical damping).
-  static GeneralizedAlpha chungHulbert(const Model& m, double rhoInf, NewtonSettings ns);
+  static std::unique_ptr<GeneralizedAlpha> chungHulbert(const Model& m, double rhoInf, NewtonSettings ns);
   /// alpha ∈ [−1/3, 0] (HHT sign convention).
-  static GeneralizedAlpha hht(const Model& m, double alpha, NewtonSettings ns);
+  static std::unique_ptr<GeneralizedAlpha> hht(const Model& m, double alpha, NewtonSettings ns);
 
   void initialize(State& s) override;
   StepReport step(State& s, double h) override;
-  /// Local error estimate of the last step (free coordinates), before scaling.
-  const VecX& lastErrorEstimate() const { return errEst_; }
   double beta() const { return beta_; }
-  /// Forget the last accepted step (the caller goes back to the state before it).
-  void undoLastStep() {
-    Rn_ = prevRn_;
-    forces_ = prevForces_;
-  }
 
  private:
   GeneralizedAlpha(const Model& m, double am, double af, NewtonSettings ns);
+  AssemblyRequest matrixRequest(double t, double h) const;
+  /// Make the solver hold the factors of the matrix at point p (rebuilt where it holds others).
+  void useMatrixAt(const NewtonMatrixPoint& p);
   const Model& m_;
   double am_, af_, beta_, gamma_;
   NewtonSettings ns_;
-  std::shared_ptr<SystemPattern> pattern_;
-  std::shared_ptr<LinearSolver> solver_;
-  bool haveFactor_ = false;
-  double factorStep_ = 0;  ///< the h of the factorized matrix (its factors depend on h)
-  VecX Rn_;  ///< R = Q_k + Q_d − Q_e at the last accepted state, all coordinates
-  VecX prevRn_;
-  AssemblyResult prevForces_;
-  VecX errEst_;
+  SystemPattern pattern_;
+  LinearSolver solver_;
+  NewtonMatrixPoint factored_;  ///< the cache key: where the solver's factors were assembled
 };
-
-struct StaticSettings {
-  int steps = 10;            ///< load steps τ = k/steps
-  int maxCutbacks = 8;       ///< halvings of a load step that does not converge
-  NewtonSettings newton{1e-9, 30};
-  bool lineSearch = true;
-};
-
-struct StaticStepReport {
-  double tau = 0;
-  int newtonIterations = 0;
-  int tangentEvaluations = 0;
-  double residual = 0;
-};
-
-/// Newton–Raphson with load stepping, the analytic tangent and a backtracking line search.
-/// Calls onStep after each converged load level. Throws NumericalError(NewtonDiverged) with
-/// the load level and residual history where a step does not converge after all cutbacks.
-template <class F>
-void solveStatic(const Model& m, State& s, const StaticSettings& st, F&& onStep);
-
-/// Non-template core of solveStatic: converges one load level τ from s (s updated on success).
-bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s,
-                  double tau, const StaticSettings& st, StaticStepReport& rep,
-                  AssemblyResult& forces, std::string* history);
-
-template <class F>
-void solveStatic(const Model& m, State& s, const StaticSettings& st, F&& onStep) {
-  SystemPattern pattern(m);
-  LinearSolver solver(!m.hasFollowerLoads());
-  AssemblyResult forces;
-  double tau = 0, dtau = 1.0 / st.steps;
-  // Secant predictor: extrapolate the last converged increment to the next load level.
-  VecX previous = s.e;
-  double previousTau = 0;
-  int cutbacks = 0;
-  while (tau < 1.0 - 1e-12) {
-    const double target = std::min(1.0, tau + dtau);
-    State trial = s;
-    if (tau > previousTau) trial.e += (target - tau) / (tau - previousTau) * (s.e - previous);
-    StaticStepReport rep;
-    std::string history;
-    if (staticNewton(m, pattern, solver, trial, target, st, rep, forces, &history)) {
-      previous = s.e;
-      previousTau = tau;
-      s = trial;
-      tau = target;
-      onStep(s, rep, forces);
-      cutbacks = 0;
-      dtau = std::min(1.0 / st.steps, 1.5 * dtau);  // recover after a cutback
-    } else {
-      if (++cutbacks > st.maxCutbacks)
-        throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                             "static Newton did not converge from load level " +
-                                 std::to_string(tau) + " to " + std::to_string(target) +
-                                 " after " + std::to_string(st.maxCutbacks) +
-                                 " step halvings; relative residuals of the last try: " + history);
-      dtau *= 0.5;
-    }
-  }
-}
 
 }  // namespace ancf

@@ -1,9 +1,12 @@
 // Static equilibrium Q_k(e) = τ Q_e by Newton–Raphson with the analytic tangent
-// K − ∂Q_e/∂e and a backtracking line search on the residual norm.
+// K − ∂Q_e/∂e, load stepping with a secant predictor and halvings, and a line search on the
+// energy slope Δ·R(e + αΔ) (Crisfield; Illinois secant on the bracket [0, 1]).
+#include "Statics.hpp"
+
 #include <cmath>
 #include <sstream>
 
-#include "Integrators.hpp"
+#include "Format.hpp"
 
 namespace ancf {
 
@@ -41,10 +44,11 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   try {
     assemble(m, pattern, s.e, req, forces);
     for (int it = 0; it <= st.newton.maxIterations; ++it) {
+      throwIfStopRequested(st.newton.stop);
       const double rn = freeResidual(m, forces, rf);
       const double scale = forceScale(m, forces);
       const double rel = rn / scale;
-      hist << (it ? ", " : "") << rel;
+      hist << (it ? ", " : "") << formatNumber(rel, 3);
       rep.newtonIterations = it;
       rep.residual = rel;
       if (!std::isfinite(rel)) break;
@@ -122,6 +126,44 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   }
   if (history) *history = hist.str();
   return false;
+}
+
+StaticSolver::StaticSolver(const Model& m, StaticSettings st)
+    : m_(m), st_(st), pattern_(m), solver_(!m.hasFollowerLoads()) {}
+
+const AssemblyResult& StaticSolver::initialize(State& s) {
+  AssemblyRequest req;
+  req.time = s.t;
+  req.statics = true;
+  assemble(m_, pattern_, s.e, req, forces_);
+  if (s.loadStepping.step == 0) s.loadStepping = {1.0 / st_.steps, s.t, s.e};
+  return forces_;
+}
+
+StaticStepReport StaticSolver::step(State& s) {
+  const LoadStepping& ls = s.loadStepping;
+  const double tau = s.t;
+  double dtau = ls.step;
+  for (int cutbacks = 0;; ++cutbacks) {
+    const double target = std::min(1.0, tau + dtau);
+    State trial = s;
+    // Secant predictor: extrapolate the last converged increment to the next load level.
+    if (tau > ls.previousLevel) trial.e += (target - tau) / (tau - ls.previousLevel) * (s.e - ls.previous);
+    StaticStepReport rep;
+    std::string history;
+    if (staticNewton(m_, pattern_, solver_, trial, target, st_, rep, forces_, &history)) {
+      // Grow back towards the nominal increment after a halving.
+      trial.loadStepping = {std::min(1.0 / st_.steps, 1.5 * dtau), tau, s.e};
+      s = std::move(trial);
+      return rep;
+    }
+    if (cutbacks >= st_.maxCutbacks)
+      throw NumericalError(NumericalError::Kind::NewtonDiverged,
+                           "static Newton did not converge from load level " + formatNumber(tau) + " to " +
+                               formatNumber(target) + " after " + std::to_string(st_.maxCutbacks) +
+                               " step halvings; relative residuals of the last try: " + history);
+    dtau *= 0.5;
+  }
 }
 
 }  // namespace ancf

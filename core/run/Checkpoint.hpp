@@ -1,0 +1,52 @@
+// Checkpoints: DIR/checkpoint.json holds the scene (as run: overrides applied, defaults and
+// derived values written out) and the whole RunState, every number printed so that it reads
+// back as the same double, so that `ancf run --resume DIR` continues bit for bit. Written
+// atomically (temp file, then rename), every T of simulated time and when the run ends for any
+// reason (completed, numerical trouble, stop request or signal).
+#pragma once
+#include <string>
+
+#include "Simulation.hpp"
+
+namespace ancf {
+
+/// The scene JSON a checkpoint keeps: sc.json with output.interval (and for implicit runs
+/// analysis.dt_min, dt_max) written out, so that a changed t_end does not move them.
+Json resolvedSceneJson(const Scene& sc);
+
+Json runStateToJson(const RunState& s);
+/// Throws SceneError naming the JSON path of a missing or malformed entry.
+RunState runStateFromJson(const Json& j);
+
+struct Checkpoint {
+  std::string source;   ///< the scene file the run was started from
+  Json scene;           ///< resolvedSceneJson
+  double every = 0;     ///< the checkpoint interval of the run [s]
+  RunState state;
+};
+
+/// Write a checkpoint of sim to path atomically.
+void writeCheckpoint(const std::string& path, const Simulation& sim, double every);
+/// Read one; throws SceneError with the file name and the JSON path of what is wrong.
+Checkpoint readCheckpoint(const std::string& path);
+/// The scene of a checkpoint, with overrides; only analysis.t_end may change (SceneError for
+/// any other).
+Scene checkpointScene(const Checkpoint& c, const std::vector<std::string>& overrides);
+
+/// Writes DIR/checkpoint.json every `every` of simulated time (load level in statics) and at
+/// the end.
+class CheckpointOutput : public RunObserver {
+ public:
+  CheckpointOutput(std::string dir, double every) : path_(dir + "/checkpoint.json"), every_(every) {}
+  void started(const Simulation& sim) override;
+  void stepped(const Simulation& sim) override;
+  void finished(const Simulation& sim, const RunSummary&) override;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  double every_;
+  double lastSlot_ = -1;  ///< floor(t / every) of the last checkpoint
+};
+
+}  // namespace ancf

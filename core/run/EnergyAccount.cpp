@@ -1,0 +1,64 @@
+#include "EnergyAccount.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ancf {
+
+EnergyAccount::EnergyAccount(const Model& m, bool statics) : m_(m), statics_(statics) {
+  for (const Load& l : m.loads)
+    if (l.kind == Load::Kind::Gravity) {
+      gravityLoads_.push_back(l);
+      unitGravity_.push_back(gravityForce(m, l.vector));
+      if (statics || (l.scale && l.scale->kind != TimeFunction::Kind::Constant)) gravityAsWork_ = true;
+    }
+}
+
+VecX EnergyAccount::gravityForceAt(double t) const {
+  VecX Q = VecX::Zero(m_.dofCount());
+  for (size_t k = 0; k < gravityLoads_.size(); ++k) Q += loadScale(gravityLoads_[k], t, false) * unitGravity_[k];
+  return Q;
+}
+
+EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult& f) const {
+  const VecX Qwork = gravityAsWork_ ? f.Qe : VecX(f.Qe - gravityForceAt(s.t));
+  VecX reaction;
+  if (!m_.prescribed.empty()) {
+    const VecX r = (statics_ ? VecX::Zero(m_.dofCount()) : massTimes(m_, s.a)) + f.Qk + f.Qd - f.Qe;
+    reaction = VecX::Zero(m_.dofCount());
+    for (const PrescribedCoordinate& p : m_.prescribed) reaction[p.dof] = r[p.dof];
+  }
+  const double pDamp = f.Qd.dot(s.v);
+  if (M.started) {
+    const VecX de = s.e - M.ePrevious;
+    M.externalWork += 0.5 * (Qwork + M.workForcePrevious).dot(de);
+    if (reaction.size()) M.constraintWork += 0.5 * (reaction + M.reactionPrevious).dot(de);
+    M.dissipated += 0.5 * (s.t - M.tPrevious) * (pDamp + M.dampingPowerPrevious);
+  }
+  M.ePrevious = s.e;
+  M.workForcePrevious = Qwork;
+  M.reactionPrevious = reaction;
+  M.tPrevious = s.t;
+  M.dampingPowerPrevious = pDamp;
+  EnergyRow r;
+  r.t = s.t;
+  r.kinetic = kineticEnergy(m_, s.v);
+  r.strain = f.strainEnergy;
+  r.gravity = f.gravityPotential;
+  r.externalWork = M.externalWork;
+  r.constraintWork = M.constraintWork;
+  r.dissipated = M.dissipated;
+  r.total = r.kinetic + r.strain + (gravityAsWork_ ? 0.0 : r.gravity) - r.externalWork - r.constraintWork + r.dissipated;
+  if (!M.started) {
+    M.total0 = r.total;
+    M.gravity0 = r.gravity;
+    M.started = true;
+  }
+  M.scale = std::max({M.scale, r.kinetic + r.strain + std::abs(r.gravity - M.gravity0) + std::abs(r.externalWork) +
+                                   std::abs(r.constraintWork) + r.dissipated});
+  r.error = M.scale > 0 ? (r.total - M.total0) / M.scale : 0.0;
+  M.last = r;
+  return r;
+}
+
+}  // namespace ancf

@@ -1,0 +1,81 @@
+#include "Outputs.hpp"
+
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "AtomicFile.hpp"
+
+namespace ancf {
+
+namespace fs = std::filesystem;
+
+std::string exactNumber(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+void truncateCsvRows(const std::string& path, long rows) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + " to continue it");
+  std::string kept, line;
+  long lines = 0;
+  while (lines < rows + 1 && std::getline(in, line)) {
+    if (in.eof()) break;  // a last line without its newline is a partial row: drop it
+    kept += line + "\n";
+    ++lines;
+  }
+  if (lines < rows + 1)
+    throw std::runtime_error(path + " has " + std::to_string(std::max(0L, lines - 1)) +
+                             " complete rows, but the checkpoint was taken after " + std::to_string(rows) +
+                             ": these files do not belong to that checkpoint");
+  in.close();
+  writeFileAtomically(path, kept);
+}
+
+CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : sc_(sc), dir_(dir) {
+  const std::string points = dir + "/points.csv", energy = dir + "/energy.csv";
+  if (keepRows >= 0) {
+    truncateCsvRows(points, keepRows);
+    truncateCsvRows(energy, keepRows);
+    points_.open(points, std::ios::app);
+    energy_.open(energy, std::ios::app);
+    if (!points_ || !energy_) throw std::runtime_error("cannot append to the files in " + dir);
+    return;
+  }
+  fs::create_directories(dir);
+  points_.open(points, std::ios::trunc);
+  energy_.open(energy, std::ios::trunc);
+  if (!points_ || !energy_) throw std::runtime_error("cannot write into " + dir);
+  std::string h = "t";
+  for (const TrackedPoint& p : sc.output.points) h += "," + p.name + "_x," + p.name + "_y," + p.name + "_z";
+  writeRow(points_, h, "points.csv");
+  writeRow(energy_, "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error", "energy.csv");
+}
+
+void CsvOutput::writeRow(std::ofstream& f, const std::string& row, const std::string& name) {
+  f << row << "\n" << std::flush;
+  if (!f) throw std::runtime_error("cannot write " + dir_ + "/" + name);
+}
+
+void CsvOutput::output(const Simulation&, const State& s, const EnergyRow& er) {
+  std::string row = exactNumber(s.t);
+  for (const TrackedPoint& p : sc_.output.points) {
+    const Vec3 r = materialPosition(sc_.model, s.e, p.element, p.xi, p.eta, p.zeta);
+    row += "," + exactNumber(r.x()) + "," + exactNumber(r.y()) + "," + exactNumber(r.z());
+  }
+  writeRow(points_, row, "points.csv");
+  std::string e = exactNumber(er.t);
+  for (double v : {er.kinetic, er.strain, er.gravity, er.externalWork, er.constraintWork, er.dissipated, er.total, er.error})
+    e += "," + exactNumber(v);
+  writeRow(energy_, e, "energy.csv");
+}
+
+void SummaryOutput::finished(const Simulation&, const RunSummary& sum) {
+  fs::create_directories(dir_);
+  writeFileAtomically(dir_ + "/summary.json", sum.toJson().dump(2) + "\n");
+}
+
+}  // namespace ancf

@@ -1,0 +1,46 @@
+// The files of a run, as observers of its Simulation: points.csv (t and each tracked point's
+// position), energy.csv (the energy account) and summary.json. Rows are written whole and
+// flushed one by one; summary.json appears atomically at the end. A resumed run appends to the
+// CSV files after cutting them back to the rows its checkpoint had seen, so that they hold no
+// duplicate and no missing row.
+#pragma once
+#include <fstream>
+#include <string>
+
+#include "Simulation.hpp"
+
+namespace ancf {
+
+/// Shortest decimal text that reads back as the same double (17 significant digits).
+std::string exactNumber(double v);
+
+class CsvOutput : public RunObserver {
+ public:
+  /// Fresh files in dir (created), or, with keepRows ≥ 0, the existing files cut back to their
+  /// header and first keepRows rows and appended to. Throws std::runtime_error with a sentence
+  /// where the files cannot be written or hold fewer rows than keepRows.
+  CsvOutput(const Scene& sc, const std::string& dir, long keepRows = -1);
+  void output(const Simulation& sim, const State& s, const EnergyRow& row) override;
+
+ private:
+  void writeRow(std::ofstream& f, const std::string& row, const std::string& name);
+  const Scene& sc_;
+  std::string dir_;
+  std::ofstream points_, energy_;
+};
+
+/// summary.json in dir when the run ends.
+class SummaryOutput : public RunObserver {
+ public:
+  explicit SummaryOutput(std::string dir) : dir_(std::move(dir)) {}
+  void finished(const Simulation& sim, const RunSummary& sum) override;
+
+ private:
+  std::string dir_;
+};
+
+/// Cut a CSV file back to its header and first `rows` rows (atomically). Throws where it has
+/// fewer.
+void truncateCsvRows(const std::string& path, long rows);
+
+}  // namespace ancf

@@ -1,0 +1,337 @@
+// The analysis driver (Simulation.hpp): kinematic, static, explicit and implicit runs with
+// output stepping, the energy account, adaptive steps (local error control, Zienkiewicz & Xie
+// 1991) and the numerical-trouble checks, one advance() at a time.
+#include "Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "Format.hpp"
+
+namespace ancf {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Status = RunProgress::Status;
+using Kind = AnalysisSettings::Kind;
+
+}  // namespace
+
+const char* RunProgress::statusName(Status s) {
+  switch (s) {
+    case Status::NotStarted: return "not_started";
+    case Status::Running: return "running";
+    case Status::Completed: return "completed";
+    case Status::Failed: return "failed";
+    case Status::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+Simulation::Simulation(const Scene& scene, StopFlag stop)
+    : sc_(scene), stop_(stop), energy_(scene.model, scene.analysis.kind == Kind::Static) {
+  st_.solver = initialState(sc_.model);
+}
+
+Simulation::~Simulation() = default;
+
+NewtonSettings Simulation::newtonSettings() const {
+  const AnalysisSettings& an = sc_.analysis;
+  return {an.newtonTol, an.newtonMaxIter, an.jacobian == AnalysisSettings::Jacobian::Reuse, stop_};
+}
+
+bool Simulation::finished() const {
+  const Status s = st_.progress.status;
+  return s == Status::Completed || s == Status::Failed || s == Status::Stopped;
+}
+
+bool Simulation::atEnd() const {
+  const AnalysisSettings& an = sc_.analysis;
+  switch (an.kind) {
+    case Kind::Kinematic: return true;
+    case Kind::Static: return st_.solver.t >= 1.0 - 1e-12;
+    default: return st_.solver.t >= an.tEnd - 1e-12 * an.tEnd;
+  }
+}
+
+void Simulation::chargeTime() {
+  const auto now = Clock::now();
+  st_.progress.wallSeconds += std::chrono::duration<double>(now - since_).count();
+  since_ = now;
+}
+
+void Simulation::account(const AssemblyResult& f) { energy_.update(st_.energy, st_.solver, f); }
+
+void Simulation::writeRow() {
+  RunProgress& p = st_.progress;
+  const EnergyRow& row = st_.energy.last;
+  p.maxEnergyError = std::max(p.maxEnergyError, std::abs(row.error));
+  p.finalEnergyError = row.error;
+  ++p.rowsWritten;
+  for (RunObserver* o : observers_) o->output(*this, st_.solver, row);
+}
+
+void Simulation::end(Status status) {
+  st_.progress.status = status;
+  chargeTime();
+  const RunSummary sum = summary();
+  for (RunObserver* o : observers_) o->finished(*this, sum);
+}
+
+void Simulation::fail(const std::string& kind, const std::string& message) {
+  st_.progress.failureKind = kind;
+  st_.progress.message = message + " (last good state: t = " + formatNumber(st_.solver.t, 4) + ")";
+  end(Status::Failed);
+}
+
+void Simulation::start() {
+  const Model& m = sc_.model;
+  const AnalysisSettings& an = sc_.analysis;
+  RunProgress& p = st_.progress;
+  p.status = Status::Running;
+  p.stepSize = an.dt;
+  for (RunObserver* o : observers_) o->started(*this);
+  switch (an.kind) {
+    case Kind::Kinematic: {
+      // The given shape only: no material terms, no solve.
+      AssemblyResult f;
+      f.Qk = f.Qd = f.Qe = VecX::Zero(m.dofCount());
+      account(f);
+      writeRow();
+      end(Status::Completed);
+      return;
+    }
+    case Kind::Static: {
+      StaticSettings ss;
+      ss.steps = an.steps;
+      ss.maxCutbacks = an.maxCutbacks;
+      ss.lineSearch = an.lineSearch;
+      ss.newton = {an.newtonTol, an.newtonMaxIter, false, stop_};
+      statics_ = std::make_unique<StaticSolver>(m, ss);
+      account(statics_->initialize(st_.solver));
+      writeRow();
+      return;
+    }
+    case Kind::Explicit: {
+      if (an.stability != AnalysisSettings::Stability::Off) {
+        const double w2 = maxEigenFrequencySquared(m, st_.solver.e, 0.0, stop_);
+        p.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
+        if (p.stableStep > 0 && an.dt > p.stableStep) {
+          const std::string msg = "the time step dt = " + formatNumber(an.dt, 4) +
+                                  " s exceeds the stable step 2/omega_max = " + formatNumber(p.stableStep, 4) +
+                                  " s estimated at t = 0; use dt <= " + formatNumber(0.8 * p.stableStep, 4) +
+                                  " s, or the implicit analysis";
+          if (an.stability == AnalysisSettings::Stability::Refuse)
+            throw NumericalError(NumericalError::Kind::Unstable, msg);
+          p.warnings.push_back(msg);
+        } else if (p.stableStep > 0 && an.dt > 0.8 * p.stableStep) {
+          p.warnings.push_back("dt = " + formatNumber(an.dt, 4) + " s is above 80% of the stable step estimate " +
+                               formatNumber(p.stableStep, 4) + " s; large deformation stiffens the plate and may lower it further");
+        }
+      }
+      integrator_ = std::make_unique<ExplicitIntegrator>(m);
+      break;
+    }
+    case Kind::Implicit:
+      integrator_ = an.scheme == AnalysisSettings::Scheme::HHT ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
+                                                               : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
+      break;
+  }
+  integrator_->initialize(st_.solver);
+  account(integrator_->forces());
+  writeRow();
+}
+
+void Simulation::stepStatics() {
+  const StaticStepReport rep = statics_->step(st_.solver);
+  RunProgress& p = st_.progress;
+  ++p.steps;
+  p.newtonIterations += rep.newtonIterations;
+  p.tangentEvaluations += rep.tangentEvaluations;
+  lastStep_ = {rep.newtonIterations, rep.tangentEvaluations, rep.residual};
+  account(statics_->forces());
+  writeRow();
+  for (RunObserver* o : observers_) o->stepped(*this);
+}
+
+void Simulation::stepDynamics() {
+  const Model& m = sc_.model;
+  const AnalysisSettings& an = sc_.analysis;
+  RunProgress& p = st_.progress;
+  State& last = st_.solver;
+  const double tEnd = an.tEnd, interval = sc_.output.interval;
+  const bool adaptive = an.kind == Kind::Implicit && an.adaptive;
+  // Error scale per coordinate: positions relative to the mesh size, gradients absolute.
+  double L = 0;
+  for (const MeshElement& el : m.mesh.elements) L = std::max({L, el.size.a, el.size.b});
+  for (;;) {  // until a step is accepted
+    throwIfStopRequested(stop_);
+    const double nextOut = std::min(tEnd, p.nextOutput * interval);
+    // Fixed steps land on k dt exactly (no drift of t by rounding).
+    const double target = adaptive ? std::min(last.t + p.stepSize, nextOut) : std::min(tEnd, (p.steps + 1) * an.dt);
+    const double step = target - last.t;
+    State trial = last;
+    StepReport rep;
+    try {
+      rep = integrator_->step(trial, step);
+    } catch (const NumericalError&) {
+      if (!adaptive || step <= an.dtMin) throw;
+      ++p.rejectedSteps;
+      p.stepSize = std::max(an.dtMin, 0.25 * step);
+      continue;
+    }
+    if (adaptive) {
+      const VecX& est = integrator_->lastErrorEstimate();
+      double err = 0;
+      for (int i = 0; i < m.dofCount(); ++i) {
+        const bool positionDof = (i % 12) < 3;
+        err = std::max(err, std::abs(est[i]) / (an.errorTol * (positionDof ? L : 1.0)));
+      }
+      const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -1.0 / 3.0), 0.2, 2.0);
+      if (err > 1.0 && step > an.dtMin * (1 + 1e-9)) {
+        ++p.rejectedSteps;
+        p.stepSize = std::max(an.dtMin, step * factor);
+        continue;
+      }
+      p.stepSize = std::clamp(step * factor, an.dtMin, an.dtMax);
+    }
+    if (!trial.e.allFinite())
+      throw NumericalError(NumericalError::Kind::NotFinite,
+                           "the coordinates became NaN or Inf at t = " + formatNumber(target, 4));
+    last = std::move(trial);
+    last.t = target;
+    ++p.steps;
+    p.newtonIterations += rep.newtonIterations;
+    p.tangentEvaluations += rep.tangentEvaluations;
+    lastStep_ = rep;
+    account(integrator_->forces());
+    if (last.t >= nextOut - 1e-9 * std::max(an.dt, 1e-300) || last.t >= tEnd - 1e-12 * tEnd) {
+      writeRow();
+      while (p.nextOutput * interval <= last.t + 1e-9 * an.dt) ++p.nextOutput;
+      const EnergyRow& row = st_.energy.last;
+      if (an.energyBound > 0 && st_.energy.scale > 0 && row.error > an.energyBound)
+        throw NumericalError(NumericalError::Kind::EnergyGrowth,
+                             "the total energy grew by " + formatNumber(100 * row.error, 3) +
+                                 "% of the energy scale by t = " + formatNumber(last.t, 4) + " s (bound " +
+                                 formatNumber(100 * an.energyBound, 3) + "%): the step is too long for this motion");
+    }
+    for (RunObserver* o : observers_) o->stepped(*this);
+    return;
+  }
+}
+
+bool Simulation::advance() {
+  if (finished()) return false;
+  since_ = Clock::now();
+  try {
+    if (st_.progress.status == Status::NotStarted) {
+      start();  // the row at t = 0 is this call's output
+    } else {
+      if (announce_) {
+        announce_ = false;
+        for (RunObserver* o : observers_) o->started(*this);
+      }
+      if (atEnd()) {
+        end(Status::Completed);
+      } else if (stopRequested(stop_)) {
+        end(Status::Stopped);
+      } else {
+        if (sc_.analysis.kind == Kind::Static) stepStatics();
+        else stepDynamics();
+        if (!finished() && atEnd()) end(Status::Completed);
+      }
+    }
+  } catch (const StopRequested&) {
+    end(Status::Stopped);
+  } catch (const NumericalError& err) {
+    fail(NumericalError::kindName(err.kind()), err.what());
+  }
+  if (!finished()) chargeTime();
+  return !finished();
+}
+
+bool Simulation::advanceToNextOutput() {
+  const long rows = st_.progress.rowsWritten;
+  while (st_.progress.rowsWritten == rows)
+    if (!advance()) return false;
+  return true;
+}
+
+RunSummary Simulation::run() {
+  while (advance()) {
+  }
+  return summary();
+}
+
+void Simulation::restore(const RunState& s) {
+  const Model& m = sc_.model;
+  const int n = m.dofCount();
+  const State& x = s.solver;
+  if (x.e.size() != n || x.v.size() != n || x.a.size() != n)
+    throw SceneError("the state has " + std::to_string(x.e.size()) + " coordinates; the model has " + std::to_string(n));
+  if (x.residual.size() != 0 && x.residual.size() != n)
+    throw SceneError("the state's residual has the wrong length");
+  if (x.newtonMatrix.valid && x.newtonMatrix.e.size() != n)
+    throw SceneError("the state's Newton matrix point has the wrong length");
+  const AnalysisSettings& an = sc_.analysis;
+  if (s.progress.status != Status::NotStarted) {
+    if (an.kind == Kind::Implicit && x.residual.size() != n)
+      throw SceneError("the state was not made by an implicit analysis (no residual R_n)");
+    if (an.kind == Kind::Static && x.loadStepping.step <= 0)
+      throw SceneError("the state was not made by a static analysis (no load stepping)");
+  }
+  st_ = s;
+  lastStep_ = {};
+  if (st_.progress.status == Status::NotStarted) return;
+  announce_ = true;
+  // The integrator is a cache: made here, without initialize() (the state has it all).
+  st_.progress.status = Status::Running;
+  st_.progress.message.clear();
+  st_.progress.failureKind.clear();
+  switch (an.kind) {
+    case Kind::Kinematic: break;
+    case Kind::Static: {
+      StaticSettings ss;
+      ss.steps = an.steps;
+      ss.maxCutbacks = an.maxCutbacks;
+      ss.lineSearch = an.lineSearch;
+      ss.newton = {an.newtonTol, an.newtonMaxIter, false, stop_};
+      statics_ = std::make_unique<StaticSolver>(m, ss);
+      break;
+    }
+    case Kind::Explicit: integrator_ = std::make_unique<ExplicitIntegrator>(m); break;
+    case Kind::Implicit:
+      integrator_ = an.scheme == AnalysisSettings::Scheme::HHT ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
+                                                               : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
+      break;
+  }
+}
+
+RunSummary Simulation::summary() const {
+  const Model& m = sc_.model;
+  const RunProgress& p = st_.progress;
+  RunSummary sum;
+  sum.scene = sc_.name.empty() ? sc_.source : sc_.name;
+  sum.analysis = AnalysisSettings::kindName(sc_.analysis.kind);
+  sum.status = RunProgress::statusName(p.status);
+  sum.message = p.message;
+  sum.failureKind = p.failureKind;
+  sum.tReached = st_.solver.t;
+  sum.steps = p.steps;
+  sum.rejectedSteps = p.rejectedSteps;
+  sum.newtonIterations = p.newtonIterations;
+  sum.tangentEvaluations = p.tangentEvaluations;
+  sum.wallSeconds = p.wallSeconds;
+  sum.maxEnergyError = p.maxEnergyError;
+  sum.finalEnergyError = p.finalEnergyError;
+  sum.stableStep = p.stableStep;
+  sum.dofs = m.dofCount();
+  sum.freeDofs = m.freeCount();
+  sum.elements = m.mesh.elementCount();
+  sum.resumes = p.resumes;
+  sum.warnings = p.warnings;
+  return sum;
+}
+
+}  // namespace ancf

@@ -1,0 +1,139 @@
+// A run as a steppable value (the MuJoCo mjModel / mjData / mj_step split, in our words): a
+// Simulation holds a const Scene (its Model compiled once), one RunState that holds all a run
+// needs to resume bit for bit, and the integrator the analysis chose. advance() takes one step
+// (a time step, a load level, or the kinematic evaluation); state() / restore() copy the
+// whole run out and back; observers see every output (CSV files, energy plots, VTK series,
+// progress line, checkpoints, the GUI's snapshots, the movie streamer).
+// Numerical trouble ends the run as "failed" with a sentence and keeps the last good state; a
+// stop request ends it as "stopped" within one Newton iteration.
+#pragma once
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "EnergyAccount.hpp"
+#include "Integrators.hpp"
+#include "Scene.hpp"
+#include "Statics.hpp"
+#include "Stop.hpp"
+
+namespace ancf {
+
+class Simulation;
+
+/// How far a run has come, and how it ended (part of RunState).
+struct RunProgress {
+  enum class Status { NotStarted, Running, Completed, Failed, Stopped };
+  Status status = Status::NotStarted;
+  long steps = 0, rejectedSteps = 0, newtonIterations = 0, tangentEvaluations = 0;
+  long rowsWritten = 0;    ///< output rows so far (t = 0 included)
+  long nextOutput = 1;     ///< k of the next output time k · interval
+  double stepSize = 0;     ///< adaptive: the next step the error control proposes [s]
+  double maxEnergyError = 0, finalEnergyError = 0;
+  double stableStep = 0;   ///< explicit: 2/ω_max estimated at t = 0 [s]
+  double wallSeconds = 0;  ///< computing time so far, over all resumptions [s]
+  int resumes = 0;
+  std::vector<std::string> warnings;
+  std::string message, failureKind;  ///< why it failed
+  static const char* statusName(Status s);
+};
+
+/// Everything needed to continue a run bit for bit.
+struct RunState {
+  State solver;                  ///< t, e, ė, ë and the integrator's memory
+  EnergyAccount::Memory energy;  ///< the work integrals
+  RunProgress progress;
+};
+
+/// Sees a run's outputs. Every method has an empty default.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  /// Before the first output of a fresh run, or before the first step of a restored one.
+  virtual void started(const Simulation&) {}
+  /// A row at an output time (t = 0, every output interval, t_end; every load level).
+  virtual void output(const Simulation&, const State&, const EnergyRow&) {}
+  /// After every accepted step, its output (if any) already given.
+  virtual void stepped(const Simulation&) {}
+  /// The run ended (completed, failed or stopped); summary says how.
+  virtual void finished(const Simulation&, const RunSummary&) {}
+};
+
+class Simulation {
+ public:
+  /// The scene must outlive the Simulation. stop (may be null) is polled before every step and
+  /// inside Newton, power and load-step loops.
+  explicit Simulation(const Scene& scene, StopFlag stop = nullptr);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Observers are called in the order they were added; the Simulation does not own them.
+  void addObserver(RunObserver& o) { observers_.push_back(&o); }
+
+  /// One step: the first call starts the run (initial accelerations, stable-step check, the
+  /// row at t = 0); each later call one accepted time step or load level. False once the run
+  /// has ended (completed, failed or stopped), true while it can go on.
+  bool advance();
+  /// Steps until the next output row has been given to the observers, or the run ends.
+  bool advanceToNextOutput();
+  /// Steps to the end; returns the summary.
+  RunSummary run();
+
+  bool finished() const;
+  const Scene& scene() const { return sc_; }
+  const Model& model() const { return sc_.model; }
+  /// The whole run state: copy it to resume later (restore()).
+  const RunState& state() const { return st_; }
+  /// Continue from a state taken from a Simulation of the same scene (t_end may differ). A
+  /// state that ended "completed" before the scene's t_end goes on running; "stopped" or
+  /// "failed" ones too (the trouble may come back). Throws SceneError where the state does
+  /// not fit the model.
+  void restore(const RunState& s);
+  RunSummary summary() const;
+  /// The report of the last accepted step (Newton iterations of it).
+  const StepReport& lastStep() const { return lastStep_; }
+
+ private:
+  void start();
+  void stepDynamics();
+  void stepStatics();
+  void account(const AssemblyResult& f);
+  void writeRow();
+  void end(RunProgress::Status status);
+  void fail(const std::string& kind, const std::string& message);
+  NewtonSettings newtonSettings() const;
+  bool atEnd() const;
+  void chargeTime();
+
+  const Scene& sc_;
+  StopFlag stop_;
+  RunState st_;
+  EnergyAccount energy_;
+  std::unique_ptr<Integrator> integrator_;  ///< explicit or implicit analyses
+  std::unique_ptr<StaticSolver> statics_;   ///< static analyses
+  bool announce_ = false;  ///< a restored run: tell the observers before its next step
+  StepReport lastStep_;
+  std::vector<RunObserver*> observers_;
+  std::chrono::steady_clock::time_point since_;  ///< start of the time not yet charged
+};
+
+/// An observer made of functions (any may be empty).
+struct FunctionObserver : RunObserver {
+  std::function<void(const Simulation&, const State&, const EnergyRow&)> onOutput;
+  std::function<void(const Simulation&)> onStep;
+  std::function<void(const Simulation&, const RunSummary&)> onFinish;
+  void output(const Simulation& s, const State& st, const EnergyRow& r) override {
+    if (onOutput) onOutput(s, st, r);
+  }
+  void stepped(const Simulation& s) override {
+    if (onStep) onStep(s);
+  }
+  void finished(const Simulation& s, const RunSummary& r) override {
+    if (onFinish) onFinish(s, r);
+  }
+};
+
+}  // namespace ancf

@@ -1,0 +1,54 @@
+// Static equilibrium Q_k(e) = τ Q_e(e) by Newton–Raphson with the analytic tangent
+// K − ∂Q_e/∂e, load levels τ ∈ (0, 1] with a secant predictor and step halvings where a level
+// does not converge, and a line search on the energy slope Δ·R(e + αΔ) (Crisfield).
+#pragma once
+#include <string>
+
+#include "Integrators.hpp"
+
+namespace ancf {
+
+struct StaticSettings {
+  int steps = 10;       ///< load levels τ = k/steps (before halvings)
+  int maxCutbacks = 8;  ///< halvings of a load step that does not converge
+  NewtonSettings newton{1e-9, 30};
+  bool lineSearch = true;
+};
+
+struct StaticStepReport {
+  double tau = 0;
+  int newtonIterations = 0;
+  int tangentEvaluations = 0;
+  double residual = 0;
+};
+
+/// Steps a static State from one converged load level to the next. Its memory (the next
+/// increment and the secant predictor's previous level) is in State::loadStepping.
+class StaticSolver {
+ public:
+  StaticSolver(const Model& m, StaticSettings st);
+  /// Forces at τ = s.t (for the first output row); also readies s.loadStepping.
+  const AssemblyResult& initialize(State& s);
+  /// Converge the next load level. Throws NumericalError(NewtonDiverged) with the residual
+  /// history where a level does not converge after all halvings, StopRequested on a stop;
+  /// s is unchanged then.
+  StaticStepReport step(State& s);
+  bool finished(const State& s) const { return s.t >= 1.0 - 1e-12; }
+  /// Forces at the last converged level.
+  const AssemblyResult& forces() const { return forces_; }
+
+ private:
+  const Model& m_;
+  StaticSettings st_;
+  SystemPattern pattern_;
+  LinearSolver solver_;
+  AssemblyResult forces_;
+};
+
+/// Converges one load level τ from s (s updated on success). False where Newton fails;
+/// history gets the relative residuals.
+bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s,
+                  double tau, const StaticSettings& st, StaticStepReport& rep,
+                  AssemblyResult& forces, std::string* history);
+
+}  // namespace ancf
