@@ -186,3 +186,69 @@ TEST(Cli, BinaryRunsWithoutATerminalOrDisplay) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_NEAR(Json::parse(readFile(outDir("reply.json")))["energy"].get<double>(), 0.0, 1e-20);
 }
+
+TEST(Cli, CheckpointAndResumeOptions) {
+  const std::string d = outDir("resume-cli");
+  std::filesystem::remove_all(d);
+  const std::vector<std::string> explicitRun = {"--set", "analysis.kind=\"explicit\"", "--set", "analysis.scheme=null",
+                                                "--set", "analysis.rho_inf=null", "--set", "analysis.dt=2e-4"};
+  std::vector<std::string> first = {"run", scene("pendulum-1element"), "--out", d, "--quiet", "--checkpoint-every", "0.25",
+                                    "--set", "analysis.t_end=0.5"};
+  first.insert(first.end(), explicitRun.begin(), explicitRun.end());
+  const Result r1 = ancfCli(first);
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  const Result r2 = ancfCli({"run", "--resume", d, "--set", "analysis.t_end=1", "--quiet"});
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const Json sum = Json::parse(readFile(d + "/summary.json"));
+  EXPECT_EQ(sum["resumes"], 1);
+  EXPECT_EQ(sum["steps"], 5000);
+  EXPECT_DOUBLE_EQ(sum["t_reached"].get<double>(), 1.0);
+
+  EXPECT_EQ(ancfCli({"run", "--resume", d, "--set", "analysis.dt=1e-4"}).code, cli::BadScene);
+  const Result other = ancfCli({"run", "--resume", d, "--set", "analysis.dt=1e-4"});
+  EXPECT_NE(other.err.find("only analysis.t_end can change"), std::string::npos) << other.err;
+  EXPECT_EQ(ancfCli({"run", "--resume", outDir("no-such-run")}).code, cli::BadScene);
+  EXPECT_EQ(ancfCli({"run", scene("pendulum-1element"), "--resume", d}).code, cli::Usage);
+  EXPECT_EQ(ancfCli({"run", "--resume", d, "--vtk", d + "/vtk"}).code, cli::Usage);
+  EXPECT_EQ(ancfCli({"run", scene("pendulum-1element"), "--checkpoint-every", "-1"}).code, cli::Usage);
+  EXPECT_EQ(ancfCli({"run", scene("pendulum-1element"), "--checkpoint-every", "soon"}).code, cli::Usage);
+}
+
+// SIGTERM stops the real binary before its next step: exit 143, files complete, a checkpoint
+// from which the run continues to the same files as a run that was never stopped.
+TEST(Cli, SigtermStopsARunThatThenResumesBitForBit) {
+  const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
+  const std::string d = outDir("sigterm"), straight = outDir("sigterm-straight");
+  std::filesystem::remove_all(d);
+  std::filesystem::remove_all(straight);
+  std::filesystem::create_directories(d);
+  const std::string sets =
+      " --set analysis.kind='\"explicit\"' --set analysis.scheme=null --set analysis.rho_inf=null --set analysis.dt=1e-5";
+  const std::string cmd = bin + " run " + scene("pendulum-1element") + " --out " + d + " --quiet --checkpoint-every 0.05" +
+                          sets + " > " + d + "/../sigterm.log 2>&1 & echo $! > " + d + "/../sigterm.pid";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string pid = readFile(d + "/../sigterm.pid");
+  // Wait for the first periodic checkpoint, then ask the run to stop.
+  for (int i = 0; i < 600 && !std::filesystem::exists(d + "/checkpoint.json"); ++i)
+    std::system("sleep 0.05");
+  ASSERT_TRUE(std::filesystem::exists(d + "/checkpoint.json"));
+  const std::string kill = "kill -TERM " + pid.substr(0, pid.find('\n'));
+  ASSERT_EQ(std::system(kill.c_str()), 0) << "the run ended before it could be stopped";
+  const std::string wait = "while kill -0 " + pid.substr(0, pid.find('\n')) + " 2>/dev/null; do sleep 0.05; done";
+  std::system(wait.c_str());
+  const std::string log = readFile(d + "/../sigterm.log");
+  EXPECT_NE(log.find("stopped by signal 15"), std::string::npos) << log;
+  EXPECT_NE(log.find("continue with: ancf run --resume"), std::string::npos) << log;
+  const Json stopped = Json::parse(readFile(d + "/summary.json"));
+  EXPECT_EQ(stopped["status"], "stopped");
+  EXPECT_LT(stopped["t_reached"].get<double>(), 2.0);
+
+  const Result resumed = ancfCli({"run", "--resume", d, "--quiet"});
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  const Result whole = ancfCli({"run", scene("pendulum-1element"), "--out", straight, "--quiet", "--set",
+                                "analysis.kind=\"explicit\"", "--set", "analysis.scheme=null", "--set",
+                                "analysis.rho_inf=null", "--set", "analysis.dt=1e-5"});
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  EXPECT_EQ(readFile(straight + "/points.csv"), readFile(d + "/points.csv"));
+  EXPECT_EQ(readFile(straight + "/energy.csv"), readFile(d + "/energy.csv"));
+}
