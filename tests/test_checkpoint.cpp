@@ -25,8 +25,13 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string scenePath(const std::string& name) { return std::string(ANCF_SOURCE_DIR) + "/scenes/" + name + ".json"; }
+/// A fresh folder of this test's own (CTest runs tests in parallel, one process each).
 std::string outDir(const std::string& name) {
-  const std::string d = std::string(ANCF_BINARY_DIR) + "/test-out/checkpoint/" + name;
+  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string test = std::string(t->test_suite_name()) + "." + t->name();
+  for (char& c : test)
+    if (c == '/') c = '_';
+  const std::string d = std::string(ANCF_BINARY_DIR) + "/test-out/checkpoint/" + test + "/" + name;
   fs::remove_all(d);
   return d;
 }
