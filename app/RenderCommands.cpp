@@ -289,7 +289,7 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
     }
     render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t, energy);
     if (pf.enabled && profileState.size()) {
-      const render::Profile p = render::profileAlong(sc.model, profileState, pf.elements, pf.along, pf.at, 51);
+      const Profile p = profileAlong(sc.model, profileState, pf.elements, pf.along, pf.at, 51);
       std::ostringstream where;
       where << " along " << pf.along << " (" << (pf.along == "xi" ? "eta" : "xi") << " = " << pf.at << "), elements";
       for (int el : pf.elements) where << " " << el;

@@ -10,6 +10,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
+#include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkCoordinate.h>
 #include <vtkTextActor.h>
@@ -201,10 +202,10 @@ struct SurfacePipeline::Impl {
     if (opt.thickness > 0) {
       for (int k = 0; k < 2; ++k)
         faceNormals[k]->SetInputData(toPolyData(sampleMidSurface(model, e, opt.sampling, k ? 0.5 : -0.5, opt.thickness)));
-      wallMapper->SetInputData(sideWalls(model, e, opt.sampling, opt.thickness));
+      wallMapper->SetInputData(toPolyData(sampleSideWalls(model, e, opt.sampling, opt.thickness)));
     }
     if (opt.edges)
-      edgeMapper->SetInputData(elementEdges(model, e, std::max(2, opt.sampling), 0.5, opt.thickness));
+      edgeMapper->SetInputData(toPolyData(sampleElementEdges(model, e, std::max(2, opt.sampling), 0.5, opt.thickness)));
     if (opt.gradients) {
       auto nodes = nodalPoints(model, e);
       double L = 0;

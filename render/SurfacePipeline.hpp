@@ -3,15 +3,14 @@
 // faces and side walls, annotation (scene, time, field), camera presets. Knows nothing of the
 // window it is drawn in: OffscreenRenderer puts it in an OSMesa window, the GUI in a Qt widget.
 #pragma once
-#include <vtkRenderer.h>
-#include <vtkSmartPointer.h>
-
 #include <array>
 #include <memory>
 #include <vector>
 
 #include "Model.hpp"
 #include "RenderOptions.hpp"
+
+class vtkRenderer;  // VTK stays private: the GUI includes VTK itself to host the renderer
 
 namespace ancf::render {
 

@@ -25,6 +25,7 @@ add_subdirectory(bench)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 add_executable(test_render test_render.cpp)
 target_link_libraries(test_render PRIVATE ancf_core GTest::gtest_main ancf_warnings ${VTK_LIBRARIES})
+target_include_directories(test_render PRIVATE ${ANCF_RENDER_PRIVATE})  # tests render/'s internals too
 target_compile_definitions(test_render PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 ancf_headless_executable(test_render)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

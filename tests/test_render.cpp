@@ -117,7 +117,7 @@ TEST(Render, ThicknessFacesAndSideWalls) {
   for (int p = 0; p < top.pointCount(); ++p) ASSERT_NEAR(top.points[3 * p + 2], 3.0 * 0.01, 1e-15);
   EXPECT_NEAR(*std::max_element(top.field("displacement").begin(), top.field("displacement").end()), 0.0, 1e-15);
   // Walls along the 6 boundary edges (the shared edge has none), 4 quads each with 5 samples.
-  EXPECT_EQ(render::sideWalls(sc.model, e, 5, 1.0)->GetNumberOfPolys(), 6 * 4);
+  EXPECT_EQ(render::toPolyData(sampleSideWalls(sc.model, e, 5, 1.0))->GetNumberOfPolys(), 6 * 4);
   render::RenderOptions o;
   o.width = 200;
   o.height = 150;
@@ -248,7 +248,7 @@ TEST(Plots, LinePlotWritesPngAndCsv) {
 
 TEST(Plots, ProfileOfTheTwistMatchesTheShape) {
   const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
-  const render::Profile p = render::profileAlong(sc.model, sc.model.initialPositions, {0}, "xi", 0.5, 11);
+  const Profile p = profileAlong(sc.model, sc.model.initialPositions, {0}, "xi", 0.5, 11);
   ASSERT_EQ(p.s.size(), 11u);
   // At ξ = 0 the edge DA is in the reference plane: r_y = (0, 1, 0), so G = 1 there.
   EXPECT_NEAR(p.fundamentalForm[2].y.front(), 1.0, 1e-12);
@@ -262,11 +262,11 @@ TEST(Plots, ProfileAcrossElementsIsContinuousAtTheNodes) {
   const Scene sc = loadSceneFile(scenePath("pendulum-3element"));
   VecX e = sc.model.initialPositions;
   for (int i = 0; i < e.size(); ++i) e[i] += 0.05 * std::sin(0.7 * i);
-  const render::Profile p = render::profileAlong(sc.model, e, {0, 1, 2}, "eta", 0.0, 21);
+  const Profile p = profileAlong(sc.model, e, {0, 1, 2}, "eta", 0.0, 21);
   ASSERT_EQ(p.s.size(), 3u * 20u + 1u);
   EXPECT_NEAR(p.s.back(), 0.6, 1e-12);
   // Each sample's neighbours differ by O(1/samples): no jump anywhere, nodes included.
-  for (const render::Series& g : p.gradients)
+  for (const Series& g : p.gradients)
     for (size_t i = 1; i < g.y.size(); ++i) EXPECT_LT(std::abs(g.y[i] - g.y[i - 1]), 0.2) << g.name << " at " << i;
   // At ξ = 0 (edge DA, through nodes 0, 2, 4, 6) the samples at the nodes equal the nodal r_y.
   EXPECT_NEAR(p.gradients[4].y[20], e[12 * 2 + 7], 1e-12);  // r_y.y at node 2, s = 0.2

@@ -6,19 +6,15 @@
 #include <vtkSmartPointer.h>
 
 #include "MidSurface.hpp"
+#include "Outline.hpp"
 
 namespace ancf::render {
 
 vtkSmartPointer<vtkPolyData> toPolyData(const SampledSurface& s);
 
-/// Element boundaries of the deformed mid-surface as polylines (`samples` points per edge);
-/// with faceScale > 0 on the layer ζ (see sampleMidSurface).
-vtkSmartPointer<vtkPolyData> elementEdges(const Model& m, const VecX& e, int samples, double zeta = 0, double faceScale = 0);
-
-/// The side walls of the plate between the faces ζ = −½ and +½ (offsets × faceScale) along the
-/// mesh boundary (element edges that belong to one element only).
-vtkSmartPointer<vtkPolyData> sideWalls(const Model& m, const VecX& e, int samples, double faceScale);
-
+/// Polylines (element edges, sampleElementEdges) and quads (side walls, sampleSideWalls).
+vtkSmartPointer<vtkPolyData> toPolyData(const SampledLines& lines);
+vtkSmartPointer<vtkPolyData> toPolyData(const SampledQuads& quads);
 /// Nodes as points with their gradients r_x, r_y, r_z as vector arrays.
 vtkSmartPointer<vtkPolyData> nodalPoints(const Model& m, const VecX& e);
 
