@@ -136,7 +136,7 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
     if (!(detF > 0)) throw InvertedElementError(elementId, p.xi, p.eta, p.zeta, detF);
     const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
     const double tr = eps.trace();
-    const Mat3 S = lam * tr * Mat3::Identity() + 2 * mu * eps;
+    const Mat3 S = mat.secondPiolaKirchhoff(eps);
     const double w = p.weight;
     if (U) energy += w * (0.5 * lam * tr * tr + mu * eps.squaredNorm());
     if (Q) Qm.noalias() += w * (F * S) * p.G.transpose();
@@ -167,16 +167,15 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
 
 Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
                    const Mat3x16& V) {
-  const double lam = mat.lambda(), mu = mat.mu();
   Mat3x16 R = Mat3x16::Zero();
   for (const QuadraturePoint& p : ref.points) {
     const Mat3 F = E * p.G;
     const Mat3 dF = V * p.G;
     const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
-    const Mat3 S = lam * eps.trace() * Mat3::Identity() + 2 * mu * eps;
+    const Mat3 S = mat.secondPiolaKirchhoff(eps);
     const Mat3 FtdF = F.transpose() * dF;
     const Mat3 deps = 0.5 * (FtdF + FtdF.transpose());
-    const Mat3 dS = lam * deps.trace() * Mat3::Identity() + 2 * mu * deps;
+    const Mat3 dS = mat.secondPiolaKirchhoff(deps);  // S is linear in ε
     R.noalias() += p.weight * (dF * S + F * dS) * p.G.transpose();
   }
   return asVector(R);

@@ -32,8 +32,7 @@ MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, d
   MaterialPointStress s;
   s.F = J * J0.inverse();
   s.greenStrain = 0.5 * (s.F.transpose() * s.F - Mat3::Identity());
-  const double lam = m.material.lambda(), mu = m.material.mu();
-  s.pk2 = lam * s.greenStrain.trace() * Mat3::Identity() + 2 * mu * s.greenStrain;
+  s.pk2 = m.material.secondPiolaKirchhoff(s.greenStrain);
   const double detF = s.F.determinant();
   const Mat3 sigma = s.F * s.pk2 * s.F.transpose() / detF;
   const Mat3 dev = sigma - sigma.trace() / 3.0 * Mat3::Identity();
