@@ -207,8 +207,7 @@ struct SurfacePipeline::Impl {
       edgeMapper->SetInputData(elementEdges(model, e, std::max(2, opt.sampling), 0.5, opt.thickness));
     if (opt.gradients) {
       auto nodes = nodalPoints(model, e);
-      double L = 0;
-      for (const MeshElement& el : model.mesh.elements) L = std::max({L, el.size.a, el.size.b});
+      const double L = model.mesh.lengthScale();
       for (int q = 0; q < 3; ++q) {
         glyph[q]->SetInputData(nodes);
         glyph[q]->SetScaleFactor(0.25 * L);

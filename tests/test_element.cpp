@@ -175,6 +175,12 @@ TEST(ElasticForce, InvertedElementIsReported) {
   }
 }
 
+TEST(Mesh, LengthScaleIsTheLargestElementSide) {
+  EXPECT_DOUBLE_EQ(gridMesh(4, 2, 1.0, 3.0, 0.01).lengthScale(), 1.5);  // b = 3/2 > a = 1/4
+  EXPECT_DOUBLE_EQ(gridMesh(2, 5, 3.0, 1.0, 0.5).lengthScale(), 1.5);   // a = 3/2; t is no side
+  EXPECT_EQ(Mesh{}.lengthScale(), 0.0);
+}
+
 TEST(Pendulum, InitialAccelerationsOfTheCorners) {
   // NOTES.md: r_A fixed, released flat at rest under gravity along −z: corner C accelerates at
   // −(25/28) g, corners B and D at −(19/14) g, whatever E.

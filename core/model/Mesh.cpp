@@ -1,6 +1,7 @@
 // Structured and explicit meshes (NOTES.md numbering).
 #include "Mesh.hpp"
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -30,6 +31,12 @@ VecX Mesh::referenceVector() const {
   VecX e(dofCount());
   for (int i = 0; i < nodeCount(); ++i) e.segment<12>(12 * i) = nodes[i];
   return e;
+}
+
+double Mesh::lengthScale() const {
+  double L = 0;
+  for (const MeshElement& el : elements) L = std::max({L, el.size.a, el.size.b});
+  return L;
 }
 
 void Mesh::check() const {

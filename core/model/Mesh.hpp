@@ -32,6 +32,9 @@ struct Mesh {
   Mat3x16 referenceOf(int el) const;
   /// Global reference coordinate vector e0.
   VecX referenceVector() const;
+  /// Largest element side, max of a and b over the elements [m] (0 for an empty mesh): the
+  /// length scale of tolerances, welding quanta and glyph sizes.
+  double lengthScale() const;
   /// Throws SceneError where node ids are out of range or an element repeats a node.
   void check() const;
 };

@@ -61,9 +61,7 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
   const size_t nf = out.fieldNames.size();
   out.fields.assign(nf, {});
   std::vector<int> count;
-  double meshSize = 0;
-  for (const MeshElement& el : m.mesh.elements) meshSize = std::max({meshSize, el.size.a, el.size.b});
-  const double quantum = 1e-7 * meshSize;
+  const double quantum = 1e-7 * m.mesh.lengthScale();
   std::map<std::tuple<long long, long long, long long>, int> weld;
   std::vector<double> values(nf);
   for (int el = 0; el < m.mesh.elementCount(); ++el) {

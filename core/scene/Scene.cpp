@@ -149,9 +149,11 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   }
 
   // Constraints.
-  double meshSize = 0;
+  // Tolerance scale of "where": the element sides, and also the largest |coordinate|, so
+  // that a mesh far from the origin (or with tiny elements) still matches coordinates that
+  // carry the rounding of their magnitude.
+  double meshSize = m.mesh.lengthScale();
   for (const NodalCoordinates& n : m.mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
-  for (const MeshElement& el : m.mesh.elements) meshSize = std::max({meshSize, el.size.a, el.size.b});
   for (size_t i = 0; i < j["constraints"].size(); ++i) {
     const Json& c = j["constraints"][i];
     const std::string path = "constraints[" + std::to_string(i) + "]";
