@@ -5,6 +5,7 @@
 
 #include "Assembly.hpp"
 #include "Element.hpp"
+#include "Errors.hpp"
 #include "Integrators.hpp"
 #include "Model.hpp"
 #include "ShapeFunctions.hpp"
@@ -173,6 +174,12 @@ TEST(ElasticForce, InvertedElementIsReported) {
     EXPECT_LT(err.detF, 0);
     EXPECT_NE(std::string(err.what()).find("element 5 is inverted"), std::string::npos);
   }
+}
+
+TEST(ElasticForce, InvertedElementMessageHasSignificantDigits) {
+  // std::to_string would print det F = -1e-8 as "-0.000000".
+  const InvertedElementError err(3, 0.5, 0.25, -0.5, -1e-8);
+  EXPECT_EQ(std::string(err.what()), "element 3 is inverted: det F = -1e-08 at (xi, eta, zeta) = (0.5, 0.25, -0.5)");
 }
 
 TEST(Mesh, LengthScaleIsTheLargestElementSide) {

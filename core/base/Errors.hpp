@@ -1,7 +1,10 @@
 // Typed errors with a clear sentence. Numerical trouble carries where and when it happened.
+// Numbers in messages: formatNumber (significant digits), never std::to_string for a double.
 #pragma once
 #include <stdexcept>
 #include <string>
+
+#include "Format.hpp"
 
 namespace ancf {
 
@@ -45,9 +48,9 @@ class InvertedElementError : public NumericalError {
 
  private:
   static std::string message(int el, double xi, double eta, double zeta, double detF) {
-    return "element " + std::to_string(el) + " is inverted: det F = " + std::to_string(detF) +
-           " at (xi, eta, zeta) = (" + std::to_string(xi) + ", " + std::to_string(eta) + ", " +
-           std::to_string(zeta) + ")";
+    return "element " + std::to_string(el) + " is inverted: det F = " + formatNumber(detF) +
+           " at (xi, eta, zeta) = (" + formatNumber(xi) + ", " + formatNumber(eta) + ", " +
+           formatNumber(zeta) + ")";
   }
 };
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "Errors.hpp"
+#include "Format.hpp"
 
 namespace ancf {
 
@@ -353,12 +354,11 @@ std::string show(const Json& j) {
 }
 
 std::string rangeText(const SpecRule& r) {
-  std::ostringstream os;
   const bool hasMin = r.min > -1e299, hasMax = r.max < 1e299;
-  if (hasMin && hasMax) os << "in [" << r.min << ", " << r.max << "]";
-  else if (hasMin) os << (r.minExclusive ? "> " : "≥ ") << r.min;
-  else if (hasMax) os << "≤ " << r.max;
-  return os.str();
+  if (hasMin && hasMax) return "in [" + formatNumber(r.min) + ", " + formatNumber(r.max) + "]";
+  if (hasMin) return (r.minExclusive ? "> " : "≥ ") + formatNumber(r.min);
+  if (hasMax) return "≤ " + formatNumber(r.max);
+  return "";
 }
 
 bool inRange(const SpecRule& r, double v) {
