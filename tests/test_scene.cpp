@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "Assembly.hpp"
+#include "Eval.hpp"
 #include "Scene.hpp"
 #include "TestHelpers.hpp"
 
@@ -276,4 +277,91 @@ TEST(Scene, PendulumScenesTrackCornerH) {
     const Vec3 r = materialPosition(sc.model, sc.model.initialPositions, h.element, h.xi, h.eta, 0);
     EXPECT_NEAR((r - Vec3(0.3, name[9] == '1' ? 0.3 : 0.6, 0)).norm(), 0.0, 1e-14) << name;
   }
+}
+
+namespace {
+
+/// A valid `ancf eval` request for the flat reference element.
+Json evalRequest() {
+  const Vec48 e = asVector(gridMesh(1, 1, 0.3, 0.3, 0.01).referenceOf(0));
+  Json j = {{"element", {{"a", 0.3}, {"b", 0.3}, {"t", 0.01}}},
+            {"material", {{"E", 1e5}, {"nu", 0.3}, {"rho", 7810}}},
+            {"e", std::vector<double>(e.data(), e.data() + 48)},
+            {"compute", {"energy"}}};
+  return j;
+}
+
+std::vector<std::string> evalProblems(const Json& request) {
+  try {
+    evaluateElementRequest(request);
+  } catch (const SceneLoadError& e) {
+    std::vector<std::string> out;
+    for (const SceneIssue& i : e.issues) out.push_back(i.str());
+    return out;
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST(EvalRules, MaterialAndQuadratureAreTheScenesRules) {
+  // Same path, type, range, default and doc as the scene's material.* and quadrature.*.
+  int shared = 0;
+  for (const SpecRule& r : evalRules()) {
+    if (r.path.rfind("material.", 0) != 0 && r.path.rfind("quadrature", 0) != 0) continue;
+    const SpecRule* s = nullptr;
+    for (const SpecRule& q : sceneRules())
+      if (q.path == r.path) s = &q;
+    ASSERT_NE(s, nullptr) << r.path;
+    EXPECT_EQ(r.type, s->type) << r.path;
+    EXPECT_EQ(r.required, s->required) << r.path;
+    EXPECT_EQ(r.defaultValue, s->defaultValue) << r.path;
+    EXPECT_EQ(r.min, s->min) << r.path;
+    EXPECT_EQ(r.max, s->max) << r.path;
+    EXPECT_EQ(r.minExclusive, s->minExclusive) << r.path;
+    EXPECT_EQ(r.doc, s->doc) << r.path;
+    ++shared;
+  }
+  EXPECT_EQ(shared, 6);  // material.E, .nu, .rho; quadrature, .in_plane, .thickness
+}
+
+TEST(EvalRules, PoissonRatioOfOneHalfIsRefusedWithTheScenesSentence) {
+  Json req = evalRequest();
+  req["material"]["nu"] = 0.5;
+  Json sc = minimal();
+  sc["material"]["nu"] = 0.5;
+  const auto pe = evalProblems(req), ps = problems(sc);
+  ASSERT_EQ(pe.size(), 1u);
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_EQ(pe[0], "material.nu: expected a number in [0, 0.5], got 0.5");
+  EXPECT_EQ(pe[0], ps[0]);
+}
+
+TEST(EvalRules, QuadratureOutOfRangeAndMissingMaterialKeyAsInScenes) {
+  Json req = evalRequest();
+  req["quadrature"] = {{"in_plane", 11}};
+  req["material"].erase("rho");
+  Json sc = minimal();
+  sc["quadrature"] = {{"in_plane", 11}};
+  sc["material"].erase("rho");
+  const auto pe = evalProblems(req), ps = problems(sc);
+  ASSERT_EQ(pe.size(), 2u);
+  EXPECT_EQ(pe, ps);
+  EXPECT_EQ(pe[0], "material.rho: required key is missing (Mass density [kg/m³].)");
+  EXPECT_EQ(pe[1], "quadrature.in_plane: expected an integer in [2, 10], got 11");
+}
+
+TEST(EvalRules, QuadratureDefaultsAreTheScenes) {
+  // No quadrature given: the scene's defaults (5 × 5 × 3), so the energy equals the one
+  // with those orders spelled out.
+  Json stretched = evalRequest();
+  stretched["e"][3] = 1.1;  // r_x of node A stretched: non-zero energy
+  Json stretchedSpelled = stretched;
+  stretchedSpelled["quadrature"] = {{"in_plane", 5}, {"thickness", 3}};
+  const double U = evaluateElementRequest(stretched)["energy"];
+  EXPECT_GT(U, 0);
+  EXPECT_EQ(U, evaluateElementRequest(stretchedSpelled)["energy"].get<double>());
+  const Scene sc = sceneFromJson(minimal());
+  EXPECT_EQ(sc.model.quadrature.inPlane, 5);
+  EXPECT_EQ(sc.model.quadrature.thickness, 3);
 }

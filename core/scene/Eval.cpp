@@ -26,25 +26,9 @@ const std::vector<SpecRule>& evalRules() {
       s.min = 0;
       s.minExclusive = true;
     }
-    add("material", T::Object, true, "material");
-    auto& E = add("material.E", T::Number, true, "Young's modulus [Pa]");
-    E.min = 0;
-    E.minExclusive = true;
-    auto& nu = add("material.nu", T::Number, true, "Poisson's ratio");
-    nu.min = 0;
-    nu.max = 0.4999999;
-    auto& rho = add("material.rho", T::Number, true, "density [kg/m³]");
-    rho.min = 0;
-    rho.minExclusive = true;
-    add("quadrature", T::Object, false, "Gauss orders").defaultValue = Json::object();
-    auto& qi = add("quadrature.in_plane", T::Integer, false, "points per in-plane direction");
-    qi.min = 2;
-    qi.max = 10;
-    qi.defaultValue = 5;
-    auto& qt = add("quadrature.thickness", T::Integer, false, "points through the thickness");
-    qt.min = 2;
-    qt.max = 5;
-    qt.defaultValue = 3;
+    // The material and quadrature keys are the scene's (same ranges, defaults and docs).
+    for (const SpecRule& rule : materialRules("material", "Isotropic St. Venant–Kirchhoff material.", true)) r.push_back(rule);
+    for (const SpecRule& rule : quadratureRules("quadrature")) r.push_back(rule);
     add("e", T::NumberArray, true, "48 nodal coordinates").length = 48;
     add("e0", T::NumberArray, false, "48 reference nodal coordinates").length = 48;
     auto& c = add("compute", T::StringArray, true, "what to compute");

@@ -33,6 +33,9 @@ struct RuleBuilder {
     r.minExclusive = true;
     return r;
   }
+  void append(const std::vector<SpecRule>& more) {
+    for (const SpecRule& r : more) add(r.path, r.type, r.doc) = r;
+  }
   void timeFunction(const std::string& p, const std::string& what) {
     add(p, T::Object, what + " A function of time f(t) with exact derivatives.");
     auto& k = add(p + ".kind", T::String,
@@ -65,6 +68,44 @@ struct RuleBuilder {
     ph.when = {"sine"};
   }
 };
+
+}  // namespace
+
+std::vector<SpecRule> materialRules(const std::string& prefix, const std::string& objectDoc, bool required) {
+  RuleBuilder b;
+  b.rules.reserve(4);
+  auto& obj = b.add(prefix, T::Object, objectDoc);
+  obj.required = required;
+  b.positive(prefix + ".E", "Young's modulus [Pa].").required = true;
+  auto& nu = b.add(prefix + ".nu", T::Number, "Poisson's ratio, 0 ≤ ν < 0.5.");
+  nu.required = true;
+  nu.min = 0;
+  nu.max = 0.4999999;
+  b.positive(prefix + ".rho", "Mass density [kg/m³].").required = true;
+  return b.rules;
+}
+
+std::vector<SpecRule> quadratureRules(const std::string& prefix) {
+  RuleBuilder b;
+  b.rules.reserve(3);
+  b.add(prefix, T::Object, "Gauss orders of the elastic terms (the mass matrix is always exact).").defaultValue = Json::object();
+  auto& qi = b.add(prefix + ".in_plane", T::Integer, "Points per in-plane direction, 2 to 10 (Chrono: 4).");
+  qi.defaultValue = 5;
+  qi.min = 2;
+  qi.max = 10;
+  auto& qt = b.add(prefix + ".thickness", T::Integer, "Points through the thickness, 2 to 5 (Chrono: 2).");
+  qt.defaultValue = 3;
+  qt.min = 2;
+  qt.max = 5;
+  return b.rules;
+}
+
+const Json& kinematicMaterial() {
+  static const Json m = {{"E", 1.0}, {"nu", 0.0}, {"rho", 1.0}};
+  return m;
+}
+
+namespace {
 
 std::vector<SpecRule> makeRules() {
   RuleBuilder b;
@@ -108,23 +149,12 @@ std::vector<SpecRule> makeRules() {
   b.positive("mesh.elements[].b", "Element length along y, η = y/b [m].").required = true;
   b.positive("mesh.elements[].thickness", "Element thickness [m]; default mesh.thickness.");
 
-  b.add("material", T::Object, "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` (where strain and stress fields then use E = 1 Pa, ν = 0, ρ = 1).");
-  b.positive("material.E", "Young's modulus [Pa].").required = true;
-  auto& nu = b.add("material.nu", T::Number, "Poisson's ratio, 0 ≤ ν < 0.5.");
-  nu.required = true;
-  nu.min = 0;
-  nu.max = 0.4999999;
-  b.positive("material.rho", "Mass density [kg/m³].").required = true;
-
-  b.add("quadrature", T::Object, "Gauss orders of the elastic terms (the mass matrix is always exact).").defaultValue = Json::object();
-  auto& qi = b.add("quadrature.in_plane", T::Integer, "Points per in-plane direction, 2 to 10 (Chrono: 4).");
-  qi.defaultValue = 5;
-  qi.min = 2;
-  qi.max = 10;
-  auto& qt = b.add("quadrature.thickness", T::Integer, "Points through the thickness, 2 to 5 (Chrono: 2).");
-  qt.defaultValue = 3;
-  qt.min = 2;
-  qt.max = 5;
+  const Json& km = kinematicMaterial();
+  b.append(materialRules("material", "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` "
+                                     "(where strain and stress fields then use E = " + formatNumber(km["E"].get<double>()) + " Pa, ν = " +
+                                     formatNumber(km["nu"].get<double>()) + ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
+                         false));
+  b.append(quadratureRules("quadrature"));
 
   b.add("initial", T::Object, "Initial state where it differs from the reference at rest.").defaultValue = Json::object();
   b.add("initial.nodes", T::ObjectArray, "Per-node initial coordinates and velocities.").defaultValue = Json::array();

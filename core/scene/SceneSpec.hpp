@@ -30,6 +30,17 @@ struct SpecRule {
 /// All rules of scene format version 1.
 const std::vector<SpecRule>& sceneRules();
 
+/// The rules of a material object under `prefix` (the object, with objectDoc and required as
+/// given, and its keys E, nu, rho): the scene's `material` and the eval request's `material`
+/// share the keys' ranges and docs.
+std::vector<SpecRule> materialRules(const std::string& prefix, const std::string& objectDoc, bool required);
+/// The rules of a quadrature object under `prefix` (in_plane, thickness, with their defaults):
+/// the scene's `quadrature` and the eval request's.
+std::vector<SpecRule> quadratureRules(const std::string& prefix);
+/// The material of a `kinematic` scene that gives none (E, nu, rho as in `material.*`): strain
+/// and stress fields are then in units of E. Stated here once, for the loader and the docs.
+const Json& kinematicMaterial();
+
 /// One problem found in a scene: its JSON path (e.g. "loads[1].force") and the sentence.
 struct SceneIssue {
   std::string path;
