@@ -361,7 +361,8 @@ TEST(EvalRules, QuadratureDefaultsAreTheScenes) {
   const double U = evaluateElementRequest(stretched)["energy"];
   EXPECT_GT(U, 0);
   EXPECT_EQ(U, evaluateElementRequest(stretchedSpelled)["energy"].get<double>());
+  // QuadratureOrder's own defaults (for models built without a scene) are the rules'.
   const Scene sc = sceneFromJson(minimal());
-  EXPECT_EQ(sc.model.quadrature.inPlane, 5);
-  EXPECT_EQ(sc.model.quadrature.thickness, 3);
+  EXPECT_EQ(sc.model.quadrature.inPlane, QuadratureOrder{}.inPlane);
+  EXPECT_EQ(sc.model.quadrature.thickness, QuadratureOrder{}.thickness);
 }

@@ -12,6 +12,8 @@
 namespace ancf {
 
 /// Gauss orders for the elastic terms: 2–10 per in-plane direction, 2–5 through the thickness.
+/// These defaults serve code that builds a Model directly (tests, benchmarks); scenes take
+/// theirs from the rule table (quadrature.*), and a test keeps the two equal.
 struct QuadratureOrder {
   int inPlane = 5;
   int thickness = 3;

@@ -3,6 +3,7 @@
 // reported with the JSON path, like the format errors.
 #include "Scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -14,21 +15,54 @@ namespace {
 
 Vec3 vec3(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
 
+/// A filled time function: every key of its kind is there (defaults from the rules); the
+/// parameters of the other kinds keep TimeFunction's values, which the kind never reads.
 TimeFunction timeFunction(const Json& j) {
   TimeFunction f;
   const std::string k = j["kind"];
-  if (k == "constant") f.kind = TimeFunction::Kind::Constant;
-  else if (k == "linear") f.kind = TimeFunction::Kind::Linear;
-  else if (k == "ramp") f.kind = TimeFunction::Kind::Ramp;
-  else f.kind = TimeFunction::Kind::Sine;
-  f.value = j.value("value", 0.0);
-  f.rate = j.value("rate", 0.0);
-  f.to = j.value("to", 1.0);
-  f.duration = j.value("duration", 1.0);
-  f.amplitude = j.value("amplitude", 0.0);
-  f.frequency = j.value("frequency", 0.0);
-  f.phase = j.value("phase", 0.0);
+  if (k == "constant" || k == "linear") {
+    f.kind = k == "constant" ? TimeFunction::Kind::Constant : TimeFunction::Kind::Linear;
+    f.value = j["value"];
+    if (k == "linear") f.rate = j["rate"];
+  } else if (k == "ramp") {
+    f.kind = TimeFunction::Kind::Ramp;
+    f.to = j["to"];
+    f.duration = j["duration"];
+  } else {
+    f.kind = TimeFunction::Kind::Sine;
+    f.amplitude = j["amplitude"];
+    f.frequency = j["frequency"];
+    f.phase = j["phase"];
+  }
   return f;
+}
+
+// ---- Derived defaults ------------------------------------------------------------------
+// The rule table (SceneSpec.cpp) holds every constant default and fills it in before the
+// scene is read. The defaults below depend on other values of the scene, so no rule can
+// state them; they are stated here, once, and the rules' docs describe them.
+
+/// mesh.elements[].thickness: default the mesh's thickness.
+double elementThickness(const Json& element, const Json& mesh) {
+  return element.contains("thickness") ? element["thickness"].get<double>() : mesh["thickness"].get<double>();
+}
+
+/// output.interval: default t_end/200 in dynamics (0 in statics, which do not use it); in
+/// dynamics never shorter than the step dt.
+double outputInterval(const Json& output, const AnalysisSettings& an) {
+  double interval = output.contains("interval") ? output["interval"].get<double>() : (an.dynamic() ? an.tEnd / 200 : 0.0);
+  if (an.dynamic()) interval = std::max(interval, an.dt);
+  return interval;
+}
+
+/// analysis.dt_min (adaptive step): default dt/1e4.
+double minStep(const Json& analysis, const AnalysisSettings& an) {
+  return analysis.contains("dt_min") ? analysis["dt_min"].get<double>() : an.dt * 1e-4;
+}
+
+/// analysis.dt_max (adaptive step): default the output interval (at least dt).
+double maxStep(const Json& analysis, const AnalysisSettings& an, double outputInterval) {
+  return analysis.contains("dt_max") ? analysis["dt_max"].get<double>() : std::max(outputInterval, an.dt);
 }
 
 Mesh buildMesh(const Json& m, std::vector<SceneIssue>& issues) {
@@ -40,7 +74,6 @@ Mesh buildMesh(const Json& m, std::vector<SceneIssue>& issues) {
     for (int k = 0; k < 12; ++k) n(k) = row[k].get<double>();
     mesh.nodes.push_back(n);
   }
-  const double t = m["thickness"];
   for (size_t i = 0; i < m["elements"].size(); ++i) {
     const Json& e = m["elements"][i];
     MeshElement el;
@@ -51,7 +84,7 @@ Mesh buildMesh(const Json& m, std::vector<SceneIssue>& issues) {
                           "node " + std::to_string(el.nodes[k]) + " does not exist (there are " +
                               std::to_string(mesh.nodeCount()) + " nodes)"});
     }
-    el.size = {e["a"], e["b"], e.value("thickness", t)};
+    el.size = {e["a"], e["b"], elementThickness(e, m)};
     mesh.elements.push_back(el);
   }
   return mesh;
@@ -118,13 +151,13 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   Model& m = sc.model;
   m.mesh = buildMesh(j["mesh"], issues);
   const int nn = m.mesh.nodeCount(), ne = m.mesh.elementCount();
-  if (j.contains("material"))
-    m.material = {j["material"]["E"], j["material"]["nu"], j["material"]["rho"]};
-  else if (j["analysis"]["kind"] != "kinematic")
+  if (!j.contains("material") && j["analysis"]["kind"] != "kinematic") {
     issues.push_back({"material", "required key is missing (a " + j["analysis"]["kind"].get<std::string>() +
                                       " analysis needs E, nu and rho)"});
-  else
-    m.material = {1.0, 0.0, 1.0};
+  } else {
+    const Json& mat = j.contains("material") ? j["material"] : kinematicMaterial();
+    m.material = {mat["E"], mat["nu"], mat["rho"]};
+  }
   m.quadrature = {j["quadrature"]["in_plane"], j["quadrature"]["thickness"]};
 
   // Initial state.
@@ -302,10 +335,12 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   an.adaptive = a.contains("adaptive") && a["adaptive"].get<bool>();
   an.errorTol = number("error_tol");
   an.jacobian = a.contains("jacobian") && a["jacobian"] == "reuse" ? AnalysisSettings::Jacobian::Reuse : AnalysisSettings::Jacobian::Fresh;
-  const std::string stability = a.contains("stability") ? a["stability"].get<std::string>() : "refuse";
-  an.stability = stability == "warn" ? AnalysisSettings::Stability::Warn
-               : stability == "off"  ? AnalysisSettings::Stability::Off
-                                     : AnalysisSettings::Stability::Refuse;
+  if (a.contains("stability")) {
+    const std::string stability = a["stability"];
+    an.stability = stability == "warn" ? AnalysisSettings::Stability::Warn
+                 : stability == "off"  ? AnalysisSettings::Stability::Off
+                                       : AnalysisSettings::Stability::Refuse;
+  }
   an.energyBound = number("energy_bound");
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
     issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
@@ -313,16 +348,18 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   // Output.
   const Json& o = j["output"];
   OutputSettings& out = sc.output;
-  const bool dynamic = an.kind == AnalysisSettings::Kind::Explicit || an.kind == AnalysisSettings::Kind::Implicit;
-  out.interval = o.contains("interval") ? o["interval"].get<double>() : (dynamic ? an.tEnd / 200 : 0.0);
-  if (dynamic) out.interval = std::max(out.interval, an.dt);
-  an.dtMin = a.contains("dt_min") ? a["dt_min"].get<double>() : an.dt * 1e-4;
-  an.dtMax = a.contains("dt_max") ? a["dt_max"].get<double>() : std::max(out.interval, an.dt);
+  const bool dynamic = an.dynamic();
+  out.interval = outputInterval(o, an);
+  an.dtMin = minStep(a, an);
+  an.dtMax = maxStep(a, an, out.interval);
   out.sampling = o["sampling"];
   out.zeta = o["zeta"];
   if (o.contains("profile")) {
     const Json& pf = o["profile"];
-    out.profile = {true, {}, pf["along"], pf["at"], pf.value("time", -1.0)};
+    out.profile.enabled = true;
+    out.profile.along = pf["along"];
+    out.profile.at = pf["at"];
+    if (pf.contains("time")) out.profile.time = pf["time"];
     if (pf.contains("element") == pf.contains("elements"))
       issues.push_back({"output.profile", "give one of \"element\" or \"elements\""});
     if (pf.contains("element")) out.profile.elements = {pf["element"].get<int>()};

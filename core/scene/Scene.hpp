@@ -37,21 +37,23 @@ struct AnalysisSettings {
   static const char* kindName(Kind k);
 };
 
-/// A line of the mid-surface for profile plots (Figs. 3–5, 11–13).
+/// A line of the mid-surface for profile plots (Figs. 3–5, 11–13). Defaults: the rule table
+/// (output.profile.*), filled before this is read; the fields here are only zero-initialized.
 struct ProfileSettings {
-  bool enabled = false;
+  bool enabled = false;       ///< output.profile given
   std::vector<int> elements;  ///< in order along the line
-  std::string along = "xi";
-  double at = 0.5;
-  double time = -1;  ///< < 0: the last output
+  std::string along;          ///< "xi" or "eta"
+  double at = 0;
+  double time = -1;  ///< [s]; < 0: output.profile.time absent, the last output
 };
 
+/// The output block (defaults: the rule table, or derived in Scene.cpp: interval).
 struct OutputSettings {
-  double interval = 0;
+  double interval = 0;  ///< [s] (dynamics)
   ProfileSettings profile;
   std::vector<TrackedPoint> points;
-  int sampling = 9;
-  double zeta = 0;  ///< ζ of the strain and stress fields of sampled surfaces
+  int sampling = 0;  ///< samples per element edge
+  double zeta = 0;   ///< ζ of the strain and stress fields of sampled surfaces
 };
 
 struct Scene {
