@@ -32,8 +32,7 @@ MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, d
   MaterialPointStress s;
   s.F = J * J0.inverse();
   s.greenStrain = 0.5 * (s.F.transpose() * s.F - Mat3::Identity());
-  const double lam = m.material.lambda(), mu = m.material.mu();
-  s.pk2 = lam * s.greenStrain.trace() * Mat3::Identity() + 2 * mu * s.greenStrain;
+  s.pk2 = m.material.secondPiolaKirchhoff(s.greenStrain);
   const double detF = s.F.determinant();
   const Mat3 sigma = s.F * s.pk2 * s.F.transpose() / detF;
   const Mat3 dev = sigma - sigma.trace() / 3.0 * Mat3::Identity();
@@ -62,9 +61,7 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
   const size_t nf = out.fieldNames.size();
   out.fields.assign(nf, {});
   std::vector<int> count;
-  double meshSize = 0;
-  for (const MeshElement& el : m.mesh.elements) meshSize = std::max({meshSize, el.size.a, el.size.b});
-  const double quantum = 1e-7 * meshSize;
+  const double quantum = 1e-7 * m.mesh.lengthScale();
   std::map<std::tuple<long long, long long, long long>, int> weld;
   std::vector<double> values(nf);
   for (int el = 0; el < m.mesh.elementCount(); ++el) {
