@@ -163,8 +163,7 @@ void Simulation::stepDynamics() {
   const double tEnd = an.tEnd, interval = sc_.output.interval;
   const bool adaptive = an.kind == Kind::Implicit && an.adaptive;
   // Error scale per coordinate: positions relative to the mesh size, gradients absolute.
-  double L = 0;
-  for (const MeshElement& el : m.mesh.elements) L = std::max({L, el.size.a, el.size.b});
+  const double L = m.mesh.lengthScale();
   for (;;) {  // until a step is accepted
     throwIfStopRequested(stop_);
     const double nextOut = std::min(tEnd, p.nextOutput * interval);
