@@ -1,6 +1,7 @@
 // Scene → Model: mesh, material, quadrature, initial state, constraints, loads, damping,
-// analysis and output settings. Semantic checks (ids in range, empty selections) are
-// reported with the JSON path, like the format errors.
+// analysis and output settings, one reader each (sceneFromJson lists them). Every reader
+// takes the scene with its defaults filled and adds its semantic problems (ids in range,
+// empty selections) to one list, with the JSON path, like the format errors.
 #include "Scene.hpp"
 
 #include <algorithm>
@@ -14,6 +15,12 @@ namespace ancf {
 namespace {
 
 Vec3 vec3(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
+
+/// Index q of a nodal vector name: r 0, r_x 1, r_y 2, r_z 3.
+int vectorIndex(const std::string& name) {
+  static const std::map<std::string, int> v = {{"r", 0}, {"r_x", 1}, {"r_y", 2}, {"r_z", 3}};
+  return v.at(name);
+}
 
 /// A filled time function: every key of its kind is there (defaults from the rules); the
 /// parameters of the other kinds keep TimeFunction's values, which the kind never reads.
@@ -65,7 +72,18 @@ double maxStep(const Json& analysis, const AnalysisSettings& an, double outputIn
   return analysis.contains("dt_max") ? analysis["dt_max"].get<double>() : std::max(outputInterval, an.dt);
 }
 
-Mesh buildMesh(const Json& m, std::vector<SceneIssue>& issues) {
+// ---- Readers: each takes the filled scene and the list of problems ----------------------
+
+std::string noNode(int node, int nodeCount) {
+  return "node " + std::to_string(node) + " does not exist (there are " + std::to_string(nodeCount) + " nodes)";
+}
+std::string noElement(int element, int elementCount) {
+  return "element " + std::to_string(element) + " does not exist (there are " + std::to_string(elementCount) + " elements)";
+}
+
+/// mesh: a grid, or explicit nodes and elements (element node ids checked here).
+Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
+  const Json& m = j["mesh"];
   if (m["kind"] == "grid")
     return gridMesh(m["nx"], m["ny"], m["Lx"], m["Ly"], m["thickness"], vec3(m["origin"]));
   Mesh mesh;
@@ -81,8 +99,7 @@ Mesh buildMesh(const Json& m, std::vector<SceneIssue>& issues) {
       el.nodes[k] = e["nodes"][k];
       if (el.nodes[k] >= mesh.nodeCount())
         issues.push_back({"mesh.elements[" + std::to_string(i) + "].nodes[" + std::to_string(k) + "]",
-                          "node " + std::to_string(el.nodes[k]) + " does not exist (there are " +
-                              std::to_string(mesh.nodeCount()) + " nodes)"});
+                          noNode(el.nodes[k], mesh.nodeCount())});
     }
     el.size = {e["a"], e["b"], elementThickness(e, m)};
     mesh.elements.push_back(el);
@@ -90,9 +107,317 @@ Mesh buildMesh(const Json& m, std::vector<SceneIssue>& issues) {
   return mesh;
 }
 
-int vectorIndex(const std::string& name) {
-  static const std::map<std::string, int> v = {{"r", 0}, {"r_x", 1}, {"r_y", 2}, {"r_z", 3}};
-  return v.at(name);
+/// material: required unless the analysis is kinematic (then kinematicMaterial()).
+Material readMaterial(const Json& j, std::vector<SceneIssue>& issues) {
+  if (!j.contains("material") && j["analysis"]["kind"] != "kinematic") {
+    issues.push_back({"material", "required key is missing (a " + j["analysis"]["kind"].get<std::string>() +
+                                      " analysis needs E, nu and rho)"});
+    return {};
+  }
+  const Json& mat = j.contains("material") ? j["material"] : kinematicMaterial();
+  return {mat["E"], mat["nu"], mat["rho"]};
+}
+
+/// quadrature: the Gauss orders of the elastic terms.
+QuadratureOrder readQuadrature(const Json& j) {
+  return {j["quadrature"]["in_plane"], j["quadrature"]["thickness"]};
+}
+
+/// initial: e and ė at t = 0, the reference at rest where the scene says nothing.
+void readInitialState(const Json& j, Model& m, std::vector<SceneIssue>& issues) {
+  const int nn = m.mesh.nodeCount();
+  m.initialPositions = m.mesh.referenceVector();
+  m.initialVelocities = VecX::Zero(m.mesh.dofCount());
+  if (j["initial"].contains("velocity")) {
+    const Vec3 v = vec3(j["initial"]["velocity"]);
+    for (int n = 0; n < nn; ++n) m.initialVelocities.segment<3>(12 * n) = v;
+  }
+  for (size_t i = 0; i < j["initial"]["nodes"].size(); ++i) {
+    const Json& in = j["initial"]["nodes"][i];
+    const int node = in["node"];
+    if (node >= nn) {
+      issues.push_back({"initial.nodes[" + std::to_string(i) + "].node", noNode(node, nn)});
+      continue;
+    }
+    for (int k = 0; k < 12; ++k) {
+      if (in.contains("e")) m.initialPositions[12 * node + k] = in["e"][k];
+      if (in.contains("v")) m.initialVelocities[12 * node + k] = in["v"][k];
+    }
+  }
+}
+
+/// The nodes constraints[i] selects, by id or by reference position ("where").
+std::vector<int> constrainedNodes(const Json& c, const std::string& path, const Mesh& mesh, double tolerance,
+                                  std::vector<SceneIssue>& issues) {
+  const int nn = mesh.nodeCount();
+  std::vector<int> nodes;
+  bool badId = false;
+  if (c.contains("nodes")) {
+    for (size_t k = 0; k < c["nodes"].size(); ++k) {
+      const int n = c["nodes"][k];
+      if (n >= nn) badId = true;
+      if (n >= nn) issues.push_back({path + ".nodes[" + std::to_string(k) + "]", noNode(n, nn)});
+      else nodes.push_back(n);
+    }
+  }
+  if (c.contains("where")) {
+    for (int n = 0; n < nn; ++n) {
+      bool match = true;
+      int comp = 0;
+      for (const char* key : {"x", "y", "z"}) {
+        if (c["where"].contains(key) && std::abs(mesh.nodes[n](comp) - c["where"][key].get<double>()) > tolerance)
+          match = false;
+        ++comp;
+      }
+      if (match) nodes.push_back(n);
+    }
+    if (c["where"].empty()) issues.push_back({path + ".where", "give at least one of x, y, z"});
+  }
+  if (!c.contains("nodes") && !c.contains("where"))
+    issues.push_back({path, "say which nodes: give \"nodes\" or \"where\""});
+  else if (nodes.empty() && !badId)
+    issues.push_back({path, "selects no node"});
+  return nodes;
+}
+
+/// constraints: the prescribed coordinates (fixed, or moving by `motion`), each dof once.
+std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues) {
+  // Tolerance scale of "where": the element sides, and also the largest |coordinate|, so
+  // that a mesh far from the origin (or with tiny elements) still matches coordinates that
+  // carry the rounding of their magnitude.
+  double meshSize = mesh.lengthScale();
+  for (const NodalCoordinates& n : mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
+  std::vector<PrescribedCoordinate> prescribed;
+  for (size_t i = 0; i < j["constraints"].size(); ++i) {
+    const Json& c = j["constraints"][i];
+    const std::string path = "constraints[" + std::to_string(i) + "]";
+    const std::vector<int> nodes = constrainedNodes(c, path, mesh, 1e-9 * meshSize, issues);
+    std::vector<std::string> fix;
+    if (c.contains("type")) {
+      const std::string t = c["type"];
+      fix = t == "spherical" ? std::vector<std::string>{"r"}
+          : t == "clamp"     ? std::vector<std::string>{"r", "r_x", "r_y"}
+                             : std::vector<std::string>{"r", "r_x", "r_y", "r_z"};
+    }
+    if (c.contains("fix"))
+      for (const Json& f : c["fix"]) fix.push_back(f);
+    if (fix.empty()) issues.push_back({path, "say what to fix: give \"type\" or \"fix\""});
+    const TimeFunction offset = c.contains("motion") ? timeFunction(c["motion"]) : TimeFunction{};
+    for (int n : nodes)
+      for (const std::string& f : fix) {
+        const size_t dot = f.find('.');
+        const int q = vectorIndex(f.substr(0, dot));
+        for (int comp = 0; comp < 3; ++comp) {
+          if (dot != std::string::npos && f[dot + 1] - 'x' != comp) continue;
+          const int dof = 12 * n + 3 * q + comp;
+          bool dup = false;
+          for (const PrescribedCoordinate& p : prescribed) dup = dup || p.dof == dof;
+          if (!dup) prescribed.push_back({dof, offset});
+        }
+      }
+  }
+  return prescribed;
+}
+
+/// loads[i] of kind `point`: at a node (the corner of the first element that has it) or at
+/// (element, xi, eta). False where the load cannot be placed.
+bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load, std::vector<SceneIssue>& issues) {
+  const int ne = mesh.elementCount();
+  load.kind = Load::Kind::Point;
+  load.vector = vec3(l["force"]);
+  if (l.contains("node")) {
+    if (l.contains("element") || l.contains("xi") || l.contains("eta"))
+      issues.push_back({path, "give either \"node\" or \"element\", \"xi\" and \"eta\", not both"});
+    const int node = l["node"];
+    bool found = false;
+    const double cornerXi[4] = {0, 1, 1, 0}, cornerEta[4] = {0, 0, 1, 1};
+    for (int el = 0; el < ne && !found; ++el)
+      for (int c = 0; c < 4 && !found; ++c)
+        if (mesh.elements[el].nodes[c] == node) {
+          load.element = el;
+          load.xi = cornerXi[c];
+          load.eta = cornerEta[c];
+          found = true;
+        }
+    if (!found) issues.push_back({path + ".node", "node " + std::to_string(node) + " is in no element"});
+    return true;
+  }
+  if (!l.contains("element")) {
+    issues.push_back({path + ".element", "required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")"});
+    return false;
+  }
+  load.element = l["element"];
+  if (load.element >= ne) issues.push_back({path + ".element", noElement(load.element, ne)});
+  if (!l.contains("xi") || !l.contains("eta")) {
+    issues.push_back({path, "a point load in an element needs \"xi\" and \"eta\""});
+    return false;
+  }
+  load.xi = l["xi"];
+  load.eta = l["eta"];
+  return true;
+}
+
+/// loads[i] of kind `line`: along an edge of an element. False without an element.
+bool readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load, std::vector<SceneIssue>& issues) {
+  const int ne = mesh.elementCount();
+  load.kind = Load::Kind::Line;
+  load.vector = vec3(l["force"]);
+  if (!l.contains("element")) {
+    issues.push_back({path + ".element", "required key is missing (element of the edge)"});
+    return false;
+  }
+  load.element = l["element"];
+  if (load.element >= ne) issues.push_back({path + ".element", noElement(load.element, ne)});
+  const std::string e = l["edge"];
+  load.edge = e == "AB" ? 0 : e == "BC" ? 1 : e == "CD" ? 2 : 3;
+  return true;
+}
+
+/// loads[i] of kind `pressure`: on the given elements, or on all.
+void readPressureLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load, std::vector<SceneIssue>& issues) {
+  const int ne = mesh.elementCount();
+  load.kind = Load::Kind::Pressure;
+  load.pressure = l["pressure"];
+  load.follower = l["follower"];
+  if (l.contains("elements")) {
+    for (size_t k = 0; k < l["elements"].size(); ++k) {
+      const int e = l["elements"][k];
+      if (e >= ne) issues.push_back({path + ".elements[" + std::to_string(k) + "]", noElement(e, ne)});
+      else load.elements.push_back(e);
+    }
+  } else {
+    for (int e = 0; e < ne; ++e) load.elements.push_back(e);
+  }
+}
+
+/// loads: gravity, point, line and pressure loads, each with its optional time scale.
+std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues) {
+  std::vector<Load> loads;
+  for (size_t i = 0; i < j["loads"].size(); ++i) {
+    const Json& l = j["loads"][i];
+    const std::string path = "loads[" + std::to_string(i) + "]";
+    const std::string kind = l["kind"];
+    Load load;
+    if (l.contains("scale")) load.scale = timeFunction(l["scale"]);
+    bool placed = true;
+    if (kind == "gravity") {
+      load.kind = Load::Kind::Gravity;
+      load.vector = vec3(l["g"]);
+    } else if (kind == "point") {
+      placed = readPointLoad(l, path, mesh, load, issues);
+    } else if (kind == "line") {
+      placed = readLineLoad(l, path, mesh, load, issues);
+    } else {
+      readPressureLoad(l, path, mesh, load, issues);
+    }
+    if (placed) loads.push_back(load);
+  }
+  return loads;
+}
+
+/// damping: the Rayleigh coefficients α, β.
+Damping readDamping(const Json& j) { return {j["damping"]["mass"], j["damping"]["stiffness"]}; }
+
+/// analysis: kind, steps and solver settings; the keys that do not apply to the kind stay zero.
+AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
+  const Json& a = j["analysis"];
+  AnalysisSettings an;
+  const std::string kind = a["kind"];
+  an.kind = kind == "kinematic" ? AnalysisSettings::Kind::Kinematic
+          : kind == "static"    ? AnalysisSettings::Kind::Static
+          : kind == "explicit"  ? AnalysisSettings::Kind::Explicit
+                                : AnalysisSettings::Kind::Implicit;
+  // Every key that applies to this kind has its value here (defaults filled from the rules).
+  auto number = [&](const char* key) { return a.contains(key) ? a[key].get<double>() : 0.0; };
+  auto integer = [&](const char* key) { return a.contains(key) ? a[key].get<int>() : 0; };
+  an.tEnd = number("t_end");
+  an.dt = number("dt");
+  an.steps = integer("steps");
+  an.maxCutbacks = integer("max_cutbacks");
+  an.lineSearch = a.contains("line_search") && a["line_search"].get<bool>();
+  an.scheme = a.contains("scheme") && a["scheme"] == "hht" ? AnalysisSettings::Scheme::HHT : AnalysisSettings::Scheme::GeneralizedAlpha;
+  an.rhoInf = number("rho_inf");
+  an.alpha = number("alpha");
+  an.newtonTol = number("newton_tol");
+  an.newtonMaxIter = integer("newton_max_iter");
+  an.adaptive = a.contains("adaptive") && a["adaptive"].get<bool>();
+  an.errorTol = number("error_tol");
+  an.jacobian = a.contains("jacobian") && a["jacobian"] == "reuse" ? AnalysisSettings::Jacobian::Reuse : AnalysisSettings::Jacobian::Fresh;
+  if (a.contains("stability")) {
+    const std::string stability = a["stability"];
+    an.stability = stability == "warn" ? AnalysisSettings::Stability::Warn
+                 : stability == "off"  ? AnalysisSettings::Stability::Off
+                                       : AnalysisSettings::Stability::Refuse;
+  }
+  an.energyBound = number("energy_bound");
+  if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
+    issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
+  an.dtMin = minStep(a, an);
+  an.dtMax = maxStep(a, an, outputInterval(j["output"], an));
+  return an;
+}
+
+/// output.profile: the line of the profile plots.
+ProfileSettings readProfile(const Json& pf, int ne, std::vector<SceneIssue>& issues) {
+  ProfileSettings profile;
+  profile.enabled = true;
+  profile.along = pf["along"];
+  profile.at = pf["at"];
+  if (pf.contains("time")) profile.time = pf["time"];
+  if (pf.contains("element") == pf.contains("elements"))
+    issues.push_back({"output.profile", "give one of \"element\" or \"elements\""});
+  if (pf.contains("element")) profile.elements = {pf["element"].get<int>()};
+  if (pf.contains("elements")) profile.elements = pf["elements"].get<std::vector<int>>();
+  for (int el : profile.elements)
+    if (el >= ne) issues.push_back({"output.profile", noElement(el, ne)});
+  return profile;
+}
+
+/// output: interval, sampling, profile line and tracked points (names unique).
+OutputSettings readOutput(const Json& j, const AnalysisSettings& an, const Mesh& mesh, std::vector<SceneIssue>& issues) {
+  const Json& o = j["output"];
+  const int ne = mesh.elementCount();
+  OutputSettings out;
+  out.interval = outputInterval(o, an);
+  out.sampling = o["sampling"];
+  out.zeta = o["zeta"];
+  if (o.contains("profile")) out.profile = readProfile(o["profile"], ne, issues);
+  for (size_t i = 0; i < o["points"].size(); ++i) {
+    const Json& p = o["points"][i];
+    TrackedPoint tp{p["name"], p["element"], p["xi"], p["eta"], p["zeta"]};
+    if (tp.element >= ne) issues.push_back({"output.points[" + std::to_string(i) + "].element", noElement(tp.element, ne)});
+    for (const TrackedPoint& q : out.points)
+      if (q.name == tp.name) issues.push_back({"output.points[" + std::to_string(i) + "].name", "the name \"" + tp.name + "\" is used twice"});
+    out.points.push_back(tp);
+  }
+  return out;
+}
+
+/// The scene with overrides applied, validated, its defaults filled; throws SceneLoadError.
+Json filledScene(Json j, const std::string& source, const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) {
+    try {
+      applyOverride(j, o);
+    } catch (const SceneError& e) {
+      throw SceneLoadError(source, {{"", e.what()}});
+    }
+  }
+  const std::vector<SceneIssue> issues = validateScene(j);
+  if (!issues.empty()) throw SceneLoadError(source, issues);
+  return withDefaults(j);
+}
+
+/// The element reference data and free coordinates of the read model; throws SceneLoadError.
+void finalizeModel(Scene& sc) {
+  try {
+    sc.model.finalize();
+  } catch (const InvertedElementError& e) {
+    throw SceneLoadError(sc.source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
+  } catch (const SceneError& e) {
+    throw SceneLoadError(sc.source, {{"", e.what()}});
+  }
+  if (sc.analysis.dynamic() && sc.model.freeCount() == 0)
+    throw SceneLoadError(sc.source, {{"constraints", "every coordinate is constrained: nothing to solve"}});
 }
 
 }  // namespace
@@ -132,259 +457,26 @@ Scene loadSceneFile(const std::string& path, const std::vector<std::string>& ove
 }
 
 Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::string>& overrides) {
-  for (const std::string& o : overrides) {
-    try {
-      applyOverride(j, o);
-    } catch (const SceneError& e) {
-      throw SceneLoadError(source, {{"", e.what()}});
-    }
-  }
-  std::vector<SceneIssue> issues = validateScene(j);
-  if (!issues.empty()) throw SceneLoadError(source, issues);
-  j = withDefaults(j);
-
+  j = filledScene(std::move(j), source, overrides);
   Scene sc;
   sc.source = source;
   sc.json = j;
   sc.name = j["name"];
   sc.description = j["description"];
+  // The readers add every problem they find; the scene is refused with all of them at once.
+  std::vector<SceneIssue> issues;
   Model& m = sc.model;
-  m.mesh = buildMesh(j["mesh"], issues);
-  const int nn = m.mesh.nodeCount(), ne = m.mesh.elementCount();
-  if (!j.contains("material") && j["analysis"]["kind"] != "kinematic") {
-    issues.push_back({"material", "required key is missing (a " + j["analysis"]["kind"].get<std::string>() +
-                                      " analysis needs E, nu and rho)"});
-  } else {
-    const Json& mat = j.contains("material") ? j["material"] : kinematicMaterial();
-    m.material = {mat["E"], mat["nu"], mat["rho"]};
-  }
-  m.quadrature = {j["quadrature"]["in_plane"], j["quadrature"]["thickness"]};
-
-  // Initial state.
-  m.initialPositions = m.mesh.referenceVector();
-  m.initialVelocities = VecX::Zero(m.mesh.dofCount());
-  if (j["initial"].contains("velocity")) {
-    const Vec3 v = vec3(j["initial"]["velocity"]);
-    for (int n = 0; n < nn; ++n) m.initialVelocities.segment<3>(12 * n) = v;
-  }
-  for (size_t i = 0; i < j["initial"]["nodes"].size(); ++i) {
-    const Json& in = j["initial"]["nodes"][i];
-    const int node = in["node"];
-    if (node >= nn) {
-      issues.push_back({"initial.nodes[" + std::to_string(i) + "].node",
-                        "node " + std::to_string(node) + " does not exist (there are " + std::to_string(nn) + " nodes)"});
-      continue;
-    }
-    for (int k = 0; k < 12; ++k) {
-      if (in.contains("e")) m.initialPositions[12 * node + k] = in["e"][k];
-      if (in.contains("v")) m.initialVelocities[12 * node + k] = in["v"][k];
-    }
-  }
-
-  // Constraints.
-  // Tolerance scale of "where": the element sides, and also the largest |coordinate|, so
-  // that a mesh far from the origin (or with tiny elements) still matches coordinates that
-  // carry the rounding of their magnitude.
-  double meshSize = m.mesh.lengthScale();
-  for (const NodalCoordinates& n : m.mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
-  for (size_t i = 0; i < j["constraints"].size(); ++i) {
-    const Json& c = j["constraints"][i];
-    const std::string path = "constraints[" + std::to_string(i) + "]";
-    std::vector<int> nodes;
-    bool badId = false;
-    if (c.contains("nodes")) {
-      for (size_t k = 0; k < c["nodes"].size(); ++k) {
-        const int n = c["nodes"][k];
-        if (n >= nn) badId = true;
-        if (n >= nn) issues.push_back({path + ".nodes[" + std::to_string(k) + "]", "node " + std::to_string(n) + " does not exist (there are " + std::to_string(nn) + " nodes)"});
-        else nodes.push_back(n);
-      }
-    }
-    if (c.contains("where")) {
-      for (int n = 0; n < nn; ++n) {
-        bool match = true;
-        int comp = 0;
-        for (const char* key : {"x", "y", "z"}) {
-          if (c["where"].contains(key) &&
-              std::abs(m.mesh.nodes[n](comp) - c["where"][key].get<double>()) > 1e-9 * meshSize)
-            match = false;
-          ++comp;
-        }
-        if (match) nodes.push_back(n);
-      }
-      if (c["where"].empty()) issues.push_back({path + ".where", "give at least one of x, y, z"});
-    }
-    if (!c.contains("nodes") && !c.contains("where"))
-      issues.push_back({path, "say which nodes: give \"nodes\" or \"where\""});
-    else if (nodes.empty() && !badId)
-      issues.push_back({path, "selects no node"});
-    std::vector<std::string> fix;
-    if (c.contains("type")) {
-      const std::string t = c["type"];
-      fix = t == "spherical" ? std::vector<std::string>{"r"}
-          : t == "clamp"     ? std::vector<std::string>{"r", "r_x", "r_y"}
-                             : std::vector<std::string>{"r", "r_x", "r_y", "r_z"};
-    }
-    if (c.contains("fix"))
-      for (const Json& f : c["fix"]) fix.push_back(f);
-    if (fix.empty()) issues.push_back({path, "say what to fix: give \"type\" or \"fix\""});
-    const TimeFunction offset = c.contains("motion") ? timeFunction(c["motion"]) : TimeFunction{};
-    for (int n : nodes)
-      for (const std::string& f : fix) {
-        const size_t dot = f.find('.');
-        const int q = vectorIndex(f.substr(0, dot));
-        for (int comp = 0; comp < 3; ++comp) {
-          if (dot != std::string::npos && f[dot + 1] - 'x' != comp) continue;
-          const int dof = 12 * n + 3 * q + comp;
-          bool dup = false;
-          for (const PrescribedCoordinate& p : m.prescribed) dup = dup || p.dof == dof;
-          if (!dup) m.prescribed.push_back({dof, offset});
-        }
-      }
-  }
-
-  // Loads.
-  for (size_t i = 0; i < j["loads"].size(); ++i) {
-    const Json& l = j["loads"][i];
-    const std::string path = "loads[" + std::to_string(i) + "]";
-    Load load;
-    const std::string kind = l["kind"];
-    if (l.contains("scale")) load.scale = timeFunction(l["scale"]);
-    if (kind == "gravity") {
-      load.kind = Load::Kind::Gravity;
-      load.vector = vec3(l["g"]);
-    } else if (kind == "point" || kind == "line") {
-      load.kind = kind == "point" ? Load::Kind::Point : Load::Kind::Line;
-      load.vector = vec3(l["force"]);
-      if (kind == "point" && l.contains("node")) {
-        // A node is the corner of any element that has it: ξ, η of that corner.
-        if (l.contains("element") || l.contains("xi") || l.contains("eta"))
-          issues.push_back({path, "give either \"node\" or \"element\", \"xi\" and \"eta\", not both"});
-        const int node = l["node"];
-        bool found = false;
-        const double cornerXi[4] = {0, 1, 1, 0}, cornerEta[4] = {0, 0, 1, 1};
-        for (int el = 0; el < ne && !found; ++el)
-          for (int c = 0; c < 4 && !found; ++c)
-            if (m.mesh.elements[el].nodes[c] == node) {
-              load.element = el;
-              load.xi = cornerXi[c];
-              load.eta = cornerEta[c];
-              found = true;
-            }
-        if (!found) issues.push_back({path + ".node", "node " + std::to_string(node) + " is in no element"});
-        m.loads.push_back(load);
-        continue;
-      }
-      if (!l.contains("element")) {
-        issues.push_back({path + ".element", kind == "point" ? "required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")"
-                                                             : "required key is missing (element of the edge)"});
-        continue;
-      }
-      load.element = l["element"];
-      if (load.element >= ne) issues.push_back({path + ".element", "element " + std::to_string(load.element) + " does not exist (there are " + std::to_string(ne) + " elements)"});
-      if (kind == "point") {
-        if (!l.contains("xi") || !l.contains("eta")) {
-          issues.push_back({path, "a point load in an element needs \"xi\" and \"eta\""});
-          continue;
-        }
-        load.xi = l["xi"];
-        load.eta = l["eta"];
-      } else {
-        const std::string e = l["edge"];
-        load.edge = e == "AB" ? 0 : e == "BC" ? 1 : e == "CD" ? 2 : 3;
-      }
-    } else {
-      load.kind = Load::Kind::Pressure;
-      load.pressure = l["pressure"];
-      load.follower = l["follower"];
-      if (l.contains("elements")) {
-        for (size_t k = 0; k < l["elements"].size(); ++k) {
-          const int e = l["elements"][k];
-          if (e >= ne) issues.push_back({path + ".elements[" + std::to_string(k) + "]", "element " + std::to_string(e) + " does not exist (there are " + std::to_string(ne) + " elements)"});
-          else load.elements.push_back(e);
-        }
-      } else {
-        for (int e = 0; e < ne; ++e) load.elements.push_back(e);
-      }
-    }
-    m.loads.push_back(load);
-  }
-  m.damping = {j["damping"]["mass"], j["damping"]["stiffness"]};
-
-  // Analysis.
-  const Json& a = j["analysis"];
-  AnalysisSettings& an = sc.analysis;
-  const std::string kind = a["kind"];
-  an.kind = kind == "kinematic" ? AnalysisSettings::Kind::Kinematic
-          : kind == "static"    ? AnalysisSettings::Kind::Static
-          : kind == "explicit"  ? AnalysisSettings::Kind::Explicit
-                                : AnalysisSettings::Kind::Implicit;
-  // Every key that applies to this kind has its value here (defaults filled from the rules).
-  auto number = [&](const char* key) { return a.contains(key) ? a[key].get<double>() : 0.0; };
-  auto integer = [&](const char* key) { return a.contains(key) ? a[key].get<int>() : 0; };
-  an.tEnd = number("t_end");
-  an.dt = number("dt");
-  an.steps = integer("steps");
-  an.maxCutbacks = integer("max_cutbacks");
-  an.lineSearch = a.contains("line_search") && a["line_search"].get<bool>();
-  an.scheme = a.contains("scheme") && a["scheme"] == "hht" ? AnalysisSettings::Scheme::HHT : AnalysisSettings::Scheme::GeneralizedAlpha;
-  an.rhoInf = number("rho_inf");
-  an.alpha = number("alpha");
-  an.newtonTol = number("newton_tol");
-  an.newtonMaxIter = integer("newton_max_iter");
-  an.adaptive = a.contains("adaptive") && a["adaptive"].get<bool>();
-  an.errorTol = number("error_tol");
-  an.jacobian = a.contains("jacobian") && a["jacobian"] == "reuse" ? AnalysisSettings::Jacobian::Reuse : AnalysisSettings::Jacobian::Fresh;
-  if (a.contains("stability")) {
-    const std::string stability = a["stability"];
-    an.stability = stability == "warn" ? AnalysisSettings::Stability::Warn
-                 : stability == "off"  ? AnalysisSettings::Stability::Off
-                                       : AnalysisSettings::Stability::Refuse;
-  }
-  an.energyBound = number("energy_bound");
-  if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
-    issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
-
-  // Output.
-  const Json& o = j["output"];
-  OutputSettings& out = sc.output;
-  const bool dynamic = an.dynamic();
-  out.interval = outputInterval(o, an);
-  an.dtMin = minStep(a, an);
-  an.dtMax = maxStep(a, an, out.interval);
-  out.sampling = o["sampling"];
-  out.zeta = o["zeta"];
-  if (o.contains("profile")) {
-    const Json& pf = o["profile"];
-    out.profile.enabled = true;
-    out.profile.along = pf["along"];
-    out.profile.at = pf["at"];
-    if (pf.contains("time")) out.profile.time = pf["time"];
-    if (pf.contains("element") == pf.contains("elements"))
-      issues.push_back({"output.profile", "give one of \"element\" or \"elements\""});
-    if (pf.contains("element")) out.profile.elements = {pf["element"].get<int>()};
-    if (pf.contains("elements")) out.profile.elements = pf["elements"].get<std::vector<int>>();
-    for (int el : out.profile.elements)
-      if (el >= ne)
-        issues.push_back({"output.profile", "element " + std::to_string(el) + " does not exist (there are " + std::to_string(ne) + " elements)"});
-  }
-  for (size_t i = 0; i < o["points"].size(); ++i) {
-    const Json& p = o["points"][i];
-    TrackedPoint tp{p["name"], p["element"], p["xi"], p["eta"], p["zeta"]};
-    if (tp.element >= ne) issues.push_back({"output.points[" + std::to_string(i) + "].element", "element " + std::to_string(tp.element) + " does not exist (there are " + std::to_string(ne) + " elements)"});
-    for (const TrackedPoint& q : out.points)
-      if (q.name == tp.name) issues.push_back({"output.points[" + std::to_string(i) + "].name", "the name \"" + tp.name + "\" is used twice"});
-    out.points.push_back(tp);
-  }
+  m.mesh = readMesh(j, issues);
+  m.material = readMaterial(j, issues);
+  m.quadrature = readQuadrature(j);
+  readInitialState(j, m, issues);
+  m.prescribed = readConstraints(j, m.mesh, issues);
+  m.loads = readLoads(j, m.mesh, issues);
+  m.damping = readDamping(j);
+  sc.analysis = readAnalysis(j, issues);
+  sc.output = readOutput(j, sc.analysis, m.mesh, issues);
   if (!issues.empty()) throw SceneLoadError(source, issues);
-  try {
-    m.finalize();
-  } catch (const InvertedElementError& e) {
-    throw SceneLoadError(source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
-  } catch (const SceneError& e) {
-    throw SceneLoadError(source, {{"", e.what()}});
-  }
-  if (dynamic && m.freeCount() == 0) throw SceneLoadError(source, {{"constraints", "every coordinate is constrained: nothing to solve"}});
+  finalizeModel(sc);
   return sc;
 }
 
