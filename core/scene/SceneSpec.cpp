@@ -622,7 +622,7 @@ Json withDefaults(const Json& scene) { return withDefaultsAgainst(sceneRules(), 
 std::string sceneFormatMarkdown() {
   std::ostringstream os;
   os << "# Scene format, version 1\n\n"
-        "Generated from `core/SceneSpec.cpp` by `ancf schema`; a test keeps this page identical to the rules.\n"
+        "Generated from `core/scene/SceneSpec.cpp` by `ancf schema`; a test keeps this page identical to the rules.\n"
         "SI units throughout. Paths use `.` between keys and `[]` for the items of an array; `--set` takes\n"
         "the same paths with an index, e.g. `--set analysis.dt=5e-4` or `--set loads[0].g=[0,0,-1.62]`.\n"
         "A key marked *when kind = …* is allowed only where the `kind` beside it has one of those values.\n\n"
