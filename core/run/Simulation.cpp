@@ -85,23 +85,11 @@ void Simulation::fail(const std::string& kind, const std::string& message) {
   end(Status::Failed);
 }
 
-void Simulation::start() {
+void Simulation::makeSolver() {
   const Model& m = sc_.model;
   const AnalysisSettings& an = sc_.analysis;
-  RunProgress& p = st_.progress;
-  p.status = Status::Running;
-  p.stepSize = an.dt;
-  for (RunObserver* o : observers_) o->started(*this);
   switch (an.kind) {
-    case Kind::Kinematic: {
-      // The given shape only: no material terms, no solve.
-      AssemblyResult f;
-      f.Qk = f.Qd = f.Qe = VecX::Zero(m.dofCount());
-      account(f);
-      writeRow();
-      end(Status::Completed);
-      return;
-    }
+    case Kind::Kinematic: break;
     case Kind::Static: {
       StaticSettings ss;
       ss.steps = an.steps;
@@ -109,37 +97,56 @@ void Simulation::start() {
       ss.lineSearch = an.lineSearch;
       ss.newton = {an.newtonTol, an.newtonMaxIter, false, stop_};
       statics_ = std::make_unique<StaticSolver>(m, ss);
-      account(statics_->initialize(st_.solver));
-      writeRow();
-      return;
-    }
-    case Kind::Explicit: {
-      if (an.stability != AnalysisSettings::Stability::Off) {
-        const double w2 = maxEigenFrequencySquared(m, st_.solver.e, 0.0, stop_);
-        p.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
-        if (p.stableStep > 0 && an.dt > p.stableStep) {
-          const std::string msg = "the time step dt = " + formatNumber(an.dt, 4) +
-                                  " s exceeds the stable step 2/omega_max = " + formatNumber(p.stableStep, 4) +
-                                  " s estimated at t = 0; use dt <= " + formatNumber(0.8 * p.stableStep, 4) +
-                                  " s, or the implicit analysis";
-          if (an.stability == AnalysisSettings::Stability::Refuse)
-            throw NumericalError(NumericalError::Kind::Unstable, msg);
-          p.warnings.push_back(msg);
-        } else if (p.stableStep > 0 && an.dt > 0.8 * p.stableStep) {
-          p.warnings.push_back("dt = " + formatNumber(an.dt, 4) + " s is above 80% of the stable step estimate " +
-                               formatNumber(p.stableStep, 4) + " s; large deformation stiffens the plate and may lower it further");
-        }
-      }
-      integrator_ = std::make_unique<ExplicitIntegrator>(m);
       break;
     }
+    case Kind::Explicit: integrator_ = std::make_unique<ExplicitIntegrator>(m); break;
     case Kind::Implicit:
       integrator_ = an.scheme == AnalysisSettings::Scheme::HHT ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
                                                                : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
       break;
   }
-  integrator_->initialize(st_.solver);
-  account(integrator_->forces());
+}
+
+void Simulation::checkStableStep() {
+  const AnalysisSettings& an = sc_.analysis;
+  RunProgress& p = st_.progress;
+  if (an.stability == AnalysisSettings::Stability::Off) return;
+  const double w2 = maxEigenFrequencySquared(sc_.model, st_.solver.e, 0.0, stop_);
+  p.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
+  if (p.stableStep > 0 && an.dt > p.stableStep) {
+    const std::string msg = "the time step dt = " + formatNumber(an.dt, 4) + " s exceeds the stable step 2/omega_max = " +
+                            formatNumber(p.stableStep, 4) + " s estimated at t = 0; use dt <= " +
+                            formatNumber(0.8 * p.stableStep, 4) + " s, or the implicit analysis";
+    if (an.stability == AnalysisSettings::Stability::Refuse) throw NumericalError(NumericalError::Kind::Unstable, msg);
+    p.warnings.push_back(msg);
+  } else if (p.stableStep > 0 && an.dt > 0.8 * p.stableStep) {
+    p.warnings.push_back("dt = " + formatNumber(an.dt, 4) + " s is above 80% of the stable step estimate " +
+                         formatNumber(p.stableStep, 4) + " s; large deformation stiffens the plate and may lower it further");
+  }
+}
+
+void Simulation::start() {
+  const AnalysisSettings& an = sc_.analysis;
+  st_.progress.status = Status::Running;
+  st_.progress.stepSize = an.dt;
+  for (RunObserver* o : observers_) o->started(*this);
+  if (an.kind == Kind::Explicit) checkStableStep();
+  makeSolver();
+  switch (an.kind) {
+    case Kind::Kinematic: {
+      // The given shape only: no material terms, no solve.
+      AssemblyResult f;
+      f.Qk = f.Qd = f.Qe = VecX::Zero(sc_.model.dofCount());
+      account(f);
+      writeRow();
+      end(Status::Completed);
+      return;
+    }
+    case Kind::Static: account(statics_->initialize(st_.solver)); break;
+    default:
+      integrator_->initialize(st_.solver);
+      account(integrator_->forces());
+  }
   writeRow();
 }
 
@@ -273,6 +280,12 @@ void Simulation::restore(const RunState& s) {
     throw SceneError("the state's residual has the wrong length");
   if (x.newtonMatrix.valid && x.newtonMatrix.e.size() != n)
     throw SceneError("the state's Newton matrix point has the wrong length");
+  if (x.loadStepping.step > 0 && x.loadStepping.previous.size() != n)
+    throw SceneError("the state's load stepping has the wrong length");
+  const EnergyAccount::Memory& en = s.energy;
+  if (en.started && (en.ePrevious.size() != n || en.workForcePrevious.size() != n ||
+                     (en.reactionPrevious.size() != 0 && en.reactionPrevious.size() != n)))
+    throw SceneError("the state's energy account has the wrong length");
   const AnalysisSettings& an = sc_.analysis;
   if (s.progress.status != Status::NotStarted) {
     if (an.kind == Kind::Implicit && x.residual.size() != n)
@@ -284,27 +297,11 @@ void Simulation::restore(const RunState& s) {
   lastStep_ = {};
   if (st_.progress.status == Status::NotStarted) return;
   announce_ = true;
-  // The integrator is a cache: made here, without initialize() (the state has it all).
+  // The solver is a cache: made here, without initialize() (the state has it all).
   st_.progress.status = Status::Running;
   st_.progress.message.clear();
   st_.progress.failureKind.clear();
-  switch (an.kind) {
-    case Kind::Kinematic: break;
-    case Kind::Static: {
-      StaticSettings ss;
-      ss.steps = an.steps;
-      ss.maxCutbacks = an.maxCutbacks;
-      ss.lineSearch = an.lineSearch;
-      ss.newton = {an.newtonTol, an.newtonMaxIter, false, stop_};
-      statics_ = std::make_unique<StaticSolver>(m, ss);
-      break;
-    }
-    case Kind::Explicit: integrator_ = std::make_unique<ExplicitIntegrator>(m); break;
-    case Kind::Implicit:
-      integrator_ = an.scheme == AnalysisSettings::Scheme::HHT ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
-                                                               : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
-      break;
-  }
+  makeSolver();
 }
 
 RunSummary Simulation::summary() const {

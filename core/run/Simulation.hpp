@@ -98,6 +98,10 @@ class Simulation {
 
  private:
   void start();
+  /// The integrator or static solver of the analysis (no initialize()).
+  void makeSolver();
+  /// Explicit runs: the stable-step estimate 2/ω_max and what the scene says to do past it.
+  void checkStableStep();
   void stepDynamics();
   void stepStatics();
   void account(const AssemblyResult& f);
