@@ -269,18 +269,18 @@ TEST(EnergyBalance, PrescribedMotionAndDampingAreAccounted) {
 }
 
 TEST(Loads, FollowerPressureStiffnessMatchesFiniteDifferences) {
-  Model m;
-  m.mesh = gridMesh(1, 1, 0.5, 0.4, 0.02);
-  m.mesh.nodes = {m.mesh.nodes[0], m.mesh.nodes[1], m.mesh.nodes[3], m.mesh.nodes[2]};
-  m.mesh.elements[0].nodes = {0, 1, 2, 3};  // global order = element order A, B, C, D
-  m.material = {1e6, 0.3, 1000};
+  ModelSpec spec;
+  spec.mesh = gridMesh(1, 1, 0.5, 0.4, 0.02);
+  spec.mesh.nodes = {spec.mesh.nodes[0], spec.mesh.nodes[1], spec.mesh.nodes[3], spec.mesh.nodes[2]};
+  spec.mesh.elements[0].nodes = {0, 1, 2, 3};  // global order = element order A, B, C, D
+  spec.material = {1e6, 0.3, 1000};
   Load p;
   p.kind = Load::Kind::Pressure;
   p.pressure = 1234;
   p.follower = true;
   p.elements = {0};
-  m.loads.push_back(p);
-  m.finalize();
+  spec.loads.push_back(p);
+  const Model m = Model::compile(spec);
   VecX e = m.initialPositions;
   const Mat3x16 E = test::perturbed(m.mesh.referenceOf(0), 0.05, 3);
   e = asVector(E);
@@ -296,8 +296,9 @@ TEST(Loads, FollowerPressureStiffnessMatchesFiniteDifferences) {
   }
   EXPECT_LT((dQ[0] - fd).norm(), 1e-7 * fd.norm());
   // Total force of a fixed-direction pressure on the flat plate: p × area along z.
-  m.loads[0].follower = false;
-  const VecX Q = externalForce(m, m.initialPositions, 0.0, false);
+  spec.loads[0].follower = false;
+  const Model fixed = Model::compile(spec);
+  const VecX Q = externalForce(fixed, fixed.initialPositions, 0.0, false);
   double fz = 0;
   for (int n = 0; n < 4; ++n) fz += Q[12 * n + 2];
   EXPECT_NEAR(fz, 1234 * 0.5 * 0.4, 1e-9);

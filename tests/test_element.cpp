@@ -192,15 +192,15 @@ TEST(Pendulum, InitialAccelerationsOfTheCorners) {
   // NOTES.md: r_A fixed, released flat at rest under gravity along −z: corner C accelerates at
   // −(25/28) g, corners B and D at −(19/14) g, whatever E.
   for (double E : {1e5, 2e11}) {
-    Model m;
-    m.mesh = gridMesh(1, 1, 0.3, 0.3, 0.01);
-    m.material = {E, 0.3, 7810};
-    for (int c = 0; c < 3; ++c) m.prescribed.push_back({c, {}});
+    ModelSpec spec;
+    spec.mesh = gridMesh(1, 1, 0.3, 0.3, 0.01);
+    spec.material = {E, 0.3, 7810};
+    for (int c = 0; c < 3; ++c) spec.prescribed.push_back({c, {}});
     Load g;
     g.kind = Load::Kind::Gravity;
     g.vector = Vec3(0, 0, -9.81);
-    m.loads.push_back(g);
-    m.finalize();
+    spec.loads.push_back(g);
+    const Model m = Model::compile(spec);
     State s = initialState(m);
     ExplicitIntegrator integ(m);
     integ.initialize(s);

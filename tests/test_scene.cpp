@@ -136,8 +136,9 @@ TEST(Scene, PointLoadAtANodeOrAtAMaterialPoint) {
   j["loads"].push_back({{"kind", "point"}, {"element", 0}, {"xi", 0.5}, {"eta", 0.5}, {"force", {1, 0, 0}}});
   const Scene sc = sceneFromJson(j);
   // Node 5 is corner C of element 1 (grid 2 × 1): the whole force lands on r of node 5.
-  Model only = sc.model;
-  only.loads = {sc.model.loads[1]};
+  ModelSpec onlySpec = sc.model.spec();
+  onlySpec.loads = {sc.model.loads[1]};
+  const Model only = Model::compile(onlySpec);
   const VecX Qn = externalForce(only, only.initialPositions, 0.0, false);
   EXPECT_NEAR(Qn[12 * 5 + 2], -2.0, 1e-15);
   EXPECT_NEAR(Qn.norm(), 2.0, 1e-14);

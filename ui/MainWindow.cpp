@@ -96,10 +96,16 @@ void MainWindow::setField(const QString& field) {
 }
 
 void MainWindow::runAnalysis() {
-  Scene run = scene_;
-  run.model.initialPositions = shape_;
+  // The edited shape is the run's initial state: a spec change, compiled anew.
+  ModelSpec spec = scene_.model.spec();
+  spec.initialPositions = shape_;
+  try {
+    worker_.start(withModel(scene_, std::move(spec)));
+  } catch (const SceneError& e) {
+    status_->setText(QString("cannot run: %1").arg(e.what()));
+    return;
+  }
   shownSerial_ = 0;
-  worker_.start(run);
   wasRunning_ = true;
   status_->setText("running…");
 }

@@ -14,31 +14,49 @@ bool Model::hasFollowerLoads() const {
   return false;
 }
 
-void Model::finalize() {
+Model::Model(ModelSpec&& s, Derived&& d)
+    : mesh(std::move(s.mesh)),
+      material(s.material),
+      quadrature(s.quadrature),
+      loads(std::move(s.loads)),
+      damping(s.damping),
+      prescribed(std::move(s.prescribed)),
+      initialPositions(std::move(s.initialPositions)),
+      initialVelocities(std::move(s.initialVelocities)),
+      elements(std::move(d.elements)),
+      freeDofs(std::move(d.freeDofs)),
+      freeIndex(std::move(d.freeIndex)),
+      prescribedOffset0(std::move(d.prescribedOffset0)) {}
+
+ModelSpec Model::spec() const {
+  return {mesh, material, quadrature, loads, damping, prescribed, initialPositions, initialVelocities};
+}
+
+Model Model::compile(ModelSpec spec) {
+  const Mesh& mesh = spec.mesh;
   mesh.check();
-  elements.clear();
-  elements.reserve(mesh.elements.size());
+  Derived d;
+  d.elements.reserve(mesh.elements.size());
   for (int el = 0; el < mesh.elementCount(); ++el) {
     try {
-      elements.push_back(makeElementReference(mesh.elements[el].size, mesh.referenceOf(el),
-                                              material, quadrature));
+      d.elements.push_back(makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material,
+                                                spec.quadrature));
     } catch (const InvertedElementError& err) {
       throw InvertedElementError(el, err.xi, err.eta, err.zeta, err.detF);
     }
   }
-  const int n = dofCount();
-  if (initialPositions.size() == 0) initialPositions = mesh.referenceVector();
-  if (initialVelocities.size() == 0) initialVelocities = VecX::Zero(n);
-  if (initialPositions.size() != n || initialVelocities.size() != n)
+  const int n = mesh.dofCount();
+  if (spec.initialPositions.size() == 0) spec.initialPositions = mesh.referenceVector();
+  if (spec.initialVelocities.size() == 0) spec.initialVelocities = VecX::Zero(n);
+  if (spec.initialPositions.size() != n || spec.initialVelocities.size() != n)
     throw SceneError("initial coordinates have the wrong length");
+  std::vector<PrescribedCoordinate>& prescribed = spec.prescribed;
   std::sort(prescribed.begin(), prescribed.end(),
             [](const PrescribedCoordinate& x, const PrescribedCoordinate& y) { return x.dof < y.dof; });
   for (size_t i = 1; i < prescribed.size(); ++i)
     if (prescribed[i].dof == prescribed[i - 1].dof)
-      throw SceneError("coordinate " + std::to_string(prescribed[i].dof) +
-                       " is constrained twice");
-  freeIndex.assign(n, -1);
-  freeDofs.clear();
+      throw SceneError("coordinate " + std::to_string(prescribed[i].dof) + " is constrained twice");
+  d.freeIndex.assign(n, -1);
   std::vector<char> constrained(n, 0);
   for (const PrescribedCoordinate& p : prescribed) {
     if (p.dof < 0 || p.dof >= n) throw SceneError("constrained coordinate out of range");
@@ -46,21 +64,19 @@ void Model::finalize() {
   }
   for (int i = 0; i < n; ++i)
     if (!constrained[i]) {
-      freeIndex[i] = static_cast<int>(freeDofs.size());
-      freeDofs.push_back(i);
+      d.freeIndex[i] = static_cast<int>(d.freeDofs.size());
+      d.freeDofs.push_back(i);
     }
-  prescribedOffset0.clear();
-  for (const PrescribedCoordinate& p : prescribed) prescribedOffset0.push_back(p.offset(0.0));
-  for (const Load& l : loads) {
+  for (const PrescribedCoordinate& p : prescribed) d.prescribedOffset0.push_back(p.offset(0.0));
+  for (const Load& l : spec.loads) {
     if ((l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) &&
         (l.element < 0 || l.element >= mesh.elementCount()))
-      throw SceneError("a load refers to element " + std::to_string(l.element) +
-                       ", which does not exist");
+      throw SceneError("a load refers to element " + std::to_string(l.element) + ", which does not exist");
     for (int el : l.elements)
       if (el < 0 || el >= mesh.elementCount())
-        throw SceneError("a pressure load refers to element " + std::to_string(el) +
-                         ", which does not exist");
+        throw SceneError("a pressure load refers to element " + std::to_string(el) + ", which does not exist");
   }
+  return Model(std::move(spec), std::move(d));
 }
 
 VecX Model::freePart(const VecX& x) const {

@@ -1,7 +1,10 @@
 // The constant model of a plate structure (mesh, material, quadrature, element reference
-// data, constraints, loads, damping) kept apart from the mutable State (solve/State.hpp), so that a snapshot is
-// one copy (the MuJoCo split). Constraints fix or prescribe individual nodal coordinates and
-// are eliminated exactly: the equations are solved on the free coordinates only.
+// data, constraints, loads, damping) kept apart from the mutable State (solve/State.hpp), so
+// that a snapshot is one copy (the MuJoCo split of mjModel and mjData). A ModelSpec is what a
+// scene says; Model::compile() derives the rest once, and every field of a Model is const:
+// an edit (the GUI's, say) changes a spec and compiles it again, so derived data can never go
+// stale. Constraints fix or prescribe individual nodal coordinates and are eliminated exactly:
+// the equations are solved on the free coordinates only.
 #pragma once
 #include <string>
 #include <vector>
@@ -32,29 +35,44 @@ struct TrackedPoint {
   double xi = 0, eta = 0, zeta = 0;
 };
 
-struct Model {
+/// What a scene says about the structure, before anything is derived from it.
+struct ModelSpec {
   Mesh mesh;
   Material material;
   QuadratureOrder quadrature;
-  std::vector<ElementReference> elements;  ///< one per mesh element
   std::vector<Load> loads;
   Damping damping;
-  std::vector<PrescribedCoordinate> prescribed;  ///< sorted by dof, unique
-  VecX initialPositions;                         ///< e at t = 0 (may differ from the reference)
-  VecX initialVelocities;                        ///< ė at t = 0
+  std::vector<PrescribedCoordinate> prescribed;  ///< any order; compile() sorts them
+  VecX initialPositions;                         ///< e at t = 0; empty: the reference
+  VecX initialVelocities;                        ///< ė at t = 0; empty: zero
+};
 
-  // Derived by finalize():
-  std::vector<int> freeDofs;   ///< global index of each free coordinate
-  std::vector<int> freeIndex;  ///< global → free index, −1 where constrained
-  std::vector<double> prescribedOffset0;
+class Model {
+ public:
+  /// Check the spec and derive element reference data and the free/constrained partition.
+  /// Throws SceneError, or InvertedElementError (with the element index) for a bad reference
+  /// mesh.
+  static Model compile(ModelSpec spec);
+  /// A copy of what the model was compiled from: change it and compile() again.
+  ModelSpec spec() const;
+
+  const Mesh mesh;
+  const Material material;
+  const QuadratureOrder quadrature;
+  const std::vector<Load> loads;
+  const Damping damping;
+  const std::vector<PrescribedCoordinate> prescribed;  ///< sorted by dof, unique
+  const VecX initialPositions;                         ///< e at t = 0 (may differ from the reference)
+  const VecX initialVelocities;                        ///< ė at t = 0
+  // Derived by compile():
+  const std::vector<ElementReference> elements;  ///< one per mesh element
+  const std::vector<int> freeDofs;               ///< global index of each free coordinate
+  const std::vector<int> freeIndex;              ///< global → free index, −1 where constrained
+  const std::vector<double> prescribedOffset0;   ///< f(0) of each prescribed coordinate
 
   int dofCount() const { return mesh.dofCount(); }
   int freeCount() const { return static_cast<int>(freeDofs.size()); }
   bool hasFollowerLoads() const;
-
-  /// Build element reference data and the free/constrained partition. Throws SceneError
-  /// or InvertedElementError (with the element index) for a bad reference mesh.
-  void finalize();
 
   /// The free coordinates of a global vector, in free order.
   VecX freePart(const VecX& x) const;
@@ -64,6 +82,14 @@ struct Model {
 
   /// Overwrite the prescribed coordinates of (e, v, a) with their values at time t.
   void applyPrescribed(double t, VecX& e, VecX* v, VecX* a) const;
+
+ private:
+  struct Derived {
+    std::vector<ElementReference> elements;
+    std::vector<int> freeDofs, freeIndex;
+    std::vector<double> prescribedOffset0;
+  };
+  Model(ModelSpec&& spec, Derived&& derived);
 };
 
 /// Mass-matrix product y = M x for global vectors (element by element, M̄ ⊗ I₃).

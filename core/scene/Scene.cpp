@@ -124,7 +124,7 @@ QuadratureOrder readQuadrature(const Json& j) {
 }
 
 /// initial: e and ė at t = 0, the reference at rest where the scene says nothing.
-void readInitialState(const Json& j, Model& m, std::vector<SceneIssue>& issues) {
+void readInitialState(const Json& j, ModelSpec& m, std::vector<SceneIssue>& issues) {
   const int nn = m.mesh.nodeCount();
   m.initialPositions = m.mesh.referenceVector();
   m.initialVelocities = VecX::Zero(m.mesh.dofCount());
@@ -407,17 +407,21 @@ Json filledScene(Json j, const std::string& source, const std::vector<std::strin
   return withDefaults(j);
 }
 
-/// The element reference data and free coordinates of the read model; throws SceneLoadError.
-void finalizeModel(Scene& sc) {
+/// The model compiled from the read spec (element reference data, free coordinates); throws
+/// SceneLoadError.
+Model compileModel(ModelSpec spec, const std::string& source, const AnalysisSettings& an) {
   try {
-    sc.model.finalize();
+    Model m = Model::compile(std::move(spec));
+    if (an.dynamic() && m.freeCount() == 0)
+      throw SceneLoadError(source, {{"constraints", "every coordinate is constrained: nothing to solve"}});
+    return m;
   } catch (const InvertedElementError& e) {
-    throw SceneLoadError(sc.source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
+    throw SceneLoadError(source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
+  } catch (const SceneLoadError&) {
+    throw;
   } catch (const SceneError& e) {
-    throw SceneLoadError(sc.source, {{"", e.what()}});
+    throw SceneLoadError(source, {{"", e.what()}});
   }
-  if (sc.analysis.dynamic() && sc.model.freeCount() == 0)
-    throw SceneLoadError(sc.source, {{"constraints", "every coordinate is constrained: nothing to solve"}});
 }
 
 }  // namespace
@@ -458,14 +462,9 @@ Scene loadSceneFile(const std::string& path, const std::vector<std::string>& ove
 
 Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::string>& overrides) {
   j = filledScene(std::move(j), source, overrides);
-  Scene sc;
-  sc.source = source;
-  sc.json = j;
-  sc.name = j["name"];
-  sc.description = j["description"];
   // The readers add every problem they find; the scene is refused with all of them at once.
   std::vector<SceneIssue> issues;
-  Model& m = sc.model;
+  ModelSpec m;
   m.mesh = readMesh(j, issues);
   m.material = readMaterial(j, issues);
   m.quadrature = readQuadrature(j);
@@ -473,11 +472,16 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   m.prescribed = readConstraints(j, m.mesh, issues);
   m.loads = readLoads(j, m.mesh, issues);
   m.damping = readDamping(j);
-  sc.analysis = readAnalysis(j, issues);
-  sc.output = readOutput(j, sc.analysis, m.mesh, issues);
+  AnalysisSettings analysis = readAnalysis(j, issues);
+  OutputSettings output = readOutput(j, analysis, m.mesh, issues);
   if (!issues.empty()) throw SceneLoadError(source, issues);
-  finalizeModel(sc);
-  return sc;
+  Model model = compileModel(std::move(m), source, analysis);
+  return Scene{source, j["name"], j["description"], j, std::move(model), analysis, output};
+}
+
+Scene withModel(const Scene& sc, ModelSpec spec) {
+  return Scene{sc.source, sc.name, sc.description, sc.json, compileModel(std::move(spec), sc.source, sc.analysis),
+               sc.analysis, sc.output};
 }
 
 }  // namespace ancf

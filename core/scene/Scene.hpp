@@ -60,10 +60,14 @@ struct Scene {
   std::string source;  ///< file name or "<json>"
   std::string name, description;
   Json json;           ///< as loaded, overrides applied, defaults filled
-  Model model;
+  Model model;         ///< compiled once; all its fields are const
   AnalysisSettings analysis;
   OutputSettings output;
 };
+
+/// The same scene with its model compiled anew from an edited spec (the GUI's edits of the
+/// initial shape, say). Throws SceneLoadError where the spec does not compile.
+Scene withModel(const Scene& scene, ModelSpec spec);
 
 /// Validate, fill defaults, build. Throws SceneLoadError listing every problem.
 Scene sceneFromJson(Json j, const std::string& source = "<json>",

@@ -41,12 +41,12 @@ void elementForce(benchmark::State& st) { elementTerms(st, false); }
 void elementForceAndTangent(benchmark::State& st) { elementTerms(st, true); }
 
 void assembly(benchmark::State& st) {
-  Model m;
+  ModelSpec spec;
   const int n = static_cast<int>(st.range(0));
-  m.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
-  m.material = {1e6, 0.3, 1000};
-  for (int c = 0; c < 9; ++c) m.prescribed.push_back({c, {}});
-  m.finalize();
+  spec.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
+  spec.material = {1e6, 0.3, 1000};
+  for (int c = 0; c < 9; ++c) spec.prescribed.push_back({c, {}});
+  const Model m = Model::compile(spec);
   SystemPattern p(m);
   VecX e = m.initialPositions;
   for (int i = 0; i < e.size(); ++i) e[i] += 1e-3 * std::sin(0.3 * i);

@@ -13,10 +13,10 @@ using namespace ancf;
 namespace {
 
 Model plate() {
-  Model m;
-  m.mesh = gridMesh(10, 10, 1.0, 1.0, 0.01);
-  m.material = {1e6, 0.3, 1000};
-  m.finalize();
+  ModelSpec spec;
+  spec.mesh = gridMesh(10, 10, 1.0, 1.0, 0.01);
+  spec.material = {1e6, 0.3, 1000};
+  const Model m = Model::compile(spec);
   return m;
 }
 
