@@ -367,3 +367,22 @@ TEST(EvalRules, QuadratureDefaultsAreTheScenes) {
   EXPECT_EQ(sc.model.quadrature.inPlane, QuadratureOrder{}.inPlane);
   EXPECT_EQ(sc.model.quadrature.thickness, QuadratureOrder{}.thickness);
 }
+
+TEST(Scene, ModelCompilesFromItsOwnSpecAndEditsRecompile) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/pendulum-1element.json");
+  const Model again = Model::compile(sc.model.spec());
+  EXPECT_EQ(again.freeDofs, sc.model.freeDofs);
+  EXPECT_EQ(again.prescribedOffset0, sc.model.prescribedOffset0);
+  ASSERT_EQ(again.elements.size(), sc.model.elements.size());
+  EXPECT_EQ(again.elements[0].points.size(), sc.model.elements[0].points.size());
+  const VecX x = VecX::LinSpaced(sc.model.dofCount(), -1, 1);
+  EXPECT_EQ(massTimes(again, x), massTimes(sc.model, x));
+  // An edited initial shape is a new compile; a spec that does not fit is refused.
+  ModelSpec spec = sc.model.spec();
+  spec.initialPositions[2] += 0.01;
+  const Scene edited = withModel(sc, spec);
+  EXPECT_DOUBLE_EQ(edited.model.initialPositions[2], sc.model.initialPositions[2] + 0.01);
+  EXPECT_EQ(edited.analysis.tEnd, sc.analysis.tEnd);
+  spec.initialPositions.resize(5);
+  EXPECT_THROW(withModel(sc, spec), SceneLoadError);
+}
