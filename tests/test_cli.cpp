@@ -114,7 +114,7 @@ TEST(Cli, RunWritesPointsEnergyAndSummary) {
   EXPECT_EQ(rows, 11);  // t = 0, 0.005, …, 0.05
   std::istringstream energy(readFile(dir + "/energy.csv"));
   std::getline(energy, line);
-  EXPECT_EQ(line, "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error");
+  EXPECT_EQ(line, "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error,inverted_points");
   const Json s = Json::parse(readFile(dir + "/summary.json"));
   EXPECT_EQ(s["status"], "completed");
   EXPECT_EQ(s["steps"], 100);
@@ -131,7 +131,8 @@ TEST(Cli, ExitCodesAreDistinct) {
   const Result bad = ancfCli({"validate", scene("pendulum-1element"), "--set", "material.E=-1"});
   EXPECT_EQ(bad.code, cli::BadScene);
   EXPECT_NE(bad.err.find("material.E: expected a number > 0, got -1"), std::string::npos) << bad.err;
-  const Result failed = ancfCli({"run", scene("pendulum-3element"), "--out", outDir("p3-fails"), "--set", "analysis.t_end=0.6", "--quiet"});
+  const Result failed = ancfCli({"run", scene("pendulum-3element"), "--out", outDir("p3-fails"), "--set", "analysis.t_end=0.6",
+                                 "--set", "analysis.inversion=\"stop\"", "--quiet"});
   EXPECT_EQ(failed.code, cli::AnalysisFailed);
   EXPECT_NE(failed.err.find("is inverted"), std::string::npos) << failed.err;
   EXPECT_EQ(ancfCli({"validate", "/nonexistent.json"}).code, cli::BadScene);

@@ -153,8 +153,9 @@ TEST(Pendulum, ExplicitAndImplicitIntegratorsAgree) {
 }
 
 TEST(Pendulum, ModifiedNewtonReachesTheSameSolutionWithFewerTangents) {
-  const Scene fresh = loadSceneFile(scenePath("pendulum-3element"));
-  const Scene reuse = loadSceneFile(scenePath("pendulum-3element"), {"analysis.jacobian=\"reuse\""});
+  // Up to 0.45 s, before the first inversion: both converge to the same smooth motion.
+  const Scene fresh = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45"});
+  const Scene reuse = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45", "analysis.jacobian=\"reuse\""});
   const Recorded rf = record(fresh), rr = record(reuse);
   ASSERT_TRUE(rf.summary.ok() && rr.summary.ok());
   ASSERT_EQ(rf.states.size(), rr.states.size());
@@ -302,4 +303,38 @@ TEST(Loads, FollowerPressureStiffnessMatchesFiniteDifferences) {
   double fz = 0;
   for (int n = 0; n < 4; ++n) fz += Q[12 * n + 2];
   EXPECT_NEAR(fz, 1234 * 0.5 * 0.4, 1e-9);
+}
+
+// analysis.inversion: "stop" ends the three-element pendulum where a Gauss point of the folding
+// corner reaches det F = 0; "warn" gives the same motion up to there, then goes on, counts the
+// inverted points of each output row and reports the first one, with the energy still balanced.
+TEST(Pendulum, InversionStopsOrIsReportedAndTheRunGoesOn) {
+  const Scene stop = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""});
+  const Scene warn = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6"});
+  ASSERT_EQ(warn.analysis.inversion, AnalysisSettings::Inversion::Warn);  // the shipped scene's choice
+  const Recorded rs = record(stop), rw = record(warn);
+  EXPECT_EQ(rs.summary.status, "failed");
+  EXPECT_EQ(rs.summary.failureKind, "inverted_element");
+  ASSERT_TRUE(rw.summary.ok()) << rw.summary.message;
+  EXPECT_DOUBLE_EQ(rw.summary.tReached, 0.6);
+  // Up to the failure the two runs are the same run, bit for bit.
+  ASSERT_GT(rs.states.size(), 10u);
+  for (size_t k = 0; k < rs.states.size(); ++k) {
+    ASSERT_EQ(rs.states[k].e, rw.states[k].e) << "row " << k;
+    EXPECT_EQ(rw.energy[k].invertedPoints, 0);
+  }
+  // The first inversion is one step after the stop run's last good state, in element 0.
+  const InversionReport& inv = rw.summary.inversion;
+  ASSERT_TRUE(inv.happened());
+  EXPECT_NEAR(inv.t, rs.summary.tReached + warn.analysis.dt, 1e-12);
+  EXPECT_EQ(inv.element, 0);
+  EXPECT_LE(inv.detF, 0.0);
+  EXPECT_GE(inv.maxPoints, 1);
+  int rowsWithInversion = 0;
+  for (const EnergyRow& r : rw.energy) rowsWithInversion += r.invertedPoints > 0;
+  EXPECT_GT(rowsWithInversion, 0);
+  EXPECT_LT(rw.summary.maxEnergyError, 1e-3);
+  bool warned = false;
+  for (const std::string& w : rw.summary.warnings) warned = warned || w.find("det F <= 0 first at t = ") != std::string::npos;
+  EXPECT_TRUE(warned);
 }

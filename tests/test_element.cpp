@@ -3,6 +3,8 @@
 // one-element pendulum at t = 0.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "Assembly.hpp"
 #include "Element.hpp"
 #include "Errors.hpp"
@@ -174,6 +176,26 @@ TEST(ElasticForce, InvertedElementIsReported) {
     EXPECT_LT(err.detF, 0);
     EXPECT_NE(std::string(err.what()).find("element 5 is inverted"), std::string::npos);
   }
+}
+
+TEST(ElasticForce, InversionsAreCountedWhereTheRunGoesOn) {
+  const ElementReference ref = flatRef();
+  Mat3x16 E = ref.E0;
+  for (int j = 0; j < 4; ++j) E.col(4 * j + 3) *= -1;  // r_z flipped: det F = -1 at every point
+  InversionCount inv;
+  double U = -1;
+  Vec48 Q;
+  elasticTerms(ref, kMat, E, &U, &Q, nullptr, 7, &inv);
+  EXPECT_EQ(inv.points, static_cast<int>(ref.points.size()));
+  EXPECT_EQ(inv.element, 7);
+  EXPECT_NEAR(inv.detF, -1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(inv.xi, ref.points[0].xi);
+  // St. Venant–Kirchhoff is even in F: the mirrored shape has the reference's zero strain.
+  EXPECT_NEAR(U, 0.0, 1e-12);
+  EXPECT_LT(Q.norm(), 1e-9);
+  // A non-finite det F is never counted as an inversion.
+  E(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(elasticTerms(ref, kMat, E, &U, &Q, nullptr, 7, &inv), InvertedElementError);
 }
 
 TEST(ElasticForce, InvertedElementMessageHasSignificantDigits) {

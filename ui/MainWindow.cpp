@@ -117,7 +117,10 @@ void MainWindow::poll() {
   if (snap && snap->serial != shownSerial_) {
     shownSerial_ = snap->serial;
     view_->showState(snap->e, snap->t);
-    status_->setText(QString("t = %1 s, energy error %2").arg(snap->t, 0, 'f', 4).arg(snap->energy.error, 0, 'g', 3));
+    QString line = QString("t = %1 s, energy error %2").arg(snap->t, 0, 'f', 4).arg(snap->energy.error, 0, 'g', 3);
+    if (snap->energy.invertedPoints > 0)  // analysis.inversion = "warn": the run goes on, and says so
+      line += QString(", %1 quadrature points with det F <= 0").arg(snap->energy.invertedPoints);
+    status_->setText(line);
   }
   if (wasRunning_ && !worker_.running()) {
     wasRunning_ = false;

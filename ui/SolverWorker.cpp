@@ -28,6 +28,7 @@ void SolverWorker::start(const Scene& scene) {
       sim.addObserver(publisher);
       const RunSummary sum = sim.run();
       status = sum.ok() ? "completed" : sum.status == "stopped" ? "stopped" : "failed: " + sum.message;
+      if (sum.inversion.happened()) status += "; " + sum.inversion.sentence();
     } catch (const std::exception& e) {
       status = std::string("failed: ") + e.what();
     }

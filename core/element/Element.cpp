@@ -125,7 +125,7 @@ Mat48 expandMass(const Mat16& Mbar) {
 }
 
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                  double* U, Vec48* Q, Mat48* K, int elementId) {
+                  double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
   const double lam = mat.lambda(), mu = mat.mu();
   double energy = 0;
   Mat3x16 Qm = Mat3x16::Zero();
@@ -133,7 +133,10 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
   for (const QuadraturePoint& p : ref.points) {
     const Mat3 F = E * p.G;
     const double detF = F.determinant();
-    if (!(detF > 0)) throw InvertedElementError(elementId, p.xi, p.eta, p.zeta, detF);
+    if (!(detF > 0)) {
+      if (!inversions || !std::isfinite(detF)) throw InvertedElementError(elementId, p.xi, p.eta, p.zeta, detF);
+      inversions->add(elementId, p.xi, p.eta, p.zeta, detF);
+    }
     const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
     const double tr = eps.trace();
     const Mat3 S = mat.secondPiolaKirchhoff(eps);

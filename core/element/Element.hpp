@@ -49,11 +49,31 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
 /// Full 48×48 mass matrix M = M̄ ⊗ I₃ in the local index layout.
 Mat48 expandMass(const Mat16& Mbar);
 
+/// Quadrature points where det F ≤ 0, for analyses that go on through an inversion
+/// (analysis.inversion = "warn"): St. Venant–Kirchhoff stays defined there (its known weakness
+/// under strong compression), so the terms are computed as everywhere else and only counted.
+struct InversionCount {
+  int points = 0;    ///< inverted quadrature points
+  int element = -1;  ///< where the first one (lowest element, first point) is
+  double xi = 0, eta = 0, zeta = 0, detF = 0;
+  /// Count one more point; the first one is kept as the location.
+  void add(int el, double x, double y, double z, double det) {
+    if (points++ == 0) element = el, xi = x, eta = y, zeta = z, detF = det;
+  }
+  /// Add another count (the first location stays the earlier one).
+  void merge(const InversionCount& o) {
+    if (o.points == 0) return;
+    if (points == 0) *this = o;
+    else points += o.points;
+  }
+};
+
 /// Elastic terms at nodal coordinates E (3×16). Any of U, Q, K may be null. K is
-/// assembled from its material and geometric parts. Throws InvertedElementError (element
-/// index elementId) where det F ≤ 0 at a quadrature point.
+/// assembled from its material and geometric parts. Where det F ≤ 0 at a quadrature point:
+/// with inversions null, throws InvertedElementError (element index elementId); otherwise
+/// counts the point there and goes on.
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                  double* U, Vec48* Q, Mat48* K, int elementId = -1);
+                  double* U, Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
 
 /// K(e) v without forming K: the directional derivative of Q_k along v (for damping).
 Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,

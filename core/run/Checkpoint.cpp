@@ -70,7 +70,8 @@ class Reader {
 Json energyRowToJson(const EnergyRow& r) {
   return {{"t", r.t}, {"kinetic", r.kinetic}, {"strain", r.strain}, {"gravity", r.gravity},
           {"external_work", r.externalWork}, {"constraint_work", r.constraintWork},
-          {"dissipated", r.dissipated}, {"total", r.total}, {"error", r.error}};
+          {"dissipated", r.dissipated}, {"total", r.total}, {"error", r.error},
+          {"inverted_points", r.invertedPoints}};
 }
 
 EnergyRow energyRowFromJson(const Reader& r) {
@@ -84,6 +85,7 @@ EnergyRow energyRowFromJson(const Reader& r) {
   e.dissipated = r.number("dissipated");
   e.total = r.number("total");
   e.error = r.number("error");
+  e.invertedPoints = static_cast<int>(r.integer("inverted_points"));
   return e;
 }
 
@@ -146,6 +148,10 @@ Json runStateToJson(const RunState& s) {
                    {"warnings", p.warnings},
                    {"message", p.message},
                    {"failure", p.failureKind}};
+  if (p.inversion.happened())
+    progress["inversion"] = {{"t", p.inversion.t}, {"element", p.inversion.element}, {"xi", p.inversion.xi},
+                             {"eta", p.inversion.eta}, {"zeta", p.inversion.zeta}, {"det_F", p.inversion.detF},
+                             {"max_points", p.inversion.maxPoints}};
   return {{"solver", solver}, {"energy", energy}, {"progress", progress}};
 }
 
@@ -201,6 +207,11 @@ RunState runStateFromJson(const Json& j) {
   for (const Json& s1 : w) g.warnings.push_back(s1.is_string() ? s1.get<std::string>() : s1.dump());
   g.message = p.string("message");
   g.failureKind = p.string("failure");
+  if (p.has("inversion")) {
+    const Reader i = p.object("inversion");
+    g.inversion = {i.number("t"), static_cast<int>(i.integer("element")), i.number("xi"), i.number("eta"),
+                   i.number("zeta"), i.number("det_F"), static_cast<int>(i.integer("max_points"))};
+  }
   return s;
 }
 

@@ -57,6 +57,7 @@ EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult&
   M.scale = std::max({M.scale, r.kinetic + r.strain + std::abs(r.gravity - M.gravity0) + std::abs(r.externalWork) +
                                    std::abs(r.constraintWork) + r.dissipated});
   r.error = M.scale > 0 ? (r.total - M.total0) / M.scale : 0.0;
+  r.invertedPoints = f.inversions.points;
   M.last = r;
   return r;
 }

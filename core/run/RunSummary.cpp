@@ -1,6 +1,15 @@
 #include "RunSummary.hpp"
 
+#include "Format.hpp"
+
 namespace ancf {
+
+std::string InversionReport::sentence() const {
+  return "det F <= 0 first at t = " + formatNumber(t, 6) + " s in element " + std::to_string(element) +
+         " at (xi, eta, zeta) = (" + formatNumber(xi) + ", " + formatNumber(eta) + ", " + formatNumber(zeta) +
+         "), det F = " + formatNumber(detF, 3) + "; the run went on (analysis.inversion = \"warn\"), with at most " +
+         std::to_string(maxPoints) + " quadrature points inverted at once";
+}
 
 Json RunSummary::toJson() const {
   Json j;
@@ -23,6 +32,10 @@ Json RunSummary::toJson() const {
   j["free_dofs"] = freeDofs;
   j["elements"] = elements;
   if (resumes > 0) j["resumes"] = resumes;
+  if (inversion.happened())
+    j["inversion"] = {{"first_t", inversion.t}, {"element", inversion.element}, {"xi", inversion.xi},
+                      {"eta", inversion.eta}, {"zeta", inversion.zeta}, {"det_F", inversion.detF},
+                      {"max_points", inversion.maxPoints}};
   j["warnings"] = warnings;
   return j;
 }

@@ -17,6 +17,17 @@ struct EnergyRow {
   double dissipated = 0;      ///< work of the damping forces
   double total = 0;           ///< T + U + V_g − W_ext − W_c + D
   double error = 0;           ///< (total − total at t = 0) / energy scale
+  int invertedPoints = 0;     ///< quadrature points with det F ≤ 0 (analysis.inversion = "warn")
+};
+
+/// The first quadrature point where det F ≤ 0, in a run that went on (analysis.inversion = "warn").
+struct InversionReport {
+  double t = -1;  ///< < 0: none
+  int element = -1;
+  double xi = 0, eta = 0, zeta = 0, detF = 0;
+  int maxPoints = 0;  ///< most points inverted at once in an accepted state
+  bool happened() const { return t >= 0; }
+  std::string sentence() const;
 };
 
 struct RunSummary {
@@ -31,6 +42,7 @@ struct RunSummary {
   double stableStep = 0;  ///< explicit: estimated 2/ω_max at t = 0 [s]
   int dofs = 0, freeDofs = 0, elements = 0;
   int resumes = 0;        ///< how many times the run was resumed from a checkpoint
+  InversionReport inversion;
   std::vector<std::string> warnings;
   bool ok() const { return status == "completed"; }
   Json toJson() const;

@@ -38,7 +38,8 @@ Simulation::~Simulation() = default;
 
 NewtonSettings Simulation::newtonSettings() const {
   const AnalysisSettings& an = sc_.analysis;
-  return {an.newtonTol, an.newtonMaxIter, an.jacobian == AnalysisSettings::Jacobian::Reuse, stop_};
+  return {an.newtonTol, an.newtonMaxIter, an.jacobian == AnalysisSettings::Jacobian::Reuse, stop_,
+          an.inversion == AnalysisSettings::Inversion::Warn};
 }
 
 bool Simulation::finished() const {
@@ -61,7 +62,13 @@ void Simulation::chargeTime() {
   since_ = now;
 }
 
-void Simulation::account(const AssemblyResult& f) { energy_.update(st_.energy, st_.solver, f); }
+void Simulation::account(const AssemblyResult& f) {
+  energy_.update(st_.energy, st_.solver, f);
+  const InversionCount& c = f.inversions;
+  InversionReport& r = st_.progress.inversion;
+  if (c.points > 0 && !r.happened()) r = {st_.solver.t, c.element, c.xi, c.eta, c.zeta, c.detF, 0};
+  r.maxPoints = std::max(r.maxPoints, c.points);
+}
 
 void Simulation::writeRow() {
   RunProgress& p = st_.progress;
@@ -95,11 +102,14 @@ void Simulation::makeSolver() {
       ss.steps = an.steps;
       ss.maxCutbacks = an.maxCutbacks;
       ss.lineSearch = an.lineSearch;
-      ss.newton = {an.newtonTol, an.newtonMaxIter, false, stop_};
+      ss.newton = newtonSettings();
+      ss.newton.reuseJacobian = false;
       statics_ = std::make_unique<StaticSolver>(m, ss);
       break;
     }
-    case Kind::Explicit: integrator_ = std::make_unique<ExplicitIntegrator>(m); break;
+    case Kind::Explicit:
+      integrator_ = std::make_unique<ExplicitIntegrator>(m, an.inversion == AnalysisSettings::Inversion::Warn);
+      break;
     case Kind::Implicit:
       integrator_ = an.scheme == AnalysisSettings::Scheme::HHT ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
                                                                : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
@@ -327,6 +337,8 @@ RunSummary Simulation::summary() const {
   sum.elements = m.mesh.elementCount();
   sum.resumes = p.resumes;
   sum.warnings = p.warnings;
+  sum.inversion = p.inversion;
+  if (p.inversion.happened()) sum.warnings.push_back(p.inversion.sentence());
   return sum;
 }
 

@@ -37,6 +37,7 @@ struct RunProgress {
   int resumes = 0;
   std::vector<std::string> warnings;
   std::string message, failureKind;  ///< why it failed
+  InversionReport inversion;         ///< analysis.inversion = "warn": the first one
   static const char* statusName(Status s);
 };
 

@@ -350,6 +350,8 @@ AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
                                        : AnalysisSettings::Stability::Refuse;
   }
   an.energyBound = number("energy_bound");
+  an.inversion = a.contains("inversion") && a["inversion"] == "warn" ? AnalysisSettings::Inversion::Warn
+                                                                     : AnalysisSettings::Inversion::Stop;
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
     issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
   an.dtMin = minStep(a, an);

@@ -20,6 +20,8 @@ struct AnalysisSettings {
   enum class Jacobian { Fresh, Reuse };
   /// Explicit runs whose dt exceeds the stable-step estimate: refuse, warn, or no estimate.
   enum class Stability { Refuse, Warn, Off };
+  /// det F ≤ 0 at a quadrature point: stop the run, or count it and go on.
+  enum class Inversion { Stop, Warn };
   Kind kind = Kind::Kinematic;
   double tEnd = 0, dt = 0;
   int steps = 0, maxCutbacks = 0;
@@ -33,6 +35,7 @@ struct AnalysisSettings {
   double errorTol = 0, dtMin = 0, dtMax = 0;
   Stability stability = Stability::Refuse;
   double energyBound = 0;
+  Inversion inversion = Inversion::Stop;
   bool dynamic() const { return kind == Kind::Explicit || kind == Kind::Implicit; }
   static const char* kindName(Kind k);
 };

@@ -300,6 +300,13 @@ std::vector<SpecRule> makeRules() {
   eb.defaultValue = 0.05;
   eb.min = 0;
   eb.when = {"explicit", "implicit"};
+  auto& inv = b.add("analysis.inversion", T::String,
+                    "What to do where det F ≤ 0 at a quadrature point (the element turned inside out there): `stop` the run, "
+                    "or `warn` and go on (St. Venant–Kirchhoff stays defined under strong compression, its known weakness), "
+                    "reporting the first inversion in summary.json and the inverted points of each output row in energy.csv.");
+  inv.defaultValue = "stop";
+  inv.choices = {"stop", "warn"};
+  inv.when = {"static", "explicit", "implicit"};
 
   b.add("output", T::Object, "What to write.").defaultValue = Json::object();
   auto& oi = b.positive("output.interval", "Time between output rows [s]; default t_end/200 (dynamics).");

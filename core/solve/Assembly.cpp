@@ -184,13 +184,14 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
   std::vector<double> Ue(ne, 0.0);
   std::vector<Vec48> Qe(ne), Qde(ne);
   std::vector<Mat48> Ke(req.wantMatrix ? ne : 0);
+  std::vector<InversionCount> inv(req.allowInversion ? ne : 0);
   std::optional<InvertedElementError> inverted;
 #pragma omp parallel for schedule(dynamic, 4) if (ne >= 16)
   for (int el = 0; el < ne; ++el) {
     try {
       const Mat3x16 E = mesh.gather(el, e);
       Mat48* K = req.wantMatrix ? &Ke[el] : nullptr;
-      elasticTerms(m.elements[el], m.material, E, &Ue[el], &Qe[el], K, el);
+      elasticTerms(m.elements[el], m.material, E, &Ue[el], &Qe[el], K, el, req.allowInversion ? &inv[el] : nullptr);
       if (damp && m.damping.stiffness != 0) {
         const Mat3x16 V = mesh.gather(el, *req.velocity);
         Qde[el] = m.damping.stiffness *
@@ -202,6 +203,8 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
     }
   }
   if (inverted) throw *inverted;
+  out.inversions = {};
+  for (const InversionCount& c : inv) out.inversions.merge(c);  // element order: deterministic
   out.strainEnergy = 0;
   for (int el = 0; el < ne; ++el) {
     out.strainEnergy += Ue[el];

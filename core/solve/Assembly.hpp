@@ -18,6 +18,9 @@ struct AssemblyRequest {
   bool wantMatrix = false;
   double kK = 1;                ///< factor on K − ∂Q_e/∂e
   double kM = 0;                ///< factor on M
+  /// det F ≤ 0 at a quadrature point: counted in AssemblyResult::inversions (true) or
+  /// InvertedElementError (false).
+  bool allowInversion = false;
 };
 
 struct AssemblyResult {
@@ -27,6 +30,7 @@ struct AssemblyResult {
   VecX Qe;                  ///< external generalized force
   double gravityPotential = 0;  ///< −Σ scale g · ∫ρ r dV [J]
   SparseMatrix A;           ///< free × free, when requested
+  InversionCount inversions;  ///< quadrature points with det F ≤ 0 (only with allowInversion)
 };
 
 /// Sparsity pattern of the free × free system and where each element entry goes.

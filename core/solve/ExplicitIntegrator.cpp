@@ -46,7 +46,8 @@ double maxEigenFrequencySquared(const Model& m, const VecX& e, double t, StopFla
   return std::max(lambda, 0.0);
 }
 
-ExplicitIntegrator::ExplicitIntegrator(const Model& m) : m_(m), pattern_(m) {
+ExplicitIntegrator::ExplicitIntegrator(const Model& m, bool allowInversion)
+    : m_(m), allowInversion_(allowInversion), pattern_(m) {
   if (m.freeCount() > 0 && !massSolver_.factorize(freeMass(m, pattern_)))
     throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
 }
@@ -54,6 +55,7 @@ ExplicitIntegrator::ExplicitIntegrator(const Model& m) : m_(m), pattern_(m) {
 VecX ExplicitIntegrator::accelerations(const State& s, const VecX& vDamp) {
   AssemblyRequest req;
   req.time = s.t;
+  req.allowInversion = allowInversion_;
   req.velocity = &vDamp;
   assemble(m_, pattern_, s.e, req, forces_);
   // Free rows: M_ff a_f = (Q_e − Q_k − Q_d)_f − (M a_p)_f with a_p prescribed.

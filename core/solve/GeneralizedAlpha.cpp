@@ -34,6 +34,7 @@ void GeneralizedAlpha::initialize(State& s) {
   m_.applyPrescribed(s.t, s.e, &s.v, &s.a);
   AssemblyRequest req;
   req.time = s.t;
+  req.allowInversion = ns_.allowInversion;
   req.velocity = &s.v;
   req.wantMatrix = true;
   req.kK = 0;
@@ -58,6 +59,7 @@ void GeneralizedAlpha::initialize(State& s) {
 AssemblyRequest GeneralizedAlpha::matrixRequest(double t, double h) const {
   AssemblyRequest req;
   req.time = t;
+  req.allowInversion = ns_.allowInversion;
   req.wantMatrix = true;
   req.kK = (1 - af_) * (beta_ * h * h + gamma_ * h * m_.damping.stiffness);
   req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m_.damping.mass;

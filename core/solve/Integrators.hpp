@@ -53,13 +53,15 @@ double maxEigenFrequencySquared(const Model& m, const VecX& e, double t, StopFla
 
 class ExplicitIntegrator : public Integrator {
  public:
-  explicit ExplicitIntegrator(const Model& m);
+  /// allowInversion: det F ≤ 0 is counted in forces().inversions instead of stopping the step.
+  explicit ExplicitIntegrator(const Model& m, bool allowInversion = false);
   void initialize(State& s) override;
   StepReport step(State& s, double h) override;
 
  private:
   VecX accelerations(const State& s, const VecX& vDamp);
   const Model& m_;
+  bool allowInversion_;
   SystemPattern pattern_;
   LinearSolver massSolver_{true};
 };
@@ -71,6 +73,8 @@ struct NewtonSettings {
   /// divides the residual by 10 each iteration; refresh it where it does not or h changed.
   bool reuseJacobian = false;
   StopFlag stop = nullptr;  ///< checked before every iteration
+  /// analysis.inversion = "warn": det F ≤ 0 is counted (AssemblyResult::inversions), not an error.
+  bool allowInversion = false;
 };
 
 class GeneralizedAlpha : public Integrator {

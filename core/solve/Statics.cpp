@@ -36,6 +36,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   AssemblyRequest req;
   req.time = tau;
   req.statics = true;
+  req.allowInversion = st.newton.allowInversion;
   req.wantMatrix = true;
   AssemblyRequest forcesOnly = req;
   forcesOnly.wantMatrix = false;
@@ -135,6 +136,7 @@ const AssemblyResult& StaticSolver::initialize(State& s) {
   AssemblyRequest req;
   req.time = s.t;
   req.statics = true;
+  req.allowInversion = st_.newton.allowInversion;
   assemble(m_, pattern_, s.e, req, forces_);
   if (s.loadStepping.step == 0) s.loadStepping = {1.0 / st_.steps, s.t, s.e};
   return forces_;
