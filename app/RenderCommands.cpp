@@ -40,6 +40,8 @@ const char* kRenderHelp =
     "  --view X0,X1,Y0,Y1,Z0,Z1  fit the camera to this box [m] instead\n"
     "  --fps N             movie frame rate (default 30)\n"
     "  --time T            for --png: the output step nearest to T\n"
+    "  --strobe N          for --png: N configurations evenly spaced over the run, overlaid in\n"
+    "                      one picture (the paper's \"motion simulation\" figures)\n"
     "  --sampling N        samples per element edge (default: output.sampling of the scene)\n"
     "  --zeta Z            thickness coordinate of the strain and von Mises fields, -0.5..0.5\n"
     "                      (default: output.zeta of the scene, 0 = mid-surface)\n"
@@ -135,6 +137,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   std::vector<std::string> sets;
   render::RenderOptions ro;
   double fps = 30, time = -1;
+  int strobe = 0;
   bool fixedRange = false, haveView = false;
   std::array<double, 6> view{};
   int sampling = 0;
@@ -176,6 +179,11 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
       if (!(fps > 0 && fps <= 240)) return err << "ancf render: --fps expects a number in (0, 240]\n", Usage;
     } else if (o == "--time" && next(v)) {
       time = std::atof(v.c_str());
+    } else if (o == "--strobe" && next(v)) {
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 2 || n > 60) return err << "ancf render: --strobe expects 2 to 60 configurations\n", Usage;
+      strobe = static_cast<int>(n);
     } else if (o == "--zeta" && next(v)) {
       zeta = std::atof(v.c_str());
       if (!(zeta >= -0.5 && zeta <= 0.5)) return err << "ancf render: --zeta expects a number in [-0.5, 0.5]\n", Usage;
@@ -192,6 +200,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   }
   if (scenePath.empty() || (png.empty() == movie.empty()))
     return err << "ancf render: give a scene and one of --png FILE or --movie FILE (see 'ancf render --help')\n", Usage;
+  if (strobe && png.empty()) return err << "ancf render: --strobe draws one picture: use it with --png\n", Usage;
   if (ro.camera != "iso" && ro.camera != "top" && ro.camera != "front" && ro.camera != "side")
     return err << "ancf render: --camera is iso, top, front or side, not \"" << ro.camera << "\"\n", Usage;
   const Scene sc = loadSceneFile(scenePath, sets);
@@ -223,7 +232,20 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
     const auto range = r.fieldRange(states);
     r.setRange(range[0], range[1]);
   }
-  if (!png.empty()) {
+  if (!png.empty() && strobe) {
+    // Configurations evenly spaced over the output steps, first and last included.
+    std::vector<VecX> shown;
+    std::vector<double> at;
+    const size_t n = std::min<size_t>(static_cast<size_t>(strobe), states.size());
+    for (size_t k = 0; k < n; ++k) {
+      const size_t i = n == 1 ? 0 : (k * (states.size() - 1) + (n - 1) / 2) / (n - 1);
+      shown.push_back(states[i]);
+      at.push_back(times[i]);
+    }
+    render::writePng(r.renderStrobe(shown, at), png);
+    out << "wrote " << png << " (" << n << " configurations from t = " << at.front() << " to " << at.back() << " s, "
+        << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
+  } else if (!png.empty()) {
     size_t k = states.size() - 1;
     if (time >= 0)
       for (size_t i = 0; i < times.size(); ++i)
@@ -281,13 +303,15 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
     const std::string title = sc.name.empty() ? sc.source : sc.name;
     const std::string xName = sc.analysis.kind == AnalysisSettings::Kind::Static ? "load_factor" : "t";
     const std::string xLabel = xName == "t" ? "t [s]" : "load factor";
-    for (size_t k = 0; k < sc.output.points.size(); ++k) {
+    // Curves against time need two rows at least (a kinematic run has one: no time plots).
+    for (size_t k = 0; k < sc.output.points.size() && t.size() >= 2; ++k) {
       const std::string& n = sc.output.points[k].name;
       render::linePlot(dir + "/point_" + n + ".png", dir + "/point_" + n + ".csv", title + ": point " + n, xLabel,
                        "position [m]", xName, t,
                        {{n + "_x", pts[3 * k]}, {n + "_y", pts[3 * k + 1]}, {n + "_z", pts[3 * k + 2]}});
     }
-    render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t, energy);
+    if (t.size() >= 2)
+      render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t, energy);
     if (pf.enabled && profileState.size()) {
       const Profile p = profileAlong(sc.model, profileState, pf.elements, pf.along, pf.at, 51);
       std::ostringstream where;
@@ -300,6 +324,20 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
                        "s [m]", "value", "s", p.s, p.normsAndDots);
       render::linePlot(dir + "/profile_fundamental_form.png", dir + "/profile_fundamental_form.csv",
                        "E, F, G" + where.str(), "s [m]", "value", "s", p.s, p.fundamentalForm);
+      // The paper's split: norms (Fig. 3), dot products (Fig. 4), and each gradient's components
+      // (Figs. 11–13).
+      const std::vector<Series> norms(p.normsAndDots.begin(), p.normsAndDots.begin() + 3);
+      const std::vector<Series> dots(p.normsAndDots.begin() + 3, p.normsAndDots.end());
+      render::linePlot(dir + "/profile_norms.png", dir + "/profile_norms.csv", "norms of r_x, r_y, r_z" + where.str(),
+                       "s [m]", "norm", "s", p.s, norms);
+      render::linePlot(dir + "/profile_dots.png", dir + "/profile_dots.csv", "dot products" + where.str(), "s [m]",
+                       "dot product", "s", p.s, dots);
+      const char* vectors[3] = {"rx", "ry", "rz"};
+      for (int q = 0; q < 3; ++q) {
+        const std::vector<Series> comps(p.gradients.begin() + 3 * q, p.gradients.begin() + 3 * q + 3);
+        render::linePlot(dir + "/profile_" + vectors[q] + ".png", dir + "/profile_" + vectors[q] + ".csv",
+                         std::string("components of r_") + vectors[q][1] + where.str(), "s [m]", "component", "s", p.s, comps);
+      }
     }
     err << "plots in " << dir << "\n";
   }

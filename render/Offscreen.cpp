@@ -54,6 +54,13 @@ const Frame& OffscreenRenderer::render(const VecX& e, double t) {
   return impl_->frame;
 }
 
+const Frame& OffscreenRenderer::renderStrobe(const std::vector<VecX>& states, const std::vector<double>& times) {
+  impl_->win.makeCurrent();
+  impl_->pipe.updateStrobe(states, times);
+  impl_->win.renderInto(impl_->frame);
+  return impl_->frame;
+}
+
 std::string OffscreenRenderer::glRenderer() const {
   impl_->win.makeCurrent();
   const GLubyte* s = glGetString(GL_RENDERER);

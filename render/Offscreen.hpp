@@ -30,6 +30,8 @@ class OffscreenRenderer {
 
   /// Sample the surface at coordinates e and render; the annotation shows time t.
   const Frame& render(const VecX& e, double t);
+  /// Several states overlaid in one frame (a strobe picture of a motion).
+  const Frame& renderStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
   /// Fit the camera to the bounds of the given states (call before a movie, so that it holds still).
   void fitCamera(const std::vector<VecX>& states);
   /// Fit the camera to a box (xmin, xmax, ymin, ymax, zmin, zmax) [m].

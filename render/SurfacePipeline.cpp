@@ -27,6 +27,43 @@
 
 namespace ancf::render {
 
+namespace {
+
+/// Several sampled surfaces as one (points appended, triangles renumbered, fields by name).
+SampledSurface mergeSurfaces(std::vector<SampledSurface>& parts) {
+  if (parts.size() == 1) return std::move(parts[0]);
+  SampledSurface all;
+  all.fieldNames = parts.at(0).fieldNames;
+  all.fields.resize(all.fieldNames.size());
+  for (const SampledSurface& p : parts) {
+    const int offset = all.pointCount();
+    all.points.insert(all.points.end(), p.points.begin(), p.points.end());
+    for (int t : p.triangles) all.triangles.push_back(t + offset);
+    for (size_t f = 0; f < all.fields.size(); ++f) all.fields[f].insert(all.fields[f].end(), p.fields[f].begin(), p.fields[f].end());
+    all.sourceElement.insert(all.sourceElement.end(), p.sourceElement.begin(), p.sourceElement.end());
+    all.sourceXi.insert(all.sourceXi.end(), p.sourceXi.begin(), p.sourceXi.end());
+    all.sourceEta.insert(all.sourceEta.end(), p.sourceEta.begin(), p.sourceEta.end());
+  }
+  return all;
+}
+
+void append(SampledLines& all, const SampledLines& p) {
+  const int offset = static_cast<int>(all.points.size() / 3);
+  all.points.insert(all.points.end(), p.points.begin(), p.points.end());
+  for (std::vector<int> line : p.lines) {
+    for (int& i : line) i += offset;
+    all.lines.push_back(std::move(line));
+  }
+}
+
+void append(SampledQuads& all, const SampledQuads& p) {
+  const int offset = static_cast<int>(all.points.size() / 3);
+  all.points.insert(all.points.end(), p.points.begin(), p.points.end());
+  for (int i : p.quads) all.quads.push_back(i + offset);
+}
+
+}  // namespace
+
 struct SurfacePipeline::Impl {
   const Model& model;
   RenderOptions opt;
@@ -185,8 +222,12 @@ struct SurfacePipeline::Impl {
     cam->Zoom(0.92);
   }
 
-  void setSurface(const VecX& e) {
-    const SampledSurface s = sampleMidSurface(model, e, opt.sampling, opt.zeta);
+  /// The surface (with faces, walls and edges as the options say) of one state, or of several
+  /// overlaid in one picture (a strobe of a motion); gradient arrows of the last one only.
+  void setSurfaces(const std::vector<const VecX*>& states) {
+    std::vector<SampledSurface> parts;
+    for (const VecX* e : states) parts.push_back(sampleMidSurface(model, *e, opt.sampling, opt.zeta));
+    const SampledSurface s = mergeSurfaces(parts);
     auto pd = toPolyData(s);
     normals->SetInputData(pd);
     if (opt.autoRange) {
@@ -200,14 +241,22 @@ struct SurfacePipeline::Impl {
       lut->SetRange(lo, hi);
     }
     if (opt.thickness > 0) {
-      for (int k = 0; k < 2; ++k)
-        faceNormals[k]->SetInputData(toPolyData(sampleMidSurface(model, e, opt.sampling, k ? 0.5 : -0.5, opt.thickness)));
-      wallMapper->SetInputData(toPolyData(sampleSideWalls(model, e, opt.sampling, opt.thickness)));
+      for (int k = 0; k < 2; ++k) {
+        std::vector<SampledSurface> faces;
+        for (const VecX* e : states) faces.push_back(sampleMidSurface(model, *e, opt.sampling, k ? 0.5 : -0.5, opt.thickness));
+        faceNormals[k]->SetInputData(toPolyData(mergeSurfaces(faces)));
+      }
+      SampledQuads walls;
+      for (const VecX* e : states) append(walls, sampleSideWalls(model, *e, opt.sampling, opt.thickness));
+      wallMapper->SetInputData(toPolyData(walls));
     }
-    if (opt.edges)
-      edgeMapper->SetInputData(toPolyData(sampleElementEdges(model, e, std::max(2, opt.sampling), 0.5, opt.thickness)));
+    if (opt.edges) {
+      SampledLines edges;
+      for (const VecX* e : states) append(edges, sampleElementEdges(model, *e, std::max(2, opt.sampling), 0.5, opt.thickness));
+      edgeMapper->SetInputData(toPolyData(edges));
+    }
     if (opt.gradients) {
-      auto nodes = nodalPoints(model, e);
+      auto nodes = nodalPoints(model, *states.back());
       const double L = model.mesh.lengthScale();
       for (int q = 0; q < 3; ++q) {
         glyph[q]->SetInputData(nodes);
@@ -231,9 +280,24 @@ vtkRenderer* SurfacePipeline::renderer() { return impl_->renderer; }
 
 const RenderOptions& SurfacePipeline::options() const { return impl_->opt; }
 
+void SurfacePipeline::updateStrobe(const std::vector<VecX>& states, const std::vector<double>& times) {
+  if (states.empty() || states.size() != times.size())
+    throw std::invalid_argument("a strobe picture needs one time per state, and at least one state");
+  Impl& d = *impl_;
+  std::vector<const VecX*> ptrs;
+  for (const VecX& e : states) ptrs.push_back(&e);
+  d.setSurfaces(ptrs);
+  std::ostringstream ann;
+  if (!d.opt.title.empty()) ann << d.opt.title << "\n";
+  ann.precision(3);
+  ann << states.size() << " configurations, t = " << std::fixed << times.front() << " to " << times.back()
+      << " s\nfield: " << d.opt.field;
+  d.text->SetInput(ann.str().c_str());
+}
+
 void SurfacePipeline::update(const VecX& e, double t) {
   Impl& d = *impl_;
-  d.setSurface(e);
+  d.setSurfaces({&e});
   std::ostringstream ann;
   if (!d.opt.title.empty()) ann << d.opt.title << "\n";
   ann.precision(4);

@@ -26,6 +26,9 @@ class SurfacePipeline {
   const RenderOptions& options() const;
   /// Re-sample the surface at e and set the annotation for time t (no rendering).
   void update(const VecX& e, double t);
+  /// Several states overlaid in one picture (the paper's "motion simulation" Figs. 7 and 9), the
+  /// annotation giving their first and last time.
+  void updateStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
   void fitCamera(const std::vector<VecX>& states);
   void fitCamera(const std::array<double, 6>& bounds);
   /// Let the camera follow the surface's bounds again at the next update.

@@ -153,6 +153,7 @@ TEST(Cli, ValidateAndHelpAndSchema) {
 
 TEST(Cli, RenderAndExportHeadless) {
   const std::string png = outDir("fig2a.png"), vtk = outDir("fig2a-vtk"), out = outDir("fig2a-run");
+  std::filesystem::remove_all(out);
   const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
   const std::string cmd = "env -u DISPLAY " + bin + " render " + scene("fig2a-reconstruction") + " --png " + png +
                           " --size 320x200 --field G > " + outDir("render.log") + " 2>&1";
@@ -163,8 +164,21 @@ TEST(Cli, RenderAndExportHeadless) {
   EXPECT_TRUE(std::filesystem::exists(vtk + "/run.pvd"));
   EXPECT_TRUE(std::filesystem::exists(vtk + "/surface_00000.vtp"));
   for (const char* f : {"profile_fundamental_form.png", "profile_fundamental_form.csv", "profile_gradients.png",
-                        "profile_norms_dots.png", "point_centre.png", "energy.png"})
+                        "profile_norms_dots.png", "profile_norms.png", "profile_dots.csv", "profile_rx.png",
+                        "profile_ry.csv", "profile_rz.png"})
     EXPECT_TRUE(std::filesystem::exists(out + "/plots/" + f)) << f;
+  // One row (a kinematic run): no curves against time, which would be single points.
+  EXPECT_FALSE(std::filesystem::exists(out + "/plots/point_centre.png"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/plots/energy.png"));
+  EXPECT_EQ(readFile(out + "/plots/profile_rx.csv").substr(0, 16), "s,r_x_x,r_x_y,r_");
+  // A strobe picture of a motion: several configurations in one image.
+  const std::string strobe = outDir("strobe.png");
+  const Result st = ancfCli({"render", scene("pendulum-1element"), "--png", strobe, "--strobe", "5", "--size", "160x120",
+                             "--set", "analysis.t_end=0.2"});
+  ASSERT_EQ(st.code, 0) << st.err;
+  EXPECT_NE(st.out.find("5 configurations from t = 0 to 0.2 s"), std::string::npos) << st.out;
+  EXPECT_EQ(ancfCli({"render", scene("pendulum-1element"), "--movie", outDir("x.mp4"), "--strobe", "5"}).code, cli::Usage);
+  EXPECT_EQ(ancfCli({"render", scene("pendulum-1element"), "--png", strobe, "--strobe", "1"}).code, cli::Usage);
   // A streamed movie: solver thread and renderer at once, one frame per output step.
   const std::string mp4 = outDir("stream.mp4");
   const Result m = ancfCli({"render", scene("pendulum-1element"), "--movie", mp4, "--size", "160x120", "--range", "0,3",
