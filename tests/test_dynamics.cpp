@@ -338,3 +338,21 @@ TEST(Pendulum, InversionStopsOrIsReportedAndTheRunGoesOn) {
   for (const std::string& w : rw.summary.warnings) warned = warned || w.find("det F <= 0 first at t = ") != std::string::npos;
   EXPECT_TRUE(warned);
 }
+
+// A model with no load at all (or gravity zero): every force is roundoff. It is at rest, in
+// equilibrium, and its energy balance is exact; it must not fail Newton or the energy bound.
+TEST(Dynamics, UnloadedPlateStaysAtRestWithoutFalseFailures) {
+  const Json j = Json::parse(R"({"version": 1,
+    "mesh": {"kind": "grid", "nx": 2, "ny": 1, "Lx": 0.4, "Ly": 0.2, "thickness": 0.01},
+    "material": {"E": 1e6, "nu": 0.3, "rho": 2000},
+    "analysis": {"kind": "implicit", "t_end": 0.1, "dt": 0.01}})");
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{}, {"loads=[{\"kind\": \"gravity\", \"g\": [0, 0, 0]}]"},
+        {"analysis.kind=\"explicit\"", "analysis.scheme=null", "analysis.rho_inf=null", "analysis.dt=1e-4"}}) {
+    const Scene sc = sceneFromJson(j, "unloaded", sets);
+    const Recorded r = record(sc);
+    ASSERT_TRUE(r.summary.ok()) << r.summary.message;
+    EXPECT_LT(r.summary.maxEnergyError, 1e-4);  // roundoff against 1e-24 E V; the bound is 5 %
+    EXPECT_LT((r.states.back().e - sc.model.initialPositions).lpNorm<Eigen::Infinity>(), 1e-12);
+  }
+}

@@ -76,3 +76,32 @@ TEST(ClampedPlate, CentreDeflectionMatchesKirchhoffAndThePoissonLockingFactor) {
     EXPECT_NEAR(w / kirchhoff, locking, 0.01 * locking) << "nu = " << nu;
   }
 }
+
+// No load, or a load at 1e-9 of Sze's (4e-9 N, a tip deflection of 1e-8 m: below what the
+// roundoff of the elastic forces, about 1e-16 E t L, lets the model resolve): equilibrium at the
+// start, not "did not converge after 8 step halvings". A small load it can resolve still solves.
+TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
+  const std::string path = std::string(ANCF_SOURCE_DIR) + "/scenes/sze-cantilever-strip.json";
+  auto tipDeflection = [&](double factor, RunSummary& sum) {
+    Json j = loadSceneFile(path, {"analysis.steps=1"}).json;
+    if (factor == 0) j["loads"] = Json::array();
+    else j["loads"][0]["force"][2] = j["loads"][0]["force"][2].get<double>() * factor;
+    const Scene sc = sceneFromJson(j, "sze-scaled");
+    const TrackedPoint tip = sc.output.points.at(0);
+    double w = 0;
+    RunOptions o;
+    o.onOutput = [&](const State& s, const EnergyRow&) { w = materialPosition(sc.model, s.e, tip.element, tip.xi, tip.eta, 0).z(); };
+    sum = runScene(sc, o);
+    return w;
+  };
+  RunSummary s;
+  EXPECT_EQ(tipDeflection(0, s), 0.0);
+  EXPECT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(tipDeflection(1e-9, s), 0.0);
+  EXPECT_TRUE(s.ok()) << s.message;
+  // 4e-4 N: linear, P L³ / (3 E I) with L = 10, E I = 1.2e6 · 1 · 0.1³ / 12.
+  const double w = tipDeflection(1e-4, s);
+  ASSERT_TRUE(s.ok()) << s.message;
+  const double P = 4e-4, EI = 1.2e6 * 1e-3 / 12;
+  EXPECT_NEAR(w, P * 1000 / (3 * EI), 0.01 * P * 1000 / (3 * EI));
+}

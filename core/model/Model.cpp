@@ -79,6 +79,18 @@ Model Model::compile(ModelSpec spec) {
   return Model(std::move(spec), std::move(d));
 }
 
+double Model::elasticForceScale() const {
+  double t = 0;
+  for (const MeshElement& el : mesh.elements) t = std::max(t, el.size.t);
+  return material.E * t * mesh.lengthScale();
+}
+
+double Model::elasticEnergyScale() const {
+  double V = 0;
+  for (const ElementReference& r : elements) V += r.volume;
+  return material.E * V;
+}
+
 VecX Model::freePart(const VecX& x) const {
   VecX y(freeCount());
   for (int i = 0; i < freeCount(); ++i) y[i] = x[freeDofs[i]];

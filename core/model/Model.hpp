@@ -73,6 +73,13 @@ class Model {
   int dofCount() const { return mesh.dofCount(); }
   int freeCount() const { return static_cast<int>(freeDofs.size()); }
   bool hasFollowerLoads() const;
+  /// E t L: the elastic force of a unit strain over a cross-section of the plate [N] (largest
+  /// thickness and element side). Relative residuals are measured against at least 1e-12 of it,
+  /// so that a model with no load (all forces at roundoff) counts as in equilibrium.
+  double elasticForceScale() const;
+  /// E V: twice the strain energy of a unit strain in the whole plate [J]; energy errors are
+  /// measured against at least 1e-24 of it (the energy of a strain of about 1e-12).
+  double elasticEnergyScale() const;
 
   /// The free coordinates of a global vector, in free order.
   VecX freePart(const VecX& x) const;

@@ -5,7 +5,8 @@
 
 namespace ancf {
 
-EnergyAccount::EnergyAccount(const Model& m, bool statics) : m_(m), statics_(statics) {
+EnergyAccount::EnergyAccount(const Model& m, bool statics)
+    : m_(m), statics_(statics), floor_(1e-24 * m.elasticEnergyScale()) {
   for (const Load& l : m.loads)
     if (l.kind == Load::Kind::Gravity) {
       gravityLoads_.push_back(l);
@@ -56,7 +57,8 @@ EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult&
   }
   M.scale = std::max({M.scale, r.kinetic + r.strain + std::abs(r.gravity - M.gravity0) + std::abs(r.externalWork) +
                                    std::abs(r.constraintWork) + r.dissipated});
-  r.error = M.scale > 0 ? (r.total - M.total0) / M.scale : 0.0;
+  const double scale = std::max(M.scale, floor_);
+  r.error = scale > 0 ? (r.total - M.total0) / scale : 0.0;
   r.invertedPoints = f.inversions.points;
   M.last = r;
   return r;

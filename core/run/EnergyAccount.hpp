@@ -37,6 +37,7 @@ class EnergyAccount {
   std::vector<Load> gravityLoads_;
   std::vector<VecX> unitGravity_;  ///< Q_g of each gravity load at scale 1
   bool gravityAsWork_ = false;
+  double floor_;  ///< smallest energy scale: 1e-24 E V, the energy of a strain of about 1e-12 (roundoff is far below)
 };
 
 }  // namespace ancf

@@ -114,7 +114,7 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     const VecX res = (1 - am_) * Ma + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn;
     const VecX rf = m.freePart(res);
     // Scale: the size of the terms that balance.
-    const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn.norm(), 1e-30});
+    const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn.norm(), 1e-12 * m.elasticForceScale(), 1e-30});
     const double rel = rf.norm() / scale;
     if (!std::isfinite(rel))
       throw NumericalError(NumericalError::Kind::NotFinite,

@@ -57,6 +57,12 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
         if (history) *history = hist.str();
         return true;
       }
+      // A load (and reaction) below the roundoff of the elastic forces, about 1e-13 E t L: the
+      // model cannot resolve its response, and the start is the equilibrium.
+      if (it == 0 && scale <= 1e-13 * m.elasticForceScale()) {
+        if (history) *history = hist.str() + " (load below the roundoff of the elastic forces)";
+        return true;
+      }
       if (it == st.newton.maxIterations) break;
       ++rep.tangentEvaluations;
       if (!solver.factorize(forces.A)) break;
