@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "ArgParse.hpp"
 #include "Eval.hpp"
 #include "Format.hpp"
 #include "ProgressObserver.hpp"
@@ -118,9 +119,7 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allow
       sa.resumeDir = a[++i];
     } else if (allowOut && a[i] == "--checkpoint-every" && i + 1 < a.size()) {
       const std::string v = a[++i];
-      char* end = nullptr;
-      sa.checkpointEvery = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(sa.checkpointEvery > 0) || !std::isfinite(sa.checkpointEvery)) {
+      if (!parseNumber(v, sa.checkpointEvery) || !(sa.checkpointEvery > 0)) {
         err << "ancf " << a[0] << ": --checkpoint-every takes a positive time, not \"" << v << "\"\n";
         return false;
       }
@@ -268,11 +267,26 @@ int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& o
 
 }  // namespace
 
+/// The command itself (run() adds the check that its output was written).
+int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
+
 int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     (args.empty() ? err : out) << kUsage;
     return args.empty() ? Usage : Ok;
   }
+  const std::string& cmd = args[0];
+  const int code = dispatch(args, in, out, err);
+  // Output that could not be written (a full disk, a closed pipe, /dev/full) is a failure.
+  out.flush();
+  if (!out) {
+    err << "ancf " << cmd << ": cannot write the output (standard output failed: full disk or closed pipe?)\n";
+    return code == Ok ? Internal : code;
+  }
+  return code;
+}
+
+int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
   const std::string& cmd = args[0];
   try {
     if (cmd == "run") return cmdRun(args, out, err);

@@ -14,6 +14,7 @@
 
 #include <array>
 
+#include "ArgParse.hpp"
 #include "Cli.hpp"
 #include "Movie.hpp"
 #include "Offscreen.hpp"
@@ -60,7 +61,8 @@ const char* kRenderHelp =
 namespace {
 
 bool parseSize(const std::string& s, int& w, int& h) {
-  return std::sscanf(s.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0;
+  const size_t x = s.find('x');
+  return x != std::string::npos && parseInt(s.substr(0, x), 1, 16384, w) && parseInt(s.substr(x + 1), 1, 16384, h);
 }
 
 /// The solver in a worker thread publishes each output step into a bounded queue (it holds the
@@ -159,37 +161,33 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
     else if (o == "--no-edges") ro.edges = false;
     else if (o == "--gradients") ro.gradients = true;
     else if (o == "--thickness" && next(v)) {
-      ro.thickness = std::atof(v.c_str());
-      if (!(ro.thickness > 0 && ro.thickness <= 1000)) return err << "ancf render: --thickness expects a factor in (0, 1000]\n", Usage;
+      if (!parseNumber(v, ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)) return err << "ancf render: --thickness expects a factor in (0, 1000]\n", Usage;
     }
     else if (o == "--size" && next(v)) {
       if (!parseSize(v, ro.width, ro.height)) return err << "ancf render: --size expects WxH, e.g. 1280x720\n", Usage;
     } else if (o == "--range" && next(v)) {
-      if (std::sscanf(v.c_str(), "%lf,%lf", &ro.range[0], &ro.range[1]) != 2 || !(ro.range[1] > ro.range[0]))
-        return err << "ancf render: --range expects LO,HI with LO < HI\n", Usage;
+      std::vector<double> r;
+      if (!parseNumbers(v, ',', 2, r) || !(r[1] > r[0])) return err << "ancf render: --range expects LO,HI with LO < HI\n", Usage;
+      ro.range = {r[0], r[1]};
       fixedRange = true;
       ro.autoRange = false;
     } else if (o == "--view" && next(v)) {
-      if (std::sscanf(v.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &view[0], &view[1], &view[2], &view[3], &view[4], &view[5]) != 6 ||
-          !(view[1] >= view[0] && view[3] >= view[2] && view[5] >= view[4]))
+      std::vector<double> b;
+      const bool ok = parseNumbers(v, ',', 6, b);
+      if (ok) std::copy(b.begin(), b.end(), view.begin());
+      if (!ok || !(view[1] >= view[0] && view[3] >= view[2] && view[5] >= view[4]))
         return err << "ancf render: --view expects X0,X1,Y0,Y1,Z0,Z1 with X0 <= X1, Y0 <= Y1, Z0 <= Z1\n", Usage;
       haveView = true;
     } else if (o == "--fps" && next(v)) {
-      fps = std::atof(v.c_str());
-      if (!(fps > 0 && fps <= 240)) return err << "ancf render: --fps expects a number in (0, 240]\n", Usage;
+      if (!parseNumber(v, fps) || !(fps > 0 && fps <= 240)) return err << "ancf render: --fps expects a number in (0, 240]\n", Usage;
     } else if (o == "--time" && next(v)) {
-      time = std::atof(v.c_str());
+      if (!parseNumber(v, time) || time < 0) return err << "ancf render: --time expects a time >= 0 [s]\n", Usage;
     } else if (o == "--strobe" && next(v)) {
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 2 || n > 60) return err << "ancf render: --strobe expects 2 to 60 configurations\n", Usage;
-      strobe = static_cast<int>(n);
+      if (!parseInt(v, 2, 60, strobe)) return err << "ancf render: --strobe expects 2 to 60 configurations\n", Usage;
     } else if (o == "--zeta" && next(v)) {
-      zeta = std::atof(v.c_str());
-      if (!(zeta >= -0.5 && zeta <= 0.5)) return err << "ancf render: --zeta expects a number in [-0.5, 0.5]\n", Usage;
+      if (!parseNumber(v, zeta) || !(zeta >= -0.5 && zeta <= 0.5)) return err << "ancf render: --zeta expects a number in [-0.5, 0.5]\n", Usage;
     } else if (o == "--sampling" && next(v)) {
-      sampling = std::atoi(v.c_str());
-      if (sampling < 2 || sampling > 64) return err << "ancf render: --sampling expects 2 to 64\n", Usage;
+      if (!parseInt(v, 2, 64, sampling)) return err << "ancf render: --sampling expects 2 to 64\n", Usage;
     } else if (!o.empty() && o[0] == '-') {
       return err << "ancf render: unknown or incomplete option " << o << " (see 'ancf render --help')\n", Usage;
     } else if (scenePath.empty()) {

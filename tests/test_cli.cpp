@@ -2,6 +2,8 @@
 // codes, validate and help. Runs the real binary where the process boundary matters.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -266,4 +268,35 @@ TEST(Cli, SigtermStopsARunThatThenResumesBitForBit) {
   ASSERT_EQ(whole.code, 0) << whole.err;
   EXPECT_EQ(readFile(straight + "/points.csv"), readFile(d + "/points.csv"));
   EXPECT_EQ(readFile(straight + "/energy.csv"), readFile(d + "/energy.csv"));
+}
+
+// Output that cannot be written is a failure, not exit 0 (issue: `ancf eval … > /dev/full`).
+TEST(Cli, AFullStandardOutputIsAnError) {
+  const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
+  const std::string req = outDir("req-full.json");
+  std::filesystem::create_directories(outDir(""));
+  std::ofstream(req) << flatRequest({"mass"}).dump();
+  for (const std::string& args : {std::string(" schema"), " eval " + req}) {
+    const std::string cmd = bin + args + " > /dev/full 2> " + outDir("full.err");
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), cli::Internal) << args;
+    EXPECT_NE(readFile(outDir("full.err")).find("cannot write the output"), std::string::npos) << args;
+  }
+}
+
+// Numeric options are the whole text, finite, in range: "abc" is not 0, "64x64junk" not 64x64.
+TEST(Cli, RenderRefusesNumbersThatAreNotNumbers) {
+  const std::string png = outDir("never.png");
+  for (const std::vector<std::string>& opt :
+       {std::vector<std::string>{"--time", "abc"}, {"--time", "-1"}, {"--zeta", "abc"}, {"--zeta", "0.25x"},
+        {"--size", "64x64junk"}, {"--size", "x64"}, {"--range", "0,x"}, {"--range", "0,1,2"}, {"--fps", "30fps"},
+        {"--thickness", "nan"}, {"--sampling", "8.5"}, {"--view", "0,1,0,1,0"}, {"--strobe", "1e1"}}) {
+    std::vector<std::string> args = {"render", scene("fig2a-reconstruction"), "--png", png};
+    args.insert(args.end(), opt.begin(), opt.end());
+    const Result r = ancfCli(args);
+    EXPECT_EQ(r.code, cli::Usage) << opt[0] << " " << opt[1] << ": " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(png));
+  EXPECT_EQ(ancfCli({"run", scene("pendulum-1element"), "--checkpoint-every", "1e400"}).code, cli::Usage);
 }
