@@ -88,6 +88,12 @@ const char* kSchemaHelp =
     "\n"
     "Prints the reference of the scene format (the text of docs/scene-format.md).\n";
 
+/// Whether two paths name the same existing file (a link, a relative path, ./x and x alike).
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
+}
+
 bool wantsHelp(const std::vector<std::string>& a) {
   for (const std::string& s : a)
     if (s == "--help" || s == "-h") return true;
@@ -204,6 +210,13 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   }
   const Scene sc = resuming ? checkpointScene(checkpoint, sa.sets) : loadSceneFile(sa.scene, sa.sets);
   if (sa.outDir.empty()) sa.outDir = "out/" + std::filesystem::path(sa.scene).stem().string();
+  if (!resuming)
+    for (const char* f : {"points.csv", "energy.csv", "summary.json", "checkpoint.json"})
+      if (sameFile(sa.scene, sa.outDir + "/" + f)) {
+        err << "ancf run: the output " << f << " in " << sa.outDir << " would overwrite the scene " << sa.scene
+            << "; write elsewhere with --out\n";
+        return Usage;
+      }
   StopOnSignals signals;
   ProgressObserver progress(!sa.quiet);
   RunOptions opt;

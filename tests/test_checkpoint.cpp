@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <limits>
 
+#include <unistd.h>
+
+#include "AtomicFile.hpp"
 #include "Checkpoint.hpp"
 #include "Integrators.hpp"
 #include "Run.hpp"
@@ -329,4 +332,41 @@ TEST(Simulation, AdvanceToNextOutputAndObserversSeeEveryRow) {
   EXPECT_EQ(finished, 1);
   EXPECT_FALSE(sim.advance());
   EXPECT_EQ(finished, 1);
+}
+
+// One run at a time in an output folder; a lock left by a killed run is taken over.
+TEST(OutputFolder, ASecondRunIsRefusedAndAStaleLockTakenOver) {
+  const Scene sc = loadSceneFile(scenePath("fig2a-reconstruction"));
+  RunOptions o;
+  o.outDir = outDir("locked");
+  fs::create_directories(o.outDir);
+  std::ofstream(o.outDir + "/.ancf-lock") << getpid() << "\nscene other-run\n";  // a live process
+  try {
+    runScene(sc, o);
+    FAIL() << "ran into a folder another run holds";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is in use by another run (process " + std::to_string(getpid()) + ", scene other-run)"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.outDir + "/summary.json"));
+  std::ofstream(o.outDir + "/.ancf-lock", std::ios::trunc) << "99999999\nscene killed-run\n";  // no such process
+  EXPECT_TRUE(runScene(sc, o).ok());
+  EXPECT_TRUE(fs::exists(o.outDir + "/summary.json"));
+  EXPECT_FALSE(fs::exists(o.outDir + "/.ancf-lock"));  // released at the end
+}
+
+// Files are written only as regular files: a symlink's target is replaced (the link stays), a
+// folder or a device is refused.
+TEST(OutputFolder, OnlyRegularFilesAreWritten) {
+  const std::string d = outDir("regular");
+  fs::create_directories(d + "/folder");
+  EXPECT_THROW(writeFileAtomically(d + "/folder", "x"), std::runtime_error);
+  EXPECT_TRUE(fs::is_directory(d + "/folder"));
+  EXPECT_FALSE(fs::exists(d + "/folder.tmp"));
+  EXPECT_THROW(writeFileAtomically("/dev/null", "x"), std::runtime_error);
+  std::ofstream(d + "/target") << "old";
+  fs::create_symlink(d + "/target", d + "/link");
+  writeFileAtomically(d + "/link", "new");
+  EXPECT_TRUE(fs::is_symlink(d + "/link"));
+  EXPECT_EQ(readFile(d + "/target"), "new");
 }

@@ -300,3 +300,16 @@ TEST(Cli, RenderRefusesNumbersThatAreNotNumbers) {
   EXPECT_FALSE(std::filesystem::exists(png));
   EXPECT_EQ(ancfCli({"run", scene("pendulum-1element"), "--checkpoint-every", "1e400"}).code, cli::Usage);
 }
+
+// Never write over the input: a scene named summary.json run into its own folder is refused.
+TEST(Cli, TheOutputNeverOverwritesTheScene) {
+  const std::string d = outDir("self");
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  std::filesystem::copy_file(scene("fig2a-reconstruction"), d + "/summary.json");
+  const std::string before = readFile(d + "/summary.json");
+  const Result r = ancfCli({"run", d + "/summary.json", "--out", d, "--quiet"});
+  EXPECT_EQ(r.code, cli::Usage);
+  EXPECT_NE(r.err.find("would overwrite the scene"), std::string::npos) << r.err;
+  EXPECT_EQ(readFile(d + "/summary.json"), before);
+}

@@ -7,8 +7,30 @@
 
 namespace ancf {
 
+namespace {
+
+/// The file a write to path lands in: a symlink's target (the link stays a link), never a
+/// folder or a device.
+std::string regularTarget(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p(path);
+  if (fs::is_symlink(fs::symlink_status(p, ec))) {
+    const fs::path target = fs::read_symlink(p, ec);
+    if (!ec) p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+  const fs::file_status st = fs::status(p, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw std::runtime_error("cannot write " + path + ": it is " +
+                             (fs::is_directory(st) ? std::string("a folder") : std::string("not a regular file")) +
+                             ", and only regular files are written");
+  return p.string();
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(std::string path, const std::string& suffix)
-    : path_(std::move(path)), tmp_(path_ + suffix) {}
+    : path_(regularTarget(path)), tmp_(path_ + suffix) {}
 
 AtomicFile::~AtomicFile() { discard(); }
 

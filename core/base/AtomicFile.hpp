@@ -11,7 +11,9 @@ namespace ancf {
 class AtomicFile {
  public:
   /// suffix: appended to path for the temporary name (".tmp" by default; a writer that picks
-  /// its format by extension may want ".tmp.png").
+  /// its format by extension may want ".tmp.png"). A symlink is followed (its target is
+  /// replaced, the link stays); a folder, device or other non-regular file is refused with
+  /// std::runtime_error.
   explicit AtomicFile(std::string path, const std::string& suffix = ".tmp");
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;

@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "OutputLock.hpp"
+
 namespace ancf {
 
 namespace {
@@ -9,11 +11,13 @@ namespace {
 RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt) {
   Simulation sim(sc, opt.stop);
   if (from) sim.restore(*from);
+  std::unique_ptr<OutputLock> lock;  // first: released last, after every file is complete
   std::unique_ptr<CsvOutput> csv;
   std::unique_ptr<SummaryOutput> summary;
   std::unique_ptr<CheckpointOutput> checkpoint;
   FunctionObserver callback;
   if (!opt.outDir.empty()) {
+    lock = std::make_unique<OutputLock>(opt.outDir, "scene " + (sc.name.empty() ? sc.source : sc.name));
     csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->progress.rowsWritten : -1);
     sim.addObserver(*csv);
     summary = std::make_unique<SummaryOutput>(opt.outDir);
