@@ -313,3 +313,19 @@ TEST(Cli, TheOutputNeverOverwritesTheScene) {
   EXPECT_NE(r.err.find("would overwrite the scene"), std::string::npos) << r.err;
   EXPECT_EQ(readFile(d + "/summary.json"), before);
 }
+
+// Nothing non-finite leaves with exit 0: an element of 1e-300 m overflows, and says so.
+TEST(Cli, EvalThatOverflowsFailsInsteadOfPrintingNull) {
+  Json req = flatRequest({"energy", "force"});
+  req["element"]["a"] = 1e-300;
+  req["element"]["b"] = 1e-300;
+  Json e = Json::array();
+  for (int j = 0; j < 4; ++j)
+    for (double v : {j == 1 || j == 2 ? 1e-300 : 0.0, j >= 2 ? 1e-300 : 0.0, 0.0, 1.1, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0})
+      e.push_back(v);
+  req["e"] = e;
+  const Result r = ancfCli({"eval", "-"}, req.dump());
+  EXPECT_EQ(r.code, cli::AnalysisFailed) << r.out;
+  EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("overflowed to Inf or NaN"), std::string::npos) << r.err;
+}

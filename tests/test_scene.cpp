@@ -386,3 +386,30 @@ TEST(Scene, ModelCompilesFromItsOwnSpecAndEditsRecompile) {
   spec.initialPositions.resize(5);
   EXPECT_THROW(withModel(sc, spec), SceneLoadError);
 }
+
+// Ids and counts are ints: nothing wraps modulo 2^32 (a constraint on node 2^32 + 3 fixed node
+// 3), nothing is undefined behaviour (1e300 as an id); overflowing numbers get a path or a line.
+TEST(Scene, IdsAndCountsDoNotWrapAndOverflowIsASceneError) {
+  Json j = minimal();
+  j["mesh"]["nx"] = 4294967297LL;
+  j["constraints"][0]["nodes"] = {4294967299LL, 1e300};
+  const auto p = problems(j);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0], "constraints[0].nodes[0]: expected an integer from -2147483648 to 2147483647, got 4294967299");
+  EXPECT_EQ(p[1], "constraints[0].nodes[1]: expected an integer from -2147483648 to 2147483647, got 1e+300");
+  EXPECT_EQ(p[2], "mesh.nx: expected an integer from -2147483648 to 2147483647, got 4294967297");
+  try {
+    parseJsonText("{\n  \"version\": 1,\n  \"x\": 1e400\n}", "big.json");
+    FAIL();
+  } catch (const SceneLoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("invalid JSON at line 3: the number 1e400 is too large for a double"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(sceneFromJson(minimal(), "x", {"analysis.dt=1e400"}), SceneLoadError);
+  try {
+    sceneFromJson(minimal(), "x", {"loads[99999999999999999999].g=[0,0,1]"});
+    FAIL();
+  } catch (const SceneLoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("index 99999999999999999999 does not exist"), std::string::npos) << e.what();
+  }
+}

@@ -73,6 +73,11 @@ void Simulation::account(const AssemblyResult& f) {
 void Simulation::writeRow() {
   RunProgress& p = st_.progress;
   const EnergyRow& row = st_.energy.last;
+  // Nothing non-finite is written: such a state ends the run instead (its row stays out).
+  for (double v : {row.kinetic, row.strain, row.gravity, row.externalWork, row.constraintWork, row.dissipated, row.total})
+    if (!std::isfinite(v))
+      throw NumericalError(NumericalError::Kind::NotFinite,
+                           "the energy account became NaN or Inf at t = " + formatNumber(st_.solver.t, 4));
   p.maxEnergyError = std::max(p.maxEnergyError, std::abs(row.error));
   p.finalEnergyError = row.error;
   ++p.rowsWritten;

@@ -1,7 +1,11 @@
 // Element evaluation on request (Mikkola & Shabana 2000, Eq. 10, 13, 17; tangent of Q_k).
 #include "Eval.hpp"
 
+#include <cmath>
+
 #include "Element.hpp"
+#include "Errors.hpp"
+#include "Format.hpp"
 #include "MidSurface.hpp"
 #include "Scene.hpp"
 
@@ -109,6 +113,27 @@ Json evaluateElementRequest(const Json& request) {
     if (wantU) out["energy"] = U;
     if (wantQ) out["force"] = std::vector<double>(Q.data(), Q.data() + 48);
     if (wantK) out["stiffness"] = matrixRows(K);
+  }
+  // Nothing non-finite leaves as a number: JSON would print it as null, and exit 0 would lie.
+  std::vector<std::string> bad;
+  for (const auto& [key, value] : out.items()) {
+    std::vector<const Json*> stack{&value};
+    bool finite = true;
+    while (!stack.empty() && finite) {
+      const Json* v = stack.back();
+      stack.pop_back();
+      if (v->is_number_float()) finite = std::isfinite(v->get<double>());
+      else if (v->is_structured()) for (const Json& c : *v) stack.push_back(&c);
+    }
+    if (!finite) bad.push_back(key);
+  }
+  if (!bad.empty()) {
+    std::string keys;
+    for (const std::string& k : bad) keys += (keys.empty() ? "" : ", ") + k;
+    throw NumericalError(NumericalError::Kind::NotFinite,
+                         "the element's " + keys + " overflowed to Inf or NaN for these sizes and coordinates (a, b, t = " +
+                             formatNumber(size.a) + ", " + formatNumber(size.b) + ", " + formatNumber(size.t) +
+                             "): rescale the units");
   }
   return out;
 }

@@ -451,6 +451,16 @@ Json parseJsonText(const std::string& text, const std::string& source) {
     const size_t p = what.find("parse error");
     throw SceneLoadError(source, {{"", "invalid JSON at line " + std::to_string(line) + ", column " +
                                            std::to_string(col) + ": " + (p == std::string::npos ? what : what.substr(p))}});
+  } catch (const Json::out_of_range& e) {
+    // nlohmann says "number overflow parsing '1e400'" without a place: find the number's line.
+    std::string what = e.what();
+    const size_t q = what.find('\'');
+    const std::string number = q == std::string::npos ? std::string() : what.substr(q + 1, what.find('\'', q + 1) - q - 1);
+    size_t line = 1;
+    const size_t at = number.empty() ? std::string::npos : text.find(number);
+    for (size_t i = 0; at != std::string::npos && i < at; ++i) line += text[i] == '\n';
+    throw SceneLoadError(source, {{"", "invalid JSON" + (at == std::string::npos ? std::string() : " at line " + std::to_string(line)) +
+                                           ": the number " + number + " is too large for a double"}});
   }
 }
 

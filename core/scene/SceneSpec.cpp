@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -500,6 +501,11 @@ class Validator {
   }
 
   void checkNumber(const SpecRule& r, const Json& v, const std::string& path, bool integer) {
+    // Ids and counts are read as int: anything outside that range would wrap (2^32 + 3 read as 3).
+    if (integer && isInteger(v) &&
+        !(v.get<double>() >= std::numeric_limits<int>::min() && v.get<double>() <= std::numeric_limits<int>::max()))
+      return (void)issues.push_back({path, "expected an integer from " + std::to_string(std::numeric_limits<int>::min()) +
+                                               " to " + std::to_string(std::numeric_limits<int>::max()) + ", got " + show(v)});
     if (!v.is_number() || (integer && !isInteger(v)) || !std::isfinite(v.get<double>()) ||
         !inRange(r, v.get<double>()))
       bad(path, r, v, std::string(integer ? "an integer" : "a number") +
@@ -657,6 +663,8 @@ void applyOverride(Json& scene, const std::string& assignment) {
   Json value;
   try {
     value = Json::parse(text);
+  } catch (const Json::out_of_range&) {
+    throw SceneError("--set " + path + ": the number " + text + " is too large for a double");
   } catch (const Json::parse_error&) {
     value = text;
   }
@@ -680,7 +688,7 @@ void applyOverride(Json& scene, const std::string& assignment) {
     if (node->is_array()) {
       if (t.find_first_not_of("0123456789") != std::string::npos)
         throw SceneError("--set " + path + ": " + walked + " is an array; expected an index, got \"" + t + "\"");
-      const size_t idx = std::stoul(t);
+      const size_t idx = t.size() > 9 ? node->size() : std::stoul(t);  // 10+ digits: no such item
       if (idx >= node->size())
         throw SceneError("--set " + path + ": " + walked + " has " + std::to_string(node->size()) +
                          " items, so index " + t + " does not exist");
