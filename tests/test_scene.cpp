@@ -413,3 +413,51 @@ TEST(Scene, IdsAndCountsDoNotWrapAndOverflowIsASceneError) {
     EXPECT_NE(std::string(e.what()).find("index 99999999999999999999 does not exist"), std::string::npos) << e.what();
   }
 }
+
+// Accepted although wrong, before: each is now refused with its path.
+TEST(Scene, WrongButWellFormedScenesAreRefused) {
+  // An explicit mesh with an orphan node and a repeated element.
+  Json j = minimal();
+  Json nodes = Json::array();
+  for (double x : {0.0, 1.0})
+    for (double y : {0.0, 1.0}) nodes.push_back({x, y, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1});
+  nodes.push_back({5, 5, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1});  // node 4: in no element
+  j["mesh"] = {{"kind", "nodes"}, {"thickness", 0.01}, {"nodes", nodes},
+               {"elements", {{{"nodes", {0, 2, 3, 1}}, {"a", 1}, {"b", 1}}, {{"nodes", {2, 3, 1, 0}}, {"a", 1}, {"b", 1}}}}};
+  j["output"]["points"][0]["element"] = 0;
+  auto p = problems(j);
+  ASSERT_EQ(p.size(), 2u) << (p.empty() ? "" : p[0]);
+  EXPECT_EQ(p[0], "mesh.elements[1].nodes: element 1 has the same four nodes as element 0");
+  EXPECT_EQ(p[1], "mesh.nodes[4]: node 4 is in no element (it would have no mass); remove it or use it");
+  // Two constraints that disagree on a coordinate; the same node given twice as initial state;
+  // a point name that would break the CSV header.
+  j = minimal();
+  j["constraints"].push_back({{"nodes", {0}}, {"fix", {"r.z"}}, {"motion", {{"kind", "linear"}, {"rate", 1}}}});
+  j["initial"] = {{"nodes", {{{"node", 1}, {"v", std::vector<double>(12, 0.0)}}, {{"node", 1}, {"v", std::vector<double>(12, 1.0)}}}}};
+  j["output"]["points"][0]["name"] = "P,Q";
+  p = problems(j);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0], "initial.nodes[1].node: node 1 is given twice (also in initial.nodes[0])");
+  EXPECT_EQ(p[1], "constraints[1]: coordinate r.z of node 0 is also constrained by constraints[0], with another motion");
+  EXPECT_EQ(p[2], "output.points[0].name: the name starts the columns of points.csv: use letters, digits, _, - or ., not \"P,Q\"");
+  j["output"]["points"][0]["name"] = "";
+  EXPECT_EQ(problems(j).size(), 3u);
+  // The same fixed coordinate twice is fine (both say "fixed").
+  j = minimal();
+  j["constraints"].push_back({{"nodes", {0}}, {"fix", {"r"}}});
+  EXPECT_TRUE(problems(j).empty());
+  // Duplicate keys, a NUL byte, malformed --set paths.
+  EXPECT_THROW(parseJsonText(R"({"version": 1, "version": 2})", "dup.json"), SceneLoadError);
+  try {
+    parseJsonText(std::string("{\"version\": 1}\n\0 trailing", 26), "nul.json");
+    FAIL();
+  } catch (const SceneLoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2: a NUL byte"), std::string::npos) << e.what();
+  }
+  for (const char* bad : {"loads]0[.g=1", "analysis..dt=1", "loads[0=1", "loads[x].g=1", ".analysis=1"}) {
+    const auto q = problems(minimal(), {bad});
+    ASSERT_EQ(q.size(), 1u) << bad;
+    EXPECT_NE(q[0].find("not a path"), std::string::npos) << q[0];
+  }
+  EXPECT_TRUE(problems(minimal(), {"loads.0.g=[0,0,-1]"}).empty());
+}

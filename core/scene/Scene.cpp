@@ -102,8 +102,26 @@ Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
                           noNode(el.nodes[k], mesh.nodeCount())});
     }
     el.size = {e["a"], e["b"], elementThickness(e, m)};
+    std::array<int, 4> sorted = el.nodes;
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t k = 0; k < mesh.elements.size(); ++k) {
+      std::array<int, 4> other = mesh.elements[k].nodes;
+      std::sort(other.begin(), other.end());
+      if (other == sorted)
+        issues.push_back({"mesh.elements[" + std::to_string(i) + "].nodes",
+                          "element " + std::to_string(i) + " has the same four nodes as element " + std::to_string(k)});
+    }
     mesh.elements.push_back(el);
   }
+  // A node in no element has no mass: the equations of motion would be singular there.
+  std::vector<char> used(mesh.nodes.size(), 0);
+  for (const MeshElement& el : mesh.elements)
+    for (int n : el.nodes)
+      if (n >= 0 && n < mesh.nodeCount()) used[n] = 1;
+  for (size_t n = 0; n < used.size(); ++n)
+    if (!used[n])
+      issues.push_back({"mesh.nodes[" + std::to_string(n) + "]",
+                        "node " + std::to_string(n) + " is in no element (it would have no mass); remove it or use it"});
   return mesh;
 }
 
@@ -132,18 +150,29 @@ void readInitialState(const Json& j, ModelSpec& m, std::vector<SceneIssue>& issu
     const Vec3 v = vec3(j["initial"]["velocity"]);
     for (int n = 0; n < nn; ++n) m.initialVelocities.segment<3>(12 * n) = v;
   }
+  std::vector<int> givenAt(nn, -1);
   for (size_t i = 0; i < j["initial"]["nodes"].size(); ++i) {
     const Json& in = j["initial"]["nodes"][i];
     const int node = in["node"];
+    const std::string path = "initial.nodes[" + std::to_string(i) + "].node";
     if (node >= nn) {
-      issues.push_back({"initial.nodes[" + std::to_string(i) + "].node", noNode(node, nn)});
+      issues.push_back({path, noNode(node, nn)});
       continue;
     }
+    if (givenAt[node] >= 0)
+      issues.push_back({path, "node " + std::to_string(node) + " is given twice (also in initial.nodes[" +
+                                  std::to_string(givenAt[node]) + "])"});
+    givenAt[node] = static_cast<int>(i);
     for (int k = 0; k < 12; ++k) {
       if (in.contains("e")) m.initialPositions[12 * node + k] = in["e"][k];
       if (in.contains("v")) m.initialVelocities[12 * node + k] = in["v"][k];
     }
   }
+}
+
+bool sameFunction(const TimeFunction& a, const TimeFunction& b) {
+  return a.kind == b.kind && a.value == b.value && a.rate == b.rate && a.to == b.to && a.duration == b.duration &&
+         a.amplitude == b.amplitude && a.frequency == b.frequency && a.phase == b.phase;
 }
 
 /// The nodes constraints[i] selects, by id or by reference position ("where").
@@ -188,6 +217,7 @@ std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mes
   double meshSize = mesh.lengthScale();
   for (const NodalCoordinates& n : mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
   std::vector<PrescribedCoordinate> prescribed;
+  std::vector<int> source;  // the constraint each prescribed coordinate comes from
   for (size_t i = 0; i < j["constraints"].size(); ++i) {
     const Json& c = j["constraints"][i];
     const std::string path = "constraints[" + std::to_string(i) + "]";
@@ -211,8 +241,19 @@ std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mes
           if (dot != std::string::npos && f[dot + 1] - 'x' != comp) continue;
           const int dof = 12 * n + 3 * q + comp;
           bool dup = false;
-          for (const PrescribedCoordinate& p : prescribed) dup = dup || p.dof == dof;
-          if (!dup) prescribed.push_back({dof, offset});
+          for (size_t k = 0; k < prescribed.size() && !dup; ++k) {
+            if (prescribed[k].dof != dof) continue;
+            dup = true;
+            // The same coordinate twice is fine when both say the same; not when they disagree.
+            if (!sameFunction(prescribed[k].offset, offset) && source[k] != static_cast<int>(i))
+              issues.push_back({path, "coordinate " + f.substr(0, dot) + "." + std::string(1, char('x' + comp)) + " of node " +
+                                          std::to_string(n) + " is also constrained by constraints[" +
+                                          std::to_string(source[k]) + "], with another motion"});
+          }
+          if (!dup) {
+            prescribed.push_back({dof, offset});
+            source.push_back(static_cast<int>(i));
+          }
         }
       }
   }
@@ -388,6 +429,11 @@ OutputSettings readOutput(const Json& j, const AnalysisSettings& an, const Mesh&
     const Json& p = o["points"][i];
     TrackedPoint tp{p["name"], p["element"], p["xi"], p["eta"], p["zeta"]};
     if (tp.element >= ne) issues.push_back({"output.points[" + std::to_string(i) + "].element", noElement(tp.element, ne)});
+    const bool plain = !tp.name.empty() && tp.name.find_first_not_of(
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") == std::string::npos;
+    if (!plain)
+      issues.push_back({"output.points[" + std::to_string(i) + "].name",
+                        "the name starts the columns of points.csv: use letters, digits, _, - or ., not " + Json(tp.name).dump()});
     for (const TrackedPoint& q : out.points)
       if (q.name == tp.name) issues.push_back({"output.points[" + std::to_string(i) + "].name", "the name \"" + tp.name + "\" is used twice"});
     out.points.push_back(tp);
@@ -439,8 +485,37 @@ const char* AnalysisSettings::kindName(Kind k) {
 }
 
 Json parseJsonText(const std::string& text, const std::string& source) {
+  auto lineOf = [&](size_t at) {
+    size_t line = 1;
+    for (size_t i = 0; i < at && i < text.size(); ++i) line += text[i] == '\n';
+    return line;
+  };
+  const size_t nul = text.find('\0');
+  if (nul != std::string::npos)
+    throw SceneLoadError(source, {{"", "invalid JSON at line " + std::to_string(lineOf(nul)) +
+                                           ": a NUL byte (is this a text file?)"}});
+  // A key given twice in one object: nlohmann keeps the last one silently; refuse it.
+  std::vector<std::vector<std::string>> keys;
+  std::vector<std::string> duplicates;
+  auto callback = [&](int depth, Json::parse_event_t event, Json& parsed) {
+    if (event == Json::parse_event_t::object_start) keys.emplace_back();
+    else if (event == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    else if (event == Json::parse_event_t::key && !keys.empty()) {
+      const std::string k = parsed.get<std::string>();
+      if (std::find(keys.back().begin(), keys.back().end(), k) != keys.back().end())
+        duplicates.push_back("\"" + k + "\" (depth " + std::to_string(depth) + ")");
+      keys.back().push_back(k);
+    }
+    return true;
+  };
   try {
-    return Json::parse(text);
+    Json j = Json::parse(text, callback);
+    if (!duplicates.empty()) {
+      std::vector<SceneIssue> list;
+      for (const std::string& d : duplicates) list.push_back({"", "the key " + d + " is given twice in one object"});
+      throw SceneLoadError(source, list);
+    }
+    return j;
   } catch (const Json::parse_error& e) {
     // Line and column of the byte where parsing stopped.
     size_t line = 1, col = 1;

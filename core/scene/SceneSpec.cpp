@@ -2,6 +2,7 @@
 #include "SceneSpec.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -667,6 +668,30 @@ void applyOverride(Json& scene, const std::string& assignment) {
     throw SceneError("--set " + path + ": the number " + text + " is too large for a double");
   } catch (const Json::parse_error&) {
     value = text;
+  }
+  // The path is key(.key | .index | [index])*, keys of letters, digits and _.
+  {
+    auto keyChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    size_t i = 0;
+    bool ok = !path.empty() && keyChar(path[0]);
+    while (ok && i < path.size()) {
+      if (keyChar(path[i])) {
+        while (i < path.size() && keyChar(path[i])) ++i;
+      } else if (path[i] == '.') {
+        ok = i + 1 < path.size() && keyChar(path[i + 1]);
+        ++i;
+      } else if (path[i] == '[') {
+        const size_t close = path.find(']', i);
+        ok = close != std::string::npos && close > i + 1 &&
+             path.find_first_not_of("0123456789", i + 1) == close &&
+             (close + 1 == path.size() || path[close + 1] == '.' || path[close + 1] == '[');
+        i = close + 1;
+      } else {
+        ok = false;
+      }
+    }
+    if (!ok)
+      throw SceneError("--set " + path + ": not a path; write keys with dots and indices in brackets, e.g. loads[0].g");
   }
   // Split "a.b[2].c" or "a.b.2.c" into tokens.
   std::vector<std::string> tokens;
