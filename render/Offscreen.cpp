@@ -26,8 +26,17 @@ struct OffscreenRenderer::Impl {
   ~Impl() { win.makeCurrent(); }
 };
 
+namespace {
+
+RenderOptions forFiles(RenderOptions o) {
+  o.requireFinite = true;  // a picture or movie frame never shows a NaN surface as blank
+  return o;
+}
+
+}  // namespace
+
 OffscreenRenderer::OffscreenRenderer(const Model& model, RenderOptions options)
-    : impl_(std::make_unique<Impl>(model, std::move(options))) {}
+    : impl_(std::make_unique<Impl>(model, forFiles(std::move(options)))) {}
 
 OffscreenRenderer::~OffscreenRenderer() = default;
 

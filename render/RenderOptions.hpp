@@ -20,6 +20,10 @@ struct RenderOptions {
   double thickness = 0;            ///< > 0: draw the top and bottom faces (ζ = ±½) and the side
                                    ///< walls instead of the mid-surface, thickness × this factor
   std::string title;               ///< first annotation line (scene name)
+  /// A surface with a NaN or Inf (coordinates beyond double's range) throws NumericalError
+  /// instead of drawing a blank picture: on for files (the headless renderer), off in the GUI,
+  /// which shows what it can while the user edits.
+  bool requireFinite = false;
 };
 
 }  // namespace ancf::render

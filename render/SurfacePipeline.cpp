@@ -228,6 +228,7 @@ struct SurfacePipeline::Impl {
     std::vector<SampledSurface> parts;
     for (const VecX* e : states) parts.push_back(sampleMidSurface(model, *e, opt.sampling, opt.zeta));
     const SampledSurface s = mergeSurfaces(parts);
+    if (opt.requireFinite) requireFinite(s);
     auto pd = toPolyData(s);
     normals->SetInputData(pd);
     if (opt.autoRange) {

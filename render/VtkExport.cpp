@@ -29,7 +29,10 @@ void writePolyData(vtkPolyData* pd, const std::string& path) {
 
 }  // namespace
 
-void writeSurfaceVtp(const SampledSurface& s, const std::string& path) { writePolyData(toPolyData(s), path); }
+void writeSurfaceVtp(const SampledSurface& s, const std::string& path) {
+  requireFinite(s);  // nothing non-finite is written
+  writePolyData(toPolyData(s), path);
+}
 
 void writeNodesVtp(const Model& m, const VecX& e, const std::string& path) { writePolyData(nodalPoints(m, e), path); }
 

@@ -2,6 +2,8 @@
 // the position, closed forms for rigid and stretched shapes, and the welded sampling.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "MidSurface.hpp"
 #include "Scene.hpp"
 #include "ShapeFunctions.hpp"
@@ -98,4 +100,30 @@ TEST(Stress, UniaxialStretchGivesTheClosedForm) {
   EXPECT_NEAR(st.pk2(0, 0), 2e5 * exx, 1e-8);
   // Cauchy σ_xx = s² S_xx / s (ν = 0: no lateral stress), von Mises = |σ_xx|.
   EXPECT_NEAR(st.vonMises, s * 2e5 * exx, 1e-8);
+}
+
+// Nothing non-finite is sampled for files: where det F = 0 (node B of the Fig. 2a shape) the
+// Cauchy stress is undefined and von Mises carries the documented marker −1; a reference with a
+// zero gradient at a node is refused when loaded; coordinates near 1e300 are refused by name.
+TEST(SampledSurface, EveryFieldIsFiniteOrRefused) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/fig2a-reconstruction.json");
+  const SampledSurface s = sampleMidSurface(sc.model, sc.model.initialPositions, 9);
+  EXPECT_NO_THROW(requireFinite(s));
+  const std::vector<double>& vm = s.field("von_mises");
+  EXPECT_EQ(*std::min_element(vm.begin(), vm.end()), kUndefinedStress);
+  for (double v : vm) EXPECT_TRUE(v == kUndefinedStress || v >= 0);
+  VecX zero = VecX::Zero(sc.model.dofCount());  // every coordinate 0: the plate collapsed to a point
+  EXPECT_NO_THROW(requireFinite(sampleMidSurface(sc.model, zero, 5)));
+  VecX huge = sc.model.initialPositions * 1e300;
+  EXPECT_THROW(requireFinite(sampleMidSurface(sc.model, huge, 5)), NumericalError);
+
+  Json j = sc.json;
+  for (int k = 3; k < 6; ++k) j["mesh"]["nodes"][1][k] = 0.0;  // r_x of node 1 (B) zero in the reference
+  j["initial"] = Json::object();
+  try {
+    sceneFromJson(j, "degenerate.json");
+    FAIL() << "a reference with a zero gradient at a node was accepted";
+  } catch (const SceneLoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh: the reference mesh is invalid"), std::string::npos) << e.what();
+  }
 }

@@ -100,6 +100,14 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
         ref.points.push_back(p);
         ref.volume += p.weight;
       }
+  // Also at the nodes and mid-edges, where fields are sampled (a zero or parallel reference
+  // gradient at a node passes every Gauss point but makes the strains there NaN).
+  for (double xi : {0.0, 0.5, 1.0})
+    for (double eta : {0.0, 0.5, 1.0})
+      for (double zeta : {-0.5, 0.0, 0.5}) {
+        const double det = gradient(shapeFunctions(size, xi, eta, zeta), E0).determinant();
+        if (!(det > 0)) throw InvertedElementError(-1, xi, eta, zeta, det);
+      }
   ref.scalarMass = scalarMassMatrix(size, E0, mat.rho);
   // m_i = ∫ ρ S_i dV0 = Σ_j M̄_ij because Σ_j S_j (over position functions) reproduces 1 …
   // only for flat references; integrate directly instead.

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <tuple>
+
+#include "Format.hpp"
 
 #include "ShapeFunctions.hpp"
 
@@ -34,10 +37,32 @@ MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, d
   s.greenStrain = 0.5 * (s.F.transpose() * s.F - Mat3::Identity());
   s.pk2 = m.material.secondPiolaKirchhoff(s.greenStrain);
   const double detF = s.F.determinant();
+  if (!(detF > 0)) {
+    // Cauchy stress σ = F S Fᵀ / det F is undefined where the material is inverted or
+    // collapsed (det F ≤ 0): the documented marker is −1 (a von Mises stress is never negative).
+    s.vonMises = kUndefinedStress;
+    return s;
+  }
   const Mat3 sigma = s.F * s.pk2 * s.F.transpose() / detF;
   const Mat3 dev = sigma - sigma.trace() / 3.0 * Mat3::Identity();
   s.vonMises = std::sqrt(1.5 * dev.squaredNorm());
   return s;
+}
+
+void requireFinite(const SampledSurface& s) {
+  for (size_t i = 0; i < s.points.size(); ++i)
+    if (!std::isfinite(s.points[i]))
+      throw NumericalError(NumericalError::Kind::NotFinite,
+                           "the sampled surface has a NaN or Inf position (point " + std::to_string(i / 3) +
+                               "): the coordinates are beyond what double precision can sample");
+  for (size_t f = 0; f < s.fields.size(); ++f)
+    for (size_t i = 0; i < s.fields[f].size(); ++i)
+      if (!std::isfinite(s.fields[f][i]))
+        throw NumericalError(NumericalError::Kind::NotFinite,
+                             "the field " + s.fieldNames[f] + " is NaN or Inf at sampled point " + std::to_string(i) +
+                                 " (element " + std::to_string(s.sourceElement.at(i)) + ", xi = " +
+                                 formatNumber(s.sourceXi.at(i)) + ", eta = " + formatNumber(s.sourceEta.at(i)) +
+                                 "): the coordinates are beyond what double precision can sample");
 }
 
 const std::vector<std::string>& surfaceFieldNames() {

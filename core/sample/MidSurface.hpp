@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "Errors.hpp"
 #include "Model.hpp"
 
 namespace ancf {
@@ -24,8 +25,13 @@ struct MaterialPointStress {
   Mat3 F;           ///< deformation gradient J J0⁻¹
   Mat3 greenStrain; ///< ε = ½(FᵀF − I), reference frame
   Mat3 pk2;         ///< second Piola–Kirchhoff stress S [Pa]
-  double vonMises;  ///< von Mises of the Cauchy stress σ = F S Fᵀ / det F [Pa]
+  double vonMises;  ///< von Mises of the Cauchy stress σ = F S Fᵀ / det F [Pa]; kUndefinedStress where det F ≤ 0
 };
+
+/// The von Mises value written where the Cauchy stress is undefined (det F ≤ 0): −1, which no
+/// von Mises stress can be, so that files hold only finite numbers.
+constexpr double kUndefinedStress = -1.0;
+
 
 /// Strain and stress at (ξ, η, ζ) of element el.
 MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta);
@@ -41,6 +47,10 @@ struct SampledSurface {
   int pointCount() const { return static_cast<int>(points.size() / 3); }
   const std::vector<double>& field(const std::string& name) const;
 };
+
+/// Throws NumericalError(NotFinite) naming the field and the point where a sampled surface holds
+/// a NaN or Inf (coordinates near the limits of double): nothing non-finite is written.
+void requireFinite(const SampledSurface& s);
 
 /// Names of the sampled fields, in order.
 const std::vector<std::string>& surfaceFieldNames();
