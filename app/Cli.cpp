@@ -129,6 +129,10 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allow
         err << "ancf " << a[0] << ": --checkpoint-every takes a positive time, not \"" << v << "\"\n";
         return false;
       }
+    } else if (i + 1 == a.size() && (a[i] == "--set" || a[i] == "--out" || a[i] == "--vtk" || a[i] == "--resume" ||
+                                      a[i] == "--checkpoint-every")) {
+      err << "ancf " << a[0] << ": " << a[i] << " needs a value (see 'ancf " << a[0] << " --help')\n";
+      return false;
     } else if (!a[i].empty() && a[i][0] == '-') {
       err << "ancf " << a[0] << ": unknown option " << a[i] << " (see 'ancf " << a[0] << " --help')\n";
       return false;

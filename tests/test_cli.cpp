@@ -329,3 +329,15 @@ TEST(Cli, EvalThatOverflowsFailsInsteadOfPrintingNull) {
   EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("overflowed to Inf or NaN"), std::string::npos) << r.err;
 }
+
+// Messages that said the wrong thing: a folder given as the scene, an option without its value.
+TEST(Cli, MessagesSayWhatIsWrong) {
+  const Result folder = ancfCli({"validate", std::string(ANCF_SOURCE_DIR) + "/scenes"});
+  EXPECT_EQ(folder.code, cli::BadScene);
+  EXPECT_NE(folder.err.find("is a folder, not a scene file"), std::string::npos) << folder.err;
+  const Result out = ancfCli({"run", scene("pendulum-1element"), "--out"});
+  EXPECT_EQ(out.code, cli::Usage);
+  EXPECT_NE(out.err.find("--out needs a value"), std::string::npos) << out.err;
+  const Result nu = ancfCli({"validate", scene("pendulum-1element"), "--set", "material.nu=0.5"});
+  EXPECT_NE(nu.err.find("expected a number in [0, 0.5), got 0.5"), std::string::npos) << nu.err;
+}

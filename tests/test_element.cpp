@@ -195,7 +195,12 @@ TEST(ElasticForce, InversionsAreCountedWhereTheRunGoesOn) {
   EXPECT_LT(Q.norm(), 1e-9);
   // A non-finite det F is never counted as an inversion.
   E(0, 0) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(elasticTerms(ref, kMat, E, &U, &Q, nullptr, 7, &inv), InvertedElementError);
+  EXPECT_THROW(elasticTerms(ref, kMat, E, &U, &Q, nullptr, 7, &inv), NumericalError);
+  try {
+    elasticTerms(ref, kMat, E, &U, &Q, nullptr, 7);
+  } catch (const NumericalError& e) {
+    EXPECT_EQ(e.kind(), NumericalError::Kind::NotFinite);  // overflow is not reported as inversion
+  }
 }
 
 TEST(ElasticForce, InvertedElementMessageHasSignificantDigits) {

@@ -80,7 +80,7 @@ TEST(Scene, WrongTypesAndRangesSayWhatWasExpected) {
   ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p[0], "analysis.dt: expected a number > 0, got -1");
   EXPECT_EQ(p[1], "loads[0].g: expected 3 numbers, got [0,0]");
-  EXPECT_EQ(p[2], "material.nu: expected a number in [0, 0.5], got 0.5");
+  EXPECT_EQ(p[2], "material.nu: expected a number in [0, 0.5), got 0.5");
   EXPECT_EQ(p[3], "mesh.nx: expected an integer ≥ 1, got 0.5");
 }
 
@@ -334,7 +334,7 @@ TEST(EvalRules, PoissonRatioOfOneHalfIsRefusedWithTheScenesSentence) {
   const auto pe = evalProblems(req), ps = problems(sc);
   ASSERT_EQ(pe.size(), 1u);
   ASSERT_EQ(ps.size(), 1u);
-  EXPECT_EQ(pe[0], "material.nu: expected a number in [0, 0.5], got 0.5");
+  EXPECT_EQ(pe[0], "material.nu: expected a number in [0, 0.5), got 0.5");
   EXPECT_EQ(pe[0], ps[0]);
 }
 

@@ -141,8 +141,12 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
   for (const QuadraturePoint& p : ref.points) {
     const Mat3 F = E * p.G;
     const double detF = F.determinant();
+    if (!std::isfinite(detF))  // overflow (coordinates or E near double's limits), not an inversion
+      throw NumericalError(NumericalError::Kind::NotFinite,
+                           "the deformation gradient of element " + std::to_string(elementId) +
+                               " is NaN or Inf: the coordinates are beyond what double precision can evaluate");
     if (!(detF > 0)) {
-      if (!inversions || !std::isfinite(detF)) throw InvertedElementError(elementId, p.xi, p.eta, p.zeta, detF);
+      if (!inversions) throw InvertedElementError(elementId, p.xi, p.eta, p.zeta, detF);
       inversions->add(elementId, p.xi, p.eta, p.zeta, detF);
     }
     const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());

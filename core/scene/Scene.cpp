@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -540,6 +541,8 @@ Json parseJsonText(const std::string& text, const std::string& source) {
 }
 
 Scene loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneLoadError(path, {{"", "is a folder, not a scene file"}});
   std::ifstream in(path);
   if (!in) throw SceneLoadError(path, {{"", "cannot open the file"}});
   std::stringstream ss;

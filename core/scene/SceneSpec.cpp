@@ -82,7 +82,8 @@ std::vector<SpecRule> materialRules(const std::string& prefix, const std::string
   auto& nu = b.add(prefix + ".nu", T::Number, "Poisson's ratio, 0 ≤ ν < 0.5.");
   nu.required = true;
   nu.min = 0;
-  nu.max = 0.4999999;
+  nu.max = 0.5;
+  nu.maxExclusive = true;  // ν = 0.5 makes λ infinite
   b.positive(prefix + ".rho", "Mass density [kg/m³].").required = true;
   return b.rules;
 }
@@ -394,15 +395,17 @@ std::string show(const Json& j) {
 
 std::string rangeText(const SpecRule& r) {
   const bool hasMin = r.min > -1e299, hasMax = r.max < 1e299;
-  if (hasMin && hasMax) return "in [" + formatNumber(r.min) + ", " + formatNumber(r.max) + "]";
+  if (hasMin && hasMax)
+    return std::string("in ") + (r.minExclusive ? "(" : "[") + formatNumber(r.min) + ", " + formatNumber(r.max) +
+           (r.maxExclusive ? ")" : "]");
   if (hasMin) return (r.minExclusive ? "> " : "≥ ") + formatNumber(r.min);
-  if (hasMax) return "≤ " + formatNumber(r.max);
+  if (hasMax) return (r.maxExclusive ? "< " : "≤ ") + formatNumber(r.max);
   return "";
 }
 
 bool inRange(const SpecRule& r, double v) {
   if (r.minExclusive ? !(v > r.min) : !(v >= r.min)) return false;
-  return v <= r.max;
+  return r.maxExclusive ? v < r.max : v <= r.max;
 }
 
 bool isInteger(const Json& j) {

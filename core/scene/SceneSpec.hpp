@@ -21,6 +21,7 @@ struct SpecRule {
   Json defaultValue;  ///< null: no default
   double min = -1e300, max = 1e300;
   bool minExclusive = false;
+  bool maxExclusive = false;
   int length = 0;     ///< fixed length of NumberArray / IntArray / NumberRows rows (0: any)
   std::vector<std::string> choices;  ///< allowed strings (String); empty: any
   std::vector<std::string> when;     ///< applies only when the sibling "kind" is one of these

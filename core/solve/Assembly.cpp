@@ -2,6 +2,7 @@
 #include "Assembly.hpp"
 
 #include <cmath>
+#include <exception>
 #include <map>
 #include <optional>
 #include <string>
@@ -185,7 +186,7 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
   std::vector<Vec48> Qe(ne), Qde(ne);
   std::vector<Mat48> Ke(req.wantMatrix ? ne : 0);
   std::vector<InversionCount> inv(req.allowInversion ? ne : 0);
-  std::optional<InvertedElementError> inverted;
+  std::exception_ptr failure;  // the first element's (NumericalError): thrown after the loop
 #pragma omp parallel for schedule(dynamic, 4) if (ne >= 16)
   for (int el = 0; el < ne; ++el) {
     try {
@@ -197,12 +198,12 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
         Qde[el] = m.damping.stiffness *
                   (K ? Vec48((*K) * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V));
       }
-    } catch (const InvertedElementError& err) {
+    } catch (const NumericalError&) {
 #pragma omp critical
-      if (!inverted) inverted.emplace(err);
+      if (!failure) failure = std::current_exception();
     }
   }
-  if (inverted) throw *inverted;
+  if (failure) std::rethrow_exception(failure);
   out.inversions = {};
   for (const InversionCount& c : inv) out.inversions.merge(c);  // element order: deterministic
   out.strainEnergy = 0;
