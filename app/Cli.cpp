@@ -12,6 +12,7 @@
 #include "ArgParse.hpp"
 #include "Eval.hpp"
 #include "Format.hpp"
+#include "PaceWarning.hpp"
 #include "ProgressObserver.hpp"
 #include "RenderCommands.hpp"
 #include "Run.hpp"
@@ -228,6 +229,8 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   opt.stop = signals.flag();
   opt.checkpointEvery = sa.checkpointEvery;
   opt.observers.push_back(&progress);
+  PaceWarning pace(err);
+  opt.observers.push_back(&pace);
   const RunSummary s = runWithExtras(sc, opt, {sa.vtkDir, sa.plots}, err, resuming ? &checkpoint.state : nullptr);
   for (const std::string& w : s.warnings) err << "warning: " << w << "\n";
   const std::string resumeHint = opt.checkpointEvery > 0 ? "; continue with: ancf run --resume " + sa.outDir : "";

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "Cli.hpp"
+#include "PaceWarning.hpp"
 #include "Eval.hpp"
 #include "SceneSpec.hpp"
 #include "TestHelpers.hpp"
@@ -340,4 +341,25 @@ TEST(Cli, MessagesSayWhatIsWrong) {
   EXPECT_NE(out.err.find("--out needs a value"), std::string::npos) << out.err;
   const Result nu = ancfCli({"validate", scene("pendulum-1element"), "--set", "material.nu=0.5"});
   EXPECT_NE(nu.err.find("expected a number in [0, 0.5), got 0.5"), std::string::npos) << nu.err;
+}
+
+// Absurd step counts are said up front, and a slow pace once, terminal or not.
+TEST(Cli, AbsurdRunsAreWarnedAbout) {
+  const Scene sc = loadSceneFile(scene("pendulum-1element"), {"analysis.dt=1e-9", "analysis.t_end=100"});
+  std::ostringstream err;
+  cli::PaceWarning pace(err, 0.0, 0.0);  // every projection is "too long" here
+  Simulation sim(sc);
+  sim.addObserver(pace);
+  for (int i = 0; i < 8; ++i) sim.advance();
+  const std::string w = err.str();
+  EXPECT_NE(w.find("warning: t_end/dt asks for 1e+11 steps (dt = 1e-09 s)"), std::string::npos) << w;
+  EXPECT_NE(w.find("warning: at its pace so far"), std::string::npos) << w;
+  EXPECT_EQ(w.find("at its pace so far", w.find("at its pace so far") + 1), std::string::npos) << "warned twice: " << w;
+  std::ostringstream quiet;
+  cli::PaceWarning normal(quiet);
+  const Scene ok = loadSceneFile(scene("pendulum-1element"), {"analysis.t_end=0.01"});
+  Simulation s2(ok);
+  s2.addObserver(normal);
+  s2.run();
+  EXPECT_EQ(quiet.str(), "");
 }
