@@ -461,3 +461,13 @@ TEST(Scene, WrongButWellFormedScenesAreRefused) {
   }
   EXPECT_TRUE(problems(minimal(), {"loads.0.g=[0,0,-1]"}).empty());
 }
+
+// A grid the machine cannot hold is refused when validated, saying how much it would need
+// (it ran out of memory after a minute before).
+TEST(Scene, AGridTooBigForTheMachineIsRefusedUpFront) {
+  const auto p = problems(minimal(), {"mesh.nx=1000000000", "mesh.ny=1000000000"});
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("mesh: a grid of 1e+18 elements needs about"), std::string::npos) << p[0];
+  EXPECT_NE(p[0].find("GB to run; this machine has"), std::string::npos) << p[0];
+  EXPECT_TRUE(problems(minimal(), {"mesh.nx=64", "mesh.ny=64"}).empty());
+}

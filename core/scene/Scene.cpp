@@ -4,12 +4,16 @@
 // empty selections) to one list, with the JSON path, like the format errors.
 #include "Scene.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include "Format.hpp"
 
 namespace ancf {
 
@@ -75,6 +79,21 @@ double maxStep(const Json& analysis, const AnalysisSettings& an, double outputIn
 
 // ---- Readers: each takes the filled scene and the list of problems ----------------------
 
+/// Memory a run of this many elements needs, roughly [bytes]: per element its reference data
+/// (52 doubles per quadrature point), its place in the sparse pattern (48² ints), its tangent
+/// during assembly (48² doubles), and the factor of the Newton matrix (about as much again).
+double estimatedBytes(double elements, const Json& quadrature) {
+  const double points = quadrature["in_plane"].get<double>() * quadrature["in_plane"].get<double>() *
+                        quadrature["thickness"].get<double>();
+  return elements * (points * 52 * 8 + 48 * 48 * 4 + 2 * 48 * 48 * 8);
+}
+
+/// Physical memory of this machine [bytes]; 0 where unknown.
+double physicalMemoryBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? double(pages) * double(size) : 0.0;
+}
+
 std::string noNode(int node, int nodeCount) {
   return "node " + std::to_string(node) + " does not exist (there are " + std::to_string(nodeCount) + " nodes)";
 }
@@ -85,8 +104,17 @@ std::string noElement(int element, int elementCount) {
 /// mesh: a grid, or explicit nodes and elements (element node ids checked here).
 Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
   const Json& m = j["mesh"];
-  if (m["kind"] == "grid")
+  if (m["kind"] == "grid") {
+    const double elements = m["nx"].get<double>() * m["ny"].get<double>();
+    const double need = estimatedBytes(elements, j["quadrature"]);
+    const double have = physicalMemoryBytes();
+    if (have > 0 && need > 0.8 * have) {
+      issues.push_back({"mesh", "a grid of " + formatNumber(elements, 3) + " elements needs about " + formatNumber(need / 1e9, 3) +
+                                    " GB to run; this machine has " + formatNumber(have / 1e9, 3) + " GB"});
+      return Mesh{};
+    }
     return gridMesh(m["nx"], m["ny"], m["Lx"], m["Ly"], m["thickness"], vec3(m["origin"]));
+  }
   Mesh mesh;
   for (const Json& row : m["nodes"]) {
     NodalCoordinates n;
@@ -556,6 +584,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   std::vector<SceneIssue> issues;
   ModelSpec m;
   m.mesh = readMesh(j, issues);
+  if (m.mesh.elementCount() == 0 && !issues.empty()) throw SceneLoadError(source, issues);  // nothing to go on with
   m.material = readMaterial(j, issues);
   m.quadrature = readQuadrature(j);
   readInitialState(j, m, issues);
