@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -369,4 +370,28 @@ TEST(OutputFolder, OnlyRegularFilesAreWritten) {
   writeFileAtomically(d + "/link", "new");
   EXPECT_TRUE(fs::is_symlink(d + "/link"));
   EXPECT_EQ(readFile(d + "/target"), "new");
+}
+
+// An output that fails mid-run (a full disk, say) stops the run with summary.json saying so.
+TEST(OutputFolder, AFailedOutputIsReportedInTheSummary) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
+  struct FailingDisk : RunObserver {
+    void output(const Simulation& sim, const State&, const EnergyRow&) override {
+      if (sim.state().progress.rowsWritten == 3) throw std::runtime_error("cannot write vtk/surface_00002.vtp: No space left on device");
+    }
+  } disk;
+  RunOptions o;
+  o.outDir = outDir("failing");
+  o.observers.push_back(&disk);
+  EXPECT_THROW(runScene(sc, o), std::runtime_error);
+  const Json s = Json::parse(readFile(o.outDir + "/summary.json"));
+  EXPECT_EQ(s["status"], "failed");
+  EXPECT_EQ(s["failure"], "output");
+  EXPECT_NE(s["message"].get<std::string>().find("output failed: cannot write vtk/surface_00002.vtp"), std::string::npos);
+  EXPECT_FALSE(fs::exists(o.outDir + "/.ancf-lock"));
+  // The rows before the failure are complete: header + 3 rows.
+  std::istringstream rows(readFile(o.outDir + "/points.csv"));
+  int n = 0;
+  for (std::string line; std::getline(rows, line);) ++n;
+  EXPECT_EQ(n, 4);
 }

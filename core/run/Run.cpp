@@ -1,7 +1,9 @@
 #include "Run.hpp"
 
 #include <memory>
+#include <stdexcept>
 
+#include "AtomicFile.hpp"
 #include "OutputLock.hpp"
 
 namespace ancf {
@@ -32,7 +34,23 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
     sim.addObserver(callback);
   }
   for (RunObserver* o : opt.observers) sim.addObserver(*o);
-  return sim.run();
+  try {
+    return sim.run();
+  } catch (const std::runtime_error& e) {
+    // An output that cannot be written (a full disk, a vanished folder): the run stops there,
+    // and summary.json says so where it still can be written.
+    if (!opt.outDir.empty()) {
+      RunSummary s = sim.summary();
+      s.status = "failed";
+      s.failureKind = "output";
+      s.message = std::string("output failed: ") + e.what();
+      try {
+        writeFileAtomically(opt.outDir + "/summary.json", s.toJson().dump(2) + "\n");
+      } catch (const std::exception&) {  // that one cannot be written either: the error says it all
+      }
+    }
+    throw;
+  }
 }
 
 }  // namespace
