@@ -1,9 +1,9 @@
 // Assembly of Eq. 20–22 and the generalized external forces Q_e = ∫ Sᵀ f.
 #include "Assembly.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
-#include <map>
 #include <optional>
 #include <string>
 
@@ -30,21 +30,29 @@ void scatterVector(const Mesh& mesh, int el, const Vec48& local, double s, VecX&
 
 SystemPattern::SystemPattern(const Model& m) {
   const int nf = m.freeCount();
-  std::vector<std::map<int, int>> cols(nf);  // column → (row → slot later)
-  for (int el = 0; el < m.mesh.elementCount(); ++el)
-    for (int i = 0; i < 48; ++i) {
-      const int fi = m.freeIndex[m.mesh.globalDof(el, i)];
-      if (fi < 0) continue;
-      for (int j = 0; j < 48; ++j) {
-        const int fj = m.freeIndex[m.mesh.globalDof(el, j)];
-        if (fj >= 0) cols[fj].emplace(fi, 0);
+  // Nodes that share an element couple all their coordinates: build the pattern node by node
+  // (sorted, unique neighbours), then column by column in free order. Rows come out sorted,
+  // because free indices grow with the global index.
+  std::vector<std::vector<int>> neighbours(m.mesh.nodeCount());
+  for (const MeshElement& el : m.mesh.elements)
+    for (int a : el.nodes)
+      for (int b : el.nodes) neighbours[a].push_back(b);
+  for (std::vector<int>& nb : neighbours) {
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+  }
+  std::vector<int> starts(nf + 1, 0), rows;
+  for (int c = 0; c < nf; ++c) {
+    for (int nb : neighbours[m.freeDofs[c] / 12])
+      for (int k = 0; k < 12; ++k) {
+        const int fi = m.freeIndex[12 * nb + k];
+        if (fi >= 0) rows.push_back(fi);
       }
-    }
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int c = 0; c < nf; ++c)
-    for (auto& [r, unused] : cols[c]) trip.emplace_back(r, c, 0.0);
-  matrix.resize(nf, nf);
-  matrix.setFromTriplets(trip.begin(), trip.end());
+    starts[c + 1] = static_cast<int>(rows.size());
+  }
+  std::vector<double> zeros(rows.size(), 0.0);
+  matrix = Eigen::Map<const SparseMatrix>(nf, nf, static_cast<Eigen::Index>(rows.size()), starts.data(), rows.data(),
+                                          zeros.data());
   matrix.makeCompressed();
   // Value index of (r, c): position of r within column c.
   valueIndex.assign(m.mesh.elementCount(), std::vector<int>(48 * 48, -1));
