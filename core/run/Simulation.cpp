@@ -62,33 +62,55 @@ void Simulation::chargeTime() {
   since_ = now;
 }
 
-void Simulation::account(const AssemblyResult& f) {
-  energy_.update(st_.energy, st_.solver, f);
+EnergyAccount::Memory Simulation::accounted(const State& s, const AssemblyResult& f) const {
+  EnergyAccount::Memory next = st_.energy;
+  energy_.update(next, s, f);
+  const EnergyRow& row = next.last;
+  // Nothing non-finite is written: such a state ends the run before anything of it is kept.
+  for (double v : {row.kinetic, row.strain, row.gravity, row.externalWork, row.constraintWork, row.dissipated, row.total})
+    if (!std::isfinite(v))
+      throw NumericalError(NumericalError::Kind::NotFinite,
+                           "the energy account became NaN or Inf at t = " + formatNumber(s.t, 4));
+  return next;
+}
+
+void Simulation::commit(EnergyAccount::Memory&& energy, const AssemblyResult& f) {
+  st_.energy = std::move(energy);
   const InversionCount& c = f.inversions;
   InversionReport& r = st_.progress.inversion;
   if (c.points > 0 && !r.happened()) r = {st_.solver.t, c.element, c.xi, c.eta, c.zeta, c.detF, 0};
   r.maxPoints = std::max(r.maxPoints, c.points);
 }
 
+void Simulation::account(const AssemblyResult& f) { commit(accounted(st_.solver, f), f); }
+
+template <class F>
+void Simulation::notify(F&& call) {
+  // An observer's NumericalError (a VTK writer refusing a NaN surface) is an output failure,
+  // not the analysis's: it must not end the run as a numerical one with half-done bookkeeping.
+  for (RunObserver* o : observers_) {
+    try {
+      call(*o);
+    } catch (const NumericalError& e) {
+      throw std::runtime_error(e.what());
+    }
+  }
+}
+
 void Simulation::writeRow() {
   RunProgress& p = st_.progress;
   const EnergyRow& row = st_.energy.last;
-  // Nothing non-finite is written: such a state ends the run instead (its row stays out).
-  for (double v : {row.kinetic, row.strain, row.gravity, row.externalWork, row.constraintWork, row.dissipated, row.total})
-    if (!std::isfinite(v))
-      throw NumericalError(NumericalError::Kind::NotFinite,
-                           "the energy account became NaN or Inf at t = " + formatNumber(st_.solver.t, 4));
   p.maxEnergyError = std::max(p.maxEnergyError, std::abs(row.error));
   p.finalEnergyError = row.error;
   ++p.rowsWritten;
-  for (RunObserver* o : observers_) o->output(*this, st_.solver, row);
+  notify([&](RunObserver& o) { o.output(*this, st_.solver, row); });
 }
 
 void Simulation::end(Status status) {
   st_.progress.status = status;
   chargeTime();
   const RunSummary sum = summary();
-  for (RunObserver* o : observers_) o->finished(*this, sum);
+  notify([&](RunObserver& o) { o.finished(*this, sum); });
 }
 
 void Simulation::fail(const std::string& kind, const std::string& message) {
@@ -144,7 +166,7 @@ void Simulation::start() {
   const AnalysisSettings& an = sc_.analysis;
   st_.progress.status = Status::Running;
   st_.progress.stepSize = an.dt;
-  for (RunObserver* o : observers_) o->started(*this);
+  notify([&](RunObserver& o) { o.started(*this); });
   if (an.kind == Kind::Explicit) checkStableStep();
   makeSolver();
   switch (an.kind) {
@@ -166,15 +188,18 @@ void Simulation::start() {
 }
 
 void Simulation::stepStatics() {
-  const StaticStepReport rep = statics_->step(st_.solver);
+  State trial = st_.solver;
+  const StaticStepReport rep = statics_->step(trial);
+  EnergyAccount::Memory energy = accounted(trial, statics_->forces());
+  st_.solver = std::move(trial);
+  commit(std::move(energy), statics_->forces());
   RunProgress& p = st_.progress;
   ++p.steps;
   p.newtonIterations += rep.newtonIterations;
   p.tangentEvaluations += rep.tangentEvaluations;
   lastStep_ = {rep.newtonIterations, rep.tangentEvaluations, rep.residual};
-  account(statics_->forces());
   writeRow();
-  for (RunObserver* o : observers_) o->stepped(*this);
+  notify([&](RunObserver& o) { o.stepped(*this); });
 }
 
 void Simulation::stepDynamics() {
@@ -190,7 +215,10 @@ void Simulation::stepDynamics() {
     throwIfStopRequested(stop_);
     const double nextOut = std::min(tEnd, p.nextOutput * interval);
     // Fixed steps land on k dt exactly (no drift of t by rounding).
-    const double target = adaptive ? std::min(last.t + p.stepSize, nextOut) : std::min(tEnd, (p.steps + 1) * an.dt);
+    // (k counted from t, not from the steps taken: a short last step to an earlier t_end, then
+    // resumed further, goes back onto the grid.)
+    const double target = adaptive ? std::min(last.t + p.stepSize, nextOut)
+                                   : std::min(tEnd, (std::floor(last.t / an.dt + 1e-9) + 1) * an.dt);
     const double step = target - last.t;
     State trial = last;
     StepReport rep;
@@ -220,16 +248,17 @@ void Simulation::stepDynamics() {
     if (!trial.e.allFinite())
       throw NumericalError(NumericalError::Kind::NotFinite,
                            "the coordinates became NaN or Inf at t = " + formatNumber(target, 4));
+    trial.t = target;
+    EnergyAccount::Memory energy = accounted(trial, integrator_->forces());
     last = std::move(trial);
-    last.t = target;
+    commit(std::move(energy), integrator_->forces());
     ++p.steps;
     p.newtonIterations += rep.newtonIterations;
     p.tangentEvaluations += rep.tangentEvaluations;
     lastStep_ = rep;
-    account(integrator_->forces());
     if (last.t >= nextOut - 1e-9 * std::max(an.dt, 1e-300) || last.t >= tEnd - 1e-12 * tEnd) {
+      while (p.nextOutput * interval <= last.t + 1e-9 * an.dt) ++p.nextOutput;  // before the row's observers
       writeRow();
-      while (p.nextOutput * interval <= last.t + 1e-9 * an.dt) ++p.nextOutput;
       const EnergyRow& row = st_.energy.last;
       if (an.energyBound > 0 && st_.energy.scale > 0 && row.error > an.energyBound)
         throw NumericalError(NumericalError::Kind::EnergyGrowth,
@@ -237,7 +266,7 @@ void Simulation::stepDynamics() {
                                  "% of the energy scale by t = " + formatNumber(last.t, 4) + " s (bound " +
                                  formatNumber(100 * an.energyBound, 3) + "%): the step is too long for this motion");
     }
-    for (RunObserver* o : observers_) o->stepped(*this);
+    notify([&](RunObserver& o) { o.stepped(*this); });
     return;
   }
 }
@@ -251,7 +280,7 @@ bool Simulation::advance() {
     } else {
       if (announce_) {
         announce_ = false;
-        for (RunObserver* o : observers_) o->started(*this);
+        notify([&](RunObserver& o) { o.started(*this); });
       }
       if (atEnd()) {
         end(Status::Completed);
@@ -299,8 +328,21 @@ void Simulation::restore(const RunState& s) {
     throw SceneError("the state's load stepping has the wrong length");
   const EnergyAccount::Memory& en = s.energy;
   if (en.started && (en.ePrevious.size() != n || en.workForcePrevious.size() != n ||
-                     (en.reactionPrevious.size() != 0 && en.reactionPrevious.size() != n)))
+                     en.reactionPrevious.size() != (m.prescribed.empty() ? 0 : n)))
     throw SceneError("the state's energy account has the wrong length");
+  const RunProgress& g = s.progress;
+  if (g.steps < 0 || g.rejectedSteps < 0 || g.rowsWritten < 0 || g.nextOutput < 1 || !std::isfinite(x.t) || x.t < 0 ||
+      !(g.stepSize >= 0) || !std::isfinite(g.stepSize))
+    throw SceneError("the state's counters are out of range (steps, rows, next output, step size or t)");
+  if (g.status != Status::NotStarted && g.rowsWritten == 0) {
+    // Stopped or failed inside the start (the stable-step estimate, the initial accelerations):
+    // nothing was accepted, so the resumed run starts over, with its checks.
+    st_ = RunState{};
+    st_.solver = initialState(m);
+    st_.progress.resumes = g.resumes;
+    lastStep_ = {};
+    return;
+  }
   const AnalysisSettings& an = sc_.analysis;
   if (s.progress.status != Status::NotStarted) {
     if (an.kind == Kind::Implicit && x.residual.size() != n)

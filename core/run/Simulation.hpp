@@ -106,6 +106,13 @@ class Simulation {
   void stepDynamics();
   void stepStatics();
   void account(const AssemblyResult& f);
+  /// The energy account with state s accepted (st_ unchanged); NumericalError if non-finite.
+  EnergyAccount::Memory accounted(const State& s, const AssemblyResult& f) const;
+  /// Keep the accounted memory and the inversion report of the state now in st_.solver.
+  void commit(EnergyAccount::Memory&& energy, const AssemblyResult& f);
+  /// Call every observer; an observer's NumericalError becomes std::runtime_error.
+  template <class F>
+  void notify(F&& call);
   void writeRow();
   void end(RunProgress::Status status);
   void fail(const std::string& kind, const std::string& message);
