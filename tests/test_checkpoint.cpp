@@ -16,6 +16,7 @@
 #include "AtomicFile.hpp"
 #include "Checkpoint.hpp"
 #include "Integrators.hpp"
+#include "OutputLock.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
 #include "Statics.hpp"
@@ -335,25 +336,26 @@ TEST(Simulation, AdvanceToNextOutputAndObserversSeeEveryRow) {
   EXPECT_EQ(finished, 1);
 }
 
-// One run at a time in an output folder; a lock left by a killed run is taken over.
+// One run at a time in an output folder; a lock file left by a killed run does not block.
 TEST(OutputFolder, ASecondRunIsRefusedAndAStaleLockTakenOver) {
   const Scene sc = loadSceneFile(scenePath("fig2a-reconstruction"));
   RunOptions o;
   o.outDir = outDir("locked");
-  fs::create_directories(o.outDir);
-  std::ofstream(o.outDir + "/.ancf-lock") << getpid() << "\nscene other-run\n";  // a live process
-  try {
-    runScene(sc, o);
-    FAIL() << "ran into a folder another run holds";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("is in use by another run (process " + std::to_string(getpid()) + ", scene other-run)"),
-              std::string::npos) << e.what();
+  {
+    OutputLock other(o.outDir, "scene other-run");  // a run in progress
+    try {
+      runScene(sc, o);
+      FAIL() << "ran into a folder another run holds";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("is in use by another run (process " + std::to_string(getpid()) + ", scene other-run)"),
+                std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(o.outDir + "/summary.json"));
   }
-  EXPECT_FALSE(fs::exists(o.outDir + "/summary.json"));
-  std::ofstream(o.outDir + "/.ancf-lock", std::ios::trunc) << "99999999\nscene killed-run\n";  // no such process
+  std::ofstream(o.outDir + "/.ancf-lock", std::ios::trunc) << "99999999\nscene killed-run\n";  // its text only
   EXPECT_TRUE(runScene(sc, o).ok());
   EXPECT_TRUE(fs::exists(o.outDir + "/summary.json"));
-  EXPECT_FALSE(fs::exists(o.outDir + "/.ancf-lock"));  // released at the end
+  OutputLock after(o.outDir, "scene next");  // released at the end of the run
 }
 
 // Files are written only as regular files: a symlink's target is replaced (the link stays), a
@@ -388,10 +390,42 @@ TEST(OutputFolder, AFailedOutputIsReportedInTheSummary) {
   EXPECT_EQ(s["status"], "failed");
   EXPECT_EQ(s["failure"], "output");
   EXPECT_NE(s["message"].get<std::string>().find("output failed: cannot write vtk/surface_00002.vtp"), std::string::npos);
-  EXPECT_FALSE(fs::exists(o.outDir + "/.ancf-lock"));
+  OutputLock released(o.outDir, "scene next");  // the failed run let go of its folder
   // The rows before the failure are complete: header + 3 rows.
   std::istringstream rows(readFile(o.outDir + "/points.csv"));
   int n = 0;
   for (std::string line; std::getline(rows, line);) ++n;
   EXPECT_EQ(n, 4);
+}
+
+// Review findings, pinned: a run stopped inside its start (the stable-step estimate) resumes by
+// starting over; a completed run resumed past a t_end off the step grid goes back onto it.
+TEST(Resume, StoppedInsideTheStartStartsOverAndOffGridEndsGoBackOntoTheGrid) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), kExplicit);
+  std::atomic<bool> stop{true};
+  Simulation first(sc, &stop);
+  first.advance();  // the stable-step power iteration sees the stop
+  ASSERT_EQ(first.summary().status, "stopped");
+  ASSERT_EQ(first.state().progress.rowsWritten, 0);
+  Simulation again(sc);
+  again.restore(first.state());
+  again.advance();
+  EXPECT_EQ(again.state().progress.rowsWritten, 1);
+  EXPECT_GT(again.state().solver.a.norm(), 0);  // initial accelerations computed
+  EXPECT_GT(again.summary().stableStep, 0);     // and the stable step checked
+
+  std::vector<std::string> sets = kExplicit;
+  sets.push_back("analysis.t_end=0.0105");
+  sets.push_back("output.interval=2e-4");
+  const Scene shortRun = loadSceneFile(scenePath("pendulum-1element"), sets);
+  Simulation a(shortRun);
+  a.run();
+  ASSERT_DOUBLE_EQ(a.state().solver.t, 0.0105);
+  sets.back() = "output.interval=2e-4";
+  sets[sets.size() - 2] = "analysis.t_end=0.02";
+  const Scene longer = loadSceneFile(scenePath("pendulum-1element"), sets);
+  Simulation b(longer);
+  b.restore(a.state());
+  b.advance();
+  EXPECT_NEAR(b.state().solver.t, 0.0106, 1e-15);  // 53 · 2e-4, not 0.0105 + 2e-4
 }

@@ -223,7 +223,7 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, double ever
             {"scene", resolvedSceneJson(sim.scene())},
             {"state", runStateToJson(sim.state())}};
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  writeFileAtomically(path, j.dump() + "\n");
+  writeFileAtomically(path, j.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n");
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
@@ -248,6 +248,7 @@ Checkpoint readCheckpoint(const std::string& path) {
     Checkpoint c;
     c.source = r.string("source");
     c.every = r.number("checkpoint_every");
+    if (!(c.every > 0)) throw SceneError("checkpoint_every: expected a time > 0, got " + j["checkpoint_every"].dump());
     r.object("scene");  // an object, or a SceneError naming it
     c.scene = j["scene"];
     c.state = runStateFromJson(r.at("state"));

@@ -1,7 +1,6 @@
-// One run at a time in an output folder: DIR/.ancf-lock holds the process id and the scene of
-// the run that writes there, created exclusively (O_EXCL) and removed when the run ends. A
-// second run into the same folder is refused with a sentence naming the first; a lock left by
-// a run that no longer exists (killed) is taken over.
+// One run at a time in an output folder: an flock() on DIR/.ancf-lock, held for the run and
+// released by the kernel however the process ends; the file names the process and scene that
+// hold it. A second run into the same folder is refused with a sentence naming the first.
 #pragma once
 #include <string>
 
@@ -18,6 +17,7 @@ class OutputLock {
 
  private:
   std::string path_;
+  int fd_ = -1;
 };
 
 }  // namespace ancf

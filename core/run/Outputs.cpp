@@ -17,7 +17,8 @@ std::string exactNumber(double v) {
   return os.str();
 }
 
-void truncateCsvRows(const std::string& path, long rows) {
+/// The header and first `rows` complete rows of a CSV file; throws where it has fewer.
+std::string firstRows(const std::string& path, long rows) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + " to continue it");
   std::string kept, line;
@@ -31,15 +32,18 @@ void truncateCsvRows(const std::string& path, long rows) {
     throw std::runtime_error(path + " has " + std::to_string(std::max(0L, lines - 1)) +
                              " complete rows, but the checkpoint was taken after " + std::to_string(rows) +
                              ": these files do not belong to that checkpoint");
-  in.close();
-  writeFileAtomically(path, kept);
+  return kept;
 }
+
+void truncateCsvRows(const std::string& path, long rows) { writeFileAtomically(path, firstRows(path, rows)); }
 
 CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : sc_(sc), dir_(dir) {
   const std::string points = dir + "/points.csv", energy = dir + "/energy.csv";
   if (keepRows >= 0) {
-    truncateCsvRows(points, keepRows);
-    truncateCsvRows(energy, keepRows);
+    // Both files checked before either is cut: a refused resume leaves them as they were.
+    const std::string p = firstRows(points, keepRows), e = firstRows(energy, keepRows);
+    writeFileAtomically(points, p);
+    writeFileAtomically(energy, e);
     points_.open(points, std::ios::app);
     energy_.open(energy, std::ios::app);
     if (!points_ || !energy_) throw std::runtime_error("cannot append to the files in " + dir);
@@ -76,7 +80,7 @@ void CsvOutput::output(const Simulation&, const State& s, const EnergyRow& er) {
 
 void SummaryOutput::finished(const Simulation&, const RunSummary& sum) {
   fs::create_directories(dir_);
-  writeFileAtomically(dir_ + "/summary.json", sum.toJson().dump(2) + "\n");
+  writeFileAtomically(dir_ + "/summary.json", sum.toJson().dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace ancf

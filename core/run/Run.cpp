@@ -36,7 +36,7 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
   for (RunObserver* o : opt.observers) sim.addObserver(*o);
   try {
     return sim.run();
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
     // An output that cannot be written (a full disk, a vanished folder): the run stops there,
     // and summary.json says so where it still can be written.
     if (!opt.outDir.empty()) {
@@ -45,7 +45,8 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
       s.failureKind = "output";
       s.message = std::string("output failed: ") + e.what();
       try {
-        writeFileAtomically(opt.outDir + "/summary.json", s.toJson().dump(2) + "\n");
+        writeFileAtomically(opt.outDir + "/summary.json",
+                            s.toJson().dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
       } catch (const std::exception&) {  // that one cannot be written either: the error says it all
       }
     }

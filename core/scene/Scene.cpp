@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -121,6 +122,7 @@ Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
     for (int k = 0; k < 12; ++k) n(k) = row[k].get<double>();
     mesh.nodes.push_back(n);
   }
+  std::map<std::array<int, 4>, int> seen;  // sorted node ids → the first element that has them
   for (size_t i = 0; i < m["elements"].size(); ++i) {
     const Json& e = m["elements"][i];
     MeshElement el;
@@ -133,13 +135,10 @@ Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
     el.size = {e["a"], e["b"], elementThickness(e, m)};
     std::array<int, 4> sorted = el.nodes;
     std::sort(sorted.begin(), sorted.end());
-    for (size_t k = 0; k < mesh.elements.size(); ++k) {
-      std::array<int, 4> other = mesh.elements[k].nodes;
-      std::sort(other.begin(), other.end());
-      if (other == sorted)
-        issues.push_back({"mesh.elements[" + std::to_string(i) + "].nodes",
-                          "element " + std::to_string(i) + " has the same four nodes as element " + std::to_string(k)});
-    }
+    const auto [at, fresh] = seen.emplace(sorted, static_cast<int>(i));
+    if (!fresh)
+      issues.push_back({"mesh.elements[" + std::to_string(i) + "].nodes",
+                        "element " + std::to_string(i) + " has the same four nodes as element " + std::to_string(at->second)});
     mesh.elements.push_back(el);
   }
   // A node in no element has no mass: the equations of motion would be singular there.

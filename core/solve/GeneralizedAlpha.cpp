@@ -73,6 +73,7 @@ void GeneralizedAlpha::useMatrixAt(const NewtonMatrixPoint& p) {
   // A restored State: rebuild the kept matrix where it was assembled (the same bits, since A
   // depends on (e, t, h) only). Not counted as a tangent evaluation: it repeats one.
   AssemblyResult out;
+  factored_ = {};  // whatever happens below, the solver no longer holds the old factors
   assemble(m_, pattern_, p.e, matrixRequest(p.t, p.h), out);
   if (!solver_.factorize(out.A))
     throw NumericalError(NumericalError::Kind::NewtonDiverged,
