@@ -148,10 +148,7 @@ Json runStateToJson(const RunState& s) {
                    {"warnings", p.warnings},
                    {"message", p.message},
                    {"failure", p.failureKind}};
-  if (p.inversion.happened())
-    progress["inversion"] = {{"t", p.inversion.t}, {"element", p.inversion.element}, {"xi", p.inversion.xi},
-                             {"eta", p.inversion.eta}, {"zeta", p.inversion.zeta}, {"det_F", p.inversion.detF},
-                             {"max_points", p.inversion.maxPoints}};
+  if (p.inversion.happened()) progress["inversion"] = p.inversion.toJson("t");
   return {{"solver", solver}, {"energy", energy}, {"progress", progress}};
 }
 

@@ -4,6 +4,10 @@
 
 namespace ancf {
 
+Json InversionReport::toJson(const char* timeKey) const {
+  return {{timeKey, t}, {"element", element}, {"xi", xi}, {"eta", eta}, {"zeta", zeta}, {"det_F", detF}, {"max_points", maxPoints}};
+}
+
 std::string InversionReport::sentence() const {
   return "det F <= 0 first at t = " + formatNumber(t, 6) + " s in element " + std::to_string(element) +
          " at (xi, eta, zeta) = (" + formatNumber(xi) + ", " + formatNumber(eta) + ", " + formatNumber(zeta) +
@@ -32,10 +36,7 @@ Json RunSummary::toJson() const {
   j["free_dofs"] = freeDofs;
   j["elements"] = elements;
   if (resumes > 0) j["resumes"] = resumes;
-  if (inversion.happened())
-    j["inversion"] = {{"first_t", inversion.t}, {"element", inversion.element}, {"xi", inversion.xi},
-                      {"eta", inversion.eta}, {"zeta", inversion.zeta}, {"det_F", inversion.detF},
-                      {"max_points", inversion.maxPoints}};
+  if (inversion.happened()) j["inversion"] = inversion.toJson("first_t");
   j["warnings"] = warnings;
   return j;
 }

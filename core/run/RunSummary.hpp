@@ -28,6 +28,8 @@ struct InversionReport {
   int maxPoints = 0;  ///< most points inverted at once in an accepted state
   bool happened() const { return t >= 0; }
   std::string sentence() const;
+  /// {"t" or "first_t", "element", "xi", "eta", "zeta", "det_F", "max_points"}.
+  Json toJson(const char* timeKey) const;
 };
 
 struct RunSummary {
