@@ -42,11 +42,7 @@ OutputLock::OutputLock(const std::string& dir, const std::string& what) : path_(
 }
 
 OutputLock::~OutputLock() {
-  if (fd_ >= 0) {
-    if (ftruncate(fd_, 0) != 0) {  // the text would name a run that has ended; harmless if it stays
-    }
-    close(fd_);  // releases the lock
-  }
+  if (fd_ >= 0) close(fd_);  // releases the lock; the text is read only while someone holds it
 }
 
 }  // namespace ancf

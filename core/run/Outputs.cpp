@@ -11,6 +11,9 @@ namespace ancf {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Shortest decimal text that reads back as the same double (17 significant digits).
 std::string exactNumber(double v) {
   std::ostringstream os;
   os << std::setprecision(17) << v;
@@ -35,7 +38,7 @@ std::string firstRows(const std::string& path, long rows) {
   return kept;
 }
 
-void truncateCsvRows(const std::string& path, long rows) { writeFileAtomically(path, firstRows(path, rows)); }
+}  // namespace
 
 CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : sc_(sc), dir_(dir) {
   const std::string points = dir + "/points.csv", energy = dir + "/energy.csv";

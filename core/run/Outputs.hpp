@@ -11,9 +11,6 @@
 
 namespace ancf {
 
-/// Shortest decimal text that reads back as the same double (17 significant digits).
-std::string exactNumber(double v);
-
 class CsvOutput : public RunObserver {
  public:
   /// Fresh files in dir (created), or, with keepRows ≥ 0, the existing files cut back to their
@@ -38,9 +35,5 @@ class SummaryOutput : public RunObserver {
  private:
   std::string dir_;
 };
-
-/// Cut a CSV file back to its header and first `rows` rows (atomically). Throws where it has
-/// fewer.
-void truncateCsvRows(const std::string& path, long rows);
 
 }  // namespace ancf

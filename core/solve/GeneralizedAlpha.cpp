@@ -15,7 +15,8 @@
 namespace ancf {
 
 GeneralizedAlpha::GeneralizedAlpha(const Model& m, double am, double af, NewtonSettings ns)
-    : m_(m), am_(am), af_(af), ns_(ns), pattern_(m), solver_(!m.hasFollowerLoads()) {
+    : m_(m), am_(am), af_(af), ns_(ns), residualFloor_(1e-12 * m.elasticForceScale()), pattern_(m),
+      solver_(!m.hasFollowerLoads()) {
   gamma_ = 0.5 - am + af;
   beta_ = 0.25 * (1 - am + af) * (1 - am + af);
 }
@@ -115,7 +116,7 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     const VecX res = (1 - am_) * Ma + am_ * Ma_n + (1 - af_) * Rn1 + af_ * Rn;
     const VecX rf = m.freePart(res);
     // Scale: the size of the terms that balance.
-    const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn.norm(), 1e-12 * m.elasticForceScale(), 1e-30});
+    const double scale = std::max({Ma.norm(), out.Qk.norm(), out.Qe.norm(), Rn.norm(), residualFloor_, 1e-30});
     const double rel = rf.norm() / scale;
     if (!std::isfinite(rel))
       throw NumericalError(NumericalError::Kind::NotFinite,

@@ -96,6 +96,7 @@ class GeneralizedAlpha : public Integrator {
   const Model& m_;
   double am_, af_, beta_, gamma_;
   NewtonSettings ns_;
+  double residualFloor_;  ///< 1e-12 E t L: the smallest force scale of the residual (an unloaded model)
   SystemPattern pattern_;
   LinearSolver solver_;
   NewtonMatrixPoint factored_;  ///< the cache key: where the solver's factors were assembled
