@@ -13,6 +13,12 @@ option(ANCF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(ANCF_WERROR "Treat warnings as errors" ON)
 option(ANCF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANCF_OPENMP "Assemble elements in parallel with OpenMP" ON)
+# Off by default so that a build runs on any x86-64; on, the kernels use the machine's AVX2 /
+# AVX-512 and FMA (docs/performance.md has both).
+option(ANCF_NATIVE "Compile for this machine's own instruction set (-march=native)" OFF)
+if(ANCF_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
 add_library(ancf_warnings INTERFACE)

@@ -11,7 +11,12 @@ endfunction()
 
 ancf_core_layer(base SOURCES base/AtomicFile.cpp base/Quadrature.cpp base/TimeFunction.cpp
   USES Eigen3::Eigen)
-ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp USES ancf_base)
+ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp element/ElasticKernel.cpp
+  element/ElasticByBlocks.cpp USES ancf_base)
+# The batched kernel's pointwise loops are vectorized by `#pragma omp simd` (no OpenMP runtime).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(ancf_element PRIVATE -fopenmp-simd)
+endif()
 ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
   solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp USES ancf_model)

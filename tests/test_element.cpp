@@ -164,6 +164,75 @@ TEST_P(ElementDerivatives, ForceIsGradientOfEnergyAndTangentIsGradientOfForce) {
 
 INSTANTIATE_TEST_SUITE_P(FlatAndCurved, ElementDerivatives, ::testing::Values(false, true));
 
+/// The batched kernel against the point-by-point loop: energy, force and tangent to rounding,
+/// on flat and curved references, every quadrature order a scene may pick, and large strains.
+TEST(ElasticKernel, BatchedEqualsPointByPointLoop) {
+  int cases = 0;
+  for (bool curved : {false, true})
+    for (QuadratureOrder q : {QuadratureOrder{2, 2}, QuadratureOrder{4, 2}, QuadratureOrder{5, 3},
+                              QuadratureOrder{7, 4}, QuadratureOrder{10, 5}})
+      for (double amplitude : {0.0, 0.05, 0.3}) {
+        const Mat3x16 E0 = curved ? curvedReference() : flatElement(kSize);
+        const ElementReference ref = makeElementReference(kSize, E0, kMat, q);
+        const Mat3x16 E = perturbed(rigidlyMoved(E0, rotation(0.4, Vec3(0, 1, 1)), Vec3(1, 2, 3)), amplitude,
+                                    11 + cases);
+        double U1, U2;
+        Vec48 Q1, Q2;
+        Mat48 K1, K2;
+        InversionCount inv1, inv2;  // large perturbations invert some points: both go on and count
+        elasticTerms(ref, kMat, E, &U1, &Q1, &K1, 0, &inv1);
+        elasticTermsByBlocks(ref, kMat, E, &U2, &Q2, &K2, 0, &inv2);
+        EXPECT_EQ(inv1.points, inv2.points) << cases;
+        const double Kscale = K2.norm();
+        EXPECT_NEAR(U1, U2, 1e-12 * std::max(std::abs(U2), kMat.E * ref.volume * 1e-6)) << cases;
+        EXPECT_LT((Q1 - Q2).norm(), 1e-11 * std::max(Q2.norm(), kMat.E * kSize.t * kSize.a * 1e-6)) << cases;
+        EXPECT_LT((K1 - K2).norm(), 1e-12 * Kscale) << cases;
+        EXPECT_EQ(K1, K1.transpose()) << cases;  // exactly symmetric
+        ++cases;
+      }
+  EXPECT_EQ(cases, 30);
+}
+
+TEST(ElasticKernel, InversionsCountedAsByThePointLoop) {
+  const ElementReference ref = flatRef({5, 3});
+  Mat3x16 E = ref.E0;
+  E.col(4 * B + 3) *= -1;  // r_z flipped at node B only: det F < 0 near B, > 0 near D
+  E.col(4 * C + 3) *= -0.2;
+  InversionCount a, b;
+  double Ua, Ub;
+  elasticTerms(ref, kMat, E, &Ua, nullptr, nullptr, 3, &a);
+  elasticTermsByBlocks(ref, kMat, E, &Ub, nullptr, nullptr, 3, &b);
+  EXPECT_GT(a.points, 0);
+  EXPECT_LT(a.points, ref.basis->n);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.xi, b.xi);
+  EXPECT_EQ(a.eta, b.eta);
+  EXPECT_EQ(a.zeta, b.zeta);
+  EXPECT_NEAR(a.detF, b.detF, 1e-14);
+  try {
+    elasticTerms(ref, kMat, E, &Ua, nullptr, nullptr, 3);
+    ADD_FAILURE() << "no InvertedElementError";
+  } catch (const InvertedElementError& err) {
+    EXPECT_EQ(err.xi, b.xi);
+    EXPECT_EQ(err.eta, b.eta);
+  }
+}
+
+TEST(ElasticKernel, ElementsOfOneShapeShareTheirBasis) {
+  ModelSpec spec;
+  spec.mesh = gridMesh(3, 2, 0.9, 0.4, 0.01);
+  spec.material = kMat;
+  const Model m = Model::compile(spec);
+  for (const ElementReference& r : m.elements) EXPECT_EQ(r.basis.get(), m.elements[0].basis.get());
+  // A bent mesh: its elements differ by more than a translation and keep their own.
+  ModelSpec bent = spec;
+  bent.mesh.nodes[5].segment<3>(3) = Vec3(0.8, 0, 0.6);  // r_x of node 5
+  const Model mb = Model::compile(bent);
+  int distinct = 0;
+  for (const ElementReference& r : mb.elements) distinct += r.basis.get() != mb.elements[0].basis.get();
+  EXPECT_GT(distinct, 0);
+}
+
 TEST(ElasticForce, InvertedElementIsReported) {
   const ElementReference ref = flatRef();
   Mat3x16 E = ref.E0;
@@ -186,10 +255,10 @@ TEST(ElasticForce, InversionsAreCountedWhereTheRunGoesOn) {
   double U = -1;
   Vec48 Q;
   elasticTerms(ref, kMat, E, &U, &Q, nullptr, 7, &inv);
-  EXPECT_EQ(inv.points, static_cast<int>(ref.points.size()));
+  EXPECT_EQ(inv.points, ref.basis->n);
   EXPECT_EQ(inv.element, 7);
   EXPECT_NEAR(inv.detF, -1.0, 1e-12);
-  EXPECT_DOUBLE_EQ(inv.xi, ref.points[0].xi);
+  EXPECT_DOUBLE_EQ(inv.xi, ref.basis->at[0].x());
   // St. Venant–Kirchhoff is even in F: the mirrored shape has the reference's zero strain.
   EXPECT_NEAR(U, 0.0, 1e-12);
   EXPECT_LT(Q.norm(), 1e-9);

@@ -374,7 +374,7 @@ TEST(Scene, ModelCompilesFromItsOwnSpecAndEditsRecompile) {
   EXPECT_EQ(again.freeDofs, sc.model.freeDofs);
   EXPECT_EQ(again.prescribedOffset0, sc.model.prescribedOffset0);
   ASSERT_EQ(again.elements.size(), sc.model.elements.size());
-  EXPECT_EQ(again.elements[0].points.size(), sc.model.elements[0].points.size());
+  EXPECT_EQ(again.elements[0].basis->n, sc.model.elements[0].basis->n);
   const VecX x = VecX::LinSpaced(sc.model.dofCount(), -1, 1);
   EXPECT_EQ(massTimes(again, x), massTimes(sc.model, x));
   // An edited initial shape is a new compile; a spec that does not fit is refused.

@@ -1,10 +1,11 @@
-// Mikkola & Shabana 2000: mass (Eq. 11–13), elastic force (Eq. 14–17) in the continuum form
-// Q_k = ∫ P : ∂F/∂e dV0 with P = F S (first Piola–Kirchhoff), and its tangent
-// K = ∂Q_k/∂e, material plus geometric parts, in 3×3 blocks per pair of shape functions (see
-// elasticTerms); the paper's K1..K6 of Eq. 19 is the same derivative written with b_i matrices.
+// Mikkola & Shabana 2000: the constant data of an element — mass (Eq. 11–13), gravity moments
+// (Eq. 20), and ∂S/∂X at the elastic quadrature points (Eq. 14–17 are evaluated on them in
+// ElasticKernel.cpp and ElasticByBlocks.cpp).
 #include "Element.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -75,31 +76,99 @@ Mat3 referenceJacobian(const ElementReference& ref, double xi, double eta, doubl
   return gradient(shapeFunctions(ref.size, xi, eta, zeta), ref.E0);
 }
 
-ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0,
-                                      const Material& mat, const QuadratureOrder& q) {
-  ElementReference ref;
-  ref.size = size;
-  ref.E0 = E0;
+std::shared_ptr<const PointBasis> PointBasisCache::find(const std::vector<long long>& key) const {
+  auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
+                             [](const auto& e, const std::vector<long long>& k) { return e.first < k; });
+  return it != entries_.end() && it->first == key ? it->second : nullptr;
+}
+
+void PointBasisCache::insert(std::vector<long long> key, std::shared_ptr<const PointBasis> basis) {
+  auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
+                             [](const auto& e, const std::vector<long long>& k) { return e.first < k; });
+  entries_.insert(it, {std::move(key), std::move(basis)});
+}
+
+namespace {
+
+/// The reference up to a translation, rounded to 1e-12 of the element's size: sizes, the
+/// quadrature orders, positions relative to node A, and the gradients.
+std::vector<long long> basisKey(const ElementSize& size, const Mat3x16& E0, const QuadratureOrder& q) {
+  const double L = std::max({size.a, size.b, size.t});
+  const double unit = 1e-12 * L;
+  std::vector<long long> key{q.inPlane, q.thickness};
+  auto put = [&](double v, double scale) {
+    const double r = std::round(v / scale);
+    if (!(std::abs(r) < 9e18)) throw std::overflow_error("no key");  // not shareable
+    key.push_back(static_cast<long long>(r));
+  };
+  put(size.a, unit);
+  put(size.b, unit);
+  put(size.t, unit);
+  for (int j = 0; j < 4; ++j)
+    for (int c = 0; c < 3; ++c) {
+      put(E0(c, 4 * j) - E0(c, 0), unit);
+      for (int v = 1; v < 4; ++v) put(E0(c, 4 * j + v), 1e-12);
+    }
+  return key;
+}
+
+std::shared_ptr<const PointBasis> buildBasis(const ElementSize& size, const Mat3x16& E0,
+                                             const QuadratureOrder& q) {
   const GaussRule& gp = gaussRule01(q.inPlane);
   const GaussRule& gz = gaussRule01(q.thickness);
   const double abt = size.a * size.b * size.t;
+  auto basis = std::make_shared<PointBasis>();
+  PointBasis& B = *basis;
+  const int n = static_cast<int>(gp.x.size() * gp.x.size() * gz.x.size());
+  B.n = n;
+  B.G.resize(3 * n, 16);
+  B.weight.resize(n);
+  B.GG.resize(136, n);
+  int p = 0;
   for (size_t i = 0; i < gp.x.size(); ++i)
     for (size_t j = 0; j < gp.x.size(); ++j)
-      for (size_t k = 0; k < gz.x.size(); ++k) {
+      for (size_t k = 0; k < gz.x.size(); ++k, ++p) {
         const double xi = gp.x[i], eta = gp.x[j], zeta = gz.x[k] - 0.5;
         ShapeValues sv = shapeFunctions(size, xi, eta, zeta);
         Mat3 J0 = gradient(sv, E0);
         double det = J0.determinant();
         if (!(det > 0)) throw InvertedElementError(-1, xi, eta, zeta, det);
-        QuadraturePoint p;
-        p.G = sv.dS * J0.inverse();
-        p.weight = gp.w[i] * gp.w[j] * gz.w[k] * abt * det;
-        p.xi = xi;
-        p.eta = eta;
-        p.zeta = zeta;
-        ref.points.push_back(p);
-        ref.volume += p.weight;
+        const Mat16x3 g = sv.dS * J0.inverse();
+        for (int c = 0; c < 3; ++c) B.G.row(c * n + p) = g.col(c).transpose();
+        B.weight(p) = gp.w[i] * gp.w[j] * gz.w[k] * abt * det;
+        const Mat16 gg = g * g.transpose();
+        for (int l = 0; l < 16; ++l)
+          for (int kk = 0; kk <= l; ++kk) B.GG(l * (l + 1) / 2 + kk, p) = gg(kk, l);
+        B.at.emplace_back(xi, eta, zeta);
+        B.volume += B.weight(p);
       }
+  B.sqrtWeight = B.weight.cwiseSqrt();
+  return basis;
+}
+
+}  // namespace
+
+ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0,
+                                      const Material& mat, const QuadratureOrder& q,
+                                      PointBasisCache* cache) {
+  ElementReference ref;
+  ref.size = size;
+  ref.E0 = E0;
+  const double abt = size.a * size.b * size.t;
+  std::vector<long long> key;
+  if (cache) {
+    try {
+      key = basisKey(size, E0, q);
+      ref.basis = cache->find(key);
+    } catch (const std::overflow_error&) {
+      key.clear();
+    }
+  }
+  if (!ref.basis) {
+    ref.basis = buildBasis(size, E0, q);
+    if (cache && !key.empty()) cache->insert(std::move(key), ref.basis);
+  }
+  ref.volume = ref.basis->volume;
   // Also at the nodes and mid-edges, where fields are sampled (a zero or parallel reference
   // gradient at a node passes every Gauss point but makes the strains there NaN).
   for (double xi : {0.0, 0.5, 1.0})
@@ -130,70 +199,6 @@ Mat48 expandMass(const Mat16& Mbar) {
     for (int j = 0; j < 16; ++j)
       for (int c = 0; c < 3; ++c) M(3 * i + c, 3 * j + c) = Mbar(i, j);
   return M;
-}
-
-void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                  double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
-  const double lam = mat.lambda(), mu = mat.mu();
-  double energy = 0;
-  Mat3x16 Qm = Mat3x16::Zero();
-  if (K) K->setZero();
-  for (const QuadraturePoint& p : ref.points) {
-    const Mat3 F = E * p.G;
-    const double detF = F.determinant();
-    if (!std::isfinite(detF))  // overflow (coordinates or E near double's limits), not an inversion
-      throw NumericalError(NumericalError::Kind::NotFinite,
-                           "the deformation gradient of element " + std::to_string(elementId) +
-                               " is NaN or Inf: the coordinates are beyond what double precision can evaluate");
-    if (!(detF > 0)) {
-      if (!inversions) throw InvertedElementError(elementId, p.xi, p.eta, p.zeta, detF);
-      inversions->add(elementId, p.xi, p.eta, p.zeta, detF);
-    }
-    const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
-    const double tr = eps.trace();
-    const Mat3 S = mat.secondPiolaKirchhoff(eps);
-    const double w = p.weight;
-    if (U) energy += w * (0.5 * lam * tr * tr + mu * eps.squaredNorm());
-    if (Q) Qm.noalias() += w * (F * S) * p.G.transpose();
-    if (K) {
-      // With g_k = row k of G and h_k = F g_k, the 3×3 block (k, l) of the tangent is
-      //   λ h_k h_lᵀ + μ h_l h_kᵀ + μ (g_k·g_l) F Fᵀ   (material part, isotropic SVK)
-      //   + (g_kᵀ S g_l) I                           (geometric part).
-      const Mat3x16 H = F * p.G.transpose();
-      const Mat16 GG = p.G * p.G.transpose();
-      const Mat16 GSG = p.G * S * p.G.transpose();
-      const Mat3 FFt = mu * F * F.transpose();
-      const Mat3x16 Hl = (w * lam) * H, Hm = (w * mu) * H;
-      for (int l = 0; l < 16; ++l)
-        for (int k = 0; k <= l; ++k) {
-          Mat3 blk = Hl.col(k) * H.col(l).transpose() + Hm.col(l) * H.col(k).transpose() + (w * GG(k, l)) * FFt;
-          blk.diagonal().array() += w * GSG(k, l);
-          K->block<3, 3>(3 * k, 3 * l) += blk;
-        }
-    }
-  }
-  if (U) *U = energy;
-  if (Q) *Q = asVector(Qm);
-  if (K) {
-    for (int l = 0; l < 16; ++l)
-      for (int k = 0; k < l; ++k) K->block<3, 3>(3 * l, 3 * k) = K->block<3, 3>(3 * k, 3 * l).transpose();
-  }
-}
-
-Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                   const Mat3x16& V) {
-  Mat3x16 R = Mat3x16::Zero();
-  for (const QuadraturePoint& p : ref.points) {
-    const Mat3 F = E * p.G;
-    const Mat3 dF = V * p.G;
-    const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
-    const Mat3 S = mat.secondPiolaKirchhoff(eps);
-    const Mat3 FtdF = F.transpose() * dF;
-    const Mat3 deps = 0.5 * (FtdF + FtdF.transpose());
-    const Mat3 dS = mat.secondPiolaKirchhoff(deps);  // S is linear in ε
-    R.noalias() += p.weight * (dF * S + F * dS) * p.G.transpose();
-  }
-  return asVector(R);
 }
 
 }  // namespace ancf

@@ -19,18 +19,42 @@ struct QuadratureOrder {
   int thickness = 3;
 };
 
-/// Reference data at one elastic quadrature point.
-struct QuadraturePoint {
-  Mat16x3 G;        ///< ∂S/∂X = ∂S/∂(x,y,z) J0⁻¹ [1/m]
-  double weight;    ///< Gauss weight × det J0 × a b t: the reference volume it stands for [m³]
-  double xi, eta, zeta;
+/// ∂S/∂X at all elastic quadrature points of an element, laid out for batched products (the
+/// structure of arrays of libCEED's solids examples): with n points, row c·n + p of G is
+/// ∂S/∂X_c at point p, so that the deformation gradient at every point is one product
+/// G Eᵀ and the elastic force one product Pᵀ G (see elasticTerms). Shared between elements
+/// whose references differ by a translation only (every element of a flat grid).
+struct PointBasis {
+  int n = 0;                                    ///< quadrature points
+  Eigen::Matrix<double, Eigen::Dynamic, 16> G;  ///< 3n × 16: G(c n + p, i) = ∂S_i/∂X_c at p [1/m]
+  Eigen::VectorXd weight;       ///< Gauss weight × det J0 × a b t: the reference volume of p [m³]
+  Eigen::VectorXd sqrtWeight;   ///< √weight
+  Eigen::MatrixXd GG;           ///< 136 × n: packed upper triangle (k ≤ l, index l(l+1)/2 + k) of G_p G_pᵀ
+  std::vector<Vec3> at;         ///< (ξ, η, ζ) of each point
+  double volume = 0;            ///< Σ weight [m³]
+  /// ∂S/∂X at point p as a 16 × 3 matrix (row i: ∇S_{i+1}).
+  Mat16x3 gradientAt(int p) const {
+    Mat16x3 g;
+    for (int c = 0; c < 3; ++c) g.col(c) = G.row(c * n + p).transpose();
+    return g;
+  }
+};
+
+/// Bases already built while compiling a mesh, found again for elements whose reference is the
+/// same up to a translation (compared to 1e-12 of the element's size).
+class PointBasisCache {
+ public:
+  std::shared_ptr<const PointBasis> find(const std::vector<long long>& key) const;
+  void insert(std::vector<long long> key, std::shared_ptr<const PointBasis> basis);
+ private:
+  std::vector<std::pair<std::vector<long long>, std::shared_ptr<const PointBasis>>> entries_;  // sorted
 };
 
 /// Everything about one element that does not change during a run (its "model" part).
 struct ElementReference {
   ElementSize size;
   Mat3x16 E0;                          ///< reference nodal vectors
-  std::vector<QuadraturePoint> points; ///< elastic quadrature
+  std::shared_ptr<const PointBasis> basis;  ///< elastic quadrature
   std::shared_ptr<const Mat16> scalarMass;  ///< M̄_ij = ∫ ρ S_i S_j dV0; M = M̄ ⊗ I₃ [kg, m]
   Vec16 massMoments;                   ///< m_i = ∫ ρ S_i dV0; gravity Q_g,i = m_i g [kg]
   double volume = 0;                   ///< reference volume [m³]
@@ -42,9 +66,11 @@ std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat
                                               double rho);
 
 /// Build the constant data of an element; throws InvertedElementError (element −1) where the
-/// reference itself has det J0 ≤ 0.
+/// reference itself has det J0 ≤ 0. With a cache, the quadrature basis is shared with earlier
+/// elements of the same shape.
 ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0,
-                                      const Material& mat, const QuadratureOrder& q);
+                                      const Material& mat, const QuadratureOrder& q,
+                                      PointBasisCache* cache = nullptr);
 
 /// Full 48×48 mass matrix M = M̄ ⊗ I₃ in the local index layout.
 Mat48 expandMass(const Mat16& Mbar);
@@ -68,12 +94,20 @@ struct InversionCount {
   }
 };
 
-/// Elastic terms at nodal coordinates E (3×16). Any of U, Q, K may be null. K is
-/// assembled from its material and geometric parts. Where det F ≤ 0 at a quadrature point:
-/// with inversions null, throws InvertedElementError (element index elementId); otherwise
-/// counts the point there and goes on.
+/// Elastic terms at nodal coordinates E (3×16). Any of U, Q, K may be null. Where det F ≤ 0 at
+/// a quadrature point: with inversions null, throws InvertedElementError (element index
+/// elementId); otherwise counts the point there and goes on. Batched over the quadrature points
+/// (F = G Eᵀ in one product, St. Venant–Kirchhoff pointwise on vectors over the points,
+/// Q = Pᵀ G in one product; the tangent from one symmetric rank-n update and two 16 × 16
+/// products, see ElasticKernel.cpp).
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
                   double* U, Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
+
+/// The same terms point by point in 3 × 3 blocks (the straightforward loop): the reference the
+/// tests hold the batched kernel to, and the baseline of the benchmark.
+void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E,
+                          double* U, Vec48* Q, Mat48* K, int elementId = -1,
+                          InversionCount* inversions = nullptr);
 
 /// K(e) v without forming K: the directional derivative of Q_k along v (for damping).
 Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,

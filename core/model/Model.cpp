@@ -37,10 +37,11 @@ Model Model::compile(ModelSpec spec) {
   mesh.check();
   Derived d;
   d.elements.reserve(mesh.elements.size());
+  PointBasisCache bases;  // elements of one shape share their quadrature basis
   for (int el = 0; el < mesh.elementCount(); ++el) {
     try {
       d.elements.push_back(makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material,
-                                                spec.quadrature));
+                                                spec.quadrature, &bases));
     } catch (const InvertedElementError& err) {
       throw InvertedElementError(el, err.xi, err.eta, err.zeta, err.detF);
     }

@@ -1,5 +1,5 @@
 // Cost of one element evaluation (force only; force and tangent) for the quadrature orders a
-// user can choose, and of a global assembly. Run: build/tests/bench/bench_element
+// user can choose, batched and point by point, and of a global assembly. Run: build/tests/bench/bench_element
 #include <benchmark/benchmark.h>
 
 #include "Assembly.hpp"
@@ -20,7 +20,7 @@ Mat3x16 deformed(const Mat3x16& E0) {
 
 /// One element of the paper's pendulum, deformed, for the quadrature order in the arguments;
 /// with a tangent where withTangent.
-void elementTerms(benchmark::State& st, bool withTangent) {
+void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false) {
   const ElementSize s{0.3, 0.3, 0.01};
   const Material mat{1e5, 0.3, 7810};
   const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
@@ -31,7 +31,8 @@ void elementTerms(benchmark::State& st, bool withTangent) {
   Vec48 Q;
   Mat48 K;
   for (auto _ : st) {
-    elasticTerms(ref, mat, E, &U, &Q, withTangent ? &K : nullptr);
+    if (byBlocks) elasticTermsByBlocks(ref, mat, E, &U, &Q, withTangent ? &K : nullptr);
+    else elasticTerms(ref, mat, E, &U, &Q, withTangent ? &K : nullptr);
     benchmark::DoNotOptimize(Q.data());
     benchmark::DoNotOptimize(K.data());
   }
@@ -39,6 +40,9 @@ void elementTerms(benchmark::State& st, bool withTangent) {
 
 void elementForce(benchmark::State& st) { elementTerms(st, false); }
 void elementForceAndTangent(benchmark::State& st) { elementTerms(st, true); }
+// The point-by-point loop the batched kernel replaced (the tests' reference).
+void elementForceByBlocks(benchmark::State& st) { elementTerms(st, false, true); }
+void elementForceAndTangentByBlocks(benchmark::State& st) { elementTerms(st, true, true); }
 
 void assembly(benchmark::State& st) {
   ModelSpec spec;
@@ -64,5 +68,7 @@ void assembly(benchmark::State& st) {
 
 BENCHMARK(elementForce)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceAndTangent)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceByBlocks)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceAndTangentByBlocks)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK(assembly)->Args({16, 0})->Args({16, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,0 +1,253 @@
+// Mikkola & Shabana 2000, Eq. 14–17, batched over the quadrature points (the layout of libCEED's
+// solids examples; Chrono's "continuous integration" force does the same over its Gauss points):
+//   F_p = E G_p for every point p at once:  Fᵀ-stack (3n × 3) = G (3n × 16) Eᵀ,
+//   ε = ½(FᵀF − I), S = λ tr ε I + 2 μ ε, P = F S pointwise on vectors over the points,
+//   Q_k = Σ_p w_p P_p G_pᵀ in one product: Q (3 × 16) = Pᵀ-stack (3 × 3n) G.
+// The tangent K = ∂Q_k/∂e, whose 3 × 3 block (k, l) is (ElasticByBlocks.cpp)
+//   Σ_p w [λ h_k h_lᵀ + μ h_l h_kᵀ + μ (g_k·g_l) F Fᵀ + (g_kᵀ S g_l) I],  h_k = F g_k,
+// comes from M = Σ_p w vec(H_p) vec(H_p)ᵀ (one symmetric rank-n update, 48 × 48; its first
+// two terms are M and M with k and l swapped), A_cd = Σ_p w (F Fᵀ)_cd G_p G_pᵀ (one product
+// with the precomputed G_p G_pᵀ) and Σ_p G_p (w S_p) G_pᵀ (one 16 × 16 product).
+#include <cmath>
+
+#include "Element.hpp"
+#include "Errors.hpp"
+
+namespace ancf {
+
+namespace {
+
+/// Work arrays of one thread, kept between calls so that an evaluation allocates nothing.
+struct Scratch {
+  Eigen::Matrix<double, Eigen::Dynamic, 3> FT;   ///< 3n × 3: FT(c n + p, i) = F_p(i, c)
+  Eigen::Matrix<double, Eigen::Dynamic, 3> PT;   ///< 3n × 3: w_p P_p(i, c), then for tangentTimes
+  Eigen::Matrix<double, Eigen::Dynamic, 3> VT;   ///< 3n × 3: dF for tangentTimes
+  Eigen::VectorXd det, density;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> SW;   ///< n × 6: w S (00, 11, 22, 01, 02, 12)
+  Eigen::Matrix<double, Eigen::Dynamic, 6> BW;   ///< n × 6: w μ F Fᵀ (same order)
+  Eigen::Matrix<double, Eigen::Dynamic, 48> H;   ///< n × 48: √w H_p(c, k) at column 16 c + k
+  Eigen::Matrix<double, Eigen::Dynamic, 16> Y;   ///< 3n × 16: rows c n + p of G_p (w S_p)
+  Eigen::Matrix<double, 48, 48> M;
+  Eigen::Matrix<double, 136, 6> A;
+  Mat16 geo;
+};
+
+thread_local Scratch scratch;
+
+// The symmetric pairs (c, d) in the order of SW and BW.
+constexpr int kPairC[6] = {0, 1, 2, 0, 0, 1};
+constexpr int kPairD[6] = {0, 1, 2, 1, 2, 2};
+constexpr int kPairOf[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+
+/// Check det F at the points in order, as the point-by-point loop does: a non-finite F is
+/// overflow (never an inversion); det F ≤ 0 throws or is counted.
+void checkPoints(const PointBasis& b, const Eigen::VectorXd& det, int elementId, InversionCount* inversions) {
+  for (int p = 0; p < b.n; ++p) {
+    const double d = det(p);
+    if (std::isfinite(d) && d > 0) continue;
+    if (!std::isfinite(d))
+      throw NumericalError(NumericalError::Kind::NotFinite,
+                           "the deformation gradient of element " + std::to_string(elementId) +
+                               " is NaN or Inf: the coordinates are beyond what double precision can evaluate");
+    const Vec3& at = b.at[p];
+    if (!inversions) throw InvertedElementError(elementId, at.x(), at.y(), at.z(), d);
+    inversions->add(elementId, at.x(), at.y(), at.z(), d);
+  }
+}
+
+/// out (3n × 3) = G (3n × 16) Xᵀ, X 3 × 16: the gradient (F or dF) at every point, vectorized
+/// over the rows (points) with X's entries broadcast.
+void basisTimes(const PointBasis& b, const Mat3x16& X, Eigen::Matrix<double, Eigen::Dynamic, 3>& out) {
+  const int rows = 3 * b.n;
+  out.resize(rows, 3);
+  for (int i = 0; i < 3; ++i) out.col(i).noalias() = b.G * X.row(i).transpose();  // three GEMVs
+}
+
+/// Q (3 × 16) = Pᵀ G with P 3n × 3: the force gathered from the points' weighted stresses.
+void gatherForce(const PointBasis& b, const Eigen::Matrix<double, Eigen::Dynamic, 3>& PT, double* Q) {
+  Eigen::Map<Eigen::Matrix<double, 16, 3, Eigen::RowMajor>> Qt(Q);  // Qᵀ over Q's storage
+  for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = b.G.transpose() * PT.col(i);  // three GEMVs
+}
+
+/// St. Venant–Kirchhoff at every point, on vectors over the points (F_p(i, c) at
+/// FT(c n + p, i)): det F, the energy density × w, w P = w F S, and for the tangent w S and
+/// w μ F Fᵀ.
+template <bool tangent>
+void pointwise(const PointBasis& b, double lam, double mu, Scratch& s) {
+  const int n = b.n;
+  const double* f = s.FT.data();
+  const double* w = b.weight.data();
+  double* P = s.PT.data();
+  double* det = s.det.data();
+  double* dens = s.density.data();
+  double* SW = tangent ? s.SW.data() : nullptr;
+  double* BW = tangent ? s.BW.data() : nullptr;
+  const int ld = 3 * n;  // column stride of FT and PT
+  // Pointwise St. Venant–Kirchhoff on vectors over the points (F_p(i, c) at f[i ld + c n + p]).
+#pragma omp simd
+  for (int p = 0; p < n; ++p) {
+    double F[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c) F[i][c] = f[i * ld + c * n + p];
+    det[p] = F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
+             F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
+             F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]);
+    // ε = ½(FᵀF − I)
+    double e00 = 0, e11 = 0, e22 = 0, e01 = 0, e02 = 0, e12 = 0;
+    for (int i = 0; i < 3; ++i) {
+      e00 += F[i][0] * F[i][0];
+      e11 += F[i][1] * F[i][1];
+      e22 += F[i][2] * F[i][2];
+      e01 += F[i][0] * F[i][1];
+      e02 += F[i][0] * F[i][2];
+      e12 += F[i][1] * F[i][2];
+    }
+    e00 = 0.5 * (e00 - 1), e11 = 0.5 * (e11 - 1), e22 = 0.5 * (e22 - 1);
+    e01 *= 0.5, e02 *= 0.5, e12 *= 0.5;
+    const double tr = e00 + e11 + e22;
+    const double wp = w[p];
+    dens[p] = wp * (0.5 * lam * tr * tr + mu * (e00 * e00 + e11 * e11 + e22 * e22 +
+                                                  2 * (e01 * e01 + e02 * e02 + e12 * e12)));
+    const double S[3][3] = {{lam * tr + 2 * mu * e00, 2 * mu * e01, 2 * mu * e02},
+                            {2 * mu * e01, lam * tr + 2 * mu * e11, 2 * mu * e12},
+                            {2 * mu * e02, 2 * mu * e12, lam * tr + 2 * mu * e22}};
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c)
+        P[i * ld + c * n + p] = wp * (F[i][0] * S[0][c] + F[i][1] * S[1][c] + F[i][2] * S[2][c]);
+    if constexpr (tangent) {
+      for (int q = 0; q < 6; ++q) {
+        const int c = kPairC[q], d = kPairD[q];
+        SW[q * n + p] = wp * S[c][d];
+        BW[q * n + p] = wp * mu * (F[c][0] * F[d][0] + F[c][1] * F[d][1] + F[c][2] * F[d][2]);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
+                  double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
+  const PointBasis& b = *ref.basis;
+  const int n = b.n;
+  Scratch& s = scratch;
+  const double lam = mat.lambda(), mu = mat.mu();
+  basisTimes(b, E, s.FT);
+  s.PT.resize(3 * n, 3);
+  s.det.resize(n);
+  s.density.resize(n);
+  const bool tangent = K != nullptr;
+  if (tangent) {
+    s.SW.resize(n, 6);
+    s.BW.resize(n, 6);
+  }
+  if (tangent) pointwise<true>(b, lam, mu, s);
+  else pointwise<false>(b, lam, mu, s);
+  checkPoints(b, s.det, elementId, inversions);
+  if (U) *U = s.density.sum();
+  if (Q) gatherForce(b, s.PT, Q->data());
+  if (!tangent) return;
+  // H_p(c, k) = Σ_m F_p(c, m) G_p(k, m), scaled by √w_p, at H(p, 16 c + k).
+  const int rows = 3 * n;
+  const double* G = b.G.data();
+  const double* F = s.FT.data();
+  const double* sw = b.sqrtWeight.data();
+  s.H.resize(n, 48);
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 16; ++k) {
+      double* h = s.H.data() + (16 * c + k) * n;
+      const double* g = G + k * rows;
+      const double* f = F + c * rows;
+#pragma omp simd
+      for (int p = 0; p < n; ++p) h[p] = sw[p] * (f[p] * g[p] + f[n + p] * g[n + p] + f[2 * n + p] * g[2 * n + p]);
+    }
+  s.M.setZero();
+  s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.H.transpose());
+  s.M.triangularView<Eigen::StrictlyUpper>() = s.M.transpose();
+  s.A.noalias() = b.GG * s.BW;
+  // Σ_p G_p (w S_p) G_pᵀ: Y(m n + p, k) = Σ_q w S_mq G_p(k, q).
+  s.Y.resize(rows, 16);
+  for (int m = 0; m < 3; ++m) {
+    const double* s0 = s.SW.data() + kPairOf[m][0] * n;
+    const double* s1 = s.SW.data() + kPairOf[m][1] * n;
+    const double* s2 = s.SW.data() + kPairOf[m][2] * n;
+    for (int k = 0; k < 16; ++k) {
+      double* y = s.Y.data() + k * rows + m * n;
+      const double* g = G + k * rows;
+#pragma omp simd
+      for (int p = 0; p < n; ++p) y[p] = s0[p] * g[p] + s1[p] * g[n + p] + s2[p] * g[2 * n + p];
+    }
+  }
+  s.geo.noalias() = b.G.transpose() * s.Y;
+  // K(3k + c, 3l + d) = λ M(16c + k, 16d + l) + μ M(16d + k, 16c + l) + A_cd(k, l) + δ_cd geo(k, l)
+  // (M symmetric, so both reads run down a column as k grows).
+  Mat16 geo = 0.5 * (s.geo + s.geo.transpose());
+  Mat48& Kout = *K;
+  for (int l = 0; l < 16; ++l)
+    for (int d = 0; d < 3; ++d) {
+      double* col = Kout.data() + 48 * (3 * l + d);
+      const double* m1[3];
+      const double* m2[3];
+      const double* a[3];
+      for (int c = 0; c < 3; ++c) {
+        m1[c] = s.M.data() + 48 * (16 * d + l) + 16 * c;
+        m2[c] = s.M.data() + 48 * (16 * c + l) + 16 * d;
+        a[c] = s.A.data() + 136 * kPairOf[c][d];
+      }
+      for (int k = 0; k < 16; ++k) {
+        const int kl = k <= l ? l * (l + 1) / 2 + k : k * (k + 1) / 2 + l;
+        for (int c = 0; c < 3; ++c) col[3 * k + c] = lam * m1[c][k] + mu * m2[c][k] + a[c][kl];
+        col[3 * k + d] += geo(k, l);
+      }
+    }
+}
+
+Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
+                   const Mat3x16& V) {
+  // dQ = Σ_p w (dF S + F dS) G_pᵀ with dF = V G_p, dS = λ tr dε I + 2 μ dε, dε = sym(Fᵀ dF).
+  const PointBasis& b = *ref.basis;
+  const int n = b.n;
+  Scratch& s = scratch;
+  const double lam = mat.lambda(), mu = mat.mu();
+  basisTimes(b, E, s.FT);
+  basisTimes(b, V, s.VT);
+  s.PT.resize(3 * n, 3);
+  const double* f = s.FT.data();
+  const double* v = s.VT.data();
+  const double* w = b.weight.data();
+  double* R = s.PT.data();
+  const int ld = 3 * n;
+#pragma omp simd
+  for (int p = 0; p < n; ++p) {
+    double F[3][3], D[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c) F[i][c] = f[i * ld + c * n + p], D[i][c] = v[i * ld + c * n + p];
+    double eps[3][3], deps[3][3];
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d) {
+        double ff = 0, fd = 0, df = 0;
+        for (int i = 0; i < 3; ++i) ff += F[i][c] * F[i][d], fd += F[i][c] * D[i][d], df += D[i][c] * F[i][d];
+        eps[c][d] = 0.5 * (ff - (c == d ? 1.0 : 0.0));
+        deps[c][d] = 0.5 * (fd + df);
+      }
+    const double tr = eps[0][0] + eps[1][1] + eps[2][2];
+    const double dtr = deps[0][0] + deps[1][1] + deps[2][2];
+    double S[3][3], dS[3][3];
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d) {
+        S[c][d] = 2 * mu * eps[c][d] + (c == d ? lam * tr : 0.0);
+        dS[c][d] = 2 * mu * deps[c][d] + (c == d ? lam * dtr : 0.0);
+      }
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c) {
+        double r = 0;
+        for (int d = 0; d < 3; ++d) r += D[i][d] * S[d][c] + F[i][d] * dS[d][c];
+        R[i * ld + c * n + p] = w[p] * r;
+      }
+  }
+  Vec48 out;
+  gatherForce(b, s.PT, out.data());
+  return out;
+}
+
+}  // namespace ancf
