@@ -19,7 +19,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
-  solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp USES ancf_model)
+  solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp solve/MassSolver.cpp solve/StableStep.cpp USES ancf_model)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(ancf_solve PUBLIC OpenMP::OpenMP_CXX)
 endif()

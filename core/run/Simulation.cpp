@@ -148,8 +148,14 @@ void Simulation::checkStableStep() {
   const AnalysisSettings& an = sc_.analysis;
   RunProgress& p = st_.progress;
   if (an.stability == AnalysisSettings::Stability::Off) return;
-  const double w2 = maxEigenFrequencySquared(sc_.model, st_.solver.e, 0.0, stop_);
-  p.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
+  // The element bound proves stability wherever dt stays below 80 % of its step; beyond, or
+  // when asked, the global power iteration decides (StableStep.hpp).
+  const double bound = elementFrequencyBound(sc_.model, st_.solver.e, stop_);
+  p.stableStep = bound > 0 ? 2.0 / std::sqrt(bound) : 0.0;
+  if (an.stableStep == AnalysisSettings::StableStep::Power || (p.stableStep > 0 && an.dt > 0.8 * p.stableStep)) {
+    const double w2 = maxEigenFrequencySquared(sc_.model, st_.solver.e, 0.0, stop_);
+    p.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
+  }
   if (p.stableStep > 0 && an.dt > p.stableStep) {
     const std::string msg = "the time step dt = " + formatNumber(an.dt, 4) + " s exceeds the stable step 2/omega_max = " +
                             formatNumber(p.stableStep, 4) + " s estimated at t = 0; use dt <= " +

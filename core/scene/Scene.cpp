@@ -418,6 +418,8 @@ AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
                  : stability == "off"  ? AnalysisSettings::Stability::Off
                                        : AnalysisSettings::Stability::Refuse;
   }
+  an.stableStep = a.contains("stable_step") && a["stable_step"] == "power" ? AnalysisSettings::StableStep::Power
+                                                                        : AnalysisSettings::StableStep::Bound;
   an.energyBound = number("energy_bound");
   an.inversion = a.contains("inversion") && a["inversion"] == "warn" ? AnalysisSettings::Inversion::Warn
                                                                      : AnalysisSettings::Inversion::Stop;

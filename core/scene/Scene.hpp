@@ -20,6 +20,9 @@ struct AnalysisSettings {
   enum class Jacobian { Fresh, Reuse };
   /// Explicit runs whose dt exceeds the stable-step estimate: refuse, warn, or no estimate.
   enum class Stability { Refuse, Warn, Off };
+  /// The stable step: the element bound (the power iteration only where dt exceeds 80 % of
+  /// it), or always the global power iteration (StableStep.hpp).
+  enum class StableStep { Bound, Power };
   /// det F ≤ 0 at a quadrature point: stop the run, or count it and go on.
   enum class Inversion { Stop, Warn };
   Kind kind = Kind::Kinematic;
@@ -34,6 +37,7 @@ struct AnalysisSettings {
   bool adaptive = false;
   double errorTol = 0, dtMin = 0, dtMax = 0;
   Stability stability = Stability::Refuse;
+  StableStep stableStep = StableStep::Bound;
   double energyBound = 0;
   Inversion inversion = Inversion::Stop;
   bool dynamic() const { return kind == Kind::Explicit || kind == Kind::Implicit; }

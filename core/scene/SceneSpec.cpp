@@ -298,6 +298,11 @@ std::vector<SpecRule> makeRules() {
   sb.defaultValue = "refuse";
   sb.choices = {"refuse", "warn", "off"};
   sb.when = {"explicit"};
+  auto& ss = b.add("analysis.stable_step", T::String,
+                   "How the stable step is estimated: `bound` (the largest element eigenvalue, a safe bound; the power iteration only where dt exceeds 80% of it) or `power` (always the global power iteration, sharper and slower).");
+  ss.defaultValue = "bound";
+  ss.choices = {"bound", "power"};
+  ss.when = {"explicit"};
   auto& eb = b.add("analysis.energy_bound", T::Number,
                    "Stop when the total energy (kinetic + strain + gravity − work in + dissipated) grows past its start by this fraction of the energy scale; 0: no check.");
   eb.defaultValue = 0.05;

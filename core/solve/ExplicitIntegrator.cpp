@@ -1,5 +1,6 @@
 // Central difference / velocity Verlet for M ë = Q_e − Q_k − Q_d (Mikkola & Shabana 2000,
-// Eq. 21–23): the constant mass matrix is factorized once (sparse LDLᵀ).
+// Eq. 21–23): the constant mass matrix is factorized once, as three scalar systems
+// (MassSolver.hpp).
 #include <cmath>
 
 #include "Errors.hpp"
@@ -7,50 +8,8 @@
 
 namespace ancf {
 
-namespace {
-
-SparseMatrix freeMass(const Model& m, const SystemPattern& p) {
-  SparseMatrix M = p.matrix;
-  for (int el = 0; el < m.mesh.elementCount(); ++el) p.scatter(el, expandMass(*m.elements[el].scalarMass), M);
-  return M;
-}
-
-}  // namespace
-
-double maxEigenFrequencySquared(const Model& m, const VecX& e, double t, StopFlag stop) {
-  if (m.freeCount() == 0) return 0;
-  SystemPattern p(m);
-  const SparseMatrix Mf = freeMass(m, p);
-  LinearSolver ms(true);
-  if (!ms.factorize(Mf))
-    throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
-  AssemblyResult r;
-  AssemblyRequest req;
-  req.time = t;
-  req.wantMatrix = true;
-  assemble(m, p, e, req, r);
-  VecX x(m.freeCount());
-  for (int i = 0; i < x.size(); ++i) x[i] = 1.0 + 0.37 * std::sin(1.3 * i + 0.2);
-  double lambda = 0;
-  for (int it = 0; it < 1000; ++it) {
-    throwIfStopRequested(stop);
-    const VecX Kx = r.A * x;
-    const double next = x.dot(Kx) / x.dot(Mf * x);  // Rayleigh quotient
-    const VecX y = ms.solve(Kx);
-    const double nrm = y.norm();
-    if (!(nrm > 0)) return std::max(next, 0.0);
-    x = y / nrm;
-    if (it > 10 && std::abs(next - lambda) <= 1e-7 * std::abs(next)) return std::max(next, 0.0);
-    lambda = next;
-  }
-  return std::max(lambda, 0.0);
-}
-
 ExplicitIntegrator::ExplicitIntegrator(const Model& m, bool allowInversion)
-    : m_(m), allowInversion_(allowInversion), pattern_(m) {
-  if (m.freeCount() > 0 && !massSolver_.factorize(freeMass(m, pattern_)))
-    throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
-}
+    : m_(m), allowInversion_(allowInversion), pattern_(m), massSolver_(m) {}
 
 VecX ExplicitIntegrator::accelerations(const State& s, const VecX& vDamp) {
   AssemblyRequest req;

@@ -1,8 +1,8 @@
 // Time integration of M ë + Q_k + Q_d = Q_e on the free coordinates (constraints
 // eliminated exactly, prescribed coordinates given by their time functions):
 //  - ExplicitIntegrator: central difference (velocity Verlet), the constant mass matrix
-//    factorized once (Mikkola & Shabana 2000, Eq. 23), with a stable-step estimate
-//    2/ω_max from power iteration on M⁻¹K.
+//    factorized once as three scalar systems (Mikkola & Shabana 2000, Eq. 23), with the
+//    stable step 2/ω_max of StableStep.hpp.
 //  - GeneralizedAlpha: Chung & Hulbert (1993) generalized-α, and HHT-α (Hilber, Hughes &
 //    Taylor 1977) as its α_m = 0 case, with Newton and the analytic tangent. The previous
 //    step's forces act on every coordinate (positions and gradients alike). Local error
@@ -17,6 +17,8 @@
 #include "Assembly.hpp"
 #include "Errors.hpp"
 #include "LinearSolver.hpp"
+#include "MassSolver.hpp"
+#include "StableStep.hpp"
 #include "State.hpp"
 #include "Stop.hpp"
 
@@ -47,10 +49,6 @@ class Integrator {
   VecX errorEstimate_;
 };
 
-/// Largest eigenvalue ω² of M⁻¹K on the free coordinates at e (power iteration, at most 1000
-/// iterations, each one checking stop).
-double maxEigenFrequencySquared(const Model& m, const VecX& e, double t, StopFlag stop = nullptr);
-
 class ExplicitIntegrator : public Integrator {
  public:
   /// allowInversion: det F ≤ 0 is counted in forces().inversions instead of stopping the step.
@@ -63,7 +61,7 @@ class ExplicitIntegrator : public Integrator {
   const Model& m_;
   bool allowInversion_;
   SystemPattern pattern_;
-  LinearSolver massSolver_{true};
+  MassSolver massSolver_;
 };
 
 struct NewtonSettings {

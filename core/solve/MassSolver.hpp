@@ -1,0 +1,36 @@
+// The free mass matrix M_ff of Mikkola & Shabana 2000 (Eq. 11–13) solved as three scalar
+// systems. M = M̄ ⊗ I₃ (each nodal vector's x, y and z components see the same scalar mass
+// M̄ over the 4 vectors of every node), and every constraint fixes single components, so M_ff
+// splits into the scalar matrices M̄_c (c = x, y, z) on the free coordinates of component c:
+// three factorizations of a third of the size (about a ninth of the fill each).
+#pragma once
+#include <Eigen/SparseCholesky>
+#include <array>
+#include <vector>
+
+#include "Model.hpp"
+#include "SparseMatrix.hpp"
+
+namespace ancf {
+
+class MassSolver {
+ public:
+  /// Assembles and factorizes M̄_c for c = x, y, z; throws NumericalError where one is singular.
+  explicit MassSolver(const Model& m);
+  /// x = M_ff⁻¹ b on the free coordinates (free order).
+  VecX solve(const VecX& b) const;
+  /// y = M_ff x on the free coordinates.
+  VecX times(const VecX& x) const;
+  /// Nonzeros of the three factors (their memory, 12 bytes each).
+  long factorNonZeros() const;
+
+ private:
+  struct Component {
+    std::vector<int> free;  ///< free index of each scalar unknown of this component
+    SparseMatrix Mbar;      ///< M̄_c
+    Eigen::SimplicialLDLT<SparseMatrix> ldlt;
+  };
+  std::array<Component, 3> comp_;
+};
+
+}  // namespace ancf

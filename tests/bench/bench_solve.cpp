@@ -1,0 +1,134 @@
+// Cost of the solvers on flat N × N grids (clamped along x = 0, under gravity), as ratios to the
+// element kernels measured in the same run: an explicit step against N² force kernels, the
+// explicit set-up (mass factorization and stable-step check) against the same, an implicit
+// Newton iteration against N² force-and-tangent kernels (docs/performance.md). The one-element
+// pendulum's Newton iteration likewise. Run: build/tests/bench/bench_solve
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "Assembly.hpp"
+#include "Element.hpp"
+#include "Integrators.hpp"
+#include "Mesh.hpp"
+#include "Model.hpp"
+
+using namespace ancf;
+
+namespace {
+
+Model gridModel(int n) {
+  ModelSpec spec;
+  spec.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
+  spec.material = {2e8, 0.3, 1000};
+  for (int j = 0; j <= n; ++j)
+    for (int c = 0; c < 12; ++c)
+      if (c < 3 || (c >= 6 && c < 9)) spec.prescribed.push_back({12 * (j * (n + 1)) + c, {}});  // r, r_y at x = 0
+  Load g;
+  g.kind = Load::Kind::Gravity;
+  g.vector = Vec3(0, 0, -9.81);
+  spec.loads.push_back(g);
+  return Model::compile(spec);
+}
+
+Model pendulumModel() {
+  ModelSpec spec;
+  spec.mesh = gridMesh(1, 1, 0.3, 0.3, 0.01);
+  spec.material = {1e5, 0.3, 7810};
+  for (int c = 0; c < 3; ++c) spec.prescribed.push_back({c, {}});
+  Load g;
+  g.kind = Load::Kind::Gravity;
+  g.vector = Vec3(0, 0, -9.81);
+  spec.loads.push_back(g);
+  return Model::compile(spec);
+}
+
+/// Seconds of one call of f, best of a few repetitions of a timed loop.
+template <class F>
+double secondsPer(F&& f, int reps) {
+  double best = 1e300;
+  for (int r = 0; r < 3; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps);
+  }
+  return best;
+}
+
+/// The model's own kernels on its first element, deformed a little: force, force + tangent [s].
+std::pair<double, double> kernelSeconds(const Model& m) {
+  Mat3x16 E = m.mesh.referenceOf(0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 16; ++j) E(i, j) += 1e-3 * std::sin(1.7 * i + 0.9 * j);
+  double U;
+  Vec48 Q;
+  Mat48 K;
+  const double f = secondsPer([&] { elasticTerms(m.elements[0], m.material, E, &U, &Q, nullptr); benchmark::DoNotOptimize(Q.data()); }, 2000);
+  const double k = secondsPer([&] { elasticTerms(m.elements[0], m.material, E, &U, &Q, &K); benchmark::DoNotOptimize(K.data()); }, 200);
+  return {f, k};
+}
+
+void explicitStep(benchmark::State& st) {
+  const Model m = gridModel(static_cast<int>(st.range(0)));
+  ExplicitIntegrator integ(m);
+  State s = initialState(m);
+  integ.initialize(s);
+  const double h = 1e-6;
+  for (auto _ : st) integ.step(s, h);
+  const double perStep = secondsPer([&] { integ.step(s, h); }, 3);
+  const auto [kf, kk] = kernelSeconds(m);
+  st.counters["elements"] = m.mesh.elementCount();
+  st.counters["x_force_kernels"] = perStep / (m.mesh.elementCount() * kf);
+}
+
+/// The explicit set-up: the mass factorization and the stable step, by the element bound
+/// (range(1) = 0, the default) or by the global power iteration (range(1) = 1).
+void explicitSetup(benchmark::State& st) {
+  const Model m = gridModel(static_cast<int>(st.range(0)));
+  const bool power = st.range(1) != 0;
+  const auto [kf, kk] = kernelSeconds(m);
+  double seconds = 0;
+  for (auto _ : st) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ExplicitIntegrator integ(m);
+    benchmark::DoNotOptimize(power ? maxEigenFrequencySquared(m, m.initialPositions, 0.0)
+                                   : elementFrequencyBound(m, m.initialPositions));
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  st.counters["elements"] = m.mesh.elementCount();
+  st.counters["x_force_kernels"] = seconds / (m.mesh.elementCount() * kf);
+}
+
+/// One implicit step (generalized-α, full Newton) per benchmark iteration; the counter is the
+/// cost of one Newton iteration as a multiple of the model's force-and-tangent kernels.
+void newtonIteration(benchmark::State& st, const Model& m, double h) {
+  NewtonSettings ns;
+  auto integ = GeneralizedAlpha::chungHulbert(m, 0.8, ns);
+  State s0 = initialState(m);
+  integ->initialize(s0);
+  long iterations = 0;
+  double seconds = 0;
+  for (auto _ : st) {
+    State s = s0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const StepReport r = integ->step(s, h);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    iterations += std::max(r.newtonIterations, 1);
+  }
+  const auto [kf, kk] = kernelSeconds(m);
+  st.counters["elements"] = m.mesh.elementCount();
+  st.counters["newton_iterations"] = static_cast<double>(iterations) / st.iterations();
+  st.counters["us_per_iteration"] = 1e6 * seconds / iterations;
+  st.counters["x_tangent_kernels"] = seconds / iterations / (m.mesh.elementCount() * kk);
+}
+
+void implicitIteration(benchmark::State& st) { newtonIteration(st, gridModel(static_cast<int>(st.range(0))), 1e-3); }
+void pendulumIteration(benchmark::State& st) { newtonIteration(st, pendulumModel(), 1e-3); }
+
+}  // namespace
+
+BENCHMARK(explicitStep)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(implicitIteration)->Arg(8)->Arg(16)->Arg(32)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(pendulumIteration)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();

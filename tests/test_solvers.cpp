@@ -1,0 +1,79 @@
+// The explicit scheme's solvers against independent truth: the component-wise mass solve
+// against the global mass product (M̄ ⊗ I₃ element by element), the element bound of ω²_max
+// against the global power iteration (equal for one free element, an upper bound with
+// constraints).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "Assembly.hpp"
+#include "MassSolver.hpp"
+#include "Model.hpp"
+#include "StableStep.hpp"
+#include "TestHelpers.hpp"
+
+using namespace ancf;
+
+namespace {
+
+Model clampedGrid(int nx, int ny, double nu = 0.3) {
+  ModelSpec spec;
+  spec.mesh = gridMesh(nx, ny, 1.0, 0.6, 0.02);
+  spec.material = {2e8, nu, 1000};
+  for (int j = 0; j <= ny; ++j)
+    for (int c : {0, 1, 2, 7})  // r and one component of r_y at x = 0: constraints on single components
+      spec.prescribed.push_back({12 * (j * (nx + 1)) + c, {}});
+  return Model::compile(spec);
+}
+
+}  // namespace
+
+TEST(MassSolver, SolvesTheAssembledMassComponentByComponent) {
+  const Model m = clampedGrid(5, 3);
+  const MassSolver ms(m);
+  VecX x(m.freeCount());
+  for (int i = 0; i < x.size(); ++i) x[i] = std::sin(0.37 * i) + 0.1 * std::cos(1.9 * i);
+  // M_ff x by the element-by-element product of all coordinates (prescribed ones zero).
+  VecX full = VecX::Zero(m.dofCount());
+  m.setFree(full, x);
+  const VecX Mx = m.freePart(massTimes(m, full));
+  EXPECT_LT((ms.times(x) - Mx).norm(), 1e-13 * Mx.norm());
+  EXPECT_LT((ms.solve(Mx) - x).norm(), 1e-9 * x.norm());
+  EXPECT_GT(ms.factorNonZeros(), 0);
+}
+
+TEST(StableStep, ElementBoundIsTheExactEigenvalueOfOneFreeElement) {
+  ModelSpec spec;
+  spec.mesh = gridMesh(1, 1, 0.3, 0.2, 0.01);
+  spec.material = {1e7, 0.3, 7810};
+  const Model m = Model::compile(spec);
+  VecX e = m.initialPositions;
+  for (int i = 0; i < e.size(); ++i) e[i] += 1e-3 * std::cos(0.7 * i);
+  const double bound = elementFrequencyBound(m, e);
+  // Truth: the dense generalized eigenproblem K φ = λ M φ of the whole (free) element.
+  Mat48 K;
+  elasticTerms(m.elements[0], m.material, m.mesh.gather(0, e), nullptr, nullptr, &K);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(K, expandMass(*m.elements[0].scalarMass),
+                                                                       Eigen::EigenvaluesOnly);
+  const double truth = ges.eigenvalues().maxCoeff();
+  EXPECT_NEAR(bound, truth, 1e-9 * truth);
+  // The power iteration approaches it from below (to its tolerance on the Rayleigh quotient).
+  const double power = maxEigenFrequencySquared(m, e, 0.0);
+  EXPECT_LE(power, truth * (1 + 1e-9));
+  EXPECT_GT(power, 0.99 * truth);
+}
+
+TEST(StableStep, ElementBoundIsAnUpperBoundOfTheAssembly) {
+  for (double nu : {0.0, 0.3}) {
+    const Model m = clampedGrid(6, 4, nu);
+    VecX e = m.initialPositions;  // deformed: the tangent of a strained state
+    for (int i = 0; i < e.size(); ++i)
+      if (m.freeIndex[i] >= 0) e[i] += 2e-3 * std::sin(0.3 * i);
+    const double bound = elementFrequencyBound(m, e);
+    const double power = maxEigenFrequencySquared(m, e, 0.0);
+    EXPECT_GE(bound, power * (1 - 1e-6)) << nu;
+    EXPECT_LT(bound, 1.1 * power) << nu;  // and sharp: the highest modes (thickness stretch) live in single elements
+    RecordProperty("bound_over_power_nu" + std::to_string(static_cast<int>(10 * nu)), std::to_string(bound / power));
+    std::printf("nu = %.1f: element bound / power iteration = %.3f\n", nu, bound / power);
+  }
+}
