@@ -23,6 +23,11 @@ ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/Ex
 if(OpenMP_CXX_FOUND)
   target_link_libraries(ancf_solve PUBLIC OpenMP::OpenMP_CXX)
 endif()
+# CHOLMOD (Debian libsuitesparse-dev) for the Newton systems (solve/LinearSolver.hpp).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(ancf_solve SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ancf_solve PUBLIC ${CHOLMOD_LIBRARY})
 ancf_core_layer(sample SOURCES sample/MidSurface.cpp sample/Outline.cpp sample/Profile.cpp USES ancf_model)
 ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/Eval.cpp
   USES ancf_solve ancf_sample nlohmann_json::nlohmann_json)

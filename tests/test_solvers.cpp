@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "Assembly.hpp"
+#include "LinearSolver.hpp"
 #include "MassSolver.hpp"
 #include "Model.hpp"
 #include "StableStep.hpp"
@@ -76,4 +77,40 @@ TEST(StableStep, ElementBoundIsAnUpperBoundOfTheAssembly) {
     RecordProperty("bound_over_power_nu" + std::to_string(static_cast<int>(10 * nu)), std::to_string(bound / power));
     std::printf("nu = %.1f: element bound / power iteration = %.3f\n", nu, bound / power);
   }
+}
+
+TEST(LinearSolver, CholmodForDefiniteMatricesLdltForIndefiniteOnes) {
+  // A 1-D Laplacian (positive definite), shifted to be indefinite; the same solution from
+  // every method, checked by the residual.
+  const int n = 50;
+  std::vector<Eigen::Triplet<double, int>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 2.0);
+    if (i > 0) t.emplace_back(i, i - 1, -1.0), t.emplace_back(i - 1, i, -1.0);
+  }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  SparseMatrix I(n, n);
+  I.setIdentity();
+  VecX b(n);
+  for (int i = 0; i < n; ++i) b[i] = std::sin(0.3 * i);
+  struct Case {
+    SparseMatrix M;
+    LinearSolverKind kind;
+    const char* method;
+  };
+  for (const Case& c : {Case{A, LinearSolverKind::Cholmod, "cholmod-llt"}, Case{A, LinearSolverKind::Eigen, "eigen-ldlt"},
+                        Case{A - 1.5 * I, LinearSolverKind::Cholmod, "eigen-ldlt"}}) {
+    LinearSolver s(true, c.kind);
+    ASSERT_TRUE(s.factorize(c.M));
+    EXPECT_STREQ(s.method(), c.method);
+    const VecX x = s.solve(b);
+    EXPECT_LT((c.M * x - b).norm(), 1e-10 * b.norm()) << c.method;
+  }
+  LinearSolver u(false);
+  ASSERT_TRUE(u.factorize(A));
+  EXPECT_STREQ(u.method(), "eigen-lu");
+  SparseMatrix Z(n, n);  // singular: no method succeeds
+  LinearSolver z(true);
+  EXPECT_FALSE(z.factorize(Z));
 }

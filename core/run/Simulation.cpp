@@ -39,7 +39,7 @@ Simulation::~Simulation() = default;
 NewtonSettings Simulation::newtonSettings() const {
   const AnalysisSettings& an = sc_.analysis;
   return {an.newtonTol, an.newtonMaxIter, an.jacobian == AnalysisSettings::Jacobian::Reuse, stop_,
-          an.inversion == AnalysisSettings::Inversion::Warn};
+          an.inversion == AnalysisSettings::Inversion::Warn, an.linearSolver};
 }
 
 bool Simulation::finished() const {

@@ -420,6 +420,8 @@ AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
   }
   an.stableStep = a.contains("stable_step") && a["stable_step"] == "power" ? AnalysisSettings::StableStep::Power
                                                                         : AnalysisSettings::StableStep::Bound;
+  an.linearSolver = a.contains("linear_solver") && a["linear_solver"] == "eigen" ? LinearSolverKind::Eigen
+                                                                             : LinearSolverKind::Cholmod;
   an.energyBound = number("energy_bound");
   an.inversion = a.contains("inversion") && a["inversion"] == "warn" ? AnalysisSettings::Inversion::Warn
                                                                      : AnalysisSettings::Inversion::Stop;

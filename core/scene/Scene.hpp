@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "Errors.hpp"
+#include "LinearSolver.hpp"
 #include "Model.hpp"
 #include "SceneSpec.hpp"
 
@@ -38,6 +39,7 @@ struct AnalysisSettings {
   double errorTol = 0, dtMin = 0, dtMax = 0;
   Stability stability = Stability::Refuse;
   StableStep stableStep = StableStep::Bound;
+  LinearSolverKind linearSolver = LinearSolverKind::Cholmod;
   double energyBound = 0;
   Inversion inversion = Inversion::Stop;
   bool dynamic() const { return kind == Kind::Explicit || kind == Kind::Implicit; }

@@ -298,6 +298,11 @@ std::vector<SpecRule> makeRules() {
   sb.defaultValue = "refuse";
   sb.choices = {"refuse", "warn", "off"};
   sb.when = {"explicit"};
+  auto& lsv = b.add("analysis.linear_solver", T::String,
+                   "Factorization of the symmetric Newton matrix: `cholmod` (SuiteSparse's supernodal Cholesky) or `eigen` (Eigen's simplicial LDLᵀ); either falls back to LDLᵀ, then LU, where the matrix is not positive definite.");
+  lsv.defaultValue = "cholmod";
+  lsv.choices = {"cholmod", "eigen"};
+  lsv.when = {"static", "implicit"};
   auto& ss = b.add("analysis.stable_step", T::String,
                    "How the stable step is estimated: `bound` (the largest element eigenvalue, a safe bound; the power iteration only where dt exceeds 80% of it) or `power` (always the global power iteration, sharper and slower).");
   ss.defaultValue = "bound";

@@ -16,7 +16,7 @@ namespace ancf {
 
 GeneralizedAlpha::GeneralizedAlpha(const Model& m, double am, double af, NewtonSettings ns)
     : m_(m), am_(am), af_(af), ns_(ns), residualFloor_(1e-12 * m.elasticForceScale()), pattern_(m),
-      solver_(!m.hasFollowerLoads()) {
+      solver_(!m.hasFollowerLoads(), ns.linearSolver) {
   gamma_ = 0.5 - am + af;
   beta_ = 0.25 * (1 - am + af) * (1 - am + af);
 }

@@ -73,6 +73,8 @@ struct NewtonSettings {
   StopFlag stop = nullptr;  ///< checked before every iteration
   /// analysis.inversion = "warn": det F ≤ 0 is counted (AssemblyResult::inversions), not an error.
   bool allowInversion = false;
+  /// Factorization of the (symmetric) Newton matrix.
+  LinearSolverKind linearSolver = LinearSolverKind::Cholmod;
 };
 
 class GeneralizedAlpha : public Integrator {

@@ -1,8 +1,41 @@
+// The factorizations of LinearSolver.hpp. CHOLMOD through Eigen's CholmodSupport wrapper
+// (supernodal LLᵀ on the lower triangle; its BLAS does the dense supernode work).
 #include "LinearSolver.hpp"
+
+// GCC 12 sees a null dereference inside Eigen's sparse wrappers once inlined here (a false
+// positive: the matrices are never empty-pointered when used).
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <Eigen/CholmodSupport>
+#include <limits>
 
 namespace ancf {
 
+struct LinearSolver::Cholmod {
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
+  bool analyzed = false;
+};
+
+LinearSolver::LinearSolver(bool symmetric, LinearSolverKind kind)
+    : symmetric_(symmetric), kind_(kind), cholmod_(std::make_unique<Cholmod>()) {
+  cholmod_->llt.cholmod().print = 0;  // "not positive definite" is an answer here, not a message
+}
+
+LinearSolver::~LinearSolver() = default;
+
 bool LinearSolver::factorize(const SparseMatrix& A) {
+  used_ = Used::None;
+  if (A.nonZeros() == 0) return A.rows() == 0;  // all zero: singular (CHOLMOD refuses an empty pattern)
+  if (symmetric_ && kind_ == LinearSolverKind::Cholmod) {
+    if (!cholmod_->analyzed) {
+      cholmod_->llt.analyzePattern(A);
+      cholmod_->analyzed = true;
+    }
+    cholmod_->llt.factorize(A);
+    if (cholmod_->llt.info() == Eigen::Success) {
+      used_ = Used::Cholmod;
+      return true;
+    }
+  }
   if (symmetric_) {
     if (!analyzed_) {
       ldlt_.analyzePattern(A);
@@ -10,7 +43,7 @@ bool LinearSolver::factorize(const SparseMatrix& A) {
     }
     ldlt_.factorize(A);
     if (ldlt_.info() == Eigen::Success) {
-      useLU_ = false;
+      used_ = Used::Ldlt;
       return true;
     }
   }
@@ -19,12 +52,29 @@ bool LinearSolver::factorize(const SparseMatrix& A) {
     luAnalyzed_ = true;
   }
   lu_.factorize(A);
-  useLU_ = true;
-  return lu_.info() == Eigen::Success;
+  if (lu_.info() != Eigen::Success) return false;
+  used_ = Used::Lu;
+  return true;
 }
 
 VecX LinearSolver::solve(const VecX& b) const {
-  return useLU_ ? VecX(lu_.solve(b)) : VecX(ldlt_.solve(b));
+  switch (used_) {
+    case Used::Cholmod: return cholmod_->llt.solve(b);
+    case Used::Ldlt: return ldlt_.solve(b);
+    case Used::Lu: return lu_.solve(b);
+    case Used::None: break;
+  }
+  return VecX::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
+}
+
+const char* LinearSolver::method() const {
+  switch (used_) {
+    case Used::Cholmod: return "cholmod-llt";
+    case Used::Ldlt: return "eigen-ldlt";
+    case Used::Lu: return "eigen-lu";
+    case Used::None: break;
+  }
+  return "none";
 }
 
 }  // namespace ancf

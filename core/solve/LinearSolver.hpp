@@ -1,25 +1,41 @@
-// Sparse direct solution of the free × free systems: LDLᵀ (Eigen SimplicialLDLT) for
-// symmetric matrices, LU (Eigen SparseLU) for unsymmetric ones (follower loads) and as the
-// fallback when LDLᵀ breaks down. The symbolic analysis is done once per pattern.
+// Sparse direct solution of the free × free Newton systems A = k_K (K − ∂Q_e/∂e) + k_M M:
+//  - symmetric A: CHOLMOD's supernodal Cholesky LLᵀ (SuiteSparse; Chen, Davis, Hager &
+//    Rajamanickam 2008) by default, or Eigen's SimplicialLDLT; where LLᵀ finds A not positive
+//    definite (statics past a limit point), SimplicialLDLT, then LU;
+//  - unsymmetric A (follower loads) and the last fallback: Eigen's SparseLU.
+// The symbolic analysis (ordering, elimination tree, supernodes) is done once per pattern.
 #pragma once
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <memory>
 
-#include "Assembly.hpp"
+#include "SparseMatrix.hpp"
+#include "Types.hpp"
 
 namespace ancf {
 
+/// The factorization of symmetric Newton matrices (analysis.linear_solver).
+enum class LinearSolverKind { Cholmod, Eigen };
+
 class LinearSolver {
  public:
-  explicit LinearSolver(bool symmetric) : symmetric_(symmetric) {}
+  explicit LinearSolver(bool symmetric, LinearSolverKind kind = LinearSolverKind::Cholmod);
+  ~LinearSolver();
+  LinearSolver(const LinearSolver&) = delete;
+  LinearSolver& operator=(const LinearSolver&) = delete;
   /// Factorize A; false where the matrix is singular.
   bool factorize(const SparseMatrix& A);
   VecX solve(const VecX& b) const;
+  /// What the last successful factorization used: "cholmod-llt", "eigen-ldlt" or "eigen-lu".
+  const char* method() const;
 
  private:
+  struct Cholmod;  // CHOLMOD's state, kept out of this header
   bool symmetric_;
-  bool analyzed_ = false, luAnalyzed_ = false, useLU_ = false;
+  LinearSolverKind kind_;
+  enum class Used { None, Cholmod, Ldlt, Lu } used_ = Used::None;
+  bool analyzed_ = false, luAnalyzed_ = false;
+  std::unique_ptr<Cholmod> cholmod_;
   Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
 };

@@ -136,7 +136,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
 }
 
 StaticSolver::StaticSolver(const Model& m, StaticSettings st)
-    : m_(m), st_(st), pattern_(m), solver_(!m.hasFollowerLoads()) {}
+    : m_(m), st_(st), pattern_(m), solver_(!m.hasFollowerLoads(), st.newton.linearSolver) {}
 
 const AssemblyResult& StaticSolver::initialize(State& s) {
   AssemblyRequest req;

@@ -101,8 +101,9 @@ void explicitSetup(benchmark::State& st) {
 
 /// One implicit step (generalized-α, full Newton) per benchmark iteration; the counter is the
 /// cost of one Newton iteration as a multiple of the model's force-and-tangent kernels.
-void newtonIteration(benchmark::State& st, const Model& m, double h) {
+void newtonIteration(benchmark::State& st, const Model& m, double h, LinearSolverKind kind = LinearSolverKind::Cholmod) {
   NewtonSettings ns;
+  ns.linearSolver = kind;
   auto integ = GeneralizedAlpha::chungHulbert(m, 0.8, ns);
   State s0 = initialState(m);
   integ->initialize(s0);
@@ -122,13 +123,17 @@ void newtonIteration(benchmark::State& st, const Model& m, double h) {
   st.counters["x_tangent_kernels"] = seconds / iterations / (m.mesh.elementCount() * kk);
 }
 
-void implicitIteration(benchmark::State& st) { newtonIteration(st, gridModel(static_cast<int>(st.range(0))), 1e-3); }
+/// range(1): 0 CHOLMOD (the default), 1 Eigen's SimplicialLDLT.
+void implicitIteration(benchmark::State& st) {
+  newtonIteration(st, gridModel(static_cast<int>(st.range(0))), 1e-3,
+                  st.range(1) ? LinearSolverKind::Eigen : LinearSolverKind::Cholmod);
+}
 void pendulumIteration(benchmark::State& st) { newtonIteration(st, pendulumModel(), 1e-3); }
 
 }  // namespace
 
 BENCHMARK(explicitStep)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(implicitIteration)->Arg(8)->Arg(16)->Arg(32)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32}, {0, 1}})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(pendulumIteration)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
