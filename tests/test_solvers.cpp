@@ -97,20 +97,34 @@ TEST(LinearSolver, CholmodForDefiniteMatricesLdltForIndefiniteOnes) {
   struct Case {
     SparseMatrix M;
     LinearSolverKind kind;
+    int denseBelow;
     const char* method;
   };
-  for (const Case& c : {Case{A, LinearSolverKind::Cholmod, "cholmod-llt"}, Case{A, LinearSolverKind::Eigen, "eigen-ldlt"},
-                        Case{A - 1.5 * I, LinearSolverKind::Cholmod, "eigen-ldlt"}}) {
-    LinearSolver s(true, c.kind);
+  for (const Case& c : {Case{A, LinearSolverKind::Cholmod, 0, "cholmod-llt"}, Case{A, LinearSolverKind::Eigen, 0, "eigen-ldlt"},
+                        Case{A - 1.5 * I, LinearSolverKind::Cholmod, 0, "eigen-ldlt"},
+                        Case{A, LinearSolverKind::Cholmod, n + 1, "dense-ldlt"},
+                        Case{A - 1.5 * I, LinearSolverKind::Cholmod, n + 1, "dense-ldlt"}}) {
+    LinearSolver s(true, c.kind, c.denseBelow);
     ASSERT_TRUE(s.factorize(c.M));
     EXPECT_STREQ(s.method(), c.method);
     const VecX x = s.solve(b);
     EXPECT_LT((c.M * x - b).norm(), 1e-10 * b.norm()) << c.method;
   }
-  LinearSolver u(false);
-  ASSERT_TRUE(u.factorize(A));
-  EXPECT_STREQ(u.method(), "eigen-lu");
-  SparseMatrix Z(n, n);  // singular: no method succeeds
-  LinearSolver z(true);
-  EXPECT_FALSE(z.factorize(Z));
+  for (int denseBelow : {0, n + 1}) {
+    LinearSolver u(false, LinearSolverKind::Cholmod, denseBelow);
+    ASSERT_TRUE(u.factorize(A));
+    EXPECT_STREQ(u.method(), denseBelow ? "dense-lu" : "eigen-lu");
+    EXPECT_LT((A * u.solve(b) - b).norm(), 1e-10 * b.norm());
+    SparseMatrix Z(n, n);  // singular: no method succeeds
+    LinearSolver z(true, LinearSolverKind::Cholmod, denseBelow);
+    EXPECT_FALSE(z.factorize(Z));
+    // Singular with nonzeros (the Laplacian of a free chain: constant vectors in its kernel).
+    SparseMatrix F = A;
+    F.coeffRef(0, 0) = 1.0;
+    F.coeffRef(n - 1, n - 1) = 1.0;
+    LinearSolver f(true, LinearSolverKind::Cholmod, denseBelow);
+    if (denseBelow) {
+      EXPECT_FALSE(f.factorize(F));  // the dense pivots see it; the sparse ones only exact zeros
+    }
+  }
 }

@@ -15,8 +15,8 @@ struct LinearSolver::Cholmod {
   bool analyzed = false;
 };
 
-LinearSolver::LinearSolver(bool symmetric, LinearSolverKind kind)
-    : symmetric_(symmetric), kind_(kind), cholmod_(std::make_unique<Cholmod>()) {
+LinearSolver::LinearSolver(bool symmetric, LinearSolverKind kind, int denseBelow)
+    : symmetric_(symmetric), kind_(kind), denseBelow_(denseBelow), cholmod_(std::make_unique<Cholmod>()) {
   cholmod_->llt.cholmod().print = 0;  // "not positive definite" is an answer here, not a message
 }
 
@@ -25,6 +25,23 @@ LinearSolver::~LinearSolver() = default;
 bool LinearSolver::factorize(const SparseMatrix& A) {
   used_ = Used::None;
   if (A.nonZeros() == 0) return A.rows() == 0;  // all zero: singular (CHOLMOD refuses an empty pattern)
+  if (A.rows() < denseBelow_) {
+    const Eigen::MatrixXd D(A);
+    // Singular where a pivot vanishes against the matrix's size (the sparse factorizations'
+    // criterion is their own; this one matches LU's exact-zero test up to roundoff).
+    const double tiny = 1e-14 * D.cwiseAbs().maxCoeff();
+    if (symmetric_) {
+      denseLdlt_.compute(D);
+      if (denseLdlt_.info() == Eigen::Success && denseLdlt_.vectorD().cwiseAbs().minCoeff() > tiny) {
+        used_ = Used::DenseLdlt;
+        return true;
+      }
+    }
+    denseLu_.compute(D);
+    if (!(denseLu_.matrixLU().diagonal().cwiseAbs().minCoeff() > tiny)) return false;
+    used_ = Used::DenseLu;
+    return true;
+  }
   if (symmetric_ && kind_ == LinearSolverKind::Cholmod) {
     if (!cholmod_->analyzed) {
       cholmod_->llt.analyzePattern(A);
@@ -59,6 +76,8 @@ bool LinearSolver::factorize(const SparseMatrix& A) {
 
 VecX LinearSolver::solve(const VecX& b) const {
   switch (used_) {
+    case Used::DenseLdlt: return denseLdlt_.solve(b);
+    case Used::DenseLu: return denseLu_.solve(b);
     case Used::Cholmod: return cholmod_->llt.solve(b);
     case Used::Ldlt: return ldlt_.solve(b);
     case Used::Lu: return lu_.solve(b);
@@ -69,6 +88,8 @@ VecX LinearSolver::solve(const VecX& b) const {
 
 const char* LinearSolver::method() const {
   switch (used_) {
+    case Used::DenseLdlt: return "dense-ldlt";
+    case Used::DenseLu: return "dense-lu";
     case Used::Cholmod: return "cholmod-llt";
     case Used::Ldlt: return "eigen-ldlt";
     case Used::Lu: return "eigen-lu";

@@ -130,8 +130,28 @@ void implicitIteration(benchmark::State& st) {
 }
 void pendulumIteration(benchmark::State& st) { newtonIteration(st, pendulumModel(), 1e-3); }
 
+/// Factorization and one solve of the Newton matrix of an N × N grid (range(0)), dense
+/// (range(1) = 1) or sparse by CHOLMOD (0): where the dense one stops paying (kDenseBelow).
+void factorize(benchmark::State& st) {
+  const Model m = gridModel(static_cast<int>(st.range(0)));
+  SystemPattern p(m);
+  AssemblyRequest req;
+  req.wantMatrix = true;
+  req.kM = 1e6;
+  AssemblyResult r;
+  assemble(m, p, m.initialPositions, req, r);
+  LinearSolver s(true, LinearSolverKind::Cholmod, st.range(1) ? 1 << 30 : 0);
+  const VecX b = VecX::Ones(m.freeCount());
+  for (auto _ : st) {
+    s.factorize(r.A);
+    benchmark::DoNotOptimize(s.solve(b).data());
+  }
+  st.counters["rows"] = m.freeCount();
+}
+
 }  // namespace
 
+BENCHMARK(factorize)->ArgsProduct({{1, 2, 3, 4, 5, 6}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(explicitStep)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32}, {0, 1}})->Iterations(2)->Unit(benchmark::kMillisecond);
