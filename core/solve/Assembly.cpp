@@ -71,6 +71,23 @@ SystemPattern::SystemPattern(const Model& m) {
         valueIndex[el][48 * j + i] = static_cast<int>(pos - inner);
       }
     }
+  SparseMatrix M = matrix;
+  for (int el = 0; el < m.mesh.elementCount(); ++el) scatter(el, expandMass(*m.elements[el].scalarMass), M);
+  massValues.assign(M.valuePtr(), M.valuePtr() + M.nonZeros());
+  // Greedy coloring: each element takes the first group none of whose elements shares a node.
+  std::vector<std::vector<int>> groupsOfNode(m.mesh.nodeCount());
+  for (int el = 0; el < m.mesh.elementCount(); ++el) {
+    int g = 0;
+    for (;; ++g) {
+      bool taken = false;
+      for (int node : m.mesh.elements[el].nodes)
+        for (int h : groupsOfNode[node]) taken = taken || h == g;
+      if (!taken) break;
+    }
+    if (g == static_cast<int>(colors.size())) colors.emplace_back();
+    colors[g].push_back(el);
+    for (int node : m.mesh.elements[el].nodes) groupsOfNode[node].push_back(g);
+  }
 }
 
 VecX gravityForce(const Model& m, const Vec3& g) {
@@ -84,14 +101,12 @@ VecX gravityForce(const Model& m, const Vec3& g) {
   return Q;
 }
 
-void SystemPattern::scatter(int element, const Mat48& local, SparseMatrix& into) const {
+void SystemPattern::scatter(int element, const Mat48& local, SparseMatrix& into, double s) const {
   double* val = into.valuePtr();
-  const std::vector<int>& sl = valueIndex[element];
-  for (int j = 0; j < 48; ++j)
-    for (int i = 0; i < 48; ++i) {
-      const int s = sl[48 * j + i];
-      if (s >= 0) val[s] += local(i, j);
-    }
+  const int* sl = valueIndex[element].data();
+  const double* a = local.data();
+  for (int k = 0; k < 48 * 48; ++k)
+    if (sl[k] >= 0) val[sl[k]] += s * a[k];
 }
 
 double loadScale(const Load& l, double t, bool statics) {
@@ -183,57 +198,61 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
   const int ne = mesh.elementCount();
   const int n = m.dofCount();
   const bool damp = req.velocity && (m.damping.mass != 0 || m.damping.stiffness != 0);
+  const bool stiffDamp = damp && m.damping.stiffness != 0;
   const bool follower = req.wantMatrix && m.hasFollowerLoads();
   std::vector<Mat48> dQde;
   if (follower) dQde.assign(ne, Mat48::Zero());
   out.Qe = externalForce(m, e, req.time, req.statics, follower ? &dQde : nullptr,
                          &out.gravityPotential);
-  out.Qk = VecX::Zero(n);
-  out.Qd = VecX::Zero(n);
-  std::vector<double> Ue(ne, 0.0);
-  std::vector<Vec48> Qe(ne), Qde(ne);
-  std::vector<Mat48> Ke(req.wantMatrix ? ne : 0);
-  std::vector<InversionCount> inv(req.allowInversion ? ne : 0);
-  std::exception_ptr failure;  // the first element's (NumericalError): thrown after the loop
-#pragma omp parallel for schedule(dynamic, 4) if (ne >= 16)
-  for (int el = 0; el < ne; ++el) {
-    try {
-      const Mat3x16 E = mesh.gather(el, e);
-      Mat48* K = req.wantMatrix ? &Ke[el] : nullptr;
-      elasticTerms(m.elements[el], m.material, E, &Ue[el], &Qe[el], K, el, req.allowInversion ? &inv[el] : nullptr);
-      if (damp && m.damping.stiffness != 0) {
-        const Mat3x16 V = mesh.gather(el, *req.velocity);
-        Qde[el] = m.damping.stiffness *
-                  (K ? Vec48((*K) * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V));
-      }
-    } catch (const NumericalError&) {
-#pragma omp critical
-      if (!failure) failure = std::current_exception();
-    }
+  out.Qk.setZero(n);
+  out.Qd.setZero(n);
+  if (req.wantMatrix) {
+    // A = k_M M + k_K (K − ∂Q_e/∂e): the mass is already in the pattern's value order.
+    if (out.A.rows() != pattern.matrix.rows() || out.A.nonZeros() != pattern.matrix.nonZeros())
+      out.A = pattern.matrix;
+    double* val = out.A.valuePtr();
+    for (size_t k = 0; k < pattern.massValues.size(); ++k) val[k] = req.kM * pattern.massValues[k];
   }
-  if (failure) std::rethrow_exception(failure);
+  std::vector<double> Ue(ne, 0.0);
+  std::vector<InversionCount> inv(req.allowInversion ? ne : 0);
+  int failedElement = ne;  // the lowest failing element's NumericalError is thrown after the loops
+  std::exception_ptr failure;
+  for (const std::vector<int>& group : pattern.colors) {
+    const int ng = static_cast<int>(group.size());
+#pragma omp parallel for schedule(dynamic, 4) if (ng >= 16)
+    for (int g = 0; g < ng; ++g) {
+      const int el = group[g];
+      try {
+        const Mat3x16 E = mesh.gather(el, e);
+        Vec48 Q;
+        Mat48 K;
+        Mat48* Kp = req.wantMatrix ? &K : nullptr;
+        elasticTerms(m.elements[el], m.material, E, &Ue[el], &Q, Kp, el, req.allowInversion ? &inv[el] : nullptr);
+        scatterVector(mesh, el, Q, 1.0, out.Qk);  // the group's elements share no node
+        if (stiffDamp) {
+          const Mat3x16 V = mesh.gather(el, *req.velocity);
+          const Vec48 Qd = m.damping.stiffness * (Kp ? Vec48(K * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V));
+          scatterVector(mesh, el, Qd, 1.0, out.Qd);
+        }
+        if (Kp) {
+          pattern.scatter(el, K, out.A, req.kK);
+          if (follower) pattern.scatter(el, dQde[el], out.A, -req.kK);
+        }
+      } catch (const NumericalError&) {
+#pragma omp critical
+        if (el < failedElement) failedElement = el, failure = std::current_exception();
+      }
+    }
+    if (failure) std::rethrow_exception(failure);
+  }
   out.inversions = {};
   for (const InversionCount& c : inv) out.inversions.merge(c);  // element order: deterministic
   out.strainEnergy = 0;
-  for (int el = 0; el < ne; ++el) {
-    out.strainEnergy += Ue[el];
-    scatterVector(mesh, el, Qe[el], 1.0, out.Qk);
-    if (damp && m.damping.stiffness != 0) scatterVector(mesh, el, Qde[el], 1.0, out.Qd);
-  }
+  for (int el = 0; el < ne; ++el) out.strainEnergy += Ue[el];
   if (damp && m.damping.mass != 0) out.Qd += m.damping.mass * massTimes(m, *req.velocity);
   if (!std::isfinite(out.strainEnergy) || !out.Qk.allFinite() || !out.Qe.allFinite())
     throw NumericalError(NumericalError::Kind::NotFinite,
                          "the elastic or external forces are not finite (NaN or Inf)");
-  if (req.wantMatrix) {
-    if (out.A.rows() != pattern.matrix.rows() || out.A.nonZeros() != pattern.matrix.nonZeros())
-      out.A = pattern.matrix;
-    std::fill(out.A.valuePtr(), out.A.valuePtr() + out.A.nonZeros(), 0.0);
-    for (int el = 0; el < ne; ++el) {
-      Mat48 Ael = req.kK * Ke[el] + req.kM * expandMass(*m.elements[el].scalarMass);
-      if (follower) Ael -= req.kK * dQde[el];
-      pattern.scatter(el, Ael, out.A);
-    }
-  }
 }
 
 }  // namespace ancf

@@ -39,9 +39,14 @@ class SystemPattern {
   explicit SystemPattern(const Model& m);
   SparseMatrix matrix;                   ///< pattern with zero values
   std::vector<std::vector<int>> valueIndex;  ///< per element: where each of its 48×48 entries goes in the values, −1 = constrained (not "slots": a Qt macro)
-  /// Add an element matrix into the values of a matrix with this pattern (constrained rows and
-  /// columns dropped).
-  void scatter(int element, const Mat48& local, SparseMatrix& into) const;
+  std::vector<double> massValues;        ///< the free mass M_ff in this pattern's value order
+  /// Elements in groups that share no node (greedy coloring, element order): the elements of
+  /// one group add into disjoint entries, so a group assembles in parallel without locks, and
+  /// every entry receives its terms in the same order whatever the threads.
+  std::vector<std::vector<int>> colors;
+  /// Add s × an element matrix into the values of a matrix with this pattern (constrained rows
+  /// and columns dropped).
+  void scatter(int element, const Mat48& local, SparseMatrix& into, double s = 1.0) const;
 };
 
 /// Assemble forces (and optionally the matrix into pattern's copy). Elements run in
