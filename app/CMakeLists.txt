@@ -1,7 +1,13 @@
 # The command line: headless (OSMesa through the GLX shim), no Qt.
-add_library(ancf_cli STATIC Cli.cpp RenderCommands.cpp)
+add_library(ancf_cli STATIC Cli.cpp RenderCommands.cpp StudyCommand.cpp)
 target_include_directories(ancf_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ancf_cli PUBLIC ancf_core ancf_render_headless PRIVATE ancf_warnings)
+# `ancf study` under mpirun: Open MPI (Debian libopenmpi-dev, which VTK already pulls in).
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(ancf_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(ancf_cli PRIVATE ANCF_HAVE_MPI)
+endif()
 
 add_executable(ancf ancf_main.cpp)
 target_link_libraries(ancf PRIVATE ancf_cli ancf_warnings)

@@ -17,6 +17,7 @@
 #include "RenderCommands.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
+#include "StudyCommand.hpp"
 
 namespace ancf::cli {
 
@@ -31,6 +32,7 @@ const char* kUsage =
     "  run --resume DIR [--set analysis.t_end=T]      continue a run from DIR/checkpoint.json\n"
     "  render SCENE --png FILE | --movie FILE         render headless (OSMesa)\n"
     "  eval REQUEST.json | -                          evaluate one element (JSON in, JSON out)\n"
+    "  study SCENE --sweep KEY=V1,V2,... [--jobs N]   speed against accuracy over settings\n"
     "  validate SCENE [--set key=value ...]           check a scene\n"
     "  schema                                         print the scene format reference (markdown)\n"
     "\n"
@@ -312,6 +314,7 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
     if (cmd == "run") return cmdRun(args, out, err);
     if (cmd == "eval") return cmdEval(args, in, out, err);
     if (cmd == "validate") return cmdValidate(args, out, err);
+    if (cmd == "study") return studyCommand(args, out, err);
     if (cmd == "render") {
       if (wantsHelp(args)) return out << kRenderHelp, Ok;
       return renderCommand(args, out, err);
@@ -322,7 +325,7 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
       return Ok;
     }
     err << "ancf: unknown command \"" << cmd << "\"";
-    for (const char* c : {"run", "render", "eval", "validate", "schema"})
+    for (const char* c : {"run", "render", "eval", "validate", "schema", "study"})
       if (editDistance(cmd, c) <= 2) err << "; did you mean \"" << c << "\"?";
     err << "\n" << kUsage;
     return Usage;

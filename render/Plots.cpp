@@ -12,6 +12,7 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -79,6 +80,60 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
   win.window()->AddRenderer(renderer);
   Frame f;
   win.renderInto(f);
+  writePng(f, pngPath);
+}
+
+void scatterPlotLogLog(const std::string& pngPath, const std::string& title, const std::string& xLabel,
+                       const std::string& yLabel, const std::vector<double>& x, const std::vector<double>& y,
+                       const std::vector<double>& frontX, const std::vector<double>& frontY, int width, int height) {
+  auto table = [](const std::vector<double>& xs, const std::vector<double>& ys, const char* yName) {
+    auto t = vtkSmartPointer<vtkTable>::New();
+    auto xa = vtkSmartPointer<vtkDoubleArray>::New();
+    xa->SetName("x");
+    auto ya = vtkSmartPointer<vtkDoubleArray>::New();
+    ya->SetName(yName);
+    for (size_t i = 0; i < xs.size() && i < ys.size(); ++i)
+      if (std::isfinite(xs[i]) && std::isfinite(ys[i]) && xs[i] > 0 && ys[i] > 0) xa->InsertNextValue(xs[i]), ya->InsertNextValue(ys[i]);
+    t->AddColumn(xa);
+    t->AddColumn(ya);
+    return t;
+  };
+  OsMesaWindow win(width, height);
+  auto chart = vtkSmartPointer<vtkChartXY>::New();
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xLabel);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(yLabel);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::AUTO);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  auto all = table(x, y, "cases");
+  auto front = table(frontX, frontY, "Pareto front");
+  if (all->GetNumberOfRows() > 0) {
+    vtkPlot* pts = chart->AddPlot(vtkChart::POINTS);
+    pts->SetInputData(all, 0, 1);
+    pts->SetColor(31, 119, 180, 255);
+    pts->SetWidth(6.0);
+  }
+  if (front->GetNumberOfRows() > 0) {
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(front, 0, 1);
+    line->SetColor(214, 39, 40, 255);
+    line->SetWidth(2.0);
+  }
+  auto actor = vtkSmartPointer<vtkContextActor>::New();
+  actor->GetScene()->AddItem(chart);
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(1, 1, 1);
+  renderer->AddActor(actor);
+  win.window()->AddRenderer(renderer);
+  Frame f;
+  win.renderInto(f);  // a first pass lays out the chart (log axes need their ranges) …
+  chart->RecalculateBounds();
+  win.renderInto(f);  // … the second draws the plots in them
   writePng(f, pngPath);
 }
 

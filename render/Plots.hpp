@@ -17,4 +17,12 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
               const std::vector<double>& x, const std::vector<Series>& series, int width = 900,
               int height = 560);
 
+/// A scatter of points (x, y) on log–log axes with a line through the front (given in order),
+/// labelled by label[i] beside each point, written as PNG: error against wall time in
+/// `ancf study`. Points with x or y ≤ 0 or not finite are left out.
+void scatterPlotLogLog(const std::string& pngPath, const std::string& title, const std::string& xLabel,
+                       const std::string& yLabel, const std::vector<double>& x, const std::vector<double>& y,
+                       const std::vector<double>& frontX, const std::vector<double>& frontY, int width = 900,
+                       int height = 600);
+
 }  // namespace ancf::render

@@ -13,6 +13,7 @@ ancf_test(test_element test_shape_functions.cpp test_element.cpp)
 ancf_test(test_scene test_scene.cpp)
 ancf_test(test_dynamics test_dynamics.cpp)
 ancf_test(test_solvers test_solvers.cpp)
+ancf_test(test_study test_study.cpp)
 ancf_test(test_statics test_statics.cpp)
 ancf_test(test_checkpoint test_checkpoint.cpp)
 ancf_test(test_fuzz test_fuzz.cpp)
@@ -21,6 +22,13 @@ ancf_test(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE ancf_cli)
 ancf_headless_executable(test_cli)
 add_dependencies(test_cli ancf)
+# `ancf study` serial, with --jobs 2 and under mpirun -n 2: the same study.
+find_program(MPIRUN mpirun)
+if(MPIRUN)
+  add_test(NAME study_serial_jobs_and_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_parallel.sh
+           $<TARGET_FILE:ancf> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-out/study-parallel)
+  set_tests_properties(study_serial_jobs_and_mpi PROPERTIES TIMEOUT 300)
+endif()
 add_subdirectory(bench)
 
 # render/ tests: headless, with DISPLAY unset so that a broken OSMesa path fails.

@@ -1,0 +1,222 @@
+#include "StudyCommand.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#ifdef ANCF_HAVE_MPI
+#include <mpi.h>
+#endif
+
+#include "ArgParse.hpp"
+#include "AtomicFile.hpp"
+#include "Cli.hpp"
+#include "Format.hpp"
+#include "Plots.hpp"
+#include "ProgressLine.hpp"
+#include "Scene.hpp"
+#include "Study.hpp"
+
+namespace ancf::cli {
+
+const char* kStudyHelp =
+    "usage: ancf study SCENE --sweep KEY=V1,V2,... [--sweep ...] [--set KEY=V ...]\n"
+    "                  [--reference FILE|auto] [--out DIR] [--jobs N] [--quiet]\n"
+    "\n"
+    "Runs SCENE for every combination of the swept settings (scene paths, as --set takes them:\n"
+    "quadrature.in_plane, mesh.nx, analysis.kind, analysis.dt, analysis.error_tol,\n"
+    "analysis.jacobian, ...); every case is validated before anything runs. Each case's tracked\n"
+    "points are compared with a reference: 'auto' (the default) runs the finest setting of the\n"
+    "sweep refined once more (dt and dt_max halved, tolerances / 10, mesh counts doubled,\n"
+    "quadrature orders + 1; settings without an order at their first value), or FILE is a\n"
+    "points.csv. Writes into DIR (default out/study-<scene>):\n"
+    "  study.csv   one row per case: the swept values, status, wall_seconds, steps,\n"
+    "              newton_iterations, tangent_evaluations, error_max, error_rms, error_final [m],\n"
+    "              energy_drift, pareto\n"
+    "  study.md    the same table, the Pareto-optimal cases in bold\n"
+    "  study.png   error_max against wall time, log-log, with the Pareto front\n"
+    "  cases/NNN/, reference/   each run's points.csv, energy.csv, summary.json\n"
+    "--jobs N runs N cases at once on this machine (each with one thread; wall times then share\n"
+    "the cores: use 1, the default, for timings). Launched by mpirun (mpirun -n 4 ancf study ...)\n"
+    "the cases are spread over the ranks and rank 0 writes the results. A failed case is\n"
+    "reported in the table, not an error of the study.\n";
+
+namespace {
+
+/// MPI when launched by mpirun (an Open MPI or PMI environment), otherwise one process.
+struct Ranks {
+  int rank = 0, size = 1;
+  bool mpi = false;
+  Ranks() {
+#ifdef ANCF_HAVE_MPI
+    if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK")) {
+      int provided = 0;
+      MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+      MPI_Comm_size(MPI_COMM_WORLD, &size);
+      mpi = true;
+    }
+#endif
+  }
+  ~Ranks() {
+#ifdef ANCF_HAVE_MPI
+    if (mpi) MPI_Finalize();
+#endif
+  }
+  /// Rank 0's text on every rank.
+  std::string broadcast(std::string text) const {
+#ifdef ANCF_HAVE_MPI
+    if (!mpi) return text;
+    long n = static_cast<long>(text.size());
+    MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+    text.resize(static_cast<size_t>(n));
+    MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+#endif
+    return text;
+  }
+  /// Every rank's text, on rank 0 (in rank order).
+  std::vector<std::string> gather(const std::string& text) const {
+#ifdef ANCF_HAVE_MPI
+    if (mpi) {
+      int n = static_cast<int>(text.size());
+      std::vector<int> sizes(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
+      MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+      std::string all;
+      if (rank == 0) {
+        for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + sizes[r - 1];
+        all.resize(static_cast<size_t>(offsets[size - 1] + sizes[size - 1]));
+      }
+      MPI_Gatherv(text.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+      std::vector<std::string> out;
+      if (rank == 0)
+        for (int r = 0; r < size; ++r) out.push_back(all.substr(offsets[r], sizes[r]));
+      return out;
+    }
+#endif
+    return {text};
+  }
+};
+
+std::string readFileText(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw SceneError(path + ": cannot open the file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  StudyPlan plan;
+  int jobs = 1;
+  bool quiet = false;
+  for (size_t i = 1; i < a.size(); ++i) {
+    const bool hasValue = i + 1 < a.size();
+    if (a[i] == "--help" || a[i] == "-h") return out << kStudyHelp, Ok;
+    if (a[i] == "--sweep" && hasValue) plan.sweeps.push_back(parseSweep(a[++i]));
+    else if (a[i] == "--set" && hasValue) plan.sets.push_back(a[++i]);
+    else if (a[i] == "--reference" && hasValue) plan.reference = a[++i];
+    else if (a[i] == "--out" && hasValue) plan.outDir = a[++i];
+    else if (a[i] == "--jobs" && hasValue) {
+      if (!parseInt(a[++i], 1, 1024, jobs)) {
+        err << "ancf study: --jobs takes a whole number from 1 to 1024, not \"" << a[i] << "\"\n";
+        return Usage;
+      }
+    } else if (a[i] == "--quiet") quiet = true;
+    else if (a[i].rfind("--", 0) == 0) {
+      err << "ancf study: " << (hasValue ? "unknown option " : "unknown option or missing value: ") << a[i]
+          << " (see 'ancf study --help')\n";
+      return Usage;
+    } else if (plan.scenePath.empty()) plan.scenePath = a[i];
+    else {
+      err << "ancf study: one scene only (got " << plan.scenePath << " and " << a[i] << ")\n";
+      return Usage;
+    }
+  }
+  if (plan.scenePath.empty() || plan.sweeps.empty()) {
+    err << "ancf study: give a scene and at least one --sweep KEY=V1,V2,... (see 'ancf study --help')\n";
+    return Usage;
+  }
+  if (plan.outDir.empty()) plan.outDir = "out/study-" + std::filesystem::path(plan.scenePath).stem().string();
+
+  Ranks ranks;
+  std::vector<StudyCase> cases = studyCases(plan);  // every case validated before anything runs
+  std::vector<std::string> refOverrides;
+  if (plan.reference == "auto") {
+    refOverrides = autoReferenceOverrides(plan);
+    (void)loadSceneFile(plan.scenePath, refOverrides);
+  }
+  ProgressLine progress(!quiet && ranks.rank == 0);
+  // The reference, on rank 0; its points for every rank.
+  std::string refNote, refText;
+  if (ranks.rank == 0) {
+    std::filesystem::create_directories(plan.outDir);
+    if (plan.reference == "auto") {
+      progress.show("study: the reference run");
+      StudyCase ref;
+      ref.overrides = refOverrides;
+      runStudyCase(plan, ref, plan.outDir + "/reference");
+      std::string settings;
+      for (size_t k = plan.sets.size(); k < refOverrides.size(); ++k) settings += " `" + refOverrides[k] + "`";
+      refNote = "the finest setting refined once more," + settings + " (" + formatNumber(ref.summary.wallSeconds, 3) +
+                " s, " + ref.summary.status + ")";
+      if (ref.summary.ok()) refText = readFileText(plan.outDir + "/reference/points.csv");
+      else refNote += ": " + ref.summary.message + "; no errors computed";
+    } else {
+      refText = readFileText(plan.reference);
+      refNote = "`" + plan.reference + "`";
+    }
+  }
+  refText = ranks.broadcast(refText);
+  const PointHistory reference = refText.empty() ? PointHistory{} : parsePointHistory(refText, "the reference points.csv");
+  // This rank's cases.
+  std::vector<int> mine;
+  for (const StudyCase& c : cases)
+    if (c.index % ranks.size == ranks.rank) mine.push_back(c.index);
+  int finished = 0;
+  runStudyCases(plan, cases, mine, jobs, [&](int) {
+    ++finished;
+    progress.show("study: " + std::to_string(finished) + "/" + std::to_string(mine.size()) + " cases" +
+                  (ranks.mpi ? " on rank 0" : ""));
+  });
+  Json local = Json::array();
+  for (int i : mine) {
+    StudyCase& c = cases[i];
+    char dir[32];
+    std::snprintf(dir, sizeof dir, "/cases/%03d", c.index);
+    if (c.summary.ok() && !reference.t.empty()) {
+      const std::string pts = plan.outDir + dir + "/points.csv";
+      compareWithReference(c, parsePointHistory(readFileText(pts), pts), reference);
+    }
+    local.push_back(c.toJson());
+  }
+  const std::vector<std::string> all = ranks.gather(local.dump());
+  progress.done();
+  if (ranks.rank != 0) return Ok;
+  for (const std::string& part : all)
+    for (const Json& j : Json::parse(part)) cases[j["index"].get<int>()] = StudyCase::fromJson(j);
+  markPareto(cases);
+  writeFileAtomically(plan.outDir + "/study.csv", studyCsv(plan, cases));
+  writeFileAtomically(plan.outDir + "/study.md", studyMarkdown(plan, cases, refNote));
+  std::vector<double> x, y, fx, fy;
+  std::vector<const StudyCase*> front;
+  for (const StudyCase& c : cases) {
+    x.push_back(c.summary.wallSeconds);
+    y.push_back(c.errorMax);
+    if (c.pareto) front.push_back(&c);
+  }
+  std::sort(front.begin(), front.end(), [](auto* p, auto* q) { return p->summary.wallSeconds < q->summary.wallSeconds; });
+  for (const StudyCase* c : front) fx.push_back(c->summary.wallSeconds), fy.push_back(c->errorMax);
+  render::scatterPlotLogLog(plan.outDir + "/study.png", "Error against cost: " + std::filesystem::path(plan.scenePath).stem().string(),
+                            "wall time [s]", "largest error of the tracked points [m]", x, y, fx, fy);
+  int ok = 0;
+  for (const StudyCase& c : cases) ok += c.summary.ok();
+  out << "study: " << cases.size() << " cases (" << ok << " completed, " << front.size() << " Pareto-optimal"
+      << (ranks.mpi ? ", " + std::to_string(ranks.size) + " MPI ranks" : std::string()) << "); " << plan.outDir
+      << "/study.csv, study.md, study.png\n";
+  return Ok;
+}
+
+}  // namespace ancf::cli

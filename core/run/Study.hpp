@@ -1,0 +1,89 @@
+// `ancf study`: the trade of speed for accuracy, measured. A scene is run over the cartesian
+// product of settings (scene paths with values, e.g. quadrature.in_plane = 2, 3, 5), each case
+// validated by the scene rules before anything runs, and each case's tracked points compared
+// with a reference run: by default the finest setting of the sweep refined once more
+// (refinementRules below), or a given points.csv. The Pareto-optimal cases (no other case both
+// faster and more accurate) are marked.
+#pragma once
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "RunSummary.hpp"
+#include "SceneSpec.hpp"
+
+namespace ancf {
+
+/// One swept setting: a scene path and its values (as --set would read them).
+struct StudySweep {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+/// "KEY=V1,V2,…"; throws SceneError naming the argument where it is malformed.
+StudySweep parseSweep(const std::string& argument);
+
+struct StudyPlan {
+  std::string scenePath;
+  std::vector<StudySweep> sweeps;
+  std::vector<std::string> sets;   ///< fixed overrides of every case, "path=value"
+  std::string reference = "auto";  ///< "auto", or a points.csv to compare with
+  std::string outDir;
+};
+
+struct StudyCase {
+  int index = 0;
+  std::vector<std::string> values;     ///< one per sweep
+  std::vector<std::string> overrides;  ///< the plan's sets, then the swept values
+  RunSummary summary;
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  double errorMax = kNone;    ///< max over rows and points of |r − r_ref| [m]
+  double errorRms = kNone;    ///< RMS of |r − r_ref| over rows and points [m]
+  double errorFinal = kNone;  ///< max over points of |r − r_ref| at the last row [m]
+  bool pareto = false;
+  Json toJson() const;
+  static StudyCase fromJson(const Json& j);
+};
+
+/// The cases of the plan (cartesian product, the first sweep varying slowest), each one
+/// loaded and validated: a case that the rules refuse throws SceneError naming the case.
+std::vector<StudyCase> studyCases(const StudyPlan& plan);
+
+/// The overrides of the automatic reference: every swept setting at its finest value, refined
+/// once more (dt, dt_max, error_tol halved or divided by 10; mesh counts doubled; quadrature
+/// orders one more, within their ranges; a setting without an order of fineness (a scheme, a
+/// Jacobian policy) at its first value). Throws SceneError for a sweep that changes the mesh
+/// of a scene whose tracked points or loads are placed by element index (they would land
+/// elsewhere on the new mesh).
+std::vector<std::string> autoReferenceOverrides(const StudyPlan& plan);
+
+/// Tracked points of a run: the header and rows of points.csv.
+struct PointHistory {
+  std::vector<std::string> columns;  ///< NAME_x, NAME_y, NAME_z, … (without t)
+  std::vector<double> t;
+  std::vector<std::vector<double>> rows;
+};
+PointHistory parsePointHistory(const std::string& csvText, const std::string& source);
+
+/// The errors of a case against the reference, interpolated linearly in t at the case's rows
+/// (rows outside the reference's time span are skipped).
+void compareWithReference(StudyCase& c, const PointHistory& run, const PointHistory& reference);
+
+/// Mark the completed cases with a finite error that no other such case beats in both wall
+/// time and error_max.
+void markPareto(std::vector<StudyCase>& cases);
+
+/// study.csv and study.md.
+std::string studyCsv(const StudyPlan& plan, const std::vector<StudyCase>& cases);
+std::string studyMarkdown(const StudyPlan& plan, const std::vector<StudyCase>& cases, const std::string& referenceNote);
+
+/// Run one case into dir (points.csv, energy.csv, summary.json there); its summary is filled.
+void runStudyCase(const StudyPlan& plan, StudyCase& c, const std::string& dir);
+
+/// Run cases[i] for every i in indices on `jobs` threads (each with one OpenMP thread when
+/// jobs > 1), into plan.outDir/cases/NNN; done(i) after each.
+void runStudyCases(const StudyPlan& plan, std::vector<StudyCase>& cases, const std::vector<int>& indices, int jobs,
+                   const std::function<void(int)>& done = {});
+
+}  // namespace ancf

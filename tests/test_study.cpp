@@ -1,0 +1,99 @@
+// `ancf study`'s parts against hand-made truth: the sweep syntax, the cartesian product and
+// its validation, the automatic reference's refinement, the interpolated errors (exact for
+// trajectories linear in t), and the Pareto front.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Scene.hpp"
+#include "Study.hpp"
+
+using namespace ancf;
+
+namespace {
+const std::string kPendulum = std::string(ANCF_SOURCE_DIR) + "/scenes/pendulum-1element.json";
+const std::string kSze = std::string(ANCF_SOURCE_DIR) + "/scenes/sze-cantilever-strip.json";
+}  // namespace
+
+TEST(Study, SweepValuesSplitOutsideBrackets) {
+  const StudySweep s = parseSweep("loads[0].g=[0,0,-9.81],[0,0,-1.62]");
+  EXPECT_EQ(s.key, "loads[0].g");
+  ASSERT_EQ(s.values.size(), 2u);
+  EXPECT_EQ(s.values[1], "[0,0,-1.62]");
+  EXPECT_THROW(parseSweep("analysis.dt"), SceneError);
+  EXPECT_THROW(parseSweep("analysis.dt=1e-3,,2e-3"), SceneError);
+  EXPECT_THROW(parseSweep("analysis.dt=1e-3,1e-3"), SceneError);
+}
+
+TEST(Study, CasesAreTheCartesianProductEachValidated) {
+  StudyPlan plan;
+  plan.scenePath = kPendulum;
+  plan.sweeps = {parseSweep("quadrature.in_plane=2,3,5"), parseSweep("analysis.jacobian=fresh,reuse")};
+  const std::vector<StudyCase> cases = studyCases(plan);
+  ASSERT_EQ(cases.size(), 6u);
+  EXPECT_EQ(cases[3].values, (std::vector<std::string>{"3", "reuse"}));  // the first sweep varies slowest
+  EXPECT_EQ(cases[3].overrides.back(), "analysis.jacobian=reuse");
+  plan.sweeps = {parseSweep("quadrature.in_plane=2,11")};  // 11 is out of range
+  try {
+    studyCases(plan);
+    ADD_FAILURE() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("study case 1 (quadrature.in_plane=11)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("quadrature.in_plane"), std::string::npos);
+  }
+}
+
+TEST(Study, AutomaticReferenceRefinesTheFinestSetting) {
+  StudyPlan plan;
+  plan.scenePath = kPendulum;
+  plan.sets = {"analysis.t_end=0.1"};
+  plan.sweeps = {parseSweep("analysis.dt=2e-3,1e-3,4e-3"), parseSweep("quadrature.in_plane=2,10"),
+                 parseSweep("quadrature.thickness=2,3"), parseSweep("analysis.jacobian=reuse,fresh")};
+  const std::vector<std::string> ref = autoReferenceOverrides(plan);
+  ASSERT_EQ(ref.size(), 5u);
+  EXPECT_EQ(ref[0], "analysis.t_end=0.1");
+  EXPECT_EQ(ref[1], "analysis.dt=0.0005");
+  EXPECT_EQ(ref[2], "quadrature.in_plane=10");  // at its largest already
+  EXPECT_EQ(ref[3], "quadrature.thickness=4");
+  EXPECT_EQ(ref[4], "analysis.jacobian=reuse");  // no order: the first value
+  // A mesh sweep of a scene whose points and loads are placed by element index is refused.
+  StudyPlan mesh;
+  mesh.scenePath = kSze;
+  mesh.sweeps = {parseSweep("mesh.nx=8,16")};
+  EXPECT_THROW(autoReferenceOverrides(mesh), SceneError);
+}
+
+TEST(Study, ErrorsAreExactForLinearTrajectories) {
+  // Reference: point P moves as (t, 2t, 0) sampled at t = 0, 0.5, 1; the case is off by
+  // (0, 0, 0.1 t) at t = 0, 0.25, …, 1: the interpolated reference is exact.
+  const PointHistory ref = parsePointHistory("t,P_x,P_y,P_z\n0,0,0,0\n0.5,0.5,1,0\n1,1,2,0\n", "ref");
+  std::string run = "t,P_x,P_y,P_z\n";
+  double sumSq = 0;
+  for (int i = 0; i <= 4; ++i) {
+    const double t = 0.25 * i;
+    run += std::to_string(t) + "," + std::to_string(t) + "," + std::to_string(2 * t) + "," + std::to_string(0.1 * t) + "\n";
+    sumSq += 0.01 * t * t;
+  }
+  StudyCase c;
+  compareWithReference(c, parsePointHistory(run, "run"), ref);
+  EXPECT_NEAR(c.errorMax, 0.1, 1e-12);
+  EXPECT_NEAR(c.errorFinal, 0.1, 1e-12);
+  EXPECT_NEAR(c.errorRms, std::sqrt(sumSq / 5), 1e-12);
+  EXPECT_THROW(parsePointHistory("t,P_x\n0,abc\n", "bad"), SceneError);
+}
+
+TEST(Study, ParetoFrontHasNoCaseBeatenInBothTimeAndError) {
+  std::vector<StudyCase> cs(5);
+  const double wall[5] = {1, 2, 3, 2, 4}, err[5] = {1e-2, 1e-3, 1e-4, 5e-3, 1e-4};
+  for (int i = 0; i < 5; ++i) cs[i].summary.wallSeconds = wall[i], cs[i].errorMax = err[i], cs[i].index = i;
+  cs[4].summary.status = "failed";
+  markPareto(cs);
+  EXPECT_TRUE(cs[0].pareto);
+  EXPECT_TRUE(cs[1].pareto);
+  EXPECT_TRUE(cs[2].pareto);
+  EXPECT_FALSE(cs[3].pareto);  // case 1 is as fast and more accurate
+  EXPECT_FALSE(cs[4].pareto);  // failed
+  const StudyCase back = StudyCase::fromJson(cs[2].toJson());
+  EXPECT_EQ(back.errorMax, cs[2].errorMax);
+  EXPECT_EQ(back.summary.wallSeconds, cs[2].summary.wallSeconds);
+}
