@@ -17,7 +17,7 @@ ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp e
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(ancf_element PRIVATE -fopenmp-simd)
 endif()
-ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp USES ancf_element)
+ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp model/Locate.cpp USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
   solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp solve/MassSolver.cpp solve/StableStep.cpp USES ancf_model)
 if(OpenMP_CXX_FOUND)

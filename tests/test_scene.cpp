@@ -471,3 +471,42 @@ TEST(Scene, AGridTooBigForTheMachineIsRefusedUpFront) {
   EXPECT_NE(p[0].find("GB to run; this machine has"), std::string::npos) << p[0];
   EXPECT_TRUE(problems(minimal(), {"mesh.nx=64", "mesh.ny=64"}).empty());
 }
+
+TEST(Scene, PointsAndLineLoadsPlacedByPosition) {
+  Json j = minimal();
+  j["mesh"]["nx"] = 4;
+  j["mesh"]["ny"] = 2;  // elements 0.25 × 0.25
+  j["output"]["points"] = Json::parse(R"([{"name": "P", "at": [0.6, 0.3, 0]}, {"name": "Q", "at": [1, 0.5, 0]}])");
+  j["loads"] = Json::parse(R"([{"kind": "line", "where": {"x": 1}, "force": [0, 0, 1]},
+                               {"kind": "line", "where": {"y": 0.25}, "force": [0, 0, 2]}])");
+  const Scene sc = sceneFromJson(j);
+  const TrackedPoint& p = sc.output.points[0];
+  EXPECT_EQ(p.element, 2 + 4 * 1);  // i = 2, j = 1
+  EXPECT_NEAR(p.xi, 0.4, 1e-12);
+  EXPECT_NEAR(p.eta, 0.2, 1e-12);
+  const TrackedPoint& q = sc.output.points[1];  // the far corner: element 7, corner C
+  EXPECT_EQ(q.element, 7);
+  EXPECT_NEAR(q.xi, 1, 1e-12);
+  EXPECT_NEAR(q.eta, 1, 1e-12);
+  // x = 1: the BC edges of elements 3 and 7; y = 0.25: the edges between the rows, once each.
+  int tip = 0, middle = 0;
+  for (const Load& l : sc.model.loads) {
+    if (l.vector.z() == 1) {
+      ++tip;
+      EXPECT_EQ(l.edge, 1);
+    }
+    if (l.vector.z() == 2) {
+      ++middle;
+      EXPECT_EQ(l.edge, 2);  // CD of the first row's elements
+    }
+  }
+  EXPECT_EQ(tip, 2);
+  EXPECT_EQ(middle, 4);
+  // Off the plate, and a line with no edge on it.
+  j["output"]["points"][0]["at"] = Json::array({0.6, 0.3, 0.1});
+  j["loads"][0]["where"] = Json::parse(R"({"x": 0.6})");
+  const std::vector<std::string> pr = problems(j);
+  ASSERT_EQ(pr.size(), 2u);
+  EXPECT_NE(pr[0].find("loads[0].where"), std::string::npos) << pr[0];
+  EXPECT_NE(pr[1].find("output.points[0].at"), std::string::npos) << pr[1];
+}

@@ -58,9 +58,11 @@ TEST(Study, AutomaticReferenceRefinesTheFinestSetting) {
   EXPECT_EQ(ref[4], "analysis.jacobian=reuse");  // no order: the first value
   // A mesh sweep of a scene whose points and loads are placed by element index is refused.
   StudyPlan mesh;
-  mesh.scenePath = kSze;
+  mesh.scenePath = std::string(ANCF_SOURCE_DIR) + "/scenes/clamped-plate-pressure.json";  // point C by element
   mesh.sweeps = {parseSweep("mesh.nx=8,16")};
   EXPECT_THROW(autoReferenceOverrides(mesh), SceneError);
+  mesh.scenePath = kSze;  // TIP and the tip load placed by position
+  EXPECT_EQ(autoReferenceOverrides(mesh).back(), "mesh.nx=32");
 }
 
 TEST(Study, ErrorsAreExactForLinearTrajectories) {

@@ -4,6 +4,8 @@
 // empty selections) to one list, with the JSON path, like the format errors.
 #include "Scene.hpp"
 
+#include "Locate.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -326,20 +328,55 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
   return true;
 }
 
-/// loads[i] of kind `line`: along an edge of an element. False without an element.
-bool readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load, std::vector<SceneIssue>& issues) {
+/// loads[i] of kind `line`: along an edge of an element, or along every edge that `where`
+/// selects (each edge once: the first element that has it). Adds the loads placed.
+void readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load load, std::vector<Load>& loads,
+                  std::vector<SceneIssue>& issues) {
   const int ne = mesh.elementCount();
   load.kind = Load::Kind::Line;
   load.vector = vec3(l["force"]);
-  if (!l.contains("element")) {
-    issues.push_back({path + ".element", "required key is missing (element of the edge)"});
-    return false;
+  if (l.contains("where")) {
+    if (l.contains("element") || l.contains("edge"))
+      issues.push_back({path, "give either \"where\" or \"element\" and \"edge\", not both"});
+    const Json& w = l["where"];
+    if (w.empty()) {
+      issues.push_back({path + ".where", "give at least one of x, y, z"});
+      return;
+    }
+    double meshSize = mesh.lengthScale();
+    for (const NodalCoordinates& n : mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
+    auto matches = [&](int node) {
+      int comp = 0;
+      for (const char* key : {"x", "y", "z"}) {
+        if (w.contains(key) && std::abs(mesh.nodes[node](comp) - w[key].get<double>()) > 1e-9 * meshSize) return false;
+        ++comp;
+      }
+      return true;
+    };
+    std::vector<std::pair<int, int>> seen;
+    for (int el = 0; el < ne; ++el)
+      for (int edge = 0; edge < 4; ++edge) {
+        const int a = mesh.elements[el].nodes[edge], b = mesh.elements[el].nodes[(edge + 1) % 4];
+        if (!matches(a) || !matches(b)) continue;
+        const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+        seen.push_back(key);
+        load.element = el;
+        load.edge = edge;
+        loads.push_back(load);
+      }
+    if (seen.empty()) issues.push_back({path + ".where", "selects no element edge (both end nodes must match)"});
+    return;
+  }
+  if (!l.contains("element") || !l.contains("edge")) {
+    issues.push_back({path, "say which edge: give \"element\" and \"edge\", or \"where\""});
+    return;
   }
   load.element = l["element"];
   if (load.element >= ne) issues.push_back({path + ".element", noElement(load.element, ne)});
   const std::string e = l["edge"];
   load.edge = e == "AB" ? 0 : e == "BC" ? 1 : e == "CD" ? 2 : 3;
-  return true;
+  loads.push_back(load);
 }
 
 /// loads[i] of kind `pressure`: on the given elements, or on all.
@@ -375,7 +412,8 @@ std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIs
     } else if (kind == "point") {
       placed = readPointLoad(l, path, mesh, load, issues);
     } else if (kind == "line") {
-      placed = readLineLoad(l, path, mesh, load, issues);
+      readLineLoad(l, path, mesh, load, loads, issues);
+      placed = false;  // added there, one per edge
     } else {
       readPressureLoad(l, path, mesh, load, issues);
     }
@@ -459,8 +497,23 @@ OutputSettings readOutput(const Json& j, const AnalysisSettings& an, const Mesh&
   if (o.contains("profile")) out.profile = readProfile(o["profile"], ne, issues);
   for (size_t i = 0; i < o["points"].size(); ++i) {
     const Json& p = o["points"][i];
-    TrackedPoint tp{p["name"], p["element"], p["xi"], p["eta"], p["zeta"]};
-    if (tp.element >= ne) issues.push_back({"output.points[" + std::to_string(i) + "].element", noElement(tp.element, ne)});
+    const std::string path = "output.points[" + std::to_string(i) + "]";
+    TrackedPoint tp{p["name"], 0, 0, 0, p["zeta"]};
+    if (p.contains("at")) {
+      if (p.contains("element") || p.contains("xi") || p.contains("eta"))
+        issues.push_back({path, "give either \"at\" or \"element\", \"xi\" and \"eta\", not both"});
+      const Vec3 X = vec3(p["at"]);
+      const auto found = locateOnMidSurface(mesh, X, 1e-6 * mesh.lengthScale());
+      if (found) tp.element = found->element, tp.xi = found->xi, tp.eta = found->eta;
+      else issues.push_back({path + ".at", "no element's reference mid-surface passes through " + p["at"].dump()});
+    } else if (p.contains("element") && p.contains("xi") && p.contains("eta")) {
+      tp.element = p["element"];
+      tp.xi = p["xi"];
+      tp.eta = p["eta"];
+      if (tp.element >= ne) issues.push_back({path + ".element", noElement(tp.element, ne)});
+    } else {
+      issues.push_back({path, "say where: give \"element\", \"xi\" and \"eta\", or \"at\""});
+    }
     const bool plain = !tp.name.empty() && tp.name.find_first_not_of(
         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") == std::string::npos;
     if (!plain)

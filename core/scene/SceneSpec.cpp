@@ -196,7 +196,7 @@ std::vector<SpecRule> makeRules() {
   lf.length = 3;
   lf.required = true;
   lf.when = {"point", "line"};
-  auto& le = b.add("loads[].element", T::Integer, "Element of the edge (`line`), or of the material point (`point`, with xi and eta).");
+  auto& le = b.add("loads[].element", T::Integer, "Element of the edge (`line`, with edge; or give where), or of the material point (`point`, with xi and eta).");
   le.min = 0;
   le.when = {"point", "line"};
   auto& lxi = b.add("loads[].xi", T::Number, "Material point of `point`: ξ ∈ [0, 1] in `element`.");
@@ -210,9 +210,13 @@ std::vector<SpecRule> makeRules() {
   lnode.min = 0;
   lnode.when = {"point"};
   auto& ed = b.add("loads[].edge", T::String, "Edge: `AB` (η = 0), `BC` (ξ = 1), `CD` (η = 1), `DA` (ξ = 0).");
-  ed.required = true;
   ed.choices = {"AB", "BC", "CD", "DA"};
   ed.when = {"line"};
+  auto& lw = b.add("loads[].where", T::Object, "`line` instead of element and edge: every element edge whose two end nodes have these reference coordinates (each edge once), so that the load stays on its line when the mesh changes.");
+  lw.when = {"line"};
+  b.add("loads[].where.x", T::Number, "Reference x of the loaded edges' nodes [m] (tolerance 1e-9 of the mesh size).");
+  b.add("loads[].where.y", T::Number, "Reference y of the loaded edges' nodes [m].");
+  b.add("loads[].where.z", T::Number, "Reference z of the loaded edges' nodes [m].");
   auto& lp = b.add("loads[].pressure", T::Number, "Pressure [Pa], positive along the normal r_x × r_y.");
   lp.required = true;
   lp.when = {"pressure"};
@@ -326,15 +330,15 @@ std::vector<SpecRule> makeRules() {
   (void)oi;
   b.add("output.points", T::ObjectArray, "Material points to track in points.csv.").defaultValue = Json::array();
   b.add("output.points[].name", T::String, "Column prefix: NAME_x, NAME_y, NAME_z.").required = true;
-  auto& pe = b.add("output.points[].element", T::Integer, "Element of the point.");
-  pe.required = true;
+  auto& pe = b.add("output.points[].element", T::Integer, "Element of the point (with xi and eta; or give at).");
   pe.min = 0;
   for (const char* k : {"output.points[].xi", "output.points[].eta"}) {
     auto& r = b.add(k, T::Number, "Element coordinate in [0, 1].");
-    r.required = true;
     r.min = 0;
     r.max = 1;
   }
+  auto& pat = b.add("output.points[].at", T::NumberArray, "Reference position [x, y, z] of the point on the mid-surface [m], instead of element, xi and eta: the point stays where it is when the mesh changes (found within 1e-6 of the element size).");
+  pat.length = 3;
   auto& pz = b.add("output.points[].zeta", T::Number, "Thickness coordinate in [−½, ½] (0: mid-surface).");
   pz.defaultValue = 0.0;
   pz.min = -0.5;
