@@ -76,16 +76,22 @@ Mat3 referenceJacobian(const ElementReference& ref, double xi, double eta, doubl
   return gradient(shapeFunctions(ref.size, xi, eta, zeta), ref.E0);
 }
 
-std::shared_ptr<const PointBasis> PointBasisCache::find(const std::vector<long long>& key) const {
+namespace {
+bool keyLess(const std::vector<long long>& a, const std::vector<long long>& b) { return a < b; }
+}  // namespace
+
+const ElementReference* ElementReferenceCache::find(const std::vector<long long>& key, double rho) const {
   auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
-                             [](const auto& e, const std::vector<long long>& k) { return e.first < k; });
-  return it != entries_.end() && it->first == key ? it->second : nullptr;
+                             [](const Entry& e, const std::vector<long long>& k) { return keyLess(e.key, k); });
+  for (; it != entries_.end() && it->key == key; ++it)
+    if (it->rho == rho) return &it->ref;
+  return nullptr;
 }
 
-void PointBasisCache::insert(std::vector<long long> key, std::shared_ptr<const PointBasis> basis) {
+void ElementReferenceCache::insert(std::vector<long long> key, double rho, const ElementReference& ref) {
   auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
-                             [](const auto& e, const std::vector<long long>& k) { return e.first < k; });
-  entries_.insert(it, {std::move(key), std::move(basis)});
+                             [](const Entry& e, const std::vector<long long>& k) { return keyLess(e.key, k); });
+  entries_.insert(it, Entry{std::move(key), rho, ref});
 }
 
 namespace {
@@ -150,24 +156,25 @@ std::shared_ptr<const PointBasis> buildBasis(const ElementSize& size, const Mat3
 
 ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0,
                                       const Material& mat, const QuadratureOrder& q,
-                                      PointBasisCache* cache) {
-  ElementReference ref;
-  ref.size = size;
-  ref.E0 = E0;
-  const double abt = size.a * size.b * size.t;
+                                      ElementReferenceCache* cache) {
   std::vector<long long> key;
   if (cache) {
     try {
       key = basisKey(size, E0, q);
-      ref.basis = cache->find(key);
+      if (const ElementReference* same = cache->find(key, mat.rho)) {
+        ElementReference ref = *same;
+        ref.E0 = E0;
+        return ref;
+      }
     } catch (const std::overflow_error&) {
       key.clear();
     }
   }
-  if (!ref.basis) {
-    ref.basis = buildBasis(size, E0, q);
-    if (cache && !key.empty()) cache->insert(std::move(key), ref.basis);
-  }
+  ElementReference ref;
+  ref.size = size;
+  ref.E0 = E0;
+  const double abt = size.a * size.b * size.t;
+  ref.basis = buildBasis(size, E0, q);
   ref.volume = ref.basis->volume;
   // Also at the nodes and mid-edges, where fields are sampled (a zero or parallel reference
   // gradient at a node passes every Gauss point but makes the strains there NaN).
@@ -190,6 +197,7 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
         double det = gradient(sv, E0).determinant();
         ref.massMoments += mp.w[i] * mp.w[j] * mz.w[k] * abt * det * mat.rho * sv.S;
       }
+  if (cache && !key.empty()) cache->insert(std::move(key), mat.rho, ref);
   return ref;
 }
 

@@ -40,16 +40,6 @@ struct PointBasis {
   }
 };
 
-/// Bases already built while compiling a mesh, found again for elements whose reference is the
-/// same up to a translation (compared to 1e-12 of the element's size).
-class PointBasisCache {
- public:
-  std::shared_ptr<const PointBasis> find(const std::vector<long long>& key) const;
-  void insert(std::vector<long long> key, std::shared_ptr<const PointBasis> basis);
- private:
-  std::vector<std::pair<std::vector<long long>, std::shared_ptr<const PointBasis>>> entries_;  // sorted
-};
-
 /// Everything about one element that does not change during a run (its "model" part).
 struct ElementReference {
   ElementSize size;
@@ -60,17 +50,33 @@ struct ElementReference {
   double volume = 0;                   ///< reference volume [m³]
 };
 
+/// Elements already built while compiling a mesh, found again for elements whose reference
+/// is the same up to a translation (compared to 1e-12 of the element's size) and whose density
+/// is the same: they share the basis and the mass, and skip the integration and the checks.
+class ElementReferenceCache {
+ public:
+  const ElementReference* find(const std::vector<long long>& key, double rho) const;
+  void insert(std::vector<long long> key, double rho, const ElementReference& ref);
+ private:
+  struct Entry {
+    std::vector<long long> key;
+    double rho;
+    ElementReference ref;
+  };
+  std::vector<Entry> entries_;  // sorted by key
+};
+
 /// Scalar mass matrix M̄ by Gauss quadrature (6×6×3 points: exact for flat and rigidly placed
 /// references, whose det J0 = 1). Cached per (a, b, t, ρ) for such references.
 std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat3x16& E0,
                                               double rho);
 
 /// Build the constant data of an element; throws InvertedElementError (element −1) where the
-/// reference itself has det J0 ≤ 0. With a cache, the quadrature basis is shared with earlier
-/// elements of the same shape.
+/// reference itself has det J0 ≤ 0. With a cache, the basis and the mass are shared with an
+/// earlier element of the same shape.
 ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0,
                                       const Material& mat, const QuadratureOrder& q,
-                                      PointBasisCache* cache = nullptr);
+                                      ElementReferenceCache* cache = nullptr);
 
 /// Full 48×48 mass matrix M = M̄ ⊗ I₃ in the local index layout.
 Mat48 expandMass(const Mat16& Mbar);

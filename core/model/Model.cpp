@@ -37,11 +37,11 @@ Model Model::compile(ModelSpec spec) {
   mesh.check();
   Derived d;
   d.elements.reserve(mesh.elements.size());
-  PointBasisCache bases;  // elements of one shape share their quadrature basis
+  ElementReferenceCache shapes;  // elements of one shape share their basis and mass
   for (int el = 0; el < mesh.elementCount(); ++el) {
     try {
       d.elements.push_back(makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material,
-                                                spec.quadrature, &bases));
+                                                spec.quadrature, &shapes));
     } catch (const InvertedElementError& err) {
       throw InvertedElementError(el, err.xi, err.eta, err.zeta, err.detF);
     }

@@ -149,8 +149,17 @@ void factorize(benchmark::State& st) {
   st.counters["rows"] = m.freeCount();
 }
 
+/// Model::compile of an N × N grid (every element's constant data), what a kinematic scene
+/// and every GUI edit pays.
+void compileModel(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  for (auto _ : st) benchmark::DoNotOptimize(gridModel(n).elements.data());
+  st.counters["elements"] = n * n;
+}
+
 }  // namespace
 
+BENCHMARK(compileModel)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(factorize)->ArgsProduct({{1, 2, 3, 4, 5, 6}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(explicitStep)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
