@@ -40,7 +40,6 @@ TEST(MassSolver, SolvesTheAssembledMassComponentByComponent) {
   const VecX Mx = m.freePart(massTimes(m, full));
   EXPECT_LT((ms.times(x) - Mx).norm(), 1e-13 * Mx.norm());
   EXPECT_LT((ms.solve(Mx) - x).norm(), 1e-9 * x.norm());
-  EXPECT_GT(ms.factorNonZeros(), 0);
 }
 
 TEST(StableStep, ElementBoundIsTheExactEigenvalueOfOneFreeElement) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "Errors.hpp"
@@ -26,9 +27,30 @@ void scatterVector(const Mesh& mesh, int el, const Vec48& local, double s, VecX&
     global.segment<12>(12 * mesh.elements[el].nodes[j]) += s * local.segment<12>(12 * j);
 }
 
+/// Greedy coloring: each element takes the first group none of whose elements shares a node.
+std::vector<std::vector<int>> elementColoring(const Mesh& mesh) {
+  std::vector<std::vector<int>> colors;
+  std::vector<std::vector<int>> groupsOfNode(mesh.nodeCount());
+  for (int el = 0; el < mesh.elementCount(); ++el) {
+    int g = 0;
+    for (;; ++g) {
+      bool taken = false;
+      for (int node : mesh.elements[el].nodes)
+        for (int h : groupsOfNode[node]) taken = taken || h == g;
+      if (!taken) break;
+    }
+    if (g == static_cast<int>(colors.size())) colors.emplace_back();
+    colors[g].push_back(el);
+    for (int node : mesh.elements[el].nodes) groupsOfNode[node].push_back(g);
+  }
+  return colors;
+}
+
 }  // namespace
 
-SystemPattern::SystemPattern(const Model& m) {
+SystemPattern::SystemPattern(const Model& m, bool withMatrix) : hasMatrix(withMatrix) {
+  colors = elementColoring(m.mesh);
+  if (!withMatrix) return;
   const int nf = m.freeCount();
   // Nodes that share an element couple all their coordinates: build the pattern node by node
   // (sorted, unique neighbours), then column by column in free order. Rows come out sorted,
@@ -74,20 +96,6 @@ SystemPattern::SystemPattern(const Model& m) {
   SparseMatrix M = matrix;
   for (int el = 0; el < m.mesh.elementCount(); ++el) scatter(el, expandMass(*m.elements[el].scalarMass), M);
   massValues.assign(M.valuePtr(), M.valuePtr() + M.nonZeros());
-  // Greedy coloring: each element takes the first group none of whose elements shares a node.
-  std::vector<std::vector<int>> groupsOfNode(m.mesh.nodeCount());
-  for (int el = 0; el < m.mesh.elementCount(); ++el) {
-    int g = 0;
-    for (;; ++g) {
-      bool taken = false;
-      for (int node : m.mesh.elements[el].nodes)
-        for (int h : groupsOfNode[node]) taken = taken || h == g;
-      if (!taken) break;
-    }
-    if (g == static_cast<int>(colors.size())) colors.emplace_back();
-    colors[g].push_back(el);
-    for (int node : m.mesh.elements[el].nodes) groupsOfNode[node].push_back(g);
-  }
 }
 
 VecX gravityForce(const Model& m, const Vec3& g) {
@@ -206,6 +214,7 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
                          &out.gravityPotential);
   out.Qk.setZero(n);
   out.Qd.setZero(n);
+  if (req.wantMatrix && !pattern.hasMatrix) throw std::logic_error("assemble: a matrix asked of a pattern built without one");
   if (req.wantMatrix) {
     // A = k_M M + k_K (K − ∂Q_e/∂e): the mass is already in the pattern's value order.
     if (out.A.rows() != pattern.matrix.rows() || out.A.nonZeros() != pattern.matrix.nonZeros())

@@ -36,7 +36,10 @@ struct AssemblyResult {
 /// Sparsity pattern of the free × free system and where each element entry goes.
 class SystemPattern {
  public:
-  explicit SystemPattern(const Model& m);
+  /// withMatrix false: only the coloring (an explicit run assembles no matrix, and the
+  /// pattern of a 128 × 128 grid would take 0.6 GB).
+  explicit SystemPattern(const Model& m, bool withMatrix = true);
+  bool hasMatrix = true;
   SparseMatrix matrix;                   ///< pattern with zero values
   std::vector<std::vector<int>> valueIndex;  ///< per element: where each of its 48×48 entries goes in the values, −1 = constrained (not "slots": a Qt macro)
   std::vector<double> massValues;        ///< the free mass M_ff in this pattern's value order

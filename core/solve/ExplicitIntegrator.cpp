@@ -9,7 +9,7 @@
 namespace ancf {
 
 ExplicitIntegrator::ExplicitIntegrator(const Model& m, bool allowInversion)
-    : m_(m), allowInversion_(allowInversion), pattern_(m), massSolver_(m) {}
+    : m_(m), allowInversion_(allowInversion), pattern_(m, false), massSolver_(m) {}
 
 VecX ExplicitIntegrator::accelerations(const State& s, const VecX& vDamp) {
   AssemblyRequest req;

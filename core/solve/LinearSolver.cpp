@@ -8,6 +8,8 @@
 #include <Eigen/CholmodSupport>
 #include <limits>
 
+#include "BlasThreads.hpp"
+
 namespace ancf {
 
 struct LinearSolver::Cholmod {
@@ -43,6 +45,7 @@ bool LinearSolver::factorize(const SparseMatrix& A) {
     return true;
   }
   if (symmetric_ && kind_ == LinearSolverKind::Cholmod) {
+    const BlasThreads serial;
     if (!cholmod_->analyzed) {
       cholmod_->llt.analyzePattern(A);
       cholmod_->analyzed = true;
@@ -78,7 +81,10 @@ VecX LinearSolver::solve(const VecX& b) const {
   switch (used_) {
     case Used::DenseLdlt: return denseLdlt_.solve(b);
     case Used::DenseLu: return denseLu_.solve(b);
-    case Used::Cholmod: return cholmod_->llt.solve(b);
+    case Used::Cholmod: {
+      const BlasThreads serial;
+      return cholmod_->llt.solve(b);
+    }
     case Used::Ldlt: return ldlt_.solve(b);
     case Used::Lu: return lu_.solve(b);
     case Used::None: break;

@@ -1,9 +1,21 @@
 // Mikkola & Shabana 2000, Eq. 11–13: M = M̄ ⊗ I₃ assembled per component (see MassSolver.hpp).
 #include "MassSolver.hpp"
 
+// GCC 12 sees a null dereference inside Eigen's sparse wrappers once inlined here (a false
+// positive, as in LinearSolver.cpp).
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <Eigen/CholmodSupport>
+
+#include "BlasThreads.hpp"
 #include "Errors.hpp"
 
 namespace ancf {
+
+struct MassSolver::Factor {
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
+};
+
+MassSolver::~MassSolver() = default;
 
 MassSolver::MassSolver(const Model& m) {
   const Mesh& mesh = m.mesh;
@@ -37,11 +49,11 @@ MassSolver::MassSolver(const Model& m) {
     comp_[c].Mbar.resize(n, n);
     comp_[c].Mbar.setFromTriplets(t.begin(), t.end());
     if (n == 0) continue;
-    comp_[c].ldlt.compute(comp_[c].Mbar);
-    bool positive = comp_[c].ldlt.info() == Eigen::Success;
-    const VecX d = comp_[c].ldlt.vectorD();
-    for (int i = 0; i < d.size(); ++i) positive = positive && d[i] > 0;
-    if (!positive)
+    comp_[c].factor = std::make_unique<Factor>();
+    comp_[c].factor->llt.cholmod().print = 0;
+    const BlasThreads serial;
+    comp_[c].factor->llt.compute(comp_[c].Mbar);
+    if (comp_[c].factor->llt.info() != Eigen::Success)  // not positive definite: singular
       throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
   }
 }
@@ -52,7 +64,8 @@ VecX MassSolver::solve(const VecX& b) const {
     if (k.free.empty()) continue;
     VecX bc(k.free.size());
     for (size_t i = 0; i < k.free.size(); ++i) bc[i] = b[k.free[i]];
-    const VecX xc = k.ldlt.solve(bc);
+    const BlasThreads serial;
+    const VecX xc = k.factor->llt.solve(bc);
     for (size_t i = 0; i < k.free.size(); ++i) x[k.free[i]] = xc[i];
   }
   return x;
@@ -70,10 +83,5 @@ VecX MassSolver::times(const VecX& x) const {
   return y;
 }
 
-long MassSolver::factorNonZeros() const {
-  long nz = 0;
-  for (const Component& k : comp_) nz += k.free.empty() ? 0 : static_cast<long>(k.ldlt.matrixL().nestedExpression().nonZeros());
-  return nz;
-}
 
 }  // namespace ancf

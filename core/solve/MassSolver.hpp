@@ -2,10 +2,11 @@
 // systems. M = M̄ ⊗ I₃ (each nodal vector's x, y and z components see the same scalar mass
 // M̄ over the 4 vectors of every node), and every constraint fixes single components, so M_ff
 // splits into the scalar matrices M̄_c (c = x, y, z) on the free coordinates of component c:
-// three factorizations of a third of the size (about a ninth of the fill each).
+// three factorizations of a third of the size (about a ninth of the fill each), by CHOLMOD's
+// supernodal Cholesky (M̄_c is positive definite).
 #pragma once
-#include <Eigen/SparseCholesky>
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "Model.hpp"
@@ -21,14 +22,16 @@ class MassSolver {
   VecX solve(const VecX& b) const;
   /// y = M_ff x on the free coordinates.
   VecX times(const VecX& x) const;
-  /// Nonzeros of the three factors (their memory, 12 bytes each).
-  long factorNonZeros() const;
+  ~MassSolver();
+  MassSolver(const MassSolver&) = delete;
+  MassSolver& operator=(const MassSolver&) = delete;
 
  private:
+  struct Factor;  // CHOLMOD's, kept out of this header
   struct Component {
     std::vector<int> free;  ///< free index of each scalar unknown of this component
     SparseMatrix Mbar;      ///< M̄_c
-    Eigen::SimplicialLDLT<SparseMatrix> ldlt;
+    std::unique_ptr<Factor> factor;
   };
   std::array<Component, 3> comp_;
 };

@@ -6,6 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <fstream>
+#include <string>
 
 #include "Assembly.hpp"
 #include "Element.hpp"
@@ -43,6 +45,21 @@ Model pendulumModel() {
   return Model::compile(spec);
 }
 
+/// Resident memory of this process [MB] (VmRSS), 0 where unknown.
+double residentMegabytes() {
+  std::ifstream f("/proc/self/status");
+  std::string key;
+  while (f >> key) {
+    if (key == "VmRSS:") {
+      double kb = 0;
+      f >> kb;
+      return kb / 1024;
+    }
+    std::getline(f, key);
+  }
+  return 0;
+}
+
 /// Seconds of one call of f, best of a few repetitions of a timed loop.
 template <class F>
 double secondsPer(F&& f, int reps) {
@@ -69,16 +86,19 @@ std::pair<double, double> kernelSeconds(const Model& m) {
 }
 
 void explicitStep(benchmark::State& st) {
+  const double before = residentMegabytes();
   const Model m = gridModel(static_cast<int>(st.range(0)));
   ExplicitIntegrator integ(m);
   State s = initialState(m);
   integ.initialize(s);
+  st.counters["model_and_solver_mb"] = residentMegabytes() - before;
   const double h = 1e-6;
   for (auto _ : st) integ.step(s, h);
   const double perStep = secondsPer([&] { integ.step(s, h); }, 3);
   const auto [kf, kk] = kernelSeconds(m);
   st.counters["elements"] = m.mesh.elementCount();
   st.counters["x_force_kernels"] = perStep / (m.mesh.elementCount() * kf);
+  st.counters["us_per_element"] = 1e6 * perStep / m.mesh.elementCount();
 }
 
 /// The explicit set-up: the mass factorization and the stable step, by the element bound
@@ -161,8 +181,10 @@ void compileModel(benchmark::State& st) {
 
 BENCHMARK(compileModel)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(factorize)->ArgsProduct({{1, 2, 3, 4, 5, 6}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(explicitStep)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
-BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64}, {0, 1}})->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32}, {0, 1}})->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(explicitStep)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64, 128}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64}, {1}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32, 64}, {0}})->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32}, {1}})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(pendulumIteration)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
