@@ -10,7 +10,7 @@ namespace ancf {
 
 bool Model::hasFollowerLoads() const {
   for (const Load& l : loads)
-    if (l.kind == Load::Kind::Pressure && l.follower) return true;
+    if ((l.kind == Load::Kind::Pressure && l.follower) || l.kind == Load::Kind::Moment) return true;
   return false;
 }
 
@@ -69,7 +69,7 @@ Model Model::compile(ModelSpec spec) {
     }
   for (const PrescribedCoordinate& p : prescribed) d.prescribedOffset0.push_back(p.offset(0.0));
   for (const Load& l : spec.loads) {
-    if ((l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) &&
+    if ((l.kind == Load::Kind::Point || l.kind == Load::Kind::Line || l.kind == Load::Kind::Moment) &&
         (l.element < 0 || l.element >= mesh.elementCount()))
       throw SceneError("a load refers to element " + std::to_string(l.element) + ", which does not exist");
     for (int el : l.elements)

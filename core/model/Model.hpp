@@ -72,6 +72,8 @@ class Model {
 
   int dofCount() const { return mesh.dofCount(); }
   int freeCount() const { return static_cast<int>(freeDofs.size()); }
+  /// Loads whose force depends on e and so carry a load stiffness ∂Q_e/∂e: follower pressure
+  /// (unsymmetric) and moments (symmetric, but solved with the general LU all the same).
   bool hasFollowerLoads() const;
   /// E t L: the elastic force of a unit strain over a cross-section of the plate [N] (largest
   /// thickness and element side). Relative residuals are measured against at least 1e-12 of it,

@@ -326,11 +326,12 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
   return true;
 }
 
-/// loads[i] of kind `line`: along an edge of an element. False without an element.
+/// loads[i] of kind `line` or `moment`: along an edge of an element. False without an element.
 bool readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load, std::vector<SceneIssue>& issues) {
   const int ne = mesh.elementCount();
-  load.kind = Load::Kind::Line;
-  load.vector = vec3(l["force"]);
+  const bool moment = l["kind"] == "moment";
+  load.kind = moment ? Load::Kind::Moment : Load::Kind::Line;
+  load.vector = vec3(l[moment ? "moment" : "force"]);
   if (!l.contains("element")) {
     issues.push_back({path + ".element", "required key is missing (element of the edge)"});
     return false;
@@ -359,7 +360,7 @@ void readPressureLoad(const Json& l, const std::string& path, const Mesh& mesh, 
   }
 }
 
-/// loads: gravity, point, line and pressure loads, each with its optional time scale.
+/// loads: gravity, point, line, pressure and moment loads, each with its optional time scale.
 std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues) {
   std::vector<Load> loads;
   for (size_t i = 0; i < j["loads"].size(); ++i) {
@@ -374,7 +375,7 @@ std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIs
       load.vector = vec3(l["g"]);
     } else if (kind == "point") {
       placed = readPointLoad(l, path, mesh, load, issues);
-    } else if (kind == "line") {
+    } else if (kind == "line" || kind == "moment") {
       placed = readLineLoad(l, path, mesh, load, issues);
     } else {
       readPressureLoad(l, path, mesh, load, issues);

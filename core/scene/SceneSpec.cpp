@@ -185,9 +185,10 @@ std::vector<SpecRule> makeRules() {
 
   b.add("loads", T::ObjectArray, "External loads.").defaultValue = Json::array();
   auto& lk = b.add("loads[].kind", T::String,
-                   "`gravity`: body force ρ g (exact); `point`: force at a material point; `line`: force per reference length along an element edge; `pressure`: on the mid-surface.");
+                   "`gravity`: body force ρ g (exact); `point`: force at a material point; `line`: force per reference length along an element edge; `pressure`: on the mid-surface; "
+                   "`moment`: bending moment per reference length along an element edge, about a fixed axis, working on the rotation of the fibre r_z (docs/verification.md).");
   lk.required = true;
-  lk.choices = {"gravity", "point", "line", "pressure"};
+  lk.choices = {"gravity", "point", "line", "pressure", "moment"};
   auto& lg = b.add("loads[].g", T::NumberArray, "Gravitational acceleration [m/s²].");
   lg.length = 3;
   lg.required = true;
@@ -196,9 +197,15 @@ std::vector<SpecRule> makeRules() {
   lf.length = 3;
   lf.required = true;
   lf.when = {"point", "line"};
-  auto& le = b.add("loads[].element", T::Integer, "Element of the edge (`line`), or of the material point (`point`, with xi and eta).");
+  auto& lm = b.add("loads[].moment", T::NumberArray,
+                   "Moment vector per unit reference length of the edge [N·m/m] (`moment`): its direction is the fixed axis, "
+                   "right-handed (a moment along −y bends +x towards +z).");
+  lm.length = 3;
+  lm.required = true;
+  lm.when = {"moment"};
+  auto& le = b.add("loads[].element", T::Integer, "Element of the edge (`line`, `moment`), or of the material point (`point`, with xi and eta).");
   le.min = 0;
-  le.when = {"point", "line"};
+  le.when = {"point", "line", "moment"};
   auto& lxi = b.add("loads[].xi", T::Number, "Material point of `point`: ξ ∈ [0, 1] in `element`.");
   auto& leta = b.add("loads[].eta", T::Number, "Material point of `point`: η ∈ [0, 1] in `element`.");
   for (SpecRule* r : {&lxi, &leta}) {
@@ -212,7 +219,7 @@ std::vector<SpecRule> makeRules() {
   auto& ed = b.add("loads[].edge", T::String, "Edge: `AB` (η = 0), `BC` (ξ = 1), `CD` (η = 1), `DA` (ξ = 0).");
   ed.required = true;
   ed.choices = {"AB", "BC", "CD", "DA"};
-  ed.when = {"line"};
+  ed.when = {"line", "moment"};
   auto& lp = b.add("loads[].pressure", T::Number, "Pressure [Pa], positive along the normal r_x × r_y.");
   lp.required = true;
   lp.when = {"pressure"};

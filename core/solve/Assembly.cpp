@@ -8,6 +8,7 @@
 #include <string>
 
 #include "Errors.hpp"
+#include "MomentLoad.hpp"
 #include "Quadrature.hpp"
 #include "ShapeFunctions.hpp"
 
@@ -169,6 +170,14 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
           scatterVector(mesh, el, q, s, Q);
           if (l.follower && dQde) (*dQde)[el] += s * dq;
         }
+        break;
+      }
+      case Load::Kind::Moment: {  // MomentLoad.hpp
+        Vec48 q;
+        Mat48 dq;
+        momentLoad(m.elements[l.element], l.edge, l.vector, mesh.gather(l.element, e), q, dQde ? &dq : nullptr);
+        scatterVector(mesh, l.element, q, s, Q);
+        if (dQde) (*dQde)[l.element] += s * dq;
         break;
       }
     }
