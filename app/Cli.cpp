@@ -14,6 +14,7 @@
 #include "Format.hpp"
 #include "PaceWarning.hpp"
 #include "ProgressObserver.hpp"
+#include "PlotCommand.hpp"
 #include "RenderCommands.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
@@ -33,6 +34,7 @@ const char* kUsage =
     "  eval REQUEST.json | -                          evaluate one element (JSON in, JSON out)\n"
     "  validate SCENE [--set key=value ...]           check a scene\n"
     "  schema                                         print the scene format reference (markdown)\n"
+    "  plot DATA.csv --png FILE                       draw a CSV's columns against its first (PNG)\n"
     "\n"
     "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error,\n"
     "2 bad scene or request, 3 failed analysis, 4 other errors (a missing tool such as ffmpeg,\n"
@@ -316,13 +318,17 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
       if (wantsHelp(args)) return out << kRenderHelp, Ok;
       return renderCommand(args, out, err);
     }
+    if (cmd == "plot") {
+      if (wantsHelp(args)) return out << kPlotHelp, Ok;
+      return plotCommand(args, out, err);
+    }
     if (cmd == "schema") {
       if (wantsHelp(args)) return out << kSchemaHelp, Ok;
       out << sceneFormatMarkdown();
       return Ok;
     }
     err << "ancf: unknown command \"" << cmd << "\"";
-    for (const char* c : {"run", "render", "eval", "validate", "schema"})
+    for (const char* c : {"run", "render", "eval", "validate", "schema", "plot"})
       if (editDistance(cmd, c) <= 2) err << "; did you mean \"" << c << "\"?";
     err << "\n" << kUsage;
     return Usage;

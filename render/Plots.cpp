@@ -38,7 +38,7 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
     for (const Series& s : series) csv << "," << s.y[i];
     csv << "\n";
   }
-  writeFileAtomically(csvPath, csv.str());
+  if (!csvPath.empty()) writeFileAtomically(csvPath, csv.str());
 
   OsMesaWindow win(width, height);
   auto table = vtkSmartPointer<vtkTable>::New();

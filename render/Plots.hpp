@@ -11,7 +11,8 @@ namespace ancf::render {
 
 using ancf::Series;
 
-/// A line chart of the series against x, written as PNG (atomically) and as CSV (x, series…).
+/// A line chart of the series against x, written as PNG (atomically) and as CSV (x, series…;
+/// none where csvPath is empty).
 void linePlot(const std::string& pngPath, const std::string& csvPath, const std::string& title,
               const std::string& xLabel, const std::string& yLabel, const std::string& xName,
               const std::vector<double>& x, const std::vector<Series>& series, int width = 900,

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# The tables and plots of docs/verification.md, from one command:
+#   scripts/verification.sh [OUTDIR]      (default docs/verification)
+# Builds first (scripts/setup.sh) unless ANCF=path/to/ancf is given. Writes, per benchmark, the
+# CSV behind each table and plot, the table as markdown (NAME.md) and the plot as PNG.
+# Run time on the 2-core development machine: about a minute; CI runs it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-docs/verification}"
+if [ -z "${ANCF:-}" ]; then scripts/setup.sh; ANCF=build/app/ancf; fi
+mkdir -p "$out"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+export OMP_WAIT_POLICY=passive
+ancf() { env -u DISPLAY "$ANCF" "$@"; }
+step() { [ -t 2 ] && printf '\rverification: %-60s' "$1" >&2 || true; }
+json_number() { grep "\"$2\"" "$1" | head -1 | sed 's/.*: *//; s/,$//'; }
+
+# Run a strip scene on nx x 1 elements (tip load on the last element) into $work/NAME-nx.
+strip_run() {  # strip_run SCENE NAME NX
+  local n=$3
+  ancf run "scenes/$1.json" --quiet --out "$work/$2-$n" --set mesh.nx=$n \
+    --set "loads[0].element=$((n - 1))" --set "output.points[0].element=$((n - 1))" > /dev/null
+}
+
+# ---------------------------------------------------------------------------------------------
+# Sze, Liu & Lo (2004) test 3.2: the cantilever rolled into a full circle by an end moment.
+# Exact elastica: -U = L - sin(theta)/kappa, W = (1 - cos(theta))/kappa, kappa = tau 2 pi / L.
+L=12
+meshes="${SZE32_MESHES:-4 8 16 32 64 128 256}"
+for n in $meshes; do step "sze 3.2, $n elements"; strip_run sze-cantilever-moment sze32 $n; done
+exact_moment='function ex(tau, which,   k, th) { if (tau == 0) return 0; k = 2 * 3.141592653589793 * tau / L; th = k * L;
+  return which == "U" ? L - sin(th) / k : (1 - cos(th)) / k }'
+{
+  echo "| elements | M/M_max = 0.25: −U, W | 0.5: −U, W | 0.75: −U, W | 1: −U, W | error at 1 (\|Δr\|/L) | Newton iterations | wall [s] |"
+  echo "|---|---|---|---|---|---|---|---|"
+  awk -v L=$L "$exact_moment"' BEGIN { printf "| exact |"; for (i = 1; i <= 4; ++i) printf " %.4f, %.4f |", ex(i / 4, "U"), ex(i / 4, "W"); print " 0 | | |" }'
+  for n in $meshes; do
+    d="$work/sze32-$n"
+    awk -F, -v L=$L -v it="$(json_number "$d/summary.json" newton_iterations)" -v wall="$(json_number "$d/summary.json" wall_seconds)" -v n=$n "$exact_moment"'
+      NR > 1 { for (i = 1; i <= 4; ++i) if (($1 - i / 4) ^ 2 < 1e-18) { u[i] = L - $2; w[i] = $4; seen[i] = 1 } }
+      END { printf "| %d |", n; for (i = 1; i <= 4; ++i) printf(seen[i] ? " %.4f, %.4f |" : " (no output) |", u[i], w[i]);
+            printf " %.2e | %d | %.2f |\n", sqrt((u[4] - ex(1, "U")) ^ 2 + (w[4] - ex(1, "W")) ^ 2) / L, it, wall }' "$d/points.csv"
+  done
+} > "$out/sze-moment-convergence.md"
+# The load-displacement curve of the finest and a coarse mesh against the elastica.
+awk -F, -v L=$L "$exact_moment"' NR == 1 { print "M/M_max,-U/L exact,W/L exact,-U/L 64 elements,W/L 64 elements"; next }
+  { printf "%.6g,%.8g,%.8g,%.8g,%.8g\n", $1, ex($1, "U") / L, ex($1, "W") / L, (L - $2) / L, $4 / L }' \
+  "$work/sze32-64/points.csv" > "$work/curve.csv"
+paste -d, "$work/curve.csv" <(awk -F, -v L=$L 'NR == 1 { print "-U/L 16 elements,W/L 16 elements"; next } { printf "%.8g,%.8g\n", (L - $2) / L, $4 / L }' "$work/sze32-16/points.csv") > "$out/sze-moment-curve.csv"
+ancf plot "$out/sze-moment-curve.csv" --png "$out/sze-moment-curve.png" --size 1000x650 \
+  --title "Sze 3.2: cantilever rolled up by an end moment (tip displacements / L)" --xlabel "M / M_max" --ylabel "displacement / L" > /dev/null
+
+# ---------------------------------------------------------------------------------------------
+# Sze, Liu & Lo (2004) test 3.1: the cantilever strip under an end shear P_max = 4, against the
+# inextensible elastica (scripts/elastica.awk: shooting, RK4) and Sze's S4R 16x1 values.
+meshes31="8 16 32 64"
+for n in $meshes31; do step "sze 3.1, $n elements"; strip_run sze-cantilever-strip sze31 $n; done
+{
+  echo "| elements | P/P_max = 0.25: −U, W | 0.5: −U, W | 0.75: −U, W | 1: −U, W | error at 1 (\|Δr\|/L) | Newton iterations | wall [s] |"
+  echo "|---|---|---|---|---|---|---|---|"
+  awk -f scripts/elastica.awk -f /dev/stdin <<'AWK'
+BEGIN { printf "| elastica |"; for (i = 1; i <= 4; ++i) { elastica(i, 100, 10); printf " %.4f, %.4f |", mU, W } ; print " 0 | | |"
+        print "| Sze S4R 16×1 | 0.563, 3.015 | 1.604, 4.933 | 2.541, 6.031 | 3.286, 6.698 | | | |" }
+AWK
+  for n in $meshes31; do
+    d="$work/sze31-$n"
+    awk -F, -f scripts/elastica.awk -v it="$(json_number "$d/summary.json" newton_iterations)" \
+      -v wall="$(json_number "$d/summary.json" wall_seconds)" -v n=$n -f /dev/stdin "$d/points.csv" <<'AWK'
+NR > 1 { for (i = 1; i <= 4; ++i) if (($1 - i / 4) ^ 2 < 1e-18) { u[i] = 10 - $2; w[i] = $4; seen[i] = 1 } }
+END { printf "| %d |", n; for (i = 1; i <= 4; ++i) printf(seen[i] ? " %.4f, %.4f |" : " (no output) |", u[i], w[i])
+      elastica(4, 100, 10); printf " %.2e | %d | %.2f |\n", sqrt((u[4] - mU) ^ 2 + (w[4] - W) ^ 2) / 10, it, wall }
+AWK
+  done
+} > "$out/sze-shear-convergence.md"
+step "sze 3.1, elastica curve"
+awk -F, -f scripts/elastica.awk -f /dev/stdin "$work/sze31-32/points.csv" > "$out/sze-shear-curve.csv" <<'AWK'
+NR == 1 { print "P/P_max,-U elastica,W elastica,-U 32 elements,W 32 elements"; next }
+{ elastica(4 * $1, 100, 10); printf "%.6g,%.8g,%.8g,%.8g,%.8g\n", $1, mU, W, 10 - $2, $4 }
+AWK
+ancf plot "$out/sze-shear-curve.csv" --png "$out/sze-shear-curve.png" --size 1000x650 \
+  --title "Sze 3.1: cantilever strip under end shear (tip displacements)" --xlabel "P / P_max" --ylabel "displacement [m]" > /dev/null
+
+[ -t 2 ] && printf '\rverification: done%60s\n' "" >&2 || true
+echo "verification: tables and plots in $out" >&2
