@@ -14,6 +14,7 @@
 #include "Format.hpp"
 #include "PaceWarning.hpp"
 #include "ProgressObserver.hpp"
+#include "ModesCommand.hpp"
 #include "PlotCommand.hpp"
 #include "RenderCommands.hpp"
 #include "Run.hpp"
@@ -35,6 +36,7 @@ const char* kUsage =
     "  validate SCENE [--set key=value ...]           check a scene\n"
     "  schema                                         print the scene format reference (markdown)\n"
     "  plot DATA.csv --png FILE                       draw a CSV's columns against its first (PNG)\n"
+    "  modes SCENE [--count N] [--out DIR]            free-vibration frequencies (JSON) and mode shapes (VTK)\n"
     "\n"
     "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error,\n"
     "2 bad scene or request, 3 failed analysis, 4 other errors (a missing tool such as ffmpeg,\n"
@@ -318,6 +320,10 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
       if (wantsHelp(args)) return out << kRenderHelp, Ok;
       return renderCommand(args, out, err);
     }
+    if (cmd == "modes") {
+      if (wantsHelp(args)) return out << kModesHelp, Ok;
+      return modesCommand(args, out, err);
+    }
     if (cmd == "plot") {
       if (wantsHelp(args)) return out << kPlotHelp, Ok;
       return plotCommand(args, out, err);
@@ -328,7 +334,7 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
       return Ok;
     }
     err << "ancf: unknown command \"" << cmd << "\"";
-    for (const char* c : {"run", "render", "eval", "validate", "schema", "plot"})
+    for (const char* c : {"run", "render", "eval", "validate", "schema", "plot", "modes"})
       if (editDistance(cmd, c) <= 2) err << "; did you mean \"" << c << "\"?";
     err << "\n" << kUsage;
     return Usage;

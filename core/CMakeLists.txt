@@ -14,7 +14,10 @@ ancf_core_layer(base SOURCES base/AtomicFile.cpp base/Quadrature.cpp base/TimeFu
 ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp USES ancf_base)
 ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
-  solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp solve/MomentLoad.cpp USES ancf_model)
+  solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp solve/MomentLoad.cpp solve/Modes.cpp USES ancf_model)
+# Spectra (header-only, on Eigen) for the eigenmodes of solve/Modes.cpp.
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
+target_include_directories(ancf_solve SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(ancf_solve PUBLIC OpenMP::OpenMP_CXX)
 endif()

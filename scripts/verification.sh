@@ -81,5 +81,33 @@ AWK
 ancf plot "$out/sze-shear-curve.csv" --png "$out/sze-shear-curve.png" --size 1000x650 \
   --title "Sze 3.1: cantilever strip under end shear (tip displacements)" --xlabel "P / P_max" --ylabel "displacement [m]" > /dev/null
 
+# ---------------------------------------------------------------------------------------------
+# Free vibration of the square cantilever plate (ancf modes) against Leissa's lambda^2 (nu = 0.3):
+# lambda^2 = omega a^2 sqrt(rho h / D). 64 x 64 takes about 40 s and 2.2 GB: MODES_MESHES="... 64".
+modes_meshes="${MODES_MESHES:-4 8 16 32}"
+{
+  echo "| elements | λ²₁ (ratio) | λ²₂ | λ²₃ | λ²₄ | λ²₅ | free coordinates | wall [s] |"
+  echo "|---|---|---|---|---|---|---|---|"
+  echo "| Leissa (Kirchhoff) | 3.4917 | 8.5246 | 21.429 | 27.331 | 31.111 | | |"
+  for n in $modes_meshes; do
+    step "modes, $n x $n"
+    ancf modes scenes/cantilever-plate-modes.json --count 5 --set mesh.nx=$n --set mesh.ny=$n > "$work/modes-$n.json"
+    sed 's/.*"free_dofs":\([0-9]*\).*"frequencies_hz":\[\([^]]*\)\].*"wall_seconds":\([0-9.e-]*\).*/\1 \3 \2/' "$work/modes-$n.json" |
+      awk -v n=$n '{ split($3, f, ","); split("3.4917 8.5246 21.429 27.331 31.111", L, " ")
+        nu = 0.3; D = 1e6 * 1e-6 / (12 * (1 - nu * nu)); c = 2 * 3.141592653589793 * sqrt(0.01 / D)
+        printf "| %d × %d |", n, n; for (i = 1; i <= 5; ++i) printf " %.4f (%.3f) |", f[i] * c, f[i] * c / L[i]
+        printf " %d | %.2f |\n", $1, $2 }'
+  done
+} > "$out/cantilever-plate-modes.md"
+
+# The tables into docs/verification.md, between their markers (only for the default OUTDIR).
+if [ "$out" = docs/verification ]; then
+  awk -v dir="$out" '
+    /^<!-- table .* -->$/ { print; name = $3; while ((getline line < (dir "/" name)) > 0) print line; close(dir "/" name); skip = 1; next }
+    /^<!-- end table -->$/ { skip = 0 }
+    !skip { print }' docs/verification.md > "$work/verification.md"
+  cp "$work/verification.md" docs/verification.md
+fi
+
 [ -t 2 ] && printf '\rverification: done%60s\n' "" >&2 || true
 echo "verification: tables and plots in $out" >&2

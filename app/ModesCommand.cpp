@@ -1,0 +1,97 @@
+// `ancf modes SCENE [--count N] [--out DIR] [--set key=value ...]`: K φ = ω² M φ about the
+// reference on the free coordinates (core/solve/Modes.hpp); one JSON object on stdout, the mode
+// shapes as a VTK series (render/VtkExport) in DIR.
+#include "ModesCommand.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "ArgParse.hpp"
+#include "Cli.hpp"
+#include "Modes.hpp"
+#include "Scene.hpp"
+#include "VtkExport.hpp"
+
+namespace ancf::cli {
+
+const char* kModesHelp =
+    "usage: ancf modes SCENE [--count N] [--out DIR] [--set key=value ...]\n"
+    "\n"
+    "Free vibration about the scene's reference state (unloaded, unstressed): solves\n"
+    "K phi = omega^2 M phi on the free coordinates (constraints eliminated exactly) for the N\n"
+    "lowest modes (default 6) by shift-and-invert Lanczos (Spectra), and prints one JSON object:\n"
+    "  {\"scene\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", \"wall_seconds\",\n"
+    "   \"vtk\" (the collection written, or null)}\n"
+    "A free structure's rigid-body modes come first, at about 0 Hz. --out DIR writes each mode\n"
+    "shape as DIR/surface_NNNNN.vtp and nodes_NNNNN.vtp, the reference plus the mode scaled to a\n"
+    "largest nodal displacement of 10 % of the plate's size, and DIR/run.pvd with the mode\n"
+    "number as the time (ParaView steps through the modes).\n";
+
+int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  std::string scene, dir;
+  std::vector<std::string> sets;
+  int count = 6;
+  for (size_t i = 1; i < a.size(); ++i) {
+    const std::string& o = a[i];
+    const bool hasValue = i + 1 < a.size();
+    if (o == "--count" && hasValue) {
+      if (!parseInt(a[++i], 1, 100000, count)) {
+        err << "ancf modes: --count needs an integer in [1, 100000], got \"" << a[i] << "\"\n";
+        return Usage;
+      }
+    } else if (o == "--out" && hasValue) {
+      dir = a[++i];
+    } else if (o == "--set" && hasValue) {
+      sets.push_back(a[++i]);
+    } else if (!o.empty() && o[0] != '-' && scene.empty()) {
+      scene = o;
+    } else {
+      err << "ancf modes: bad or incomplete option \"" << o << "\"\n" << kModesHelp;
+      return Usage;
+    }
+  }
+  if (scene.empty()) {
+    err << "ancf modes: give a scene\n" << kModesHelp;
+    return Usage;
+  }
+  const Scene sc = loadSceneFile(scene, sets);
+  const auto t0 = std::chrono::steady_clock::now();
+  const VibrationModes modes = vibrationModes(sc.model, count);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Json j;
+  j["scene"] = sc.name;
+  j["free_dofs"] = sc.model.freeCount();
+  j["count"] = modes.omega2.size();
+  j["frequencies_hz"] = Json::array();
+  j["omega_rad_s"] = Json::array();
+  for (double w2 : modes.omega2) {
+    j["frequencies_hz"].push_back(frequencyHz(w2));
+    j["omega_rad_s"].push_back(2 * M_PI * frequencyHz(w2));
+  }
+  j["wall_seconds"] = wall;
+  j["vtk"] = nullptr;
+  if (!dir.empty()) {
+    std::filesystem::create_directories(dir);
+    const VecX e0 = sc.model.mesh.referenceVector();
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
+      lo = lo.cwiseMin(e0.segment<3>(12 * n));
+      hi = hi.cwiseMax(e0.segment<3>(12 * n));
+    }
+    const double size = (hi - lo).norm();
+    render::VtkSeriesWriter vtk(sc.model, dir, sc.output.sampling, sc.output.zeta);
+    for (size_t k = 0; k < modes.shapes.size(); ++k) {
+      const VecX& phi = modes.shapes[k];
+      double largest = 0;
+      for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) largest = std::max(largest, phi.segment<3>(12 * n).norm());
+      const double scale = largest > 0 ? 0.1 * size / largest : 0.0;
+      vtk.write(e0 + scale * phi, static_cast<double>(k + 1));
+    }
+    j["vtk"] = vtk.collection();
+  }
+  out << j.dump() << "\n";
+  return Ok;
+}
+
+}  // namespace ancf::cli

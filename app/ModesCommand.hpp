@@ -1,0 +1,12 @@
+// `ancf modes`: free-vibration frequencies and mode shapes of a scene (core/solve/Modes).
+#pragma once
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace ancf::cli {
+
+int modesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+extern const char* kModesHelp;
+
+}  // namespace ancf::cli

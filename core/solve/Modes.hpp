@@ -1,0 +1,26 @@
+// Free vibration about the reference state: K φ = ω² M φ on the free coordinates (constraints
+// eliminated exactly), K = ∂Q_k/∂e at the reference (unstressed, no loads: a reference of zero
+// strain has no geometric stiffness), M the consistent mass matrix (Mikkola & Shabana 2000,
+// Eq. 11–13). The lowest modes by Spectra's shift-and-invert Lanczos (SymGEigsShiftSolver) with
+// a small negative shift, so that a free structure (singular K, rigid-body modes at ω = 0) is
+// solved as well. Spectra is header-only on Eigen (libspectra-dev).
+#pragma once
+#include <vector>
+
+#include "Model.hpp"
+
+namespace ancf {
+
+struct VibrationModes {
+  std::vector<double> omega2;   ///< ω² [1/s²], ascending (a rigid-body mode: roundoff about 0)
+  std::vector<VecX> shapes;     ///< φ over all coordinates (0 on constrained ones), φᵀ M φ = 1
+};
+
+/// The `count` lowest modes of m about its mesh reference. Throws NumericalError where the
+/// eigensolver does not converge, SceneError where count is not in [1, free coordinates − 1].
+VibrationModes vibrationModes(const Model& m, int count);
+
+/// ω in Hz: √max(ω², 0) / 2π (a rigid-body mode's roundoff below zero is reported as 0 Hz).
+double frequencyHz(double omega2);
+
+}  // namespace ancf
