@@ -100,6 +100,33 @@ modes_meshes="${MODES_MESHES:-4 8 16 32}"
   done
 } > "$out/cantilever-plate-modes.md"
 
+# ---------------------------------------------------------------------------------------------
+# Square plates under uniform pressure, simply supported and clamped, against Kirchhoff:
+# w_c = c q a^4 / D, c = 0.00406235 (simply supported), 0.00126532 (clamped).
+plate_meshes="${PLATE_MESHES:-4 8 16 32}"
+{
+  echo "| support | ν | elements | w_c / Kirchhoff | Poisson-locking factor (1 − 2ν)/(1 − ν)² | wall [s] |"
+  echo "|---|---|---|---|---|---|"
+  for support in simply-supported clamped; do
+    c=$([ $support = clamped ] && echo 0.00126532 || echo 0.00406235)
+    for nu in 0 0.3; do
+      for n in $plate_meshes; do
+        step "$support plate, nu = $nu, $n x $n"
+        d="$work/plate-$support-$nu-$n"
+        ancf run "scenes/$support-plate-pressure.json" --quiet --out "$d" --set mesh.nx=$n --set mesh.ny=$n \
+          --set material.nu=$nu --set "output.points[0].element=$((n / 2 + n * (n / 2)))" > /dev/null
+        tail -1 "$d/points.csv" | awk -F, -v c=$c -v nu=$nu -v n=$n -v s=$support -v wall="$(json_number "$d/summary.json" wall_seconds)" \
+          '{ D = 1e6 * 1e-6 / (12 * (1 - nu * nu)); printf "| %s | %s | %d × %d | %.4f | %.4f | %.2f |\n", s, nu, n, n, $4 / (c * 1e-3 / D), (1 - 2 * nu) / (1 - nu) ^ 2, wall }'
+      done
+    done
+  done
+} > "$out/plates-pressure.md"
+
+# The roll-up of Sze 3.2 as a movie and one picture (at 3/4 of the load).
+step "sze 3.2 movie"
+ancf render scenes/sze-cantilever-moment.json --movie "$out/sze-moment-rollup.mp4" --size 960x540 --field displacement > /dev/null
+ancf render scenes/sze-cantilever-moment.json --png "$out/sze-moment-rollup.png" --size 960x540 --time 0.75 --field displacement > /dev/null
+
 # The tables into docs/verification.md, between their markers (only for the default OUTDIR).
 if [ "$out" = docs/verification ]; then
   awk -v dir="$out" '
