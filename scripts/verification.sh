@@ -3,7 +3,7 @@
 #   scripts/verification.sh [OUTDIR]      (default docs/verification)
 # Builds first (scripts/setup.sh) unless ANCF=path/to/ancf is given. Writes, per benchmark, the
 # CSV behind each table and plot, the table as markdown (NAME.md) and the plot as PNG.
-# Run time on the 2-core development machine: about a minute; CI runs it.
+# Run time on the 2-core development machine: about 5 minutes (3 of them Sze 3.3); CI runs it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-docs/verification}"
@@ -121,6 +121,48 @@ plate_meshes="${PLATE_MESHES:-4 8 16 32}"
     done
   done
 } > "$out/plates-pressure.md"
+
+# ---------------------------------------------------------------------------------------------
+# Sze, Liu & Lo (2004) test 3.3: the slit annular plate lifted by a line force (a curved
+# reference). Scenes written by scripts/annular-scene.awk; W_A, W_B (the lift of the loaded
+# edge at the inner and outer radius) at every 0.05 of the load, per mesh. About 3 minutes for
+# the default meshes; finer ones by hand: ANNULAR_MESHES="4x32 6x48 8x64 12x96 16x128".
+annular_meshes="${ANNULAR_MESHES:-4x32 6x48 8x64}"
+header="| P/P_max |"; rule="|---|"; wall=""
+for m in $annular_meshes; do
+  nr=${m%x*}; nc=${m#*x}
+  step "sze 3.3, $nr x $nc"
+  awk -v nr=$nr -v nc=$nc -f scripts/annular-scene.awk > "$work/annular-$m.json"
+  ancf run "$work/annular-$m.json" --quiet --out "$work/annular-$m" > /dev/null
+  # rows: tau,W_A,W_B at the multiples of 0.05
+  awk -F, 'NR > 1 { k = $1 * 20; if ((k - int(k + 0.5)) ^ 2 < 1e-14 && int(k + 0.5) > 0) printf "%.2f,%.4f,%.4f\n", $1, $4, $7 }' \
+    "$work/annular-$m/points.csv" > "$work/annular-$m.rows"
+  header="$header $m: W_A, W_B |"; rule="$rule---|"
+  wall="$wall $(json_number "$work/annular-$m/summary.json" wall_seconds)"
+done
+{
+  echo "$header"; echo "$rule"
+  for k in $(seq 1 20); do
+    tau=$(awk -v k=$k 'BEGIN { printf "%.2f", k / 20 }')
+    printf "| %s |" "$tau"
+    for m in $annular_meshes; do
+      awk -F, -v t="$tau" '$1 == t { printf " %s, %s |", $2, $3; found = 1 } END { if (!found) printf " (no output) |" }' "$work/annular-$m.rows"
+    done
+    echo
+  done
+  printf "| wall [s] |"; for w in $wall; do printf " %.1f |" "$w"; done; echo
+} > "$out/sze-annular.md"
+# The curves W_A, W_B against P/P_max of every mesh, with the origin.
+{
+  printf "P/P_max"; for m in $annular_meshes; do printf ",W_A %s,W_B %s" "$m" "$m"; done; echo
+  printf "0"; for m in $annular_meshes; do printf ",0,0"; done; echo
+  for k in $(seq 1 20); do
+    tau=$(awk -v k=$k 'BEGIN { printf "%.2f", k / 20 }'); printf "%s" "$tau"
+    for m in $annular_meshes; do awk -F, -v t="$tau" '$1 == t { printf ",%s,%s", $2, $3 }' "$work/annular-$m.rows"; done; echo
+  done
+} > "$out/sze-annular-curve.csv"
+ancf plot "$out/sze-annular-curve.csv" --png "$out/sze-annular-curve.png" --size 1000x650 \
+  --title "Sze 3.3: slit annular plate, lift of the loaded edge" --xlabel "P / P_max" --ylabel "W [m]" > /dev/null
 
 # The roll-up of Sze 3.2 as a movie and one picture (at 3/4 of the load).
 step "sze 3.2 movie"

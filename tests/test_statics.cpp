@@ -1,8 +1,12 @@
 // Statics against published and closed-form truth: Sze, Liu & Lo (2004) test 3.1, the
 // cantilever strip under end shear (NOTES.md), small-load beam theory, and the clamped square
-// plate under pressure (Kirchhoff, and the Poisson-locking factor of NOTES.md).
+// plate under pressure (Kirchhoff, and the Poisson-locking factor of NOTES.md), and the curved
+// reference of Sze 3.3's slit annular plate.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include "Assembly.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
 
@@ -104,4 +108,30 @@ TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
   ASSERT_TRUE(s.ok()) << s.message;
   const double P = 4e-4, EI = 1.2e6 * 1e-3 / 12;
   EXPECT_NEAR(w, P * 1000 / (3 * EI), 0.01 * P * 1000 / (3 * EI));
+}
+
+// Sze 3.3's slit annular plate (scripts/annular-scene.awk): a curved reference, r_x = e_r,
+// r_y = (R/8) e_φ. Its reference is stress-free (U and Q_k at roundoff, F = J J0⁻¹ = I), and so
+// is any rigid rotation of it; the tracked points sit on the loaded slit edge at R = 6 and 10.
+TEST(AnnularPlate, CurvedReferenceIsStressFreeAndStaysSoUnderRigidRotation) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-annular-plate.json");
+  const Model& m = sc.model;
+  const SystemPattern pattern(m);
+  const VecX e0 = m.mesh.referenceVector();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  VecX e1 = e0;
+  for (int n = 0; n < m.mesh.nodeCount(); ++n)
+    for (int q = 0; q < 4; ++q) e1.segment<3>(12 * n + 3 * q) = R * e0.segment<3>(12 * n + 3 * q) + (q == 0 ? Vec3(1, 2, 3) : Vec3::Zero());
+  for (const VecX* e : {&e0, static_cast<const VecX*>(&e1)}) {
+    AssemblyRequest req;
+    req.statics = true;
+    AssemblyResult r;
+    assemble(m, pattern, *e, req, r);
+    EXPECT_LT(std::abs(r.strainEnergy), 1e-12 * m.elasticEnergyScale());
+    EXPECT_LT(r.Qk.cwiseAbs().maxCoeff(), 1e-9 * m.elasticForceScale());
+  }
+  const Vec3 A = materialPosition(m, e0, sc.output.points.at(0).element, 0, 1, 0);
+  const Vec3 B = materialPosition(m, e0, sc.output.points.at(1).element, 1, 1, 0);
+  EXPECT_LT((A - Vec3(6, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((B - Vec3(10, 0, 0)).norm(), 1e-12);
 }
