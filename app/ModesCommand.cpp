@@ -10,6 +10,7 @@
 #include "ArgParse.hpp"
 #include "Cli.hpp"
 #include "Modes.hpp"
+#include "ProgressLine.hpp"
 #include "Scene.hpp"
 #include "VtkExport.hpp"
 
@@ -57,7 +58,11 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   }
   const Scene sc = loadSceneFile(scene, sets);
   const auto t0 = std::chrono::steady_clock::now();
+  ProgressLine progress;  // one line while the solver works (a 64 x 64 plate takes tens of seconds)
+  progress.show("modes: " + std::to_string(count) + " modes of " + std::to_string(sc.model.freeCount()) +
+                " free coordinates (shift-and-invert Lanczos) ...");
   const VibrationModes modes = vibrationModes(sc.model, count);
+  progress.done();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Json j;
   j["scene"] = sc.name;
