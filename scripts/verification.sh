@@ -164,6 +164,35 @@ done
 ancf plot "$out/sze-annular-curve.csv" --png "$out/sze-annular-curve.png" --size 1000x650 \
   --title "Sze 3.3: slit annular plate, lift of the loaded edge" --xlabel "P / P_max" --ylabel "W [m]" > /dev/null
 
+# ---------------------------------------------------------------------------------------------
+# Sze, Liu & Lo (2004) test 3.4: the hemispherical shell with an 18° hole under four alternating
+# radial point forces (a quarter by symmetry, a doubly curved reference; scripts/hemisphere-scene.awk).
+# u_out (outward load, along +x) and u_in (inward load, along -y) at every 0.1 of the load.
+# Finer meshes by hand: HEMISPHERE_MESHES="8 16 24 32" (24: about 2 minutes, 32: about 6).
+hemi_meshes="${HEMISPHERE_MESHES:-8 16}"
+header="| P/P_max |"; rule="|---|"; wall=""
+for n in $hemi_meshes; do
+  step "sze 3.4, $n x $n"
+  awk -v n=$n -f scripts/hemisphere-scene.awk > "$work/hemi-$n.json"
+  ancf run "$work/hemi-$n.json" --quiet --out "$work/hemi-$n" > /dev/null
+  awk -F, 'NR > 1 { k = $1 * 10; if ((k - int(k + 0.5)) ^ 2 < 1e-14 && int(k + 0.5) > 0) printf "%.1f,%.4f,%.4f\n", $1, $2 - 10, 10 - $6 }' \
+    "$work/hemi-$n/points.csv" > "$work/hemi-$n.rows"
+  header="$header $n × $n: u_out, u_in |"; rule="$rule---|"
+  wall="$wall $(json_number "$work/hemi-$n/summary.json" wall_seconds)"
+done
+{
+  echo "$header"; echo "$rule"
+  for k in $(seq 1 10); do
+    tau=$(awk -v k=$k 'BEGIN { printf "%.1f", k / 10 }')
+    printf "| %s |" "$tau"
+    for n in $hemi_meshes; do
+      awk -F, -v t="$tau" '$1 == t { printf " %s, %s |", $2, $3; found = 1 } END { if (!found) printf " (no output) |" }' "$work/hemi-$n.rows"
+    done
+    echo
+  done
+  printf "| wall [s] |"; for w in $wall; do printf " %.1f |" "$w"; done; echo
+} > "$out/sze-hemisphere.md"
+
 # The roll-up of Sze 3.2 as a movie and one picture (at 3/4 of the load).
 step "sze 3.2 movie"
 ancf render scenes/sze-cantilever-moment.json --movie "$out/sze-moment-rollup.mp4" --size 960x540 --field displacement > /dev/null

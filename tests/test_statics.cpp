@@ -1,7 +1,7 @@
 // Statics against published and closed-form truth: Sze, Liu & Lo (2004) test 3.1, the
 // cantilever strip under end shear (NOTES.md), small-load beam theory, and the clamped square
 // plate under pressure (Kirchhoff, and the Poisson-locking factor of NOTES.md), and the curved
-// reference of Sze 3.3's slit annular plate.
+// references of Sze 3.3 (slit annular plate) and 3.4 (hemisphere).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -110,12 +110,12 @@ TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
   EXPECT_NEAR(w, P * 1000 / (3 * EI), 0.01 * P * 1000 / (3 * EI));
 }
 
-// Sze 3.3's slit annular plate (scripts/annular-scene.awk): a curved reference, r_x = e_r,
-// r_y = (R/8) e_φ. Its reference is stress-free (U and Q_k at roundoff, F = J J0⁻¹ = I), and so
-// is any rigid rotation of it; the tracked points sit on the loaded slit edge at R = 6 and 10.
-TEST(AnnularPlate, CurvedReferenceIsStressFreeAndStaysSoUnderRigidRotation) {
-  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-annular-plate.json");
-  const Model& m = sc.model;
+// The curved references of Sze 3.3's slit annular plate (scripts/annular-scene.awk: r_x = e_r,
+// r_y = (R/8) e_φ) and 3.4's hemisphere (scripts/hemisphere-scene.awk: doubly curved). Each is
+// stress-free (U and Q_k at roundoff, F = J J0⁻¹ = I), and so is any rigid motion of it (frame
+// invariance with a curved J0); the tracked points sit where the benchmarks put them.
+namespace {
+void expectStressFreeUnderRigidMotion(const Model& m) {
   const SystemPattern pattern(m);
   const VecX e0 = m.mesh.referenceVector();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
@@ -130,8 +130,31 @@ TEST(AnnularPlate, CurvedReferenceIsStressFreeAndStaysSoUnderRigidRotation) {
     EXPECT_LT(std::abs(r.strainEnergy), 1e-12 * m.elasticEnergyScale());
     EXPECT_LT(r.Qk.cwiseAbs().maxCoeff(), 1e-9 * m.elasticForceScale());
   }
-  const Vec3 A = materialPosition(m, e0, sc.output.points.at(0).element, 0, 1, 0);
-  const Vec3 B = materialPosition(m, e0, sc.output.points.at(1).element, 1, 1, 0);
+}
+}  // namespace
+
+TEST(CurvedBenchmarks, AnnularPlateReferenceIsStressFreeAndStaysSoUnderRigidMotion) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-annular-plate.json");
+  expectStressFreeUnderRigidMotion(sc.model);
+  const VecX e0 = sc.model.mesh.referenceVector();
+  const Vec3 A = materialPosition(sc.model, e0, sc.output.points.at(0).element, 0, 1, 0);
+  const Vec3 B = materialPosition(sc.model, e0, sc.output.points.at(1).element, 1, 1, 0);
   EXPECT_LT((A - Vec3(6, 0, 0)).norm(), 1e-12);
   EXPECT_LT((B - Vec3(10, 0, 0)).norm(), 1e-12);
+}
+
+TEST(CurvedBenchmarks, HemisphereReferenceIsStressFreeAndStaysSoUnderRigidMotion) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json");
+  expectStressFreeUnderRigidMotion(sc.model);
+  const VecX e0 = sc.model.mesh.referenceVector();
+  const Vec3 out = materialPosition(sc.model, e0, sc.output.points.at(0).element, 0, 0, 0);
+  const Vec3 in = materialPosition(sc.model, e0, sc.output.points.at(1).element, 1, 0, 0);
+  EXPECT_LT((out - Vec3(10, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((in - Vec3(0, 10, 0)).norm(), 1e-12);
+  // Every node on the sphere R = 10, its r_z the outward normal.
+  for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
+    const Vec3 r = e0.segment<3>(12 * n), rz = e0.segment<3>(12 * n + 9);
+    EXPECT_NEAR(r.norm(), 10.0, 1e-12);
+    EXPECT_LT((rz - r / 10).norm(), 1e-12);
+  }
 }
