@@ -158,3 +158,24 @@ TEST(CurvedBenchmarks, HemisphereReferenceIsStressFreeAndStaysSoUnderRigidMotion
     EXPECT_LT((rz - r / 10).norm(), 1e-12);
   }
 }
+
+TEST(CurvedBenchmarks, HemisphereQuarterRespondsAlikeToItsOutwardAndInwardLoadsInTheLinearRange) {
+  // At 1/200 of the load (P = 2 on the whole shell) the response is nearly linear, and in a
+  // linear response the outward and inward loads, 90° apart, move their points equally: the two
+  // symmetry planes and loads are set up alike (measured 0.07511 and 0.07597 on 16 × 16).
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json",
+                                 {"analysis.steps=1", "loads[0].force=[1,0,0]", "loads[1].force=[0,-1,0]"});
+  Vec3 out = Vec3::Zero(), in = Vec3::Zero();
+  RunOptions o;
+  o.onOutput = [&](const State& s, const EnergyRow&) {
+    out = materialPosition(sc.model, s.e, sc.output.points.at(0).element, 0, 0, 0);
+    in = materialPosition(sc.model, s.e, sc.output.points.at(1).element, 1, 0, 0);
+  };
+  const RunSummary sum = runScene(sc, o);
+  ASSERT_TRUE(sum.ok()) << sum.message;
+  const double uOut = out.x() - 10, uIn = 10 - in.y();
+  EXPECT_GT(uOut, 0.05);
+  EXPECT_NEAR(uIn / uOut, 1.0, 0.02);
+  EXPECT_NEAR(out.y(), 0.0, 1e-12);  // on the symmetry plane y = 0
+  EXPECT_NEAR(in.x(), 0.0, 1e-12);   // on the symmetry plane x = 0
+}
