@@ -1,8 +1,12 @@
 // Statics against published and closed-form truth: Sze, Liu & Lo (2004) test 3.1, the
 // cantilever strip under end shear (NOTES.md), small-load beam theory, and the clamped square
-// plate under pressure (Kirchhoff, and the Poisson-locking factor of NOTES.md).
+// plate under pressure (Kirchhoff, and the Poisson-locking factor of NOTES.md), and the curved
+// references of Sze 3.3 (slit annular plate) and 3.4 (hemisphere).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include "Assembly.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
 
@@ -104,4 +108,74 @@ TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
   ASSERT_TRUE(s.ok()) << s.message;
   const double P = 4e-4, EI = 1.2e6 * 1e-3 / 12;
   EXPECT_NEAR(w, P * 1000 / (3 * EI), 0.01 * P * 1000 / (3 * EI));
+}
+
+// The curved references of Sze 3.3's slit annular plate (scripts/annular-scene.awk: r_x = e_r,
+// r_y = (R/8) e_φ) and 3.4's hemisphere (scripts/hemisphere-scene.awk: doubly curved). Each is
+// stress-free (U and Q_k at roundoff, F = J J0⁻¹ = I), and so is any rigid motion of it (frame
+// invariance with a curved J0); the tracked points sit where the benchmarks put them.
+namespace {
+void expectStressFreeUnderRigidMotion(const Model& m) {
+  const SystemPattern pattern(m);
+  const VecX e0 = m.mesh.referenceVector();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  VecX e1 = e0;
+  for (int n = 0; n < m.mesh.nodeCount(); ++n)
+    for (int q = 0; q < 4; ++q) e1.segment<3>(12 * n + 3 * q) = R * e0.segment<3>(12 * n + 3 * q) + (q == 0 ? Vec3(1, 2, 3) : Vec3::Zero());
+  for (const VecX* e : {&e0, static_cast<const VecX*>(&e1)}) {
+    AssemblyRequest req;
+    req.statics = true;
+    AssemblyResult r;
+    assemble(m, pattern, *e, req, r);
+    EXPECT_LT(std::abs(r.strainEnergy), 1e-12 * m.elasticEnergyScale());
+    EXPECT_LT(r.Qk.cwiseAbs().maxCoeff(), 1e-9 * m.elasticForceScale());
+  }
+}
+}  // namespace
+
+TEST(CurvedBenchmarks, AnnularPlateReferenceIsStressFreeAndStaysSoUnderRigidMotion) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-annular-plate.json");
+  expectStressFreeUnderRigidMotion(sc.model);
+  const VecX e0 = sc.model.mesh.referenceVector();
+  const Vec3 A = materialPosition(sc.model, e0, sc.output.points.at(0).element, 0, 1, 0);
+  const Vec3 B = materialPosition(sc.model, e0, sc.output.points.at(1).element, 1, 1, 0);
+  EXPECT_LT((A - Vec3(6, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((B - Vec3(10, 0, 0)).norm(), 1e-12);
+}
+
+TEST(CurvedBenchmarks, HemisphereReferenceIsStressFreeAndStaysSoUnderRigidMotion) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json");
+  expectStressFreeUnderRigidMotion(sc.model);
+  const VecX e0 = sc.model.mesh.referenceVector();
+  const Vec3 out = materialPosition(sc.model, e0, sc.output.points.at(0).element, 0, 0, 0);
+  const Vec3 in = materialPosition(sc.model, e0, sc.output.points.at(1).element, 1, 0, 0);
+  EXPECT_LT((out - Vec3(10, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((in - Vec3(0, 10, 0)).norm(), 1e-12);
+  // Every node on the sphere R = 10, its r_z the outward normal.
+  for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
+    const Vec3 r = e0.segment<3>(12 * n), rz = e0.segment<3>(12 * n + 9);
+    EXPECT_NEAR(r.norm(), 10.0, 1e-12);
+    EXPECT_LT((rz - r / 10).norm(), 1e-12);
+  }
+}
+
+TEST(CurvedBenchmarks, HemisphereQuarterRespondsAlikeToItsOutwardAndInwardLoadsInTheLinearRange) {
+  // At 1/200 of the load (P = 2 on the whole shell) the response is nearly linear, and in a
+  // linear response the outward and inward loads, 90° apart, move their points equally: the two
+  // symmetry planes and loads are set up alike (measured 0.07511 and 0.07597 on 16 × 16).
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json",
+                                 {"analysis.steps=1", "loads[0].force=[1,0,0]", "loads[1].force=[0,-1,0]"});
+  Vec3 out = Vec3::Zero(), in = Vec3::Zero();
+  RunOptions o;
+  o.onOutput = [&](const State& s, const EnergyRow&) {
+    out = materialPosition(sc.model, s.e, sc.output.points.at(0).element, 0, 0, 0);
+    in = materialPosition(sc.model, s.e, sc.output.points.at(1).element, 1, 0, 0);
+  };
+  const RunSummary sum = runScene(sc, o);
+  ASSERT_TRUE(sum.ok()) << sum.message;
+  const double uOut = out.x() - 10, uIn = 10 - in.y();
+  EXPECT_GT(uOut, 0.05);
+  EXPECT_NEAR(uIn / uOut, 1.0, 0.02);
+  EXPECT_NEAR(out.y(), 0.0, 1e-12);  // on the symmetry plane y = 0
+  EXPECT_NEAR(in.x(), 0.0, 1e-12);   // on the symmetry plane x = 0
 }

@@ -328,13 +328,14 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
   return true;
 }
 
-/// loads[i] of kind `line`: along an edge of an element, or along every edge that `where`
-/// selects (each edge once: the first element that has it). Adds the loads placed.
+/// loads[i] of kind `line` or `moment`: along an edge of an element, or along every edge that
+/// `where` selects (each edge once: the first element that has it). Adds the loads placed.
 void readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load load, std::vector<Load>& loads,
                   std::vector<SceneIssue>& issues) {
   const int ne = mesh.elementCount();
-  load.kind = Load::Kind::Line;
-  load.vector = vec3(l["force"]);
+  const bool moment = l["kind"] == "moment";
+  load.kind = moment ? Load::Kind::Moment : Load::Kind::Line;
+  load.vector = vec3(l[moment ? "moment" : "force"]);
   if (l.contains("where")) {
     if (l.contains("element") || l.contains("edge"))
       issues.push_back({path, "give either \"where\" or \"element\" and \"edge\", not both"});
@@ -396,7 +397,7 @@ void readPressureLoad(const Json& l, const std::string& path, const Mesh& mesh, 
   }
 }
 
-/// loads: gravity, point, line and pressure loads, each with its optional time scale.
+/// loads: gravity, point, line, pressure and moment loads, each with its optional time scale.
 std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues) {
   std::vector<Load> loads;
   for (size_t i = 0; i < j["loads"].size(); ++i) {
@@ -411,7 +412,7 @@ std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIs
       load.vector = vec3(l["g"]);
     } else if (kind == "point") {
       placed = readPointLoad(l, path, mesh, load, issues);
-    } else if (kind == "line") {
+    } else if (kind == "line" || kind == "moment") {
       readLineLoad(l, path, mesh, load, loads, issues);
       placed = false;  // added there, one per edge
     } else {
