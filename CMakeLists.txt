@@ -27,7 +27,8 @@ target_compile_options(ancf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wdouble-promotion -Wformat=2 -Wno-restrict $<$<BOOL:${ANCF_WERROR}>:-Werror>
   # GCC 12 reports maybe-uninitialized inside std::regex/std::function with ASan and inside
   # Eigen's AVX-512 intrinsics with -march=native (false positives).
-  $<$<OR:$<BOOL:${ANCF_SANITIZE}>,$<BOOL:${ANCF_NATIVE}>>:-Wno-maybe-uninitialized>)
+  $<$<OR:$<BOOL:${ANCF_SANITIZE}>,$<BOOL:${ANCF_NATIVE}>>:-Wno-maybe-uninitialized>
+  $<$<BOOL:${ANCF_NATIVE}>:-Wno-null-dereference>)
 if(ANCF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
