@@ -19,6 +19,21 @@ echo "performance: solvers (both cores)" >&2
 build/tests/bench/bench_solve > "$out/bench_solve.txt"
 echo "performance: solvers (one thread)" >&2
 OMP_NUM_THREADS=1 build/tests/bench/bench_solve --benchmark_filter='explicitStep|implicitIteration/.*/0|pendulum' > "$out/bench_solve_1thread.txt"
+# The scaling plots: cost per element of an explicit step and of a Newton iteration, one thread.
+awk '
+  function value(field,   v, k) { v = field; sub(/.*=/, "", v); k = substr(v, length(v)); v = v + 0;
+                                  if (k == "k") v *= 1e3; if (k == "M") v *= 1e6; return v }
+  /^explicitStep\// { n = $1; sub(/.*\//, "", n); for (i = 1; i <= NF; ++i) if ($i ~ /^us_per_element=/) print "E", n * n, value($i) }
+  /^implicitIteration\// { n = $1; sub(/^implicitIteration\//, "", n); sub(/\/.*/, "", n);
+                           for (i = 1; i <= NF; ++i) if ($i ~ /^us_per_iteration=/) print "N", n * n, value($i) / (n * n) }
+' "$out/bench_solve_1thread.txt" > "$out/scaling.txt"
+{ echo "elements,explicit step [us per element]"; awk '$1 == "E" { print $2 "," $3 }' "$out/scaling.txt" | sort -t, -k1,1n; } > "$out/scaling-explicit.csv"
+{ echo "elements,Newton iteration [us per element]"; awk '$1 == "N" { print $2 "," $3 }' "$out/scaling.txt" | sort -t, -k1,1n; } > "$out/scaling-newton.csv"
+rm -f "$out/scaling.txt"
+$ancf plot "$out/scaling-explicit.csv" --png "$out/scaling-explicit.png" --title "Explicit step, one thread" \
+  --xlabel "elements (N x N grids, 8 to 128)" --ylabel "microseconds per element"
+$ancf plot "$out/scaling-newton.csv" --png "$out/scaling-newton.png" --title "Implicit Newton iteration, one thread" \
+  --xlabel "elements (N x N grids, 8 to 64)" --ylabel "microseconds per element"
 
 # The studies. The one-element pendulum over 1 s: step, quadrature, numerical damping.
 $ancf study scenes/pendulum-1element.json --set analysis.t_end=1 \
