@@ -109,7 +109,7 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
   for (int it = 0; it <= ns_.maxIterations; ++it) {
     throwIfStopRequested(ns_.stop);
     req.velocity = &n.v;
-    req.wantMatrix = fresh;
+    req.wantMatrix = false;  // the tangent only where a Newton step follows (below)
     assemble(m, pattern_, n.e, req, out);
     const VecX Rn1 = out.Qk + out.Qd - out.Qe;
     const VecX Ma = massTimes(m, n.a);
@@ -134,13 +134,11 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     };
     if (rel <= ns_.tolerance) return accept();
     if (it == ns_.maxIterations || (it > 3 && rel > 1e3 * std::max(r0, 1e-12))) break;
-    if (!fresh && prevRel > 0 && rel > 0.1 * prevRel) {
-      // The kept matrix no longer contracts the residual fast enough: refresh it here.
-      fresh = true;
-      req.wantMatrix = true;
-      assemble(m, pattern_, n.e, req, out);
-    }
+    // The kept matrix no longer contracts the residual fast enough: refresh it here.
+    if (!fresh && prevRel > 0 && rel > 0.1 * prevRel) fresh = true;
     if (fresh) {
+      req.wantMatrix = true;
+      assemble(m, pattern_, n.e, req, out);  // the same forces, now with the matrix
       ++rep.tangentEvaluations;
       factored_ = {};
       if (!solver_.factorize(out.A))

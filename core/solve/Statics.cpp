@@ -43,7 +43,9 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   VecX rf;
   rep.tau = tau;
   try {
-    assemble(m, pattern, s.e, req, forces);
+    // Forces first at every iterate; the tangent only where a Newton step follows (not at the
+    // iterate that turns out converged).
+    assemble(m, pattern, s.e, forcesOnly, forces);
     for (int it = 0; it <= st.newton.maxIterations; ++it) {
       throwIfStopRequested(st.newton.stop);
       const double rn = freeResidual(m, forces, rf);
@@ -65,6 +67,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       }
       if (it == st.newton.maxIterations) break;
       ++rep.tangentEvaluations;
+      assemble(m, pattern, s.e, req, forces);
       if (!solver.factorize(forces.A)) break;
       const VecX dx = solver.solve(-rf);
       // Converged also where the residual sits at its roundoff floor (stiff membranes far from
@@ -126,7 +129,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       trial.e = s.e;
       m.addFree(trial.e, dx, alpha);
       s.e = trial.e;
-      assemble(m, pattern, s.e, req, forces);
+      assemble(m, pattern, s.e, forcesOnly, forces);
     }
   } catch (const NumericalError& err) {
     hist << " (" << err.what() << ")";
