@@ -12,7 +12,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 set(ANCF_RENDER_PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private CACHE INTERNAL "render/'s private headers")
 
 # ancf_render: the plate scene and VTK files, window-agnostic; safe for the GUI (no OSMesa).
-add_library(ancf_render STATIC private/SurfacePolyData.cpp SurfacePipeline.cpp VtkExport.cpp)
+add_library(ancf_render STATIC private/SurfacePolyData.cpp SurfacePipeline.cpp HandleOverlay.cpp VtkExport.cpp)
 target_include_directories(ancf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${ANCF_RENDER_PRIVATE})
 target_link_libraries(ancf_render PUBLIC ancf_core ${VTK_LIBRARIES} PRIVATE ancf_warnings)
 vtk_module_autoinit(TARGETS ancf_render MODULES ${VTK_LIBRARIES})

@@ -4,6 +4,7 @@
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkGlyph3D.h>
 #include <vtkLookupTable.h>
 #include <vtkPointData.h>
@@ -64,6 +65,14 @@ void append(SampledQuads& all, const SampledQuads& p) {
 
 }  // namespace
 
+struct PreparedFrame {
+  vtkSmartPointer<vtkPolyData> surface, faces[2], walls, edges;
+  std::array<double, 6> bounds{};
+  std::shared_ptr<const VecX> lastState;
+  double t = 0;
+  int sampling = 0;
+};
+
 struct SurfacePipeline::Impl {
   const Model& model;
   RenderOptions opt;
@@ -76,6 +85,7 @@ struct SurfacePipeline::Impl {
   vtkSmartPointer<vtkScalarBarActor> bar;
   vtkSmartPointer<vtkTextActor> text;
   bool cameraFixed = false;
+  std::string timeLabel;  ///< empty: "t = … s"
 
   static void checkField(const std::string& field) {
     const auto& names = surfaceFieldNames();
@@ -222,55 +232,88 @@ struct SurfacePipeline::Impl {
     cam->Zoom(0.92);
   }
 
-  /// The surface (with faces, walls and edges as the options say) of one state, or of several
-  /// overlaid in one picture (a strobe of a motion); gradient arrows of the last one only.
-  void setSurfaces(const std::vector<const VecX*>& states) {
-    std::vector<SampledSurface> parts;
-    for (const VecX* e : states) parts.push_back(sampleMidSurface(model, *e, opt.sampling, opt.zeta));
-    const SampledSurface s = mergeSurfaces(parts);
-    if (opt.requireFinite) requireFinite(s);
-    auto pd = toPolyData(s);
-    normals->SetInputData(pd);
-    if (opt.autoRange) {
-      const auto& f = s.field(opt.field);
-      double lo = *std::min_element(f.begin(), f.end()), hi = *std::max_element(f.begin(), f.end());
-      if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
-        lo -= 0.5 * std::max(1e-6, std::abs(lo) * 1e-3);
-        hi += 0.5 * std::max(1e-6, std::abs(hi) * 1e-3);
-      }
-      surfaceMapper->SetScalarRange(lo, hi);
-      lut->SetRange(lo, hi);
-    }
-    if (opt.thickness > 0) {
-      for (int k = 0; k < 2; ++k) {
-        std::vector<SampledSurface> faces;
-        for (const VecX* e : states) faces.push_back(sampleMidSurface(model, *e, opt.sampling, k ? 0.5 : -0.5, opt.thickness));
-        faceNormals[k]->SetInputData(toPolyData(mergeSurfaces(faces)));
-      }
-      SampledQuads walls;
-      for (const VecX* e : states) append(walls, sampleSideWalls(model, *e, opt.sampling, opt.thickness));
-      wallMapper->SetInputData(toPolyData(walls));
-    }
-    if (opt.edges) {
-      SampledLines edges;
-      for (const VecX* e : states) append(edges, sampleElementEdges(model, *e, std::max(2, opt.sampling), 0.5, opt.thickness));
-      edgeMapper->SetInputData(toPolyData(edges));
-    }
-    if (opt.gradients) {
-      auto nodes = nodalPoints(model, *states.back());
-      const double L = model.mesh.lengthScale();
-      for (int q = 0; q < 3; ++q) {
-        glyph[q]->SetInputData(nodes);
-        glyph[q]->SetScaleFactor(0.25 * L);
-      }
-    }
-    if (!cameraFixed) {
-      double b[6];
-      pd->GetBounds(b);
-      placeCamera(b);
+  /// Gradient arrows at the nodes of e: arrow length = |gradient| × arrowScale().
+  void setArrows(const VecX& e) {
+    if (!opt.gradients) return;
+    auto nodes = nodalPoints(model, e);
+    for (int q = 0; q < 3; ++q) {
+      glyph[q]->SetInputData(nodes);
+      glyph[q]->SetScaleFactor(arrowScale());
     }
   }
+  double arrowScale() const { return 0.25 * model.mesh.lengthScale(); }
+
+  /// Show a prepared frame (UI thread): VTK data in the mappers, the automatic range.
+  void showFrame(const PreparedFrame& f, bool arrows) {
+    surfaceMapper->SetInputData(f.surface);
+    if (opt.autoRange) fitRange(f.surface);
+    if (opt.thickness > 0) {
+      for (int k = 0; k < 2; ++k) faceMapper[k]->SetInputData(f.faces[k]);
+      wallMapper->SetInputData(f.walls);
+    }
+    if (opt.edges) edgeMapper->SetInputData(f.edges);
+    if (arrows) setArrows(*f.lastState);
+    if (!cameraFixed) placeCamera(f.bounds.data());
+  }
+
+  void fitRange(vtkPolyData* pd) {
+    vtkDataArray* a = pd->GetPointData()->GetArray(opt.field.c_str());
+    if (!a || a->GetNumberOfTuples() == 0) return;
+    double lo = a->GetRange()[0], hi = a->GetRange()[1];
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+      lo -= 0.5 * std::max(1e-6, std::abs(lo) * 1e-3);
+      hi += 0.5 * std::max(1e-6, std::abs(hi) * 1e-3);
+    }
+    surfaceMapper->SetScalarRange(lo, hi);
+    lut->SetRange(lo, hi);
+  }
+  vtkPolyData* shownSurface() const { return vtkPolyData::SafeDownCast(surfaceMapper->GetInput()); }
 };
+
+/// The surface (with faces, walls and edges as the options say) of one state, or of several
+/// overlaid in one picture (a strobe of a motion); gradient arrows of the last one only.
+/// Only reads the model and the options fixed at construction: safe on any thread.
+/// Smooth-shading normals of a curved sheet (computed with the frame, off the UI thread).
+static vtkSmartPointer<vtkPolyData> withNormals(vtkSmartPointer<vtkPolyData> pd) {
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  normals->SplittingOff();
+  normals->ConsistencyOn();
+  normals->ComputePointNormalsOn();
+  normals->SetInputData(pd);
+  normals->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(normals->GetOutput());
+  return out;
+}
+
+static std::shared_ptr<PreparedFrame> prepareStates(const Model& model, const RenderOptions& opt,
+                                             const std::vector<const VecX*>& states, int sampling) {
+  auto f = std::make_shared<PreparedFrame>();
+  std::vector<SampledSurface> parts;
+  for (const VecX* e : states) parts.push_back(sampleMidSurface(model, *e, sampling, opt.zeta));
+  const SampledSurface s = mergeSurfaces(parts);
+  if (opt.requireFinite) requireFinite(s);
+  f->surface = withNormals(toPolyData(s));
+  f->sampling = sampling;
+  if (opt.thickness > 0) {
+    for (int k = 0; k < 2; ++k) {
+      std::vector<SampledSurface> faces;
+      for (const VecX* e : states) faces.push_back(sampleMidSurface(model, *e, sampling, k ? 0.5 : -0.5, opt.thickness));
+      f->faces[k] = withNormals(toPolyData(mergeSurfaces(faces)));
+    }
+    SampledQuads walls;
+    for (const VecX* e : states) append(walls, sampleSideWalls(model, *e, sampling, opt.thickness));
+    f->walls = toPolyData(walls);
+  }
+  if (opt.edges) {
+    SampledLines edges;
+    for (const VecX* e : states) append(edges, sampleElementEdges(model, *e, std::max(2, sampling), 0.5, opt.thickness));
+    f->edges = toPolyData(edges);
+  }
+  f->surface->GetBounds(f->bounds.data());
+  f->lastState = std::make_shared<const VecX>(*states.back());
+  return f;
+}
 
 SurfacePipeline::SurfacePipeline(const Model& model, RenderOptions options)
     : impl_(std::make_unique<Impl>(model, std::move(options))) {}
@@ -287,7 +330,7 @@ void SurfacePipeline::updateStrobe(const std::vector<VecX>& states, const std::v
   Impl& d = *impl_;
   std::vector<const VecX*> ptrs;
   for (const VecX& e : states) ptrs.push_back(&e);
-  d.setSurfaces(ptrs);
+  d.showFrame(*prepareStates(d.model, d.opt, ptrs, d.opt.sampling), true);
   std::ostringstream ann;
   if (!d.opt.title.empty()) ann << d.opt.title << "\n";
   ann.precision(3);
@@ -297,14 +340,55 @@ void SurfacePipeline::updateStrobe(const std::vector<VecX>& states, const std::v
 }
 
 void SurfacePipeline::update(const VecX& e, double t) {
+  auto f = prepare(e, t, impl_->opt.sampling);
+  show(*f);
+}
+
+std::shared_ptr<const PreparedFrame> SurfacePipeline::prepare(const VecX& e, double t, int sampling) const {
+  auto f = prepareStates(impl_->model, impl_->opt, {&e}, std::max(2, sampling));
+  f->t = t;
+  return f;
+}
+
+void SurfacePipeline::show(const PreparedFrame& f, bool arrows) {
   Impl& d = *impl_;
-  d.setSurfaces({&e});
+  d.showFrame(f, arrows);
+  setAnnotation(f.t);
+}
+
+void SurfacePipeline::setAnnotation(double t) {
+  Impl& d = *impl_;
   std::ostringstream ann;
   if (!d.opt.title.empty()) ann << d.opt.title << "\n";
   ann.precision(4);
-  ann << "t = " << std::fixed << t << " s\nfield: " << d.opt.field;
+  if (!d.timeLabel.empty()) ann << d.timeLabel << " = " << std::fixed << t;
+  else ann << "t = " << std::fixed << t << " s";
+  ann << "\nfield: " << d.opt.field;
   d.text->SetInput(ann.str().c_str());
 }
+
+void SurfacePipeline::setTimeLabel(const std::string& label) { impl_->timeLabel = label; }
+
+void SurfacePipeline::setArrows(const VecX& e) { impl_->setArrows(e); }
+
+double SurfacePipeline::arrowScale() const { return impl_->arrowScale(); }
+
+std::array<double, 16> SurfacePipeline::worldToClip(double aspect) const {
+  vtkMatrix4x4* m = impl_->renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  std::array<double, 16> out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out[4 * i + j] = m->GetElement(i, j);
+  return out;
+}
+
+std::array<double, 2> SurfacePipeline::colorRange() const {
+  const double* r = impl_->lut->GetRange();
+  return {r[0], r[1]};
+}
+
+bool SurfacePipeline::autoRange() const { return impl_->opt.autoRange; }
+
+void SurfacePipeline::setTwoSidedLighting(bool on) { impl_->renderer->SetTwoSidedLighting(on); }
 
 void SurfacePipeline::setRange(double lo, double hi) {
   impl_->opt.autoRange = false;
@@ -313,7 +397,10 @@ void SurfacePipeline::setRange(double lo, double hi) {
   impl_->lut->SetRange(lo, hi);
 }
 
-void SurfacePipeline::setAutoRange() { impl_->opt.autoRange = true; }
+void SurfacePipeline::setAutoRange() {
+  impl_->opt.autoRange = true;
+  if (auto pd = impl_->shownSurface()) impl_->fitRange(pd);
+}
 
 void SurfacePipeline::releaseCamera() { impl_->cameraFixed = false; }
 
@@ -325,6 +412,8 @@ void SurfacePipeline::setField(const std::string& field) {
   for (auto& fm : d.faceMapper)
     if (fm) fm->SelectColorArray(field.c_str());
   d.bar->SetTitle(field.c_str());
+  if (d.opt.autoRange)
+    if (auto pd = d.shownSurface()) d.fitRange(pd);
 }
 
 std::array<double, 2> SurfacePipeline::fieldRange(const std::vector<VecX>& states) const {

@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "Model.hpp"
@@ -13,6 +14,10 @@
 class vtkRenderer;  // VTK stays private: the GUI includes VTK itself to host the renderer
 
 namespace ancf::render {
+
+/// A state sampled and turned into drawable data (VTK inside, opaque here): made on any thread
+/// by prepare(), shown on the UI thread by show().
+struct PreparedFrame;
 
 class SurfacePipeline {
  public:
@@ -28,6 +33,28 @@ class SurfacePipeline {
   void update(const VecX& e, double t);
   /// Several states overlaid in one picture (the paper's "motion simulation" Figs. 7 and 9), the
   /// annotation giving their first and last time.
+  /// Sample state e with `sampling` points per element edge into a frame for show(). Only
+  /// reads the model and the options fixed at construction (sampling, ζ, thickness, edges):
+  /// safe to call on a worker thread while the UI thread renders.
+  std::shared_ptr<const PreparedFrame> prepare(const VecX& e, double t, int sampling) const;
+  /// Show a prepared frame (refits an automatic color range; arrows: also the gradient arrows
+  /// of the frame's state, else leave them to setArrows()).
+  void show(const PreparedFrame& frame, bool arrows = true);
+  /// The gradient arrows at the nodes of e (the GUI moves them while a drag samples elsewhere).
+  void setArrows(const VecX& e);
+  /// Arrow of gradient g at node r: from r to r + arrowScale() g [m per unit gradient].
+  double arrowScale() const;
+  /// The annotation's time line: "t = … s" by default, or "LABEL = …" (e.g. the load factor τ).
+  void setTimeLabel(const std::string& label);
+  void setAnnotation(double t);
+  /// The active camera's world → clip-space transform for a viewport of aspect ratio w/h,
+  /// row-major 4×4 (x_clip = M [x y z 1]ᵀ; divide by w for normalized device coordinates).
+  std::array<double, 16> worldToClip(double aspect) const;
+  /// The color range in use, and whether it follows each frame.
+  std::array<double, 2> colorRange() const;
+  bool autoRange() const;
+  /// Light both faces of the sheet (the back face otherwise renders dark).
+  void setTwoSidedLighting(bool on);
   void updateStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
   void fitCamera(const std::vector<VecX>& states);
   void fitCamera(const std::array<double, 6>& bounds);

@@ -29,6 +29,7 @@ int distinctColors(const QImage& img) {
 }
 
 QImage shot(ui::MainWindow& w, const std::string& name) {
+  EXPECT_TRUE(w.view()->waitForFrame());
   for (int i = 0; i < 5; ++i) QApplication::processEvents();
   QImage img = w.view()->grabFramebuffer();
   const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
@@ -36,6 +37,44 @@ QImage shot(ui::MainWindow& w, const std::string& name) {
   img.save(QString::fromStdString(dir + "/" + name + ".png"));
   w.grab().save(QString::fromStdString(dir + "/" + name + "-window.png"));
   return img;
+}
+
+/// A synthetic mouse drag in the view: press at `from`, moves in `steps`, release at `to`.
+void dragInView(ui::PlateView* v, QPointF from, QPointF to, Qt::KeyboardModifiers mods = Qt::NoModifier, int steps = 8) {
+  QMouseEvent press(QEvent::MouseButtonPress, from, v->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton, mods);
+  QApplication::sendEvent(v, &press);
+  for (int k = 1; k <= steps; ++k) {
+    const QPointF p = from + (to - from) * (double(k) / steps);
+    QMouseEvent move(QEvent::MouseMove, p, v->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, mods);
+    QApplication::sendEvent(v, &move);
+    QApplication::processEvents();
+  }
+  QMouseEvent release(QEvent::MouseButtonRelease, to, v->mapToGlobal(to), Qt::LeftButton, Qt::NoButton, mods);
+  QApplication::sendEvent(v, &release);
+}
+
+void hoverInView(ui::PlateView* v, QPointF p) {
+  QMouseEvent move(QEvent::MouseMove, p, v->mapToGlobal(p), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(v, &move);
+}
+
+/// Every coordinate of a and b equal except [from, from + 3).
+void expectOnlyChanged(const VecX& before, const VecX& after, int from) {
+  ASSERT_EQ(before.size(), after.size());
+  for (int i = 0; i < before.size(); ++i) {
+    if (i < from || i >= from + 3) {
+      EXPECT_EQ(before[i], after[i]) << "coordinate " << i << " changed";
+    }
+  }
+  EXPECT_NE(Vec3(before.segment<3>(from)), Vec3(after.segment<3>(from)));
+}
+
+std::unique_ptr<ui::MainWindow> openFig2a() {
+  auto w = std::make_unique<ui::MainWindow>(loadSceneFile(scenePath("fig2a-reconstruction")));
+  w->show();
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+  EXPECT_TRUE(w->view()->waitForFrame());
+  return w;
 }
 
 }  // namespace
@@ -127,6 +166,121 @@ TEST(Gui, OpensAnotherSceneInANewWindow) {
   EXPECT_EQ(opened->windowTitle(), "ancf: pendulum-3element");
   opened->close();  // deletes itself
   QApplication::processEvents();
+}
+
+TEST(Gui, HoverOverAnArrowTipShowsWhichGradient) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  hoverInView(v, v->handleScreenPosition(1, 1) + QPointF(2, -1));
+  EXPECT_EQ(v->hovered().node, 1);
+  EXPECT_EQ(v->hovered().vector, 1);
+  EXPECT_EQ(v->hoverText().toStdString(), "node B (1), r_x = (1, 0, 1), |r_x| = 1.41421");
+  hoverInView(v, v->handleScreenPosition(2, 0));
+  EXPECT_EQ(v->hovered().node, 2);
+  EXPECT_EQ(v->hovered().vector, 0);
+  EXPECT_NE(v->hoverText().indexOf("node C (2), r = (0.7, 0.7, -0.2)"), -1) << v->hoverText().toStdString();
+}
+
+TEST(Gui, DragGradientTipSwingsExactlyThatGradientAndRecolors) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  w->setField("E");
+  const QImage before = shot(*w, "drag-before");
+  const VecX e0 = w->shape();
+  const QPointF tip = v->handleScreenPosition(1, 1), to = tip + QPointF(-25, -35);  // r_x of node B
+  dragInView(v, tip, to);
+  const VecX e1 = w->shape();
+  expectOnlyChanged(e0, e1, 12 * 1 + 3);
+  EXPECT_NEAR(Vec3(e1.segment<3>(15)).norm(), std::sqrt(2.0), 1e-12);  // the length stays
+  const QPointF now = v->handleScreenPosition(1, 1);                       // the tip is under the mouse
+  EXPECT_NEAR(now.x(), to.x(), 1e-6);
+  EXPECT_NEAR(now.y(), to.y(), 1e-6);
+  EXPECT_EQ(v->state(), e1);
+  // The table follows, and selects node B's row.
+  EXPECT_EQ(w->editor()->currentRow(), 1);
+  for (int k = 3; k < 6; ++k) {
+    QTableWidgetItem* cell = w->editor()->item(1, k);
+    ASSERT_NE(cell, nullptr);
+    EXPECT_EQ(w->editor()->value(1, k), e1[12 + k]);
+    EXPECT_EQ(cell->text(), QString::number(e1[12 + k], 'g', 6));
+  }
+  // The view recolors: E = r_x·r_x changes near B.
+  const QImage after = shot(*w, "drag-after");
+  EXPECT_NE(before, after);
+  EXPECT_EQ(v->lastSampling(), 33);  // in full after the release
+}
+
+TEST(Gui, ShiftDragChangesTheLengthOnlyAndCtrlSnaps) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const VecX e0 = w->shape();
+  const Vec3 g0 = e0.segment<3>(12 * 2 + 6);  // r_y of node C = (0, 1, −1)
+  const QPointF tip = v->handleScreenPosition(2, 2);
+  const QPointF away = tip + (tip - v->handleScreenPosition(2, 0)) * 0.5;  // out along the arrow
+  dragInView(v, tip, away, Qt::ShiftModifier);
+  const Vec3 g1 = w->shape().segment<3>(12 * 2 + 6);
+  expectOnlyChanged(e0, w->shape(), 12 * 2 + 6);
+  EXPECT_NEAR(g1.normalized().dot(g0.normalized()), 1.0, 1e-12);
+  EXPECT_NEAR(g1.norm() / g0.norm(), 1.5, 0.1);
+  const VecX e1 = w->shape();
+  const QPointF tip1 = v->handleScreenPosition(0, 3);  // r_z of node A, Ctrl: snapped
+  dragInView(v, tip1, tip1 + QPointF(30, 12), Qt::ControlModifier);
+  expectOnlyChanged(e1, w->shape(), 12 * 0 + 9);
+  for (int c = 0; c < 3; ++c) {
+    const double g = w->shape()[9 + c];
+    EXPECT_NEAR(g / 0.05, std::round(g / 0.05), 1e-9) << g;
+  }
+}
+
+TEST(Gui, DragNodeMovesItInTheViewPlaneOrAlongAnAxis) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const VecX e0 = w->shape();
+  const QPointF p0 = v->handleScreenPosition(2, 0), to = p0 + QPointF(40, 20);  // node C
+  const QImage before = shot(*w, "node-before");
+  dragInView(v, p0, to);
+  const VecX e1 = w->shape();
+  expectOnlyChanged(e0, e1, 24);
+  const QPointF now = v->handleScreenPosition(2, 0);
+  EXPECT_NEAR(now.x(), to.x(), 1e-6);
+  EXPECT_NEAR(now.y(), to.y(), 1e-6);
+  const Vec3 d = e1.segment<3>(24) - e0.segment<3>(24);
+  EXPECT_NEAR(d.dot(ui::viewDirection(v->viewProjection())), 0.0, 1e-9 * d.norm());  // in the view plane
+  EXPECT_EQ(w->editor()->currentRow(), 2);
+  QTableWidgetItem* cell = w->editor()->item(2, 0);
+  ASSERT_NE(cell, nullptr);
+  EXPECT_EQ(w->editor()->value(2, 0), e1[24]);
+  EXPECT_NE(shot(*w, "node-after"), before);
+  // X held: along x only.
+  QTest::keyPress(v, Qt::Key_X);
+  dragInView(v, now, now + QPointF(30, -10));
+  QTest::keyRelease(v, Qt::Key_X);
+  const Vec3 r1 = e1.segment<3>(24), r2 = w->shape().segment<3>(24);
+  EXPECT_GT(std::abs(r2.x() - r1.x()), 1e-6);
+  EXPECT_EQ(r2.y(), r1.y());
+  EXPECT_EQ(r2.z(), r1.z());
+}
+
+TEST(Gui, ConstrainedHandlesCannotBeDragged) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element")));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const VecX e0 = w.shape();
+  const QPointF p = w.view()->handleScreenPosition(0, 0);  // the spherical joint fixes r of node 0
+  dragInView(w.view(), p, p + QPointF(40, 30));
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_NE(w.statusText().indexOf("fixed by a constraint"), -1) << w.statusText().toStdString();
+  const QPointF tip = w.view()->handleScreenPosition(0, 1);  // its r_x is free
+  dragInView(w.view(), tip, tip + QPointF(0, -30));
+  EXPECT_NE(w.shape(), e0);
+}
+
+TEST(Gui, SelectingATableRowMarksTheNode) {
+  auto w = openFig2a();
+  const QImage before = shot(*w, "select-none");
+  w->editor()->selectRow(3);
+  EXPECT_NE(shot(*w, "select-D"), before);
 }
 
 int main(int argc, char** argv) {

@@ -29,12 +29,21 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   view_ = new PlateView(scene_.model, viewOptions(scene_), this);
   setCentralWidget(view_);
 
-  editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), this);
+  editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), scene_.model.mesh.lengthScale(), this);
   editor_->setCoordinates(shape_);
   auto* dock = new QDockWidget("Nodal coordinates [r, r_x, r_y, r_z]", this);
   dock->setWidget(editor_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   connect(editor_, &NodeEditor::coordinateEdited, this, &MainWindow::setCoordinate);
+  // The table follows a drag in the view and selects the node's row; a selected row marks the node.
+  connect(view_, &PlateView::dragStarted, this, [this](int node, int) { editor_->selectRow(node); });
+  connect(view_, &PlateView::nodePicked, this, [this](int node) { editor_->selectRow(node); });
+  connect(view_, &PlateView::vectorDragged, this, &MainWindow::setVector);
+  connect(view_, &PlateView::dragRefused, this, [this](const QString& why) { status_->setText("cannot drag: " + why); });
+  connect(editor_, &QTableWidget::itemSelectionChanged, this, [this] {
+    const auto rows = editor_->selectionModel()->selectedRows();
+    view_->setSelectedNode(rows.size() == 1 ? rows[0].row() : editor_->currentRow());
+  });
 
   auto* tools = addToolBar("Analysis");
   tools->addAction("Open…", this, [this] {
@@ -44,6 +53,9 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   tools->addAction("Run", this, &MainWindow::runAnalysis);
   tools->addAction("Stop", this, &MainWindow::stopAnalysis);
   tools->addAction("Reset shape", this, &MainWindow::resetShape);
+  QAction* fit = tools->addAction("Fit view", view_, &PlateView::fitView);
+  fit->setShortcut(QKeySequence(Qt::Key_F));
+  fit->setToolTip("Fit the camera to the plate (F)");
   tools->addSeparator();
   tools->addWidget(new QLabel(" color by ", this));
   field_ = new QComboBox(this);
@@ -62,7 +74,10 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   resize(1100, 800);
 }
 
-MainWindow::~MainWindow() { worker_.stop(); }
+MainWindow::~MainWindow() {
+  worker_.stop();
+  delete view_;  // before scene_ goes: the view's sampler reads scene_.model
+}
 
 void MainWindow::openScene(const QString& path) {
   try {
@@ -78,21 +93,32 @@ void MainWindow::openScene(const QString& path) {
 void MainWindow::setCoordinate(int node, int k, double value) {
   if (worker_.running()) worker_.stop();  // the edit changes the initial shape
   shape_[12 * node + k] = value;
-  view_->showState(shape_, 0.0);
+  showShape();
   status_->setText(QString("node %1 %2 = %3").arg(node).arg(NodeEditor::columnName(k)).arg(value, 0, 'g', 10));
+}
+
+void MainWindow::setVector(int node, int q, double x, double y, double z) {
+  if (worker_.running()) worker_.stop();
+  shape_.segment<3>(12 * node + 3 * q) = Vec3(x, y, z);
+  editor_->setNode(node, shape_);  // the view already shows the dragged shape
+  status_->setText(view_->hoverText());
+}
+
+void MainWindow::showShape() {
+  shownSerial_ = 0;
+  view_->setEditable(true);
+  view_->showState(shape_, 0.0);
 }
 
 void MainWindow::resetShape() {
   worker_.stop();
   shape_ = scene_.model.initialPositions;
   editor_->setCoordinates(shape_);
-  view_->showState(shape_, 0.0);
+  showShape();
 }
 
 void MainWindow::setField(const QString& field) {
-  view_->pipeline().setField(field.toStdString());
-  view_->showState(shownSerial_ > 0 && worker_.newest() ? worker_.newest()->e : shape_,
-                   shownSerial_ > 0 && worker_.newest() ? worker_.newest()->t : 0.0);
+  view_->setField(field.toStdString());  // every field is in the frame: no new sampling
 }
 
 void MainWindow::runAnalysis() {
@@ -116,6 +142,7 @@ void MainWindow::poll() {
   const auto snap = worker_.newest();
   if (snap && snap->serial != shownSerial_) {
     shownSerial_ = snap->serial;
+    view_->setEditable(false);  // a frame of the run, not the shape being edited
     view_->showState(snap->e, snap->t);
     QString line = QString("t = %1 s, energy error %2").arg(snap->t, 0, 'f', 4).arg(snap->energy.error, 0, 'g', 3);
     if (snap->energy.invertedPoints > 0)  // analysis.inversion = "warn": the run goes on, and says so

@@ -37,6 +37,9 @@ class MainWindow : public QMainWindow {
 
  private:
   void setCoordinate(int node, int k, double value);
+  void setVector(int node, int q, double x, double y, double z);
+  /// Show the edited shape (not a frame of a run): draggable.
+  void showShape();
   Scene scene_;
   VecX shape_;
   PlateView* view_;

@@ -3,6 +3,8 @@
 #include <QHeaderView>
 #include <QMouseEvent>
 
+#include "Manipulation.hpp"
+
 namespace ancf::ui {
 
 QString NodeEditor::columnName(int k) {
@@ -11,37 +13,73 @@ QString NodeEditor::columnName(int k) {
   return QString("%1.%2").arg(vec[k / 3], comp[k % 3]);
 }
 
-NodeEditor::NodeEditor(int nodes, QWidget* parent) : QTableWidget(nodes, 12, parent) {
+NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
+    : QTableWidget(nodes, 12, parent), lengthScale_(lengthScale) {
   QStringList headers;
   for (int k = 0; k < 12; ++k) headers << columnName(k);
   setHorizontalHeaderLabels(headers);
   QStringList rows;
   for (int n = 0; n < nodes; ++n) rows << QString("node %1").arg(n);
   setVerticalHeaderLabels(rows);
-  horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Stable columns: one width for every cell (6 significant digits and a sign fit), not
+  // resized to the contents at each edit (which costs a pass over every row).
+  horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  const int w = fontMetrics().horizontalAdvance("-0.000123456") + 12;
+  for (int k = 0; k < 12; ++k) setColumnWidth(k, w);
+  verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   connect(this, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (updating_) return;
     bool ok = false;
-    const double v = item->text().toDouble(&ok);
+    double v = item->text().toDouble(&ok);
+    if (editing_) v = *editing_;
     if (!ok) {
       item->setBackground(QColor(255, 200, 200));
       item->setToolTip("not a number");
       return;
     }
     item->setBackground(QBrush());
-    item->setToolTip(QString());
+    updating_ = true;
+    item->setData(Qt::UserRole, v);
+    item->setToolTip(QString::number(v, 'g', 17));
+    item->setText(cellText(v));
+    updating_ = false;
     emit coordinateEdited(item->row(), item->column(), v);
   });
+}
+
+void NodeEditor::setNode(int n, const VecX& e) {
+  updating_ = true;
+  for (int k = 0; k < 12; ++k) {
+    showValue(n, k, e[12 * n + k]);
+  }
+  updating_ = false;
+}
+
+QString NodeEditor::cellText(double v) { return QString::number(v, 'g', 6); }
+
+void NodeEditor::showValue(int n, int k, double v) {
+  // Rounded to 6 significant digits on screen; the exact value in the tooltip and the item's
+  // data (an edit of another cell never rounds this one: the window keeps the exact shape).
+  QTableWidgetItem* it = item(n, k);
+  if (!it) {
+    it = new QTableWidgetItem;
+    it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    setItem(n, k, it);
+  }
+  it->setText(cellText(v));
+  it->setData(Qt::UserRole, v);
+  it->setToolTip(QString::number(v, 'g', 17));
+}
+
+double NodeEditor::value(int n, int k) const {
+  const QTableWidgetItem* it = item(n, k);
+  return it ? it->data(Qt::UserRole).toDouble() : 0.0;
 }
 
 void NodeEditor::setCoordinates(const VecX& e) {
   updating_ = true;
   for (int n = 0; n < rowCount(); ++n)
-    for (int k = 0; k < 12; ++k) {
-      const QString text = QString::number(e[12 * n + k], 'g', 10);
-      if (QTableWidgetItem* it = item(n, k)) it->setText(text);
-      else setItem(n, k, new QTableWidgetItem(text));
-    }
+    for (int k = 0; k < 12; ++k) showValue(n, k, e[12 * n + k]);
   updating_ = false;
 }
 
@@ -53,23 +91,30 @@ bool NodeEditor::viewportEvent(QEvent* event) {
     if (idx.isValid()) {
       dragRow_ = idx.row();
       dragColumn_ = idx.column();
-      dragStartValue_ = item(dragRow_, dragColumn_)->text().toDouble();
+      dragStartValue_ = value(dragRow_, dragColumn_);
       dragStartX_ = me->position().x();
+      emit dragStarted();
       return true;
     }
   }
   if (me && event->type() == QEvent::MouseMove && dragRow_ >= 0) {
-    const double step = (me->modifiers() & Qt::ShiftModifier) ? 0.001 : 0.01;
+    const double step = tableDragStep(dragColumn_, lengthScale_, me->modifiers() & Qt::ShiftModifier);
     edit(dragRow_, dragColumn_, dragStartValue_ + step * (me->position().x() - dragStartX_));
     return true;
   }
   if (me && event->type() == QEvent::MouseButtonRelease && dragRow_ >= 0) {
     dragRow_ = dragColumn_ = -1;
+    emit dragFinished();
     return true;
   }
   return QTableWidget::viewportEvent(event);
 }
 
-void NodeEditor::edit(int node, int k, double value) { item(node, k)->setText(QString::number(value, 'g', 17)); }
+void NodeEditor::edit(int node, int k, double v) {
+  // As if typed: the text (rounded on screen) carries the exact value through itemChanged.
+  editing_ = v;
+  item(node, k)->setText(cellText(v));
+  editing_.reset();
+}
 
 }  // namespace ancf::ui

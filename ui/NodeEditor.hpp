@@ -1,9 +1,12 @@
-// A table of every node's 12 coordinates [r, r_x, r_y, r_z] (one row per node), edited in place:
+// A table of every node's 12 coordinates [r, r_x, r_y, r_z] (one row per node, 6 significant
+// digits shown, the exact value kept and in the tooltip, columns of one stable width), edited in place:
 // the way to rebuild the paper's Fig. 2 shapes by hand, gradient by gradient. Type a value, or
 // drag one: press the middle button (or Ctrl + left) on a cell and move sideways, 0.01 per
-// pixel (Shift: 0.001); the shape follows while dragging.
+// pixel for gradients, 0.01 of the model's length scale for positions (Shift: a tenth); the
+// shape follows while dragging. One drag is one edit for undo (dragStarted … dragFinished).
 #pragma once
 #include <QTableWidget>
+#include <optional>
 
 #include "Types.hpp"
 
@@ -12,21 +15,31 @@ namespace ancf::ui {
 class NodeEditor : public QTableWidget {
   Q_OBJECT
  public:
-  explicit NodeEditor(int nodes, QWidget* parent = nullptr);
+  explicit NodeEditor(int nodes, double lengthScale = 1.0, QWidget* parent = nullptr);
   /// Show coordinates e (12 per node) without emitting coordinateEdited.
   void setCoordinates(const VecX& e);
+  /// Show the 12 coordinates of one node (without emitting coordinateEdited).
+  void setNode(int node, const VecX& e);
   /// Edit one coordinate as a user would (emits coordinateEdited).
   void edit(int node, int k, double value);
   static QString columnName(int k);
+  /// The exact value of a cell (the text shows 6 significant digits).
+  double value(int node, int k) const;
+  static QString cellText(double v);
 
  protected:
   bool viewportEvent(QEvent* event) override;
 
  signals:
   void coordinateEdited(int node, int k, double value);
+  void dragStarted();
+  void dragFinished();
 
  private:
+  void showValue(int node, int k, double v);
   bool updating_ = false;
+  std::optional<double> editing_;  ///< edit(): the exact value behind the rounded text
+  double lengthScale_ = 1.0;
   int dragRow_ = -1, dragColumn_ = -1;
   double dragStartValue_ = 0, dragStartX_ = 0;
 };

@@ -1,14 +1,25 @@
 #include "PlateView.hpp"
 
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
+#include <QToolTip>
 #include <QWheelEvent>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <vtkCallbackCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderer.h>
 
 namespace ancf::ui {
+
+namespace {
+constexpr double kPickRadius = 9;  ///< pixels
+}
 
 void useVtkSurfaceFormat() {
   QSurfaceFormat fmt;
@@ -22,9 +33,15 @@ void useVtkSurfaceFormat() {
 }
 
 PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget* parent)
-    : QOpenGLWidget(parent), pipe_(std::make_unique<render::SurfacePipeline>(model, std::move(options))) {
+    : QOpenGLWidget(parent),
+      pipe_(std::make_unique<render::SurfacePipeline>(model, std::move(options))),
+      model_(model) {
+  overlay_ = std::make_unique<render::HandleOverlay>(pipe_->renderer());
+  pipe_->setTwoSidedLighting(true);
   window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  window_->SetNumberOfLayers(2);
   window_->AddRenderer(pipe_->renderer());
+  window_->AddRenderer(overlay_->renderer());
   window_->SetMultiSamples(0);
   interactor_ = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
   interactor_->SetRenderWindow(window_);
@@ -32,9 +49,19 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   interactor_->EnableRenderOff();  // we render in paintGL only
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);  // hover
+  fullSampling_ = std::max(2, pipe_->options().sampling);
+  // About 10k sampled points while dragging: n² per element.
+  const int els = std::max(1, model.mesh.elementCount());
+  dragSampling_ = std::clamp(static_cast<int>(std::sqrt(10000.0 / els)), 2, fullSampling_);
+  e_ = model.initialPositions;
+  sampler_ = std::make_unique<FrameSampler>(*pipe_, [this] {
+    QMetaObject::invokeMethod(this, [this] { takeFrame(); }, Qt::QueuedConnection);
+  });
 }
 
 PlateView::~PlateView() {
+  sampler_.reset();  // no frame comes after this
   makeCurrent();
   window_->Finalize();
   doneCurrent();
@@ -71,18 +98,124 @@ void PlateView::resizeGL(int w, int h) {
 }
 
 void PlateView::paintGL() {
+  const auto t0 = std::chrono::steady_clock::now();
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
+  lastPaintSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++paints_;
+}
+
+void PlateView::placeHandles() {
+  const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
+  std::vector<render::HandleMark> marks(pos.size());
+  for (size_t i = 0; i < pos.size(); ++i) {
+    const int node = static_cast<int>(i / 4), q = static_cast<int>(i % 4);
+    const auto free = freeComponents(model_, node, q);
+    marks[i] = {pos[i], q, !(free[0] || free[1] || free[2])};
+  }
+  overlay_->set(marks);
 }
 
 void PlateView::showState(const VecX& e, double t) {
-  pipe_->update(e, t);
-  if (pendingFit_) {  // fit the camera once, then leave it to the user
-    pipe_->fitCamera(std::vector<VecX>{e});
+  e_ = e;
+  t_ = t;
+  placeHandles();
+  pipe_->setArrows(e_);
+  sampler_->request(e, t, fullSampling_);
+  update();
+}
+
+void PlateView::showStateNow(const VecX& e, double t) {
+  e_ = e;
+  t_ = t;
+  placeHandles();
+  const long serial = sampler_->request(e, t, fullSampling_);  // later frames than this one…
+  (void)serial;
+  pipe_->show(*pipe_->prepare(e, t, fullSampling_), false);
+  pipe_->setArrows(e_);
+  if (pendingFit_) {
+    pipe_->fitCamera(std::vector<VecX>{e_});
     pendingFit_ = false;
   }
   update();
+}
+
+bool PlateView::waitForFrame(int timeoutMs) {
+  QElapsedTimer timer;
+  timer.start();
+  while (timer.elapsed() < timeoutMs) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (sampler_->finished() == sampler_->requested() && !sampler_->untaken()) {
+      QApplication::processEvents();
+      repaint();
+      return true;
+    }
+  }
+  return false;
+}
+
+void PlateView::takeFrame() {
+  const auto r = sampler_->take();
+  if (!r || !r->frame) return;
+  pipe_->show(*r->frame, false);  // the arrows follow e_, which may be newer than the frame
+  pipe_->setArrows(e_);
+  lastSampleSeconds_ = r->seconds;
+  lastSampling_ = r->sampling;
+  shownRequest_ = r->serial;
+  ++framesShown_;
+  if (pendingFit_) {  // fit the camera once, then leave it to the user
+    pipe_->fitCamera(std::vector<VecX>{e_});
+    pendingFit_ = false;
+  }
+  update();
+}
+
+void PlateView::setEditable(bool on) { editable_ = on; }
+
+void PlateView::setSelectedNode(int node) {
+  overlay_->setSelected(node >= 0 ? 4 * node : -1);
+  update();
+}
+
+void PlateView::setField(const std::string& field) {
+  pipe_->setField(field);
+  pipe_->setAnnotation(t_);
+  update();
+}
+
+void PlateView::fitView() {
+  pipe_->fitCamera(std::vector<VecX>{e_});
+  update();
+}
+
+ViewProjection PlateView::viewProjection() const {
+  const double w = std::max(1, width()), h = std::max(1, height());
+  return ViewProjection::fromRowMajor(pipe_->worldToClip(w / h), w, h);
+}
+
+QPointF PlateView::handleScreenPosition(int node, int vector) const {
+  const Vec3 r = e_.segment<3>(12 * node);
+  const Vec3 p = vector == 0 ? r : Vec3(r + pipe_->arrowScale() * e_.segment<3>(12 * node + 3 * vector));
+  const Eigen::Vector3d s = project(viewProjection(), p);
+  return {s.x(), s.y()};
+}
+
+HandleId PlateView::pick(const QPointF& p) const {
+  const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
+  const int i = pickNearest(viewProjection(), pos, p.x(), p.y(), kPickRadius);
+  if (i < 0) return {};
+  return {i / 4, i % 4};
+}
+
+void PlateView::setHover(HandleId h, const QPointF& globalPos) {
+  const bool changed = h.node != hover_.node || h.vector != hover_.vector;
+  hover_ = h;
+  overlay_->setHighlight(h.valid() ? 4 * h.node + h.vector : -1);
+  hoverText_ = h.valid() ? QString::fromStdString(handleDescription(model_, e_, h)) : QString();
+  if (h.valid()) QToolTip::showText(globalPos.toPoint(), hoverText_, this);
+  else if (changed) QToolTip::hideText();
+  if (changed) update();
 }
 
 void PlateView::forward(QMouseEvent* e, unsigned long vtkEvent) {
@@ -96,22 +229,106 @@ void PlateView::forward(QMouseEvent* e, unsigned long vtkEvent) {
 }
 
 void PlateView::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton) {
+    const HandleId h = pick(e->position());
+    if (h.valid()) {
+      emit nodePicked(h.node);
+      overlay_->setSelected(4 * h.node);
+      const auto free = freeComponents(model_, h.node, h.vector);
+      if (!editable_) {
+        emit dragRefused("a frame of the run is shown: Reset to edit the initial shape");
+      } else if (!(free[0] || free[1] || free[2])) {
+        emit dragRefused(QString::fromStdString(handleDescription(model_, e_, h)));
+      } else {
+        drag_ = h;
+        dragFrom_ = e->position();
+        dragAnchor_ = e_.segment<3>(12 * h.node);
+        dragVector0_ = e_.segment<3>(12 * h.node + 3 * h.vector);
+        emit dragStarted(h.node, h.vector);
+      }
+      update();
+      return;  // a handle, not the camera
+    }
+  }
   forward(e, e->button() == Qt::LeftButton    ? vtkCommand::LeftButtonPressEvent
              : e->button() == Qt::RightButton ? vtkCommand::RightButtonPressEvent
                                               : vtkCommand::MiddleButtonPressEvent);
 }
 
+void PlateView::mouseMoveEvent(QMouseEvent* e) {
+  if (drag_.valid()) {
+    const ViewProjection vp = viewProjection();
+    const QPointF p = e->position();
+    Vec3 v;
+    if (drag_.vector == 0) {
+      v = axis_ >= 0 ? dragAlongAxis(vp, dragAnchor_, axis_, dragFrom_.x(), dragFrom_.y(), p.x(), p.y())
+                     : dragInViewPlane(vp, dragAnchor_, dragFrom_.x(), dragFrom_.y(), p.x(), p.y());
+    } else {
+      v = dragGradient(vp, dragAnchor_, dragVector0_, pipe_->arrowScale(), p.x(), p.y(),
+                       e->modifiers() & Qt::ShiftModifier, e->modifiers() & Qt::ControlModifier);
+    }
+    const Vec3 before = drag_.vector == 0 ? dragAnchor_ : dragVector0_;
+    v = keepFixed(freeComponents(model_, drag_.node, drag_.vector), before, v);
+    e_.segment<3>(12 * drag_.node + 3 * drag_.vector) = v;
+    const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
+    for (int q = 0; q < 4; ++q) overlay_->move(4 * drag_.node + q, pos[4 * drag_.node + q]);
+    pipe_->setArrows(e_);
+    sampler_->request(e_, t_, dragSampling_);
+    hoverText_ = QString::fromStdString(handleDescription(model_, e_, drag_));
+    QToolTip::showText(e->globalPosition().toPoint(), hoverText_, this);
+    emit vectorDragged(drag_.node, drag_.vector, v.x(), v.y(), v.z());
+    update();
+    return;
+  }
+  if (e->buttons() == Qt::NoButton) setHover(pick(e->position()), e->globalPosition());
+  forward(e, vtkCommand::MouseMoveEvent);
+}
+
 void PlateView::mouseReleaseEvent(QMouseEvent* e) {
+  if (drag_.valid() && e->button() == Qt::LeftButton) {
+    const HandleId h = drag_;
+    drag_ = {};
+    sampler_->request(e_, t_, fullSampling_);  // in full now
+    emit dragFinished(h.node, h.vector);
+    update();
+    return;
+  }
   forward(e, e->button() == Qt::LeftButton    ? vtkCommand::LeftButtonReleaseEvent
              : e->button() == Qt::RightButton ? vtkCommand::RightButtonReleaseEvent
                                               : vtkCommand::MiddleButtonReleaseEvent);
 }
 
-void PlateView::mouseMoveEvent(QMouseEvent* e) { forward(e, vtkCommand::MouseMoveEvent); }
-
 void PlateView::wheelEvent(QWheelEvent* e) {
   interactor_->InvokeEvent(e->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
   update();
+}
+
+void PlateView::keyPressEvent(QKeyEvent* e) {
+  switch (e->key()) {
+    case Qt::Key_X: axis_ = 0; return;
+    case Qt::Key_Y: axis_ = 1; return;
+    case Qt::Key_Z:
+      if (e->modifiers() & Qt::ControlModifier) break;  // Ctrl+Z is undo
+      axis_ = 2;
+      return;
+    case Qt::Key_F: fitView(); return;
+    default: break;
+  }
+  QOpenGLWidget::keyPressEvent(e);
+}
+
+void PlateView::keyReleaseEvent(QKeyEvent* e) {
+  if (!e->isAutoRepeat() && ((e->key() == Qt::Key_X && axis_ == 0) || (e->key() == Qt::Key_Y && axis_ == 1) ||
+                             (e->key() == Qt::Key_Z && axis_ == 2))) {
+    axis_ = -1;
+    return;
+  }
+  QOpenGLWidget::keyReleaseEvent(e);
+}
+
+void PlateView::leaveEvent(QEvent* e) {
+  if (!drag_.valid()) setHover({}, QPointF());
+  QOpenGLWidget::leaveEvent(e);
 }
 
 }  // namespace ancf::ui

@@ -1,8 +1,15 @@
 // The plate scene (render::SurfacePipeline) in a Qt6 QOpenGLWidget: VTK draws into the widget's
 // own context through a vtkGenericOpenGLRenderWindow (NOTES.md: VTK's make-current callback only
 // switches the OpenGL context; it must not call QOpenGLWidget::makeCurrent(), which would rebind
-// Qt's framebuffer and leave the widget blank). Mouse events go to a VTK trackball interactor.
-// No OSMesa in this process.
+// Qt's framebuffer and leave the widget blank).
+//
+// Direct manipulation: every node and the tip of each of its gradient arrows is a handle
+// (render::HandleOverlay). Hover highlights one and shows a tooltip; a left drag on a node moves
+// r in the view plane (X, Y or Z held: along that axis), on an arrow tip swings the gradient on
+// a sphere around the node (Shift: its length only; Ctrl: snapped to 0.05). Coordinates fixed by
+// a constraint do not move. Elsewhere the mouse goes to a VTK trackball (rotate, Shift+drag pan,
+// wheel zoom). The surface is sampled on a worker (FrameSampler): coarser while dragging, in
+// full on release; handles and arrows follow the mouse at once.
 #pragma once
 #include <QOpenGLWidget>
 #include <memory>
@@ -11,6 +18,9 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkSmartPointer.h>
 
+#include "FrameSampler.hpp"
+#include "HandleOverlay.hpp"
+#include "Manipulation.hpp"
 #include "SurfacePipeline.hpp"
 
 namespace ancf::ui {
@@ -23,9 +33,51 @@ class PlateView : public QOpenGLWidget {
  public:
   PlateView(const Model& model, render::RenderOptions options, QWidget* parent = nullptr);
   ~PlateView() override;
-  /// Show coordinates e at time t (re-samples; repaints on the next frame).
+  /// Show coordinates e at time t: handles and arrows at once, the surface when the worker has
+  /// sampled it (in full).
   void showState(const VecX& e, double t);
+  /// The same, sampled here and now (exports, tests).
+  void showStateNow(const VecX& e, double t);
+  /// Wait (processing events) until the newest requested frame is on screen; false on timeout.
+  bool waitForFrame(int timeoutMs = 10000);
   render::SurfacePipeline& pipeline() { return *pipe_; }
+  const VecX& state() const { return e_; }
+  /// Whether handles can be dragged (the editable shape is shown, not a frame of a run).
+  void setEditable(bool on);
+  bool editable() const { return editable_; }
+  /// Mark a node as selected (−1: none), as the table's selected row.
+  void setSelectedNode(int node);
+  /// Color by another field (each frame holds every field: nothing is sampled again).
+  void setField(const std::string& field);
+  /// Fit the camera to the shape shown.
+  void fitView();
+  /// The camera as a projection to widget pixels, and where handle (node, vector) is on screen.
+  ViewProjection viewProjection() const;
+  QPointF handleScreenPosition(int node, int vector) const;
+  HandleId hovered() const { return hover_; }
+  QString hoverText() const { return hoverText_; }
+  /// Samples per element edge while dragging (≤ the full sampling; ~10k points at most).
+  int dragSampling() const { return dragSampling_; }
+  /// Sampling time of the last frame shown, and its sampling.
+  double lastSampleSeconds() const { return lastSampleSeconds_; }
+  int lastSampling() const { return lastSampling_; }
+  long framesShown() const { return framesShown_; }
+  /// Time of the last paintGL (VTK render into the widget), and how many there were.
+  double lastPaintSeconds() const { return lastPaintSeconds_; }
+  long paints() const { return paints_; }
+  /// The serial of the newest sampling request, and of the one whose frame is on screen.
+  long requestedFrame() const { return sampler_->requested(); }
+  long shownFrame() const { return shownRequest_; }
+
+ signals:
+  void dragStarted(int node, int vector);
+  /// During a drag: vector (0 r, 1 r_x, 2 r_y, 3 r_z) of node now has this value.
+  void vectorDragged(int node, int vector, double x, double y, double z);
+  void dragFinished(int node, int vector);
+  /// A handle was clicked or grabbed (also when not editable).
+  void nodePicked(int node);
+  /// A drag was refused (a fixed handle, or a frame of a run is shown), with the reason.
+  void dragRefused(const QString& why);
 
  protected:
   void initializeGL() override;
@@ -35,13 +87,37 @@ class PlateView : public QOpenGLWidget {
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+  void keyReleaseEvent(QKeyEvent* e) override;
+  void leaveEvent(QEvent* e) override;
 
  private:
   void forward(QMouseEvent* e, unsigned long vtkEvent);
+  void takeFrame();
+  void placeHandles();
+  HandleId pick(const QPointF& p) const;
+  void setHover(HandleId h, const QPointF& globalPos);
   std::unique_ptr<render::SurfacePipeline> pipe_;
+  std::unique_ptr<render::HandleOverlay> overlay_;
+  const Model& model_;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   bool pendingFit_ = true;
+  VecX e_;
+  double t_ = 0;
+  bool editable_ = true;
+  int fullSampling_ = 9, dragSampling_ = 9;
+  // The drag in progress.
+  HandleId drag_, hover_;
+  QPointF dragFrom_;
+  Vec3 dragAnchor_, dragVector0_;
+  int axis_ = -1;  ///< X, Y or Z held: 0, 1, 2
+  QString hoverText_;
+  double lastSampleSeconds_ = 0;
+  int lastSampling_ = 0;
+  long framesShown_ = 0, shownRequest_ = 0, paints_ = 0;
+  double lastPaintSeconds_ = 0;
+  std::unique_ptr<FrameSampler> sampler_;  ///< last: stopped first
 };
 
 }  // namespace ancf::ui

@@ -1,0 +1,173 @@
+// The GUI's handles (see HandleOverlay.hpp).
+#include "HandleOverlay.hpp"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace ancf::render {
+
+namespace {
+
+// The arrows' colors (SurfacePipeline), a little lighter for the tips; the node handles dark.
+const unsigned char kColor[4][3] = {{40, 40, 40}, {230, 40, 40}, {30, 170, 30}, {40, 80, 235}};
+const unsigned char kFixed[3] = {150, 150, 150};
+
+struct PointSet {
+  vtkSmartPointer<vtkPolyData> data = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkUnsignedCharArray> colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  vtkSmartPointer<vtkPolyDataMapper> mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::New();
+
+  PointSet(float size, bool spheres) {
+    points->SetDataTypeToDouble();
+    colors->SetNumberOfComponents(3);
+    colors->SetName("colors");
+    data->SetPoints(points);
+    data->GetPointData()->SetScalars(colors);
+    mapper->SetInputData(data);
+    mapper->SetColorModeToDirectScalars();
+    mapper->ScalarVisibilityOn();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetPointSize(size);
+    actor->GetProperty()->SetRenderPointsAsSpheres(spheres);
+    actor->GetProperty()->LightingOff();
+    actor->PickableOff();
+  }
+  void clear() {
+    points->Reset();
+    colors->Reset();
+  }
+  void add(const Vec3& p, const unsigned char* c) {
+    points->InsertNextPoint(p.data());
+    colors->InsertNextTypedTuple(c);
+  }
+  void finish() {
+    auto verts = vtkSmartPointer<vtkCellArray>::New();
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) verts->InsertNextCell(1, &i);
+    data->SetVerts(verts);
+    points->Modified();
+    colors->Modified();
+    data->Modified();
+  }
+};
+
+}  // namespace
+
+struct HandleOverlay::Impl {
+  vtkSmartPointer<vtkRenderer> layer = vtkSmartPointer<vtkRenderer>::New();
+  PointSet free{9, true}, fixed{7, false}, highlight{16, true}, selected{13, false};
+  std::vector<HandleMark> marks;
+  std::vector<int> slot;  ///< index of each mark in free or fixed
+  int highlighted = -1, selectedIndex = -1;
+  vtkSmartPointer<vtkTextActor> legend[4];
+
+  explicit Impl(vtkRenderer* scene) {
+    layer->SetLayer(1);
+    layer->InteractiveOff();
+    layer->SetActiveCamera(scene->GetActiveCamera());
+    layer->AddActor(fixed.actor);
+    layer->AddActor(free.actor);
+    layer->AddActor(selected.actor);
+    layer->AddActor(highlight.actor);
+    const char* text[4] = {"o  node r", "->  r_x", "->  r_y", "->  r_z"};
+    for (int q = 0; q < 4; ++q) {
+      legend[q] = vtkSmartPointer<vtkTextActor>::New();
+      legend[q]->SetInput(text[q]);
+      vtkTextProperty* p = legend[q]->GetTextProperty();
+      p->SetColor(kColor[q][0] / 255.0, kColor[q][1] / 255.0, kColor[q][2] / 255.0);
+      p->SetFontSize(15);
+      p->BoldOn();
+      legend[q]->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+      legend[q]->GetPositionCoordinate()->SetValue(0.01, 0.02 + 0.04 * (3 - q));
+      layer->AddViewProp(legend[q]);
+    }
+    auto note = vtkSmartPointer<vtkTextActor>::New();
+    note->SetInput("grey squares: fixed by a constraint");
+    note->GetTextProperty()->SetColor(0.45, 0.45, 0.45);
+    note->GetTextProperty()->SetFontSize(12);
+    note->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    note->GetPositionCoordinate()->SetValue(0.01, 0.185);
+    layer->AddViewProp(note);
+    noteActor = note;
+  }
+  vtkSmartPointer<vtkTextActor> noteActor;
+
+  void rebuild() {
+    free.clear();
+    fixed.clear();
+    slot.assign(marks.size(), -1);
+    bool anyFixed = false;
+    for (size_t i = 0; i < marks.size(); ++i) {
+      const HandleMark& m = marks[i];
+      PointSet& s = m.fixed ? fixed : free;
+      slot[i] = static_cast<int>(s.points->GetNumberOfPoints());
+      s.add(m.position, m.fixed ? kFixed : kColor[m.vector]);
+      anyFixed |= m.fixed;
+    }
+    free.finish();
+    fixed.finish();
+    noteActor->SetVisibility(anyFixed);
+    place(highlight, highlighted, 255, 200, 0);
+    place(selected, selectedIndex, 255, 0, 200);
+  }
+  void place(PointSet& s, int i, unsigned char r, unsigned char g, unsigned char b) {
+    s.clear();
+    if (i >= 0 && i < static_cast<int>(marks.size())) {
+      const unsigned char c[3] = {r, g, b};
+      s.add(marks[i].position, c);
+    }
+    s.finish();
+  }
+};
+
+HandleOverlay::HandleOverlay(vtkRenderer* scene) : impl_(std::make_unique<Impl>(scene)) {}
+HandleOverlay::~HandleOverlay() = default;
+
+vtkRenderer* HandleOverlay::renderer() { return impl_->layer; }
+
+void HandleOverlay::set(const std::vector<HandleMark>& marks) {
+  impl_->marks = marks;
+  impl_->rebuild();
+}
+
+void HandleOverlay::move(int i, const Vec3& p) {
+  Impl& d = *impl_;
+  if (i < 0 || i >= static_cast<int>(d.marks.size())) return;
+  d.marks[i].position = p;
+  PointSet& s = d.marks[i].fixed ? d.fixed : d.free;
+  s.points->SetPoint(d.slot[i], p.data());
+  s.points->Modified();
+  s.data->Modified();
+  if (i == d.highlighted) d.place(d.highlight, i, 255, 200, 0);
+  if (i == d.selectedIndex) d.place(d.selected, i, 255, 0, 200);
+}
+
+void HandleOverlay::setHighlight(int i) {
+  impl_->highlighted = i;
+  impl_->place(impl_->highlight, i, 255, 200, 0);
+}
+
+void HandleOverlay::setSelected(int i) {
+  impl_->selectedIndex = i;
+  impl_->place(impl_->selected, i, 255, 0, 200);
+}
+
+void HandleOverlay::setVisible(bool v) {
+  for (PointSet* s : {&impl_->free, &impl_->fixed, &impl_->highlight, &impl_->selected}) s->actor->SetVisibility(v);
+}
+
+int HandleOverlay::count() const { return static_cast<int>(impl_->marks.size()); }
+
+}  // namespace ancf::render

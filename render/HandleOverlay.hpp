@@ -1,0 +1,47 @@
+// Pickable handles of the GUI drawn over the plate: a point at every node and at the tip of
+// every nodal gradient arrow (r_x red, r_y green, r_z blue, as SurfacePipeline's arrows), a
+// grey square where a constraint fixes the coordinates, a highlighted handle (hover) and a
+// selected node, and a legend. Drawn in a layer above the plate's renderer with the same camera,
+// so that a handle behind the sheet can still be seen and grabbed. VTK stays private.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "Types.hpp"
+
+class vtkRenderer;
+
+namespace ancf::render {
+
+struct HandleMark {
+  Vec3 position = Vec3::Zero();  ///< [m]
+  int vector = 0;                ///< 0: the node (r), 1, 2, 3: the tip of r_x, r_y, r_z
+  bool fixed = false;            ///< a constraint fixes every coordinate it would move
+};
+
+class HandleOverlay {
+ public:
+  /// Adds nothing to `scene`: put renderer() into the same window (it shares scene's camera).
+  explicit HandleOverlay(vtkRenderer* scene);
+  ~HandleOverlay();
+  HandleOverlay(const HandleOverlay&) = delete;
+  HandleOverlay& operator=(const HandleOverlay&) = delete;
+
+  /// The overlay layer (layer 1, no background) for the window.
+  vtkRenderer* renderer();
+  /// Replace every handle.
+  void set(const std::vector<HandleMark>& marks);
+  /// Move handle i (cheap; no rebuild).
+  void move(int i, const Vec3& position);
+  /// Highlight handle i (−1: none) and mark a selected one (−1: none).
+  void setHighlight(int i);
+  void setSelected(int i);
+  void setVisible(bool visible);
+  int count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ancf::render
