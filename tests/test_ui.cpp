@@ -283,6 +283,44 @@ TEST(Gui, SelectingATableRowMarksTheNode) {
   EXPECT_NE(shot(*w, "select-D"), before);
 }
 
+TEST(Gui, UndoRedoRestoresExactCoordinatesOneCommandPerDrag) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const VecX e0 = w->shape();
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  dragInView(v, tip, tip + QPointF(-25, -35));  // 8 moves: one command
+  const VecX e1 = w->shape();
+  const QPointF node = v->handleScreenPosition(2, 0);
+  dragInView(v, node, node + QPointF(30, 10));
+  const VecX e2 = w->shape();
+  w->editor()->edit(3, 11, 0.75);  // a typed value: one command
+  const VecX e3 = w->shape();
+  EXPECT_EQ(w->undoStack().count(), 3);
+  EXPECT_EQ(e3[12 * 3 + 11], 0.75);
+  w->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(w.get()));
+  v->setFocus();
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(w->shape(), e2);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(w->shape(), e1);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(w->shape(), e0);
+  EXPECT_EQ(v->state(), e0);  // the view shows it
+  EXPECT_EQ(w->editor()->value(1, 3), e0[15]);  // and the table
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(w->shape(), e1);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(w->shape(), e3);
+  EXPECT_EQ(w->editor()->value(3, 11), 0.75);
+  // Reset is an edit too.
+  w->resetShape();
+  EXPECT_EQ(w->shape(), e0);
+  w->undoStack().undo();
+  EXPECT_EQ(w->shape(), e3);
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

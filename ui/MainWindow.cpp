@@ -1,6 +1,8 @@
 #include "MainWindow.hpp"
 
 #include <QDockWidget>
+#include <QMenuBar>
+#include <QUndoCommand>
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -21,6 +23,25 @@ render::RenderOptions viewOptions(const Scene& sc) {
   return o;
 }
 
+/// One edit of the shape (a drag, a typed value, a reset): the whole shape before and after, so
+/// that undo and redo restore it bit for bit.
+class ShapeEdit : public QUndoCommand {
+ public:
+  ShapeEdit(MainWindow* w, VecX before, VecX after, const QString& text)
+      : QUndoCommand(text), w_(w), before_(std::move(before)), after_(std::move(after)) {}
+  void undo() override { w_->applyShape(before_); }
+  void redo() override { w_->applyShape(after_); }
+
+ private:
+  MainWindow* w_;
+  VecX before_, after_;
+};
+
+QString vectorName(int q) {
+  static const char* n[4] = {"r", "r_x", "r_y", "r_z"};
+  return n[q];
+}
+
 }  // namespace
 
 MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scene_(std::move(scene)) {
@@ -36,7 +57,22 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   connect(editor_, &NodeEditor::coordinateEdited, this, &MainWindow::setCoordinate);
   // The table follows a drag in the view and selects the node's row; a selected row marks the node.
-  connect(view_, &PlateView::dragStarted, this, [this](int node, int) { editor_->selectRow(node); });
+  connect(view_, &PlateView::dragStarted, this, [this](int node, int) {
+    editor_->selectRow(node);
+    editBefore_ = shape_;
+  });
+  connect(view_, &PlateView::dragFinished, this, [this](int node, int q) {
+    pushEdit(QString("drag %1 of %2").arg(vectorName(q), QString::fromStdString(nodeName(scene_.model, node))));
+  });
+  // A drag in the table is one edit too.
+  connect(editor_, &NodeEditor::dragStarted, this, [this] {
+    tableDragging_ = true;
+    editBefore_ = shape_;
+  });
+  connect(editor_, &NodeEditor::dragFinished, this, [this] {
+    tableDragging_ = false;
+    pushEdit("drag a table cell");
+  });
   connect(view_, &PlateView::nodePicked, this, [this](int node) { editor_->selectRow(node); });
   connect(view_, &PlateView::vectorDragged, this, &MainWindow::setVector);
   connect(view_, &PlateView::dragRefused, this, [this](const QString& why) { status_->setText("cannot drag: " + why); });
@@ -44,6 +80,15 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
     const auto rows = editor_->selectionModel()->selectedRows();
     view_->setSelectedNode(rows.size() == 1 ? rows[0].row() : editor_->currentRow());
   });
+
+  QMenu* editMenu = menuBar()->addMenu("&Edit");
+  QAction* undo = undo_.createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_.createRedoAction(this, "&Redo");
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  editMenu->addAction(undo);
+  editMenu->addAction(redo);
+  editMenu->addAction("Reset shape", this, &MainWindow::resetShape);
 
   auto* tools = addToolBar("Analysis");
   tools->addAction("Open…", this, [this] {
@@ -90,10 +135,25 @@ void MainWindow::openScene(const QString& path) {
   }
 }
 
+void MainWindow::pushEdit(const QString& text) {
+  if (shape_ == editBefore_) return;  // nothing changed: no command
+  undo_.push(new ShapeEdit(this, editBefore_, shape_, text));  // its redo() applies what is shown
+}
+
+void MainWindow::applyShape(const VecX& e) {
+  if (worker_.running()) worker_.stop();
+  shape_ = e;
+  editor_->setCoordinates(shape_);
+  showShape();
+}
+
 void MainWindow::setCoordinate(int node, int k, double value) {
   if (worker_.running()) worker_.stop();  // the edit changes the initial shape
+  if (!tableDragging_) editBefore_ = shape_;
   shape_[12 * node + k] = value;
   showShape();
+  if (!tableDragging_)
+    pushEdit(QString("set %1 of %2").arg(NodeEditor::columnName(k), QString::fromStdString(nodeName(scene_.model, node))));
   status_->setText(QString("node %1 %2 = %3").arg(node).arg(NodeEditor::columnName(k)).arg(value, 0, 'g', 10));
 }
 
@@ -112,9 +172,9 @@ void MainWindow::showShape() {
 
 void MainWindow::resetShape() {
   worker_.stop();
-  shape_ = scene_.model.initialPositions;
-  editor_->setCoordinates(shape_);
-  showShape();
+  editBefore_ = shape_;
+  applyShape(scene_.model.initialPositions);
+  pushEdit("reset the shape");
 }
 
 void MainWindow::setField(const QString& field) {

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QTimer>
+#include <QUndoStack>
 
 #include "NodeEditor.hpp"
 #include "PlateView.hpp"
@@ -34,10 +35,15 @@ class MainWindow : public QMainWindow {
   /// Take the newest snapshot of the worker, if there is a new one (the timer calls this).
   void poll();
   QString statusText() const { return status_->text(); }
+  /// Show shape e as the edited shape (the table, the view): what undo and redo call.
+  void applyShape(const VecX& e);
+  QUndoStack& undoStack() { return undo_; }
 
  private:
   void setCoordinate(int node, int k, double value);
   void setVector(int node, int q, double x, double y, double z);
+  /// One undoable edit from editBefore_ to the shape now (none where nothing changed).
+  void pushEdit(const QString& text);
   /// Show the edited shape (not a frame of a run): draggable.
   void showShape();
   Scene scene_;
@@ -49,6 +55,9 @@ class MainWindow : public QMainWindow {
   QTimer timer_;
   SolverWorker worker_;
   long shownSerial_ = 0;
+  QUndoStack undo_;
+  VecX editBefore_;
+  bool tableDragging_ = false;
   bool wasRunning_ = false;
 };
 
