@@ -19,7 +19,7 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(ancf_solve PUBLIC OpenMP::OpenMP_CXX)
 endif()
 ancf_core_layer(sample SOURCES sample/MidSurface.cpp sample/Outline.cpp sample/Profile.cpp USES ancf_model)
-ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/Eval.cpp
+ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/Eval.cpp scene/SceneWrite.cpp
   USES ancf_solve ancf_sample nlohmann_json::nlohmann_json)
 ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulation.cpp run/Outputs.cpp
   run/Checkpoint.cpp run/OutputLock.cpp run/Run.cpp USES ancf_scene)

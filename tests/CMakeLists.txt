@@ -37,12 +37,14 @@ if(TARGET ancf_ui)
   add_executable(test_ui test_ui.cpp)
   target_link_libraries(test_ui PRIVATE ancf_ui Qt6::Test GTest::gtest ancf_warnings)
   target_compile_definitions(test_ui PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(test_ui ancf)  # Save's test runs `ancf validate`
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME ui_under_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui>)
   set_tests_properties(ui_under_xvfb PROPERTIES TIMEOUT 300)
-  # The direct-manipulation maths, without a window or X.
-  add_executable(test_ui_manipulation test_ui_manipulation.cpp)
+  # The direct-manipulation maths and Save's scene writer, without a window or X.
+  add_executable(test_ui_manipulation test_ui_manipulation.cpp test_ui_scene_write.cpp)
   target_link_libraries(test_ui_manipulation PRIVATE ancf_ui GTest::gtest_main ancf_warnings)
-  target_compile_definitions(test_ui_manipulation PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(test_ui_manipulation PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(test_ui_manipulation ancf)
   gtest_discover_tests(test_ui_manipulation DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()

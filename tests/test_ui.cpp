@@ -5,6 +5,9 @@
 
 #include <QApplication>
 #include <QImage>
+#include <QMessageBox>
+#include <QPushButton>
+#include <fstream>
 #include <QTest>
 #include <chrono>
 #include <filesystem>
@@ -13,6 +16,7 @@
 
 #include "MainWindow.hpp"
 #include "Scene.hpp"
+#include "SceneWrite.hpp"
 #include "SolverWorker.hpp"
 
 using namespace ancf;
@@ -75,6 +79,25 @@ std::unique_ptr<ui::MainWindow> openFig2a() {
   EXPECT_TRUE(QTest::qWaitForWindowExposed(w.get()));
   EXPECT_TRUE(w->view()->waitForFrame());
   return w;
+}
+
+std::string outPath(const std::string& name) {
+  const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
+QMessageBox* visibleBox(QWidget* w, const QString& name) {
+  for (QMessageBox* b : w->findChildren<QMessageBox*>(name))
+    if (b->isVisible()) return b;
+  return nullptr;
+}
+
+std::vector<ui::MainWindow*> otherWindows(QWidget* w) {
+  std::vector<ui::MainWindow*> out;
+  for (QWidget* tl : QApplication::topLevelWidgets())
+    if (auto* mw = qobject_cast<ui::MainWindow*>(tl); mw && mw != w && mw->isVisible()) out.push_back(mw);
+  return out;
 }
 
 }  // namespace
@@ -163,7 +186,7 @@ TEST(Gui, OpensAnotherSceneInANewWindow) {
     if (auto* mw = qobject_cast<ui::MainWindow*>(tl); mw && mw != &w && mw->isVisible()) opened = mw;
   ASSERT_NE(opened, nullptr);
   EXPECT_EQ(opened->editor()->rowCount(), 8);  // the three-element pendulum has 8 nodes
-  EXPECT_EQ(opened->windowTitle(), "ancf: pendulum-3element");
+  EXPECT_EQ(opened->windowTitle().toStdString(), "ancf: pendulum-3element (pendulum-3element.json)[*]");
   opened->close();  // deletes itself
   QApplication::processEvents();
 }
@@ -319,6 +342,89 @@ TEST(Gui, UndoRedoRestoresExactCoordinatesOneCommandPerDrag) {
   EXPECT_EQ(w->shape(), e0);
   w->undoStack().undo();
   EXPECT_EQ(w->shape(), e3);
+}
+
+TEST(Gui, SaveAsInitialStateRoundTrip) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  dragInView(v, tip, tip + QPointF(-25, -35));
+  EXPECT_TRUE(w->isWindowModified());
+  const std::string path = outPath("fig2a-saved.json");
+  ASSERT_TRUE(w->saveScene(QString::fromStdString(path), ShapeAs::Initial));
+  EXPECT_FALSE(w->isWindowModified());
+  EXPECT_TRUE(w->undoStack().isClean());
+  const std::string cmd = std::string(ANCF_BINARY_DIR) + "/app/ancf validate " + path + " > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ui::MainWindow w2(loadSceneFile(path));
+  w2.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w2));
+  EXPECT_EQ(w2.shape(), w->shape());  // bit for bit
+  EXPECT_EQ(w2.path().toStdString(), path);
+  // The same picture: the same shape, fitted the same way in a window of the same size.
+  w2.resize(w->size());
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+  w->view()->fitView();
+  w2.view()->fitView();
+  w->view()->setSelectedNode(-1);  // the drag selected node B; the reopened window selects none
+  EXPECT_EQ(shot(w2, "fig2a-reopened"), shot(*w, "fig2a-saved"));
+}
+
+TEST(Gui, SaveAsReferenceRoundTrip) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element")));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const QPointF tip = w.view()->handleScreenPosition(2, 3);  // r_z of node C
+  dragInView(w.view(), tip, tip + QPointF(12, -8));
+  const std::string path = outPath("pendulum-reference.json");
+  ASSERT_TRUE(w.saveScene(QString::fromStdString(path), ShapeAs::Reference));
+  const Scene sc = loadSceneFile(path);
+  EXPECT_EQ(sc.model.mesh.referenceVector(), w.shape());
+  EXPECT_EQ(sc.model.initialPositions, w.shape());
+  EXPECT_EQ(sc.model.prescribed.size(), 3u);  // the spherical joint stays
+}
+
+TEST(Gui, BadSceneShowsTheLoadersMessageAndTheWindowStays) {
+  auto w = openFig2a();
+  const std::string bad = outPath("bad-scene.json");
+  Json j = loadSceneFile(scenePath("pendulum-1element")).json;
+  j["analysis"]["kind"] = "implicitt";
+  std::ofstream(bad) << j.dump(2);
+  w->openScene(QString::fromStdString(bad));
+  QApplication::processEvents();
+  QMessageBox* box = visibleBox(w.get(), "report");
+  ASSERT_NE(box, nullptr) << "no dialog";
+  EXPECT_NE(box->text().indexOf("analysis.kind"), -1) << box->text().toStdString();
+  EXPECT_NE(box->text().indexOf("did you mean"), -1) << box->text().toStdString();
+  EXPECT_TRUE(w->isVisible());
+  EXPECT_TRUE(otherWindows(w.get()).empty());
+  box->accept();
+}
+
+TEST(Gui, UnsavedEditsAreNotDiscardedWithoutAsking) {
+  auto w = openFig2a();
+  w->editor()->edit(0, 2, 0.1);
+  w->openScene(QString::fromStdString(scenePath("pendulum-3element")));
+  QApplication::processEvents();
+  QMessageBox* box = visibleBox(w.get(), "unsaved");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(otherWindows(w.get()).empty());  // nothing opened yet
+  box->button(QMessageBox::Cancel)->click();
+  QApplication::processEvents();
+  EXPECT_TRUE(otherWindows(w.get()).empty());
+  EXPECT_TRUE(w->isVisible());
+  w->openScene(QString::fromStdString(scenePath("pendulum-3element")));
+  QApplication::processEvents();
+  box = visibleBox(w.get(), "unsaved");
+  ASSERT_NE(box, nullptr);
+  box->button(QMessageBox::Discard)->click();
+  QApplication::processEvents();
+  const auto opened = otherWindows(w.get());
+  ASSERT_EQ(opened.size(), 1u);
+  EXPECT_FALSE(w->isVisible());
+  opened[0]->close();
+  QApplication::processEvents();
 }
 
 int main(int argc, char** argv) {

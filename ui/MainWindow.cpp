@@ -4,6 +4,7 @@
 #include <QMenuBar>
 #include <QUndoCommand>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QToolBar>
@@ -45,7 +46,8 @@ QString vectorName(int q) {
 }  // namespace
 
 MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scene_(std::move(scene)) {
-  setWindowTitle(QString("ancf: %1").arg(QString::fromStdString(scene_.name)));
+  if (scene_.source != "<json>") path_ = QFileInfo(QString::fromStdString(scene_.source)).absoluteFilePath();
+  updateTitle();
   shape_ = scene_.model.initialPositions;
   view_ = new PlateView(scene_.model, viewOptions(scene_), this);
   setCentralWidget(view_);
@@ -81,6 +83,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
     view_->setSelectedNode(rows.size() == 1 ? rows[0].row() : editor_->currentRow());
   });
 
+  buildFileMenu();
   QMenu* editMenu = menuBar()->addMenu("&Edit");
   QAction* undo = undo_.createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
@@ -91,10 +94,6 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   editMenu->addAction("Reset shape", this, &MainWindow::resetShape);
 
   auto* tools = addToolBar("Analysis");
-  tools->addAction("Open…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a scene", QString(), "Scenes (*.json)");
-    if (!path.isEmpty()) openScene(path);
-  });
   tools->addAction("Run", this, &MainWindow::runAnalysis);
   tools->addAction("Stop", this, &MainWindow::stopAnalysis);
   tools->addAction("Reset shape", this, &MainWindow::resetShape);
@@ -122,17 +121,6 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
 MainWindow::~MainWindow() {
   worker_.stop();
   delete view_;  // before scene_ goes: the view's sampler reads scene_.model
-}
-
-void MainWindow::openScene(const QString& path) {
-  try {
-    auto* w = new MainWindow(loadSceneFile(path.toStdString()));
-    w->setAttribute(Qt::WA_DeleteOnClose);
-    w->show();
-    close();
-  } catch (const std::exception& e) {
-    QMessageBox::warning(this, "Cannot open the scene", QString::fromStdString(e.what()));
-  }
 }
 
 void MainWindow::pushEdit(const QString& text) {

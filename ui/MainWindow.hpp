@@ -11,6 +11,8 @@
 #include "NodeEditor.hpp"
 #include "PlateView.hpp"
 #include "Scene.hpp"
+#include "SceneWrite.hpp"
+#include <functional>
 #include "SolverWorker.hpp"
 
 namespace ancf::ui {
@@ -30,8 +32,16 @@ class MainWindow : public QMainWindow {
   /// Back to the scene's initial shape.
   void resetShape();
   void setField(const QString& field);
-  /// Open another scene in a new window (this one closes); errors are shown, not thrown.
+  /// Open another scene in a new window (this one closes, after asking about unsaved edits);
+  /// a scene the loader refuses shows its message in a dialog and this window stays.
   void openScene(const QString& path);
+  /// Write the edited shape as a scene (checked by the loader first); false (with a dialog)
+  /// where it cannot. Save: to the file it came from, unless that is a shipped scene (then as Save as).
+  bool saveScene(const QString& path, ShapeAs as);
+  bool save();
+  bool saveAs();
+  /// The file this window's scene was read from or saved to (empty: not saved).
+  QString path() const { return path_; }
   /// Take the newest snapshot of the worker, if there is a new one (the timer calls this).
   void poll();
   QString statusText() const { return status_->text(); }
@@ -39,7 +49,21 @@ class MainWindow : public QMainWindow {
   void applyShape(const VecX& e);
   QUndoStack& undoStack() { return undo_; }
 
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
  private:
+  void buildFileMenu();
+  void updateTitle();
+  void newFlatPlate();
+  void openSceneNow(const QString& path);
+  void replaceBy(MainWindow* w);
+  /// A non-blocking warning dialog.
+  void report(const QString& title, const QString& text);
+  /// Run `then` now where nothing is unsaved, else after the user chose Save (and it saved) or Discard.
+  void confirmDiscard(std::function<void()> then);
   void setCoordinate(int node, int k, double value);
   void setVector(int node, int q, double x, double y, double z);
   /// One undoable edit from editBefore_ to the shape now (none where nothing changed).
@@ -59,6 +83,10 @@ class MainWindow : public QMainWindow {
   VecX editBefore_;
   bool tableDragging_ = false;
   bool wasRunning_ = false;
+  QString path_;
+  ShapeAs lastSaveAs_ = ShapeAs::Initial;
+  bool discardConfirmed_ = false;
+  QMenu* exportMenu_ = nullptr;
 };
 
 }  // namespace ancf::ui

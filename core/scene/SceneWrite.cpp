@@ -1,0 +1,93 @@
+// Scenes written back (see SceneWrite.hpp).
+#include "SceneWrite.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace ancf {
+
+namespace {
+
+Json nodal(const VecX& e, int n) {
+  Json a = Json::array();
+  for (int k = 0; k < 12; ++k) a.push_back(e[12 * n + k]);
+  return a;
+}
+
+/// The nodes a constraint selects by reference position, as Scene.cpp matches them.
+std::set<int> whereNodes(const Json& where, const Mesh& mesh) {
+  double size = mesh.lengthScale();
+  for (const NodalCoordinates& n : mesh.nodes) size = std::max(size, n.head<3>().cwiseAbs().maxCoeff());
+  std::set<int> nodes;
+  for (int n = 0; n < mesh.nodeCount(); ++n) {
+    bool match = true;
+    int comp = 0;
+    for (const char* key : {"x", "y", "z"}) {
+      if (where.contains(key) && std::abs(mesh.nodes[n](comp) - where[key].get<double>()) > 1e-9 * size) match = false;
+      ++comp;
+    }
+    if (match) nodes.insert(n);
+  }
+  return nodes;
+}
+
+}  // namespace
+
+Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
+  const Mesh& mesh = sc.model.mesh;
+  if (e.size() != mesh.dofCount())
+    throw std::invalid_argument("the shape has " + std::to_string(e.size()) + " coordinates; the mesh has " +
+                                std::to_string(mesh.dofCount()));
+  if (!e.allFinite()) throw std::invalid_argument("the shape holds a NaN or Inf coordinate");
+  Json j = sc.json;
+  // Initial velocities by node (kept either way).
+  Json velocities = Json::object();
+  if (j.contains("initial") && j["initial"].contains("nodes"))
+    for (const Json& entry : j["initial"]["nodes"])
+      if (entry.contains("v")) velocities[std::to_string(entry["node"].get<int>())] = entry["v"];
+  if (!j.contains("initial")) j["initial"] = Json::object();
+  Json nodes = Json::array();
+  if (as == ShapeAs::Initial) {
+    for (int n = 0; n < mesh.nodeCount(); ++n) {
+      const bool moved = (e.segment<12>(12 * n) - mesh.nodes[n]).cwiseAbs().maxCoeff() > 0;
+      const std::string key = std::to_string(n);
+      if (!moved && !velocities.contains(key)) continue;
+      Json entry = {{"node", n}};
+      if (moved) entry["e"] = nodal(e, n);
+      if (velocities.contains(key)) entry["v"] = velocities[key];
+      nodes.push_back(entry);
+    }
+  } else {
+    for (Json& c : j["constraints"]) {
+      if (!c.contains("where")) continue;
+      std::set<int> ids = whereNodes(c["where"], mesh);
+      if (c.contains("nodes"))
+        for (const Json& n : c["nodes"]) ids.insert(n.get<int>());
+      c.erase("where");
+      c["nodes"] = Json(std::vector<int>(ids.begin(), ids.end()));
+    }
+    Json m = {{"kind", "nodes"}, {"thickness", j["mesh"]["thickness"]}};
+    m["nodes"] = Json::array();
+    for (int n = 0; n < mesh.nodeCount(); ++n) m["nodes"].push_back(nodal(e, n));
+    m["elements"] = Json::array();
+    for (const MeshElement& el : mesh.elements)
+      m["elements"].push_back({{"nodes", el.nodes}, {"a", el.size.a}, {"b", el.size.b}, {"thickness", el.size.t}});
+    j["mesh"] = m;
+    for (auto& [key, v] : velocities.items()) nodes.push_back({{"node", std::stoi(key)}, {"v", v}});
+  }
+  j["initial"]["nodes"] = nodes;
+  return j;
+}
+
+Json flatPlateScene(int nx, int ny, double Lx, double Ly, double thickness) {
+  return {{"version", 1},
+          {"name", "plate-" + std::to_string(nx) + "x" + std::to_string(ny)},
+          {"description", "A flat " + std::to_string(nx) + " x " + std::to_string(ny) +
+                              " plate (File > New in ancf-gui): shape it by its nodal coordinates."},
+          {"mesh", {{"kind", "grid"}, {"nx", nx}, {"ny", ny}, {"Lx", Lx}, {"Ly", Ly}, {"thickness", thickness}}},
+          {"analysis", {{"kind", "kinematic"}}}};
+}
+
+}  // namespace ancf

@@ -1,0 +1,222 @@
+// The File menu of the main window: New from a preset (the paper's Fig. 2a and Fig. 2b-style
+// shapes, a flat n × m plate, every shipped scene), Open (the dialog starts in scenes/; a .json
+// dropped on the window too), Save / Save as (the edited shape as the scene's initial state or as
+// its new reference, checked by the loader before anything is written), and the prompt before
+// unsaved edits are discarded. Dialogs that report are non-blocking (QMessageBox::open), so the
+// window stays usable and tests can find them.
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
+
+#include "AtomicFile.hpp"
+#include "MainWindow.hpp"
+#include "SceneWrite.hpp"
+
+namespace ancf::ui {
+
+QString scenesFolder() { return QString(ANCF_SCENES_DIR); }
+
+void MainWindow::buildFileMenu() {
+  QMenu* file = menuBar()->addMenu("&File");
+  QMenu* fresh = file->addMenu("&New from");
+  fresh->setToolTipsVisible(true);
+  fresh->addAction("Fig. 2a reconstruction (one folded element)", this,
+                   [this] { openScene(scenesFolder() + "/fig2a-reconstruction.json"); });
+  fresh->addAction("Fig. 2b-style twist", this, [this] { openScene(scenesFolder() + "/fig2b-style-twist.json"); });
+  fresh->addAction("Flat plate of n × m elements…", this, &MainWindow::newFlatPlate);
+  fresh->addSeparator();
+  for (const QString& f : QDir(scenesFolder()).entryList({"*.json"}, QDir::Files, QDir::Name)) {
+    const QString path = scenesFolder() + "/" + f;
+    fresh->addAction(QFileInfo(f).completeBaseName(), this, [this, path] { openScene(path); });
+  }
+  QAction* open = file->addAction("&Open…", this, [this] {
+    const QString dir = path_.isEmpty() ? scenesFolder() : QFileInfo(path_).absolutePath();
+    const QString p = QFileDialog::getOpenFileName(this, "Open a scene", dir, "Scenes (*.json)");
+    if (!p.isEmpty()) openScene(p);
+  });
+  open->setShortcut(QKeySequence::Open);
+  QAction* save = file->addAction("&Save", this, [this] { this->save(); });
+  save->setShortcut(QKeySequence::Save);
+  save->setToolTip("Save the edited shape as a scene (Ctrl+S)");
+  QAction* saveAs = file->addAction("Save &as…", this, [this] { this->saveAs(); });
+  saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  exportMenu_ = file->addMenu("&Export");
+  file->addSeparator();
+  QAction* quit = file->addAction("&Quit", this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+  setAcceptDrops(true);
+  connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
+}
+
+void MainWindow::updateTitle() {
+  const QString where = path_.isEmpty() ? QString("not saved") : QFileInfo(path_).fileName();
+  setWindowTitle(QString("ancf: %1 (%2)[*]").arg(QString::fromStdString(scene_.name), where));
+}
+
+bool MainWindow::saveScene(const QString& path, ShapeAs as) {
+  try {
+    const Json j = sceneWithShape(scene_, shape_, as);
+    sceneFromJson(j, path.toStdString());  // what `ancf validate` will say, before writing anything
+    writeFileAtomically(path.toStdString(), j.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    report("Cannot save the scene", QString::fromStdString(e.what()));
+    return false;
+  }
+  path_ = path;
+  lastSaveAs_ = as;
+  undo_.setClean();
+  updateTitle();
+  status_->setText(QString("saved %1 (%2)").arg(path, as == ShapeAs::Initial ? "shape as the initial state"
+                                                                              : "shape as the new reference"));
+  return true;
+}
+
+bool MainWindow::save() {
+  // A scene opened from the shipped folder is never written over silently: Save as.
+  if (path_.isEmpty() || QFileInfo(path_).absolutePath() == QFileInfo(scenesFolder()).absoluteFilePath()) return saveAs();
+  return saveScene(path_, lastSaveAs_);
+}
+
+bool MainWindow::saveAs() {
+  const QString start = path_.isEmpty() ? scenesFolder() + "/" + QString::fromStdString(scene_.name) + "-edited.json"
+                                        : QFileInfo(path_).absolutePath() + "/" + QFileInfo(path_).completeBaseName() +
+                                              "-edited.json";
+  QString p = QFileDialog::getSaveFileName(this, "Save the shape as a scene", start, "Scenes (*.json)");
+  if (p.isEmpty()) return false;
+  if (!p.endsWith(".json")) p += ".json";
+  QMessageBox ask(QMessageBox::Question, "Save the shape as…",
+                  "Save the edited shape as the scene's initial state (the reference mesh stays, strains are "
+                  "measured from it), or as its new reference (the plate is at rest in this shape)?",
+                  QMessageBox::Cancel, this);
+  QPushButton* initial = ask.addButton("As initial state", QMessageBox::AcceptRole);
+  QPushButton* reference = ask.addButton("As new reference", QMessageBox::AcceptRole);
+  ask.setDefaultButton(initial);
+  ask.exec();
+  if (ask.clickedButton() != initial && ask.clickedButton() != reference) return false;
+  const ShapeAs as = ask.clickedButton() == initial ? ShapeAs::Initial : ShapeAs::Reference;
+  if (!saveScene(p, as)) return false;
+  if (as == ShapeAs::Reference) openSceneNow(p);  // strains are now measured from this shape
+  return true;
+}
+
+void MainWindow::report(const QString& title, const QString& text) {
+  auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+  box->setObjectName("report");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // window-modal, not blocking: the window stays as it was
+}
+
+void MainWindow::confirmDiscard(std::function<void()> then) {
+  if (undo_.isClean()) return then();
+  auto* box = new QMessageBox(QMessageBox::Question, "Unsaved edits",
+                              "The shape has edits that are not saved. Save them first?",
+                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box->setObjectName("unsaved");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  connect(box, &QMessageBox::finished, this, [this, box, then = std::move(then)](int) {
+    const auto b = box->standardButton(box->clickedButton());
+    if (b == QMessageBox::Discard || (b == QMessageBox::Save && save())) then();
+  });
+  box->open();
+}
+
+void MainWindow::openScene(const QString& path) {
+  confirmDiscard([this, path] { openSceneNow(path); });
+}
+
+void MainWindow::openSceneNow(const QString& path) {
+  std::unique_ptr<Scene> sc;
+  try {
+    sc = std::make_unique<Scene>(loadSceneFile(path.toStdString()));
+  } catch (const std::exception& e) {
+    report("Cannot open the scene", QString::fromStdString(e.what()));  // this window stays
+    return;
+  }
+  replaceBy(new MainWindow(std::move(*sc)));
+}
+
+void MainWindow::replaceBy(MainWindow* w) {
+  w->setAttribute(Qt::WA_DeleteOnClose);
+  w->resize(size());
+  w->show();
+  discardConfirmed_ = true;
+  close();
+}
+
+void MainWindow::newFlatPlate() {
+  QDialog d(this);
+  d.setWindowTitle("New flat plate");
+  auto* form = new QFormLayout(&d);
+  auto* nx = new QSpinBox(&d);
+  auto* ny = new QSpinBox(&d);
+  for (QSpinBox* s : {nx, ny}) {
+    s->setRange(1, 64);
+    s->setValue(4);
+  }
+  auto* lx = new QDoubleSpinBox(&d);
+  auto* ly = new QDoubleSpinBox(&d);
+  auto* t = new QDoubleSpinBox(&d);
+  for (QDoubleSpinBox* s : {lx, ly}) {
+    s->setRange(1e-3, 1e3);
+    s->setDecimals(3);
+    s->setValue(1.0);
+    s->setSuffix(" m");
+  }
+  t->setRange(1e-5, 10);
+  t->setDecimals(5);
+  t->setValue(0.01);
+  t->setSuffix(" m");
+  form->addRow("elements along x (n)", nx);
+  form->addRow("elements along y (m)", ny);
+  form->addRow("length Lx", lx);
+  form->addRow("width Ly", ly);
+  form->addRow("thickness", t);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+  if (d.exec() != QDialog::Accepted) return;
+  const Json j = flatPlateScene(nx->value(), ny->value(), lx->value(), ly->value(), t->value());
+  confirmDiscard([this, j] {
+    try {
+      replaceBy(new MainWindow(sceneFromJson(j)));
+    } catch (const std::exception& e) {
+      report("Cannot make the plate", QString::fromStdString(e.what()));
+    }
+  });
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (discardConfirmed_ || undo_.isClean()) {
+    worker_.stop();
+    e->accept();
+    return;
+  }
+  e->ignore();
+  confirmDiscard([this] {
+    discardConfirmed_ = true;
+    close();
+  });
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls() && e->mimeData()->urls().size() == 1 &&
+      e->mimeData()->urls()[0].toLocalFile().endsWith(".json"))
+    e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) { openScene(e->mimeData()->urls()[0].toLocalFile()); }
+
+}  // namespace ancf::ui
