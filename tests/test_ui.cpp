@@ -427,6 +427,118 @@ TEST(Gui, UnsavedEditsAreNotDiscardedWithoutAsking) {
   QApplication::processEvents();
 }
 
+namespace {
+
+/// Process events until cond() holds (or 60 s).
+template <class F>
+bool waitFor(F cond) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!cond()) {
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60)) return false;
+    QTest::qWait(5);
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
+  const std::vector<std::string> sets = {"analysis.t_end=0.06", "analysis.dt=2e-5"};
+  // The same run without a pause, for reference.
+  ui::SolverWorker ref;
+  ref.start(loadSceneFile(scenePath("pendulum-1element"), sets));
+  ASSERT_TRUE(waitFor([&] { return !ref.running(); }));
+  const auto want = ref.newest();
+  ASSERT_NE(want, nullptr);
+
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), sets));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.pause();
+  ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
+  const size_t n = w.history().size();
+  const double tPaused = w.history().back()->t;
+  EXPECT_LT(tPaused, 0.06 - 1e-9);
+  QTest::qWait(300);
+  w.poll();
+  EXPECT_EQ(w.history().size(), n) << "the run went on while paused";
+  EXPECT_NE(w.panelText().indexOf("paused"), -1) << w.panelText().toStdString();
+  w.togglePlay();  // Space's action: resume
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  // Resumed where it paused: one snapshot per output step, t = 0.005 k, none repeated from 0.
+  ASSERT_EQ(w.history().size(), 13u);
+  for (size_t k = 0; k < w.history().size(); ++k) EXPECT_NEAR(w.history()[k]->t, 0.005 * k, 1e-9);
+  EXPECT_EQ(w.history().back()->e, want->e);  // bit for bit the uninterrupted run
+  EXPECT_EQ(w.worker().lastStatus(), "completed");
+  EXPECT_NE(w.panelText().indexOf("completed"), -1);
+}
+
+TEST(Gui, StepRunsToTheNextOutputAndHolds) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.stepRun();  // starts the run: the row at t = 0
+  ASSERT_TRUE(waitFor([&] { w.poll(); return w.history().size() == 1 && w.worker().holding(); }));
+  w.stepRun();
+  ASSERT_TRUE(waitFor([&] { w.poll(); return w.history().size() == 2 && w.worker().holding(); }));
+  EXPECT_NEAR(w.history()[1]->t, 0.005, 1e-12);
+  QTest::qWait(200);
+  w.poll();
+  EXPECT_EQ(w.history().size(), 2u);
+  EXPECT_EQ(w.view()->state(), w.history()[1]->e);
+  w.stopAnalysis();
+  EXPECT_FALSE(w.worker().running());
+}
+
+TEST(Gui, TheTimeSliderShowsTheStoredSnapshotWhileTheRunGoesOn) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 4; }));
+  w.timeSlider()->setValue(1);  // as a user scrubs back
+  EXPECT_EQ(w.view()->state(), w.history()[1]->e);
+  const size_t n = w.history().size();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= n + 2; }));  // the run goes on…
+  EXPECT_TRUE(w.worker().running());
+  EXPECT_EQ(w.view()->state(), w.history()[1]->e);  // …and the view stays on the scrubbed snapshot
+  EXPECT_EQ(w.timeSlider()->maximum(), static_cast<int>(w.history().size()) - 1);
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const QImage scrubbed = w.view()->grabFramebuffer();
+  w.timeSlider()->setValue(w.timeSlider()->maximum());  // back to the live end: follows again
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= n + 4; }));
+  EXPECT_EQ(w.view()->state(), w.history().back()->e);
+  ASSERT_TRUE(w.view()->waitForFrame());
+  EXPECT_NE(w.view()->grabFramebuffer(), scrubbed);
+  w.stopAnalysis();
+}
+
+TEST(Gui, EditsAndResetNeverLeaveAStaleFrame) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.editor()->edit(2, 2, 0.05);  // an edit during the run: the run goes, the edited shape shows
+  QTest::qWait(200);
+  w.poll();
+  EXPECT_FALSE(w.worker().running());
+  EXPECT_TRUE(w.history().empty());
+  EXPECT_EQ(w.view()->state(), w.shape());
+  EXPECT_TRUE(w.view()->editable());
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.resetRun();
+  QTest::qWait(200);
+  w.poll();
+  EXPECT_EQ(w.view()->state(), w.shape());
+  EXPECT_FALSE(w.timeSlider()->isEnabled());
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

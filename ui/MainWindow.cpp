@@ -94,9 +94,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   editMenu->addAction("Reset shape", this, &MainWindow::resetShape);
 
   auto* tools = addToolBar("Analysis");
-  tools->addAction("Run", this, &MainWindow::runAnalysis);
-  tools->addAction("Stop", this, &MainWindow::stopAnalysis);
-  tools->addAction("Reset shape", this, &MainWindow::resetShape);
+  buildPlayback(tools);
   QAction* fit = tools->addAction("Fit view", view_, &PlateView::fitView);
   fit->setShortcut(QKeySequence(Qt::Key_F));
   fit->setToolTip("Fit the camera to the plate (F)");
@@ -113,6 +111,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
                        .arg(scene_.model.mesh.elementCount())
                        .arg(AnalysisSettings::kindName(scene_.analysis.kind)));
   view_->showState(shape_, 0.0);
+  if (scene_.analysis.kind == AnalysisSettings::Kind::Static) view_->pipeline().setTimeLabel("load factor τ");
   connect(&timer_, &QTimer::timeout, this, &MainWindow::poll);
   timer_.start(33);
   resize(1100, 800);
@@ -129,14 +128,14 @@ void MainWindow::pushEdit(const QString& text) {
 }
 
 void MainWindow::applyShape(const VecX& e) {
-  if (worker_.running()) worker_.stop();
+  clearRun();
   shape_ = e;
   editor_->setCoordinates(shape_);
   showShape();
 }
 
 void MainWindow::setCoordinate(int node, int k, double value) {
-  if (worker_.running()) worker_.stop();  // the edit changes the initial shape
+  clearRun();  // the edit changes the initial shape: the run (and its frames) are of the old one
   if (!tableDragging_) editBefore_ = shape_;
   shape_[12 * node + k] = value;
   showShape();
@@ -146,20 +145,18 @@ void MainWindow::setCoordinate(int node, int k, double value) {
 }
 
 void MainWindow::setVector(int node, int q, double x, double y, double z) {
-  if (worker_.running()) worker_.stop();
+  clearRun();
   shape_.segment<3>(12 * node + 3 * q) = Vec3(x, y, z);
   editor_->setNode(node, shape_);  // the view already shows the dragged shape
   status_->setText(view_->hoverText());
 }
 
 void MainWindow::showShape() {
-  shownSerial_ = 0;
   view_->setEditable(true);
   view_->showState(shape_, 0.0);
 }
 
 void MainWindow::resetShape() {
-  worker_.stop();
   editBefore_ = shape_;
   applyShape(scene_.model.initialPositions);
   pushEdit("reset the shape");
@@ -167,40 +164,6 @@ void MainWindow::resetShape() {
 
 void MainWindow::setField(const QString& field) {
   view_->setField(field.toStdString());  // every field is in the frame: no new sampling
-}
-
-void MainWindow::runAnalysis() {
-  // The edited shape is the run's initial state: a spec change, compiled anew.
-  ModelSpec spec = scene_.model.spec();
-  spec.initialPositions = shape_;
-  try {
-    worker_.start(withModel(scene_, std::move(spec)));
-  } catch (const SceneError& e) {
-    status_->setText(QString("cannot run: %1").arg(e.what()));
-    return;
-  }
-  shownSerial_ = 0;
-  wasRunning_ = true;
-  status_->setText("running…");
-}
-
-void MainWindow::stopAnalysis() { worker_.stop(); }
-
-void MainWindow::poll() {
-  const auto snap = worker_.newest();
-  if (snap && snap->serial != shownSerial_) {
-    shownSerial_ = snap->serial;
-    view_->setEditable(false);  // a frame of the run, not the shape being edited
-    view_->showState(snap->e, snap->t);
-    QString line = QString("t = %1 s, energy error %2").arg(snap->t, 0, 'f', 4).arg(snap->energy.error, 0, 'g', 3);
-    if (snap->energy.invertedPoints > 0)  // analysis.inversion = "warn": the run goes on, and says so
-      line += QString(", %1 quadrature points with det F <= 0").arg(snap->energy.invertedPoints);
-    status_->setText(line);
-  }
-  if (wasRunning_ && !worker_.running()) {
-    wasRunning_ = false;
-    status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
-  }
 }
 
 }  // namespace ancf::ui

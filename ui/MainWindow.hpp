@@ -3,6 +3,8 @@
 // (SolverWorker), whose newest snapshot is shown 30 times a second.
 #pragma once
 #include <QComboBox>
+#include <QSlider>
+#include <QToolBar>
 #include <QLabel>
 #include <QMainWindow>
 #include <QTimer>
@@ -26,9 +28,27 @@ class MainWindow : public QMainWindow {
   NodeEditor* editor() { return editor_; }
   SolverWorker& worker() { return worker_; }
   const VecX& shape() const { return shape_; }
-  /// Run the scene's analysis from the current shape (stopping a run in progress).
+  /// Run the scene's analysis from the current shape (a fresh run, playing).
   void runAnalysis();
+  /// Playback: Play (a fresh run from the shape, or resume a paused one where it paused),
+  /// Pause, Space's toggle, Step (to the next output), Stop (the frames stay), Reset run (back
+  /// to the edited shape, the frames forgotten).
+  void play();
+  void pause();
+  void togglePlay();
+  void stepRun();
   void stopAnalysis();
+  void resetRun();
+  /// Every snapshot of the run so far (bounded: past the bound every second one is dropped,
+  /// the first kept, so that the whole run stays scrubbable at a coarser spacing).
+  const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
+  QSlider* timeSlider() { return slider_; }
+  /// Show stored snapshot i (the slider does this); −1: the newest, following the run.
+  void showSnapshot(int i);
+  QString panelText() const;
+  /// Color range: automatic (each frame), or fixed at [lo, hi].
+  void setAutoRange();
+  void setFixedRange(double lo, double hi);
   /// Back to the scene's initial shape.
   void resetShape();
   void setField(const QString& field);
@@ -55,6 +75,9 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* e) override;
 
  private:
+  void buildPlayback(QToolBar* tools);
+  void clearRun();
+  void updatePanel();
   void buildFileMenu();
   void updateTitle();
   void newFlatPlate();
@@ -78,7 +101,15 @@ class MainWindow : public QMainWindow {
   QLabel* status_;
   QTimer timer_;
   SolverWorker worker_;
-  long shownSerial_ = 0;
+  std::vector<std::shared_ptr<const Snapshot>> history_;
+  size_t maxHistory_ = 2000;
+  bool following_ = true;  ///< the view shows the newest snapshot as it comes
+  int shownIndex_ = -1;    ///< the snapshot on screen, −1: the shape
+  QSlider* slider_ = nullptr;
+  QLabel* sliderLabel_ = nullptr;
+  QLabel* panel_ = nullptr;
+  QAction* playAction_ = nullptr;
+  bool updatingSlider_ = false;
   QUndoStack undo_;
   VecX editBefore_;
   bool tableDragging_ = false;

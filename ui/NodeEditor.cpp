@@ -24,7 +24,7 @@ NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
   // Stable columns: one width for every cell (6 significant digits and a sign fit), not
   // resized to the contents at each edit (which costs a pass over every row).
   horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
-  const int w = fontMetrics().horizontalAdvance("-0.000123456") + 12;
+  const int w = fontMetrics().horizontalAdvance("-0.123457") + 10;
   for (int k = 0; k < 12; ++k) setColumnWidth(k, w);
   verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   connect(this, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {

@@ -1,46 +1,120 @@
 #include "SolverWorker.hpp"
 
+#include <algorithm>
+
 namespace ancf::ui {
 
 SolverWorker::~SolverWorker() { stop(); }
 
-void SolverWorker::start(const Scene& scene) {
+void SolverWorker::start(const Scene& scene, bool paused) {
   stop();
   scene_ = std::make_unique<Scene>(scene);
   stopRequested_ = false;
   running_ = true;
+  paused_ = paused;
+  holding_ = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stepRequested_ = false;
+    untaken_.clear();
+  }
   latest_.store(nullptr);
+  status_.store(nullptr);
   thread_ = std::thread([this] {
     // The GUI shows, it does not write: no file observers, only the snapshot publisher.
     long serial = 0;
+    const bool statics = scene_->analysis.kind == AnalysisSettings::Kind::Static;
+    const double tEnd = statics ? 1.0 : scene_->analysis.tEnd;
     FunctionObserver publisher;
-    publisher.onOutput = [&](const Simulation&, const State& s, const EnergyRow& row) {
+    publisher.onOutput = [&](const Simulation& sim, const State& s, const EnergyRow& row) {
       auto snap = std::make_shared<Snapshot>();
       snap->serial = ++serial;
       snap->t = s.t;
       snap->e = s.e;
       snap->energy = row;
-      latest_.store(std::move(snap));
+      const RunProgress& p = sim.state().progress;
+      snap->stepSize = statics ? (scene_->analysis.steps > 0 ? 1.0 / scene_->analysis.steps : 0) : p.stepSize;
+      snap->newtonIterations = sim.lastStep().newtonIterations;
+      snap->steps = p.steps;
+      snap->progress = tEnd > 0 ? std::clamp(s.t / tEnd, 0.0, 1.0) : 1.0;
+      std::shared_ptr<const Snapshot> published = std::move(snap);
+      latest_.store(published);
+      std::lock_guard<std::mutex> lock(mutex_);
+      untaken_.push_back(std::move(published));
     };
     std::string status;
     try {
       Simulation sim(*scene_, &stopRequested_);  // stop answers within one Newton iteration
       sim.addObserver(publisher);
-      const RunSummary sum = sim.run();
-      status = sum.ok() ? "completed" : sum.status == "stopped" ? "stopped" : "failed: " + sum.message;
+      bool more = true;
+      while (more) {
+        bool one = false;
+        {
+          std::unique_lock<std::mutex> lock(mutex_);
+          holding_ = paused_ && !stepRequested_;
+          wake_.wait(lock, [this] { return stopRequested_ || !paused_ || stepRequested_; });
+          holding_ = false;
+          one = stepRequested_;
+          stepRequested_ = false;
+        }
+        if (stopRequested_) break;
+        more = one ? sim.advanceToNextOutput() : sim.advance();
+        if (one) paused_ = true;
+      }
+      const RunSummary sum = sim.summary();
+      if (!sim.finished()) status = "stopped";  // stopped while paused, between steps
+      else status = sum.ok() ? "completed" : sum.status == "stopped" ? "stopped" : "failed: " + sum.message;
       if (sum.inversion.happened()) status += "; " + sum.inversion.sentence();
     } catch (const std::exception& e) {
       status = std::string("failed: ") + e.what();
     }
     status_.store(std::make_shared<const std::string>(status));
+    holding_ = true;
     running_ = false;
   });
 }
 
+void SolverWorker::pause() { paused_ = true; }
+
+void SolverWorker::resume() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    paused_ = false;
+  }
+  wake_.notify_all();
+}
+
+void SolverWorker::step() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    paused_ = true;
+    stepRequested_ = true;
+  }
+  wake_.notify_all();
+}
+
 void SolverWorker::stop() {
-  stopRequested_ = true;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopRequested_ = true;
+  }
+  wake_.notify_all();
   if (thread_.joinable()) thread_.join();
   running_ = false;
+}
+
+void SolverWorker::clear() {
+  stop();
+  std::lock_guard<std::mutex> lock(mutex_);
+  untaken_.clear();
+  latest_.store(nullptr);
+}
+
+std::vector<std::shared_ptr<const Snapshot>> SolverWorker::takeNew() {
+  std::vector<std::shared_ptr<const Snapshot>> out;
+  std::lock_guard<std::mutex> lock(mutex_);
+  out.swap(untaken_);
+  return out;
 }
 
 std::string SolverWorker::lastStatus() const {

@@ -1,11 +1,17 @@
 // The solver on a worker thread (the MuJoCo `simulate` pattern, without its long lock): the
 // worker never holds a lock while computing; at each output step it publishes a finished,
-// immutable snapshot with one atomic store, and the UI takes the newest whenever it paints.
+// immutable snapshot (one atomic store of the newest, and a pointer appended to the list of
+// those the UI has not taken yet, under a lock held only for that append).
+// Playback: a run can be paused between steps and resumed where it paused (the same Simulation,
+// its RunState untouched in between), stepped one output at a time, or stopped.
 #pragma once
 #include <atomic>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "Scene.hpp"
 #include "Simulation.hpp"
@@ -14,9 +20,13 @@ namespace ancf::ui {
 
 struct Snapshot {
   long serial = 0;  ///< 1, 2, … in publication order
-  double t = 0;
+  double t = 0;     ///< time [s], or the load factor τ of a static analysis
   VecX e;
   EnergyRow energy;
+  double stepSize = 0;         ///< the step the run is taking [s] (τ for statics)
+  int newtonIterations = 0;    ///< of the last accepted step
+  long steps = 0;              ///< accepted steps so far
+  double progress = 0;         ///< t / t_end (τ for statics), in [0, 1]
 };
 
 class SolverWorker {
@@ -26,21 +36,38 @@ class SolverWorker {
   SolverWorker(const SolverWorker&) = delete;
   SolverWorker& operator=(const SolverWorker&) = delete;
 
-  /// Start the scene's analysis from its initial state (a copy of the scene is kept).
-  /// Stops a run in progress first.
-  void start(const Scene& scene);
-  /// Ask the run to stop (within one Newton iteration) and wait for it.
+  /// Start the scene's analysis from its initial state (a copy of the scene is kept); paused:
+  /// the run waits for resume() or step(). Stops a run in progress first.
+  void start(const Scene& scene, bool paused = false);
+  /// Hold the run after the step in progress; resume() goes on from there.
+  void pause();
+  void resume();
+  /// Run to the next output row, then hold (resume() or step() again).
+  void step();
+  /// End the run (within one Newton iteration) and wait for it. The snapshots stay.
   void stop();
+  /// Stop, and forget every snapshot (nothing of this run is shown again).
+  void clear();
+  /// The run's thread is alive (running or paused).
   bool running() const { return running_.load(); }
+  bool paused() const { return paused_.load(); }
+  /// The worker is waiting (paused, or between runs).
+  bool holding() const { return holding_.load(); }
   /// The newest snapshot, or null before the first.
   std::shared_ptr<const Snapshot> newest() const { return latest_.load(); }
+  /// Every snapshot published since the last call, in order.
+  std::vector<std::shared_ptr<const Snapshot>> takeNew();
   /// How the last finished run ended ("stopped" when stop() ended it).
   std::string lastStatus() const;
 
  private:
   std::unique_ptr<Scene> scene_;
   std::thread thread_;
-  std::atomic<bool> stopRequested_{false}, running_{false};
+  std::atomic<bool> stopRequested_{false}, running_{false}, paused_{false}, holding_{false};
+  bool stepRequested_ = false;  ///< guarded by mutex_
+  std::mutex mutex_;            ///< the hold/step handshake and the untaken list; never held while computing
+  std::condition_variable wake_;
+  std::vector<std::shared_ptr<const Snapshot>> untaken_;
   std::atomic<std::shared_ptr<const Snapshot>> latest_;
   std::atomic<std::shared_ptr<const std::string>> status_;
 };

@@ -1,0 +1,268 @@
+// Running and playing back in the main window: Play / Pause (Space) / Step / Stop / Reset run,
+// every snapshot kept in a bounded history and a time slider that scrubs through it while the
+// run goes on, a live panel (t or the load factor τ, step size, Newton iterations, progress, the
+// end status), and the color range (automatic or fixed). Edits and resets forget the run, so no
+// frame of an old shape is ever shown again.
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QStatusBar>
+
+#include "MainWindow.hpp"
+
+namespace ancf::ui {
+
+void MainWindow::buildPlayback(QToolBar* tools) {
+  playAction_ = tools->addAction("Play", this, &MainWindow::togglePlay);
+  playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+  playAction_->setToolTip("Play the scene's analysis from the edited shape, or pause / resume it (Space)");
+  QAction* step = tools->addAction("Step", this, &MainWindow::stepRun);
+  step->setToolTip("Run to the next output, then hold");
+  QAction* stop = tools->addAction("Stop", this, &MainWindow::stopAnalysis);
+  stop->setToolTip("End the run (its frames stay on the time slider)");
+  QAction* reset = tools->addAction("Reset run", this, &MainWindow::resetRun);
+  reset->setToolTip("Forget the run and show the edited shape");
+
+  // The time slider, under the view.
+  auto* bar = new QToolBar("Time", this);
+  bar->setObjectName("time");
+  addToolBar(Qt::BottomToolBarArea, bar);
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setRange(0, 0);
+  slider_->setEnabled(false);
+  slider_->setToolTip("Scrub through the stored snapshots (also while the run goes on); at the right end the view follows the run");
+  sliderLabel_ = new QLabel(" no run ", this);
+  sliderLabel_->setMinimumWidth(170);
+  bar->addWidget(new QLabel(" time ", this));
+  bar->addWidget(slider_);
+  bar->addWidget(sliderLabel_);
+  connect(slider_, &QSlider::valueChanged, this, [this](int i) {
+    if (updatingSlider_ || history_.empty()) return;
+    following_ = i == static_cast<int>(history_.size()) - 1;
+    showSnapshot(i);
+  });
+
+  // The live panel.
+  panel_ = new QLabel(this);
+  panel_->setTextFormat(Qt::PlainText);
+  panel_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  panel_->setMinimumWidth(230);
+  panel_->setMargin(6);
+  auto* dock = new QDockWidget("Run", this);
+  dock->setObjectName("run");
+  dock->setWidget(panel_);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+
+  // Color range: automatic, or fixed (the range now, editable).
+  tools->addSeparator();
+  auto* range = new QComboBox(this);
+  range->addItems({"range: automatic", "range: fixed"});
+  range->setToolTip("Automatic: each frame's own range; fixed: the range below, for every frame");
+  auto* lo = new QDoubleSpinBox(this);
+  auto* hi = new QDoubleSpinBox(this);
+  for (QDoubleSpinBox* b : {lo, hi}) {
+    b->setRange(-1e12, 1e12);
+    b->setDecimals(6);
+    b->setEnabled(false);
+    b->setToolTip("Fixed color range");
+  }
+  tools->addWidget(range);
+  tools->addWidget(lo);
+  tools->addWidget(hi);
+  connect(range, &QComboBox::currentIndexChanged, this, [this, lo, hi](int i) {
+    lo->setEnabled(i == 1);
+    hi->setEnabled(i == 1);
+    if (i == 0) return setAutoRange();
+    const auto r = view_->pipeline().colorRange();
+    lo->setValue(r[0]);
+    hi->setValue(r[1]);
+    setFixedRange(r[0], r[1]);
+  });
+  auto apply = [this, lo, hi, range] {
+    if (range->currentIndex() == 1 && hi->value() > lo->value()) setFixedRange(lo->value(), hi->value());
+  };
+  connect(lo, &QDoubleSpinBox::editingFinished, this, apply);
+  connect(hi, &QDoubleSpinBox::editingFinished, this, apply);
+
+  const size_t bytes = sizeof(Snapshot) + 8 * static_cast<size_t>(scene_.model.dofCount());
+  maxHistory_ = std::clamp<size_t>((256u << 20) / bytes, 100, 20000);  // about 256 MB
+  updatePanel();
+}
+
+void MainWindow::setAutoRange() {
+  view_->pipeline().setAutoRange();
+  view_->update();
+}
+
+void MainWindow::setFixedRange(double lo, double hi) {
+  view_->pipeline().setRange(lo, hi);
+  view_->update();
+}
+
+void MainWindow::runAnalysis() {
+  clearRun();
+  play();
+}
+
+void MainWindow::play() {
+  if (worker_.running()) {  // paused: on from where it held
+    worker_.resume();
+    following_ = true;
+  } else {
+    clearRun();
+    // The edited shape is the run's initial state: a spec change, compiled anew.
+    ModelSpec spec = scene_.model.spec();
+    spec.initialPositions = shape_;
+    try {
+      worker_.start(withModel(scene_, std::move(spec)));
+    } catch (const SceneError& e) {
+      status_->setText(QString("cannot run: %1").arg(e.what()));
+      return;
+    }
+    following_ = true;
+    status_->setText("running…");
+  }
+  wasRunning_ = true;
+  playAction_->setText("Pause");
+  updatePanel();
+}
+
+void MainWindow::pause() {
+  worker_.pause();
+  playAction_->setText("Play");
+  updatePanel();
+}
+
+void MainWindow::togglePlay() {
+  if (worker_.running() && !worker_.paused()) pause();
+  else play();
+}
+
+void MainWindow::stepRun() {
+  if (!worker_.running()) {
+    clearRun();
+    ModelSpec spec = scene_.model.spec();
+    spec.initialPositions = shape_;
+    try {
+      worker_.start(withModel(scene_, std::move(spec)), true);
+    } catch (const SceneError& e) {
+      status_->setText(QString("cannot run: %1").arg(e.what()));
+      return;
+    }
+    wasRunning_ = true;
+  }
+  following_ = true;
+  worker_.step();
+  playAction_->setText("Play");
+}
+
+void MainWindow::stopAnalysis() {
+  worker_.stop();
+  poll();
+  playAction_->setText("Play");
+}
+
+void MainWindow::resetRun() {
+  clearRun();
+  showShape();
+  status_->setText("run reset: the edited shape");
+}
+
+void MainWindow::clearRun() {
+  worker_.clear();
+  history_.clear();
+  following_ = true;
+  shownIndex_ = -1;
+  wasRunning_ = false;
+  if (slider_) {
+    updatingSlider_ = true;
+    slider_->setRange(0, 0);
+    slider_->setEnabled(false);
+    updatingSlider_ = false;
+    sliderLabel_->setText(" no run ");
+    playAction_->setText("Play");
+    updatePanel();
+  }
+}
+
+void MainWindow::showSnapshot(int i) {
+  if (history_.empty()) return;
+  if (i < 0 || i >= static_cast<int>(history_.size())) i = static_cast<int>(history_.size()) - 1;
+  shownIndex_ = i;
+  const Snapshot& s = *history_[i];
+  view_->setEditable(false);  // a frame of the run, not the shape being edited
+  view_->showState(s.e, s.t);
+  const bool statics = scene_.analysis.kind == AnalysisSettings::Kind::Static;
+  sliderLabel_->setText(QString(" %1 = %2%3 (%4/%5) ")
+                            .arg(statics ? "τ" : "t")
+                            .arg(s.t, 0, 'f', 4)
+                            .arg(statics ? "" : " s")
+                            .arg(i + 1)
+                            .arg(history_.size()));
+  if (slider_->value() != i) {
+    updatingSlider_ = true;
+    slider_->setValue(i);
+    updatingSlider_ = false;
+  }
+}
+
+void MainWindow::poll() {
+  auto fresh = worker_.takeNew();
+  if (!fresh.empty()) {
+    for (auto& s : fresh) history_.push_back(std::move(s));
+    if (history_.size() > maxHistory_) {  // every second one goes; the first and the newest stay
+      std::vector<std::shared_ptr<const Snapshot>> kept;
+      for (size_t i = 0; i < history_.size(); i += 2) kept.push_back(history_[i]);
+      if (kept.back() != history_.back()) kept.push_back(history_.back());
+      history_.swap(kept);
+      if (!following_) shownIndex_ = std::min<int>(shownIndex_ / 2, static_cast<int>(history_.size()) - 1);
+    }
+    updatingSlider_ = true;
+    slider_->setEnabled(true);
+    slider_->setRange(0, static_cast<int>(history_.size()) - 1);
+    updatingSlider_ = false;
+    if (following_) showSnapshot(-1);
+    else showSnapshot(shownIndex_);
+    const Snapshot& s = *history_.back();
+    QString line = QString("%1 = %2, energy error %3")
+                       .arg(scene_.analysis.kind == AnalysisSettings::Kind::Static ? "τ" : "t")
+                       .arg(s.t, 0, 'f', 4)
+                       .arg(s.energy.error, 0, 'g', 3);
+    if (s.energy.invertedPoints > 0)  // analysis.inversion = "warn": the run goes on, and says so
+      line += QString(", %1 quadrature points with det F <= 0").arg(s.energy.invertedPoints);
+    status_->setText(line);
+    updatePanel();
+  }
+  if (wasRunning_ && !worker_.running()) {
+    wasRunning_ = false;
+    status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
+    playAction_->setText("Play");
+    updatePanel();
+  }
+}
+
+QString MainWindow::panelText() const { return panel_ ? panel_->text() : QString(); }
+
+void MainWindow::updatePanel() {
+  if (!panel_) return;
+  const bool statics = scene_.analysis.kind == AnalysisSettings::Kind::Static;
+  QStringList lines;
+  lines << QString("%1 analysis").arg(AnalysisSettings::kindName(scene_.analysis.kind));
+  if (scene_.analysis.kind == AnalysisSettings::Kind::Kinematic) lines << "(the shape only: nothing to run)";
+  const auto s = history_.empty() ? nullptr : history_.back();
+  if (s) {
+    if (statics) lines << QString("load factor τ = %1").arg(s->t, 0, 'f', 4);
+    else lines << QString("t = %1 s of %2 s").arg(s->t, 0, 'f', 4).arg(scene_.analysis.tEnd, 0, 'g', 6);
+    lines << QString("progress %1 %").arg(100 * s->progress, 0, 'f', 1);
+    lines << QString("step size %1%2").arg(s->stepSize, 0, 'g', 4).arg(statics ? "" : " s");
+    lines << QString("Newton iterations %1 (last step)").arg(s->newtonIterations);
+    lines << QString("steps %1").arg(s->steps);
+    lines << QString("energy error %1").arg(s->energy.error, 0, 'g', 3);
+    lines << QString("%1 snapshots stored").arg(history_.size());
+  }
+  lines << (worker_.running() ? (worker_.paused() ? "paused" : "running")
+                              : (worker_.lastStatus().empty() ? "not started" : QString::fromStdString(worker_.lastStatus())));
+  panel_->setText(lines.join("\n"));
+}
+
+}  // namespace ancf::ui
