@@ -11,14 +11,16 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # OSMesa window stay in private/, which only render/'s own sources (and its tests) see.
 set(ANCF_RENDER_PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private CACHE INTERNAL "render/'s private headers")
 
-# ancf_render: the plate scene and VTK files, window-agnostic; safe for the GUI (no OSMesa).
-add_library(ancf_render STATIC private/SurfacePolyData.cpp SurfacePipeline.cpp HandleOverlay.cpp VtkExport.cpp)
+# ancf_render: the plate scene, VTK files, PNG frames and movies, window-agnostic; safe for the
+# GUI (no OSMesa).
+add_library(ancf_render STATIC private/SurfacePolyData.cpp SurfacePipeline.cpp HandleOverlay.cpp VtkExport.cpp
+  Frame.cpp Movie.cpp)
 target_include_directories(ancf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${ANCF_RENDER_PRIVATE})
 target_link_libraries(ancf_render PUBLIC ancf_core ${VTK_LIBRARIES} PRIVATE ancf_warnings)
 vtk_module_autoinit(TARGETS ancf_render MODULES ${VTK_LIBRARIES})
 
-# ancf_render_headless: OSMesa windows, PNG frames, movies, plots. Only for headless programs.
-add_library(ancf_render_headless STATIC private/OsMesaWindow.cpp Offscreen.cpp Movie.cpp Plots.cpp)
+# ancf_render_headless: OSMesa windows, offscreen frames, plots. Only for headless programs.
+add_library(ancf_render_headless STATIC private/OsMesaWindow.cpp Offscreen.cpp Plots.cpp)
 target_include_directories(ancf_render_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${ANCF_RENDER_PRIVATE})
 # OSMesa first, so that its GL entry points win over the GLX/GLVND ones (NOTES.md).
 target_link_libraries(ancf_render_headless PUBLIC PkgConfig::OSMESA ancf_render PRIVATE ${VTK_LIBRARIES} ancf_warnings)

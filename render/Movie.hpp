@@ -6,7 +6,7 @@
 #include <string>
 
 #include "AtomicFile.hpp"
-#include "Offscreen.hpp"
+#include "Frame.hpp"
 
 namespace ancf::render {
 

@@ -9,16 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "Frame.hpp"
 #include "Model.hpp"
 #include "RenderOptions.hpp"
 
 namespace ancf::render {
-
-/// One RGB frame, rows from the top, 3 bytes per pixel.
-struct Frame {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-};
 
 /// Renders frames of one model into an OSMesa buffer. Not thread-safe; one per thread.
 class OffscreenRenderer {
@@ -47,17 +42,5 @@ class OffscreenRenderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// Write a frame as PNG (atomically: temp file, then rename).
-void writePng(const Frame& f, const std::string& path);
-
-/// Mean absolute difference per channel in [0, 255] between two PNG files, and the fraction of
-/// pixels that differ by more than 16 in any channel. Throws where sizes differ or a file is
-/// missing.
-struct ImageDifference {
-  double meanAbs = 0;
-  double fractionChanged = 0;
-};
-ImageDifference comparePng(const std::string& a, const std::string& b);
 
 }  // namespace ancf::render

@@ -539,6 +539,40 @@ TEST(Gui, EditsAndResetNeverLeaveAStaleFrame) {
   EXPECT_FALSE(w.timeSlider()->isEnabled());
 }
 
+TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_EQ(w.history().size(), 11u);
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const std::string png = outPath("export.png");
+  std::filesystem::remove(png);
+  ASSERT_TRUE(w.exportPng(QString::fromStdString(png)));
+  QImage written(QString::fromStdString(png));
+  ASSERT_FALSE(written.isNull());
+  const QImage view = w.view()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  EXPECT_EQ(written.width(), view.width() & ~1);
+  EXPECT_EQ(written.height(), view.height() & ~1);
+  EXPECT_EQ(written.convertToFormat(QImage::Format_RGB888), view.copy(0, 0, written.width(), written.height()));
+  EXPECT_GT(distinctColors(written), 100);
+  const std::string mp4 = outPath("export.mp4");
+  std::filesystem::remove(mp4);
+  ASSERT_TRUE(w.exportMovie(QString::fromStdString(mp4), 30));
+  ASSERT_TRUE(std::filesystem::exists(mp4));
+  // One frame per stored snapshot.
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " +
+                          mp4 + " > " + mp4 + ".frames";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(mp4 + ".frames");
+  int frames = 0;
+  in >> frames;
+  EXPECT_EQ(frames, 11);
+  EXPECT_EQ(w.view()->state(), w.history().back()->e);  // the view is back where it was
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

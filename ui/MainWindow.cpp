@@ -84,6 +84,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   });
 
   buildFileMenu();
+  buildExportMenu();
   QMenu* editMenu = menuBar()->addMenu("&Edit");
   QAction* undo = undo_.createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);

@@ -12,6 +12,7 @@
 
 #include "NodeEditor.hpp"
 #include "PlateView.hpp"
+#include "Frame.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
 #include <functional>
@@ -46,6 +47,13 @@ class MainWindow : public QMainWindow {
   /// Show stored snapshot i (the slider does this); −1: the newest, following the run.
   void showSnapshot(int i);
   QString panelText() const;
+  /// Export: the view as a PNG; a movie (.mp4, .ogv) of every stored snapshot, camera and color
+  /// range fixed over the run. Through render::writePng / render::MovieWriter, as `ancf render`.
+  /// False (with a dialog) where it cannot.
+  bool exportPng(const QString& path);
+  bool exportMovie(const QString& path, double fps);
+  /// The view's picture now, as render/ takes frames (even width and height).
+  render::Frame grabFrame();
   /// Color range: automatic (each frame), or fixed at [lo, hi].
   void setAutoRange();
   void setFixedRange(double lo, double hi);
@@ -79,6 +87,7 @@ class MainWindow : public QMainWindow {
   void clearRun();
   void updatePanel();
   void buildFileMenu();
+  void buildExportMenu();
   void updateTitle();
   void newFlatPlate();
   void openSceneNow(const QString& path);

@@ -173,6 +173,11 @@ void PlateView::takeFrame() {
 
 void PlateView::setEditable(bool on) { editable_ = on; }
 
+void PlateView::setHandlesVisible(bool on) {
+  overlay_->setVisible(on);
+  update();
+}
+
 void PlateView::setSelectedNode(int node) {
   overlay_->setSelected(node >= 0 ? 4 * node : -1);
   update();

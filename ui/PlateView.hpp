@@ -45,6 +45,8 @@ class PlateView : public QOpenGLWidget {
   /// Whether handles can be dragged (the editable shape is shown, not a frame of a run).
   void setEditable(bool on);
   bool editable() const { return editable_; }
+  /// Show or hide the handles (a movie hides them).
+  void setHandlesVisible(bool on);
   /// Mark a node as selected (−1: none), as the table's selected row.
   void setSelectedNode(int node);
   /// Color by another field (each frame holds every field: nothing is sampled again).

@@ -1,0 +1,67 @@
+// PNG files of frames (see Frame.hpp).
+#include "Frame.hpp"
+
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkSmartPointer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "AtomicFile.hpp"
+
+namespace ancf::render {
+
+void writePng(const Frame& f, const std::string& path) {
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(f.width, f.height, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<unsigned char*>(img->GetScalarPointer());
+  const size_t row = static_cast<size_t>(f.width) * 3;
+  for (int y = 0; y < f.height; ++y)  // VTK images are bottom-up
+    std::copy(f.rgb.begin() + (f.height - 1 - y) * row, f.rgb.begin() + (f.height - y) * row, dst + y * row);
+  AtomicFile file(path, ".tmp.png");  // VTK's PNG writer wants the extension
+  auto w = vtkSmartPointer<vtkPNGWriter>::New();
+  w->SetFileName(file.temporaryPath().c_str());
+  w->SetInputData(img);
+  w->Write();
+  if (w->GetErrorCode() != 0) throw std::runtime_error("cannot write " + path);
+  file.commit();
+}
+
+ImageDifference comparePng(const std::string& a, const std::string& b) {
+  auto read = [](const std::string& p) {
+    if (!std::filesystem::exists(p)) throw std::runtime_error("no image at " + p);
+    auto r = vtkSmartPointer<vtkPNGReader>::New();
+    r->SetFileName(p.c_str());
+    r->Update();
+    vtkSmartPointer<vtkImageData> img = r->GetOutput();
+    return img;
+  };
+  auto A = read(a), B = read(b);
+  int da[3], db[3];
+  A->GetDimensions(da);
+  B->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1]) throw std::runtime_error("images differ in size: " + a + " and " + b);
+  const int ca = A->GetNumberOfScalarComponents(), cb = B->GetNumberOfScalarComponents();
+  const auto* pa = static_cast<const unsigned char*>(A->GetScalarPointer());
+  const auto* pb = static_cast<const unsigned char*>(B->GetScalarPointer());
+  const size_t n = static_cast<size_t>(da[0]) * da[1];
+  double sum = 0;
+  size_t changed = 0;
+  for (size_t i = 0; i < n; ++i) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(pa[i * ca + c]) - int(pb[i * cb + c]));
+      sum += d;
+      worst = std::max(worst, d);
+    }
+    if (worst > 16) ++changed;
+  }
+  return {sum / (3.0 * n), double(changed) / n};
+}
+
+}  // namespace ancf::render

@@ -1,0 +1,98 @@
+// Export from the window: a screenshot PNG of the view and a movie of the recorded history,
+// written by render/'s own writers (render::writePng, render::MovieWriter: the code `ancf render`
+// uses), from frames grabbed from the view's framebuffer. The movie holds the camera and the
+// color range fixed over the run (as `ancf render --movie` does) and hides the handles.
+#include <QFileDialog>
+#include <QImage>
+#include <QMenu>
+#include <QProgressDialog>
+#include <QStatusBar>
+
+#include "MainWindow.hpp"
+#include "Movie.hpp"
+
+namespace ancf::ui {
+
+render::Frame MainWindow::grabFrame() {
+  QImage img = view_->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  render::Frame f;
+  f.width = img.width() & ~1;  // even sizes: what movie encoders need
+  f.height = img.height() & ~1;
+  f.rgb.resize(static_cast<size_t>(f.width) * f.height * 3);
+  for (int y = 0; y < f.height; ++y) {
+    const uchar* row = img.constScanLine(y);
+    std::copy(row, row + 3 * f.width, f.rgb.begin() + static_cast<size_t>(y) * f.width * 3);
+  }
+  return f;
+}
+
+void MainWindow::buildExportMenu() {
+  QAction* png = exportMenu_->addAction("Screenshot PNG…", this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, "Save a screenshot", QString::fromStdString(scene_.name) + ".png",
+                                                   "PNG images (*.png)");
+    if (!p.isEmpty()) exportPng(p.endsWith(".png") ? p : p + ".png");
+  });
+  png->setToolTip("The view as it is now, as a PNG image");
+  QAction* movie = exportMenu_->addAction("Movie of the run…", this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, "Save a movie of the run", QString::fromStdString(scene_.name) + ".mp4",
+                                                   "Movies (*.mp4 *.ogv)");
+    if (!p.isEmpty()) exportMovie(p, 30);
+  });
+  movie->setToolTip("Every stored snapshot of the run, one frame each, camera and color range fixed");
+}
+
+bool MainWindow::exportPng(const QString& path) {
+  try {
+    render::writePng(grabFrame(), path.toStdString());
+  } catch (const std::exception& e) {
+    report("Cannot write the screenshot", QString::fromStdString(e.what()));
+    return false;
+  }
+  status_->setText("wrote " + path);
+  return true;
+}
+
+bool MainWindow::exportMovie(const QString& path, double fps) {
+  if (history_.empty()) {
+    report("No run to record", "Play the analysis first: the movie shows its stored snapshots.");
+    return false;
+  }
+  if (worker_.running()) pause();
+  const auto snaps = history_;  // the run may not add to what is recorded
+  std::vector<VecX> states;
+  for (const auto& s : snaps) states.push_back(s->e);
+  render::SurfacePipeline& pipe = view_->pipeline();
+  const bool wasAuto = pipe.autoRange();
+  const auto oldRange = pipe.colorRange();
+  const auto range = pipe.fieldRange(states);
+  pipe.setRange(range[0], range[1]);
+  pipe.fitCamera(states);
+  view_->setHandlesVisible(false);
+  QProgressDialog progress("Writing " + path, "Cancel", 0, static_cast<int>(snaps.size()), this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(500);
+  bool ok = true;
+  try {
+    const render::Frame first = grabFrame();
+    render::MovieWriter mw(path.toStdString(), first.width, first.height, fps);
+    for (size_t i = 0; i < snaps.size() && ok; ++i) {
+      view_->showStateNow(snaps[i]->e, snaps[i]->t);
+      mw.add(grabFrame());
+      progress.setValue(static_cast<int>(i + 1));
+      if (progress.wasCanceled()) ok = false;
+    }
+    if (ok) mw.close();  // else the writer abandons the file
+  } catch (const std::exception& e) {
+    report("Cannot write the movie", QString::fromStdString(e.what()));
+    ok = false;
+  }
+  view_->setHandlesVisible(true);
+  if (wasAuto) pipe.setAutoRange();
+  else pipe.setRange(oldRange[0], oldRange[1]);
+  if (shownIndex_ >= 0) showSnapshot(shownIndex_);
+  else showShape();
+  if (ok) status_->setText(QString("wrote %1 (%2 frames at %3 fps)").arg(path).arg(snaps.size()).arg(fps));
+  return ok;
+}
+
+}  // namespace ancf::ui
