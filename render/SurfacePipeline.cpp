@@ -170,6 +170,10 @@ struct SurfacePipeline::Impl {
     const double colors[3][3] = {{0.85, 0.1, 0.1}, {0.1, 0.6, 0.1}, {0.1, 0.2, 0.85}};
     const char* vec[3] = {"r_x", "r_y", "r_z"};
     auto arrow = vtkSmartPointer<vtkArrowSource>::New();
+    if (model.mesh.nodeCount() > 100) {  // thousands of arrows: fewer facets each (a third of the triangles)
+      arrow->SetTipResolution(4);
+      arrow->SetShaftResolution(3);
+    }
     for (int q = 0; q < 3; ++q) {
       glyph[q] = vtkSmartPointer<vtkGlyph3D>::New();
       glyph[q]->SetSourceConnection(arrow->GetOutputPort());

@@ -21,7 +21,7 @@ long FrameSampler::request(const VecX& e, double t, int sampling) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     serial = requested_.load() + 1;
-    pending_ = Request{e, t, sampling, serial};
+    pending_ = Request{e, t, sampling, serial, std::chrono::steady_clock::now()};
     requested_ = serial;
   }
   wake_.notify_one();
@@ -56,6 +56,7 @@ void FrameSampler::loop() {
     }
     result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result->serial = req.serial;
+    result->requestedAt = req.at;
     result->sampling = req.sampling;
     latest_.store(std::move(result));
     finished_ = req.serial;

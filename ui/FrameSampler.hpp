@@ -5,6 +5,7 @@
 // queued call to take it). No lock is held while sampling.
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -23,6 +24,7 @@ class FrameSampler {
     long serial = 0;      ///< of the request
     int sampling = 0;     ///< samples per element edge
     double seconds = 0;   ///< sampling time on the worker
+    std::chrono::steady_clock::time_point requestedAt;  ///< when the UI asked for it
   };
   FrameSampler(const render::SurfacePipeline& pipe, std::function<void()> ready);
   ~FrameSampler();
@@ -49,6 +51,7 @@ class FrameSampler {
     double t = 0;
     int sampling = 0;
     long serial = 0;
+    std::chrono::steady_clock::time_point at;
   };
   const render::SurfacePipeline& pipe_;
   std::function<void()> ready_;

@@ -102,7 +102,15 @@ void PlateView::paintGL() {
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
-  lastPaintSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  lastPaintSeconds_ = std::chrono::duration<double>(t1 - t0).count();
+  if (unpaintedFrameAt_) {
+    const double l = std::chrono::duration<double>(t1 - *unpaintedFrameAt_).count();
+    ++latency_.frames;
+    latency_.sum += l;
+    latency_.max = std::max(latency_.max, l);
+    unpaintedFrameAt_.reset();
+  }
   ++paints_;
 }
 
@@ -163,6 +171,7 @@ void PlateView::takeFrame() {
   lastSampleSeconds_ = r->seconds;
   lastSampling_ = r->sampling;
   shownRequest_ = r->serial;
+  unpaintedFrameAt_ = r->requestedAt;
   ++framesShown_;
   if (pendingFit_) {  // fit the camera once, then leave it to the user
     pipe_->fitCamera(std::vector<VecX>{e_});

@@ -12,7 +12,9 @@
 // full on release; handles and arrows follow the mouse at once.
 #pragma once
 #include <QOpenGLWidget>
+#include <chrono>
 #include <memory>
+#include <optional>
 
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -64,6 +66,14 @@ class PlateView : public QOpenGLWidget {
   double lastSampleSeconds() const { return lastSampleSeconds_; }
   int lastSampling() const { return lastSampling_; }
   long framesShown() const { return framesShown_; }
+  /// Latency of the recolored frames painted so far: from the request (the mouse move, the
+  /// snapshot) to the end of the paintGL that first showed it [s]; reset clears.
+  struct Latency {
+    long frames = 0;
+    double sum = 0, max = 0;
+  };
+  Latency latency() const { return latency_; }
+  void resetLatency() { latency_ = {}; }
   /// Time of the last paintGL (VTK render into the widget), and how many there were.
   double lastPaintSeconds() const { return lastPaintSeconds_; }
   long paints() const { return paints_; }
@@ -119,6 +129,8 @@ class PlateView : public QOpenGLWidget {
   int lastSampling_ = 0;
   long framesShown_ = 0, shownRequest_ = 0, paints_ = 0;
   double lastPaintSeconds_ = 0;
+  Latency latency_;
+  std::optional<std::chrono::steady_clock::time_point> unpaintedFrameAt_;
   std::unique_ptr<FrameSampler> sampler_;  ///< last: stopped first
 };
 

@@ -1,15 +1,17 @@
 // Frame rate and latency of the GUI's 3D view while a gradient's arrow tip is dragged (needs X:
-// run under xvfb-run): a MainWindow with a 1280×720 view, synthetic mouse moves on the tip of a
-// free gradient, each move followed by a repaint (the handles and arrows follow at once) and,
-// until the worker has sampled the surface for that move, more repaints (what a user sees).
-// Reported per scene: moves per second with a fresh colored surface each (fps), the mean and
-// worst time from a move to its recolored surface on screen (latency), the worker's sampling
-// time while dragging (coarse) and after the release (full), and repaint time alone.
+// run under xvfb-run): a MainWindow with a 1280×720 view; synthetic mouse moves every 8 ms (as a
+// mouse reports) swing the r_x tip of a free node for 4 s while the event loop runs as in the
+// application. Reported per scene: paints per second, recolored surfaces painted per second,
+// the mean and worst time from a mouse move to the end of the paint that first shows its
+// recolored surface (latency; Qt's composition and the X flush come after), the worker's
+// sampling time while dragging (coarse) and after the release (full), the paint time at rest,
+// and the UI thread's time per mouse move.
 // Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui [SCENE ...]
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QTest>
+#include <QTimer>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -51,43 +53,55 @@ int bench(const std::string& path, int node) {
     repaint += v->lastPaintSeconds();
   }
   repaint /= 30;
+  // A whole frame at rest: paintGL, Qt's composition of the window and the flush to X.
+  const auto f0 = Clock::now();
+  for (int k = 0; k < 30; ++k) {
+    v->update();
+    QApplication::processEvents();
+  }
+  const double frameAtRest = seconds(f0, Clock::now()) / 30;
   const long paints0 = v->paints();
 
   send(v, QEvent::MouseButtonPress, tip, Qt::LeftButton, Qt::LeftButton);
-  double latencySum = 0, latencyMax = 0, sampleSum = 0, moveSum = 0, repaintSum = 0;
-  const auto t0 = Clock::now();
-  for (int k = 1; k <= moves; ++k) {  // the tip circles the node on screen
-    const double a = 2 * M_PI * k / moves;
+  // A mouse reports about every 8 ms: moves come from a timer while the event loop runs as in
+  // the application (updates coalesce; the worker samples the newest request).
+  v->resetLatency();
+  const long frames0 = v->framesShown();
+  int k = 0;
+  double moveSum = 0, sampleSum = 0;
+  long samples = 0, lastFrame = frames0;
+  QTimer mouse;
+  QObject::connect(&mouse, &QTimer::timeout, [&] {
+    const double a = 2 * M_PI * (++k) / 250.0;  // the tip circles the node on screen
     const QPointF p = centre + radius * QPointF(std::cos(a) * 0.8, std::sin(a) * 0.8);
     const auto m0 = Clock::now();
     send(v, QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton);
-    const auto m1 = Clock::now();
-    moveSum += seconds(m0, m1);
-    const long want = v->requestedFrame();
-    v->repaint();
-    repaintSum += seconds(m1, Clock::now());
-    while (v->shownFrame() < want) {
-      QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
-      v->repaint();
+    moveSum += seconds(m0, Clock::now());
+    if (v->framesShown() != lastFrame) {
+      lastFrame = v->framesShown();
+      sampleSum += v->lastSampleSeconds();
+      ++samples;
     }
-    const double l = seconds(m0, Clock::now());
-    latencySum += l;
-    latencyMax = std::max(latencyMax, l);
-    sampleSum += v->lastSampleSeconds();
-  }
+  });
+  const auto t0 = Clock::now();
+  mouse.start(8);
+  QTest::qWait(4000);
+  mouse.stop();
   const double s = seconds(t0, Clock::now());
-  const long paints = v->paints() - paints0;
+  const long paints = v->paints() - paints0, frames = v->framesShown() - frames0;
+  const ui::PlateView::Latency lat = v->latency();
   const int coarse = v->lastSampling();
   send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
   v->waitForFrame();
-  std::cout << w.windowTitle().toStdString() << " (" << w.editor()->rowCount() << " nodes), 1280x720, dragging r_x of node "
-            << node << ":\n  " << moves / s << " fps with a recolored surface each move; latency mouse -> recolored frame mean "
-            << 1e3 * latencySum / moves << " ms, worst " << 1e3 * latencyMax << " ms\n  sampling on the worker: "
-            << 1e3 * sampleSum / moves << " ms while dragging (" << coarse << " per element edge), "
+  std::cout << w.windowTitle().toStdString() << " (" << w.editor()->rowCount() << " nodes), view 1280x720, dragging r_x of node "
+            << node << " for " << s << " s, " << k << " mouse moves:\n  " << paints / s << " paints per second, " << frames / s
+            << " recolored surfaces per second; latency mouse move -> recolored surface painted: mean "
+            << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms, worst " << 1e3 * lat.max << " ms\n  sampling on the worker: "
+            << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging (" << coarse << " per element edge), "
             << 1e3 * v->lastSampleSeconds() << " ms in full after release (" << v->lastSampling()
-            << " per edge)\n  paintGL (VTK render, llvmpipe): " << 1e3 * repaint << " ms at rest; " << paints / s
-            << " paints per second while dragging\n  UI thread per move: handling the mouse event " << 1e3 * moveSum / moves
-            << " ms (handles, arrows, table row), first repaint " << 1e3 * repaintSum / moves << " ms\n";
+            << " per edge)\n  paintGL (VTK render, llvmpipe) at rest: " << 1e3 * repaint
+            << " ms, a whole window frame at rest (paint, composition, flush) " << 1e3 * frameAtRest
+            << " ms; UI thread per mouse move (handles, arrows, table row): " << 1e3 * moveSum / std::max(1, k) << " ms\n";
   return 0;
 }
 
