@@ -14,8 +14,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: ancf-gui [SCENE] [--set key=value ...]\n\nShows the scene's plate colored by a field; edit nodal "
-                   "coordinates in the table; Run starts the scene's analysis on a worker thread.\n";
+      std::cout << "usage: ancf-gui [SCENE] [--set key=value ...]\n\n"
+                   "Shows the scene's plate colored by a field, its nodes and gradient arrows as handles: drag a node\n"
+                   "(X/Y/Z held: along that axis) or an arrow tip (Shift: length only, Ctrl: snap to 0.05), or edit\n"
+                   "the table. Ctrl+Z / Ctrl+Shift+Z undo and redo; Ctrl+S saves the shape as a scene. Play (Space)\n"
+                   "runs the analysis on a worker thread; pause, step, scrub the time slider; File > Export writes\n"
+                   "a PNG or a movie. F1 in the window lists every binding.\n";
       return 0;
     }
     if (a == "--set" && i + 1 < argc) sets.push_back(argv[++i]);

@@ -406,6 +406,30 @@ void SurfacePipeline::setAutoRange() {
   if (auto pd = impl_->shownSurface()) impl_->fitRange(pd);
 }
 
+void SurfacePipeline::setCameraPreset(const std::string& name) {
+  if (name != "iso" && name != "top" && name != "front" && name != "side")
+    throw std::invalid_argument("unknown camera \"" + name + "\"; the cameras are iso, top, front, side");
+  impl_->opt.camera = name;
+}
+
+void SurfacePipeline::centreCameraOn(const VecX& e) {
+  const int n = impl_->model.mesh.nodeCount();
+  if (n == 0) return;
+  Vec3 lo = e.segment<3>(0), hi = lo;
+  for (int i = 1; i < n; ++i) {
+    lo = lo.cwiseMin(Vec3(e.segment<3>(12 * i)));
+    hi = hi.cwiseMax(Vec3(e.segment<3>(12 * i)));
+  }
+  const Vec3 c = 0.5 * (lo + hi);
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  double f[3], p[3];
+  cam->GetFocalPoint(f);
+  cam->GetPosition(p);
+  cam->SetFocalPoint(c.x(), c.y(), c.z());
+  cam->SetPosition(p[0] + c.x() - f[0], p[1] + c.y() - f[1], p[2] + c.z() - f[2]);
+  impl_->renderer->ResetCameraClippingRange();
+}
+
 void SurfacePipeline::releaseCamera() { impl_->cameraFixed = false; }
 
 void SurfacePipeline::setField(const std::string& field) {

@@ -58,6 +58,12 @@ class SurfacePipeline {
   void updateStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
   void fitCamera(const std::vector<VecX>& states);
   void fitCamera(const std::array<double, 6>& bounds);
+  /// The camera preset of the next fit: iso, top, front or side (throws std::invalid_argument
+  /// for another name).
+  void setCameraPreset(const std::string& name);
+  /// Move the camera (direction and distance kept) so that it looks at the centre of the nodes
+  /// of e: the view follows a plate that swings away.
+  void centreCameraOn(const VecX& e);
   /// Let the camera follow the surface's bounds again at the next update.
   void releaseCamera();
   void setRange(double lo, double hi);

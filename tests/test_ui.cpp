@@ -573,6 +573,35 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   EXPECT_EQ(w.view()->state(), w.history().back()->e);  // the view is back where it was
 }
 
+TEST(Gui, CameraPresetsFollowAndHelp) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  w.view()->setCameraPreset("top");
+  EXPECT_NEAR(ui::viewDirection(w.view()->viewProjection()).dot(Vec3(0, 0, -1)), 1.0, 1e-9);
+  w.view()->setCameraPreset("front");
+  EXPECT_NEAR(ui::viewDirection(w.view()->viewProjection()).dot(Vec3(0, 1, 0)), 1.0, 1e-9);
+  // Following: the centre of the nodes stays at the centre of the view as the pendulum swings.
+  w.view()->setFollow(true);
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  const VecX& e = w.view()->state();
+  Vec3 lo = e.head<3>(), hi = lo;
+  for (int n = 1; n < 4; ++n) {
+    lo = lo.cwiseMin(Vec3(e.segment<3>(12 * n)));
+    hi = hi.cwiseMax(Vec3(e.segment<3>(12 * n)));
+  }
+  const Eigen::Vector3d c = ui::project(w.view()->viewProjection(), 0.5 * (lo + hi));
+  EXPECT_NEAR(c.x(), 0.5 * w.view()->width(), 1.0);
+  EXPECT_NEAR(c.y(), 0.5 * w.view()->height(), 1.0);
+  w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  QTest::keyClick(&w, Qt::Key_F1);
+  EXPECT_NE(visibleBox(&w, "help"), nullptr);
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

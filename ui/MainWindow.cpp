@@ -99,6 +99,20 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   QAction* fit = tools->addAction("Fit view", view_, &PlateView::fitView);
   fit->setShortcut(QKeySequence(Qt::Key_F));
   fit->setToolTip("Fit the camera to the plate (F)");
+  QMenu* viewMenu = menuBar()->addMenu("&View");
+  viewMenu->addAction(fit);
+  const char* presets[4][3] = {{"iso", "&Iso", "1"}, {"top", "&Top", "2"}, {"front", "&Front", "3"}, {"side", "&Side", "4"}};
+  for (const auto& p : presets) {
+    QAction* a = viewMenu->addAction(QString("%1 view").arg(p[1]), this, [this, name = std::string(p[0])] { view_->setCameraPreset(name); });
+    a->setShortcut(QKeySequence(p[2]));
+    a->setToolTip(QString("Look at the plate from the %1 direction and fit (%2)").arg(p[0], p[2]));
+  }
+  QAction* follow = viewMenu->addAction("Follow the plate during a run", view_, &PlateView::setFollow);
+  follow->setCheckable(true);
+  follow->setToolTip("The camera moves with the plate, so that a pendulum never swings off screen");
+  QMenu* helpMenu = menuBar()->addMenu("&Help");
+  QAction* help = helpMenu->addAction("Mouse and keys…", this, &MainWindow::showHelp);
+  help->setShortcut(QKeySequence(Qt::Key_F1));
   tools->addSeparator();
   tools->addWidget(new QLabel(" color by ", this));
   field_ = new QComboBox(this);
@@ -121,6 +135,27 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
 MainWindow::~MainWindow() {
   worker_.stop();
   delete view_;  // before scene_ goes: the view's sampler reads scene_.model
+}
+
+void MainWindow::showHelp() {
+  auto* box = new QMessageBox(QMessageBox::Information, "ancf-gui: mouse and keys",
+                              "In the view\n"
+                              "  hover a handle: its node, vector and value\n"
+                              "  drag a node (dot): r in the view plane; hold X, Y or Z: along that axis\n"
+                              "  drag an arrow tip: the gradient on a sphere around its node\n"
+                              "    Shift: its length only;  Ctrl: snapped to 0.05\n"
+                              "  grey squares: fixed by a constraint (not draggable)\n"
+                              "  drag elsewhere: rotate;  Shift+drag: pan;  wheel: zoom\n"
+                              "  F: fit view;  1 2 3 4: iso, top, front, side\n\n"
+                              "In the table: type a value, or middle-drag (Ctrl+left-drag) a cell sideways\n\n"
+                              "Space: play / pause;  the time slider scrubs the stored snapshots\n"
+                              "Ctrl+Z: undo;  Ctrl+Shift+Z or Ctrl+Y: redo\n"
+                              "Ctrl+O: open;  Ctrl+S: save;  Ctrl+Shift+S: save as;  Ctrl+Q: quit;  F1: this help",
+                              QMessageBox::Close, this);
+  box->setObjectName("help");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  box->show();
 }
 
 void MainWindow::pushEdit(const QString& text) {

@@ -84,6 +84,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildPlayback(QToolBar* tools);
+  void showHelp();
   void clearRun();
   void updatePanel();
   void buildFileMenu();

@@ -128,6 +128,7 @@ void PlateView::placeHandles() {
 void PlateView::showState(const VecX& e, double t) {
   e_ = e;
   t_ = t;
+  if (follow_ && !editable_) pipe_->centreCameraOn(e_);
   placeHandles();
   pipe_->setArrows(e_);
   sampler_->request(e, t, fullSampling_);
@@ -196,6 +197,11 @@ void PlateView::setField(const std::string& field) {
   pipe_->setField(field);
   pipe_->setAnnotation(t_);
   update();
+}
+
+void PlateView::setCameraPreset(const std::string& name) {
+  pipe_->setCameraPreset(name);
+  fitView();
 }
 
 void PlateView::fitView() {

@@ -55,6 +55,10 @@ class PlateView : public QOpenGLWidget {
   void setField(const std::string& field);
   /// Fit the camera to the shape shown.
   void fitView();
+  /// iso, top, front, side: the camera direction, then fit.
+  void setCameraPreset(const std::string& name);
+  /// Keep the plate in view during a run (the camera moves with the centre of the nodes).
+  void setFollow(bool on) { follow_ = on; }
   /// The camera as a projection to widget pixels, and where handle (node, vector) is on screen.
   ViewProjection viewProjection() const;
   QPointF handleScreenPosition(int node, int vector) const;
@@ -118,6 +122,7 @@ class PlateView : public QOpenGLWidget {
   VecX e_;
   double t_ = 0;
   bool editable_ = true;
+  bool follow_ = false;
   int fullSampling_ = 9, dragSampling_ = 9;
   // The drag in progress.
   HandleId drag_, hover_;
