@@ -67,7 +67,7 @@ struct PointSet {
 
 struct HandleOverlay::Impl {
   vtkSmartPointer<vtkRenderer> layer = vtkSmartPointer<vtkRenderer>::New();
-  PointSet free{9, true}, fixed{7, false}, highlight{16, true}, selected{13, false};
+  PointSet free{9, true}, fixed{7, false}, highlight{16, true}, selected{13, false}, marker{22, false};
   std::vector<HandleMark> marks;
   std::vector<int> slot;  ///< index of each mark in free or fixed
   int highlighted = -1, selectedIndex = -1;
@@ -81,6 +81,8 @@ struct HandleOverlay::Impl {
     layer->AddActor(free.actor);
     layer->AddActor(selected.actor);
     layer->AddActor(highlight.actor);
+    layer->AddActor(marker.actor);
+    marker.finish();
     const char* text[4] = {"o  node r", "->  r_x", "->  r_y", "->  r_z"};
     for (int q = 0; q < 4; ++q) {
       legend[q] = vtkSmartPointer<vtkTextActor>::New();
@@ -166,6 +168,13 @@ void HandleOverlay::setSelected(int i) {
 
 void HandleOverlay::setVisible(bool v) {
   for (PointSet* s : {&impl_->free, &impl_->fixed, &impl_->highlight, &impl_->selected}) s->actor->SetVisibility(v);
+}
+
+void HandleOverlay::setMarker(const Vec3* p) {
+  impl_->marker.clear();
+  const unsigned char red[3] = {230, 0, 0};
+  if (p) impl_->marker.add(*p, red);
+  impl_->marker.finish();
 }
 
 int HandleOverlay::count() const { return static_cast<int>(impl_->marks.size()); }

@@ -37,6 +37,8 @@ class HandleOverlay {
   void setHighlight(int i);
   void setSelected(int i);
   void setVisible(bool visible);
+  /// A warning marker (a large red square) at a point, e.g. an inverted element; none: hidden.
+  void setMarker(const Vec3* position);
   int count() const;
 
  private:

@@ -8,6 +8,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <fstream>
+#include <sstream>
 #include <QTest>
 #include <chrono>
 #include <filesystem>
@@ -571,6 +572,20 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   in >> frames;
   EXPECT_EQ(frames, 11);
   EXPECT_EQ(w.view()->state(), w.history().back()->e);  // the view is back where it was
+  // The VTK series: one surface and one node file per snapshot, listed in run.pvd.
+  const std::string vtk = outPath("export-vtk");
+  std::filesystem::remove_all(vtk);
+  ASSERT_TRUE(w.exportVtkSeries(QString::fromStdString(vtk)));
+  int surfaces = 0;
+  for (const auto& f : std::filesystem::directory_iterator(vtk)) surfaces += f.path().filename().string().rfind("surface_", 0) == 0;
+  EXPECT_EQ(surfaces, 11);
+  std::ifstream pvd(vtk + "/run.pvd");
+  std::stringstream buf;
+  buf << pvd.rdbuf();
+  const std::string text = buf.str();
+  size_t entries = 0;
+  for (size_t at = text.find("<DataSet"); at != std::string::npos; at = text.find("<DataSet", at + 1)) ++entries;
+  EXPECT_EQ(entries, 22u);  // a surface and the nodes per step
 }
 
 TEST(Gui, CameraPresetsFollowAndHelp) {
@@ -600,6 +615,21 @@ TEST(Gui, CameraPresetsFollowAndHelp) {
   ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
   QTest::keyClick(&w, Qt::Key_F1);
   EXPECT_NE(visibleBox(&w, "help"), nullptr);
+}
+
+TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  EXPECT_EQ(w.view()->markedElement(), -1);
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  EXPECT_EQ(w.worker().lastStatus().rfind("failed", 0), 0u) << w.worker().lastStatus();
+  EXPECT_EQ(w.view()->markedElement(), 0);  // the folding corner's element (test_dynamics)
+  EXPECT_NE(w.panelText().indexOf("element 0 inverted"), -1) << w.panelText().toStdString();
+  w.resetRun();
+  EXPECT_EQ(w.view()->markedElement(), -1);
 }
 
 int main(int argc, char** argv) {

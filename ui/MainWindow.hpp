@@ -52,6 +52,8 @@ class MainWindow : public QMainWindow {
   /// False (with a dialog) where it cannot.
   bool exportPng(const QString& path);
   bool exportMovie(const QString& path, double fps);
+  /// The stored snapshots as a VTK series (run.pvd), as `ancf run --vtk` writes it.
+  bool exportVtkSeries(const QString& dir);
   /// The view's picture now, as render/ takes frames (even width and height).
   render::Frame grabFrame();
   /// Color range: automatic (each frame), or fixed at [lo, hi].

@@ -10,6 +10,9 @@
 
 #include "MainWindow.hpp"
 #include "Movie.hpp"
+#include "VtkExport.hpp"
+
+#include <filesystem>
 
 namespace ancf::ui {
 
@@ -39,6 +42,36 @@ void MainWindow::buildExportMenu() {
     if (!p.isEmpty()) exportMovie(p, 30);
   });
   movie->setToolTip("Every stored snapshot of the run, one frame each, camera and color range fixed");
+  QAction* vtk = exportMenu_->addAction("VTK series of the run…", this, [this] {
+    const QString d = QFileDialog::getExistingDirectory(this, "A folder for the VTK series (run.pvd)");
+    if (!d.isEmpty()) exportVtkSeries(d);
+  });
+  vtk->setToolTip("Every stored snapshot as VTK files (surface with every field, nodes with their gradients) and run.pvd for ParaView, as ancf run --vtk writes them");
+}
+
+bool MainWindow::exportVtkSeries(const QString& dir) {
+  if (history_.empty()) {
+    report("No run to export", "Play the analysis first: the series holds its stored snapshots.");
+    return false;
+  }
+  const auto snaps = history_;
+  QProgressDialog progress("Writing the VTK series to " + dir, "Cancel", 0, static_cast<int>(snaps.size()), this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(500);
+  try {
+    std::filesystem::create_directories(dir.toStdString());
+    render::VtkSeriesWriter writer(scene_.model, dir.toStdString(), scene_.output.sampling, scene_.output.zeta);
+    for (size_t i = 0; i < snaps.size(); ++i) {
+      writer.write(snaps[i]->e, snaps[i]->t);
+      progress.setValue(static_cast<int>(i + 1));
+      if (progress.wasCanceled()) break;  // what is written is a complete, openable series
+    }
+    status_->setText(QString("wrote %1 steps to %2/run.pvd").arg(writer.steps()).arg(dir));
+  } catch (const std::exception& e) {
+    report("Cannot write the VTK series", QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
 }
 
 bool MainWindow::exportPng(const QString& path) {

@@ -174,6 +174,7 @@ void MainWindow::clearRun() {
   following_ = true;
   shownIndex_ = -1;
   wasRunning_ = false;
+  view_->markElement(-1);
   if (slider_) {
     updatingSlider_ = true;
     slider_->setRange(0, 0);
@@ -190,7 +191,7 @@ void MainWindow::showSnapshot(int i) {
   if (i < 0 || i >= static_cast<int>(history_.size())) i = static_cast<int>(history_.size()) - 1;
   shownIndex_ = i;
   const Snapshot& s = *history_[i];
-  view_->setEditable(false);  // a frame of the run, not the shape being edited
+  view_->setEditable(s.e == shape_);  // a frame of the run is not the shape being edited (t = 0 is)
   view_->showState(s.e, s.t);
   const bool statics = scene_.analysis.kind == AnalysisSettings::Kind::Static;
   sliderLabel_->setText(QString(" %1 = %2%3 (%4/%5) ")
@@ -233,8 +234,11 @@ void MainWindow::poll() {
     status_->setText(line);
     updatePanel();
   }
+  if (!history_.empty() && history_.back()->inversion.happened() && view_->markedElement() < 0)
+    view_->markElement(history_.back()->inversion.element);  // analysis.inversion = "warn"
   if (wasRunning_ && !worker_.running()) {
     wasRunning_ = false;
+    if (worker_.lastInvertedElement() >= 0) view_->markElement(worker_.lastInvertedElement());
     status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
     playAction_->setText("Play");
     updatePanel();
@@ -259,9 +263,14 @@ void MainWindow::updatePanel() {
     lines << QString("steps %1").arg(s->steps);
     lines << QString("energy error %1").arg(s->energy.error, 0, 'g', 3);
     lines << QString("%1 snapshots stored").arg(history_.size());
+    if (s->inversion.happened())
+      lines << QString("element %1 inverted (det F <= 0) first at t = %2 (red square)").arg(s->inversion.element).arg(s->inversion.t, 0, 'g', 4);
   }
+  if (!worker_.running() && worker_.lastInvertedElement() >= 0 && !(s && s->inversion.happened()))
+    lines << QString("element %1 inverted: the run stopped (red square)").arg(worker_.lastInvertedElement());
   lines << (worker_.running() ? (worker_.paused() ? "paused" : "running")
                               : (worker_.lastStatus().empty() ? "not started" : QString::fromStdString(worker_.lastStatus())));
+  panel_->setWordWrap(true);
   panel_->setText(lines.join("\n"));
 }
 

@@ -130,6 +130,7 @@ void PlateView::showState(const VecX& e, double t) {
   t_ = t;
   if (follow_ && !editable_) pipe_->centreCameraOn(e_);
   placeHandles();
+  placeMarker();
   pipe_->setArrows(e_);
   sampler_->request(e, t, fullSampling_);
   update();
@@ -182,6 +183,18 @@ void PlateView::takeFrame() {
 }
 
 void PlateView::setEditable(bool on) { editable_ = on; }
+
+void PlateView::markElement(int el) {
+  markedElement_ = el >= 0 && el < model_.mesh.elementCount() ? el : -1;
+  placeMarker();
+  update();
+}
+
+void PlateView::placeMarker() {
+  if (markedElement_ < 0) return overlay_->setMarker(nullptr);
+  const Vec3 c = materialPosition(model_, e_, markedElement_, 0.5, 0.5, 0.0);
+  overlay_->setMarker(&c);
+}
 
 void PlateView::setHandlesVisible(bool on) {
   overlay_->setVisible(on);

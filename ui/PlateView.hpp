@@ -47,6 +47,10 @@ class PlateView : public QOpenGLWidget {
   /// Whether handles can be dragged (the editable shape is shown, not a frame of a run).
   void setEditable(bool on);
   bool editable() const { return editable_; }
+  /// Mark element el (−1: none) with a red square at its centre, following the shape shown
+  /// (an inverted element).
+  void markElement(int el);
+  int markedElement() const { return markedElement_; }
   /// Show or hide the handles (a movie hides them).
   void setHandlesVisible(bool on);
   /// Mark a node as selected (−1: none), as the table's selected row.
@@ -123,6 +127,8 @@ class PlateView : public QOpenGLWidget {
   double t_ = 0;
   bool editable_ = true;
   bool follow_ = false;
+  int markedElement_ = -1;
+  void placeMarker();
   int fullSampling_ = 9, dragSampling_ = 9;
   // The drag in progress.
   HandleId drag_, hover_;

@@ -1,6 +1,7 @@
 #include "SolverWorker.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace ancf::ui {
 
@@ -20,6 +21,7 @@ void SolverWorker::start(const Scene& scene, bool paused) {
   }
   latest_.store(nullptr);
   status_.store(nullptr);
+  invertedElement_ = -1;
   thread_ = std::thread([this] {
     // The GUI shows, it does not write: no file observers, only the snapshot publisher.
     long serial = 0;
@@ -37,6 +39,7 @@ void SolverWorker::start(const Scene& scene, bool paused) {
       snap->newtonIterations = sim.lastStep().newtonIterations;
       snap->steps = p.steps;
       snap->progress = tEnd > 0 ? std::clamp(s.t / tEnd, 0.0, 1.0) : 1.0;
+      snap->inversion = p.inversion;
       std::shared_ptr<const Snapshot> published = std::move(snap);
       latest_.store(published);
       std::lock_guard<std::mutex> lock(mutex_);
@@ -64,7 +67,15 @@ void SolverWorker::start(const Scene& scene, bool paused) {
       const RunSummary sum = sim.summary();
       if (!sim.finished()) status = "stopped";  // stopped while paused, between steps
       else status = sum.ok() ? "completed" : sum.status == "stopped" ? "stopped" : "failed: " + sum.message;
-      if (sum.inversion.happened()) status += "; " + sum.inversion.sentence();
+      if (sum.inversion.happened()) {
+        status += "; " + sum.inversion.sentence();
+        invertedElement_ = sum.inversion.element;
+      } else if (const auto at = sum.message.find("element "); !sum.ok() && at != std::string::npos &&
+                                                               sum.message.find("inverted") != std::string::npos) {
+        // analysis.inversion = "stop": the run failed with InvertedElementError, whose message
+        // ("element N is inverted: …") is the only place the summary keeps the element.
+        invertedElement_ = std::atoi(sum.message.c_str() + at + 8);
+      }
     } catch (const std::exception& e) {
       status = std::string("failed: ") + e.what();
     }

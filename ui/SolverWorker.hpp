@@ -27,6 +27,7 @@ struct Snapshot {
   int newtonIterations = 0;    ///< of the last accepted step
   long steps = 0;              ///< accepted steps so far
   double progress = 0;         ///< t / t_end (τ for statics), in [0, 1]
+  InversionReport inversion;   ///< analysis.inversion = "warn": the first det F ≤ 0 so far
 };
 
 class SolverWorker {
@@ -59,6 +60,8 @@ class SolverWorker {
   std::vector<std::shared_ptr<const Snapshot>> takeNew();
   /// How the last finished run ended ("stopped" when stop() ended it).
   std::string lastStatus() const;
+  /// The element a finished run found inverted (first det F <= 0; −1: none).
+  int lastInvertedElement() const { return invertedElement_.load(); }
 
  private:
   std::unique_ptr<Scene> scene_;
@@ -70,6 +73,7 @@ class SolverWorker {
   std::vector<std::shared_ptr<const Snapshot>> untaken_;
   std::atomic<std::shared_ptr<const Snapshot>> latest_;
   std::atomic<std::shared_ptr<const std::string>> status_;
+  std::atomic<int> invertedElement_{-1};
 };
 
 }  // namespace ancf::ui
