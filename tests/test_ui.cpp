@@ -632,6 +632,43 @@ TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
   EXPECT_EQ(w.view()->markedElement(), -1);
 }
 
+TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_EQ(w.history().size(), 61u);
+  w.speedBox()->setCurrentIndex(4);  // ×1
+  w.timeSlider()->setValue(0);
+  w.play();  // no new run: the stored one, replayed
+  EXPECT_TRUE(w.replaying());
+  EXPECT_FALSE(w.worker().running());
+  int last = 0;
+  bool monotonic = true, moved = false;
+  ASSERT_TRUE(waitFor([&] {
+    const int i = w.timeSlider()->value();
+    monotonic = monotonic && i >= last;
+    moved = moved || (i > 0 && i < 60);
+    last = i;
+    return !w.replaying();
+  }));
+  EXPECT_TRUE(monotonic);
+  EXPECT_TRUE(moved) << "the replay jumped straight to the end";
+  EXPECT_EQ(w.timeSlider()->value(), 60);
+  EXPECT_EQ(w.view()->state(), w.history().back()->e);
+  // Pause holds a replay where it is.
+  w.timeSlider()->setValue(10);
+  w.togglePlay();
+  ASSERT_TRUE(waitFor([&] { return w.timeSlider()->value() > 10; }));
+  w.togglePlay();
+  const int held = w.timeSlider()->value();
+  QTest::qWait(200);
+  EXPECT_EQ(w.timeSlider()->value(), held);
+  EXPECT_FALSE(w.replaying());
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

@@ -168,3 +168,15 @@ TEST(Manipulation, ConstrainedCoordinatesAreNotFree) {
   const auto h = handlePositions(fig.model.initialPositions, 4, 0.25);
   EXPECT_EQ(h[4 * 1 + 1], Vec3(1, 0, 0) + 0.25 * Vec3(1, 0, 1));
 }
+
+TEST(Manipulation, PlaybackIndexFollowsTheClockAtTheChosenSpeed) {
+  const std::vector<double> t = {0, 0.005, 0.01, 0.015, 0.02, 0.025};
+  EXPECT_EQ(playbackIndex(t, 0, 1.0, 0.012), 2);     // real time: t = 0.012 shows 0.01
+  EXPECT_EQ(playbackIndex(t, 0, 0.1, 0.12), 2);      // ×0.1: 0.12 s of wall time is 0.012 s
+  EXPECT_EQ(playbackIndex(t, 0, 10, 0.0015), 3);     // ×10
+  EXPECT_EQ(playbackIndex(t, 0.01, 1.0, 0.0), 2);    // from where the slider was
+  EXPECT_EQ(playbackIndex(t, 0, 1.0, 0.015), 3);     // exactly on a snapshot: that one
+  EXPECT_EQ(playbackIndex(t, 0, 1.0, 5.0), 5);       // past the end: the last
+  EXPECT_EQ(playbackIndex(t, 0, 0.0, 0.0), 5);       // as fast as it computes: the newest
+  EXPECT_EQ(playbackIndex({}, 0, 1.0, 1.0), -1);
+}

@@ -15,6 +15,7 @@
 #include "Frame.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
+#include <chrono>
 #include <functional>
 #include "SolverWorker.hpp"
 
@@ -44,6 +45,8 @@ class MainWindow : public QMainWindow {
   /// the first kept, so that the whole run stays scrubbable at a coarser spacing).
   const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
   QSlider* timeSlider() { return slider_; }
+  QComboBox* speedBox() { return speed_; }
+  bool replaying() const { return replaying_; }
   /// Show stored snapshot i (the slider does this); −1: the newest, following the run.
   void showSnapshot(int i);
   QString panelText() const;
@@ -86,6 +89,10 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildPlayback(QToolBar* tools);
+  /// Playback speed: 0 as computed, else the multiple of real time; the clock restarts at the
+  /// snapshot shown.
+  double playbackSpeed() const;
+  void restartClock();
   void showHelp();
   void clearRun();
   void updatePanel();
@@ -122,6 +129,10 @@ class MainWindow : public QMainWindow {
   QLabel* panel_ = nullptr;
   QAction* playAction_ = nullptr;
   bool updatingSlider_ = false;
+  QComboBox* speed_ = nullptr;
+  bool replaying_ = false;  ///< playing a finished run's history back
+  std::chrono::steady_clock::time_point clockStart_;
+  double clockT0_ = 0;
   QUndoStack undo_;
   VecX editBefore_;
   bool tableDragging_ = false;

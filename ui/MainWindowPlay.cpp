@@ -23,6 +23,13 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   QAction* reset = tools->addAction("Reset run", this, &MainWindow::resetRun);
   reset->setToolTip("Forget the run and show the edited shape");
 
+  speed_ = new QComboBox(this);
+  speed_->addItems({"as computed", "×0.1", "×0.25", "×0.5", "×1", "×2", "×5", "×10"});
+  speed_->setToolTip("Playback speed: as fast as the run computes (the newest snapshot), or a multiple of real time "
+                     "(the run computes ahead; Play on a scrubbed-back or finished run replays it from the slider)");
+  tools->addWidget(speed_);
+  connect(speed_, &QComboBox::currentIndexChanged, this, [this] { restartClock(); });
+
   // The time slider, under the view.
   auto* bar = new QToolBar("Time", this);
   bar->setObjectName("time");
@@ -39,7 +46,9 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   connect(slider_, &QSlider::valueChanged, this, [this](int i) {
     if (updatingSlider_ || history_.empty()) return;
     following_ = i == static_cast<int>(history_.size()) - 1;
+    replaying_ = false;
     showSnapshot(i);
+    restartClock();
   });
 
   // The live panel.
@@ -104,10 +113,31 @@ void MainWindow::runAnalysis() {
   play();
 }
 
+double MainWindow::playbackSpeed() const {
+  static const double speeds[] = {0, 0.1, 0.25, 0.5, 1, 2, 5, 10};
+  return speed_ ? speeds[speed_->currentIndex()] : 0;
+}
+
+void MainWindow::restartClock() {
+  clockStart_ = std::chrono::steady_clock::now();
+  clockT0_ = shownIndex_ >= 0 && shownIndex_ < static_cast<int>(history_.size()) ? history_[shownIndex_]->t
+             : history_.empty()                                                  ? 0.0
+                                                                                 : history_.back()->t;
+}
+
 void MainWindow::play() {
+  const bool scrubbedBack = !history_.empty() && shownIndex_ >= 0 && shownIndex_ < static_cast<int>(history_.size()) - 1;
+  if (!worker_.running() && scrubbedBack) {  // a finished run: replay it from the slider
+    replaying_ = true;
+    following_ = true;
+    restartClock();
+    playAction_->setText("Pause");
+    return;
+  }
   if (worker_.running()) {  // paused: on from where it held
     worker_.resume();
     following_ = true;
+    restartClock();
   } else {
     clearRun();
     // The edited shape is the run's initial state: a spec change, compiled anew.
@@ -121,7 +151,10 @@ void MainWindow::play() {
     }
     following_ = true;
     status_->setText("running…");
+    clockStart_ = std::chrono::steady_clock::now();
+    clockT0_ = 0;
   }
+  replaying_ = false;
   wasRunning_ = true;
   playAction_->setText("Pause");
   updatePanel();
@@ -129,12 +162,16 @@ void MainWindow::play() {
 
 void MainWindow::pause() {
   worker_.pause();
+  if (replaying_) {
+    replaying_ = false;
+    following_ = false;  // hold on the frame shown
+  }
   playAction_->setText("Play");
   updatePanel();
 }
 
 void MainWindow::togglePlay() {
-  if (worker_.running() && !worker_.paused()) pause();
+  if ((worker_.running() && !worker_.paused()) || replaying_) pause();
   else play();
 }
 
@@ -172,6 +209,7 @@ void MainWindow::clearRun() {
   worker_.clear();
   history_.clear();
   following_ = true;
+  replaying_ = false;
   shownIndex_ = -1;
   wasRunning_ = false;
   view_->markElement(-1);
@@ -222,8 +260,8 @@ void MainWindow::poll() {
     slider_->setEnabled(true);
     slider_->setRange(0, static_cast<int>(history_.size()) - 1);
     updatingSlider_ = false;
-    if (following_) showSnapshot(-1);
-    else showSnapshot(shownIndex_);
+    if (!following_) showSnapshot(shownIndex_);
+    else if (playbackSpeed() <= 0 && !replaying_) showSnapshot(-1);
     const Snapshot& s = *history_.back();
     QString line = QString("%1 = %2, energy error %3")
                        .arg(scene_.analysis.kind == AnalysisSettings::Kind::Static ? "τ" : "t")
@@ -233,6 +271,18 @@ void MainWindow::poll() {
       line += QString(", %1 quadrature points with det F <= 0").arg(s.energy.invertedPoints);
     status_->setText(line);
     updatePanel();
+  }
+  // Playback at a multiple of real time (or a replay): the snapshot the clock has reached.
+  if (following_ && !history_.empty() && (replaying_ || (playbackSpeed() > 0 && worker_.running() && !worker_.paused()))) {
+    std::vector<double> times(history_.size());
+    for (size_t k = 0; k < history_.size(); ++k) times[k] = history_[k]->t;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart_).count();
+    const int i = playbackIndex(times, clockT0_, playbackSpeed() > 0 ? playbackSpeed() : 1.0, elapsed);
+    if (i != shownIndex_) showSnapshot(i);
+    if (replaying_ && i == static_cast<int>(history_.size()) - 1) {
+      replaying_ = false;
+      playAction_->setText("Play");
+    }
   }
   if (!history_.empty() && history_.back()->inversion.happened() && view_->markedElement() < 0)
     view_->markElement(history_.back()->inversion.element);  // analysis.inversion = "warn"

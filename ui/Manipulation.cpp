@@ -183,4 +183,12 @@ std::string handleDescription(const Model& m, const VecX& e, HandleId h) {
   return s;
 }
 
+int playbackIndex(const std::vector<double>& times, double tStart, double speed, double elapsed) {
+  if (times.empty()) return -1;
+  if (!(speed > 0)) return static_cast<int>(times.size()) - 1;
+  const double target = tStart + speed * elapsed;
+  const auto it = std::upper_bound(times.begin(), times.end(), target + 1e-12 * std::max(1.0, std::abs(target)));
+  return std::max(0, static_cast<int>(it - times.begin()) - 1);
+}
+
 }  // namespace ancf::ui

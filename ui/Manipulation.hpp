@@ -84,4 +84,8 @@ std::string nodeName(const Model& m, int node);
 /// The tooltip of a handle: node, vector, its value (and length for a gradient), fixed or not.
 std::string handleDescription(const Model& m, const VecX& e, HandleId h);
 
+/// Playback at `speed` × real time: the index of the last stored snapshot whose time is at most
+/// tStart + speed × elapsed (times ascending; 0 where none is). speed ≤ 0: the newest.
+int playbackIndex(const std::vector<double>& times, double tStart, double speed, double elapsed);
+
 }  // namespace ancf::ui
