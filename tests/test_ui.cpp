@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QImage>
+#include <QLineSeries>
 #include <QMessageBox>
 #include <QPushButton>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <set>
 #include <thread>
 
+#include "LivePlot.hpp"
 #include "MainWindow.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
@@ -667,6 +669,34 @@ TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {
   QTest::qWait(200);
   EXPECT_EQ(w.timeSlider()->value(), held);
   EXPECT_FALSE(w.replaying());
+}
+
+TEST(Gui, LivePlotsTheEnergyAndTheTrackedPoints) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
+  ASSERT_FALSE(sc.output.points.empty());
+  ui::MainWindow w(sc);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  const auto& h = w.history();
+  ASSERT_EQ(h.size(), 11u);
+  const QLineSeries* kinetic = w.livePlot()->series("kinetic T");
+  ASSERT_NE(kinetic, nullptr);
+  ASSERT_EQ(kinetic->count(), 11);
+  for (int k = 0; k < 11; ++k) {
+    EXPECT_DOUBLE_EQ(kinetic->at(k).x(), h[k]->t);
+    EXPECT_DOUBLE_EQ(kinetic->at(k).y(), h[k]->energy.kinetic);
+  }
+  const TrackedPoint& p = sc.output.points[0];
+  const QLineSeries* z = w.livePlot()->series(QString("z of %1").arg(QString::fromStdString(p.name)));
+  ASSERT_NE(z, nullptr);
+  ASSERT_EQ(z->count(), 11);
+  EXPECT_DOUBLE_EQ(z->at(10).y(), materialPosition(sc.model, h[10]->e, p.element, p.xi, p.eta, p.zeta).z());
+  EXPECT_LT(z->at(10).y(), z->at(0).y());  // the pendulum falls
+  w.resetRun();
+  EXPECT_EQ(kinetic->count(), 0);
 }
 
 int main(int argc, char** argv) {

@@ -6,6 +6,9 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QVBoxLayout>
+
+#include "LivePlot.hpp"
 #include <QStatusBar>
 
 #include "MainWindow.hpp"
@@ -57,9 +60,15 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   panel_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   panel_->setMinimumWidth(230);
   panel_->setMargin(6);
+  plot_ = new LivePlot(scene_, this);
+  auto* side = new QWidget(this);
+  auto* column = new QVBoxLayout(side);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->addWidget(panel_);
+  column->addWidget(plot_, 1);
   auto* dock = new QDockWidget("Run", this);
   dock->setObjectName("run");
-  dock->setWidget(panel_);
+  dock->setWidget(side);
   addDockWidget(Qt::RightDockWidgetArea, dock);
 
   // Color range: automatic, or fixed (the range now, editable).
@@ -220,6 +229,7 @@ void MainWindow::clearRun() {
     updatingSlider_ = false;
     sliderLabel_->setText(" no run ");
     playAction_->setText("Play");
+    plot_->reset({});
     updatePanel();
   }
 }
@@ -248,14 +258,18 @@ void MainWindow::showSnapshot(int i) {
 void MainWindow::poll() {
   auto fresh = worker_.takeNew();
   if (!fresh.empty()) {
-    for (auto& s : fresh) history_.push_back(std::move(s));
-    if (history_.size() > maxHistory_) {  // every second one goes; the first and the newest stay
+    for (auto& s : fresh) history_.push_back(s);
+    bool thinned = false;
+    if (history_.size() > maxHistory_) {
+      thinned = true;  // every second one goes; the first and the newest stay
       std::vector<std::shared_ptr<const Snapshot>> kept;
       for (size_t i = 0; i < history_.size(); i += 2) kept.push_back(history_[i]);
       if (kept.back() != history_.back()) kept.push_back(history_.back());
       history_.swap(kept);
       if (!following_) shownIndex_ = std::min<int>(shownIndex_ / 2, static_cast<int>(history_.size()) - 1);
     }
+    if (thinned) plot_->reset(history_);
+    else plot_->append(fresh);
     updatingSlider_ = true;
     slider_->setEnabled(true);
     slider_->setRange(0, static_cast<int>(history_.size()) - 1);

@@ -1,0 +1,99 @@
+#include "LivePlot.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <algorithm>
+
+namespace ancf::ui {
+
+namespace {
+
+const char* kEnergyNames[4] = {"kinetic T", "strain U", "gravity V_g", "balance"};
+
+}  // namespace
+
+LivePlot::LivePlot(const Scene& scene, QWidget* parent) : QWidget(parent), scene_(scene) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  auto make = [&](Panel& p, const QString& title, const QString& yTitle, const QStringList& names) {
+    p.chart = new QChart;
+    p.chart->setTitle(title);
+    p.chart->legend()->setAlignment(Qt::AlignBottom);
+    p.chart->setMargins(QMargins(2, 2, 2, 2));
+    p.x = new QValueAxis;
+    p.y = new QValueAxis;
+    p.x->setTitleText(scene.analysis.kind == AnalysisSettings::Kind::Static ? "load factor τ" : "t [s]");
+    p.y->setTitleText(yTitle);
+    p.x->setLabelFormat("%.3g");
+    p.y->setLabelFormat("%.3g");
+    p.chart->addAxis(p.x, Qt::AlignBottom);
+    p.chart->addAxis(p.y, Qt::AlignLeft);
+    for (const QString& n : names) {
+      auto* s = new QLineSeries;
+      s->setName(n);
+      p.chart->addSeries(s);
+      s->attachAxis(p.x);
+      s->attachAxis(p.y);
+      p.curves.push_back(s);
+      byName_[n] = s;
+    }
+    auto* view = new QChartView(p.chart, this);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumHeight(190);
+    layout->addWidget(view);
+  };
+  make(energy_, "energy", "[J]", {kEnergyNames[0], kEnergyNames[1], kEnergyNames[2], kEnergyNames[3]});
+  QStringList pts;
+  for (const TrackedPoint& p : scene.output.points) pts << QString("z of %1").arg(QString::fromStdString(p.name));
+  make(points_, "tracked points", "z [m]", pts);
+  setMinimumWidth(260);
+}
+
+void LivePlot::add(Panel& p, int curve, double t, double v) {
+  p.curves[curve]->append(t, v);
+  if (p.empty) p.lo = p.hi = v;
+  p.lo = std::min(p.lo, v);
+  p.hi = std::max(p.hi, v);
+  p.tMax = std::max(p.tMax, t);
+  p.empty = false;
+}
+
+void LivePlot::fit(Panel& p) {
+  if (p.empty) return;
+  const double pad = std::max(1e-12, 0.05 * (p.hi - p.lo) + 1e-9 * std::max(std::abs(p.lo), std::abs(p.hi)));
+  p.y->setRange(p.lo - pad, p.hi + pad);
+  p.x->setRange(0, std::max(p.tMax, 1e-12));
+}
+
+void LivePlot::append(const std::vector<std::shared_ptr<const Snapshot>>& snaps) {
+  for (const auto& s : snaps) {
+    const EnergyRow& r = s->energy;
+    const double terms[4] = {r.kinetic, r.strain, r.gravity, r.total};
+    for (int k = 0; k < 4; ++k) add(energy_, k, s->t, terms[k]);
+    for (size_t k = 0; k < scene_.output.points.size(); ++k) {
+      const TrackedPoint& p = scene_.output.points[k];
+      add(points_, static_cast<int>(k), s->t, materialPosition(scene_.model, s->e, p.element, p.xi, p.eta, p.zeta).z());
+    }
+  }
+  fit(energy_);
+  fit(points_);
+}
+
+void LivePlot::reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps) {
+  for (Panel* p : {&energy_, &points_}) {
+    for (QLineSeries* s : p->curves) s->clear();
+    p->empty = true;
+    p->tMax = 0;
+  }
+  append(snaps);
+}
+
+const QLineSeries* LivePlot::series(const QString& name) const {
+  const auto it = byName_.find(name);
+  return it == byName_.end() ? nullptr : it->second;
+}
+
+}  // namespace ancf::ui

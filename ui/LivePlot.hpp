@@ -1,0 +1,48 @@
+// The Run dock's live plots (Qt6 Charts): the energy terms against time (kinetic T, strain U,
+// gravity V_g, and the balance T + U + V_g − W_ext − W_c + D) and the z coordinate of every
+// tracked point of the scene (output.points) against time, a point added per stored snapshot.
+#pragma once
+#include <QWidget>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "Scene.hpp"
+#include "SolverWorker.hpp"
+
+QT_BEGIN_NAMESPACE
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+QT_END_NAMESPACE
+
+namespace ancf::ui {
+
+class LivePlot : public QWidget {
+  Q_OBJECT
+ public:
+  LivePlot(const Scene& scene, QWidget* parent = nullptr);
+  /// Add snapshots (in time order) to the curves.
+  void append(const std::vector<std::shared_ptr<const Snapshot>>& snaps);
+  /// Replace every curve by these snapshots (after the history was thinned or cleared).
+  void reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps);
+  /// A curve by its legend name ("kinetic T", "z of C", …), or null.
+  const QLineSeries* series(const QString& name) const;
+
+ private:
+  struct Panel {
+    QChart* chart = nullptr;
+    QValueAxis *x = nullptr, *y = nullptr;
+    std::vector<QLineSeries*> curves;
+    double lo = 0, hi = 0, tMax = 0;
+    bool empty = true;
+  };
+  void add(Panel& p, int curve, double t, double v);
+  void fit(Panel& p);
+  const Scene& scene_;
+  Panel energy_, points_;
+  std::map<QString, QLineSeries*> byName_;
+};
+
+}  // namespace ancf::ui
