@@ -634,7 +634,7 @@ TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
   EXPECT_EQ(w.view()->markedElement(), -1);
 }
 
-TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {
+TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {  // order, not timing, is checked
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
@@ -642,7 +642,7 @@ TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
   ASSERT_EQ(w.history().size(), 61u);
-  w.speedBox()->setCurrentIndex(4);  // ×1
+  w.speedBox()->setCurrentIndex(2);  // ×0.25: 1.2 s of replay, many polls even on a loaded machine
   w.timeSlider()->setValue(0);
   w.play();  // no new run: the stored one, replayed
   EXPECT_TRUE(w.replaying());
