@@ -245,7 +245,8 @@ struct SurfacePipeline::Impl {
       glyph[q]->SetScaleFactor(arrowScale());
     }
   }
-  double arrowScale() const { return 0.25 * model.mesh.lengthScale(); }
+  double arrowScale() const { return 0.25 * arrowFactor * model.mesh.lengthScale(); }
+  double arrowFactor = 1.0;
 
   /// Show a prepared frame (UI thread): VTK data in the mappers, the automatic range.
   void showFrame(const PreparedFrame& f, bool arrows) {
@@ -376,6 +377,14 @@ void SurfacePipeline::setTimeLabel(const std::string& label) { impl_->timeLabel 
 void SurfacePipeline::setArrows(const VecX& e) { impl_->setArrows(e); }
 
 double SurfacePipeline::arrowScale() const { return impl_->arrowScale(); }
+
+void SurfacePipeline::setArrowFactor(double f) {
+  if (!(f > 0)) throw std::invalid_argument("the arrow factor must be > 0");
+  impl_->arrowFactor = f;
+  for (auto& g : impl_->glyph) g->SetScaleFactor(impl_->arrowScale());
+}
+
+void SurfacePipeline::setEdgesVisible(bool on) { impl_->edgeActor->SetVisibility(on && impl_->opt.edges); }
 
 std::array<double, 16> SurfacePipeline::worldToClip(double aspect) const {
   vtkMatrix4x4* m = impl_->renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1, 1);

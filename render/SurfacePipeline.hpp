@@ -42,8 +42,12 @@ class SurfacePipeline {
   void show(const PreparedFrame& frame, bool arrows = true);
   /// The gradient arrows at the nodes of e (the GUI moves them while a drag samples elsewhere).
   void setArrows(const VecX& e);
-  /// Arrow of gradient g at node r: from r to r + arrowScale() g [m per unit gradient].
+  /// Arrow of gradient g at node r: from r to r + arrowScale() g [m per unit gradient]:
+  /// a quarter of the largest element side × the factor (1 by default).
   double arrowScale() const;
+  void setArrowFactor(double factor);
+  /// Show or hide the element edges (when the options drew them).
+  void setEdgesVisible(bool on);
   /// The annotation's time line: "t = … s" by default, or "LABEL = …" (e.g. the load factor τ).
   void setTimeLabel(const std::string& label);
   void setAnnotation(double t);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QComboBox>
 #include <QImage>
 #include <QLineSeries>
 #include <QMessageBox>
@@ -17,6 +18,7 @@
 #include <thread>
 
 #include "LivePlot.hpp"
+#include "MidSurface.hpp"
 #include "MainWindow.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
@@ -697,6 +699,62 @@ TEST(Gui, LivePlotsTheEnergyAndTheTrackedPoints) {
   EXPECT_LT(z->at(10).y(), z->at(0).y());  // the pendulum falls
   w.resetRun();
   EXPECT_EQ(kinetic->count(), 0);
+}
+
+TEST(Gui, ColorRangeAutomaticFixedOrOverTheWholeRun) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
+  ui::MainWindow w(sc);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_TRUE(w.view()->waitForFrame());
+  auto rangeOf = [&](const VecX& e, double& lo, double& hi) {
+    const SampledSurface surf = sampleMidSurface(sc.model, e, sc.output.sampling, sc.output.zeta);
+    for (double v : surf.field("E")) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  double lo = 1e300, hi = -1e300;
+  rangeOf(w.history().back()->e, lo, hi);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[0], lo, 1e-12);  // automatic: the frame's own
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi, 1e-12);
+  auto* box = w.findChild<QComboBox*>("range");
+  ASSERT_NE(box, nullptr);
+  box->setCurrentIndex(2);  // the whole run
+  lo = 1e300, hi = -1e300;
+  for (const auto& s : w.history()) rangeOf(s->e, lo, hi);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[0], lo, 1e-12);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi, 1e-12);
+  w.timeSlider()->setValue(3);  // a fixed range stays fixed on another frame
+  ASSERT_TRUE(w.view()->waitForFrame());
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi, 1e-12);
+  box->setCurrentIndex(0);
+  ASSERT_TRUE(w.view()->waitForFrame());
+  double lo0 = 1e300, hi0 = -1e300;
+  rangeOf(w.history()[3]->e, lo0, hi0);
+  EXPECT_LT(hi0, hi);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi0, 1e-12);
+}
+
+TEST(Gui, LongerArrowsMoveTheTipHandlesAndDragsStillLandUnderTheMouse) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const QPointF before = v->handleScreenPosition(1, 1);
+  v->setArrowFactor(2.0);
+  EXPECT_DOUBLE_EQ(v->pipeline().arrowScale(), 0.5);  // a quarter of the side, doubled
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  EXPECT_GT(std::hypot(tip.x() - before.x(), tip.y() - before.y()), 5.0);
+  hoverInView(v, tip);
+  EXPECT_EQ(v->hovered().node, 1);
+  EXPECT_EQ(v->hovered().vector, 1);
+  const QPointF to = tip + QPointF(20, 25);
+  dragInView(v, tip, to);
+  EXPECT_NEAR(Vec3(w->shape().segment<3>(15)).norm(), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(v->handleScreenPosition(1, 1).x(), to.x(), 1e-6);
+  EXPECT_NEAR(v->handleScreenPosition(1, 1).y(), to.y(), 1e-6);
 }
 
 int main(int argc, char** argv) {

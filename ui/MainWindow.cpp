@@ -107,6 +107,12 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
     a->setShortcut(QKeySequence(p[2]));
     a->setToolTip(QString("Look at the plate from the %1 direction and fit (%2)").arg(p[0], p[2]));
   }
+  QAction* edges = viewMenu->addAction("Element edges", view_, &PlateView::setEdgesVisible);
+  edges->setCheckable(true);
+  edges->setChecked(true);
+  QMenu* arrows = viewMenu->addMenu("Arrow length");
+  for (double f : {0.5, 1.0, 2.0, 4.0})
+    arrows->addAction(QString("×%1").arg(f), this, [this, f] { view_->setArrowFactor(f); });
   QAction* follow = viewMenu->addAction("Follow the plate during a run", view_, &PlateView::setFollow);
   follow->setCheckable(true);
   follow->setToolTip("The camera moves with the plate, so that a pendulum never swings off screen");

@@ -74,8 +74,10 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   // Color range: automatic, or fixed (the range now, editable).
   tools->addSeparator();
   auto* range = new QComboBox(this);
-  range->addItems({"range: automatic", "range: fixed"});
-  range->setToolTip("Automatic: each frame's own range; fixed: the range below, for every frame");
+  range->addItems({"range: automatic", "range: fixed", "range: whole run"});
+  range->setToolTip("Automatic: each frame's own range; fixed: the range below, for every frame; whole run: the "
+                    "field's range over every stored snapshot");
+  range->setObjectName("range");
   auto* lo = new QDoubleSpinBox(this);
   auto* hi = new QDoubleSpinBox(this);
   for (QDoubleSpinBox* b : {lo, hi}) {
@@ -91,6 +93,15 @@ void MainWindow::buildPlayback(QToolBar* tools) {
     lo->setEnabled(i == 1);
     hi->setEnabled(i == 1);
     if (i == 0) return setAutoRange();
+    if (i == 2) {
+      std::vector<VecX> states;
+      for (const auto& s : history_) states.push_back(s->e);
+      if (states.empty()) states.push_back(view_->state());
+      const auto r = view_->pipeline().fieldRange(states);
+      lo->setValue(r[0]);
+      hi->setValue(r[1]);
+      return setFixedRange(r[0], r[1]);
+    }
     const auto r = view_->pipeline().colorRange();
     lo->setValue(r[0]);
     hi->setValue(r[1]);

@@ -184,6 +184,18 @@ void PlateView::takeFrame() {
 
 void PlateView::setEditable(bool on) { editable_ = on; }
 
+void PlateView::setArrowFactor(double f) {
+  pipe_->setArrowFactor(f);
+  pipe_->setArrows(e_);
+  placeHandles();
+  update();
+}
+
+void PlateView::setEdgesVisible(bool on) {
+  pipe_->setEdgesVisible(on);
+  update();
+}
+
 void PlateView::markElement(int el) {
   markedElement_ = el >= 0 && el < model_.mesh.elementCount() ? el : -1;
   placeMarker();

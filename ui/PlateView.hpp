@@ -51,6 +51,9 @@ class PlateView : public QOpenGLWidget {
   /// (an inverted element).
   void markElement(int el);
   int markedElement() const { return markedElement_; }
+  /// Arrow length: factor × a quarter of the largest element side per unit gradient (handles follow).
+  void setArrowFactor(double factor);
+  void setEdgesVisible(bool on);
   /// Show or hide the handles (a movie hides them).
   void setHandlesVisible(bool on);
   /// Mark a node as selected (−1: none), as the table's selected row.
