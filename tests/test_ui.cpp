@@ -9,6 +9,7 @@
 #include <QLineSeries>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <fstream>
 #include <sstream>
 #include <QTest>
@@ -428,6 +429,8 @@ TEST(Gui, UnsavedEditsAreNotDiscardedWithoutAsking) {
   const auto opened = otherWindows(w.get());
   ASSERT_EQ(opened.size(), 1u);
   EXPECT_FALSE(w->isVisible());
+  ASSERT_FALSE(ui::MainWindow::recentFiles().isEmpty());  // File > Open recent
+  EXPECT_EQ(ui::MainWindow::recentFiles().front().toStdString(), std::filesystem::absolute(scenePath("pendulum-3element")).string());
   opened[0]->close();
   QApplication::processEvents();
 }
@@ -760,6 +763,8 @@ TEST(Gui, LongerArrowsMoveTheTipHandlesAndDragsStillLandUnderTheMouse) {
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);
+  // Recent files and other settings go to the build folder, not the user's.
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString(ANCF_BINARY_DIR) + "/test-out/ui/settings");
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

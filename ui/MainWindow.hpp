@@ -74,6 +74,9 @@ class MainWindow : public QMainWindow {
   bool saveScene(const QString& path, ShapeAs as);
   bool save();
   bool saveAs();
+  /// Scenes opened or saved lately, newest first (10 at most; File → Open recent).
+  static QStringList recentFiles();
+  static void addRecentFile(const QString& path);
   /// The file this window's scene was read from or saved to (empty: not saved).
   QString path() const { return path_; }
   /// Take the newest snapshot of the worker, if there is a new one (the timer calls this).

@@ -17,6 +17,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
 
@@ -27,6 +28,23 @@
 namespace ancf::ui {
 
 QString scenesFolder() { return QString(ANCF_SCENES_DIR); }
+
+namespace {
+
+QSettings settings() { return QSettings(QSettings::IniFormat, QSettings::UserScope, "ancf-plate", "ancf-gui"); }
+
+}  // namespace
+
+QStringList MainWindow::recentFiles() { return settings().value("recent").toStringList(); }
+
+void MainWindow::addRecentFile(const QString& path) {
+  QStringList list = recentFiles();
+  const QString p = QFileInfo(path).absoluteFilePath();
+  list.removeAll(p);
+  list.prepend(p);
+  while (list.size() > 10) list.removeLast();
+  settings().setValue("recent", list);
+}
 
 void MainWindow::buildFileMenu() {
   QMenu* file = menuBar()->addMenu("&File");
@@ -47,6 +65,14 @@ void MainWindow::buildFileMenu() {
     if (!p.isEmpty()) openScene(p);
   });
   open->setShortcut(QKeySequence::Open);
+  QMenu* recent = file->addMenu("Open &recent");
+  recent->setObjectName("recent");
+  connect(recent, &QMenu::aboutToShow, this, [this, recent] {
+    recent->clear();
+    for (const QString& p : recentFiles())
+      if (QFileInfo::exists(p)) recent->addAction(QFileInfo(p).fileName(), this, [this, p] { openScene(p); })->setToolTip(p);
+    if (recent->isEmpty()) recent->addAction("(none yet)")->setEnabled(false);
+  });
   QAction* save = file->addAction("&Save", this, [this] { this->save(); });
   save->setShortcut(QKeySequence::Save);
   save->setToolTip("Save the edited shape as a scene (Ctrl+S)");
@@ -75,6 +101,7 @@ bool MainWindow::saveScene(const QString& path, ShapeAs as) {
     return false;
   }
   path_ = path;
+  addRecentFile(path);
   lastSaveAs_ = as;
   undo_.setClean();
   updateTitle();
@@ -144,6 +171,7 @@ void MainWindow::openSceneNow(const QString& path) {
     report("Cannot open the scene", QString::fromStdString(e.what()));  // this window stays
     return;
   }
+  addRecentFile(path);
   replaceBy(new MainWindow(std::move(*sc)));
 }
 

@@ -5,7 +5,7 @@
 // the mean and worst time from a mouse move to the end of the paint that first shows its
 // recolored surface (latency; Qt's composition and the X flush come after), the worker's
 // sampling time while dragging (coarse) and after the release (full), the paint time at rest,
-// and the UI thread's time per mouse move.
+// and the UI thread's time per mouse move. Then the three-element pendulum playing for 4 s.
 // Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui [SCENE ...]
 #include <QApplication>
 #include <QElapsedTimer>
@@ -105,6 +105,33 @@ int bench(const std::string& path, int node) {
   return 0;
 }
 
+/// The three-element pendulum playing (as fast as it computes) for 4 s: paints and snapshots
+/// shown per second, and how far the run got.
+int benchPlayback(const std::string& path) {
+  ui::MainWindow w(loadSceneFile(path, {"analysis.t_end=100"}));
+  w.resize(1280, 720 + 260);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  ui::PlateView* v = w.view();
+  v->setMinimumSize(1280, 720);
+  v->waitForFrame();
+  const long paints0 = v->paints(), frames0 = v->framesShown();
+  v->resetLatency();
+  const auto t0 = Clock::now();
+  w.play();
+  QTest::qWait(4000);
+  const double s = seconds(t0, Clock::now());
+  w.pause();
+  w.poll();
+  const ui::PlateView::Latency lat = v->latency();
+  std::cout << w.windowTitle().toStdString() << " playing for " << s << " s (view 1280x720): " << (v->paints() - paints0) / s
+            << " paints per second, " << (v->framesShown() - frames0) / s << " snapshots shown per second, "
+            << w.history().size() << " stored, t reached " << (w.history().empty() ? 0.0 : w.history().back()->t)
+            << " s; latency snapshot request -> painted mean " << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms\n";
+  w.stopAnalysis();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,5 +145,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (bench(scenes + "fig2a-reconstruction.json", 1)) return 1;
-  return bench(scenes + "clamped-plate-pressure.json", -1);
+  if (bench(scenes + "clamped-plate-pressure.json", -1)) return 1;
+  return benchPlayback(scenes + "pendulum-3element.json");
 }
