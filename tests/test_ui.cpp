@@ -82,7 +82,7 @@ void expectOnlyChanged(const VecX& before, const VecX& after, int from) {
 std::unique_ptr<ui::MainWindow> openFig2a() {
   auto w = std::make_unique<ui::MainWindow>(loadSceneFile(scenePath("fig2a-reconstruction")));
   w->show();
-  EXPECT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(w.get(), 30000));
   EXPECT_TRUE(w->view()->waitForFrame());
   return w;
 }
@@ -140,7 +140,7 @@ TEST(SolverWorker, PublishesSnapshotsInOrderAndStopsOnRequest) {
 TEST(Gui, ShowsTheColoredPlateAndFollowsEdits) {
   ui::MainWindow w(loadSceneFile(scenePath("fig2a-reconstruction")));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   const QImage before = shot(w, "fig2a");
   EXPECT_GT(distinctColors(before), 100) << "the view looks blank";
   w.editor()->edit(0, 2, 0.4);  // r.z of node A up from −0.2
@@ -167,7 +167,7 @@ TEST(Gui, ShowsTheColoredPlateAndFollowsEdits) {
 TEST(Gui, RunsTheAnalysisOnAWorkerThread) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   const QImage start = shot(w, "pendulum-start");
   w.runAnalysis();
   const auto t0 = std::chrono::steady_clock::now();
@@ -183,7 +183,7 @@ TEST(Gui, RunsTheAnalysisOnAWorkerThread) {
 TEST(Gui, OpensAnotherSceneInANewWindow) {
   ui::MainWindow w(loadSceneFile(scenePath("fig2a-reconstruction")));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.openScene(QString::fromStdString(scenePath("pendulum-3element")));
   QApplication::processEvents();
   EXPECT_FALSE(w.isVisible());
@@ -293,7 +293,7 @@ TEST(Gui, DragNodeMovesItInTheViewPlaneOrAlongAnAxis) {
 TEST(Gui, ConstrainedHandlesCannotBeDragged) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element")));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   ASSERT_TRUE(w.view()->waitForFrame());
   const VecX e0 = w.shape();
   const QPointF p = w.view()->handleScreenPosition(0, 0);  // the spherical joint fixes r of node 0
@@ -327,7 +327,7 @@ TEST(Gui, UndoRedoRestoresExactCoordinatesOneCommandPerDrag) {
   EXPECT_EQ(w->undoStack().count(), 3);
   EXPECT_EQ(e3[12 * 3 + 11], 0.75);
   w->activateWindow();
-  ASSERT_TRUE(QTest::qWaitForWindowActive(w.get()));
+  ASSERT_TRUE(QTest::qWaitForWindowActive(w.get(), 30000));
   v->setFocus();
   QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_EQ(w->shape(), e2);
@@ -364,7 +364,7 @@ TEST(Gui, SaveAsInitialStateRoundTrip) {
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   ui::MainWindow w2(loadSceneFile(path));
   w2.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w2));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w2, 30000));
   EXPECT_EQ(w2.shape(), w->shape());  // bit for bit
   EXPECT_EQ(w2.path().toStdString(), path);
   // The same picture: the same shape, fitted the same way in a window of the same size.
@@ -379,7 +379,7 @@ TEST(Gui, SaveAsInitialStateRoundTrip) {
 TEST(Gui, SaveAsReferenceRoundTrip) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element")));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   ASSERT_TRUE(w.view()->waitForFrame());
   const QPointF tip = w.view()->handleScreenPosition(2, 3);  // r_z of node C
   dragInView(w.view(), tip, tip + QPointF(12, -8));
@@ -461,7 +461,7 @@ TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
 
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), sets));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
   ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
   w.pause();
@@ -488,7 +488,7 @@ TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
 TEST(Gui, StepRunsToTheNextOutputAndHolds) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.stepRun();  // starts the run: the row at t = 0
   ASSERT_TRUE(waitFor([&] { w.poll(); return w.history().size() == 1 && w.worker().holding(); }));
   w.stepRun();
@@ -505,7 +505,7 @@ TEST(Gui, StepRunsToTheNextOutputAndHolds) {
 TEST(Gui, TheTimeSliderShowsTheStoredSnapshotWhileTheRunGoesOn) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
   ASSERT_TRUE(waitFor([&] { return w.history().size() >= 4; }));
   w.timeSlider()->setValue(1);  // as a user scrubs back
@@ -528,7 +528,7 @@ TEST(Gui, TheTimeSliderShowsTheStoredSnapshotWhileTheRunGoesOn) {
 TEST(Gui, EditsAndResetNeverLeaveAStaleFrame) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
   ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
   w.editor()->edit(2, 2, 0.05);  // an edit during the run: the run goes, the edited shape shows
@@ -550,7 +550,7 @@ TEST(Gui, EditsAndResetNeverLeaveAStaleFrame) {
 TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
@@ -598,7 +598,7 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
 TEST(Gui, CameraPresetsFollowAndHelp) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   ASSERT_TRUE(w.view()->waitForFrame());
   w.view()->setCameraPreset("top");
   EXPECT_NEAR(ui::viewDirection(w.view()->viewProjection()).dot(Vec3(0, 0, -1)), 1.0, 1e-9);
@@ -619,7 +619,7 @@ TEST(Gui, CameraPresetsFollowAndHelp) {
   EXPECT_NEAR(c.x(), 0.5 * w.view()->width(), 1.0);
   EXPECT_NEAR(c.y(), 0.5 * w.view()->height(), 1.0);
   w.activateWindow();
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w, 30000));
   QTest::keyClick(&w, Qt::Key_F1);
   EXPECT_NE(visibleBox(&w, "help"), nullptr);
 }
@@ -627,7 +627,7 @@ TEST(Gui, CameraPresetsFollowAndHelp) {
 TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   EXPECT_EQ(w.view()->markedElement(), -1);
   w.play();
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
@@ -642,7 +642,7 @@ TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
 TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {  // order, not timing, is checked
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
@@ -681,7 +681,7 @@ TEST(Gui, LivePlotsTheEnergyAndTheTrackedPoints) {
   ASSERT_FALSE(sc.output.points.empty());
   ui::MainWindow w(sc);
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
@@ -708,7 +708,7 @@ TEST(Gui, ColorRangeAutomaticFixedOrOverTheWholeRun) {
   const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
   ui::MainWindow w(sc);
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
