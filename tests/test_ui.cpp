@@ -520,6 +520,9 @@ TEST(Gui, TheTimeSliderShowsTheStoredSnapshotWhileTheRunGoesOn) {
   w.timeSlider()->setValue(w.timeSlider()->maximum());  // back to the live end: follows again
   ASSERT_TRUE(waitFor([&] { return w.history().size() >= n + 4; }));
   EXPECT_EQ(w.view()->state(), w.history().back()->e);
+  w.pause();  // so that the newest frame can settle on screen
+  ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
   ASSERT_TRUE(w.view()->waitForFrame());
   EXPECT_NE(w.view()->grabFramebuffer(), scrubbed);
   w.stopAnalysis();
@@ -568,6 +571,7 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   EXPECT_GT(distinctColors(written), 100);
   const std::string mp4 = outPath("export.mp4");
   std::filesystem::remove(mp4);
+  w.timeSlider()->setValue(4);  // the view is on snapshot 4 when the movie is made
   ASSERT_TRUE(w.exportMovie(QString::fromStdString(mp4), 30));
   ASSERT_TRUE(std::filesystem::exists(mp4));
   // One frame per stored snapshot.
@@ -578,7 +582,7 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   int frames = 0;
   in >> frames;
   EXPECT_EQ(frames, 11);
-  EXPECT_EQ(w.view()->state(), w.history().back()->e);  // the view is back where it was
+  EXPECT_EQ(w.view()->state(), w.history()[4]->e);  // the view is back where it was
   // The VTK series: one surface and one node file per snapshot, listed in run.pvd.
   const std::string vtk = outPath("export-vtk");
   std::filesystem::remove_all(vtk);

@@ -194,6 +194,7 @@ void MainWindow::setVector(int node, int q, double x, double y, double z) {
 }
 
 void MainWindow::showShape() {
+  shownSnapshot_ = nullptr;
   view_->setEditable(true);
   view_->showState(shape_, 0.0);
 }

@@ -128,6 +128,7 @@ class MainWindow : public QMainWindow {
   size_t maxHistory_ = 2000;
   bool following_ = true;  ///< the view shows the newest snapshot as it comes
   int shownIndex_ = -1;    ///< the snapshot on screen, −1: the shape
+  std::shared_ptr<const Snapshot> shownSnapshot_;
   QSlider* slider_ = nullptr;
   QLabel* sliderLabel_ = nullptr;
   QLabel* panel_ = nullptr;

@@ -122,6 +122,7 @@ bool MainWindow::exportMovie(const QString& path, double fps) {
   view_->setHandlesVisible(true);
   if (wasAuto) pipe.setAutoRange();
   else pipe.setRange(oldRange[0], oldRange[1]);
+  shownSnapshot_ = nullptr;  // the movie drew other states: show this one again
   if (shownIndex_ >= 0) showSnapshot(shownIndex_);
   else showShape();
   if (ok) status_->setText(QString("wrote %1 (%2 frames at %3 fps)").arg(path).arg(snaps.size()).arg(fps));

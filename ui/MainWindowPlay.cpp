@@ -231,6 +231,7 @@ void MainWindow::clearRun() {
   following_ = true;
   replaying_ = false;
   shownIndex_ = -1;
+  shownSnapshot_ = nullptr;
   wasRunning_ = false;
   view_->markElement(-1);
   if (slider_) {
@@ -250,8 +251,11 @@ void MainWindow::showSnapshot(int i) {
   if (i < 0 || i >= static_cast<int>(history_.size())) i = static_cast<int>(history_.size()) - 1;
   shownIndex_ = i;
   const Snapshot& s = *history_[i];
-  view_->setEditable(s.e == shape_);  // a frame of the run is not the shape being edited (t = 0 is)
-  view_->showState(s.e, s.t);
+  if (history_[i] != shownSnapshot_) {  // not sampled again while the run adds snapshots
+    shownSnapshot_ = history_[i];
+    view_->setEditable(s.e == shape_);  // a frame of the run is not the shape being edited (t = 0 is)
+    view_->showState(s.e, s.t);
+  }
   const bool statics = scene_.analysis.kind == AnalysisSettings::Kind::Static;
   sliderLabel_->setText(QString(" %1 = %2%3 (%4/%5) ")
                             .arg(statics ? "τ" : "t")
