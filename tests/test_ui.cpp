@@ -4,15 +4,25 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QComboBox>
 #include <QImage>
+#include <QLineSeries>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <fstream>
+#include <sstream>
 #include <QTest>
 #include <chrono>
 #include <filesystem>
 #include <set>
 #include <thread>
 
+#include "LivePlot.hpp"
+#include "MidSurface.hpp"
 #include "MainWindow.hpp"
 #include "Scene.hpp"
+#include "SceneWrite.hpp"
 #include "SolverWorker.hpp"
 
 using namespace ancf;
@@ -29,6 +39,7 @@ int distinctColors(const QImage& img) {
 }
 
 QImage shot(ui::MainWindow& w, const std::string& name) {
+  EXPECT_TRUE(w.view()->waitForFrame());
   for (int i = 0; i < 5; ++i) QApplication::processEvents();
   QImage img = w.view()->grabFramebuffer();
   const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
@@ -36,6 +47,63 @@ QImage shot(ui::MainWindow& w, const std::string& name) {
   img.save(QString::fromStdString(dir + "/" + name + ".png"));
   w.grab().save(QString::fromStdString(dir + "/" + name + "-window.png"));
   return img;
+}
+
+/// A synthetic mouse drag in the view: press at `from`, moves in `steps`, release at `to`.
+void dragInView(ui::PlateView* v, QPointF from, QPointF to, Qt::KeyboardModifiers mods = Qt::NoModifier, int steps = 8) {
+  QMouseEvent press(QEvent::MouseButtonPress, from, v->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton, mods);
+  QApplication::sendEvent(v, &press);
+  for (int k = 1; k <= steps; ++k) {
+    const QPointF p = from + (to - from) * (double(k) / steps);
+    QMouseEvent move(QEvent::MouseMove, p, v->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, mods);
+    QApplication::sendEvent(v, &move);
+    QApplication::processEvents();
+  }
+  QMouseEvent release(QEvent::MouseButtonRelease, to, v->mapToGlobal(to), Qt::LeftButton, Qt::NoButton, mods);
+  QApplication::sendEvent(v, &release);
+}
+
+void hoverInView(ui::PlateView* v, QPointF p) {
+  QMouseEvent move(QEvent::MouseMove, p, v->mapToGlobal(p), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(v, &move);
+}
+
+/// Every coordinate of a and b equal except [from, from + 3).
+void expectOnlyChanged(const VecX& before, const VecX& after, int from) {
+  ASSERT_EQ(before.size(), after.size());
+  for (int i = 0; i < before.size(); ++i) {
+    if (i < from || i >= from + 3) {
+      EXPECT_EQ(before[i], after[i]) << "coordinate " << i << " changed";
+    }
+  }
+  EXPECT_NE(Vec3(before.segment<3>(from)), Vec3(after.segment<3>(from)));
+}
+
+std::unique_ptr<ui::MainWindow> openFig2a() {
+  auto w = std::make_unique<ui::MainWindow>(loadSceneFile(scenePath("fig2a-reconstruction")));
+  w->show();
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(w.get(), 30000));
+  EXPECT_TRUE(w->view()->waitForFrame());
+  return w;
+}
+
+std::string outPath(const std::string& name) {
+  const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
+QMessageBox* visibleBox(QWidget* w, const QString& name) {
+  for (QMessageBox* b : w->findChildren<QMessageBox*>(name))
+    if (b->isVisible()) return b;
+  return nullptr;
+}
+
+std::vector<ui::MainWindow*> otherWindows(QWidget* w) {
+  std::vector<ui::MainWindow*> out;
+  for (QWidget* tl : QApplication::topLevelWidgets())
+    if (auto* mw = qobject_cast<ui::MainWindow*>(tl); mw && mw != w && mw->isVisible()) out.push_back(mw);
+  return out;
 }
 
 }  // namespace
@@ -72,7 +140,7 @@ TEST(SolverWorker, PublishesSnapshotsInOrderAndStopsOnRequest) {
 TEST(Gui, ShowsTheColoredPlateAndFollowsEdits) {
   ui::MainWindow w(loadSceneFile(scenePath("fig2a-reconstruction")));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   const QImage before = shot(w, "fig2a");
   EXPECT_GT(distinctColors(before), 100) << "the view looks blank";
   w.editor()->edit(0, 2, 0.4);  // r.z of node A up from −0.2
@@ -99,7 +167,7 @@ TEST(Gui, ShowsTheColoredPlateAndFollowsEdits) {
 TEST(Gui, RunsTheAnalysisOnAWorkerThread) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   const QImage start = shot(w, "pendulum-start");
   w.runAnalysis();
   const auto t0 = std::chrono::steady_clock::now();
@@ -115,7 +183,7 @@ TEST(Gui, RunsTheAnalysisOnAWorkerThread) {
 TEST(Gui, OpensAnotherSceneInANewWindow) {
   ui::MainWindow w(loadSceneFile(scenePath("fig2a-reconstruction")));
   w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.openScene(QString::fromStdString(scenePath("pendulum-3element")));
   QApplication::processEvents();
   EXPECT_FALSE(w.isVisible());
@@ -124,14 +192,583 @@ TEST(Gui, OpensAnotherSceneInANewWindow) {
     if (auto* mw = qobject_cast<ui::MainWindow*>(tl); mw && mw != &w && mw->isVisible()) opened = mw;
   ASSERT_NE(opened, nullptr);
   EXPECT_EQ(opened->editor()->rowCount(), 8);  // the three-element pendulum has 8 nodes
-  EXPECT_EQ(opened->windowTitle(), "ancf: pendulum-3element");
+  EXPECT_EQ(opened->windowTitle().toStdString(), "ancf: pendulum-3element (pendulum-3element.json)[*]");
   opened->close();  // deletes itself
   QApplication::processEvents();
+}
+
+TEST(Gui, HoverOverAnArrowTipShowsWhichGradient) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  hoverInView(v, v->handleScreenPosition(1, 1) + QPointF(2, -1));
+  EXPECT_EQ(v->hovered().node, 1);
+  EXPECT_EQ(v->hovered().vector, 1);
+  EXPECT_EQ(v->hoverText().toStdString(), "node B (1), r_x = (1, 0, 1), |r_x| = 1.41421");
+  hoverInView(v, v->handleScreenPosition(2, 0));
+  EXPECT_EQ(v->hovered().node, 2);
+  EXPECT_EQ(v->hovered().vector, 0);
+  EXPECT_NE(v->hoverText().indexOf("node C (2), r = (0.7, 0.7, -0.2)"), -1) << v->hoverText().toStdString();
+}
+
+TEST(Gui, DragGradientTipSwingsExactlyThatGradientAndRecolors) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  w->setField("E");
+  const QImage before = shot(*w, "drag-before");
+  const VecX e0 = w->shape();
+  const QPointF tip = v->handleScreenPosition(1, 1), to = tip + QPointF(-25, -35);  // r_x of node B
+  dragInView(v, tip, to);
+  const VecX e1 = w->shape();
+  expectOnlyChanged(e0, e1, 12 * 1 + 3);
+  EXPECT_NEAR(Vec3(e1.segment<3>(15)).norm(), std::sqrt(2.0), 1e-12);  // the length stays
+  const QPointF now = v->handleScreenPosition(1, 1);                       // the tip is under the mouse
+  EXPECT_NEAR(now.x(), to.x(), 1e-6);
+  EXPECT_NEAR(now.y(), to.y(), 1e-6);
+  EXPECT_EQ(v->state(), e1);
+  // The table follows, and selects node B's row.
+  EXPECT_EQ(w->editor()->currentRow(), 1);
+  for (int k = 3; k < 6; ++k) {
+    QTableWidgetItem* cell = w->editor()->item(1, k);
+    ASSERT_NE(cell, nullptr);
+    EXPECT_EQ(w->editor()->value(1, k), e1[12 + k]);
+    EXPECT_EQ(cell->text(), QString::number(e1[12 + k], 'g', 6));
+  }
+  // The view recolors: E = r_x·r_x changes near B.
+  const QImage after = shot(*w, "drag-after");
+  EXPECT_NE(before, after);
+  EXPECT_EQ(v->lastSampling(), 33);  // in full after the release
+}
+
+TEST(Gui, ShiftDragChangesTheLengthOnlyAndCtrlSnaps) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const VecX e0 = w->shape();
+  const Vec3 g0 = e0.segment<3>(12 * 2 + 6);  // r_y of node C = (0, 1, −1)
+  const QPointF tip = v->handleScreenPosition(2, 2);
+  const QPointF away = tip + (tip - v->handleScreenPosition(2, 0)) * 0.5;  // out along the arrow
+  dragInView(v, tip, away, Qt::ShiftModifier);
+  const Vec3 g1 = w->shape().segment<3>(12 * 2 + 6);
+  expectOnlyChanged(e0, w->shape(), 12 * 2 + 6);
+  EXPECT_NEAR(g1.normalized().dot(g0.normalized()), 1.0, 1e-12);
+  EXPECT_NEAR(g1.norm() / g0.norm(), 1.5, 0.1);
+  const VecX e1 = w->shape();
+  const QPointF tip1 = v->handleScreenPosition(0, 3);  // r_z of node A, Ctrl: snapped
+  dragInView(v, tip1, tip1 + QPointF(30, 12), Qt::ControlModifier);
+  expectOnlyChanged(e1, w->shape(), 12 * 0 + 9);
+  for (int c = 0; c < 3; ++c) {
+    const double g = w->shape()[9 + c];
+    EXPECT_NEAR(g / 0.05, std::round(g / 0.05), 1e-9) << g;
+  }
+}
+
+TEST(Gui, DragNodeMovesItInTheViewPlaneOrAlongAnAxis) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const VecX e0 = w->shape();
+  const QPointF p0 = v->handleScreenPosition(2, 0), to = p0 + QPointF(40, 20);  // node C
+  const QImage before = shot(*w, "node-before");
+  dragInView(v, p0, to);
+  const VecX e1 = w->shape();
+  expectOnlyChanged(e0, e1, 24);
+  const QPointF now = v->handleScreenPosition(2, 0);
+  EXPECT_NEAR(now.x(), to.x(), 1e-6);
+  EXPECT_NEAR(now.y(), to.y(), 1e-6);
+  const Vec3 d = e1.segment<3>(24) - e0.segment<3>(24);
+  EXPECT_NEAR(d.dot(ui::viewDirection(v->viewProjection())), 0.0, 1e-9 * d.norm());  // in the view plane
+  EXPECT_EQ(w->editor()->currentRow(), 2);
+  QTableWidgetItem* cell = w->editor()->item(2, 0);
+  ASSERT_NE(cell, nullptr);
+  EXPECT_EQ(w->editor()->value(2, 0), e1[24]);
+  EXPECT_NE(shot(*w, "node-after"), before);
+  // X held: along x only.
+  QTest::keyPress(v, Qt::Key_X);
+  dragInView(v, now, now + QPointF(30, -10));
+  QTest::keyRelease(v, Qt::Key_X);
+  const Vec3 r1 = e1.segment<3>(24), r2 = w->shape().segment<3>(24);
+  EXPECT_GT(std::abs(r2.x() - r1.x()), 1e-6);
+  EXPECT_EQ(r2.y(), r1.y());
+  EXPECT_EQ(r2.z(), r1.z());
+}
+
+TEST(Gui, ConstrainedHandlesCannotBeDragged) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element")));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const VecX e0 = w.shape();
+  const QPointF p = w.view()->handleScreenPosition(0, 0);  // the spherical joint fixes r of node 0
+  dragInView(w.view(), p, p + QPointF(40, 30));
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_NE(w.statusText().indexOf("fixed by a constraint"), -1) << w.statusText().toStdString();
+  const QPointF tip = w.view()->handleScreenPosition(0, 1);  // its r_x is free
+  dragInView(w.view(), tip, tip + QPointF(0, -30));
+  EXPECT_NE(w.shape(), e0);
+}
+
+TEST(Gui, SelectingATableRowMarksTheNode) {
+  auto w = openFig2a();
+  const QImage before = shot(*w, "select-none");
+  w->editor()->selectRow(3);
+  EXPECT_NE(shot(*w, "select-D"), before);
+}
+
+TEST(Gui, UndoRedoRestoresExactCoordinatesOneCommandPerDrag) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const VecX e0 = w->shape();
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  dragInView(v, tip, tip + QPointF(-25, -35));  // 8 moves: one command
+  const VecX e1 = w->shape();
+  const QPointF node = v->handleScreenPosition(2, 0);
+  dragInView(v, node, node + QPointF(30, 10));
+  const VecX e2 = w->shape();
+  w->editor()->edit(3, 11, 0.75);  // a typed value: one command
+  const VecX e3 = w->shape();
+  EXPECT_EQ(w->undoStack().count(), 3);
+  EXPECT_EQ(e3[12 * 3 + 11], 0.75);
+  w->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(w.get(), 30000));
+  v->setFocus();
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(w->shape(), e2);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(w->shape(), e1);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(w->shape(), e0);
+  EXPECT_EQ(v->state(), e0);  // the view shows it
+  EXPECT_EQ(w->editor()->value(1, 3), e0[15]);  // and the table
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(w->shape(), e1);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(w->shape(), e3);
+  EXPECT_EQ(w->editor()->value(3, 11), 0.75);
+  // Reset is an edit too.
+  w->resetShape();
+  EXPECT_EQ(w->shape(), e0);
+  w->undoStack().undo();
+  EXPECT_EQ(w->shape(), e3);
+}
+
+TEST(Gui, SaveAsInitialStateRoundTrip) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  dragInView(v, tip, tip + QPointF(-25, -35));
+  EXPECT_TRUE(w->isWindowModified());
+  const std::string path = outPath("fig2a-saved.json");
+  ASSERT_TRUE(w->saveScene(QString::fromStdString(path), ShapeAs::Initial));
+  EXPECT_FALSE(w->isWindowModified());
+  EXPECT_TRUE(w->undoStack().isClean());
+  const std::string cmd = std::string(ANCF_BINARY_DIR) + "/app/ancf validate " + path + " > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ui::MainWindow w2(loadSceneFile(path));
+  w2.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w2, 30000));
+  EXPECT_EQ(w2.shape(), w->shape());  // bit for bit
+  EXPECT_EQ(w2.path().toStdString(), path);
+  // The same picture: the same shape, fitted the same way in a window of the same size.
+  w2.resize(w->size());
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+  w->view()->fitView();
+  w2.view()->fitView();
+  w->view()->setSelectedNode(-1);  // the drag selected node B; the reopened window selects none
+  EXPECT_EQ(shot(w2, "fig2a-reopened"), shot(*w, "fig2a-saved"));
+}
+
+TEST(Gui, SaveAsReferenceRoundTrip) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element")));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const QPointF tip = w.view()->handleScreenPosition(2, 3);  // r_z of node C
+  dragInView(w.view(), tip, tip + QPointF(12, -8));
+  const std::string path = outPath("pendulum-reference.json");
+  ASSERT_TRUE(w.saveScene(QString::fromStdString(path), ShapeAs::Reference));
+  const Scene sc = loadSceneFile(path);
+  EXPECT_EQ(sc.model.mesh.referenceVector(), w.shape());
+  EXPECT_EQ(sc.model.initialPositions, w.shape());
+  EXPECT_EQ(sc.model.prescribed.size(), 3u);  // the spherical joint stays
+}
+
+TEST(Gui, BadSceneShowsTheLoadersMessageAndTheWindowStays) {
+  auto w = openFig2a();
+  const std::string bad = outPath("bad-scene.json");
+  Json j = loadSceneFile(scenePath("pendulum-1element")).json;
+  j["analysis"]["kind"] = "implicitt";
+  std::ofstream(bad) << j.dump(2);
+  w->openScene(QString::fromStdString(bad));
+  QApplication::processEvents();
+  QMessageBox* box = visibleBox(w.get(), "report");
+  ASSERT_NE(box, nullptr) << "no dialog";
+  EXPECT_NE(box->text().indexOf("analysis.kind"), -1) << box->text().toStdString();
+  EXPECT_NE(box->text().indexOf("did you mean"), -1) << box->text().toStdString();
+  EXPECT_TRUE(w->isVisible());
+  EXPECT_TRUE(otherWindows(w.get()).empty());
+  box->accept();
+}
+
+TEST(Gui, UnsavedEditsAreNotDiscardedWithoutAsking) {
+  auto w = openFig2a();
+  w->editor()->edit(0, 2, 0.1);
+  w->openScene(QString::fromStdString(scenePath("pendulum-3element")));
+  QApplication::processEvents();
+  QMessageBox* box = visibleBox(w.get(), "unsaved");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(otherWindows(w.get()).empty());  // nothing opened yet
+  box->button(QMessageBox::Cancel)->click();
+  QApplication::processEvents();
+  EXPECT_TRUE(otherWindows(w.get()).empty());
+  EXPECT_TRUE(w->isVisible());
+  w->openScene(QString::fromStdString(scenePath("pendulum-3element")));
+  QApplication::processEvents();
+  box = visibleBox(w.get(), "unsaved");
+  ASSERT_NE(box, nullptr);
+  box->button(QMessageBox::Discard)->click();
+  QApplication::processEvents();
+  const auto opened = otherWindows(w.get());
+  ASSERT_EQ(opened.size(), 1u);
+  EXPECT_FALSE(w->isVisible());
+  ASSERT_FALSE(ui::MainWindow::recentFiles().isEmpty());  // File > Open recent
+  EXPECT_EQ(ui::MainWindow::recentFiles().front().toStdString(), std::filesystem::absolute(scenePath("pendulum-3element")).string());
+  opened[0]->close();
+  QApplication::processEvents();
+}
+
+namespace {
+
+/// Process events until cond() holds (or 60 s).
+template <class F>
+bool waitFor(F cond) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!cond()) {
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60)) return false;
+    QTest::qWait(5);
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
+  const std::vector<std::string> sets = {"analysis.t_end=0.06", "analysis.dt=2e-5"};
+  // The same run without a pause, for reference.
+  ui::SolverWorker ref;
+  ref.start(loadSceneFile(scenePath("pendulum-1element"), sets));
+  ASSERT_TRUE(waitFor([&] { return !ref.running(); }));
+  const auto want = ref.newest();
+  ASSERT_NE(want, nullptr);
+
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), sets));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.pause();
+  ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
+  const size_t n = w.history().size();
+  const double tPaused = w.history().back()->t;
+  EXPECT_LT(tPaused, 0.06 - 1e-9);
+  QTest::qWait(300);
+  w.poll();
+  EXPECT_EQ(w.history().size(), n) << "the run went on while paused";
+  EXPECT_NE(w.panelText().indexOf("paused"), -1) << w.panelText().toStdString();
+  w.togglePlay();  // Space's action: resume
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  // Resumed where it paused: one snapshot per output step, t = 0.005 k, none repeated from 0.
+  ASSERT_EQ(w.history().size(), 13u);
+  for (size_t k = 0; k < w.history().size(); ++k) EXPECT_NEAR(w.history()[k]->t, 0.005 * k, 1e-9);
+  EXPECT_EQ(w.history().back()->e, want->e);  // bit for bit the uninterrupted run
+  EXPECT_EQ(w.worker().lastStatus(), "completed");
+  EXPECT_NE(w.panelText().indexOf("completed"), -1);
+}
+
+TEST(Gui, StepRunsToTheNextOutputAndHolds) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.stepRun();  // starts the run: the row at t = 0
+  ASSERT_TRUE(waitFor([&] { w.poll(); return w.history().size() == 1 && w.worker().holding(); }));
+  w.stepRun();
+  ASSERT_TRUE(waitFor([&] { w.poll(); return w.history().size() == 2 && w.worker().holding(); }));
+  EXPECT_NEAR(w.history()[1]->t, 0.005, 1e-12);
+  QTest::qWait(200);
+  w.poll();
+  EXPECT_EQ(w.history().size(), 2u);
+  EXPECT_EQ(w.view()->state(), w.history()[1]->e);
+  w.stopAnalysis();
+  EXPECT_FALSE(w.worker().running());
+}
+
+TEST(Gui, TheTimeSliderShowsTheStoredSnapshotWhileTheRunGoesOn) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 4; }));
+  w.timeSlider()->setValue(1);  // as a user scrubs back
+  EXPECT_EQ(w.view()->state(), w.history()[1]->e);
+  const size_t n = w.history().size();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= n + 2; }));  // the run goes on…
+  EXPECT_TRUE(w.worker().running());
+  EXPECT_EQ(w.view()->state(), w.history()[1]->e);  // …and the view stays on the scrubbed snapshot
+  EXPECT_EQ(w.timeSlider()->maximum(), static_cast<int>(w.history().size()) - 1);
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const QImage scrubbed = w.view()->grabFramebuffer();
+  w.timeSlider()->setValue(w.timeSlider()->maximum());  // back to the live end: follows again
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= n + 4; }));
+  EXPECT_EQ(w.view()->state(), w.history().back()->e);
+  w.pause();  // so that the newest frame can settle on screen
+  ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
+  ASSERT_TRUE(w.view()->waitForFrame());
+  EXPECT_NE(w.view()->grabFramebuffer(), scrubbed);
+  w.stopAnalysis();
+}
+
+TEST(Gui, EditsAndResetNeverLeaveAStaleFrame) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.editor()->edit(2, 2, 0.05);  // an edit during the run: the run goes, the edited shape shows
+  QTest::qWait(200);
+  w.poll();
+  EXPECT_FALSE(w.worker().running());
+  EXPECT_TRUE(w.history().empty());
+  EXPECT_EQ(w.view()->state(), w.shape());
+  EXPECT_TRUE(w.view()->editable());
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.resetRun();
+  QTest::qWait(200);
+  w.poll();
+  EXPECT_EQ(w.view()->state(), w.shape());
+  EXPECT_FALSE(w.timeSlider()->isEnabled());
+}
+
+TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_EQ(w.history().size(), 11u);
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const std::string png = outPath("export.png");
+  std::filesystem::remove(png);
+  ASSERT_TRUE(w.exportPng(QString::fromStdString(png)));
+  QImage written(QString::fromStdString(png));
+  ASSERT_FALSE(written.isNull());
+  const QImage view = w.view()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  EXPECT_EQ(written.width(), view.width() & ~1);
+  EXPECT_EQ(written.height(), view.height() & ~1);
+  EXPECT_EQ(written.convertToFormat(QImage::Format_RGB888), view.copy(0, 0, written.width(), written.height()));
+  EXPECT_GT(distinctColors(written), 100);
+  const std::string mp4 = outPath("export.mp4");
+  std::filesystem::remove(mp4);
+  w.timeSlider()->setValue(4);  // the view is on snapshot 4 when the movie is made
+  ASSERT_TRUE(w.exportMovie(QString::fromStdString(mp4), 30));
+  ASSERT_TRUE(std::filesystem::exists(mp4));
+  // One frame per stored snapshot.
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " +
+                          mp4 + " > " + mp4 + ".frames";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(mp4 + ".frames");
+  int frames = 0;
+  in >> frames;
+  EXPECT_EQ(frames, 11);
+  EXPECT_EQ(w.view()->state(), w.history()[4]->e);  // the view is back where it was
+  // The VTK series: one surface and one node file per snapshot, listed in run.pvd.
+  const std::string vtk = outPath("export-vtk");
+  std::filesystem::remove_all(vtk);
+  ASSERT_TRUE(w.exportVtkSeries(QString::fromStdString(vtk)));
+  int surfaces = 0;
+  for (const auto& f : std::filesystem::directory_iterator(vtk)) surfaces += f.path().filename().string().rfind("surface_", 0) == 0;
+  EXPECT_EQ(surfaces, 11);
+  std::ifstream pvd(vtk + "/run.pvd");
+  std::stringstream buf;
+  buf << pvd.rdbuf();
+  const std::string text = buf.str();
+  size_t entries = 0;
+  for (size_t at = text.find("<DataSet"); at != std::string::npos; at = text.find("<DataSet", at + 1)) ++entries;
+  EXPECT_EQ(entries, 22u);  // a surface and the nodes per step
+}
+
+TEST(Gui, CameraPresetsFollowAndHelp) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  w.view()->setCameraPreset("top");
+  EXPECT_NEAR(ui::viewDirection(w.view()->viewProjection()).dot(Vec3(0, 0, -1)), 1.0, 1e-9);
+  w.view()->setCameraPreset("front");
+  EXPECT_NEAR(ui::viewDirection(w.view()->viewProjection()).dot(Vec3(0, 1, 0)), 1.0, 1e-9);
+  // Following: the centre of the nodes stays at the centre of the view as the pendulum swings.
+  w.view()->setFollow(true);
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  const VecX& e = w.view()->state();
+  Vec3 lo = e.head<3>(), hi = lo;
+  for (int n = 1; n < 4; ++n) {
+    lo = lo.cwiseMin(Vec3(e.segment<3>(12 * n)));
+    hi = hi.cwiseMax(Vec3(e.segment<3>(12 * n)));
+  }
+  const Eigen::Vector3d c = ui::project(w.view()->viewProjection(), 0.5 * (lo + hi));
+  EXPECT_NEAR(c.x(), 0.5 * w.view()->width(), 1.0);
+  EXPECT_NEAR(c.y(), 0.5 * w.view()->height(), 1.0);
+  w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w, 30000));
+  QTest::keyClick(&w, Qt::Key_F1);
+  EXPECT_NE(visibleBox(&w, "help"), nullptr);
+}
+
+TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  EXPECT_EQ(w.view()->markedElement(), -1);
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  EXPECT_EQ(w.worker().lastStatus().rfind("failed", 0), 0u) << w.worker().lastStatus();
+  EXPECT_EQ(w.view()->markedElement(), 0);  // the folding corner's element (test_dynamics)
+  EXPECT_NE(w.panelText().indexOf("element 0 inverted"), -1) << w.panelText().toStdString();
+  w.resetRun();
+  EXPECT_EQ(w.view()->markedElement(), -1);
+}
+
+TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {  // order, not timing, is checked
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_EQ(w.history().size(), 61u);
+  w.speedBox()->setCurrentIndex(2);  // ×0.25: 1.2 s of replay, many polls even on a loaded machine
+  w.timeSlider()->setValue(0);
+  w.play();  // no new run: the stored one, replayed
+  EXPECT_TRUE(w.replaying());
+  EXPECT_FALSE(w.worker().running());
+  int last = 0;
+  bool monotonic = true, moved = false;
+  ASSERT_TRUE(waitFor([&] {
+    const int i = w.timeSlider()->value();
+    monotonic = monotonic && i >= last;
+    moved = moved || (i > 0 && i < 60);
+    last = i;
+    return !w.replaying();
+  }));
+  EXPECT_TRUE(monotonic);
+  EXPECT_TRUE(moved) << "the replay jumped straight to the end";
+  EXPECT_EQ(w.timeSlider()->value(), 60);
+  EXPECT_EQ(w.view()->state(), w.history().back()->e);
+  // Pause holds a replay where it is.
+  w.timeSlider()->setValue(10);
+  w.togglePlay();
+  ASSERT_TRUE(waitFor([&] { return w.timeSlider()->value() > 10; }));
+  w.togglePlay();
+  const int held = w.timeSlider()->value();
+  QTest::qWait(200);
+  EXPECT_EQ(w.timeSlider()->value(), held);
+  EXPECT_FALSE(w.replaying());
+}
+
+TEST(Gui, LivePlotsTheEnergyAndTheTrackedPoints) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
+  ASSERT_FALSE(sc.output.points.empty());
+  ui::MainWindow w(sc);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  const auto& h = w.history();
+  ASSERT_EQ(h.size(), 11u);
+  const QLineSeries* kinetic = w.livePlot()->series("kinetic T");
+  ASSERT_NE(kinetic, nullptr);
+  ASSERT_EQ(kinetic->count(), 11);
+  for (int k = 0; k < 11; ++k) {
+    EXPECT_DOUBLE_EQ(kinetic->at(k).x(), h[k]->t);
+    EXPECT_DOUBLE_EQ(kinetic->at(k).y(), h[k]->energy.kinetic);
+  }
+  const TrackedPoint& p = sc.output.points[0];
+  const QLineSeries* z = w.livePlot()->series(QString("z of %1").arg(QString::fromStdString(p.name)));
+  ASSERT_NE(z, nullptr);
+  ASSERT_EQ(z->count(), 11);
+  EXPECT_DOUBLE_EQ(z->at(10).y(), materialPosition(sc.model, h[10]->e, p.element, p.xi, p.eta, p.zeta).z());
+  EXPECT_LT(z->at(10).y(), z->at(0).y());  // the pendulum falls
+  w.resetRun();
+  EXPECT_EQ(kinetic->count(), 0);
+}
+
+TEST(Gui, ColorRangeAutomaticFixedOrOverTheWholeRun) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
+  ui::MainWindow w(sc);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_TRUE(w.view()->waitForFrame());
+  auto rangeOf = [&](const VecX& e, double& lo, double& hi) {
+    const SampledSurface surf = sampleMidSurface(sc.model, e, sc.output.sampling, sc.output.zeta);
+    for (double v : surf.field("E")) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  double lo = 1e300, hi = -1e300;
+  rangeOf(w.history().back()->e, lo, hi);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[0], lo, 1e-12);  // automatic: the frame's own
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi, 1e-12);
+  auto* box = w.findChild<QComboBox*>("range");
+  ASSERT_NE(box, nullptr);
+  box->setCurrentIndex(2);  // the whole run
+  lo = 1e300, hi = -1e300;
+  for (const auto& s : w.history()) rangeOf(s->e, lo, hi);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[0], lo, 1e-12);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi, 1e-12);
+  w.timeSlider()->setValue(3);  // a fixed range stays fixed on another frame
+  ASSERT_TRUE(w.view()->waitForFrame());
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi, 1e-12);
+  box->setCurrentIndex(0);
+  ASSERT_TRUE(w.view()->waitForFrame());
+  double lo0 = 1e300, hi0 = -1e300;
+  rangeOf(w.history()[3]->e, lo0, hi0);
+  EXPECT_LT(hi0, hi);
+  EXPECT_NEAR(w.view()->pipeline().colorRange()[1], hi0, 1e-12);
+}
+
+TEST(Gui, LongerArrowsMoveTheTipHandlesAndDragsStillLandUnderTheMouse) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const QPointF before = v->handleScreenPosition(1, 1);
+  v->setArrowFactor(2.0);
+  EXPECT_DOUBLE_EQ(v->pipeline().arrowScale(), 0.5);  // a quarter of the side, doubled
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  EXPECT_GT(std::hypot(tip.x() - before.x(), tip.y() - before.y()), 5.0);
+  hoverInView(v, tip);
+  EXPECT_EQ(v->hovered().node, 1);
+  EXPECT_EQ(v->hovered().vector, 1);
+  const QPointF to = tip + QPointF(20, 25);
+  dragInView(v, tip, to);
+  EXPECT_NEAR(Vec3(w->shape().segment<3>(15)).norm(), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(v->handleScreenPosition(1, 1).x(), to.x(), 1e-6);
+  EXPECT_NEAR(v->handleScreenPosition(1, 1).y(), to.y(), 1e-6);
 }
 
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);
+  // Recent files and other settings go to the build folder, not the user's.
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString(ANCF_BINARY_DIR) + "/test-out/ui/settings");
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

@@ -1,7 +1,10 @@
 #include "MainWindow.hpp"
 
 #include <QDockWidget>
+#include <QMenuBar>
+#include <QUndoCommand>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QToolBar>
@@ -21,29 +24,101 @@ render::RenderOptions viewOptions(const Scene& sc) {
   return o;
 }
 
+/// One edit of the shape (a drag, a typed value, a reset): the whole shape before and after, so
+/// that undo and redo restore it bit for bit.
+class ShapeEdit : public QUndoCommand {
+ public:
+  ShapeEdit(MainWindow* w, VecX before, VecX after, const QString& text)
+      : QUndoCommand(text), w_(w), before_(std::move(before)), after_(std::move(after)) {}
+  void undo() override { w_->applyShape(before_); }
+  void redo() override { w_->applyShape(after_); }
+
+ private:
+  MainWindow* w_;
+  VecX before_, after_;
+};
+
+QString vectorName(int q) {
+  static const char* n[4] = {"r", "r_x", "r_y", "r_z"};
+  return n[q];
+}
+
 }  // namespace
 
 MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scene_(std::move(scene)) {
-  setWindowTitle(QString("ancf: %1").arg(QString::fromStdString(scene_.name)));
+  if (scene_.source != "<json>") path_ = QFileInfo(QString::fromStdString(scene_.source)).absoluteFilePath();
+  updateTitle();
   shape_ = scene_.model.initialPositions;
   view_ = new PlateView(scene_.model, viewOptions(scene_), this);
   setCentralWidget(view_);
 
-  editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), this);
+  editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), scene_.model.mesh.lengthScale(), this);
   editor_->setCoordinates(shape_);
   auto* dock = new QDockWidget("Nodal coordinates [r, r_x, r_y, r_z]", this);
   dock->setWidget(editor_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   connect(editor_, &NodeEditor::coordinateEdited, this, &MainWindow::setCoordinate);
+  // The table follows a drag in the view and selects the node's row; a selected row marks the node.
+  connect(view_, &PlateView::dragStarted, this, [this](int node, int) {
+    editor_->selectRow(node);
+    editBefore_ = shape_;
+  });
+  connect(view_, &PlateView::dragFinished, this, [this](int node, int q) {
+    pushEdit(QString("drag %1 of %2").arg(vectorName(q), QString::fromStdString(nodeName(scene_.model, node))));
+  });
+  // A drag in the table is one edit too.
+  connect(editor_, &NodeEditor::dragStarted, this, [this] {
+    tableDragging_ = true;
+    editBefore_ = shape_;
+  });
+  connect(editor_, &NodeEditor::dragFinished, this, [this] {
+    tableDragging_ = false;
+    pushEdit("drag a table cell");
+  });
+  connect(view_, &PlateView::nodePicked, this, [this](int node) { editor_->selectRow(node); });
+  connect(view_, &PlateView::vectorDragged, this, &MainWindow::setVector);
+  connect(view_, &PlateView::dragRefused, this, [this](const QString& why) { status_->setText("cannot drag: " + why); });
+  connect(editor_, &QTableWidget::itemSelectionChanged, this, [this] {
+    const auto rows = editor_->selectionModel()->selectedRows();
+    view_->setSelectedNode(rows.size() == 1 ? rows[0].row() : editor_->currentRow());
+  });
+
+  buildFileMenu();
+  buildExportMenu();
+  QMenu* editMenu = menuBar()->addMenu("&Edit");
+  QAction* undo = undo_.createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_.createRedoAction(this, "&Redo");
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  editMenu->addAction(undo);
+  editMenu->addAction(redo);
+  editMenu->addAction("Reset shape", this, &MainWindow::resetShape);
 
   auto* tools = addToolBar("Analysis");
-  tools->addAction("Open…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a scene", QString(), "Scenes (*.json)");
-    if (!path.isEmpty()) openScene(path);
-  });
-  tools->addAction("Run", this, &MainWindow::runAnalysis);
-  tools->addAction("Stop", this, &MainWindow::stopAnalysis);
-  tools->addAction("Reset shape", this, &MainWindow::resetShape);
+  buildPlayback(tools);
+  QAction* fit = tools->addAction("Fit view", view_, &PlateView::fitView);
+  fit->setShortcut(QKeySequence(Qt::Key_F));
+  fit->setToolTip("Fit the camera to the plate (F)");
+  QMenu* viewMenu = menuBar()->addMenu("&View");
+  viewMenu->addAction(fit);
+  const char* presets[4][3] = {{"iso", "&Iso", "1"}, {"top", "&Top", "2"}, {"front", "&Front", "3"}, {"side", "&Side", "4"}};
+  for (const auto& p : presets) {
+    QAction* a = viewMenu->addAction(QString("%1 view").arg(p[1]), this, [this, name = std::string(p[0])] { view_->setCameraPreset(name); });
+    a->setShortcut(QKeySequence(p[2]));
+    a->setToolTip(QString("Look at the plate from the %1 direction and fit (%2)").arg(p[0], p[2]));
+  }
+  QAction* edges = viewMenu->addAction("Element edges", view_, &PlateView::setEdgesVisible);
+  edges->setCheckable(true);
+  edges->setChecked(true);
+  QMenu* arrows = viewMenu->addMenu("Arrow length");
+  for (double f : {0.5, 1.0, 2.0, 4.0})
+    arrows->addAction(QString("×%1").arg(f), this, [this, f] { view_->setArrowFactor(f); });
+  QAction* follow = viewMenu->addAction("Follow the plate during a run", view_, &PlateView::setFollow);
+  follow->setCheckable(true);
+  follow->setToolTip("The camera moves with the plate, so that a pendulum never swings off screen");
+  QMenu* helpMenu = menuBar()->addMenu("&Help");
+  QAction* help = helpMenu->addAction("Mouse and keys…", this, &MainWindow::showHelp);
+  help->setShortcut(QKeySequence(Qt::Key_F1));
   tools->addSeparator();
   tools->addWidget(new QLabel(" color by ", this));
   field_ = new QComboBox(this);
@@ -57,75 +132,81 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
                        .arg(scene_.model.mesh.elementCount())
                        .arg(AnalysisSettings::kindName(scene_.analysis.kind)));
   view_->showState(shape_, 0.0);
+  if (scene_.analysis.kind == AnalysisSettings::Kind::Static) view_->pipeline().setTimeLabel("load factor τ");
   connect(&timer_, &QTimer::timeout, this, &MainWindow::poll);
   timer_.start(33);
   resize(1100, 800);
 }
 
-MainWindow::~MainWindow() { worker_.stop(); }
+MainWindow::~MainWindow() {
+  worker_.stop();
+  delete view_;  // before scene_ goes: the view's sampler reads scene_.model
+}
 
-void MainWindow::openScene(const QString& path) {
-  try {
-    auto* w = new MainWindow(loadSceneFile(path.toStdString()));
-    w->setAttribute(Qt::WA_DeleteOnClose);
-    w->show();
-    close();
-  } catch (const std::exception& e) {
-    QMessageBox::warning(this, "Cannot open the scene", QString::fromStdString(e.what()));
-  }
+void MainWindow::showHelp() {
+  auto* box = new QMessageBox(QMessageBox::Information, "ancf-gui: mouse and keys",
+                              "In the view\n"
+                              "  hover a handle: its node, vector and value\n"
+                              "  drag a node (dot): r in the view plane; hold X, Y or Z: along that axis\n"
+                              "  drag an arrow tip: the gradient on a sphere around its node\n"
+                              "    Shift: its length only;  Ctrl: snapped to 0.05\n"
+                              "  grey squares: fixed by a constraint (not draggable)\n"
+                              "  drag elsewhere: rotate;  Shift+drag: pan;  wheel: zoom\n"
+                              "  F: fit view;  1 2 3 4: iso, top, front, side\n\n"
+                              "In the table: type a value, or middle-drag (Ctrl+left-drag) a cell sideways\n\n"
+                              "Space: play / pause;  the time slider scrubs the stored snapshots\n"
+                              "Ctrl+Z: undo;  Ctrl+Shift+Z or Ctrl+Y: redo\n"
+                              "Ctrl+O: open;  Ctrl+S: save;  Ctrl+Shift+S: save as;  Ctrl+Q: quit;  F1: this help",
+                              QMessageBox::Close, this);
+  box->setObjectName("help");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  box->show();
+}
+
+void MainWindow::pushEdit(const QString& text) {
+  if (shape_ == editBefore_) return;  // nothing changed: no command
+  undo_.push(new ShapeEdit(this, editBefore_, shape_, text));  // its redo() applies what is shown
+}
+
+void MainWindow::applyShape(const VecX& e) {
+  clearRun();
+  shape_ = e;
+  editor_->setCoordinates(shape_);
+  showShape();
 }
 
 void MainWindow::setCoordinate(int node, int k, double value) {
-  if (worker_.running()) worker_.stop();  // the edit changes the initial shape
+  clearRun();  // the edit changes the initial shape: the run (and its frames) are of the old one
+  if (!tableDragging_) editBefore_ = shape_;
   shape_[12 * node + k] = value;
-  view_->showState(shape_, 0.0);
+  showShape();
+  if (!tableDragging_)
+    pushEdit(QString("set %1 of %2").arg(NodeEditor::columnName(k), QString::fromStdString(nodeName(scene_.model, node))));
   status_->setText(QString("node %1 %2 = %3").arg(node).arg(NodeEditor::columnName(k)).arg(value, 0, 'g', 10));
 }
 
-void MainWindow::resetShape() {
-  worker_.stop();
-  shape_ = scene_.model.initialPositions;
-  editor_->setCoordinates(shape_);
+void MainWindow::setVector(int node, int q, double x, double y, double z) {
+  clearRun();
+  shape_.segment<3>(12 * node + 3 * q) = Vec3(x, y, z);
+  editor_->setNode(node, shape_);  // the view already shows the dragged shape
+  status_->setText(view_->hoverText());
+}
+
+void MainWindow::showShape() {
+  shownSnapshot_ = nullptr;
+  view_->setEditable(true);
   view_->showState(shape_, 0.0);
 }
 
+void MainWindow::resetShape() {
+  editBefore_ = shape_;
+  applyShape(scene_.model.initialPositions);
+  pushEdit("reset the shape");
+}
+
 void MainWindow::setField(const QString& field) {
-  view_->pipeline().setField(field.toStdString());
-  view_->showState(shownSerial_ > 0 && worker_.newest() ? worker_.newest()->e : shape_,
-                   shownSerial_ > 0 && worker_.newest() ? worker_.newest()->t : 0.0);
-}
-
-void MainWindow::runAnalysis() {
-  // The edited shape is the run's initial state: a spec change, compiled anew.
-  ModelSpec spec = scene_.model.spec();
-  spec.initialPositions = shape_;
-  try {
-    worker_.start(withModel(scene_, std::move(spec)));
-  } catch (const SceneError& e) {
-    status_->setText(QString("cannot run: %1").arg(e.what()));
-    return;
-  }
-  shownSerial_ = 0;
-  wasRunning_ = true;
-  status_->setText("running…");
-}
-
-void MainWindow::stopAnalysis() { worker_.stop(); }
-
-void MainWindow::poll() {
-  const auto snap = worker_.newest();
-  if (snap && snap->serial != shownSerial_) {
-    shownSerial_ = snap->serial;
-    view_->showState(snap->e, snap->t);
-    QString line = QString("t = %1 s, energy error %2").arg(snap->t, 0, 'f', 4).arg(snap->energy.error, 0, 'g', 3);
-    if (snap->energy.invertedPoints > 0)  // analysis.inversion = "warn": the run goes on, and says so
-      line += QString(", %1 quadrature points with det F <= 0").arg(snap->energy.invertedPoints);
-    status_->setText(line);
-  }
-  if (wasRunning_ && !worker_.running()) {
-    wasRunning_ = false;
-    status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
-  }
+  view_->setField(field.toStdString());  // every field is in the frame: no new sampling
 }
 
 }  // namespace ancf::ui

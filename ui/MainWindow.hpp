@@ -3,13 +3,20 @@
 // (SolverWorker), whose newest snapshot is shown 30 times a second.
 #pragma once
 #include <QComboBox>
+#include <QSlider>
+#include <QToolBar>
 #include <QLabel>
 #include <QMainWindow>
 #include <QTimer>
+#include <QUndoStack>
 
 #include "NodeEditor.hpp"
 #include "PlateView.hpp"
+#include "Frame.hpp"
 #include "Scene.hpp"
+#include "SceneWrite.hpp"
+#include <chrono>
+#include <functional>
 #include "SolverWorker.hpp"
 
 namespace ancf::ui {
@@ -23,20 +30,92 @@ class MainWindow : public QMainWindow {
   NodeEditor* editor() { return editor_; }
   SolverWorker& worker() { return worker_; }
   const VecX& shape() const { return shape_; }
-  /// Run the scene's analysis from the current shape (stopping a run in progress).
+  /// Run the scene's analysis from the current shape (a fresh run, playing).
   void runAnalysis();
+  /// Playback: Play (a fresh run from the shape, or resume a paused one where it paused),
+  /// Pause, Space's toggle, Step (to the next output), Stop (the frames stay), Reset run (back
+  /// to the edited shape, the frames forgotten).
+  void play();
+  void pause();
+  void togglePlay();
+  void stepRun();
   void stopAnalysis();
+  void resetRun();
+  /// Every snapshot of the run so far (bounded: past the bound every second one is dropped,
+  /// the first kept, so that the whole run stays scrubbable at a coarser spacing).
+  const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
+  QSlider* timeSlider() { return slider_; }
+  QComboBox* speedBox() { return speed_; }
+  bool replaying() const { return replaying_; }
+  /// Show stored snapshot i (the slider does this); −1: the newest, following the run.
+  void showSnapshot(int i);
+  QString panelText() const;
+  class LivePlot* livePlot() { return plot_; }
+  /// Export: the view as a PNG; a movie (.mp4, .ogv) of every stored snapshot, camera and color
+  /// range fixed over the run. Through render::writePng / render::MovieWriter, as `ancf render`.
+  /// False (with a dialog) where it cannot.
+  bool exportPng(const QString& path);
+  bool exportMovie(const QString& path, double fps);
+  /// The stored snapshots as a VTK series (run.pvd), as `ancf run --vtk` writes it.
+  bool exportVtkSeries(const QString& dir);
+  /// The view's picture now, as render/ takes frames (even width and height).
+  render::Frame grabFrame();
+  /// Color range: automatic (each frame), or fixed at [lo, hi].
+  void setAutoRange();
+  void setFixedRange(double lo, double hi);
   /// Back to the scene's initial shape.
   void resetShape();
   void setField(const QString& field);
-  /// Open another scene in a new window (this one closes); errors are shown, not thrown.
+  /// Open another scene in a new window (this one closes, after asking about unsaved edits);
+  /// a scene the loader refuses shows its message in a dialog and this window stays.
   void openScene(const QString& path);
+  /// Write the edited shape as a scene (checked by the loader first); false (with a dialog)
+  /// where it cannot. Save: to the file it came from, unless that is a shipped scene (then as Save as).
+  bool saveScene(const QString& path, ShapeAs as);
+  bool save();
+  bool saveAs();
+  /// Scenes opened or saved lately, newest first (10 at most; File → Open recent).
+  static QStringList recentFiles();
+  static void addRecentFile(const QString& path);
+  /// The file this window's scene was read from or saved to (empty: not saved).
+  QString path() const { return path_; }
   /// Take the newest snapshot of the worker, if there is a new one (the timer calls this).
   void poll();
   QString statusText() const { return status_->text(); }
+  /// Show shape e as the edited shape (the table, the view): what undo and redo call.
+  void applyShape(const VecX& e);
+  QUndoStack& undoStack() { return undo_; }
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
 
  private:
+  void buildPlayback(QToolBar* tools);
+  /// Playback speed: 0 as computed, else the multiple of real time; the clock restarts at the
+  /// snapshot shown.
+  double playbackSpeed() const;
+  void restartClock();
+  void showHelp();
+  void clearRun();
+  void updatePanel();
+  void buildFileMenu();
+  void buildExportMenu();
+  void updateTitle();
+  void newFlatPlate();
+  void openSceneNow(const QString& path);
+  void replaceBy(MainWindow* w);
+  /// A non-blocking warning dialog.
+  void report(const QString& title, const QString& text);
+  /// Run `then` now where nothing is unsaved, else after the user chose Save (and it saved) or Discard.
+  void confirmDiscard(std::function<void()> then);
   void setCoordinate(int node, int k, double value);
+  void setVector(int node, int q, double x, double y, double z);
+  /// One undoable edit from editBefore_ to the shape now (none where nothing changed).
+  void pushEdit(const QString& text);
+  /// Show the edited shape (not a frame of a run): draggable.
+  void showShape();
   Scene scene_;
   VecX shape_;
   PlateView* view_;
@@ -45,8 +124,29 @@ class MainWindow : public QMainWindow {
   QLabel* status_;
   QTimer timer_;
   SolverWorker worker_;
-  long shownSerial_ = 0;
+  std::vector<std::shared_ptr<const Snapshot>> history_;
+  size_t maxHistory_ = 2000;
+  bool following_ = true;  ///< the view shows the newest snapshot as it comes
+  int shownIndex_ = -1;    ///< the snapshot on screen, −1: the shape
+  std::shared_ptr<const Snapshot> shownSnapshot_;
+  QSlider* slider_ = nullptr;
+  QLabel* sliderLabel_ = nullptr;
+  QLabel* panel_ = nullptr;
+  class LivePlot* plot_ = nullptr;
+  QAction* playAction_ = nullptr;
+  bool updatingSlider_ = false;
+  QComboBox* speed_ = nullptr;
+  bool replaying_ = false;  ///< playing a finished run's history back
+  std::chrono::steady_clock::time_point clockStart_;
+  double clockT0_ = 0;
+  QUndoStack undo_;
+  VecX editBefore_;
+  bool tableDragging_ = false;
   bool wasRunning_ = false;
+  QString path_;
+  ShapeAs lastSaveAs_ = ShapeAs::Initial;
+  bool discardConfirmed_ = false;
+  QMenu* exportMenu_ = nullptr;
 };
 
 }  // namespace ancf::ui

@@ -328,6 +328,34 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
   return true;
 }
 
+}  // namespace
+
+std::vector<std::pair<int, int>> edgesWhere(const Json& w, const Mesh& mesh) {
+  double meshSize = mesh.lengthScale();
+  for (const NodalCoordinates& n : mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
+  auto matches = [&](int node) {
+    int comp = 0;
+    for (const char* key : {"x", "y", "z"}) {
+      if (w.contains(key) && std::abs(mesh.nodes[node](comp) - w[key].get<double>()) > 1e-9 * meshSize) return false;
+      ++comp;
+    }
+    return true;
+  };
+  std::vector<std::pair<int, int>> seen, out;
+  for (int el = 0; el < mesh.elementCount(); ++el)
+    for (int edge = 0; edge < 4; ++edge) {
+      const int a = mesh.elements[el].nodes[edge], b = mesh.elements[el].nodes[(edge + 1) % 4];
+      if (!matches(a) || !matches(b)) continue;
+      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+      seen.push_back(key);
+      out.emplace_back(el, edge);
+    }
+  return out;
+}
+
+namespace {
+
 /// loads[i] of kind `line` or `moment`: along an edge of an element, or along every edge that
 /// `where` selects (each edge once: the first element that has it). Adds the loads placed.
 void readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load load, std::vector<Load>& loads,
@@ -344,29 +372,13 @@ void readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load
       issues.push_back({path + ".where", "give at least one of x, y, z"});
       return;
     }
-    double meshSize = mesh.lengthScale();
-    for (const NodalCoordinates& n : mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
-    auto matches = [&](int node) {
-      int comp = 0;
-      for (const char* key : {"x", "y", "z"}) {
-        if (w.contains(key) && std::abs(mesh.nodes[node](comp) - w[key].get<double>()) > 1e-9 * meshSize) return false;
-        ++comp;
-      }
-      return true;
-    };
-    std::vector<std::pair<int, int>> seen;
-    for (int el = 0; el < ne; ++el)
-      for (int edge = 0; edge < 4; ++edge) {
-        const int a = mesh.elements[el].nodes[edge], b = mesh.elements[el].nodes[(edge + 1) % 4];
-        if (!matches(a) || !matches(b)) continue;
-        const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
-        if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
-        seen.push_back(key);
-        load.element = el;
-        load.edge = edge;
-        loads.push_back(load);
-      }
-    if (seen.empty()) issues.push_back({path + ".where", "selects no element edge (both end nodes must match)"});
+    const std::vector<std::pair<int, int>> edges = edgesWhere(w, mesh);
+    for (auto [el, edge] : edges) {
+      load.element = el;
+      load.edge = edge;
+      loads.push_back(load);
+    }
+    if (edges.empty()) issues.push_back({path + ".where", "selects no element edge (both end nodes must match)"});
     return;
   }
   if (!l.contains("element") || !l.contains("edge")) {

@@ -81,6 +81,11 @@ Scene withModel(const Scene& scene, ModelSpec spec);
 /// Validate, fill defaults, build. Throws SceneLoadError listing every problem.
 Scene sceneFromJson(Json j, const std::string& source = "<json>",
                     const std::vector<std::string>& overrides = {});
+/// The element edges (element, edge 0–3 = AB, BC, CD, DA) whose two end nodes match the
+/// reference coordinates given in `where` ({"x": …, "y": …, "z": …}, tolerance 1e-9 of the mesh
+/// size), each edge once (its first element): how loads[].where is placed.
+std::vector<std::pair<int, int>> edgesWhere(const Json& where, const Mesh& mesh);
+
 /// Read a scene file (JSON parse errors give line and column), then as sceneFromJson.
 Scene loadSceneFile(const std::string& path, const std::vector<std::string>& overrides = {});
 /// Parse JSON text, turning a parse error into SceneLoadError with line and column.

@@ -1,50 +1,150 @@
-// Frame rate of the GUI's view (needs X: run under xvfb-run): a 10 × 10 plate sampled 8 per edge
-// (9800 triangles) in a 1280×720 PlateView, re-sampled and repainted each frame.
-// Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui
+// Frame rate and latency of the GUI's 3D view while a gradient's arrow tip is dragged (needs X:
+// run under xvfb-run): a MainWindow with a 1280×720 view; synthetic mouse moves every 8 ms (as a
+// mouse reports) swing the r_x tip of a free node for 4 s while the event loop runs as in the
+// application. Reported per scene: paints per second, recolored surfaces painted per second,
+// the mean and worst time from a mouse move to the end of the paint that first shows its
+// recolored surface (latency; Qt's composition and the X flush come after), the worker's
+// sampling time while dragging (coarse) and after the release (full), the paint time at rest,
+// and the UI thread's time per mouse move. Then the three-element pendulum playing for 4 s.
+// Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui [SCENE ...]
 #include <QApplication>
+#include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QTest>
+#include <QTimer>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 
-#include "Mesh.hpp"
-#include "Model.hpp"
-#include "PlateView.hpp"
+#include "MainWindow.hpp"
+#include "Scene.hpp"
 
 using namespace ancf;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+void send(ui::PlateView* v, QEvent::Type type, QPointF p, Qt::MouseButton b, Qt::MouseButtons bs) {
+  QMouseEvent e(type, p, v->mapToGlobal(p), b, bs, Qt::NoModifier);
+  QApplication::sendEvent(v, &e);
+}
+
+int bench(const std::string& path, int node) {
+  ui::MainWindow w(loadSceneFile(path));
+  w.resize(1280, 720 + 260);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  ui::PlateView* v = w.view();
+  v->setMinimumSize(1280, 720);
+  v->waitForFrame();
+  if (node < 0) node = w.editor()->rowCount() / 2;  // the middle node: free on the clamped plate
+  const int moves = 120;
+  const QPointF tip = v->handleScreenPosition(node, 1), centre = v->handleScreenPosition(node, 0);
+  const double radius = std::max(15.0, std::hypot(tip.x() - centre.x(), tip.y() - centre.y()));
+  // Repaint alone (no new sampling), for reference.
+  double repaint = 0;
+  for (int k = 0; k < 30; ++k) {
+    v->update();
+    QApplication::processEvents();
+    v->repaint();
+    repaint += v->lastPaintSeconds();
+  }
+  repaint /= 30;
+  // A whole frame at rest: paintGL, Qt's composition of the window and the flush to X.
+  const auto f0 = Clock::now();
+  for (int k = 0; k < 30; ++k) {
+    v->update();
+    QApplication::processEvents();
+  }
+  const double frameAtRest = seconds(f0, Clock::now()) / 30;
+  const long paints0 = v->paints();
+
+  send(v, QEvent::MouseButtonPress, tip, Qt::LeftButton, Qt::LeftButton);
+  // A mouse reports about every 8 ms: moves come from a timer while the event loop runs as in
+  // the application (updates coalesce; the worker samples the newest request).
+  v->resetLatency();
+  const long frames0 = v->framesShown();
+  int k = 0;
+  double moveSum = 0, sampleSum = 0;
+  long samples = 0, lastFrame = frames0;
+  QTimer mouse;
+  QObject::connect(&mouse, &QTimer::timeout, [&] {
+    const double a = 2 * M_PI * (++k) / 250.0;  // the tip circles the node on screen
+    const QPointF p = centre + radius * QPointF(std::cos(a) * 0.8, std::sin(a) * 0.8);
+    const auto m0 = Clock::now();
+    send(v, QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton);
+    moveSum += seconds(m0, Clock::now());
+    if (v->framesShown() != lastFrame) {
+      lastFrame = v->framesShown();
+      sampleSum += v->lastSampleSeconds();
+      ++samples;
+    }
+  });
+  const auto t0 = Clock::now();
+  mouse.start(8);
+  QTest::qWait(4000);
+  mouse.stop();
+  const double s = seconds(t0, Clock::now());
+  const long paints = v->paints() - paints0, frames = v->framesShown() - frames0;
+  const ui::PlateView::Latency lat = v->latency();
+  const int coarse = v->lastSampling();
+  send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
+  v->waitForFrame();
+  std::cout << w.windowTitle().toStdString() << " (" << w.editor()->rowCount() << " nodes), view 1280x720, dragging r_x of node "
+            << node << " for " << s << " s, " << k << " mouse moves:\n  " << paints / s << " paints per second, " << frames / s
+            << " recolored surfaces per second; latency mouse move -> recolored surface painted: mean "
+            << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms, worst " << 1e3 * lat.max << " ms\n  sampling on the worker: "
+            << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging (" << coarse << " per element edge), "
+            << 1e3 * v->lastSampleSeconds() << " ms in full after release (" << v->lastSampling()
+            << " per edge)\n  paintGL (VTK render, llvmpipe) at rest: " << 1e3 * repaint
+            << " ms, a whole window frame at rest (paint, composition, flush) " << 1e3 * frameAtRest
+            << " ms; UI thread per mouse move (handles, arrows, table row): " << 1e3 * moveSum / std::max(1, k) << " ms\n";
+  return 0;
+}
+
+/// The three-element pendulum playing (as fast as it computes) for 4 s: paints and snapshots
+/// shown per second, and how far the run got.
+int benchPlayback(const std::string& path) {
+  ui::MainWindow w(loadSceneFile(path, {"analysis.t_end=100"}));
+  w.resize(1280, 720 + 260);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  ui::PlateView* v = w.view();
+  v->setMinimumSize(1280, 720);
+  v->waitForFrame();
+  const long paints0 = v->paints(), frames0 = v->framesShown();
+  v->resetLatency();
+  const auto t0 = Clock::now();
+  w.play();
+  QTest::qWait(4000);
+  const double s = seconds(t0, Clock::now());
+  w.pause();
+  w.poll();
+  const ui::PlateView::Latency lat = v->latency();
+  std::cout << w.windowTitle().toStdString() << " playing for " << s << " s (view 1280x720): " << (v->paints() - paints0) / s
+            << " paints per second, " << (v->framesShown() - frames0) / s << " snapshots shown per second, "
+            << w.history().size() << " stored, t reached " << (w.history().empty() ? 0.0 : w.history().back()->t)
+            << " s; latency snapshot request -> painted mean " << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms\n";
+  w.stopAnalysis();
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);
-  ModelSpec spec;
-  spec.mesh = gridMesh(10, 10, 1.0, 1.0, 0.01);
-  spec.material = {1e6, 0.3, 1000};
-  const Model m = Model::compile(spec);
-  render::RenderOptions o;
-  o.sampling = 8;
-  ui::PlateView view(m, o);
-  view.resize(1280, 720);
-  view.show();
-  if (!QTest::qWaitForWindowExposed(&view)) return 1;
-  auto wave = [&](double phase) {
-    VecX e = m.initialPositions;
-    for (int n = 0; n < m.mesh.nodeCount(); ++n) {
-      const double x = e[12 * n], y = e[12 * n + 1];
-      e[12 * n + 2] = 0.1 * std::sin(6 * x + phase) * std::cos(4 * y);
-      e[12 * n + 5] = 0.6 * std::cos(6 * x + phase) * std::cos(4 * y);
-    }
-    return e;
-  };
-  view.showState(wave(0), 0);
-  view.repaint();
-  const int frames = 200;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k) {
-    view.showState(wave(0.05 * k), 0.01 * k);
-    view.repaint();  // paintGL now
+  std::string here = __FILE__;  // …/tests/bench/bench_gui.cpp (CMake passes absolute paths)
+  const std::string scenes = here.substr(0, here.rfind("/tests/bench/")) + "/scenes/";
+  if (argc > 1) {
+    for (int i = 1; i < argc; ++i)
+      if (bench(argv[i], -1)) return 1;
+    return 0;
   }
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "PlateView 1280x720, 9800 triangles: " << frames / s << " frames per second (" << frames << " frames, " << s
-            << " s)\n";
-  return 0;
+  if (bench(scenes + "fig2a-reconstruction.json", 1)) return 1;
+  if (bench(scenes + "clamped-plate-pressure.json", -1)) return 1;
+  return benchPlayback(scenes + "pendulum-3element.json");
 }
