@@ -18,9 +18,13 @@ json_number() { grep "\"$2\"" "$1" | head -1 | sed 's/.*: *//; s/,$//'; }
 
 # Run a strip scene on nx x 1 elements (tip load on the last element) into $work/NAME-nx.
 strip_run() {  # strip_run SCENE NAME NX
-  local n=$3
-  ancf run "scenes/$1.json" --quiet --out "$work/$2-$n" --set mesh.nx=$n \
-    --set "loads[0].element=$((n - 1))" --set "output.points[0].element=$((n - 1))" > /dev/null
+  local n=$3 place=()
+  # A scene that places its tip load and point by element index needs them moved to the last
+  # element; one that places them by position (where, at) follows the mesh by itself.
+  if grep -q '"element"' "scenes/$1.json"; then
+    place=(--set "loads[0].element=$((n - 1))" --set "output.points[0].element=$((n - 1))")
+  fi
+  ancf run "scenes/$1.json" --quiet --out "$work/$2-$n" --set mesh.nx=$n "${place[@]}" > /dev/null
 }
 
 # ---------------------------------------------------------------------------------------------
