@@ -61,6 +61,7 @@ TEST(Study, AutomaticReferenceRefinesTheFinestSetting) {
   mesh.scenePath = std::string(ANCF_SOURCE_DIR) + "/scenes/clamped-plate-pressure.json";  // point C by element
   mesh.sweeps = {parseSweep("mesh.nx=8,16")};
   EXPECT_THROW(autoReferenceOverrides(mesh), SceneError);
+  EXPECT_THROW(studyCases(mesh), SceneError);  // with a given reference file too
   mesh.scenePath = kSze;  // TIP and the tip load placed by position
   EXPECT_EQ(autoReferenceOverrides(mesh).back(), "mesh.nx=32");
 }
@@ -82,6 +83,11 @@ TEST(Study, ErrorsAreExactForLinearTrajectories) {
   EXPECT_NEAR(c.errorFinal, 0.1, 1e-12);
   EXPECT_NEAR(c.errorRms, std::sqrt(sumSq / 5), 1e-12);
   EXPECT_THROW(parsePointHistory("t,P_x\n0,abc\n", "bad"), SceneError);
+  // A one-row reference (a kinematic or one-level run): compared at its time only.
+  StudyCase one;
+  compareWithReference(one, parsePointHistory("t,P_x,P_y,P_z\n1,1,2,0.5\n", "run"),
+                       parsePointHistory("t,P_x,P_y,P_z\n1,1,2,0\n", "ref"));
+  EXPECT_NEAR(one.errorMax, 0.5, 1e-15);
 }
 
 TEST(Study, ParetoFrontHasNoCaseBeatenInBothTimeAndError) {

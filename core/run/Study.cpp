@@ -87,6 +87,20 @@ bool placedByElementIndex(const Json& scene) {
   return false;
 }
 
+/// A mesh sweep of a scene that places its tracked points or loads by element index would
+/// compare points that sit elsewhere on each mesh: refused, whatever the reference.
+void refuseMeshSweepOfElementIndexedScene(const StudyPlan& plan) {
+  bool meshSwept = false;
+  for (const StudySweep& s : plan.sweeps) meshSwept = meshSwept || s.key.rfind("mesh.", 0) == 0;
+  if (!meshSwept) return;
+  const Json scene = parseJsonText(readText(plan.scenePath), plan.scenePath);
+  for (const StudySweep& s : plan.sweeps)
+    if (s.key.rfind("mesh.", 0) == 0 && placedByElementIndex(scene))
+      throw SceneError("--sweep " + s.key + ": " + plan.scenePath +
+                       " places its tracked points or loads by element index, which would land elsewhere on "
+                       "another mesh; place them by position (output.points[].at, loads[].where) to sweep the mesh");
+}
+
 }  // namespace
 
 StudySweep parseSweep(const std::string& argument) {
@@ -120,6 +134,7 @@ StudySweep parseSweep(const std::string& argument) {
 }
 
 std::vector<StudyCase> studyCases(const StudyPlan& plan) {
+  refuseMeshSweepOfElementIndexedScene(plan);
   std::set<std::string> keys;
   for (const StudySweep& s : plan.sweeps)
     if (!keys.insert(s.key).second) throw SceneError("--sweep " + s.key + " is given twice");
@@ -153,13 +168,9 @@ std::vector<StudyCase> studyCases(const StudyPlan& plan) {
 }
 
 std::vector<std::string> autoReferenceOverrides(const StudyPlan& plan) {
-  const Json scene = parseJsonText(readText(plan.scenePath), plan.scenePath);
+  refuseMeshSweepOfElementIndexedScene(plan);
   std::vector<std::string> out = plan.sets;
   for (const StudySweep& s : plan.sweeps) {
-    if (s.key.rfind("mesh.", 0) == 0 && placedByElementIndex(scene))
-      throw SceneError("--sweep " + s.key + ": " + plan.scenePath +
-                       " places its tracked points or loads by element index, which would land elsewhere on "
-                       "another mesh; place them by position (output.points[].at, loads[].where) to sweep the mesh");
     const Refinement r = refinementOf(s.key);
     std::vector<double> v(s.values.size());
     bool numeric = r.way != Refinement::Way::None;
@@ -224,12 +235,15 @@ void compareWithReference(StudyCase& c, const PointHistory& run, const PointHist
   for (size_t r = 0; r < run.t.size(); ++r) {
     const double t = run.t[r];
     if (t < ref.t.front() - eps || t > ref.t.back() + eps) continue;
-    size_t k = std::upper_bound(ref.t.begin(), ref.t.end(), t) - ref.t.begin();
-    k = std::clamp<size_t>(k, 1, ref.t.size() - 1);
-    const double t0 = ref.t[k - 1], t1 = ref.t.size() > 1 ? ref.t[k] : t0;
+    // The reference segment [k − 1, k] around t (a one-row reference: that row).
+    const size_t nr = ref.t.size();
+    size_t k = static_cast<size_t>(std::upper_bound(ref.t.begin(), ref.t.end(), t) - ref.t.begin());
+    k = nr > 1 ? std::min(std::max<size_t>(k, 1), nr - 1) : 0;
+    const size_t k0 = nr > 1 ? k - 1 : 0;
+    const double t0 = ref.t[k0], t1 = ref.t[k];
     const double w = t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
-    const std::vector<double>& a = ref.rows[ref.t.size() > 1 ? k - 1 : 0];
-    const std::vector<double>& b = ref.rows[ref.t.size() > 1 ? k : 0];
+    const std::vector<double>& a = ref.rows[k0];
+    const std::vector<double>& b = ref.rows[k];
     double rowMax = 0;
     for (auto [i, j] : pairs) {
       double d2 = 0;

@@ -47,7 +47,8 @@ struct StudyCase {
 };
 
 /// The cases of the plan (cartesian product, the first sweep varying slowest), each one
-/// loaded and validated: a case that the rules refuse throws SceneError naming the case.
+/// loaded and validated: a case that the rules refuse throws SceneError naming the case, and
+/// so does a mesh sweep of a scene placed by element index (see autoReferenceOverrides).
 std::vector<StudyCase> studyCases(const StudyPlan& plan);
 
 /// The overrides of the automatic reference: every swept setting at its finest value, refined
