@@ -206,7 +206,7 @@ bool sameFunction(const TimeFunction& a, const TimeFunction& b) {
 }
 
 /// The nodes constraints[i] selects, by id or by reference position ("where").
-std::vector<int> constrainedNodes(const Json& c, const std::string& path, const Mesh& mesh, double tolerance,
+std::vector<int> constrainedNodes(const Json& c, const std::string& path, const Mesh& mesh,
                                   std::vector<SceneIssue>& issues) {
   const int nn = mesh.nodeCount();
   std::vector<int> nodes;
@@ -220,16 +220,8 @@ std::vector<int> constrainedNodes(const Json& c, const std::string& path, const 
     }
   }
   if (c.contains("where")) {
-    for (int n = 0; n < nn; ++n) {
-      bool match = true;
-      int comp = 0;
-      for (const char* key : {"x", "y", "z"}) {
-        if (c["where"].contains(key) && std::abs(mesh.nodes[n](comp) - c["where"][key].get<double>()) > tolerance)
-          match = false;
-        ++comp;
-      }
-      if (match) nodes.push_back(n);
-    }
+    const std::vector<int> matched = nodesWhere(c["where"], mesh);
+    nodes.insert(nodes.end(), matched.begin(), matched.end());
     if (c["where"].empty()) issues.push_back({path + ".where", "give at least one of x, y, z"});
   }
   if (!c.contains("nodes") && !c.contains("where"))
@@ -241,17 +233,12 @@ std::vector<int> constrainedNodes(const Json& c, const std::string& path, const 
 
 /// constraints: the prescribed coordinates (fixed, or moving by `motion`), each dof once.
 std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues) {
-  // Tolerance scale of "where": the element sides, and also the largest |coordinate|, so
-  // that a mesh far from the origin (or with tiny elements) still matches coordinates that
-  // carry the rounding of their magnitude.
-  double meshSize = mesh.lengthScale();
-  for (const NodalCoordinates& n : mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
   std::vector<PrescribedCoordinate> prescribed;
   std::vector<int> source;  // the constraint each prescribed coordinate comes from
   for (size_t i = 0; i < j["constraints"].size(); ++i) {
     const Json& c = j["constraints"][i];
     const std::string path = "constraints[" + std::to_string(i) + "]";
-    const std::vector<int> nodes = constrainedNodes(c, path, mesh, 1e-9 * meshSize, issues);
+    const std::vector<int> nodes = constrainedNodes(c, path, mesh, issues);
     std::vector<std::string> fix;
     if (c.contains("type")) {
       const std::string t = c["type"];
@@ -330,17 +317,29 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
 
 }  // namespace
 
-std::vector<std::pair<int, int>> edgesWhere(const Json& w, const Mesh& mesh) {
+std::vector<int> nodesWhere(const Json& where, const Mesh& mesh) {
+  // Tolerance scale: the element sides, and also the largest |coordinate|, so that a mesh far
+  // from the origin (or with tiny elements) still matches coordinates that carry the rounding
+  // of their magnitude.
   double meshSize = mesh.lengthScale();
   for (const NodalCoordinates& n : mesh.nodes) meshSize = std::max(meshSize, n.head<3>().cwiseAbs().maxCoeff());
-  auto matches = [&](int node) {
+  std::vector<int> nodes;
+  for (int n = 0; n < mesh.nodeCount(); ++n) {
+    bool match = true;
     int comp = 0;
     for (const char* key : {"x", "y", "z"}) {
-      if (w.contains(key) && std::abs(mesh.nodes[node](comp) - w[key].get<double>()) > 1e-9 * meshSize) return false;
+      if (where.contains(key) && std::abs(mesh.nodes[n](comp) - where[key].get<double>()) > 1e-9 * meshSize) match = false;
       ++comp;
     }
-    return true;
-  };
+    if (match) nodes.push_back(n);
+  }
+  return nodes;
+}
+
+std::vector<std::pair<int, int>> edgesWhere(const Json& w, const Mesh& mesh) {
+  std::vector<char> on(mesh.nodeCount(), 0);
+  for (int n : nodesWhere(w, mesh)) on[n] = 1;
+  auto matches = [&](int node) { return on[node] != 0; };
   std::vector<std::pair<int, int>> seen, out;
   for (int el = 0; el < mesh.elementCount(); ++el)
     for (int edge = 0; edge < 4; ++edge) {

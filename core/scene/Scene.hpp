@@ -81,9 +81,12 @@ Scene withModel(const Scene& scene, ModelSpec spec);
 /// Validate, fill defaults, build. Throws SceneLoadError listing every problem.
 Scene sceneFromJson(Json j, const std::string& source = "<json>",
                     const std::vector<std::string>& overrides = {});
-/// The element edges (element, edge 0–3 = AB, BC, CD, DA) whose two end nodes match the
-/// reference coordinates given in `where` ({"x": …, "y": …, "z": …}, tolerance 1e-9 of the mesh
-/// size), each edge once (its first element): how loads[].where is placed.
+/// The nodes (ascending) whose reference r matches every coordinate given in `where`
+/// ({"x": …, "y": …, "z": …}) within 1e-9 of the mesh size: how constraints[].where selects.
+std::vector<int> nodesWhere(const Json& where, const Mesh& mesh);
+
+/// The element edges (element, edge 0–3 = AB, BC, CD, DA) whose two end nodes are nodesWhere
+/// `where`, each edge once (its first element): how loads[].where is placed.
 std::vector<std::pair<int, int>> edgesWhere(const Json& where, const Mesh& mesh);
 
 /// Read a scene file (JSON parse errors give line and column), then as sceneFromJson.

@@ -16,22 +16,6 @@ Json nodal(const VecX& e, int n) {
   return a;
 }
 
-/// The nodes a constraint selects by reference position, as Scene.cpp matches them.
-std::set<int> whereNodes(const Json& where, const Mesh& mesh) {
-  double size = mesh.lengthScale();
-  for (const NodalCoordinates& n : mesh.nodes) size = std::max(size, n.head<3>().cwiseAbs().maxCoeff());
-  std::set<int> nodes;
-  for (int n = 0; n < mesh.nodeCount(); ++n) {
-    bool match = true;
-    int comp = 0;
-    for (const char* key : {"x", "y", "z"}) {
-      if (where.contains(key) && std::abs(mesh.nodes[n](comp) - where[key].get<double>()) > 1e-9 * size) match = false;
-      ++comp;
-    }
-    if (match) nodes.insert(n);
-  }
-  return nodes;
-}
 
 }  // namespace
 
@@ -62,7 +46,8 @@ Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
   } else {
     for (Json& c : j["constraints"]) {
       if (!c.contains("where")) continue;
-      std::set<int> ids = whereNodes(c["where"], mesh);
+      const std::vector<int> matched = nodesWhere(c["where"], mesh);
+      std::set<int> ids(matched.begin(), matched.end());
       if (c.contains("nodes"))
         for (const Json& n : c["nodes"]) ids.insert(n.get<int>());
       c.erase("where");
