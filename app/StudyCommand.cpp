@@ -98,14 +98,6 @@ struct Ranks {
   }
 };
 
-std::string readFileText(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw SceneError(path + ": cannot open the file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
@@ -162,10 +154,10 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
       for (size_t k = plan.sets.size(); k < refOverrides.size(); ++k) settings += " `" + refOverrides[k] + "`";
       refNote = "the finest setting refined once more," + settings + " (" + formatNumber(ref.summary.wallSeconds, 3) +
                 " s, " + ref.summary.status + ")";
-      if (ref.summary.ok()) refText = readFileText(plan.outDir + "/reference/points.csv");
+      if (ref.summary.ok()) refText = readTextFile(plan.outDir + "/reference/points.csv");
       else refNote += ": " + ref.summary.message + "; no errors computed";
     } else {
-      refText = readFileText(plan.reference);
+      refText = readTextFile(plan.reference);
       refNote = "`" + plan.reference + "`";
     }
   }
@@ -188,7 +180,7 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     std::snprintf(dir, sizeof dir, "/cases/%03d", c.index);
     if (c.summary.ok() && !reference.t.empty()) {
       const std::string pts = plan.outDir + dir + "/points.csv";
-      compareWithReference(c, parsePointHistory(readFileText(pts), pts), reference);
+      compareWithReference(c, parsePointHistory(readTextFile(pts), pts), reference);
     }
     local.push_back(c.toJson());
   }

@@ -68,14 +68,6 @@ std::string csvField(const std::string& s) {
 
 std::string number(double v, int digits) { return std::isfinite(v) ? formatNumber(v, digits) : std::string(); }
 
-std::string readText(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw SceneError(path + ": cannot open the file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 /// Scene parts placed by element index (they do not follow a change of the mesh).
 bool placedByElementIndex(const Json& scene) {
   if (scene.contains("output") && scene["output"].contains("points"))
@@ -93,7 +85,7 @@ void refuseMeshSweepOfElementIndexedScene(const StudyPlan& plan) {
   bool meshSwept = false;
   for (const StudySweep& s : plan.sweeps) meshSwept = meshSwept || s.key.rfind("mesh.", 0) == 0;
   if (!meshSwept) return;
-  const Json scene = parseJsonText(readText(plan.scenePath), plan.scenePath);
+  const Json scene = parseJsonText(readTextFile(plan.scenePath), plan.scenePath);
   for (const StudySweep& s : plan.sweeps)
     if (s.key.rfind("mesh.", 0) == 0 && placedByElementIndex(scene))
       throw SceneError("--sweep " + s.key + ": " + plan.scenePath +
@@ -102,6 +94,14 @@ void refuseMeshSweepOfElementIndexedScene(const StudyPlan& plan) {
 }
 
 }  // namespace
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw SceneError(path + ": cannot open the file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
 
 StudySweep parseSweep(const std::string& argument) {
   const size_t eq = argument.find('=');

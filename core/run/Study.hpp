@@ -15,6 +15,10 @@
 
 namespace ancf {
 
+/// The whole text of a file (a scene, a points.csv); throws SceneError naming it where it
+/// cannot be opened.
+std::string readTextFile(const std::string& path);
+
 /// One swept setting: a scene path and its values (as --set would read them).
 struct StudySweep {
   std::string key;
