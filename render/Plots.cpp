@@ -24,6 +24,40 @@
 
 namespace ancf::render {
 
+namespace {
+
+/// A chart with its title, axis titles and legend placed (top right).
+vtkSmartPointer<vtkChartXY> titledChart(const std::string& title, const std::string& xLabel, const std::string& yLabel) {
+  auto chart = vtkSmartPointer<vtkChartXY>::New();
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xLabel);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(yLabel);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  return chart;
+}
+
+/// Render the chart on white into the window and write it as PNG. Log axes need a first pass
+/// to lay the chart out before a second draws the plots in it (layoutPass).
+void writeChart(OsMesaWindow& win, vtkChartXY* chart, const std::string& pngPath, bool layoutPass) {
+  auto actor = vtkSmartPointer<vtkContextActor>::New();
+  actor->GetScene()->AddItem(chart);
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(1, 1, 1);
+  renderer->AddActor(actor);
+  win.window()->AddRenderer(renderer);
+  Frame f;
+  win.renderInto(f);
+  if (layoutPass) {
+    chart->RecalculateBounds();
+    win.renderInto(f);
+  }
+  writePng(f, pngPath);
+}
+
+}  // namespace
+
 void linePlot(const std::string& pngPath, const std::string& csvPath, const std::string& title,
               const std::string& xLabel, const std::string& yLabel, const std::string& xName,
               const std::vector<double>& x, const std::vector<Series>& series, int width, int height) {
@@ -56,14 +90,8 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
     table->SetValue(i, 0, x[i]);
     for (size_t k = 0; k < series.size(); ++k) table->SetValue(i, k + 1, series[k].y[i]);
   }
-  auto chart = vtkSmartPointer<vtkChartXY>::New();
-  chart->SetTitle(title);
-  chart->GetTitleProperties()->SetFontSize(16);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xLabel);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle(yLabel);
+  auto chart = titledChart(title, xLabel, yLabel);
   chart->SetShowLegend(series.size() > 1);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   const unsigned char colors[9][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {255, 127, 14}, {148, 103, 189},
                                       {140, 86, 75}, {227, 119, 194}, {127, 127, 127}, {23, 190, 207}};
   for (size_t k = 0; k < series.size(); ++k) {
@@ -72,15 +100,7 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
     line->SetColor(colors[k % 9][0], colors[k % 9][1], colors[k % 9][2], 255);
     line->SetWidth(2.0);
   }
-  auto actor = vtkSmartPointer<vtkContextActor>::New();
-  actor->GetScene()->AddItem(chart);
-  auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  renderer->SetBackground(1, 1, 1);
-  renderer->AddActor(actor);
-  win.window()->AddRenderer(renderer);
-  Frame f;
-  win.renderInto(f);
-  writePng(f, pngPath);
+  writeChart(win, chart, pngPath, false);
 }
 
 void scatterPlotLogLog(const std::string& pngPath, const std::string& title, const std::string& xLabel,
@@ -99,17 +119,11 @@ void scatterPlotLogLog(const std::string& pngPath, const std::string& title, con
     return t;
   };
   OsMesaWindow win(width, height);
-  auto chart = vtkSmartPointer<vtkChartXY>::New();
-  chart->SetTitle(title);
-  chart->GetTitleProperties()->SetFontSize(16);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xLabel);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle(yLabel);
+  auto chart = titledChart(title, xLabel, yLabel);
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::AUTO);
   chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   auto all = table(x, y, "cases");
   auto front = table(frontX, frontY, "Pareto front");
   if (all->GetNumberOfRows() > 0) {
@@ -124,17 +138,7 @@ void scatterPlotLogLog(const std::string& pngPath, const std::string& title, con
     line->SetColor(214, 39, 40, 255);
     line->SetWidth(2.0);
   }
-  auto actor = vtkSmartPointer<vtkContextActor>::New();
-  actor->GetScene()->AddItem(chart);
-  auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  renderer->SetBackground(1, 1, 1);
-  renderer->AddActor(actor);
-  win.window()->AddRenderer(renderer);
-  Frame f;
-  win.renderInto(f);  // a first pass lays out the chart (log axes need their ranges) …
-  chart->RecalculateBounds();
-  win.renderInto(f);  // … the second draws the plots in them
-  writePng(f, pngPath);
+  writeChart(win, chart, pngPath, true);
 }
 
 }  // namespace ancf::render
