@@ -41,6 +41,7 @@ double elementFrequencyBound(const Model& m, const VecX& e, StopFlag stop) {
   double bound = 0;
   int previous = -1;  // the last element computed: its neighbour is often the same element again
   double previousValue = 0;
+  Mat3x16 previousE = Mat3x16::Zero();
   for (int el = 0; el < m.mesh.elementCount(); ++el) {
     throwIfStopRequested(stop);
     const ElementReference& ref = m.elements[el];
@@ -48,7 +49,7 @@ double elementFrequencyBound(const Model& m, const VecX& e, StopFlag stop) {
     if (previous >= 0) {
       const ElementReference& pr = m.elements[previous];
       if (pr.basis == ref.basis && pr.scalarMass == ref.scalarMass &&
-          (relativeCoordinates(m, previous, e) - E).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, E.cwiseAbs().maxCoeff())) {
+          (previousE - E).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, E.cwiseAbs().maxCoeff())) {
         bound = std::max(bound, previousValue);
         continue;
       }
@@ -57,6 +58,7 @@ double elementFrequencyBound(const Model& m, const VecX& e, StopFlag stop) {
     elasticTerms(ref, m.material, m.mesh.gather(el, e), nullptr, nullptr, &K, el, nullptr);
     previousValue = elementLargestEigenvalue(K, *ref.scalarMass);
     previous = el;
+    previousE = E;
     bound = std::max(bound, previousValue);
   }
   return std::max(bound, 0.0);
