@@ -116,27 +116,27 @@ struct SceneArgs {
 
 bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allowOut, std::ostream& err) {
   for (size_t i = 1; i < a.size(); ++i) {
-    if (a[i] == "--set" && i + 1 < a.size()) {
+    if (a[i] == "--set" && isValueAt(a, i + 1)) {
       sa.sets.push_back(a[++i]);
     } else if (a[i].rfind("--set=", 0) == 0) {
       sa.sets.push_back(a[i].substr(6));
-    } else if (allowOut && a[i] == "--out" && i + 1 < a.size()) {
+    } else if (allowOut && a[i] == "--out" && isValueAt(a, i + 1)) {
       sa.outDir = a[++i];
     } else if (allowOut && a[i] == "--quiet") {
       sa.quiet = true;
-    } else if (allowOut && a[i] == "--vtk" && i + 1 < a.size()) {
+    } else if (allowOut && a[i] == "--vtk" && isValueAt(a, i + 1)) {
       sa.vtkDir = a[++i];
     } else if (allowOut && a[i] == "--plots") {
       sa.plots = true;
-    } else if (allowOut && a[i] == "--resume" && i + 1 < a.size()) {
+    } else if (allowOut && a[i] == "--resume" && isValueAt(a, i + 1)) {
       sa.resumeDir = a[++i];
-    } else if (allowOut && a[i] == "--checkpoint-every" && i + 1 < a.size()) {
+    } else if (allowOut && a[i] == "--checkpoint-every" && isValueAt(a, i + 1)) {
       const std::string v = a[++i];
       if (!parseNumber(v, sa.checkpointEvery) || !(sa.checkpointEvery > 0)) {
         err << "ancf " << a[0] << ": --checkpoint-every takes a positive time, not \"" << v << "\"\n";
         return false;
       }
-    } else if (i + 1 == a.size() && (a[i] == "--set" || a[i] == "--out" || a[i] == "--vtk" || a[i] == "--resume" ||
+    } else if (!isValueAt(a, i + 1) && (a[i] == "--set" || a[i] == "--out" || a[i] == "--vtk" || a[i] == "--resume" ||
                                       a[i] == "--checkpoint-every")) {
       err << "ancf " << a[0] << ": " << a[i] << " needs a value (see 'ancf " << a[0] << " --help')\n";
       return false;

@@ -35,7 +35,7 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   int count = 6;
   for (size_t i = 1; i < a.size(); ++i) {
     const std::string& o = a[i];
-    const bool hasValue = i + 1 < a.size();
+    const bool hasValue = isValueAt(a, i + 1);
     if (o == "--count" && hasValue) {
       if (!parseInt(a[++i], 1, 100000, count)) {
         err << "ancf modes: --count needs an integer in [1, 100000], got \"" << a[i] << "\"\n";

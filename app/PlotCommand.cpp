@@ -33,7 +33,7 @@ int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostre
   int width = 900, height = 560;
   for (size_t i = 1; i < a.size(); ++i) {
     auto value = [&](std::string& v) {
-      if (i + 1 >= a.size()) return false;
+      if (!isValueAt(a, i + 1)) return false;
       v = a[++i];
       return true;
     };

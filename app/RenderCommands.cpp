@@ -147,7 +147,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   for (size_t i = 1; i < a.size(); ++i) {
     const std::string& o = a[i];
     auto next = [&](std::string& v) {
-      if (i + 1 >= a.size()) return false;
+      if (!isValueAt(a, i + 1)) return false;
       v = a[++i];
       return true;
     };

@@ -105,7 +105,7 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   int jobs = 1;
   bool quiet = false;
   for (size_t i = 1; i < a.size(); ++i) {
-    const bool hasValue = i + 1 < a.size();
+    const bool hasValue = isValueAt(a, i + 1);
     if (a[i] == "--help" || a[i] == "-h") return out << kStudyHelp, Ok;
     if (a[i] == "--sweep" && hasValue) plan.sweeps.push_back(parseSweep(a[++i]));
     else if (a[i] == "--set" && hasValue) plan.sets.push_back(a[++i]);

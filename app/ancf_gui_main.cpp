@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
                    "a PNG or a movie. F1 in the window lists every binding.\n";
       return 0;
     }
-    if (a == "--set" && i + 1 < argc) sets.push_back(argv[++i]);
+    if (a == "--set" && i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) sets.push_back(argv[++i]);
     else path = a;
   }
   try {

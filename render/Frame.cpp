@@ -7,11 +7,13 @@
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "AtomicFile.hpp"
+#include "QuietVtk.hpp"
 
 namespace ancf::render {
 
@@ -27,8 +29,11 @@ void writePng(const Frame& f, const std::string& path) {
   auto w = vtkSmartPointer<vtkPNGWriter>::New();
   w->SetFileName(file.temporaryPath().c_str());
   w->SetInputData(img);
+  QuietVtk quiet;
+  errno = 0;
   w->Write();
-  if (w->GetErrorCode() != 0) throw std::runtime_error("cannot write " + path);
+  const int err = errno;
+  if (w->GetErrorCode() != vtkErrorCode::NoError) throw std::runtime_error(vtkWriteFailure(path, w->GetErrorCode(), err));
   file.commit();
 }
 

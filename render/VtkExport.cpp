@@ -2,6 +2,7 @@
 
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include "AtomicFile.hpp"
+#include "QuietVtk.hpp"
 #include "SurfacePolyData.hpp"
 
 namespace ancf::render {
@@ -23,7 +25,13 @@ void writePolyData(vtkPolyData* pd, const std::string& path) {
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToNone();
-  if (w->Write() != 1) throw std::runtime_error("cannot write " + path);
+  QuietVtk quiet;
+  errno = 0;
+  // Write() returns 1 on a full disk (VTK 9.1): the error code is what tells.
+  const int ok = w->Write();
+  const int err = errno;
+  if (ok != 1 || w->GetErrorCode() != vtkErrorCode::NoError)
+    throw std::runtime_error(vtkWriteFailure(path, w->GetErrorCode(), err));
   file.commit();
 }
 

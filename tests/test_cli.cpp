@@ -4,7 +4,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -286,6 +288,84 @@ TEST(Cli, AFullStandardOutputIsAnError) {
   }
 }
 
+namespace {
+
+/// What a run that ran out of disk must leave: exit 4, summary.json "output failed: …" with the
+/// reason, no temporary or reserve file, every CSV row whole, every VTK file complete and the
+/// collection naming only complete files.
+void expectCleanOutputFailure(int status, const std::string& d, const std::string& reason) {
+  namespace fs = std::filesystem;
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), cli::Internal);
+  const Json s = Json::parse(readFile(d + "/summary.json"));
+  EXPECT_EQ(s["status"], "failed");
+  EXPECT_EQ(s["failure"], "output");
+  const std::string msg = s["message"];
+  EXPECT_EQ(msg.rfind("output failed: cannot write ", 0), 0u) << msg;
+  EXPECT_NE(msg.find(reason), std::string::npos) << msg;
+  for (const fs::directory_entry& f : fs::recursive_directory_iterator(d)) {
+    const std::string name = f.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+    EXPECT_NE(name, ".ancf-reserve");
+    if (f.path().extension() == ".vtp") {
+      const std::string text = readFile(f.path().string());
+      EXPECT_GT(text.size(), 100u) << name;
+      EXPECT_EQ(text.substr(text.size() - 11), "</VTKFile>\n") << name << " is truncated";
+    }
+  }
+  for (const char* csv : {"/points.csv", "/energy.csv"}) {
+    const std::string text = readFile(d + csv);
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n') << csv << " ends in a partial row";
+    std::istringstream rows(text);
+    std::string header, row;
+    std::getline(rows, header);
+    const auto commas = std::count(header.begin(), header.end(), ',');
+    while (std::getline(rows, row)) EXPECT_EQ(std::count(row.begin(), row.end(), ','), commas) << csv << ": " << row;
+  }
+  if (fs::exists(d + "/vtk/run.pvd")) {
+    std::istringstream pvd(readFile(d + "/vtk/run.pvd"));
+    for (std::string line; std::getline(pvd, line);) {
+      const size_t at = line.find("file=\"");
+      if (at == std::string::npos) continue;
+      EXPECT_TRUE(fs::exists(d + "/vtk/" + line.substr(at + 6, line.find('"', at + 6) - at - 6))) << line;
+    }
+  }
+}
+
+}  // namespace
+
+// A disk that fills during a run (issue 11, defect 4), two ways. (1) A real full file system:
+// a 256 KiB tmpfs, where this machine allows mounting one (root in CI); the VTK series fills
+// it. (2) Everywhere: a per-file size limit (RLIMIT_FSIZE, SIGXFSZ ignored) that a growing
+// energy.csv runs into: the writes fail with "File too large" and the row is cut back.
+TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
+  namespace fs = std::filesystem;
+  const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
+  const std::string tiny = outDir("tiny-disk");
+  fs::create_directories(tiny);
+  std::system(("umount " + tiny + " 2>/dev/null").c_str());
+  if (std::system(("mount -t tmpfs -o size=256k tmpfs " + tiny + " 2>/dev/null").c_str()) == 0) {
+    const std::string d = tiny + "/run";
+    const int status = std::system((bin + " run " + scene("pendulum-1element") + " --out " + d + " --vtk " + d +
+                                    "/vtk --quiet 2> " + outDir("tiny-disk.err")).c_str());
+    expectCleanOutputFailure(status, d, "No space left on device");
+    const std::string err = readFile(outDir("tiny-disk.err"));
+    EXPECT_EQ(err.find("vtkExecutive"), std::string::npos) << "VTK's own log lines: " << err;
+    EXPECT_NE(err.find("No space left on device"), std::string::npos) << err;
+    std::system(("umount " + tiny).c_str());
+  } else {
+    std::cerr << "no tmpfs could be mounted here (not root?): the real full-disk half is skipped\n";
+  }
+  const std::string d = outDir("file-size-limit");
+  fs::remove_all(d);
+  const int status = std::system(("bash -c 'trap \"\" XFSZ; ulimit -f 40; exec " + bin + " run " +
+                                  scene("pendulum-1element") + " --out " + d + " --quiet' 2> " +
+                                  outDir("file-size-limit.err")).c_str());
+  expectCleanOutputFailure(status, d, "File too large");
+  EXPECT_LT(fs::file_size(d + "/energy.csv"), 40u * 1024 + 1);
+}
+
 // Numeric options are the whole text, finite, in range: "abc" is not 0, "64x64junk" not 64x64.
 TEST(Cli, RenderRefusesNumbersThatAreNotNumbers) {
   const std::string png = outDir("never.png");
@@ -339,6 +419,17 @@ TEST(Cli, MessagesSayWhatIsWrong) {
   const Result out = ancfCli({"run", scene("pendulum-1element"), "--out"});
   EXPECT_EQ(out.code, cli::Usage);
   EXPECT_NE(out.err.find("--out needs a value"), std::string::npos) << out.err;
+  // The next option is not a value: `--vtk --quiet` once wrote a folder named "--quiet".
+  const Result vtk = ancfCli({"run", scene("pendulum-1element"), "--vtk", "--quiet"});
+  EXPECT_EQ(vtk.code, cli::Usage);
+  EXPECT_NE(vtk.err.find("--vtk needs a value"), std::string::npos) << vtk.err;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"study", scene("pendulum-1element"), "--out", "--sweep", "analysis.dt=1e-3"},
+        std::vector<std::string>{"modes", scene("cantilever-plate-modes"), "--out", "--count", "2"},
+        std::vector<std::string>{"render", scene("fig2a-reconstruction"), "--png", "--quiet"}}) {
+    const Result r = ancfCli(args);
+    EXPECT_EQ(r.code, cli::Usage) << args[0] << ": " << r.err;
+  }
   const Result nu = ancfCli({"validate", scene("pendulum-1element"), "--set", "material.nu=0.5"});
   EXPECT_NE(nu.err.find("expected a number in [0, 0.5), got 0.5"), std::string::npos) << nu.err;
 }

@@ -230,6 +230,30 @@ TEST(Scene, InvertedReferenceMeshIsReported) {
   EXPECT_EQ(p[0].substr(0, 59), "mesh: the reference mesh is invalid: element 0 is inverted:");
 }
 
+// A rigid translation changes nothing, but far enough out double precision loses the element:
+// at 1e100 its nodes round onto one point and det F = 0, which is not an inversion. Refused
+// as lost precision with the distance and the resolution; 1e6 from the origin still runs.
+TEST(Scene, AMeshTooFarFromTheOriginIsLostPrecisionNotInversion) {
+  for (const double shift : {1e100, 1e10}) {
+    Json j = minimal();
+    j["mesh"]["origin"] = {shift, -shift, 0.0};
+    j["constraints"][0] = Json::parse(R"({"nodes": [0, 3], "type": "clamp"})");
+    const auto p = problems(j);
+    ASSERT_EQ(p.size(), 1u) << shift;
+    EXPECT_EQ(p[0].substr(0, 59), "mesh: the reference mesh is invalid: element 0's nodes lie ") << p[0];
+    EXPECT_NE(p[0].find("double precision resolves only"), std::string::npos) << p[0];
+    EXPECT_EQ(p[0].find("inverted"), std::string::npos) << p[0];
+  }
+  Json near = minimal();
+  near["mesh"]["origin"] = {1e6, -1e6, 0.0};
+  near["constraints"][0]["where"]["x"] = 1e6;
+  EXPECT_TRUE(problems(near).empty());
+  const Scene far = sceneFromJson(near, "test.json");
+  const Scene home = sceneFromJson(minimal(), "test.json");
+  // The mass and elastic reference do not depend on where the element is.
+  EXPECT_NEAR(far.model.elements[0].volume, home.model.elements[0].volume, 1e-9 * home.model.elements[0].volume);  // rounding eps R / a = 4e-10
+}
+
 TEST(Scene, OverridesByJsonPath) {
   const Scene sc = sceneFromJson(minimal(), "t", {"analysis.dt=0.005", "loads[0].g=[0,0,-1.62]", "name=moon"});
   EXPECT_DOUBLE_EQ(sc.analysis.dt, 0.005);

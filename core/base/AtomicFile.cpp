@@ -1,5 +1,7 @@
 #include "AtomicFile.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -51,11 +53,16 @@ void AtomicFile::discard() noexcept {
 void writeFileAtomically(const std::string& path, const std::string& text) {
   AtomicFile file(path);
   {
+    errno = 0;
     std::ofstream f(file.temporaryPath(), std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + file.temporaryPath());
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write " + file.temporaryPath());
+    if (f) {
+      f << text;
+      f.close();
+    }
+    if (!f) {
+      const int err = errno;
+      throw std::runtime_error("cannot write " + file.temporaryPath() + (err ? std::string(": ") + std::strerror(err) : ""));
+    }
   }
   file.commit();
 }

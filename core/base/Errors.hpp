@@ -14,6 +14,13 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A reference mesh that cannot be computed with in double precision (nodes so far from the
+/// origin that their spacing is lost to rounding). Reported under the scene path "mesh".
+class ReferenceMeshError : public SceneError {
+ public:
+  using SceneError::SceneError;
+};
+
 /// Numerical trouble in an analysis: NaN/Inf, a diverging Newton iteration, an inverted
 /// element, energy growing past its bound. The message is a full sentence.
 class NumericalError : public std::runtime_error {

@@ -1,6 +1,7 @@
 #include "Model.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "Errors.hpp"
@@ -32,6 +33,31 @@ ModelSpec Model::spec() const {
   return {mesh, material, quadrature, loads, damping, prescribed, initialPositions, initialVelocities};
 }
 
+namespace {
+
+/// Positions enter the gradients through differences of nodal positions (∂S/∂x e): an element
+/// whose nodes lie at a distance R from the origin but only a apart keeps a relative precision
+/// of about ε R / a in its gradients. Past 1e-8 (R / a > 4.5e7) the strains drown in rounding
+/// and, further out, the element collapses to det F = 0; say so instead of calling it inverted.
+void checkPositionsResolved(const Mesh& mesh, int el) {
+  const Mat3x16 X = mesh.referenceOf(el);
+  double R = 0;
+  for (int j = 0; j < 4; ++j) R = std::max(R, X.col(4 * j).cwiseAbs().maxCoeff());
+  const ElementSize& s = mesh.elements[el].size;
+  const double a = std::min(s.a, s.b);
+  constexpr double kLimit = 1e-8;
+  const double resolution = R * std::numeric_limits<double>::epsilon();
+  if (resolution > kLimit * a)
+    throw ReferenceMeshError("element " + std::to_string(el) + "'s nodes lie " + formatNumber(R) +
+                             " from the origin but the element is only " + formatNumber(a) +
+                             " wide: at that distance double precision resolves only " + formatNumber(resolution) +
+                             ", a relative rounding of " + formatNumber(resolution / a) +
+                             " in the element's gradients (at most 1e-08 is accepted); move the mesh near the "
+                             "origin (a rigid translation changes nothing in the mechanics)");
+}
+
+}  // namespace
+
 Model Model::compile(ModelSpec spec) {
   const Mesh& mesh = spec.mesh;
   mesh.check();
@@ -39,6 +65,7 @@ Model Model::compile(ModelSpec spec) {
   d.elements.reserve(mesh.elements.size());
   ElementReferenceCache shapes;  // elements of one shape share their basis and mass
   for (int el = 0; el < mesh.elementCount(); ++el) {
+    checkPositionsResolved(mesh, el);
     try {
       d.elements.push_back(makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material,
                                                 spec.quadrature, &shapes));

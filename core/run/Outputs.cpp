@@ -1,5 +1,9 @@
 #include "Outputs.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -63,8 +67,15 @@ CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : s
 }
 
 void CsvOutput::writeRow(std::ofstream& f, const std::string& row, const std::string& name) {
+  const std::streampos before = f.tellp();
+  errno = 0;
   f << row << "\n" << std::flush;
-  if (!f) throw std::runtime_error("cannot write " + dir_ + "/" + name);
+  if (f) return;
+  // A full disk can take part of a row: cut the file back to its last whole row.
+  const int err = errno;
+  std::error_code ec;
+  if (before != std::streampos(-1)) fs::resize_file(dir_ + "/" + name, static_cast<std::uintmax_t>(before), ec);
+  throw std::runtime_error("cannot write " + dir_ + "/" + name + (err ? std::string(": ") + std::strerror(err) : ""));
 }
 
 void CsvOutput::output(const Simulation&, const State& s, const EnergyRow& er) {
@@ -81,7 +92,8 @@ void CsvOutput::output(const Simulation&, const State& s, const EnergyRow& er) {
   writeRow(energy_, e, "energy.csv");
 }
 
-void SummaryOutput::finished(const Simulation&, const RunSummary& sum) {
+void SummaryOutput::write(const RunSummary& sum) {
+  reserve_.release();
   fs::create_directories(dir_);
   writeFileAtomically(dir_ + "/summary.json", sum.toJson().dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "Simulation.hpp"
+#include "SpaceReserve.hpp"
 
 namespace ancf {
 
@@ -26,14 +27,18 @@ class CsvOutput : public RunObserver {
   std::ofstream points_, energy_;
 };
 
-/// summary.json in dir when the run ends.
+/// summary.json in dir when the run ends, with disk space held back for it from the start
+/// (SpaceReserve) so that a run that fills its disk still says so.
 class SummaryOutput : public RunObserver {
  public:
-  explicit SummaryOutput(std::string dir) : dir_(std::move(dir)) {}
-  void finished(const Simulation& sim, const RunSummary& sum) override;
+  explicit SummaryOutput(std::string dir) : dir_(std::move(dir)), reserve_(dir_) {}
+  void finished(const Simulation&, const RunSummary& sum) override { write(sum); }
+  /// Gives back the reserved space and writes summary.json atomically; throws where it cannot.
+  void write(const RunSummary& sum);
 
  private:
   std::string dir_;
+  SpaceReserve reserve_;
 };
 
 }  // namespace ancf

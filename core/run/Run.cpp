@@ -20,9 +20,9 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
   FunctionObserver callback;
   if (!opt.outDir.empty()) {
     lock = std::make_unique<OutputLock>(opt.outDir, "scene " + (sc.name.empty() ? sc.source : sc.name));
+    summary = std::make_unique<SummaryOutput>(opt.outDir);  // reserves summary.json's space first
     csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->progress.rowsWritten : -1);
     sim.addObserver(*csv);
-    summary = std::make_unique<SummaryOutput>(opt.outDir);
     sim.addObserver(*summary);
     if (opt.checkpointEvery > 0) {
       checkpoint = std::make_unique<CheckpointOutput>(opt.outDir, opt.checkpointEvery);
@@ -39,14 +39,13 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
   } catch (const std::exception& e) {
     // An output that cannot be written (a full disk, a vanished folder): the run stops there,
     // and summary.json says so where it still can be written.
-    if (!opt.outDir.empty()) {
+    if (summary) {
       RunSummary s = sim.summary();
       s.status = "failed";
       s.failureKind = "output";
       s.message = std::string("output failed: ") + e.what();
       try {
-        writeFileAtomically(opt.outDir + "/summary.json",
-                            s.toJson().dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+        summary->write(s);  // into the space reserved for it
       } catch (const std::exception&) {  // that one cannot be written either: the error says it all
       }
     }

@@ -562,6 +562,8 @@ Model compileModel(ModelSpec spec, const std::string& source, const AnalysisSett
     return m;
   } catch (const InvertedElementError& e) {
     throw SceneLoadError(source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
+  } catch (const ReferenceMeshError& e) {
+    throw SceneLoadError(source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
   } catch (const SceneLoadError&) {
     throw;
   } catch (const SceneError& e) {
