@@ -9,7 +9,7 @@ function(ancf_core_layer name)
   target_link_libraries(ancf_${name} PUBLIC ${L_USES} PRIVATE ancf_warnings)
 endfunction()
 
-ancf_core_layer(base SOURCES base/AtomicFile.cpp base/Quadrature.cpp base/TimeFunction.cpp
+ancf_core_layer(base SOURCES base/AtomicFile.cpp base/Material.cpp base/Quadrature.cpp base/TimeFunction.cpp
   USES Eigen3::Eigen)
 ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp element/ElasticKernel.cpp
   element/ElasticByBlocks.cpp USES ancf_base)

@@ -353,17 +353,27 @@ TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
     const std::string err = readFile(outDir("tiny-disk.err"));
     EXPECT_EQ(err.find("vtkExecutive"), std::string::npos) << "VTK's own log lines: " << err;
     EXPECT_NE(err.find("No space left on device"), std::string::npos) << err;
+    // A disk already full: refused up front, before any file, since not even the summary fits.
+    fs::remove_all(d);
+    std::ofstream(tiny + "/ballast") << std::string(240 * 1024, 'x');
+    const int full = std::system((bin + " run " + scene("pendulum-1element") + " --out " + tiny + "/again --quiet 2> " +
+                                  outDir("tiny-disk.err")).c_str());
+    ASSERT_TRUE(WIFEXITED(full));
+    EXPECT_EQ(WEXITSTATUS(full), cli::Internal);
+    EXPECT_NE(readFile(outDir("tiny-disk.err")).find("not even 32 KiB can be written there"), std::string::npos)
+        << readFile(outDir("tiny-disk.err"));
+    EXPECT_FALSE(fs::exists(tiny + "/again/points.csv"));
     std::system(("umount " + tiny).c_str());
   } else {
     std::cerr << "no tmpfs could be mounted here (not root?): the real full-disk half is skipped\n";
   }
   const std::string d = outDir("file-size-limit");
   fs::remove_all(d);
-  const int status = std::system(("bash -c 'trap \"\" XFSZ; ulimit -f 40; exec " + bin + " run " +
+  const int status = std::system(("bash -c 'trap \"\" XFSZ; ulimit -f 48; exec " + bin + " run " +
                                   scene("pendulum-1element") + " --out " + d + " --quiet' 2> " +
                                   outDir("file-size-limit.err")).c_str());
   expectCleanOutputFailure(status, d, "File too large");
-  EXPECT_LT(fs::file_size(d + "/energy.csv"), 40u * 1024 + 1);
+  EXPECT_LE(fs::file_size(d + "/energy.csv"), 48u * 1024);
 }
 
 // Numeric options are the whole text, finite, in range: "abc" is not 0, "64x64junk" not 64x64.

@@ -347,7 +347,7 @@ TEST(EvalRules, MaterialAndQuadratureAreTheScenesRules) {
     EXPECT_EQ(r.doc, s->doc) << r.path;
     ++shared;
   }
-  EXPECT_EQ(shared, 6);  // material.E, .nu, .rho; quadrature, .in_plane, .thickness
+  EXPECT_EQ(shared, 7);  // material.E, .nu, .rho, .law; quadrature, .in_plane, .thickness
 }
 
 TEST(EvalRules, PoissonRatioOfOneHalfIsRefusedWithTheScenesSentence) {

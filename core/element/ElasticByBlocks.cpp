@@ -4,6 +4,7 @@
 // of Eq. 19 is the same derivative written with b_i matrices. The straightforward form, kept as
 // the reference of the batched kernel (ElasticKernel.cpp) in tests and benchmarks.
 #include <cmath>
+#include <stdexcept>
 
 #include "Element.hpp"
 #include "Errors.hpp"
@@ -12,6 +13,7 @@ namespace ancf {
 
 void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E,
                           double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
+  if (!mat.isotropic()) throw std::logic_error("elasticTermsByBlocks is the \"svk\" reference only");
   const double lam = mat.lambda(), mu = mat.mu();
   const PointBasis& basis = *ref.basis;
   double energy = 0;

@@ -9,6 +9,7 @@
 // two terms are M and M with k and l swapped), A_cd = Σ_p w (F Fᵀ)_cd G_p G_pᵀ (one product
 // with the precomputed G_p G_pᵀ) and Σ_p G_p (w S_p) G_pᵀ (one 16 × 16 product).
 #include <cmath>
+#include <stdexcept>
 
 #include "Element.hpp"
 #include "Errors.hpp"
@@ -27,6 +28,7 @@ struct Scratch {
   Eigen::Matrix<double, Eigen::Dynamic, 6> BW;   ///< n × 6: w μ F Fᵀ (same order)
   Eigen::Matrix<double, Eigen::Dynamic, 48> H;   ///< n × 48: √w H_p(c, k) at column 16 c + k
   Eigen::Matrix<double, Eigen::Dynamic, 16> Y;   ///< 3n × 16: rows c n + p of G_p (w S_p)
+  Eigen::Matrix<double, Eigen::Dynamic, 48> Z;   ///< 6n × 48: √w L_pᵀ B_p (laws other than "svk")
   Eigen::Matrix<double, 48, 48> M;
   Eigen::Matrix<double, 136, 6> A;
   Mat16 geo;
@@ -124,10 +126,104 @@ void pointwise(const PointBasis& b, double lam, double mu, Scratch& s) {
   }
 }
 
+/// The geometric part Σ_p G_p (w S_p) G_pᵀ (16 × 16, symmetrized) from s.SW:
+/// Y(m n + p, k) = Σ_q w S_mq G_p(k, q), then one product Gᵀ Y.
+Mat16 geometricPart(const PointBasis& b, Scratch& s) {
+  const int n = b.n, rows = 3 * n;
+  const double* G = b.G.data();
+  s.Y.resize(rows, 16);
+  for (int m = 0; m < 3; ++m) {
+    const double* s0 = s.SW.data() + kPairOf[m][0] * n;
+    const double* s1 = s.SW.data() + kPairOf[m][1] * n;
+    const double* s2 = s.SW.data() + kPairOf[m][2] * n;
+    for (int k = 0; k < 16; ++k) {
+      double* y = s.Y.data() + k * rows + m * n;
+      const double* g = G + k * rows;
+#pragma omp simd
+      for (int p = 0; p < n; ++p) y[p] = s0[p] * g[p] + s1[p] * g[n + p] + s2[p] * g[2 * n + p];
+    }
+  }
+  s.geo.noalias() = b.G.transpose() * s.Y;
+  return 0.5 * (s.geo + s.geo.transpose());
+}
+
+/// F at point p from FT (F(i, c) = FT(c n + p, i)).
+Mat3 gradientAtPoint(const Eigen::Matrix<double, Eigen::Dynamic, 3>& FT, int n, int p) {
+  Mat3 F;
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) F(i, c) = FT(c * n + p, i);
+  return F;
+}
+
+/// Laws with a Voigt stiffness per point, C_p = L_p L_pᵀ (Material.hpp): W = ½ w |L_pᵀ v|²,
+/// S = L_p L_pᵀ v with v the Voigt strain, and the material tangent Σ_p w B_pᵀ C_p B_p as one
+/// symmetric rank-6n update of the stacked Z_p = √w L_pᵀ B_p, where B_p (6 × 48) maps de to
+/// the Voigt strain increment: row (c c) = G(k, c) F(:, c)ᵀ, row (c d) = G(k, d) F(:, c)ᵀ +
+/// G(k, c) F(:, d)ᵀ at columns 3k … 3k + 2. About 2 × the force and 4 × the tangent of "svk".
+void linearLawTerms(const ElementReference& ref, const Mat3x16& E, double* U, Vec48* Q, Mat48* K,
+                    int elementId, InversionCount* inversions) {
+  const PointBasis& b = *ref.basis;
+  const std::vector<Mat6>& roots = *ref.stiffnessRoots;
+  const int n = b.n, rows = 3 * n;
+  Scratch& s = scratch;
+  basisTimes(b, E, s.FT);
+  s.PT.resize(rows, 3);
+  s.det.resize(n);
+  s.density.resize(n);
+  if (K) {
+    s.SW.resize(n, 6);
+    s.Z.resize(6 * n, 48);
+  }
+  for (int p = 0; p < n; ++p) {
+    const Mat3 F = gradientAtPoint(s.FT, n, p);
+    s.det(p) = F.determinant();
+    const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
+    const Mat6& L = roots[p];
+    const Vec6 y = L.transpose() * voigtStrain(eps);
+    const double w = b.weight(p);
+    s.density(p) = 0.5 * w * y.squaredNorm();
+    const Vec6 Sv = L * y;
+    const Mat3 P = w * F * stressTensor(Sv);
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c) s.PT(c * n + p, i) = P(i, c);
+    if (!K) continue;
+    for (int q = 0; q < 6; ++q) s.SW(p, q) = w * Sv(q);
+    Eigen::Matrix<double, 6, 48> B;
+    for (int k = 0; k < 16; ++k) {
+      const double g0 = b.G(p, k), g1 = b.G(n + p, k), g2 = b.G(2 * n + p, k);
+      for (int i = 0; i < 3; ++i) {
+        B(0, 3 * k + i) = g0 * F(i, 0);
+        B(1, 3 * k + i) = g1 * F(i, 1);
+        B(2, 3 * k + i) = g2 * F(i, 2);
+        B(3, 3 * k + i) = g1 * F(i, 0) + g0 * F(i, 1);
+        B(4, 3 * k + i) = g2 * F(i, 0) + g0 * F(i, 2);
+        B(5, 3 * k + i) = g2 * F(i, 1) + g1 * F(i, 2);
+      }
+    }
+    s.Z.middleRows<6>(6 * p).noalias() = b.sqrtWeight(p) * (L.transpose() * B);
+  }
+  checkPoints(b, s.det, elementId, inversions);
+  if (U) *U = s.density.sum();
+  if (Q) gatherForce(b, s.PT, Q->data());
+  if (!K) return;
+  s.M.setZero();
+  s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.Z.transpose());
+  s.M.triangularView<Eigen::StrictlyUpper>() = s.M.transpose();
+  const Mat16 geo = geometricPart(b, s);
+  *K = s.M;
+  for (int l = 0; l < 16; ++l)
+    for (int k = 0; k < 16; ++k)
+      for (int c = 0; c < 3; ++c) (*K)(3 * k + c, 3 * l + c) += geo(k, l);
+}
+
 }  // namespace
 
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
                   double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
+  if (!mat.isotropic()) {
+    if (!ref.stiffnessRoots) throw std::logic_error("element reference built for another material law");
+    return linearLawTerms(ref, E, U, Q, K, elementId, inversions);
+  }
   const PointBasis& b = *ref.basis;
   const int n = b.n;
   Scratch& s = scratch;
@@ -165,23 +261,9 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
   s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.H.transpose());
   s.M.triangularView<Eigen::StrictlyUpper>() = s.M.transpose();
   s.A.noalias() = b.GG * s.BW;
-  // Σ_p G_p (w S_p) G_pᵀ: Y(m n + p, k) = Σ_q w S_mq G_p(k, q).
-  s.Y.resize(rows, 16);
-  for (int m = 0; m < 3; ++m) {
-    const double* s0 = s.SW.data() + kPairOf[m][0] * n;
-    const double* s1 = s.SW.data() + kPairOf[m][1] * n;
-    const double* s2 = s.SW.data() + kPairOf[m][2] * n;
-    for (int k = 0; k < 16; ++k) {
-      double* y = s.Y.data() + k * rows + m * n;
-      const double* g = G + k * rows;
-#pragma omp simd
-      for (int p = 0; p < n; ++p) y[p] = s0[p] * g[p] + s1[p] * g[n + p] + s2[p] * g[2 * n + p];
-    }
-  }
-  s.geo.noalias() = b.G.transpose() * s.Y;
+  const Mat16 geo = geometricPart(b, s);
   // K(3k + c, 3l + d) = λ M(16c + k, 16d + l) + μ M(16d + k, 16c + l) + A_cd(k, l) + δ_cd geo(k, l)
   // (M symmetric, so both reads run down a column as k grows).
-  Mat16 geo = 0.5 * (s.geo + s.geo.transpose());
   Mat48& Kout = *K;
   for (int l = 0; l < 16; ++l)
     for (int d = 0; d < 3; ++d) {
@@ -212,6 +294,23 @@ Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x
   basisTimes(b, E, s.FT);
   basisTimes(b, V, s.VT);
   s.PT.resize(3 * n, 3);
+  if (!mat.isotropic()) {  // S = C v, dS = C dv with C = L Lᵀ per point
+    if (!ref.stiffnessRoots) throw std::logic_error("element reference built for another material law");
+    for (int p = 0; p < n; ++p) {
+      const Mat3 F = gradientAtPoint(s.FT, n, p), D = gradientAtPoint(s.VT, n, p);
+      const Mat6& L = (*ref.stiffnessRoots)[p];
+      const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
+      const Mat3 deps = 0.5 * (F.transpose() * D + D.transpose() * F);
+      const Mat3 S = stressTensor(L * (L.transpose() * voigtStrain(eps)));
+      const Mat3 dS = stressTensor(L * (L.transpose() * voigtStrain(deps)));
+      const Mat3 R = b.weight(p) * (D * S + F * dS);
+      for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < 3; ++c) s.PT(c * n + p, i) = R(i, c);
+    }
+    Vec48 out;
+    gatherForce(b, s.PT, out.data());
+    return out;
+  }
   const double* f = s.FT.data();
   const double* v = s.VT.data();
   const double* w = b.weight.data();

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <map>
 #include <mutex>
@@ -146,6 +147,7 @@ std::shared_ptr<const PointBasis> buildBasis(const ElementSize& size, const Mat3
         for (int l = 0; l < 16; ++l)
           for (int kk = 0; kk <= l; ++kk) B.GG(l * (l + 1) / 2 + kk, p) = gg(kk, l);
         B.at.emplace_back(xi, eta, zeta);
+        B.normal.push_back(J0.col(0).cross(J0.col(1)));
         B.volume += B.weight(p);
       }
   B.sqrtWeight = B.weight.cwiseSqrt();
@@ -161,6 +163,13 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
   if (cache) {
     try {
       key = basisKey(size, E0, q);
+      // The law's stiffness roots are shared too: same law and constants.
+      key.push_back(static_cast<long long>(mat.law));
+      for (const double v : {mat.E, mat.nu}) {
+        long long bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        key.push_back(bits);
+      }
       if (const ElementReference* same = cache->find(key, mat.rho)) {
         ElementReference ref = *same;
         ref.E0 = E0;
@@ -184,6 +193,17 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
         const double det = gradient(shapeFunctions(size, xi, eta, zeta), E0).determinant();
         if (!(det > 0)) throw InvertedElementError(-1, xi, eta, zeta, det);
       }
+  if (!mat.isotropic()) {
+    auto roots = std::make_shared<std::vector<Mat6>>();
+    for (const Vec3& nrm : ref.basis->normal) {
+      Eigen::LLT<Mat6> llt(mat.voigtStiffness(nrm));
+      if (llt.info() != Eigen::Success)
+        throw SceneError(std::string("the material law ") + Material::lawName(mat.law) + " is not positive definite for E = " +
+                         formatNumber(mat.E) + ", nu = " + formatNumber(mat.nu));
+      roots->push_back(llt.matrixL());
+    }
+    ref.stiffnessRoots = std::move(roots);
+  }
   ref.scalarMass = scalarMassMatrix(size, E0, mat.rho);
   // m_i = ∫ ρ S_i dV0 = Σ_j M̄_ij because Σ_j S_j (over position functions) reproduces 1 …
   // only for flat references; integrate directly instead.

@@ -31,6 +31,7 @@ struct PointBasis {
   Eigen::VectorXd sqrtWeight;   ///< √weight
   Eigen::MatrixXd GG;           ///< 136 × n: packed upper triangle (k ≤ l, index l(l+1)/2 + k) of G_p G_pᵀ
   std::vector<Vec3> at;         ///< (ξ, η, ζ) of each point
+  std::vector<Vec3> normal;     ///< r0_x × r0_y at each point: the reference mid-surface normal direction
   double volume = 0;            ///< Σ weight [m³]
   /// ∂S/∂X at point p as a 16 × 3 matrix (row i: ∇S_{i+1}).
   Mat16x3 gradientAt(int p) const {
@@ -47,6 +48,9 @@ struct ElementReference {
   std::shared_ptr<const PointBasis> basis;  ///< elastic quadrature
   std::shared_ptr<const Mat16> scalarMass;  ///< M̄_ij = ∫ ρ S_i S_j dV0; M = M̄ ⊗ I₃ [kg, m]
   Vec16 massMoments;                   ///< m_i = ∫ ρ S_i dV0; gravity Q_g,i = m_i g [kg]
+  /// For laws other than "svk": L_p with C_p = L_p L_pᵀ (Cholesky of the Voigt stiffness at
+  /// each quadrature point, in the reference frame) [√Pa]; null for "svk".
+  std::shared_ptr<const std::vector<Mat6>> stiffnessRoots;
   double volume = 0;                   ///< reference volume [m³]
 };
 
@@ -110,7 +114,8 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
                   double* U, Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
 
 /// The same terms point by point in 3 × 3 blocks (the straightforward loop): the reference the
-/// tests hold the batched kernel to, and the baseline of the benchmark.
+/// tests hold the batched kernel to, and the baseline of the benchmark. "svk" only (throws
+/// std::logic_error for another law).
 void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E,
                           double* U, Vec48* Q, Mat48* K, int elementId = -1,
                           InversionCount* inversions = nullptr);

@@ -1,7 +1,7 @@
 // Disk space held back for the last word of a run. A run that fills its disk with its own output
 // must still leave summary.json saying "output failed: … no space left on device": the run
-// writes DIR/.ancf-reserve (64 KiB of real blocks) when it starts and removes it just before
-// it writes summary.json, however it ends.
+// writes DIR/.ancf-reserve (32 KiB of real blocks) when it starts and removes it just before
+// it writes summary.json, however it ends. A folder without that much room is refused up front.
 #pragma once
 #include <string>
 
@@ -9,9 +9,8 @@ namespace ancf {
 
 class SpaceReserve {
  public:
-  static constexpr long kBytes = 64 * 1024;
-  /// Best effort: on a disk already too full for the reserve, the run's first write fails
-  /// and says so.
+  static constexpr long kBytes = 32 * 1024;
+  /// Throws std::runtime_error ("cannot write into DIR: …") where the reserve cannot be written.
   explicit SpaceReserve(std::string dir);
   ~SpaceReserve() { release(); }
   SpaceReserve(const SpaceReserve&) = delete;

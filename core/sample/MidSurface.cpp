@@ -35,7 +35,7 @@ MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, d
   MaterialPointStress s;
   s.F = J * J0.inverse();
   s.greenStrain = 0.5 * (s.F.transpose() * s.F - Mat3::Identity());
-  s.pk2 = m.material.secondPiolaKirchhoff(s.greenStrain);
+  s.pk2 = m.material.secondPiolaKirchhoff(s.greenStrain, J0.col(0).cross(J0.col(1)));
   const double detF = s.F.determinant();
   if (!(detF > 0)) {
     // Cauchy stress σ = F S Fᵀ / det F is undefined where the material is inverted or

@@ -76,7 +76,7 @@ Json evaluateElementRequest(const Json& request) {
   if (!issues.empty()) throw SceneLoadError("eval request", issues);
   const Json req = withDefaultsAgainst(evalRules(), request);
   const ElementSize size{req["element"]["a"], req["element"]["b"], req["element"]["t"]};
-  const Material mat{req["material"]["E"], req["material"]["nu"], req["material"]["rho"]};
+  const Material mat{req["material"]["E"], req["material"]["nu"], req["material"]["rho"], materialLaw(req["material"])};
   const QuadratureOrder q{req["quadrature"]["in_plane"], req["quadrature"]["thickness"]};
   Vec48 e, e0;
   for (int i = 0; i < 48; ++i) e(i) = req["e"][i];

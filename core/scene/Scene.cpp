@@ -163,7 +163,7 @@ Material readMaterial(const Json& j, std::vector<SceneIssue>& issues) {
     return {};
   }
   const Json& mat = j.contains("material") ? j["material"] : kinematicMaterial();
-  return {mat["E"], mat["nu"], mat["rho"]};
+  return {mat["E"], mat["nu"], mat["rho"], materialLaw(mat)};
 }
 
 /// quadrature: the Gauss orders of the elastic terms.

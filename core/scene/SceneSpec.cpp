@@ -73,9 +73,14 @@ struct RuleBuilder {
 
 }  // namespace
 
+MaterialLaw materialLaw(const Json& material) {
+  return material.contains("law") && material["law"] == "svk-decoupled-thickness" ? MaterialLaw::SvkDecoupledThickness
+                                                                                   : MaterialLaw::Svk;
+}
+
 std::vector<SpecRule> materialRules(const std::string& prefix, const std::string& objectDoc, bool required) {
   RuleBuilder b;
-  b.rules.reserve(4);
+  b.rules.reserve(5);
   auto& obj = b.add(prefix, T::Object, objectDoc);
   obj.required = required;
   b.positive(prefix + ".E", "Young's modulus [Pa].").required = true;
@@ -85,6 +90,13 @@ std::vector<SpecRule> materialRules(const std::string& prefix, const std::string
   nu.max = 0.5;
   nu.maxExclusive = true;  // ν = 0.5 makes λ infinite
   b.positive(prefix + ".rho", "Mass density [kg/m³].").required = true;
+  auto& law = b.add(prefix + ".law", T::String,
+                    "`svk`: the paper's 3-D St. Venant–Kirchhoff law (bending too stiff by (1 − ν)²/(1 − 2ν) from Poisson "
+                    "thickness locking, 1.225 at ν = 0.3); `svk-decoupled-thickness`: the remedy, plane stress for the in-plane "
+                    "strains, E ε_nn without Poisson coupling for the normal strain, μ for the transverse shears, in the frame of "
+                    "the reference mid-surface (Kirchhoff's bending stiffness; equal to `svk` at ν = 0).");
+  law.defaultValue = "svk";
+  law.choices = {"svk", "svk-decoupled-thickness"};
   return b.rules;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Errors.hpp"
+#include "Material.hpp"
 
 namespace ancf {
 
@@ -34,6 +35,9 @@ const std::vector<SpecRule>& sceneRules();
 /// The rules of a material object under `prefix` (the object, with objectDoc and required as
 /// given, and its keys E, nu, rho): the scene's `material` and the eval request's `material`
 /// share the keys' ranges and docs.
+/// material.law read from a validated material object ("svk" where absent).
+MaterialLaw materialLaw(const Json& material);
+
 std::vector<SpecRule> materialRules(const std::string& prefix, const std::string& objectDoc, bool required);
 /// The rules of a quadrature object under `prefix` (in_plane, thickness, with their defaults):
 /// the scene's `quadrature` and the eval request's.
