@@ -197,6 +197,69 @@ done
   printf "| wall [s] |"; for w in $wall; do printf " %.1f |" "$w"; done; echo
 } > "$out/sze-hemisphere.md"
 
+# ---------------------------------------------------------------------------------------------
+# The Poisson thickness locking remedy, material.law = "svk-decoupled-thickness", against the
+# paper's "svk" at nu = 0.3: clamped and simply supported plates (w_c / Kirchhoff), the
+# cantilever plate's first five frequencies (/ Leissa), Sze 3.2 at 1 % of its moment (tip lift /
+# elastica), the hemisphere at full load (16 x 16, as above), and the one-element pendulum.
+remedy_meshes="${REMEDY_MESHES:-8 16 32}"
+{
+  echo "| case | svk | svk-decoupled-thickness | wall [s] svk, remedy |"
+  echo "|---|---|---|---|"
+  for support in clamped simply-supported; do
+    c=$([ $support = clamped ] && echo 0.00126532 || echo 0.00406235)
+    for n in $remedy_meshes; do
+      row="| $support plate, ν = 0.3, $n × $n: w_c / Kirchhoff |"; walls=""
+      for law in svk svk-decoupled-thickness; do
+        step "remedy: $support plate $n x $n, $law"
+        d="$work/remedy-$support-$n-$law"
+        ancf run "scenes/$support-plate-pressure.json" --quiet --out "$d" --set mesh.nx=$n --set mesh.ny=$n \
+          --set material.nu=0.3 --set material.law=$law --set "output.points[0].element=$((n / 2 + n * (n / 2)))" > /dev/null
+        row="$row $(tail -1 "$d/points.csv" | awk -F, -v c=$c '{ D = 1e6 * 1e-6 / (12 * 0.91); printf "%.4f", $4 / (c * 1e-3 / D) }') |"
+        walls="$walls $(json_number "$d/summary.json" wall_seconds | awk '{ printf "%.2f", $1 }')"
+      done
+      echo "$row $walls |"
+    done
+  done
+  row="| cantilever plate 16 × 16, λ²₁…λ²₅ / Leissa |"; walls=""
+  for law in svk svk-decoupled-thickness; do
+    step "remedy: modes, $law"
+    ancf modes scenes/cantilever-plate-modes.json --count 5 --set material.law=$law > "$work/remedy-modes-$law.json"
+    row="$row $(sed 's/.*"frequencies_hz":\[\([^]]*\)\].*/\1/' "$work/remedy-modes-$law.json" | awk -F, '{
+      split("3.4917 8.5246 21.429 27.331 31.111", L, " "); D = 1e6 * 1e-6 / (12 * 0.91); c = 2 * 3.141592653589793 * sqrt(0.01 / D)
+      for (i = 1; i <= 5; ++i) printf "%s%.3f", (i > 1 ? ", " : ""), $i * c / L[i] }') |"
+    walls="$walls $(json_number "$work/remedy-modes-$law.json" wall_seconds | awk '{ printf "%.2f", $1 }')"
+  done
+  echo "$row $walls |"
+  row="| Sze 3.2 strip, ν = 0.3, M = 0.01 M_max: W_tip / elastica |"; walls=""
+  for law in svk svk-decoupled-thickness; do
+    step "remedy: sze 3.2 at 1 %, $law"
+    d="$work/remedy-moment-$law"
+    ancf run scenes/sze-cantilever-moment.json --quiet --out "$d" --set material.nu=0.3 --set material.law=$law \
+      --set analysis.steps=2 --set 'loads[0].moment=[0,-0.5235987755982989,0]' > /dev/null
+    row="$row $(tail -1 "$d/points.csv" | awk -F, '{ EI = 100; k = 0.5235987755982989 / EI; printf "%.4f", $4 / ((1 - cos(k * 12)) / k) }') |"
+    walls="$walls $(json_number "$d/summary.json" wall_seconds | awk '{ printf "%.2f", $1 }')"
+  done
+  echo "$row $walls |"
+  if [ -f "$work/hemi-16.json" ]; then
+    step "remedy: hemisphere 16 x 16"
+    ancf run "$work/hemi-16.json" --quiet --out "$work/hemi-16-remedy" --set material.law=svk-decoupled-thickness > /dev/null
+    printf "| Sze 3.4 hemisphere 16 × 16, full load: u_out, u_in | %s | %s | %.1f %.1f |\n" \
+      "$(tail -1 "$work/hemi-16/points.csv" | awk -F, '{ printf "%.4f, %.4f", $2 - 10, 10 - $6 }')" \
+      "$(tail -1 "$work/hemi-16-remedy/points.csv" | awk -F, '{ printf "%.4f, %.4f", $2 - 10, 10 - $6 }')" \
+      "$(json_number "$work/hemi-16/summary.json" wall_seconds)" "$(json_number "$work/hemi-16-remedy/summary.json" wall_seconds)"
+  fi
+  walls=""
+  for law in svk svk-decoupled-thickness; do
+    step "remedy: pendulum, $law"
+    ancf run scenes/pendulum-1element.json --quiet --out "$work/remedy-pendulum-$law" --set material.law=$law > /dev/null
+    walls="$walls $(json_number "$work/remedy-pendulum-$law/summary.json" wall_seconds | awk '{ printf "%.2f", $1 }')"
+  done
+  paste -d, "$work/remedy-pendulum-svk/points.csv" "$work/remedy-pendulum-svk-decoupled-thickness/points.csv" | awk -F, -v walls="$walls" '
+    NR > 1 { d = sqrt(($2 - $6) ^ 2 + ($3 - $7) ^ 2 + ($4 - $8) ^ 2); if (d > m) { m = d; t = $1 }; z1 = $4; z2 = $8 }
+    END { printf "| pendulum-1element, 2 s: H_z at t = 2 s (max distance between the two H paths: %.4f m at t = %s s) | %.4f | %.4f | %s |\n", m, t, z1, z2, walls }'
+} > "$out/locking-remedy.md"
+
 # The roll-up of Sze 3.2 as a movie and one picture (at 3/4 of the load).
 step "sze 3.2 movie"
 ancf render scenes/sze-cantilever-moment.json --movie "$out/sze-moment-rollup.mp4" --size 960x540 --field displacement > /dev/null

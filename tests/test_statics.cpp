@@ -81,6 +81,21 @@ TEST(ClampedPlate, CentreDeflectionMatchesKirchhoffAndThePoissonLockingFactor) {
   }
 }
 
+// The remedy law (material.law = "svk-decoupled-thickness") removes the Poisson locking:
+// issue 9's target, the 32 × 32 clamped plate at ν = 0.3 within 2 % of Kirchhoff (0.9973).
+TEST(ClampedPlate, DecoupledThicknessLawReachesKirchhoffAtNuThreeTenths) {
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/clamped-plate-pressure.json",
+                                 {"material.nu=0.3", "material.law=svk-decoupled-thickness"});
+  const TrackedPoint& c = sc.output.points[0];
+  double w = 0;
+  RunOptions o;
+  o.onOutput = [&](const State& s, const EnergyRow&) { w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z(); };
+  const RunSummary sum = runScene(sc, o);
+  ASSERT_TRUE(sum.ok()) << sum.message;
+  const double kirchhoff = 0.00126532 * 1e-3 / (1e6 * 1e-6 / (12 * (1 - 0.09)));
+  EXPECT_NEAR(w / kirchhoff, 1, 0.02);
+}
+
 // No load, or a load at 1e-9 of Sze's (4e-9 N, a tip deflection of 1e-8 m: below what the
 // roundoff of the elastic forces, about 1e-16 E t L, lets the model resolve): equilibrium at the
 // start, not "did not converge after 8 step halvings". A small load it can resolve still solves.

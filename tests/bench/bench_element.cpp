@@ -20,9 +20,10 @@ Mat3x16 deformed(const Mat3x16& E0) {
 
 /// One element of the paper's pendulum, deformed, for the quadrature order in the arguments;
 /// with a tangent where withTangent.
-void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false) {
+void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false,
+                  MaterialLaw law = MaterialLaw::Svk) {
   const ElementSize s{0.3, 0.3, 0.01};
-  const Material mat{1e5, 0.3, 7810};
+  const Material mat{1e5, 0.3, 7810, law};
   const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
   const Mat3x16 E0 = gridMesh(1, 1, s.a, s.b, s.t).referenceOf(0);
   const ElementReference ref = makeElementReference(s, E0, mat, q);
@@ -43,6 +44,12 @@ void elementForceAndTangent(benchmark::State& st) { elementTerms(st, true); }
 // The point-by-point loop the batched kernel replaced (the tests' reference).
 void elementForceByBlocks(benchmark::State& st) { elementTerms(st, false, true); }
 void elementForceAndTangentByBlocks(benchmark::State& st) { elementTerms(st, true, true); }
+
+// The remedy law for Poisson thickness locking (a Voigt stiffness per point, Material.hpp).
+void elementForceDecoupledThickness(benchmark::State& st) { elementTerms(st, false, false, MaterialLaw::SvkDecoupledThickness); }
+void elementForceAndTangentDecoupledThickness(benchmark::State& st) {
+  elementTerms(st, true, false, MaterialLaw::SvkDecoupledThickness);
+}
 
 void assembly(benchmark::State& st) {
   ModelSpec spec;
@@ -70,5 +77,7 @@ BENCHMARK(elementForce)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchma
 BENCHMARK(elementForceAndTangent)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceByBlocks)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceAndTangentByBlocks)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceDecoupledThickness)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceAndTangentDecoupledThickness)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(assembly)->Args({16, 0})->Args({16, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
