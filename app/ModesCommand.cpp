@@ -12,17 +12,21 @@
 #include "Modes.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
+#include "Simulation.hpp"
 #include "VtkExport.hpp"
 
 namespace ancf::cli {
 
 const char* kModesHelp =
-    "usage: ancf modes SCENE [--count N] [--out DIR] [--set key=value ...]\n"
+    "usage: ancf modes SCENE [--count N] [--about reference|static] [--out DIR] [--set key=value ...]\n"
     "\n"
-    "Free vibration about the scene's reference state (unloaded, unstressed): solves\n"
+    "Free vibration about the scene's reference state (unloaded, unstressed; the default), or with\n"
+    "--about static about the equilibrium its static analysis reaches under its loads (the stress\n"
+    "of that state stiffens or softens the modes: a hanging plate swings, a tensioned membrane rings\n"
+    "higher, a compressed one lower; the scene must be static, with no follower loads). Solves\n"
     "K phi = omega^2 M phi on the free coordinates (constraints eliminated exactly) for the N\n"
     "lowest modes (default 6) by shift-and-invert Lanczos (Spectra), and prints one JSON object:\n"
-    "  {\"scene\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", \"wall_seconds\",\n"
+    "  {\"scene\", \"about\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", \"wall_seconds\",\n"
     "   \"vtk\" (the collection written, or null)}\n"
     "A free structure's rigid-body modes come first, at about 0 Hz. --out DIR writes each mode\n"
     "shape as DIR/surface_NNNNN.vtp and nodes_NNNNN.vtp, the reference plus the mode scaled to a\n"
@@ -30,7 +34,7 @@ const char* kModesHelp =
     "number as the time (ParaView steps through the modes).\n";
 
 int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  std::string scene, dir;
+  std::string scene, dir, about = "reference";
   std::vector<std::string> sets;
   int count = 6;
   for (size_t i = 1; i < a.size(); ++i) {
@@ -43,6 +47,12 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
       }
     } else if (o == "--out" && hasValue) {
       dir = a[++i];
+    } else if (o == "--about" && hasValue) {
+      about = a[++i];
+      if (about != "reference" && about != "static") {
+        err << "ancf modes: --about takes reference or static, not \"" << about << "\"\n";
+        return Usage;
+      }
     } else if (o == "--set" && hasValue) {
       sets.push_back(a[++i]);
     } else if (!o.empty() && o[0] != '-' && scene.empty()) {
@@ -61,11 +71,29 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   ProgressLine progress;  // one line while the solver works (a 64 x 64 plate takes tens of seconds)
   progress.show("modes: " + std::to_string(count) + " modes of " + std::to_string(sc.model.freeCount()) +
                 " free coordinates (shift-and-invert Lanczos) ...");
-  const VibrationModes modes = vibrationModes(sc.model, count);
+  VecX state;
+  if (about == "static") {
+    if (sc.analysis.kind != AnalysisSettings::Kind::Static) {
+      progress.done();
+      err << "ancf modes: --about static needs a static scene (analysis.kind = \"static\"), not "
+          << AnalysisSettings::kindName(sc.analysis.kind) << "\n";
+      return BadScene;
+    }
+    Simulation sim(sc);
+    sim.run();
+    if (!sim.summary().ok()) {
+      progress.done();
+      err << "ancf modes: the static analysis did not reach its load: " << sim.summary().message << "\n";
+      return AnalysisFailed;
+    }
+    state = sim.state().solver.e;
+  }
+  const VibrationModes modes = vibrationModes(sc.model, count, about == "static" ? &state : nullptr);
   progress.done();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Json j;
   j["scene"] = sc.name;
+  j["about"] = about;
   j["free_dofs"] = sc.model.freeCount();
   j["count"] = modes.omega2.size();
   j["frequencies_hz"] = Json::array();
@@ -78,7 +106,7 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   j["vtk"] = nullptr;
   if (!dir.empty()) {
     std::filesystem::create_directories(dir);
-    const VecX e0 = sc.model.mesh.referenceVector();
+    const VecX e0 = about == "static" ? state : sc.model.mesh.referenceVector();
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
       lo = lo.cwiseMin(e0.segment<3>(12 * n));

@@ -14,6 +14,7 @@
 #include "Cli.hpp"
 #include "Modes.hpp"
 #include "Scene.hpp"
+#include "Simulation.hpp"
 
 using namespace ancf;
 
@@ -91,6 +92,75 @@ TEST(Modes, CantileverPlateAgainstLeissaWithinThePoissonLockingFactor) {
     EXPECT_GT(lambda2 / leissa[i], 1.0) << i;
     EXPECT_LT(lambda2 / leissa[i], std::sqrt(1.225)) << i;
   }
+}
+
+// With the remedy law (material.law = "svk-decoupled-thickness") the Poisson locking is gone:
+// issue 9's target, the first five λ² within 4 % of Leissa at ν = 0.3 (16 × 16: 0.4 %).
+TEST(Modes, CantileverPlateWithTheDecoupledThicknessLawMatchesLeissa) {
+  const Scene sc = loadSceneFile(scenePath("cantilever-plate-modes"), {"material.law=svk-decoupled-thickness"});
+  const VibrationModes modes = vibrationModes(sc.model, 5);
+  const double nu = 0.3, D = 1e6 * 1e-6 / (12 * (1 - nu * nu)), rhoH = 1 * 0.01;
+  const double leissa[5] = {3.4917, 8.5246, 21.429, 27.331, 31.111};
+  for (int i = 0; i < 5; ++i)
+    EXPECT_NEAR(std::sqrt(modes.omega2[i]) * std::sqrt(rhoH / D) / leissa[i], 1, 0.01) << i;
+}
+
+// Modes about a static state: a stiff plate hanging in its own plane from a hinge (every node
+// of its top edge pinned), under gravity along −y. About the unstressed reference the swing
+// about the hinge is a rigid rotation at 0 Hz; about the equilibrium under its weight, the
+// tension's geometric stiffness makes it a compound pendulum, ω² = m g (H/2) / (m H²/3) =
+// 3 g / (2 H), independent of the plate's stiffness (E = 1e9: its own modes lie far above).
+TEST(Modes, AboutAStaticStateAHangingPlateSwingsAsACompoundPendulum) {
+  const double H = 1.0, g = 9.81;
+  Json j = Json::parse(R"({
+    "version": 1,
+    "mesh": {"kind": "grid", "nx": 2, "ny": 4, "Lx": 0.5, "Ly": 1.0, "thickness": 0.01},
+    "material": {"E": 1e9, "nu": 0.3, "rho": 1000},
+    "constraints": [{"where": {"y": 1.0}, "type": "spherical"}],
+    "loads": [{"kind": "gravity", "g": [0, -9.81, 0]}],
+    "analysis": {"kind": "static", "steps": 1},
+    "output": {"points": [{"name": "P", "element": 0, "xi": 0, "eta": 0}]}
+  })");
+  const Scene sc = sceneFromJson(j, "hanging.json");
+  const VibrationModes unstressed = vibrationModes(sc.model, 2);
+  // The equilibrium under the weight is in the plate's plane; the swing has no stiffness at the
+  // unstressed start, so Newton finds it with the plate held in its plane.
+  j["constraints"].push_back({{"where", {{"z", 0.0}}}, {"fix", {"r.z", "r_x.z", "r_y.z"}}});
+  const Scene inPlane = sceneFromJson(j, "hanging-in-plane.json");  // the Simulation keeps a reference
+  Simulation sim(inPlane);
+  sim.run();
+  ASSERT_TRUE(sim.summary().ok()) << sim.summary().message;
+  const VecX hanging = sim.state().solver.e;
+  EXPECT_GT((hanging - sc.model.mesh.referenceVector()).norm(), 0);  // it did sag
+  const VibrationModes loaded = vibrationModes(sc.model, 2, &hanging);
+  EXPECT_LT(std::abs(unstressed.omega2[0]), 1e-6 * 1.5 * g / H);
+  EXPECT_NEAR(loaded.omega2[0] / (1.5 * g / H), 1, 0.005);  // measured 0.99895
+  EXPECT_GT(loaded.omega2[1], 100 * loaded.omega2[0]);  // the plate's own modes far above
+}
+
+// `ancf modes --about static`: the static analysis, then the modes about where it ended (the
+// same as the library call on that state); a scene that is not static is refused.
+TEST(Modes, CommandAboutAStaticStateRunsTheStaticAnalysisFirst) {
+  const std::vector<std::string> sets = {"mesh.nx=4", "mesh.ny=4", "output.points[0].element=10", "loads[0].pressure=1"};
+  const Scene sc = loadSceneFile(scenePath("clamped-plate-pressure"), sets);
+  Simulation sim(sc);
+  sim.run();
+  ASSERT_TRUE(sim.summary().ok()) << sim.summary().message;
+  const VecX state = sim.state().solver.e;
+  const VibrationModes loaded = vibrationModes(sc.model, 2, &state);
+  std::vector<std::string> args = {"modes", scenePath("clamped-plate-pressure"), "--count", "2", "--about", "static"};
+  for (const std::string& k : sets) args.insert(args.end(), {"--set", k});
+  std::istringstream in;
+  std::ostringstream out, err;
+  ASSERT_EQ(cli::run(args, in, out, err), 0) << err.str();
+  const Json r = Json::parse(out.str());
+  EXPECT_EQ(r["about"], "static");
+  EXPECT_NEAR(r["frequencies_hz"][0].get<double>(), frequencyHz(loaded.omega2[0]), 1e-9 * frequencyHz(loaded.omega2[0]));
+  // Stiffened by its membrane stress: above the unloaded plate's first frequency.
+  EXPECT_GT(loaded.omega2[0], vibrationModes(sc.model, 1).omega2[0]);
+  std::ostringstream out2, err2;
+  EXPECT_EQ(cli::run({"modes", scenePath("pendulum-1element"), "--about", "static"}, in, out2, err2), 2);
+  EXPECT_NE(err2.str().find("--about static needs a static scene"), std::string::npos) << err2.str();
 }
 
 TEST(Modes, CommandPrintsAscendingFrequenciesAndWritesTheShapes) {

@@ -18,9 +18,13 @@ namespace ancf {
 
 double frequencyHz(double omega2) { return std::sqrt(std::max(omega2, 0.0)) / (2 * M_PI); }
 
-VibrationModes vibrationModes(const Model& model, int count) {
+VibrationModes vibrationModes(const Model& model, int count, const VecX* about) {
   ModelSpec spec = model.spec();
-  spec.loads.clear();  // about the unloaded reference: no load stiffness
+  if (about && model.hasFollowerLoads())
+    throw SceneError("modes about a static state: follower loads (pressure with follower = true, moments) make the "
+                     "stiffness unsymmetric, which this symmetric eigensolver cannot take");
+  if (about && about->size() != model.dofCount()) throw SceneError("modes: the state has the wrong length");
+  spec.loads.clear();  // dead loads add no stiffness; only the state's stress does
   spec.initialPositions.resize(0);
   spec.initialVelocities.resize(0);
   const Model m = Model::compile(std::move(spec));
@@ -29,7 +33,7 @@ VibrationModes vibrationModes(const Model& model, int count) {
     throw SceneError("modes: the count must be in [1, " + std::to_string(nf - 1) + "] (the free coordinates less one), got " +
                      std::to_string(count));
   const SystemPattern pattern(m);
-  const VecX e0 = m.mesh.referenceVector();
+  const VecX e0 = about ? *about : m.mesh.referenceVector();
   AssemblyResult k, mass;
   AssemblyRequest rk;
   rk.statics = true;
