@@ -26,6 +26,12 @@ target_link_libraries(test_benchmarks_long PRIVATE ancf_core GTest::gtest_main a
 target_compile_definitions(test_benchmarks_long PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(test_benchmarks_long DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS long)
 ancf_test(test_checkpoint test_checkpoint.cpp)
+# Stability at the extremes (docs/extremes.md); ExtremesLong.* take tens of seconds: label `long`.
+add_executable(test_extremes test_extremes.cpp)
+target_link_libraries(test_extremes PRIVATE ancf_core GTest::gtest_main ancf_warnings)
+target_compile_definitions(test_extremes PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANCF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(test_extremes TEST_FILTER "-ExtremesLong.*" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(test_extremes TEST_FILTER "ExtremesLong.*" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS long)
 ancf_test(test_fuzz test_fuzz.cpp)
 ancf_test(test_midsurface test_midsurface.cpp)
 ancf_test(test_cli test_cli.cpp)
