@@ -6,8 +6,8 @@
 //    the element is off (shear locking as (t/a)^2, Poisson thickness locking as nu -> 1/2); where
 //    the statics' load floor hides a load (the strip at a/t >= 1000), the current outcome;
 //  - a free steel strip spun at 100 rad/s (scenes/extreme-spinning-strip.json): energy
-//    conserved to the integrator's order, the shape steady at the closed-form centrifugal
-//    stretch; 20 turns here, the full 1000 turns in ExtremesLong;
+//    lost at the integrator's order and never gained, the shape steady at the closed-form
+//    centrifugal stretch; 20 turns here, the full 1000 turns in ExtremesLong;
 //  - the implicit scheme at 100x (and 1000x) the explicit stable step;
 //  - the one-element pendulum to 10 s;
 //  - 1e6 explicit steps without growth of the resident memory (ExtremesLong);
@@ -218,14 +218,16 @@ Spin spin(int turns, int stepsPerTurn, double rhoInf) {
 
 }  // namespace
 
-TEST(Extremes, SpinningStripKeepsItsCentrifugalStretchAndItsEnergyToSecondOrder) {
-  // 20 turns at 100 rad/s. Outcome: with rho_inf = 0.9 and 80 or 160 steps a turn (690 and 1380
-  // times the explicit stable step 1.14e-6 s) the energy falls by 6.5e-5 and 1.4e-5 of itself
-  // (ratio 4.6: second order), the tip stays at the closed-form radius L/2 + 1.627e-5 m within
-  // 1 % of the stretch at every turn, and the centre stays at the origin. 40 steps a turn
-  // invert an element within 0.3 s (the unresolved axial modes are not damped enough at
-  // rho_inf = 0.9; docs/extremes.md has the table with rho_inf = 0.5 and 1).
-  double loss[2];
+TEST(Extremes, SpinningStripKeepsItsCentrifugalStretchAndLosesEnergyAtTheSchemesOrder) {
+  // 20 turns at 100 rad/s, rho_inf = 0.9, 80 and 160 steps a turn (690 and 345 times the
+  // explicit stable step 1.14e-6 s). Outcome: the energy never grows; it loses 5e-5 and 1.2e-5 of
+  // itself in the first turn (the damped start-up transient: second order, ratio 4) and then
+  // 8.8e-7 and 1.1e-7 a turn (generalized-alpha's algorithmic damping of the resolved rotation,
+  // O((omega dt)^3) a cycle: ratio 8); the tip stays at the closed-form radius L/2 + 1.627e-5 m
+  // within 1 % of the stretch at every turn, the centre at the origin, the strip in its plane.
+  // 40 steps a turn invert an element within 0.3 s (the unresolved axial and thickness modes are
+  // not damped enough at rho_inf = 0.9; docs/extremes.md has rho_inf = 0.5 and 1 too).
+  double first[2], perTurn[2];
   for (int k = 0; k < 2; ++k) {
     const Spin s = spin(20, k ? 160 : 80, 0.9);
     ASSERT_TRUE(s.o.summary.ok()) << s.o.summary.message;
@@ -235,13 +237,19 @@ TEST(Extremes, SpinningStripKeepsItsCentrifugalStretchAndItsEnergyToSecondOrder)
       EXPECT_NEAR((s.o.r[i] - s.o.r2[i]).norm(), s.closedRadius, 0.01 * stretch) << "turn " << i;
       EXPECT_LT(s.o.r2[i].norm(), 1e-12) << "turn " << i;
       EXPECT_EQ(s.o.r[i].z(), 0.0);
+      if (i > 0) {
+        EXPECT_LE(s.o.energy[i].error, s.o.energy[i - 1].error + 1e-13) << "turn " << i << ": the energy grew";
+      }
     }
-    loss[k] = -s.o.energy.back().error;
-    EXPECT_GT(loss[k], 0) << "the energy grew";
-    EXPECT_LT(loss[k], k ? 2e-5 : 8e-5);
+    first[k] = -s.o.energy[1].error;
+    perTurn[k] = -(s.o.energy[20].error - s.o.energy[10].error) / 10;
   }
-  EXPECT_GT(loss[0] / loss[1], 3.5);
-  EXPECT_LT(loss[0] / loss[1], 6.0);
+  EXPECT_NEAR(first[0], 4.8e-5, 0.5e-5);
+  EXPECT_NEAR(perTurn[0], 8.8e-7, 0.5e-7);
+  EXPECT_GT(first[0] / first[1], 3.5);
+  EXPECT_LT(first[0] / first[1], 5.0);
+  EXPECT_GT(perTurn[0] / perTurn[1], 7.0);
+  EXPECT_LT(perTurn[0] / perTurn[1], 9.0);
   const Spin coarse = spin(20, 40, 0.9);
   EXPECT_FALSE(coarse.o.summary.ok());
   EXPECT_EQ(coarse.o.summary.failureKind, "inverted_element") << coarse.o.summary.message;
@@ -249,7 +257,8 @@ TEST(Extremes, SpinningStripKeepsItsCentrifugalStretchAndItsEnergyToSecondOrder)
 
 TEST(ExtremesLong, SpinningStripFor1000Turns) {
   // The shipped scene: 1000 turns, 80 000 steps (about 35 s). Outcome: completes; the energy
-  // falls by 9.3e-4 of itself (rho_inf = 0.9 dissipation, monotone), the tip radius stays within
+  // falls by 9.3e-4 of itself (5e-5 in the first turn, then 8.8e-7 a turn: rho_inf = 0.9's
+  // algorithmic damping, monotone), the tip radius stays within
   // 1 % of the stretch of the closed form at every turn (1.6256e-5 at the end against 1.6271e-5:
   // the 4.6e-4 lower angular velocity of the lost energy gives exactly that).
   const Scene sc = loadSceneFile(scenePath("extreme-spinning-strip"));
