@@ -236,16 +236,24 @@ plot "$out/pendulum-10s-H.csv" "$out/pendulum-10s-H.png" "One-element pendulum t
 
 # ---------------------------------------------------------------------------------------------
 # 7. 1e5 and 1e6 explicit steps of one element (scenes/extreme-million-explicit-steps.json): the
-# peak resident memory of the ancf process (GNU time's %M).
+# resident memory of the ancf process, read from /proc/PID/status every 0.1 s while it runs
+# (VmHWM, the peak so far, and VmRSS at the last reading before it ends).
 {
-  echo "| steps | outcome | peak RSS [KiB] | max energy error | wall [s] |"
-  echo "|---|---|---|---|---|"
+  echo "| steps | outcome | peak RSS, VmHWM [KiB] | RSS at the end, VmRSS [KiB] | max energy error | wall [s] |"
+  echo "|---|---|---|---|---|---|"
   for n in 100000 1000000; do
     step "$n explicit steps"
     d="$work/steps-$n"
-    env -u DISPLAY /usr/bin/time -f "%M" -o "$work/rss-$n" "$ANCF" run scenes/extreme-million-explicit-steps.json --quiet --out "$d" \
-      --set analysis.t_end=$(awk -v n=$n 'BEGIN { print n / 1000 }') > /dev/null
-    printf "| %s | %s | %s | %.2g | %.2f |\n" "$n" "$(outcome "$d" 0), $(json_number "$d/summary.json" steps) steps" "$(tail -1 "$work/rss-$n")" \
+    env -u DISPLAY "$ANCF" run scenes/extreme-million-explicit-steps.json --quiet --out "$d" \
+      --set analysis.t_end=$(awk -v n=$n 'BEGIN { print n / 1000 }') > /dev/null &
+    pid=$! hwm="" rss=""
+    while kill -0 $pid 2> /dev/null; do
+      read -r h r < <(awk '/^VmHWM/ { h = $2 } /^VmRSS/ { r = $2 } END { print h, r }' /proc/$pid/status 2> /dev/null) || true
+      [ -n "${h:-}" ] && hwm=$h rss=$r
+      sleep 0.1
+    done
+    wait $pid
+    printf "| %s | %s | %s | %s | %.2g | %.2f |\n" "$n" "$(outcome "$d" 0), $(json_number "$d/summary.json" steps) steps" "$hwm" "$rss" \
       "$(json_number "$d/summary.json" energy_error_max)" "$(json_number "$d/summary.json" wall_seconds)"
   done
 } > "$out/million-steps.md"
@@ -307,8 +315,8 @@ and `scenes/extreme-million-explicit-steps.json`.
 **Clamped square plate** (`clamped-plate-pressure.json`, side 1 m, 8 × 8 elements of side
 a = 1/8 m, ν = 0, E = 1e6 Pa), pressure scaled so that Kirchhoff's centre deflection
 0.00126532 q a⁴/D is 1e-3 m. Outcome: **Newton converges at every a/t, in 1 to 3 iterations,
-and the element shear-locks**: the deflection is 0.73 of Kirchhoff at a/t = 10 and then falls
-exactly as (t/a)² (the last column is constant): 3 % of Kirchhoff at a/t = 100, 3.5e-6 at 10⁴.
+and the element shear-locks**: the deflection is 0.73 of Kirchhoff at a/t = 10, 3 % at
+a/t = 100, and from there on falls as (t/a)² (the last column tends to 347): 3.5e-6 at 10⁴.
 This is the fully integrated element's transverse shear locking (docs/verification.md: 8 × 8 at
 a/h = 100 is 0.653); only refinement (or a remedy law, section 2 of the issue) cures it.
 
@@ -362,8 +370,9 @@ Clamped plate 16 × 16, a/h = 100, Kirchhoff deflection 1e-4 m = h/100. Outcome:
 every ν in 2 to 3 iterations; locks by the Poisson thickness-locking factor** (1 − 2ν)/(1 − ν)²
 of NOTES.md (the element's plain 3-D law: the thickness cannot contract freely) times the
 ν = 0 shear-locking ratio 0.966, within 3 % up to ν = 0.45. Closer to ½ the 3-D law's volumetric
-stiffness is no longer just that factor: at ν = 0.49 the plate is 1.055 times the product and at
-ν = 0.499 it deflects 0.0100 of Kirchhoff (locked by a factor of 100), 1.30 times the product.
+stiffness is no longer just that factor: at ν = 0.49 the plate is 1.05 times the product, 1.08 at
+0.495, and at ν = 0.499 it deflects 0.0100 of Kirchhoff (locked by a factor of 100), 1.30 times
+the product.
 ν = 0.5 is refused (`material.nu: expected a number in [0, 0.5), got 0.5`).
 
 EOF
@@ -397,7 +406,9 @@ loss in the first turn, of second order in the step (5e-5, 1.2e-5, 3e-6 of the e
 160, 320 steps a turn with ρ∞ = 0.9: the start-up transient of the unresolved modes, damped),
 and then a steady loss a turn of **third order** (8.8e-7, 1.1e-7, 1.4e-8: ratio 8 a halving;
 2.2e-4, 2.8e-5, 3.5e-6 at ρ∞ = 0.5): the algorithmic damping of generalized-α on a resolved
-motion, which is O((ω dt)³) a cycle for this second-order scheme. It never grows.
+motion, which is O((ω dt)³) a cycle for this second-order scheme. It never grows. Where
+ρ∞ = 1 runs (160 and 320 steps a turn) it loses energy too, 6.4e-7 and 7.3e-8 a turn: for this
+nonlinear motion the undamped scheme does not conserve energy exactly either.
 **ρ∞ = 0.9 with 80 steps a turn** is the cheapest setting that is stable and accurate; the tip
 sits at the closed-form stretch within 0.01 %. The full run:
 
@@ -427,7 +438,7 @@ cat <<'EOF'
 
 Outcome: **stable at 100× and 1000× where the explicit limit is set by stiff modes** (the steel
 cantilever under gravity: the tip swings to 1.98 of the static deflection, the step response of
-the first mode, with energy errors of 1e-5; the spinning strip at 100× and 690×). Where the
+the first mode, with energy errors of 1e-6 to 4e-5; the spinning strip at 100× and 690×). Where the
 explicit limit is set by the motion itself — the soft pendulum (E = 1e5 Pa, stretched by 50 % as
 it swings) — 10× and 100× (14 steps for 2 s) are too coarse for Newton at ρ∞ = 0.9; with ρ∞ = 0
 both complete without energy growth but dissipate 13 % and 47 % of the energy scale: stable,
@@ -457,14 +468,15 @@ the law) and the run goes on through them, as the scene asks.
 ## 7. 10⁶ explicit steps without memory growth
 
 `scenes/extreme-million-explicit-steps.json`: one clamped element vibrating, dt = 1e-3 s (0.7 of
-the stable step), 200 output rows. Peak resident memory of the `ancf` process (GNU time):
+the stable step), 200 output rows. Resident memory of the `ancf` process, read from
+/proc/PID/status while it runs:
 
 EOF
 include million-steps.md
 cat <<'EOF'
 
-Outcome: **no growth** (the peak of 10⁶ steps is that of 10⁵, within the noise of the
-allocator). `ExtremesLong.AMillionExplicitStepsWithoutMemoryGrowth` steps the same scene by
+Outcome: **no growth** (10⁶ steps end with the resident memory of 10⁵, within the noise of
+the allocator). `ExtremesLong.AMillionExplicitStepsWithoutMemoryGrowth` steps the same scene by
 `Simulation::advance()` and reads VmRSS from /proc/self/status after 10⁴ and 10⁶ steps: equal
 within 256 KiB.
 
@@ -473,7 +485,8 @@ within 256 KiB.
 Every number of a scene set to NaN, +Inf or −Inf (one at a time, as a program can hand them
 to `sceneFromJson`) is refused with its JSON path
 (`ExtremesRefused.NaNAndInfEverywhereANumberGoes`); zero sizes, coincident nodes, a zero
-reference gradient and over-constrained coordinates too (`ExtremesRefused.*`; the messages
+reference gradient and over-constrained coordinates too (`ExtremesRefused.*`; corners that coincide make the reference Jacobian singular and are
+reported as an inverted element, naming it; the messages
 already pinned by `tests/test_scene.cpp` and the 4000 mutations of `tests/test_fuzz.cpp` are
 referenced there). From the command line:
 

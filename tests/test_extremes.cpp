@@ -282,7 +282,7 @@ TEST(Extremes, ImplicitSchemeIsStableAt100And1000TimesTheExplicitLimit) {
   // A steel cantilever strip (Sze's geometry on 8 elements, E = 2e11, rho = 7810) released under
   // gravity; explicit stable step 2/omega_max = 1.136e-5 s (power iteration). Outcome at 100x
   // and 1000x that step over two first-mode periods (2.44 s): completes, the energy error stays
-  // below 1e-4 (6e-6 and 4e-5), and the tip swings down to 1.98 of the static deflection
+  // below 1e-4 (about 6e-6 and 4e-5), and the tip swings down to 1.98 of the static deflection
   // 1.5 rho g L^4 / (E h^2) = 0.5746 m (the step response of the first mode: 2) with a mean of
   // 0.97 of it; the two runs agree on the lowest point within 0.5 %.
   const std::string path = scenePath("sze-cantilever-strip");
