@@ -67,14 +67,14 @@ strip() {  # strip DIR H E W/L
     --set "loads[0].force=[0,0,$P]" --set analysis.steps=1
 }
 {
-  echo "| a/t | h [m] | load P [N] | P / (E t L) | outcome | load steps | Newton iterations | W / beam theory | wall [s] |"
+  echo "| a/t | h [m] | load P [N] | P / (1e-13 E t ℓ), the load floor | outcome | load steps | Newton iterations | W / beam theory | wall [s] |"
   echo "|---|---|---|---|---|---|---|---|---|"
   for at in 10 30 100 300 1000 3000 10000; do
     step "cantilever strip, a/t = $at"
     h=$(awk -v a=$at 'BEGIN { printf "%.10g", 0.3125 / a }')
     d="$work/strip-at-$at"; rc=$(strip "$d" "$h" 1.2e6 1e-3)
     P=$(awk -v h=$h 'BEGIN { printf "%.3g", 3 * 1.2e6 * h^3 / 12 * 1e-2 / 1000 }')
-    printf "| %s | %s | %s | %.2g | %s | %s | %s | %.5f | %.2f |\n" "$at" "$h" "$P" "$(awk -v P=$P -v h=$h 'BEGIN { print P / (1.2e6 * h * 10) }')" \
+    printf "| %s | %s | %s | %.2g | %s | %s | %s | %.5f | %.2f |\n" "$at" "$h" "$P" "$(awk -v P=$P -v h=$h 'BEGIN { print P / (1e-13 * 1.2e6 * h * 1) }')" \
       "$(outcome "$d" "$rc")" "$(json_number "$d/summary.json" steps)" "$(json_number "$d/summary.json" newton_iterations)" \
       "$(awk -v z="$(tip_z "$d")" 'BEGIN { print z / 1e-2 }')" "$(json_number "$d/summary.json" wall_seconds)"
   done
@@ -330,9 +330,9 @@ cat <<'EOF'
 ν = 0), a tip shear scaled to a beam-theory deflection of 1e-2 m, one load step. Outcome up to
 a/t = 300: **converges and matches P L³/(3 E I) within 0.03 %** (no shear locking in this load
 case). From a/t = 1000 on: **a core bug, reported, not fixed here** (core/ is another engineer's):
-the statics treat a load whose force scale is below 1e-13 E t L as "below the roundoff of the
-elastic forces" and accept the start as the equilibrium (core/solve/Statics.cpp,
-`staticNewton`). A linear-range bending load of a slender strip scales as E t³/L², so it falls
+the statics treat a load whose force scale (the norm of the generalized load vector) is below
+1e-13 E t ℓ, ℓ the largest element side (here b = 1 m), as "below the roundoff of the elastic
+forces" and accept the start as the equilibrium (core/solve/Statics.cpp, `staticNewton`). A linear-range bending load of a slender strip scales as E t³/L², so it falls
 under that floor although the model resolves it (the plate above resolves 3e-9 m): at a/t = 3000
 and 10⁴ the run reports **converged with W = 0** (a false success); at a/t = 1000 the load
 crosses the floor at τ = 0.5714 of the step, Newton does not converge above it (its relative
@@ -357,7 +357,7 @@ iterations to the same ratio** (to 9 digits: no tolerance or scale in Pa breaks 
 and 2e11). With the load of E = 1e6 held fixed the deflection falls as 1/E (at E = 1e5 the plate
 is at w/h = 0.08 and its membrane stiffening shows); it is resolved down to 8e-10 m for the plate
 (E = 1e11) and 1.2e-5 m for the strip (E = 1e9), and below that the **load floor of section 1
-reports it as 0** (plate at 2e11 Pa: w_K = 4e-10 m; strip at 1e11 and 2e11 Pa): the same
+reports it as 0** (plate at 2e11 Pa: w_K = 5e-10 m; strip at 1e11 and 2e11 Pa: W = 1.2e-7 and 6e-8 m): the same
 core bug, a false "converged" with no deflection.
 
 EOF
@@ -391,7 +391,7 @@ velocities ω × r, ω × r_x, ω × r_y at every node. 1000 turns is 62.8 s.
 
 Which integrator: the explicit stable step is 1.14e-6 s (the thickness modes of a steel plate
 1 cm thick), 55 000 steps a turn, 5.5e7 steps for 1000 turns: not affordable. Generalized-α at
-40–320 steps a turn (345 to 2760 times the explicit step), 20 turns each:
+40–320 steps a turn (1380 to 173 times the explicit step), 20 turns each:
 
 EOF
 include spinning-20-turns.md
@@ -422,7 +422,7 @@ Over 1000 turns the energy falls by 9.3e-4 of itself: 5e-5 in the first turn, th
 8.8e-7 a turn (the straight line; it never grows); the tip radius stays at the closed-form
 stretch at every turn; its last value, 0.9991 of the closed form, is the stretch of the 4.6e-4
 lower angular velocity that the lost energy leaves (stretch ∝ ω²). The run takes about
-35 s, so CI runs 20 turns in `Extremes.SpinningStripKeepsItsCentrifugalStretchAndItsEnergyToSecondOrder`
+35 s, so CI runs 20 turns in `Extremes.SpinningStripKeepsItsCentrifugalStretchAndLosesEnergyAtTheSchemesOrder`
 and the 1000 in `ExtremesLong.SpinningStripFor1000Turns` (label `long`, which CI also runs) and
 in this script.
 
@@ -440,7 +440,7 @@ Outcome: **stable at 100× and 1000× where the explicit limit is set by stiff m
 cantilever under gravity: the tip swings to 1.98 of the static deflection, the step response of
 the first mode, with energy errors of 1e-6 to 4e-5; the spinning strip at 100× and 690×). Where the
 explicit limit is set by the motion itself — the soft pendulum (E = 1e5 Pa, stretched by 50 % as
-it swings) — 10× and 100× (14 steps for 2 s) are too coarse for Newton at ρ∞ = 0.9; with ρ∞ = 0
+it swings) — 10× and 100× (15 steps for 2 s) are too coarse for Newton at ρ∞ = 0.9; with ρ∞ = 0
 both complete without energy growth but dissipate 13 % and 47 % of the energy scale: stable,
 not accurate.
 
@@ -459,11 +459,12 @@ cat <<'EOF'
 
 ![corner H](extremes/pendulum-10s-H.png)
 
-Outcome: **completes, no blow-up**; the total energy drifts within 1.5 % of its scale (the
-numerical damping of ρ∞ = 0.9 and the inversions), with no growth past the 5 % bound. From
-t = 3.18 s Gauss points near the joint invert (det F ≤ 0, up to 18 of the 32 at once: the
-St. Venant–Kirchhoff plate collapses under the compression of its swing, a known weakness of
-the law) and the run goes on through them, as the scene asks.
+Outcome: **completes, no blow-up, and the energy never grows**: the total energy stays within
+6e-5 of its scale until t = 3.18 s, when Gauss points near the joint start to invert (det F ≤ 0,
+up to 18 of the 32 at once: the St. Venant–Kirchhoff plate collapses under the compression of
+its swing, a known weakness of the law); from then on, through the inversions, as the scene
+asks, it falls steadily (the numerical damping of ρ∞ = 0.9 on the crumpling modes) to −0.99 %
+at 10 s, −1.35 % at most.
 
 ## 7. 10⁶ explicit steps without memory growth
 
@@ -483,12 +484,11 @@ within 256 KiB.
 ## 8. Bad numbers are refused at load time with their path
 
 Every number of a scene set to NaN, +Inf or −Inf (one at a time, as a program can hand them
-to `sceneFromJson`) is refused with its JSON path
-(`ExtremesRefused.NaNAndInfEverywhereANumberGoes`); zero sizes, coincident nodes, a zero
-reference gradient and over-constrained coordinates too (`ExtremesRefused.*`; corners that coincide make the reference Jacobian singular and are
-reported as an inverted element, naming it; the messages
-already pinned by `tests/test_scene.cpp` and the 4000 mutations of `tests/test_fuzz.cpp` are
-referenced there). From the command line:
+to `sceneFromJson`) is refused with its JSON path (`ExtremesRefused.NaNAndInfEverywhereANumberGoes`);
+so are zero sizes, coincident nodes (the reference Jacobian is singular: reported as an inverted
+element, naming it), a zero reference gradient and over-constrained coordinates
+(`ExtremesRefused.*`, which reference the messages already pinned by `tests/test_scene.cpp` and
+the 4000 mutations of `tests/test_fuzz.cpp`). From the command line:
 
 EOF
 include bad-numbers.md

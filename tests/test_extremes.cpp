@@ -336,9 +336,10 @@ TEST(Extremes, SoftPendulumAt100TimesTheExplicitLimitNeedsFullNumericalDamping) 
 TEST(Extremes, OneElementPendulumTo10Seconds) {
   // The shipped scene (generalized-alpha rho_inf = 0.9, dt = 5e-4, inversion "warn") run to 10 s:
   // 20 000 steps, about 2 s. Outcome: completes, every output finite, H stays within the reach
-  // of the joint (stretched by at most 60 %), the energy error stays within 1.5 % of its scale
-  // (1.35 % at most, -0.99 % at 10 s); Gauss points invert from t = 3.18 s on (at most 18 at
-  // once), as the 2 s run's description says the default quadrature does at 1.087 s.
+  // of the joint (stretched by at most 60 %), the energy never grows: within 1e-4 of its scale
+  // until Gauss points start to invert at t = 3.18 s (at most 18 at once; the 2 s run's
+  // description says the default quadrature inverts at 1.087 s), then falling to -0.99 % at
+  // 10 s, -1.35 % at most.
   const Outcome o = runTracked(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=10"}));
   ASSERT_TRUE(o.summary.ok()) << o.summary.message;
   EXPECT_NEAR(o.t.back(), 10.0, 1e-9);
@@ -347,6 +348,10 @@ TEST(Extremes, OneElementPendulumTo10Seconds) {
     ASSERT_TRUE(o.r[i].allFinite()) << "t = " << o.t[i];
     EXPECT_LT(o.r[i].norm(), 1.6 * std::sqrt(2.0) * 0.3) << "t = " << o.t[i];
     EXPECT_LT(std::abs(o.energy[i].error), 0.015) << "t = " << o.t[i];
+    EXPECT_LE(o.energy[i].error, 1e-9) << "t = " << o.t[i];
+    if (o.t[i] < 3.17) {
+      EXPECT_LT(std::abs(o.energy[i].error), 1e-4) << "t = " << o.t[i];
+    }
   }
   EXPECT_NEAR(o.summary.maxEnergyError, 0.01345, 5e-4);
   ASSERT_TRUE(o.summary.inversion.happened());
