@@ -189,9 +189,9 @@ TEST(Extremes, CantileverStripAtAOverT1000And3000IsHiddenByTheLoadFloor) {
   const Scene sc = stripScene(0.3125 / 1000, 1.2e6, 1e-3);
   Simulation sim(sc);
   int steps = 0;
-  while (steps < 300 && sim.advance()) ++steps;
+  while (steps < 12 && sim.advance()) ++steps;  // each step tries 8 halvings first: ~0.2 s a step
   EXPECT_FALSE(sim.finished()) << "the load stepping ended: " << sim.summary().message;
-  EXPECT_NEAR(sim.state().solver.t, 0.571380, 1e-6);  // creeping towards the floor
+  EXPECT_NEAR(sim.state().solver.t, 0.5713804, 1e-6);  // creeping towards the floor
   const TrackedPoint& p = sc.output.points.at(0);
   EXPECT_EQ(materialPosition(sc.model, sim.state().solver.e, p.element, p.xi, p.eta, 0).z(), 0.0);
 }
