@@ -67,7 +67,7 @@ strip() {  # strip DIR H E W/L
     --set "loads[0].force=[0,0,$P]" --set analysis.steps=1
 }
 {
-  echo "| a/t | h [m] | load P [N] | P / (1e-13 E t ℓ), the load floor | outcome | load steps | Newton iterations | W / beam theory | wall [s] |"
+  echo "| a/t | h [m] | load P [N] | P / (1e-13 E t ℓ), the old load floor | outcome | load steps | Newton iterations | W / beam theory | wall [s] |"
   echo "|---|---|---|---|---|---|---|---|---|"
   for at in 10 30 100 300 1000 3000 10000; do
     step "cantilever strip, a/t = $at"
@@ -330,22 +330,17 @@ cat <<'EOF'
 **Cantilever strip** (`sze-cantilever-strip.json`, L = 10, b = 1, 32 × 1 elements of a = 0.3125,
 ν = 0), a tip shear scaled to a beam-theory deflection of 1e-2 m, one load step. Outcome up to
 a/t = 300: **converges and matches P L³/(3 E I) within 0.03 %** (no shear locking in this load
-case). From a/t = 1000 on: **a core bug, reported, not fixed here** (core/ is another engineer's):
-the statics treat a load whose force scale (the norm of the generalized load vector) is below
-1e-13 E t ℓ, ℓ the largest element side (here b = 1 m), as "below the roundoff of the elastic
-forces" and accept the start as the equilibrium (core/solve/Statics.cpp, `staticNewton`). A linear-range bending load of a slender strip scales as E t³/L², so it falls
-under that floor although the model resolves it (the plate above resolves 3e-9 m): at a/t = 3000
-and 10⁴ the run reports **converged with W = 0** (a false success); at a/t = 1000 the load
-crosses the floor at τ = 0.5714 of the step, Newton does not converge above it (its relative
-residual cannot reach 1e-8 there), each halving lands below the floor and is accepted with W = 0,
-and the load steps shrink geometrically towards τ = 0.5714: **the run never ends** (no failure,
-no progress; 10 338 steps in 10 minutes when we let it run). Reproducer:
-
-    build/app/ancf run scenes/sze-cantilever-strip.json --set mesh.thickness=3.125e-4 \
-        --set 'loads[0].force=[0,0,9.155e-11]' --set analysis.steps=1
-
-`Extremes.CantileverStripAtAOverT1000And3000IsHiddenByTheLoadFloor` documents this outcome and
-fails when the bug is fixed. Here such runs are stopped after 10 s.
+case). From a/t = 1000 on the load (it scales as E t³/L²) is below 1e-13 E t ℓ (ℓ the largest
+element side, b = 1 m). **This page found a bug there, since fixed**: the statics took such a
+load for "below the roundoff of the elastic forces" and accepted the start as the equilibrium
+(a false "converged" with W = 0 at a/t = 3000 and 10⁴; at a/t = 1000 load steps creeping
+without end towards the τ where the load crossed that floor). Now a residual at the roundoff of
+the elastic forces (1e-14 E t ℓ) ends Newton only after a step, and only once Newton stops
+reducing it (core/solve/Statics.cpp, `staticNewton`): a/t = 1000 and 3000 match beam theory
+within 1 % (`Extremes.CantileverStripAtAOverT1000To1e4MatchesBeamTheory`), and at a/t = 10⁴
+(t/L = 3e-6) the strip comes out 2 % stiff, the same with 1 or 4 load steps: the discrete
+model's answer at that slenderness, not a solver floor. Runs are stopped after 10 s here, so
+that a creeping run would show as **stalled**.
 
 EOF
 include thickness-strip.md
@@ -356,10 +351,13 @@ cat <<'EOF'
 With the load scaled with E the problem is the same up to units: **every E converges in the same
 iterations to the same ratio** (to 9 digits: no tolerance or scale in Pa breaks between 1e5
 and 2e11). With the load of E = 1e6 held fixed the deflection falls as 1/E (at E = 1e5 the plate
-is at w/h = 0.08 and its membrane stiffening shows); it is resolved down to 8e-10 m for the plate
-(E = 1e11) and 1.2e-5 m for the strip (E = 1e9), and below that the **load floor of section 1
-reports it as 0** (plate at 2e11 Pa: w_K = 5e-10 m; strip at 1e11 and 2e11 Pa: W = 1.2e-7 and 6e-8 m): the same
-core bug, a false "converged" with no deflection.
+is at w/h = 0.08 and its membrane stiffening shows); it is resolved down to 4e-10 m for the plate
+(E = 2e11) and the strip (E = 2e11) alike. Before the fix of section 1 the plate at 2e11 Pa
+and the strip at 1e11 and 2e11 Pa (w of 4e-10 to 1.2e-7 m) came out as 0; with only that fix
+the plate at 2e11 Pa then failed ("did not converge"), because the reference's own roundoff
+forces were 0.8 of its load. The statics now take those forces, computed once at the stress-free
+reference, out of the residual as the bias they are (`Extremes.YoungsModulusFrom1e5To2e11GivesTheSameScaledDeflection`
+pins the fixed-load plate at 2e11 Pa).
 
 EOF
 include youngs-modulus.md

@@ -160,6 +160,12 @@ TEST(Extremes, YoungsModulusFrom1e5To2e11GivesTheSameScaledDeflection) {
     EXPECT_LE(p.summary.newtonIterations, 3) << "E = " << E;
     EXPECT_LE(s.summary.newtonIterations, 6) << "E = " << E;
   }
+  // The load of E = 1e6 held fixed on the steel plate: w = 4e-10 m, below the reference's own
+  // roundoff forces (0.8 of this load) until the statics took those out as a bias; once
+  // "converged" with w = 0, then "did not converge". Now the same ratio.
+  const Static fixedLoad = clampedPlate(16, 0.01, 0.3, 2e11, 1e-4 * 1e6 / 2e11);
+  ASSERT_TRUE(fixedLoad.summary.ok()) << fixedLoad.summary.message;
+  EXPECT_NEAR(fixedLoad.ratio, plate0.ratio, 1e-3 * plate0.ratio);
 }
 
 TEST(Extremes, CantileverStripFromAOverT10To300MatchesBeamTheory) {
@@ -174,26 +180,20 @@ TEST(Extremes, CantileverStripFromAOverT10To300MatchesBeamTheory) {
   }
 }
 
-// DOCUMENTS THE CURRENT OUTCOME OF A CORE BUG (reported in docs/extremes.md): the statics call a
-// load below 1e-13 E t L "below the roundoff of the elastic forces" and accept the start as the
-// equilibrium. For the strip at a/t >= 1000 a linear-range tip load is below that floor although
-// the model resolves it (the plate above resolves deflections of 3e-9 m): at a/t = 3000 the run
-// "completes" with W = 0 instead of 0.01 m; at a/t = 1000 the load crosses the floor at
-// tau = 0.5714, Newton cannot converge above it, every halving lands below it and is accepted
-// with W = 0, and the load steps shrink towards tau = 0.5714 without end (the run never finishes
-// nor fails). When the bug is fixed this test fails: turn it into W / beam = 1 within 1 %.
-TEST(Extremes, CantileverStripAtAOverT1000And3000IsHiddenByTheLoadFloor) {
-  const Static s3000 = strip(0.3125 / 3000, 1.2e6);
-  EXPECT_TRUE(s3000.summary.ok()) << s3000.summary.message;
-  EXPECT_EQ(s3000.ratio, 0.0);  // should be 1
-  const Scene sc = stripScene(0.3125 / 1000, 1.2e6, 1e-3);
-  Simulation sim(sc);
-  int steps = 0;
-  while (steps < 12 && sim.advance()) ++steps;  // each step tries 8 halvings first: ~0.2 s a step
-  EXPECT_FALSE(sim.finished()) << "the load stepping ended: " << sim.summary().message;
-  EXPECT_NEAR(sim.state().solver.t, 0.5713804, 1e-6);  // creeping towards the floor
-  const TrackedPoint& p = sc.output.points.at(0);
-  EXPECT_EQ(materialPosition(sc.model, sim.state().solver.e, p.element, p.xi, p.eta, 0).z(), 0.0);
+// Found by this file: the statics once took a load below 1e-13 E t L for "below the roundoff of
+// the elastic forces" and accepted the start as the equilibrium, so that the strip at
+// a/t = 3000 "completed" with W = 0, and at a/t = 1000 the load steps crept towards the floor
+// without end. Now a residual at roundoff is accepted only once Newton stops reducing it:
+// W / beam = 1 within 1 % at a/t = 1000 and 3000. At a/t = 1e4 (t/L = 3e-6) the strip is 2 %
+// stiff (0.9804, the same with 1 or 4 load steps: the discrete model's answer, not a solver
+// floor).
+TEST(Extremes, CantileverStripAtAOverT1000To1e4MatchesBeamTheory) {
+  for (double at : {1000.0, 3000.0, 1e4}) {
+    const Static s = strip(0.3125 / at, 1.2e6);
+    ASSERT_TRUE(s.summary.ok()) << "a/t = " << at << ": " << s.summary.message;
+    if (at < 5000) EXPECT_NEAR(s.ratio, 1.0, 0.01) << "a/t = " << at;
+    else EXPECT_NEAR(s.ratio, 0.9804, 0.005) << "a/t = " << at;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -96,9 +96,9 @@ TEST(ClampedPlate, DecoupledThicknessLawReachesKirchhoffAtNuThreeTenths) {
   EXPECT_NEAR(w / kirchhoff, 1, 0.02);
 }
 
-// No load, or a load at 1e-9 of Sze's (4e-9 N, a tip deflection of 1e-8 m: below what the
-// roundoff of the elastic forces, about 1e-16 E t L, lets the model resolve): equilibrium at the
-// start, not "did not converge after 8 step halvings". A small load it can resolve still solves.
+// No load, or a load at 1e-9 of Sze's (4e-9 N, a tip deflection of 1.3e-8 m, whose residual
+// cannot reach a relative tolerance over the roundoff of the elastic forces, about 1e-16 E t L):
+// converged, not "did not converge after 8 step halvings", and the tiny load's deflection right.
 TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
   const std::string path = std::string(ANCF_SOURCE_DIR) + "/scenes/sze-cantilever-strip.json";
   auto tipDeflection = [&](double factor, RunSummary& sum) {
@@ -116,8 +116,11 @@ TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
   RunSummary s;
   EXPECT_EQ(tipDeflection(0, s), 0.0);
   EXPECT_TRUE(s.ok()) << s.message;
-  EXPECT_EQ(tipDeflection(1e-9, s), 0.0);
+  // 4e-9 N: solved, not taken for the start (which returned 0, the wrong answer, until the
+  // slender strips of tests/test_extremes.cpp showed it): P L³ / (3 E I) = 1.3e-8 m.
+  const double tiny = tipDeflection(1e-9, s);
   EXPECT_TRUE(s.ok()) << s.message;
+  EXPECT_NEAR(tiny, 4e-9 * 1000 / (3 * 1.2e6 * 1e-3 / 12), 0.01 * 4e-9 * 1000 / (3 * 1.2e6 * 1e-3 / 12));
   // 4e-4 N: linear, P L³ / (3 E I) with L = 10, E I = 1.2e6 · 1 · 0.1³ / 12.
   const double w = tipDeflection(1e-4, s);
   ASSERT_TRUE(s.ok()) << s.message;

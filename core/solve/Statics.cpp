@@ -12,11 +12,6 @@ namespace ancf {
 
 namespace {
 
-double freeResidual(const Model& m, const AssemblyResult& r, VecX& rf) {
-  rf = m.freePart(r.Qk - r.Qe);
-  return rf.norm();
-}
-
 /// Force scale of the equilibrium: the applied loads, or the reactions where loads are zero
 /// (prescribed displacements).
 double forceScale(const Model& m, const AssemblyResult& r) {
@@ -45,7 +40,19 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   try {
     // Forces first at every iterate; the tangent only where a Newton step follows (not at the
     // iterate that turns out converged).
+    // The elastic forces the reference itself computes: pure roundoff (it is stress free by
+    // construction), about 1e-16 E t L, and as large as a tiny load on a stiff plate (steel,
+    // 1 cm, 7e-3 Pa: 0.8 of the load). Taken out of the residual as the known bias it is, so
+    // that such a load is resolved instead of drowning in it; negligible anywhere else.
+    AssemblyResult atReference;
+    assemble(m, pattern, m.mesh.referenceVector(), forcesOnly, atReference);
+    const VecX referenceRoundoff = m.freePart(atReference.Qk);
+    auto freeResidual = [&](const Model& model, const AssemblyResult& r, VecX& out) {
+      out = model.freePart(r.Qk - r.Qe) - referenceRoundoff;
+      return out.norm();
+    };
     assemble(m, pattern, s.e, forcesOnly, forces);
+    double previousResidual = 0;
     for (int it = 0; it <= st.newton.maxIterations; ++it) {
       throwIfStopRequested(st.newton.stop);
       const double rn = freeResidual(m, forces, rf);
@@ -59,12 +66,18 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
         if (history) *history = hist.str();
         return true;
       }
-      // A load (and reaction) below the roundoff of the elastic forces, about 1e-13 E t L: the
-      // model cannot resolve its response, and the start is the equilibrium.
-      if (it == 0 && scale <= 1e-13 * m.elasticForceScale()) {
-        if (history) *history = hist.str() + " (load below the roundoff of the elastic forces)";
+      // A residual that Newton no longer reduces (less than 10× a step) and that lies at the
+      // roundoff of the elastic forces (1e-14 E t L) is converged: a tiny load (or none, with the
+      // reference's own roundoff as the residual) cannot be met to a relative tolerance, but its
+      // response is resolved. Never at the start, and never while Newton still gains: a small
+      // load on a slender plate (bending forces scale as E t³/L², below that floor at a/t = 1e4)
+      // must still be solved (a start accepted as the equilibrium returned zero deflection for
+      // the strip at a/t = 3000; one step accepted left it 2 % short at a/t = 1e4).
+      if (it > 0 && rn <= 1e-14 * m.elasticForceScale() && rn >= 0.1 * previousResidual) {
+        if (history) *history = hist.str() + " (residual at the roundoff of the elastic forces)";
         return true;
       }
+      previousResidual = rn;
       if (it == st.newton.maxIterations) break;
       ++rep.tangentEvaluations;
       assemble(m, pattern, s.e, req, forces);
