@@ -5,6 +5,7 @@
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -25,16 +26,20 @@ void writePng(const Frame& f, const std::string& path) {
   const size_t row = static_cast<size_t>(f.width) * 3;
   for (int y = 0; y < f.height; ++y)  // VTK images are bottom-up
     std::copy(f.rgb.begin() + (f.height - 1 - y) * row, f.rgb.begin() + (f.height - y) * row, dst + y * row);
-  AtomicFile file(path, ".tmp.png");  // VTK's PNG writer wants the extension
+  // Encoded in memory and written by our own checked, atomic write: libpng's file I/O would
+  // print its own "libpng error: Write Error" lines on a full disk.
   auto w = vtkSmartPointer<vtkPNGWriter>::New();
-  w->SetFileName(file.temporaryPath().c_str());
+  w->WriteToMemoryOn();
   w->SetInputData(img);
-  QuietVtk quiet;
-  errno = 0;
-  w->Write();
-  const int err = errno;
-  if (w->GetErrorCode() != vtkErrorCode::NoError) throw std::runtime_error(vtkWriteFailure(path, w->GetErrorCode(), err));
-  file.commit();
+  {
+    QuietVtk quiet;
+    w->Write();
+  }
+  vtkUnsignedCharArray* bytes = w->GetResult();
+  if (w->GetErrorCode() != vtkErrorCode::NoError || !bytes || bytes->GetNumberOfValues() == 0)
+    throw std::runtime_error("cannot write " + path + ": the PNG could not be encoded");
+  writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                        static_cast<size_t>(bytes->GetNumberOfValues())));
 }
 
 ImageDifference comparePng(const std::string& a, const std::string& b) {

@@ -363,6 +363,16 @@ TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
     EXPECT_NE(readFile(outDir("tiny-disk.err")).find("not even 32 KiB can be written there"), std::string::npos)
         << readFile(outDir("tiny-disk.err"));
     EXPECT_FALSE(fs::exists(tiny + "/again/points.csv"));
+    // A picture onto the full disk: our one line with the reason, no libpng lines, no file.
+    const int png = std::system((bin + " render " + scene("fig2a-reconstruction") + " --png " + tiny +
+                                 "/a.png 2> " + outDir("tiny-disk.err")).c_str());
+    ASSERT_TRUE(WIFEXITED(png));
+    EXPECT_EQ(WEXITSTATUS(png), cli::Internal);
+    const std::string pngErr = readFile(outDir("tiny-disk.err"));
+    EXPECT_NE(pngErr.find("No space left on device"), std::string::npos) << pngErr;
+    EXPECT_EQ(pngErr.find("libpng"), std::string::npos) << pngErr;
+    EXPECT_FALSE(fs::exists(tiny + "/a.png"));
+    EXPECT_FALSE(fs::exists(tiny + "/a.png.tmp"));
     std::system(("umount " + tiny).c_str());
   } else {
     std::cerr << "no tmpfs could be mounted here (not root?): the real full-disk half is skipped\n";
