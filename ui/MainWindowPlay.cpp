@@ -271,6 +271,10 @@ void MainWindow::showSnapshot(int i) {
 }
 
 void MainWindow::poll() {
+  // Whether the worker runs, read before its snapshots are taken: it publishes its last snapshot
+  // before it stops, so a stop seen here comes with every snapshot (read after, a snapshot
+  // published in between would overwrite the end status on the next poll).
+  const bool runningBefore = worker_.running();
   auto fresh = worker_.takeNew();
   if (!fresh.empty()) {
     for (auto& s : fresh) history_.push_back(s);
@@ -315,7 +319,7 @@ void MainWindow::poll() {
   }
   if (!history_.empty() && history_.back()->inversion.happened() && view_->markedElement() < 0)
     view_->markElement(history_.back()->inversion.element);  // analysis.inversion = "warn"
-  if (wasRunning_ && !worker_.running()) {
+  if (wasRunning_ && !runningBefore) {
     wasRunning_ = false;
     if (worker_.lastInvertedElement() >= 0) view_->markElement(worker_.lastInvertedElement());
     status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
