@@ -1,5 +1,7 @@
 #include "RenderCommands.hpp"
 
+#include "ColorMap.hpp"
+
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -36,8 +38,11 @@ const char* kRenderHelp =
     "  --size WxH          image size (default 1280x720)\n"
     "  --field NAME        E (default), F, G, norm_rx, norm_ry, norm_rz, rx_dot_ry, ry_dot_rz,\n"
     "                      rx_dot_rz, strain_xx ... strain_xz, von_mises, displacement\n"
-    "  --range LO,HI       fixed color range (default: the field's range over the whole run)\n"
-    "  --camera NAME       iso (default), top, front, side; fitted to the whole run\n"
+    "  --range LO,HI       fixed color range (default: the field's range over the whole run,\n"
+    "                      symmetric about 0 for a diverging map)\n"
+    "  --colormap NAME     auto (default: viridis, or cool-warm for a signed field: F, the dot\n"
+    "                      products, the strains), viridis, cool-warm, rainbow, gray\n"
+    "  --camera NAME       iso (default), top, bottom, front, side; fitted to the whole run\n"
     "  --view X0,X1,Y0,Y1,Z0,Z1  fit the camera to this box [m] instead\n"
     "  --fps N             movie frame rate (default 30)\n"
     "  --time T            for --png: the output step nearest to T\n"
@@ -49,6 +54,11 @@ const char* kRenderHelp =
     "  --no-edges          hide element boundaries;  --gradients  show r_x, r_y, r_z arrows\n"
     "  --thickness S       draw the top and bottom faces and the side walls, the thickness\n"
     "                      exaggerated S times (1: true), instead of the mid-surface\n"
+    "  --deformation-scale S  draw e0 + S (e - e0): a small deflection made visible (fields\n"
+    "                      are those of the true state)\n"
+    "  --labels            node labels (A-D for one element, node ids otherwise)\n"
+    "  --constraints       a symbol at each constrained node (cube: clamped, sphere: a joint)\n"
+    "  --loads             point and line loads as arrows, pressure as arrows on the normal\n"
     "  --out DIR           also write points.csv, energy.csv, summary.json there\n"
     "  --set key=value     override a scene value by its JSON path (as for run)\n"
     "With --range and --view a movie streams: the solver runs in a worker thread and each output\n"
@@ -160,6 +170,14 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
     else if (o == "--camera" && next(v)) ro.camera = v;
     else if (o == "--no-edges") ro.edges = false;
     else if (o == "--gradients") ro.gradients = true;
+    else if (o == "--labels") ro.nodeLabels = true;
+    else if (o == "--constraints") ro.constraints = true;
+    else if (o == "--loads") ro.loads = true;
+    else if (o == "--colormap" && next(v)) ro.colorMap = v;
+    else if (o == "--deformation-scale" && next(v)) {
+      if (!parseNumber(v, ro.deformationScale) || !(ro.deformationScale > 0 && ro.deformationScale <= 1e6))
+        return err << "ancf render: --deformation-scale expects a factor in (0, 1e6]\n", Usage;
+    }
     else if (o == "--thickness" && next(v)) {
       if (!parseNumber(v, ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)) return err << "ancf render: --thickness expects a factor in (0, 1000]\n", Usage;
     }
@@ -199,8 +217,13 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   if (scenePath.empty() || (png.empty() == movie.empty()))
     return err << "ancf render: give a scene and one of --png FILE or --movie FILE (see 'ancf render --help')\n", Usage;
   if (strobe && png.empty()) return err << "ancf render: --strobe draws one picture: use it with --png\n", Usage;
-  if (ro.camera != "iso" && ro.camera != "top" && ro.camera != "front" && ro.camera != "side")
-    return err << "ancf render: --camera is iso, top, front or side, not \"" << ro.camera << "\"\n", Usage;
+  if (ro.camera != "iso" && ro.camera != "top" && ro.camera != "bottom" && ro.camera != "front" && ro.camera != "side")
+    return err << "ancf render: --camera is iso, top, bottom, front or side, not \"" << ro.camera << "\"\n", Usage;
+  try {
+    render::checkColorMap(ro.colorMap);
+  } catch (const std::invalid_argument& x) {
+    return err << "ancf render: --colormap: " << x.what() << "\n", Usage;
+  }
   const Scene sc = loadSceneFile(scenePath, sets);
   ro.sampling = sampling ? sampling : sc.output.sampling;
   ro.zeta = zeta <= 0.5 ? zeta : sc.output.zeta;

@@ -23,7 +23,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ColorMap.hpp"
 #include "MidSurface.hpp"
+#include "ModelMarks.hpp"
 #include "SurfacePolyData.hpp"
 
 namespace ancf::render {
@@ -66,9 +68,9 @@ void append(SampledQuads& all, const SampledQuads& p) {
 }  // namespace
 
 struct PreparedFrame {
-  vtkSmartPointer<vtkPolyData> surface, faces[2], walls, edges;
+  vtkSmartPointer<vtkPolyData> surface, faces[2], walls, edges;  ///< faces, walls: null without thickness
   std::array<double, 6> bounds{};
-  std::shared_ptr<const VecX> lastState;
+  std::shared_ptr<const VecX> lastState;  ///< as drawn (the deformation scaled)
   double t = 0;
   int sampling = 0;
 };
@@ -81,7 +83,9 @@ struct SurfacePipeline::Impl {
   vtkSmartPointer<vtkPolyDataMapper> surfaceMapper, edgeMapper, glyphMapper[3], faceMapper[2], wallMapper;
   vtkSmartPointer<vtkActor> surfaceActor, edgeActor, glyphActor[3], faceActor[2], wallActor;
   vtkSmartPointer<vtkGlyph3D> glyph[3];
-  vtkSmartPointer<vtkLookupTable> lut;
+  vtkSmartPointer<vtkLookupTable> lut, barLut;  ///< barLut: the same colors over the labels' range
+  std::string colorMap;                          ///< resolved for the field (never "auto")
+  std::unique_ptr<ModelMarks> marks;
   vtkSmartPointer<vtkScalarBarActor> bar;
   vtkSmartPointer<vtkTextActor> text;
   bool cameraFixed = false;
@@ -98,15 +102,16 @@ struct SurfacePipeline::Impl {
 
   Impl(const Model& m, RenderOptions o) : model(m), opt(std::move(o)) {
     checkField(opt.field);
+    checkColorMap(opt.colorMap);
     renderer = vtkSmartPointer<vtkRenderer>::New();
     renderer->SetBackground(1, 1, 1);
     renderer->SetBackground2(0.82, 0.86, 0.92);
     renderer->GradientBackgroundOn();
 
+    renderer->SetTwoSidedLighting(true);  // the back face of the sheet lit as the front
     lut = vtkSmartPointer<vtkLookupTable>::New();
-    lut->SetHueRange(0.667, 0.0);  // blue → red
-    lut->SetNumberOfTableValues(256);
-    lut->Build();
+    barLut = vtkSmartPointer<vtkLookupTable>::New();
+    fillColors();
     normals = vtkSmartPointer<vtkPolyDataNormals>::New();  // smooth shading of the curved sheet
     normals->SplittingOff();
     normals->ConsistencyOn();
@@ -129,8 +134,7 @@ struct SurfacePipeline::Impl {
     surfaceActor->GetProperty()->SetInterpolationToGouraud();
     surfaceActor->GetProperty()->BackfaceCullingOff();
     renderer->AddActor(surfaceActor);
-    if (opt.thickness > 0) {
-      surfaceActor->SetVisibility(false);
+    {  // the faces and walls of a thickness (hidden until a frame has them)
       for (int k = 0; k < 2; ++k) {  // bottom (ζ = −½) and top (ζ = +½) faces, same coloring
         faceNormals[k] = vtkSmartPointer<vtkPolyDataNormals>::New();
         faceNormals[k]->SplittingOff();
@@ -145,6 +149,8 @@ struct SurfacePipeline::Impl {
         faceMapper[k]->UseLookupTableScalarRangeOn();
         faceActor[k] = vtkSmartPointer<vtkActor>::New();
         faceActor[k]->SetMapper(faceMapper[k]);
+        faceActor[k]->GetProperty()->SetInterpolationToGouraud();
+        faceActor[k]->SetVisibility(false);
         renderer->AddActor(faceActor[k]);
       }
       wallMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -153,6 +159,7 @@ struct SurfacePipeline::Impl {
       wallActor = vtkSmartPointer<vtkActor>::New();
       wallActor->SetMapper(wallMapper);
       wallActor->GetProperty()->SetColor(0.55, 0.57, 0.6);
+      wallActor->SetVisibility(false);
       renderer->AddActor(wallActor);
     }
 
@@ -193,12 +200,14 @@ struct SurfacePipeline::Impl {
     }
 
     bar = vtkSmartPointer<vtkScalarBarActor>::New();
-    bar->SetLookupTable(lut);
+    bar->SetLookupTable(barLut);
     bar->SetTitle(opt.field.c_str());
     bar->SetNumberOfLabels(5);
     bar->SetLabelFormat("%-#6.3g");
-    bar->SetPosition(0.89, 0.08);
-    bar->SetWidth(0.07);
+    // Room for labels of up to 6 significant digits right of a narrow bar.
+    bar->SetPosition(0.855, 0.08);
+    bar->SetWidth(0.135);
+    bar->SetBarRatio(0.22);
     bar->SetHeight(0.74);
     bar->UnconstrainedFontSizeOn();
     bar->GetTitleTextProperty()->SetFontSize(std::max(12, opt.height / 32));
@@ -217,7 +226,36 @@ struct SurfacePipeline::Impl {
     text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();  // any window size
     text->GetPositionCoordinate()->SetValue(0.01, 0.985);
     renderer->AddViewProp(text);
+    marks = std::make_unique<ModelMarks>(model, renderer);
+    marks->setNodeLabels(opt.nodeLabels);
+    marks->setConstraints(opt.constraints);
+    marks->setLoads(opt.loads);
+    applyRange(opt.range[0], opt.range[1]);
   }
+
+  /// The lookup tables of the color map for the field (colorMapColor at 256 values).
+  void fillColors() {
+    colorMap = resolveColorMap(opt.colorMap, opt.field);
+    for (vtkLookupTable* t : {lut.Get(), barLut.Get()}) {
+      t->SetNumberOfTableValues(256);
+      for (int i = 0; i < 256; ++i) {
+        const auto c = colorMapColor(colorMap, i / 255.0);
+        t->SetTableValue(i, c[0], c[1], c[2], 1.0);
+      }
+      t->Modified();
+    }
+  }
+
+  /// The color range [lo, hi] on the surface and faces, and the scalar bar's labels for it.
+  void applyRange(double lo, double hi) {
+    surfaceMapper->SetScalarRange(lo, hi);
+    lut->SetRange(lo, hi);
+    barLabels = scalarBarLabels(opt.field, lo, hi, 5);
+    barLut->SetRange(lo - barLabels.offset, hi - barLabels.offset);
+    bar->SetLabelFormat(barLabels.format.c_str());
+    bar->SetTitle(barLabels.title.c_str());
+  }
+  ScalarBarLabels barLabels;
 
 
   void placeCamera(const double bounds[6]) {
@@ -226,6 +264,7 @@ struct SurfacePipeline::Impl {
                  cz = 0.5 * (bounds[4] + bounds[5]);
     double dir[3] = {1.0, -1.3, 0.9}, up[3] = {0, 0, 1};
     if (opt.camera == "top") { dir[0] = 0; dir[1] = 0; dir[2] = 1; up[0] = 0; up[1] = 1; up[2] = 0; }
+    if (opt.camera == "bottom") { dir[0] = 0; dir[1] = 0; dir[2] = -1; up[0] = 0; up[1] = 1; up[2] = 0; }
     if (opt.camera == "front") { dir[0] = 0; dir[1] = -1; dir[2] = 0; }
     if (opt.camera == "side") { dir[0] = 1; dir[1] = 0; dir[2] = 0; }
     cam->SetFocalPoint(cx, cy, cz);
@@ -238,6 +277,7 @@ struct SurfacePipeline::Impl {
 
   /// Gradient arrows at the nodes of e: arrow length = |gradient| × arrowScale().
   void setArrows(const VecX& e) {
+    marks->place(e);
     if (!opt.gradients) return;
     auto nodes = nodalPoints(model, e);
     for (int q = 0; q < 3; ++q) {
@@ -252,10 +292,14 @@ struct SurfacePipeline::Impl {
   void showFrame(const PreparedFrame& f, bool arrows) {
     surfaceMapper->SetInputData(f.surface);
     if (opt.autoRange) fitRange(f.surface);
-    if (opt.thickness > 0) {
-      for (int k = 0; k < 2; ++k) faceMapper[k]->SetInputData(f.faces[k]);
-      wallMapper->SetInputData(f.walls);
+    const bool thick = f.faces[0] != nullptr;
+    surfaceActor->SetVisibility(!thick);
+    for (int k = 0; k < 2; ++k) {
+      faceActor[k]->SetVisibility(thick);
+      if (thick) faceMapper[k]->SetInputData(f.faces[k]);
     }
+    wallActor->SetVisibility(thick);
+    if (thick) wallMapper->SetInputData(f.walls);
     if (opt.edges) edgeMapper->SetInputData(f.edges);
     if (arrows) setArrows(*f.lastState);
     if (!cameraFixed) placeCamera(f.bounds.data());
@@ -264,13 +308,8 @@ struct SurfacePipeline::Impl {
   void fitRange(vtkPolyData* pd) {
     vtkDataArray* a = pd->GetPointData()->GetArray(opt.field.c_str());
     if (!a || a->GetNumberOfTuples() == 0) return;
-    double lo = a->GetRange()[0], hi = a->GetRange()[1];
-    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
-      lo -= 0.5 * std::max(1e-6, std::abs(lo) * 1e-3);
-      hi += 0.5 * std::max(1e-6, std::abs(hi) * 1e-3);
-    }
-    surfaceMapper->SetScalarRange(lo, hi);
-    lut->SetRange(lo, hi);
+    const auto r = colorRangeFor(colorMap, a->GetRange()[0], a->GetRange()[1]);
+    applyRange(r[0], r[1]);
   }
   vtkPolyData* shownSurface() const { return vtkPolyData::SafeDownCast(surfaceMapper->GetInput()); }
 };
@@ -291,32 +330,58 @@ static vtkSmartPointer<vtkPolyData> withNormals(vtkSmartPointer<vtkPolyData> pd)
   return out;
 }
 
+/// The drawn state of e: e0 + s (e − e0) (positions and gradients are linear in e, so every
+/// drawn point is X0 + s (r − X0)).
+static VecX drawnState(const Model& model, const VecX& e, double scale) {
+  if (scale == 1) return e;
+  const VecX e0 = model.mesh.referenceVector();
+  return e0 + scale * (e - e0);
+}
+
+/// The fields of e on the points of the drawn state (the same points in the same order: the
+/// sampler welds by reference position).
+static SampledSurface sampleDrawn(const Model& model, const VecX& e, const VecX& drawn, int sampling, double zeta,
+                                  double faceScale) {
+  SampledSurface s = sampleMidSurface(model, e, sampling, zeta, faceScale);
+  if (&drawn != &e) s.points = sampleMidSurface(model, drawn, sampling, zeta, faceScale).points;
+  return s;
+}
+
 static std::shared_ptr<PreparedFrame> prepareStates(const Model& model, const RenderOptions& opt,
-                                             const std::vector<const VecX*>& states, int sampling) {
+                                                    const std::vector<const VecX*>& states, int sampling,
+                                                    const FrameGeometry& g) {
   auto f = std::make_shared<PreparedFrame>();
+  std::vector<VecX> drawnCopies;
+  drawnCopies.reserve(states.size());
+  std::vector<const VecX*> drawn;
+  for (const VecX* e : states) {
+    if (g.deformationScale == 1) drawn.push_back(e);
+    else drawn.push_back(&drawnCopies.emplace_back(drawnState(model, *e, g.deformationScale)));
+  }
   std::vector<SampledSurface> parts;
-  for (const VecX* e : states) parts.push_back(sampleMidSurface(model, *e, sampling, opt.zeta));
+  for (size_t i = 0; i < states.size(); ++i) parts.push_back(sampleDrawn(model, *states[i], *drawn[i], sampling, opt.zeta, 0));
   const SampledSurface s = mergeSurfaces(parts);
   if (opt.requireFinite) requireFinite(s);
   f->surface = withNormals(toPolyData(s));
   f->sampling = sampling;
-  if (opt.thickness > 0) {
+  if (g.thickness > 0) {
     for (int k = 0; k < 2; ++k) {
       std::vector<SampledSurface> faces;
-      for (const VecX* e : states) faces.push_back(sampleMidSurface(model, *e, sampling, k ? 0.5 : -0.5, opt.thickness));
+      for (size_t i = 0; i < states.size(); ++i)
+        faces.push_back(sampleDrawn(model, *states[i], *drawn[i], sampling, k ? 0.5 : -0.5, g.thickness));
       f->faces[k] = withNormals(toPolyData(mergeSurfaces(faces)));
     }
     SampledQuads walls;
-    for (const VecX* e : states) append(walls, sampleSideWalls(model, *e, sampling, opt.thickness));
+    for (const VecX* e : drawn) append(walls, sampleSideWalls(model, *e, sampling, g.thickness));
     f->walls = toPolyData(walls);
   }
   if (opt.edges) {
     SampledLines edges;
-    for (const VecX* e : states) append(edges, sampleElementEdges(model, *e, std::max(2, sampling), 0.5, opt.thickness));
+    for (const VecX* e : drawn) append(edges, sampleElementEdges(model, *e, std::max(2, sampling), 0.5, g.thickness));
     f->edges = toPolyData(edges);
   }
   f->surface->GetBounds(f->bounds.data());
-  f->lastState = std::make_shared<const VecX>(*states.back());
+  f->lastState = std::make_shared<const VecX>(*drawn.back());
   return f;
 }
 
@@ -335,7 +400,7 @@ void SurfacePipeline::updateStrobe(const std::vector<VecX>& states, const std::v
   Impl& d = *impl_;
   std::vector<const VecX*> ptrs;
   for (const VecX& e : states) ptrs.push_back(&e);
-  d.showFrame(*prepareStates(d.model, d.opt, ptrs, d.opt.sampling), true);
+  d.showFrame(*prepareStates(d.model, d.opt, ptrs, d.opt.sampling, d.opt.geometry()), true);
   std::ostringstream ann;
   if (!d.opt.title.empty()) ann << d.opt.title << "\n";
   ann.precision(3);
@@ -350,7 +415,12 @@ void SurfacePipeline::update(const VecX& e, double t) {
 }
 
 std::shared_ptr<const PreparedFrame> SurfacePipeline::prepare(const VecX& e, double t, int sampling) const {
-  auto f = prepareStates(impl_->model, impl_->opt, {&e}, std::max(2, sampling));
+  return prepare(e, t, sampling, impl_->opt.geometry());
+}
+
+std::shared_ptr<const PreparedFrame> SurfacePipeline::prepare(const VecX& e, double t, int sampling,
+                                                              const FrameGeometry& geometry) const {
+  auto f = prepareStates(impl_->model, impl_->opt, {&e}, std::max(2, sampling), geometry);
   f->t = t;
   return f;
 }
@@ -406,8 +476,7 @@ void SurfacePipeline::setTwoSidedLighting(bool on) { impl_->renderer->SetTwoSide
 void SurfacePipeline::setRange(double lo, double hi) {
   impl_->opt.autoRange = false;
   impl_->opt.range = {lo, hi};
-  impl_->surfaceMapper->SetScalarRange(lo, hi);
-  impl_->lut->SetRange(lo, hi);
+  impl_->applyRange(lo, hi);
 }
 
 void SurfacePipeline::setAutoRange() {
@@ -416,8 +485,8 @@ void SurfacePipeline::setAutoRange() {
 }
 
 void SurfacePipeline::setCameraPreset(const std::string& name) {
-  if (name != "iso" && name != "top" && name != "front" && name != "side")
-    throw std::invalid_argument("unknown camera \"" + name + "\"; the cameras are iso, top, front, side");
+  if (name != "iso" && name != "top" && name != "bottom" && name != "front" && name != "side")
+    throw std::invalid_argument("unknown camera \"" + name + "\"; the cameras are iso, top, bottom, front, side");
   impl_->opt.camera = name;
 }
 
@@ -448,10 +517,43 @@ void SurfacePipeline::setField(const std::string& field) {
   d.surfaceMapper->SelectColorArray(field.c_str());
   for (auto& fm : d.faceMapper)
     if (fm) fm->SelectColorArray(field.c_str());
-  d.bar->SetTitle(field.c_str());
-  if (d.opt.autoRange)
+  d.fillColors();
+  if (d.opt.autoRange) {
     if (auto pd = d.shownSurface()) d.fitRange(pd);
+  } else {
+    d.applyRange(d.opt.range[0], d.opt.range[1]);
+  }
 }
+
+void SurfacePipeline::setColorMap(const std::string& name) {
+  Impl& d = *impl_;
+  checkColorMap(name);
+  d.opt.colorMap = name;
+  d.fillColors();
+  if (d.opt.autoRange) {
+    if (auto pd = d.shownSurface()) d.fitRange(pd);
+  } else {
+    d.applyRange(d.opt.range[0], d.opt.range[1]);
+  }
+}
+
+std::string SurfacePipeline::colorMap() const { return impl_->colorMap; }
+
+std::array<double, 3> SurfacePipeline::colorAt(double value) const {
+  double rgb[3];
+  impl_->lut->GetColor(value, rgb);
+  return {rgb[0], rgb[1], rgb[2]};
+}
+
+ScalarBarLabels SurfacePipeline::scalarBar() const { return impl_->barLabels; }
+
+std::array<double, 6> SurfacePipeline::shownBounds() const {
+  std::array<double, 6> b{};
+  if (auto pd = impl_->shownSurface()) pd->GetBounds(b.data());
+  return b;
+}
+
+ModelMarks& SurfacePipeline::marks() { return *impl_->marks; }
 
 std::array<double, 2> SurfacePipeline::fieldRange(const std::vector<VecX>& states) const {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -462,17 +564,17 @@ std::array<double, 2> SurfacePipeline::fieldRange(const std::vector<VecX>& state
       hi = std::max(hi, v);
     }
   }
-  if (!(hi > lo)) {
+  if (!(hi > lo) && !isDiverging(impl_->colorMap)) {
     lo -= 0.5;
     hi += 0.5;
   }
-  return {lo, hi};
+  return colorRangeFor(impl_->colorMap, lo, hi);
 }
 
 void SurfacePipeline::fitCamera(const std::vector<VecX>& states) {
   double b[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
   for (const VecX& e : states) {
-    const std::vector<double> p = sampleMidSurface(impl_->model, e, 5).points;
+    const std::vector<double> p = sampleMidSurface(impl_->model, drawnState(impl_->model, e, impl_->opt.deformationScale), 5).points;
     for (size_t i = 0; i < p.size(); i += 3)
       for (int c = 0; c < 3; ++c) {
         b[2 * c] = std::min(b[2 * c], p[i + c]);

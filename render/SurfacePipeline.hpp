@@ -8,12 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "ColorMap.hpp"
 #include "Model.hpp"
 #include "RenderOptions.hpp"
 
 class vtkRenderer;  // VTK stays private: the GUI includes VTK itself to host the renderer
 
 namespace ancf::render {
+
+class ModelMarks;
 
 /// A state sampled and turned into drawable data (VTK inside, opaque here): made on any thread
 /// by prepare(), shown on the UI thread by show().
@@ -37,10 +40,14 @@ class SurfacePipeline {
   /// reads the model and the options fixed at construction (sampling, ζ, thickness, edges):
   /// safe to call on a worker thread while the UI thread renders.
   std::shared_ptr<const PreparedFrame> prepare(const VecX& e, double t, int sampling) const;
+  /// The same with another thickness and deformation scale than the options' (the GUI's view
+  /// settings, passed with each request so that the worker never reads what the UI changes).
+  std::shared_ptr<const PreparedFrame> prepare(const VecX& e, double t, int sampling, const FrameGeometry& geometry) const;
   /// Show a prepared frame (refits an automatic color range; arrows: also the gradient arrows
   /// of the frame's state, else leave them to setArrows()).
   void show(const PreparedFrame& frame, bool arrows = true);
-  /// The gradient arrows at the nodes of e (the GUI moves them while a drag samples elsewhere).
+  /// The gradient arrows, node labels, constraint and load symbols at the nodes of e (the drawn
+  /// state; the GUI moves them while a drag samples elsewhere).
   void setArrows(const VecX& e);
   /// Arrow of gradient g at node r: from r to r + arrowScale() g [m per unit gradient]:
   /// a quarter of the largest element side × the factor (1 by default).
@@ -62,7 +69,7 @@ class SurfacePipeline {
   void updateStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
   void fitCamera(const std::vector<VecX>& states);
   void fitCamera(const std::array<double, 6>& bounds);
-  /// The camera preset of the next fit: iso, top, front or side (throws std::invalid_argument
+  /// The camera preset of the next fit: iso, top, bottom, front or side (throws std::invalid_argument
   /// for another name).
   void setCameraPreset(const std::string& name);
   /// Move the camera (direction and distance kept) so that it looks at the centre of the nodes
@@ -72,8 +79,20 @@ class SurfacePipeline {
   void releaseCamera();
   void setRange(double lo, double hi);
   void setAutoRange();
-  /// Color by another field (throws std::invalid_argument for an unknown one).
+  /// Color by another field (throws std::invalid_argument for an unknown one); with the color
+  /// map "auto" the map follows the field (viridis, or cool-warm for a signed one).
   void setField(const std::string& field);
+  /// "auto" or a name of colorMapNames() (throws std::invalid_argument otherwise).
+  void setColorMap(const std::string& name);
+  /// The map in use (resolved: never "auto"), its color at a field value, the scalar bar's labels.
+  std::string colorMap() const;
+  std::array<double, 3> colorAt(double value) const;
+  ScalarBarLabels scalarBar() const;
+  /// Bounds (x0, x1, y0, y1, z0, z1) of the surface shown [m], as drawn.
+  std::array<double, 6> shownBounds() const;
+  /// Node labels, constraint and load symbols (shown on the next setArrows / frame).
+  ModelMarks& marks();
+  /// The field's range over the states (symmetric about 0 for a diverging map, as the automatic range).
   std::array<double, 2> fieldRange(const std::vector<VecX>& states) const;
 
  private:

@@ -272,3 +272,256 @@ TEST(Plots, ProfileAcrossElementsIsContinuousAtTheNodes) {
   EXPECT_NEAR(p.gradients[4].y[20], e[12 * 2 + 7], 1e-12);  // r_y.y at node 2, s = 0.2
   EXPECT_NEAR(p.gradients[3].y[40], e[12 * 4 + 6], 1e-12);  // r_y.x at node 4, s = 0.4
 }
+
+// ---- Color maps, scalar-bar labels, lighting, view options -------------------------------------
+
+#include "ColorMap.hpp"
+#include "ModelMarks.hpp"
+#include "SurfacePipeline.hpp"
+
+namespace {
+
+/// Entries i of matplotlib's 256-entry viridis table (the published values, independent of the
+/// 33 knots render/ColorMap.cpp interpolates).
+struct ViridisEntry {
+  int index;
+  double r, g, b;
+};
+const ViridisEntry kViridisReference[] = {{0, 0.267004, 0.004874, 0.329415},   {50, 0.255645, 0.260703, 0.528312},
+                                          {100, 0.166617, 0.463708, 0.558119}, {128, 0.127568, 0.566949, 0.550556},
+                                          {150, 0.128087, 0.647749, 0.523491}, {200, 0.440137, 0.811138, 0.340967},
+                                          {255, 0.993248, 0.906157, 0.143936}};
+
+Scene flatPlate(int nx, int ny) {
+  Json j = Json::parse(R"({"version": 1, "mesh": {"kind": "grid", "nx": 2, "ny": 1, "Lx": 0.6, "Ly": 0.3,
+    "thickness": 0.02}, "analysis": {"kind": "kinematic"}})");
+  j["mesh"]["nx"] = nx;
+  j["mesh"]["ny"] = ny;
+  return sceneFromJson(j);
+}
+
+/// CIE L* of an sRGB color (the lightness a diverging map must raise to its middle).
+double lightness(const std::array<double, 3>& c) {
+  auto lin = [](double v) { return v > 0.04045 ? std::pow((v + 0.055) / 1.055, 2.4) : v / 12.92; };
+  const double Y = 0.2126 * lin(c[0]) + 0.7152 * lin(c[1]) + 0.0722 * lin(c[2]);
+  return Y > 0.008856 ? 116 * std::cbrt(Y) - 16 : 903.3 * Y;
+}
+
+}  // namespace
+
+TEST(ColorMap, ViridisMatchesThePublishedTable) {
+  for (const ViridisEntry& v : kViridisReference) {
+    const auto c = render::colorMapColor("viridis", v.index / 255.0);
+    EXPECT_NEAR(c[0], v.r, 0.008) << v.index;
+    EXPECT_NEAR(c[1], v.g, 0.008) << v.index;
+    EXPECT_NEAR(c[2], v.b, 0.008) << v.index;
+  }
+}
+
+TEST(ColorMap, PipelineLookupTableIsViridisForEAndCoolWarmForF) {
+  const Scene sc = loadSceneFile(scenePath("fig2a-reconstruction"));
+  render::RenderOptions o;
+  o.field = "E";
+  o.autoRange = false;
+  o.range = {0, 1};
+  render::SurfacePipeline p(sc.model, o);
+  EXPECT_EQ(p.colorMap(), "viridis");
+  for (const ViridisEntry& v : kViridisReference) {
+    const auto c = p.colorAt(v.index / 255.0);  // the lookup table's bin of that value
+    EXPECT_NEAR(c[0], v.r, 0.01) << v.index;
+    EXPECT_NEAR(c[1], v.g, 0.01) << v.index;
+    EXPECT_NEAR(c[2], v.b, 0.01) << v.index;
+  }
+  // F is signed: cool-to-warm (Moreland 2009: blue (59, 76, 192), grey 221 at 0, red (180, 4, 38)).
+  p.setField("F");
+  EXPECT_EQ(p.colorMap(), "cool-warm");
+  p.setRange(-2, 2);
+  const auto lo = p.colorAt(-2), mid = p.colorAt(0), hi = p.colorAt(2);
+  EXPECT_NEAR(lo[0], 59 / 255.0, 0.01);
+  EXPECT_NEAR(lo[2], 192 / 255.0, 0.01);
+  EXPECT_NEAR(hi[0], 180 / 255.0, 0.01);
+  EXPECT_NEAR(hi[1], 4 / 255.0, 0.01);
+  for (double c : mid) EXPECT_NEAR(c, 221 / 255.0, 0.012);
+  // Lightness rises to the middle and falls after it, the two halves alike.
+  double previous = 0;
+  for (int i = 0; i <= 10; ++i) {
+    const double L = lightness(render::colorMapColor("cool-warm", i / 20.0));
+    EXPECT_GT(L, previous) << i;
+    previous = L;
+    EXPECT_NEAR(L, lightness(render::colorMapColor("cool-warm", 1 - i / 20.0)), 3.0) << i;
+  }
+  // The user's choice wins; an unknown name is refused with the list.
+  p.setColorMap("viridis");
+  EXPECT_EQ(p.colorMap(), "viridis");
+  EXPECT_THROW(p.setColorMap("jet"), std::invalid_argument);
+  o.colorMap = "jet";
+  EXPECT_THROW(render::SurfacePipeline(sc.model, o), std::invalid_argument);
+  EXPECT_EQ(render::resolveColorMap("auto", "strain_xy"), "cool-warm");
+  EXPECT_EQ(render::resolveColorMap("auto", "von_mises"), "viridis");
+}
+
+TEST(ColorMap, AutomaticRangeOfASignedFieldIsSymmetricAboutZero) {
+  const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
+  const SampledSurface s = sampleMidSurface(sc.model, sc.model.initialPositions, 9);
+  const auto& F = s.field("F");
+  const double m = std::max(std::abs(*std::min_element(F.begin(), F.end())), std::abs(*std::max_element(F.begin(), F.end())));
+  ASSERT_GT(m, 0.05);
+  render::RenderOptions o;
+  o.field = "F";
+  render::SurfacePipeline p(sc.model, o);
+  p.update(sc.model.initialPositions, 0);
+  EXPECT_NEAR(p.colorRange()[0], -m, 1e-12);
+  EXPECT_NEAR(p.colorRange()[1], m, 1e-12);
+  const auto whole = p.fieldRange({sc.model.initialPositions});
+  EXPECT_NEAR(whole[0], -whole[1], 1e-15);
+  // E is not: its own range.
+  p.setField("E");
+  const auto& E = s.field("E");
+  EXPECT_NEAR(p.colorRange()[0], *std::min_element(E.begin(), E.end()), 1e-12);
+  EXPECT_NEAR(p.colorRange()[1], *std::max_element(E.begin(), E.end()), 1e-12);
+}
+
+TEST(ColorMap, ScalarBarLabelsDifferAndANearlyConstantFieldShowsItsOffset) {
+  auto distinct = [](const std::vector<std::string>& v) {
+    for (size_t i = 0; i < v.size(); ++i)
+      for (size_t j = i + 1; j < v.size(); ++j)
+        if (v[i] == v[j]) return false;
+    return true;
+  };
+  // The old fixed "%-#6.3g" read 1.00 five times on this range.
+  const auto close = render::scalarBarLabels("E", 0.9995, 1.0005);
+  const auto closeText = render::scalarBarLabelTexts(close, 0.9995, 1.0005);
+  EXPECT_TRUE(distinct(closeText)) << closeText[0] << " " << closeText[2];
+  EXPECT_EQ(close.offset, 0.0);
+  EXPECT_EQ(closeText.front(), "0.99950");
+  EXPECT_EQ(closeText.back(), "1.0005");
+  // An ordinary range: three digits.
+  const auto plain = render::scalarBarLabelTexts(render::scalarBarLabels("E", 0, 3), 0, 3);
+  EXPECT_EQ(plain, (std::vector<std::string>{"0.00", "0.750", "1.50", "2.25", "3.00"}));
+  // A spread of 2e-9 about 1: the title carries the offset, the labels the spread.
+  const auto tiny = render::scalarBarLabels("G", 1 - 1e-9, 1 + 1e-9);
+  EXPECT_EQ(tiny.title, "G − 1");
+  EXPECT_NEAR(tiny.offset, 1.0, 1e-15);
+  const auto tinyText = render::scalarBarLabelTexts(tiny, 1 - 1e-9, 1 + 1e-9);
+  EXPECT_TRUE(distinct(tinyText));
+  EXPECT_EQ(tinyText.front().substr(0, 5), "-1.00");
+  EXPECT_NE(tinyText.front().find("e-09"), std::string::npos) << tinyText.front();
+  // The pipeline's scalar bar follows the range in use.
+  const Scene sc = flatPlate(2, 1);
+  render::RenderOptions o;
+  o.field = "G";
+  render::SurfacePipeline p(sc.model, o);
+  p.setRange(1 - 1e-9, 1 + 1e-9);
+  EXPECT_EQ(p.scalarBar().title, "G − 1");
+  p.setRange(0, 3);
+  EXPECT_EQ(p.scalarBar().title, "G");
+}
+
+/// Mean brightness (0..255) of a central window of the frame, where the plate is.
+static double centreBrightness(const render::Frame& f) {
+  double sum = 0;
+  int n = 0;
+  for (int y = f.height / 2 - 15; y < f.height / 2 + 15; ++y)
+    for (int x = f.width / 2 - 30; x < f.width / 2 + 30; ++x, ++n)
+      for (int c = 0; c < 3; ++c) sum += f.rgb[3 * (static_cast<size_t>(y) * f.width + x) + c] / 3.0;
+  return sum / n;
+}
+
+TEST(Render, BackFaceIsLitAsTheFront) {
+  // (VTK 9.1's OpenGL2 shaders light a back face with its flipped normal; SurfacePipeline also
+  // asks for two-sided lighting, the same thing for older paths.) A flat plate from above (its front, normal r_x × r_y = +z) and from below (its back).
+  const Scene sc = flatPlate(2, 1);
+  render::RenderOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.field = "E";
+  o.colorMap = "gray";
+  o.camera = "top";
+  render::OffscreenRenderer top(sc.model, o);
+  o.camera = "bottom";
+  render::OffscreenRenderer bottom(sc.model, o);
+  const render::Frame& f = top.render(sc.model.initialPositions, 0);
+  render::writePng(f, outPath("lit_front.png"));
+  const double front = centreBrightness(f);
+  const render::Frame& b = bottom.render(sc.model.initialPositions, 0);
+  render::writePng(b, outPath("lit_back.png"));
+  const double back = centreBrightness(b);
+  // The plate is there and lit (the map's mid grey, darker than the white-to-blue background),
+  // and its back looks as its front: not black, not culled (the background would show).
+  EXPECT_GT(front, 60);
+  EXPECT_LT(front, 180);
+  EXPECT_NEAR(back, front, 0.1 * front) << "front " << front << ", back " << back;
+}
+
+TEST(Render, DeformationScaleScalesTheDrawnDisplacementNotTheField) {
+  const Scene sc = flatPlate(2, 1);
+  VecX e = sc.model.initialPositions;
+  e[12 * 2 + 2] += 1e-4;  // node 2 lifted 0.1 mm
+  render::RenderOptions o;
+  o.field = "displacement";
+  render::SurfacePipeline one(sc.model, o);
+  one.update(e, 0);
+  o.deformationScale = 100;
+  render::SurfacePipeline hundred(sc.model, o);
+  hundred.update(e, 0);
+  EXPECT_NEAR(one.shownBounds()[5], 1e-4, 1e-12);
+  EXPECT_NEAR(hundred.shownBounds()[5], 1e-2, 1e-10);
+  EXPECT_NEAR(hundred.colorRange()[1], one.colorRange()[1], 1e-15);  // the true state's field
+  EXPECT_NEAR(one.colorRange()[1], 1e-4, 1e-12);
+  // The same through prepare() with a geometry (the GUI's path), thickness faces included.
+  render::SurfacePipeline gui(sc.model, {});
+  gui.show(*gui.prepare(e, 0, 5, {3.0, 100}));
+  EXPECT_NEAR(gui.shownBounds()[5], 1e-2, 1e-10);
+}
+
+TEST(ModelMarks, ConstraintsAndLoadsOfTheClampedPlate) {
+  const Scene sc = loadSceneFile(scenePath("clamped-plate-pressure"));
+  const auto marks = render::constraintMarks(sc.model);
+  ASSERT_EQ(marks.size(), 4u * 32u);  // the boundary nodes of 32 × 32
+  for (const auto& m : marks) {
+    const Vec3 r = sc.model.mesh.nodes[m.node].head<3>();
+    EXPECT_TRUE(r.x() == 0 || r.x() == 1 || r.y() == 0 || r.y() == 1) << m.node;
+  }
+  const auto arrows = render::loadArrows(sc.model, sc.model.initialPositions);
+  ASSERT_FALSE(arrows.empty());
+  EXPECT_LE(arrows.size(), 64u);
+  const double h = render::markScale(sc.model);
+  EXPECT_NEAR(h, std::sqrt(2.0) / 8, 1e-12);  // the diagonal's eighth: more than a 1/32 m element
+  for (const auto& a : arrows) {
+    EXPECT_TRUE(a.pressure);
+    EXPECT_NEAR(a.tip.z(), 0.0, 1e-15);  // on the plate, pushing along +z
+    EXPECT_NEAR((a.tip - a.tail).z(), 0.5 * h, 1e-12);
+  }
+  EXPECT_EQ(render::nodeLabel(sc.model, 33), "33");
+  const Scene one = loadSceneFile(scenePath("fig2a-reconstruction"));
+  const auto& n = one.model.mesh.elements[0].nodes;
+  EXPECT_EQ(render::nodeLabel(one.model, n[1]), "B");
+  EXPECT_EQ(render::nodeLabel(one.model, n[3]), "D");
+}
+
+TEST(ModelMarks, PointLoadArrowEndsAtTheLoadedPoint) {
+  Json j = Json::parse(R"({"version": 1, "mesh": {"kind": "grid", "nx": 2, "ny": 1, "Lx": 0.6, "Ly": 0.3,
+    "thickness": 0.02}, "material": {"E": 1e6, "nu": 0.3, "rho": 1}, "analysis": {"kind": "static"},
+    "constraints": [{"where": {"x": 0}, "type": "clamp"}],
+    "loads": [{"kind": "point", "element": 1, "xi": 1, "eta": 0.5, "force": [0, 0, -3]},
+              {"kind": "point", "element": 1, "xi": 1, "eta": 1, "force": [1.5, 0, 0]}]})");
+  const Scene sc = sceneFromJson(j);
+  const auto arrows = render::loadArrows(sc.model, sc.model.initialPositions);
+  ASSERT_EQ(arrows.size(), 2u);
+  const double h = render::markScale(sc.model);
+  EXPECT_DOUBLE_EQ(h, 0.3);  // the element side
+  EXPECT_NEAR((arrows[0].tip - Vec3(0.6, 0.15, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((arrows[0].tip - arrows[0].tail - Vec3(0, 0, -0.6 * h)).norm(), 0, 1e-12);  // the biggest: 0.6 h
+  EXPECT_NEAR((arrows[1].tip - arrows[1].tail - Vec3(0.3 * h, 0, 0)).norm(), 0, 1e-12);   // half as big
+  const auto marks = render::constraintMarks(sc.model);
+  EXPECT_EQ(marks.size(), 2u);
+  for (const auto& m : marks) EXPECT_TRUE(m.clamped);
+  // Drawn: the picture changes with the symbols on.
+  render::RenderOptions o;
+  o.width = 200;
+  o.height = 150;
+  render::OffscreenRenderer plain(sc.model, o);
+  o.loads = o.constraints = o.nodeLabels = true;
+  render::OffscreenRenderer marked(sc.model, o);
+  EXPECT_NE(plain.render(sc.model.initialPositions, 0).rgb, marked.render(sc.model.initialPositions, 0).rgb);
+}

@@ -764,6 +764,79 @@ TEST(Gui, LongerArrowsMoveTheTipHandlesAndDragsStillLandUnderTheMouse) {
   EXPECT_NEAR(v->handleScreenPosition(1, 1).y(), to.y(), 1e-6);
 }
 
+TEST(Gui, ViewOptionsLabelsSymbolsThicknessColorMapAndDeformationScale) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  EXPECT_TRUE(v->pipeline().marks().nodeLabels());  // one element: A–D on by default
+  const QImage base = shot(*w, "view-options-base");
+  v->setNodeLabels(false);
+  const QImage unlabeled = shot(*w, "view-options-unlabeled");
+  EXPECT_NE(base, unlabeled);
+  v->setThickness(10);
+  const QImage thick = shot(*w, "view-options-thick");
+  EXPECT_NE(thick, unlabeled);
+  v->setThickness(0);
+  EXPECT_EQ(v->geometry().thickness, 0.0);
+  // The color map combo: auto is viridis for E; gray recolors.
+  auto* maps = w->findChild<QComboBox*>("colormap");
+  ASSERT_NE(maps, nullptr);
+  EXPECT_EQ(v->pipeline().colorMap(), "viridis");
+  maps->setCurrentText("gray");
+  EXPECT_EQ(v->pipeline().colorMap(), "gray");
+  EXPECT_NE(shot(*w, "view-options-gray"), unlabeled);
+  maps->setCurrentIndex(0);
+  w->setField("F");
+  EXPECT_EQ(v->pipeline().colorMap(), "cool-warm");
+  w->setField("E");
+  // Deformation ×3: the handles sit on the drawn shape e0 + 3 (e − e0), and cannot be dragged.
+  const VecX e0 = w->shape();
+  const VecX ref = loadSceneFile(scenePath("fig2a-reconstruction")).model.mesh.referenceVector();
+  w->setDeformationScale(3);
+  const VecX drawn = v->drawnState();
+  for (int i = 0; i < drawn.size(); ++i) ASSERT_NEAR(drawn[i], ref[i] + 3 * (e0[i] - ref[i]), 1e-12) << i;
+  ASSERT_TRUE(v->waitForFrame());
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  dragInView(v, tip, tip + QPointF(20, 25));
+  EXPECT_EQ(w->shape(), e0);
+  EXPECT_NE(w->statusText().indexOf("deformation"), -1) << w->statusText().toStdString();
+  w->setDeformationScale(1);
+  EXPECT_EQ(v->drawnState(), e0);
+}
+
+/// The main window against tests/baselines/gui_main_window.png: mean absolute difference
+/// ≤ 2 of 255 per channel and ≤ 1 % of the pixels off by more than 48 (llvmpipe's rounding,
+/// text antialiasing). A missing baseline writes the image and fails, saying where.
+TEST(Gui, MainWindowMatchesItsScreenshotBaseline) {
+  ui::MainWindow w(loadSceneFile(scenePath("fig2a-reconstruction")));
+  w.resize(1100, 800);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  for (int i = 0; i < 10; ++i) QApplication::processEvents();
+  w.view()->repaint();
+  const QImage img = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  const std::string actual = outPath("gui_main_window.png");
+  img.save(QString::fromStdString(actual));
+  const std::string baseline = std::string(ANCF_SOURCE_DIR) + "/tests/baselines/gui_main_window.png";
+  if (!std::filesystem::exists(baseline))
+    FAIL() << "no baseline " << baseline << "; the new image is " << actual
+           << " (look at it, then copy it there to make it the baseline)";
+  const QImage ref = QImage(QString::fromStdString(baseline)).convertToFormat(QImage::Format_RGB32);
+  ASSERT_EQ(ref.size(), img.size()) << "the window's size changed; the new image is " << actual;
+  double sum = 0;
+  long off = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb a = img.pixel(x, y), b = ref.pixel(x, y);
+      const int d[3] = {std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))};
+      sum += d[0] + d[1] + d[2];
+      if (std::max({d[0], d[1], d[2]}) > 48) ++off;
+    }
+  const double pixels = double(img.width()) * img.height();
+  EXPECT_LE(sum / (3 * pixels), 2.0) << actual << " differs from " << baseline;
+  EXPECT_LE(off / pixels, 0.01) << actual << " differs from " << baseline;
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

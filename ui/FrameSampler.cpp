@@ -16,12 +16,12 @@ FrameSampler::~FrameSampler() {
   thread_.join();
 }
 
-long FrameSampler::request(const VecX& e, double t, int sampling) {
+long FrameSampler::request(const VecX& e, double t, int sampling, const render::FrameGeometry& geometry) {
   long serial;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     serial = requested_.load() + 1;
-    pending_ = Request{e, t, sampling, serial, std::chrono::steady_clock::now()};
+    pending_ = Request{e, t, sampling, geometry, serial, std::chrono::steady_clock::now()};
     requested_ = serial;
   }
   wake_.notify_one();
@@ -48,7 +48,7 @@ void FrameSampler::loop() {
     auto result = std::make_shared<Result>();
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      result->frame = pipe_.prepare(req.e, req.t, req.sampling);
+      result->frame = pipe_.prepare(req.e, req.t, req.sampling, req.geometry);
     } catch (const std::exception&) {
       // A shape the sampler cannot handle (coordinates beyond double's range while the user
       // types): nothing is shown for it, the last good frame stays.

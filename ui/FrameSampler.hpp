@@ -31,8 +31,9 @@ class FrameSampler {
   FrameSampler(const FrameSampler&) = delete;
   FrameSampler& operator=(const FrameSampler&) = delete;
 
-  /// Sample e at time t with `sampling` per element edge; returns the request's serial.
-  long request(const VecX& e, double t, int sampling);
+  /// Sample e at time t with `sampling` per element edge, drawn with `geometry` (thickness,
+  /// deformation scale); returns the request's serial.
+  long request(const VecX& e, double t, int sampling, const render::FrameGeometry& geometry = {});
   /// The newest finished result not taken yet, or null.
   std::shared_ptr<const Result> take();
   /// Serial of the newest request, and of the newest finished one.
@@ -50,6 +51,7 @@ class FrameSampler {
     VecX e;
     double t = 0;
     int sampling = 0;
+    render::FrameGeometry geometry;
     long serial = 0;
     std::chrono::steady_clock::time_point at;
   };

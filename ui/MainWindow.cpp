@@ -1,6 +1,8 @@
 #include "MainWindow.hpp"
 
 #include <QDockWidget>
+#include <QActionGroup>
+#include <QInputDialog>
 #include <QMenuBar>
 #include <QUndoCommand>
 #include <QFileDialog>
@@ -21,6 +23,9 @@ render::RenderOptions viewOptions(const Scene& sc) {
   o.zeta = sc.output.zeta;
   o.title = sc.name;
   o.gradients = true;
+  o.constraints = true;
+  o.loads = true;
+  o.nodeLabels = sc.model.mesh.elementCount() == 1;  // the paper's A–D
   return o;
 }
 
@@ -113,18 +118,32 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   QMenu* arrows = viewMenu->addMenu("Arrow length");
   for (double f : {0.5, 1.0, 2.0, 4.0})
     arrows->addAction(QString("×%1").arg(f), this, [this, f] { view_->setArrowFactor(f); });
+  buildViewOptions(viewMenu);
   QAction* follow = viewMenu->addAction("Follow the plate during a run", view_, &PlateView::setFollow);
   follow->setCheckable(true);
   follow->setToolTip("The camera moves with the plate, so that a pendulum never swings off screen");
   QMenu* helpMenu = menuBar()->addMenu("&Help");
   QAction* help = helpMenu->addAction("Mouse and keys…", this, &MainWindow::showHelp);
   help->setShortcut(QKeySequence(Qt::Key_F1));
-  tools->addSeparator();
-  tools->addWidget(new QLabel(" color by ", this));
+  addToolBarBreak();
+  auto* look = addToolBar("Color");
+  look->setObjectName("color");
+  look->addWidget(new QLabel(" color by ", this));
   field_ = new QComboBox(this);
   for (const std::string& f : surfaceFieldNames()) field_->addItem(QString::fromStdString(f));
   connect(field_, &QComboBox::currentTextChanged, this, &MainWindow::setField);
-  tools->addWidget(field_);
+  field_->setToolTip("The field that colors the plate (every field is in each frame: switching samples nothing)");
+  look->addWidget(field_);
+  colorMap_ = new QComboBox(this);
+  colorMap_->setObjectName("colormap");
+  colorMap_->addItem("map: auto");
+  for (const std::string& m : render::colorMapNames()) colorMap_->addItem(QString::fromStdString(m));
+  colorMap_->setToolTip("Color map: auto is viridis (perceptually uniform) for E, G, the norms, von Mises and the\n"
+                        "displacement, and cool-warm (diverging, symmetric about 0) for F, the dot products and the strains");
+  connect(colorMap_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    view_->setColorMap(i == 0 ? "auto" : colorMap_->itemText(i).toStdString());
+  });
+  look->addWidget(colorMap_);
   status_ = new QLabel(this);
   statusBar()->addWidget(status_);
   status_->setText(QString("%1: %2 elements, %3 analysis; edit coordinates below, or Run")
@@ -141,6 +160,61 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
 MainWindow::~MainWindow() {
   worker_.stop();
   delete view_;  // before scene_ goes: the view's sampler reads scene_.model
+}
+
+void MainWindow::buildViewOptions(QMenu* viewMenu) {
+  const render::RenderOptions& o = view_->pipeline().options();
+  auto check = [&](const QString& text, bool on, const QString& tip, auto slot) {
+    QAction* a = viewMenu->addAction(text, view_, slot);
+    a->setCheckable(true);
+    a->setChecked(on);
+    a->setToolTip(tip);
+    return a;
+  };
+  check("Node labels", o.nodeLabels, "A–D for one element (the paper's letters), node ids otherwise", &PlateView::setNodeLabels)
+      ->setObjectName("labels");
+  check("Constraints", o.constraints, "A cube at a clamped node (r, r_x, r_y fixed), a sphere where fewer coordinates are (a joint)",
+        &PlateView::setConstraintSymbols)
+      ->setObjectName("constraints");
+  check("Loads", o.loads, "Point and line loads as orange arrows, pressure as magenta arrows on the element normals",
+        &PlateView::setLoadSymbols)
+      ->setObjectName("loads");
+
+  QMenu* thick = viewMenu->addMenu("Thickness");
+  thick->setToolTipsVisible(true);
+  auto* thickGroup = new QActionGroup(this);
+  for (double f : {0.0, 1.0, 3.0, 10.0, 30.0}) {
+    QAction* a = thick->addAction(f == 0 ? QString("mid-surface only") : QString("faces, thickness ×%1").arg(f), this,
+                                  [this, f] { view_->setThickness(f); });
+    a->setCheckable(true);
+    a->setChecked(f == 0);
+    a->setToolTip("Draw the top and bottom faces (ζ = ±½) and the side walls, the thickness exaggerated");
+    thickGroup->addAction(a);
+  }
+  QMenu* deform = viewMenu->addMenu("Deformation scale");
+  auto* deformGroup = new QActionGroup(this);
+  auto addScale = [this, deform, deformGroup](double s) {
+    QAction* a = deform->addAction(QString("×%1").arg(s), this, [this, s] { setDeformationScale(s); });
+    a->setCheckable(true);
+    a->setChecked(s == 1);
+    a->setData(s);
+    deformGroup->addAction(a);
+  };
+  for (double s : {1.0, 10.0, 100.0, 1000.0}) addScale(s);
+  deform->addSeparator();
+  deform->addAction("Other…", this, [this] {
+    bool ok = false;
+    const double s = QInputDialog::getDouble(this, "Deformation scale", "Draw e0 + s (e − e0) with s =",
+                                             view_->deformationScale(), 1e-3, 1e6, 3, &ok);
+    if (ok) setDeformationScale(s);
+  });
+  deform->setToolTip("The displacement from the reference drawn scaled (small-deflection scenes); the colors stay "
+                     "those of the true state, and handles can be dragged only at ×1");
+}
+
+void MainWindow::setDeformationScale(double s) {
+  view_->setDeformationScale(s);
+  if (s != 1) status_->setText(QString("deformation drawn ×%1 (drag at ×1 only)").arg(s));
 }
 
 void MainWindow::showHelp() {

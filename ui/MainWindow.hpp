@@ -66,6 +66,8 @@ class MainWindow : public QMainWindow {
   /// Back to the scene's initial shape.
   void resetShape();
   void setField(const QString& field);
+  /// Draw the deformation from the reference × s (View → Deformation scale).
+  void setDeformationScale(double s);
   /// Open another scene in a new window (this one closes, after asking about unsaved edits);
   /// a scene the loader refuses shows its message in a dialog and this window stays.
   void openScene(const QString& path);
@@ -98,6 +100,8 @@ class MainWindow : public QMainWindow {
   double playbackSpeed() const;
   void restartClock();
   void showHelp();
+  /// View → node labels, constraints, loads, thickness, deformation scale.
+  void buildViewOptions(QMenu* viewMenu);
   void clearRun();
   void updatePanel();
   void buildFileMenu();
@@ -121,6 +125,7 @@ class MainWindow : public QMainWindow {
   PlateView* view_;
   NodeEditor* editor_;
   QComboBox* field_;
+  QComboBox* colorMap_ = nullptr;
   QLabel* status_;
   QTimer timer_;
   SolverWorker worker_;

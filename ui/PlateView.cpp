@@ -114,8 +114,22 @@ void PlateView::paintGL() {
   ++paints_;
 }
 
+VecX PlateView::drawnState() const {
+  if (geometry_.deformationScale == 1) return e_;
+  const VecX e0 = model_.mesh.referenceVector();
+  return e0 + geometry_.deformationScale * (e_ - e0);
+}
+
+long PlateView::requestFrame(int sampling) { return sampler_->request(e_, t_, sampling, geometry_); }
+
+void PlateView::placeOverlays() {
+  placeHandles();
+  placeMarker();
+  pipe_->setArrows(drawnState());
+}
+
 void PlateView::placeHandles() {
-  const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
+  const std::vector<Vec3> pos = handlePositions(drawnState(), model_.mesh.nodeCount(), pipe_->arrowScale());
   std::vector<render::HandleMark> marks(pos.size());
   for (size_t i = 0; i < pos.size(); ++i) {
     const int node = static_cast<int>(i / 4), q = static_cast<int>(i % 4);
@@ -128,11 +142,9 @@ void PlateView::placeHandles() {
 void PlateView::showState(const VecX& e, double t) {
   e_ = e;
   t_ = t;
-  if (follow_ && !editable_) pipe_->centreCameraOn(e_);
-  placeHandles();
-  placeMarker();
-  pipe_->setArrows(e_);
-  sampler_->request(e, t, fullSampling_);
+  if (follow_ && !editable_) pipe_->centreCameraOn(drawnState());
+  placeOverlays();
+  requestFrame(fullSampling_);
   update();
 }
 
@@ -140,12 +152,12 @@ void PlateView::showStateNow(const VecX& e, double t) {
   e_ = e;
   t_ = t;
   placeHandles();
-  const long serial = sampler_->request(e, t, fullSampling_);  // later frames than this one…
+  const long serial = requestFrame(fullSampling_);  // later frames than this one…
   (void)serial;
-  pipe_->show(*pipe_->prepare(e, t, fullSampling_), false);
-  pipe_->setArrows(e_);
+  pipe_->show(*pipe_->prepare(e, t, fullSampling_, geometry_), false);
+  pipe_->setArrows(drawnState());
   if (pendingFit_) {
-    pipe_->fitCamera(std::vector<VecX>{e_});
+    pipe_->fitCamera(std::vector<VecX>{drawnState()});
     pendingFit_ = false;
   }
   update();
@@ -169,16 +181,53 @@ void PlateView::takeFrame() {
   const auto r = sampler_->take();
   if (!r || !r->frame) return;
   pipe_->show(*r->frame, false);  // the arrows follow e_, which may be newer than the frame
-  pipe_->setArrows(e_);
+  pipe_->setArrows(drawnState());
   lastSampleSeconds_ = r->seconds;
   lastSampling_ = r->sampling;
   shownRequest_ = r->serial;
   unpaintedFrameAt_ = r->requestedAt;
   ++framesShown_;
   if (pendingFit_) {  // fit the camera once, then leave it to the user
-    pipe_->fitCamera(std::vector<VecX>{e_});
+    pipe_->fitCamera(std::vector<VecX>{drawnState()});
     pendingFit_ = false;
   }
+  update();
+}
+
+void PlateView::setThickness(double factor) {
+  geometry_.thickness = factor > 0 ? factor : 0;
+  requestFrame(fullSampling_);
+  update();
+}
+
+void PlateView::setDeformationScale(double scale) {
+  if (!(scale > 0)) throw std::invalid_argument("the deformation scale must be > 0");
+  geometry_.deformationScale = scale;
+  placeOverlays();
+  requestFrame(fullSampling_);
+  update();
+}
+
+void PlateView::setNodeLabels(bool on) {
+  pipe_->marks().setNodeLabels(on);
+  pipe_->setArrows(drawnState());
+  update();
+}
+
+void PlateView::setConstraintSymbols(bool on) {
+  pipe_->marks().setConstraints(on);
+  pipe_->setArrows(drawnState());
+  update();
+}
+
+void PlateView::setLoadSymbols(bool on) {
+  pipe_->marks().setLoads(on);
+  pipe_->setArrows(drawnState());
+  update();
+}
+
+void PlateView::setColorMap(const std::string& name) {
+  pipe_->setColorMap(name);
   update();
 }
 
@@ -186,7 +235,7 @@ void PlateView::setEditable(bool on) { editable_ = on; }
 
 void PlateView::setArrowFactor(double f) {
   pipe_->setArrowFactor(f);
-  pipe_->setArrows(e_);
+  pipe_->setArrows(drawnState());
   placeHandles();
   update();
 }
@@ -204,7 +253,7 @@ void PlateView::markElement(int el) {
 
 void PlateView::placeMarker() {
   if (markedElement_ < 0) return overlay_->setMarker(nullptr);
-  const Vec3 c = materialPosition(model_, e_, markedElement_, 0.5, 0.5, 0.0);
+  const Vec3 c = materialPosition(model_, drawnState(), markedElement_, 0.5, 0.5, 0.0);
   overlay_->setMarker(&c);
 }
 
@@ -230,7 +279,7 @@ void PlateView::setCameraPreset(const std::string& name) {
 }
 
 void PlateView::fitView() {
-  pipe_->fitCamera(std::vector<VecX>{e_});
+  pipe_->fitCamera(std::vector<VecX>{drawnState()});
   update();
 }
 
@@ -240,14 +289,15 @@ ViewProjection PlateView::viewProjection() const {
 }
 
 QPointF PlateView::handleScreenPosition(int node, int vector) const {
-  const Vec3 r = e_.segment<3>(12 * node);
-  const Vec3 p = vector == 0 ? r : Vec3(r + pipe_->arrowScale() * e_.segment<3>(12 * node + 3 * vector));
+  const VecX d = drawnState();
+  const Vec3 r = d.segment<3>(12 * node);
+  const Vec3 p = vector == 0 ? r : Vec3(r + pipe_->arrowScale() * d.segment<3>(12 * node + 3 * vector));
   const Eigen::Vector3d s = project(viewProjection(), p);
   return {s.x(), s.y()};
 }
 
 HandleId PlateView::pick(const QPointF& p) const {
-  const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
+  const std::vector<Vec3> pos = handlePositions(drawnState(), model_.mesh.nodeCount(), pipe_->arrowScale());
   const int i = pickNearest(viewProjection(), pos, p.x(), p.y(), kPickRadius);
   if (i < 0) return {};
   return {i / 4, i % 4};
@@ -282,6 +332,8 @@ void PlateView::mousePressEvent(QMouseEvent* e) {
       const auto free = freeComponents(model_, h.node, h.vector);
       if (!editable_) {
         emit dragRefused("a frame of the run is shown: Reset to edit the initial shape");
+      } else if (geometry_.deformationScale != 1) {
+        emit dragRefused("the deformation is drawn scaled: set View → Deformation scale to ×1 to drag");
       } else if (!(free[0] || free[1] || free[2])) {
         emit dragRefused(QString::fromStdString(handleDescription(model_, e_, h)));
       } else {
@@ -318,7 +370,7 @@ void PlateView::mouseMoveEvent(QMouseEvent* e) {
     const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
     for (int q = 0; q < 4; ++q) overlay_->move(4 * drag_.node + q, pos[4 * drag_.node + q]);
     pipe_->setArrows(e_);
-    sampler_->request(e_, t_, dragSampling_);
+    requestFrame(dragSampling_);
     hoverText_ = QString::fromStdString(handleDescription(model_, e_, drag_));
     QToolTip::showText(e->globalPosition().toPoint(), hoverText_, this);
     emit vectorDragged(drag_.node, drag_.vector, v.x(), v.y(), v.z());
@@ -333,7 +385,7 @@ void PlateView::mouseReleaseEvent(QMouseEvent* e) {
   if (drag_.valid() && e->button() == Qt::LeftButton) {
     const HandleId h = drag_;
     drag_ = {};
-    sampler_->request(e_, t_, fullSampling_);  // in full now
+    requestFrame(fullSampling_);  // in full now
     emit dragFinished(h.node, h.vector);
     update();
     return;

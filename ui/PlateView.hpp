@@ -23,6 +23,7 @@
 #include "FrameSampler.hpp"
 #include "HandleOverlay.hpp"
 #include "Manipulation.hpp"
+#include "ModelMarks.hpp"
 #include "SurfacePipeline.hpp"
 
 namespace ancf::ui {
@@ -56,6 +57,21 @@ class PlateView : public QOpenGLWidget {
   void setEdgesVisible(bool on);
   /// Show or hide the handles (a movie hides them).
   void setHandlesVisible(bool on);
+  /// View options. Thickness: 0 the mid-surface, else the top and bottom faces and side walls with
+  /// the thickness × factor. Deformation scale: the shape drawn as e0 + s (e − e0) (a small
+  /// deflection made visible; the handles follow the drawn shape and cannot be dragged unless
+  /// s = 1). Node labels, constraint symbols, load symbols (render::ModelMarks). The color map:
+  /// "auto" or a name of render::colorMapNames().
+  void setThickness(double factor);
+  void setDeformationScale(double scale);
+  double deformationScale() const { return geometry_.deformationScale; }
+  const render::FrameGeometry& geometry() const { return geometry_; }
+  void setNodeLabels(bool on);
+  void setConstraintSymbols(bool on);
+  void setLoadSymbols(bool on);
+  void setColorMap(const std::string& name);
+  /// The state as drawn (e with the deformation scale applied).
+  VecX drawnState() const;
   /// Mark a node as selected (−1: none), as the table's selected row.
   void setSelectedNode(int node);
   /// Color by another field (each frame holds every field: nothing is sampled again).
@@ -128,6 +144,11 @@ class PlateView : public QOpenGLWidget {
   bool pendingFit_ = true;
   VecX e_;
   double t_ = 0;
+  render::FrameGeometry geometry_;
+  /// Request a frame of the state shown (with the view's geometry) in full or drag sampling.
+  long requestFrame(int sampling);
+  /// Handles, arrows, marks and the marker on the drawn state.
+  void placeOverlays();
   bool editable_ = true;
   bool follow_ = false;
   int markedElement_ = -1;

@@ -1,0 +1,263 @@
+// Node labels, constraint and load symbols (see ModelMarks.hpp).
+#include "ModelMarks.hpp"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkArrowSource.h>
+#include <vtkCubeSource.h>
+#include <vtkDoubleArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkLabeledDataMapper.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkStringArray.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <array>
+#include <set>
+
+#include "MidSurface.hpp"
+
+namespace ancf::render {
+
+std::vector<ConstraintMark> constraintMarks(const Model& m) {
+  std::vector<int> fixed(m.mesh.nodeCount(), 0), clamp(m.mesh.nodeCount(), 0);
+  for (const PrescribedCoordinate& p : m.prescribed) {
+    ++fixed.at(p.dof / 12);
+    if (p.dof % 12 < 9) ++clamp.at(p.dof / 12);  // r, r_x, r_y
+  }
+  std::vector<ConstraintMark> out;
+  for (int n = 0; n < m.mesh.nodeCount(); ++n)
+    if (fixed[n] > 0) out.push_back({n, clamp[n] == 9});
+  return out;
+}
+
+double markScale(const Model& m) {
+  const int n = m.mesh.nodeCount();
+  if (n == 0) return 1;
+  Vec3 lo = m.mesh.nodes[0].head<3>(), hi = lo;
+  for (const NodalCoordinates& c : m.mesh.nodes) {
+    lo = lo.cwiseMin(Vec3(c.head<3>()));
+    hi = hi.cwiseMax(Vec3(c.head<3>()));
+  }
+  const double s = std::max(m.mesh.lengthScale(), (hi - lo).norm() / 8);
+  return s > 0 ? s : 1;
+}
+
+std::string nodeLabel(const Model& m, int node) {
+  if (m.mesh.elementCount() == 1) {
+    const auto& nodes = m.mesh.elements[0].nodes;
+    for (int k = 0; k < 4; ++k)
+      if (nodes[k] == node) return std::string(1, static_cast<char>('A' + k));
+  }
+  return std::to_string(node);
+}
+
+namespace {
+
+/// At most one element per cell of an 8 × 8 × 8 grid over the elements' reference centres: a
+/// sign of the pressure spread over the loaded area (64 arrows on a flat plate), not a field.
+std::vector<int> spreadOut(const Model& m, const std::vector<int>& elements) {
+  if (elements.size() <= 64) return elements;
+  std::vector<Vec3> c;
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (int el : elements) {
+    c.push_back(fundamentalForm(m.mesh.elements.at(el).size, m.mesh.referenceOf(el), 0.5, 0.5).r);
+    lo = lo.cwiseMin(c.back());
+    hi = hi.cwiseMax(c.back());
+  }
+  std::vector<int> out;
+  std::set<std::array<int, 3>> taken;
+  for (size_t i = 0; i < elements.size(); ++i) {
+    std::array<int, 3> cell{};
+    for (int k = 0; k < 3; ++k)
+      cell[k] = hi[k] > lo[k] ? std::min(7, static_cast<int>(8 * (c[i][k] - lo[k]) / (hi[k] - lo[k]))) : 0;
+    if (taken.insert(cell).second) out.push_back(elements[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<LoadArrow> loadArrows(const Model& m, const VecX& e) {
+  std::vector<LoadArrow> out;
+  const double h = markScale(m);
+  double biggest = 0;  // of the point and line loads, for one length scale among them
+  for (const Load& l : m.loads)
+    if (l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) biggest = std::max(biggest, l.vector.norm());
+  auto add = [&](const Vec3& at, const Vec3& along, bool pressure, bool follower) {
+    out.push_back({at - along, at, pressure, follower});
+  };
+  static const double edgeXi[4] = {0.5, 1, 0.5, 0}, edgeEta[4] = {0, 0.5, 1, 0.5};
+  for (const Load& l : m.loads) {
+    if ((l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) && biggest > 0 && l.vector.norm() > 0) {
+      const Vec3 along = 0.6 * h * l.vector / biggest;
+      if (l.kind == Load::Kind::Point) add(materialPosition(m, e, l.element, l.xi, l.eta, 0), along, false, false);
+      else add(materialPosition(m, e, l.element, edgeXi[l.edge & 3], edgeEta[l.edge & 3], 0), along, false, false);
+    } else if (l.kind == Load::Kind::Pressure && l.pressure != 0) {
+      for (int el : spreadOut(m, l.elements)) {
+        const auto& size = m.mesh.elements.at(el).size;
+        // The fixed direction n0 is that of the reference; a follower pressure acts on the current normal.
+        const FundamentalForm f = fundamentalForm(size, m.mesh.gather(el, e), 0.5, 0.5);
+        const FundamentalForm f0 = fundamentalForm(size, m.mesh.referenceOf(el), 0.5, 0.5);
+        Vec3 n = l.follower ? f.rx.cross(f.ry) : f0.rx.cross(f0.ry);
+        if (!(n.norm() > 0)) continue;
+        n.normalize();
+        add(f.r, 0.5 * h * (l.pressure > 0 ? n : Vec3(-n)), true, l.follower);
+      }
+    }
+  }
+  return out;
+}
+
+namespace {
+
+vtkSmartPointer<vtkActor> glyphActor(vtkAlgorithmOutput* source, vtkSmartPointer<vtkGlyph3D>& glyph,
+                                     const double rgb[3]) {
+  glyph = vtkSmartPointer<vtkGlyph3D>::New();
+  glyph->SetSourceConnection(source);
+  glyph->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(glyph->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->SetVisibility(false);
+  return actor;
+}
+
+}  // namespace
+
+struct ModelMarks::Impl {
+  const Model& model;
+  std::vector<ConstraintMark> marks;
+  vtkSmartPointer<vtkGlyph3D> clampGlyph, pinGlyph, loadGlyph[3];
+  vtkSmartPointer<vtkActor> clampActor, pinActor, loadActor[3];  ///< point/line, pressure, follower pressure
+  vtkSmartPointer<vtkLabeledDataMapper> labelMapper;
+  vtkSmartPointer<vtkActor2D> labelActor;
+  vtkSmartPointer<vtkStringArray> labelText;
+  bool labelsOn = false, constraintsOn = false, loadsOn = false;
+
+  Impl(const Model& m, vtkRenderer* r) : model(m), marks(constraintMarks(m)) {
+    const double h = markScale(m);
+    auto cube = vtkSmartPointer<vtkCubeSource>::New();
+    cube->SetXLength(0.09 * h);
+    cube->SetYLength(0.09 * h);
+    cube->SetZLength(0.09 * h);
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetRadius(0.05 * h);
+    sphere->SetThetaResolution(12);
+    sphere->SetPhiResolution(8);
+    const double slate[3] = {0.25, 0.27, 0.32}, load[3] = {0.95, 0.45, 0.0}, pressure[3] = {0.75, 0.1, 0.75},
+                 follower[3] = {0.55, 0.0, 0.55};
+    clampActor = glyphActor(cube->GetOutputPort(), clampGlyph, slate);
+    pinActor = glyphActor(sphere->GetOutputPort(), pinGlyph, slate);
+    for (auto* g : {clampGlyph.Get(), pinGlyph.Get()}) g->ScalingOff();
+    auto arrow = vtkSmartPointer<vtkArrowSource>::New();
+    arrow->SetTipLength(0.3);
+    arrow->SetTipRadius(0.08);
+    arrow->SetShaftRadius(0.025);
+    const double* colors[3] = {load, pressure, follower};
+    for (int k = 0; k < 3; ++k) {
+      loadActor[k] = glyphActor(arrow->GetOutputPort(), loadGlyph[k], colors[k]);
+      loadGlyph[k]->SetVectorModeToUseVector();
+      loadGlyph[k]->SetScaleModeToScaleByVector();
+      loadGlyph[k]->OrientOn();
+    }
+    for (auto& a : {clampActor, pinActor, loadActor[0], loadActor[1], loadActor[2]}) r->AddActor(a);
+
+    labelText = vtkSmartPointer<vtkStringArray>::New();
+    labelText->SetName("label");
+    for (int n = 0; n < m.mesh.nodeCount(); ++n) labelText->InsertNextValue(nodeLabel(m, n));
+    labelMapper = vtkSmartPointer<vtkLabeledDataMapper>::New();
+    labelMapper->SetLabelModeToLabelFieldData();
+    labelMapper->SetFieldDataName("label");
+    labelMapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+    vtkTextProperty* tp = labelMapper->GetLabelTextProperty();
+    tp->SetColor(0.05, 0.05, 0.05);
+    tp->SetFontSize(m.mesh.elementCount() == 1 ? 20 : 13);
+    tp->BoldOn();
+    tp->ShadowOff();
+    tp->ItalicOff();
+    tp->SetBackgroundColor(1, 1, 1);
+    tp->SetBackgroundOpacity(0.6);
+    labelActor = vtkSmartPointer<vtkActor2D>::New();
+    labelActor->SetMapper(labelMapper);
+    labelActor->SetVisibility(false);
+    r->AddActor2D(labelActor);
+  }
+
+  void place(const VecX& e) {
+    const int nodes = model.mesh.nodeCount();
+    if (labelsOn) {
+      auto pts = vtkSmartPointer<vtkPoints>::New();
+      for (int n = 0; n < nodes; ++n) pts->InsertNextPoint(e[12 * n], e[12 * n + 1], e[12 * n + 2]);
+      auto pd = vtkSmartPointer<vtkPolyData>::New();
+      pd->SetPoints(pts);
+      pd->GetPointData()->AddArray(labelText);
+      labelMapper->SetInputData(pd);
+    }
+    if (constraintsOn) {
+      auto clamps = vtkSmartPointer<vtkPoints>::New(), pins = vtkSmartPointer<vtkPoints>::New();
+      for (const ConstraintMark& c : marks)
+        (c.clamped ? clamps : pins)->InsertNextPoint(e[12 * c.node], e[12 * c.node + 1], e[12 * c.node + 2]);
+      for (auto [glyph, pts] : {std::pair{clampGlyph, clamps}, std::pair{pinGlyph, pins}}) {
+        auto pd = vtkSmartPointer<vtkPolyData>::New();
+        pd->SetPoints(pts);
+        glyph->SetInputData(pd);
+      }
+    }
+    if (loadsOn) {
+      vtkSmartPointer<vtkPoints> pts[3];
+      vtkSmartPointer<vtkDoubleArray> vec[3];
+      for (int k = 0; k < 3; ++k) {
+        pts[k] = vtkSmartPointer<vtkPoints>::New();
+        vec[k] = vtkSmartPointer<vtkDoubleArray>::New();
+        vec[k]->SetNumberOfComponents(3);
+        vec[k]->SetName("along");
+      }
+      for (const LoadArrow& a : loadArrows(model, e)) {
+        const int k = a.pressure ? (a.follower ? 2 : 1) : 0;
+        pts[k]->InsertNextPoint(a.tail.data());
+        const Vec3 d = a.tip - a.tail;
+        vec[k]->InsertNextTuple(d.data());
+      }
+      for (int k = 0; k < 3; ++k) {
+        auto pd = vtkSmartPointer<vtkPolyData>::New();
+        pd->SetPoints(pts[k]);
+        pd->GetPointData()->SetVectors(vec[k]);
+        loadGlyph[k]->SetInputData(pd);
+      }
+    }
+  }
+};
+
+ModelMarks::ModelMarks(const Model& model, vtkRenderer* renderer) : impl_(std::make_unique<Impl>(model, renderer)) {}
+ModelMarks::~ModelMarks() = default;
+
+void ModelMarks::setNodeLabels(bool on) {
+  impl_->labelsOn = on;
+  impl_->labelActor->SetVisibility(on);
+}
+void ModelMarks::setConstraints(bool on) {
+  impl_->constraintsOn = on;
+  impl_->clampActor->SetVisibility(on);
+  impl_->pinActor->SetVisibility(on);
+}
+void ModelMarks::setLoads(bool on) {
+  impl_->loadsOn = on;
+  for (auto& a : impl_->loadActor) a->SetVisibility(on);
+}
+bool ModelMarks::nodeLabels() const { return impl_->labelsOn; }
+bool ModelMarks::constraints() const { return impl_->constraintsOn; }
+bool ModelMarks::loads() const { return impl_->loadsOn; }
+void ModelMarks::place(const VecX& e) { impl_->place(e); }
+
+}  // namespace ancf::render
