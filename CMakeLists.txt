@@ -9,7 +9,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(ANCF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# ANCF_SANITIZE: OFF; ON = AddressSanitizer + UndefinedBehaviorSanitizer; thread = ThreadSanitizer
+# (OpenMP off: libgomp is not instrumented; tests run with tests/tsan.supp, which silences only
+# third-party code: Mesa, Qt, VTK internals).
+set(ANCF_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON (AddressSanitizer + UBSan) or thread (ThreadSanitizer)")
+set_property(CACHE ANCF_SANITIZE PROPERTY STRINGS OFF ON thread)
 option(ANCF_WERROR "Treat warnings as errors" ON)
 option(ANCF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANCF_OPENMP "Assemble elements in parallel with OpenMP" ON)
@@ -29,9 +33,19 @@ target_compile_options(ancf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   # Eigen's AVX-512 intrinsics with -march=native (false positives).
   $<$<OR:$<BOOL:${ANCF_SANITIZE}>,$<BOOL:${ANCF_NATIVE}>>:-Wno-maybe-uninitialized>
   $<$<BOOL:${ANCF_NATIVE}>:-Wno-null-dereference>)
-if(ANCF_SANITIZE)
+if(ANCF_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
+  set(ANCF_OPENMP OFF CACHE BOOL "Assemble elements in parallel with OpenMP" FORCE)
+  # GCC 12 reports null-dereference inside Eigen's sparse Ref with -fsanitize=thread (false positive).
+  target_compile_options(ancf_warnings INTERFACE -Wno-null-dereference)
+  set(ANCF_TSAN_ENV "TSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/tsan.supp:second_deadlock_stack=1:history_size=4")
+elseif(ANCF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(NOT ANCF_OPENMP)  # the `#pragma omp parallel` of the assembly are then plain loops
+  target_compile_options(ancf_warnings INTERFACE -Wno-unknown-pragmas)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -85,23 +85,32 @@ std::vector<int> spreadOut(const Model& m, const std::vector<int>& elements) {
 
 }  // namespace
 
-std::vector<LoadArrow> loadArrows(const Model& m, const VecX& e) {
+std::vector<Load> drawnLoads(const Model& m) {
+  std::vector<Load> out = m.loads;
+  for (Load& l : out)
+    if (l.kind == Load::Kind::Pressure) l.elements = spreadOut(m, l.elements);
+  return out;
+}
+
+std::vector<LoadArrow> loadArrows(const Model& m, const VecX& e) { return loadArrows(m, drawnLoads(m), e); }
+
+std::vector<LoadArrow> loadArrows(const Model& m, const std::vector<Load>& loads, const VecX& e) {
   std::vector<LoadArrow> out;
   const double h = markScale(m);
   double biggest = 0;  // of the point and line loads, for one length scale among them
-  for (const Load& l : m.loads)
+  for (const Load& l : loads)
     if (l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) biggest = std::max(biggest, l.vector.norm());
   auto add = [&](const Vec3& at, const Vec3& along, bool pressure, bool follower) {
     out.push_back({at - along, at, pressure, follower});
   };
   static const double edgeXi[4] = {0.5, 1, 0.5, 0}, edgeEta[4] = {0, 0.5, 1, 0.5};
-  for (const Load& l : m.loads) {
+  for (const Load& l : loads) {
     if ((l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) && biggest > 0 && l.vector.norm() > 0) {
       const Vec3 along = 0.6 * h * l.vector / biggest;
       if (l.kind == Load::Kind::Point) add(materialPosition(m, e, l.element, l.xi, l.eta, 0), along, false, false);
       else add(materialPosition(m, e, l.element, edgeXi[l.edge & 3], edgeEta[l.edge & 3], 0), along, false, false);
     } else if (l.kind == Load::Kind::Pressure && l.pressure != 0) {
-      for (int el : spreadOut(m, l.elements)) {
+      for (int el : l.elements) {
         const auto& size = m.mesh.elements.at(el).size;
         // The fixed direction n0 is that of the reference; a follower pressure acts on the current normal.
         const FundamentalForm f = fundamentalForm(size, m.mesh.gather(el, e), 0.5, 0.5);
@@ -138,6 +147,7 @@ vtkSmartPointer<vtkActor> glyphActor(vtkAlgorithmOutput* source, vtkSmartPointer
 struct ModelMarks::Impl {
   const Model& model;
   std::vector<ConstraintMark> marks;
+  std::vector<Load> loads;  ///< drawnLoads(model), once
   vtkSmartPointer<vtkGlyph3D> clampGlyph, pinGlyph, loadGlyph[3];
   vtkSmartPointer<vtkActor> clampActor, pinActor, loadActor[3];  ///< point/line, pressure, follower pressure
   vtkSmartPointer<vtkLabeledDataMapper> labelMapper;
@@ -145,7 +155,7 @@ struct ModelMarks::Impl {
   vtkSmartPointer<vtkStringArray> labelText;
   bool labelsOn = false, constraintsOn = false, loadsOn = false;
 
-  Impl(const Model& m, vtkRenderer* r) : model(m), marks(constraintMarks(m)) {
+  Impl(const Model& m, vtkRenderer* r) : model(m), marks(constraintMarks(m)), loads(drawnLoads(m)) {
     const double h = markScale(m);
     auto cube = vtkSmartPointer<vtkCubeSource>::New();
     cube->SetXLength(0.09 * h);
@@ -223,7 +233,7 @@ struct ModelMarks::Impl {
         vec[k]->SetNumberOfComponents(3);
         vec[k]->SetName("along");
       }
-      for (const LoadArrow& a : loadArrows(model, e)) {
+      for (const LoadArrow& a : loadArrows(model, loads, e)) {
         const int k = a.pressure ? (a.follower ? 2 : 1) : 0;
         pts[k]->InsertNextPoint(a.tail.data());
         const Vec3 d = a.tip - a.tail;

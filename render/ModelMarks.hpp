@@ -32,6 +32,9 @@ std::vector<ConstraintMark> constraintMarks(const Model& m);
 /// diagonal where that is more (so that the symbols of a fine mesh can still be seen) [m].
 double markScale(const Model& m);
 std::vector<LoadArrow> loadArrows(const Model& m, const VecX& e);
+/// The loads as drawn: the model's, each pressure's elements thinned to the spread-out few.
+std::vector<Load> drawnLoads(const Model& m);
+std::vector<LoadArrow> loadArrows(const Model& m, const std::vector<Load>& drawn, const VecX& e);
 /// "A".."D" for a one-element model, else the node id.
 std::string nodeLabel(const Model& m, int node);
 

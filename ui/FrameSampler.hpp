@@ -1,7 +1,7 @@
 // Sampling the plate off the UI thread: the UI asks for a state to be sampled (the newest
 // request replaces any not yet begun), one worker thread samples it into a PreparedFrame
 // (render::SurfacePipeline::prepare, which only reads the model) and publishes the result with
-// one atomic store; `ready` is then called on the worker thread (the view posts itself a
+// one store into a SharedSlot; `ready` is then called on the worker thread (the view posts itself a
 // queued call to take it). No lock is held while sampling.
 #pragma once
 #include <atomic>
@@ -12,6 +12,8 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include "SharedSlot.hpp"
 
 #include "SurfacePipeline.hpp"
 
@@ -62,7 +64,7 @@ class FrameSampler {
   std::optional<Request> pending_;
   bool quit_ = false;
   std::atomic<long> requested_{0}, finished_{0};
-  std::atomic<std::shared_ptr<const Result>> latest_;
+  SharedSlot<const Result> latest_;
   std::atomic<long> taken_{0};
   std::thread thread_;
 };

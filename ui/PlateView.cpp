@@ -55,8 +55,11 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   const int els = std::max(1, model.mesh.elementCount());
   dragSampling_ = std::clamp(static_cast<int>(std::sqrt(10000.0 / els)), 2, fullSampling_);
   e_ = model.initialPositions;
+  // The sampler's thread posts a queued call by name: the event is made, delivered and freed
+  // inside Qt, whose own locks order it (a functor posted from the thread would be allocated by
+  // our code and read on the UI thread through Qt's locks, which ThreadSanitizer cannot see).
   sampler_ = std::make_unique<FrameSampler>(*pipe_, [this] {
-    QMetaObject::invokeMethod(this, [this] { takeFrame(); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, "takeFrame", Qt::QueuedConnection);
   });
 }
 

@@ -132,7 +132,8 @@ class PlateView : public QOpenGLWidget {
 
  private:
   void forward(QMouseEvent* e, unsigned long vtkEvent);
-  void takeFrame();
+  /// Show the sampler's newest frame (queued from its thread, by name).
+  Q_INVOKABLE void takeFrame();
   void placeHandles();
   HandleId pick(const QPointF& p) const;
   void setHover(HandleId h, const QPointF& globalPos);

@@ -1,6 +1,6 @@
 // The solver on a worker thread (the MuJoCo `simulate` pattern, without its long lock): the
 // worker never holds a lock while computing; at each output step it publishes a finished,
-// immutable snapshot (one atomic store of the newest, and a pointer appended to the list of
+// immutable snapshot (one store of the newest in a SharedSlot, and a pointer appended to the list of
 // those the UI has not taken yet, under a lock held only for that append).
 // Playback: a run can be paused between steps and resumed where it paused (the same Simulation,
 // its RunState untouched in between), stepped one output at a time, or stopped.
@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "SharedSlot.hpp"
 
 #include "Scene.hpp"
 #include "Simulation.hpp"
@@ -71,8 +73,8 @@ class SolverWorker {
   std::mutex mutex_;            ///< the hold/step handshake and the untaken list; never held while computing
   std::condition_variable wake_;
   std::vector<std::shared_ptr<const Snapshot>> untaken_;
-  std::atomic<std::shared_ptr<const Snapshot>> latest_;
-  std::atomic<std::shared_ptr<const std::string>> status_;
+  SharedSlot<const Snapshot> latest_;
+  SharedSlot<const std::string> status_;
   std::atomic<int> invertedElement_{-1};
 };
 
