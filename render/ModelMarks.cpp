@@ -154,6 +154,11 @@ struct ModelMarks::Impl {
   vtkSmartPointer<vtkActor2D> labelActor;
   vtkSmartPointer<vtkStringArray> labelText;
   bool labelsOn = false, constraintsOn = false, loadsOn = false;
+  // What was placed last: a drag moves one node, and the glyphs of marks that did not move are
+  // not rebuilt (the constrained nodes rarely move; the load arrows of far elements never).
+  std::vector<double> placedConstraints;
+  std::vector<LoadArrow> placedLoads;
+  bool loadsPlaced = false;
 
   Impl(const Model& m, vtkRenderer* r) : model(m), marks(constraintMarks(m)), loads(drawnLoads(m)) {
     const double h = markScale(m);
@@ -214,7 +219,13 @@ struct ModelMarks::Impl {
       pd->GetPointData()->AddArray(labelText);
       labelMapper->SetInputData(pd);
     }
+    std::vector<double> at;
     if (constraintsOn) {
+      for (const ConstraintMark& c : marks)
+        for (int k = 0; k < 3; ++k) at.push_back(e[12 * c.node + k]);
+    }
+    if (constraintsOn && at != placedConstraints) {
+      placedConstraints = at;
       auto clamps = vtkSmartPointer<vtkPoints>::New(), pins = vtkSmartPointer<vtkPoints>::New();
       for (const ConstraintMark& c : marks)
         (c.clamped ? clamps : pins)->InsertNextPoint(e[12 * c.node], e[12 * c.node + 1], e[12 * c.node + 2]);
@@ -224,7 +235,17 @@ struct ModelMarks::Impl {
         glyph->SetInputData(pd);
       }
     }
-    if (loadsOn) {
+    std::vector<LoadArrow> arrows;
+    if (loadsOn) arrows = loadArrows(model, loads, e);
+    auto same = [](const std::vector<LoadArrow>& a, const std::vector<LoadArrow>& b) {
+      if (a.size() != b.size()) return false;
+      for (size_t i = 0; i < a.size(); ++i)
+        if (a[i].tail != b[i].tail || a[i].tip != b[i].tip) return false;
+      return true;
+    };
+    if (loadsOn && !(loadsPlaced && same(arrows, placedLoads))) {
+      placedLoads = arrows;
+      loadsPlaced = true;
       vtkSmartPointer<vtkPoints> pts[3];
       vtkSmartPointer<vtkDoubleArray> vec[3];
       for (int k = 0; k < 3; ++k) {
@@ -233,7 +254,7 @@ struct ModelMarks::Impl {
         vec[k]->SetNumberOfComponents(3);
         vec[k]->SetName("along");
       }
-      for (const LoadArrow& a : loadArrows(model, loads, e)) {
+      for (const LoadArrow& a : arrows) {
         const int k = a.pressure ? (a.follower ? 2 : 1) : 0;
         pts[k]->InsertNextPoint(a.tail.data());
         const Vec3 d = a.tip - a.tail;
