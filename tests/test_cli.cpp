@@ -195,6 +195,24 @@ TEST(Cli, RenderAndExportHeadless) {
   EXPECT_EQ(ancfCli({"render", scene("fig2a-reconstruction"), "--png", png, "--camera", "below"}).code, cli::Usage);
 }
 
+TEST(Cli, RenderColorMapAndViewOptions) {
+  const std::string viridis = outDir("map-viridis.png"), gray = outDir("map-gray.png"), marked = outDir("marked.png");
+  const std::string sc = scene("clamped-plate-pressure");
+  for (const auto& [map, png] : {std::pair{"viridis", viridis}, std::pair{"gray", gray}}) {
+    const Result r = ancfCli({"render", sc, "--png", png, "--size", "160x120", "--colormap", map});
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_NE(readFile(viridis), readFile(gray));
+  const Result m = ancfCli({"render", sc, "--png", marked, "--size", "160x120", "--labels", "--constraints", "--loads",
+                            "--deformation-scale", "1e4", "--camera", "bottom", "--field", "strain_xx"});
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(readFile(marked), readFile(viridis));
+  const Result bad = ancfCli({"render", sc, "--png", gray, "--colormap", "jet"});
+  EXPECT_EQ(bad.code, cli::Usage);
+  EXPECT_NE(bad.err.find("unknown color map \"jet\"; the color maps are auto, viridis, cool-warm"), std::string::npos) << bad.err;
+  EXPECT_EQ(ancfCli({"render", sc, "--png", gray, "--deformation-scale", "0"}).code, cli::Usage);
+}
+
 TEST(Cli, BinaryRunsWithoutATerminalOrDisplay) {
   const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
   const std::string req = outDir("req.json");
