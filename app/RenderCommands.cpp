@@ -39,7 +39,7 @@ const char* kRenderHelp =
     "  --field NAME        E (default), F, G, norm_rx, norm_ry, norm_rz, rx_dot_ry, ry_dot_rz,\n"
     "                      rx_dot_rz, strain_xx ... strain_xz, von_mises, displacement\n"
     "  --range LO,HI       fixed color range (default: the field's range over the whole run,\n"
-    "                      symmetric about 0 for a diverging map)\n"
+    "                      symmetric about 0 for a signed field on a diverging map)\n"
     "  --colormap NAME     auto (default: viridis, or cool-warm for a signed field: F, the dot\n"
     "                      products, the strains), viridis, cool-warm, rainbow, gray\n"
     "  --camera NAME       iso (default), top, bottom, front, side; fitted to the whole run\n"

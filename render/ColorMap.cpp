@@ -115,9 +115,9 @@ std::array<double, 3> colorMapColor(const std::string& map, double s) {
   throw std::invalid_argument("\"auto\" is not a color map by itself: resolve it for a field first");
 }
 
-std::array<double, 2> colorRangeFor(const std::string& map, double lo, double hi) {
+std::array<double, 2> colorRangeFor(const std::string& map, const std::string& field, double lo, double hi) {
   if (!(std::isfinite(lo) && std::isfinite(hi))) return {0, 1};
-  if (isDiverging(map)) {
+  if (isDiverging(map) && isSignedField(field)) {
     const double m = std::max(std::abs(lo), std::abs(hi));
     if (m > 0) return {-m, m};
     return {-1e-6, 1e-6};

@@ -25,9 +25,10 @@ std::string resolveColorMap(const std::string& name, const std::string& field);
 bool isDiverging(const std::string& map);
 /// Color (r, g, b in [0, 1]) of the map at s ∈ [0, 1] (clamped).
 std::array<double, 3> colorMapColor(const std::string& map, double s);
-/// The automatic color range of values in [lo, hi]: for a diverging map symmetric about 0
-/// ([−m, m], m = max |value|), else [lo, hi]; a degenerate range is widened a little.
-std::array<double, 2> colorRangeFor(const std::string& map, double lo, double hi);
+/// The automatic color range of a field's values in [lo, hi]: for a signed field on a diverging
+/// map symmetric about 0 ([−m, m], m = max |value|), else [lo, hi]; a degenerate range is
+/// widened a little.
+std::array<double, 2> colorRangeFor(const std::string& map, const std::string& field, double lo, double hi);
 
 /// How the scalar bar labels a range: values shown are value − offset, printed with `format`
 /// (printf style), under `title`.

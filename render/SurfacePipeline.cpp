@@ -308,7 +308,7 @@ struct SurfacePipeline::Impl {
   void fitRange(vtkPolyData* pd) {
     vtkDataArray* a = pd->GetPointData()->GetArray(opt.field.c_str());
     if (!a || a->GetNumberOfTuples() == 0) return;
-    const auto r = colorRangeFor(colorMap, a->GetRange()[0], a->GetRange()[1]);
+    const auto r = colorRangeFor(colorMap, opt.field, a->GetRange()[0], a->GetRange()[1]);
     applyRange(r[0], r[1]);
   }
   vtkPolyData* shownSurface() const { return vtkPolyData::SafeDownCast(surfaceMapper->GetInput()); }
@@ -564,11 +564,11 @@ std::array<double, 2> SurfacePipeline::fieldRange(const std::vector<VecX>& state
       hi = std::max(hi, v);
     }
   }
-  if (!(hi > lo) && !isDiverging(impl_->colorMap)) {
+  if (!(hi > lo) && !(isDiverging(impl_->colorMap) && isSignedField(impl_->opt.field))) {
     lo -= 0.5;
     hi += 0.5;
   }
-  return colorRangeFor(impl_->colorMap, lo, hi);
+  return colorRangeFor(impl_->colorMap, impl_->opt.field, lo, hi);
 }
 
 void SurfacePipeline::fitCamera(const std::vector<VecX>& states) {

@@ -374,11 +374,14 @@ TEST(ColorMap, AutomaticRangeOfASignedFieldIsSymmetricAboutZero) {
   EXPECT_NEAR(p.colorRange()[1], m, 1e-12);
   const auto whole = p.fieldRange({sc.model.initialPositions});
   EXPECT_NEAR(whole[0], -whole[1], 1e-15);
-  // E is not: its own range.
+  // E is not: its own range, also on the diverging map (E has no meaningful 0).
   p.setField("E");
   const auto& E = s.field("E");
-  EXPECT_NEAR(p.colorRange()[0], *std::min_element(E.begin(), E.end()), 1e-12);
-  EXPECT_NEAR(p.colorRange()[1], *std::max_element(E.begin(), E.end()), 1e-12);
+  for (const char* map : {"auto", "cool-warm"}) {
+    p.setColorMap(map);
+    EXPECT_NEAR(p.colorRange()[0], *std::min_element(E.begin(), E.end()), 1e-12) << map;
+    EXPECT_NEAR(p.colorRange()[1], *std::max_element(E.begin(), E.end()), 1e-12) << map;
+  }
 }
 
 TEST(ColorMap, ScalarBarLabelsDifferAndANearlyConstantFieldShowsItsOffset) {
