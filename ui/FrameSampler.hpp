@@ -1,7 +1,7 @@
 // Sampling the plate off the UI thread: the UI asks for a state to be sampled (the newest
 // request replaces any not yet begun), one worker thread samples it into a PreparedFrame
 // (render::SurfacePipeline::prepare, which only reads the model) and publishes the result with
-// one atomic store; `ready` is then called on the worker thread (the view posts itself a
+// one store into a SharedSlot; `ready` is then called on the worker thread (the view posts itself a
 // queued call to take it). No lock is held while sampling.
 #pragma once
 #include <atomic>
@@ -12,6 +12,8 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include "SharedSlot.hpp"
 
 #include "SurfacePipeline.hpp"
 
@@ -31,8 +33,9 @@ class FrameSampler {
   FrameSampler(const FrameSampler&) = delete;
   FrameSampler& operator=(const FrameSampler&) = delete;
 
-  /// Sample e at time t with `sampling` per element edge; returns the request's serial.
-  long request(const VecX& e, double t, int sampling);
+  /// Sample e at time t with `sampling` per element edge, drawn with `geometry` (thickness,
+  /// deformation scale); returns the request's serial.
+  long request(const VecX& e, double t, int sampling, const render::FrameGeometry& geometry = {});
   /// The newest finished result not taken yet, or null.
   std::shared_ptr<const Result> take();
   /// Serial of the newest request, and of the newest finished one.
@@ -50,6 +53,7 @@ class FrameSampler {
     VecX e;
     double t = 0;
     int sampling = 0;
+    render::FrameGeometry geometry;
     long serial = 0;
     std::chrono::steady_clock::time_point at;
   };
@@ -60,7 +64,7 @@ class FrameSampler {
   std::optional<Request> pending_;
   bool quit_ = false;
   std::atomic<long> requested_{0}, finished_{0};
-  std::atomic<std::shared_ptr<const Result>> latest_;
+  SharedSlot<const Result> latest_;
   std::atomic<long> taken_{0};
   std::thread thread_;
 };
