@@ -388,7 +388,13 @@ TEST(ExtremesLong, AMillionExplicitStepsWithoutMemoryGrowth) {
   ASSERT_TRUE(s.ok()) << s.message;
   EXPECT_EQ(s.steps, 1000000);
   ASSERT_GT(early, 0);
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed blocks in its quarantine (256 MB), so RSS grows by design
+  // there; the sanitizer build still runs the million steps for its own checks.
+  std::printf("under AddressSanitizer: the RSS bound is not checked (quarantine)\n");
+#else
   EXPECT_LT(late - early, 256) << "VmRSS " << early << " KiB after 1e4 steps, " << late << " KiB after 1e6";
+#endif
   EXPECT_LT(s.maxEnergyError, 1e-4);
   std::printf("VmRSS: %ld KiB after 1e4 steps, %ld KiB after %ld\n", early, late, steps);
 }
