@@ -38,8 +38,6 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   VecX rf;
   rep.tau = tau;
   try {
-    // Forces first at every iterate; the tangent only where a Newton step follows (not at the
-    // iterate that turns out converged).
     // The elastic forces the reference itself computes: pure roundoff (it is stress free by
     // construction), about 1e-16 E t L, and as large as a tiny load on a stiff plate (steel,
     // 1 cm, 7e-3 Pa: 0.8 of the load). Taken out of the residual as the known bias it is, so
@@ -51,6 +49,8 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       out = model.freePart(r.Qk - r.Qe) - referenceRoundoff;
       return out.norm();
     };
+    // Forces first at every iterate; the tangent only where a Newton step follows (not at the
+    // iterate that turns out converged).
     assemble(m, pattern, s.e, forcesOnly, forces);
     double previousResidual = 0;
     for (int it = 0; it <= st.newton.maxIterations; ++it) {
