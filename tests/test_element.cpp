@@ -11,6 +11,7 @@
 #include "Integrators.hpp"
 #include "Model.hpp"
 #include "ShapeFunctions.hpp"
+#include "ElementChecks.hpp"
 #include "TestHelpers.hpp"
 
 using namespace ancf;
@@ -25,19 +26,7 @@ ElementReference flatRef(QuadratureOrder q = {}) {
 }
 
 /// A curved, rotated reference: a cylindrical patch placed at an angle.
-Mat3x16 curvedReference() {
-  Mat3x16 E0 = flatElement(kSize);
-  const double R = 0.5;
-  for (int j = 0; j < 4; ++j) {
-    const double x = E0(0, 4 * j), y = E0(1, 4 * j);
-    const double th = x / R;
-    E0.col(4 * j) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
-    E0.col(4 * j + 1) = Vec3(std::cos(th), 0, std::sin(th));
-    E0.col(4 * j + 2) = Vec3(0, 1, 0);
-    E0.col(4 * j + 3) = Vec3(-std::sin(th), 0, std::cos(th));
-  }
-  return rotation(0.7, Vec3(1, 2, 3)) * E0;
-}
+Mat3x16 curvedReference() { return cylindricalPatch(kSize); }
 }  // namespace
 
 TEST(MassMatrix, MatchesClosedFormOfNotes) {
@@ -133,33 +122,7 @@ TEST_P(ElementDerivatives, ForceIsGradientOfEnergyAndTangentIsGradientOfForce) {
   const Mat3x16 E0 = curved ? curvedReference() : flatElement(kSize);
   const ElementReference ref = makeElementReference(kSize, E0, kMat, {5, 3});
   const Mat3x16 E = perturbed(rigidlyMoved(E0, rotation(0.8, Vec3(1, 1, 0)), Vec3(0.2, 0, 0)), 0.04, 7);
-  double U;
-  Vec48 Q;
-  Mat48 K;
-  elasticTerms(ref, kMat, E, &U, &Q, &K);
-  const Vec48 e = asVector(E);
-  const double h = 1e-6;
-  Vec48 Qfd;
-  Mat48 Kfd;
-  for (int i = 0; i < 48; ++i) {
-    Vec48 ep = e, em = e;
-    ep(i) += h;
-    em(i) -= h;
-    double Up, Um;
-    Vec48 Qp, Qm;
-    elasticTerms(ref, kMat, asNodalMatrix(ep), &Up, &Qp, nullptr);
-    elasticTerms(ref, kMat, asNodalMatrix(em), &Um, &Qm, nullptr);
-    Qfd(i) = (Up - Um) / (2 * h);
-    Kfd.col(i) = (Qp - Qm) / (2 * h);
-  }
-  EXPECT_LT((Q - Qfd).norm(), 1e-6 * Q.norm());
-  EXPECT_LT((K - Kfd).norm(), 1e-6 * K.norm());
-  EXPECT_LT((K - K.transpose()).norm(), 1e-12 * K.norm());
-  // K v without K.
-  Vec48 v;
-  for (int i = 0; i < 48; ++i) v(i) = std::sin(0.7 * i);
-  const Vec48 Kv = tangentTimes(ref, kMat, E, asNodalMatrix(v));
-  EXPECT_LT((Kv - K * v).norm(), 1e-11 * (K * v).norm());
+  expectDerivativesMatchFiniteDifferences(ref, kMat, E);
 }
 
 INSTANTIATE_TEST_SUITE_P(FlatAndCurved, ElementDerivatives, ::testing::Values(false, true));

@@ -12,6 +12,7 @@
 #include "Model.hpp"
 #include "Simulation.hpp"
 #include "Scene.hpp"
+#include "ElementChecks.hpp"
 #include "TestHelpers.hpp"
 
 using namespace ancf;
@@ -22,20 +23,7 @@ namespace {
 const ElementSize kSize{0.3, 0.2, 0.02};
 const Material kRemedy{2.0e7, 0.3, 7810.0, MaterialLaw::SvkDecoupledThickness};
 
-/// A cylindrical patch, rotated: its mid-surface normal turns from point to point.
-Mat3x16 curvedReference() {
-  Mat3x16 E0 = flatElement(kSize);
-  const double R = 0.5;
-  for (int j = 0; j < 4; ++j) {
-    const double x = E0(0, 4 * j), y = E0(1, 4 * j);
-    const double th = x / R;
-    E0.col(4 * j) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
-    E0.col(4 * j + 1) = Vec3(std::cos(th), 0, std::sin(th));
-    E0.col(4 * j + 2) = Vec3(0, 1, 0);
-    E0.col(4 * j + 3) = Vec3(-std::sin(th), 0, std::cos(th));
-  }
-  return rotation(0.7, Vec3(1, 2, 3)) * E0;
-}
+Mat3x16 curvedReference() { return cylindricalPatch(kSize); }
 
 /// ε given in the frame (t₁, t₂, n) expressed in the reference frame.
 Mat3 inFrame(const Mat3& R, const Mat3& local) { return R.transpose() * local * R; }
@@ -101,38 +89,13 @@ TEST_P(DecoupledThicknessDerivatives, ForceIsGradientOfEnergyAndTangentIsGradien
   const Mat3x16 E0 = GetParam() ? curvedReference() : flatElement(kSize);
   const ElementReference ref = makeElementReference(kSize, E0, kRemedy, {4, 3});
   const Mat3x16 E = perturbed(rigidlyMoved(E0, rotation(0.8, Vec3(1, 1, 0)), Vec3(0.2, 0, 0)), 0.04, 11);
-  double U;
-  Vec48 Q;
-  Mat48 K;
-  elasticTerms(ref, kRemedy, E, &U, &Q, &K);
-  const Vec48 e = asVector(E);
-  const double h = 1e-6;
-  Vec48 Qfd;
-  Mat48 Kfd;
-  for (int i = 0; i < 48; ++i) {
-    Vec48 ep = e, em = e;
-    ep(i) += h;
-    em(i) -= h;
-    double Up, Um;
-    Vec48 Qp, Qm;
-    elasticTerms(ref, kRemedy, asNodalMatrix(ep), &Up, &Qp, nullptr);
-    elasticTerms(ref, kRemedy, asNodalMatrix(em), &Um, &Qm, nullptr);
-    Qfd(i) = (Up - Um) / (2 * h);
-    Kfd.col(i) = (Qp - Qm) / (2 * h);
-  }
-  EXPECT_LT((Q - Qfd).norm(), 1e-6 * Q.norm());
-  EXPECT_LT((K - Kfd).norm(), 1e-6 * K.norm());
-  EXPECT_LT((K - K.transpose()).norm(), 1e-12 * K.norm());
-  Vec48 v;
-  for (int i = 0; i < 48; ++i) v(i) = std::sin(0.7 * i);
-  const Vec48 Kv = tangentTimes(ref, kRemedy, E, asNodalMatrix(v));
-  EXPECT_LT((Kv - K * v).norm(), 1e-11 * (K * v).norm());
+  const double Qnorm = expectDerivativesMatchFiniteDifferences(ref, kRemedy, E);
   // Rigid motions of the reference stay stress free.
   double U0;
   Vec48 Q0;
   elasticTerms(ref, kRemedy, rigidlyMoved(E0, rotation(2.0, Vec3(0, 1, 1)), Vec3(1, 2, 3)), &U0, &Q0, nullptr);
   EXPECT_LT(std::abs(U0), 1e-18 * kRemedy.E * ref.volume);
-  EXPECT_LT(Q0.norm(), 1e-8 * Q.norm());
+  EXPECT_LT(Q0.norm(), 1e-8 * Qnorm);
 }
 
 INSTANTIATE_TEST_SUITE_P(FlatAndCurved, DecoupledThicknessDerivatives, ::testing::Values(false, true));
