@@ -103,10 +103,25 @@ struct HandleOverlay::Impl {
     note->GetPositionCoordinate()->SetValue(0.01, 0.185);
     layer->AddViewProp(note);
     noteActor = note;
+    label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+    label->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 0.86);
+    label->GetTextProperty()->SetBackgroundOpacity(0.9);
+    label->GetTextProperty()->SetFrame(true);
+    label->GetTextProperty()->SetFrameColor(0.4, 0.4, 0.4);
+    label->GetTextProperty()->SetFontSize(13);
+    label->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+    label->SetVisibility(false);
+    layer->AddViewProp(label);
   }
   vtkSmartPointer<vtkTextActor> noteActor;
+  vtkSmartPointer<vtkTextActor> label = vtkSmartPointer<vtkTextActor>::New();
 
   void rebuild() {
+    // Thousands of handles (more than 100 nodes): flat round-less points, not sphere impostors,
+    // whose per-fragment shading cost a fifth of a frame on a 32 × 32 plate under llvmpipe.
+    const bool many = marks.size() > 400;
+    free.actor->GetProperty()->SetRenderPointsAsSpheres(!many);
+    free.actor->GetProperty()->SetPointSize(many ? 6 : 9);
     free.clear();
     fixed.clear();
     slot.assign(marks.size(), -1);
@@ -168,6 +183,14 @@ void HandleOverlay::setSelected(int i) {
 
 void HandleOverlay::setVisible(bool v) {
   for (PointSet* s : {&impl_->free, &impl_->fixed, &impl_->highlight, &impl_->selected}) s->actor->SetVisibility(v);
+}
+
+void HandleOverlay::setLabel(const std::string& text, double x, double y) {
+  vtkTextActor* l = impl_->label;
+  l->SetVisibility(!text.empty());
+  if (text.empty()) return;
+  l->SetInput(text.c_str());
+  l->GetPositionCoordinate()->SetValue(x, y);
 }
 
 void HandleOverlay::setMarker(const Vec3* p) {

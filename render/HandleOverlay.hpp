@@ -5,6 +5,7 @@
 // so that a handle behind the sheet can still be seen and grabbed. VTK stays private.
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "Types.hpp"
@@ -37,6 +38,10 @@ class HandleOverlay {
   void setHighlight(int i);
   void setSelected(int i);
   void setVisible(bool visible);
+  /// A readout drawn in the view beside the mouse (a drag's value), at pixel (x, y) from the
+  /// window's lower left corner; empty text: hidden. Drawn with the frame, unlike a tooltip
+  /// window, which would cover the view and expose it again at every move.
+  void setLabel(const std::string& text, double x, double y);
   /// A warning marker (a large red square) at a point, e.g. an inverted element; none: hidden.
   void setMarker(const Vec3* position);
   int count() const;

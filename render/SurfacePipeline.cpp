@@ -3,6 +3,7 @@
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
+#include <vtkLineSource.h>
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkGlyph3D.h>
@@ -169,17 +170,25 @@ struct SurfacePipeline::Impl {
     edgeActor = vtkSmartPointer<vtkActor>::New();
     edgeActor->SetMapper(edgeMapper);
     edgeActor->GetProperty()->SetColor(0.1, 0.1, 0.1);
-    edgeActor->GetProperty()->SetLineWidth(1.5);
+    // Wide lines take a geometry shader: one pixel wide on big meshes, where they are many.
+    edgeActor->GetProperty()->SetLineWidth(model.mesh.nodeCount() > 100 ? 1.0 : 1.5);
     edgeActor->GetProperty()->LightingOff();
     edgeActor->SetVisibility(opt.edges);
     renderer->AddActor(edgeActor);
 
     const double colors[3][3] = {{0.85, 0.1, 0.1}, {0.1, 0.6, 0.1}, {0.1, 0.2, 0.85}};
     const char* vec[3] = {"r_x", "r_y", "r_z"};
-    auto arrow = vtkSmartPointer<vtkArrowSource>::New();
-    if (model.mesh.nodeCount() > 100) {  // thousands of arrows: fewer facets each (a third of the triangles)
-      arrow->SetTipResolution(4);
-      arrow->SetShaftResolution(3);
+    // Thousands of arrows (more than 100 nodes): each a line from the node to the tip, whose
+    // handle is its head. Cones of even 4 facets were 30 triangles an arrow, glyphed again and
+    // rasterized at every drag step: a fifth of a frame on a 32 × 32 plate.
+    vtkSmartPointer<vtkPolyDataAlgorithm> arrow;
+    if (model.mesh.nodeCount() > 100) {
+      auto line = vtkSmartPointer<vtkLineSource>::New();
+      line->SetPoint1(0, 0, 0);
+      line->SetPoint2(1, 0, 0);
+      arrow = line;
+    } else {
+      arrow = vtkSmartPointer<vtkArrowSource>::New();
     }
     for (int q = 0; q < 3; ++q) {
       glyph[q] = vtkSmartPointer<vtkGlyph3D>::New();
@@ -195,6 +204,7 @@ struct SurfacePipeline::Impl {
       glyphActor[q] = vtkSmartPointer<vtkActor>::New();
       glyphActor[q]->SetMapper(glyphMapper[q]);
       glyphActor[q]->GetProperty()->SetColor(colors[q][0], colors[q][1], colors[q][2]);
+      if (model.mesh.nodeCount() > 100) glyphActor[q]->GetProperty()->LightingOff();  // lines
       glyphActor[q]->SetVisibility(opt.gradients);
       renderer->AddActor(glyphActor[q]);
     }

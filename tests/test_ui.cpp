@@ -45,7 +45,7 @@ QImage shot(ui::MainWindow& w, const std::string& name) {
   const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
   std::filesystem::create_directories(dir);
   img.save(QString::fromStdString(dir + "/" + name + ".png"));
-  w.grab().save(QString::fromStdString(dir + "/" + name + "-window.png"));
+  w.windowImage().save(QString::fromStdString(dir + "/" + name + "-window.png"));
   return img;
 }
 
@@ -208,6 +208,41 @@ TEST(Gui, HoverOverAnArrowTipShowsWhichGradient) {
   EXPECT_EQ(v->hovered().node, 2);
   EXPECT_EQ(v->hovered().vector, 0);
   EXPECT_NE(v->hoverText().indexOf("node C (2), r = (0.7, 0.7, -0.2)"), -1) << v->hoverText().toStdString();
+}
+
+TEST(Gui, RealInputOnTheNativeViewWindowReachesTheView) {
+  // The scene is drawn in a native window inside the view widget: the window system delivers
+  // the mouse and the keys to that window (QTest's QWindow functions go the same way), and they
+  // must reach the view's handlers, and the main window's shortcuts must still work.
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  QWindow* win = v->nativeWindow();
+  ASSERT_NE(win, nullptr);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(win, 30000));
+  EXPECT_EQ(win->size(), v->size());
+  const VecX e0 = w->shape();
+  const QPointF tip = v->handleScreenPosition(1, 1), to = tip + QPointF(-25, -35);  // r_x of node B
+  QTest::mouseMove(win, tip.toPoint());
+  EXPECT_EQ(v->hovered().node, 1);
+  EXPECT_EQ(v->hovered().vector, 1);
+  QTest::mousePress(win, Qt::LeftButton, Qt::NoModifier, tip.toPoint());
+  for (int k = 1; k <= 8; ++k) QTest::mouseMove(win, (tip + (to - tip) * (k / 8.0)).toPoint());
+  QTest::mouseRelease(win, Qt::LeftButton, Qt::NoModifier, to.toPoint());
+  const VecX e1 = w->shape();
+  expectOnlyChanged(e0, e1, 12 * 1 + 3);
+  EXPECT_NE(Vec3(e1.segment<3>(15)), Vec3(e0.segment<3>(15)));
+  EXPECT_NEAR(Vec3(e1.segment<3>(15)).norm(), std::sqrt(2.0), 1e-12);
+  ASSERT_TRUE(v->waitForFrame());
+  // Ctrl+Z typed while the native window has the focus undoes the drag.
+  w->activateWindow();
+  win->requestActivate();
+  QTest::qWait(50);
+  QTest::keyClick(win, Qt::Key_Z, Qt::ControlModifier);
+  QApplication::processEvents();
+  EXPECT_EQ(w->shape(), e0);
+  // F fits the view (a key the view takes).
+  QTest::keyClick(win, Qt::Key_F);
+  EXPECT_TRUE(v->waitForFrame());
 }
 
 TEST(Gui, DragGradientTipSwingsExactlyThatGradientAndRecolors) {
@@ -813,8 +848,8 @@ TEST(Gui, MainWindowMatchesItsScreenshotBaseline) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   ASSERT_TRUE(w.view()->waitForFrame());
   for (int i = 0; i < 10; ++i) QApplication::processEvents();
-  w.view()->repaint();
-  const QImage img = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  w.view()->renderNow();
+  const QImage img = w.windowImage();
   const std::string actual = outPath("gui_main_window.png");
   img.save(QString::fromStdString(actual));
   const std::string baseline = std::string(ANCF_SOURCE_DIR) + "/tests/baselines/gui_main_window.png";

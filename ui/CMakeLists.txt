@@ -1,4 +1,4 @@
-# The Qt6 GUI: VTK drawn in a QOpenGLWidget, nodal coordinates edited in a table, the solver on
+# The Qt6 GUI: VTK drawn in a native OpenGL window inside a widget, nodal coordinates edited in a table, the solver on
 # a worker thread. Depends on core and render (not on the OSMesa part).
 find_package(Qt6 COMPONENTS Widgets OpenGLWidgets Charts)
 if(NOT Qt6_FOUND)
@@ -6,7 +6,7 @@ if(NOT Qt6_FOUND)
   return()
 endif()
 set(CMAKE_AUTOMOC ON)
-add_library(ancf_ui STATIC Manipulation.cpp FrameSampler.cpp SolverWorker.cpp PlateView.cpp NodeEditor.cpp MainWindow.cpp MainWindowFile.cpp MainWindowPlay.cpp MainWindowExport.cpp LivePlot.cpp)
+add_library(ancf_ui STATIC Manipulation.cpp FrameSampler.cpp SolverWorker.cpp PlateView.cpp PlateWindow.cpp NodeEditor.cpp MainWindow.cpp MainWindowFile.cpp MainWindowPlay.cpp MainWindowExport.cpp LivePlot.cpp)
 target_include_directories(ancf_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ancf_ui PRIVATE ANCF_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(ancf_ui PUBLIC ancf_render Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts PRIVATE ancf_warnings)

@@ -60,6 +60,9 @@ class MainWindow : public QMainWindow {
   bool exportVtkSeries(const QString& dir);
   /// The view's picture now, as render/ takes frames (even width and height).
   render::Frame grabFrame();
+  /// The whole window as it looks: its widgets, and the 3D view (a native window, which
+  /// QWidget::grab leaves out) drawn in at its place.
+  QImage windowImage();
   /// Color range: automatic (each frame), or fixed at [lo, hi].
   void setAutoRange();
   void setFixedRange(double lo, double hi);

@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QImage>
 #include <QMenu>
+#include <QPainter>
 #include <QProgressDialog>
 #include <QStatusBar>
 
@@ -15,6 +16,15 @@
 #include <filesystem>
 
 namespace ancf::ui {
+
+QImage MainWindow::windowImage() {
+  QImage img = grab().toImage().convertToFormat(QImage::Format_RGB32);
+  QImage view = view_->grabFramebuffer();  // in device pixels
+  view.setDevicePixelRatio(img.devicePixelRatio());
+  QPainter painter(&img);  // in the window's logical pixels
+  painter.drawImage(view_->mapTo(this, QPoint(0, 0)), view);
+  return img;
+}
 
 render::Frame MainWindow::grabFrame() {
   QImage img = view_->grabFramebuffer().convertToFormat(QImage::Format_RGB888);

@@ -120,12 +120,12 @@ void MainWindow::buildPlayback(QToolBar* tools) {
 
 void MainWindow::setAutoRange() {
   view_->pipeline().setAutoRange();
-  view_->update();
+  view_->requestRender();
 }
 
 void MainWindow::setFixedRange(double lo, double hi) {
   view_->pipeline().setRange(lo, hi);
-  view_->update();
+  view_->requestRender();
 }
 
 void MainWindow::runAnalysis() {

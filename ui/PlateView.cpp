@@ -7,6 +7,7 @@
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <QToolTip>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,9 @@
 #include <vtkCallbackCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include "PlateWindow.hpp"
 
 namespace ancf::ui {
 
@@ -33,7 +37,7 @@ void useVtkSurfaceFormat() {
 }
 
 PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget* parent)
-    : QOpenGLWidget(parent),
+    : QWidget(parent),
       pipe_(std::make_unique<render::SurfacePipeline>(model, std::move(options))),
       model_(model) {
   overlay_ = std::make_unique<render::HandleOverlay>(pipe_->renderer());
@@ -50,6 +54,13 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);  // hover
+  surface_ = new PlateWindow(this);
+  QWidget* container = QWidget::createWindowContainer(surface_, this);
+  container->setFocusPolicy(Qt::StrongFocus);
+  setFocusProxy(container);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(container);
   fullSampling_ = std::max(2, pipe_->options().sampling);
   // About 10k sampled points while dragging: n² per element.
   const int els = std::max(1, model.mesh.elementCount());
@@ -65,48 +76,83 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
 
 PlateView::~PlateView() {
   sampler_.reset();  // no frame comes after this
-  makeCurrent();
-  window_->Finalize();
-  doneCurrent();
+  if (context_ && context_->makeCurrent(surface_)) {
+    window_->Finalize();
+    context_->doneCurrent();
+  }
 }
 
-void PlateView::initializeGL() {
-  // VTK asks to make its context current: switch the OpenGL context only (see the header).
+bool PlateView::makeCurrent() {
+  if (!surface_->handle()) surface_->create();
+  if (context_) return context_->makeCurrent(surface_);
+  context_ = std::make_unique<QOpenGLContext>();
+  context_->setFormat(QSurfaceFormat::defaultFormat());
+  if (!context_->create() || !context_->makeCurrent(surface_)) {
+    context_.reset();
+    return false;
+  }
+  // VTK asks to make its context current: switch the OpenGL context only; VTK tells whether
+  // it is current by asking.
   auto makeCurrentCb = vtkSmartPointer<vtkCallbackCommand>::New();
   makeCurrentCb->SetClientData(this);
   makeCurrentCb->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
     auto* self = static_cast<PlateView*>(client);
-    if (self->context() && QOpenGLContext::currentContext() != self->context())
-      self->context()->makeCurrent(self->context()->surface());
+    if (self->context_ && QOpenGLContext::currentContext() != self->context_.get())
+      self->context_->makeCurrent(self->surface_);
   });
   window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, makeCurrentCb);
   auto isCurrentCb = vtkSmartPointer<vtkCallbackCommand>::New();
   isCurrentCb->SetClientData(this);
   isCurrentCb->SetCallback([](vtkObject*, unsigned long, void* client, void* callData) {
     auto* self = static_cast<PlateView*>(client);
-    *static_cast<bool*>(callData) = QOpenGLContext::currentContext() == self->context();
+    *static_cast<bool*>(callData) = self->context_ && QOpenGLContext::currentContext() == self->context_.get();
   });
   window_->AddObserver(vtkCommand::WindowIsCurrentEvent, isCurrentCb);
   window_->SetOwnContext(false);
-  window_->SetFrameBlitModeToBlitToCurrent();  // into the widget's framebuffer
+  window_->SetFrameBlitModeToBlitToCurrent();  // into the window's back buffer
   window_->SetReadyForRendering(false);
+  syncSize();
   window_->OpenGLInitContext();
   interactor_->Initialize();
+  return true;
 }
 
-void PlateView::resizeGL(int w, int h) {
-  const double dpr = devicePixelRatioF();
-  window_->SetSize(static_cast<int>(w * dpr), static_cast<int>(h * dpr));
-  interactor_->SetSize(static_cast<int>(w * dpr), static_cast<int>(h * dpr));
+void PlateView::syncSize() {
+  const double dpr = surface_->devicePixelRatio();
+  const int w = std::max(1, static_cast<int>(surface_->width() * dpr));
+  const int h = std::max(1, static_cast<int>(surface_->height() * dpr));
+  const int* now = window_->GetSize();
+  if (now[0] != w || now[1] != h) {
+    window_->SetSize(w, h);
+    interactor_->SetSize(w, h);
+  }
 }
 
-void PlateView::paintGL() {
+void PlateView::renderVtk() {
+  syncSize();
   const auto t0 = std::chrono::steady_clock::now();
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
+  lastPaintSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void PlateView::requestRender() {
+  if (renderPending_) return;
+  renderPending_ = true;
+  QMetaObject::invokeMethod(
+      this, [this] {
+        if (renderPending_) renderNow();
+      },
+      Qt::QueuedConnection);
+}
+
+bool PlateView::renderNow() {
+  renderPending_ = false;
+  if (!surface_->isExposed() || !makeCurrent()) return false;
+  renderVtk();
+  context_->swapBuffers(surface_);
   const auto t1 = std::chrono::steady_clock::now();
-  lastPaintSeconds_ = std::chrono::duration<double>(t1 - t0).count();
   if (unpaintedFrameAt_) {
     const double l = std::chrono::duration<double>(t1 - *unpaintedFrameAt_).count();
     ++latency_.frames;
@@ -115,6 +161,25 @@ void PlateView::paintGL() {
     unpaintedFrameAt_.reset();
   }
   ++paints_;
+  return true;
+}
+
+QWindow* PlateView::nativeWindow() const { return surface_; }
+
+QImage PlateView::grabFramebuffer() {
+  if (!makeCurrent()) return {};
+  renderVtk();
+  const int* size = window_->GetSize();
+  const int w = size[0], h = size[1];
+  auto rgba = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  window_->SetReadyForRendering(true);  // VTK reads only from a window ready for rendering
+  window_->GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, rgba);  // VTK's render framebuffer
+  window_->SetReadyForRendering(false);
+  QImage img(w, h, QImage::Format_RGBA8888);
+  const unsigned char* src = rgba->GetPointer(0);
+  for (int y = 0; y < h; ++y)  // OpenGL's rows go up
+    std::copy(src + 4 * static_cast<size_t>(w) * (h - 1 - y), src + 4 * static_cast<size_t>(w) * (h - y), img.scanLine(y));
+  return img;
 }
 
 VecX PlateView::drawnState() const {
@@ -148,7 +213,7 @@ void PlateView::showState(const VecX& e, double t) {
   if (follow_ && !editable_) pipe_->centreCameraOn(drawnState());
   placeOverlays();
   requestFrame(fullSampling_);
-  update();
+  requestRender();
 }
 
 void PlateView::showStateNow(const VecX& e, double t) {
@@ -163,7 +228,7 @@ void PlateView::showStateNow(const VecX& e, double t) {
     pipe_->fitCamera(std::vector<VecX>{drawnState()});
     pendingFit_ = false;
   }
-  update();
+  requestRender();
 }
 
 bool PlateView::waitForFrame(int timeoutMs) {
@@ -173,8 +238,7 @@ bool PlateView::waitForFrame(int timeoutMs) {
     QApplication::processEvents(QEventLoop::AllEvents, 20);
     if (sampler_->finished() == sampler_->requested() && !sampler_->untaken()) {
       QApplication::processEvents();
-      repaint();
-      return true;
+      if (renderNow()) return true;  // else the window is not exposed yet
     }
   }
   return false;
@@ -182,7 +246,7 @@ bool PlateView::waitForFrame(int timeoutMs) {
 
 void PlateView::takeFrame() {
   const auto r = sampler_->take();
-  if (!r || !r->frame) return;
+  if (!r || !r->frame) return requestRender();  // the handles may have moved
   pipe_->show(*r->frame, false);  // the arrows follow e_, which may be newer than the frame
   pipe_->setArrows(drawnState());
   lastSampleSeconds_ = r->seconds;
@@ -194,13 +258,13 @@ void PlateView::takeFrame() {
     pipe_->fitCamera(std::vector<VecX>{drawnState()});
     pendingFit_ = false;
   }
-  update();
+  requestRender();
 }
 
 void PlateView::setThickness(double factor) {
   geometry_.thickness = factor > 0 ? factor : 0;
   requestFrame(fullSampling_);
-  update();
+  requestRender();
 }
 
 void PlateView::setDeformationScale(double scale) {
@@ -208,30 +272,30 @@ void PlateView::setDeformationScale(double scale) {
   geometry_.deformationScale = scale;
   placeOverlays();
   requestFrame(fullSampling_);
-  update();
+  requestRender();
 }
 
 void PlateView::setNodeLabels(bool on) {
   pipe_->marks().setNodeLabels(on);
   pipe_->setArrows(drawnState());
-  update();
+  requestRender();
 }
 
 void PlateView::setConstraintSymbols(bool on) {
   pipe_->marks().setConstraints(on);
   pipe_->setArrows(drawnState());
-  update();
+  requestRender();
 }
 
 void PlateView::setLoadSymbols(bool on) {
   pipe_->marks().setLoads(on);
   pipe_->setArrows(drawnState());
-  update();
+  requestRender();
 }
 
 void PlateView::setColorMap(const std::string& name) {
   pipe_->setColorMap(name);
-  update();
+  requestRender();
 }
 
 void PlateView::setEditable(bool on) { editable_ = on; }
@@ -240,18 +304,20 @@ void PlateView::setArrowFactor(double f) {
   pipe_->setArrowFactor(f);
   pipe_->setArrows(drawnState());
   placeHandles();
-  update();
+  requestRender();
 }
 
 void PlateView::setEdgesVisible(bool on) {
   pipe_->setEdgesVisible(on);
-  update();
+  requestRender();
 }
 
 void PlateView::markElement(int el) {
-  markedElement_ = el >= 0 && el < model_.mesh.elementCount() ? el : -1;
+  el = el >= 0 && el < model_.mesh.elementCount() ? el : -1;
+  if (el == markedElement_) return;
+  markedElement_ = el;
   placeMarker();
-  update();
+  requestRender();
 }
 
 void PlateView::placeMarker() {
@@ -262,18 +328,18 @@ void PlateView::placeMarker() {
 
 void PlateView::setHandlesVisible(bool on) {
   overlay_->setVisible(on);
-  update();
+  requestRender();
 }
 
 void PlateView::setSelectedNode(int node) {
   overlay_->setSelected(node >= 0 ? 4 * node : -1);
-  update();
+  requestRender();
 }
 
 void PlateView::setField(const std::string& field) {
   pipe_->setField(field);
   pipe_->setAnnotation(t_);
-  update();
+  requestRender();
 }
 
 void PlateView::setCameraPreset(const std::string& name) {
@@ -283,7 +349,7 @@ void PlateView::setCameraPreset(const std::string& name) {
 
 void PlateView::fitView() {
   pipe_->fitCamera(std::vector<VecX>{drawnState()});
-  update();
+  requestRender();
 }
 
 ViewProjection PlateView::viewProjection() const {
@@ -313,17 +379,22 @@ void PlateView::setHover(HandleId h, const QPointF& globalPos) {
   hoverText_ = h.valid() ? QString::fromStdString(handleDescription(model_, e_, h)) : QString();
   if (h.valid()) QToolTip::showText(globalPos.toPoint(), hoverText_, this);
   else if (changed) QToolTip::hideText();
-  if (changed) update();
+  if (changed) requestRender();
+}
+
+void PlateView::placeDragLabel(const QPointF& p) {
+  const double dpr = surface_->devicePixelRatio();
+  overlay_->setLabel(hoverText_.toStdString(), (p.x() + 16) * dpr, (height() - p.y() + 12) * dpr);
 }
 
 void PlateView::forward(QMouseEvent* e, unsigned long vtkEvent) {
-  const double dpr = devicePixelRatioF();
+  const double dpr = surface_->devicePixelRatio();
   const QPointF p = e->position();
   interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * dpr), static_cast<int>(p.y() * dpr),
                                         (e->modifiers() & Qt::ControlModifier) ? 1 : 0,
                                         (e->modifiers() & Qt::ShiftModifier) ? 1 : 0);
   interactor_->InvokeEvent(vtkEvent, e);
-  update();
+  requestRender();
 }
 
 void PlateView::mousePressEvent(QMouseEvent* e) {
@@ -344,9 +415,12 @@ void PlateView::mousePressEvent(QMouseEvent* e) {
         dragFrom_ = e->position();
         dragAnchor_ = e_.segment<3>(12 * h.node);
         dragVector0_ = e_.segment<3>(12 * h.node + 3 * h.vector);
+        QToolTip::hideText();  // the readout is drawn in the view while dragging
+        hoverText_ = QString::fromStdString(handleDescription(model_, e_, h));
+        placeDragLabel(e->position());
         emit dragStarted(h.node, h.vector);
       }
-      update();
+      requestRender();
       return;  // a handle, not the camera
     }
   }
@@ -375,9 +449,10 @@ void PlateView::mouseMoveEvent(QMouseEvent* e) {
     pipe_->setArrows(e_);
     requestFrame(dragSampling_);
     hoverText_ = QString::fromStdString(handleDescription(model_, e_, drag_));
-    QToolTip::showText(e->globalPosition().toPoint(), hoverText_, this);
+    placeDragLabel(p);
     emit vectorDragged(drag_.node, drag_.vector, v.x(), v.y(), v.z());
-    update();
+    // No frame now: the handles and arrows are drawn with the recolored surface when the worker
+    // has sampled it (takeFrame), one frame per move instead of two.
     return;
   }
   if (e->buttons() == Qt::NoButton) setHover(pick(e->position()), e->globalPosition());
@@ -388,9 +463,10 @@ void PlateView::mouseReleaseEvent(QMouseEvent* e) {
   if (drag_.valid() && e->button() == Qt::LeftButton) {
     const HandleId h = drag_;
     drag_ = {};
+    overlay_->setLabel("", 0, 0);
     requestFrame(fullSampling_);  // in full now
     emit dragFinished(h.node, h.vector);
-    update();
+    requestRender();
     return;
   }
   forward(e, e->button() == Qt::LeftButton    ? vtkCommand::LeftButtonReleaseEvent
@@ -400,7 +476,7 @@ void PlateView::mouseReleaseEvent(QMouseEvent* e) {
 
 void PlateView::wheelEvent(QWheelEvent* e) {
   interactor_->InvokeEvent(e->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
-  update();
+  requestRender();
 }
 
 void PlateView::keyPressEvent(QKeyEvent* e) {
@@ -414,7 +490,7 @@ void PlateView::keyPressEvent(QKeyEvent* e) {
     case Qt::Key_F: fitView(); return;
     default: break;
   }
-  QOpenGLWidget::keyPressEvent(e);
+  QWidget::keyPressEvent(e);
 }
 
 void PlateView::keyReleaseEvent(QKeyEvent* e) {
@@ -423,12 +499,12 @@ void PlateView::keyReleaseEvent(QKeyEvent* e) {
     axis_ = -1;
     return;
   }
-  QOpenGLWidget::keyReleaseEvent(e);
+  QWidget::keyReleaseEvent(e);
 }
 
 void PlateView::leaveEvent(QEvent* e) {
   if (!drag_.valid()) setHover({}, QPointF());
-  QOpenGLWidget::leaveEvent(e);
+  QWidget::leaveEvent(e);
 }
 
 }  // namespace ancf::ui

@@ -1,7 +1,9 @@
-// The plate scene (render::SurfacePipeline) in a Qt6 QOpenGLWidget: VTK draws into the widget's
-// own context through a vtkGenericOpenGLRenderWindow (NOTES.md: VTK's make-current callback only
-// switches the OpenGL context; it must not call QOpenGLWidget::makeCurrent(), which would rebind
-// Qt's framebuffer and leave the widget blank).
+// The plate scene (render::SurfacePipeline) in a Qt6 widget. VTK draws through a
+// vtkGenericOpenGLRenderWindow into a native OpenGL window (PlateWindow) that fills the widget,
+// with a context of its own: a frame is drawn on request (requestRender, coalesced) or at once
+// (renderNow), straight into the window's back buffer, then swapped. (A QOpenGLWidget costs a
+// framebuffer copy and a composition of the whole top-level window per frame: half of each frame
+// on llvmpipe.) VTK's make-current callback only switches the OpenGL context.
 //
 // Direct manipulation: every node and the tip of each of its gradient arrows is a handle
 // (render::HandleOverlay). Hover highlights one and shows a tooltip; a left drag on a node moves
@@ -11,7 +13,8 @@
 // wheel zoom). The surface is sampled on a worker (FrameSampler): coarser while dragging, in
 // full on release; handles and arrows follow the mouse at once.
 #pragma once
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -26,12 +29,17 @@
 #include "ModelMarks.hpp"
 #include "SurfacePipeline.hpp"
 
+class QOpenGLContext;
+class QWindow;
+
 namespace ancf::ui {
+
+class PlateWindow;
 
 /// The OpenGL format VTK 9.1 needs (3.2 core, depth and stencil); call before QApplication.
 void useVtkSurfaceFormat();
 
-class PlateView : public QOpenGLWidget {
+class PlateView : public QWidget {
   Q_OBJECT
  public:
   PlateView(const Model& model, render::RenderOptions options, QWidget* parent = nullptr);
@@ -43,6 +51,15 @@ class PlateView : public QOpenGLWidget {
   void showStateNow(const VecX& e, double t);
   /// Wait (processing events) until the newest requested frame is on screen; false on timeout.
   bool waitForFrame(int timeoutMs = 10000);
+  /// Draw a frame soon (once for any number of requests before it), or now: VTK's render, then
+  /// the buffer swap. renderNow returns false (and draws nothing) while the window is not exposed.
+  void requestRender();
+  bool renderNow();
+  /// The view as an image: the scene rendered now and read back from VTK's framebuffer (also
+  /// when the window is hidden).
+  QImage grabFramebuffer();
+  /// The native window the scene is drawn in; real mouse and key events arrive there.
+  QWindow* nativeWindow() const;
   render::SurfacePipeline& pipeline() { return *pipe_; }
   const VecX& state() const { return e_; }
   /// Whether handles can be dragged (the editable shape is shown, not a frame of a run).
@@ -94,14 +111,14 @@ class PlateView : public QOpenGLWidget {
   int lastSampling() const { return lastSampling_; }
   long framesShown() const { return framesShown_; }
   /// Latency of the recolored frames painted so far: from the request (the mouse move, the
-  /// snapshot) to the end of the paintGL that first showed it [s]; reset clears.
+  /// snapshot) to the buffer swap of the frame that first showed it [s]; reset clears.
   struct Latency {
     long frames = 0;
     double sum = 0, max = 0;
   };
   Latency latency() const { return latency_; }
   void resetLatency() { latency_ = {}; }
-  /// Time of the last paintGL (VTK render into the widget), and how many there were.
+  /// Time of the last VTK render (without the swap), and how many frames were drawn.
   double lastPaintSeconds() const { return lastPaintSeconds_; }
   long paints() const { return paints_; }
   /// The serial of the newest sampling request, and of the one whose frame is on screen.
@@ -119,9 +136,6 @@ class PlateView : public QOpenGLWidget {
   void dragRefused(const QString& why);
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
@@ -131,7 +145,15 @@ class PlateView : public QOpenGLWidget {
   void leaveEvent(QEvent* e) override;
 
  private:
+  friend class PlateWindow;
+  /// Create the context and initialize VTK in it (the first frame); make it current.
+  bool makeCurrent();
+  /// VTK's window and interactor at the native window's size in device pixels.
+  void syncSize();
+  void renderVtk();
   void forward(QMouseEvent* e, unsigned long vtkEvent);
+  /// The drag's readout (hoverText) beside the mouse at p (view pixels), drawn in the view.
+  void placeDragLabel(const QPointF& p);
   /// Show the sampler's newest frame (queued from its thread, by name).
   Q_INVOKABLE void takeFrame();
   void placeHandles();
@@ -141,6 +163,9 @@ class PlateView : public QOpenGLWidget {
   std::unique_ptr<render::HandleOverlay> overlay_;
   const Model& model_;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  PlateWindow* surface_ = nullptr;  ///< owned by its container, a child of this widget
+  std::unique_ptr<QOpenGLContext> context_;
+  bool renderPending_ = false;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   bool pendingFit_ = true;
   VecX e_;

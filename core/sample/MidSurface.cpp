@@ -2,10 +2,9 @@
 #include "MidSurface.hpp"
 
 #include <cmath>
-#include <map>
 #include <stdexcept>
 #include <string>
-#include <tuple>
+#include <unordered_map>
 
 #include "Format.hpp"
 
@@ -13,9 +12,15 @@
 
 namespace ancf {
 
-FundamentalForm fundamentalForm(const ElementSize& size, const Mat3x16& En, double xi, double eta) {
-  const ShapeValues sv = shapeFunctions(size, xi, eta, 0.0);
-  const Mat3 J = gradient(sv, En);
+namespace {
+
+/// ∂r/∂(x, y, z) = E ∂S as a coefficient-based product: for 3 × 16 × 3, Eigen's E * dS takes
+/// its general (packed, blocked) product, which made up half the sampling time. Pictures
+/// only: the solver keeps gradient(), whose rounding its results are pinned to.
+Mat3 gradientAt(const ShapeValues& sv, const Mat3x16& E) { return E.lazyProduct(sv.dS); }
+
+/// The form at a point where J = ∂r/∂(x, y, z) = gradientAt(sv, En).
+FundamentalForm formFrom(const ShapeValues& sv, const Mat3x16& En, const Mat3& J) {
   FundamentalForm f;
   f.r = position(sv, En);
   f.rx = J.col(0);
@@ -27,11 +32,9 @@ FundamentalForm fundamentalForm(const ElementSize& size, const Mat3x16& En, doub
   return f;
 }
 
-MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta) {
-  const ElementReference& ref = m.elements[el];
-  const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
-  const Mat3 J = gradient(sv, m.mesh.gather(el, e));
-  const Mat3 J0 = gradient(sv, ref.E0);
+/// The stress at a point where the current gradient is J = gradientAt(sv, En).
+MaterialPointStress stressFrom(const Model& m, const ElementReference& ref, const Mat3& J, const ShapeValues& sv) {
+  const Mat3 J0 = gradientAt(sv, ref.E0);
   MaterialPointStress s;
   s.F = J * J0.inverse();
   s.greenStrain = 0.5 * (s.F.transpose() * s.F - Mat3::Identity());
@@ -47,6 +50,33 @@ MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, d
   const Mat3 dev = sigma - sigma.trace() / 3.0 * Mat3::Identity();
   s.vonMises = std::sqrt(1.5 * dev.squaredNorm());
   return s;
+}
+
+/// The weld key of a reference point: its coordinates in units of `quantum`.
+struct WeldKey {
+  long long x, y, z;
+  bool operator==(const WeldKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct WeldHash {
+  size_t operator()(const WeldKey& k) const {
+    size_t h = std::hash<long long>()(k.x);
+    h ^= std::hash<long long>()(k.y) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h ^= std::hash<long long>()(k.z) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+
+}  // namespace
+
+FundamentalForm fundamentalForm(const ElementSize& size, const Mat3x16& En, double xi, double eta) {
+  const ShapeValues sv = shapeFunctions(size, xi, eta, 0.0);
+  return formFrom(sv, En, gradientAt(sv, En));
+}
+
+MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta) {
+  const ElementReference& ref = m.elements[el];
+  const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
+  return stressFrom(m, ref, gradientAt(sv, m.mesh.gather(el, e)), sv);
 }
 
 void requireFinite(const SampledSurface& s) {
@@ -87,7 +117,9 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
   out.fields.assign(nf, {});
   std::vector<int> count;
   const double quantum = 1e-7 * m.mesh.lengthScale();
-  std::map<std::tuple<long long, long long, long long>, int> weld;
+  // Points shared by elements are welded by their reference position (one hash lookup each).
+  std::unordered_map<WeldKey, int, WeldHash> weld;
+  weld.reserve(static_cast<size_t>(m.mesh.elementCount()) * n * n);
   std::vector<double> values(nf);
   for (int el = 0; el < m.mesh.elementCount(); ++el) {
     const ElementReference& ref = m.elements[el];
@@ -96,19 +128,20 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const double xi = double(i) / (n - 1), eta = double(j) / (n - 1);
+        // The shape functions once on the mid-surface and once on the layer ζ (the same when ζ = 0).
         const ShapeValues sv0 = shapeFunctions(ref.size, xi, eta, 0.0);
+        const ShapeValues svz = zeta == 0.0 ? sv0 : shapeFunctions(ref.size, xi, eta, zeta);
         Vec3 X0 = position(sv0, ref.E0);
         Vec3 offset = Vec3::Zero();  // of the face layer from the mid-surface, current
         if (faceScale > 0) {
-          const ShapeValues svz = shapeFunctions(ref.size, xi, eta, zeta);
           X0 += faceScale * (position(svz, ref.E0) - X0);
           offset = faceScale * (position(svz, En) - position(sv0, En));
         }
-        const auto key = std::make_tuple(std::llround(X0.x() / quantum), std::llround(X0.y() / quantum),
-                                         std::llround(X0.z() / quantum));
-        FundamentalForm f = fundamentalForm(ref.size, En, xi, eta);
+        const WeldKey key{std::llround(X0.x() / quantum), std::llround(X0.y() / quantum), std::llround(X0.z() / quantum)};
+        const Mat3 J = gradientAt(sv0, En);
+        FundamentalForm f = formFrom(sv0, En, J);
         f.r += offset;
-        const MaterialPointStress s = stressAt(m, e, el, xi, eta, zeta);
+        const MaterialPointStress s = stressFrom(m, ref, zeta == 0.0 ? J : gradientAt(svz, En), svz);
         const Mat3& eps = s.greenStrain;
         values = {f.E, f.F, f.G, f.rx.norm(), f.ry.norm(), f.rz.norm(), f.rx.dot(f.ry),
                   f.ry.dot(f.rz), f.rx.dot(f.rz), eps(0, 0), eps(1, 1), eps(2, 2), eps(0, 1),

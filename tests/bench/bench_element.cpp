@@ -1,10 +1,12 @@
 // Cost of one element evaluation (force only; force and tangent) for the quadrature orders a
-// user can choose, batched and point by point, and of a global assembly. Run: build/tests/bench/bench_element
+// user can choose, batched and point by point, of a global assembly, and of sampling the
+// mid-surface for a picture. Run: build/tests/bench/bench_element
 #include <benchmark/benchmark.h>
 
 #include "Assembly.hpp"
 #include "Element.hpp"
 #include "Mesh.hpp"
+#include "MidSurface.hpp"
 #include "Model.hpp"
 
 using namespace ancf;
@@ -71,8 +73,26 @@ void assembly(benchmark::State& st) {
   st.counters["elements"] = n * n;
 }
 
+/// Sampling the mid-surface with every field (what the GUI's worker does per frame) of an
+/// n × n plate, deformed, at s points per element edge: 3 is the GUI's drag sampling on 32 × 32.
+void sampleSurface(benchmark::State& st) {
+  ModelSpec spec;
+  const int n = static_cast<int>(st.range(0)), s = static_cast<int>(st.range(1));
+  spec.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
+  spec.material = {1e6, 0.3, 1000};
+  const Model m = Model::compile(spec);
+  VecX e = m.initialPositions;
+  for (int i = 0; i < e.size(); ++i) e[i] += 1e-3 * std::sin(0.3 * i);
+  for (auto _ : st) {
+    const SampledSurface out = sampleMidSurface(m, e, s);
+    benchmark::DoNotOptimize(out.points.data());
+  }
+  st.counters["points"] = benchmark::Counter(double(n * n * s * s), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 }  // namespace
 
+BENCHMARK(sampleSurface)->Args({1, 33})->Args({32, 3})->Args({32, 9})->Unit(benchmark::kMillisecond);
 BENCHMARK(elementForce)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceAndTangent)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceByBlocks)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);

@@ -1,11 +1,11 @@
 // Frame rate and latency of the GUI's 3D view while a gradient's arrow tip is dragged (needs X:
 // run under xvfb-run): a MainWindow with a 1280×720 view; synthetic mouse moves every 8 ms (as a
 // mouse reports) swing the r_x tip of a free node for 4 s while the event loop runs as in the
-// application. Reported per scene: paints per second, recolored surfaces painted per second,
-// the mean and worst time from a mouse move to the end of the paint that first shows its
-// recolored surface (latency; Qt's composition and the X flush come after), the worker's
-// sampling time while dragging (coarse) and after the release (full), the paint time at rest,
-// and the UI thread's time per mouse move. Then the three-element pendulum playing for 4 s.
+// application. Reported per scene: frames drawn per second, recolored surfaces drawn per second,
+// the mean and worst time from a mouse move to the buffer swap of the frame that first shows
+// its recolored surface (latency), the worker's sampling time while dragging (coarse) and after
+// the release (full), the VTK render time at rest (and without handles, edges, arrows), and the
+// UI thread's time per mouse move. Then the three-element pendulum playing for 4 s.
 // Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui [SCENE ...]
 #include <QApplication>
 #include <QElapsedTimer>
@@ -41,22 +41,43 @@ int bench(const std::string& path, int node) {
   v->setMinimumSize(1280, 720);
   v->waitForFrame();
   if (node < 0) node = w.editor()->rowCount() / 2;  // the middle node: free on the clamped plate
-  const int moves = 120;
   const QPointF tip = v->handleScreenPosition(node, 1), centre = v->handleScreenPosition(node, 0);
   const double radius = std::max(15.0, std::hypot(tip.x() - centre.x(), tip.y() - centre.y()));
   // Repaint alone (no new sampling), for reference.
   double repaint = 0;
   for (int k = 0; k < 30; ++k) {
-    v->update();
+    v->requestRender();
     QApplication::processEvents();
-    v->repaint();
+    v->renderNow();
     repaint += v->lastPaintSeconds();
   }
   repaint /= 30;
-  // A whole frame at rest: paintGL, Qt's composition of the window and the flush to X.
+  // Where a render goes: the same without the handles, then also without the element edges,
+  // then also without the gradient arrows.
+  auto renderMs = [&] {
+    double sum = 0;
+    for (int k = 0; k < 20; ++k) {
+      v->renderNow();
+      sum += v->lastPaintSeconds();
+    }
+    return 1e3 * sum / 20;
+  };
+  double parts[4];
+  parts[0] = renderMs();
+  v->setHandlesVisible(false);
+  parts[1] = renderMs();
+  v->setEdgesVisible(false);
+  parts[2] = renderMs();
+  v->setArrowFactor(1e-9);
+  parts[3] = renderMs();
+  v->setHandlesVisible(true);
+  v->setEdgesVisible(true);
+  v->setArrowFactor(1);
+  v->waitForFrame();
+  // A whole frame at rest: the render, the buffer swap and the events between frames.
   const auto f0 = Clock::now();
   for (int k = 0; k < 30; ++k) {
-    v->update();
+    v->requestRender();
     QApplication::processEvents();
   }
   const double frameAtRest = seconds(f0, Clock::now()) / 30;
@@ -94,13 +115,14 @@ int bench(const std::string& path, int node) {
   send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
   v->waitForFrame();
   std::cout << w.windowTitle().toStdString() << " (" << w.editor()->rowCount() << " nodes), view 1280x720, dragging r_x of node "
-            << node << " for " << s << " s, " << k << " mouse moves:\n  " << paints / s << " paints per second, " << frames / s
-            << " recolored surfaces per second; latency mouse move -> recolored surface painted: mean "
+            << node << " for " << s << " s, " << k << " mouse moves:\n  " << paints / s << " frames per second, " << frames / s
+            << " of them recolored surfaces; latency mouse move -> recolored surface on screen: mean "
             << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms, worst " << 1e3 * lat.max << " ms\n  sampling on the worker: "
             << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging (" << coarse << " per element edge), "
             << 1e3 * v->lastSampleSeconds() << " ms in full after release (" << v->lastSampling()
-            << " per edge)\n  paintGL (VTK render, llvmpipe) at rest: " << 1e3 * repaint
-            << " ms, a whole window frame at rest (paint, composition, flush) " << 1e3 * frameAtRest
+            << " per edge)\n  VTK render (llvmpipe) at rest: " << 1e3 * repaint << " ms (without handles " << parts[1]
+            << ", also without edges " << parts[2] << ", also without arrows " << parts[3]
+            << "), a whole frame at rest (render, buffer swap, events) " << 1e3 * frameAtRest
             << " ms; UI thread per mouse move (handles, arrows, table row): " << 1e3 * moveSum / std::max(1, k) << " ms\n";
   return 0;
 }
@@ -125,7 +147,7 @@ int benchPlayback(const std::string& path) {
   w.poll();
   const ui::PlateView::Latency lat = v->latency();
   std::cout << w.windowTitle().toStdString() << " playing for " << s << " s (view 1280x720): " << (v->paints() - paints0) / s
-            << " paints per second, " << (v->framesShown() - frames0) / s << " snapshots shown per second, "
+            << " frames per second, " << (v->framesShown() - frames0) / s << " snapshots shown per second, "
             << w.history().size() << " stored, t reached " << (w.history().empty() ? 0.0 : w.history().back()->t)
             << " s; latency snapshot request -> painted mean " << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms\n";
   w.stopAnalysis();
