@@ -95,20 +95,21 @@ std::vector<Load> drawnLoads(const Model& m) {
 std::vector<LoadArrow> loadArrows(const Model& m, const VecX& e) { return loadArrows(m, drawnLoads(m), e); }
 
 std::vector<LoadArrow> loadArrows(const Model& m, const std::vector<Load>& loads, const VecX& e) {
+  using Kind = LoadArrow::Kind;
   std::vector<LoadArrow> out;
   const double h = markScale(m);
-  double biggest = 0;  // of the point and line loads, for one length scale among them
-  for (const Load& l : loads)
+  double biggest = 0, biggestMoment = 0;  // of the point and line loads, of the moments: one scale each
+  for (const Load& l : loads) {
     if (l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) biggest = std::max(biggest, l.vector.norm());
-  auto add = [&](const Vec3& at, const Vec3& along, bool pressure, bool follower) {
-    out.push_back({at - along, at, pressure, follower});
-  };
+    if (l.kind == Load::Kind::Moment) biggestMoment = std::max(biggestMoment, l.vector.norm());
+  }
+  auto add = [&](const Vec3& at, const Vec3& along, Kind kind) { out.push_back({at - along, at, kind}); };
   static const double edgeXi[4] = {0.5, 1, 0.5, 0}, edgeEta[4] = {0, 0.5, 1, 0.5};
   for (const Load& l : loads) {
     if ((l.kind == Load::Kind::Point || l.kind == Load::Kind::Line) && biggest > 0 && l.vector.norm() > 0) {
       const Vec3 along = 0.6 * h * l.vector / biggest;
-      if (l.kind == Load::Kind::Point) add(materialPosition(m, e, l.element, l.xi, l.eta, 0), along, false, false);
-      else add(materialPosition(m, e, l.element, edgeXi[l.edge & 3], edgeEta[l.edge & 3], 0), along, false, false);
+      if (l.kind == Load::Kind::Point) add(materialPosition(m, e, l.element, l.xi, l.eta, 0), along, Kind::Force);
+      else add(materialPosition(m, e, l.element, edgeXi[l.edge & 3], edgeEta[l.edge & 3], 0), along, Kind::Force);
     } else if (l.kind == Load::Kind::Pressure && l.pressure != 0) {
       for (int el : l.elements) {
         const auto& size = m.mesh.elements.at(el).size;
@@ -118,8 +119,17 @@ std::vector<LoadArrow> loadArrows(const Model& m, const std::vector<Load>& loads
         Vec3 n = l.follower ? f.rx.cross(f.ry) : f0.rx.cross(f0.ry);
         if (!(n.norm() > 0)) continue;
         n.normalize();
-        add(f.r, 0.5 * h * (l.pressure > 0 ? n : Vec3(-n)), true, l.follower);
+        add(f.r, 0.5 * h * (l.pressure > 0 ? n : Vec3(-n)), l.follower ? Kind::FollowerPressure : Kind::Pressure);
       }
+    } else if (l.kind == Load::Kind::Gravity && l.vector.norm() > 0) {
+      Vec3 c = Vec3::Zero();  // the centre of the nodes, where g starts
+      const int nodes = m.mesh.nodeCount();
+      for (int n = 0; n < nodes; ++n) c += e.segment<3>(12 * n);
+      c /= nodes;
+      out.push_back({c, c + 0.8 * h * l.vector.normalized(), Kind::Gravity});
+    } else if (l.kind == Load::Kind::Moment && biggestMoment > 0 && l.vector.norm() > 0) {
+      const Vec3 at = materialPosition(m, e, l.element, edgeXi[l.edge & 3], edgeEta[l.edge & 3], 0);
+      out.push_back({at, at + 0.6 * h * l.vector / biggestMoment, Kind::Moment, true});
     }
   }
   return out;
@@ -148,8 +158,9 @@ struct ModelMarks::Impl {
   const Model& model;
   std::vector<ConstraintMark> marks;
   std::vector<Load> loads;  ///< drawnLoads(model), once
-  vtkSmartPointer<vtkGlyph3D> clampGlyph, pinGlyph, loadGlyph[3];
-  vtkSmartPointer<vtkActor> clampActor, pinActor, loadActor[3];  ///< point/line, pressure, follower pressure
+  static constexpr int kKinds = 5;  ///< one glyph and actor per LoadArrow::Kind
+  vtkSmartPointer<vtkGlyph3D> clampGlyph, pinGlyph, loadGlyph[kKinds];
+  vtkSmartPointer<vtkActor> clampActor, pinActor, loadActor[kKinds];
   vtkSmartPointer<vtkLabeledDataMapper> labelMapper;
   vtkSmartPointer<vtkActor2D> labelActor;
   vtkSmartPointer<vtkStringArray> labelText;
@@ -171,7 +182,7 @@ struct ModelMarks::Impl {
     sphere->SetThetaResolution(12);
     sphere->SetPhiResolution(8);
     const double slate[3] = {0.25, 0.27, 0.32}, load[3] = {0.95, 0.45, 0.0}, pressure[3] = {0.75, 0.1, 0.75},
-                 follower[3] = {0.55, 0.0, 0.55};
+                 follower[3] = {0.55, 0.0, 0.55}, gravity[3] = {0.0, 0.5, 0.5}, moment[3] = {0.15, 0.3, 0.9};
     clampActor = glyphActor(cube->GetOutputPort(), clampGlyph, slate);
     pinActor = glyphActor(sphere->GetOutputPort(), pinGlyph, slate);
     for (auto* g : {clampGlyph.Get(), pinGlyph.Get()}) g->ScalingOff();
@@ -179,14 +190,16 @@ struct ModelMarks::Impl {
     arrow->SetTipLength(0.3);
     arrow->SetTipRadius(0.08);
     arrow->SetShaftRadius(0.025);
-    const double* colors[3] = {load, pressure, follower};
-    for (int k = 0; k < 3; ++k) {
+    const double* colors[kKinds] = {load, pressure, follower, gravity, moment};
+    for (int k = 0; k < kKinds; ++k) {
       loadActor[k] = glyphActor(arrow->GetOutputPort(), loadGlyph[k], colors[k]);
       loadGlyph[k]->SetVectorModeToUseVector();
       loadGlyph[k]->SetScaleModeToScaleByVector();
       loadGlyph[k]->OrientOn();
     }
-    for (auto& a : {clampActor, pinActor, loadActor[0], loadActor[1], loadActor[2]}) r->AddActor(a);
+    r->AddActor(clampActor);
+    r->AddActor(pinActor);
+    for (auto& a : loadActor) r->AddActor(a);
 
     labelText = vtkSmartPointer<vtkStringArray>::New();
     labelText->SetName("label");
@@ -246,21 +259,26 @@ struct ModelMarks::Impl {
     if (loadsOn && !(loadsPlaced && same(arrows, placedLoads))) {
       placedLoads = arrows;
       loadsPlaced = true;
-      vtkSmartPointer<vtkPoints> pts[3];
-      vtkSmartPointer<vtkDoubleArray> vec[3];
-      for (int k = 0; k < 3; ++k) {
+      vtkSmartPointer<vtkPoints> pts[kKinds];
+      vtkSmartPointer<vtkDoubleArray> vec[kKinds];
+      for (int k = 0; k < kKinds; ++k) {
         pts[k] = vtkSmartPointer<vtkPoints>::New();
         vec[k] = vtkSmartPointer<vtkDoubleArray>::New();
         vec[k]->SetNumberOfComponents(3);
         vec[k]->SetName("along");
       }
       for (const LoadArrow& a : arrows) {
-        const int k = a.pressure ? (a.follower ? 2 : 1) : 0;
-        pts[k]->InsertNextPoint(a.tail.data());
+        const int k = static_cast<int>(a.kind);
         const Vec3 d = a.tip - a.tail;
+        pts[k]->InsertNextPoint(a.tail.data());
         vec[k]->InsertNextTuple(d.data());
+        if (a.doubleHead) {
+          const Vec3 d2 = 0.78 * d;
+          pts[k]->InsertNextPoint(a.tail.data());
+          vec[k]->InsertNextTuple(d2.data());
+        }
       }
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < kKinds; ++k) {
         auto pd = vtkSmartPointer<vtkPolyData>::New();
         pd->SetPoints(pts[k]);
         pd->GetPointData()->SetVectors(vec[k]);

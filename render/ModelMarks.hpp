@@ -4,8 +4,10 @@
 // loads: point and line loads as arrows whose tip touches the loaded point (the largest
 // 0.6 markScale() long), pressure as arrows of 0.5 markScale() along the normals of the loaded
 // elements (at most one per cell of an 8 × 8 × 8 grid over the loaded area), pushing on the side
-// the pressure acts, a follower pressure in a darker color. Gravity and moments are not drawn.
-// Follows the drawn state; VTK stays private.
+// the pressure acts, a follower pressure in a darker color; gravity as one teal arrow of
+// 0.8 markScale() from the centre of the nodes along g; a moment per length along an edge as
+// the engineers' double-headed arrow (right-hand rule) from the edge's midpoint, blue, the
+// largest 0.6 markScale() long. Follows the drawn state; VTK stays private.
 #pragma once
 #include <memory>
 #include <string>
@@ -19,8 +21,11 @@ namespace ancf::render {
 
 /// The symbols' geometry, plain data (tests check it): one arrow per load symbol.
 struct LoadArrow {
+  enum class Kind { Force, Pressure, FollowerPressure, Gravity, Moment };
   Vec3 tail = Vec3::Zero(), tip = Vec3::Zero();
-  bool pressure = false, follower = false;
+  Kind kind = Kind::Force;
+  /// A moment's second head: an arrow from tail to tail + 0.78 (tip − tail) drawn with it.
+  bool doubleHead = false;
 };
 /// Nodes with a constrained coordinate: node id and whether r, r_x and r_y are all fixed (a clamp).
 struct ConstraintMark {

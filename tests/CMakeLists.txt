@@ -57,7 +57,7 @@ target_compile_definitions(test_render PRIVATE ANCF_SOURCE_DIR="${PROJECT_SOURCE
 ancf_headless_executable(test_render)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
-# The GUI under Xvfb (Qt's offscreen platform cannot host QOpenGLWidget; NOTES.md).
+# The GUI under Xvfb (its 3D view is a native OpenGL window, which Qt's offscreen platform cannot host).
 if(TARGET ancf_ui)
   find_package(Qt6 COMPONENTS Test REQUIRED)
   add_executable(test_ui test_ui.cpp)

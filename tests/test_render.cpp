@@ -491,7 +491,7 @@ TEST(ModelMarks, ConstraintsAndLoadsOfTheClampedPlate) {
   const double h = render::markScale(sc.model);
   EXPECT_NEAR(h, std::sqrt(2.0) / 8, 1e-12);  // the diagonal's eighth: more than a 1/32 m element
   for (const auto& a : arrows) {
-    EXPECT_TRUE(a.pressure);
+    EXPECT_EQ(a.kind, render::LoadArrow::Kind::Pressure);
     EXPECT_NEAR(a.tip.z(), 0.0, 1e-15);  // on the plate, pushing along +z
     EXPECT_NEAR((a.tip - a.tail).z(), 0.5 * h, 1e-12);
   }
@@ -500,6 +500,36 @@ TEST(ModelMarks, ConstraintsAndLoadsOfTheClampedPlate) {
   const auto& n = one.model.mesh.elements[0].nodes;
   EXPECT_EQ(render::nodeLabel(one.model, n[1]), "B");
   EXPECT_EQ(render::nodeLabel(one.model, n[3]), "D");
+}
+
+TEST(ModelMarks, GravityStartsAtTheCentreAndAMomentIsADoubleArrowOnItsEdge) {
+  // The pendulum's gravity: one arrow from the centre of the nodes, 0.8 markScale() along g.
+  const Scene pend = loadSceneFile(scenePath("pendulum-1element"));
+  const auto g = render::loadArrows(pend.model, pend.model.initialPositions);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].kind, render::LoadArrow::Kind::Gravity);
+  Vec3 c = Vec3::Zero();
+  for (int n = 0; n < 4; ++n) c += pend.model.initialPositions.segment<3>(12 * n) / 4;
+  EXPECT_NEAR((g[0].tail - c).norm(), 0, 1e-15);
+  EXPECT_NEAR((g[0].tip - g[0].tail - Vec3(0, 0, -0.8 * render::markScale(pend.model))).norm(), 0, 1e-12);
+  // Sze's strip: the end moment about −y from the middle of the tip edge (x = 12, y = 0.5).
+  const Scene sze = loadSceneFile(scenePath("sze-cantilever-moment"));
+  const auto m = render::loadArrows(sze.model, sze.model.initialPositions);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].kind, render::LoadArrow::Kind::Moment);
+  EXPECT_TRUE(m[0].doubleHead);
+  EXPECT_NEAR((m[0].tail - Vec3(12, 0.5, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((m[0].tip - m[0].tail - Vec3(0, -0.6 * render::markScale(sze.model), 0)).norm(), 0, 1e-12);
+  // Drawn: both pictures change with the load symbols on.
+  for (const Scene* sc : {&pend, &sze}) {
+    render::RenderOptions o;
+    o.width = 200;
+    o.height = 150;
+    render::OffscreenRenderer plain(sc->model, o);
+    o.loads = true;
+    render::OffscreenRenderer marked(sc->model, o);
+    EXPECT_NE(plain.render(sc->model.initialPositions, 0).rgb, marked.render(sc->model.initialPositions, 0).rgb) << sc->name;
+  }
 }
 
 TEST(ModelMarks, PointLoadArrowEndsAtTheLoadedPoint) {

@@ -6,12 +6,14 @@
 // on llvmpipe.) VTK's make-current callback only switches the OpenGL context.
 //
 // Direct manipulation: every node and the tip of each of its gradient arrows is a handle
-// (render::HandleOverlay). Hover highlights one and shows a tooltip; a left drag on a node moves
+// (render::HandleOverlay). Hover highlights one and shows a tooltip (while dragging, the same
+// readout is drawn in the view beside the mouse); a left drag on a node moves
 // r in the view plane (X, Y or Z held: along that axis), on an arrow tip swings the gradient on
 // a sphere around the node (Shift: its length only; Ctrl: snapped to 0.05). Coordinates fixed by
 // a constraint do not move. Elsewhere the mouse goes to a VTK trackball (rotate, Shift+drag pan,
 // wheel zoom). The surface is sampled on a worker (FrameSampler): coarser while dragging, in
-// full on release; handles and arrows follow the mouse at once.
+// full on release; a drag step is drawn once, when its recolored surface arrives, with the
+// handles and arrows where the mouse put them.
 #pragma once
 #include <QImage>
 #include <QWidget>
