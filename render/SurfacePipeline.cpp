@@ -318,9 +318,16 @@ struct SurfacePipeline::Impl {
   void fitRange(vtkPolyData* pd) {
     vtkDataArray* a = pd->GetPointData()->GetArray(opt.field.c_str());
     if (!a || a->GetNumberOfTuples() == 0) return;
-    const auto r = colorRangeFor(colorMap, opt.field, a->GetRange()[0], a->GetRange()[1]);
+    auto r = colorRangeFor(colorMap, opt.field, a->GetRange()[0], a->GetRange()[1]);
+    if (rangeHeld && heldField == opt.field) {
+      const double* now = lut->GetRange();
+      if (r[0] >= now[0] && r[1] <= now[1]) return;
+      r = {std::min(r[0], now[0]), std::max(r[1], now[1])};
+    }
     applyRange(r[0], r[1]);
   }
+  bool rangeHeld = false;
+  std::string heldField;  ///< the field the range was held for (another field fits afresh)
   vtkPolyData* shownSurface() const { return vtkPolyData::SafeDownCast(surfaceMapper->GetInput()); }
 };
 
@@ -487,6 +494,11 @@ void SurfacePipeline::setRange(double lo, double hi) {
   impl_->opt.autoRange = false;
   impl_->opt.range = {lo, hi};
   impl_->applyRange(lo, hi);
+}
+
+void SurfacePipeline::holdRange(bool on) {
+  impl_->rangeHeld = on;
+  impl_->heldField = impl_->opt.field;
 }
 
 void SurfacePipeline::setAutoRange() {

@@ -79,6 +79,10 @@ class SurfacePipeline {
   void releaseCamera();
   void setRange(double lo, double hi);
   void setAutoRange();
+  /// While held (a drag), an automatic range only grows to take in each frame's values, so
+  /// that the colors stay comparable and the scalar bar is not rebuilt at every step; released,
+  /// the next frame fits it again.
+  void holdRange(bool on);
   /// Color by another field (throws std::invalid_argument for an unknown one); with the color
   /// map "auto" the map follows the field (viridis, or cool-warm for a signed one).
   void setField(const std::string& field);

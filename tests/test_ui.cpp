@@ -8,6 +8,8 @@
 #include <QImage>
 #include <QLineSeries>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QUrl>
 #include <QPushButton>
 #include <QSettings>
 #include <fstream>
@@ -243,6 +245,29 @@ TEST(Gui, RealInputOnTheNativeViewWindowReachesTheView) {
   // F fits the view (a key the view takes).
   QTest::keyClick(win, Qt::Key_F);
   EXPECT_TRUE(v->waitForFrame());
+}
+
+TEST(Gui, ASceneDroppedOnTheNativeViewWindowOpens) {
+  // As one dropped anywhere else on the main window: the drop goes on from the view.
+  auto w = openFig2a();
+  QWindow* win = w->view()->nativeWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(win, 30000));
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(scenePath("pendulum-3element")))});
+  const QPointF centre(win->width() / 2.0, win->height() / 2.0);
+  QDragEnterEvent enter(centre.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(win, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(win, &drop);
+  QApplication::processEvents();
+  ui::MainWindow* opened = nullptr;
+  for (QWidget* tl : QApplication::topLevelWidgets())
+    if (auto* mw = qobject_cast<ui::MainWindow*>(tl); mw && mw != w.get() && mw->isVisible()) opened = mw;
+  ASSERT_NE(opened, nullptr);
+  EXPECT_EQ(opened->editor()->rowCount(), 8);  // the three-element pendulum
+  opened->close();
+  QApplication::processEvents();
 }
 
 TEST(Gui, DragGradientTipSwingsExactlyThatGradientAndRecolors) {
@@ -486,7 +511,9 @@ bool waitFor(F cond) {
 }  // namespace
 
 TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
-  const std::vector<std::string> sets = {"analysis.t_end=0.06", "analysis.dt=2e-5"};
+  // 15 000 steps: long enough that the pause after three snapshots always lands before the end
+  // (with 3000 the run could finish first while the window drew a frame).
+  const std::vector<std::string> sets = {"analysis.t_end=0.3", "analysis.dt=2e-5"};
   // The same run without a pause, for reference.
   ui::SolverWorker ref;
   ref.start(loadSceneFile(scenePath("pendulum-1element"), sets));
@@ -504,7 +531,7 @@ TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
   w.poll();
   const size_t n = w.history().size();
   const double tPaused = w.history().back()->t;
-  EXPECT_LT(tPaused, 0.06 - 1e-9);
+  EXPECT_LT(tPaused, 0.3 - 1e-9);
   QTest::qWait(300);
   w.poll();
   EXPECT_EQ(w.history().size(), n) << "the run went on while paused";
@@ -513,7 +540,7 @@ TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
   // Resumed where it paused: one snapshot per output step, t = 0.005 k, none repeated from 0.
-  ASSERT_EQ(w.history().size(), 13u);
+  ASSERT_EQ(w.history().size(), 61u);
   for (size_t k = 0; k < w.history().size(); ++k) EXPECT_NEAR(w.history()[k]->t, 0.005 * k, 1e-9);
   EXPECT_EQ(w.history().back()->e, want->e);  // bit for bit the uninterrupted run
   EXPECT_EQ(w.worker().lastStatus(), "completed");

@@ -135,6 +135,7 @@ void PlateView::renderVtk() {
   window_->Render();
   window_->SetReadyForRendering(false);
   lastPaintSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  paintSecondsTotal_ += lastPaintSeconds_;
 }
 
 void PlateView::requestRender() {
@@ -258,6 +259,8 @@ void PlateView::takeFrame() {
     pipe_->fitCamera(std::vector<VecX>{drawnState()});
     pendingFit_ = false;
   }
+  // Queued, not drawn here: the mouse moves waiting now go first, so that the worker samples
+  // the next step while this one is drawn (drawing here halved the frame rate on 32 × 32).
   requestRender();
 }
 
@@ -418,6 +421,7 @@ void PlateView::mousePressEvent(QMouseEvent* e) {
         QToolTip::hideText();  // the readout is drawn in the view while dragging
         hoverText_ = QString::fromStdString(handleDescription(model_, e_, h));
         placeDragLabel(e->position());
+        pipe_->holdRange(true);  // refitted on release
         emit dragStarted(h.node, h.vector);
       }
       requestRender();
@@ -464,6 +468,7 @@ void PlateView::mouseReleaseEvent(QMouseEvent* e) {
     const HandleId h = drag_;
     drag_ = {};
     overlay_->setLabel("", 0, 0);
+    pipe_->holdRange(false);
     requestFrame(fullSampling_);  // in full now
     emit dragFinished(h.node, h.vector);
     requestRender();

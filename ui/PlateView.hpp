@@ -122,6 +122,7 @@ class PlateView : public QWidget {
   void resetLatency() { latency_ = {}; }
   /// Time of the last VTK render (without the swap), and how many frames were drawn.
   double lastPaintSeconds() const { return lastPaintSeconds_; }
+  double paintSecondsTotal() const { return paintSecondsTotal_; }
   long paints() const { return paints_; }
   /// The serial of the newest sampling request, and of the one whose frame is on screen.
   long requestedFrame() const { return sampler_->requested(); }
@@ -191,7 +192,7 @@ class PlateView : public QWidget {
   double lastSampleSeconds_ = 0;
   int lastSampling_ = 0;
   long framesShown_ = 0, shownRequest_ = 0, paints_ = 0;
-  double lastPaintSeconds_ = 0;
+  double lastPaintSeconds_ = 0, paintSecondsTotal_ = 0;
   Latency latency_;
   std::optional<std::chrono::steady_clock::time_point> unpaintedFrameAt_;
   std::unique_ptr<FrameSampler> sampler_;  ///< last: stopped first

@@ -20,8 +20,12 @@ bool PlateWindow::event(QEvent* e) {
     case QEvent::KeyPress:
     case QEvent::KeyRelease:
     case QEvent::Leave:
+    case QEvent::DragEnter:
+    case QEvent::DragMove:
+    case QEvent::DragLeave:
+    case QEvent::Drop:
       // The window lies exactly over the view: positions are the view's. Keys the view does not
-      // take propagate from it to the main window as from any widget.
+      // take, and a scene dropped here, go on from it to the main window as from any widget.
       QApplication::sendEvent(view_, e);
       return true;
     default:

@@ -2,8 +2,9 @@
 // QWidget::createWindowContainer). VTK renders straight into this window's back buffer and the
 // buffers are swapped: no QOpenGLWidget framebuffer and no composition of the whole top-level
 // window as a texture each frame, which on a software rasterizer (llvmpipe) cost half of every
-// frame. Input the window receives goes to its PlateView, so that the view handles real and
-// synthetic (QTest) events alike; exposure and resizing ask the view to draw.
+// frame. Input the window receives (mouse, wheel, keys, drag and drop) goes to its PlateView,
+// so that the view handles real and synthetic (QTest) events alike and what it does not take
+// reaches the main window; exposure and resizing ask the view to draw.
 #pragma once
 #include <QWindow>
 

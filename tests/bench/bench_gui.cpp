@@ -82,7 +82,9 @@ int bench(const std::string& path, int node) {
   }
   const double frameAtRest = seconds(f0, Clock::now()) / 30;
   const long paints0 = v->paints();
+  const double paintTotal0 = v->paintSecondsTotal();
 
+  if (getenv("EXP_FIXED")) w.setFixedRange(0.9, 1.1);
   send(v, QEvent::MouseButtonPress, tip, Qt::LeftButton, Qt::LeftButton);
   // A mouse reports about every 8 ms: moves come from a timer while the event loop runs as in
   // the application (updates coalesce; the worker samples the newest request).
@@ -110,6 +112,7 @@ int bench(const std::string& path, int node) {
   mouse.stop();
   const double s = seconds(t0, Clock::now());
   const long paints = v->paints() - paints0, frames = v->framesShown() - frames0;
+  const double dragRender = (v->paintSecondsTotal() - paintTotal0) / std::max(1L, paints);
   const ui::PlateView::Latency lat = v->latency();
   const int coarse = v->lastSampling();
   send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
@@ -120,7 +123,7 @@ int bench(const std::string& path, int node) {
             << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms, worst " << 1e3 * lat.max << " ms\n  sampling on the worker: "
             << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging (" << coarse << " per element edge), "
             << 1e3 * v->lastSampleSeconds() << " ms in full after release (" << v->lastSampling()
-            << " per edge)\n  VTK render (llvmpipe) at rest: " << 1e3 * repaint << " ms (without handles " << parts[1]
+            << " per edge)\n  VTK render (llvmpipe) while dragging: " << 1e3 * dragRender << " ms; at rest: " << 1e3 * repaint << " ms (without handles " << parts[1]
             << ", also without edges " << parts[2] << ", also without arrows " << parts[3]
             << "), a whole frame at rest (render, buffer swap, events) " << 1e3 * frameAtRest
             << " ms; UI thread per mouse move (handles, arrows, table row): " << 1e3 * moveSum / std::max(1, k) << " ms\n";
