@@ -247,6 +247,28 @@ TEST(Gui, RealInputOnTheNativeViewWindowReachesTheView) {
   EXPECT_TRUE(v->waitForFrame());
 }
 
+TEST(Gui, DragSamplingAdaptsToTheTimeAFrameTakes) {
+  // The 32 × 32 plate starts at 3 samples per element edge while dragging (about 10k points).
+  ui::MainWindow w(loadSceneFile(scenePath("clamped-plate-pressure")));
+  ui::PlateView* v = w.view();
+  ASSERT_EQ(v->dragSampling(), 3);
+  for (int k = 0; k < 7; ++k) v->adaptDragSampling(0.1);
+  EXPECT_EQ(v->dragSampling(), 3);  // not before 8 frames
+  v->adaptDragSampling(0.1);
+  EXPECT_EQ(v->dragSampling(), 2);  // slow: fewer
+  for (int k = 0; k < 16; ++k) v->adaptDragSampling(0.1);
+  EXPECT_EQ(v->dragSampling(), 2);  // never below 2
+  for (int k = 0; k < 8; ++k) v->adaptDragSampling(0.030);
+  EXPECT_EQ(v->dragSampling(), 2);  // between the bounds: kept
+  for (int k = 0; k < 16; ++k) v->adaptDragSampling(0.005);
+  EXPECT_EQ(v->dragSampling(), 4);  // fast: more, one step per 8 frames
+  // One element (1089 points at 33 per edge) keeps its full sampling however slow a frame is.
+  ui::MainWindow one(loadSceneFile(scenePath("fig2a-reconstruction")));
+  ASSERT_EQ(one.view()->dragSampling(), 33);
+  for (int k = 0; k < 40; ++k) one.view()->adaptDragSampling(0.1);
+  EXPECT_EQ(one.view()->dragSampling(), 33);
+}
+
 TEST(Gui, ASceneDroppedOnTheNativeViewWindowOpens) {
   // As one dropped anywhere else on the main window: the drop goes on from the view.
   auto w = openFig2a();

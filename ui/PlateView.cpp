@@ -65,6 +65,7 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   // About 10k sampled points while dragging: n² per element.
   const int els = std::max(1, model.mesh.elementCount());
   dragSampling_ = std::clamp(static_cast<int>(std::sqrt(10000.0 / els)), 2, fullSampling_);
+  maxDragSampling_ = fullSampling_;
   e_ = model.initialPositions;
   // The sampler's thread posts a queued call by name: the event is made, delivered and freed
   // inside Qt, whose own locks order it (a functor posted from the thread would be allocated by
@@ -138,6 +139,19 @@ void PlateView::renderVtk() {
   paintSecondsTotal_ += lastPaintSeconds_;
 }
 
+void PlateView::adaptDragSampling(double latency) {
+  // An average over the last frames or so; a change waits for 8 frames at the new level.
+  dragLatency_ = dragFramesAtLevel_ == 0 ? latency : 0.8 * dragLatency_ + 0.2 * latency;
+  if (++dragFramesAtLevel_ < 8) return;
+  const int before = dragSampling_;
+  // Fewer points only where there are many: a few thousand cost little to sample and draw, and
+  // a slow frame then has other causes (a one-element plate keeps its full sampling).
+  const long points = static_cast<long>(model_.mesh.elementCount()) * dragSampling_ * dragSampling_;
+  if (dragLatency_ > kSlowDrag && dragSampling_ > 2 && points > 4000) --dragSampling_;
+  else if (dragLatency_ < kFastDrag && dragSampling_ < maxDragSampling_) ++dragSampling_;
+  if (dragSampling_ != before) dragFramesAtLevel_ = 0;
+}
+
 void PlateView::requestRender() {
   if (renderPending_) return;
   renderPending_ = true;
@@ -156,6 +170,7 @@ bool PlateView::renderNow() {
   const auto t1 = std::chrono::steady_clock::now();
   if (unpaintedFrameAt_) {
     const double l = std::chrono::duration<double>(t1 - *unpaintedFrameAt_).count();
+    if (drag_.valid() && lastSampling_ == dragSampling_) adaptDragSampling(l);
     ++latency_.frames;
     latency_.sum += l;
     latency_.max = std::max(latency_.max, l);

@@ -106,8 +106,14 @@ class PlateView : public QWidget {
   QPointF handleScreenPosition(int node, int vector) const;
   HandleId hovered() const { return hover_; }
   QString hoverText() const { return hoverText_; }
-  /// Samples per element edge while dragging (≤ the full sampling; ~10k points at most).
+  /// Samples per element edge while dragging: at first about 10k points in all (≤ the full
+  /// sampling), then adapted to the machine: one less (down to 2, and only while a frame has
+  /// more than 4000 points) while the mean time from a mouse move to its recolored frame on
+  /// screen exceeds 40 ms, one more (up to the full sampling) while it is under 20 ms; kept
+  /// from drag to drag.
   int dragSampling() const { return dragSampling_; }
+  /// Take the latency of one drag frame into the adaptation above (called as each is shown).
+  void adaptDragSampling(double latency);
   /// Sampling time of the last frame shown, and its sampling.
   double lastSampleSeconds() const { return lastSampleSeconds_; }
   int lastSampling() const { return lastSampling_; }
@@ -182,7 +188,10 @@ class PlateView : public QWidget {
   bool follow_ = false;
   int markedElement_ = -1;
   void placeMarker();
-  int fullSampling_ = 9, dragSampling_ = 9;
+  int fullSampling_ = 9, dragSampling_ = 9, maxDragSampling_ = 9;
+  static constexpr double kSlowDrag = 0.040, kFastDrag = 0.020;  ///< [s], see dragSampling()
+  double dragLatency_ = 0;
+  int dragFramesAtLevel_ = 0;
   // The drag in progress.
   HandleId drag_, hover_;
   QPointF dragFrom_;

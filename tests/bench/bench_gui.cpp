@@ -53,7 +53,7 @@ int bench(const std::string& path, int node) {
   }
   repaint /= 30;
   // Where a render goes: the same without the handles, then also without the element edges,
-  // then also without the gradient arrows.
+  // then also without the gradient arrows, then also without node labels.
   auto renderMs = [&] {
     double sum = 0;
     for (int k = 0; k < 20; ++k) {
@@ -62,7 +62,7 @@ int bench(const std::string& path, int node) {
     }
     return 1e3 * sum / 20;
   };
-  double parts[4];
+  double parts[5];
   parts[0] = renderMs();
   v->setHandlesVisible(false);
   parts[1] = renderMs();
@@ -70,6 +70,10 @@ int bench(const std::string& path, int node) {
   parts[2] = renderMs();
   v->setArrowFactor(1e-9);
   parts[3] = renderMs();
+  const bool labels = v->pipeline().marks().nodeLabels();
+  v->setNodeLabels(false);
+  parts[4] = renderMs();
+  v->setNodeLabels(labels);
   v->setHandlesVisible(true);
   v->setEdgesVisible(true);
   v->setArrowFactor(1);
@@ -124,7 +128,7 @@ int bench(const std::string& path, int node) {
             << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging (" << coarse << " per element edge), "
             << 1e3 * v->lastSampleSeconds() << " ms in full after release (" << v->lastSampling()
             << " per edge)\n  VTK render (llvmpipe) while dragging: " << 1e3 * dragRender << " ms; at rest: " << 1e3 * repaint << " ms (without handles " << parts[1]
-            << ", also without edges " << parts[2] << ", also without arrows " << parts[3]
+            << ", also without edges " << parts[2] << ", also without arrows " << parts[3] << ", also without node labels " << parts[4]
             << "), a whole frame at rest (render, buffer swap, events) " << 1e3 * frameAtRest
             << " ms; UI thread per mouse move (handles, arrows, table row): " << 1e3 * moveSum / std::max(1, k) << " ms\n";
   return 0;
