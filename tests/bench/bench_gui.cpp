@@ -88,7 +88,6 @@ int bench(const std::string& path, int node) {
   const long paints0 = v->paints();
   const double paintTotal0 = v->paintSecondsTotal();
 
-  if (getenv("EXP_FIXED")) w.setFixedRange(0.9, 1.1);
   send(v, QEvent::MouseButtonPress, tip, Qt::LeftButton, Qt::LeftButton);
   // A mouse reports about every 8 ms: moves come from a timer while the event loop runs as in
   // the application (updates coalesce; the worker samples the newest request).
