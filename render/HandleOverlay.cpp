@@ -185,11 +185,13 @@ void HandleOverlay::setVisible(bool v) {
   for (PointSet* s : {&impl_->free, &impl_->fixed, &impl_->highlight, &impl_->selected}) s->actor->SetVisibility(v);
 }
 
-void HandleOverlay::setLabel(const std::string& text, double x, double y) {
+void HandleOverlay::setLabel(const std::string& text, double x, double y, bool alignRight) {
   vtkTextActor* l = impl_->label;
   l->SetVisibility(!text.empty());
   if (text.empty()) return;
   l->SetInput(text.c_str());
+  if (alignRight) l->GetTextProperty()->SetJustificationToRight();
+  else l->GetTextProperty()->SetJustificationToLeft();
   l->GetPositionCoordinate()->SetValue(x, y);
 }
 

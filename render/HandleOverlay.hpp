@@ -41,7 +41,8 @@ class HandleOverlay {
   /// A readout drawn in the view beside the mouse (a drag's value), at pixel (x, y) from the
   /// window's lower left corner; empty text: hidden. Drawn with the frame, unlike a tooltip
   /// window, which would cover the view and expose it again at every move.
-  void setLabel(const std::string& text, double x, double y);
+  /// alignRight: (x, y) is the label's lower right corner instead (a label left of the mouse).
+  void setLabel(const std::string& text, double x, double y, bool alignRight = false);
   /// A warning marker (a large red square) at a point, e.g. an inverted element; none: hidden.
   void setMarker(const Vec3* position);
   int count() const;

@@ -245,6 +245,15 @@ TEST(Gui, RealInputOnTheNativeViewWindowReachesTheView) {
   // F fits the view (a key the view takes).
   QTest::keyClick(win, Qt::Key_F);
   EXPECT_TRUE(v->waitForFrame());
+  // A Shift+drag (length only) of D's r_x tip after B's drag selects D's row alone: the held
+  // Shift must not extend the table's selection from B's row.
+  const QPointF d = v->handleScreenPosition(3, 1), d1 = d + (d - v->handleScreenPosition(3, 0)) * 0.3;
+  QTest::mousePress(win, Qt::LeftButton, Qt::ShiftModifier, d.toPoint());
+  QTest::mouseMove(win, d1.toPoint());
+  QTest::mouseRelease(win, Qt::LeftButton, Qt::ShiftModifier, d1.toPoint());
+  const auto rows = w->editor()->selectionModel()->selectedRows();
+  ASSERT_EQ(rows.size(), 1);
+  EXPECT_EQ(rows[0].row(), 3);
 }
 
 TEST(Gui, DragSamplingAdaptsToTheTimeAFrameTakes) {
@@ -727,6 +736,25 @@ TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
   EXPECT_EQ(w.view()->markedElement(), -1);
 }
 
+TEST(Gui, SlowPlaybackGoesOnToTheEndAfterTheRunFinishedComputing) {
+  // At ×0.1 the 0.1 s pendulum takes 1 s to play and far less to compute: playback must go on
+  // to the last snapshot on the same clock, not stop where the computation ended.
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.1"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.speedBox()->setCurrentIndex(1);  // ×0.1
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_EQ(w.history().size(), 21u);
+  if (w.timeSlider()->value() < 20) {
+    EXPECT_TRUE(w.replaying()) << "playback stopped with the computation";
+  }
+  ASSERT_TRUE(waitFor([&] { return !w.replaying(); }));
+  EXPECT_EQ(w.timeSlider()->value(), 20);
+  EXPECT_EQ(w.view()->state(), w.history().back()->e);
+}
+
 TEST(Gui, ReplayAFinishedRunFromTheSliderAtTheChosenSpeed) {  // order, not timing, is checked
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.3"}));
   w.show();
@@ -790,6 +818,32 @@ TEST(Gui, LivePlotsTheEnergyAndTheTrackedPoints) {
   EXPECT_LT(z->at(10).y(), z->at(0).y());  // the pendulum falls
   w.resetRun();
   EXPECT_EQ(kinetic->count(), 0);
+}
+
+TEST(Gui, LivePlotCurvesStayBoundedInLongRuns) {
+  // 5000 snapshots in batches of 10, as polls bring them: every curve keeps at most 2000 points,
+  // the first and the newest among them, in time order.
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"));
+  ui::LivePlot plot(sc);
+  for (int b = 0; b < 500; ++b) {
+    std::vector<std::shared_ptr<const ui::Snapshot>> batch;
+    for (int k = 10 * b; k < 10 * b + 10; ++k) {
+      auto s = std::make_shared<ui::Snapshot>();
+      s->t = 1e-3 * k;
+      s->e = sc.model.initialPositions;
+      s->energy.kinetic = k;
+      batch.push_back(s);
+    }
+    plot.append(batch);
+  }
+  const QLineSeries* kinetic = plot.series("kinetic T");
+  ASSERT_NE(kinetic, nullptr);
+  EXPECT_LE(kinetic->count(), 2000);
+  EXPECT_GE(kinetic->count(), 1000);
+  EXPECT_EQ(kinetic->at(0).x(), 0.0);
+  EXPECT_DOUBLE_EQ(kinetic->at(kinetic->count() - 1).x(), 4.999);
+  EXPECT_EQ(kinetic->at(kinetic->count() - 1).y(), 4999.0);
+  for (int i = 1; i < kinetic->count(); ++i) ASSERT_LT(kinetic->at(i - 1).x(), kinetic->at(i).x());
 }
 
 TEST(Gui, ColorRangeAutomaticFixedOrOverTheWholeRun) {

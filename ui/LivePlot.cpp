@@ -53,7 +53,8 @@ LivePlot::LivePlot(const Scene& scene, QWidget* parent) : QWidget(parent), scene
 }
 
 void LivePlot::add(Panel& p, int curve, double t, double v) {
-  p.curves[curve]->append(t, v);
+  if (p.data.size() < p.curves.size()) p.data.resize(p.curves.size());
+  p.data[curve].append(QPointF(t, v));
   if (p.empty) p.lo = p.hi = v;
   p.lo = std::min(p.lo, v);
   p.hi = std::max(p.hi, v);
@@ -78,13 +79,31 @@ void LivePlot::append(const std::vector<std::shared_ptr<const Snapshot>>& snaps)
       add(points_, static_cast<int>(k), s->t, materialPosition(scene_.model, s->e, p.element, p.xi, p.eta, p.zeta).z());
     }
   }
+  publish(energy_);
+  publish(points_);
   fit(energy_);
   fit(points_);
+}
+
+void LivePlot::publish(Panel& p) {
+  constexpr qsizetype kMaxPoints = 2000;
+  for (size_t c = 0; c < p.data.size(); ++c) {
+    QList<QPointF>& d = p.data[c];
+    if (d.size() > kMaxPoints) {
+      QList<QPointF> kept;
+      kept.reserve(d.size() / 2 + 2);
+      for (qsizetype i = 0; i < d.size(); i += 2) kept.append(d[i]);
+      if (kept.back() != d.back()) kept.append(d.back());
+      d.swap(kept);
+    }
+    p.curves[c]->replace(d);
+  }
 }
 
 void LivePlot::reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps) {
   for (Panel* p : {&energy_, &points_}) {
     for (QLineSeries* s : p->curves) s->clear();
+    p->data.assign(p->curves.size(), {});
     p->empty = true;
     p->tMax = 0;
   }

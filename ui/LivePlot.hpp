@@ -2,6 +2,8 @@
 // gravity V_g, and the balance T + U + V_g − W_ext − W_c + D) and the z coordinate of every
 // tracked point of the scene (output.points) against time, a point added per stored snapshot.
 #pragma once
+#include <QList>
+#include <QPointF>
 #include <QWidget>
 #include <map>
 #include <memory>
@@ -35,11 +37,14 @@ class LivePlot : public QWidget {
     QChart* chart = nullptr;
     QValueAxis *x = nullptr, *y = nullptr;
     std::vector<QLineSeries*> curves;
+    std::vector<QList<QPointF>> data;  ///< what each curve shows
     double lo = 0, hi = 0, tMax = 0;
     bool empty = true;
   };
   void add(Panel& p, int curve, double t, double v);
   void fit(Panel& p);
+  /// Thin each curve of p to the bound and give it to its series.
+  void publish(Panel& p);
   const Scene& scene_;
   Panel energy_, points_;
   std::map<QString, QLineSeries*> byName_;

@@ -65,7 +65,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   connect(editor_, &NodeEditor::coordinateEdited, this, &MainWindow::setCoordinate);
   // The table follows a drag in the view and selects the node's row; a selected row marks the node.
   connect(view_, &PlateView::dragStarted, this, [this](int node, int) {
-    editor_->selectRow(node);
+    editor_->selectNode(node);
     editBefore_ = shape_;
   });
   connect(view_, &PlateView::dragFinished, this, [this](int node, int q) {
@@ -80,7 +80,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
     tableDragging_ = false;
     pushEdit("drag a table cell");
   });
-  connect(view_, &PlateView::nodePicked, this, [this](int node) { editor_->selectRow(node); });
+  connect(view_, &PlateView::nodePicked, this, [this](int node) { editor_->selectNode(node); });
   connect(view_, &PlateView::vectorDragged, this, &MainWindow::setVector);
   connect(view_, &PlateView::dragRefused, this, [this](const QString& why) { status_->setText("cannot drag: " + why); });
   connect(editor_, &QTableWidget::itemSelectionChanged, this, [this] {

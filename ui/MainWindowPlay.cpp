@@ -323,7 +323,12 @@ void MainWindow::poll() {
     wasRunning_ = false;
     if (worker_.lastInvertedElement() >= 0) view_->markElement(worker_.lastInvertedElement());
     status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
-    playAction_->setText("Play");
+    // Real-time playback behind the finished run goes on to its end on the same clock (a
+    // replay), not stopping where the computation did.
+    const bool behind = following_ && playbackSpeed() > 0 && !worker_.paused() && !history_.empty() &&
+                        shownIndex_ < static_cast<int>(history_.size()) - 1;  // −1: none shown yet
+    if (behind && !replaying_) replaying_ = true;
+    playAction_->setText(replaying_ ? "Pause" : "Play");
     updatePanel();
   }
 }

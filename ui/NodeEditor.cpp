@@ -117,4 +117,10 @@ void NodeEditor::edit(int node, int k, double v) {
   editing_.reset();
 }
 
+void NodeEditor::selectNode(int node) {
+  if (node < 0 || node >= rowCount()) return;
+  selectionModel()->setCurrentIndex(model()->index(node, 0),
+                                    QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+}
+
 }  // namespace ancf::ui

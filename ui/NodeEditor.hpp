@@ -20,6 +20,9 @@ class NodeEditor : public QTableWidget {
   void setCoordinates(const VecX& e);
   /// Show the 12 coordinates of one node (without emitting coordinateEdited).
   void setNode(int node, const VecX& e);
+  /// Select exactly this node's row (it becomes the current one), whatever keys are held:
+  /// QTableView::selectRow extends the selection while Shift is down, as during a Shift+drag.
+  void selectNode(int node);
   /// Edit one coordinate as a user would (emits coordinateEdited).
   void edit(int node, int k, double value);
   static QString columnName(int k);

@@ -401,8 +401,15 @@ void PlateView::setHover(HandleId h, const QPointF& globalPos) {
 }
 
 void PlateView::placeDragLabel(const QPointF& p) {
+  // Right of the mouse and above it, or left of it (or below it) where it would not fit: about
+  // 7.5 pixels a character at the label's 13-point font.
   const double dpr = surface_->devicePixelRatio();
-  overlay_->setLabel(hoverText_.toStdString(), (p.x() + 16) * dpr, (height() - p.y() + 12) * dpr);
+  const double textWidth = 7.5 * hoverText_.size() + 12, textHeight = 22;
+  const bool left = p.x() + 16 + textWidth > width() && p.x() - 16 - textWidth >= 0;
+  const double x = left ? p.x() - 16 : p.x() + 16;
+  const double up = height() - p.y() + 12;  // VTK's y goes up from the bottom
+  const double y = up + textHeight > height() ? height() - p.y() - 12 - textHeight : up;
+  overlay_->setLabel(hoverText_.toStdString(), x * dpr, y * dpr, left);
 }
 
 void PlateView::forward(QMouseEvent* e, unsigned long vtkEvent) {
@@ -496,6 +503,7 @@ void PlateView::mouseReleaseEvent(QMouseEvent* e) {
 
 void PlateView::wheelEvent(QWheelEvent* e) {
   interactor_->InvokeEvent(e->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
+  if (!drag_.valid()) setHover(pick(e->position()), e->globalPosition());  // the handles moved under the mouse
   requestRender();
 }
 
