@@ -409,7 +409,13 @@ void PlateView::placeDragLabel(const QPointF& p) {
   const double x = left ? p.x() - 16 : p.x() + 16;
   const double up = height() - p.y() + 12;  // VTK's y goes up from the bottom
   const double y = up + textHeight > height() ? height() - p.y() - 12 - textHeight : up;
-  overlay_->setLabel(hoverText_.toStdString(), x * dpr, y * dpr, left);
+  // Its text changes at most 10 times a second (each change is rasterized again; the status line
+  // has every value), its place at every move.
+  if (labelText_.isEmpty() || !labelClock_.isValid() || labelClock_.elapsed() >= 100) {
+    labelText_ = hoverText_;
+    labelClock_.start();
+  }
+  overlay_->setLabel(labelText_.toStdString(), x * dpr, y * dpr, left);
 }
 
 void PlateView::forward(QMouseEvent* e, unsigned long vtkEvent) {
@@ -490,6 +496,7 @@ void PlateView::mouseReleaseEvent(QMouseEvent* e) {
     const HandleId h = drag_;
     drag_ = {};
     overlay_->setLabel("", 0, 0);
+    labelText_.clear();
     pipe_->holdRange(false);
     requestFrame(fullSampling_);  // in full now
     emit dragFinished(h.node, h.vector);

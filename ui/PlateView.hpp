@@ -15,6 +15,7 @@
 // full on release; a drag step is drawn once, when its recolored surface arrives, with the
 // handles and arrows where the mouse put them.
 #pragma once
+#include <QElapsedTimer>
 #include <QImage>
 #include <QWidget>
 #include <chrono>
@@ -163,6 +164,8 @@ class PlateView : public QWidget {
   void forward(QMouseEvent* e, unsigned long vtkEvent);
   /// The drag's readout (hoverText) beside the mouse at p (view pixels), drawn in the view.
   void placeDragLabel(const QPointF& p);
+  QString labelText_;  ///< the readout's text on screen
+  QElapsedTimer labelClock_;
   /// Show the sampler's newest frame (queued from its thread, by name).
   Q_INVOKABLE void takeFrame();
   void placeHandles();
