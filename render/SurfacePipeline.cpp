@@ -481,6 +481,30 @@ std::array<double, 16> SurfacePipeline::worldToClip(double aspect) const {
   return out;
 }
 
+SurfacePipeline::CameraState SurfacePipeline::camera() const {
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  CameraState c;
+  cam->GetPosition(c.position.data());
+  cam->GetFocalPoint(c.focalPoint.data());
+  cam->GetViewUp(c.viewUp.data());
+  cam->GetClippingRange(c.clippingRange.data());
+  c.viewAngle = cam->GetViewAngle();
+  c.parallelScale = cam->GetParallelScale();
+  c.parallel = cam->GetParallelProjection() != 0;
+  return c;
+}
+
+void SurfacePipeline::setCamera(const CameraState& c) {
+  vtkCamera* cam = impl_->renderer->GetActiveCamera();
+  cam->SetPosition(c.position.data());
+  cam->SetFocalPoint(c.focalPoint.data());
+  cam->SetViewUp(c.viewUp.data());
+  cam->SetViewAngle(c.viewAngle);
+  cam->SetParallelScale(c.parallelScale);
+  cam->SetParallelProjection(c.parallel);
+  cam->SetClippingRange(c.clippingRange.data());
+}
+
 std::array<double, 2> SurfacePipeline::colorRange() const {
   const double* r = impl_->lut->GetRange();
   return {r[0], r[1]};

@@ -77,6 +77,17 @@ class SurfacePipeline {
   void centreCameraOn(const VecX& e);
   /// Let the camera follow the surface's bounds again at the next update.
   void releaseCamera();
+  /// The active camera as plain numbers (position, focal point, view up, clipping range [m],
+  /// view angle [deg], parallel scale, parallel projection), to put back after something else
+  /// moved it.
+  struct CameraState {
+    std::array<double, 3> position{}, focalPoint{}, viewUp{};
+    std::array<double, 2> clippingRange{0.01, 1000};
+    double viewAngle = 30, parallelScale = 1;
+    bool parallel = false;
+  };
+  CameraState camera() const;
+  void setCamera(const CameraState& c);
   void setRange(double lo, double hi);
   void setAutoRange();
   /// While held (a drag), an automatic range only grows to take in each frame's values, so

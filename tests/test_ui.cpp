@@ -665,7 +665,11 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   const std::string mp4 = outPath("export.mp4");
   std::filesystem::remove(mp4);
   w.timeSlider()->setValue(4);  // the view is on snapshot 4 when the movie is made
+  w.view()->setCameraPreset("top");  // a camera of the user's own, not the movie's fit
+  const auto cameraBefore = w.view()->pipeline().worldToClip(1.5);
   ASSERT_TRUE(w.exportMovie(QString::fromStdString(mp4), 30));
+  const auto cameraAfter = w.view()->pipeline().worldToClip(1.5);
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(cameraAfter[i], cameraBefore[i], 1e-9) << "the movie's camera stayed (" << i << ")";
   ASSERT_TRUE(std::filesystem::exists(mp4));
   // One frame per stored snapshot.
   const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " +

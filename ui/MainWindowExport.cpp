@@ -1,7 +1,8 @@
 // Export from the window: a screenshot PNG of the view and a movie of the recorded history,
 // written by render/'s own writers (render::writePng, render::MovieWriter: the code `ancf render`
 // uses), from frames grabbed from the view's framebuffer. The movie holds the camera and the
-// color range fixed over the run (as `ancf render --movie` does) and hides the handles.
+// color range fixed over the run (as `ancf render --movie` does) and hides the handles; the
+// view gets its camera, range and handles back afterwards.
 #include <QFileDialog>
 #include <QImage>
 #include <QMenu>
@@ -108,6 +109,7 @@ bool MainWindow::exportMovie(const QString& path, double fps) {
   const bool wasAuto = pipe.autoRange();
   const auto oldRange = pipe.colorRange();
   const auto range = pipe.fieldRange(states);
+  const render::SurfacePipeline::CameraState camera = pipe.camera();  // the user's, put back after
   pipe.setRange(range[0], range[1]);
   pipe.fitCamera(states);
   view_->setHandlesVisible(false);
@@ -130,6 +132,7 @@ bool MainWindow::exportMovie(const QString& path, double fps) {
     ok = false;
   }
   view_->setHandlesVisible(true);
+  pipe.setCamera(camera);
   if (wasAuto) pipe.setAutoRange();
   else pipe.setRange(oldRange[0], oldRange[1]);
   shownSnapshot_ = nullptr;  // the movie drew other states: show this one again
