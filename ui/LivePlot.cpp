@@ -40,6 +40,7 @@ LivePlot::LivePlot(const Scene& scene, QWidget* parent) : QWidget(parent), scene
       p.curves.push_back(s);
       byName_[n] = s;
     }
+    p.data.resize(p.curves.size());
     auto* view = new QChartView(p.chart, this);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumHeight(190);
@@ -53,7 +54,6 @@ LivePlot::LivePlot(const Scene& scene, QWidget* parent) : QWidget(parent), scene
 }
 
 void LivePlot::add(Panel& p, int curve, double t, double v) {
-  if (p.data.size() < p.curves.size()) p.data.resize(p.curves.size());
   p.data[curve].append(QPointF(t, v));
   if (p.empty) p.lo = p.hi = v;
   p.lo = std::min(p.lo, v);
