@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C as well as C++: VTK's CMake config needs C for its MPI checks (NOTES.md).
+# C as well as C++: VTK's CMake config needs C for its MPI checks (docs/building.md#cmake-traps).
 project(ancf_plate VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)

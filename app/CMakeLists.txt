@@ -13,7 +13,7 @@ add_executable(ancf ancf_main.cpp)
 target_link_libraries(ancf PRIVATE ancf_cli ancf_warnings)
 ancf_headless_executable(ancf)
 
-# The GUI: a separate executable that never loads the OSMesa shim (NOTES.md).
+# The GUI: a separate executable that never loads the OSMesa shim (docs/building.md#two-executables).
 if(TARGET ancf_ui)
   add_executable(ancf-gui ancf_gui_main.cpp)
   target_link_libraries(ancf-gui PRIVATE ancf_ui ancf_warnings)

@@ -1,4 +1,4 @@
-# VTK 9.1 (Debian, GLX build) rendered headless through OSMesa (NOTES.md). Depends on core only.
+# VTK 9.1 (Debian, GLX build) rendered headless through OSMesa (docs/building.md#osmesa). Depends on core only.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType RenderingLabel
@@ -22,7 +22,7 @@ vtk_module_autoinit(TARGETS ancf_render MODULES ${VTK_LIBRARIES})
 # ancf_render_headless: OSMesa windows, offscreen frames, plots. Only for headless programs.
 add_library(ancf_render_headless STATIC private/OsMesaWindow.cpp Offscreen.cpp Plots.cpp)
 target_include_directories(ancf_render_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${ANCF_RENDER_PRIVATE})
-# OSMesa first, so that its GL entry points win over the GLX/GLVND ones (NOTES.md).
+# OSMesa first, so that its GL entry points win over the GLX/GLVND ones (docs/building.md#osmesa).
 target_link_libraries(ancf_render_headless PUBLIC PkgConfig::OSMESA ancf_render PRIVATE ${VTK_LIBRARIES} ancf_warnings)
 vtk_module_autoinit(TARGETS ancf_render_headless MODULES ${VTK_LIBRARIES})
 

@@ -105,7 +105,7 @@ strip() {  # strip DIR H E W/L
 
 # ---------------------------------------------------------------------------------------------
 # 3. nu from 0 to 0.499: the clamped plate 16 x 16, h = 0.01 (a/h = 100), w_K = 1e-4 m, against
-# Kirchhoff and the Poisson thickness-locking factor (1 - 2 nu)/(1 - nu)^2 (NOTES.md).
+# Kirchhoff and the Poisson thickness-locking factor (1 - 2 nu)/(1 - nu)^2 (docs/element.md#locking).
 {
   echo "| ν | outcome | Newton iterations | w_c / Kirchhoff | (1 − 2ν)/(1 − ν)² | w_c / Kirchhoff over (its ν = 0 value × the factor) | wall [s] |"
   echo "|---|---|---|---|---|---|---|"
@@ -367,7 +367,7 @@ cat <<'EOF'
 
 Clamped plate 16 × 16, a/h = 100, Kirchhoff deflection 1e-4 m = h/100. Outcome: **converges at
 every ν in 2 to 3 iterations; locks by the Poisson thickness-locking factor** (1 − 2ν)/(1 − ν)²
-of NOTES.md (the element's plain 3-D law: the thickness cannot contract freely) times the
+of [docs/element.md](element.md#locking) (the element's plain 3-D law: the thickness cannot contract freely) times the
 ν = 0 shear-locking ratio 0.966, within 3 % up to ν = 0.45. Closer to ½ the 3-D law's volumetric
 stiffness is no longer just that factor: at ν = 0.49 the plate is 1.05 times the product, 1.08 at
 0.495, and at ν = 0.499 it deflects 0.0100 of Kirchhoff (locked by a factor of 100), 1.30 times

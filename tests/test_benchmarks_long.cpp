@@ -42,7 +42,7 @@ TEST(SzeMoment, RollsIntoAFullCircleWithinTheConvergedDistanceFromTheElastica) {
 TEST(SimplySupportedPlate, CentreDeflectionMatchesKirchhoffAndThePoissonLockingFactor) {
   // The shipped 32 × 32 scene, q = 1e-3: w_c = 0.00406235 q a⁴ / D (Timoshenko & Woinowsky-Krieger).
   // ν = 0: within 1 % (measured 1.0028: shear deformation at a/h = 100 and the mesh); ν = 0.3: the
-  // Poisson-locking factor (1 − 2ν)/(1 − ν)² = 0.816 of NOTES.md within 1 % (measured 0.8178).
+  // Poisson-locking factor (1 − 2ν)/(1 − ν)² = 0.816 of docs/element.md#locking within 1 % (measured 0.8178).
   for (double nu : {0.0, 0.3}) {
     const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/simply-supported-plate-pressure.json",
                                    {"material.nu=" + std::to_string(nu)});

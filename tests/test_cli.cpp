@@ -1,4 +1,4 @@
-// The `ancf` command line: eval against the closed forms of NOTES.md, run's files and exit
+// The `ancf` command line: eval against the closed forms of docs/element.md, run's files and exit
 // codes, validate and help. Runs the real binary where the process boundary matters.
 #include <gtest/gtest.h>
 

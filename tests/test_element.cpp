@@ -1,5 +1,5 @@
 // Element mass, gravity, elastic force and tangent against independent truth: the closed
-// forms of NOTES.md, rigid-body invariance, finite differences of U and Q_k, and the paper's
+// forms of docs/element.md#closed-forms, rigid-body invariance, finite differences of U and Q_k, and the paper's
 // one-element pendulum at t = 0.
 #include <gtest/gtest.h>
 
@@ -248,7 +248,7 @@ TEST(Mesh, LengthScaleIsTheLargestElementSide) {
 }
 
 TEST(Pendulum, InitialAccelerationsOfTheCorners) {
-  // NOTES.md: r_A fixed, released flat at rest under gravity along −z: corner C accelerates at
+  // docs/element.md#pendulum-at-rest: r_A fixed, released flat at rest under gravity along −z: corner C accelerates at
   // −(25/28) g, corners B and D at −(19/14) g, whatever E.
   for (double E : {1e5, 2e11}) {
     ModelSpec spec;

@@ -124,7 +124,7 @@ TEST(Extremes, ClampedPlateFromNu0To0499ConvergesAndLocksByThePoissonFactor) {
   // 16 x 16, a/h = 100 (element a/t = 6.25), Kirchhoff deflection 1e-4 m = h/100. Outcome:
   // converges in at most 3 iterations at every nu; the deflection over Kirchhoff is (its value
   // at nu = 0, 0.966: shear locking) times the Poisson thickness-locking factor
-  // (1 - 2 nu)/(1 - nu)^2 of NOTES.md within 3 % up to nu = 0.45; 1.055 times that product at
+  // (1 - 2 nu)/(1 - nu)^2 of docs/element.md#locking within 3 % up to nu = 0.45; 1.055 times that product at
   // nu = 0.49 and 1.30 times at nu = 0.499 (deflection 0.0100 of Kirchhoff: locked by a factor
   // of 100, the 3-D law's volumetric stiffness more than the factor says), still converged.
   const Static at0 = clampedPlate(16, 0.01, 0.0, 1e6, 1e-4);

@@ -1,7 +1,7 @@
 // Free vibration (core/solve/Modes, `ancf modes`) against independent truth: a dense
 // generalized eigensolver on the same K and M, the six rigid-body modes of a free plate,
 // Euler–Bernoulli frequencies of a narrow cantilever strip at ν = 0, and Leissa's cantilever
-// square plate at ν = 0.3 (above Kirchhoff by at most the Poisson-locking factor of NOTES.md).
+// square plate at ν = 0.3 (above Kirchhoff by at most the Poisson-locking factor, docs/element.md#locking).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

@@ -23,7 +23,7 @@ const Material kMat{1e6, 0.0, 1.0};
 
 ElementReference flatRef() { return makeElementReference(kSize, flatElement(kSize), kMat, {}); }
 
-/// r_z at (ξ, η): bilinear in the nodal r_z (the z-monomials z, xz, yz, xyz of NOTES.md).
+/// r_z at (ξ, η): bilinear in the nodal r_z (the z-monomials z, xz, yz, xyz of docs/element.md#shape-functions).
 Vec3 fibre(const Mat3x16& E, double xi, double eta) {
   const double N[4] = {(1 - xi) * (1 - eta), xi * (1 - eta), xi * eta, (1 - xi) * eta};
   Vec3 d = Vec3::Zero();

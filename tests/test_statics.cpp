@@ -1,6 +1,6 @@
 // Statics against published and closed-form truth: Sze, Liu & Lo (2004) test 3.1, the
-// cantilever strip under end shear (NOTES.md), small-load beam theory, and the clamped square
-// plate under pressure (Kirchhoff, and the Poisson-locking factor of NOTES.md), and the curved
+// cantilever strip under end shear (docs/element.md#published-values), small-load beam theory, and the clamped square
+// plate under pressure (Kirchhoff, and the Poisson-locking factor of docs/element.md#locking), and the curved
 // references of Sze 3.3 (slit annular plate) and 3.4 (hemisphere).
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ TEST(SzeStrip, SmallLoadMatchesBeamTheory) {
 
 TEST(ClampedPlate, CentreDeflectionMatchesKirchhoffAndThePoissonLockingFactor) {
   // ν = 0: Kirchhoff within 1 % on 32 × 32 (no Poisson locking). ν = 0.3: the element's missing z²
-  // term makes bending stiffer by 1 / ((1 − 2ν)/(1 − ν)²) = 1 / 0.816 (NOTES.md), within 1 %.
+  // term makes bending stiffer by 1 / ((1 − 2ν)/(1 − ν)²) = 1 / 0.816 (docs/element.md#locking), within 1 %.
   for (double nu : {0.0, 0.3}) {
     const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/clamped-plate-pressure.json",
                                    {"material.nu=" + std::to_string(nu)});

@@ -1,4 +1,4 @@
-// The plate's material (NOTES.md conventions). Two laws, both hyperelastic in the Green–Lagrange
+// The plate's material (docs/element.md#strain-and-forces). Two laws, both hyperelastic in the Green–Lagrange
 // strain ε with a constant stiffness, S = C : ε, W = ½ ε : C : ε:
 //  - "svk" (the paper's, the default): isotropic St. Venant–Kirchhoff, S = λ tr(ε) I + 2 μ ε.
 //  - "svk-decoupled-thickness": the remedy for Poisson thickness locking. The element's

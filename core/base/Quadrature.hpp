@@ -1,5 +1,5 @@
 // Gauss–Legendre quadrature on [0, 1] (nodes and weights), 1 to 10 points.
-// Used for the mass matrix (exact with ≥ 4×4×2 points, NOTES.md) and the elastic terms
+// Used for the mass matrix (exact with ≥ 4×4×2 points, docs/element.md#mass-matrix) and the elastic terms
 // (2–10 per in-plane direction, 2–5 through the thickness).
 #pragma once
 #include <vector>

@@ -1,6 +1,6 @@
 // One Mikkola–Shabana plate element: constant mass matrix (Eq. 11–13), gravity force, and the
 // elastic force Q_k = +∂U/∂e (Eq. 14–17) with its analytic tangent K = ∂Q_k/∂e, from the
-// Green–Lagrange strain ε = ½(FᵀF − I), F = J J0⁻¹ (NOTES.md), and St. Venant–Kirchhoff
+// Green–Lagrange strain ε = ½(FᵀF − I), F = J J0⁻¹ (docs/element.md#strain-and-forces), and St. Venant–Kirchhoff
 // material, integrated over the reference volume by Gauss quadrature.
 #pragma once
 #include <memory>

@@ -1,4 +1,4 @@
-// Structured and explicit meshes (NOTES.md numbering).
+// Structured and explicit meshes (docs/element.md#grid-meshes).
 #include "Mesh.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Meshes of Mikkola–Shabana plate elements with shared nodes (shared gradients make the
-// mid-surface smooth at the nodes). Grid numbering as in NOTES.md: node id = i + (nx+1) j,
+// mid-surface smooth at the nodes). Grid numbering (docs/element.md#grid-meshes): node id = i + (nx+1) j,
 // element (i, j) has A = i + (nx+1) j, B = A + 1, C = A + nx + 2, D = A + nx + 1.
 #pragma once
 #include <array>

@@ -134,7 +134,7 @@ std::vector<SpecRule> makeRules() {
 
   b.add("mesh", T::Object, "The plate mesh.").required = true;
   auto& mk = b.add("mesh.kind", T::String,
-                   "`grid`: a flat nx × ny grid in the x–y plane (NOTES.md numbering); `nodes`: explicit nodes and elements.");
+                   "`grid`: a flat nx × ny grid in the x–y plane (numbered as in docs/element.md#grid-meshes); `nodes`: explicit nodes and elements.");
   mk.required = true;
   mk.choices = {"grid", "nodes"};
   auto& nx = b.add("mesh.nx", T::Integer, "Number of elements along x.");

@@ -1,5 +1,5 @@
-// GLX entry points for a process that renders through OSMesa with no X server (NOTES.md,
-// "Rendering on Debian 12"). Debian's VTK 9.1 is built for GLX, and its GLEW fetches GL
+// GLX entry points for a process that renders through OSMesa with no X server (docs/building.md,
+// "OSMesa"). Debian's VTK 9.1 is built for GLX, and its GLEW fetches GL
 // functions through glXGetProcAddressARB and checks glXGetCurrentDisplay/glXQueryVersion in
 // glewInit. This file defines those symbols to forward to OSMesa; linked only into the headless
 // executables (ancf, render tests, benchmarks), which set ENABLE_EXPORTS so that the symbols win

@@ -1,4 +1,4 @@
-// An OSMesa context with a vtkGenericOpenGLRenderWindow rendering into it (NOTES.md): the
+// An OSMesa context with a vtkGenericOpenGLRenderWindow rendering into it (docs/building.md#osmesa): the
 // context is ours, current on our buffer; VTK renders into its own framebuffer and does not
 // blit, and frames are read back from it. Internal to render/.
 #pragma once
