@@ -34,8 +34,6 @@ class SurfacePipeline {
   const RenderOptions& options() const;
   /// Re-sample the surface at e and set the annotation for time t (no rendering).
   void update(const VecX& e, double t);
-  /// Several states overlaid in one picture (the paper's "motion simulation" Figs. 7 and 9), the
-  /// annotation giving their first and last time.
   /// Sample state e with `sampling` points per element edge into a frame for show(). Only
   /// reads the model and the options fixed at construction (sampling, ζ, thickness, edges):
   /// safe to call on a worker thread while the UI thread renders.
@@ -66,6 +64,8 @@ class SurfacePipeline {
   bool autoRange() const;
   /// Light both faces of the sheet (the back face otherwise renders dark).
   void setTwoSidedLighting(bool on);
+  /// Several states overlaid in one picture (the paper's "motion simulation" Figs. 7 and 9), the
+  /// annotation giving their first and last time.
   void updateStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
   void fitCamera(const std::vector<VecX>& states);
   void fitCamera(const std::array<double, 6>& bounds);

@@ -50,7 +50,7 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   interactor_ = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
   interactor_->SetRenderWindow(window_);
   interactor_->SetInteractorStyle(vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New());
-  interactor_->EnableRenderOff();  // we render in paintGL only
+  interactor_->EnableRenderOff();  // the interactor never draws: renderNow() renders into PlateWindow and swaps
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);  // hover

@@ -32,12 +32,12 @@ struct SpecRule {
 /// All rules of scene format version 1.
 const std::vector<SpecRule>& sceneRules();
 
-/// The rules of a material object under `prefix` (the object, with objectDoc and required as
-/// given, and its keys E, nu, rho): the scene's `material` and the eval request's `material`
-/// share the keys' ranges and docs.
 /// material.law read from a validated material object ("svk" where absent).
 MaterialLaw materialLaw(const Json& material);
 
+/// The rules of a material object under `prefix` (the object, with objectDoc and required as
+/// given, and its keys E, nu, rho): the scene's `material` and the eval request's `material`
+/// share the keys' ranges and docs.
 std::vector<SpecRule> materialRules(const std::string& prefix, const std::string& objectDoc, bool required);
 /// The rules of a quadrature object under `prefix` (in_plane, thickness, with their defaults):
 /// the scene's `quadrature` and the eval request's.
