@@ -217,7 +217,7 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
     checkpoint = readCheckpoint(sa.resumeDir + "/checkpoint.json");
     sa.outDir = sa.resumeDir;
     if (sa.checkpointEvery == 0) sa.checkpointEvery = checkpoint.every;
-    ++checkpoint.state.progress.resumes;
+    ++checkpoint.state.record.resumes;
   }
   const Scene sc = resuming ? checkpointScene(checkpoint, sa.sets) : loadSceneFile(sa.scene, sa.sets);
   if (sa.outDir.empty()) sa.outDir = "out/" + std::filesystem::path(sa.scene).stem().string();
@@ -240,7 +240,7 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   const RunSummary s = runWithExtras(sc, opt, {sa.vtkDir, sa.plots}, err, resuming ? &checkpoint.state : nullptr);
   for (const std::string& w : s.warnings) err << "warning: " << w << "\n";
   const std::string resumeHint = opt.checkpointEvery > 0 ? "; continue with: ancf run --resume " + sa.outDir : "";
-  if (s.status == "stopped") {
+  if (s.status == RunStatus::Stopped) {
     err << "ancf run: stopped" << (signals.signal() ? " by signal " + std::to_string(signals.signal()) : std::string())
         << " at t = " << formatNumber(s.tReached) << "; the files in " << sa.outDir << " are complete" << resumeHint << "\n";
     return signals.signal() ? 128 + signals.signal() : AnalysisFailed;

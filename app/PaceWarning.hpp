@@ -35,7 +35,7 @@ class PaceWarning : public RunObserver {
   void stepped(const Simulation& sim) override {
     if (warned_) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (elapsed < judgeAfter_ || sim.state().progress.steps < 5) return;
+    if (elapsed < judgeAfter_ || sim.state().record.steps < 5) return;
     const AnalysisSettings& an = sim.scene().analysis;
     const double end = an.kind == AnalysisSettings::Kind::Static ? 1.0 : an.tEnd;
     const double done = sim.state().solver.t - t0_, left = end - sim.state().solver.t;

@@ -14,10 +14,10 @@ class ProgressObserver : public RunObserver {
   explicit ProgressObserver(bool on = true) : line_(on) {}
   void stepped(const Simulation& sim) override {
     const AnalysisSettings& an = sim.scene().analysis;
-    const RunProgress& p = sim.state().progress;
+    const RunRecord& p = sim.state().record;
     const double t = sim.state().solver.t;
     if (an.kind == AnalysisSettings::Kind::Static) {
-      line_.show("static: load " + formatNumber(t, 4) + " of 1, " + std::to_string(sim.lastStep().newtonIterations) +
+      line_.show("static: load " + formatNumber(t, 4) + " of 1, " + std::to_string(p.lastStep.newtonIterations) +
                  " Newton iterations");
       return;
     }

@@ -153,7 +153,7 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
       std::string settings;
       for (size_t k = plan.sets.size(); k < refOverrides.size(); ++k) settings += " `" + refOverrides[k] + "`";
       refNote = "the finest setting refined once more," + settings + " (" + formatNumber(ref.summary.wallSeconds, 3) +
-                " s, " + ref.summary.status + ")";
+                " s, " + runStatusName(ref.summary.status) + ")";
       if (ref.summary.ok()) refText = readTextFile(plan.outDir + "/reference/points.csv");
       else refNote += ": " + ref.summary.message + "; no errors computed";
     } else {

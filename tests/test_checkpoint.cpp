@@ -54,7 +54,7 @@ struct StopAfter : RunObserver {
   long after;
   StopAfter(std::atomic<bool>* f, long n) : flag(f), after(n) {}
   void stepped(const Simulation& sim) override {
-    if (sim.state().progress.steps >= after) flag->store(true);
+    if (sim.state().record.steps >= after) flag->store(true);
   }
 };
 
@@ -83,7 +83,7 @@ TEST_P(Resume, SplitRunIsBitIdenticalToAStraightOne) {
 
   Checkpoint c = readCheckpoint(o1.outDir + "/checkpoint.json");
   EXPECT_DOUBLE_EQ(c.every, 0.3);
-  EXPECT_EQ(c.state.progress.rowsWritten, 201);  // t = 0, 0.005, …, 1
+  EXPECT_EQ(c.state.record.rowsWritten, 201);  // t = 0, 0.005, …, 1
   const Scene rest = checkpointScene(c, {"analysis.t_end=2"});
   const RunSummary s2 = resumeScene(rest, c.state, o1);
   ASSERT_TRUE(s2.ok()) << s2.message;
@@ -106,7 +106,7 @@ TEST_P(Resume, SplitRunIsBitIdenticalToAStraightOne) {
   EXPECT_TRUE(sameBits(a.state.solver.e, b.state.solver.e));
   EXPECT_TRUE(sameBits(a.state.solver.v, b.state.solver.v));
   EXPECT_TRUE(sameBits(a.state.solver.a, b.state.solver.a));
-  EXPECT_EQ(b.state.progress.resumes, 0);  // counted by the command line, not here
+  EXPECT_EQ(b.state.record.resumes, 0);  // counted by the command line, not here
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Resume,
@@ -120,13 +120,13 @@ TEST(Resume, AdaptiveSplitActuallyAdaptsAndModifiedNewtonKeepsItsMatrix) {
   const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.adaptive=true", "analysis.t_end=1"});
   Simulation sim(sc);
   sim.run();
-  EXPECT_GT(sim.state().progress.rejectedSteps, 0);
-  EXPECT_NE(sim.state().progress.stepSize, sc.analysis.dt);
+  EXPECT_GT(sim.state().record.rejectedSteps, 0);
+  EXPECT_NE(sim.state().record.stepSize, sc.analysis.dt);
   const Scene re = loadSceneFile(scenePath("pendulum-1element"), {"analysis.jacobian=\"reuse\"", "analysis.t_end=0.2"});
   Simulation sim2(re);
   sim2.run();
   EXPECT_TRUE(sim2.state().solver.newtonMatrix.valid);
-  EXPECT_LT(sim2.state().progress.tangentEvaluations, sim2.state().progress.newtonIterations);
+  EXPECT_LT(sim2.state().record.tangentEvaluations, sim2.state().record.newtonIterations);
 }
 
 TEST(Resume, RestoreInProcessContinuesBitForBit) {
@@ -139,12 +139,12 @@ TEST(Resume, RestoreInProcessContinuesBitForBit) {
   Simulation b(sc);
   b.restore(mid);
   b.run();
-  ASSERT_EQ(b.summary().status, "completed");
+  ASSERT_EQ(b.summary().status, RunStatus::Completed);
   EXPECT_EQ(a.state().solver.t, b.state().solver.t);
   EXPECT_TRUE(sameBits(a.state().solver.e, b.state().solver.e));
   EXPECT_TRUE(sameBits(a.state().solver.v, b.state().solver.v));
   EXPECT_EQ(a.state().energy.last.total, b.state().energy.last.total);
-  EXPECT_EQ(a.state().progress.newtonIterations, b.state().progress.newtonIterations);
+  EXPECT_EQ(a.state().record.newtonIterations, b.state().record.newtonIterations);
   // Restoring an older state into a live Simulation leaves no stale memory behind either.
   a.restore(mid);
   a.run();
@@ -164,10 +164,10 @@ TEST(Resume, StaticLoadSteppingResumesBitForBit) {
   o1.stop = &stop;
   o1.observers.push_back(&stopper);
   const RunSummary s1 = runScene(sc, o1);
-  EXPECT_EQ(s1.status, "stopped");
+  EXPECT_EQ(s1.status, RunStatus::Stopped);
   EXPECT_EQ(s1.steps, 7);
   const Checkpoint c = readCheckpoint(o1.outDir + "/checkpoint.json");
-  EXPECT_EQ(c.state.progress.steps, 7);
+  EXPECT_EQ(c.state.record.steps, 7);
   o1.stop = nullptr;
   o1.observers.clear();
   const RunSummary s2 = resumeScene(checkpointScene(c, {}), c.state, o1);
@@ -224,9 +224,9 @@ TEST(Checkpoint, EveryDoubleSurvivesTheJson) {
   s.solver.newtonMatrix = {true, 0.7, 1.0 / 7.0, v};
   s.energy.ePrevious = v;
   s.energy.scale = 1.0 / 3.0;
-  s.progress.stepSize = 1.0 / 7.0;
-  s.progress.status = RunProgress::Status::Stopped;
-  s.progress.warnings = {"a warning"};
+  s.record.stepSize = 1.0 / 7.0;
+  s.record.status = RunStatus::Stopped;
+  s.record.warnings = {"a warning"};
   const RunState r = runStateFromJson(Json::parse(runStateToJson(s).dump()));
   EXPECT_TRUE(sameBits(r.solver.e, v));
   EXPECT_TRUE(sameBits(r.solver.residual, v));
@@ -235,9 +235,9 @@ TEST(Checkpoint, EveryDoubleSurvivesTheJson) {
   EXPECT_TRUE(std::signbit(r.solver.e[1]));
   EXPECT_EQ(r.solver.t, 1.0 / 3.0);
   EXPECT_EQ(r.solver.newtonMatrix.h, 1.0 / 7.0);
-  EXPECT_EQ(r.progress.stepSize, 1.0 / 7.0);
-  EXPECT_EQ(r.progress.status, RunProgress::Status::Stopped);
-  EXPECT_EQ(r.progress.warnings, s.progress.warnings);
+  EXPECT_EQ(r.record.stepSize, 1.0 / 7.0);
+  EXPECT_EQ(r.record.status, RunStatus::Stopped);
+  EXPECT_EQ(r.record.warnings, s.record.warnings);
   EXPECT_FALSE(r.solver.loadStepping.step > 0);
 }
 
@@ -304,8 +304,8 @@ TEST(Stop, RequestsEndRunsWithinOneIteration) {
   Simulation sim(sc, &stop);
   EXPECT_TRUE(sim.advance());
   EXPECT_FALSE(sim.advance());
-  EXPECT_EQ(sim.summary().status, "stopped");
-  EXPECT_EQ(sim.state().progress.rowsWritten, 1);
+  EXPECT_EQ(sim.summary().status, RunStatus::Stopped);
+  EXPECT_EQ(sim.state().record.rowsWritten, 1);
 }
 
 TEST(Simulation, AdvanceToNextOutputAndObserversSeeEveryRow) {
@@ -321,7 +321,7 @@ TEST(Simulation, AdvanceToNextOutputAndObserversSeeEveryRow) {
   obs.onStep = [&](const Simulation&) { ++stepped; };
   obs.onFinish = [&](const Simulation&, const RunSummary& sum) {
     ++finished;
-    EXPECT_EQ(sum.status, "completed");
+    EXPECT_EQ(sum.status, RunStatus::Completed);
   };
   sim.addObserver(obs);
   EXPECT_TRUE(sim.advanceToNextOutput());  // t = 0
@@ -379,7 +379,7 @@ TEST(OutputFolder, AFailedOutputIsReportedInTheSummary) {
   const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
   struct FailingDisk : RunObserver {
     void output(const Simulation& sim, const State&, const EnergyRow&) override {
-      if (sim.state().progress.rowsWritten == 3) throw std::runtime_error("cannot write vtk/surface_00002.vtp: No space left on device");
+      if (sim.state().record.rowsWritten == 3) throw std::runtime_error("cannot write vtk/surface_00002.vtp: No space left on device");
     }
   } disk;
   RunOptions o;
@@ -405,12 +405,12 @@ TEST(Resume, StoppedInsideTheStartStartsOverAndOffGridEndsGoBackOntoTheGrid) {
   std::atomic<bool> stop{true};
   Simulation first(sc, &stop);
   first.advance();  // the stable-step power iteration sees the stop
-  ASSERT_EQ(first.summary().status, "stopped");
-  ASSERT_EQ(first.state().progress.rowsWritten, 0);
+  ASSERT_EQ(first.summary().status, RunStatus::Stopped);
+  ASSERT_EQ(first.state().record.rowsWritten, 0);
   Simulation again(sc);
   again.restore(first.state());
   again.advance();
-  EXPECT_EQ(again.state().progress.rowsWritten, 1);
+  EXPECT_EQ(again.state().record.rowsWritten, 1);
   EXPECT_GT(again.state().solver.a.norm(), 0);  // initial accelerations computed
   EXPECT_GT(again.summary().stableStep, 0);     // and the stable step checked
 

@@ -191,7 +191,7 @@ TEST(Run, StopsBeforeTheNextStepWhenAsked) {
     if (++outputs == 3) stop = true;
   };
   const RunSummary s = runScene(sc, o);
-  EXPECT_EQ(s.status, "stopped");
+  EXPECT_EQ(s.status, RunStatus::Stopped);
   EXPECT_FALSE(s.ok());
   EXPECT_NEAR(s.tReached, 0.01, 1e-12);  // outputs at 0, 0.005, 0.01
   std::ifstream js(dir + "/summary.json");
@@ -313,7 +313,7 @@ TEST(Pendulum, InversionStopsOrIsReportedAndTheRunGoesOn) {
   const Scene warn = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6"});
   ASSERT_EQ(warn.analysis.inversion, AnalysisSettings::Inversion::Warn);  // the shipped scene's choice
   const Recorded rs = record(stop), rw = record(warn);
-  EXPECT_EQ(rs.summary.status, "failed");
+  EXPECT_EQ(rs.summary.status, RunStatus::Failed);
   EXPECT_EQ(rs.summary.failureKind, "inverted_element");
   ASSERT_TRUE(rw.summary.ok()) << rw.summary.message;
   EXPECT_DOUBLE_EQ(rw.summary.tReached, 0.6);

@@ -617,7 +617,7 @@ TEST(ExtremesRefused, HugeButFiniteNumbersAreRefusedOrStopWithASentence) {
     sim.advance();
     sim.advance();
     const RunSummary s = sim.summary();
-    EXPECT_EQ(s.status, "failed") << sets[0];
+    EXPECT_EQ(s.status, RunStatus::Failed) << sets[0];
     EXPECT_EQ(s.failureKind, "not_finite") << sets[0];
     EXPECT_NE(s.message.find("(last good state: t = 0)"), std::string::npos) << s.message;
     EXPECT_TRUE(sim.state().solver.e.allFinite()) << sets[0];

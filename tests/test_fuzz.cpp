@@ -75,7 +75,7 @@ void sweep(const std::string& name, int mutations, bool step, Outcome& o) {
     Simulation sim(*sc);
     sim.advance();  // the start: initial accelerations (or the kinematic evaluation, or load level 0)
     const RunSummary s = sim.summary();
-    if (s.status == "failed") {
+    if (s.status == RunStatus::Failed) {
       ASSERT_FALSE(s.message.empty());
       ++o.stopped;
       continue;

@@ -115,7 +115,7 @@ TEST(MaterialLaw, CantileverStripBendsAtEulerBernoulliStiffness) {
                                     "loads[0].moment=[0," + std::to_string(-M) + ",0]"});
     Simulation sim(sc);
     sim.run();
-    EXPECT_EQ(sim.summary().status, "completed") << sim.summary().message;
+    EXPECT_EQ(sim.summary().status, RunStatus::Completed) << sim.summary().message;
     const TrackedPoint& tip = sc.output.points[0];
     return materialPosition(sc.model, sim.state().solver.e, tip.element, tip.xi, tip.eta, 0.0).z();
   };

@@ -93,8 +93,9 @@ TEST(Study, ErrorsAreExactForLinearTrajectories) {
 TEST(Study, ParetoFrontHasNoCaseBeatenInBothTimeAndError) {
   std::vector<StudyCase> cs(5);
   const double wall[5] = {1, 2, 3, 2, 4}, err[5] = {1e-2, 1e-3, 1e-4, 5e-3, 1e-4};
-  for (int i = 0; i < 5; ++i) cs[i].summary.wallSeconds = wall[i], cs[i].errorMax = err[i], cs[i].index = i;
-  cs[4].summary.status = "failed";
+  for (int i = 0; i < 5; ++i)
+    cs[i].summary.wallSeconds = wall[i], cs[i].errorMax = err[i], cs[i].index = i, cs[i].summary.status = RunStatus::Completed;
+  cs[4].summary.status = RunStatus::Failed;
   markPareto(cs);
   EXPECT_TRUE(cs[0].pareto);
   EXPECT_TRUE(cs[1].pareto);

@@ -317,8 +317,8 @@ void MainWindow::poll() {
       playAction_->setText("Play");
     }
   }
-  if (!history_.empty() && history_.back()->inversion.happened() && view_->markedElement() < 0)
-    view_->markElement(history_.back()->inversion.element);  // analysis.inversion = "warn"
+  if (!history_.empty() && history_.back()->record.inversion.happened() && view_->markedElement() < 0)
+    view_->markElement(history_.back()->record.inversion.element);  // analysis.inversion = "warn"
   if (wasRunning_ && !runningBefore) {
     wasRunning_ = false;
     if (worker_.lastInvertedElement() >= 0) view_->markElement(worker_.lastInvertedElement());
@@ -346,15 +346,16 @@ void MainWindow::updatePanel() {
     if (statics) lines << QString("load factor τ = %1").arg(s->t, 0, 'f', 4);
     else lines << QString("t = %1 s of %2 s").arg(s->t, 0, 'f', 4).arg(scene_.analysis.tEnd, 0, 'g', 6);
     lines << QString("progress %1 %").arg(100 * s->progress, 0, 'f', 1);
-    lines << QString("step size %1%2").arg(s->stepSize, 0, 'g', 4).arg(statics ? "" : " s");
-    lines << QString("Newton iterations %1 (last step)").arg(s->newtonIterations);
-    lines << QString("steps %1").arg(s->steps);
+    const double loadStep = scene_.analysis.steps > 0 ? 1.0 / scene_.analysis.steps : 0;  // nominal Δτ
+    lines << QString("step size %1%2").arg(statics ? loadStep : s->record.stepSize, 0, 'g', 4).arg(statics ? "" : " s");
+    lines << QString("Newton iterations %1 (last step)").arg(s->record.lastStep.newtonIterations);
+    lines << QString("steps %1").arg(s->record.steps);
     lines << QString("energy error %1").arg(s->energy.error, 0, 'g', 3);
     lines << QString("%1 snapshots stored").arg(history_.size());
-    if (s->inversion.happened())
-      lines << QString("element %1 inverted (det F <= 0) first at t = %2 (red square)").arg(s->inversion.element).arg(s->inversion.t, 0, 'g', 4);
+    if (s->record.inversion.happened())
+      lines << QString("element %1 inverted (det F <= 0) first at t = %2 (red square)").arg(s->record.inversion.element).arg(s->record.inversion.t, 0, 'g', 4);
   }
-  if (!worker_.running() && worker_.lastInvertedElement() >= 0 && !(s && s->inversion.happened()))
+  if (!worker_.running() && worker_.lastInvertedElement() >= 0 && !(s && s->record.inversion.happened()))
     lines << QString("element %1 inverted: the run stopped (red square)").arg(worker_.lastInvertedElement());
   lines << (worker_.running() ? (worker_.paused() ? "paused" : "running")
                               : (worker_.lastStatus().empty() ? "not started" : QString::fromStdString(worker_.lastStatus())));

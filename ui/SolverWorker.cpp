@@ -34,12 +34,8 @@ void SolverWorker::start(const Scene& scene, bool paused) {
       snap->t = s.t;
       snap->e = s.e;
       snap->energy = row;
-      const RunProgress& p = sim.state().progress;
-      snap->stepSize = statics ? (scene_->analysis.steps > 0 ? 1.0 / scene_->analysis.steps : 0) : p.stepSize;
-      snap->newtonIterations = sim.lastStep().newtonIterations;
-      snap->steps = p.steps;
       snap->progress = tEnd > 0 ? std::clamp(s.t / tEnd, 0.0, 1.0) : 1.0;
-      snap->inversion = p.inversion;
+      snap->record = sim.state().record;
       std::shared_ptr<const Snapshot> published = std::move(snap);
       latest_.store(published);
       std::lock_guard<std::mutex> lock(mutex_);
@@ -66,7 +62,7 @@ void SolverWorker::start(const Scene& scene, bool paused) {
       }
       const RunSummary sum = sim.summary();
       if (!sim.finished()) status = "stopped";  // stopped while paused, between steps
-      else status = sum.ok() ? "completed" : sum.status == "stopped" ? "stopped" : "failed: " + sum.message;
+      else status = sum.ok() ? "completed" : sum.status == RunStatus::Stopped ? "stopped" : "failed: " + sum.message;
       if (sum.inversion.happened()) {
         status += "; " + sum.inversion.sentence();
         invertedElement_ = sum.inversion.element;

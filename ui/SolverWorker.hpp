@@ -20,16 +20,14 @@
 
 namespace ancf::ui {
 
+/// One output row of the run, as the worker published it.
 struct Snapshot {
-  long serial = 0;  ///< 1, 2, … in publication order
-  double t = 0;     ///< time [s], or the load factor τ of a static analysis
-  VecX e;
-  EnergyRow energy;
-  double stepSize = 0;         ///< the step the run is taking [s] (τ for statics)
-  int newtonIterations = 0;    ///< of the last accepted step
-  long steps = 0;              ///< accepted steps so far
-  double progress = 0;         ///< t / t_end (τ for statics), in [0, 1]
-  InversionReport inversion;   ///< analysis.inversion = "warn": the first det F ≤ 0 so far
+  long serial = 0;     ///< 1, 2, … in publication order
+  double t = 0;        ///< time [s], or the load factor τ of a static analysis
+  VecX e;              ///< the coordinates at t
+  EnergyRow energy;    ///< the energy account at t
+  double progress = 0; ///< t / t_end (τ for statics), in [0, 1]
+  RunRecord record;    ///< the run record at t (steps, the last step's Newton iterations, step size, inversion)
 };
 
 class SolverWorker {

@@ -25,7 +25,7 @@ class ReferenceMeshError : public SceneError {
 /// element, energy growing past its bound. The message is a full sentence.
 class NumericalError : public std::runtime_error {
  public:
-  enum class Kind { NotFinite, InvertedElement, NewtonDiverged, EnergyGrowth, StepTooSmall, Unstable };
+  enum class Kind { NotFinite, InvertedElement, NewtonDiverged, EnergyGrowth, Unstable };
   NumericalError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
   Kind kind() const { return kind_; }
   static const char* kindName(Kind k) {
@@ -34,7 +34,6 @@ class NumericalError : public std::runtime_error {
       case Kind::InvertedElement: return "inverted_element";
       case Kind::NewtonDiverged: return "newton_diverged";
       case Kind::EnergyGrowth: return "energy_growth";
-      case Kind::StepTooSmall: return "step_too_small";
       case Kind::Unstable: return "unstable_step";
     }
     return "unknown";

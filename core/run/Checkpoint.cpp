@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "AtomicFile.hpp"
@@ -89,10 +90,8 @@ EnergyRow energyRowFromJson(const Reader& r) {
   return e;
 }
 
-RunProgress::Status statusFromName(const std::string& s, const std::string& where) {
-  using S = RunProgress::Status;
-  for (S k : {S::NotStarted, S::Running, S::Completed, S::Failed, S::Stopped})
-    if (s == RunProgress::statusName(k)) return k;
+RunStatus statusFromName(const std::string& s, const std::string& where) {
+  if (const std::optional<RunStatus> k = runStatusFromName(s)) return *k;
   throw SceneError(where + ": unknown status \"" + s + "\"");
 }
 
@@ -131,8 +130,8 @@ Json runStateToJson(const RunState& s) {
                  {"gravity0", m.gravity0},
                  {"scale", m.scale},
                  {"last", energyRowToJson(m.last)}};
-  const RunProgress& p = s.progress;
-  Json progress = {{"status", RunProgress::statusName(p.status)},
+  const RunRecord& p = s.record;
+  Json progress = {{"status", runStatusName(p.status)},
                    {"steps", p.steps},
                    {"rejected_steps", p.rejectedSteps},
                    {"newton_iterations", p.newtonIterations},
@@ -148,7 +147,7 @@ Json runStateToJson(const RunState& s) {
                    {"warnings", p.warnings},
                    {"message", p.message},
                    {"failure", p.failureKind}};
-  if (p.inversion.happened()) progress["inversion"] = p.inversion.toJson("t");
+  if (p.inversion.happened()) progress["inversion"] = inversionToJson(p.inversion, "t");
   return {{"solver", solver}, {"energy", energy}, {"progress", progress}};
 }
 
@@ -185,7 +184,7 @@ RunState runStateFromJson(const Json& j) {
   m.scale = e.number("scale");
   m.last = energyRowFromJson(e.object("last"));
   const Reader p = root.object("progress");
-  RunProgress& g = s.progress;
+  RunRecord& g = s.record;
   g.status = statusFromName(p.string("status"), p.where("status"));
   g.steps = p.integer("steps");
   g.rejectedSteps = p.integer("rejected_steps");

@@ -21,7 +21,7 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
   if (!opt.outDir.empty()) {
     lock = std::make_unique<OutputLock>(opt.outDir, "scene " + (sc.name.empty() ? sc.source : sc.name));
     summary = std::make_unique<SummaryOutput>(opt.outDir);  // reserves summary.json's space first
-    csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->progress.rowsWritten : -1);
+    csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->record.rowsWritten : -1);
     sim.addObserver(*csv);
     sim.addObserver(*summary);
     if (opt.checkpointEvery > 0) {
@@ -41,7 +41,7 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
     // and summary.json says so where it still can be written.
     if (summary) {
       RunSummary s = sim.summary();
-      s.status = "failed";
+      s.status = RunStatus::Failed;
       s.failureKind = "output";
       s.message = std::string("output failed: ") + e.what();
       try {

@@ -1,25 +1,16 @@
 #include "RunSummary.hpp"
 
-#include "Format.hpp"
-
 namespace ancf {
 
-Json InversionReport::toJson(const char* timeKey) const {
-  return {{timeKey, t}, {"element", element}, {"xi", xi}, {"eta", eta}, {"zeta", zeta}, {"det_F", detF}, {"max_points", maxPoints}};
-}
-
-std::string InversionReport::sentence() const {
-  return "det F <= 0 first at t = " + formatNumber(t, 6) + " s in element " + std::to_string(element) +
-         " at (xi, eta, zeta) = (" + formatNumber(xi) + ", " + formatNumber(eta) + ", " + formatNumber(zeta) +
-         "), det F = " + formatNumber(detF, 3) + "; the run went on (analysis.inversion = \"warn\"), with at most " +
-         std::to_string(maxPoints) + " quadrature points inverted at once";
+Json inversionToJson(const InversionReport& r, const char* timeKey) {
+  return {{timeKey, r.t}, {"element", r.element}, {"xi", r.xi}, {"eta", r.eta}, {"zeta", r.zeta}, {"det_F", r.detF}, {"max_points", r.maxPoints}};
 }
 
 Json RunSummary::toJson() const {
   Json j;
   j["scene"] = scene;
   j["analysis"] = analysis;
-  j["status"] = status;
+  j["status"] = runStatusName(status);
   j["message"] = message;
   if (!failureKind.empty()) j["failure"] = failureKind;
   j["t_reached"] = tReached;
@@ -36,7 +27,7 @@ Json RunSummary::toJson() const {
   j["free_dofs"] = freeDofs;
   j["elements"] = elements;
   if (resumes > 0) j["resumes"] = resumes;
-  if (inversion.happened()) j["inversion"] = inversion.toJson("first_t");
+  if (inversion.happened()) j["inversion"] = inversionToJson(inversion, "first_t");
   j["warnings"] = warnings;
   return j;
 }

@@ -1,9 +1,11 @@
 // What a run reports: one energy account per output row, and the summary of the whole run
-// (summary.json): steps, Newton iterations, wall time, energy error, how the run ended.
+// (summary.json): the run record (steps, Newton iterations, wall time, energy error, how the
+// run ended) and what was run.
 #pragma once
 #include <string>
 #include <vector>
 
+#include "RunRecord.hpp"
 #include "SceneSpec.hpp"
 
 namespace ancf {
@@ -20,33 +22,19 @@ struct EnergyRow {
   int invertedPoints = 0;     ///< quadrature points with det F ≤ 0 (analysis.inversion = "warn")
 };
 
-/// The first quadrature point where det F ≤ 0, in a run that went on (analysis.inversion = "warn").
-struct InversionReport {
-  double t = -1;  ///< < 0: none
-  int element = -1;
-  double xi = 0, eta = 0, zeta = 0, detF = 0;
-  int maxPoints = 0;  ///< most points inverted at once in an accepted state
-  bool happened() const { return t >= 0; }
-  std::string sentence() const;
-  /// {"t" or "first_t", "element", "xi", "eta", "zeta", "det_F", "max_points"}.
-  Json toJson(const char* timeKey) const;
-};
+/// {"t" or "first_t", "element", "xi", "eta", "zeta", "det_F", "max_points"} (summary.json uses
+/// "first_t", checkpoint.json "t").
+Json inversionToJson(const InversionReport& r, const char* timeKey);
 
-struct RunSummary {
-  std::string scene, analysis;
-  std::string status = "completed";  ///< "completed", "failed", or "stopped" (a stop request)
-  std::string message;               ///< why it failed (a sentence), or empty
-  std::string failureKind;
-  double tReached = 0;
-  long steps = 0, rejectedSteps = 0, newtonIterations = 0, tangentEvaluations = 0;
-  double wallSeconds = 0;  ///< computing time, summed over a run and its resumptions
-  double maxEnergyError = 0, finalEnergyError = 0;
-  double stableStep = 0;  ///< explicit: estimated 2/ω_max at t = 0 [s]
-  int dofs = 0, freeDofs = 0, elements = 0;
-  int resumes = 0;        ///< how many times the run was resumed from a checkpoint
-  InversionReport inversion;
-  std::vector<std::string> warnings;
-  bool ok() const { return status == "completed"; }
+/// summary.json: the run record (RunRecord, core/base/RunRecord.hpp) and what was run, made by
+/// Simulation::summary; its warnings end with the inversion's sentence where one happened.
+struct RunSummary : RunRecord {
+  std::string scene;     ///< the scene's name, or its file where it has none
+  std::string analysis;  ///< AnalysisSettings::kindName of the analysis
+  double tReached = 0;   ///< t of the last accepted state [s] (τ for statics)
+  int dofs = 0;          ///< coordinates of the model
+  int freeDofs = 0;      ///< coordinates left free by the constraints
+  int elements = 0;      ///< elements of the mesh
   Json toJson() const;
 };
 

@@ -13,21 +13,10 @@ namespace ancf {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Status = RunProgress::Status;
+using Status = RunStatus;
 using Kind = AnalysisSettings::Kind;
 
 }  // namespace
-
-const char* RunProgress::statusName(Status s) {
-  switch (s) {
-    case Status::NotStarted: return "not_started";
-    case Status::Running: return "running";
-    case Status::Completed: return "completed";
-    case Status::Failed: return "failed";
-    case Status::Stopped: return "stopped";
-  }
-  return "?";
-}
 
 Simulation::Simulation(const Scene& scene, StopFlag stop)
     : sc_(scene), stop_(stop), energy_(scene.model, scene.analysis.kind == Kind::Static) {
@@ -42,10 +31,7 @@ NewtonSettings Simulation::newtonSettings() const {
           an.inversion == AnalysisSettings::Inversion::Warn, an.linearSolver};
 }
 
-bool Simulation::finished() const {
-  const Status s = st_.progress.status;
-  return s == Status::Completed || s == Status::Failed || s == Status::Stopped;
-}
+bool Simulation::finished() const { return st_.record.ended(); }
 
 bool Simulation::atEnd() const {
   const AnalysisSettings& an = sc_.analysis;
@@ -58,7 +44,7 @@ bool Simulation::atEnd() const {
 
 void Simulation::chargeTime() {
   const auto now = Clock::now();
-  st_.progress.wallSeconds += std::chrono::duration<double>(now - since_).count();
+  st_.record.wallSeconds += std::chrono::duration<double>(now - since_).count();
   since_ = now;
 }
 
@@ -77,7 +63,7 @@ EnergyAccount::Memory Simulation::accounted(const State& s, const AssemblyResult
 void Simulation::commit(EnergyAccount::Memory&& energy, const AssemblyResult& f) {
   st_.energy = std::move(energy);
   const InversionCount& c = f.inversions;
-  InversionReport& r = st_.progress.inversion;
+  InversionReport& r = st_.record.inversion;
   if (c.points > 0 && !r.happened()) r = {st_.solver.t, c.element, c.xi, c.eta, c.zeta, c.detF, 0};
   r.maxPoints = std::max(r.maxPoints, c.points);
 }
@@ -98,7 +84,7 @@ void Simulation::notify(F&& call) {
 }
 
 void Simulation::writeRow() {
-  RunProgress& p = st_.progress;
+  RunRecord& p = st_.record;
   const EnergyRow& row = st_.energy.last;
   p.maxEnergyError = std::max(p.maxEnergyError, std::abs(row.error));
   p.finalEnergyError = row.error;
@@ -107,15 +93,15 @@ void Simulation::writeRow() {
 }
 
 void Simulation::end(Status status) {
-  st_.progress.status = status;
+  st_.record.status = status;
   chargeTime();
   const RunSummary sum = summary();
   notify([&](RunObserver& o) { o.finished(*this, sum); });
 }
 
 void Simulation::fail(const std::string& kind, const std::string& message) {
-  st_.progress.failureKind = kind;
-  st_.progress.message = message + " (last good state: t = " + formatNumber(st_.solver.t, 4) + ")";
+  st_.record.failureKind = kind;
+  st_.record.message = message + " (last good state: t = " + formatNumber(st_.solver.t, 4) + ")";
   end(Status::Failed);
 }
 
@@ -146,7 +132,7 @@ void Simulation::makeSolver() {
 
 void Simulation::checkStableStep() {
   const AnalysisSettings& an = sc_.analysis;
-  RunProgress& p = st_.progress;
+  RunRecord& p = st_.record;
   if (an.stability == AnalysisSettings::Stability::Off) return;
   // The element bound proves stability wherever dt stays below 80 % of its step; beyond, or
   // when asked, the global power iteration decides (StableStep.hpp).
@@ -170,8 +156,8 @@ void Simulation::checkStableStep() {
 
 void Simulation::start() {
   const AnalysisSettings& an = sc_.analysis;
-  st_.progress.status = Status::Running;
-  st_.progress.stepSize = an.dt;
+  st_.record.status = Status::Running;
+  st_.record.stepSize = an.dt;
   notify([&](RunObserver& o) { o.started(*this); });
   if (an.kind == Kind::Explicit) checkStableStep();
   makeSolver();
@@ -195,15 +181,12 @@ void Simulation::start() {
 
 void Simulation::stepStatics() {
   State trial = st_.solver;
-  const StaticStepReport rep = statics_->step(trial);
+  const StepReport rep = statics_->step(trial);
   EnergyAccount::Memory energy = accounted(trial, statics_->forces());
   st_.solver = std::move(trial);
   commit(std::move(energy), statics_->forces());
-  RunProgress& p = st_.progress;
-  ++p.steps;
-  p.newtonIterations += rep.newtonIterations;
-  p.tangentEvaluations += rep.tangentEvaluations;
-  lastStep_ = {rep.newtonIterations, rep.tangentEvaluations, rep.residual};
+  RunRecord& p = st_.record;
+  p.countStep(rep);
   writeRow();
   notify([&](RunObserver& o) { o.stepped(*this); });
 }
@@ -211,7 +194,7 @@ void Simulation::stepStatics() {
 void Simulation::stepDynamics() {
   const Model& m = sc_.model;
   const AnalysisSettings& an = sc_.analysis;
-  RunProgress& p = st_.progress;
+  RunRecord& p = st_.record;
   State& last = st_.solver;
   const double tEnd = an.tEnd, interval = sc_.output.interval;
   const bool adaptive = an.kind == Kind::Implicit && an.adaptive;
@@ -258,10 +241,7 @@ void Simulation::stepDynamics() {
     EnergyAccount::Memory energy = accounted(trial, integrator_->forces());
     last = std::move(trial);
     commit(std::move(energy), integrator_->forces());
-    ++p.steps;
-    p.newtonIterations += rep.newtonIterations;
-    p.tangentEvaluations += rep.tangentEvaluations;
-    lastStep_ = rep;
+    p.countStep(rep);
     if (last.t >= nextOut - 1e-9 * std::max(an.dt, 1e-300) || last.t >= tEnd - 1e-12 * tEnd) {
       while (p.nextOutput * interval <= last.t + 1e-9 * an.dt) ++p.nextOutput;  // before the row's observers
       writeRow();
@@ -281,7 +261,7 @@ bool Simulation::advance() {
   if (finished()) return false;
   since_ = Clock::now();
   try {
-    if (st_.progress.status == Status::NotStarted) {
+    if (st_.record.status == Status::NotStarted) {
       start();  // the row at t = 0 is this call's output
     } else {
       if (announce_) {
@@ -308,8 +288,8 @@ bool Simulation::advance() {
 }
 
 bool Simulation::advanceToNextOutput() {
-  const long rows = st_.progress.rowsWritten;
-  while (st_.progress.rowsWritten == rows)
+  const long rows = st_.record.rowsWritten;
+  while (st_.record.rowsWritten == rows)
     if (!advance()) return false;
   return true;
 }
@@ -336,7 +316,7 @@ void Simulation::restore(const RunState& s) {
   if (en.started && (en.ePrevious.size() != n || en.workForcePrevious.size() != n ||
                      en.reactionPrevious.size() != (m.prescribed.empty() ? 0 : n)))
     throw SceneError("the state's energy account has the wrong length");
-  const RunProgress& g = s.progress;
+  const RunRecord& g = s.record;
   if (g.steps < 0 || g.rejectedSteps < 0 || g.rowsWritten < 0 || g.nextOutput < 1 || !std::isfinite(x.t) || x.t < 0 ||
       !(g.stepSize >= 0) || !std::isfinite(g.stepSize))
     throw SceneError("the state's counters are out of range (steps, rows, next output, step size or t)");
@@ -345,53 +325,38 @@ void Simulation::restore(const RunState& s) {
     // nothing was accepted, so the resumed run starts over, with its checks.
     st_ = RunState{};
     st_.solver = initialState(m);
-    st_.progress.resumes = g.resumes;
-    lastStep_ = {};
+    st_.record.resumes = g.resumes;
     return;
   }
   const AnalysisSettings& an = sc_.analysis;
-  if (s.progress.status != Status::NotStarted) {
+  if (g.status != Status::NotStarted) {
     if (an.kind == Kind::Implicit && x.residual.size() != n)
       throw SceneError("the state was not made by an implicit analysis (no residual R_n)");
     if (an.kind == Kind::Static && x.loadStepping.step <= 0)
       throw SceneError("the state was not made by a static analysis (no load stepping)");
   }
   st_ = s;
-  lastStep_ = {};
-  if (st_.progress.status == Status::NotStarted) return;
+  st_.record.lastStep = {};
+  if (st_.record.status == Status::NotStarted) return;
   announce_ = true;
   // The solver is a cache: made here, without initialize() (the state has it all).
-  st_.progress.status = Status::Running;
-  st_.progress.message.clear();
-  st_.progress.failureKind.clear();
+  st_.record.status = Status::Running;
+  st_.record.message.clear();
+  st_.record.failureKind.clear();
   makeSolver();
 }
 
 RunSummary Simulation::summary() const {
   const Model& m = sc_.model;
-  const RunProgress& p = st_.progress;
   RunSummary sum;
+  static_cast<RunRecord&>(sum) = st_.record;
   sum.scene = sc_.name.empty() ? sc_.source : sc_.name;
   sum.analysis = AnalysisSettings::kindName(sc_.analysis.kind);
-  sum.status = RunProgress::statusName(p.status);
-  sum.message = p.message;
-  sum.failureKind = p.failureKind;
   sum.tReached = st_.solver.t;
-  sum.steps = p.steps;
-  sum.rejectedSteps = p.rejectedSteps;
-  sum.newtonIterations = p.newtonIterations;
-  sum.tangentEvaluations = p.tangentEvaluations;
-  sum.wallSeconds = p.wallSeconds;
-  sum.maxEnergyError = p.maxEnergyError;
-  sum.finalEnergyError = p.finalEnergyError;
-  sum.stableStep = p.stableStep;
   sum.dofs = m.dofCount();
   sum.freeDofs = m.freeCount();
   sum.elements = m.mesh.elementCount();
-  sum.resumes = p.resumes;
-  sum.warnings = p.warnings;
-  sum.inversion = p.inversion;
-  if (p.inversion.happened()) sum.warnings.push_back(p.inversion.sentence());
+  if (sum.inversion.happened()) sum.warnings.push_back(sum.inversion.sentence());
   return sum;
 }
 

@@ -23,29 +23,11 @@ namespace ancf {
 
 class Simulation;
 
-/// How far a run has come, and how it ended (part of RunState).
-struct RunProgress {
-  enum class Status { NotStarted, Running, Completed, Failed, Stopped };
-  Status status = Status::NotStarted;
-  long steps = 0, rejectedSteps = 0, newtonIterations = 0, tangentEvaluations = 0;
-  long rowsWritten = 0;    ///< output rows so far (t = 0 included)
-  long nextOutput = 1;     ///< k of the next output time k · interval
-  double stepSize = 0;     ///< adaptive: the next step the error control proposes [s]
-  double maxEnergyError = 0, finalEnergyError = 0;
-  double stableStep = 0;   ///< explicit: 2/ω_max estimated at t = 0 [s]
-  double wallSeconds = 0;  ///< computing time so far, over all resumptions [s]
-  int resumes = 0;
-  std::vector<std::string> warnings;
-  std::string message, failureKind;  ///< why it failed
-  InversionReport inversion;         ///< analysis.inversion = "warn": the first one
-  static const char* statusName(Status s);
-};
-
 /// Everything needed to continue a run bit for bit.
 struct RunState {
   State solver;                  ///< t, e, ė, ë and the integrator's memory
   EnergyAccount::Memory energy;  ///< the work integrals
-  RunProgress progress;
+  RunRecord record;              ///< how far the run has come (core/base/RunRecord.hpp)
 };
 
 /// Sees a run's outputs. Every method has an empty default.
@@ -93,9 +75,8 @@ class Simulation {
   /// "failed" ones too (the trouble may come back). Throws SceneError where the state does
   /// not fit the model.
   void restore(const RunState& s);
+  /// The run record with what was run (summary.json).
   RunSummary summary() const;
-  /// The report of the last accepted step (Newton iterations of it).
-  const StepReport& lastStep() const { return lastStep_; }
 
  private:
   void start();
@@ -114,7 +95,7 @@ class Simulation {
   template <class F>
   void notify(F&& call);
   void writeRow();
-  void end(RunProgress::Status status);
+  void end(RunStatus status);
   void fail(const std::string& kind, const std::string& message);
   NewtonSettings newtonSettings() const;
   bool atEnd() const;
@@ -127,7 +108,6 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;  ///< explicit or implicit analyses
   std::unique_ptr<StaticSolver> statics_;   ///< static analyses
   bool announce_ = false;  ///< a restored run: tell the observers before its next step
-  StepReport lastStep_;
   std::vector<RunObserver*> observers_;
   std::chrono::steady_clock::time_point since_;  ///< start of the time not yet charged
 };

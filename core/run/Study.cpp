@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -286,7 +287,7 @@ std::string studyCsv(const StudyPlan& plan, const std::vector<StudyCase>& cases)
   for (const StudyCase& c : cases) {
     o << c.index;
     for (const std::string& v : c.values) o << "," << csvField(v);
-    o << "," << c.summary.status << "," << number(c.summary.wallSeconds, 6) << "," << c.summary.steps << ","
+    o << "," << runStatusName(c.summary.status) << "," << number(c.summary.wallSeconds, 6) << "," << c.summary.steps << ","
       << c.summary.newtonIterations << "," << c.summary.tangentEvaluations << "," << number(c.errorMax, 10) << ","
       << number(c.errorRms, 10) << "," << number(c.errorFinal, 10) << "," << number(c.summary.maxEnergyError, 6) << ","
       << (c.pareto ? "true" : "false") << "\n";
@@ -320,12 +321,12 @@ std::string studyMarkdown(const StudyPlan& plan, const std::vector<StudyCase>& c
     const std::string b = c.pareto ? "**" : "";
     o << "| " << b << c.index << b << " |";
     for (const std::string& v : c.values) o << " " << b << v << b << " |";
-    o << " " << c.summary.status << " | " << number(c.summary.wallSeconds, 3) << " | " << c.summary.steps << " | "
+    o << " " << runStatusName(c.summary.status) << " | " << number(c.summary.wallSeconds, 3) << " | " << c.summary.steps << " | "
       << c.summary.newtonIterations << " | " << b << number(c.errorMax, 3) << b << " | " << number(c.errorRms, 3) << " | "
       << number(c.errorFinal, 3) << " | " << number(c.summary.maxEnergyError, 3) << " |\n";
   }
   for (const StudyCase& c : cases)
-    if (!c.summary.ok()) o << "\nCase " << c.index << " " << c.summary.status << ": " << c.summary.message << "\n";
+    if (!c.summary.ok()) o << "\nCase " << c.index << " " << runStatusName(c.summary.status) << ": " << c.summary.message << "\n";
   return o.str();
 }
 
@@ -336,7 +337,7 @@ void runStudyCase(const StudyPlan& plan, StudyCase& c, const std::string& dir) {
     o.outDir = dir;
     c.summary = runScene(sc, o);
   } catch (const std::exception& e) {  // a file that cannot be written: the case failed, the study goes on
-    c.summary.status = "failed";
+    c.summary.status = RunStatus::Failed;
     c.summary.message = e.what();
   }
 }
@@ -372,7 +373,7 @@ Json StudyCase::toJson() const {
   return {{"index", index},
           {"values", values},
           {"overrides", overrides},
-          {"status", summary.status},
+          {"status", runStatusName(summary.status)},
           {"message", summary.message},
           {"wall_seconds", summary.wallSeconds},
           {"steps", summary.steps},
@@ -390,7 +391,9 @@ StudyCase StudyCase::fromJson(const Json& j) {
   c.index = j["index"];
   c.values = j["values"].get<std::vector<std::string>>();
   c.overrides = j["overrides"].get<std::vector<std::string>>();
-  c.summary.status = j["status"];
+  const std::optional<RunStatus> status = runStatusFromName(j["status"].get<std::string>());
+  if (!status) throw SceneError("a study case with the unknown status " + j["status"].dump());
+  c.summary.status = *status;
   c.summary.message = j["message"];
   c.summary.wallSeconds = j["wall_seconds"];
   c.summary.steps = j["steps"];

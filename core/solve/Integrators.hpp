@@ -18,25 +18,20 @@
 #include "Errors.hpp"
 #include "LinearSolver.hpp"
 #include "MassSolver.hpp"
+#include "RunRecord.hpp"
 #include "StableStep.hpp"
 #include "State.hpp"
 #include "Stop.hpp"
 
 namespace ancf {
 
-struct StepReport {
-  int newtonIterations = 0;
-  int tangentEvaluations = 0;  ///< assemblies and factorizations of the Newton matrix
-  double residual = 0;         ///< final relative residual
-};
-
 class Integrator {
  public:
   virtual ~Integrator() = default;
   /// Sets s.a (and the integrator's part of s) consistent with the equations at s.t.
   virtual void initialize(State& s) = 0;
-  /// Advance s by h. On failure throws NumericalError (or StopRequested) and leaves s as it
-  /// was.
+  /// Advance s by h; the report is what RunRecord::countStep folds in. On failure throws
+  /// NumericalError (or StopRequested) and leaves s as it was.
   virtual StepReport step(State& s, double h) = 0;
   /// Forces at the state that the last initialize() or successful step() produced.
   const AssemblyResult& forces() const { return forces_; }
@@ -86,7 +81,6 @@ class GeneralizedAlpha : public Integrator {
 
   void initialize(State& s) override;
   StepReport step(State& s, double h) override;
-  double beta() const { return beta_; }
 
  private:
   GeneralizedAlpha(const Model& m, double am, double af, NewtonSettings ns);

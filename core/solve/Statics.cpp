@@ -20,10 +20,47 @@ double forceScale(const Model& m, const AssemblyResult& r) {
   return std::max({r.Qe.norm(), std::sqrt(reaction), 1e-30});
 }
 
+/// The step length α of a line search on the energy slope s(α) = Δ·R(e + αΔ) (Crisfield),
+/// from s0 = s(0) < 0: the full step when |s(1)| ≤ ½|s(0)| or the energy still decreases
+/// there, else the Illinois secant on the bracket [0, 1], at most 6 trials, never shorter than
+/// 1/20. slopeAt(α, s) sets s = s(α), or returns false where the state at α is invalid
+/// (inverted or non-finite: the step is too long).
+template <class SlopeAt>
+double lineSearch(double s0, SlopeAt&& slopeAt) {
+  double s1 = 0;
+  double aLo = 0, sLo = s0, aHi = 1.0, sHi = 0;
+  bool ok = slopeAt(1.0, s1);
+  while (!ok && aHi > 0.05) {  // shorten until the trial state is valid
+    aHi *= 0.5;
+    ok = slopeAt(aHi, s1);
+  }
+  sHi = s1;
+  double alpha = aHi;
+  if (ok && sHi > 0 && std::abs(sHi) > 0.5 * std::abs(s0)) {
+    int side = 0;
+    for (int ls = 0; ls < 6; ++ls) {
+      alpha = std::max(0.05, aLo - sLo * (aHi - aLo) / (sHi - sLo));
+      double sa = 0;
+      if (!slopeAt(alpha, sa)) break;
+      if (std::abs(sa) <= 0.5 * std::abs(s0)) break;
+      if (sa > 0) {
+        aHi = alpha, sHi = sa;
+        if (side == -1) sLo *= 0.5;
+        side = -1;
+      } else {
+        aLo = alpha, sLo = sa;
+        if (side == 1) sHi *= 0.5;
+        side = 1;
+      }
+    }
+  }
+  return alpha;
+}
+
 }  // namespace
 
 bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s,
-                  double tau, const StaticSettings& st, StaticStepReport& rep,
+                  double tau, const StaticSettings& st, StepReport& rep,
                   AssemblyResult& forces, std::string* history) {
   std::ostringstream hist;
   s.t = tau;
@@ -36,7 +73,6 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   AssemblyRequest forcesOnly = req;
   forcesOnly.wantMatrix = false;
   VecX rf;
-  rep.tau = tau;
   try {
     // The elastic forces the reference itself computes: pure roundoff (it is stress free by
     // construction), about 1e-16 E t L, and as large as a tiny load on a stiff plate (steel,
@@ -90,9 +126,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
         if (history) *history = hist.str() + " (increment at roundoff)";
         return true;
       }
-      // Line search on the energy slope s(α) = Δ·R(e + αΔ) (Crisfield): the full step when
-      // |s(1)| ≤ ½|s(0)| or the energy still decreases there, else the Illinois secant on the
-      // bracket [0, 1], at most 6 trials, never shorter than 1/20.
+      // Line search on the energy slope s(α) = Δ·R(e + αΔ) (lineSearch above).
       State trial = s;
       AssemblyResult trialForces;
       auto slopeAt = [&](double alpha, double& slope) {
@@ -109,36 +143,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
         return true;
       };
       const double s0 = dx.dot(rf);
-      double alpha = 1.0;
-      if (st.lineSearch && s0 < 0) {
-        double s1 = 0;
-        double aLo = 0, sLo = s0, aHi = 1.0, sHi = 0;
-        bool ok = slopeAt(1.0, s1);
-        while (!ok && aHi > 0.05) {  // shorten until the trial state is valid
-          aHi *= 0.5;
-          ok = slopeAt(aHi, s1);
-        }
-        sHi = s1;
-        alpha = aHi;
-        if (ok && sHi > 0 && std::abs(sHi) > 0.5 * std::abs(s0)) {
-          int side = 0;
-          for (int ls = 0; ls < 6; ++ls) {
-            alpha = std::max(0.05, aLo - sLo * (aHi - aLo) / (sHi - sLo));
-            double sa = 0;
-            if (!slopeAt(alpha, sa)) break;
-            if (std::abs(sa) <= 0.5 * std::abs(s0)) break;
-            if (sa > 0) {
-              aHi = alpha, sHi = sa;
-              if (side == -1) sLo *= 0.5;
-              side = -1;
-            } else {
-              aLo = alpha, sLo = sa;
-              if (side == 1) sHi *= 0.5;
-              side = 1;
-            }
-          }
-        }
-      }
+      const double alpha = st.lineSearch && s0 < 0 ? lineSearch(s0, slopeAt) : 1.0;
       trial.e = s.e;
       m.addFree(trial.e, dx, alpha);
       s.e = trial.e;
@@ -164,7 +169,7 @@ const AssemblyResult& StaticSolver::initialize(State& s) {
   return forces_;
 }
 
-StaticStepReport StaticSolver::step(State& s) {
+StepReport StaticSolver::step(State& s) {
   const LoadStepping& ls = s.loadStepping;
   const double tau = s.t;
   double dtau = ls.step;
@@ -173,7 +178,7 @@ StaticStepReport StaticSolver::step(State& s) {
     State trial = s;
     // Secant predictor: extrapolate the last converged increment to the next load level.
     if (tau > ls.previousLevel) trial.e += (target - tau) / (tau - ls.previousLevel) * (s.e - ls.previous);
-    StaticStepReport rep;
+    StepReport rep;
     std::string history;
     if (staticNewton(m_, pattern_, solver_, trial, target, st_, rep, forces_, &history)) {
       // Grow back towards the nominal increment after a halving.

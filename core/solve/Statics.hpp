@@ -15,13 +15,6 @@ struct StaticSettings {
   bool lineSearch = true;
 };
 
-struct StaticStepReport {
-  double tau = 0;
-  int newtonIterations = 0;
-  int tangentEvaluations = 0;
-  double residual = 0;
-};
-
 /// Steps a static State from one converged load level to the next. Its memory (the next
 /// increment and the secant predictor's previous level) is in State::loadStepping.
 class StaticSolver {
@@ -29,10 +22,10 @@ class StaticSolver {
   StaticSolver(const Model& m, StaticSettings st);
   /// Forces at τ = s.t (for the first output row); also readies s.loadStepping.
   const AssemblyResult& initialize(State& s);
-  /// Converge the next load level. Throws NumericalError(NewtonDiverged) with the residual
+  /// Converge the next load level (s.t is then its τ). Throws NumericalError(NewtonDiverged) with the residual
   /// history where a level does not converge after all halvings, StopRequested on a stop;
   /// s is unchanged then.
-  StaticStepReport step(State& s);
+  StepReport step(State& s);
   bool finished(const State& s) const { return s.t >= 1.0 - 1e-12; }
   /// Forces at the last converged level.
   const AssemblyResult& forces() const { return forces_; }
@@ -48,7 +41,7 @@ class StaticSolver {
 /// Converges one load level τ from s (s updated on success). False where Newton fails;
 /// history gets the relative residuals.
 bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s,
-                  double tau, const StaticSettings& st, StaticStepReport& rep,
+                  double tau, const StaticSettings& st, StepReport& rep,
                   AssemblyResult& forces, std::string* history);
 
 }  // namespace ancf
