@@ -185,8 +185,7 @@ void Simulation::stepStatics() {
   EnergyAccount::Memory energy = accounted(trial, statics_->forces());
   st_.solver = std::move(trial);
   commit(std::move(energy), statics_->forces());
-  RunRecord& p = st_.record;
-  p.countStep(rep);
+  st_.record.countStep(rep);
   writeRow();
   notify([&](RunObserver& o) { o.stepped(*this); });
 }
