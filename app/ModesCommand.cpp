@@ -109,15 +109,15 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     const VecX e0 = about == "static" ? state : sc.model.mesh.referenceVector();
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
-      lo = lo.cwiseMin(e0.segment<3>(12 * n));
-      hi = hi.cwiseMax(e0.segment<3>(12 * n));
+      lo = lo.cwiseMin(e0.segment<3>(positionIndex(n)));
+      hi = hi.cwiseMax(e0.segment<3>(positionIndex(n)));
     }
     const double size = (hi - lo).norm();
     render::VtkSeriesWriter vtk(sc.model, dir, sc.output.sampling, sc.output.zeta);
     for (size_t k = 0; k < modes.shapes.size(); ++k) {
       const VecX& phi = modes.shapes[k];
       double largest = 0;
-      for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) largest = std::max(largest, phi.segment<3>(12 * n).norm());
+      for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) largest = std::max(largest, phi.segment<3>(positionIndex(n)).norm());
       const double scale = largest > 0 ? 0.1 * size / largest : 0.0;
       vtk.write(e0 + scale * phi, static_cast<double>(k + 1));
     }

@@ -27,14 +27,15 @@
 namespace ancf::render {
 
 std::vector<ConstraintMark> constraintMarks(const Model& m) {
+  constexpr int kClamped = 3 * kComponents;  // the coordinates of r, r_x, r_y
   std::vector<int> fixed(m.mesh.nodeCount(), 0), clamp(m.mesh.nodeCount(), 0);
   for (const PrescribedCoordinate& p : m.prescribed) {
-    ++fixed.at(p.dof / 12);
-    if (p.dof % 12 < 9) ++clamp.at(p.dof / 12);  // r, r_x, r_y
+    ++fixed.at(nodeOf(p.dof));
+    if (vectorOf(p.dof) <= toInt(NodalVector::r_y)) ++clamp.at(nodeOf(p.dof));
   }
   std::vector<ConstraintMark> out;
   for (int n = 0; n < m.mesh.nodeCount(); ++n)
-    if (fixed[n] > 0) out.push_back({n, clamp[n] == 9});
+    if (fixed[n] > 0) out.push_back({n, clamp[n] == kClamped});
   return out;
 }
 
@@ -54,7 +55,7 @@ std::string nodeLabel(const Model& m, int node) {
   if (m.mesh.elementCount() == 1) {
     const auto& nodes = m.mesh.elements[0].nodes;
     for (int k = 0; k < 4; ++k)
-      if (nodes[k] == node) return std::string(1, static_cast<char>('A' + k));
+      if (nodes[k] == node) return kElementNodeNames[k];
   }
   return std::to_string(node);
 }
@@ -124,7 +125,7 @@ std::vector<LoadArrow> loadArrows(const Model& m, const std::vector<Load>& loads
     } else if (l.kind == Load::Kind::Gravity && l.vector.norm() > 0) {
       Vec3 c = Vec3::Zero();  // the centre of the nodes, where g starts
       const int nodes = m.mesh.nodeCount();
-      for (int n = 0; n < nodes; ++n) c += e.segment<3>(12 * n);
+      for (int n = 0; n < nodes; ++n) c += e.segment<3>(positionIndex(n));
       c /= nodes;
       out.push_back({c, c + 0.8 * h * l.vector.normalized(), Kind::Gravity});
     } else if (l.kind == Load::Kind::Moment && biggestMoment > 0 && l.vector.norm() > 0) {
@@ -226,7 +227,7 @@ struct ModelMarks::Impl {
     const int nodes = model.mesh.nodeCount();
     if (labelsOn) {
       auto pts = vtkSmartPointer<vtkPoints>::New();
-      for (int n = 0; n < nodes; ++n) pts->InsertNextPoint(e[12 * n], e[12 * n + 1], e[12 * n + 2]);
+      for (int n = 0; n < nodes; ++n) pts->InsertNextPoint(e[positionIndex(n, 0)], e[positionIndex(n, 1)], e[positionIndex(n, 2)]);
       auto pd = vtkSmartPointer<vtkPolyData>::New();
       pd->SetPoints(pts);
       pd->GetPointData()->AddArray(labelText);
@@ -235,13 +236,13 @@ struct ModelMarks::Impl {
     std::vector<double> at;
     if (constraintsOn) {
       for (const ConstraintMark& c : marks)
-        for (int k = 0; k < 3; ++k) at.push_back(e[12 * c.node + k]);
+        for (int k = 0; k < kComponents; ++k) at.push_back(e[positionIndex(c.node, k)]);
     }
     if (constraintsOn && at != placedConstraints) {
       placedConstraints = at;
       auto clamps = vtkSmartPointer<vtkPoints>::New(), pins = vtkSmartPointer<vtkPoints>::New();
       for (const ConstraintMark& c : marks)
-        (c.clamped ? clamps : pins)->InsertNextPoint(e[12 * c.node], e[12 * c.node + 1], e[12 * c.node + 2]);
+        (c.clamped ? clamps : pins)->InsertNextPoint(e[positionIndex(c.node, 0)], e[positionIndex(c.node, 1)], e[positionIndex(c.node, 2)]);
       for (auto [glyph, pts] : {std::pair{clampGlyph, clamps}, std::pair{pinGlyph, pins}}) {
         auto pd = vtkSmartPointer<vtkPolyData>::New();
         pd->SetPoints(pts);

@@ -113,11 +113,25 @@ struct SurfacePipeline::Impl {
     lut = vtkSmartPointer<vtkLookupTable>::New();
     barLut = vtkSmartPointer<vtkLookupTable>::New();
     fillColors();
+    auto empty = vtkSmartPointer<vtkPolyData>::New();  // until the first update()
+    addSurface(empty);
+    addThickness(empty);
+    addEdges(empty);
+    addGradientArrows(empty);
+    addScalarBarAndText();
+    marks = std::make_unique<ModelMarks>(model, renderer);
+    marks->setNodeLabels(opt.nodeLabels);
+    marks->setConstraints(opt.constraints);
+    marks->setLoads(opt.loads);
+    applyRange(opt.range[0], opt.range[1]);
+  }
+
+  /// The mid-surface, smoothly shaded and colored by the field.
+  void addSurface(vtkPolyData* empty) {
     normals = vtkSmartPointer<vtkPolyDataNormals>::New();  // smooth shading of the curved sheet
     normals->SplittingOff();
     normals->ConsistencyOn();
     normals->ComputePointNormalsOn();
-    auto empty = vtkSmartPointer<vtkPolyData>::New();  // until the first update()
     normals->SetInputData(empty);
     surfaceMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     surfaceMapper->SetInputConnection(normals->GetOutputPort());
@@ -135,35 +149,40 @@ struct SurfacePipeline::Impl {
     surfaceActor->GetProperty()->SetInterpolationToGouraud();
     surfaceActor->GetProperty()->BackfaceCullingOff();
     renderer->AddActor(surfaceActor);
-    {  // the faces and walls of a thickness (hidden until a frame has them)
-      for (int k = 0; k < 2; ++k) {  // bottom (ζ = −½) and top (ζ = +½) faces, same coloring
-        faceNormals[k] = vtkSmartPointer<vtkPolyDataNormals>::New();
-        faceNormals[k]->SplittingOff();
-        faceNormals[k]->ConsistencyOn();
-        faceNormals[k]->SetInputData(empty);
-        faceMapper[k] = vtkSmartPointer<vtkPolyDataMapper>::New();
-        faceMapper[k]->SetInputConnection(faceNormals[k]->GetOutputPort());
-        faceMapper[k]->SetLookupTable(lut);
-        faceMapper[k]->SetScalarModeToUsePointFieldData();
-        faceMapper[k]->SelectColorArray(opt.field.c_str());
-        faceMapper[k]->SetColorModeToMapScalars();
-        faceMapper[k]->UseLookupTableScalarRangeOn();
-        faceActor[k] = vtkSmartPointer<vtkActor>::New();
-        faceActor[k]->SetMapper(faceMapper[k]);
-        faceActor[k]->GetProperty()->SetInterpolationToGouraud();
-        faceActor[k]->SetVisibility(false);
-        renderer->AddActor(faceActor[k]);
-      }
-      wallMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-      wallMapper->ScalarVisibilityOff();
-      wallMapper->SetInputData(empty);
-      wallActor = vtkSmartPointer<vtkActor>::New();
-      wallActor->SetMapper(wallMapper);
-      wallActor->GetProperty()->SetColor(0.55, 0.57, 0.6);
-      wallActor->SetVisibility(false);
-      renderer->AddActor(wallActor);
-    }
+  }
 
+  /// The faces and walls of a thickness (hidden until a frame has them).
+  void addThickness(vtkPolyData* empty) {
+    for (int k = 0; k < 2; ++k) {  // bottom (ζ = −½) and top (ζ = +½) faces, same coloring
+      faceNormals[k] = vtkSmartPointer<vtkPolyDataNormals>::New();
+      faceNormals[k]->SplittingOff();
+      faceNormals[k]->ConsistencyOn();
+      faceNormals[k]->SetInputData(empty);
+      faceMapper[k] = vtkSmartPointer<vtkPolyDataMapper>::New();
+      faceMapper[k]->SetInputConnection(faceNormals[k]->GetOutputPort());
+      faceMapper[k]->SetLookupTable(lut);
+      faceMapper[k]->SetScalarModeToUsePointFieldData();
+      faceMapper[k]->SelectColorArray(opt.field.c_str());
+      faceMapper[k]->SetColorModeToMapScalars();
+      faceMapper[k]->UseLookupTableScalarRangeOn();
+      faceActor[k] = vtkSmartPointer<vtkActor>::New();
+      faceActor[k]->SetMapper(faceMapper[k]);
+      faceActor[k]->GetProperty()->SetInterpolationToGouraud();
+      faceActor[k]->SetVisibility(false);
+      renderer->AddActor(faceActor[k]);
+    }
+    wallMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    wallMapper->ScalarVisibilityOff();
+    wallMapper->SetInputData(empty);
+    wallActor = vtkSmartPointer<vtkActor>::New();
+    wallActor->SetMapper(wallMapper);
+    wallActor->GetProperty()->SetColor(0.55, 0.57, 0.6);
+    wallActor->SetVisibility(false);
+    renderer->AddActor(wallActor);
+  }
+
+  /// The element edges (at the mid-surface).
+  void addEdges(vtkPolyData* empty) {
     edgeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     edgeMapper->ScalarVisibilityOff();
     edgeMapper->SetInputData(empty);
@@ -175,9 +194,11 @@ struct SurfacePipeline::Impl {
     edgeActor->GetProperty()->LightingOff();
     edgeActor->SetVisibility(opt.edges);
     renderer->AddActor(edgeActor);
+  }
 
+  /// Arrows of the nodal gradients r_x (red), r_y (green), r_z (blue) at the nodes.
+  void addGradientArrows(vtkPolyData* empty) {
     const double colors[3][3] = {{0.85, 0.1, 0.1}, {0.1, 0.6, 0.1}, {0.1, 0.2, 0.85}};
-    const char* vec[3] = {"r_x", "r_y", "r_z"};
     // Thousands of arrows (more than 100 nodes): each a line from the node to the tip, whose
     // handle is its head. Cones of even 4 facets were 30 triangles an arrow, glyphed again and
     // rasterized at every drag step: a fifth of a frame on a 32 × 32 plate.
@@ -195,7 +216,7 @@ struct SurfacePipeline::Impl {
       glyph[q]->SetSourceConnection(arrow->GetOutputPort());
       glyph[q]->SetVectorModeToUseVector();
       glyph[q]->SetScaleModeToScaleByVector();
-      glyph[q]->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vec[q]);
+      glyph[q]->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, kNodalVectorNames[q + 1]);
       glyph[q]->OrientOn();
       glyph[q]->SetInputData(empty);
       glyphMapper[q] = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -208,7 +229,10 @@ struct SurfacePipeline::Impl {
       glyphActor[q]->SetVisibility(opt.gradients);
       renderer->AddActor(glyphActor[q]);
     }
+  }
 
+  /// The scalar bar of the field (right) and the text of time and field (top left).
+  void addScalarBarAndText() {
     bar = vtkSmartPointer<vtkScalarBarActor>::New();
     bar->SetLookupTable(barLut);
     bar->SetTitle(opt.field.c_str());
@@ -236,11 +260,6 @@ struct SurfacePipeline::Impl {
     text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();  // any window size
     text->GetPositionCoordinate()->SetValue(0.01, 0.985);
     renderer->AddViewProp(text);
-    marks = std::make_unique<ModelMarks>(model, renderer);
-    marks->setNodeLabels(opt.nodeLabels);
-    marks->setConstraints(opt.constraints);
-    marks->setLoads(opt.loads);
-    applyRange(opt.range[0], opt.range[1]);
   }
 
   /// The lookup tables of the color map for the field (colorMapColor at 256 values).
@@ -539,10 +558,10 @@ void SurfacePipeline::setCameraPreset(const std::string& name) {
 void SurfacePipeline::centreCameraOn(const VecX& e) {
   const int n = impl_->model.mesh.nodeCount();
   if (n == 0) return;
-  Vec3 lo = e.segment<3>(0), hi = lo;
+  Vec3 lo = e.segment<3>(positionIndex(0)), hi = lo;
   for (int i = 1; i < n; ++i) {
-    lo = lo.cwiseMin(Vec3(e.segment<3>(12 * i)));
-    hi = hi.cwiseMax(Vec3(e.segment<3>(12 * i)));
+    lo = lo.cwiseMin(Vec3(e.segment<3>(positionIndex(i))));
+    hi = hi.cwiseMax(Vec3(e.segment<3>(positionIndex(i))));
   }
   const Vec3 c = 0.5 * (lo + hi);
   vtkCamera* cam = impl_->renderer->GetActiveCamera();
@@ -553,8 +572,6 @@ void SurfacePipeline::centreCameraOn(const VecX& e) {
   cam->SetPosition(p[0] + c.x() - f[0], p[1] + c.y() - f[1], p[2] + c.z() - f[2]);
   impl_->renderer->ResetCameraClippingRange();
 }
-
-void SurfacePipeline::releaseCamera() { impl_->cameraFixed = false; }
 
 void SurfacePipeline::setField(const std::string& field) {
   Impl& d = *impl_;

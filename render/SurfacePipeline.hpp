@@ -75,8 +75,6 @@ class SurfacePipeline {
   /// Move the camera (direction and distance kept) so that it looks at the centre of the nodes
   /// of e: the view follows a plate that swings away.
   void centreCameraOn(const VecX& e);
-  /// Let the camera follow the surface's bounds again at the next update.
-  void releaseCamera();
   /// The active camera as plain numbers (position, focal point, view up, clipping range [m],
   /// view angle [deg], parallel scale, parallel projection), to put back after something else
   /// moved it.

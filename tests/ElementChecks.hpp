@@ -16,12 +16,12 @@ inline Mat3x16 cylindricalPatch(const ElementSize& s) {
   Mat3x16 E0 = flatElement(s);
   const double R = 0.5;
   for (int j = 0; j < 4; ++j) {
-    const double x = E0(0, 4 * j), y = E0(1, 4 * j);
+    const double x = E0(0, nodalColumn(j, 0)), y = E0(1, nodalColumn(j, 0));
     const double th = x / R;
-    E0.col(4 * j) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
-    E0.col(4 * j + 1) = Vec3(std::cos(th), 0, std::sin(th));
-    E0.col(4 * j + 2) = Vec3(0, 1, 0);
-    E0.col(4 * j + 3) = Vec3(-std::sin(th), 0, std::cos(th));
+    E0.col(nodalColumn(j, 0)) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
+    E0.col(nodalColumn(j, 1)) = Vec3(std::cos(th), 0, std::sin(th));
+    E0.col(nodalColumn(j, 2)) = Vec3(0, 1, 0);
+    E0.col(nodalColumn(j, 3)) = Vec3(-std::sin(th), 0, std::cos(th));
   }
   return rotation(0.7, Vec3(1, 2, 3)) * E0;
 }

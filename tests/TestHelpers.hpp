@@ -20,7 +20,7 @@ inline Mat3x16 flatElement(const ElementSize& s) {
 /// Rigid motion x ↦ R x + c applied to nodal vectors (positions rotate and shift, gradients rotate).
 inline Mat3x16 rigidlyMoved(const Mat3x16& E0, const Mat3& R, const Vec3& c) {
   Mat3x16 E = R * E0;
-  for (int j = 0; j < 4; ++j) E.col(4 * j) += c;
+  for (int j = 0; j < 4; ++j) E.col(nodalColumn(j, 0)) += c;
   return E;
 }
 

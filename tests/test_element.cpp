@@ -159,8 +159,8 @@ TEST(ElasticKernel, BatchedEqualsPointByPointLoop) {
 TEST(ElasticKernel, InversionsCountedAsByThePointLoop) {
   const ElementReference ref = flatRef({5, 3});
   Mat3x16 E = ref.E0;
-  E.col(4 * B + 3) *= -1;  // r_z flipped at node B only: det F < 0 near B, > 0 near D
-  E.col(4 * C + 3) *= -0.2;
+  E.col(nodalColumn(ElementNode::B, NodalVector::r_z)) *= -1;  // r_z flipped at node B only: det F < 0 near B, > 0 near D
+  E.col(nodalColumn(ElementNode::C, NodalVector::r_z)) *= -0.2;
   InversionCount a, b;
   double Ua, Ub;
   elasticTerms(ref, kMat, E, &Ua, nullptr, nullptr, 3, &a);
@@ -264,9 +264,10 @@ TEST(Pendulum, InitialAccelerationsOfTheCorners) {
     ExplicitIntegrator integ(m);
     integ.initialize(s);
     const auto& nodes = m.mesh.elements[0].nodes;  // grid ids: A 0, B 1, C 3, D 2
-    EXPECT_NEAR(s.a[12 * nodes[C] + 2], -25.0 / 28.0 * 9.81, 1e-10);
-    EXPECT_NEAR(s.a[12 * nodes[B] + 2], -19.0 / 14.0 * 9.81, 1e-10);
-    EXPECT_NEAR(s.a[12 * nodes[D] + 2], -19.0 / 14.0 * 9.81, 1e-10);
+    auto rz = [&](ElementNode j) { return s.a[positionIndex(nodes[toInt(j)], 2)]; };  // r.z of node j
+    EXPECT_NEAR(rz(ElementNode::C), -25.0 / 28.0 * 9.81, 1e-10);
+    EXPECT_NEAR(rz(ElementNode::B), -19.0 / 14.0 * 9.81, 1e-10);
+    EXPECT_NEAR(rz(ElementNode::D), -19.0 / 14.0 * 9.81, 1e-10);
     EXPECT_NEAR(s.a.head(3).norm(), 0.0, 1e-15);
   }
 }

@@ -37,10 +37,10 @@ TEST(FundamentalForm, RigidAndStretchedShapes) {
   const Mat3x16 R = test::rigidlyMoved(E0, test::rotation(2.1, Vec3(1, 1, 1)), Vec3(1, 2, 3));
   Mat3x16 S = E0;  // x ↦ 1.3 x, y ↦ 0.8 y
   for (int j = 0; j < 4; ++j) {
-    S(0, 4 * j) *= 1.3;
-    S(1, 4 * j) *= 0.8;
-    S.col(4 * j + 1) = Vec3(1.3, 0, 0);
-    S.col(4 * j + 2) = Vec3(0, 0.8, 0);
+    S(0, nodalColumn(j, 0)) *= 1.3;
+    S(1, nodalColumn(j, 0)) *= 0.8;
+    S.col(nodalColumn(j, 1)) = Vec3(1.3, 0, 0);
+    S.col(nodalColumn(j, 2)) = Vec3(0, 0.8, 0);
   }
   for (double xi : {0.0, 0.37, 1.0})
     for (double eta : {0.0, 0.61}) {
@@ -91,8 +91,8 @@ TEST(Stress, UniaxialStretchGivesTheClosedForm) {
   VecX e = sc.model.initialPositions;
   const double s = 1.1;
   for (int n = 0; n < 4; ++n) {
-    e[12 * n] *= s;
-    e[12 * n + 3] = s;
+    e[positionIndex(n, 0)] *= s;                 // r.x
+    e[coordinateIndex(n, NodalVector::r_x, 0)] = s;  // r_x.x
   }
   const MaterialPointStress st = stressAt(sc.model, e, 0, 0.3, 0.6, 0.2);
   const double exx = 0.5 * (s * s - 1);

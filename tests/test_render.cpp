@@ -509,7 +509,7 @@ TEST(ModelMarks, GravityStartsAtTheCentreAndAMomentIsADoubleArrowOnItsEdge) {
   ASSERT_EQ(g.size(), 1u);
   EXPECT_EQ(g[0].kind, render::LoadArrow::Kind::Gravity);
   Vec3 c = Vec3::Zero();
-  for (int n = 0; n < 4; ++n) c += pend.model.initialPositions.segment<3>(12 * n) / 4;
+  for (int n = 0; n < 4; ++n) c += pend.model.initialPositions.segment<3>(positionIndex(n)) / 4;
   EXPECT_NEAR((g[0].tail - c).norm(), 0, 1e-15);
   EXPECT_NEAR((g[0].tip - g[0].tail - Vec3(0, 0, -0.8 * render::markScale(pend.model))).norm(), 0, 1e-12);
   // Sze's strip: the end moment about −y from the middle of the tip edge (x = 12, y = 0.5).

@@ -282,6 +282,14 @@ TEST(Scene, EveryRuleIsDocumented) {
   for (const SpecRule& r : sceneRules()) EXPECT_FALSE(r.doc.empty()) << r.path;
 }
 
+TEST(Scene, ConstraintFieldsAreTheNodalCoordinateNames) {
+  for (const SpecRule& r : sceneRules()) {
+    if (r.path == "constraints[].fix") {
+      EXPECT_EQ(r.choices, coordinateFieldNames());
+    }
+  }
+}
+
 TEST(Scene, ShippedScenesLoad) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(ANCF_SOURCE_DIR) + "/scenes")) {

@@ -18,7 +18,7 @@ TEST(ShapeFunctions, KroneckerPropertyAtNodes) {
   for (int j = 0; j < 4; ++j) {
     const ShapeValues sv = shapeFunctions(kSize, kNodeXi[j], kNodeEta[j], 0.0);
     for (int i = 0; i < 16; ++i) {
-      const int own = 4 * j;
+      const int own = nodalColumn(j, 0);
       EXPECT_NEAR(sv.S(i), i == own ? 1.0 : 0.0, 1e-14) << "S" << i + 1 << " at node " << j;
       for (int d = 0; d < 3; ++d)
         EXPECT_NEAR(sv.dS(i, d), i == own + d + 1 ? 1.0 : 0.0, 1e-13)
@@ -37,8 +37,8 @@ TEST(ShapeFunctions, ReproduceSpannedMonomials) {
   Vec16 e;
   for (int j = 0; j < 4; ++j) {
     const double x = kNodeXi[j] * kSize.a, y = kNodeEta[j] * kSize.b;
-    e(4 * j) = f(x, y, 0);
-    e.segment<3>(4 * j + 1) = grad(x, y, 0);
+    e(nodalColumn(j, 0)) = f(x, y, 0);
+    e.segment<3>(nodalColumn(j, 1)) = grad(x, y, 0);
   }
   for (double xi : {0.1, 0.45, 0.9})
     for (double eta : {0.2, 0.77})
@@ -71,4 +71,47 @@ TEST(ShapeFunctions, EdgePositionDependsOnlyOnEdgeNodes) {
     const ShapeValues sv = shapeFunctions(kSize, xi, 0.0, 0.0);
     for (int i = 8; i < 16; ++i) EXPECT_NEAR(sv.S(i), 0.0, 1e-15);
   }
+}
+
+// The layout of NodalCoordinates.hpp against its definition 12 n + 3 q + c, the 3×16 matrix of
+// nodal vectors (asNodalMatrix) and the names used in scenes and files.
+TEST(NodalCoordinates, IndexIsTwelvePerNodeThenThreePerVector) {
+  static_assert(kCoordinatesPerNode == 12 && kCoordinatesPerElement == 48 && kShapeFunctions == 16);
+  Vec48 e;
+  for (int i = 0; i < 48; ++i) e(i) = i;
+  const Mat3x16 E = asNodalMatrix(e);
+  int expected = 0;
+  for (int n = 0; n < 4; ++n)
+    for (int q = 0; q < 4; ++q)
+      for (int c = 0; c < 3; ++c, ++expected) {
+        const int i = coordinateIndex(n, q, c);
+        EXPECT_EQ(i, expected);
+        EXPECT_EQ(nodeOf(i), n);
+        EXPECT_EQ(vectorOf(i), q);
+        EXPECT_EQ(componentOf(i), c);
+        EXPECT_EQ(withinNode(i), 3 * q + c);
+        EXPECT_EQ(isPosition(i), q == 0);
+        EXPECT_EQ(columnCoordinate(nodalColumn(n, q), c), i);
+        EXPECT_EQ(E(c, nodalColumn(n, q)), double(i));
+        EXPECT_EQ(nodeOfColumn(nodalColumn(n, q)), n);
+        EXPECT_EQ(vectorOfColumn(nodalColumn(n, q)), q);
+      }
+  EXPECT_EQ(coordinateIndex(ElementNode::C, NodalVector::r_y, 2), 12 * 2 + 3 * 2 + 2);
+  EXPECT_EQ(positionIndex(5, 1), 61);
+  EXPECT_EQ(nodeStart(5), 60);
+  EXPECT_EQ(nextNode(0), 1);
+  EXPECT_EQ(nextNode(3), 0);
+}
+
+TEST(NodalCoordinates, NamesInIndexOrder) {
+  EXPECT_STREQ(nodalVectorName(NodalVector::r_z), "r_z");
+  EXPECT_STREQ(elementNodeName(ElementNode::D), "D");
+  for (int q = 0; q < 4; ++q) EXPECT_EQ(nodalVectorIndex(kNodalVectorNames[q]), q);
+  EXPECT_EQ(nodalVectorIndex("r_w"), -1);
+  EXPECT_EQ(coordinateName(1, 2), "r_x.z");
+  const std::vector<std::string> f = coordinateFieldNames();
+  ASSERT_EQ(f.size(), 16u);
+  EXPECT_EQ(f[3], "r_z");
+  EXPECT_EQ(f[4], "r.x");
+  EXPECT_EQ(f[15], "r_z.z");
 }

@@ -713,8 +713,8 @@ TEST(Gui, CameraPresetsFollowAndHelp) {
   const VecX& e = w.view()->state();
   Vec3 lo = e.head<3>(), hi = lo;
   for (int n = 1; n < 4; ++n) {
-    lo = lo.cwiseMin(Vec3(e.segment<3>(12 * n)));
-    hi = hi.cwiseMax(Vec3(e.segment<3>(12 * n)));
+    lo = lo.cwiseMin(Vec3(e.segment<3>(positionIndex(n))));
+    hi = hi.cwiseMax(Vec3(e.segment<3>(positionIndex(n))));
   }
   const Eigen::Vector3d c = ui::project(w.view()->viewProjection(), 0.5 * (lo + hi));
   EXPECT_NEAR(c.x(), 0.5 * w.view()->width(), 1.0);

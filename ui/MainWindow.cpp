@@ -44,8 +44,7 @@ class ShapeEdit : public QUndoCommand {
 };
 
 QString vectorName(int q) {
-  static const char* n[4] = {"r", "r_x", "r_y", "r_z"};
-  return n[q];
+  return kNodalVectorNames[q];
 }
 
 }  // namespace
@@ -255,7 +254,7 @@ void MainWindow::applyShape(const VecX& e) {
 void MainWindow::setCoordinate(int node, int k, double value) {
   clearRun();  // the edit changes the initial shape: the run (and its frames) are of the old one
   if (!tableDragging_) editBefore_ = shape_;
-  shape_[12 * node + k] = value;
+  shape_[nodeStart(node) + k] = value;
   showShape();
   if (!tableDragging_)
     pushEdit(QString("set %1 of %2").arg(NodeEditor::columnName(k), QString::fromStdString(nodeName(scene_.model, node))));
@@ -264,7 +263,7 @@ void MainWindow::setCoordinate(int node, int k, double value) {
 
 void MainWindow::setVector(int node, int q, double x, double y, double z) {
   clearRun();
-  shape_.segment<3>(12 * node + 3 * q) = Vec3(x, y, z);
+  shape_.segment<3>(coordinateIndex(node, q)) = Vec3(x, y, z);
   editor_->setNode(node, shape_);  // the view already shows the dragged shape
   status_->setText(view_->hoverText());
 }

@@ -127,13 +127,13 @@ Vec3 dragGradient(const ViewProjection& vp, const Vec3& r, const Vec3& g0, doubl
 }
 
 double tableDragStep(int k, double lengthScale, bool fine) {
-  const double base = k < 3 ? 0.01 * (lengthScale > 0 ? lengthScale : 1.0) : 0.01;
+  const double base = isPosition(k) ? 0.01 * (lengthScale > 0 ? lengthScale : 1.0) : 0.01;
   return fine ? 0.1 * base : base;
 }
 
 std::array<bool, 3> freeComponents(const Model& m, int node, int q) {
   std::array<bool, 3> f{};
-  for (int c = 0; c < 3; ++c) f[c] = m.freeIndex.at(12 * node + 3 * q + c) >= 0;
+  for (int c = 0; c < 3; ++c) f[c] = m.freeIndex.at(coordinateIndex(node, q, c)) >= 0;
   return f;
 }
 
@@ -146,11 +146,11 @@ Vec3 keepFixed(const std::array<bool, 3>& free, const Vec3& before, const Vec3& 
 
 std::vector<Vec3> handlePositions(const VecX& e, int nodes, double scale) {
   std::vector<Vec3> h;
-  h.reserve(4 * nodes);
-  for (int n = 0; n < nodes; ++n) {
-    const Vec3 r = e.segment<3>(12 * n);
+  h.reserve(kVectorsPerNode * nodes);
+  for (int n = 0; n < nodes; ++n) {  // at index nodalColumn(n, q)
+    const Vec3 r = e.segment<3>(positionIndex(n));
     h.push_back(r);
-    for (int q = 1; q <= 3; ++q) h.push_back(r + scale * e.segment<3>(12 * n + 3 * q));
+    for (int q = 1; q <= 3; ++q) h.push_back(r + scale * e.segment<3>(coordinateIndex(n, q)));
   }
   return h;
 }
@@ -158,13 +158,13 @@ std::vector<Vec3> handlePositions(const VecX& e, int nodes, double scale) {
 std::string nodeName(const Model& m, int node) {
   if (m.mesh.elementCount() == 1)
     for (int k = 0; k < 4; ++k)
-      if (m.mesh.elements[0].nodes[k] == node) return std::string("node ") + char('A' + k) + " (" + std::to_string(node) + ")";
+      if (m.mesh.elements[0].nodes[k] == node) return std::string("node ") + kElementNodeNames[k] + " (" + std::to_string(node) + ")";
   return "node " + std::to_string(node);
 }
 
 std::string handleDescription(const Model& m, const VecX& e, HandleId h) {
-  static const char* names[4] = {"r", "r_x", "r_y", "r_z"};
-  const Vec3 v = e.segment<3>(12 * h.node + 3 * h.vector);
+  const auto& names = kNodalVectorNames;
+  const Vec3 v = e.segment<3>(coordinateIndex(h.node, h.vector));
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s = (%.6g, %.6g, %.6g)", names[h.vector], v.x(), v.y(), v.z());
   std::string s = nodeName(m, h.node) + ", " + buf;
@@ -178,7 +178,7 @@ std::string handleDescription(const Model& m, const VecX& e, HandleId h) {
   else if (nFree < 3) {
     s += "; fixed:";
     for (int c = 0; c < 3; ++c)
-      if (!free[c]) s += std::string(" ") + char('x' + c);
+      if (!free[c]) s += std::string(" ") + kComponentNames[c];
   }
   return s;
 }

@@ -72,10 +72,12 @@ std::array<bool, 3> freeComponents(const Model& m, int node, int q);
 /// Keep the fixed components at their old values.
 Vec3 keepFixed(const std::array<bool, 3>& free, const Vec3& before, const Vec3& after);
 
-/// One handle: node n, vector q; its index in the list handleList() gives is 4 n + q.
+/// One handle: node n, vector q; its index in the list handlePositions() gives is nodalColumn(n, q) = 4 n + q.
 struct HandleId {
   int node = -1, vector = 0;
   bool valid() const { return node >= 0; }
+  int index() const { return nodalColumn(node, vector); }
+  static HandleId at(int index) { return {nodeOfColumn(index), vectorOfColumn(index)}; }
 };
 /// World positions of the 4 handles of each node of e: r, r + scale r_x, r + scale r_y, r + scale r_z.
 std::vector<Vec3> handlePositions(const VecX& e, int nodes, double scale);

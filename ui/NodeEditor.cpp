@@ -8,15 +8,13 @@
 namespace ancf::ui {
 
 QString NodeEditor::columnName(int k) {
-  static const char* vec[4] = {"r", "r_x", "r_y", "r_z"};
-  static const char* comp[3] = {"x", "y", "z"};
-  return QString("%1.%2").arg(vec[k / 3], comp[k % 3]);
+  return QString::fromStdString(coordinateName(vectorOf(k), componentOf(k)));
 }
 
 NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
-    : QTableWidget(nodes, 12, parent), lengthScale_(lengthScale) {
+    : QTableWidget(nodes, kCoordinatesPerNode, parent), lengthScale_(lengthScale) {
   QStringList headers;
-  for (int k = 0; k < 12; ++k) headers << columnName(k);
+  for (int k = 0; k < kCoordinatesPerNode; ++k) headers << columnName(k);
   setHorizontalHeaderLabels(headers);
   QStringList rows;
   for (int n = 0; n < nodes; ++n) rows << QString("node %1").arg(n);
@@ -25,7 +23,7 @@ NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
   // resized to the contents at each edit (which costs a pass over every row).
   horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
   const int w = fontMetrics().horizontalAdvance("-0.123457") + 10;
-  for (int k = 0; k < 12; ++k) setColumnWidth(k, w);
+  for (int k = 0; k < kCoordinatesPerNode; ++k) setColumnWidth(k, w);
   verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   connect(this, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (updating_) return;
@@ -49,8 +47,8 @@ NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
 
 void NodeEditor::setNode(int n, const VecX& e) {
   updating_ = true;
-  for (int k = 0; k < 12; ++k) {
-    showValue(n, k, e[12 * n + k]);
+  for (int k = 0; k < kCoordinatesPerNode; ++k) {
+    showValue(n, k, e[nodeStart(n) + k]);
   }
   updating_ = false;
 }
@@ -79,7 +77,7 @@ double NodeEditor::value(int n, int k) const {
 void NodeEditor::setCoordinates(const VecX& e) {
   updating_ = true;
   for (int n = 0; n < rowCount(); ++n)
-    for (int k = 0; k < 12; ++k) showValue(n, k, e[12 * n + k]);
+    for (int k = 0; k < kCoordinatesPerNode; ++k) showValue(n, k, e[nodeStart(n) + k]);
   updating_ = false;
 }
 

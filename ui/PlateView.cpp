@@ -216,7 +216,7 @@ void PlateView::placeHandles() {
   const std::vector<Vec3> pos = handlePositions(drawnState(), model_.mesh.nodeCount(), pipe_->arrowScale());
   std::vector<render::HandleMark> marks(pos.size());
   for (size_t i = 0; i < pos.size(); ++i) {
-    const int node = static_cast<int>(i / 4), q = static_cast<int>(i % 4);
+    const int node = nodeOfColumn(static_cast<int>(i)), q = vectorOfColumn(static_cast<int>(i));
     const auto free = freeComponents(model_, node, q);
     marks[i] = {pos[i], q, !(free[0] || free[1] || free[2])};
   }
@@ -267,7 +267,6 @@ void PlateView::takeFrame() {
   pipe_->setArrows(drawnState());
   lastSampleSeconds_ = r->seconds;
   lastSampling_ = r->sampling;
-  shownRequest_ = r->serial;
   unpaintedFrameAt_ = r->requestedAt;
   ++framesShown_;
   if (pendingFit_) {  // fit the camera once, then leave it to the user
@@ -350,7 +349,7 @@ void PlateView::setHandlesVisible(bool on) {
 }
 
 void PlateView::setSelectedNode(int node) {
-  overlay_->setSelected(node >= 0 ? 4 * node : -1);
+  overlay_->setSelected(node >= 0 ? HandleId{node, 0}.index() : -1);
   requestRender();
 }
 
@@ -377,8 +376,8 @@ ViewProjection PlateView::viewProjection() const {
 
 QPointF PlateView::handleScreenPosition(int node, int vector) const {
   const VecX d = drawnState();
-  const Vec3 r = d.segment<3>(12 * node);
-  const Vec3 p = vector == 0 ? r : Vec3(r + pipe_->arrowScale() * d.segment<3>(12 * node + 3 * vector));
+  const Vec3 r = d.segment<3>(positionIndex(node));
+  const Vec3 p = vector == 0 ? r : Vec3(r + pipe_->arrowScale() * d.segment<3>(coordinateIndex(node, vector)));
   const Eigen::Vector3d s = project(viewProjection(), p);
   return {s.x(), s.y()};
 }
@@ -387,13 +386,13 @@ HandleId PlateView::pick(const QPointF& p) const {
   const std::vector<Vec3> pos = handlePositions(drawnState(), model_.mesh.nodeCount(), pipe_->arrowScale());
   const int i = pickNearest(viewProjection(), pos, p.x(), p.y(), kPickRadius);
   if (i < 0) return {};
-  return {i / 4, i % 4};
+  return HandleId::at(i);
 }
 
 void PlateView::setHover(HandleId h, const QPointF& globalPos) {
   const bool changed = h.node != hover_.node || h.vector != hover_.vector;
   hover_ = h;
-  overlay_->setHighlight(h.valid() ? 4 * h.node + h.vector : -1);
+  overlay_->setHighlight(h.valid() ? h.index() : -1);
   hoverText_ = h.valid() ? QString::fromStdString(handleDescription(model_, e_, h)) : QString();
   if (h.valid()) QToolTip::showText(globalPos.toPoint(), hoverText_, this);
   else if (changed) QToolTip::hideText();
@@ -433,7 +432,7 @@ void PlateView::mousePressEvent(QMouseEvent* e) {
     const HandleId h = pick(e->position());
     if (h.valid()) {
       emit nodePicked(h.node);
-      overlay_->setSelected(4 * h.node);
+      overlay_->setSelected(HandleId{h.node, 0}.index());
       const auto free = freeComponents(model_, h.node, h.vector);
       if (!editable_) {
         emit dragRefused("a frame of the run is shown: Reset to edit the initial shape");
@@ -444,8 +443,8 @@ void PlateView::mousePressEvent(QMouseEvent* e) {
       } else {
         drag_ = h;
         dragFrom_ = e->position();
-        dragAnchor_ = e_.segment<3>(12 * h.node);
-        dragVector0_ = e_.segment<3>(12 * h.node + 3 * h.vector);
+        dragAnchor_ = e_.segment<3>(positionIndex(h.node));
+        dragVector0_ = e_.segment<3>(coordinateIndex(h.node, h.vector));
         QToolTip::hideText();  // the readout is drawn in the view while dragging
         hoverText_ = QString::fromStdString(handleDescription(model_, e_, h));
         placeDragLabel(e->position());
@@ -475,9 +474,9 @@ void PlateView::mouseMoveEvent(QMouseEvent* e) {
     }
     const Vec3 before = drag_.vector == 0 ? dragAnchor_ : dragVector0_;
     v = keepFixed(freeComponents(model_, drag_.node, drag_.vector), before, v);
-    e_.segment<3>(12 * drag_.node + 3 * drag_.vector) = v;
+    e_.segment<3>(coordinateIndex(drag_.node, drag_.vector)) = v;
     const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
-    for (int q = 0; q < 4; ++q) overlay_->move(4 * drag_.node + q, pos[4 * drag_.node + q]);
+    for (int q = 0; q < kVectorsPerNode; ++q) overlay_->move(nodalColumn(drag_.node, q), pos[nodalColumn(drag_.node, q)]);
     pipe_->setArrows(e_);
     requestFrame(dragSampling_);
     hoverText_ = QString::fromStdString(handleDescription(model_, e_, drag_));

@@ -131,9 +131,6 @@ class PlateView : public QWidget {
   double lastPaintSeconds() const { return lastPaintSeconds_; }
   double paintSecondsTotal() const { return paintSecondsTotal_; }
   long paints() const { return paints_; }
-  /// The serial of the newest sampling request, and of the one whose frame is on screen.
-  long requestedFrame() const { return sampler_->requested(); }
-  long shownFrame() const { return shownRequest_; }
 
  signals:
   void dragStarted(int node, int vector);
@@ -203,7 +200,7 @@ class PlateView : public QWidget {
   QString hoverText_;
   double lastSampleSeconds_ = 0;
   int lastSampling_ = 0;
-  long framesShown_ = 0, shownRequest_ = 0, paints_ = 0;
+  long framesShown_ = 0, paints_ = 0;
   double lastPaintSeconds_ = 0, paintSecondsTotal_ = 0;
   Latency latency_;
   std::optional<std::chrono::steady_clock::time_point> unpaintedFrameAt_;

@@ -1,10 +1,11 @@
-// Basic types and the index layout of the Mikkola–Shabana plate element
-// (Mikkola & Shabana 2000, Eq. 2–3): e = [e_A, e_B, e_C, e_D], e_j = [r, r_x, r_y, r_z].
-// Component c of vector q at node j has local index 12 j + 3 q + c (zero-based).
+// Basic types of the Mikkola–Shabana plate element (Mikkola & Shabana 2000, Eq. 2–3); the index
+// layout of its nodal coordinates is in NodalCoordinates.hpp.
 #pragma once
 #include <Eigen/Dense>
 #include <array>
 #include <cstddef>
+
+#include "NodalCoordinates.hpp"
 
 namespace ancf {
 
@@ -14,18 +15,11 @@ using Vec48 = Eigen::Matrix<double, 48, 1>;
 using Mat48 = Eigen::Matrix<double, 48, 48>;
 using Mat16 = Eigen::Matrix<double, 16, 16>;
 using Vec16 = Eigen::Matrix<double, 16, 1>;
-/// Nodal vectors of one element as columns: column 4 j + q is vector q of node j.
+/// Nodal vectors of one element as columns: column nodalColumn(j, q) = 4 j + q is vector q of node j.
 using Mat3x16 = Eigen::Matrix<double, 3, 16>;
 /// Shape-function gradients: row i is ∇S_{i+1} with respect to (x, y, z) or X.
 using Mat16x3 = Eigen::Matrix<double, 16, 3>;
 using VecX = Eigen::VectorXd;
-
-/// The four nodes of an element, counter-clockwise: A (0,0), B (a,0), C (a,b), D (0,b).
-enum Node : int { A = 0, B = 1, C = 2, D = 3 };
-/// The four nodal vectors: position r and gradients r_x, r_y, r_z.
-enum NodalVector : int { R = 0, RX = 1, RY = 2, RZ = 3 };
-
-constexpr int localIndex(int node, int vec, int comp) { return 12 * node + 3 * vec + comp; }
 
 /// Reshape the 48-vector e into the 3×16 matrix of nodal vectors (column 4 j + q).
 inline Mat3x16 asNodalMatrix(const Vec48& e) {

@@ -113,8 +113,8 @@ std::vector<long long> basisKey(const ElementSize& size, const Mat3x16& E0, cons
   put(size.t, unit);
   for (int j = 0; j < 4; ++j)
     for (int c = 0; c < 3; ++c) {
-      put(E0(c, 4 * j) - E0(c, 0), unit);
-      for (int v = 1; v < 4; ++v) put(E0(c, 4 * j + v), 1e-12);
+      put(E0(c, nodalColumn(j, 0)) - E0(c, 0), unit);
+      for (int v = 1; v < 4; ++v) put(E0(c, nodalColumn(j, v)), 1e-12);
     }
   return key;
 }

@@ -14,7 +14,7 @@ std::optional<MaterialPoint> locateOnMidSurface(const Mesh& mesh, const Vec3& X,
     const ElementSize& s = mesh.elements[el].size;
     // Skip elements whose nodes are all farther than a side (plus tolerance) from X.
     double nearest = 1e300;
-    for (int j = 0; j < 4; ++j) nearest = std::min(nearest, (E0.col(4 * j) - X).norm());
+    for (int j = 0; j < 4; ++j) nearest = std::min(nearest, (E0.col(nodalColumn(j, 0)) - X).norm());
     if (nearest > std::max(s.a, s.b) * 1.5 + tolerance) continue;
     double xi = 0.5, eta = 0.5;
     for (int it = 0; it < 30; ++it) {

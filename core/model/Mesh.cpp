@@ -12,8 +12,8 @@ namespace ancf {
 Mat3x16 Mesh::gather(int el, const VecX& q) const {
   Mat3x16 E;
   for (int j = 0; j < 4; ++j) {
-    const int base = 12 * elements[el].nodes[j];
-    for (int k = 0; k < 4; ++k) E.col(4 * j + k) = q.segment<3>(base + 3 * k);
+    const int node = elements[el].nodes[j];
+    for (int k = 0; k < 4; ++k) E.col(nodalColumn(j, k)) = q.segment<3>(coordinateIndex(node, k));
   }
   return E;
 }
@@ -22,14 +22,14 @@ Mat3x16 Mesh::referenceOf(int el) const {
   Mat3x16 E;
   for (int j = 0; j < 4; ++j) {
     const NodalCoordinates& n = nodes[elements[el].nodes[j]];
-    for (int k = 0; k < 4; ++k) E.col(4 * j + k) = n.segment<3>(3 * k);
+    for (int k = 0; k < 4; ++k) E.col(nodalColumn(j, k)) = n.segment<3>(coordinateIndex(0, k));
   }
   return E;
 }
 
 VecX Mesh::referenceVector() const {
   VecX e(dofCount());
-  for (int i = 0; i < nodeCount(); ++i) e.segment<12>(12 * i) = nodes[i];
+  for (int i = 0; i < nodeCount(); ++i) e.segment<kCoordinatesPerNode>(nodeStart(i)) = nodes[i];
   return e;
 }
 

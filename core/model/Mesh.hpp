@@ -10,7 +10,7 @@
 namespace ancf {
 
 /// 12 nodal coordinates of one node: [r, r_x, r_y, r_z], each (x, y, z).
-using NodalCoordinates = Eigen::Matrix<double, 12, 1>;
+using NodalCoordinates = Eigen::Matrix<double, kCoordinatesPerNode, 1>;
 
 struct MeshElement {
   std::array<int, 4> nodes;  ///< A, B, C, D
@@ -23,9 +23,9 @@ struct Mesh {
 
   int nodeCount() const { return static_cast<int>(nodes.size()); }
   int elementCount() const { return static_cast<int>(elements.size()); }
-  int dofCount() const { return 12 * nodeCount(); }
+  int dofCount() const { return kCoordinatesPerNode * nodeCount(); }
   /// Global index of local coordinate l (0..47) of element el.
-  int globalDof(int el, int l) const { return 12 * elements[el].nodes[l / 12] + l % 12; }
+  int globalDof(int el, int l) const { return nodeStart(elements[el].nodes[nodeOf(l)]) + withinNode(l); }
   /// Element nodal vectors (3×16) gathered from a global coordinate vector.
   Mat3x16 gather(int el, const VecX& q) const;
   /// Reference nodal vectors of element el.

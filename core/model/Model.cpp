@@ -42,7 +42,7 @@ namespace {
 void checkPositionsResolved(const Mesh& mesh, int el) {
   const Mat3x16 X = mesh.referenceOf(el);
   double R = 0;
-  for (int j = 0; j < 4; ++j) R = std::max(R, X.col(4 * j).cwiseAbs().maxCoeff());
+  for (int j = 0; j < 4; ++j) R = std::max(R, X.col(nodalColumn(j, 0)).cwiseAbs().maxCoeff());
   const ElementSize& s = mesh.elements[el].size;
   const double a = std::min(s.a, s.b);
   constexpr double kLimit = 1e-8;
@@ -148,8 +148,8 @@ VecX massTimes(const Model& m, const VecX& x) {
     const Mat3x16 X = m.mesh.gather(el, x);
     const Mat3x16 Y = X * (*m.elements[el].scalarMass);  // M̄ symmetric
     for (int j = 0; j < 4; ++j) {
-      const int base = 12 * m.mesh.elements[el].nodes[j];
-      for (int k = 0; k < 4; ++k) y.segment<3>(base + 3 * k) += Y.col(4 * j + k);
+      const int node = m.mesh.elements[el].nodes[j];
+      for (int k = 0; k < 4; ++k) y.segment<3>(coordinateIndex(node, k)) += Y.col(nodalColumn(j, k));
     }
   }
   return y;

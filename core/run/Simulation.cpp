@@ -240,7 +240,7 @@ void Simulation::stepDynamics() {
       const VecX& est = integrator_->lastErrorEstimate();
       double err = 0;
       for (int i = 0; i < m.dofCount(); ++i) {
-        const bool positionDof = (i % 12) < 3;
+        const bool positionDof = isPosition(i);
         err = std::max(err, std::abs(est[i]) / (an.errorTol * (positionDof ? L : 1.0)));
       }
       const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -1.0 / 3.0), 0.2, 2.0);

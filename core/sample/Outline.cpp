@@ -53,7 +53,7 @@ SampledQuads sampleSideWalls(const Model& m, const VecX& e, int samples, double 
   std::map<std::pair<int, int>, int> uses;
   for (const MeshElement& el : m.mesh.elements)
     for (int c = 0; c < 4; ++c) {
-      const int a = el.nodes[c], b = el.nodes[(c + 1) % 4];
+      const int a = el.nodes[c], b = el.nodes[nextNode(c)];
       ++uses[{std::min(a, b), std::max(a, b)}];
     }
   SampledQuads out;
@@ -61,7 +61,7 @@ SampledQuads sampleSideWalls(const Model& m, const VecX& e, int samples, double 
     const MeshElement& me = m.mesh.elements[el];
     const Mat3x16 E = m.mesh.gather(el, e);
     for (int c = 0; c < 4; ++c) {
-      const int a = me.nodes[c], b = me.nodes[(c + 1) % 4];
+      const int a = me.nodes[c], b = me.nodes[nextNode(c)];
       if (uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
       int prevTop = -1, prevBottom = -1;
       for (int k = 0; k < samples; ++k) {

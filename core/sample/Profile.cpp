@@ -11,10 +11,8 @@ Profile profileAlong(const Model& m, const VecX& e, const std::vector<int>& elem
   if (along != "xi" && along != "eta") throw std::invalid_argument("a profile runs along \"xi\" or \"eta\"");
   if (elements.empty()) throw std::invalid_argument("a profile needs at least one element");
   Profile p;
-  const char* vn[3] = {"r_x", "r_y", "r_z"};
-  const char* cn[3] = {"x", "y", "z"};
-  for (int q = 0; q < 3; ++q)
-    for (int c = 0; c < 3; ++c) p.gradients.push_back({std::string(vn[q]) + "_" + cn[c], {}});
+  for (int q = 1; q < kVectorsPerNode; ++q)  // the gradients r_x, r_y, r_z
+    for (int c = 0; c < kComponents; ++c) p.gradients.push_back({std::string(kNodalVectorNames[q]) + "_" + kComponentNames[c], {}});
   for (const char* n : {"norm_rx", "norm_ry", "norm_rz", "rx_dot_ry", "ry_dot_rz", "rx_dot_rz"}) p.normsAndDots.push_back({n, {}});
   for (const char* n : {"E", "F", "G"}) p.fundamentalForm.push_back({n, {}});
   double s0 = 0;

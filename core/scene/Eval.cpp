@@ -33,8 +33,8 @@ const std::vector<SpecRule>& evalRules() {
     // The material and quadrature keys are the scene's (same ranges, defaults and docs).
     for (const SpecRule& rule : materialRules("material", "Isotropic St. Venant–Kirchhoff material.", true)) r.push_back(rule);
     for (const SpecRule& rule : quadratureRules("quadrature")) r.push_back(rule);
-    add("e", T::NumberArray, true, "48 nodal coordinates").length = 48;
-    add("e0", T::NumberArray, false, "48 reference nodal coordinates").length = 48;
+    add("e", T::NumberArray, true, "48 nodal coordinates").length = kCoordinatesPerElement;
+    add("e0", T::NumberArray, false, "48 reference nodal coordinates").length = kCoordinatesPerElement;
     auto& c = add("compute", T::StringArray, true, "what to compute");
     c.choices = {"mass", "force", "energy", "stiffness", "fundamental_form"};
     add("points", T::NumberRows, false, "[xi, eta] pairs for fundamental_form").length = 2;
@@ -47,9 +47,9 @@ namespace {
 
 Json matrixRows(const Mat48& M) {
   Json rows = Json::array();
-  for (int i = 0; i < 48; ++i) {
+  for (int i = 0; i < kCoordinatesPerElement; ++i) {
     Json row = Json::array();
-    for (int j = 0; j < 48; ++j) row.push_back(M(i, j));
+    for (int j = 0; j < kCoordinatesPerElement; ++j) row.push_back(M(i, j));
     rows.push_back(row);
   }
   return rows;
@@ -79,9 +79,9 @@ Json evaluateElementRequest(const Json& request) {
   const Material mat{req["material"]["E"], req["material"]["nu"], req["material"]["rho"], materialLaw(req["material"])};
   const QuadratureOrder q{req["quadrature"]["in_plane"], req["quadrature"]["thickness"]};
   Vec48 e, e0;
-  for (int i = 0; i < 48; ++i) e(i) = req["e"][i];
+  for (int i = 0; i < kCoordinatesPerElement; ++i) e(i) = req["e"][i];
   if (req.contains("e0")) {
-    for (int i = 0; i < 48; ++i) e0(i) = req["e0"][i];
+    for (int i = 0; i < kCoordinatesPerElement; ++i) e0(i) = req["e0"][i];
   } else {
     e0 = asVector(gridMesh(1, 1, size.a, size.b, size.t).referenceOf(0));
   }

@@ -26,8 +26,9 @@ Vec3 vec3(const Json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j
 
 /// Index q of a nodal vector name: r 0, r_x 1, r_y 2, r_z 3.
 int vectorIndex(const std::string& name) {
-  static const std::map<std::string, int> v = {{"r", 0}, {"r_x", 1}, {"r_y", 2}, {"r_z", 3}};
-  return v.at(name);
+  const int q = nodalVectorIndex(name);
+  if (q < 0) throw std::out_of_range("no nodal vector " + name);
+  return q;
 }
 
 /// A filled time function: every key of its kind is there (defaults from the rules); the
@@ -121,7 +122,7 @@ Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
   Mesh mesh;
   for (const Json& row : m["nodes"]) {
     NodalCoordinates n;
-    for (int k = 0; k < 12; ++k) n(k) = row[k].get<double>();
+    for (int k = 0; k < kCoordinatesPerNode; ++k) n(k) = row[k].get<double>();
     mesh.nodes.push_back(n);
   }
   std::map<std::array<int, 4>, int> seen;  // sorted node ids → the first element that has them
@@ -178,7 +179,7 @@ void readInitialState(const Json& j, ModelSpec& m, std::vector<SceneIssue>& issu
   m.initialVelocities = VecX::Zero(m.mesh.dofCount());
   if (j["initial"].contains("velocity")) {
     const Vec3 v = vec3(j["initial"]["velocity"]);
-    for (int n = 0; n < nn; ++n) m.initialVelocities.segment<3>(12 * n) = v;
+    for (int n = 0; n < nn; ++n) m.initialVelocities.segment<3>(positionIndex(n)) = v;
   }
   std::vector<int> givenAt(nn, -1);
   for (size_t i = 0; i < j["initial"]["nodes"].size(); ++i) {
@@ -193,9 +194,9 @@ void readInitialState(const Json& j, ModelSpec& m, std::vector<SceneIssue>& issu
       issues.push_back({path, "node " + std::to_string(node) + " is given twice (also in initial.nodes[" +
                                   std::to_string(givenAt[node]) + "])"});
     givenAt[node] = static_cast<int>(i);
-    for (int k = 0; k < 12; ++k) {
-      if (in.contains("e")) m.initialPositions[12 * node + k] = in["e"][k];
-      if (in.contains("v")) m.initialVelocities[12 * node + k] = in["v"][k];
+    for (int k = 0; k < kCoordinatesPerNode; ++k) {
+      if (in.contains("e")) m.initialPositions[nodeStart(node) + k] = in["e"][k];
+      if (in.contains("v")) m.initialVelocities[nodeStart(node) + k] = in["v"][k];
     }
   }
 }
@@ -256,14 +257,14 @@ std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mes
         const int q = vectorIndex(f.substr(0, dot));
         for (int comp = 0; comp < 3; ++comp) {
           if (dot != std::string::npos && f[dot + 1] - 'x' != comp) continue;
-          const int dof = 12 * n + 3 * q + comp;
+          const int dof = coordinateIndex(n, q, comp);
           bool dup = false;
           for (size_t k = 0; k < prescribed.size() && !dup; ++k) {
             if (prescribed[k].dof != dof) continue;
             dup = true;
             // The same coordinate twice is fine when both say the same; not when they disagree.
             if (!sameFunction(prescribed[k].offset, offset) && source[k] != static_cast<int>(i))
-              issues.push_back({path, "coordinate " + f.substr(0, dot) + "." + std::string(1, char('x' + comp)) + " of node " +
+              issues.push_back({path, "coordinate " + coordinateName(q, comp) + " of node " +
                                           std::to_string(n) + " is also constrained by constraints[" +
                                           std::to_string(source[k]) + "], with another motion"});
           }
@@ -343,7 +344,7 @@ std::vector<std::pair<int, int>> edgesWhere(const Json& w, const Mesh& mesh) {
   std::vector<std::pair<int, int>> seen, out;
   for (int el = 0; el < mesh.elementCount(); ++el)
     for (int edge = 0; edge < 4; ++edge) {
-      const int a = mesh.elements[el].nodes[edge], b = mesh.elements[el].nodes[(edge + 1) % 4];
+      const int a = mesh.elements[el].nodes[edge], b = mesh.elements[el].nodes[nextNode(edge)];
       if (!matches(a) || !matches(b)) continue;
       const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
       if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;

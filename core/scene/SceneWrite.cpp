@@ -12,7 +12,7 @@ namespace {
 
 Json nodal(const VecX& e, int n) {
   Json a = Json::array();
-  for (int k = 0; k < 12; ++k) a.push_back(e[12 * n + k]);
+  for (int k = 0; k < kCoordinatesPerNode; ++k) a.push_back(e[nodeStart(n) + k]);
   return a;
 }
 
@@ -35,7 +35,7 @@ Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
   Json nodes = Json::array();
   if (as == ShapeAs::Initial) {
     for (int n = 0; n < mesh.nodeCount(); ++n) {
-      const bool moved = (e.segment<12>(12 * n) - mesh.nodes[n]).cwiseAbs().maxCoeff() > 0;
+      const bool moved = (e.segment<kCoordinatesPerNode>(nodeStart(n)) - mesh.nodes[n]).cwiseAbs().maxCoeff() > 0;
       const std::string key = std::to_string(n);
       if (!moved && !velocities.contains(key)) continue;
       Json entry = {{"node", n}};

@@ -25,7 +25,7 @@ Mat3 skew(const Vec3& v) {
 
 void scatterVector(const Mesh& mesh, int el, const Vec48& local, double s, VecX& global) {
   for (int j = 0; j < 4; ++j)
-    global.segment<12>(12 * mesh.elements[el].nodes[j]) += s * local.segment<12>(12 * j);
+    global.segment<kCoordinatesPerNode>(nodeStart(mesh.elements[el].nodes[j])) += s * local.segment<kCoordinatesPerNode>(nodeStart(j));
 }
 
 /// Greedy coloring: each element takes the first group none of whose elements shares a node.
@@ -66,9 +66,9 @@ SystemPattern::SystemPattern(const Model& m, bool withMatrix) : hasMatrix(withMa
   }
   std::vector<int> starts(nf + 1, 0), rows;
   for (int c = 0; c < nf; ++c) {
-    for (int nb : neighbours[m.freeDofs[c] / 12])
-      for (int k = 0; k < 12; ++k) {
-        const int fi = m.freeIndex[12 * nb + k];
+    for (int nb : neighbours[nodeOf(m.freeDofs[c])])
+      for (int k = 0; k < kCoordinatesPerNode; ++k) {
+        const int fi = m.freeIndex[nodeStart(nb) + k];
         if (fi >= 0) rows.push_back(fi);
       }
     starts[c + 1] = static_cast<int>(rows.size());
@@ -104,7 +104,7 @@ VecX gravityForce(const Model& m, const Vec3& g) {
   for (int el = 0; el < m.mesh.elementCount(); ++el) {
     const Vec16& mi = m.elements[el].massMoments;
     Vec48 q;
-    for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) = mi(i) * g;
+    for (int i = 0; i < 16; ++i) q.segment<3>(columnCoordinate(i)) = mi(i) * g;
     scatterVector(m.mesh, el, q, 1.0, Q);
   }
   return Q;
@@ -140,7 +140,7 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
       case Load::Kind::Point: {
         ShapeValues sv = shapeFunctions(mesh.elements[l.element].size, l.xi, l.eta, 0.0);
         Vec48 q;
-        for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) = sv.S(i) * l.vector;
+        for (int i = 0; i < 16; ++i) q.segment<3>(columnCoordinate(i)) = sv.S(i) * l.vector;
         scatterVector(mesh, l.element, q, s, Q);
         break;
       }
@@ -161,7 +161,7 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
           ShapeValues sv = shapeFunctions(ref.size, xi, eta, 0.0);
           const Mat3 J0 = gradient(sv, ref.E0);
           const double len = (dir == 0 ? ref.size.a : ref.size.b) * J0.col(dir).norm();
-          for (int i = 0; i < 16; ++i) q.segment<3>(3 * i) += g.w[k] * len * sv.S(i) * l.vector;
+          for (int i = 0; i < 16; ++i) q.segment<3>(columnCoordinate(i)) += g.w[k] * len * sv.S(i) * l.vector;
         }
         scatterVector(mesh, l.element, q, s, Q);
         break;
@@ -181,12 +181,12 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
               const Vec3 rx = J.col(0), ry = J.col(1);
               const Vec3 n = rx.cross(ry);  // n dA = (r_x × r_y) dx dy
               const double w = g.w[i] * g.w[j] * ab * l.pressure;
-              for (int a = 0; a < 16; ++a) q.segment<3>(3 * a) += w * sv.S(a) * n;
+              for (int a = 0; a < 16; ++a) q.segment<3>(columnCoordinate(a)) += w * sv.S(a) * n;
               if (l.follower && dQde) {
                 const Mat3 Sy = skew(ry), Sx = skew(rx);
                 for (int a = 0; a < 16; ++a)
                   for (int k = 0; k < 16; ++k)
-                    dq.block<3, 3>(3 * a, 3 * k) +=
+                    dq.block<3, 3>(columnCoordinate(a), columnCoordinate(k)) +=
                         w * sv.S(a) * (-sv.dS(k, 0) * Sy + sv.dS(k, 1) * Sx);
               }
             }

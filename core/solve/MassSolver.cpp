@@ -19,12 +19,12 @@ MassSolver::~MassSolver() = default;
 
 MassSolver::MassSolver(const Model& m) {
   const Mesh& mesh = m.mesh;
-  // Scalar unknown (node, vector q) of component c is coordinate 12 node + 3 q + c.
-  std::array<std::vector<int>, 3> local;  // per component: scalar slot 4 node + q → unknown, −1
+  // Scalar unknown (node, vector q) of component c is coordinate coordinateIndex(node, q, c).
+  std::array<std::vector<int>, 3> local;  // per component: scalar slot nodalColumn(node, q) → unknown, −1
   for (int c = 0; c < 3; ++c) {
     local[c].assign(4 * mesh.nodeCount(), -1);
     for (int s = 0; s < 4 * mesh.nodeCount(); ++s) {
-      const int fi = m.freeIndex[12 * (s / 4) + 3 * (s % 4) + c];
+      const int fi = m.freeIndex[coordinateIndex(nodeOfColumn(s), vectorOfColumn(s), c)];
       if (fi < 0) continue;
       local[c][s] = static_cast<int>(comp_[c].free.size());
       comp_[c].free.push_back(fi);
@@ -37,10 +37,10 @@ MassSolver::MassSolver(const Model& m) {
       const Mat16& Mb = *m.elements[el].scalarMass;
       const auto& nodes = mesh.elements[el].nodes;
       for (int j = 0; j < 16; ++j) {
-        const int cj = local[c][4 * nodes[j / 4] + j % 4];
+        const int cj = local[c][nodalColumn(nodes[nodeOfColumn(j)], vectorOfColumn(j))];
         if (cj < 0) continue;
         for (int i = 0; i < 16; ++i) {
-          const int ci = local[c][4 * nodes[i / 4] + i % 4];
+          const int ci = local[c][nodalColumn(nodes[nodeOfColumn(i)], vectorOfColumn(i))];
           if (ci >= 0) t.emplace_back(ci, cj, Mb(i, j));
         }
       }

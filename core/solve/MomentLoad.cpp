@@ -45,7 +45,7 @@ void momentLoad(const ElementReference& ref, int edge, const Vec3& m, const Mat3
     const Vec3 f = ds0 * md / q;  // ∂(M θ ds0)/∂d
     for (int a = 0; a < 16; ++a) {
       const double za = sv.dS(a, 2);
-      if (za != 0) Q.segment<3>(3 * a) += za * f;
+      if (za != 0) Q.segment<3>(columnCoordinate(a)) += za * f;
     }
     if (!dQde) continue;
     const Mat3 H = ds0 * (skewM / q - 2.0 * md * dPerp.transpose() / (q * q));
@@ -54,7 +54,7 @@ void momentLoad(const ElementReference& ref, int edge, const Vec3& m, const Mat3
       if (za == 0) continue;
       for (int b = 0; b < 16; ++b) {
         const double zb = sv.dS(b, 2);
-        if (zb != 0) dQde->block<3, 3>(3 * a, 3 * b) += za * zb * H;
+        if (zb != 0) dQde->block<3, 3>(columnCoordinate(a), columnCoordinate(b)) += za * zb * H;
       }
     }
   }

@@ -31,7 +31,7 @@ double elementLargestEigenvalue(const Mat48& K, const Mat16& Mbar) {
 Mat3x16 relativeCoordinates(const Model& m, int el, const VecX& e) {
   Mat3x16 E = m.mesh.gather(el, e);
   const Vec3 rA = E.col(0);
-  for (int j = 0; j < 4; ++j) E.col(4 * j) -= rA;
+  for (int j = 0; j < 4; ++j) E.col(nodalColumn(j, 0)) -= rA;
   return E;
 }
 

@@ -66,17 +66,16 @@ vtkSmartPointer<vtkPolyData> nodalPoints(const Model& m, const VecX& e) {
   auto pts = vtkSmartPointer<vtkPoints>::New();
   pts->SetDataTypeToDouble();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
-  const char* names[3] = {"r_x", "r_y", "r_z"};
-  vtkSmartPointer<vtkDoubleArray> arr[3];
+  vtkSmartPointer<vtkDoubleArray> arr[3];  // the gradients r_x, r_y, r_z
   for (int q = 0; q < 3; ++q) {
     arr[q] = vtkSmartPointer<vtkDoubleArray>::New();
-    arr[q]->SetName(names[q]);
+    arr[q]->SetName(kNodalVectorNames[q + 1]);
     arr[q]->SetNumberOfComponents(3);
   }
   for (int n = 0; n < m.mesh.nodeCount(); ++n) {
-    const vtkIdType id = pts->InsertNextPoint(e.segment<3>(12 * n).data());
+    const vtkIdType id = pts->InsertNextPoint(e.segment<3>(positionIndex(n)).data());
     verts->InsertNextCell(1, &id);
-    for (int q = 0; q < 3; ++q) arr[q]->InsertNextTuple(e.segment<3>(12 * n + 3 * (q + 1)).data());
+    for (int q = 0; q < 3; ++q) arr[q]->InsertNextTuple(e.segment<3>(coordinateIndex(n, q + 1)).data());
   }
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(pts);

@@ -23,10 +23,10 @@ Model plate() {
 VecX wave(const Model& m, double phase) {
   VecX e = m.initialPositions;
   for (int n = 0; n < m.mesh.nodeCount(); ++n) {
-    const double x = e[12 * n], y = e[12 * n + 1];
-    e[12 * n + 2] = 0.1 * std::sin(6 * x + phase) * std::cos(4 * y);
-    e[12 * n + 5] = 0.6 * std::cos(6 * x + phase) * std::cos(4 * y);
-    e[12 * n + 8] = -0.4 * std::sin(6 * x + phase) * std::sin(4 * y);
+    const double x = e[positionIndex(n, 0)], y = e[positionIndex(n, 1)];
+    e[positionIndex(n, 2)] = 0.1 * std::sin(6 * x + phase) * std::cos(4 * y);
+    e[coordinateIndex(n, NodalVector::r_x, 2)] = 0.6 * std::cos(6 * x + phase) * std::cos(4 * y);
+    e[coordinateIndex(n, NodalVector::r_y, 2)] = -0.4 * std::sin(6 * x + phase) * std::sin(4 * y);
   }
   return e;
 }
