@@ -73,8 +73,8 @@ TEST(Cli, EvalMassMatchesClosedFormAndReferenceIsStressFree) {
 TEST(Cli, EvalPrintsFullPrecisionAndStretchEnergy) {
   Json req = flatRequest({"energy"});
   for (int n = 0; n < 4; ++n) {  // r = (1.2 x, y, z)
-    req["e"][12 * n] = req["e"][12 * n].get<double>() * 1.2;
-    req["e"][12 * n + 3] = 1.2;
+    req["e"][positionIndex(n)] = req["e"][positionIndex(n)].get<double>() * 1.2;
+    req["e"][coordinateIndex(n, NodalVector::r_x)] = 1.2;
   }
   const Result r = ancfCli({"eval", "-"}, req.dump());
   ASSERT_EQ(r.code, 0) << r.err;

@@ -64,12 +64,13 @@ TEST_P(FreeFall, StressFreePlateStaysRigidWithNumericalDamping) {
   const Vec3 g(0.5, -1.0, -9.81);
   const VecX e0 = sc.model.initialPositions;
   for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
-    const Vec3 expect = e0.segment<3>(12 * n) + 0.5 * g * s.t * s.t;
-    EXPECT_LT((s.e.segment<3>(12 * n) - expect).norm(), 1e-10) << "node " << n;
+    const Vec3 expect = e0.segment<3>(positionIndex(n)) + 0.5 * g * s.t * s.t;
+    EXPECT_LT((s.e.segment<3>(positionIndex(n)) - expect).norm(), 1e-10) << "node " << n;
     // Roundoff accumulates to ~1e-11 over 100 steps; a scheme that drops the previous-step
     // forces on the gradients (whose gravity terms m a/24 are not zero) drifts by O(α g t²).
-    EXPECT_LT((s.e.segment<9>(12 * n + 3) - e0.segment<9>(12 * n + 3)).norm(), 1e-9) << "gradients of node " << n;
-    EXPECT_LT((s.v.segment<3>(12 * n) - g * s.t).norm(), 1e-9);
+    const int rx = coordinateIndex(n, NodalVector::r_x);  // the 9 gradient coordinates follow
+    EXPECT_LT((s.e.segment<9>(rx) - e0.segment<9>(rx)).norm(), 1e-9) << "gradients of node " << n;
+    EXPECT_LT((s.v.segment<3>(positionIndex(n)) - g * s.t).norm(), 1e-9);
   }
   EXPECT_LT(r.energy.back().strain, 1e-15);
   EXPECT_LT(std::abs(r.energy.back().error), 1e-10);
@@ -301,7 +302,7 @@ TEST(Loads, FollowerPressureStiffnessMatchesFiniteDifferences) {
   const Model fixed = Model::compile(spec);
   const VecX Q = externalForce(fixed, fixed.initialPositions, 0.0, false);
   double fz = 0;
-  for (int n = 0; n < 4; ++n) fz += Q[12 * n + 2];
+  for (int n = 0; n < 4; ++n) fz += Q[positionIndex(n, 2)];
   EXPECT_NEAR(fz, 1234 * 0.5 * 0.4, 1e-9);
 }
 

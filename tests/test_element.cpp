@@ -55,7 +55,7 @@ TEST(MassMatrix, MatchesClosedFormOfNotes) {
   }
   double sumRR = 0;
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) sumRR += M(4 * i, 4 * j);
+    for (int j = 0; j < 4; ++j) sumRR += M(nodalColumn(i, 0), nodalColumn(j, 0));
   EXPECT_NEAR(sumRR, 1.0, 1e-13);  // total mass
   EXPECT_NEAR((M - M.transpose()).norm(), 0.0, 1e-16);
 }
@@ -106,8 +106,8 @@ TEST(ElasticForce, UniaxialStretchEnergyMatchesClosedForm) {
   Mat3x16 E = ref.E0;
   const double s = 1.2;
   for (int j = 0; j < 4; ++j) {
-    E(0, 4 * j) *= s;
-    E(0, 4 * j + 1) = s;
+    E(0, nodalColumn(j, 0)) *= s;
+    E(0, nodalColumn(j, 1)) = s;
   }
   double U;
   elasticTerms(ref, kMat, E, &U, nullptr, nullptr);
@@ -199,7 +199,7 @@ TEST(ElasticKernel, ElementsOfOneShapeShareTheirBasis) {
 TEST(ElasticForce, InvertedElementIsReported) {
   const ElementReference ref = flatRef();
   Mat3x16 E = ref.E0;
-  for (int j = 0; j < 4; ++j) E.col(4 * j + 3) *= -1;  // r_z flipped: det F < 0 everywhere
+  for (int j = 0; j < 4; ++j) E.col(nodalColumn(j, 3)) *= -1;  // r_z flipped: det F < 0 everywhere
   try {
     elasticTerms(ref, kMat, E, nullptr, nullptr, nullptr, 5);
     FAIL() << "no exception";
@@ -213,7 +213,7 @@ TEST(ElasticForce, InvertedElementIsReported) {
 TEST(ElasticForce, InversionsAreCountedWhereTheRunGoesOn) {
   const ElementReference ref = flatRef();
   Mat3x16 E = ref.E0;
-  for (int j = 0; j < 4; ++j) E.col(4 * j + 3) *= -1;  // r_z flipped: det F = -1 at every point
+  for (int j = 0; j < 4; ++j) E.col(nodalColumn(j, 3)) *= -1;  // r_z flipped: det F = -1 at every point
   InversionCount inv;
   double U = -1;
   Vec48 Q;

@@ -77,7 +77,7 @@ HD strainEnergy(const ElementSize& size, const Mat3x16& E0, const Material& mat,
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) {
             HD v = 0.0;
-            for (int s = 0; s < 16; ++s) v += e[3 * s + r] * HD(sv.dS(s, c));
+            for (int s = 0; s < 16; ++s) v += e[columnCoordinate(s, r)] * HD(sv.dS(s, c));
             J[r][c] = v;
           }
         for (int r = 0; r < 3; ++r)
@@ -133,11 +133,11 @@ Mat3x16 curvedReference(const ElementSize& s) {
   Mat3x16 E0 = flatElement(s);
   const double R = 0.5;
   for (int j = 0; j < 4; ++j) {
-    const double x = E0(0, 4 * j), y = E0(1, 4 * j), th = x / R;
-    E0.col(4 * j) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
-    E0.col(4 * j + 1) = Vec3(1.2 * std::cos(th), 0, 1.2 * std::sin(th));  // not unit: a stretched parametrization
-    E0.col(4 * j + 2) = Vec3(0.1, 0.9, 0);
-    E0.col(4 * j + 3) = Vec3(-std::sin(th), 0, std::cos(th));
+    const double x = E0(0, nodalColumn(j, 0)), y = E0(1, nodalColumn(j, 0)), th = x / R;
+    E0.col(nodalColumn(j, 0)) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
+    E0.col(nodalColumn(j, 1)) = Vec3(1.2 * std::cos(th), 0, 1.2 * std::sin(th));  // not unit: a stretched parametrization
+    E0.col(nodalColumn(j, 2)) = Vec3(0.1, 0.9, 0);
+    E0.col(nodalColumn(j, 3)) = Vec3(-std::sin(th), 0, std::cos(th));
   }
   return rotation(0.7, Vec3(1, 2, 3)) * E0;
 }

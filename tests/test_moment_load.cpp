@@ -27,7 +27,7 @@ ElementReference flatRef() { return makeElementReference(kSize, flatElement(kSiz
 Vec3 fibre(const Mat3x16& E, double xi, double eta) {
   const double N[4] = {(1 - xi) * (1 - eta), xi * (1 - eta), xi * eta, (1 - xi) * eta};
   Vec3 d = Vec3::Zero();
-  for (int j = 0; j < 4; ++j) d += N[j] * E.col(4 * j + 3);
+  for (int j = 0; j < 4; ++j) d += N[j] * E.col(nodalColumn(j, 3));
   return d;
 }
 
@@ -86,8 +86,8 @@ TEST(MomentLoad, ForceIsTheGradientOfAnIndependentWorkPotential) {
     EXPECT_GT(Q.cwiseAbs().maxCoeff(), 0.1);
     // Only the fibres r_z (local vectors 3, 7, 11, 15) are loaded.
     for (int k = 0; k < 16; ++k) {
-      if (k % 4 != 3) {
-        EXPECT_EQ(Q.segment<3>(3 * k).norm(), 0.0) << k;
+      if (vectorOfColumn(k) != toInt(NodalVector::r_z)) {
+        EXPECT_EQ(Q.segment<3>(columnCoordinate(k)).norm(), 0.0) << k;
       }
     }
   }
@@ -137,7 +137,7 @@ TEST(MomentLoad, DoesTheWorkOfTheMomentOnARigidRotationAboutItsAxis) {
   }
   // A fibre along the axis has no angle: refused with a sentence.
   Mat3x16 E = flatElement(kSize);
-  for (int j = 0; j < 4; ++j) E.col(4 * j + 3) = Vec3(0, 1, 0);
+  for (int j = 0; j < 4; ++j) E.col(nodalColumn(j, 3)) = Vec3(0, 1, 0);
   Vec48 Q;
   EXPECT_THROW(momentLoad(ref, 1, m, E, Q), NumericalError);
 }

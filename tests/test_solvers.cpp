@@ -23,7 +23,7 @@ Model clampedGrid(int nx, int ny, double nu = 0.3) {
   spec.material = {2e8, nu, 1000};
   for (int j = 0; j <= ny; ++j)
     for (int c : {0, 1, 2, 7})  // r and one component of r_y at x = 0: constraints on single components
-      spec.prescribed.push_back({12 * (j * (nx + 1)) + c, {}});
+      spec.prescribed.push_back({nodeStart(j * (nx + 1)) + c, {}});
   return Model::compile(spec);
 }
 

@@ -139,7 +139,7 @@ void expectStressFreeUnderRigidMotion(const Model& m) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   VecX e1 = e0;
   for (int n = 0; n < m.mesh.nodeCount(); ++n)
-    for (int q = 0; q < 4; ++q) e1.segment<3>(12 * n + 3 * q) = R * e0.segment<3>(12 * n + 3 * q) + (q == 0 ? Vec3(1, 2, 3) : Vec3::Zero());
+    for (int q = 0; q < 4; ++q) e1.segment<3>(coordinateIndex(n, q)) = R * e0.segment<3>(coordinateIndex(n, q)) + (q == 0 ? Vec3(1, 2, 3) : Vec3::Zero());
   for (const VecX* e : {&e0, static_cast<const VecX*>(&e1)}) {
     AssemblyRequest req;
     req.statics = true;
@@ -171,7 +171,7 @@ TEST(CurvedBenchmarks, HemisphereReferenceIsStressFreeAndStaysSoUnderRigidMotion
   EXPECT_LT((in - Vec3(0, 10, 0)).norm(), 1e-12);
   // Every node on the sphere R = 10, its r_z the outward normal.
   for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
-    const Vec3 r = e0.segment<3>(12 * n), rz = e0.segment<3>(12 * n + 9);
+    const Vec3 r = e0.segment<3>(positionIndex(n)), rz = e0.segment<3>(coordinateIndex(n, NodalVector::r_z));
     EXPECT_NEAR(r.norm(), 10.0, 1e-12);
     EXPECT_LT((rz - r / 10).norm(), 1e-12);
   }

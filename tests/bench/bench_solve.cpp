@@ -24,8 +24,9 @@ Model gridModel(int n) {
   spec.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
   spec.material = {2e8, 0.3, 1000};
   for (int j = 0; j <= n; ++j)
-    for (int c = 0; c < 12; ++c)
-      if (c < 3 || (c >= 6 && c < 9)) spec.prescribed.push_back({12 * (j * (n + 1)) + c, {}});  // r, r_y at x = 0
+    for (int c = 0; c < kCoordinatesPerNode; ++c)
+      if (vectorOf(c) == toInt(NodalVector::r) || vectorOf(c) == toInt(NodalVector::r_y))  // r, r_y at x = 0
+        spec.prescribed.push_back({nodeStart(j * (n + 1)) + c, {}});
   Load g;
   g.kind = Load::Kind::Gravity;
   g.vector = Vec3(0, 0, -9.81);
