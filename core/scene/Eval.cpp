@@ -12,32 +12,26 @@
 namespace ancf {
 
 const std::vector<SpecRule>& evalRules() {
+  using T = SpecRule::Type;
+  // One row per JSON path of the request (as the scene's rules, SceneSpec.cpp); the material
+  // and quadrature keys are the scene's (same ranges, defaults and docs).
   static const std::vector<SpecRule> rules = [] {
-    using T = SpecRule::Type;
-    std::vector<SpecRule> r;
-    auto add = [&](std::string p, T t, bool required, std::string doc) -> SpecRule& {
-      SpecRule s;
-      s.path = std::move(p);
-      s.type = t;
-      s.required = required;
-      s.doc = std::move(doc);
-      r.push_back(s);
-      return r.back();
+    std::vector<SpecRule> r = {
+        {.path = "element", .type = T::Object, .required = true, .doc = "element size"},
+        {.path = "element.a", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
+        {.path = "element.b", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
+        {.path = "element.t", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
     };
-    add("element", T::Object, true, "element size");
-    for (const char* k : {"element.a", "element.b", "element.t"}) {
-      auto& s = add(k, T::Number, true, "element size [m]");
-      s.min = 0;
-      s.minExclusive = true;
-    }
-    // The material and quadrature keys are the scene's (same ranges, defaults and docs).
     for (const SpecRule& rule : materialRules("material", "Isotropic St. Venant–Kirchhoff material.", true)) r.push_back(rule);
     for (const SpecRule& rule : quadratureRules("quadrature")) r.push_back(rule);
-    add("e", T::NumberArray, true, "48 nodal coordinates").length = 48;
-    add("e0", T::NumberArray, false, "48 reference nodal coordinates").length = 48;
-    auto& c = add("compute", T::StringArray, true, "what to compute");
-    c.choices = {"mass", "force", "energy", "stiffness", "fundamental_form"};
-    add("points", T::NumberRows, false, "[xi, eta] pairs for fundamental_form").length = 2;
+    const std::vector<SpecRule> more = {
+        {.path = "e", .type = T::NumberArray, .required = true, .length = 48, .doc = "48 nodal coordinates"},
+        {.path = "e0", .type = T::NumberArray, .length = 48, .doc = "48 reference nodal coordinates"},
+        {.path = "compute", .type = T::StringArray, .required = true,
+         .choices = {"mass", "force", "energy", "stiffness", "fundamental_form"}, .doc = "what to compute"},
+        {.path = "points", .type = T::NumberRows, .length = 2, .doc = "[xi, eta] pairs for fundamental_form"},
+    };
+    r.insert(r.end(), more.begin(), more.end());
     return r;
   }();
   return rules;

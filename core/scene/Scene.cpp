@@ -34,17 +34,14 @@ int vectorIndex(const std::string& name) {
 /// parameters of the other kinds keep TimeFunction's values, which the kind never reads.
 TimeFunction timeFunction(const Json& j) {
   TimeFunction f;
-  const std::string k = j["kind"];
-  if (k == "constant" || k == "linear") {
-    f.kind = k == "constant" ? TimeFunction::Kind::Constant : TimeFunction::Kind::Linear;
+  f.kind = valueOf(kTimeFunctionKinds, j["kind"].get<std::string>());
+  if (f.kind == TimeFunction::Kind::Constant || f.kind == TimeFunction::Kind::Linear) {
     f.value = j["value"];
-    if (k == "linear") f.rate = j["rate"];
-  } else if (k == "ramp") {
-    f.kind = TimeFunction::Kind::Ramp;
+    if (f.kind == TimeFunction::Kind::Linear) f.rate = j["rate"];
+  } else if (f.kind == TimeFunction::Kind::Ramp) {
     f.to = j["to"];
     f.duration = j["duration"];
   } else {
-    f.kind = TimeFunction::Kind::Sine;
     f.amplitude = j["amplitude"];
     f.frequency = j["frequency"];
     f.phase = j["phase"];
@@ -386,8 +383,7 @@ void readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load
   }
   load.element = l["element"];
   if (load.element >= ne) issues.push_back({path + ".element", noElement(load.element, ne)});
-  const std::string e = l["edge"];
-  load.edge = e == "AB" ? 0 : e == "BC" ? 1 : e == "CD" ? 2 : 3;
+  load.edge = valueOf(kEdgeNames, l["edge"].get<std::string>());
   loads.push_back(load);
 }
 
@@ -414,16 +410,16 @@ std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIs
   for (size_t i = 0; i < j["loads"].size(); ++i) {
     const Json& l = j["loads"][i];
     const std::string path = "loads[" + std::to_string(i) + "]";
-    const std::string kind = l["kind"];
+    const Load::Kind kind = valueOf(kLoadKinds, l["kind"].get<std::string>());
     Load load;
     if (l.contains("scale")) load.scale = timeFunction(l["scale"]);
     bool placed = true;
-    if (kind == "gravity") {
+    if (kind == Load::Kind::Gravity) {
       load.kind = Load::Kind::Gravity;
       load.vector = vec3(l["g"]);
-    } else if (kind == "point") {
+    } else if (kind == Load::Kind::Point) {
       placed = readPointLoad(l, path, mesh, load, issues);
-    } else if (kind == "line" || kind == "moment") {
+    } else if (kind == Load::Kind::Line || kind == Load::Kind::Moment) {
       readLineLoad(l, path, mesh, load, loads, issues);
       placed = false;  // added there, one per edge
     } else {
@@ -441,40 +437,32 @@ Damping readDamping(const Json& j) { return {j["damping"]["mass"], j["damping"][
 AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
   const Json& a = j["analysis"];
   AnalysisSettings an;
-  const std::string kind = a["kind"];
-  an.kind = kind == "kinematic" ? AnalysisSettings::Kind::Kinematic
-          : kind == "static"    ? AnalysisSettings::Kind::Static
-          : kind == "explicit"  ? AnalysisSettings::Kind::Explicit
-                                : AnalysisSettings::Kind::Implicit;
+  an.kind = valueOf(kAnalysisKinds, a["kind"].get<std::string>());
   // Every key that applies to this kind has its value here (defaults filled from the rules).
   auto number = [&](const char* key) { return a.contains(key) ? a[key].get<double>() : 0.0; };
   auto integer = [&](const char* key) { return a.contains(key) ? a[key].get<int>() : 0; };
+  // A named setting: its table's value, or `absent` where the key does not apply to the kind.
+  auto choice = [&](const char* key, const auto& table, auto absent) {
+    return a.contains(key) ? valueOf(table, a[key].get<std::string>()) : absent;
+  };
   an.tEnd = number("t_end");
   an.dt = number("dt");
   an.steps = integer("steps");
   an.maxCutbacks = integer("max_cutbacks");
   an.lineSearch = a.contains("line_search") && a["line_search"].get<bool>();
-  an.scheme = a.contains("scheme") && a["scheme"] == "hht" ? AnalysisSettings::Scheme::HHT : AnalysisSettings::Scheme::GeneralizedAlpha;
+  an.scheme = choice("scheme", kSchemes, AnalysisSettings::Scheme::GeneralizedAlpha);
   an.rhoInf = number("rho_inf");
   an.alpha = number("alpha");
   an.newtonTol = number("newton_tol");
   an.newtonMaxIter = integer("newton_max_iter");
   an.adaptive = a.contains("adaptive") && a["adaptive"].get<bool>();
   an.errorTol = number("error_tol");
-  an.jacobian = a.contains("jacobian") && a["jacobian"] == "reuse" ? AnalysisSettings::Jacobian::Reuse : AnalysisSettings::Jacobian::Fresh;
-  if (a.contains("stability")) {
-    const std::string stability = a["stability"];
-    an.stability = stability == "warn" ? AnalysisSettings::Stability::Warn
-                 : stability == "off"  ? AnalysisSettings::Stability::Off
-                                       : AnalysisSettings::Stability::Refuse;
-  }
-  an.stableStep = a.contains("stable_step") && a["stable_step"] == "power" ? AnalysisSettings::StableStep::Power
-                                                                        : AnalysisSettings::StableStep::Bound;
-  an.linearSolver = a.contains("linear_solver") && a["linear_solver"] == "eigen" ? LinearSolverKind::Eigen
-                                                                             : LinearSolverKind::Cholmod;
+  an.jacobian = choice("jacobian", kJacobians, AnalysisSettings::Jacobian::Fresh);
+  an.stability = choice("stability", kStabilities, AnalysisSettings::Stability::Refuse);
+  an.stableStep = choice("stable_step", kStableSteps, AnalysisSettings::StableStep::Bound);
+  an.linearSolver = choice("linear_solver", kLinearSolvers, LinearSolverKind::Cholmod);
   an.energyBound = number("energy_bound");
-  an.inversion = a.contains("inversion") && a["inversion"] == "warn" ? AnalysisSettings::Inversion::Warn
-                                                                     : AnalysisSettings::Inversion::Stop;
+  an.inversion = choice("inversion", kInversions, AnalysisSettings::Inversion::Stop);
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
     issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
   an.dtMin = minStep(a, an);
@@ -573,15 +561,7 @@ Model compileModel(ModelSpec spec, const std::string& source, const AnalysisSett
 
 }  // namespace
 
-const char* AnalysisSettings::kindName(Kind k) {
-  switch (k) {
-    case Kind::Kinematic: return "kinematic";
-    case Kind::Static: return "static";
-    case Kind::Explicit: return "explicit";
-    case Kind::Implicit: return "implicit";
-  }
-  return "?";
-}
+const char* AnalysisSettings::kindName(Kind k) { return nameOf(kAnalysisKinds, k); }
 
 Json parseJsonText(const std::string& text, const std::string& source) {
   auto lineOf = [&](size_t at) {

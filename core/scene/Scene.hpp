@@ -7,6 +7,7 @@
 #include "Errors.hpp"
 #include "LinearSolver.hpp"
 #include "Model.hpp"
+#include "Names.hpp"
 #include "SceneSpec.hpp"
 
 namespace ancf {
@@ -45,6 +46,25 @@ struct AnalysisSettings {
   bool dynamic() const { return kind == Kind::Explicit || kind == Kind::Implicit; }
   static const char* kindName(Kind k);
 };
+
+// The names of the analysis settings in scenes (rules' choices, the reader, kindName).
+inline constexpr std::array<EnumName<AnalysisSettings::Kind>, 4> kAnalysisKinds{{
+    {AnalysisSettings::Kind::Kinematic, "kinematic"},
+    {AnalysisSettings::Kind::Static, "static"},
+    {AnalysisSettings::Kind::Explicit, "explicit"},
+    {AnalysisSettings::Kind::Implicit, "implicit"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Scheme>, 2> kSchemes{{
+    {AnalysisSettings::Scheme::GeneralizedAlpha, "generalized_alpha"}, {AnalysisSettings::Scheme::HHT, "hht"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Jacobian>, 2> kJacobians{{
+    {AnalysisSettings::Jacobian::Fresh, "fresh"}, {AnalysisSettings::Jacobian::Reuse, "reuse"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Stability>, 3> kStabilities{{
+    {AnalysisSettings::Stability::Refuse, "refuse"},
+    {AnalysisSettings::Stability::Warn, "warn"},
+    {AnalysisSettings::Stability::Off, "off"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::StableStep>, 2> kStableSteps{{
+    {AnalysisSettings::StableStep::Bound, "bound"}, {AnalysisSettings::StableStep::Power, "power"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Inversion>, 2> kInversions{{
+    {AnalysisSettings::Inversion::Stop, "stop"}, {AnalysisSettings::Inversion::Warn, "warn"}}};
 
 /// A line of the mid-surface for profile plots (Figs. 3–5, 11–13). Defaults: the rule table
 /// (output.profile.*), filled before this is read; the fields here are only zero-initialized.

@@ -11,6 +11,7 @@
 
 #include "Errors.hpp"
 #include "Format.hpp"
+#include "Scene.hpp"
 
 namespace ancf {
 
@@ -18,101 +19,42 @@ namespace {
 
 using T = SpecRule::Type;
 
-struct RuleBuilder {
-  std::vector<SpecRule> rules;
-  SpecRule& add(std::string path, T type, std::string doc) {
-    if (rules.size() == rules.capacity()) throw std::logic_error("RuleBuilder: reserve more rules");
-    SpecRule r;
-    r.path = std::move(path);
-    r.type = type;
-    r.doc = std::move(doc);
-    rules.push_back(std::move(r));
-    return rules.back();
-  }
-  SpecRule& positive(std::string path, std::string doc) {
-    SpecRule& r = add(std::move(path), T::Number, std::move(doc));
-    r.min = 0;
-    r.minExclusive = true;
-    return r;
-  }
-  void append(const std::vector<SpecRule>& more) {
-    for (const SpecRule& r : more) add(r.path, r.type, r.doc) = r;
-  }
-  void timeFunction(const std::string& p, const std::string& what) {
-    add(p, T::Object, what + " A function of time f(t) with exact derivatives.");
-    auto& k = add(p + ".kind", T::String,
-                  "`constant`: f = value; `linear`: f = value + rate t; `ramp`: rises smoothly "
-                  "(3s² − 2s³, s = t/duration) from 0 to `to`, then stays; `sine`: f = amplitude "
-                  "sin(2π frequency t + phase).");
-    k.required = true;
-    k.choices = {"constant", "linear", "ramp", "sine"};
-    auto& v = add(p + ".value", T::Number, "Value of `constant`, or of `linear` at t = 0.");
-    v.defaultValue = 0.0;
-    v.when = {"constant", "linear"};
-    auto& r = add(p + ".rate", T::Number, "Slope of `linear` [unit/s].");
-    r.required = true;
-    r.when = {"linear"};
-    auto& to = add(p + ".to", T::Number, "Final value of `ramp`.");
-    to.defaultValue = 1.0;
-    to.when = {"ramp"};
-    auto& d = positive(p + ".duration", "Rise time of `ramp` [s].");
-    d.required = true;
-    d.when = {"ramp"};
-    auto& am = add(p + ".amplitude", T::Number, "Amplitude of `sine`.");
-    am.required = true;
-    am.when = {"sine"};
-    auto& f = add(p + ".frequency", T::Number, "Frequency of `sine` [Hz].");
-    f.required = true;
-    f.min = 0;
-    f.when = {"sine"};
-    auto& ph = add(p + ".phase", T::Number, "Phase of `sine` [rad].");
-    ph.defaultValue = 0.0;
-    ph.when = {"sine"};
-  }
-};
+/// The rule lists one after the other.
+std::vector<SpecRule> concat(std::initializer_list<std::vector<SpecRule>> parts) {
+  std::vector<SpecRule> out;
+  for (const std::vector<SpecRule>& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
 
 }  // namespace
 
 MaterialLaw materialLaw(const Json& material) {
-  return material.contains("law") && material["law"] == "svk-decoupled-thickness" ? MaterialLaw::SvkDecoupledThickness
-                                                                                   : MaterialLaw::Svk;
+  return material.contains("law") ? valueOf(kMaterialLaws, material["law"].get<std::string>()) : MaterialLaw::Svk;
 }
 
+// The rule tables: one row per JSON path {path, type, required, default, range, length,
+// choices, when (the kinds it applies to), doc}, in the order of docs/scene-format.md.
+
 std::vector<SpecRule> materialRules(const std::string& prefix, const std::string& objectDoc, bool required) {
-  RuleBuilder b;
-  b.rules.reserve(5);
-  auto& obj = b.add(prefix, T::Object, objectDoc);
-  obj.required = required;
-  b.positive(prefix + ".E", "Young's modulus [Pa].").required = true;
-  auto& nu = b.add(prefix + ".nu", T::Number, "Poisson's ratio, 0 ≤ ν < 0.5.");
-  nu.required = true;
-  nu.min = 0;
-  nu.max = 0.5;
-  nu.maxExclusive = true;  // ν = 0.5 makes λ infinite
-  b.positive(prefix + ".rho", "Mass density [kg/m³].").required = true;
-  auto& law = b.add(prefix + ".law", T::String,
-                    "`svk`: the paper's 3-D St. Venant–Kirchhoff law (bending too stiff by (1 − ν)²/(1 − 2ν) from Poisson "
+  return {
+      {.path = prefix, .type = T::Object, .required = required, .doc = objectDoc},
+      {.path = prefix + ".E", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Young's modulus [Pa]."},
+      // ν = 0.5 makes λ infinite
+      {.path = prefix + ".nu", .type = T::Number, .required = true, .min = 0, .max = 0.5, .maxExclusive = true, .doc = "Poisson's ratio, 0 ≤ ν < 0.5."},
+      {.path = prefix + ".rho", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Mass density [kg/m³]."},
+      {.path = prefix + ".law", .type = T::String, .defaultValue = "svk", .choices = namesOf(kMaterialLaws), .doc = "`svk`: the paper's 3-D St. Venant–Kirchhoff law (bending too stiff by (1 − ν)²/(1 − 2ν) from Poisson "
                     "thickness locking, 1.225 at ν = 0.3); `svk-decoupled-thickness`: the remedy, plane stress for the in-plane "
                     "strains, E ε_nn without Poisson coupling for the normal strain, μ for the transverse shears, in the frame of "
-                    "the reference mid-surface (Kirchhoff's bending stiffness; equal to `svk` at ν = 0).");
-  law.defaultValue = "svk";
-  law.choices = {"svk", "svk-decoupled-thickness"};
-  return b.rules;
+                    "the reference mid-surface (Kirchhoff's bending stiffness; equal to `svk` at ν = 0)."},
+  };
 }
 
 std::vector<SpecRule> quadratureRules(const std::string& prefix) {
-  RuleBuilder b;
-  b.rules.reserve(3);
-  b.add(prefix, T::Object, "Gauss orders of the elastic terms (the mass matrix is always exact).").defaultValue = Json::object();
-  auto& qi = b.add(prefix + ".in_plane", T::Integer, "Points per in-plane direction, 2 to 10 (Chrono: 4).");
-  qi.defaultValue = 5;
-  qi.min = 2;
-  qi.max = 10;
-  auto& qt = b.add(prefix + ".thickness", T::Integer, "Points through the thickness, 2 to 5 (Chrono: 2).");
-  qt.defaultValue = 3;
-  qt.min = 2;
-  qt.max = 5;
-  return b.rules;
+  return {
+      {.path = prefix, .type = T::Object, .defaultValue = Json::object(), .doc = "Gauss orders of the elastic terms (the mass matrix is always exact)."},
+      {.path = prefix + ".in_plane", .type = T::Integer, .defaultValue = 5, .min = 2, .max = 10, .doc = "Points per in-plane direction, 2 to 10 (Chrono: 4)."},
+      {.path = prefix + ".thickness", .type = T::Integer, .defaultValue = 3, .min = 2, .max = 5, .doc = "Points through the thickness, 2 to 5 (Chrono: 2)."},
+  };
 }
 
 const Json& kinematicMaterial() {
@@ -122,267 +64,150 @@ const Json& kinematicMaterial() {
 
 namespace {
 
+/// The rules of a time function f(t) under `p` (constraints[].motion, loads[].scale); `what`
+/// begins the object's doc.
+std::vector<SpecRule> timeFunctionRules(const std::string& p, const std::string& what) {
+  return {
+      {.path = p, .type = T::Object, .doc = what + " A function of time f(t) with exact derivatives."},
+      {.path = p + ".kind", .type = T::String, .required = true, .choices = namesOf(kTimeFunctionKinds), .doc = "`constant`: f = value; `linear`: f = value + rate t; `ramp`: rises smoothly (3s² − 2s³, s = t/duration) from 0 to `to`, then stays; `sine`: f = amplitude sin(2π frequency t + phase)."},
+      {.path = p + ".value", .type = T::Number, .defaultValue = 0.0, .when = {"constant", "linear"}, .doc = "Value of `constant`, or of `linear` at t = 0."},
+      {.path = p + ".rate", .type = T::Number, .required = true, .when = {"linear"}, .doc = "Slope of `linear` [unit/s]."},
+      {.path = p + ".to", .type = T::Number, .defaultValue = 1.0, .when = {"ramp"}, .doc = "Final value of `ramp`."},
+      {.path = p + ".duration", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"ramp"}, .doc = "Rise time of `ramp` [s]."},
+      {.path = p + ".amplitude", .type = T::Number, .required = true, .when = {"sine"}, .doc = "Amplitude of `sine`."},
+      {.path = p + ".frequency", .type = T::Number, .required = true, .min = 0, .when = {"sine"}, .doc = "Frequency of `sine` [Hz]."},
+      {.path = p + ".phase", .type = T::Number, .defaultValue = 0.0, .when = {"sine"}, .doc = "Phase of `sine` [rad]."},
+  };
+}
+
+/// The top-level keys and the mesh.
+std::vector<SpecRule> meshRules() {
+  return {
+      {.path = "version", .type = T::Integer, .required = true, .min = 1, .max = 1, .doc = "Scene format version; must be 1."},
+      {.path = "name", .type = T::String, .defaultValue = "", .doc = "Short name of the scene, for annotations and summaries."},
+      {.path = "description", .type = T::String, .defaultValue = "", .doc = "What the scene models, and its source."},
+      {.path = "mesh", .type = T::Object, .required = true, .doc = "The plate mesh."},
+      {.path = "mesh.kind", .type = T::String, .required = true, .choices = {"grid", "nodes"}, .doc = "`grid`: a flat nx × ny grid in the x–y plane (NOTES.md numbering); `nodes`: explicit nodes and elements."},
+      {.path = "mesh.nx", .type = T::Integer, .required = true, .min = 1, .when = {"grid"}, .doc = "Number of elements along x."},
+      {.path = "mesh.ny", .type = T::Integer, .required = true, .min = 1, .when = {"grid"}, .doc = "Number of elements along y."},
+      {.path = "mesh.Lx", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"grid"}, .doc = "Plate length along x [m]."},
+      {.path = "mesh.Ly", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"grid"}, .doc = "Plate length along y [m]."},
+      {.path = "mesh.thickness", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Plate thickness t [m]; for `nodes`, of each element that gives none."},
+      {.path = "mesh.origin", .type = T::NumberArray, .defaultValue = Json::array({0.0, 0.0, 0.0}), .length = 3, .when = {"grid"}, .doc = "Reference position of grid node 0 [m]."},
+      {.path = "mesh.nodes", .type = T::NumberRows, .required = true, .length = 12, .when = {"nodes"}, .doc = "Reference coordinates of each node, 12 numbers [r, r_x, r_y, r_z] (r in m, gradients dimensionless)."},
+      {.path = "mesh.elements", .type = T::ObjectArray, .required = true, .when = {"nodes"}, .doc = "Elements, each with nodes A, B, C, D counter-clockwise and its size."},
+      {.path = "mesh.elements[].nodes", .type = T::IntArray, .required = true, .min = 0, .length = 4, .doc = "Node ids of A, B, C, D (zero-based)."},
+      {.path = "mesh.elements[].a", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Element length along x, ξ = x/a [m]."},
+      {.path = "mesh.elements[].b", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Element length along y, η = y/b [m]."},
+      {.path = "mesh.elements[].thickness", .type = T::Number, .min = 0, .minExclusive = true, .doc = "Element thickness [m]; default mesh.thickness."},
+  };
+}
+
+/// The initial state and the constraints.
+std::vector<SpecRule> constraintRules() {
+  return concat({{
+      {.path = "initial", .type = T::Object, .defaultValue = Json::object(), .doc = "Initial state where it differs from the reference at rest."},
+      {.path = "initial.nodes", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "Per-node initial coordinates and velocities."},
+      {.path = "initial.nodes[].node", .type = T::Integer, .required = true, .min = 0, .doc = "Node id."},
+      {.path = "initial.nodes[].e", .type = T::NumberArray, .length = 12, .doc = "12 initial coordinates of the node (replace its reference values at t = 0)."},
+      {.path = "initial.nodes[].v", .type = T::NumberArray, .length = 12, .doc = "12 initial velocities of the node."},
+      {.path = "initial.velocity", .type = T::NumberArray, .length = 3, .doc = "Uniform initial translational velocity of every node [m/s]."},
+      {.path = "constraints", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "Fixed or prescribed coordinates, eliminated exactly (no penalty)."},
+      {.path = "constraints[].nodes", .type = T::IntArray, .min = 0, .doc = "Node ids the constraint applies to (or use `where`)."},
+      {.path = "constraints[].where", .type = T::Object, .doc = "Select every node whose reference r matches all the given components."},
+      {.path = "constraints[].where.x", .type = T::Number, .doc = "Reference x of the selected nodes [m] (tolerance 1e-9 of the mesh size)."},
+      {.path = "constraints[].where.y", .type = T::Number, .doc = "Reference y of the selected nodes [m]."},
+      {.path = "constraints[].where.z", .type = T::Number, .doc = "Reference z of the selected nodes [m]."},
+      {.path = "constraints[].type", .type = T::String, .choices = {"spherical", "clamp", "clamp_normal"}, .doc = "Shorthand for `fix`: `spherical` fixes r (a spherical joint); `clamp` fixes r, r_x, r_y; `clamp_normal` fixes all 12."},
+      {.path = "constraints[].fix", .type = T::StringArray, .choices = {"r", "r_x", "r_y", "r_z", "r.x", "r.y", "r.z", "r_x.x", "r_x.y", "r_x.z", "r_y.x", "r_y.y", "r_y.z", "r_z.x", "r_z.y", "r_z.z"}, .doc = "Coordinates to fix: whole vectors `r`, `r_x`, `r_y`, `r_z`, or components such as `r.z`, `r_x.y`."},
+  }, timeFunctionRules("constraints[].motion", "Prescribed offset from the initial value, the same for every fixed coordinate.")});
+}
+
+/// The loads.
+std::vector<SpecRule> loadRules() {
+  return concat({{
+      {.path = "loads", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "External loads."},
+      {.path = "loads[].kind", .type = T::String, .required = true, .choices = namesOf(kLoadKinds), .doc = "`gravity`: body force ρ g (exact); `point`: force at a material point; `line`: force per reference length along an element edge; `pressure`: on the mid-surface; `moment`: bending moment per reference length along an element edge, about a fixed axis, working on the rotation of the fibre r_z (docs/verification.md)."},
+      {.path = "loads[].g", .type = T::NumberArray, .required = true, .length = 3, .when = {"gravity"}, .doc = "Gravitational acceleration [m/s²]."},
+      {.path = "loads[].force", .type = T::NumberArray, .required = true, .length = 3, .when = {"point", "line"}, .doc = "Force [N] (`point`) or force per unit reference length [N/m] (`line`)."},
+      {.path = "loads[].moment", .type = T::NumberArray, .required = true, .length = 3, .when = {"moment"}, .doc = "Moment vector per unit reference length of the edge [N·m/m] (`moment`): its direction is the fixed axis, right-handed (a moment along −y bends +x towards +z)."},
+      {.path = "loads[].element", .type = T::Integer, .min = 0, .when = {"point", "line", "moment"}, .doc = "Element of the edge (`line`, `moment`, with edge; or give where), or of the material point (`point`, with xi and eta)."},
+      {.path = "loads[].xi", .type = T::Number, .min = 0, .max = 1, .when = {"point"}, .doc = "Material point of `point`: ξ ∈ [0, 1] in `element`."},
+      {.path = "loads[].eta", .type = T::Number, .min = 0, .max = 1, .when = {"point"}, .doc = "Material point of `point`: η ∈ [0, 1] in `element`."},
+      {.path = "loads[].node", .type = T::Integer, .min = 0, .when = {"point"}, .doc = "Node that `point` acts on, instead of element, xi, eta."},
+      {.path = "loads[].edge", .type = T::String, .choices = namesOf(kEdgeNames), .when = {"line", "moment"}, .doc = "Edge: `AB` (η = 0), `BC` (ξ = 1), `CD` (η = 1), `DA` (ξ = 0)."},
+      {.path = "loads[].where", .type = T::Object, .when = {"line", "moment"}, .doc = "`line`, `moment` instead of element and edge: every element edge whose two end nodes have these reference coordinates (each edge once), so that the load stays on its line when the mesh changes."},
+      {.path = "loads[].where.x", .type = T::Number, .doc = "Reference x of the loaded edges' nodes [m] (tolerance 1e-9 of the mesh size)."},
+      {.path = "loads[].where.y", .type = T::Number, .doc = "Reference y of the loaded edges' nodes [m]."},
+      {.path = "loads[].where.z", .type = T::Number, .doc = "Reference z of the loaded edges' nodes [m]."},
+      {.path = "loads[].pressure", .type = T::Number, .required = true, .when = {"pressure"}, .doc = "Pressure [Pa], positive along the normal r_x × r_y."},
+      {.path = "loads[].follower", .type = T::Bool, .defaultValue = false, .when = {"pressure"}, .doc = "The pressure follows the deformed normal (with its load stiffness) instead of the reference one."},
+      {.path = "loads[].elements", .type = T::IntArray, .min = 0, .when = {"pressure"}, .doc = "Loaded elements; default all."},
+  }, timeFunctionRules("loads[].scale", "Load multiplier in time (dynamics) or in pseudo-time τ ∈ [0, 1] (statics); absent: 1 in dynamics, τ in statics.")});
+}
+
+/// Damping and the analysis.
+std::vector<SpecRule> analysisRules() {
+  return {
+      {.path = "damping", .type = T::Object, .defaultValue = Json::object(), .doc = "Rayleigh damping Q_d = α M ė + β K(e) ė."},
+      {.path = "damping.mass", .type = T::Number, .defaultValue = 0.0, .min = 0, .doc = "α [1/s]."},
+      {.path = "damping.stiffness", .type = T::Number, .defaultValue = 0.0, .min = 0, .doc = "β [s]."},
+      {.path = "analysis", .type = T::Object, .required = true, .doc = "What to compute."},
+      {.path = "analysis.kind", .type = T::String, .required = true, .choices = namesOf(kAnalysisKinds), .doc = "`kinematic`: evaluate the given shape only (no material, no solve); `static`: Newton–Raphson with load stepping; `explicit`: central differences with the mass matrix factorized once; `implicit`: generalized-α or HHT with Newton."},
+      {.path = "analysis.t_end", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"explicit", "implicit"}, .doc = "End time [s]."},
+      {.path = "analysis.dt", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"explicit", "implicit"}, .doc = "Time step [s] (the initial step when `adaptive`)."},
+      {.path = "analysis.steps", .type = T::Integer, .defaultValue = 10, .min = 1, .when = {"static"}, .doc = "Load steps from τ = 0 to 1."},
+      {.path = "analysis.max_cutbacks", .type = T::Integer, .defaultValue = 8, .min = 0, .when = {"static"}, .doc = "Halvings of a load step that does not converge, before giving up."},
+      {.path = "analysis.line_search", .type = T::Bool, .defaultValue = true, .when = {"static"}, .doc = "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials)."},
+      {.path = "analysis.scheme", .type = T::String, .defaultValue = "generalized_alpha", .choices = namesOf(kSchemes), .when = {"implicit"}, .doc = "`generalized_alpha` (Chung–Hulbert, set by rho_inf) or `hht` (set by alpha)."},
+      {.path = "analysis.rho_inf", .type = T::Number, .defaultValue = 0.8, .min = 0, .max = 1, .when = {"implicit"}, .doc = "Spectral radius at infinite frequency, 0 to 1 (1: no numerical damping)."},
+      {.path = "analysis.alpha", .type = T::Number, .defaultValue = -0.1, .min = -1.0 / 3.0, .max = 0, .when = {"implicit"}, .doc = "HHT α, −1/3 to 0 (0: trapezoidal rule, no numerical damping)."},
+      {.path = "analysis.newton_tol", .type = T::Number, .defaultValue = 1e-08, .min = 0, .minExclusive = true, .when = {"static", "implicit"}, .doc = "Relative residual at which Newton stops."},
+      {.path = "analysis.newton_max_iter", .type = T::Integer, .defaultValue = 20, .min = 1, .when = {"static", "implicit"}, .doc = "Newton iterations per step before the step fails."},
+      {.path = "analysis.jacobian", .type = T::String, .defaultValue = "fresh", .choices = namesOf(kJacobians), .when = {"implicit"}, .doc = "`fresh`: full Newton, the tangent assembled and factorized every iteration; `reuse`: modified Newton, the factorized matrix kept across iterations and steps while it divides the residual by 10 each iteration (refreshed where it does not, or the step length changes): far fewer tangents, the same converged solution."},
+      {.path = "analysis.adaptive", .type = T::Bool, .defaultValue = false, .when = {"implicit"}, .doc = "Variable step with local error control (implicit only)."},
+      {.path = "analysis.error_tol", .type = T::Number, .defaultValue = 1e-05, .min = 0, .minExclusive = true, .when = {"implicit"}, .doc = "Local error tolerance of the adaptive step: positions relative to the mesh size, gradients absolute."},
+      {.path = "analysis.dt_min", .type = T::Number, .min = 0, .minExclusive = true, .when = {"implicit"}, .doc = "Smallest step of the adaptive scheme [s]; default dt/1e4."},
+      {.path = "analysis.dt_max", .type = T::Number, .min = 0, .minExclusive = true, .when = {"implicit"}, .doc = "Largest step of the adaptive scheme [s]; default the output interval."},
+      {.path = "analysis.stability", .type = T::String, .defaultValue = "refuse", .choices = namesOf(kStabilities), .when = {"explicit"}, .doc = "What to do when dt exceeds the estimated stable step 2/ω_max: `refuse`, `warn`, or `off` (no estimate)."},
+      {.path = "analysis.linear_solver", .type = T::String, .defaultValue = "cholmod", .choices = namesOf(kLinearSolvers), .when = {"static", "implicit"}, .doc = "Factorization of the symmetric Newton matrix: `cholmod` (SuiteSparse's supernodal Cholesky) or `eigen` (Eigen's simplicial LDLᵀ); either falls back to LDLᵀ, then LU, where the matrix is not positive definite."},
+      {.path = "analysis.stable_step", .type = T::String, .defaultValue = "bound", .choices = namesOf(kStableSteps), .when = {"explicit"}, .doc = "How the stable step is estimated: `bound` (the largest element eigenvalue, a safe bound; the power iteration only where dt exceeds 80% of it) or `power` (always the global power iteration, sharper and slower)."},
+      {.path = "analysis.energy_bound", .type = T::Number, .defaultValue = 0.05, .min = 0, .when = {"explicit", "implicit"}, .doc = "Stop when the total energy (kinetic + strain + gravity − work in + dissipated) grows past its start by this fraction of the energy scale; 0: no check."},
+      {.path = "analysis.inversion", .type = T::String, .defaultValue = "stop", .choices = namesOf(kInversions), .when = {"static", "explicit", "implicit"}, .doc = "What to do where det F ≤ 0 at a quadrature point (the element turned inside out there): `stop` the run, or `warn` and go on (St. Venant–Kirchhoff stays defined under strong compression, its known weakness), reporting the first inversion in summary.json and the inverted points of each output row in energy.csv."},
+  };
+}
+
+/// What to write.
+std::vector<SpecRule> outputRules() {
+  return {
+      {.path = "output", .type = T::Object, .defaultValue = Json::object(), .doc = "What to write."},
+      {.path = "output.interval", .type = T::Number, .min = 0, .minExclusive = true, .doc = "Time between output rows [s]; default t_end/200 (dynamics)."},
+      {.path = "output.points", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "Material points to track in points.csv."},
+      {.path = "output.points[].name", .type = T::String, .required = true, .doc = "Column prefix: NAME_x, NAME_y, NAME_z."},
+      {.path = "output.points[].element", .type = T::Integer, .min = 0, .doc = "Element of the point (with xi and eta; or give at)."},
+      {.path = "output.points[].xi", .type = T::Number, .min = 0, .max = 1, .doc = "Element coordinate in [0, 1]."},
+      {.path = "output.points[].eta", .type = T::Number, .min = 0, .max = 1, .doc = "Element coordinate in [0, 1]."},
+      {.path = "output.points[].at", .type = T::NumberArray, .length = 3, .doc = "Reference position [x, y, z] of the point on the mid-surface [m], instead of element, xi and eta: the point stays where it is when the mesh changes (found within 1e-6 of the element size)."},
+      {.path = "output.points[].zeta", .type = T::Number, .defaultValue = 0.0, .min = -0.5, .max = 0.5, .doc = "Thickness coordinate in [−½, ½] (0: mid-surface)."},
+      {.path = "output.profile", .type = T::Object, .doc = "A line of the mid-surface along which `ancf run --plots` draws the gradients, their norms and dot products, and E, F, G (the paper's Figs. 3–5, 11–13)."},
+      {.path = "output.profile.element", .type = T::Integer, .min = 0, .doc = "Element of the line (or give `elements`)."},
+      {.path = "output.profile.elements", .type = T::IntArray, .min = 0, .doc = "Elements the line runs through, in order, each from ξ (or η) = 0 to 1: a line across the plate, like line I of the paper's Fig. 6."},
+      {.path = "output.profile.along", .type = T::String, .defaultValue = "xi", .choices = {"xi", "eta"}, .doc = "`xi`: ξ from 0 to 1 at η = `at`; `eta`: η from 0 to 1 at ξ = `at`."},
+      {.path = "output.profile.at", .type = T::Number, .defaultValue = 0.5, .min = 0, .max = 1, .doc = "The fixed coordinate of the line."},
+      {.path = "output.profile.time", .type = T::Number, .min = 0, .doc = "Time of the profile [s]: the output step nearest to it; default the last."},
+      {.path = "output.zeta", .type = T::Number, .defaultValue = 0.0, .min = -0.5, .max = 0.5, .doc = "Thickness coordinate ζ at which the strain and von Mises fields of the sampled surface are evaluated (−½ bottom, 0 mid-surface, ½ top)."},
+      {.path = "output.sampling", .type = T::Integer, .defaultValue = 9, .min = 2, .max = 64, .doc = "Samples per element edge of the mid-surface fields (render and VTK export)."},
+  };
+}
+
 std::vector<SpecRule> makeRules() {
-  RuleBuilder b;
-  b.rules.reserve(512);  // references returned by add() stay valid
-  auto& ver = b.add("version", T::Integer, "Scene format version; must be 1.");
-  ver.required = true;
-  ver.min = 1;
-  ver.max = 1;
-  b.add("name", T::String, "Short name of the scene, for annotations and summaries.").defaultValue = "";
-  b.add("description", T::String, "What the scene models, and its source.").defaultValue = "";
-
-  b.add("mesh", T::Object, "The plate mesh.").required = true;
-  auto& mk = b.add("mesh.kind", T::String,
-                   "`grid`: a flat nx × ny grid in the x–y plane (NOTES.md numbering); `nodes`: explicit nodes and elements.");
-  mk.required = true;
-  mk.choices = {"grid", "nodes"};
-  auto& nx = b.add("mesh.nx", T::Integer, "Number of elements along x.");
-  auto& ny = b.add("mesh.ny", T::Integer, "Number of elements along y.");
-  for (SpecRule* r : {&nx, &ny}) { r->required = true; r->min = 1; r->when = {"grid"}; }
-  auto& lx = b.positive("mesh.Lx", "Plate length along x [m].");
-  auto& ly = b.positive("mesh.Ly", "Plate length along y [m].");
-  for (SpecRule* r : {&lx, &ly}) { r->required = true; r->when = {"grid"}; }
-  b.positive("mesh.thickness", "Plate thickness t [m]; for `nodes`, of each element that gives none.").required = true;
-  auto& og = b.add("mesh.origin", T::NumberArray, "Reference position of grid node 0 [m].");
-  og.length = 3;
-  og.defaultValue = Json::array({0.0, 0.0, 0.0});
-  og.when = {"grid"};
-  auto& nd = b.add("mesh.nodes", T::NumberRows,
-                   "Reference coordinates of each node, 12 numbers [r, r_x, r_y, r_z] (r in m, gradients dimensionless).");
-  nd.required = true;
-  nd.length = 12;
-  nd.when = {"nodes"};
-  auto& el = b.add("mesh.elements", T::ObjectArray, "Elements, each with nodes A, B, C, D counter-clockwise and its size.");
-  el.required = true;
-  el.when = {"nodes"};
-  auto& en = b.add("mesh.elements[].nodes", T::IntArray, "Node ids of A, B, C, D (zero-based).");
-  en.required = true;
-  en.length = 4;
-  en.min = 0;
-  b.positive("mesh.elements[].a", "Element length along x, ξ = x/a [m].").required = true;
-  b.positive("mesh.elements[].b", "Element length along y, η = y/b [m].").required = true;
-  b.positive("mesh.elements[].thickness", "Element thickness [m]; default mesh.thickness.");
-
   const Json& km = kinematicMaterial();
-  b.append(materialRules("material", "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` "
-                                     "(where strain and stress fields then use E = " + formatNumber(km["E"].get<double>()) + " Pa, ν = " +
-                                     formatNumber(km["nu"].get<double>()) + ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
-                         false));
-  b.append(quadratureRules("quadrature"));
-
-  b.add("initial", T::Object, "Initial state where it differs from the reference at rest.").defaultValue = Json::object();
-  b.add("initial.nodes", T::ObjectArray, "Per-node initial coordinates and velocities.").defaultValue = Json::array();
-  auto& inn = b.add("initial.nodes[].node", T::Integer, "Node id.");
-  inn.required = true;
-  inn.min = 0;
-  b.add("initial.nodes[].e", T::NumberArray, "12 initial coordinates of the node (replace its reference values at t = 0).").length = 12;
-  b.add("initial.nodes[].v", T::NumberArray, "12 initial velocities of the node.").length = 12;
-  b.add("initial.velocity", T::NumberArray, "Uniform initial translational velocity of every node [m/s].").length = 3;
-
-  b.add("constraints", T::ObjectArray, "Fixed or prescribed coordinates, eliminated exactly (no penalty).").defaultValue = Json::array();
-  b.add("constraints[].nodes", T::IntArray, "Node ids the constraint applies to (or use `where`).").min = 0;
-  b.add("constraints[].where", T::Object, "Select every node whose reference r matches all the given components.");
-  b.add("constraints[].where.x", T::Number, "Reference x of the selected nodes [m] (tolerance 1e-9 of the mesh size).");
-  b.add("constraints[].where.y", T::Number, "Reference y of the selected nodes [m].");
-  b.add("constraints[].where.z", T::Number, "Reference z of the selected nodes [m].");
-  auto& ct = b.add("constraints[].type", T::String,
-                   "Shorthand for `fix`: `spherical` fixes r (a spherical joint); `clamp` fixes r, r_x, r_y; `clamp_normal` fixes all 12.");
-  ct.choices = {"spherical", "clamp", "clamp_normal"};
-  auto& cf = b.add("constraints[].fix", T::StringArray,
-                   "Coordinates to fix: whole vectors `r`, `r_x`, `r_y`, `r_z`, or components such as `r.z`, `r_x.y`.");
-  cf.choices = {"r", "r_x", "r_y", "r_z", "r.x", "r.y", "r.z", "r_x.x", "r_x.y", "r_x.z",
-                "r_y.x", "r_y.y", "r_y.z", "r_z.x", "r_z.y", "r_z.z"};
-  b.timeFunction("constraints[].motion", "Prescribed offset from the initial value, the same for every fixed coordinate.");
-
-  b.add("loads", T::ObjectArray, "External loads.").defaultValue = Json::array();
-  auto& lk = b.add("loads[].kind", T::String,
-                   "`gravity`: body force ρ g (exact); `point`: force at a material point; `line`: force per reference length along an element edge; `pressure`: on the mid-surface; "
-                   "`moment`: bending moment per reference length along an element edge, about a fixed axis, working on the rotation of the fibre r_z (docs/verification.md).");
-  lk.required = true;
-  lk.choices = {"gravity", "point", "line", "pressure", "moment"};
-  auto& lg = b.add("loads[].g", T::NumberArray, "Gravitational acceleration [m/s²].");
-  lg.length = 3;
-  lg.required = true;
-  lg.when = {"gravity"};
-  auto& lf = b.add("loads[].force", T::NumberArray, "Force [N] (`point`) or force per unit reference length [N/m] (`line`).");
-  lf.length = 3;
-  lf.required = true;
-  lf.when = {"point", "line"};
-  auto& lm = b.add("loads[].moment", T::NumberArray,
-                   "Moment vector per unit reference length of the edge [N·m/m] (`moment`): its direction is the fixed axis, "
-                   "right-handed (a moment along −y bends +x towards +z).");
-  lm.length = 3;
-  lm.required = true;
-  lm.when = {"moment"};
-  auto& le = b.add("loads[].element", T::Integer, "Element of the edge (`line`, `moment`, with edge; or give where), or of the material point (`point`, with xi and eta).");
-  le.min = 0;
-  le.when = {"point", "line", "moment"};
-  auto& lxi = b.add("loads[].xi", T::Number, "Material point of `point`: ξ ∈ [0, 1] in `element`.");
-  auto& leta = b.add("loads[].eta", T::Number, "Material point of `point`: η ∈ [0, 1] in `element`.");
-  for (SpecRule* r : {&lxi, &leta}) {
-    r->min = 0;
-    r->max = 1;
-    r->when = {"point"};
-  }
-  auto& lnode = b.add("loads[].node", T::Integer, "Node that `point` acts on, instead of element, xi, eta.");
-  lnode.min = 0;
-  lnode.when = {"point"};
-  auto& ed = b.add("loads[].edge", T::String, "Edge: `AB` (η = 0), `BC` (ξ = 1), `CD` (η = 1), `DA` (ξ = 0).");
-  ed.choices = {"AB", "BC", "CD", "DA"};
-  ed.when = {"line", "moment"};
-  auto& lw = b.add("loads[].where", T::Object, "`line`, `moment` instead of element and edge: every element edge whose two end nodes have these reference coordinates (each edge once), so that the load stays on its line when the mesh changes.");
-  lw.when = {"line", "moment"};
-  b.add("loads[].where.x", T::Number, "Reference x of the loaded edges' nodes [m] (tolerance 1e-9 of the mesh size).");
-  b.add("loads[].where.y", T::Number, "Reference y of the loaded edges' nodes [m].");
-  b.add("loads[].where.z", T::Number, "Reference z of the loaded edges' nodes [m].");
-  auto& lp = b.add("loads[].pressure", T::Number, "Pressure [Pa], positive along the normal r_x × r_y.");
-  lp.required = true;
-  lp.when = {"pressure"};
-  auto& lfo = b.add("loads[].follower", T::Bool, "The pressure follows the deformed normal (with its load stiffness) instead of the reference one.");
-  lfo.defaultValue = false;
-  lfo.when = {"pressure"};
-  auto& lel = b.add("loads[].elements", T::IntArray, "Loaded elements; default all.");
-  lel.min = 0;
-  lel.when = {"pressure"};
-  b.timeFunction("loads[].scale", "Load multiplier in time (dynamics) or in pseudo-time τ ∈ [0, 1] (statics); absent: 1 in dynamics, τ in statics.");
-
-  b.add("damping", T::Object, "Rayleigh damping Q_d = α M ė + β K(e) ė.").defaultValue = Json::object();
-  auto& dm = b.add("damping.mass", T::Number, "α [1/s].");
-  dm.defaultValue = 0.0;
-  dm.min = 0;
-  auto& ds = b.add("damping.stiffness", T::Number, "β [s].");
-  ds.defaultValue = 0.0;
-  ds.min = 0;
-
-  b.add("analysis", T::Object, "What to compute.").required = true;
-  auto& ak = b.add("analysis.kind", T::String,
-                   "`kinematic`: evaluate the given shape only (no material, no solve); `static`: Newton–Raphson with load stepping; "
-                   "`explicit`: central differences with the mass matrix factorized once; `implicit`: generalized-α or HHT with Newton.");
-  ak.required = true;
-  ak.choices = {"kinematic", "static", "explicit", "implicit"};
-  auto& te = b.positive("analysis.t_end", "End time [s].");
-  te.required = true;
-  te.when = {"explicit", "implicit"};
-  auto& dt = b.positive("analysis.dt", "Time step [s] (the initial step when `adaptive`).");
-  dt.required = true;
-  dt.when = {"explicit", "implicit"};
-  auto& st = b.add("analysis.steps", T::Integer, "Load steps from τ = 0 to 1.");
-  st.defaultValue = 10;
-  st.min = 1;
-  st.when = {"static"};
-  auto& mc = b.add("analysis.max_cutbacks", T::Integer, "Halvings of a load step that does not converge, before giving up.");
-  mc.defaultValue = 8;
-  mc.min = 0;
-  mc.when = {"static"};
-  auto& ls = b.add("analysis.line_search", T::Bool, "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials).");
-  ls.defaultValue = true;
-  ls.when = {"static"};
-  auto& sc = b.add("analysis.scheme", T::String, "`generalized_alpha` (Chung–Hulbert, set by rho_inf) or `hht` (set by alpha).");
-  sc.defaultValue = "generalized_alpha";
-  sc.choices = {"generalized_alpha", "hht"};
-  sc.when = {"implicit"};
-  auto& ri = b.add("analysis.rho_inf", T::Number, "Spectral radius at infinite frequency, 0 to 1 (1: no numerical damping).");
-  ri.defaultValue = 0.8;
-  ri.min = 0;
-  ri.max = 1;
-  ri.when = {"implicit"};
-  auto& al = b.add("analysis.alpha", T::Number, "HHT α, −1/3 to 0 (0: trapezoidal rule, no numerical damping).");
-  al.defaultValue = -0.1;
-  al.min = -1.0 / 3.0;
-  al.max = 0;
-  al.when = {"implicit"};
-  auto& nt = b.positive("analysis.newton_tol", "Relative residual at which Newton stops.");
-  nt.defaultValue = 1e-8;
-  nt.when = {"static", "implicit"};
-  auto& ni = b.add("analysis.newton_max_iter", T::Integer, "Newton iterations per step before the step fails.");
-  ni.defaultValue = 20;
-  ni.min = 1;
-  ni.when = {"static", "implicit"};
-  auto& jac = b.add("analysis.jacobian", T::String,
-                    "`fresh`: full Newton, the tangent assembled and factorized every iteration; `reuse`: modified Newton, the factorized "
-                    "matrix kept across iterations and steps while it divides the residual by 10 each iteration (refreshed where it does "
-                    "not, or the step length changes): far fewer tangents, the same converged solution.");
-  jac.defaultValue = "fresh";
-  jac.choices = {"fresh", "reuse"};
-  jac.when = {"implicit"};
-  auto& ad = b.add("analysis.adaptive", T::Bool, "Variable step with local error control (implicit only).");
-  ad.defaultValue = false;
-  ad.when = {"implicit"};
-  auto& et = b.positive("analysis.error_tol", "Local error tolerance of the adaptive step: positions relative to the mesh size, gradients absolute.");
-  et.defaultValue = 1e-5;
-  et.when = {"implicit"};
-  auto& dmn = b.positive("analysis.dt_min", "Smallest step of the adaptive scheme [s]; default dt/1e4.");
-  dmn.when = {"implicit"};
-  auto& dmx = b.positive("analysis.dt_max", "Largest step of the adaptive scheme [s]; default the output interval.");
-  dmx.when = {"implicit"};
-  auto& sb = b.add("analysis.stability", T::String,
-                   "What to do when dt exceeds the estimated stable step 2/ω_max: `refuse`, `warn`, or `off` (no estimate).");
-  sb.defaultValue = "refuse";
-  sb.choices = {"refuse", "warn", "off"};
-  sb.when = {"explicit"};
-  auto& lsv = b.add("analysis.linear_solver", T::String,
-                   "Factorization of the symmetric Newton matrix: `cholmod` (SuiteSparse's supernodal Cholesky) or `eigen` (Eigen's simplicial LDLᵀ); either falls back to LDLᵀ, then LU, where the matrix is not positive definite.");
-  lsv.defaultValue = "cholmod";
-  lsv.choices = {"cholmod", "eigen"};
-  lsv.when = {"static", "implicit"};
-  auto& ss = b.add("analysis.stable_step", T::String,
-                   "How the stable step is estimated: `bound` (the largest element eigenvalue, a safe bound; the power iteration only where dt exceeds 80% of it) or `power` (always the global power iteration, sharper and slower).");
-  ss.defaultValue = "bound";
-  ss.choices = {"bound", "power"};
-  ss.when = {"explicit"};
-  auto& eb = b.add("analysis.energy_bound", T::Number,
-                   "Stop when the total energy (kinetic + strain + gravity − work in + dissipated) grows past its start by this fraction of the energy scale; 0: no check.");
-  eb.defaultValue = 0.05;
-  eb.min = 0;
-  eb.when = {"explicit", "implicit"};
-  auto& inv = b.add("analysis.inversion", T::String,
-                    "What to do where det F ≤ 0 at a quadrature point (the element turned inside out there): `stop` the run, "
-                    "or `warn` and go on (St. Venant–Kirchhoff stays defined under strong compression, its known weakness), "
-                    "reporting the first inversion in summary.json and the inverted points of each output row in energy.csv.");
-  inv.defaultValue = "stop";
-  inv.choices = {"stop", "warn"};
-  inv.when = {"static", "explicit", "implicit"};
-
-  b.add("output", T::Object, "What to write.").defaultValue = Json::object();
-  auto& oi = b.positive("output.interval", "Time between output rows [s]; default t_end/200 (dynamics).");
-  (void)oi;
-  b.add("output.points", T::ObjectArray, "Material points to track in points.csv.").defaultValue = Json::array();
-  b.add("output.points[].name", T::String, "Column prefix: NAME_x, NAME_y, NAME_z.").required = true;
-  auto& pe = b.add("output.points[].element", T::Integer, "Element of the point (with xi and eta; or give at).");
-  pe.min = 0;
-  for (const char* k : {"output.points[].xi", "output.points[].eta"}) {
-    auto& r = b.add(k, T::Number, "Element coordinate in [0, 1].");
-    r.min = 0;
-    r.max = 1;
-  }
-  auto& pat = b.add("output.points[].at", T::NumberArray, "Reference position [x, y, z] of the point on the mid-surface [m], instead of element, xi and eta: the point stays where it is when the mesh changes (found within 1e-6 of the element size).");
-  pat.length = 3;
-  auto& pz = b.add("output.points[].zeta", T::Number, "Thickness coordinate in [−½, ½] (0: mid-surface).");
-  pz.defaultValue = 0.0;
-  pz.min = -0.5;
-  pz.max = 0.5;
-  b.add("output.profile", T::Object, "A line of the mid-surface along which `ancf run --plots` draws the gradients, their norms and dot products, and E, F, G (the paper's Figs. 3–5, 11–13).");
-  b.add("output.profile.element", T::Integer, "Element of the line (or give `elements`).").min = 0;
-  b.add("output.profile.elements", T::IntArray, "Elements the line runs through, in order, each from ξ (or η) = 0 to 1: a line across the plate, like line I of the paper's Fig. 6.").min = 0;
-  auto& pfa = b.add("output.profile.along", T::String, "`xi`: ξ from 0 to 1 at η = `at`; `eta`: η from 0 to 1 at ξ = `at`.");
-  pfa.defaultValue = "xi";
-  pfa.choices = {"xi", "eta"};
-  auto& pfat = b.add("output.profile.at", T::Number, "The fixed coordinate of the line.");
-  pfat.defaultValue = 0.5;
-  pfat.min = 0;
-  pfat.max = 1;
-  auto& pft = b.add("output.profile.time", T::Number, "Time of the profile [s]: the output step nearest to it; default the last.");
-  pft.min = 0;
-  auto& oz = b.add("output.zeta", T::Number, "Thickness coordinate ζ at which the strain and von Mises fields of the sampled surface are evaluated (−½ bottom, 0 mid-surface, ½ top).");
-  oz.defaultValue = 0.0;
-  oz.min = -0.5;
-  oz.max = 0.5;
-  auto& os = b.add("output.sampling", T::Integer, "Samples per element edge of the mid-surface fields (render and VTK export).");
-  os.defaultValue = 9;
-  os.min = 2;
-  os.max = 64;
-  return b.rules;
+  return concat({meshRules(),
+                 materialRules("material", "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` "
+                                           "(where strain and stress fields then use E = " + formatNumber(km["E"].get<double>()) + " Pa, ν = " +
+                                           formatNumber(km["nu"].get<double>()) + ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
+                               false),
+                 quadratureRules("quadrature"), constraintRules(), loadRules(), analysisRules(), outputRules()});
 }
 
 // ---- paths -------------------------------------------------------------------------------

@@ -14,30 +14,32 @@ namespace ancf {
 
 using Json = nlohmann::json;
 
+/// One rule of a rule table: written as a row with designated initializers,
+/// {.path = "analysis.dt", .type = Type::Number, .required = true, …, .doc = "…"}.
 struct SpecRule {
   enum class Type { Object, ObjectArray, Number, Integer, String, Bool, NumberArray, IntArray, StringArray, NumberRows };
-  std::string path;  ///< dotted, with [] for array items: "loads[].kind"
-  Type type;
+  std::string path{};  ///< dotted, with [] for array items: "loads[].kind"
+  Type type = Type::Object;
   bool required = false;
-  Json defaultValue;  ///< null: no default
+  Json defaultValue{};  ///< null: no default
   double min = -1e300, max = 1e300;
   bool minExclusive = false;
   bool maxExclusive = false;
   int length = 0;     ///< fixed length of NumberArray / IntArray / NumberRows rows (0: any)
-  std::vector<std::string> choices;  ///< allowed strings (String); empty: any
-  std::vector<std::string> when;     ///< applies only when the sibling "kind" is one of these
-  std::string doc;
+  std::vector<std::string> choices{};  ///< allowed strings (String); empty: any
+  std::vector<std::string> when{};     ///< applies only when the sibling "kind" is one of these
+  std::string doc{};
 };
 
 /// All rules of scene format version 1.
 const std::vector<SpecRule>& sceneRules();
 
-/// The rules of a material object under `prefix` (the object, with objectDoc and required as
-/// given, and its keys E, nu, rho): the scene's `material` and the eval request's `material`
-/// share the keys' ranges and docs.
 /// material.law read from a validated material object ("svk" where absent).
 MaterialLaw materialLaw(const Json& material);
 
+/// The rules of a material object under `prefix` (the object, with objectDoc and required as
+/// given, and its keys E, nu, rho, law): the scene's `material` and the eval request's
+/// `material` share the keys' ranges and docs.
 std::vector<SpecRule> materialRules(const std::string& prefix, const std::string& objectDoc, bool required);
 /// The rules of a quadrature object under `prefix` (in_plane, thickness, with their defaults):
 /// the scene's `quadrature` and the eval request's.
