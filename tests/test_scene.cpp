@@ -486,13 +486,26 @@ TEST(Scene, WrongButWellFormedScenesAreRefused) {
   EXPECT_TRUE(problems(minimal(), {"loads.0.g=[0,0,-1]"}).empty());
 }
 
-// A grid the machine cannot hold is refused when validated, saying how much it would need
-// (it ran out of memory after a minute before).
+// A grid whose coordinates an int cannot index is invalid on every machine; a valid grid that
+// this machine cannot hold is refused when loaded, saying how much it would need (it ran out
+// of memory after a minute before), but its validity does not depend on the host.
 TEST(Scene, AGridTooBigForTheMachineIsRefusedUpFront) {
   const auto p = problems(minimal(), {"mesh.nx=1000000000", "mesh.ny=1000000000"});
   ASSERT_EQ(p.size(), 1u);
-  EXPECT_NE(p[0].find("mesh: a grid of 1e+18 elements needs about"), std::string::npos) << p[0];
-  EXPECT_NE(p[0].find("GB to run; this machine has"), std::string::npos) << p[0];
+  EXPECT_NE(p[0].find("mesh: a grid of 1e+18 elements has 1.2e+19 coordinates, more than the 2147483647"), std::string::npos)
+      << p[0];
+  Json big = minimal();
+  applyOverride(big, "mesh.nx=13000");
+  applyOverride(big, "mesh.ny=13000");
+  EXPECT_TRUE(validateScene(big).empty());
+  try {
+    sceneFromJson(big, "big.json");
+    ADD_FAILURE() << "a grid of 1.69e8 elements (about 17 TB) loaded";
+  } catch (const HostMemoryError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("big.json: a grid of 1.69e+08 elements needs about"), std::string::npos) << what;
+    EXPECT_NE(what.find("GB to run; this machine has"), std::string::npos) << what;
+  }
   EXPECT_TRUE(problems(minimal(), {"mesh.nx=64", "mesh.ny=64"}).empty());
 }
 

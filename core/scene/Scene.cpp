@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -94,6 +95,22 @@ double physicalMemoryBytes() {
   return pages > 0 && size > 0 ? double(pages) * double(size) : 0.0;
 }
 
+/// The number of coordinates of a grid mesh, 12 per node.
+double gridCoordinates(const Json& mesh) { return 12 * (mesh["nx"].get<double>() + 1) * (mesh["ny"].get<double>() + 1); }
+
+/// Refuses (HostMemoryError, with the figures) a grid this machine cannot hold, before it is
+/// built: a property of the host, not of the scene, so no scene issue.
+void checkHostMemory(const Json& j, const std::string& source) {
+  const Json& m = j["mesh"];
+  if (m["kind"] != "grid" || gridCoordinates(m) > std::numeric_limits<int>::max()) return;  // readMesh says why
+  const double elements = m["nx"].get<double>() * m["ny"].get<double>();
+  const double need = estimatedBytes(elements, j["quadrature"]);
+  const double have = physicalMemoryBytes();
+  if (have > 0 && need > 0.8 * have)
+    throw HostMemoryError(source + ": a grid of " + formatNumber(elements, 3) + " elements needs about " +
+                          formatNumber(need / 1e9, 3) + " GB to run; this machine has " + formatNumber(have / 1e9, 3) + " GB");
+}
+
 std::string noNode(int node, int nodeCount) {
   return "node " + std::to_string(node) + " does not exist (there are " + std::to_string(nodeCount) + " nodes)";
 }
@@ -105,12 +122,12 @@ std::string noElement(int element, int elementCount) {
 Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
   const Json& m = j["mesh"];
   if (m["kind"] == "grid") {
-    const double elements = m["nx"].get<double>() * m["ny"].get<double>();
-    const double need = estimatedBytes(elements, j["quadrature"]);
-    const double have = physicalMemoryBytes();
-    if (have > 0 && need > 0.8 * have) {
-      issues.push_back({"mesh", "a grid of " + formatNumber(elements, 3) + " elements needs about " + formatNumber(need / 1e9, 3) +
-                                    " GB to run; this machine has " + formatNumber(have / 1e9, 3) + " GB"});
+    // Coordinates are indexed by int: a grid with more cannot be numbered (on any machine).
+    const double coordinates = gridCoordinates(m);
+    if (coordinates > std::numeric_limits<int>::max()) {
+      issues.push_back({"mesh", "a grid of " + formatNumber(m["nx"].get<double>() * m["ny"].get<double>(), 3) + " elements has " +
+                                    formatNumber(coordinates, 3) + " coordinates, more than the " +
+                                    std::to_string(std::numeric_limits<int>::max()) + " an index can count"});
       return Mesh{};
     }
     return gridMesh(m["nx"], m["ny"], m["Lx"], m["Ly"], m["thickness"], vec3(m["origin"]));
@@ -633,6 +650,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   // The readers add every problem they find; the scene is refused with all of them at once.
   std::vector<SceneIssue> issues;
   ModelSpec m;
+  checkHostMemory(j, source);
   m.mesh = readMesh(j, issues);
   if (m.mesh.elementCount() == 0 && !issues.empty()) throw SceneLoadError(source, issues);  // nothing to go on with
   m.material = readMaterial(j, issues);

@@ -1,6 +1,7 @@
 // A scene (scene format version 1, see SceneSpec.hpp and docs/scene-format.md) turned into
 // the constant Model plus the analysis and output settings.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -98,7 +99,16 @@ struct Scene {
 /// initial shape, say). Throws SceneLoadError where the spec does not compile.
 Scene withModel(const Scene& scene, ModelSpec spec);
 
-/// Validate, fill defaults, build. Throws SceneLoadError listing every problem.
+/// A valid scene too big for this machine's memory (the figures in the sentence): refused when
+/// it is loaded to be run, but not a problem of the scene (validateScene does not depend on
+/// the host).
+class HostMemoryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Validate, fill defaults, build. Throws SceneLoadError listing every problem, and
+/// HostMemoryError for a grid this machine cannot hold.
 Scene sceneFromJson(Json j, const std::string& source = "<json>",
                     const std::vector<std::string>& overrides = {});
 /// The nodes (ascending) whose reference r matches every coordinate given in `where`
