@@ -100,11 +100,11 @@ struct Scene {
 Scene withModel(const Scene& scene, ModelSpec spec);
 
 /// A valid scene too big for this machine's memory (the figures in the sentence): refused when
-/// it is loaded to be run, but not a problem of the scene (validateScene does not depend on
-/// the host).
-class HostMemoryError : public std::runtime_error {
+/// it is loaded to be run, like a scene that cannot be used (exit 2), but not a problem of the
+/// scene: validateScene does not depend on the host.
+class HostMemoryError : public SceneError {
  public:
-  using std::runtime_error::runtime_error;
+  using SceneError::SceneError;
 };
 
 /// Validate, fill defaults, build. Throws SceneLoadError listing every problem, and
