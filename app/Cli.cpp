@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "ArgParse.hpp"
+#include "GuiOptions.hpp"
+#include "Options.hpp"
 #include "Eval.hpp"
 #include "Format.hpp"
 #include "PaceWarning.hpp"
@@ -101,10 +103,48 @@ bool sameFile(const std::string& a, const std::string& b) {
   return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
 }
 
-bool wantsHelp(const std::vector<std::string>& a) {
-  for (const std::string& s : a)
-    if (s == "--help" || s == "-h") return true;
-  return false;
+const OptionSpec kSetOption{"--set", "key=value", "Override a scene value by its JSON path (`--set analysis.dt=5e-4`); repeatable."};
+
+const CommandSpec& runSpec() {
+  static const CommandSpec spec{
+      "ancf run", "scene", "run the scene's analysis (kinematic, static, explicit, implicit), or resume it",
+      {{"--out", "DIR", "Write points.csv, energy.csv, summary.json into DIR (default `out/<scene file name>`)."},
+       {"--vtk", "DIR", "Write a VTK series (surface and nodes per output step, run.pvd) into DIR."},
+       {"--plots", "", "Write PNG plots with their CSV into DIR/plots."},
+       {"--checkpoint-every", "T", "Write DIR/checkpoint.json every T of simulated time and when the run ends."},
+       {"--resume", "DIR", "Continue the run of DIR/checkpoint.json (no scene given)."},
+       kSetOption,
+       {"--quiet", "", "No progress line on stderr."}},
+      kRunHelp};
+  return spec;
+}
+
+const CommandSpec& validateSpec() {
+  static const CommandSpec spec{"ancf validate", "scene", "check a scene against the format and build its model",
+                                {kSetOption}, kValidateHelp};
+  return spec;
+}
+
+const CommandSpec& evalSpec() {
+  static const CommandSpec spec{"ancf eval", "request", "evaluate one element (JSON request in, JSON out)", {}, kEvalHelp};
+  return spec;
+}
+
+const CommandSpec& schemaSpec() {
+  static const CommandSpec spec{"ancf schema", "", "print the scene format reference (docs/scene-format.md)", {}, kSchemaHelp};
+  return spec;
+}
+
+const char* kHelpHelp =
+    "usage: ancf help [--markdown]\n"
+    "\n"
+    "Prints the list of commands; with --markdown, the reference of every command's options\n"
+    "(the text of docs/cli.md).\n";
+
+const CommandSpec& helpSpec() {
+  static const CommandSpec spec{"ancf help", "", "list the commands; --markdown: this page",
+                                {{"--markdown", "", "Print the reference of every command (docs/cli.md)."}}, kHelpHelp};
+  return spec;
 }
 
 struct SceneArgs {
@@ -114,39 +154,20 @@ struct SceneArgs {
   double checkpointEvery = 0;
 };
 
-bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, bool allowOut, std::ostream& err) {
-  for (size_t i = 1; i < a.size(); ++i) {
-    if (a[i] == "--set" && isValueAt(a, i + 1)) {
-      sa.sets.push_back(a[++i]);
-    } else if (a[i].rfind("--set=", 0) == 0) {
-      sa.sets.push_back(a[i].substr(6));
-    } else if (allowOut && a[i] == "--out" && isValueAt(a, i + 1)) {
-      sa.outDir = a[++i];
-    } else if (allowOut && a[i] == "--quiet") {
-      sa.quiet = true;
-    } else if (allowOut && a[i] == "--vtk" && isValueAt(a, i + 1)) {
-      sa.vtkDir = a[++i];
-    } else if (allowOut && a[i] == "--plots") {
-      sa.plots = true;
-    } else if (allowOut && a[i] == "--resume" && isValueAt(a, i + 1)) {
-      sa.resumeDir = a[++i];
-    } else if (allowOut && a[i] == "--checkpoint-every" && isValueAt(a, i + 1)) {
-      const std::string v = a[++i];
-      if (!parseNumber(v, sa.checkpointEvery) || !(sa.checkpointEvery > 0)) {
-        err << "ancf " << a[0] << ": --checkpoint-every takes a positive time, not \"" << v << "\"\n";
-        return false;
-      }
-    } else if (!isValueAt(a, i + 1) && (a[i] == "--set" || a[i] == "--out" || a[i] == "--vtk" || a[i] == "--resume" ||
-                                      a[i] == "--checkpoint-every")) {
-      err << "ancf " << a[0] << ": " << a[i] << " needs a value (see 'ancf " << a[0] << " --help')\n";
-      return false;
-    } else if (!a[i].empty() && a[i][0] == '-') {
-      err << "ancf " << a[0] << ": unknown option " << a[i] << " (see 'ancf " << a[0] << " --help')\n";
-      return false;
-    } else if (sa.scene.empty()) {
-      sa.scene = a[i];
-    } else {
-      err << "ancf " << a[0] << ": one scene at a time (got " << sa.scene << " and " << a[i] << ")\n";
+bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, const CommandSpec& spec, std::ostream& err) {
+  ParsedArgs p;
+  if (!parseArgs(spec, a, 1, p, err)) return false;
+  sa.scene = p.positionals.empty() ? "" : p.positionals[0];
+  sa.sets = p.all("--set");
+  sa.outDir = p.value("--out");
+  sa.vtkDir = p.value("--vtk");
+  sa.resumeDir = p.value("--resume");
+  sa.quiet = p.has("--quiet");
+  sa.plots = p.has("--plots");
+  if (p.has("--checkpoint-every")) {
+    const std::string v = p.value("--checkpoint-every");
+    if (!parseNumber(v, sa.checkpointEvery) || !(sa.checkpointEvery > 0)) {
+      err << "ancf " << a[0] << ": --checkpoint-every takes a positive time, not \"" << v << "\"\n";
       return false;
     }
   }
@@ -208,9 +229,9 @@ class StopOnSignals {
 };
 
 int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  if (wantsHelp(a)) return out << kRunHelp, Ok;
+  if (wantsHelp(a)) return out << runSpec().help, Ok;
   SceneArgs sa;
-  if (!parseSceneArgs(a, sa, true, err)) return Usage;
+  if (!parseSceneArgs(a, sa, runSpec(), err)) return Usage;
   const bool resuming = !sa.resumeDir.empty();
   Checkpoint checkpoint;
   if (resuming) {
@@ -257,9 +278,9 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
 }
 
 int cmdValidate(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  if (wantsHelp(a)) return out << kValidateHelp, Ok;
+  if (wantsHelp(a)) return out << validateSpec().help, Ok;
   SceneArgs sa;
-  if (!parseSceneArgs(a, sa, false, err)) return Usage;
+  if (!parseSceneArgs(a, sa, validateSpec(), err)) return Usage;
   const Scene sc = loadSceneFile(sa.scene, sa.sets);
   out << sa.scene << ": the scene is fine (" << sc.model.mesh.elementCount() << " elements, "
       << sc.model.dofCount() << " coordinates, " << sc.model.freeCount() << " free; "
@@ -268,7 +289,7 @@ int cmdValidate(const std::vector<std::string>& a, std::ostream& out, std::ostre
 }
 
 int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& out, std::ostream& err) {
-  if (wantsHelp(a)) return out << kEvalHelp, Ok;
+  if (wantsHelp(a)) return out << evalSpec().help, Ok;
   if (a.size() != 2) {
     err << "ancf eval: give one request file, or - for standard input (see 'ancf eval --help')\n";
     return Usage;
@@ -293,10 +314,25 @@ int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& o
 
 }  // namespace
 
+/// Every command's table, in the order of docs/cli.md.
+std::vector<const CommandSpec*> commandSpecs() {
+  return {&runSpec(), &renderSpec(), &evalSpec(), &studySpec(), &validateSpec(), &schemaSpec(), &plotSpec(), &modesSpec(),
+          &helpSpec(), &guiSpec()};
+}
+
+/// `ancf help [--markdown]`.
+int cmdHelp(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  ParsedArgs p;
+  if (!parseArgs(helpSpec(), a, 1, p, err)) return Usage;
+  out << (p.has("--markdown") ? commandsMarkdown(commandSpecs()) : std::string(kUsage));
+  return Ok;
+}
+
 /// The command itself (run() adds the check that its output was written).
 int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
 
 int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  if (args.size() > 1 && args[0] == "help" && !wantsHelp(args)) return cmdHelp(args, out, err);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     (args.empty() ? err : out) << kUsage;
     return args.empty() ? Usage : Ok;
@@ -320,19 +356,21 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
     if (cmd == "validate") return cmdValidate(args, out, err);
     if (cmd == "study") return studyCommand(args, out, err);
     if (cmd == "render") {
-      if (wantsHelp(args)) return out << kRenderHelp, Ok;
+      if (wantsHelp(args)) return out << renderSpec().help, Ok;
       return renderCommand(args, out, err);
     }
     if (cmd == "modes") {
-      if (wantsHelp(args)) return out << kModesHelp, Ok;
+      if (wantsHelp(args)) return out << modesSpec().help, Ok;
       return modesCommand(args, out, err);
     }
     if (cmd == "plot") {
-      if (wantsHelp(args)) return out << kPlotHelp, Ok;
+      if (wantsHelp(args)) return out << plotSpec().help, Ok;
       return plotCommand(args, out, err);
     }
     if (cmd == "schema") {
-      if (wantsHelp(args)) return out << kSchemaHelp, Ok;
+      if (wantsHelp(args)) return out << schemaSpec().help, Ok;
+      ParsedArgs p;
+      if (!parseArgs(schemaSpec(), args, 1, p, err)) return Usage;
       out << sceneFormatMarkdown();
       return Ok;
     }

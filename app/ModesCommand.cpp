@@ -10,6 +10,7 @@
 #include "ArgParse.hpp"
 #include "Cli.hpp"
 #include "Modes.hpp"
+#include "Options.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
 #include "Simulation.hpp"
@@ -33,34 +34,31 @@ const char* kModesHelp =
     "largest nodal displacement of 10 % of the plate's size, and DIR/run.pvd with the mode\n"
     "number as the time (ParaView steps through the modes).\n";
 
+const CommandSpec& modesSpec() {
+  static const CommandSpec spec{
+      "ancf modes", "scene", "free-vibration frequencies (JSON) and mode shapes (VTK)",
+      {{"--count", "N", "The N lowest modes (default 6)."},
+       {"--about", "reference|static", "About the reference (default), or the equilibrium of the scene's static analysis."},
+       {"--out", "DIR", "Write each mode shape as a VTK series into DIR."},
+       {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable."}},
+      kModesHelp};
+  return spec;
+}
+
 int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  std::string scene, dir, about = "reference";
-  std::vector<std::string> sets;
+  ParsedArgs p;
+  if (!parseArgs(modesSpec(), a, 1, p, err)) return Usage;
+  const std::string scene = p.positionals.empty() ? "" : p.positionals[0], dir = p.value("--out"),
+                    about = p.value("--about", "reference");
+  const std::vector<std::string> sets = p.all("--set");
   int count = 6;
-  for (size_t i = 1; i < a.size(); ++i) {
-    const std::string& o = a[i];
-    const bool hasValue = isValueAt(a, i + 1);
-    if (o == "--count" && hasValue) {
-      if (!parseInt(a[++i], 1, 100000, count)) {
-        err << "ancf modes: --count needs an integer in [1, 100000], got \"" << a[i] << "\"\n";
-        return Usage;
-      }
-    } else if (o == "--out" && hasValue) {
-      dir = a[++i];
-    } else if (o == "--about" && hasValue) {
-      about = a[++i];
-      if (about != "reference" && about != "static") {
-        err << "ancf modes: --about takes reference or static, not \"" << about << "\"\n";
-        return Usage;
-      }
-    } else if (o == "--set" && hasValue) {
-      sets.push_back(a[++i]);
-    } else if (!o.empty() && o[0] != '-' && scene.empty()) {
-      scene = o;
-    } else {
-      err << "ancf modes: bad or incomplete option \"" << o << "\"\n" << kModesHelp;
-      return Usage;
-    }
+  if (p.has("--count") && !parseInt(p.value("--count"), 1, 100000, count)) {
+    err << "ancf modes: --count needs an integer in [1, 100000], got \"" << p.value("--count") << "\"\n";
+    return Usage;
+  }
+  if (about != "reference" && about != "static") {
+    err << "ancf modes: --about takes reference or static, not \"" << about << "\"\n";
+    return Usage;
   }
   if (scene.empty()) {
     err << "ancf modes: give a scene\n" << kModesHelp;

@@ -8,6 +8,7 @@
 
 #include "ArgParse.hpp"
 #include "Cli.hpp"
+#include "Options.hpp"
 #include "Plots.hpp"
 
 namespace ancf::cli {
@@ -28,32 +29,31 @@ std::vector<std::string> splitCsv(const std::string& line) {
 }
 }  // namespace
 
+const CommandSpec& plotSpec() {
+  static const CommandSpec spec{
+      "ancf plot", "CSV file", "draw a CSV's columns against its first (PNG)",
+      {{"--png", "FILE", "The chart to write (PNG, headless)."},
+       {"--title", "T", "The chart's title."},
+       {"--xlabel", "X", "The x axis label (default: the first column's name)."},
+       {"--ylabel", "Y", "The y axis label."},
+       {"--size", "WxH", "Image size, 64 to 8192 each (default 900x560)."}},
+      kPlotHelp};
+  return spec;
+}
+
 int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  std::string data, png, title, xlabel, ylabel;
+  ParsedArgs p;
+  if (!parseArgs(plotSpec(), a, 1, p, err)) return Usage;
+  const std::string data = p.positionals.empty() ? "" : p.positionals[0], png = p.value("--png"), title = p.value("--title"),
+                    xlabel = p.value("--xlabel"), ylabel = p.value("--ylabel");
   int width = 900, height = 560;
-  for (size_t i = 1; i < a.size(); ++i) {
-    auto value = [&](std::string& v) {
-      if (!isValueAt(a, i + 1)) return false;
-      v = a[++i];
-      return true;
-    };
-    std::string size;
-    const std::string& o = a[i];
-    bool ok = true;
-    if (o == "--png") ok = value(png);
-    else if (o == "--title") ok = value(title);
-    else if (o == "--xlabel") ok = value(xlabel);
-    else if (o == "--ylabel") ok = value(ylabel);
-    else if (o == "--size") {
-      std::vector<double> wh;
-      ok = value(size) && parseNumbers(size, 'x', 2, wh) && wh[0] >= 64 && wh[1] >= 64 && wh[0] <= 8192 && wh[1] <= 8192;
-      if (ok) width = static_cast<int>(wh[0]), height = static_cast<int>(wh[1]);
-    } else if (!o.empty() && o[0] != '-' && data.empty()) data = o;
-    else ok = false;
-    if (!ok) {
-      err << "ancf plot: bad or incomplete option \"" << o << "\"\n" << kPlotHelp;
+  if (p.has("--size")) {
+    std::vector<double> wh;
+    if (!(parseNumbers(p.value("--size"), 'x', 2, wh) && wh[0] >= 64 && wh[1] >= 64 && wh[0] <= 8192 && wh[1] <= 8192)) {
+      err << "ancf plot: --size expects WxH, 64 to 8192 each, not \"" << p.value("--size") << "\"\n";
       return Usage;
     }
+    width = static_cast<int>(wh[0]), height = static_cast<int>(wh[1]);
   }
   if (data.empty() || png.empty()) {
     err << "ancf plot: give the CSV file and --png FILE\n" << kPlotHelp;

@@ -19,6 +19,7 @@
 #include "ArgParse.hpp"
 #include "Cli.hpp"
 #include "Movie.hpp"
+#include "Options.hpp"
 #include "Offscreen.hpp"
 #include "Plots.hpp"
 #include "ProgressLine.hpp"
@@ -144,7 +145,39 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
 
 }  // namespace
 
-int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+const CommandSpec& renderSpec() {
+  static const CommandSpec spec{
+      "ancf render", "scene", "render headless (OSMesa): one PNG, a strobe picture, or a movie",
+      {{"--png", "FILE", "One picture: the state at --time (default: the last output)."},
+       {"--movie", "FILE", "Every output step as a frame, streamed to ffmpeg (.mp4: libx264, .ogv: libtheora)."},
+       {"--size", "WxH", "Image size (default 1280x720)."},
+       {"--field", "NAME", "The field the surface is colored by (default E)."},
+       {"--range", "LO,HI", "Fixed color range (default: the field's range over the whole run)."},
+       {"--colormap", "NAME", "auto (default), viridis, cool-warm, rainbow, gray."},
+       {"--camera", "NAME", "iso (default), top, bottom, front, side; fitted to the whole run."},
+       {"--view", "X0,X1,Y0,Y1,Z0,Z1", "Fit the camera to this box [m] instead."},
+       {"--fps", "N", "Movie frame rate (default 30)."},
+       {"--time", "T", "For --png: the output step nearest to T [s]."},
+       {"--strobe", "N", "For --png: N configurations evenly spaced over the run in one picture."},
+       {"--sampling", "N", "Samples per element edge (default: output.sampling of the scene)."},
+       {"--zeta", "Z", "Thickness coordinate of the strain and von Mises fields, -0.5..0.5 (default output.zeta)."},
+       {"--no-edges", "", "Hide element boundaries."},
+       {"--gradients", "", "Show r_x, r_y, r_z arrows."},
+       {"--thickness", "S", "Draw the faces and side walls, the thickness exaggerated S times."},
+       {"--deformation-scale", "S", "Draw e0 + S (e - e0) (fields are those of the true state)."},
+       {"--labels", "", "Node labels (A-D for one element, node ids otherwise)."},
+       {"--constraints", "", "A symbol at each constrained node."},
+       {"--loads", "", "Point and line loads as arrows, pressure as arrows on the normal."},
+       {"--out", "DIR", "Also write points.csv, energy.csv, summary.json there."},
+       {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable."}},
+      kRenderHelp};
+  return spec;
+}
+
+namespace {
+
+/// What `ancf render` was asked for, read from its options.
+struct RenderArgs {
   std::string scenePath, png, movie, outDir;
   std::vector<std::string> sets;
   render::RenderOptions ro;
@@ -154,88 +187,130 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   std::array<double, 6> view{};
   int sampling = 0;
   double zeta = 2;  // unset
-  for (size_t i = 1; i < a.size(); ++i) {
-    const std::string& o = a[i];
-    auto next = [&](std::string& v) {
-      if (!isValueAt(a, i + 1)) return false;
-      v = a[++i];
-      return true;
-    };
-    std::string v;
-    if (o == "--png" && next(v)) png = v;
-    else if (o == "--movie" && next(v)) movie = v;
-    else if (o == "--out" && next(v)) outDir = v;
-    else if (o == "--set" && next(v)) sets.push_back(v);
-    else if (o == "--field" && next(v)) ro.field = v;
-    else if (o == "--camera" && next(v)) ro.camera = v;
-    else if (o == "--no-edges") ro.edges = false;
-    else if (o == "--gradients") ro.gradients = true;
-    else if (o == "--labels") ro.nodeLabels = true;
-    else if (o == "--constraints") ro.constraints = true;
-    else if (o == "--loads") ro.loads = true;
-    else if (o == "--colormap" && next(v)) ro.colorMap = v;
-    else if (o == "--deformation-scale" && next(v)) {
-      if (!parseNumber(v, ro.deformationScale) || !(ro.deformationScale > 0 && ro.deformationScale <= 1e6))
-        return err << "ancf render: --deformation-scale expects a factor in (0, 1e6]\n", Usage;
-    }
-    else if (o == "--thickness" && next(v)) {
-      if (!parseNumber(v, ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)) return err << "ancf render: --thickness expects a factor in (0, 1000]\n", Usage;
-    }
-    else if (o == "--size" && next(v)) {
-      if (!parseSize(v, ro.width, ro.height)) return err << "ancf render: --size expects WxH, e.g. 1280x720\n", Usage;
-    } else if (o == "--range" && next(v)) {
-      std::vector<double> r;
-      if (!parseNumbers(v, ',', 2, r) || !(r[1] > r[0])) return err << "ancf render: --range expects LO,HI with LO < HI\n", Usage;
-      ro.range = {r[0], r[1]};
-      fixedRange = true;
-      ro.autoRange = false;
-    } else if (o == "--view" && next(v)) {
-      std::vector<double> b;
-      const bool ok = parseNumbers(v, ',', 6, b);
-      if (ok) std::copy(b.begin(), b.end(), view.begin());
-      if (!ok || !(view[1] >= view[0] && view[3] >= view[2] && view[5] >= view[4]))
-        return err << "ancf render: --view expects X0,X1,Y0,Y1,Z0,Z1 with X0 <= X1, Y0 <= Y1, Z0 <= Z1\n", Usage;
-      haveView = true;
-    } else if (o == "--fps" && next(v)) {
-      if (!parseNumber(v, fps) || !(fps > 0 && fps <= 240)) return err << "ancf render: --fps expects a number in (0, 240]\n", Usage;
-    } else if (o == "--time" && next(v)) {
-      if (!parseNumber(v, time) || time < 0) return err << "ancf render: --time expects a time >= 0 [s]\n", Usage;
-    } else if (o == "--strobe" && next(v)) {
-      if (!parseInt(v, 2, 60, strobe)) return err << "ancf render: --strobe expects 2 to 60 configurations\n", Usage;
-    } else if (o == "--zeta" && next(v)) {
-      if (!parseNumber(v, zeta) || !(zeta >= -0.5 && zeta <= 0.5)) return err << "ancf render: --zeta expects a number in [-0.5, 0.5]\n", Usage;
-    } else if (o == "--sampling" && next(v)) {
-      if (!parseInt(v, 2, 64, sampling)) return err << "ancf render: --sampling expects 2 to 64\n", Usage;
-    } else if (!o.empty() && o[0] == '-') {
-      return err << "ancf render: unknown or incomplete option " << o << " (see 'ancf render --help')\n", Usage;
-    } else if (scenePath.empty()) {
-      scenePath = o;
-    } else {
-      return err << "ancf render: one scene at a time\n", Usage;
-    }
+};
+
+/// Reads and checks the options (each bad value says what it expects); false after a message.
+bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostream& err) {
+  ParsedArgs p;
+  if (!parseArgs(renderSpec(), a, 1, p, err)) return false;
+  render::RenderOptions& ro = r.ro;
+  auto bad = [&](const char* sentence) { return err << "ancf render: " << sentence << "\n", false; };
+  r.scenePath = p.positionals.empty() ? "" : p.positionals[0];
+  r.png = p.value("--png");
+  r.movie = p.value("--movie");
+  r.outDir = p.value("--out");
+  r.sets = p.all("--set");
+  ro.field = p.value("--field", ro.field);
+  ro.camera = p.value("--camera", ro.camera);
+  ro.colorMap = p.value("--colormap", ro.colorMap);
+  if (p.has("--no-edges")) ro.edges = false;
+  if (p.has("--gradients")) ro.gradients = true;
+  if (p.has("--labels")) ro.nodeLabels = true;
+  if (p.has("--constraints")) ro.constraints = true;
+  if (p.has("--loads")) ro.loads = true;
+  if (p.has("--deformation-scale") &&
+      (!parseNumber(p.value("--deformation-scale"), ro.deformationScale) || !(ro.deformationScale > 0 && ro.deformationScale <= 1e6)))
+    return bad("--deformation-scale expects a factor in (0, 1e6]");
+  if (p.has("--thickness") && (!parseNumber(p.value("--thickness"), ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)))
+    return bad("--thickness expects a factor in (0, 1000]");
+  if (p.has("--size") && !parseSize(p.value("--size"), ro.width, ro.height)) return bad("--size expects WxH, e.g. 1280x720");
+  if (p.has("--range")) {
+    std::vector<double> v;
+    if (!parseNumbers(p.value("--range"), ',', 2, v) || !(v[1] > v[0])) return bad("--range expects LO,HI with LO < HI");
+    ro.range = {v[0], v[1]};
+    r.fixedRange = true;
+    ro.autoRange = false;
   }
-  if (scenePath.empty() || (png.empty() == movie.empty()))
-    return err << "ancf render: give a scene and one of --png FILE or --movie FILE (see 'ancf render --help')\n", Usage;
-  if (strobe && png.empty()) return err << "ancf render: --strobe draws one picture: use it with --png\n", Usage;
+  if (p.has("--view")) {
+    std::vector<double> b;
+    const bool ok = parseNumbers(p.value("--view"), ',', 6, b);
+    if (ok) std::copy(b.begin(), b.end(), r.view.begin());
+    if (!ok || !(r.view[1] >= r.view[0] && r.view[3] >= r.view[2] && r.view[5] >= r.view[4]))
+      return bad("--view expects X0,X1,Y0,Y1,Z0,Z1 with X0 <= X1, Y0 <= Y1, Z0 <= Z1");
+    r.haveView = true;
+  }
+  if (p.has("--fps") && (!parseNumber(p.value("--fps"), r.fps) || !(r.fps > 0 && r.fps <= 240)))
+    return bad("--fps expects a number in (0, 240]");
+  if (p.has("--time") && (!parseNumber(p.value("--time"), r.time) || r.time < 0)) return bad("--time expects a time >= 0 [s]");
+  if (p.has("--strobe") && !parseInt(p.value("--strobe"), 2, 60, r.strobe)) return bad("--strobe expects 2 to 60 configurations");
+  if (p.has("--zeta") && (!parseNumber(p.value("--zeta"), r.zeta) || !(r.zeta >= -0.5 && r.zeta <= 0.5)))
+    return bad("--zeta expects a number in [-0.5, 0.5]");
+  if (p.has("--sampling") && !parseInt(p.value("--sampling"), 2, 64, r.sampling)) return bad("--sampling expects 2 to 64");
+  if (r.scenePath.empty() || (r.png.empty() == r.movie.empty()))
+    return bad("give a scene and one of --png FILE or --movie FILE (see 'ancf render --help')");
+  if (r.strobe && r.png.empty()) return bad("--strobe draws one picture: use it with --png");
   if (ro.camera != "iso" && ro.camera != "top" && ro.camera != "bottom" && ro.camera != "front" && ro.camera != "side")
-    return err << "ancf render: --camera is iso, top, bottom, front or side, not \"" << ro.camera << "\"\n", Usage;
+    return err << "ancf render: --camera is iso, top, bottom, front or side, not \"" << ro.camera << "\"\n", false;
   try {
     render::checkColorMap(ro.colorMap);
   } catch (const std::invalid_argument& x) {
-    return err << "ancf render: --colormap: " << x.what() << "\n", Usage;
+    return err << "ancf render: --colormap: " << x.what() << "\n", false;
   }
-  const Scene sc = loadSceneFile(scenePath, sets);
-  ro.sampling = sampling ? sampling : sc.output.sampling;
-  ro.zeta = zeta <= 0.5 ? zeta : sc.output.zeta;
-  ro.title = sc.name.empty() ? std::filesystem::path(scenePath).stem().string() : sc.name;
+  return true;
+}
 
-  if (!movie.empty() && fixedRange && haveView) return streamMovie(sc, ro, view, movie, fps, outDir, out, err);
+/// Pass 2 of a render that is not streamed: the frames of the kept output steps.
+void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>& states, const std::vector<double>& times,
+                  std::ostream& out) {
+  const render::RenderOptions& ro = ra.ro;
+  render::OffscreenRenderer r(sc.model, ro);
+  r.fitCamera(states);
+  if (!ra.fixedRange) {
+    const auto range = r.fieldRange(states);
+    r.setRange(range[0], range[1]);
+  }
+  if (!ra.png.empty() && ra.strobe) {
+    // Configurations evenly spaced over the output steps, first and last included.
+    std::vector<VecX> shown;
+    std::vector<double> at;
+    const size_t n = std::min<size_t>(static_cast<size_t>(ra.strobe), states.size());
+    for (size_t k = 0; k < n; ++k) {
+      const size_t i = n == 1 ? 0 : (k * (states.size() - 1) + (n - 1) / 2) / (n - 1);
+      shown.push_back(states[i]);
+      at.push_back(times[i]);
+    }
+    render::writePng(r.renderStrobe(shown, at), ra.png);
+    out << "wrote " << ra.png << " (" << n << " configurations from t = " << at.front() << " to " << at.back() << " s, "
+        << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
+  } else if (!ra.png.empty()) {
+    size_t k = states.size() - 1;
+    if (ra.time >= 0)
+      for (size_t i = 0; i < times.size(); ++i)
+        if (std::abs(times[i] - ra.time) < std::abs(times[k] - ra.time)) k = i;
+    render::writePng(r.render(states[k], times[k]), ra.png);
+    out << "wrote " << ra.png << " (t = " << times[k] << " s, " << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
+  } else {
+    render::MovieWriter mw(ra.movie, ro.width, ro.height, ra.fps);
+    ProgressLine progress;
+    for (size_t i = 0; i < states.size(); ++i) {
+      mw.add(r.render(states[i], times[i]));
+      progress.show("render: frame " + std::to_string(i + 1) + " of " + std::to_string(states.size()));
+    }
+    progress.done();
+    mw.close();
+    out << "wrote " << ra.movie << " (" << mw.frames() << " frames at " << ra.fps << " fps, " << ro.width << "x" << ro.height
+        << ", field " << ro.field << ", " << std::filesystem::file_size(ra.movie) << " bytes)\n";
+  }
+}
+
+}  // namespace
+
+int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  RenderArgs ra;
+  if (!parseRenderArgs(a, ra, err)) return Usage;
+  const Scene sc = loadSceneFile(ra.scenePath, ra.sets);
+  ra.ro.sampling = ra.sampling ? ra.sampling : sc.output.sampling;
+  ra.ro.zeta = ra.zeta <= 0.5 ? ra.zeta : sc.output.zeta;
+  ra.ro.title = sc.name.empty() ? std::filesystem::path(ra.scenePath).stem().string() : sc.name;
+
+  if (!ra.movie.empty() && ra.fixedRange && ra.haveView)
+    return streamMovie(sc, ra.ro, ra.view, ra.movie, ra.fps, ra.outDir, out, err);
 
   // Pass 1: the analysis, keeping the coordinates of each output step.
   std::vector<VecX> states;
   std::vector<double> times;
   RunOptions opt;
-  opt.outDir = outDir;
+  opt.outDir = ra.outDir;
   ProgressObserver runProgress;
   opt.observers.push_back(&runProgress);
   opt.onOutput = [&](const State& s, const EnergyRow&) {
@@ -245,46 +320,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   const RunSummary sum = runScene(sc, opt);
   if (!sum.ok()) err << "ancf render: the analysis failed: " << sum.message << "\n";
   if (states.empty()) return AnalysisFailed;
-
-  // Pass 2: frames.
-  render::OffscreenRenderer r(sc.model, ro);
-  r.fitCamera(states);
-  if (!fixedRange) {
-    const auto range = r.fieldRange(states);
-    r.setRange(range[0], range[1]);
-  }
-  if (!png.empty() && strobe) {
-    // Configurations evenly spaced over the output steps, first and last included.
-    std::vector<VecX> shown;
-    std::vector<double> at;
-    const size_t n = std::min<size_t>(static_cast<size_t>(strobe), states.size());
-    for (size_t k = 0; k < n; ++k) {
-      const size_t i = n == 1 ? 0 : (k * (states.size() - 1) + (n - 1) / 2) / (n - 1);
-      shown.push_back(states[i]);
-      at.push_back(times[i]);
-    }
-    render::writePng(r.renderStrobe(shown, at), png);
-    out << "wrote " << png << " (" << n << " configurations from t = " << at.front() << " to " << at.back() << " s, "
-        << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
-  } else if (!png.empty()) {
-    size_t k = states.size() - 1;
-    if (time >= 0)
-      for (size_t i = 0; i < times.size(); ++i)
-        if (std::abs(times[i] - time) < std::abs(times[k] - time)) k = i;
-    render::writePng(r.render(states[k], times[k]), png);
-    out << "wrote " << png << " (t = " << times[k] << " s, " << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
-  } else {
-    render::MovieWriter mw(movie, ro.width, ro.height, fps);
-    ProgressLine progress;
-    for (size_t i = 0; i < states.size(); ++i) {
-      mw.add(r.render(states[i], times[i]));
-      progress.show("render: frame " + std::to_string(i + 1) + " of " + std::to_string(states.size()));
-    }
-    progress.done();
-    mw.close();
-    out << "wrote " << movie << " (" << mw.frames() << " frames at " << fps << " fps, " << ro.width << "x" << ro.height
-        << ", field " << ro.field << ", " << std::filesystem::file_size(movie) << " bytes)\n";
-  }
+  renderFrames(sc, ra, states, times, out);  // pass 2
   return sum.ok() ? Ok : AnalysisFailed;
 }
 

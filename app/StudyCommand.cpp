@@ -13,6 +13,7 @@
 #include "AtomicFile.hpp"
 #include "Cli.hpp"
 #include "Format.hpp"
+#include "Options.hpp"
 #include "Plots.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
@@ -100,32 +101,34 @@ struct Ranks {
 
 }  // namespace
 
+const CommandSpec& studySpec() {
+  static const CommandSpec spec{
+      "ancf study", "scene", "speed against accuracy over swept settings (CSV, markdown, PNG)",
+      {{"--sweep", "KEY=V1,V2,...", "A scene path and its values; repeatable (every combination runs)."},
+       {"--set", "KEY=V", "Override a scene value by its JSON path for every case; repeatable."},
+       {"--reference", "FILE|auto", "The reference points.csv, or auto (default): the finest setting refined once more."},
+       {"--out", "DIR", "Write the results into DIR (default out/study-<scene>)."},
+       {"--jobs", "N", "Run N cases at once on this machine (default 1)."},
+       {"--quiet", "", "No progress line on stderr."}},
+      kStudyHelp};
+  return spec;
+}
+
 int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) return out << studySpec().help, Ok;
+  ParsedArgs opts;
+  if (!parseArgs(studySpec(), a, 1, opts, err)) return Usage;
   StudyPlan plan;
+  for (const std::string& s : opts.all("--sweep")) plan.sweeps.push_back(parseSweep(s));
+  plan.sets = opts.all("--set");
+  plan.reference = opts.value("--reference", plan.reference);
+  plan.outDir = opts.value("--out");
+  plan.scenePath = opts.positionals.empty() ? "" : opts.positionals[0];
   int jobs = 1;
-  bool quiet = false;
-  for (size_t i = 1; i < a.size(); ++i) {
-    const bool hasValue = isValueAt(a, i + 1);
-    if (a[i] == "--help" || a[i] == "-h") return out << kStudyHelp, Ok;
-    if (a[i] == "--sweep" && hasValue) plan.sweeps.push_back(parseSweep(a[++i]));
-    else if (a[i] == "--set" && hasValue) plan.sets.push_back(a[++i]);
-    else if (a[i] == "--reference" && hasValue) plan.reference = a[++i];
-    else if (a[i] == "--out" && hasValue) plan.outDir = a[++i];
-    else if (a[i] == "--jobs" && hasValue) {
-      if (!parseInt(a[++i], 1, 1024, jobs)) {
-        err << "ancf study: --jobs takes a whole number from 1 to 1024, not \"" << a[i] << "\"\n";
-        return Usage;
-      }
-    } else if (a[i] == "--quiet") quiet = true;
-    else if (a[i].rfind("--", 0) == 0) {
-      err << "ancf study: " << (hasValue ? "unknown option " : "unknown option or missing value: ") << a[i]
-          << " (see 'ancf study --help')\n";
-      return Usage;
-    } else if (plan.scenePath.empty()) plan.scenePath = a[i];
-    else {
-      err << "ancf study: one scene only (got " << plan.scenePath << " and " << a[i] << ")\n";
-      return Usage;
-    }
+  const bool quiet = opts.has("--quiet");
+  if (opts.has("--jobs") && !parseInt(opts.value("--jobs"), 1, 1024, jobs)) {
+    err << "ancf study: --jobs takes a whole number from 1 to 1024, not \"" << opts.value("--jobs") << "\"\n";
+    return Usage;
   }
   if (plan.scenePath.empty() || plan.sweeps.empty()) {
     err << "ancf study: give a scene and at least one --sweep KEY=V1,V2,... (see 'ancf study --help')\n";

@@ -11,5 +11,8 @@ namespace ancf::cli {
 int studyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 extern const char* kStudyHelp;
+struct CommandSpec;
+/// The options of `ancf study` (Options.hpp).
+const CommandSpec& studySpec();
 
 }  // namespace ancf::cli

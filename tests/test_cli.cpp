@@ -12,6 +12,12 @@
 #include <sstream>
 
 #include "Cli.hpp"
+#include "GuiOptions.hpp"
+#include "ModesCommand.hpp"
+#include "Options.hpp"
+#include "PlotCommand.hpp"
+#include "RenderCommands.hpp"
+#include "StudyCommand.hpp"
 #include "PaceWarning.hpp"
 #include "Eval.hpp"
 #include "SceneSpec.hpp"
@@ -491,4 +497,46 @@ TEST(Cli, AbsurdRunsAreWarnedAbout) {
   s2.addObserver(normal);
   s2.run();
   EXPECT_EQ(quiet.str(), "");
+}
+
+// docs/cli.md is generated from the option tables (`ancf help --markdown`) and kept identical.
+TEST(Cli, CommandReferenceMatchesDocs) {
+  const Result r = ancfCli({"help", "--markdown"});
+  ASSERT_EQ(r.code, cli::Ok) << r.err;
+  const std::string doc = readFile(std::string(ANCF_SOURCE_DIR) + "/docs/cli.md");
+  if (doc != r.out) {
+    const std::string fresh = std::string(ANCF_BINARY_DIR) + "/cli.md";
+    std::ofstream(fresh) << r.out;
+    FAIL() << "docs/cli.md is out of date; the current text is in " << fresh
+           << " (regenerate with: build/app/ancf help --markdown > docs/cli.md)";
+  }
+  // Each command's --help names every option of its table.
+  for (const cli::CommandSpec* spec : {&cli::renderSpec(), &cli::modesSpec(), &cli::plotSpec(), &cli::studySpec(), &cli::guiSpec()})
+    for (const cli::OptionSpec& o : spec->options)
+      EXPECT_NE(spec->help.find(o.name), std::string::npos) << spec->program << " " << o.name;
+  for (const char* c : {"run", "validate"}) {
+    const std::string help = ancfCli({c, "--help"}).out;
+    EXPECT_NE(help.find("--set"), std::string::npos) << c;
+  }
+}
+
+// The tables drive the parsing: an unknown option is refused with the nearest name, in every
+// command and in ancf-gui (which took `--foo` for a scene path before).
+TEST(Cli, UnknownOptionsAreRefusedWithDidYouMean) {
+  const Result run = ancfCli({"run", scene("pendulum-1element"), "--plot"});
+  EXPECT_EQ(run.code, cli::Usage);
+  EXPECT_NE(run.err.find("ancf run: unknown option --plot; did you mean --plots?"), std::string::npos) << run.err;
+  const Result render = ancfCli({"render", scene("fig2a-reconstruction"), "--png", "x.png", "--feild", "G"});
+  EXPECT_EQ(render.code, cli::Usage);
+  EXPECT_NE(render.err.find("did you mean --field?"), std::string::npos) << render.err;
+  const Result eq = ancfCli({"validate", scene("pendulum-1element"), "--set=material.E=-1"});
+  EXPECT_EQ(eq.code, cli::BadScene) << eq.err;
+  cli::ParsedArgs p;
+  std::ostringstream err;
+  EXPECT_FALSE(cli::parseArgs(cli::guiSpec(), {"--foo", "scene.json"}, 0, p, err));
+  EXPECT_NE(err.str().find("ancf-gui: unknown option --foo"), std::string::npos) << err.str();
+  cli::ParsedArgs q;
+  EXPECT_TRUE(cli::parseArgs(cli::guiSpec(), {"scene.json", "--set", "analysis.dt=1e-3"}, 0, q, err));
+  EXPECT_EQ(q.positionals, std::vector<std::string>{"scene.json"});
+  EXPECT_EQ(q.all("--set"), std::vector<std::string>{"analysis.dt=1e-3"});
 }
