@@ -1,12 +1,14 @@
 // A scene (scene format version 1, see SceneSpec.hpp and docs/scene-format.md) turned into
 // the constant Model plus the analysis and output settings.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "Errors.hpp"
 #include "LinearSolver.hpp"
 #include "Model.hpp"
+#include "Names.hpp"
 #include "SceneSpec.hpp"
 
 namespace ancf {
@@ -46,6 +48,25 @@ struct AnalysisSettings {
   static const char* kindName(Kind k);
 };
 
+// The names of the analysis settings in scenes (rules' choices, the reader, kindName).
+inline constexpr std::array<EnumName<AnalysisSettings::Kind>, 4> kAnalysisKinds{{
+    {AnalysisSettings::Kind::Kinematic, "kinematic"},
+    {AnalysisSettings::Kind::Static, "static"},
+    {AnalysisSettings::Kind::Explicit, "explicit"},
+    {AnalysisSettings::Kind::Implicit, "implicit"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Scheme>, 2> kSchemes{{
+    {AnalysisSettings::Scheme::GeneralizedAlpha, "generalized_alpha"}, {AnalysisSettings::Scheme::HHT, "hht"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Jacobian>, 2> kJacobians{{
+    {AnalysisSettings::Jacobian::Fresh, "fresh"}, {AnalysisSettings::Jacobian::Reuse, "reuse"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Stability>, 3> kStabilities{{
+    {AnalysisSettings::Stability::Refuse, "refuse"},
+    {AnalysisSettings::Stability::Warn, "warn"},
+    {AnalysisSettings::Stability::Off, "off"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::StableStep>, 2> kStableSteps{{
+    {AnalysisSettings::StableStep::Bound, "bound"}, {AnalysisSettings::StableStep::Power, "power"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Inversion>, 2> kInversions{{
+    {AnalysisSettings::Inversion::Stop, "stop"}, {AnalysisSettings::Inversion::Warn, "warn"}}};
+
 /// A line of the mid-surface for profile plots (Figs. 3–5, 11–13). Defaults: the rule table
 /// (output.profile.*), filled before this is read; the fields here are only zero-initialized.
 struct ProfileSettings {
@@ -78,7 +99,16 @@ struct Scene {
 /// initial shape, say). Throws SceneLoadError where the spec does not compile.
 Scene withModel(const Scene& scene, ModelSpec spec);
 
-/// Validate, fill defaults, build. Throws SceneLoadError listing every problem.
+/// A valid scene too big for this machine's memory (the figures in the sentence): refused when
+/// it is loaded to be run, like a scene that cannot be used (exit 2), but not a problem of the
+/// scene: validateScene does not depend on the host.
+class HostMemoryError : public SceneError {
+ public:
+  using SceneError::SceneError;
+};
+
+/// Validate, fill defaults, build. Throws SceneLoadError listing every problem, and
+/// HostMemoryError for a grid this machine cannot hold.
 Scene sceneFromJson(Json j, const std::string& source = "<json>",
                     const std::vector<std::string>& overrides = {});
 /// The nodes (ascending) whose reference r matches every coordinate given in `where`
