@@ -6,6 +6,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "Names.hpp"
+
 namespace ancf {
 
 namespace {
@@ -55,7 +57,6 @@ Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
     }
     // Loads and tracked points placed by position are placed on the old reference: by element.
     Json loads = Json::array();
-    const char* edgeNames[4] = {"AB", "BC", "CD", "DA"};
     for (const Json& l : j["loads"]) {
       if (!l.contains("where")) {
         loads.push_back(l);
@@ -65,7 +66,7 @@ Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
         Json placed = l;
         placed.erase("where");
         placed["element"] = el;
-        placed["edge"] = edgeNames[edge];
+        placed["edge"] = nameOf(kEdgeNames, edge);
         loads.push_back(placed);
       }
     }
