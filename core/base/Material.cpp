@@ -1,5 +1,7 @@
-// The material laws of Material.hpp: the Voigt stiffness of "svk-decoupled-thickness" built in
-// the mid-surface frame (t₁, t₂, n) and rotated into the reference frame.
+// The material laws of Material.hpp (hyperelastic in the Green–Lagrange strain ε = ½(FᵀF − I)):
+// "svk", S = λ tr(ε) I + 2 μ ε (SvkLaw, Material.hpp), and the Voigt stiffness of
+// "svk-decoupled-thickness" built in the mid-surface frame (t₁, t₂, n) and rotated into the
+// reference frame.
 #include "Material.hpp"
 
 #include <cmath>
@@ -64,9 +66,19 @@ Mat6 Material::voigtStiffness(const Vec3& normal) const {
   return 0.5 * (C + C.transpose());
 }
 
-Mat3 Material::secondPiolaKirchhoff(const Mat3& greenStrain, const Vec3& normal) const {
-  if (law == MaterialLaw::Svk) return secondPiolaKirchhoff(greenStrain);
-  return stressTensor(voigtStiffness(normal) * voigtStrain(greenStrain));
+Mat3 Material::secondPiolaKirchhoff(const Mat3& eps) const {
+  // Every component from its own ε_cd (ε may be symmetric only to rounding).
+  const SvkLaw svk(*this);
+  const double tr = eps.trace();
+  Mat3 S;
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < 3; ++d) S(c, d) = c == d ? svk.normalStress(tr, eps(c, c)) : svk.shearStress(eps(c, d));
+  return S;
+}
+
+Mat3 Material::secondPiolaKirchhoff(const Mat3& eps, const Vec3& normal) const {
+  if (law == MaterialLaw::Svk) return secondPiolaKirchhoff(eps);
+  return stressTensor(voigtStiffness(normal) * voigtStrain(eps));
 }
 
 }  // namespace ancf

@@ -39,17 +39,112 @@ struct Material {
   /// The Voigt stiffness C [Pa] in the reference frame at a point whose reference mid-surface
   /// normal is `normal` (any length > 0; unused by "svk").
   Mat6 voigtStiffness(const Vec3& normal) const;
-  /// Second Piola–Kirchhoff stress [Pa] of the Green–Lagrange strain ε [-] for "svk". S is
-  /// linear in ε, so the same function maps a strain increment dε to the stress increment dS.
-  Mat3 secondPiolaKirchhoff(const Mat3& greenStrain) const {
-    return lambda() * greenStrain.trace() * Mat3::Identity() + 2 * mu() * greenStrain;
-  }
+  /// Second Piola–Kirchhoff stress [Pa] of the Green–Lagrange strain ε [-] for "svk" (SvkLaw
+  /// on the tensor). S is linear in ε, so the same function maps a strain increment dε to the
+  /// stress increment dS.
+  Mat3 secondPiolaKirchhoff(const Mat3& eps) const;
   /// S for any law at a point with reference normal `normal`.
-  Mat3 secondPiolaKirchhoff(const Mat3& greenStrain, const Vec3& normal) const;
+  Mat3 secondPiolaKirchhoff(const Mat3& eps, const Vec3& normal) const;
 };
 
 /// ε as a Voigt vector (engineering shears) and a Voigt stress back as a tensor.
 Vec6 voigtStrain(const Mat3& eps);
 Mat3 stressTensor(const Vec6& s);
+
+// ---- The laws at one point: the one home of each, shared by the force, the tangent and the
+// tangent action (ElasticKernel.cpp, ElasticByBlocks.cpp) and by sampling (secondPiolaKirchhoff),
+// as libCEED's examples/solids/qfunctions/finite-strain-*.h share one helper between residual
+// and Jacobian. Symmetric tensors at a point are six numbers in the Voigt order (00, 11, 22, 01,
+// 02, 12), tensor components (not engineering shears), on plain arrays so that the batched
+// kernel's `#pragma omp simd` loops over the points stay vectorized (the helpers are inlined).
+
+#if defined(__GNUC__)
+#define ANCF_POINTWISE inline __attribute__((always_inline))
+#else
+#define ANCF_POINTWISE inline
+#endif
+
+/// The index in the Voigt order of tensor component (c, d).
+constexpr int kVoigtIndex[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+
+/// The six components (Voigt order) of a symmetric tensor t (its upper triangle).
+inline void symmetricComponents(const Mat3& t, double v[6]) {
+  v[0] = t(0, 0), v[1] = t(1, 1), v[2] = t(2, 2), v[3] = t(0, 1), v[4] = t(0, 2), v[5] = t(1, 2);
+}
+
+/// Green–Lagrange strain ε = ½(FᵀF − I) [-] of the deformation gradient F (F[i][c] = ∂x_i/∂X_c).
+ANCF_POINTWISE void greenStrain(const double F[3][3], double e[6]) {
+  double e00 = 0, e11 = 0, e22 = 0, e01 = 0, e02 = 0, e12 = 0;
+  for (int i = 0; i < 3; ++i) {
+    e00 += F[i][0] * F[i][0];
+    e11 += F[i][1] * F[i][1];
+    e22 += F[i][2] * F[i][2];
+    e01 += F[i][0] * F[i][1];
+    e02 += F[i][0] * F[i][2];
+    e12 += F[i][1] * F[i][2];
+  }
+  e[0] = 0.5 * (e00 - 1), e[1] = 0.5 * (e11 - 1), e[2] = 0.5 * (e22 - 1);
+  e[3] = 0.5 * e01, e[4] = 0.5 * e02, e[5] = 0.5 * e12;
+}
+
+/// Its increment along dF = D: dε = sym(Fᵀ D) = ½(Fᵀ D + Dᵀ F) [-].
+ANCF_POINTWISE void greenStrainIncrement(const double F[3][3], const double D[3][3], double de[6]) {
+  constexpr int kC[6] = {0, 1, 2, 0, 0, 1}, kD[6] = {0, 1, 2, 1, 2, 2};
+  for (int q = 0; q < 6; ++q) {
+    const int c = kC[q], d = kD[q];
+    double fd = 0, df = 0;
+    for (int i = 0; i < 3; ++i) fd += F[i][c] * D[i][d], df += D[i][c] * F[i][d];
+    de[q] = 0.5 * (fd + df);
+  }
+}
+
+/// The same ε and dε as tensors, for the point loops on 3 × 3 matrices (Eigen sums the products
+/// in its own order: these differ from the forms above in the last bit).
+inline Mat3 greenStrain(const Mat3& F) { return 0.5 * (F.transpose() * F - Mat3::Identity()); }
+inline Mat3 greenStrainIncrement(const Mat3& F, const Mat3& D) {
+  return 0.5 * (F.transpose() * D + D.transpose() * F);
+}
+
+/// St. Venant–Kirchhoff ("svk"), S = λ tr(ε) I + 2 μ ε, W = ½ λ tr(ε)² + μ ε : ε. S is linear
+/// in ε: stress() of a strain increment dε is the tangent action dS = C : dε, and (λ, μ) are the
+/// material tangent C = λ I ⊗ I + 2 μ 𝕀 from which the batched kernels build K.
+struct SvkLaw {
+  double lambda;  ///< λ [Pa]
+  double mu;      ///< μ [Pa]
+  explicit SvkLaw(const Material& m) : lambda(m.lambda()), mu(m.mu()) {}
+  SvkLaw(double lam, double m) : lambda(lam), mu(m) {}
+  /// The law itself, component by component: S_cc = λ tr(ε) + 2 μ ε_cc [Pa] on the diagonal
+  /// (tr = tr(ε) as the caller sums it: Eigen's trace adds the terms in another order than the
+  /// batched loops, and each path keeps its rounding), S_cd = 2 μ ε_cd off it.
+  ANCF_POINTWISE double normalStress(double tr, double ecc) const { return lambda * tr + 2 * mu * ecc; }
+  ANCF_POINTWISE double shearStress(double ecd) const { return 2 * mu * ecd; }
+  /// S [Pa] of ε [-] (both in the Voigt order).
+  ANCF_POINTWISE void stress(const double e[6], double S[6]) const {
+    const double tr = e[0] + e[1] + e[2];
+    for (int c = 0; c < 3; ++c) S[c] = normalStress(tr, e[c]);
+    for (int q = 3; q < 6; ++q) S[q] = shearStress(e[q]);
+  }
+  /// w W(ε) [J]: the energy of a point of reference volume w [m³] at the strain ε.
+  ANCF_POINTWISE double energy(const double e[6], double w) const {
+    const double tr = e[0] + e[1] + e[2];
+    return w * (0.5 * lambda * tr * tr +
+                mu * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + 2 * (e[3] * e[3] + e[4] * e[4] + e[5] * e[5])));
+  }
+};
+
+/// A law given at the point by its Voigt stiffness factored, C = L Lᵀ (Material::voigtStiffness,
+/// Cholesky at each quadrature point in ElementReference::stiffnessRoots; "svk-decoupled-thickness"):
+/// y = Lᵀ v with v the Voigt strain, W = ½ |y|², S = L y. Linear in ε: root() and stress() of a
+/// strain increment dε give dS, and Lᵀ (applied to the strain's derivative B) is the factor of the
+/// material tangent Bᵀ C B that the kernel assembles.
+struct FactoredVoigtLaw {
+  const Mat6& L;  ///< lower Cholesky factor of C [√Pa]
+  /// y = Lᵀ v(ε) [√Pa] of the strain tensor ε [-].
+  Vec6 root(const Mat3& eps) const { return L.transpose() * voigtStrain(eps); }
+  /// S = L y [Pa] (Voigt order).
+  Vec6 stress(const Vec6& y) const { return L * y; }
+  /// w W = ½ w |y|² [J]: the energy of a point of reference volume w [m³].
+  static double energy(const Vec6& y, double w) { return 0.5 * w * y.squaredNorm(); }
+};
 
 }  // namespace ancf

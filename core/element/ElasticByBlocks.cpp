@@ -2,7 +2,9 @@
 // Q_k = ∫ P : ∂F/∂e dV0 with P = F S (first Piola–Kirchhoff), and its tangent K = ∂Q_k/∂e,
 // material plus geometric parts, in 3×3 blocks per pair of shape functions; the paper's K1..K6
 // of Eq. 19 is the same derivative written with b_i matrices. The straightforward form, kept as
-// the reference of the batched kernel (ElasticKernel.cpp) in tests and benchmarks.
+// the reference of the batched kernel (ElasticKernel.cpp) in tests and benchmarks. The law is
+// St. Venant–Kirchhoff, S = λ tr(ε) I + 2 μ ε on the Green–Lagrange strain ε = ½(FᵀF − I)
+// (SvkLaw, Material.hpp: its one home).
 #include <cmath>
 #include <stdexcept>
 
@@ -14,7 +16,8 @@ namespace ancf {
 void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E,
                           double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
   if (!mat.isotropic()) throw std::logic_error("elasticTermsByBlocks is the \"svk\" reference only");
-  const double lam = mat.lambda(), mu = mat.mu();
+  const SvkLaw law(mat);
+  const double lam = law.lambda, mu = law.mu;  // the material tangent C = λ I ⊗ I + 2 μ 𝕀
   const PointBasis& basis = *ref.basis;
   double energy = 0;
   Mat3x16 Qm = Mat3x16::Zero();
@@ -32,11 +35,14 @@ void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, cons
       if (!inversions) throw InvertedElementError(elementId, at.x(), at.y(), at.z(), detF);
       inversions->add(elementId, at.x(), at.y(), at.z(), detF);
     }
-    const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
-    const double tr = eps.trace();
+    const Mat3 eps = greenStrain(F);
     const Mat3 S = mat.secondPiolaKirchhoff(eps);
     const double w = basis.weight(p);
-    if (U) energy += w * (0.5 * lam * tr * tr + mu * eps.squaredNorm());
+    if (U) {
+      double e[6];
+      symmetricComponents(eps, e);
+      energy += law.energy(e, w);
+    }
     if (Q) Qm.noalias() += w * (F * S) * G.transpose();
     if (K) {
       // With g_k = row k of G and h_k = F g_k, the 3×3 block (k, l) of the tangent is

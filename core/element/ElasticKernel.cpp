@@ -1,7 +1,8 @@
 // Mikkola & Shabana 2000, Eq. 14–17, batched over the quadrature points (the layout of libCEED's
 // solids examples; Chrono's "continuous integration" force does the same over its Gauss points):
 //   F_p = E G_p for every point p at once:  Fᵀ-stack (3n × 3) = G (3n × 16) Eᵀ,
-//   ε = ½(FᵀF − I), S = λ tr ε I + 2 μ ε, P = F S pointwise on vectors over the points,
+//   ε = ½(FᵀF − I), S = λ tr ε I + 2 μ ε (SvkLaw, Material.hpp: the one home of the law),
+//   P = F S pointwise on vectors over the points,
 //   Q_k = Σ_p w_p P_p G_pᵀ in one product: Q (3 × 16) = Pᵀ-stack (3 × 3n) G.
 // The tangent K = ∂Q_k/∂e, whose 3 × 3 block (k, l) is (ElasticByBlocks.cpp)
 //   Σ_p w [λ h_k h_lᵀ + μ h_l h_kᵀ + μ (g_k·g_l) F Fᵀ + (g_kᵀ S g_l) I],  h_k = F g_k,
@@ -18,28 +19,9 @@ namespace ancf {
 
 namespace {
 
-/// Work arrays of one thread, kept between calls so that an evaluation allocates nothing.
-struct Scratch {
-  Eigen::Matrix<double, Eigen::Dynamic, 3> FT;   ///< 3n × 3: FT(c n + p, i) = F_p(i, c)
-  Eigen::Matrix<double, Eigen::Dynamic, 3> PT;   ///< 3n × 3: w_p P_p(i, c), then for tangentTimes
-  Eigen::Matrix<double, Eigen::Dynamic, 3> VT;   ///< 3n × 3: dF for tangentTimes
-  Eigen::VectorXd det, density;
-  Eigen::Matrix<double, Eigen::Dynamic, 6> SW;   ///< n × 6: w S (00, 11, 22, 01, 02, 12)
-  Eigen::Matrix<double, Eigen::Dynamic, 6> BW;   ///< n × 6: w μ F Fᵀ (same order)
-  Eigen::Matrix<double, Eigen::Dynamic, 48> H;   ///< n × 48: √w H_p(c, k) at column 16 c + k
-  Eigen::Matrix<double, Eigen::Dynamic, 16> Y;   ///< 3n × 16: rows c n + p of G_p (w S_p)
-  Eigen::Matrix<double, Eigen::Dynamic, 48> Z;   ///< 6n × 48: √w L_pᵀ B_p (laws other than "svk")
-  Eigen::Matrix<double, 48, 48> M;
-  Eigen::Matrix<double, 136, 6> A;
-  Mat16 geo;
-};
-
-thread_local Scratch scratch;
-
-// The symmetric pairs (c, d) in the order of SW and BW.
+// The symmetric pairs (c, d) in the order of SW and BW (the Voigt order of Material.hpp).
 constexpr int kPairC[6] = {0, 1, 2, 0, 0, 1};
 constexpr int kPairD[6] = {0, 1, 2, 1, 2, 2};
-constexpr int kPairOf[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
 
 /// Check det F at the points in order, as the point-by-point loop does: a non-finite F is
 /// overflow (never an inversion); det F ≤ 0 throws or is counted.
@@ -71,11 +53,11 @@ void gatherForce(const PointBasis& b, const Eigen::Matrix<double, Eigen::Dynamic
   for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = b.G.transpose() * PT.col(i);  // three GEMVs
 }
 
-/// St. Venant–Kirchhoff at every point, on vectors over the points (F_p(i, c) at
+/// St. Venant–Kirchhoff (SvkLaw) at every point, on vectors over the points (F_p(i, c) at
 /// FT(c n + p, i)): det F, the energy density × w, w P = w F S, and for the tangent w S and
 /// w μ F Fᵀ.
 template <bool tangent>
-void pointwise(const PointBasis& b, double lam, double mu, Scratch& s) {
+void pointwise(const PointBasis& b, const SvkLaw law, ElasticWorkspace& s) {
   const int n = b.n;
   const double* f = s.FT.data();
   const double* w = b.weight.data();
@@ -94,33 +76,20 @@ void pointwise(const PointBasis& b, double lam, double mu, Scratch& s) {
     det[p] = F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
              F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
              F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]);
-    // ε = ½(FᵀF − I)
-    double e00 = 0, e11 = 0, e22 = 0, e01 = 0, e02 = 0, e12 = 0;
-    for (int i = 0; i < 3; ++i) {
-      e00 += F[i][0] * F[i][0];
-      e11 += F[i][1] * F[i][1];
-      e22 += F[i][2] * F[i][2];
-      e01 += F[i][0] * F[i][1];
-      e02 += F[i][0] * F[i][2];
-      e12 += F[i][1] * F[i][2];
-    }
-    e00 = 0.5 * (e00 - 1), e11 = 0.5 * (e11 - 1), e22 = 0.5 * (e22 - 1);
-    e01 *= 0.5, e02 *= 0.5, e12 *= 0.5;
-    const double tr = e00 + e11 + e22;
+    double e[6], sv[6];
+    greenStrain(F, e);
     const double wp = w[p];
-    dens[p] = wp * (0.5 * lam * tr * tr + mu * (e00 * e00 + e11 * e11 + e22 * e22 +
-                                                  2 * (e01 * e01 + e02 * e02 + e12 * e12)));
-    const double S[3][3] = {{lam * tr + 2 * mu * e00, 2 * mu * e01, 2 * mu * e02},
-                            {2 * mu * e01, lam * tr + 2 * mu * e11, 2 * mu * e12},
-                            {2 * mu * e02, 2 * mu * e12, lam * tr + 2 * mu * e22}};
+    dens[p] = law.energy(e, wp);
+    law.stress(e, sv);
+    const double S[3][3] = {{sv[0], sv[3], sv[4]}, {sv[3], sv[1], sv[5]}, {sv[4], sv[5], sv[2]}};
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c)
         P[i * ld + c * n + p] = wp * (F[i][0] * S[0][c] + F[i][1] * S[1][c] + F[i][2] * S[2][c]);
     if constexpr (tangent) {
       for (int q = 0; q < 6; ++q) {
         const int c = kPairC[q], d = kPairD[q];
-        SW[q * n + p] = wp * S[c][d];
-        BW[q * n + p] = wp * mu * (F[c][0] * F[d][0] + F[c][1] * F[d][1] + F[c][2] * F[d][2]);
+        SW[q * n + p] = wp * sv[q];
+        BW[q * n + p] = wp * law.mu * (F[c][0] * F[d][0] + F[c][1] * F[d][1] + F[c][2] * F[d][2]);
       }
     }
   }
@@ -128,14 +97,14 @@ void pointwise(const PointBasis& b, double lam, double mu, Scratch& s) {
 
 /// The geometric part Σ_p G_p (w S_p) G_pᵀ (16 × 16, symmetrized) from s.SW:
 /// Y(m n + p, k) = Σ_q w S_mq G_p(k, q), then one product Gᵀ Y.
-Mat16 geometricPart(const PointBasis& b, Scratch& s) {
+Mat16 geometricPart(const PointBasis& b, ElasticWorkspace& s) {
   const int n = b.n, rows = 3 * n;
   const double* G = b.G.data();
   s.Y.resize(rows, 16);
   for (int m = 0; m < 3; ++m) {
-    const double* s0 = s.SW.data() + kPairOf[m][0] * n;
-    const double* s1 = s.SW.data() + kPairOf[m][1] * n;
-    const double* s2 = s.SW.data() + kPairOf[m][2] * n;
+    const double* s0 = s.SW.data() + kVoigtIndex[m][0] * n;
+    const double* s1 = s.SW.data() + kVoigtIndex[m][1] * n;
+    const double* s2 = s.SW.data() + kVoigtIndex[m][2] * n;
     for (int k = 0; k < 16; ++k) {
       double* y = s.Y.data() + k * rows + m * n;
       const double* g = G + k * rows;
@@ -155,17 +124,17 @@ Mat3 gradientAtPoint(const Eigen::Matrix<double, Eigen::Dynamic, 3>& FT, int n, 
   return F;
 }
 
-/// Laws with a Voigt stiffness per point, C_p = L_p L_pᵀ (Material.hpp): W = ½ w |L_pᵀ v|²,
-/// S = L_p L_pᵀ v with v the Voigt strain, and the material tangent Σ_p w B_pᵀ C_p B_p as one
+/// Laws with a Voigt stiffness per point, C_p = L_p L_pᵀ (FactoredVoigtLaw, Material.hpp):
+/// W = ½ w |L_pᵀ v|², S = L_p L_pᵀ v with v the Voigt strain, and the material tangent
+/// Σ_p w B_pᵀ C_p B_p as one
 /// symmetric rank-6n update of the stacked Z_p = √w L_pᵀ B_p, where B_p (6 × 48) maps de to
 /// the Voigt strain increment: row (c c) = G(k, c) F(:, c)ᵀ, row (c d) = G(k, d) F(:, c)ᵀ +
 /// G(k, c) F(:, d)ᵀ at columns 3k … 3k + 2. About 2 × the force and 4 × the tangent of "svk".
-void linearLawTerms(const ElementReference& ref, const Mat3x16& E, double* U, Vec48* Q, Mat48* K,
-                    int elementId, InversionCount* inversions) {
+void linearLawTerms(const ElementReference& ref, const Mat3x16& E, ElasticWorkspace& s, double* U, Vec48* Q,
+                    Mat48* K, int elementId, InversionCount* inversions) {
   const PointBasis& b = *ref.basis;
   const std::vector<Mat6>& roots = *ref.stiffnessRoots;
   const int n = b.n, rows = 3 * n;
-  Scratch& s = scratch;
   basisTimes(b, E, s.FT);
   s.PT.resize(rows, 3);
   s.det.resize(n);
@@ -177,12 +146,11 @@ void linearLawTerms(const ElementReference& ref, const Mat3x16& E, double* U, Ve
   for (int p = 0; p < n; ++p) {
     const Mat3 F = gradientAtPoint(s.FT, n, p);
     s.det(p) = F.determinant();
-    const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
-    const Mat6& L = roots[p];
-    const Vec6 y = L.transpose() * voigtStrain(eps);
+    const FactoredVoigtLaw law{roots[p]};
+    const Vec6 y = law.root(greenStrain(F));
     const double w = b.weight(p);
-    s.density(p) = 0.5 * w * y.squaredNorm();
-    const Vec6 Sv = L * y;
+    s.density(p) = law.energy(y, w);
+    const Vec6 Sv = law.stress(y);
     const Mat3 P = w * F * stressTensor(Sv);
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c) s.PT(c * n + p, i) = P(i, c);
@@ -200,7 +168,7 @@ void linearLawTerms(const ElementReference& ref, const Mat3x16& E, double* U, Ve
         B(5, 3 * k + i) = g2 * F(i, 1) + g1 * F(i, 2);
       }
     }
-    s.Z.middleRows<6>(6 * p).noalias() = b.sqrtWeight(p) * (L.transpose() * B);
+    s.Z.middleRows<6>(6 * p).noalias() = b.sqrtWeight(p) * (law.L.transpose() * B);
   }
   checkPoints(b, s.det, elementId, inversions);
   if (U) *U = s.density.sum();
@@ -218,16 +186,16 @@ void linearLawTerms(const ElementReference& ref, const Mat3x16& E, double* U, Ve
 
 }  // namespace
 
-void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
+void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& s,
                   double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
   if (!mat.isotropic()) {
     if (!ref.stiffnessRoots) throw std::logic_error("element reference built for another material law");
-    return linearLawTerms(ref, E, U, Q, K, elementId, inversions);
+    return linearLawTerms(ref, E, s, U, Q, K, elementId, inversions);
   }
   const PointBasis& b = *ref.basis;
   const int n = b.n;
-  Scratch& s = scratch;
-  const double lam = mat.lambda(), mu = mat.mu();
+  const SvkLaw law(mat);
+  const double lam = law.lambda, mu = law.mu;  // the material tangent C = λ I ⊗ I + 2 μ 𝕀
   basisTimes(b, E, s.FT);
   s.PT.resize(3 * n, 3);
   s.det.resize(n);
@@ -237,8 +205,8 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
     s.SW.resize(n, 6);
     s.BW.resize(n, 6);
   }
-  if (tangent) pointwise<true>(b, lam, mu, s);
-  else pointwise<false>(b, lam, mu, s);
+  if (tangent) pointwise<true>(b, law, s);
+  else pointwise<false>(b, law, s);
   checkPoints(b, s.det, elementId, inversions);
   if (U) *U = s.density.sum();
   if (Q) gatherForce(b, s.PT, Q->data());
@@ -274,7 +242,7 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
       for (int c = 0; c < 3; ++c) {
         m1[c] = s.M.data() + 48 * (16 * d + l) + 16 * c;
         m2[c] = s.M.data() + 48 * (16 * c + l) + 16 * d;
-        a[c] = s.A.data() + 136 * kPairOf[c][d];
+        a[c] = s.A.data() + 136 * kVoigtIndex[c][d];
       }
       for (int k = 0; k < 16; ++k) {
         const int kl = k <= l ? l * (l + 1) / 2 + k : k * (k + 1) / 2 + l;
@@ -285,12 +253,11 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
 }
 
 Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                   const Mat3x16& V) {
-  // dQ = Σ_p w (dF S + F dS) G_pᵀ with dF = V G_p, dS = λ tr dε I + 2 μ dε, dε = sym(Fᵀ dF).
+                   const Mat3x16& V, ElasticWorkspace& s) {
+  // dQ = Σ_p w (dF S + F dS) G_pᵀ with dF = V G_p, dε = sym(Fᵀ dF) and dS the law's stress of dε
+  // (both laws are linear in ε).
   const PointBasis& b = *ref.basis;
   const int n = b.n;
-  Scratch& s = scratch;
-  const double lam = mat.lambda(), mu = mat.mu();
   basisTimes(b, E, s.FT);
   basisTimes(b, V, s.VT);
   s.PT.resize(3 * n, 3);
@@ -298,11 +265,9 @@ Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x
     if (!ref.stiffnessRoots) throw std::logic_error("element reference built for another material law");
     for (int p = 0; p < n; ++p) {
       const Mat3 F = gradientAtPoint(s.FT, n, p), D = gradientAtPoint(s.VT, n, p);
-      const Mat6& L = (*ref.stiffnessRoots)[p];
-      const Mat3 eps = 0.5 * (F.transpose() * F - Mat3::Identity());
-      const Mat3 deps = 0.5 * (F.transpose() * D + D.transpose() * F);
-      const Mat3 S = stressTensor(L * (L.transpose() * voigtStrain(eps)));
-      const Mat3 dS = stressTensor(L * (L.transpose() * voigtStrain(deps)));
+      const FactoredVoigtLaw law{(*ref.stiffnessRoots)[p]};
+      const Mat3 S = stressTensor(law.stress(law.root(greenStrain(F))));
+      const Mat3 dS = stressTensor(law.stress(law.root(greenStrainIncrement(F, D))));
       const Mat3 R = b.weight(p) * (D * S + F * dS);
       for (int i = 0; i < 3; ++i)
         for (int c = 0; c < 3; ++c) s.PT(c * n + p, i) = R(i, c);
@@ -311,6 +276,7 @@ Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x
     gatherForce(b, s.PT, out.data());
     return out;
   }
+  const SvkLaw law(mat);
   const double* f = s.FT.data();
   const double* v = s.VT.data();
   const double* w = b.weight.data();
@@ -321,26 +287,15 @@ Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x
     double F[3][3], D[3][3];
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c) F[i][c] = f[i * ld + c * n + p], D[i][c] = v[i * ld + c * n + p];
-    double eps[3][3], deps[3][3];
-    for (int c = 0; c < 3; ++c)
-      for (int d = 0; d < 3; ++d) {
-        double ff = 0, fd = 0, df = 0;
-        for (int i = 0; i < 3; ++i) ff += F[i][c] * F[i][d], fd += F[i][c] * D[i][d], df += D[i][c] * F[i][d];
-        eps[c][d] = 0.5 * (ff - (c == d ? 1.0 : 0.0));
-        deps[c][d] = 0.5 * (fd + df);
-      }
-    const double tr = eps[0][0] + eps[1][1] + eps[2][2];
-    const double dtr = deps[0][0] + deps[1][1] + deps[2][2];
-    double S[3][3], dS[3][3];
-    for (int c = 0; c < 3; ++c)
-      for (int d = 0; d < 3; ++d) {
-        S[c][d] = 2 * mu * eps[c][d] + (c == d ? lam * tr : 0.0);
-        dS[c][d] = 2 * mu * deps[c][d] + (c == d ? lam * dtr : 0.0);
-      }
+    double e[6], de[6], S[6], dS[6];
+    greenStrain(F, e);
+    greenStrainIncrement(F, D, de);
+    law.stress(e, S);
+    law.stress(de, dS);
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c) {
         double r = 0;
-        for (int d = 0; d < 3; ++d) r += D[i][d] * S[d][c] + F[i][d] * dS[d][c];
+        for (int d = 0; d < 3; ++d) r += D[i][d] * S[kVoigtIndex[d][c]] + F[i][d] * dS[kVoigtIndex[d][c]];
         R[i * ld + c * n + p] = w[p] * r;
       }
   }

@@ -7,9 +7,6 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
-#include <map>
-#include <mutex>
-#include <tuple>
 
 #include "Errors.hpp"
 #include "Quadrature.hpp"
@@ -18,13 +15,6 @@
 namespace ancf {
 
 namespace {
-
-struct MassKey {
-  double a, b, t, rho;
-  bool operator<(const MassKey& o) const {
-    return std::tie(a, b, t, rho) < std::tie(o.a, o.b, o.t, o.rho);
-  }
-};
 
 Mat16 integrateMass(const ElementSize& size, const Mat3x16& E0, double rho, bool* unitDet) {
   const GaussRule& gp = gaussRule01(6);
@@ -46,14 +36,9 @@ Mat16 integrateMass(const ElementSize& size, const Mat3x16& E0, double rho, bool
 }  // namespace
 
 std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat3x16& E0,
-                                              double rho) {
-  static std::mutex mutex;
-  static std::map<MassKey, std::shared_ptr<const Mat16>> cache;
-  MassKey key{size.a, size.b, size.t, rho};
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = cache.find(key);
-    if (it != cache.end()) {
+                                              double rho, ElementReferenceCache* cache) {
+  if (cache) {
+    if (std::shared_ptr<const Mat16> same = cache->unitMass(size, rho)) {
       // Valid only for references with det J0 = 1; check at the element centre and corners.
       bool unit = true;
       for (double xi : {0.0, 0.5, 1.0})
@@ -61,20 +46,13 @@ std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat
           ShapeValues sv = shapeFunctions(size, xi, eta, 0.25);
           if (std::abs(gradient(sv, E0).determinant() - 1.0) > 1e-12) unit = false;
         }
-      if (unit) return it->second;
+      if (unit) return same;
     }
   }
   bool unitDet = false;
   auto M = std::make_shared<const Mat16>(integrateMass(size, E0, rho, &unitDet));
-  if (unitDet) {
-    std::lock_guard<std::mutex> lock(mutex);
-    cache.emplace(key, M);
-  }
+  if (unitDet && cache) cache->insertUnitMass(size, rho, M);
   return M;
-}
-
-Mat3 referenceJacobian(const ElementReference& ref, double xi, double eta, double zeta) {
-  return gradient(shapeFunctions(ref.size, xi, eta, zeta), ref.E0);
 }
 
 namespace {
@@ -93,6 +71,16 @@ void ElementReferenceCache::insert(std::vector<long long> key, double rho, const
   auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
                              [](const Entry& e, const std::vector<long long>& k) { return keyLess(e.key, k); });
   entries_.insert(it, Entry{std::move(key), rho, ref});
+}
+
+std::shared_ptr<const Mat16> ElementReferenceCache::unitMass(const ElementSize& size, double rho) const {
+  for (const MassEntry& m : masses_)
+    if (m.a == size.a && m.b == size.b && m.t == size.t && m.rho == rho) return m.mass;
+  return nullptr;
+}
+
+void ElementReferenceCache::insertUnitMass(const ElementSize& size, double rho, std::shared_ptr<const Mat16> mass) {
+  if (!unitMass(size, rho)) masses_.push_back(MassEntry{size.a, size.b, size.t, rho, std::move(mass)});
 }
 
 namespace {
@@ -204,7 +192,7 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
     }
     ref.stiffnessRoots = std::move(roots);
   }
-  ref.scalarMass = scalarMassMatrix(size, E0, mat.rho);
+  ref.scalarMass = scalarMassMatrix(size, E0, mat.rho, cache);
   // m_i = ∫ ρ S_i dV0 = Σ_j M̄_ij because Σ_j S_j (over position functions) reproduces 1 …
   // only for flat references; integrate directly instead.
   ref.massMoments.setZero();

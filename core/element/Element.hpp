@@ -1,7 +1,8 @@
 // One Mikkola–Shabana plate element: constant mass matrix (Eq. 11–13), gravity force, and the
 // elastic force Q_k = +∂U/∂e (Eq. 14–17) with its analytic tangent K = ∂Q_k/∂e, from the
-// Green–Lagrange strain ε = ½(FᵀF − I), F = J J0⁻¹ (NOTES.md), and St. Venant–Kirchhoff
-// material, integrated over the reference volume by Gauss quadrature.
+// Green–Lagrange strain ε = ½(FᵀF − I), F = J J0⁻¹ (NOTES.md), and the material laws of
+// Material.hpp (St. Venant–Kirchhoff S = λ tr(ε) I + 2 μ ε, SvkLaw, and its decoupled-thickness
+// remedy), integrated over the reference volume by Gauss quadrature.
 #pragma once
 #include <memory>
 #include <vector>
@@ -57,23 +58,33 @@ struct ElementReference {
 /// Elements already built while compiling a mesh, found again for elements whose reference
 /// is the same up to a translation (compared to 1e-12 of the element's size) and whose density
 /// is the same: they share the basis and the mass, and skip the integration and the checks.
+/// Also the scalar mass of references with det J0 = 1 (flat or rigidly placed), shared per
+/// (a, b, t, ρ) whatever their placement. One cache serves one compilation (Model::compile).
 class ElementReferenceCache {
  public:
   const ElementReference* find(const std::vector<long long>& key, double rho) const;
   void insert(std::vector<long long> key, double rho, const ElementReference& ref);
+  /// The mass of an earlier reference with det J0 = 1 of this size and density, or null.
+  std::shared_ptr<const Mat16> unitMass(const ElementSize& size, double rho) const;
+  void insertUnitMass(const ElementSize& size, double rho, std::shared_ptr<const Mat16> mass);
  private:
   struct Entry {
     std::vector<long long> key;
     double rho;
     ElementReference ref;
   };
+  struct MassEntry {
+    double a, b, t, rho;
+    std::shared_ptr<const Mat16> mass;
+  };
   std::vector<Entry> entries_;  // sorted by key
+  std::vector<MassEntry> masses_;
 };
 
 /// Scalar mass matrix M̄ by Gauss quadrature (6×6×3 points: exact for flat and rigidly placed
-/// references, whose det J0 = 1). Cached per (a, b, t, ρ) for such references.
+/// references, whose det J0 = 1). With a cache, shared per (a, b, t, ρ) among such references.
 std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat3x16& E0,
-                                              double rho);
+                                              double rho, ElementReferenceCache* cache = nullptr);
 
 /// Build the constant data of an element; throws InvertedElementError (element −1) where the
 /// reference itself has det J0 ≤ 0. With a cache, the basis and the mass are shared with an
@@ -104,14 +115,40 @@ struct InversionCount {
   }
 };
 
+/// Work arrays of the batched kernel (ElasticKernel.cpp), sized on first use and kept by the
+/// caller between evaluations so that an evaluation allocates nothing: one per thread (the
+/// assembly keeps one per OpenMP thread in its AssemblyResult). Nothing in it carries over from
+/// one evaluation to the next.
+struct ElasticWorkspace {
+  Eigen::Matrix<double, Eigen::Dynamic, 3> FT;   ///< 3n × 3: FT(c n + p, i) = F_p(i, c)
+  Eigen::Matrix<double, Eigen::Dynamic, 3> PT;   ///< 3n × 3: w_p P_p(i, c), then for tangentTimes
+  Eigen::Matrix<double, Eigen::Dynamic, 3> VT;   ///< 3n × 3: dF for tangentTimes
+  Eigen::VectorXd det, density;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> SW;   ///< n × 6: w S (00, 11, 22, 01, 02, 12)
+  Eigen::Matrix<double, Eigen::Dynamic, 6> BW;   ///< n × 6: w μ F Fᵀ (same order)
+  Eigen::Matrix<double, Eigen::Dynamic, 48> H;   ///< n × 48: √w H_p(c, k) at column 16 c + k
+  Eigen::Matrix<double, Eigen::Dynamic, 16> Y;   ///< 3n × 16: rows c n + p of G_p (w S_p)
+  Eigen::Matrix<double, Eigen::Dynamic, 48> Z;   ///< 6n × 48: √w L_pᵀ B_p (laws other than "svk")
+  Eigen::Matrix<double, 48, 48> M;
+  Eigen::Matrix<double, 136, 6> A;
+  Mat16 geo;
+};
+
 /// Elastic terms at nodal coordinates E (3×16). Any of U, Q, K may be null. Where det F ≤ 0 at
 /// a quadrature point: with inversions null, throws InvertedElementError (element index
 /// elementId); otherwise counts the point there and goes on. Batched over the quadrature points
-/// (F = G Eᵀ in one product, St. Venant–Kirchhoff pointwise on vectors over the points,
-/// Q = Pᵀ G in one product; the tangent from one symmetric rank-n update and two 16 × 16
-/// products, see ElasticKernel.cpp).
-void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E,
+/// (F = G Eᵀ in one product, the law pointwise on vectors over the points (SvkLaw,
+/// Material.hpp), Q = Pᵀ G in one product; the tangent from one symmetric rank-n update and two
+/// 16 × 16 products, see ElasticKernel.cpp), in the caller's workspace.
+void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& work,
                   double* U, Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
+
+/// The same in a workspace of its own (allocates: for one-off evaluations).
+inline void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, double* U, Vec48* Q,
+                         Mat48* K, int elementId = -1, InversionCount* inversions = nullptr) {
+  ElasticWorkspace work;
+  elasticTerms(ref, mat, E, work, U, Q, K, elementId, inversions);
+}
 
 /// The same terms point by point in 3 × 3 blocks (the straightforward loop): the reference the
 /// tests hold the batched kernel to, and the baseline of the benchmark. "svk" only (throws
@@ -120,11 +157,16 @@ void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, cons
                           double* U, Vec48* Q, Mat48* K, int elementId = -1,
                           InversionCount* inversions = nullptr);
 
-/// K(e) v without forming K: the directional derivative of Q_k along v (for damping).
+/// K(e) v without forming K: the directional derivative of Q_k along v (for damping), in the
+/// caller's workspace.
 Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                   const Mat3x16& V);
+                   const Mat3x16& V, ElasticWorkspace& work);
 
-/// Reference Jacobian J0 = ∂X/∂(x,y,z) at any point of the element.
-Mat3 referenceJacobian(const ElementReference& ref, double xi, double eta, double zeta);
+/// The same in a workspace of its own (allocates: for one-off evaluations).
+inline Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
+                          const Mat3x16& V) {
+  ElasticWorkspace work;
+  return tangentTimes(ref, mat, E, V, work);
+}
 
 }  // namespace ancf

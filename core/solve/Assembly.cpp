@@ -7,6 +7,9 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "Errors.hpp"
 #include "MomentLoad.hpp"
@@ -231,6 +234,11 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
     double* val = out.A.valuePtr();
     for (size_t k = 0; k < pattern.massValues.size(); ++k) val[k] = req.kM * pattern.massValues[k];
   }
+#ifdef _OPENMP
+  out.workspaces.resize(std::max<size_t>(out.workspaces.size(), omp_get_max_threads()));
+#else
+  out.workspaces.resize(1);
+#endif
   std::vector<double> Ue(ne, 0.0);
   std::vector<InversionCount> inv(req.allowInversion ? ne : 0);
   int failedElement = ne;  // the lowest failing element's NumericalError is thrown after the loops
@@ -240,16 +248,21 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
 #pragma omp parallel for schedule(dynamic, 4) if (ng >= 16)
     for (int g = 0; g < ng; ++g) {
       const int el = group[g];
+#ifdef _OPENMP
+      ElasticWorkspace& work = out.workspaces[omp_get_thread_num()];
+#else
+      ElasticWorkspace& work = out.workspaces[0];
+#endif
       try {
         const Mat3x16 E = mesh.gather(el, e);
         Vec48 Q;
         Mat48 K;
         Mat48* Kp = req.wantMatrix ? &K : nullptr;
-        elasticTerms(m.elements[el], m.material, E, &Ue[el], &Q, Kp, el, req.allowInversion ? &inv[el] : nullptr);
+        elasticTerms(m.elements[el], m.material, E, work, &Ue[el], &Q, Kp, el, req.allowInversion ? &inv[el] : nullptr);
         scatterVector(mesh, el, Q, 1.0, out.Qk);  // the group's elements share no node
         if (stiffDamp) {
           const Mat3x16 V = mesh.gather(el, *req.velocity);
-          const Vec48 Qd = m.damping.stiffness * (Kp ? Vec48(K * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V));
+          const Vec48 Qd = m.damping.stiffness * (Kp ? Vec48(K * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V, work));
           scatterVector(mesh, el, Qd, 1.0, out.Qd);
         }
         if (Kp) {

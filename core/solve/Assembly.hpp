@@ -31,6 +31,9 @@ struct AssemblyResult {
   double gravityPotential = 0;  ///< −Σ scale g · ∫ρ r dV [J]
   SparseMatrix A;           ///< free × free, when requested
   InversionCount inversions;  ///< quadrature points with det F ≤ 0 (only with allowInversion)
+  /// Scratch of the element kernels, one per OpenMP thread, kept between assemblies into this
+  /// result so that they allocate nothing (no results in it).
+  std::vector<ElasticWorkspace> workspaces;
 };
 
 /// Sparsity pattern of the free × free system and where each element entry goes.

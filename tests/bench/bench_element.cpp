@@ -33,9 +33,10 @@ void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false,
   double U;
   Vec48 Q;
   Mat48 K;
+  ElasticWorkspace work;  // kept between evaluations, as the assembly keeps one per thread
   for (auto _ : st) {
     if (byBlocks) elasticTermsByBlocks(ref, mat, E, &U, &Q, withTangent ? &K : nullptr);
-    else elasticTerms(ref, mat, E, &U, &Q, withTangent ? &K : nullptr);
+    else elasticTerms(ref, mat, E, work, &U, &Q, withTangent ? &K : nullptr);
     benchmark::DoNotOptimize(Q.data());
     benchmark::DoNotOptimize(K.data());
   }
