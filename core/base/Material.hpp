@@ -54,9 +54,9 @@ Mat3 stressTensor(const Vec6& s);
 // ---- The laws at one point: the one home of each, shared by the force, the tangent and the
 // tangent action (ElasticKernel.cpp, ElasticByBlocks.cpp) and by sampling (secondPiolaKirchhoff),
 // as libCEED's examples/solids/qfunctions/finite-strain-*.h share one helper between residual
-// and Jacobian. Symmetric tensors at a point are six numbers in the Voigt order (00, 11, 22, 01,
-// 02, 12), tensor components (not engineering shears), on plain arrays so that the batched
-// kernel's `#pragma omp simd` loops over the points stay vectorized (the helpers are inlined).
+// and Jacobian. The tensors of one point are plain doubles in small structs, and the helpers are
+// inlined, so that the batched kernel's `#pragma omp simd` loops over the points stay vectorized
+// (GCC 12 gives up on a loop whose local array decays to a pointer argument, so none does).
 
 #if defined(__GNUC__)
 #define ANCF_POINTWISE inline __attribute__((always_inline))
@@ -64,42 +64,44 @@ Mat3 stressTensor(const Vec6& s);
 #define ANCF_POINTWISE inline
 #endif
 
-/// The index in the Voigt order of tensor component (c, d).
-constexpr int kVoigtIndex[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+/// A 3 × 3 tensor at one point: m[i][c] (for F, ∂x_i/∂X_c).
+struct PointMatrix {
+  double m[3][3];
+};
 
-/// The six components (Voigt order) of a symmetric tensor t (its upper triangle).
-inline void symmetricComponents(const Mat3& t, double v[6]) {
-  v[0] = t(0, 0), v[1] = t(1, 1), v[2] = t(2, 2), v[3] = t(0, 1), v[4] = t(0, 2), v[5] = t(1, 2);
+/// A symmetric 3 × 3 tensor at one point by its six components in the Voigt order (00, 11, 22,
+/// 01, 02, 12), tensor components (not engineering shears).
+struct SymmetricTensor {
+  double xx, yy, zz, xy, xz, yz;
+  /// Its upper triangle.
+  static SymmetricTensor of(const Mat3& t) { return {t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(0, 2), t(1, 2)}; }
+  ANCF_POINTWISE PointMatrix full() const { return PointMatrix{{{xx, xy, xz}, {xy, yy, yz}, {xz, yz, zz}}}; }
+};
+
+/// Σ_i A(i, c) B(i, d): entry (c, d) of Aᵀ B.
+ANCF_POINTWISE double columnDot(const PointMatrix& A, int c, const PointMatrix& B, int d) {
+  double s = 0;
+  for (int i = 0; i < 3; ++i) s += A.m[i][c] * B.m[i][d];
+  return s;
 }
 
-/// Green–Lagrange strain ε = ½(FᵀF − I) [-] of the deformation gradient F (F[i][c] = ∂x_i/∂X_c).
-ANCF_POINTWISE void greenStrain(const double F[3][3], double e[6]) {
-  double e00 = 0, e11 = 0, e22 = 0, e01 = 0, e02 = 0, e12 = 0;
-  for (int i = 0; i < 3; ++i) {
-    e00 += F[i][0] * F[i][0];
-    e11 += F[i][1] * F[i][1];
-    e22 += F[i][2] * F[i][2];
-    e01 += F[i][0] * F[i][1];
-    e02 += F[i][0] * F[i][2];
-    e12 += F[i][1] * F[i][2];
-  }
-  e[0] = 0.5 * (e00 - 1), e[1] = 0.5 * (e11 - 1), e[2] = 0.5 * (e22 - 1);
-  e[3] = 0.5 * e01, e[4] = 0.5 * e02, e[5] = 0.5 * e12;
+/// Green–Lagrange strain ε = ½(FᵀF − I) [-] of the deformation gradient F.
+ANCF_POINTWISE SymmetricTensor greenStrain(const PointMatrix& F) {
+  return {0.5 * (columnDot(F, 0, F, 0) - 1), 0.5 * (columnDot(F, 1, F, 1) - 1), 0.5 * (columnDot(F, 2, F, 2) - 1),
+          0.5 * columnDot(F, 0, F, 1),       0.5 * columnDot(F, 0, F, 2),       0.5 * columnDot(F, 1, F, 2)};
 }
 
-/// Its increment along dF = D: dε = sym(Fᵀ D) = ½(Fᵀ D + Dᵀ F) [-].
-ANCF_POINTWISE void greenStrainIncrement(const double F[3][3], const double D[3][3], double de[6]) {
-  constexpr int kC[6] = {0, 1, 2, 0, 0, 1}, kD[6] = {0, 1, 2, 1, 2, 2};
-  for (int q = 0; q < 6; ++q) {
-    const int c = kC[q], d = kD[q];
-    double fd = 0, df = 0;
-    for (int i = 0; i < 3; ++i) fd += F[i][c] * D[i][d], df += D[i][c] * F[i][d];
-    de[q] = 0.5 * (fd + df);
-  }
+/// Its increment along dF = D: dε = sym(Fᵀ D) = ½(Fᵀ D + Dᵀ F) [-], entry by entry and whole.
+ANCF_POINTWISE double symmetricDot(const PointMatrix& F, const PointMatrix& D, int c, int d) {
+  return 0.5 * (columnDot(F, c, D, d) + columnDot(D, c, F, d));
+}
+ANCF_POINTWISE SymmetricTensor greenStrainIncrement(const PointMatrix& F, const PointMatrix& D) {
+  return {symmetricDot(F, D, 0, 0), symmetricDot(F, D, 1, 1), symmetricDot(F, D, 2, 2),
+          symmetricDot(F, D, 0, 1), symmetricDot(F, D, 0, 2), symmetricDot(F, D, 1, 2)};
 }
 
-/// The same ε and dε as tensors, for the point loops on 3 × 3 matrices (Eigen sums the products
-/// in its own order: these differ from the forms above in the last bit).
+/// The same ε and dε as Eigen tensors, for the point loops on 3 × 3 matrices (Eigen sums the
+/// products in its own order: these differ from the forms above in the last bit).
 inline Mat3 greenStrain(const Mat3& F) { return 0.5 * (F.transpose() * F - Mat3::Identity()); }
 inline Mat3 greenStrainIncrement(const Mat3& F, const Mat3& D) {
   return 0.5 * (F.transpose() * D + D.transpose() * F);
@@ -112,23 +114,22 @@ struct SvkLaw {
   double lambda;  ///< λ [Pa]
   double mu;      ///< μ [Pa]
   explicit SvkLaw(const Material& m) : lambda(m.lambda()), mu(m.mu()) {}
-  SvkLaw(double lam, double m) : lambda(lam), mu(m) {}
   /// The law itself, component by component: S_cc = λ tr(ε) + 2 μ ε_cc [Pa] on the diagonal
   /// (tr = tr(ε) as the caller sums it: Eigen's trace adds the terms in another order than the
   /// batched loops, and each path keeps its rounding), S_cd = 2 μ ε_cd off it.
   ANCF_POINTWISE double normalStress(double tr, double ecc) const { return lambda * tr + 2 * mu * ecc; }
   ANCF_POINTWISE double shearStress(double ecd) const { return 2 * mu * ecd; }
-  /// S [Pa] of ε [-] (both in the Voigt order).
-  ANCF_POINTWISE void stress(const double e[6], double S[6]) const {
-    const double tr = e[0] + e[1] + e[2];
-    for (int c = 0; c < 3; ++c) S[c] = normalStress(tr, e[c]);
-    for (int q = 3; q < 6; ++q) S[q] = shearStress(e[q]);
+  /// S [Pa] of ε [-].
+  ANCF_POINTWISE SymmetricTensor stress(const SymmetricTensor& e) const {
+    const double tr = e.xx + e.yy + e.zz;
+    return {normalStress(tr, e.xx), normalStress(tr, e.yy), normalStress(tr, e.zz),
+            shearStress(e.xy),      shearStress(e.xz),      shearStress(e.yz)};
   }
   /// w W(ε) [J]: the energy of a point of reference volume w [m³] at the strain ε.
-  ANCF_POINTWISE double energy(const double e[6], double w) const {
-    const double tr = e[0] + e[1] + e[2];
+  ANCF_POINTWISE double energy(const SymmetricTensor& e, double w) const {
+    const double tr = e.xx + e.yy + e.zz;
     return w * (0.5 * lambda * tr * tr +
-                mu * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + 2 * (e[3] * e[3] + e[4] * e[4] + e[5] * e[5])));
+                mu * (e.xx * e.xx + e.yy * e.yy + e.zz * e.zz + 2 * (e.xy * e.xy + e.xz * e.xz + e.yz * e.yz)));
   }
 };
 

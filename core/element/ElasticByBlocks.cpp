@@ -38,11 +38,7 @@ void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, cons
     const Mat3 eps = greenStrain(F);
     const Mat3 S = mat.secondPiolaKirchhoff(eps);
     const double w = basis.weight(p);
-    if (U) {
-      double e[6];
-      symmetricComponents(eps, e);
-      energy += law.energy(e, w);
-    }
+    if (U) energy += law.energy(SymmetricTensor::of(eps), w);
     if (Q) Qm.noalias() += w * (F * S) * G.transpose();
     if (K) {
       // With g_k = row k of G and h_k = F g_k, the 3×3 block (k, l) of the tangent is

@@ -22,6 +22,7 @@ namespace {
 // The symmetric pairs (c, d) in the order of SW and BW (the Voigt order of Material.hpp).
 constexpr int kPairC[6] = {0, 1, 2, 0, 0, 1};
 constexpr int kPairD[6] = {0, 1, 2, 1, 2, 2};
+constexpr int kPairOf[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
 
 /// Check det F at the points in order, as the point-by-point loop does: a non-finite F is
 /// overflow (never an inversion); det F ≤ 0 throws or is counted.
@@ -70,25 +71,25 @@ void pointwise(const PointBasis& b, const SvkLaw law, ElasticWorkspace& s) {
   // Pointwise St. Venant–Kirchhoff on vectors over the points (F_p(i, c) at f[i ld + c n + p]).
 #pragma omp simd
   for (int p = 0; p < n; ++p) {
-    double F[3][3];
+    PointMatrix Fp;
     for (int i = 0; i < 3; ++i)
-      for (int c = 0; c < 3; ++c) F[i][c] = f[i * ld + c * n + p];
+      for (int c = 0; c < 3; ++c) Fp.m[i][c] = f[i * ld + c * n + p];
+    const auto& F = Fp.m;
     det[p] = F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
              F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
              F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]);
-    double e[6], sv[6];
-    greenStrain(F, e);
+    const SymmetricTensor e = greenStrain(Fp);
     const double wp = w[p];
     dens[p] = law.energy(e, wp);
-    law.stress(e, sv);
-    const double S[3][3] = {{sv[0], sv[3], sv[4]}, {sv[3], sv[1], sv[5]}, {sv[4], sv[5], sv[2]}};
+    const PointMatrix Sp = law.stress(e).full();
+    const auto& S = Sp.m;
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c)
         P[i * ld + c * n + p] = wp * (F[i][0] * S[0][c] + F[i][1] * S[1][c] + F[i][2] * S[2][c]);
     if constexpr (tangent) {
       for (int q = 0; q < 6; ++q) {
         const int c = kPairC[q], d = kPairD[q];
-        SW[q * n + p] = wp * sv[q];
+        SW[q * n + p] = wp * S[c][d];
         BW[q * n + p] = wp * law.mu * (F[c][0] * F[d][0] + F[c][1] * F[d][1] + F[c][2] * F[d][2]);
       }
     }
@@ -102,9 +103,9 @@ Mat16 geometricPart(const PointBasis& b, ElasticWorkspace& s) {
   const double* G = b.G.data();
   s.Y.resize(rows, 16);
   for (int m = 0; m < 3; ++m) {
-    const double* s0 = s.SW.data() + kVoigtIndex[m][0] * n;
-    const double* s1 = s.SW.data() + kVoigtIndex[m][1] * n;
-    const double* s2 = s.SW.data() + kVoigtIndex[m][2] * n;
+    const double* s0 = s.SW.data() + kPairOf[m][0] * n;
+    const double* s1 = s.SW.data() + kPairOf[m][1] * n;
+    const double* s2 = s.SW.data() + kPairOf[m][2] * n;
     for (int k = 0; k < 16; ++k) {
       double* y = s.Y.data() + k * rows + m * n;
       const double* g = G + k * rows;
@@ -242,7 +243,7 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
       for (int c = 0; c < 3; ++c) {
         m1[c] = s.M.data() + 48 * (16 * d + l) + 16 * c;
         m2[c] = s.M.data() + 48 * (16 * c + l) + 16 * d;
-        a[c] = s.A.data() + 136 * kVoigtIndex[c][d];
+        a[c] = s.A.data() + 136 * kPairOf[c][d];
       }
       for (int k = 0; k < 16; ++k) {
         const int kl = k <= l ? l * (l + 1) / 2 + k : k * (k + 1) / 2 + l;
@@ -284,18 +285,16 @@ Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x
   const int ld = 3 * n;
 #pragma omp simd
   for (int p = 0; p < n; ++p) {
-    double F[3][3], D[3][3];
+    PointMatrix Fp, Dp;
     for (int i = 0; i < 3; ++i)
-      for (int c = 0; c < 3; ++c) F[i][c] = f[i * ld + c * n + p], D[i][c] = v[i * ld + c * n + p];
-    double e[6], de[6], S[6], dS[6];
-    greenStrain(F, e);
-    greenStrainIncrement(F, D, de);
-    law.stress(e, S);
-    law.stress(de, dS);
+      for (int c = 0; c < 3; ++c) Fp.m[i][c] = f[i * ld + c * n + p], Dp.m[i][c] = v[i * ld + c * n + p];
+    const PointMatrix Sp = law.stress(greenStrain(Fp)).full();
+    const PointMatrix dSp = law.stress(greenStrainIncrement(Fp, Dp)).full();
+    const auto &F = Fp.m, &D = Dp.m, &S = Sp.m, &dS = dSp.m;
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c) {
         double r = 0;
-        for (int d = 0; d < 3; ++d) r += D[i][d] * S[kVoigtIndex[d][c]] + F[i][d] * dS[kVoigtIndex[d][c]];
+        for (int d = 0; d < 3; ++d) r += D[i][d] * S[d][c] + F[i][d] * dS[d][c];
         R[i * ld + c * n + p] = w[p] * r;
       }
   }
