@@ -9,12 +9,6 @@
 
 namespace ancf::cli {
 
-/// Whether a[i] exists and can be an option's value: a word that begins with "--" is the next
-/// option, not a value (`--vtk --quiet` is a missing folder, not a folder named "--quiet").
-inline bool isValueAt(const std::vector<std::string>& a, size_t i) {
-  return i < a.size() && a[i].rfind("--", 0) != 0;
-}
-
 /// A finite double that is the whole of s.
 inline bool parseNumber(const std::string& s, double& v) {
   if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;

@@ -11,7 +11,7 @@
 
 #include "ArgParse.hpp"
 #include "GuiOptions.hpp"
-#include "Options.hpp"
+#include "HelpText.hpp"
 #include "Eval.hpp"
 #include "Format.hpp"
 #include "PaceWarning.hpp"
@@ -27,75 +27,10 @@ namespace ancf::cli {
 
 namespace {
 
-const char* kUsage =
-    "usage: ancf COMMAND [options]\n"
-    "\n"
-    "commands:\n"
-    "  run SCENE [--out DIR] [--vtk DIR] [--plots] [--checkpoint-every T] [--set key=value ...]\n"
-    "                                                 run the scene's analysis\n"
-    "  run --resume DIR [--set analysis.t_end=T]      continue a run from DIR/checkpoint.json\n"
-    "  render SCENE --png FILE | --movie FILE         render headless (OSMesa)\n"
-    "  eval REQUEST.json | -                          evaluate one element (JSON in, JSON out)\n"
-    "  study SCENE --sweep KEY=V1,V2,... [--jobs N]   speed against accuracy over settings\n"
-    "  validate SCENE [--set key=value ...]           check a scene\n"
-    "  schema                                         print the scene format reference (markdown)\n"
-    "  plot DATA.csv --png FILE                       draw a CSV's columns against its first (PNG)\n"
-    "  modes SCENE [--count N] [--out DIR]            free-vibration frequencies (JSON) and mode shapes (VTK)\n"
-    "\n"
-    "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error,\n"
-    "2 bad scene or request, 3 failed analysis, 4 other errors (a missing tool such as ffmpeg,\n"
-    "a file that cannot be written, an internal error).\n";
-
-const char* kRunHelp =
-    "usage: ancf run SCENE [--out DIR] [--vtk DIR] [--plots] [--checkpoint-every T] [--set key=value ...] [--quiet]\n"
-    "       ancf run --resume DIR [--set analysis.t_end=T] [--quiet]\n"
-    "\n"
-    "Runs the scene's analysis (kinematic, static, explicit or implicit) and writes into DIR\n"
-    "(default: out/<scene file name>):\n"
-    "  points.csv    t,NAME_x,NAME_y,NAME_z,... one row per output step, one triple per tracked point\n"
-    "  energy.csv    t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error [J],\n"
-    "                inverted_points (quadrature points with det F <= 0, analysis.inversion = \"warn\")\n"
-    "  summary.json  steps, Newton iterations, wall time, energy error, how the run ended\n"
-    "--vtk DIR writes one surface_NNNNN.vtp (mid-surface with all fields) and nodes_NNNNN.vtp\n"
-    "(nodes with r_x, r_y, r_z vectors) per output step and run.pvd, which ParaView opens as a\n"
-    "time series. --plots writes PNG plots with their CSV into DIR/plots: each tracked point\n"
-    "against time, the energies, and the profile of output.profile.\n"
-    "--checkpoint-every T writes DIR/checkpoint.json (the scene and the whole state, exact to the\n"
-    "last bit) every T of simulated time (of load level in a static analysis) and when the run\n"
-    "ends, however it ends: completed, numerical trouble, SIGINT or SIGTERM. --resume DIR\n"
-    "continues that run to its t_end (or to the t_end given with --set) and appends to DIR's\n"
-    "points.csv and energy.csv: the files and the state are the same as those of a run that never\n"
-    "stopped (--vtk and --plots are not available with --resume).\n"
-    "--set overrides any scene value by its JSON path, e.g. --set analysis.dt=5e-4 or\n"
-    "--set 'loads[0].g=[0,0,-1.62]'. A progress line goes to stderr when it is a terminal\n"
-    "(--quiet: none). Exit 3 when the analysis stops on numerical trouble; the files written\n"
-    "up to then are complete and summary.json says what happened. SIGINT or SIGTERM stops the\n"
-    "run before its next Newton iteration (exit 130 or 143, files complete); a second one ends\n"
-    "the program at once.\n";
-
-const char* kEvalHelp =
-    "usage: ancf eval REQUEST.json | -\n"
-    "\n"
-    "Evaluates one Mikkola-Shabana plate element. The request:\n"
-    "  {\"element\": {\"a\": .., \"b\": .., \"t\": ..}, \"material\": {\"E\": .., \"nu\": .., \"rho\": ..},\n"
-    "   \"quadrature\": {\"in_plane\": 5, \"thickness\": 3}, \"e\": [48 numbers], \"e0\": [48 numbers],\n"
-    "   \"compute\": [\"mass\", \"force\", \"energy\", \"stiffness\", \"fundamental_form\"],\n"
-    "   \"points\": [[xi, eta], ...]}\n"
-    "e0 is optional (default: flat, node A at the origin, identity gradients); points only for\n"
-    "fundamental_form. Layout of e: nodes A, B, C, D, each [r, r_x, r_y, r_z]. Prints one JSON\n"
-    "object: mass and stiffness as 48 rows of 48, force (Q_k = +dU/de) as 48 numbers, energy (U),\n"
-    "fundamental_form as [{\"xi\", \"eta\", \"E\", \"F\", \"G\"}], with full double precision.\n";
-
-const char* kValidateHelp =
-    "usage: ancf validate SCENE [--set key=value ...]\n"
-    "\n"
-    "Checks a scene against the format (docs/scene-format.md) and builds its model. Prints every\n"
-    "problem with its JSON path, or that the scene is fine. Exit 2 when it is not.\n";
-
-const char* kSchemaHelp =
-    "usage: ancf schema\n"
-    "\n"
-    "Prints the reference of the scene format (the text of docs/scene-format.md).\n";
+/// The exit codes of every command (the end of `ancf --help`).
+const char* kExitCodes =
+    "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error, 2 bad scene or request, 3 failed "
+    "analysis, 4 other errors (a missing tool such as ffmpeg, a file that cannot be written, an internal error).\n";
 
 /// Whether two paths name the same existing file (a link, a relative path, ./x and x alike).
 bool sameFile(const std::string& a, const std::string& b) {
@@ -103,47 +38,82 @@ bool sameFile(const std::string& a, const std::string& b) {
   return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
 }
 
-const OptionSpec kSetOption{"--set", "key=value", "Override a scene value by its JSON path (`--set analysis.dt=5e-4`); repeatable."};
+const OptionSpec kSetOption{"--set", "key=value",
+                            "Override any scene value by its JSON path, e.g. `--set analysis.dt=5e-4` or "
+                            "`--set 'loads[0].g=[0,0,-1.62]'`; repeatable.",
+                            Use::Repeatable};
 
 const CommandSpec& runSpec() {
   static const CommandSpec spec{
       "ancf run", "scene", "run the scene's analysis (kinematic, static, explicit, implicit), or resume it",
-      {{"--out", "DIR", "Write points.csv, energy.csv, summary.json into DIR (default `out/<scene file name>`)."},
-       {"--vtk", "DIR", "Write a VTK series (surface and nodes per output step, run.pvd) into DIR."},
-       {"--plots", "", "Write PNG plots with their CSV into DIR/plots."},
-       {"--checkpoint-every", "T", "Write DIR/checkpoint.json every T of simulated time and when the run ends."},
-       {"--resume", "DIR", "Continue the run of DIR/checkpoint.json (no scene given)."},
+      {{"--out", "DIR",
+        "Write into DIR (default `out/<scene file name>`): points.csv (t,NAME_x,NAME_y,NAME_z,...: one row per output "
+        "step, one triple per tracked point), energy.csv (t,kinetic,strain,gravity,external_work,constraint_work,"
+        "dissipated,total,error [J], and inverted_points: the quadrature points with det F <= 0 when "
+        "analysis.inversion = \"warn\") and summary.json (steps, Newton iterations, wall time, energy error, how the "
+        "run ended)."},
+       {"--vtk", "DIR",
+        "Write a VTK series into DIR: per output step one surface_NNNNN.vtp (the mid-surface with all fields) and "
+        "nodes_NNNNN.vtp (the nodes with r_x, r_y, r_z vectors), and run.pvd, which ParaView opens as a time series."},
+       {"--plots", "",
+        "Write PNG plots with their CSV into DIR/plots: each tracked point against time, the energies, and the profile "
+        "of output.profile."},
+       {"--checkpoint-every", "T",
+        "Write DIR/checkpoint.json (the scene and the whole state, exact to the last bit) every T of simulated time (of "
+        "load level in a static analysis) and when the run ends, however it ends: completed, numerical trouble, SIGINT "
+        "or SIGTERM."},
+       {"--resume", "DIR",
+        "Continue the run of DIR/checkpoint.json (give no scene) to its t_end, or to the t_end given with "
+        "`--set analysis.t_end=T`, appending to DIR's points.csv and energy.csv: the files and the state are the same "
+        "as those of a run that never stopped. --vtk and --plots are not available with --resume.",
+        Use::InsteadOfOperand},
        kSetOption,
-       {"--quiet", "", "No progress line on stderr."}},
-      kRunHelp};
+       {"--quiet", "", "No progress line on stderr (without it, one is shown when stderr is a terminal)."}},
+      "Runs the scene's analysis (kinematic, static, explicit or implicit), or continues a checkpointed run, and "
+      "writes its results into the folder of --out.",
+      "Exit 3 when the analysis stops on numerical trouble; the files written up to then are complete and summary.json "
+      "says what happened. SIGINT or SIGTERM stops the run before its next Newton iteration (exit 130 or 143, files "
+      "complete); a second one ends the program at once."};
   return spec;
 }
 
 const CommandSpec& validateSpec() {
-  static const CommandSpec spec{"ancf validate", "scene", "check a scene against the format and build its model",
-                                {kSetOption}, kValidateHelp};
+  static const CommandSpec spec{
+      "ancf validate", "scene", "check a scene against the format and build its model", {kSetOption},
+      "Checks a scene against the format (docs/scene-format.md) and builds its model. Prints every problem with its "
+      "JSON path, or that the scene is fine.",
+      "Exit 2 when it is not."};
   return spec;
 }
 
 const CommandSpec& evalSpec() {
-  static const CommandSpec spec{"ancf eval", "request", "evaluate one element (JSON request in, JSON out)", {}, kEvalHelp};
+  static const CommandSpec spec{
+      "ancf eval", "request", "evaluate one element (JSON request in, JSON out)", {},
+      "Evaluates one Mikkola-Shabana plate element. The request (a file, or - for standard input):\n"
+      "  {\"element\": {\"a\": .., \"b\": .., \"t\": ..}, \"material\": {\"E\": .., \"nu\": .., \"rho\": ..},\n"
+      "   \"quadrature\": {\"in_plane\": 5, \"thickness\": 3}, \"e\": [48 numbers], \"e0\": [48 numbers],\n"
+      "   \"compute\": [\"mass\", \"force\", \"energy\", \"stiffness\", \"fundamental_form\"],\n"
+      "   \"points\": [[xi, eta], ...]}\n"
+      "e0 is optional (default: flat, node A at the origin, identity gradients); points only for fundamental_form. "
+      "Layout of e: nodes A, B, C, D, each [r, r_x, r_y, r_z].",
+      "Prints one JSON object: mass and stiffness as 48 rows of 48, force (Q_k = +dU/de) as 48 numbers, energy (U), "
+      "fundamental_form as [{\"xi\", \"eta\", \"E\", \"F\", \"G\"}], with full double precision.",
+      "REQUEST.json | -"};
   return spec;
 }
 
 const CommandSpec& schemaSpec() {
-  static const CommandSpec spec{"ancf schema", "", "print the scene format reference (docs/scene-format.md)", {}, kSchemaHelp};
+  static const CommandSpec spec{"ancf schema", "", "print the scene format reference (docs/scene-format.md)", {},
+                                "Prints the reference of the scene format (the text of docs/scene-format.md)."};
   return spec;
 }
 
-const char* kHelpHelp =
-    "usage: ancf help [--markdown]\n"
-    "\n"
-    "Prints the list of commands; with --markdown, the reference of every command's options\n"
-    "(the text of docs/cli.md).\n";
-
 const CommandSpec& helpSpec() {
-  static const CommandSpec spec{"ancf help", "", "list the commands; --markdown: this page",
-                                {{"--markdown", "", "Print the reference of every command (docs/cli.md)."}}, kHelpHelp};
+  static const CommandSpec spec{
+      "ancf help", "", "list the commands; --markdown: the reference of every command (docs/cli.md)",
+      {{"--markdown", "", "Print the reference of every command (docs/cli.md)."}},
+      "Prints the list of commands; with --markdown, the reference of every command's options (the text of "
+      "docs/cli.md)."};
   return spec;
 }
 
@@ -229,7 +199,7 @@ class StopOnSignals {
 };
 
 int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  if (wantsHelp(a)) return out << runSpec().help, Ok;
+  if (wantsHelp(a)) return out << commandHelp(runSpec()), Ok;
   SceneArgs sa;
   if (!parseSceneArgs(a, sa, runSpec(), err)) return Usage;
   const bool resuming = !sa.resumeDir.empty();
@@ -278,7 +248,7 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
 }
 
 int cmdValidate(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  if (wantsHelp(a)) return out << validateSpec().help, Ok;
+  if (wantsHelp(a)) return out << commandHelp(validateSpec()), Ok;
   SceneArgs sa;
   if (!parseSceneArgs(a, sa, validateSpec(), err)) return Usage;
   const Scene sc = loadSceneFile(sa.scene, sa.sets);
@@ -289,7 +259,7 @@ int cmdValidate(const std::vector<std::string>& a, std::ostream& out, std::ostre
 }
 
 int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& out, std::ostream& err) {
-  if (wantsHelp(a)) return out << evalSpec().help, Ok;
+  if (wantsHelp(a)) return out << commandHelp(evalSpec()), Ok;
   if (a.size() != 2) {
     err << "ancf eval: give one request file, or - for standard input (see 'ancf eval --help')\n";
     return Usage;
@@ -320,11 +290,26 @@ std::vector<const CommandSpec*> commandSpecs() {
           &helpSpec(), &guiSpec()};
 }
 
+namespace {
+
+/// `ancf --help`: the commands (each with its positional) and their summaries, and the exit codes.
+std::string programUsage() {
+  std::vector<std::pair<std::string, std::string>> items;
+  for (const CommandSpec* c : commandSpecs())
+    if (c->program.rfind("ancf ", 0) == 0) {
+      const std::string operand = usageOperand(*c);
+      items.emplace_back(c->program.substr(5) + (operand.empty() ? "" : " " + operand), c->summary);
+    }
+  return "usage: ancf COMMAND [options]\n\ncommands:\n" + termList(items, 28) + "\n" + helpProse(kExitCodes);
+}
+
+}  // namespace
+
 /// `ancf help [--markdown]`.
 int cmdHelp(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   ParsedArgs p;
   if (!parseArgs(helpSpec(), a, 1, p, err)) return Usage;
-  out << (p.has("--markdown") ? commandsMarkdown(commandSpecs()) : std::string(kUsage));
+  out << (p.has("--markdown") ? commandsMarkdown(commandSpecs()) : programUsage());
   return Ok;
 }
 
@@ -334,7 +319,7 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
 int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
   if (args.size() > 1 && args[0] == "help" && !wantsHelp(args)) return cmdHelp(args, out, err);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    (args.empty() ? err : out) << kUsage;
+    (args.empty() ? err : out) << programUsage();
     return args.empty() ? Usage : Ok;
   }
   const std::string& cmd = args[0];
@@ -356,19 +341,19 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
     if (cmd == "validate") return cmdValidate(args, out, err);
     if (cmd == "study") return studyCommand(args, out, err);
     if (cmd == "render") {
-      if (wantsHelp(args)) return out << renderSpec().help, Ok;
+      if (wantsHelp(args)) return out << commandHelp(renderSpec()), Ok;
       return renderCommand(args, out, err);
     }
     if (cmd == "modes") {
-      if (wantsHelp(args)) return out << modesSpec().help, Ok;
+      if (wantsHelp(args)) return out << commandHelp(modesSpec()), Ok;
       return modesCommand(args, out, err);
     }
     if (cmd == "plot") {
-      if (wantsHelp(args)) return out << plotSpec().help, Ok;
+      if (wantsHelp(args)) return out << commandHelp(plotSpec()), Ok;
       return plotCommand(args, out, err);
     }
     if (cmd == "schema") {
-      if (wantsHelp(args)) return out << schemaSpec().help, Ok;
+      if (wantsHelp(args)) return out << commandHelp(schemaSpec()), Ok;
       ParsedArgs p;
       if (!parseArgs(schemaSpec(), args, 1, p, err)) return Usage;
       out << sceneFormatMarkdown();
@@ -377,7 +362,7 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
     err << "ancf: unknown command \"" << cmd << "\"";
     for (const char* c : {"run", "render", "eval", "validate", "schema", "study", "plot", "modes"})
       if (editDistance(cmd, c) <= 2) err << "; did you mean \"" << c << "\"?";
-    err << "\n" << kUsage;
+    err << "\n" << programUsage();
     return Usage;
   } catch (const SceneError& e) {
     err << e.what() << "\n";

@@ -10,7 +10,7 @@
 #include "ArgParse.hpp"
 #include "Cli.hpp"
 #include "Modes.hpp"
-#include "Options.hpp"
+#include "HelpText.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
 #include "Simulation.hpp"
@@ -18,30 +18,25 @@
 
 namespace ancf::cli {
 
-const char* kModesHelp =
-    "usage: ancf modes SCENE [--count N] [--about reference|static] [--out DIR] [--set key=value ...]\n"
-    "\n"
-    "Free vibration about the scene's reference state (unloaded, unstressed; the default), or with\n"
-    "--about static about the equilibrium its static analysis reaches under its loads (the stress\n"
-    "of that state stiffens or softens the modes: a hanging plate swings, a tensioned membrane rings\n"
-    "higher, a compressed one lower; the scene must be static, with no follower loads). Solves\n"
-    "K phi = omega^2 M phi on the free coordinates (constraints eliminated exactly) for the N\n"
-    "lowest modes (default 6) by shift-and-invert Lanczos (Spectra), and prints one JSON object:\n"
-    "  {\"scene\", \"about\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", \"wall_seconds\",\n"
-    "   \"vtk\" (the collection written, or null)}\n"
-    "A free structure's rigid-body modes come first, at about 0 Hz. --out DIR writes each mode\n"
-    "shape as DIR/surface_NNNNN.vtp and nodes_NNNNN.vtp, the reference plus the mode scaled to a\n"
-    "largest nodal displacement of 10 % of the plate's size, and DIR/run.pvd with the mode\n"
-    "number as the time (ParaView steps through the modes).\n";
-
 const CommandSpec& modesSpec() {
   static const CommandSpec spec{
       "ancf modes", "scene", "free-vibration frequencies (JSON) and mode shapes (VTK)",
       {{"--count", "N", "The N lowest modes (default 6)."},
-       {"--about", "reference|static", "About the reference (default), or the equilibrium of the scene's static analysis."},
-       {"--out", "DIR", "Write each mode shape as a VTK series into DIR."},
-       {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable."}},
-      kModesHelp};
+       {"--about", "reference|static",
+        "reference (the default): about the scene's reference state (unloaded, unstressed); static: about the "
+        "equilibrium its static analysis reaches under its loads (the stress of that state stiffens or softens the "
+        "modes: a hanging plate swings, a tensioned membrane rings higher, a compressed one lower; the scene must be "
+        "static, with no follower loads)."},
+       {"--out", "DIR",
+        "Write each mode shape as DIR/surface_NNNNN.vtp and nodes_NNNNN.vtp, the reference plus the mode scaled to a "
+        "largest nodal displacement of 10 % of the plate's size, and DIR/run.pvd with the mode number as the time "
+        "(ParaView steps through the modes)."},
+       {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable.", Use::Repeatable}},
+      "Free vibration of the scene: solves K phi = omega^2 M phi on the free coordinates (constraints eliminated "
+      "exactly) for the lowest modes by shift-and-invert Lanczos (Spectra), and prints one JSON object:\n"
+      "  {\"scene\", \"about\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", \"wall_seconds\",\n"
+      "   \"vtk\" (the collection written, or null)}",
+      "A free structure's rigid-body modes come first, at about 0 Hz."};
   return spec;
 }
 
@@ -61,7 +56,7 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     return Usage;
   }
   if (scene.empty()) {
-    err << "ancf modes: give a scene\n" << kModesHelp;
+    err << "ancf modes: give a scene\n" << commandHelp(modesSpec());
     return Usage;
   }
   const Scene sc = loadSceneFile(scene, sets);

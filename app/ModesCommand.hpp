@@ -7,7 +7,6 @@
 namespace ancf::cli {
 
 int modesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* kModesHelp;
 struct CommandSpec;
 /// The options of `ancf modes` (Options.hpp).
 const CommandSpec& modesSpec();

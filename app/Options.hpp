@@ -1,8 +1,8 @@
 // The options of a command as data (f3d's options are the model): one table per command
 // (CommandSpec) that drives the parsing (names, which take a value, the positional argument),
-// the `--help` text (stored with it) and docs/cli.md (`ancf help --markdown`, kept identical
-// by a test). Used by every `ancf` command and by `ancf-gui`. Header-only, so that the GUI
-// needs no part of the headless command line.
+// the `--help` text and docs/cli.md (`ancf help --markdown`, kept identical by a test), both
+// generated from the same rows (HelpText.hpp). Used by every `ancf` command and by `ancf-gui`.
+// Header-only, so that the GUI needs no part of the headless command line.
 #pragma once
 #include <algorithm>
 #include <map>
@@ -14,20 +14,36 @@
 
 namespace ancf::cli {
 
+/// How an option appears in the usage line.
+enum class Use {
+  Optional,            ///< [--name VALUE]
+  Repeatable,          ///< [--name VALUE ...]
+  Required,            ///< --name VALUE
+  RequiredRepeatable,  ///< --name VALUE [--name ...]
+  OneOf,               ///< one of the command's OneOf options is required: (--png FILE | --movie FILE)
+  InsteadOfOperand,    ///< given instead of the positional: (SCENE | --resume DIR)
+};
+
 /// One option of a command: "--out" with value "DIR", or a flag (value empty).
 struct OptionSpec {
   std::string name;   ///< with its dashes: "--out"
   std::string value;  ///< the value's placeholder ("DIR"); empty: a flag
-  std::string doc;    ///< one sentence, for docs/cli.md
+  std::string doc;    ///< what it does, its values and default: the whole of its description
+  Use use = Use::Optional;
 };
 
-/// A command's table: its name, positional argument, options and help text.
+/// A command's table: its name, positional argument, options and the prose around them.
+/// Prose (intro, notes): one paragraph a line, wrapped when printed; a line that begins with
+/// a space is kept as it is (a code block in docs/cli.md); `code` marks lose their backticks
+/// in --help.
 struct CommandSpec {
   std::string program;     ///< "ancf run", "ancf-gui": how messages begin
   std::string positional;  ///< the positional's name in messages ("scene"); empty: none
-  std::string summary;     ///< one line, for the command table of docs/cli.md
-  std::vector<OptionSpec> options;
-  std::string help;  ///< the --help text, as printed
+  std::string summary;     ///< one line, for the command lists of `ancf --help` and docs/cli.md
+  std::vector<OptionSpec> options = {};
+  std::string intro = {};    ///< what the command does, after the usage line
+  std::string notes = {};    ///< after the options: what is about no one option (outputs, exit codes, signals)
+  std::string operand = {};  ///< the positional in the usage line; empty: `positional` in capitals
 };
 
 /// A command line read against a table: positional words and each option's values (in the
@@ -104,32 +120,6 @@ inline bool parseArgs(const CommandSpec& spec, const std::vector<std::string>& w
     }
   }
   return true;
-}
-
-/// The markdown reference of commands (docs/cli.md): the table of commands, then each
-/// command's options (from its table) and its help text.
-inline std::string commandsMarkdown(const std::vector<const CommandSpec*>& specs) {
-  std::string s =
-      "# Command line\n\n"
-      "Generated from the option tables of app/ (`ancf help --markdown`); a test keeps this page identical to them.\n"
-      "Every option that takes a value also takes it as `--name=value`.\n\n"
-      "| command | what it does |\n| --- | --- |\n";
-  for (const CommandSpec* c : specs) s += "| `" + c->program + "` | " + c->summary + " |\n";
-  for (const CommandSpec* c : specs) {
-    s += "\n## " + c->program + "\n\n";
-    if (!c->options.empty()) {
-      s += "| option | meaning |\n| --- | --- |\n";
-      auto cell = [](std::string t) {  // a | inside a table cell must be escaped
-        for (size_t at = t.find('|'); at != std::string::npos; at = t.find('|', at + 2)) t.insert(at, "\\");
-        return t;
-      };
-      for (const OptionSpec& o : c->options)
-        s += "| `" + cell(o.name + (o.value.empty() ? "" : " " + o.value)) + "` | " + cell(o.doc) + " |\n";
-      s += "\n";
-    }
-    s += "```\n" + c->help + "```\n";
-  }
-  return s;
 }
 
 }  // namespace ancf::cli

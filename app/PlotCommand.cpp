@@ -8,16 +8,10 @@
 
 #include "ArgParse.hpp"
 #include "Cli.hpp"
-#include "Options.hpp"
+#include "HelpText.hpp"
 #include "Plots.hpp"
 
 namespace ancf::cli {
-
-const char* kPlotHelp =
-    "usage: ancf plot DATA.csv --png FILE [--title T] [--xlabel X] [--ylabel Y] [--size WxH]\n"
-    "\n"
-    "Draws every column of DATA.csv (a header row of names, then rows of numbers) against its\n"
-    "first column as lines, and writes the chart as PNG (headless, OSMesa).\n";
 
 namespace {
 std::vector<std::string> splitCsv(const std::string& line) {
@@ -32,12 +26,15 @@ std::vector<std::string> splitCsv(const std::string& line) {
 const CommandSpec& plotSpec() {
   static const CommandSpec spec{
       "ancf plot", "CSV file", "draw a CSV's columns against its first (PNG)",
-      {{"--png", "FILE", "The chart to write (PNG, headless)."},
+      {{"--png", "FILE", "The chart to write (PNG, headless).", Use::Required},
        {"--title", "T", "The chart's title."},
        {"--xlabel", "X", "The x axis label (default: the first column's name)."},
        {"--ylabel", "Y", "The y axis label."},
        {"--size", "WxH", "Image size, 64 to 8192 each (default 900x560)."}},
-      kPlotHelp};
+      "Draws every column of DATA.csv (a header row of names, then rows of numbers) against its first column as lines, "
+      "and writes the chart as PNG (headless, OSMesa).",
+      "",
+      "DATA.csv"};
   return spec;
 }
 
@@ -56,7 +53,7 @@ int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostre
     width = static_cast<int>(wh[0]), height = static_cast<int>(wh[1]);
   }
   if (data.empty() || png.empty()) {
-    err << "ancf plot: give the CSV file and --png FILE\n" << kPlotHelp;
+    err << "ancf plot: give the CSV file and --png FILE\n" << commandHelp(plotSpec());
     return Usage;
   }
   std::ifstream f(data);

@@ -7,7 +7,6 @@
 namespace ancf::cli {
 
 int plotCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* kPlotHelp;
 struct CommandSpec;
 /// The options of `ancf plot` (Options.hpp).
 const CommandSpec& plotSpec();

@@ -29,46 +29,6 @@
 
 namespace ancf::cli {
 
-const char* kRenderHelp =
-    "usage: ancf render SCENE (--png FILE | --movie FILE.mp4|FILE.ogv) [options]\n"
-    "\n"
-    "Runs the scene and renders its deformed mid-surface headless (OSMesa; no X server, DISPLAY\n"
-    "may be unset), colored by a field with a scalar bar and an annotation (scene, time, field).\n"
-    "  --png FILE          one picture: the state at --time (default: the last output)\n"
-    "  --movie FILE        every output step as a frame, streamed to ffmpeg (libx264 / libtheora)\n"
-    "  --size WxH          image size (default 1280x720)\n"
-    "  --field NAME        E (default), F, G, norm_rx, norm_ry, norm_rz, rx_dot_ry, ry_dot_rz,\n"
-    "                      rx_dot_rz, strain_xx ... strain_xz, von_mises, displacement\n"
-    "  --range LO,HI       fixed color range (default: the field's range over the whole run,\n"
-    "                      symmetric about 0 for a signed field on a diverging map)\n"
-    "  --colormap NAME     auto (default: viridis, or cool-warm for a signed field: F, the dot\n"
-    "                      products, the strains), viridis, cool-warm, rainbow, gray\n"
-    "  --camera NAME       iso (default), top, bottom, front, side; fitted to the whole run\n"
-    "  --view X0,X1,Y0,Y1,Z0,Z1  fit the camera to this box [m] instead\n"
-    "  --fps N             movie frame rate (default 30)\n"
-    "  --time T            for --png: the output step nearest to T\n"
-    "  --strobe N          for --png: N configurations evenly spaced over the run, overlaid in\n"
-    "                      one picture (the paper's \"motion simulation\" figures)\n"
-    "  --sampling N        samples per element edge (default: output.sampling of the scene)\n"
-    "  --zeta Z            thickness coordinate of the strain and von Mises fields, -0.5..0.5\n"
-    "                      (default: output.zeta of the scene, 0 = mid-surface)\n"
-    "  --no-edges          hide element boundaries;  --gradients  show r_x, r_y, r_z arrows\n"
-    "  --thickness S       draw the top and bottom faces and the side walls, the thickness\n"
-    "                      exaggerated S times (1: true), instead of the mid-surface\n"
-    "  --deformation-scale S  draw e0 + S (e - e0): a small deflection made visible (fields\n"
-    "                      are those of the true state)\n"
-    "  --labels            node labels (A-D for one element, node ids otherwise)\n"
-    "  --constraints       a symbol at each constrained node (cube: clamped, sphere: a joint)\n"
-    "  --loads             point and line loads as arrows, pressure as arrows on the normal\n"
-    "  --out DIR           also write points.csv, energy.csv, summary.json there\n"
-    "  --set key=value     override a scene value by its JSON path (as for run)\n"
-    "With --range and --view a movie streams: the solver runs in a worker thread and each output\n"
-    "step is rendered and encoded as it comes (at most 8 steps wait). Without them the analysis\n"
-    "runs first, keeping the coordinates of each output step (not frames), so that the camera\n"
-    "and the color range fitted to the whole run hold still; the frames are then rendered one at\n"
-    "a time and streamed to the encoder. Exit 3 when the analysis failed: the frames up to the\n"
-    "failure are still rendered.\n";
-
 namespace {
 
 bool parseSize(const std::string& s, int& w, int& h) {
@@ -145,32 +105,62 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
 
 }  // namespace
 
+namespace {
+
+/// The names joined by ", ", the default marked "(default)" (or with its own text).
+std::string nameList(const std::vector<std::string>& names, const std::string& fallback, const std::string& mark = "(default)") {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n + (n == fallback ? " " + mark : "");
+  return s;
+}
+
+}  // namespace
+
 const CommandSpec& renderSpec() {
+  const render::RenderOptions defaults;
   static const CommandSpec spec{
       "ancf render", "scene", "render headless (OSMesa): one PNG, a strobe picture, or a movie",
-      {{"--png", "FILE", "One picture: the state at --time (default: the last output)."},
-       {"--movie", "FILE", "Every output step as a frame, streamed to ffmpeg (.mp4: libx264, .ogv: libtheora)."},
+      {{"--png", "FILE", "One picture: the state at --time (default: the last output).", Use::OneOf},
+       {"--movie", "FILE", "Every output step as a frame, streamed to ffmpeg (FILE.mp4: libx264, FILE.ogv: libtheora).",
+        Use::OneOf},
        {"--size", "WxH", "Image size (default 1280x720)."},
-       {"--field", "NAME", "The field the surface is colored by (default E)."},
-       {"--range", "LO,HI", "Fixed color range (default: the field's range over the whole run)."},
-       {"--colormap", "NAME", "auto (default), viridis, cool-warm, rainbow, gray."},
+       {"--field", "NAME", "The field the surface is colored by: " + nameList(surfaceFieldNames(), defaults.field) + "."},
+       {"--range", "LO,HI",
+        "Fixed color range (default: the field's range over the whole run, symmetric about 0 for a signed field on a "
+        "diverging map)."},
+       {"--colormap", "NAME",
+        "auto (default: viridis, or cool-warm for a signed field: F, the dot products, the strains), " +
+            nameList(render::colorMapNames(), "") + "."},
        {"--camera", "NAME", "iso (default), top, bottom, front, side; fitted to the whole run."},
        {"--view", "X0,X1,Y0,Y1,Z0,Z1", "Fit the camera to this box [m] instead."},
        {"--fps", "N", "Movie frame rate (default 30)."},
        {"--time", "T", "For --png: the output step nearest to T [s]."},
-       {"--strobe", "N", "For --png: N configurations evenly spaced over the run in one picture."},
+       {"--strobe", "N",
+        "For --png: N configurations evenly spaced over the run, overlaid in one picture (the paper's \"motion "
+        "simulation\" figures)."},
        {"--sampling", "N", "Samples per element edge (default: output.sampling of the scene)."},
-       {"--zeta", "Z", "Thickness coordinate of the strain and von Mises fields, -0.5..0.5 (default output.zeta)."},
+       {"--zeta", "Z",
+        "Thickness coordinate of the strain and von Mises fields, -0.5..0.5 (default: output.zeta of the scene, 0 = "
+        "mid-surface)."},
        {"--no-edges", "", "Hide element boundaries."},
        {"--gradients", "", "Show r_x, r_y, r_z arrows."},
-       {"--thickness", "S", "Draw the faces and side walls, the thickness exaggerated S times."},
-       {"--deformation-scale", "S", "Draw e0 + S (e - e0) (fields are those of the true state)."},
+       {"--thickness", "S",
+        "Draw the top and bottom faces and the side walls, the thickness exaggerated S times (1: true), instead of the "
+        "mid-surface."},
+       {"--deformation-scale", "S",
+        "Draw e0 + S (e - e0): a small deflection made visible (the fields are those of the true state)."},
        {"--labels", "", "Node labels (A-D for one element, node ids otherwise)."},
-       {"--constraints", "", "A symbol at each constrained node."},
+       {"--constraints", "", "A symbol at each constrained node (cube: clamped, sphere: a joint)."},
        {"--loads", "", "Point and line loads as arrows, pressure as arrows on the normal."},
-       {"--out", "DIR", "Also write points.csv, energy.csv, summary.json there."},
-       {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable."}},
-      kRenderHelp};
+       {"--out", "DIR", "Also write points.csv, energy.csv, summary.json there (as `ancf run --out`)."},
+       {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable.", Use::Repeatable}},
+      "Runs the scene and renders its deformed mid-surface headless (OSMesa; no X server, DISPLAY may be unset), "
+      "colored by a field with a scalar bar and an annotation (scene, time, field).",
+      "With --range and --view a movie streams: the solver runs in a worker thread and each output step is rendered and "
+      "encoded as it comes (at most 8 steps wait). Without them the analysis runs first, keeping the coordinates of "
+      "each output step (not frames), so that the camera and the color range fitted to the whole run hold still; the "
+      "frames are then rendered one at a time and streamed to the encoder. Exit 3 when the analysis failed: the frames "
+      "up to the failure are still rendered."};
   return spec;
 }
 

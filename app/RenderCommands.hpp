@@ -11,7 +11,6 @@ namespace ancf::cli {
 
 /// `ancf render SCENE (--png FILE | --movie FILE) [options]`.
 int renderCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* kRenderHelp;
 struct CommandSpec;
 /// The options of `ancf render` (Options.hpp).
 const CommandSpec& renderSpec();

@@ -13,35 +13,13 @@
 #include "AtomicFile.hpp"
 #include "Cli.hpp"
 #include "Format.hpp"
-#include "Options.hpp"
+#include "HelpText.hpp"
 #include "Plots.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
 #include "Study.hpp"
 
 namespace ancf::cli {
-
-const char* kStudyHelp =
-    "usage: ancf study SCENE --sweep KEY=V1,V2,... [--sweep ...] [--set KEY=V ...]\n"
-    "                  [--reference FILE|auto] [--out DIR] [--jobs N] [--quiet]\n"
-    "\n"
-    "Runs SCENE for every combination of the swept settings (scene paths, as --set takes them:\n"
-    "quadrature.in_plane, mesh.nx, analysis.kind, analysis.dt, analysis.error_tol,\n"
-    "analysis.jacobian, ...); every case is validated before anything runs. Each case's tracked\n"
-    "points are compared with a reference: 'auto' (the default) runs the finest setting of the\n"
-    "sweep refined once more (dt and dt_max halved, tolerances / 10, mesh counts doubled,\n"
-    "quadrature orders + 1; settings without an order at their first value), or FILE is a\n"
-    "points.csv. Writes into DIR (default out/study-<scene>):\n"
-    "  study.csv   one row per case: the swept values, status, wall_seconds, steps,\n"
-    "              newton_iterations, tangent_evaluations, error_max, error_rms, error_final [m],\n"
-    "              energy_drift, pareto\n"
-    "  study.md    the same table, the Pareto-optimal cases in bold\n"
-    "  study.png   error_max against wall time, log-log, with the Pareto front\n"
-    "  cases/NNN/, reference/   each run's points.csv, energy.csv, summary.json\n"
-    "--jobs N runs N cases at once on this machine (each with one thread; wall times then share\n"
-    "the cores: use 1, the default, for timings). Launched by mpirun (mpirun -n 4 ancf study ...)\n"
-    "the cases are spread over the ranks and rank 0 writes the results. A failed case is\n"
-    "reported in the table, not an error of the study.\n";
 
 namespace {
 
@@ -104,18 +82,34 @@ struct Ranks {
 const CommandSpec& studySpec() {
   static const CommandSpec spec{
       "ancf study", "scene", "speed against accuracy over swept settings (CSV, markdown, PNG)",
-      {{"--sweep", "KEY=V1,V2,...", "A scene path and its values; repeatable (every combination runs)."},
-       {"--set", "KEY=V", "Override a scene value by its JSON path for every case; repeatable."},
-       {"--reference", "FILE|auto", "The reference points.csv, or auto (default): the finest setting refined once more."},
-       {"--out", "DIR", "Write the results into DIR (default out/study-<scene>)."},
-       {"--jobs", "N", "Run N cases at once on this machine (default 1)."},
+      {{"--sweep", "KEY=V1,V2,...",
+        "A scene path, as --set takes it (quadrature.in_plane, mesh.nx, analysis.kind, analysis.dt, "
+        "analysis.error_tol, analysis.jacobian, ...), and its values; repeatable (every combination runs).",
+        Use::RequiredRepeatable},
+       {"--set", "KEY=V", "Override a scene value by its JSON path for every case; repeatable.", Use::Repeatable},
+       {"--reference", "FILE|auto",
+        "The reference points.csv, or auto (the default): the finest setting of the sweep refined once more (dt and "
+        "dt_max halved, tolerances / 10, mesh counts doubled, quadrature orders + 1; settings without an order at their "
+        "first value)."},
+       {"--out", "DIR",
+        "Write into DIR (default `out/study-<scene>`): study.csv (one row per case: the swept values, status, "
+        "wall_seconds, steps, newton_iterations, tangent_evaluations, error_max, error_rms, error_final [m], "
+        "energy_drift, pareto), study.md (the same table, the Pareto-optimal cases in bold), study.png (error_max "
+        "against wall time, log-log, with the Pareto front), and cases/NNN/ and reference/ (each run's points.csv, "
+        "energy.csv, summary.json)."},
+       {"--jobs", "N",
+        "Run N cases at once on this machine, each with one thread (wall times then share the cores: use 1, the "
+        "default, for timings)."},
        {"--quiet", "", "No progress line on stderr."}},
-      kStudyHelp};
+      "Runs SCENE for every combination of the swept settings; every case is validated before anything runs. Each "
+      "case's tracked points are compared with a reference (--reference).",
+      "Launched by mpirun (mpirun -n 4 ancf study ...) the cases are spread over the ranks and rank 0 writes the "
+      "results. A failed case is reported in the table, not an error of the study."};
   return spec;
 }
 
 int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
-  if (wantsHelp(a)) return out << studySpec().help, Ok;
+  if (wantsHelp(a)) return out << commandHelp(studySpec()), Ok;
   ParsedArgs opts;
   if (!parseArgs(studySpec(), a, 1, opts, err)) return Usage;
   StudyPlan plan;

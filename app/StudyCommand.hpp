@@ -10,7 +10,6 @@ namespace ancf::cli {
 
 int studyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-extern const char* kStudyHelp;
 struct CommandSpec;
 /// The options of `ancf study` (Options.hpp).
 const CommandSpec& studySpec();

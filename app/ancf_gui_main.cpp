@@ -15,12 +15,12 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   const ancf::cli::CommandSpec& spec = ancf::cli::guiSpec();
   if (ancf::cli::wantsHelp(args)) {
-    std::cout << spec.help;
+    std::cout << ancf::cli::commandHelp(spec);
     return 0;
   }
   ancf::cli::ParsedArgs parsed;
   if (!ancf::cli::parseArgs(spec, args, 0, parsed, std::cerr)) {
-    std::cerr << spec.help.substr(0, spec.help.find('\n') + 1);  // the usage line
+    std::cerr << ancf::cli::usageText(spec);
     return 1;
   }
   const std::string path = parsed.positionals.empty() ? std::string(ANCF_DEFAULT_SCENE) : parsed.positionals[0];

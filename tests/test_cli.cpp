@@ -513,7 +513,7 @@ TEST(Cli, CommandReferenceMatchesDocs) {
   // Each command's --help names every option of its table.
   for (const cli::CommandSpec* spec : {&cli::renderSpec(), &cli::modesSpec(), &cli::plotSpec(), &cli::studySpec(), &cli::guiSpec()})
     for (const cli::OptionSpec& o : spec->options)
-      EXPECT_NE(spec->help.find(o.name), std::string::npos) << spec->program << " " << o.name;
+      EXPECT_NE(cli::commandHelp(*spec).find(o.name), std::string::npos) << spec->program << " " << o.name;
   for (const char* c : {"run", "validate"}) {
     const std::string help = ancfCli({c, "--help"}).out;
     EXPECT_NE(help.find("--set"), std::string::npos) << c;
