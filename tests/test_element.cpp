@@ -29,7 +29,7 @@ ElementReference flatRef(QuadratureOrder q = {}) {
 Mat3x16 curvedReference() { return cylindricalPatch(kSize); }
 }  // namespace
 
-TEST(MassMatrix, MatchesClosedFormOfNotes) {
+TEST(MassMatrix, MatchesClosedFormOfElementDoc) {
   const ElementSize s{0.3, 0.2, 0.02};
   const double rho = 7810, m = rho * s.a * s.b * s.t;
   const Mat16 M = *scalarMassMatrix(s, flatElement(s), rho) / m;
@@ -67,7 +67,7 @@ TEST(MassMatrix, RigidlyPlacedReferenceHasTheSameMass) {
   EXPECT_LT((M1 - M2).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(Gravity, MatchesClosedFormOfNotes) {
+TEST(Gravity, MatchesClosedFormOfElementDoc) {
   const ElementReference ref = flatRef();
   const double m = kMat.rho * kSize.a * kSize.b * kSize.t, a = kSize.a, b = kSize.b;
   const double expect[16] = {0.25, a / 24, b / 24, 0, 0.25, -a / 24, b / 24, 0,

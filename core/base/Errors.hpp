@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "EnumNames.hpp"
 #include "Format.hpp"
 
 namespace ancf {
@@ -28,20 +29,22 @@ class NumericalError : public std::runtime_error {
   enum class Kind { NotFinite, InvertedElement, NewtonDiverged, EnergyGrowth, Unstable };
   NumericalError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
   Kind kind() const { return kind_; }
-  static const char* kindName(Kind k) {
-    switch (k) {
-      case Kind::NotFinite: return "not_finite";
-      case Kind::InvertedElement: return "inverted_element";
-      case Kind::NewtonDiverged: return "newton_diverged";
-      case Kind::EnergyGrowth: return "energy_growth";
-      case Kind::Unstable: return "unstable_step";
-    }
-    return "unknown";
-  }
+  static const char* kindName(Kind k);
 
  private:
   Kind kind_;
 };
+
+/// The names of NumericalError::Kind in summary.json and messages.
+inline constexpr std::array<EnumName<NumericalError::Kind>, 5> kNumericalErrorKinds{{
+    {NumericalError::Kind::NotFinite, "not_finite"},
+    {NumericalError::Kind::InvertedElement, "inverted_element"},
+    {NumericalError::Kind::NewtonDiverged, "newton_diverged"},
+    {NumericalError::Kind::EnergyGrowth, "energy_growth"},
+    {NumericalError::Kind::Unstable, "unstable_step"},
+}};
+
+inline const char* NumericalError::kindName(Kind k) { return nameOf(kNumericalErrorKinds, k); }
 
 /// det F ≤ 0 at a quadrature point of an element.
 class InvertedElementError : public NumericalError {

@@ -8,13 +8,7 @@
 
 namespace ancf {
 
-const char* Material::lawName(MaterialLaw law) {
-  switch (law) {
-    case MaterialLaw::Svk: return "svk";
-    case MaterialLaw::SvkDecoupledThickness: return "svk-decoupled-thickness";
-  }
-  return "?";
-}
+const char* Material::lawName(MaterialLaw law) { return nameOf(kMaterialLaws, law); }
 
 Vec6 voigtStrain(const Mat3& e) {
   Vec6 v;

@@ -12,11 +12,16 @@
 //    are plane stress, and at ν = 0 the law is "svk" exactly. It is transversely isotropic
 //    about n, so only n is needed (at each quadrature point, from the reference J0).
 #pragma once
+#include "EnumNames.hpp"
 #include "Types.hpp"
 
 namespace ancf {
 
 enum class MaterialLaw { Svk, SvkDecoupledThickness };
+
+/// material.law.
+inline constexpr std::array<EnumName<MaterialLaw>, 2> kMaterialLaws{{
+    {MaterialLaw::Svk, "svk"}, {MaterialLaw::SvkDecoupledThickness, "svk-decoupled-thickness"}}};
 
 /// Voigt order of strains and stresses: (11, 22, 33, 12, 13, 23); strains with engineering
 /// shears (γ_12 = 2 ε_12), so that W = ½ vᵀ C v and S = C v.

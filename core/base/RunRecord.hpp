@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "EnumNames.hpp"
 #include "Format.hpp"
 
 namespace ancf {
@@ -24,7 +25,7 @@ namespace ancf {
 enum class RunStatus { NotStarted, Running, Completed, Failed, Stopped };
 
 /// The names of RunStatus in summary.json, checkpoint.json and the study's files.
-inline constexpr std::array<std::pair<RunStatus, const char*>, 5> kRunStatusNames{{
+inline constexpr std::array<EnumName<RunStatus>, 5> kRunStatusNames{{
     {RunStatus::NotStarted, "not_started"},
     {RunStatus::Running, "running"},
     {RunStatus::Completed, "completed"},
@@ -32,18 +33,10 @@ inline constexpr std::array<std::pair<RunStatus, const char*>, 5> kRunStatusName
     {RunStatus::Stopped, "stopped"},
 }};
 
-inline const char* runStatusName(RunStatus s) {
-  for (const auto& [status, name] : kRunStatusNames)
-    if (status == s) return name;
-  return "?";
-}
+inline const char* runStatusName(RunStatus s) { return nameOf(kRunStatusNames, s); }
 
 /// The status of a name of kRunStatusNames; none for any other word.
-inline std::optional<RunStatus> runStatusFromName(std::string_view name) {
-  for (const auto& [status, n] : kRunStatusNames)
-    if (name == n) return status;
-  return std::nullopt;
-}
+inline std::optional<RunStatus> runStatusFromName(std::string_view name) { return findValue(kRunStatusNames, name); }
 
 /// What one accepted step took: a time step (Integrator::step) or a load level
 /// (StaticSolver::step), written by the solver that took it.

@@ -1,6 +1,7 @@
 // Scalar functions of time f(t) with exact first and second derivatives, for prescribed
 // coordinates (offset from the initial value) and load multipliers.
 #pragma once
+#include "EnumNames.hpp"
 #include <string>
 
 namespace ancf {
@@ -23,5 +24,11 @@ struct TimeFunction {
   /// The d-th time derivative (d = 0, 1, 2).
   double eval(double t, int d) const;
 };
+
+/// The kind of a time function: constraints[].motion.kind, loads[].scale.kind.
+inline constexpr std::array<EnumName<TimeFunction::Kind>, 4> kTimeFunctionKinds{{{TimeFunction::Kind::Constant, "constant"},
+                                                                                {TimeFunction::Kind::Linear, "linear"},
+                                                                                {TimeFunction::Kind::Ramp, "ramp"},
+                                                                                {TimeFunction::Kind::Sine, "sine"}}};
 
 }  // namespace ancf

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "EnumNames.hpp"
 #include "TimeFunction.hpp"
 #include "Types.hpp"
 
@@ -28,5 +29,12 @@ struct Load {
   /// Absent: 1 in dynamics, τ in statics.
   std::optional<TimeFunction> scale;
 };
+
+/// loads[].kind.
+inline constexpr std::array<EnumName<Load::Kind>, 5> kLoadKinds{{{Load::Kind::Gravity, "gravity"},
+                                                                 {Load::Kind::Point, "point"},
+                                                                 {Load::Kind::Line, "line"},
+                                                                 {Load::Kind::Pressure, "pressure"},
+                                                                 {Load::Kind::Moment, "moment"}}};
 
 }  // namespace ancf

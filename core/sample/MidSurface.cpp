@@ -37,7 +37,7 @@ MaterialPointStress stressFrom(const Model& m, const ElementReference& ref, cons
   const Mat3 J0 = gradientAt(sv, ref.E0);
   MaterialPointStress s;
   s.F = J * J0.inverse();
-  s.greenStrain = 0.5 * (s.F.transpose() * s.F - Mat3::Identity());
+  s.greenStrain = ancf::greenStrain(s.F);
   s.pk2 = m.material.secondPiolaKirchhoff(s.greenStrain, J0.col(0).cross(J0.col(1)));
   const double detF = s.F.determinant();
   if (!(detF > 0)) {

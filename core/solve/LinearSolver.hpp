@@ -8,6 +8,7 @@
 //    more than the factorization (threshold by bench_solve's factorize benchmark).
 // The symbolic analysis (ordering, elimination tree, supernodes) is done once per pattern.
 #pragma once
+#include "EnumNames.hpp"
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -20,6 +21,10 @@ namespace ancf {
 
 /// The factorization of symmetric Newton matrices (analysis.linear_solver).
 enum class LinearSolverKind { Cholmod, Eigen };
+
+/// analysis.linear_solver.
+inline constexpr std::array<EnumName<LinearSolverKind>, 2> kLinearSolvers{{
+    {LinearSolverKind::Cholmod, "cholmod"}, {LinearSolverKind::Eigen, "eigen"}}};
 
 class LinearSolver {
  public:
