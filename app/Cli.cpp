@@ -29,7 +29,8 @@ namespace {
 
 /// The exit codes of every command (the end of `ancf --help`).
 const char* kExitCodes =
-    "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error, 2 bad scene or request, 3 failed "
+    "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error, 2 bad scene or request, 3 "
+    "failed "
     "analysis, 4 other errors (a missing tool such as ffmpeg, a file that cannot be written, an internal error).\n";
 
 /// Whether two paths name the same existing file (a link, a relative path, ./x and x alike).
@@ -45,7 +46,9 @@ const OptionSpec kSetOption{"--set", "key=value",
 
 const CommandSpec& runSpec() {
   static const CommandSpec spec{
-      "ancf run", "scene", "run the scene's analysis (kinematic, static, explicit, implicit), or resume it",
+      "ancf run",
+      "scene",
+      "run the scene's analysis (kinematic, static, explicit, implicit), or resume it",
       {{"--out", "DIR",
         "Write into DIR (default `out/<scene file name>`): points.csv (t,NAME_x,NAME_y,NAME_z,...: one row per output "
         "step, one triple per tracked point), energy.csv (t,kinetic,strain,gravity,external_work,constraint_work,"
@@ -59,7 +62,8 @@ const CommandSpec& runSpec() {
         "Write PNG plots with their CSV into DIR/plots: each tracked point against time, the energies, and the profile "
         "of output.profile."},
        {"--checkpoint-every", "T",
-        "Write DIR/checkpoint.json (the scene and the whole state, exact to the last bit) every T of simulated time (of "
+        "Write DIR/checkpoint.json (the scene and the whole state, exact to the last bit) every T of simulated time "
+        "(of "
         "load level in a static analysis) and when the run ends, however it ends: completed, numerical trouble, SIGINT "
         "or SIGTERM."},
        {"--resume", "DIR",
@@ -79,7 +83,10 @@ const CommandSpec& runSpec() {
 
 const CommandSpec& validateSpec() {
   static const CommandSpec spec{
-      "ancf validate", "scene", "check a scene against the format and build its model", {kSetOption},
+      "ancf validate",
+      "scene",
+      "check a scene against the format and build its model",
+      {kSetOption},
       "Checks a scene against the format (docs/scene-format.md) and builds its model. Prints every problem with its "
       "JSON path, or that the scene is fine.",
       "Exit 2 when it is not."};
@@ -88,7 +95,10 @@ const CommandSpec& validateSpec() {
 
 const CommandSpec& evalSpec() {
   static const CommandSpec spec{
-      "ancf eval", "request", "evaluate one element (JSON request in, JSON out)", {},
+      "ancf eval",
+      "request",
+      "evaluate one element (JSON request in, JSON out)",
+      {},
       "Evaluates one Mikkola-Shabana plate element. The request (a file, or - for standard input):\n"
       "  {\"element\": {\"a\": .., \"b\": .., \"t\": ..}, \"material\": {\"E\": .., \"nu\": .., \"rho\": ..},\n"
       "   \"quadrature\": {\"in_plane\": 5, \"thickness\": 3}, \"e\": [48 numbers], \"e0\": [48 numbers],\n"
@@ -103,14 +113,19 @@ const CommandSpec& evalSpec() {
 }
 
 const CommandSpec& schemaSpec() {
-  static const CommandSpec spec{"ancf schema", "", "print the scene format reference (docs/scene-format.md)", {},
+  static const CommandSpec spec{"ancf schema",
+                                "",
+                                "print the scene format reference (docs/scene-format.md)",
+                                {},
                                 "Prints the reference of the scene format (the text of docs/scene-format.md)."};
   return spec;
 }
 
 const CommandSpec& helpSpec() {
   static const CommandSpec spec{
-      "ancf help", "", "list the commands; --markdown: the reference of every command (docs/cli.md)",
+      "ancf help",
+      "",
+      "list the commands; --markdown: the reference of every command (docs/cli.md)",
       {{"--markdown", "", "Print the reference of every command (docs/cli.md)."}},
       "Prints the list of commands; with --markdown, the reference of every command's options (the text of "
       "docs/cli.md)."};
@@ -143,15 +158,18 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, const Comm
   }
   if (!sa.resumeDir.empty()) {
     if (!sa.scene.empty()) {
-      err << "ancf " << a[0] << ": --resume continues the scene of its checkpoint; give no scene (got " << sa.scene << ")\n";
+      err << "ancf " << a[0] << ": --resume continues the scene of its checkpoint; give no scene (got " << sa.scene
+          << ")\n";
       return false;
     }
     if (!sa.outDir.empty() && sa.outDir != sa.resumeDir) {
-      err << "ancf " << a[0] << ": a resumed run writes into its own directory " << sa.resumeDir << ", not --out " << sa.outDir << "\n";
+      err << "ancf " << a[0] << ": a resumed run writes into its own directory " << sa.resumeDir << ", not --out "
+          << sa.outDir << "\n";
       return false;
     }
     if (!sa.vtkDir.empty() || sa.plots) {
-      err << "ancf " << a[0] << ": --vtk and --plots are not available with --resume (their series would start at the checkpoint)\n";
+      err << "ancf " << a[0]
+          << ": --vtk and --plots are not available with --resume (their series would start at the checkpoint)\n";
       return false;
     }
     return true;
@@ -195,7 +213,8 @@ class StopOnSignals {
   int signal() const { return gStopSignal; }
 
  private:
-  struct sigaction oldInt_ {}, oldTerm_ {};
+  struct sigaction oldInt_ {
+  }, oldTerm_{};
 };
 
 int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
@@ -233,7 +252,8 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   const std::string resumeHint = opt.checkpointEvery > 0 ? "; continue with: ancf run --resume " + sa.outDir : "";
   if (s.status == RunStatus::Stopped) {
     err << "ancf run: stopped" << (signals.signal() ? " by signal " + std::to_string(signals.signal()) : std::string())
-        << " at t = " << formatNumber(s.tReached) << "; the files in " << sa.outDir << " are complete" << resumeHint << "\n";
+        << " at t = " << formatNumber(s.tReached) << "; the files in " << sa.outDir << " are complete" << resumeHint
+        << "\n";
     return signals.signal() ? 128 + signals.signal() : AnalysisFailed;
   }
   if (!s.ok()) {
@@ -241,9 +261,9 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
         << "results up to then are in " << sa.outDir << "\n";
     return AnalysisFailed;
   }
-  out << sc.name << ": " << s.analysis << " analysis completed, " << s.steps << " steps, "
-      << s.newtonIterations << " Newton iterations, " << s.wallSeconds << " s; max energy error "
-      << s.maxEnergyError << "; results in " << sa.outDir << "\n";
+  out << sc.name << ": " << s.analysis << " analysis completed, " << s.steps << " steps, " << s.newtonIterations
+      << " Newton iterations, " << s.wallSeconds << " s; max energy error " << s.maxEnergyError << "; results in "
+      << sa.outDir << "\n";
   return Ok;
 }
 
@@ -252,9 +272,9 @@ int cmdValidate(const std::vector<std::string>& a, std::ostream& out, std::ostre
   SceneArgs sa;
   if (!parseSceneArgs(a, sa, validateSpec(), err)) return Usage;
   const Scene sc = loadSceneFile(sa.scene, sa.sets);
-  out << sa.scene << ": the scene is fine (" << sc.model.mesh.elementCount() << " elements, "
-      << sc.model.dofCount() << " coordinates, " << sc.model.freeCount() << " free; "
-      << AnalysisSettings::kindName(sc.analysis.kind) << " analysis)\n";
+  out << sa.scene << ": the scene is fine (" << sc.model.mesh.elementCount() << " elements, " << sc.model.dofCount()
+      << " coordinates, " << sc.model.freeCount() << " free; " << AnalysisSettings::kindName(sc.analysis.kind)
+      << " analysis)\n";
   return Ok;
 }
 
@@ -286,8 +306,8 @@ int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& o
 
 /// Every command's table, in the order of docs/cli.md.
 std::vector<const CommandSpec*> commandSpecs() {
-  return {&runSpec(), &renderSpec(), &evalSpec(), &studySpec(), &validateSpec(), &schemaSpec(), &plotSpec(), &modesSpec(),
-          &helpSpec(), &guiSpec()};
+  return {&runSpec(),    &renderSpec(), &evalSpec(),  &studySpec(), &validateSpec(),
+          &schemaSpec(), &plotSpec(),   &modesSpec(), &helpSpec(),  &guiSpec()};
 }
 
 namespace {

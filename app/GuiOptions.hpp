@@ -10,7 +10,8 @@ inline const CommandSpec& guiSpec() {
       "ancf-gui",
       "scene",
       "the interactive viewer: edit the shape, play the analysis, export PNG or movie",
-      {{"--set", "key=value", "Override a scene value by its JSON path (as for `ancf run`); repeatable.", Use::Repeatable}},
+      {{"--set", "key=value", "Override a scene value by its JSON path (as for `ancf run`); repeatable.",
+        Use::Repeatable}},
       "Shows the scene's plate colored by a field, its nodes and gradient arrows as handles: drag a node (X/Y/Z "
       "held: along that axis) or an arrow tip (Shift: length only, Ctrl: snap to 0.05), or edit the table. Ctrl+Z / "
       "Ctrl+Shift+Z undo and redo; Ctrl+S saves the shape as a scene. Play (Space) runs the analysis on a worker "

@@ -20,7 +20,9 @@ namespace ancf::cli {
 
 const CommandSpec& modesSpec() {
   static const CommandSpec spec{
-      "ancf modes", "scene", "free-vibration frequencies (JSON) and mode shapes (VTK)",
+      "ancf modes",
+      "scene",
+      "free-vibration frequencies (JSON) and mode shapes (VTK)",
       {{"--count", "N", "The N lowest modes (default 6)."},
        {"--about", "reference|static",
         "reference (the default): about the scene's reference state (unloaded, unstressed); static: about the "
@@ -34,7 +36,8 @@ const CommandSpec& modesSpec() {
        {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable.", Use::Repeatable}},
       "Free vibration of the scene: solves K phi = omega^2 M phi on the free coordinates (constraints eliminated "
       "exactly) for the lowest modes by shift-and-invert Lanczos (Spectra), and prints one JSON object:\n"
-      "  {\"scene\", \"about\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", \"wall_seconds\",\n"
+      "  {\"scene\", \"about\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", "
+      "\"wall_seconds\",\n"
       "   \"vtk\" (the collection written, or null)}",
       "A free structure's rigid-body modes come first, at about 0 Hz."};
   return spec;
@@ -110,7 +113,8 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     for (size_t k = 0; k < modes.shapes.size(); ++k) {
       const VecX& phi = modes.shapes[k];
       double largest = 0;
-      for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) largest = std::max(largest, phi.segment<3>(positionIndex(n)).norm());
+      for (int n = 0; n < sc.model.mesh.nodeCount(); ++n)
+        largest = std::max(largest, phi.segment<3>(positionIndex(n)).norm());
       const double scale = largest > 0 ? 0.1 * size / largest : 0.0;
       vtk.write(e0 + scale * phi, static_cast<double>(k + 1));
     }

@@ -84,7 +84,8 @@ inline bool parseArgs(const CommandSpec& spec, const std::vector<std::string>& w
       word = word.substr(0, word.find('='));
       hasInline = true;
     }
-    const auto opt = std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) { return o.name == word; });
+    const auto opt =
+        std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) { return o.name == word; });
     if (opt == spec.options.end() && word.size() > 1 && word[0] == '-') {
       std::string best;
       int bestD = 3;
@@ -97,8 +98,8 @@ inline bool parseArgs(const CommandSpec& spec, const std::vector<std::string>& w
     }
     if (opt == spec.options.end()) {
       if (!out.positionals.empty() || spec.positional.empty()) {
-        err << spec.program << ": one " << (spec.positional.empty() ? "argument" : spec.positional) << " at a time (got "
-            << (out.positionals.empty() ? "" : out.positionals[0] + " and ") << word << ")" << see;
+        err << spec.program << ": one " << (spec.positional.empty() ? "argument" : spec.positional)
+            << " at a time (got " << (out.positionals.empty() ? "" : out.positionals[0] + " and ") << word << ")" << see;
         return false;
       }
       out.positionals.push_back(word);

@@ -25,7 +25,9 @@ std::vector<std::string> splitCsv(const std::string& line) {
 
 const CommandSpec& plotSpec() {
   static const CommandSpec spec{
-      "ancf plot", "CSV file", "draw a CSV's columns against its first (PNG)",
+      "ancf plot",
+      "CSV file",
+      "draw a CSV's columns against its first (PNG)",
       {{"--png", "FILE", "The chart to write (PNG, headless).", Use::Required},
        {"--title", "T", "The chart's title."},
        {"--xlabel", "X", "The x axis label (default: the first column's name)."},
@@ -41,8 +43,8 @@ const CommandSpec& plotSpec() {
 int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   ParsedArgs p;
   if (!parseArgs(plotSpec(), a, 1, p, err)) return Usage;
-  const std::string data = p.positionals.empty() ? "" : p.positionals[0], png = p.value("--png"), title = p.value("--title"),
-                    xlabel = p.value("--xlabel"), ylabel = p.value("--ylabel");
+  const std::string data = p.positionals.empty() ? "" : p.positionals[0], png = p.value("--png"),
+                    title = p.value("--title"), xlabel = p.value("--xlabel"), ylabel = p.value("--ylabel");
   int width = 900, height = 560;
   if (p.has("--size")) {
     std::vector<double> wh;

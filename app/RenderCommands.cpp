@@ -62,9 +62,7 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
         cv.notify_all();
       };
       sum = runScene(sc, opt);
-    } catch (...) {
-      solverError = std::current_exception();
-    }
+    } catch (...) { solverError = std::current_exception(); }
     std::lock_guard<std::mutex> lock(mu);
     done = true;
     cv.notify_all();
@@ -108,7 +106,8 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
 namespace {
 
 /// The names joined by ", ", the default marked "(default)" (or with its own text).
-std::string nameList(const std::vector<std::string>& names, const std::string& fallback, const std::string& mark = "(default)") {
+std::string nameList(const std::vector<std::string>& names, const std::string& fallback,
+                     const std::string& mark = "(default)") {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n + (n == fallback ? " " + mark : "");
   return s;
@@ -119,7 +118,9 @@ std::string nameList(const std::vector<std::string>& names, const std::string& f
 const CommandSpec& renderSpec() {
   const render::RenderOptions defaults;
   static const CommandSpec spec{
-      "ancf render", "scene", "render headless (OSMesa): one PNG, a strobe picture, or a movie",
+      "ancf render",
+      "scene",
+      "render headless (OSMesa): one PNG, a strobe picture, or a movie",
       {{"--png", "FILE", "One picture: the state at --time (default: the last output).", Use::OneOf},
        {"--movie", "FILE", "Every output step as a frame, streamed to ffmpeg (FILE.mp4: libx264, FILE.ogv: libtheora).",
         Use::OneOf},
@@ -156,7 +157,8 @@ const CommandSpec& renderSpec() {
        {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable.", Use::Repeatable}},
       "Runs the scene and renders its deformed mid-surface headless (OSMesa; no X server, DISPLAY may be unset), "
       "colored by a field with a scalar bar and an annotation (scene, time, field).",
-      "With --range and --view a movie streams: the solver runs in a worker thread and each output step is rendered and "
+      "With --range and --view a movie streams: the solver runs in a worker thread and each output step is rendered "
+      "and "
       "encoded as it comes (at most 8 steps wait). Without them the analysis runs first, keeping the coordinates of "
       "each output step (not frames), so that the camera and the color range fitted to the whole run hold still; the "
       "frames are then rendered one at a time and streamed to the encoder. Exit 3 when the analysis failed: the frames "
@@ -198,15 +200,18 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
   if (p.has("--labels")) ro.nodeLabels = true;
   if (p.has("--constraints")) ro.constraints = true;
   if (p.has("--loads")) ro.loads = true;
-  if (p.has("--deformation-scale") &&
-      (!parseNumber(p.value("--deformation-scale"), ro.deformationScale) || !(ro.deformationScale > 0 && ro.deformationScale <= 1e6)))
+  if (p.has("--deformation-scale") && (!parseNumber(p.value("--deformation-scale"), ro.deformationScale) ||
+                                       !(ro.deformationScale > 0 && ro.deformationScale <= 1e6)))
     return bad("--deformation-scale expects a factor in (0, 1e6]");
-  if (p.has("--thickness") && (!parseNumber(p.value("--thickness"), ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)))
+  if (p.has("--thickness") &&
+      (!parseNumber(p.value("--thickness"), ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)))
     return bad("--thickness expects a factor in (0, 1000]");
-  if (p.has("--size") && !parseSize(p.value("--size"), ro.width, ro.height)) return bad("--size expects WxH, e.g. 1280x720");
+  if (p.has("--size") && !parseSize(p.value("--size"), ro.width, ro.height))
+    return bad("--size expects WxH, e.g. 1280x720");
   if (p.has("--range")) {
     std::vector<double> v;
-    if (!parseNumbers(p.value("--range"), ',', 2, v) || !(v[1] > v[0])) return bad("--range expects LO,HI with LO < HI");
+    if (!parseNumbers(p.value("--range"), ',', 2, v) || !(v[1] > v[0]))
+      return bad("--range expects LO,HI with LO < HI");
     ro.range = {v[0], v[1]};
     r.fixedRange = true;
     ro.autoRange = false;
@@ -221,11 +226,14 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
   }
   if (p.has("--fps") && (!parseNumber(p.value("--fps"), r.fps) || !(r.fps > 0 && r.fps <= 240)))
     return bad("--fps expects a number in (0, 240]");
-  if (p.has("--time") && (!parseNumber(p.value("--time"), r.time) || r.time < 0)) return bad("--time expects a time >= 0 [s]");
-  if (p.has("--strobe") && !parseInt(p.value("--strobe"), 2, 60, r.strobe)) return bad("--strobe expects 2 to 60 configurations");
+  if (p.has("--time") && (!parseNumber(p.value("--time"), r.time) || r.time < 0))
+    return bad("--time expects a time >= 0 [s]");
+  if (p.has("--strobe") && !parseInt(p.value("--strobe"), 2, 60, r.strobe))
+    return bad("--strobe expects 2 to 60 configurations");
   if (p.has("--zeta") && (!parseNumber(p.value("--zeta"), r.zeta) || !(r.zeta >= -0.5 && r.zeta <= 0.5)))
     return bad("--zeta expects a number in [-0.5, 0.5]");
-  if (p.has("--sampling") && !parseInt(p.value("--sampling"), 2, 64, r.sampling)) return bad("--sampling expects 2 to 64");
+  if (p.has("--sampling") && !parseInt(p.value("--sampling"), 2, 64, r.sampling))
+    return bad("--sampling expects 2 to 64");
   if (r.scenePath.empty() || (r.png.empty() == r.movie.empty()))
     return bad("give a scene and one of --png FILE or --movie FILE (see 'ancf render --help')");
   if (r.strobe && r.png.empty()) return bad("--strobe draws one picture: use it with --png");
@@ -233,15 +241,13 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
     return err << "ancf render: --camera is iso, top, bottom, front or side, not \"" << ro.camera << "\"\n", false;
   try {
     render::checkColorMap(ro.colorMap);
-  } catch (const std::invalid_argument& x) {
-    return err << "ancf render: --colormap: " << x.what() << "\n", false;
-  }
+  } catch (const std::invalid_argument& x) { return err << "ancf render: --colormap: " << x.what() << "\n", false; }
   return true;
 }
 
 /// Pass 2 of a render that is not streamed: the frames of the kept output steps.
-void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>& states, const std::vector<double>& times,
-                  std::ostream& out) {
+void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>& states,
+                  const std::vector<double>& times, std::ostream& out) {
   const render::RenderOptions& ro = ra.ro;
   render::OffscreenRenderer r(sc.model, ro);
   r.fitCamera(states);
@@ -268,7 +274,8 @@ void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>
       for (size_t i = 0; i < times.size(); ++i)
         if (std::abs(times[i] - ra.time) < std::abs(times[k] - ra.time)) k = i;
     render::writePng(r.render(states[k], times[k]), ra.png);
-    out << "wrote " << ra.png << " (t = " << times[k] << " s, " << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
+    out << "wrote " << ra.png << " (t = " << times[k] << " s, " << ro.width << "x" << ro.height << ", field "
+        << ro.field << ")\n";
   } else {
     render::MovieWriter mw(ra.movie, ro.width, ro.height, ra.fps);
     ProgressLine progress;
@@ -278,8 +285,8 @@ void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>
     }
     progress.done();
     mw.close();
-    out << "wrote " << ra.movie << " (" << mw.frames() << " frames at " << ra.fps << " fps, " << ro.width << "x" << ro.height
-        << ", field " << ro.field << ", " << std::filesystem::file_size(ra.movie) << " bytes)\n";
+    out << "wrote " << ra.movie << " (" << mw.frames() << " frames at " << ra.fps << " fps, " << ro.width << "x"
+        << ro.height << ", field " << ro.field << ", " << std::filesystem::file_size(ra.movie) << " bytes)\n";
   }
 }
 
@@ -318,11 +325,13 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
                          const RunState* from) {
   RunOptions opt = base;
   std::unique_ptr<render::VtkSeriesWriter> vtk;
-  if (!extras.vtkDir.empty()) vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling, sc.output.zeta);
+  if (!extras.vtkDir.empty())
+    vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling, sc.output.zeta);
   std::vector<double> t;
   std::vector<std::vector<double>> pts(3 * sc.output.points.size());
-  std::vector<render::Series> energy = {{"kinetic", {}}, {"strain", {}}, {"gravity", {}}, {"external_work", {}},
-                                        {"constraint_work", {}}, {"dissipated", {}}, {"total", {}}};
+  std::vector<render::Series> energy = {{"kinetic", {}},       {"strain", {}},          {"gravity", {}},
+                                        {"external_work", {}}, {"constraint_work", {}}, {"dissipated", {}},
+                                        {"total", {}}};
   VecX profileState;
   double profileTime = -1;
   const ProfileSettings& pf = sc.output.profile;
@@ -358,17 +367,18 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
                        {{n + "_x", pts[3 * k]}, {n + "_y", pts[3 * k + 1]}, {n + "_z", pts[3 * k + 2]}});
     }
     if (t.size() >= 2)
-      render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t, energy);
+      render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t,
+                       energy);
     if (pf.enabled && profileState.size()) {
       const Profile p = profileAlong(sc.model, profileState, pf.elements, pf.along, pf.at, 51);
       std::ostringstream where;
       where << " along " << pf.along << " (" << (pf.along == "xi" ? "eta" : "xi") << " = " << pf.at << "), elements";
       for (int el : pf.elements) where << " " << el;
       where << ", t = " << profileTime << " s";
-      render::linePlot(dir + "/profile_gradients.png", dir + "/profile_gradients.csv", "gradient components" + where.str(),
-                       "s [m]", "component", "s", p.s, p.gradients);
-      render::linePlot(dir + "/profile_norms_dots.png", dir + "/profile_norms_dots.csv", "norms and dot products" + where.str(),
-                       "s [m]", "value", "s", p.s, p.normsAndDots);
+      render::linePlot(dir + "/profile_gradients.png", dir + "/profile_gradients.csv",
+                       "gradient components" + where.str(), "s [m]", "component", "s", p.s, p.gradients);
+      render::linePlot(dir + "/profile_norms_dots.png", dir + "/profile_norms_dots.csv",
+                       "norms and dot products" + where.str(), "s [m]", "value", "s", p.s, p.normsAndDots);
       render::linePlot(dir + "/profile_fundamental_form.png", dir + "/profile_fundamental_form.csv",
                        "E, F, G" + where.str(), "s [m]", "value", "s", p.s, p.fundamentalForm);
       // The paper's split: norms (Fig. 3), dot products (Fig. 4), and each gradient's components
@@ -383,7 +393,8 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
       for (int q = 0; q < 3; ++q) {
         const std::vector<Series> comps(p.gradients.begin() + 3 * q, p.gradients.begin() + 3 * q + 3);
         render::linePlot(dir + "/profile_" + vectors[q] + ".png", dir + "/profile_" + vectors[q] + ".csv",
-                         std::string("components of r_") + vectors[q][1] + where.str(), "s [m]", "component", "s", p.s, comps);
+                         std::string("components of r_") + vectors[q][1] + where.str(), "s [m]", "component", "s", p.s,
+                         comps);
       }
     }
     err << "plots in " << dir << "\n";

@@ -81,7 +81,9 @@ struct Ranks {
 
 const CommandSpec& studySpec() {
   static const CommandSpec spec{
-      "ancf study", "scene", "speed against accuracy over swept settings (CSV, markdown, PNG)",
+      "ancf study",
+      "scene",
+      "speed against accuracy over swept settings (CSV, markdown, PNG)",
       {{"--sweep", "KEY=V1,V2,...",
         "A scene path, as --set takes it (quadrature.in_plane, mesh.nx, analysis.kind, analysis.dt, "
         "analysis.error_tol, analysis.jacobian, ...), and its values; repeatable (every combination runs).",
@@ -89,7 +91,8 @@ const CommandSpec& studySpec() {
        {"--set", "KEY=V", "Override a scene value by its JSON path for every case; repeatable.", Use::Repeatable},
        {"--reference", "FILE|auto",
         "The reference points.csv, or auto (the default): the finest setting of the sweep refined once more (dt and "
-        "dt_max halved, tolerances / 10, mesh counts doubled, quadrature orders + 1; settings without an order at their "
+        "dt_max halved, tolerances / 10, mesh counts doubled, quadrature orders + 1; settings without an order at "
+        "their "
         "first value)."},
        {"--out", "DIR",
         "Write into DIR (default `out/study-<scene>`): study.csv (one row per case: the swept values, status, "
@@ -159,7 +162,8 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     }
   }
   refText = ranks.broadcast(refText);
-  const PointHistory reference = refText.empty() ? PointHistory{} : parsePointHistory(refText, "the reference points.csv");
+  const PointHistory reference =
+      refText.empty() ? PointHistory{} : parsePointHistory(refText, "the reference points.csv");
   // This rank's cases.
   std::vector<int> mine;
   for (const StudyCase& c : cases)
@@ -198,7 +202,8 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   }
   std::sort(front.begin(), front.end(), [](auto* p, auto* q) { return p->summary.wallSeconds < q->summary.wallSeconds; });
   for (const StudyCase* c : front) fx.push_back(c->summary.wallSeconds), fy.push_back(c->errorMax);
-  render::scatterPlotLogLog(plan.outDir + "/study.png", "Error against cost: " + std::filesystem::path(plan.scenePath).stem().string(),
+  render::scatterPlotLogLog(plan.outDir + "/study.png",
+                            "Error against cost: " + std::filesystem::path(plan.scenePath).stem().string(),
                             "wall time [s]", "largest error of the tracked points [m]", x, y, fx, fy);
   int ok = 0;
   for (const StudyCase& c : cases) ok += c.summary.ok();

@@ -138,8 +138,7 @@ std::vector<LoadArrow> loadArrows(const Model& m, const std::vector<Load>& loads
 
 namespace {
 
-vtkSmartPointer<vtkActor> glyphActor(vtkAlgorithmOutput* source, vtkSmartPointer<vtkGlyph3D>& glyph,
-                                     const double rgb[3]) {
+vtkSmartPointer<vtkActor> glyphActor(vtkAlgorithmOutput* source, vtkSmartPointer<vtkGlyph3D>& glyph, const double rgb[3]) {
   glyph = vtkSmartPointer<vtkGlyph3D>::New();
   glyph->SetSourceConnection(source);
   glyph->SetInputData(vtkSmartPointer<vtkPolyData>::New());
@@ -158,7 +157,7 @@ vtkSmartPointer<vtkActor> glyphActor(vtkAlgorithmOutput* source, vtkSmartPointer
 struct ModelMarks::Impl {
   const Model& model;
   std::vector<ConstraintMark> marks;
-  std::vector<Load> loads;  ///< drawnLoads(model), once
+  std::vector<Load> loads;          ///< drawnLoads(model), once
   static constexpr int kKinds = 5;  ///< one glyph and actor per LoadArrow::Kind
   vtkSmartPointer<vtkGlyph3D> clampGlyph, pinGlyph, loadGlyph[kKinds];
   vtkSmartPointer<vtkActor> clampActor, pinActor, loadActor[kKinds];
@@ -227,7 +226,8 @@ struct ModelMarks::Impl {
     const int nodes = model.mesh.nodeCount();
     if (labelsOn) {
       auto pts = vtkSmartPointer<vtkPoints>::New();
-      for (int n = 0; n < nodes; ++n) pts->InsertNextPoint(e[positionIndex(n, 0)], e[positionIndex(n, 1)], e[positionIndex(n, 2)]);
+      for (int n = 0; n < nodes; ++n)
+        pts->InsertNextPoint(e[positionIndex(n, 0)], e[positionIndex(n, 1)], e[positionIndex(n, 2)]);
       auto pd = vtkSmartPointer<vtkPolyData>::New();
       pd->SetPoints(pts);
       pd->GetPointData()->AddArray(labelText);
@@ -242,7 +242,8 @@ struct ModelMarks::Impl {
       placedConstraints = at;
       auto clamps = vtkSmartPointer<vtkPoints>::New(), pins = vtkSmartPointer<vtkPoints>::New();
       for (const ConstraintMark& c : marks)
-        (c.clamped ? clamps : pins)->InsertNextPoint(e[positionIndex(c.node, 0)], e[positionIndex(c.node, 1)], e[positionIndex(c.node, 2)]);
+        (c.clamped ? clamps : pins)
+            ->InsertNextPoint(e[positionIndex(c.node, 0)], e[positionIndex(c.node, 1)], e[positionIndex(c.node, 2)]);
       for (auto [glyph, pts] : {std::pair{clampGlyph, clamps}, std::pair{pinGlyph, pins}}) {
         auto pd = vtkSmartPointer<vtkPolyData>::New();
         pd->SetPoints(pts);

@@ -59,7 +59,8 @@ void MovieWriter::close() {
   pipe_ = nullptr;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     file_.discard();
-    throw std::runtime_error("ffmpeg failed to encode " + path_ + " (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+    throw std::runtime_error("ffmpeg failed to encode " + path_ + " (exit status " +
+                             std::to_string(WEXITSTATUS(status)) + ")");
   }
   file_.commit();
 }

@@ -92,8 +92,8 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
   }
   auto chart = titledChart(title, xLabel, yLabel);
   chart->SetShowLegend(series.size() > 1);
-  const unsigned char colors[9][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {255, 127, 14}, {148, 103, 189},
-                                      {140, 86, 75}, {227, 119, 194}, {127, 127, 127}, {23, 190, 207}};
+  const unsigned char colors[9][3] = {{31, 119, 180}, {214, 39, 40},   {44, 160, 44},   {255, 127, 14}, {148, 103, 189},
+                                      {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {23, 190, 207}};
   for (size_t k = 0; k < series.size(); ++k) {
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(table, 0, static_cast<vtkIdType>(k + 1));
@@ -113,7 +113,8 @@ void scatterPlotLogLog(const std::string& pngPath, const std::string& title, con
     auto ya = vtkSmartPointer<vtkDoubleArray>::New();
     ya->SetName(yName);
     for (size_t i = 0; i < xs.size() && i < ys.size(); ++i)
-      if (std::isfinite(xs[i]) && std::isfinite(ys[i]) && xs[i] > 0 && ys[i] > 0) xa->InsertNextValue(xs[i]), ya->InsertNextValue(ys[i]);
+      if (std::isfinite(xs[i]) && std::isfinite(ys[i]) && xs[i] > 0 && ys[i] > 0)
+        xa->InsertNextValue(xs[i]), ya->InsertNextValue(ys[i]);
     t->AddColumn(xa);
     t->AddColumn(ya);
     return t;

@@ -15,8 +15,7 @@ using ancf::Series;
 /// none where csvPath is empty).
 void linePlot(const std::string& pngPath, const std::string& csvPath, const std::string& title,
               const std::string& xLabel, const std::string& yLabel, const std::string& xName,
-              const std::vector<double>& x, const std::vector<Series>& series, int width = 900,
-              int height = 560);
+              const std::vector<double>& x, const std::vector<Series>& series, int width = 900, int height = 560);
 
 /// A scatter of points (x, y) on log–log axes with a line through the front (given in order),
 /// labelled by label[i] beside each point, written as PNG: error against wall time in

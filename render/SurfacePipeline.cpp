@@ -43,7 +43,8 @@ SampledSurface mergeSurfaces(std::vector<SampledSurface>& parts) {
     const int offset = all.pointCount();
     all.points.insert(all.points.end(), p.points.begin(), p.points.end());
     for (int t : p.triangles) all.triangles.push_back(t + offset);
-    for (size_t f = 0; f < all.fields.size(); ++f) all.fields[f].insert(all.fields[f].end(), p.fields[f].begin(), p.fields[f].end());
+    for (size_t f = 0; f < all.fields.size(); ++f)
+      all.fields[f].insert(all.fields[f].end(), p.fields[f].begin(), p.fields[f].end());
     all.sourceElement.insert(all.sourceElement.end(), p.sourceElement.begin(), p.sourceElement.end());
     all.sourceXi.insert(all.sourceXi.end(), p.sourceXi.begin(), p.sourceXi.end());
     all.sourceEta.insert(all.sourceEta.end(), p.sourceEta.begin(), p.sourceEta.end());
@@ -85,7 +86,7 @@ struct SurfacePipeline::Impl {
   vtkSmartPointer<vtkActor> surfaceActor, edgeActor, glyphActor[3], faceActor[2], wallActor;
   vtkSmartPointer<vtkGlyph3D> glyph[3];
   vtkSmartPointer<vtkLookupTable> lut, barLut;  ///< barLut: the same colors over the labels' range
-  std::string colorMap;                          ///< resolved for the field (never "auto")
+  std::string colorMap;                         ///< resolved for the field (never "auto")
   std::unique_ptr<ModelMarks> marks;
   vtkSmartPointer<vtkScalarBarActor> bar;
   vtkSmartPointer<vtkTextActor> text;
@@ -286,16 +287,37 @@ struct SurfacePipeline::Impl {
   }
   ScalarBarLabels barLabels;
 
-
   void placeCamera(const double bounds[6]) {
     vtkCamera* cam = renderer->GetActiveCamera();
     const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]),
                  cz = 0.5 * (bounds[4] + bounds[5]);
     double dir[3] = {1.0, -1.3, 0.9}, up[3] = {0, 0, 1};
-    if (opt.camera == "top") { dir[0] = 0; dir[1] = 0; dir[2] = 1; up[0] = 0; up[1] = 1; up[2] = 0; }
-    if (opt.camera == "bottom") { dir[0] = 0; dir[1] = 0; dir[2] = -1; up[0] = 0; up[1] = 1; up[2] = 0; }
-    if (opt.camera == "front") { dir[0] = 0; dir[1] = -1; dir[2] = 0; }
-    if (opt.camera == "side") { dir[0] = 1; dir[1] = 0; dir[2] = 0; }
+    if (opt.camera == "top") {
+      dir[0] = 0;
+      dir[1] = 0;
+      dir[2] = 1;
+      up[0] = 0;
+      up[1] = 1;
+      up[2] = 0;
+    }
+    if (opt.camera == "bottom") {
+      dir[0] = 0;
+      dir[1] = 0;
+      dir[2] = -1;
+      up[0] = 0;
+      up[1] = 1;
+      up[2] = 0;
+    }
+    if (opt.camera == "front") {
+      dir[0] = 0;
+      dir[1] = -1;
+      dir[2] = 0;
+    }
+    if (opt.camera == "side") {
+      dir[0] = 1;
+      dir[1] = 0;
+      dir[2] = 0;
+    }
     cam->SetFocalPoint(cx, cy, cz);
     cam->SetPosition(cx + dir[0], cy + dir[1], cz + dir[2]);
     cam->SetViewUp(up);
@@ -395,7 +417,8 @@ static std::shared_ptr<PreparedFrame> prepareStates(const Model& model, const Re
     else drawn.push_back(&drawnCopies.emplace_back(drawnState(model, *e, g.deformationScale)));
   }
   std::vector<SampledSurface> parts;
-  for (size_t i = 0; i < states.size(); ++i) parts.push_back(sampleDrawn(model, *states[i], *drawn[i], sampling, opt.zeta, 0));
+  for (size_t i = 0; i < states.size(); ++i)
+    parts.push_back(sampleDrawn(model, *states[i], *drawn[i], sampling, opt.zeta, 0));
   const SampledSurface s = mergeSurfaces(parts);
   if (opt.requireFinite) requireFinite(s);
   f->surface = withNormals(toPolyData(s));
@@ -637,7 +660,8 @@ std::array<double, 2> SurfacePipeline::fieldRange(const std::vector<VecX>& state
 void SurfacePipeline::fitCamera(const std::vector<VecX>& states) {
   double b[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
   for (const VecX& e : states) {
-    const std::vector<double> p = sampleMidSurface(impl_->model, drawnState(impl_->model, e, impl_->opt.deformationScale), 5).points;
+    const std::vector<double> p =
+        sampleMidSurface(impl_->model, drawnState(impl_->model, e, impl_->opt.deformationScale), 5).points;
     for (size_t i = 0; i < p.size(); i += 3)
       for (int c = 0; c < 3; ++c) {
         b[2 * c] = std::min(b[2 * c], p[i + c]);

@@ -59,9 +59,11 @@ void VtkSeriesWriter::write(const VecX& e, double t) {
   ts << std::setprecision(17) << t;
   entries_ += "    <DataSet timestep=\"" + ts.str() + "\" group=\"\" part=\"0\" file=\"" + surf + "\"/>\n";
   entries_ += "    <DataSet timestep=\"" + ts.str() + "\" group=\"\" part=\"1\" file=\"" + nodes + "\"/>\n";
-  writeFileAtomically(collection(),
-                      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                      "  <Collection>\n" + entries_ + "  </Collection>\n</VTKFile>\n");
+  writeFileAtomically(
+      collection(),
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n" +
+          entries_ + "  </Collection>\n</VTKFile>\n");
   ++step_;
 }
 

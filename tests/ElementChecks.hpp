@@ -28,8 +28,7 @@ inline Mat3x16 cylindricalPatch(const ElementSize& s) {
 
 /// Q and K of elasticTerms at E against central differences of U and Q (step 1e-6, to 1e-6),
 /// K symmetric to 1e-12, and tangentTimes against K v to 1e-11. Returns ‖Q‖.
-inline double expectDerivativesMatchFiniteDifferences(const ElementReference& ref, const Material& mat,
-                                                      const Mat3x16& E) {
+inline double expectDerivativesMatchFiniteDifferences(const ElementReference& ref, const Material& mat, const Mat3x16& E) {
   double U;
   Vec48 Q;
   Mat48 K;

@@ -24,9 +24,7 @@ inline Mat3x16 rigidlyMoved(const Mat3x16& E0, const Mat3& R, const Vec3& c) {
   return E;
 }
 
-inline Mat3 rotation(double angle, Vec3 axis) {
-  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
-}
+inline Mat3 rotation(double angle, Vec3 axis) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
 
 inline std::string readFile(const std::string& path) {
   std::ifstream f(path);

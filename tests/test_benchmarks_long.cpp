@@ -47,10 +47,14 @@ TEST(SimplySupportedPlate, CentreDeflectionMatchesKirchhoffAndThePoissonLockingF
     const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/simply-supported-plate-pressure.json",
                                    {"material.nu=" + std::to_string(nu)});
     const TrackedPoint& c = sc.output.points.at(0);
-    ASSERT_LT((materialPosition(sc.model, sc.model.initialPositions, c.element, c.xi, c.eta, 0) - Vec3(0.5, 0.5, 0)).norm(), 1e-14);
+    ASSERT_LT(
+        (materialPosition(sc.model, sc.model.initialPositions, c.element, c.xi, c.eta, 0) - Vec3(0.5, 0.5, 0)).norm(),
+        1e-14);
     double w = 0;
     RunOptions o;
-    o.onOutput = [&](const State& s, const EnergyRow&) { w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z(); };
+    o.onOutput = [&](const State& s, const EnergyRow&) {
+      w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z();
+    };
     const RunSummary sum = runScene(sc, o);
     ASSERT_TRUE(sum.ok()) << sum.message;
     const double D = 1e6 * 1e-6 / (12 * (1 - nu * nu));

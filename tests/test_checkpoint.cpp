@@ -41,8 +41,8 @@ std::string outDir(const std::string& name) {
   return d;
 }
 
-const std::vector<std::string> kExplicit = {"analysis.kind=\"explicit\"", "analysis.scheme=null", "analysis.rho_inf=null",
-                                            "analysis.dt=2e-4"};
+const std::vector<std::string> kExplicit = {"analysis.kind=\"explicit\"", "analysis.scheme=null",
+                                            "analysis.rho_inf=null", "analysis.dt=2e-4"};
 
 bool sameBits(const VecX& a, const VecX& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * size_t(a.size())) == 0;
@@ -132,8 +132,7 @@ TEST(Resume, AdaptiveSplitActuallyAdaptsAndModifiedNewtonKeepsItsMatrix) {
 TEST(Resume, RestoreInProcessContinuesBitForBit) {
   const Scene sc = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.2", "analysis.jacobian=\"reuse\""});
   Simulation a(sc);
-  while (a.state().solver.t < 0.1 && a.advance()) {
-  }
+  while (a.state().solver.t < 0.1 && a.advance()) {}
   const RunState mid = a.state();  // one copy: the whole run
   a.run();
   Simulation b(sc);
@@ -189,8 +188,7 @@ TEST(Resume, FilesWithExtraRowsAreCutBackAndMissingRowsRefused) {
   // Put back the checkpoint at t = 0.5 as a killed run would have left it: rows beyond it in
   // the CSV files, a partial last row too.
   Simulation sim(sc);
-  while (sim.state().solver.t < 0.5 - 1e-9 && sim.advance()) {
-  }
+  while (sim.state().solver.t < 0.5 - 1e-9 && sim.advance()) {}
   writeCheckpoint(o.outDir + "/checkpoint.json", sim, 0.5);
   std::ofstream(o.outDir + "/points.csv", std::ios::app) << "0.61,1.2";  // a torn row
   const Checkpoint c = readCheckpoint(o.outDir + "/checkpoint.json");
@@ -209,14 +207,22 @@ TEST(Resume, FilesWithExtraRowsAreCutBackAndMissingRowsRefused) {
     resumeScene(sc, c.state, o);
     FAIL() << "resumed onto files that lack rows";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("has 1 complete rows, but the checkpoint was taken after"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("has 1 complete rows, but the checkpoint was taken after"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(Checkpoint, EveryDoubleSurvivesTheJson) {
   RunState s;
-  const double tricky[] = {0.1, -0.0, 1e-300, 4.9e-324, std::numeric_limits<double>::max(), 1.0 / 3.0,
-                           2.0 / 3.0 * 1e-17, 123456789.123456789, -2.5e-8};
+  const double tricky[] = {0.1,
+                           -0.0,
+                           1e-300,
+                           4.9e-324,
+                           std::numeric_limits<double>::max(),
+                           1.0 / 3.0,
+                           2.0 / 3.0 * 1e-17,
+                           123456789.123456789,
+                           -2.5e-8};
   VecX v(9);
   for (int i = 0; i < 9; ++i) v[i] = tricky[i];
   s.solver.t = 1.0 / 3.0;
@@ -249,9 +255,7 @@ TEST(Checkpoint, BadCheckpointsAreRefusedWithASentence) {
     try {
       readCheckpoint(d + "/checkpoint.json");
       FAIL() << "accepted: " << text;
-    } catch (const SceneError& e) {
-      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-    }
+    } catch (const SceneError& e) { EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what(); }
   };
   expectRefused("{\"format\": \"ancf-checkpoint\", \"vers", "not a complete checkpoint");
   expectRefused("{\"scene\": {}}", "this is not an ancf checkpoint");
@@ -347,8 +351,10 @@ TEST(OutputFolder, ASecondRunIsRefusedAndAStaleLockTakenOver) {
       runScene(sc, o);
       FAIL() << "ran into a folder another run holds";
     } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("is in use by another run (process " + std::to_string(getpid()) + ", scene other-run)"),
-                std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is in use by another run (process " + std::to_string(getpid()) +
+                                           ", scene other-run)"),
+                std::string::npos)
+          << e.what();
     }
     EXPECT_FALSE(fs::exists(o.outDir + "/summary.json"));
   }
@@ -379,7 +385,8 @@ TEST(OutputFolder, AFailedOutputIsReportedInTheSummary) {
   const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"});
   struct FailingDisk : RunObserver {
     void output(const Simulation& sim, const State&, const EnergyRow&) override {
-      if (sim.state().record.rowsWritten == 3) throw std::runtime_error("cannot write vtk/surface_00002.vtp: No space left on device");
+      if (sim.state().record.rowsWritten == 3)
+        throw std::runtime_error("cannot write vtk/surface_00002.vtp: No space left on device");
     }
   } disk;
   RunOptions o;

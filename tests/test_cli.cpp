@@ -59,14 +59,15 @@ Json flatRequest(const std::vector<std::string>& compute) {
 }  // namespace
 
 TEST(Cli, EvalMassMatchesClosedFormAndReferenceIsStressFree) {
-  const Result r = ancfCli({"eval", "-"}, flatRequest({"mass", "force", "energy", "stiffness", "fundamental_form"}).dump());
+  const Result r =
+      ancfCli({"eval", "-"}, flatRequest({"mass", "force", "energy", "stiffness", "fundamental_form"}).dump());
   ASSERT_EQ(r.code, 0) << r.err;
   const Json j = Json::parse(r.out);
   const double m = 7810 * 0.3 * 0.2 * 0.02;
   EXPECT_NEAR(j["mass"][0][0].get<double>() / m, 1727.0 / 12600, 1e-14);
-  EXPECT_NEAR(j["mass"][0][3].get<double>() / m, 461 * 0.3 / 25200, 1e-14);   // r_A – r_x,A
-  EXPECT_NEAR(j["mass"][0][24].get<double>() / m, 197.0 / 12600, 1e-14);      // r_A – r_C
-  EXPECT_NEAR(j["mass"][9][9].get<double>() / m, 0.02 * 0.02 / 108, 1e-16);   // r_z – r_z
+  EXPECT_NEAR(j["mass"][0][3].get<double>() / m, 461 * 0.3 / 25200, 1e-14);  // r_A – r_x,A
+  EXPECT_NEAR(j["mass"][0][24].get<double>() / m, 197.0 / 12600, 1e-14);     // r_A – r_C
+  EXPECT_NEAR(j["mass"][9][9].get<double>() / m, 0.02 * 0.02 / 108, 1e-16);  // r_z – r_z
   EXPECT_EQ(j["mass"].size(), 48u);
   EXPECT_EQ(j["stiffness"][47].size(), 48u);
   EXPECT_NEAR(j["energy"].get<double>(), 0.0, 1e-20);
@@ -142,8 +143,8 @@ TEST(Cli, ExitCodesAreDistinct) {
   const Result bad = ancfCli({"validate", scene("pendulum-1element"), "--set", "material.E=-1"});
   EXPECT_EQ(bad.code, cli::BadScene);
   EXPECT_NE(bad.err.find("material.E: expected a number > 0, got -1"), std::string::npos) << bad.err;
-  const Result failed = ancfCli({"run", scene("pendulum-3element"), "--out", outDir("p3-fails"), "--set", "analysis.t_end=0.6",
-                                 "--set", "analysis.inversion=\"stop\"", "--quiet"});
+  const Result failed = ancfCli({"run", scene("pendulum-3element"), "--out", outDir("p3-fails"), "--set",
+                                 "analysis.t_end=0.6", "--set", "analysis.inversion=\"stop\"", "--quiet"});
   EXPECT_EQ(failed.code, cli::AnalysisFailed);
   EXPECT_NE(failed.err.find("is inverted"), std::string::npos) << failed.err;
   EXPECT_EQ(ancfCli({"validate", "/nonexistent.json"}).code, cli::BadScene);
@@ -184,11 +185,12 @@ TEST(Cli, RenderAndExportHeadless) {
   EXPECT_EQ(readFile(out + "/plots/profile_rx.csv").substr(0, 16), "s,r_x_x,r_x_y,r_");
   // A strobe picture of a motion: several configurations in one image.
   const std::string strobe = outDir("strobe.png");
-  const Result st = ancfCli({"render", scene("pendulum-1element"), "--png", strobe, "--strobe", "5", "--size", "160x120",
-                             "--set", "analysis.t_end=0.2"});
+  const Result st = ancfCli({"render", scene("pendulum-1element"), "--png", strobe, "--strobe", "5", "--size",
+                             "160x120", "--set", "analysis.t_end=0.2"});
   ASSERT_EQ(st.code, 0) << st.err;
   EXPECT_NE(st.out.find("5 configurations from t = 0 to 0.2 s"), std::string::npos) << st.out;
-  EXPECT_EQ(ancfCli({"render", scene("pendulum-1element"), "--movie", outDir("x.mp4"), "--strobe", "5"}).code, cli::Usage);
+  EXPECT_EQ(ancfCli({"render", scene("pendulum-1element"), "--movie", outDir("x.mp4"), "--strobe", "5"}).code,
+            cli::Usage);
   EXPECT_EQ(ancfCli({"render", scene("pendulum-1element"), "--png", strobe, "--strobe", "1"}).code, cli::Usage);
   // A streamed movie: solver thread and renderer at once, one frame per output step.
   const std::string mp4 = outDir("stream.mp4");
@@ -217,7 +219,8 @@ TEST(Cli, RenderColorMapAndViewOptions) {
   EXPECT_NE(readFile(marked), readFile(viridis));
   const Result bad = ancfCli({"render", sc, "--png", gray, "--colormap", "jet"});
   EXPECT_EQ(bad.code, cli::Usage);
-  EXPECT_NE(bad.err.find("unknown color map \"jet\"; the color maps are auto, viridis, cool-warm"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("unknown color map \"jet\"; the color maps are auto, viridis, cool-warm"), std::string::npos)
+      << bad.err;
   EXPECT_EQ(ancfCli({"render", sc, "--png", gray, "--deformation-scale", "0"}).code, cli::Usage);
 }
 
@@ -235,9 +238,10 @@ TEST(Cli, CheckpointAndResumeOptions) {
   const std::string d = outDir("resume-cli");
   std::filesystem::remove_all(d);
   const std::vector<std::string> explicitRun = {"--set", "analysis.kind=\"explicit\"", "--set", "analysis.scheme=null",
-                                                "--set", "analysis.rho_inf=null", "--set", "analysis.dt=2e-4"};
-  std::vector<std::string> first = {"run", scene("pendulum-1element"), "--out", d, "--quiet", "--checkpoint-every", "0.25",
-                                    "--set", "analysis.t_end=0.5"};
+                                                "--set", "analysis.rho_inf=null",      "--set", "analysis.dt=2e-4"};
+  std::vector<std::string> first = {
+      "run",   scene("pendulum-1element"), "--out", d, "--quiet", "--checkpoint-every", "0.25",
+      "--set", "analysis.t_end=0.5"};
   first.insert(first.end(), explicitRun.begin(), explicitRun.end());
   const Result r1 = ancfCli(first);
   ASSERT_EQ(r1.code, 0) << r1.err;
@@ -267,14 +271,15 @@ TEST(Cli, SigtermStopsARunThatThenResumesBitForBit) {
   std::filesystem::remove_all(straight);
   std::filesystem::create_directories(d);
   const std::string sets =
-      " --set analysis.kind='\"explicit\"' --set analysis.scheme=null --set analysis.rho_inf=null --set analysis.dt=1e-5";
-  const std::string cmd = bin + " run " + scene("pendulum-1element") + " --out " + d + " --quiet --checkpoint-every 0.05" +
-                          sets + " > " + d + "/../sigterm.log 2>&1 & echo $! > " + d + "/../sigterm.pid";
+      " --set analysis.kind='\"explicit\"' --set analysis.scheme=null --set analysis.rho_inf=null --set "
+      "analysis.dt=1e-5";
+  const std::string cmd = bin + " run " + scene("pendulum-1element") + " --out " + d +
+                          " --quiet --checkpoint-every 0.05" + sets + " > " + d + "/../sigterm.log 2>&1 & echo $! > " +
+                          d + "/../sigterm.pid";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::string pid = readFile(d + "/../sigterm.pid");
   // Wait for the first periodic checkpoint, then ask the run to stop.
-  for (int i = 0; i < 600 && !std::filesystem::exists(d + "/checkpoint.json"); ++i)
-    std::system("sleep 0.05");
+  for (int i = 0; i < 600 && !std::filesystem::exists(d + "/checkpoint.json"); ++i) std::system("sleep 0.05");
   ASSERT_TRUE(std::filesystem::exists(d + "/checkpoint.json"));
   const std::string kill = "kill -TERM " + pid.substr(0, pid.find('\n'));
   ASSERT_EQ(std::system(kill.c_str()), 0) << "the run ended before it could be stopped";
@@ -289,9 +294,9 @@ TEST(Cli, SigtermStopsARunThatThenResumesBitForBit) {
 
   const Result resumed = ancfCli({"run", "--resume", d, "--quiet"});
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  const Result whole = ancfCli({"run", scene("pendulum-1element"), "--out", straight, "--quiet", "--set",
-                                "analysis.kind=\"explicit\"", "--set", "analysis.scheme=null", "--set",
-                                "analysis.rho_inf=null", "--set", "analysis.dt=1e-5"});
+  const Result whole =
+      ancfCli({"run", scene("pendulum-1element"), "--out", straight, "--quiet", "--set", "analysis.kind=\"explicit\"",
+               "--set", "analysis.scheme=null", "--set", "analysis.rho_inf=null", "--set", "analysis.dt=1e-5"});
   ASSERT_EQ(whole.code, 0) << whole.err;
   EXPECT_EQ(readFile(straight + "/points.csv"), readFile(d + "/points.csv"));
   EXPECT_EQ(readFile(straight + "/energy.csv"), readFile(d + "/energy.csv"));
@@ -372,7 +377,8 @@ TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
   if (std::system(("mount -t tmpfs -o size=256k tmpfs " + tiny + " 2>/dev/null").c_str()) == 0) {
     const std::string d = tiny + "/run";
     const int status = std::system((bin + " run " + scene("pendulum-1element") + " --out " + d + " --vtk " + d +
-                                    "/vtk --quiet 2> " + outDir("tiny-disk.err")).c_str());
+                                    "/vtk --quiet 2> " + outDir("tiny-disk.err"))
+                                       .c_str());
     expectCleanOutputFailure(status, d, "No space left on device");
     const std::string err = readFile(outDir("tiny-disk.err"));
     EXPECT_EQ(err.find("vtkExecutive"), std::string::npos) << "VTK's own log lines: " << err;
@@ -380,16 +386,18 @@ TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
     // A disk already full: refused up front, before any file, since not even the summary fits.
     fs::remove_all(d);
     std::ofstream(tiny + "/ballast") << std::string(240 * 1024, 'x');
-    const int full = std::system((bin + " run " + scene("pendulum-1element") + " --out " + tiny + "/again --quiet 2> " +
-                                  outDir("tiny-disk.err")).c_str());
+    const int full = std::system(
+        (bin + " run " + scene("pendulum-1element") + " --out " + tiny + "/again --quiet 2> " + outDir("tiny-disk.err"))
+            .c_str());
     ASSERT_TRUE(WIFEXITED(full));
     EXPECT_EQ(WEXITSTATUS(full), cli::Internal);
     EXPECT_NE(readFile(outDir("tiny-disk.err")).find("not even 32 KiB can be written there"), std::string::npos)
         << readFile(outDir("tiny-disk.err"));
     EXPECT_FALSE(fs::exists(tiny + "/again/points.csv"));
     // A picture onto the full disk: our one line with the reason, no libpng lines, no file.
-    const int png = std::system((bin + " render " + scene("fig2a-reconstruction") + " --png " + tiny +
-                                 "/a.png 2> " + outDir("tiny-disk.err")).c_str());
+    const int png = std::system(
+        (bin + " render " + scene("fig2a-reconstruction") + " --png " + tiny + "/a.png 2> " + outDir("tiny-disk.err"))
+            .c_str());
     ASSERT_TRUE(WIFEXITED(png));
     EXPECT_EQ(WEXITSTATUS(png), cli::Internal);
     const std::string pngErr = readFile(outDir("tiny-disk.err"));
@@ -403,9 +411,10 @@ TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
   }
   const std::string d = outDir("file-size-limit");
   fs::remove_all(d);
-  const int status = std::system(("bash -c 'trap \"\" XFSZ; ulimit -f 48; exec " + bin + " run " +
-                                  scene("pendulum-1element") + " --out " + d + " --quiet' 2> " +
-                                  outDir("file-size-limit.err")).c_str());
+  const int status =
+      std::system(("bash -c 'trap \"\" XFSZ; ulimit -f 48; exec " + bin + " run " + scene("pendulum-1element") +
+                   " --out " + d + " --quiet' 2> " + outDir("file-size-limit.err"))
+                      .c_str());
   expectCleanOutputFailure(status, d, "File too large");
   EXPECT_LE(fs::file_size(d + "/energy.csv"), 48u * 1024);
 }
@@ -413,10 +422,19 @@ TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
 // Numeric options are the whole text, finite, in range: "abc" is not 0, "64x64junk" not 64x64.
 TEST(Cli, RenderRefusesNumbersThatAreNotNumbers) {
   const std::string png = outDir("never.png");
-  for (const std::vector<std::string>& opt :
-       {std::vector<std::string>{"--time", "abc"}, {"--time", "-1"}, {"--zeta", "abc"}, {"--zeta", "0.25x"},
-        {"--size", "64x64junk"}, {"--size", "x64"}, {"--range", "0,x"}, {"--range", "0,1,2"}, {"--fps", "30fps"},
-        {"--thickness", "nan"}, {"--sampling", "8.5"}, {"--view", "0,1,0,1,0"}, {"--strobe", "1e1"}}) {
+  for (const std::vector<std::string>& opt : {std::vector<std::string>{"--time", "abc"},
+                                              {"--time", "-1"},
+                                              {"--zeta", "abc"},
+                                              {"--zeta", "0.25x"},
+                                              {"--size", "64x64junk"},
+                                              {"--size", "x64"},
+                                              {"--range", "0,x"},
+                                              {"--range", "0,1,2"},
+                                              {"--fps", "30fps"},
+                                              {"--thickness", "nan"},
+                                              {"--sampling", "8.5"},
+                                              {"--view", "0,1,0,1,0"},
+                                              {"--strobe", "1e1"}}) {
     std::vector<std::string> args = {"render", scene("fig2a-reconstruction"), "--png", png};
     args.insert(args.end(), opt.begin(), opt.end());
     const Result r = ancfCli(args);
@@ -446,7 +464,8 @@ TEST(Cli, EvalThatOverflowsFailsInsteadOfPrintingNull) {
   req["element"]["b"] = 1e-300;
   Json e = Json::array();
   for (int j = 0; j < 4; ++j)
-    for (double v : {j == 1 || j == 2 ? 1e-300 : 0.0, j >= 2 ? 1e-300 : 0.0, 0.0, 1.1, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0})
+    for (double v :
+         {j == 1 || j == 2 ? 1e-300 : 0.0, j >= 2 ? 1e-300 : 0.0, 0.0, 1.1, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0})
       e.push_back(v);
   req["e"] = e;
   const Result r = ancfCli({"eval", "-"}, req.dump());
@@ -511,7 +530,8 @@ TEST(Cli, CommandReferenceMatchesDocs) {
            << " (regenerate with: build/app/ancf help --markdown > docs/cli.md)";
   }
   // Each command's --help names every option of its table.
-  for (const cli::CommandSpec* spec : {&cli::renderSpec(), &cli::modesSpec(), &cli::plotSpec(), &cli::studySpec(), &cli::guiSpec()})
+  for (const cli::CommandSpec* spec :
+       {&cli::renderSpec(), &cli::modesSpec(), &cli::plotSpec(), &cli::studySpec(), &cli::guiSpec()})
     for (const cli::OptionSpec& o : spec->options)
       EXPECT_NE(cli::commandHelp(*spec).find(o.name), std::string::npos) << spec->program << " " << o.name;
   for (const char* c : {"run", "validate"}) {

@@ -79,9 +79,10 @@ TEST_P(FreeFall, StressFreePlateStaysRigidWithNumericalDamping) {
 INSTANTIATE_TEST_SUITE_P(Schemes, FreeFall,
                          ::testing::Values(std::vector<std::string>{"analysis.rho_inf=0.0"},
                                            std::vector<std::string>{"analysis.rho_inf=0.5"},
-                                           std::vector<std::string>{"analysis.scheme=\"hht\"", "analysis.alpha=-0.3333"},
-                                           std::vector<std::string>{"analysis.kind=\"explicit\"", "analysis.rho_inf=null",
-                                                                    "analysis.dt=1e-4"}));
+                                           std::vector<std::string>{"analysis.scheme=\"hht\"",
+                                                                    "analysis.alpha=-0.3333"},
+                                           std::vector<std::string>{"analysis.kind=\"explicit\"",
+                                                                    "analysis.rho_inf=null", "analysis.dt=1e-4"}));
 
 TEST(Pendulum, ExplicitEnergyErrorIsSecondOrderInTheStep) {
   double err[2];
@@ -103,8 +104,8 @@ TEST(Pendulum, ExplicitEnergyErrorIsSecondOrderInTheStep) {
 TEST(Pendulum, TrapezoidalRuleEnergyErrorIsSecondOrder) {
   double err[2];
   for (int k = 0; k < 2; ++k) {
-    const Scene sc = loadSceneFile(scenePath("pendulum-1element"),
-                                   {"analysis.rho_inf=1.0", "analysis.t_end=0.6", std::string("analysis.dt=") + (k ? "5e-4" : "1e-3")});
+    const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.rho_inf=1.0", "analysis.t_end=0.6",
+                                                                    std::string("analysis.dt=") + (k ? "5e-4" : "1e-3")});
     const Recorded r = record(sc);
     ASSERT_TRUE(r.summary.ok()) << r.summary.message;
     err[k] = r.summary.maxEnergyError;
@@ -135,10 +136,11 @@ TEST(GeneralizedAlpha, DampsUnresolvedHighFrequenciesOnlyWhenAsked) {
 }
 
 TEST(Pendulum, ExplicitAndImplicitIntegratorsAgree) {
-  const Scene imp = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.8", "analysis.dt=2.5e-4", "analysis.rho_inf=1"});
-  const Scene exp = loadSceneFile(scenePath("pendulum-1element"),
-                                  {"analysis.kind=\"explicit\"", "analysis.scheme=null", "analysis.rho_inf=null",
-                                   "analysis.t_end=0.8", "analysis.dt=1e-4"});
+  const Scene imp =
+      loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.8", "analysis.dt=2.5e-4", "analysis.rho_inf=1"});
+  const Scene exp =
+      loadSceneFile(scenePath("pendulum-1element"), {"analysis.kind=\"explicit\"", "analysis.scheme=null",
+                                                     "analysis.rho_inf=null", "analysis.t_end=0.8", "analysis.dt=1e-4"});
   const Recorded ri = record(imp), re = record(exp);
   ASSERT_TRUE(ri.summary.ok() && re.summary.ok());
   ASSERT_EQ(ri.states.size(), re.states.size());
@@ -156,7 +158,8 @@ TEST(Pendulum, ExplicitAndImplicitIntegratorsAgree) {
 TEST(Pendulum, ModifiedNewtonReachesTheSameSolutionWithFewerTangents) {
   // Up to 0.45 s, before the first inversion: both converge to the same smooth motion.
   const Scene fresh = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45"});
-  const Scene reuse = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45", "analysis.jacobian=\"reuse\""});
+  const Scene reuse =
+      loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45", "analysis.jacobian=\"reuse\""});
   const Recorded rf = record(fresh), rr = record(reuse);
   ASSERT_TRUE(rf.summary.ok() && rr.summary.ok());
   ASSERT_EQ(rf.states.size(), rr.states.size());
@@ -169,10 +172,11 @@ TEST(Pendulum, ModifiedNewtonReachesTheSameSolutionWithFewerTangents) {
 }
 
 TEST(Pendulum, AdaptiveStepFollowsTheFineSolutionWithFewerSteps) {
-  const Scene fine = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.6", "analysis.dt=1e-4", "analysis.rho_inf=1"});
-  const Scene adap = loadSceneFile(scenePath("pendulum-1element"),
-                                   {"analysis.t_end=0.6", "analysis.dt=1e-3", "analysis.rho_inf=1", "analysis.adaptive=true",
-                                    "analysis.error_tol=1e-6"});
+  const Scene fine =
+      loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.6", "analysis.dt=1e-4", "analysis.rho_inf=1"});
+  const Scene adap =
+      loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.6", "analysis.dt=1e-3", "analysis.rho_inf=1",
+                                                     "analysis.adaptive=true", "analysis.error_tol=1e-6"});
   const Recorded rf = record(fine), ra = record(adap);
   ASSERT_TRUE(rf.summary.ok() && ra.summary.ok()) << ra.summary.message;
   EXPECT_NEAR(ra.states.back().t, 0.6, 1e-12);
@@ -200,8 +204,8 @@ TEST(Run, StopsBeforeTheNextStepWhenAsked) {
 }
 
 TEST(Explicit, RefusesAStepAboveTheStableEstimate) {
-  const Scene sc = loadSceneFile(scenePath("pendulum-1element"),
-                                 {"analysis.kind=\"explicit\"", "analysis.scheme=null", "analysis.rho_inf=null", "analysis.dt=0.01"});
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.kind=\"explicit\"", "analysis.scheme=null",
+                                                                  "analysis.rho_inf=null", "analysis.dt=0.01"});
   const Recorded r = record(sc);
   EXPECT_FALSE(r.summary.ok());
   EXPECT_EQ(r.summary.failureKind, "unstable_step");
@@ -310,7 +314,8 @@ TEST(Loads, FollowerPressureStiffnessMatchesFiniteDifferences) {
 // corner reaches det F = 0; "warn" gives the same motion up to there, then goes on, counts the
 // inverted points of each output row and reports the first one, with the energy still balanced.
 TEST(Pendulum, InversionStopsOrIsReportedAndTheRunGoesOn) {
-  const Scene stop = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""});
+  const Scene stop =
+      loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""});
   const Scene warn = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6"});
   ASSERT_EQ(warn.analysis.inversion, AnalysisSettings::Inversion::Warn);  // the shipped scene's choice
   const Recorded rs = record(stop), rw = record(warn);
@@ -336,7 +341,8 @@ TEST(Pendulum, InversionStopsOrIsReportedAndTheRunGoesOn) {
   EXPECT_GT(rowsWithInversion, 0);
   EXPECT_LT(rw.summary.maxEnergyError, 1e-3);
   bool warned = false;
-  for (const std::string& w : rw.summary.warnings) warned = warned || w.find("det F <= 0 first at t = ") != std::string::npos;
+  for (const std::string& w : rw.summary.warnings)
+    warned = warned || w.find("det F <= 0 first at t = ") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -348,7 +354,8 @@ TEST(Dynamics, UnloadedPlateStaysAtRestWithoutFalseFailures) {
     "material": {"E": 1e6, "nu": 0.3, "rho": 2000},
     "analysis": {"kind": "implicit", "t_end": 0.1, "dt": 0.01}})");
   for (const std::vector<std::string>& sets :
-       {std::vector<std::string>{}, {"loads=[{\"kind\": \"gravity\", \"g\": [0, 0, 0]}]"},
+       {std::vector<std::string>{},
+        {"loads=[{\"kind\": \"gravity\", \"g\": [0, 0, 0]}]"},
         {"analysis.kind=\"explicit\"", "analysis.scheme=null", "analysis.rho_inf=null", "analysis.dt=1e-4"}}) {
     const Scene sc = sceneFromJson(j, "unloaded", sets);
     const Recorded r = record(sc);

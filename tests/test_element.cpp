@@ -21,9 +21,7 @@ namespace {
 const ElementSize kSize{0.3, 0.2, 0.02};
 const Material kMat{2.0e7, 0.3, 7810.0};
 
-ElementReference flatRef(QuadratureOrder q = {}) {
-  return makeElementReference(kSize, flatElement(kSize), kMat, q);
-}
+ElementReference flatRef(QuadratureOrder q = {}) { return makeElementReference(kSize, flatElement(kSize), kMat, q); }
 
 /// A curved, rotated reference: a cylindrical patch placed at an angle.
 Mat3x16 curvedReference() { return cylindricalPatch(kSize); }
@@ -49,9 +47,7 @@ TEST(MassMatrix, MatchesClosedFormOfElementDoc) {
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) EXPECT_NEAR(M(rz[i], rz[j]), t * t / 432 * block[i][j], 1e-16);
     for (int k = 0; k < 16; ++k)
-      if (k % 4 != 3) {
-        EXPECT_NEAR(M(rz[i], k), 0.0, 1e-16) << "r_z couples to " << k;
-      }
+      if (k % 4 != 3) { EXPECT_NEAR(M(rz[i], k), 0.0, 1e-16) << "r_z couples to " << k; }
   }
   double sumRR = 0;
   for (int i = 0; i < 4; ++i)
@@ -70,8 +66,8 @@ TEST(MassMatrix, RigidlyPlacedReferenceHasTheSameMass) {
 TEST(Gravity, MatchesClosedFormOfElementDoc) {
   const ElementReference ref = flatRef();
   const double m = kMat.rho * kSize.a * kSize.b * kSize.t, a = kSize.a, b = kSize.b;
-  const double expect[16] = {0.25, a / 24, b / 24, 0, 0.25, -a / 24, b / 24, 0,
-                             0.25, -a / 24, -b / 24, 0, 0.25, a / 24, -b / 24, 0};
+  const double expect[16] = {0.25, a / 24,  b / 24,  0, 0.25, -a / 24, b / 24,  0,
+                             0.25, -a / 24, -b / 24, 0, 0.25, a / 24,  -b / 24, 0};
   for (int i = 0; i < 16; ++i) EXPECT_NEAR(ref.massMoments(i) / m, expect[i], 1e-14) << i;
 }
 
@@ -137,8 +133,7 @@ TEST(ElasticKernel, BatchedEqualsPointByPointLoop) {
       for (double amplitude : {0.0, 0.05, 0.3}) {
         const Mat3x16 E0 = curved ? curvedReference() : flatElement(kSize);
         const ElementReference ref = makeElementReference(kSize, E0, kMat, q);
-        const Mat3x16 E = perturbed(rigidlyMoved(E0, rotation(0.4, Vec3(0, 1, 1)), Vec3(1, 2, 3)), amplitude,
-                                    11 + cases);
+        const Mat3x16 E = perturbed(rigidlyMoved(E0, rotation(0.4, Vec3(0, 1, 1)), Vec3(1, 2, 3)), amplitude, 11 + cases);
         double U1, U2;
         Vec48 Q1, Q2;
         Mat48 K1, K2;
@@ -159,7 +154,8 @@ TEST(ElasticKernel, BatchedEqualsPointByPointLoop) {
 TEST(ElasticKernel, InversionsCountedAsByThePointLoop) {
   const ElementReference ref = flatRef({5, 3});
   Mat3x16 E = ref.E0;
-  E.col(nodalColumn(ElementNode::B, NodalVector::r_z)) *= -1;  // r_z flipped at node B only: det F < 0 near B, > 0 near D
+  E.col(nodalColumn(ElementNode::B, NodalVector::r_z)) *=
+      -1;  // r_z flipped at node B only: det F < 0 near B, > 0 near D
   E.col(nodalColumn(ElementNode::C, NodalVector::r_z)) *= -0.2;
   InversionCount a, b;
   double Ua, Ub;
@@ -263,7 +259,7 @@ TEST(Pendulum, InitialAccelerationsOfTheCorners) {
     State s = initialState(m);
     ExplicitIntegrator integ(m);
     integ.initialize(s);
-    const auto& nodes = m.mesh.elements[0].nodes;  // grid ids: A 0, B 1, C 3, D 2
+    const auto& nodes = m.mesh.elements[0].nodes;                                     // grid ids: A 0, B 1, C 3, D 2
     auto rz = [&](ElementNode j) { return s.a[positionIndex(nodes[toInt(j)], 2)]; };  // r.z of node j
     EXPECT_NEAR(rz(ElementNode::C), -25.0 / 28.0 * 9.81, 1e-10);
     EXPECT_NEAR(rz(ElementNode::B), -19.0 / 14.0 * 9.81, 1e-10);

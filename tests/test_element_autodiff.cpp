@@ -135,7 +135,8 @@ Mat3x16 curvedReference(const ElementSize& s) {
   for (int j = 0; j < 4; ++j) {
     const double x = E0(0, nodalColumn(j, 0)), y = E0(1, nodalColumn(j, 0)), th = x / R;
     E0.col(nodalColumn(j, 0)) = Vec3(R * std::sin(th), y, R * (1 - std::cos(th)));
-    E0.col(nodalColumn(j, 1)) = Vec3(1.2 * std::cos(th), 0, 1.2 * std::sin(th));  // not unit: a stretched parametrization
+    E0.col(nodalColumn(j, 1)) =
+        Vec3(1.2 * std::cos(th), 0, 1.2 * std::sin(th));  // not unit: a stretched parametrization
     E0.col(nodalColumn(j, 2)) = Vec3(0.1, 0.9, 0);
     E0.col(nodalColumn(j, 3)) = Vec3(-std::sin(th), 0, std::cos(th));
   }

@@ -43,8 +43,8 @@ std::string num(double x) {
 struct Outcome {
   RunSummary summary;
   std::vector<double> t;
-  std::vector<Vec3> r;        ///< first tracked point
-  std::vector<Vec3> r2;       ///< second tracked point, where there is one
+  std::vector<Vec3> r;   ///< first tracked point
+  std::vector<Vec3> r2;  ///< second tracked point, where there is one
   std::vector<EnergyRow> energy;
   Vec3 last() const { return r.empty() ? Vec3(Vec3::Constant(std::nan(""))) : r.back(); }
 };
@@ -77,10 +77,11 @@ struct Static {
 Static clampedPlate(int n, double h, double nu = 0.0, double E = 1e6, double w = 1e-3) {
   const double D = E * h * h * h / (12 * (1 - nu * nu));
   const double q = w * D / 0.00126532;
-  const Scene sc = loadSceneFile(scenePath("clamped-plate-pressure"),
-                                 {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "mesh.thickness=" + num(h),
-                                  "material.nu=" + num(nu), "material.E=" + num(E), "loads[0].pressure=" + num(q),
-                                  R"(output.points=[{"name": "C", "at": [0.5, 0.5, 0]}])"});
+  const Scene sc =
+      loadSceneFile(scenePath("clamped-plate-pressure"),
+                    {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "mesh.thickness=" + num(h),
+                     "material.nu=" + num(nu), "material.E=" + num(E), "loads[0].pressure=" + num(q),
+                     R"(output.points=[{"name": "C", "at": [0.5, 0.5, 0]}])"});
   const Outcome o = runTracked(sc);
   return {o.summary, o.last().z() / w};
 }
@@ -133,7 +134,8 @@ TEST(Extremes, ClampedPlateFromNu0To0499ConvergesAndLocksByThePoissonFactor) {
   struct Case {
     double nu, overFactor, tol;
   };
-  for (const Case& c : std::vector<Case>{{0.1, 1, 0.03}, {0.3, 1, 0.03}, {0.45, 1, 0.03}, {0.49, 1.055, 0.01}, {0.499, 1.30, 0.02}}) {
+  for (const Case& c :
+       std::vector<Case>{{0.1, 1, 0.03}, {0.3, 1, 0.03}, {0.45, 1, 0.03}, {0.49, 1.055, 0.01}, {0.499, 1.30, 0.02}}) {
     const Static s = clampedPlate(16, 0.01, c.nu, 1e6, 1e-4);
     ASSERT_TRUE(s.summary.ok()) << "nu = " << c.nu << ": " << s.summary.message;
     EXPECT_LE(s.summary.newtonIterations, 3) << "nu = " << c.nu;
@@ -209,9 +211,9 @@ struct Spin {
 
 Spin spin(int turns, int stepsPerTurn, double rhoInf) {
   const double T = 2 * M_PI / 100;
-  const Scene sc = loadSceneFile(scenePath("extreme-spinning-strip"),
-                                 {"analysis.t_end=" + num(turns * T), "analysis.dt=" + num(T / stepsPerTurn),
-                                  "analysis.rho_inf=" + num(rhoInf)});
+  const Scene sc = loadSceneFile(
+      scenePath("extreme-spinning-strip"),
+      {"analysis.t_end=" + num(turns * T), "analysis.dt=" + num(T / stepsPerTurn), "analysis.rho_inf=" + num(rhoInf)});
   const double rho = 7810, w = 100, E = 2e11, L = 1;
   return {runTracked(sc), L / 2 + rho * w * w * L * L * L / (24 * E)};
 }
@@ -301,8 +303,9 @@ TEST(Extremes, ImplicitSchemeIsStableAt100And1000TimesTheExplicitLimit) {
   double lowest[2];
   for (int k = 0; k < 2; ++k) {
     const double dt = (k ? 1000 : 100) * ps.stableStep;
-    const Outcome o = runTracked(with({R"(analysis={"kind": "implicit", "t_end": 2.44, "rho_inf": 0.9, "dt": )" + num(dt) + "}",
-                                       "output.interval=" + num(dt)}));
+    const Outcome o =
+        runTracked(with({R"(analysis={"kind": "implicit", "t_end": 2.44, "rho_inf": 0.9, "dt": )" + num(dt) + "}",
+                         "output.interval=" + num(dt)}));
     ASSERT_TRUE(o.summary.ok()) << o.summary.message;
     EXPECT_LT(o.summary.maxEnergyError, 1e-4);
     double low = 0, mean = 0;
@@ -321,7 +324,8 @@ TEST(Extremes, SoftPendulumAt100TimesTheExplicitLimitNeedsFullNumericalDamping) 
   // energy growth (the energy falls by up to 47 % of its scale: stable, not accurate).
   const std::string path = scenePath("pendulum-1element");
   const double dt = 100 * 1.3894550298075327e-3;
-  const Outcome damped = runTracked(loadSceneFile(path, {"analysis.dt=" + num(dt), "output.interval=" + num(dt), "analysis.rho_inf=0"}));
+  const Outcome damped =
+      runTracked(loadSceneFile(path, {"analysis.dt=" + num(dt), "output.interval=" + num(dt), "analysis.rho_inf=0"}));
   ASSERT_TRUE(damped.summary.ok()) << damped.summary.message;
   for (const EnergyRow& e : damped.energy) EXPECT_LE(e.error, 1e-9) << "t = " << e.t;
   EXPECT_NEAR(damped.summary.maxEnergyError, 0.475, 0.02);
@@ -349,9 +353,7 @@ TEST(Extremes, OneElementPendulumTo10Seconds) {
     EXPECT_LT(o.r[i].norm(), 1.6 * std::sqrt(2.0) * 0.3) << "t = " << o.t[i];
     EXPECT_LT(std::abs(o.energy[i].error), 0.015) << "t = " << o.t[i];
     EXPECT_LE(o.energy[i].error, 1e-9) << "t = " << o.t[i];
-    if (o.t[i] < 3.17) {
-      EXPECT_LT(std::abs(o.energy[i].error), 1e-4) << "t = " << o.t[i];
-    }
+    if (o.t[i] < 3.17) { EXPECT_LT(std::abs(o.energy[i].error), 1e-4) << "t = " << o.t[i]; }
   }
   EXPECT_NEAR(o.summary.maxEnergyError, 0.01345, 5e-4);
   ASSERT_TRUE(o.summary.inversion.happened());
@@ -428,7 +430,9 @@ Json small() {
 Json nodesMesh(const std::vector<Vec3>& corners) {
   Json nodes = Json::array();
   for (const Vec3& c : corners) nodes.push_back({c.x(), c.y(), c.z(), 1, 0, 0, 0, 1, 0, 0, 0, 1});
-  return {{"kind", "nodes"}, {"thickness", 0.01}, {"nodes", nodes},
+  return {{"kind", "nodes"},
+          {"thickness", 0.01},
+          {"nodes", nodes},
           {"elements", {{{"nodes", {0, 1, 2, 3}}, {"a", 1}, {"b", 1}}}}};
 }
 
@@ -561,10 +565,10 @@ TEST(ExtremesRefused, ZeroSizes) {
 TEST(ExtremesRefused, CoincidentNodes) {
   // Two corners of one element at the same point (a triangle, or all four at one point): the
   // reference Jacobian is singular there; refused naming the element.
-  for (const std::vector<Vec3>& corners : std::vector<std::vector<Vec3>>{
-           {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}},  // B = C
-           {{0, 0, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}},  // A = B
-           {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}}) {
+  for (const std::vector<Vec3>& corners :
+       std::vector<std::vector<Vec3>>{{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}},  // B = C
+                                      {{0, 0, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}},  // A = B
+                                      {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}}) {
     Json j = small();
     j["mesh"] = nodesMesh(corners);
     j["constraints"] = Json::array();
@@ -592,11 +596,14 @@ TEST(ExtremesRefused, OverConstrainedCoordinates) {
   j["constraints"] = {{{"nodes", {0, 1, 2, 3, 4, 5}}, {"type", "clamp_normal"}}};
   EXPECT_EQ(refusals(j), std::vector<std::string>{"constraints: every coordinate is constrained: nothing to solve"});
   j = small();
-  j["constraints"].push_back({{"where", {{"x", 0}}}, {"fix", {"r.z"}}, {"motion", {{"kind", "sine"}, {"amplitude", 0.1}, {"frequency", 1}}}});
+  j["constraints"].push_back(
+      {{"where", {{"x", 0}}}, {"fix", {"r.z"}}, {"motion", {{"kind", "sine"}, {"amplitude", 0.1}, {"frequency", 1}}}});
   const auto p = refusals(j);
   ASSERT_EQ(p.size(), 2u);
-  EXPECT_EQ(p[0], "constraints[1]: coordinate r.z of node 0 is also constrained by constraints[0], with another motion");
-  EXPECT_EQ(p[1], "constraints[1]: coordinate r.z of node 3 is also constrained by constraints[0], with another motion");
+  EXPECT_EQ(p[0],
+            "constraints[1]: coordinate r.z of node 0 is also constrained by constraints[0], with another motion");
+  EXPECT_EQ(p[1],
+            "constraints[1]: coordinate r.z of node 3 is also constrained by constraints[0], with another motion");
 }
 
 TEST(ExtremesRefused, HugeButFiniteNumbersAreRefusedOrStopWithASentence) {

@@ -27,10 +27,26 @@ void collectPaths(const Json& j, const Json::json_pointer& at, std::vector<Json:
 }
 
 Json replacement(std::mt19937& gen) {
-  static const std::vector<Json> values = {
-      Json("x"), Json(true), Json(nullptr), Json::array(), Json::object(), Json(0), Json(-0.0), Json(1e308),
-      Json(-1e308), Json(4294967296LL), Json(-1), Json(2147483648LL), Json(4.9e-324), Json("NaN"), Json(0.5),
-      Json(1e-12), Json(std::vector<double>(2000, 1.0)), Json({0, 0, 0}), Json(1), Json(-2.5)};
+  static const std::vector<Json> values = {Json("x"),
+                                           Json(true),
+                                           Json(nullptr),
+                                           Json::array(),
+                                           Json::object(),
+                                           Json(0),
+                                           Json(-0.0),
+                                           Json(1e308),
+                                           Json(-1e308),
+                                           Json(4294967296LL),
+                                           Json(-1),
+                                           Json(2147483648LL),
+                                           Json(4.9e-324),
+                                           Json("NaN"),
+                                           Json(0.5),
+                                           Json(1e-12),
+                                           Json(std::vector<double>(2000, 1.0)),
+                                           Json({0, 0, 0}),
+                                           Json(1),
+                                           Json(-2.5)};
   return values[std::uniform_int_distribution<size_t>(0, values.size() - 1)(gen)];
 }
 
@@ -90,8 +106,8 @@ void sweep(const std::string& name, int mutations, bool step, Outcome& o) {
 
 TEST(Fuzz, MutatedShippedScenesAreRefusedWithAPathOrRunFinite) {
   Outcome o;
-  for (const char* name : {"pendulum-1element", "pendulum-3element", "fig2a-reconstruction", "fig2b-style-twist",
-                           "sze-cantilever-strip"})
+  for (const char* name :
+       {"pendulum-1element", "pendulum-3element", "fig2a-reconstruction", "fig2b-style-twist", "sze-cantilever-strip"})
     sweep(name, 800, true, o);
   sweep("clamped-plate-pressure", 40, false, o);  // 1024 elements: loading only
   // The sweep exercised both classes (a sweep that only ever refuses tests nothing).

@@ -35,7 +35,9 @@ TEST(MaterialLaw, DecoupledThicknessIsPlaneStressInPlaneAndUncoupledAlongTheNorm
   for (const Mat3& Rt : {Mat3(Mat3::Identity()), rotation(0.9, Vec3(1, -2, 0.5)), rotation(2.5, Vec3(0, 1, 0))}) {
     const Mat3 R = Rt;  // rows: t₁, t₂, n
     const Vec3 n = R.row(2).transpose();
-    auto local = [&](const Mat3& epsLocal) { return Mat3(R * kRemedy.secondPiolaKirchhoff(inFrame(R, epsLocal), 3.0 * n) * R.transpose()); };
+    auto local = [&](const Mat3& epsLocal) {
+      return Mat3(R * kRemedy.secondPiolaKirchhoff(inFrame(R, epsLocal), 3.0 * n) * R.transpose());
+    };
     // Uniaxial plane stress: ε = diag(e, −ν e, 0) gives S₁₁ = E e and nothing else.
     const double e = 1e-3;
     Mat3 uni = Mat3::Zero();
@@ -111,8 +113,8 @@ TEST(MaterialLaw, CantileverStripBendsAtEulerBernoulliStiffness) {
   const double W = (1 - std::cos(kappa * L)) / kappa;
   auto tipLift = [&](const char* law, const char* nu) {
     const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-cantilever-moment.json",
-                                   {std::string("material.nu=") + nu, std::string("material.law=") + law, "analysis.steps=2",
-                                    "loads[0].moment=[0," + std::to_string(-M) + ",0]"});
+                                   {std::string("material.nu=") + nu, std::string("material.law=") + law,
+                                    "analysis.steps=2", "loads[0].moment=[0," + std::to_string(-M) + ",0]"});
     Simulation sim(sc);
     sim.run();
     EXPECT_EQ(sim.summary().status, RunStatus::Completed) << sim.summary().message;

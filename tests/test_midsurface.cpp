@@ -19,15 +19,17 @@ TEST(FundamentalForm, MatchesDifferencesOfThePositionOnFig2a) {
   for (double xi : {0.1, 0.5, 0.8})
     for (double eta : {0.2, 0.5, 0.9}) {
       const FundamentalForm f = fundamentalForm(s, E, xi, eta);
-      const Vec3 rx = (position(shapeFunctions(s, xi + h, eta, 0), E) - position(shapeFunctions(s, xi - h, eta, 0), E)) / (2 * h * s.a);
-      const Vec3 ry = (position(shapeFunctions(s, xi, eta + h, 0), E) - position(shapeFunctions(s, xi, eta - h, 0), E)) / (2 * h * s.b);
+      const Vec3 rx = (position(shapeFunctions(s, xi + h, eta, 0), E) - position(shapeFunctions(s, xi - h, eta, 0), E)) /
+                      (2 * h * s.a);
+      const Vec3 ry = (position(shapeFunctions(s, xi, eta + h, 0), E) - position(shapeFunctions(s, xi, eta - h, 0), E)) /
+                      (2 * h * s.b);
       EXPECT_NEAR(f.E, rx.dot(rx), 1e-8);
       EXPECT_NEAR(f.F, rx.dot(ry), 1e-8);
       EXPECT_NEAR(f.G, ry.dot(ry), 1e-8);
     }
   // At the nodes r_x and r_y are the nodal gradients: E = |r_x|² of node A = 2 (r_x = (1,0,1)).
   EXPECT_NEAR(fundamentalForm(s, E, 0, 0).E, 2.0, 1e-14);
-  EXPECT_NEAR(fundamentalForm(s, E, 0, 0).F, 1.0, 1e-14);   // (1,0,1)·(0,0.5,1)
+  EXPECT_NEAR(fundamentalForm(s, E, 0, 0).F, 1.0, 1e-14);  // (1,0,1)·(0,0.5,1)
   EXPECT_NEAR(fundamentalForm(s, E, 0, 0).G, 1.25, 1e-14);
 }
 
@@ -91,7 +93,7 @@ TEST(Stress, UniaxialStretchGivesTheClosedForm) {
   VecX e = sc.model.initialPositions;
   const double s = 1.1;
   for (int n = 0; n < 4; ++n) {
-    e[positionIndex(n, 0)] *= s;                 // r.x
+    e[positionIndex(n, 0)] *= s;                     // r.x
     e[coordinateIndex(n, NodalVector::r_x, 0)] = s;  // r_x.x
   }
   const MaterialPointStress st = stressAt(sc.model, e, 0, 0.3, 0.6, 0.2);

@@ -101,8 +101,7 @@ TEST(Modes, CantileverPlateWithTheDecoupledThicknessLawMatchesLeissa) {
   const VibrationModes modes = vibrationModes(sc.model, 5);
   const double nu = 0.3, D = 1e6 * 1e-6 / (12 * (1 - nu * nu)), rhoH = 1 * 0.01;
   const double leissa[5] = {3.4917, 8.5246, 21.429, 27.331, 31.111};
-  for (int i = 0; i < 5; ++i)
-    EXPECT_NEAR(std::sqrt(modes.omega2[i]) * std::sqrt(rhoH / D) / leissa[i], 1, 0.01) << i;
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(std::sqrt(modes.omega2[i]) * std::sqrt(rhoH / D) / leissa[i], 1, 0.01) << i;
 }
 
 // Modes about a static state: a stiff plate hanging in its own plane from a hinge (every node
@@ -135,7 +134,7 @@ TEST(Modes, AboutAStaticStateAHangingPlateSwingsAsACompoundPendulum) {
   const VibrationModes loaded = vibrationModes(sc.model, 2, &hanging);
   EXPECT_LT(std::abs(unstressed.omega2[0]), 1e-6 * 1.5 * g / H);
   EXPECT_NEAR(loaded.omega2[0] / (1.5 * g / H), 1, 0.005);  // measured 0.99895
-  EXPECT_GT(loaded.omega2[1], 100 * loaded.omega2[0]);  // the plate's own modes far above
+  EXPECT_GT(loaded.omega2[1], 100 * loaded.omega2[0]);      // the plate's own modes far above
 }
 
 // `ancf modes --about static`: the static analysis, then the modes about where it ended (the
@@ -168,8 +167,9 @@ TEST(Modes, CommandPrintsAscendingFrequenciesAndWritesTheShapes) {
   std::filesystem::remove_all(dir);
   std::istringstream in;
   std::ostringstream out, err;
-  const int code = cli::run({"modes", scenePath("cantilever-plate-modes"), "--count", "4", "--out", dir,
-                             "--set", "mesh.nx=4", "--set", "mesh.ny=4"}, in, out, err);
+  const int code = cli::run({"modes", scenePath("cantilever-plate-modes"), "--count", "4", "--out", dir, "--set",
+                             "mesh.nx=4", "--set", "mesh.ny=4"},
+                            in, out, err);
   ASSERT_EQ(code, 0) << err.str();
   const Json j = Json::parse(out.str());
   ASSERT_EQ(j["frequencies_hz"].size(), 4u);
@@ -180,8 +180,11 @@ TEST(Modes, CommandPrintsAscendingFrequenciesAndWritesTheShapes) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/nodes_00003.vtp"));
   std::ostringstream out2, err2;
   EXPECT_EQ(cli::run({"modes", scenePath("cantilever-plate-modes"), "--count", "0"}, in, out2, err2), 1);
-  EXPECT_EQ(cli::run({"modes", scenePath("cantilever-plate-modes"), "--count", "100000", "--set", "mesh.nx=2",
-                      "--set", "mesh.ny=2"}, in, out2, err2), 2) << err2.str();
+  EXPECT_EQ(cli::run({"modes", scenePath("cantilever-plate-modes"), "--count", "100000", "--set", "mesh.nx=2", "--set",
+                      "mesh.ny=2"},
+                     in, out2, err2),
+            2)
+      << err2.str();
 }
 
 TEST(Plot, CommandDrawsACsvAndRefusesBadRows) {

@@ -144,8 +144,8 @@ TEST(MomentLoad, DoesTheWorkOfTheMomentOnARigidRotationAboutItsAxis) {
 
 TEST(MomentLoad, SmallEndMomentBendsACantileverAsBeamTheory) {
   // M = 1e-4 M_max on the shipped Sze 3.2 scene: tip W = M L² / (2 E I) and −U of second order.
-  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-cantilever-moment.json",
-                                 {"analysis.steps=1"});
+  const Scene sc =
+      loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-cantilever-moment.json", {"analysis.steps=1"});
   Json j = sc.json;
   const double M = j["loads"][0]["moment"][1].get<double>() * 1e-4;
   j["loads"][0]["moment"][1] = M;
@@ -153,7 +153,9 @@ TEST(MomentLoad, SmallEndMomentBendsACantileverAsBeamTheory) {
   const TrackedPoint& p = small.output.points.at(0);
   Vec3 r = Vec3::Zero();
   RunOptions o;
-  o.onOutput = [&](const State& s, const EnergyRow&) { r = materialPosition(small.model, s.e, p.element, p.xi, p.eta, 0); };
+  o.onOutput = [&](const State& s, const EnergyRow&) {
+    r = materialPosition(small.model, s.e, p.element, p.xi, p.eta, 0);
+  };
   const RunSummary sum = runScene(small, o);
   ASSERT_TRUE(sum.ok()) << sum.message;
   const double EI = 1.2e6 * 1.0 * 1e-3 / 12, L = 12;

@@ -185,7 +185,8 @@ TEST(VtkExport, SeriesWritesACompleteCollectionAfterEveryStep) {
     }
     EXPECT_EQ(n, 2 * (k + 1));
   }
-  for (const auto& entry : fs::directory_iterator(dir)) EXPECT_EQ(entry.path().extension().string().find("tmp"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().extension().string().find("tmp"), std::string::npos);
   auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
   reader->SetFileName((dir + "/nodes_00002.vtp").c_str());
   reader->Update();
@@ -215,8 +216,10 @@ TEST(Movie, StreamsFramesIntoMp4AndOgv) {
       mw.close();
     }
     ASSERT_TRUE(fs::exists(path));
-    const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
-                              "-of csv=p=0 '" + path + "' > '" + path + ".frames'";
+    const std::string probe =
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+        "-of csv=p=0 '" +
+        path + "' > '" + path + ".frames'";
     ASSERT_EQ(std::system(probe.c_str()), 0);
     std::ifstream in(path + ".frames");
     int frames = 0;
@@ -364,7 +367,8 @@ TEST(ColorMap, AutomaticRangeOfASignedFieldIsSymmetricAboutZero) {
   const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
   const SampledSurface s = sampleMidSurface(sc.model, sc.model.initialPositions, 9);
   const auto& F = s.field("F");
-  const double m = std::max(std::abs(*std::min_element(F.begin(), F.end())), std::abs(*std::max_element(F.begin(), F.end())));
+  const double m =
+      std::max(std::abs(*std::min_element(F.begin(), F.end())), std::abs(*std::max_element(F.begin(), F.end())));
   ASSERT_GT(m, 0.05);
   render::RenderOptions o;
   o.field = "F";
@@ -432,7 +436,8 @@ static double centreBrightness(const render::Frame& f) {
 
 TEST(Render, BackFaceIsLitAsTheFront) {
   // (VTK 9.1's OpenGL2 shaders light a back face with its flipped normal; SurfacePipeline also
-  // asks for two-sided lighting, the same thing for older paths.) A flat plate from above (its front, normal r_x × r_y = +z) and from below (its back).
+  // asks for two-sided lighting, the same thing for older paths.) A flat plate from above (its front, normal r_x × r_y
+  // = +z) and from below (its back).
   const Scene sc = flatPlate(2, 1);
   render::RenderOptions o;
   o.width = 320;
@@ -528,7 +533,8 @@ TEST(ModelMarks, GravityStartsAtTheCentreAndAMomentIsADoubleArrowOnItsEdge) {
     render::OffscreenRenderer plain(sc->model, o);
     o.loads = true;
     render::OffscreenRenderer marked(sc->model, o);
-    EXPECT_NE(plain.render(sc->model.initialPositions, 0).rgb, marked.render(sc->model.initialPositions, 0).rgb) << sc->name;
+    EXPECT_NE(plain.render(sc->model.initialPositions, 0).rgb, marked.render(sc->model.initialPositions, 0).rgb)
+        << sc->name;
   }
 }
 

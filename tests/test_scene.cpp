@@ -92,7 +92,9 @@ TEST(Scene, BadChoiceSuggestsTheNearestValue) {
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].find("analysis.kind: expected one of \"kinematic\", \"static\", \"explicit\""), 0u);
   EXPECT_NE(p[0].find("did you mean \"implicit\"?"), std::string::npos);
-  EXPECT_EQ(p[1], "constraints[0].type: expected one of \"spherical\", \"clamp\", \"clamp_normal\", got \"clmp\"; did you mean \"clamp\"?");
+  EXPECT_EQ(p[1],
+            "constraints[0].type: expected one of \"spherical\", \"clamp\", \"clamp_normal\", got \"clmp\"; did you "
+            "mean \"clamp\"?");
 }
 
 TEST(Scene, MissingRequiredKeys) {
@@ -115,7 +117,8 @@ TEST(Scene, KeyOfAnotherKindIsRejected) {
 TEST(Scene, MaterialIsRequiredExceptForKinematic) {
   Json j = minimal();
   j.erase("material");
-  EXPECT_EQ(problems(j), std::vector<std::string>{"material: required key is missing (a implicit analysis needs E, nu and rho)"});
+  EXPECT_EQ(problems(j),
+            std::vector<std::string>{"material: required key is missing (a implicit analysis needs E, nu and rho)"});
 }
 
 TEST(Scene, IdsOutOfRangeNameTheirPath) {
@@ -251,7 +254,8 @@ TEST(Scene, AMeshTooFarFromTheOriginIsLostPrecisionNotInversion) {
   const Scene far = sceneFromJson(near, "test.json");
   const Scene home = sceneFromJson(minimal(), "test.json");
   // The mass and elastic reference do not depend on where the element is.
-  EXPECT_NEAR(far.model.elements[0].volume, home.model.elements[0].volume, 1e-9 * home.model.elements[0].volume);  // rounding eps R / a = 4e-10
+  EXPECT_NEAR(far.model.elements[0].volume, home.model.elements[0].volume,
+              1e-9 * home.model.elements[0].volume);  // rounding eps R / a = 4e-10
 }
 
 TEST(Scene, OverridesByJsonPath) {
@@ -284,9 +288,7 @@ TEST(Scene, EveryRuleIsDocumented) {
 
 TEST(Scene, ConstraintFieldsAreTheNodalCoordinateNames) {
   for (const SpecRule& r : sceneRules()) {
-    if (r.path == "constraints[].fix") {
-      EXPECT_EQ(r.choices, coordinateFieldNames());
-    }
+    if (r.path == "constraints[].fix") { EXPECT_EQ(r.choices, coordinateFieldNames()); }
   }
 }
 
@@ -434,7 +436,8 @@ TEST(Scene, IdsAndCountsDoNotWrapAndOverflowIsASceneError) {
     parseJsonText("{\n  \"version\": 1,\n  \"x\": 1e400\n}", "big.json");
     FAIL();
   } catch (const SceneLoadError& e) {
-    EXPECT_NE(std::string(e.what()).find("invalid JSON at line 3: the number 1e400 is too large for a double"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("invalid JSON at line 3: the number 1e400 is too large for a double"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_THROW(sceneFromJson(minimal(), "x", {"analysis.dt=1e400"}), SceneLoadError);
@@ -454,8 +457,11 @@ TEST(Scene, WrongButWellFormedScenesAreRefused) {
   for (double x : {0.0, 1.0})
     for (double y : {0.0, 1.0}) nodes.push_back({x, y, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1});
   nodes.push_back({5, 5, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1});  // node 4: in no element
-  j["mesh"] = {{"kind", "nodes"}, {"thickness", 0.01}, {"nodes", nodes},
-               {"elements", {{{"nodes", {0, 2, 3, 1}}, {"a", 1}, {"b", 1}}, {{"nodes", {2, 3, 1, 0}}, {"a", 1}, {"b", 1}}}}};
+  j["mesh"] = {
+      {"kind", "nodes"},
+      {"thickness", 0.01},
+      {"nodes", nodes},
+      {"elements", {{{"nodes", {0, 2, 3, 1}}, {"a", 1}, {"b", 1}}, {{"nodes", {2, 3, 1, 0}}, {"a", 1}, {"b", 1}}}}};
   j["output"]["points"][0]["element"] = 0;
   auto p = problems(j);
   ASSERT_EQ(p.size(), 2u) << (p.empty() ? "" : p[0]);
@@ -465,13 +471,17 @@ TEST(Scene, WrongButWellFormedScenesAreRefused) {
   // a point name that would break the CSV header.
   j = minimal();
   j["constraints"].push_back({{"nodes", {0}}, {"fix", {"r.z"}}, {"motion", {{"kind", "linear"}, {"rate", 1}}}});
-  j["initial"] = {{"nodes", {{{"node", 1}, {"v", std::vector<double>(12, 0.0)}}, {{"node", 1}, {"v", std::vector<double>(12, 1.0)}}}}};
+  j["initial"] = {
+      {"nodes", {{{"node", 1}, {"v", std::vector<double>(12, 0.0)}}, {{"node", 1}, {"v", std::vector<double>(12, 1.0)}}}}};
   j["output"]["points"][0]["name"] = "P,Q";
   p = problems(j);
   ASSERT_EQ(p.size(), 3u);
   EXPECT_EQ(p[0], "initial.nodes[1].node: node 1 is given twice (also in initial.nodes[0])");
-  EXPECT_EQ(p[1], "constraints[1]: coordinate r.z of node 0 is also constrained by constraints[0], with another motion");
-  EXPECT_EQ(p[2], "output.points[0].name: the name starts the columns of points.csv: use letters, digits, _, - or ., not \"P,Q\"");
+  EXPECT_EQ(p[1],
+            "constraints[1]: coordinate r.z of node 0 is also constrained by constraints[0], with another motion");
+  EXPECT_EQ(
+      p[2],
+      "output.points[0].name: the name starts the columns of points.csv: use letters, digits, _, - or ., not \"P,Q\"");
   j["output"]["points"][0]["name"] = "";
   EXPECT_EQ(problems(j).size(), 3u);
   // The same fixed coordinate twice is fine (both say "fixed").

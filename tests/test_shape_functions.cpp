@@ -21,8 +21,8 @@ TEST(ShapeFunctions, KroneckerPropertyAtNodes) {
       const int own = nodalColumn(j, 0);
       EXPECT_NEAR(sv.S(i), i == own ? 1.0 : 0.0, 1e-14) << "S" << i + 1 << " at node " << j;
       for (int d = 0; d < 3; ++d)
-        EXPECT_NEAR(sv.dS(i, d), i == own + d + 1 ? 1.0 : 0.0, 1e-13)
-            << "dS" << i + 1 << "/d" << "xyz"[d] << " at node " << j;
+        EXPECT_NEAR(sv.dS(i, d), i == own + d + 1 ? 1.0 : 0.0, 1e-13) << "dS" << i + 1 << "/d"
+                                                                      << "xyz"[d] << " at node " << j;
     }
   }
 }
@@ -56,9 +56,12 @@ TEST(ShapeFunctions, DerivativesMatchCentralDifferences) {
     for (double eta : {0.07, 0.66})
       for (double zeta : {-0.4, 0.25}) {
         const ShapeValues sv = shapeFunctions(kSize, xi, eta, zeta);
-        const Vec16 dx = (shapeFunctions(kSize, xi + h, eta, zeta).S - shapeFunctions(kSize, xi - h, eta, zeta).S) / (2 * h * kSize.a);
-        const Vec16 dy = (shapeFunctions(kSize, xi, eta + h, zeta).S - shapeFunctions(kSize, xi, eta - h, zeta).S) / (2 * h * kSize.b);
-        const Vec16 dz = (shapeFunctions(kSize, xi, eta, zeta + h).S - shapeFunctions(kSize, xi, eta, zeta - h).S) / (2 * h * kSize.t);
+        const Vec16 dx = (shapeFunctions(kSize, xi + h, eta, zeta).S - shapeFunctions(kSize, xi - h, eta, zeta).S) /
+                         (2 * h * kSize.a);
+        const Vec16 dy = (shapeFunctions(kSize, xi, eta + h, zeta).S - shapeFunctions(kSize, xi, eta - h, zeta).S) /
+                         (2 * h * kSize.b);
+        const Vec16 dz = (shapeFunctions(kSize, xi, eta, zeta + h).S - shapeFunctions(kSize, xi, eta, zeta - h).S) /
+                         (2 * h * kSize.t);
         EXPECT_LT((sv.dS.col(0) - dx).cwiseAbs().maxCoeff(), 1e-8);
         EXPECT_LT((sv.dS.col(1) - dy).cwiseAbs().maxCoeff(), 1e-8);
         EXPECT_LT((sv.dS.col(2) - dz).cwiseAbs().maxCoeff(), 1e-8);

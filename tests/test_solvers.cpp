@@ -54,7 +54,7 @@ TEST(StableStep, ElementBoundIsTheExactEigenvalueOfOneFreeElement) {
   Mat48 K;
   elasticTerms(m.elements[0], m.material, m.mesh.gather(0, e), nullptr, nullptr, &K);
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(K, expandMass(*m.elements[0].scalarMass),
-                                                                       Eigen::EigenvaluesOnly);
+                                                                      Eigen::EigenvaluesOnly);
   const double truth = ges.eigenvalues().maxCoeff();
   EXPECT_NEAR(bound, truth, 1e-9 * truth);
   // The power iteration approaches it from below (to its tolerance on the Rayleigh quotient).
@@ -99,10 +99,11 @@ TEST(LinearSolver, CholmodForDefiniteMatricesLdltForIndefiniteOnes) {
     int denseBelow;
     const char* method;
   };
-  for (const Case& c : {Case{A, LinearSolverKind::Cholmod, 0, "cholmod-llt"}, Case{A, LinearSolverKind::Eigen, 0, "eigen-ldlt"},
-                        Case{A - 1.5 * I, LinearSolverKind::Cholmod, 0, "eigen-ldlt"},
-                        Case{A, LinearSolverKind::Cholmod, n + 1, "dense-ldlt"},
-                        Case{A - 1.5 * I, LinearSolverKind::Cholmod, n + 1, "dense-ldlt"}}) {
+  for (const Case& c :
+       {Case{A, LinearSolverKind::Cholmod, 0, "cholmod-llt"}, Case{A, LinearSolverKind::Eigen, 0, "eigen-ldlt"},
+        Case{A - 1.5 * I, LinearSolverKind::Cholmod, 0, "eigen-ldlt"},
+        Case{A, LinearSolverKind::Cholmod, n + 1, "dense-ldlt"},
+        Case{A - 1.5 * I, LinearSolverKind::Cholmod, n + 1, "dense-ldlt"}}) {
     LinearSolver s(true, c.kind, c.denseBelow);
     ASSERT_TRUE(s.factorize(c.M));
     EXPECT_STREQ(s.method(), c.method);

@@ -68,10 +68,14 @@ TEST(ClampedPlate, CentreDeflectionMatchesKirchhoffAndThePoissonLockingFactor) {
     const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/clamped-plate-pressure.json",
                                    {"material.nu=" + std::to_string(nu)});
     const TrackedPoint& c = sc.output.points[0];
-    ASSERT_LT((materialPosition(sc.model, sc.model.initialPositions, c.element, c.xi, c.eta, 0) - Vec3(0.5, 0.5, 0)).norm(), 1e-14);
+    ASSERT_LT(
+        (materialPosition(sc.model, sc.model.initialPositions, c.element, c.xi, c.eta, 0) - Vec3(0.5, 0.5, 0)).norm(),
+        1e-14);
     double w = 0;
     RunOptions o;
-    o.onOutput = [&](const State& s, const EnergyRow&) { w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z(); };
+    o.onOutput = [&](const State& s, const EnergyRow&) {
+      w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z();
+    };
     const RunSummary sum = runScene(sc, o);
     ASSERT_TRUE(sum.ok()) << sum.message;
     const double D = 1e6 * 1e-6 / (12 * (1 - nu * nu));
@@ -89,7 +93,9 @@ TEST(ClampedPlate, DecoupledThicknessLawReachesKirchhoffAtNuThreeTenths) {
   const TrackedPoint& c = sc.output.points[0];
   double w = 0;
   RunOptions o;
-  o.onOutput = [&](const State& s, const EnergyRow&) { w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z(); };
+  o.onOutput = [&](const State& s, const EnergyRow&) {
+    w = materialPosition(sc.model, s.e, c.element, c.xi, c.eta, 0).z();
+  };
   const RunSummary sum = runScene(sc, o);
   ASSERT_TRUE(sum.ok()) << sum.message;
   const double kirchhoff = 0.00126532 * 1e-3 / (1e6 * 1e-6 / (12 * (1 - 0.09)));
@@ -109,7 +115,9 @@ TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
     const TrackedPoint tip = sc.output.points.at(0);
     double w = 0;
     RunOptions o;
-    o.onOutput = [&](const State& s, const EnergyRow&) { w = materialPosition(sc.model, s.e, tip.element, tip.xi, tip.eta, 0).z(); };
+    o.onOutput = [&](const State& s, const EnergyRow&) {
+      w = materialPosition(sc.model, s.e, tip.element, tip.xi, tip.eta, 0).z();
+    };
     sum = runScene(sc, o);
     return w;
   };
@@ -139,7 +147,9 @@ void expectStressFreeUnderRigidMotion(const Model& m) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   VecX e1 = e0;
   for (int n = 0; n < m.mesh.nodeCount(); ++n)
-    for (int q = 0; q < 4; ++q) e1.segment<3>(coordinateIndex(n, q)) = R * e0.segment<3>(coordinateIndex(n, q)) + (q == 0 ? Vec3(1, 2, 3) : Vec3::Zero());
+    for (int q = 0; q < 4; ++q)
+      e1.segment<3>(coordinateIndex(n, q)) =
+          R * e0.segment<3>(coordinateIndex(n, q)) + (q == 0 ? Vec3(1, 2, 3) : Vec3::Zero());
   for (const VecX* e : {&e0, static_cast<const VecX*>(&e1)}) {
     AssemblyRequest req;
     req.statics = true;

@@ -62,7 +62,7 @@ TEST(Study, AutomaticReferenceRefinesTheFinestSetting) {
   mesh.sweeps = {parseSweep("mesh.nx=8,16")};
   EXPECT_THROW(autoReferenceOverrides(mesh), SceneError);
   EXPECT_THROW(studyCases(mesh), SceneError);  // with a given reference file too
-  mesh.scenePath = kSze;  // TIP and the tip load placed by position
+  mesh.scenePath = kSze;                       // TIP and the tip load placed by position
   EXPECT_EQ(autoReferenceOverrides(mesh).back(), "mesh.nx=32");
 }
 
@@ -74,7 +74,8 @@ TEST(Study, ErrorsAreExactForLinearTrajectories) {
   double sumSq = 0;
   for (int i = 0; i <= 4; ++i) {
     const double t = 0.25 * i;
-    run += std::to_string(t) + "," + std::to_string(t) + "," + std::to_string(2 * t) + "," + std::to_string(0.1 * t) + "\n";
+    run +=
+        std::to_string(t) + "," + std::to_string(t) + "," + std::to_string(2 * t) + "," + std::to_string(0.1 * t) + "\n";
     sumSq += 0.01 * t * t;
   }
   StudyCase c;
@@ -94,7 +95,8 @@ TEST(Study, ParetoFrontHasNoCaseBeatenInBothTimeAndError) {
   std::vector<StudyCase> cs(5);
   const double wall[5] = {1, 2, 3, 2, 4}, err[5] = {1e-2, 1e-3, 1e-4, 5e-3, 1e-4};
   for (int i = 0; i < 5; ++i)
-    cs[i].summary.wallSeconds = wall[i], cs[i].errorMax = err[i], cs[i].index = i, cs[i].summary.status = RunStatus::Completed;
+    cs[i].summary.wallSeconds = wall[i], cs[i].errorMax = err[i], cs[i].index = i,
+    cs[i].summary.status = RunStatus::Completed;
   cs[4].summary.status = RunStatus::Failed;
   markPareto(cs);
   EXPECT_TRUE(cs[0].pareto);

@@ -74,9 +74,7 @@ void hoverInView(ui::PlateView* v, QPointF p) {
 void expectOnlyChanged(const VecX& before, const VecX& after, int from) {
   ASSERT_EQ(before.size(), after.size());
   for (int i = 0; i < before.size(); ++i) {
-    if (i < from || i >= from + 3) {
-      EXPECT_EQ(before[i], after[i]) << "coordinate " << i << " changed";
-    }
+    if (i < from || i >= from + 3) { EXPECT_EQ(before[i], after[i]) << "coordinate " << i << " changed"; }
   }
   EXPECT_NE(Vec3(before.segment<3>(from)), Vec3(after.segment<3>(from)));
 }
@@ -153,9 +151,11 @@ TEST(Gui, ShowsTheColoredPlateAndFollowsEdits) {
   QWidget* vp = w.editor()->viewport();
   const QRect cell = w.editor()->visualRect(w.editor()->model()->index(2, 5));
   const QPointF p0 = cell.center(), p1 = p0 + QPointF(50, 0);
-  QMouseEvent press(QEvent::MouseButtonPress, p0, vp->mapToGlobal(p0), Qt::MiddleButton, Qt::MiddleButton, Qt::NoModifier);
+  QMouseEvent press(QEvent::MouseButtonPress, p0, vp->mapToGlobal(p0), Qt::MiddleButton, Qt::MiddleButton,
+                    Qt::NoModifier);
   QMouseEvent move(QEvent::MouseMove, p1, vp->mapToGlobal(p1), Qt::NoButton, Qt::MiddleButton, Qt::NoModifier);
-  QMouseEvent release(QEvent::MouseButtonRelease, p1, vp->mapToGlobal(p1), Qt::MiddleButton, Qt::NoButton, Qt::NoModifier);
+  QMouseEvent release(QEvent::MouseButtonRelease, p1, vp->mapToGlobal(p1), Qt::MiddleButton, Qt::NoButton,
+                      Qt::NoModifier);
   QApplication::sendEvent(vp, &press);
   QApplication::sendEvent(vp, &move);
   QApplication::sendEvent(vp, &release);
@@ -312,7 +312,7 @@ TEST(Gui, DragGradientTipSwingsExactlyThatGradientAndRecolors) {
   const VecX e1 = w->shape();
   expectOnlyChanged(e0, e1, 12 * 1 + 3);
   EXPECT_NEAR(Vec3(e1.segment<3>(15)).norm(), std::sqrt(2.0), 1e-12);  // the length stays
-  const QPointF now = v->handleScreenPosition(1, 1);                       // the tip is under the mouse
+  const QPointF now = v->handleScreenPosition(1, 1);                   // the tip is under the mouse
   EXPECT_NEAR(now.x(), to.x(), 1e-6);
   EXPECT_NEAR(now.y(), to.y(), 1e-6);
   EXPECT_EQ(v->state(), e1);
@@ -426,7 +426,7 @@ TEST(Gui, UndoRedoRestoresExactCoordinatesOneCommandPerDrag) {
   EXPECT_EQ(w->shape(), e1);
   QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_EQ(w->shape(), e0);
-  EXPECT_EQ(v->state(), e0);  // the view shows it
+  EXPECT_EQ(v->state(), e0);                    // the view shows it
   EXPECT_EQ(w->editor()->value(1, 3), e0[15]);  // and the table
   QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   EXPECT_EQ(w->shape(), e1);
@@ -521,7 +521,8 @@ TEST(Gui, UnsavedEditsAreNotDiscardedWithoutAsking) {
   ASSERT_EQ(opened.size(), 1u);
   EXPECT_FALSE(w->isVisible());
   ASSERT_FALSE(ui::MainWindow::recentFiles().isEmpty());  // File > Open recent
-  EXPECT_EQ(ui::MainWindow::recentFiles().front().toStdString(), std::filesystem::absolute(scenePath("pendulum-3element")).string());
+  EXPECT_EQ(ui::MainWindow::recentFiles().front().toStdString(),
+            std::filesystem::absolute(scenePath("pendulum-3element")).string());
   opened[0]->close();
   QApplication::processEvents();
 }
@@ -583,9 +584,15 @@ TEST(Gui, StepRunsToTheNextOutputAndHolds) {
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.stepRun();  // starts the run: the row at t = 0
-  ASSERT_TRUE(waitFor([&] { w.poll(); return w.history().size() == 1 && w.worker().holding(); }));
+  ASSERT_TRUE(waitFor([&] {
+    w.poll();
+    return w.history().size() == 1 && w.worker().holding();
+  }));
   w.stepRun();
-  ASSERT_TRUE(waitFor([&] { w.poll(); return w.history().size() == 2 && w.worker().holding(); }));
+  ASSERT_TRUE(waitFor([&] {
+    w.poll();
+    return w.history().size() == 2 && w.worker().holding();
+  }));
   EXPECT_NEAR(w.history()[1]->t, 0.005, 1e-12);
   QTest::qWait(200);
   w.poll();
@@ -664,16 +671,18 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   EXPECT_GT(distinctColors(written), 100);
   const std::string mp4 = outPath("export.mp4");
   std::filesystem::remove(mp4);
-  w.timeSlider()->setValue(4);  // the view is on snapshot 4 when the movie is made
+  w.timeSlider()->setValue(4);       // the view is on snapshot 4 when the movie is made
   w.view()->setCameraPreset("top");  // a camera of the user's own, not the movie's fit
   const auto cameraBefore = w.view()->pipeline().worldToClip(1.5);
   ASSERT_TRUE(w.exportMovie(QString::fromStdString(mp4), 30));
   const auto cameraAfter = w.view()->pipeline().worldToClip(1.5);
-  for (int i = 0; i < 16; ++i) EXPECT_NEAR(cameraAfter[i], cameraBefore[i], 1e-9) << "the movie's camera stayed (" << i << ")";
+  for (int i = 0; i < 16; ++i)
+    EXPECT_NEAR(cameraAfter[i], cameraBefore[i], 1e-9) << "the movie's camera stayed (" << i << ")";
   ASSERT_TRUE(std::filesystem::exists(mp4));
   // One frame per stored snapshot.
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " +
-                          mp4 + " > " + mp4 + ".frames";
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " + mp4 +
+      " > " + mp4 + ".frames";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(mp4 + ".frames");
   int frames = 0;
@@ -685,7 +694,8 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   std::filesystem::remove_all(vtk);
   ASSERT_TRUE(w.exportVtkSeries(QString::fromStdString(vtk)));
   int surfaces = 0;
-  for (const auto& f : std::filesystem::directory_iterator(vtk)) surfaces += f.path().filename().string().rfind("surface_", 0) == 0;
+  for (const auto& f : std::filesystem::directory_iterator(vtk))
+    surfaces += f.path().filename().string().rfind("surface_", 0) == 0;
   EXPECT_EQ(surfaces, 11);
   std::ifstream pvd(vtk + "/run.pvd");
   std::stringstream buf;
@@ -726,7 +736,8 @@ TEST(Gui, CameraPresetsFollowAndHelp) {
 }
 
 TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
-  ui::MainWindow w(loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""}));
+  ui::MainWindow w(
+      loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""}));
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   EXPECT_EQ(w.view()->markedElement(), -1);
@@ -751,9 +762,7 @@ TEST(Gui, SlowPlaybackGoesOnToTheEndAfterTheRunFinishedComputing) {
   ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
   ASSERT_EQ(w.history().size(), 21u);
-  if (w.timeSlider()->value() < 20) {
-    EXPECT_TRUE(w.replaying()) << "playback stopped with the computation";
-  }
+  if (w.timeSlider()->value() < 20) { EXPECT_TRUE(w.replaying()) << "playback stopped with the computation"; }
   ASSERT_TRUE(waitFor([&] { return !w.replaying(); }));
   EXPECT_EQ(w.timeSlider()->value(), 20);
   EXPECT_EQ(w.view()->state(), w.history().back()->e);

@@ -67,7 +67,7 @@ TEST(Manipulation, PicksTheNearestHandleOnScreenThenTheNearestToTheCamera) {
   const Eigen::Vector3d s = project(vp, nearP);
   EXPECT_NEAR(project(vp, h[1]).x(), s.x(), 1e-9);
   EXPECT_EQ(pickNearest(vp, h, s.x() + 3, s.y() - 2, 8), 2);  // in front wins
-  EXPECT_EQ(pickNearest(vp, h, s.x() + 30, s.y(), 8), -1);     // too far from any
+  EXPECT_EQ(pickNearest(vp, h, s.x() + 30, s.y(), 8), -1);    // too far from any
   const Eigen::Vector3d s0 = project(vp, h[0]);
   EXPECT_EQ(pickNearest(vp, h, s0.x() + 1, s0.y(), 8), 0);
 }
@@ -150,9 +150,9 @@ TEST(Manipulation, TableDragStepScalesWithTheModel) {
   const Scene plate = loadSceneFile(scenePath("clamped-plate-pressure"));
   const double L = plate.model.mesh.lengthScale();
   EXPECT_NEAR(L, 1.0 / 32, 1e-12);
-  EXPECT_NEAR(tableDragStep(0, L, false), 0.01 / 32, 1e-15);   // r.x
-  EXPECT_NEAR(tableDragStep(5, L, false), 0.01, 1e-15);        // r_x.z: dimensionless
-  EXPECT_NEAR(tableDragStep(2, L, true), 0.001 / 32, 1e-15);   // fine
+  EXPECT_NEAR(tableDragStep(0, L, false), 0.01 / 32, 1e-15);  // r.x
+  EXPECT_NEAR(tableDragStep(5, L, false), 0.01, 1e-15);       // r_x.z: dimensionless
+  EXPECT_NEAR(tableDragStep(2, L, true), 0.001 / 32, 1e-15);  // fine
 }
 
 TEST(Manipulation, ConstrainedCoordinatesAreNotFree) {
@@ -161,7 +161,8 @@ TEST(Manipulation, ConstrainedCoordinatesAreNotFree) {
   EXPECT_FALSE(r0[0] || r0[1] || r0[2]);  // the spherical joint fixes r of node 0
   EXPECT_TRUE(rx0[0] && rx0[1] && rx0[2]);
   EXPECT_EQ(keepFixed(r0, Vec3(1, 2, 3), Vec3(4, 5, 6)), Vec3(1, 2, 3));
-  EXPECT_NE(handleDescription(pend.model, pend.model.initialPositions, {0, 0}).find("fixed by a constraint"), std::string::npos);
+  EXPECT_NE(handleDescription(pend.model, pend.model.initialPositions, {0, 0}).find("fixed by a constraint"),
+            std::string::npos);
   const Scene fig = loadSceneFile(scenePath("fig2a-reconstruction"));
   const std::string d = handleDescription(fig.model, fig.model.initialPositions, {1, 1});
   EXPECT_EQ(d, "node B (1), r_x = (1, 0, 1), |r_x| = 1.41421") << d;
@@ -171,12 +172,12 @@ TEST(Manipulation, ConstrainedCoordinatesAreNotFree) {
 
 TEST(Manipulation, PlaybackIndexFollowsTheClockAtTheChosenSpeed) {
   const std::vector<double> t = {0, 0.005, 0.01, 0.015, 0.02, 0.025};
-  EXPECT_EQ(playbackIndex(t, 0, 1.0, 0.012), 2);     // real time: t = 0.012 shows 0.01
-  EXPECT_EQ(playbackIndex(t, 0, 0.1, 0.12), 2);      // ×0.1: 0.12 s of wall time is 0.012 s
-  EXPECT_EQ(playbackIndex(t, 0, 10, 0.0015), 3);     // ×10
-  EXPECT_EQ(playbackIndex(t, 0.01, 1.0, 0.0), 2);    // from where the slider was
-  EXPECT_EQ(playbackIndex(t, 0, 1.0, 0.015), 3);     // exactly on a snapshot: that one
-  EXPECT_EQ(playbackIndex(t, 0, 1.0, 5.0), 5);       // past the end: the last
-  EXPECT_EQ(playbackIndex(t, 0, 0.0, 0.0), 5);       // as fast as it computes: the newest
+  EXPECT_EQ(playbackIndex(t, 0, 1.0, 0.012), 2);   // real time: t = 0.012 shows 0.01
+  EXPECT_EQ(playbackIndex(t, 0, 0.1, 0.12), 2);    // ×0.1: 0.12 s of wall time is 0.012 s
+  EXPECT_EQ(playbackIndex(t, 0, 10, 0.0015), 3);   // ×10
+  EXPECT_EQ(playbackIndex(t, 0.01, 1.0, 0.0), 2);  // from where the slider was
+  EXPECT_EQ(playbackIndex(t, 0, 1.0, 0.015), 3);   // exactly on a snapshot: that one
+  EXPECT_EQ(playbackIndex(t, 0, 1.0, 5.0), 5);     // past the end: the last
+  EXPECT_EQ(playbackIndex(t, 0, 0.0, 0.0), 5);     // as fast as it computes: the newest
   EXPECT_EQ(playbackIndex({}, 0, 1.0, 1.0), -1);
 }

@@ -53,7 +53,7 @@ TEST(SceneWrite, EditedShapeReloadsExactlyAsInitialStateOrAsReference) {
     const VecX eRef = edited(sc.model, sc.model.mesh.referenceVector());
     const Scene asReference = sceneFromJson(sceneWithShape(sc, eRef, ShapeAs::Reference));
     EXPECT_EQ(asReference.model.mesh.referenceVector(), eRef);
-    EXPECT_EQ(asReference.model.initialPositions, eRef);  // at rest in its new reference
+    EXPECT_EQ(asReference.model.initialPositions, eRef);                     // at rest in its new reference
     EXPECT_EQ(prescribedDofs(asReference.model), prescribedDofs(sc.model));  // "where" became node ids
     EXPECT_EQ(asReference.model.initialVelocities, sc.model.initialVelocities);
     // The file, through the CLI's validate.
@@ -69,9 +69,7 @@ TEST(SceneWrite, AFoldedShapeAsReferenceIsRefusedByTheLoaderWithItsReason) {
   try {
     sceneFromJson(sceneWithShape(sc, sc.model.initialPositions, ShapeAs::Reference));
     ADD_FAILURE() << "an inverted reference element was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos) << e.what();
-  }
+  } catch (const SceneError& e) { EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos) << e.what(); }
 }
 
 TEST(SceneWrite, RefusesAShapeOfTheWrongSizeOrNotFinite) {

@@ -23,9 +23,9 @@ class FrameSampler {
  public:
   struct Result {
     std::shared_ptr<const render::PreparedFrame> frame;
-    long serial = 0;      ///< of the request
-    int sampling = 0;     ///< samples per element edge
-    double seconds = 0;   ///< sampling time on the worker
+    long serial = 0;                                    ///< of the request
+    int sampling = 0;                                   ///< samples per element edge
+    double seconds = 0;                                 ///< sampling time on the worker
     std::chrono::steady_clock::time_point requestedAt;  ///< when the UI asked for it
   };
   FrameSampler(const render::SurfacePipeline& pipe, std::function<void()> ready);

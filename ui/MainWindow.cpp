@@ -43,9 +43,7 @@ class ShapeEdit : public QUndoCommand {
   VecX before_, after_;
 };
 
-QString vectorName(int q) {
-  return kNodalVectorNames[q];
-}
+QString vectorName(int q) { return kNodalVectorNames[q]; }
 
 }  // namespace
 
@@ -105,9 +103,11 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   fit->setToolTip("Fit the camera to the plate (F)");
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction(fit);
-  const char* presets[4][3] = {{"iso", "&Iso", "1"}, {"top", "&Top", "2"}, {"front", "&Front", "3"}, {"side", "&Side", "4"}};
+  const char* presets[4][3] = {
+      {"iso", "&Iso", "1"}, {"top", "&Top", "2"}, {"front", "&Front", "3"}, {"side", "&Side", "4"}};
   for (const auto& p : presets) {
-    QAction* a = viewMenu->addAction(QString("%1 view").arg(p[1]), this, [this, name = std::string(p[0])] { view_->setCameraPreset(name); });
+    QAction* a = viewMenu->addAction(QString("%1 view").arg(p[1]), this,
+                                     [this, name = std::string(p[0])] { view_->setCameraPreset(name); });
     a->setShortcut(QKeySequence(p[2]));
     a->setToolTip(QString("Look at the plate from the %1 direction and fit (%2)").arg(p[0], p[2]));
   }
@@ -137,11 +137,11 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   colorMap_->setObjectName("colormap");
   colorMap_->addItem("map: auto");
   for (const std::string& m : render::colorMapNames()) colorMap_->addItem(QString::fromStdString(m));
-  colorMap_->setToolTip("Color map: auto is viridis (perceptually uniform) for E, G, the norms, von Mises and the\n"
-                        "displacement, and cool-warm (diverging, symmetric about 0) for F, the dot products and the strains");
-  connect(colorMap_, &QComboBox::currentIndexChanged, this, [this](int i) {
-    view_->setColorMap(i == 0 ? "auto" : colorMap_->itemText(i).toStdString());
-  });
+  colorMap_->setToolTip(
+      "Color map: auto is viridis (perceptually uniform) for E, G, the norms, von Mises and the\n"
+      "displacement, and cool-warm (diverging, symmetric about 0) for F, the dot products and the strains");
+  connect(colorMap_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { view_->setColorMap(i == 0 ? "auto" : colorMap_->itemText(i).toStdString()); });
   look->addWidget(colorMap_);
   status_ = new QLabel(this);
   statusBar()->addWidget(status_);
@@ -170,9 +170,11 @@ void MainWindow::buildViewOptions(QMenu* viewMenu) {
     a->setToolTip(tip);
     return a;
   };
-  check("Node labels", o.nodeLabels, "A–D for one element (the paper's letters), node ids otherwise", &PlateView::setNodeLabels)
+  check("Node labels", o.nodeLabels, "A–D for one element (the paper's letters), node ids otherwise",
+        &PlateView::setNodeLabels)
       ->setObjectName("labels");
-  check("Constraints", o.constraints, "A cube at a clamped node (r, r_x, r_y fixed), a sphere where fewer coordinates are (a joint)",
+  check("Constraints", o.constraints,
+        "A cube at a clamped node (r, r_x, r_y fixed), a sphere where fewer coordinates are (a joint)",
         &PlateView::setConstraintSymbols)
       ->setObjectName("constraints");
   check("Loads", o.loads, "Point and line loads as orange arrows, pressure as magenta arrows on the element normals",
@@ -203,12 +205,13 @@ void MainWindow::buildViewOptions(QMenu* viewMenu) {
   deform->addSeparator();
   deform->addAction("Other…", this, [this] {
     bool ok = false;
-    const double s = QInputDialog::getDouble(this, "Deformation scale", "Draw e0 + s (e − e0) with s =",
-                                             view_->deformationScale(), 1e-3, 1e6, 3, &ok);
+    const double s = QInputDialog::getDouble(
+        this, "Deformation scale", "Draw e0 + s (e − e0) with s =", view_->deformationScale(), 1e-3, 1e6, 3, &ok);
     if (ok) setDeformationScale(s);
   });
-  deform->setToolTip("The displacement from the reference drawn scaled (small-deflection scenes); the colors stay "
-                     "those of the true state, and handles can be dragged only at ×1");
+  deform->setToolTip(
+      "The displacement from the reference drawn scaled (small-deflection scenes); the colors stay "
+      "those of the true state, and handles can be dragged only at ×1");
 }
 
 void MainWindow::setDeformationScale(double s) {
@@ -240,7 +243,7 @@ void MainWindow::showHelp() {
 }
 
 void MainWindow::pushEdit(const QString& text) {
-  if (shape_ == editBefore_) return;  // nothing changed: no command
+  if (shape_ == editBefore_) return;                           // nothing changed: no command
   undo_.push(new ShapeEdit(this, editBefore_, shape_, text));  // its redo() applies what is shown
 }
 

@@ -50,7 +50,9 @@ class MainWindow : public QMainWindow {
   /// Show stored snapshot i (the slider does this); −1: the newest, following the run.
   void showSnapshot(int i);
   QString panelText() const;
-  class LivePlot* livePlot() { return plot_; }
+  class LivePlot* livePlot() {
+    return plot_;
+  }
   /// Export: the view as a PNG; a movie (.mp4, .ogv) of every stored snapshot, camera and color
   /// range fixed over the run. Through render::writePng / render::MovieWriter, as `ancf render`.
   /// False (with a dialog) where it cannot.

@@ -42,14 +42,14 @@ render::Frame MainWindow::grabFrame() {
 
 void MainWindow::buildExportMenu() {
   QAction* png = exportMenu_->addAction("Screenshot PNG…", this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, "Save a screenshot", QString::fromStdString(scene_.name) + ".png",
-                                                   "PNG images (*.png)");
+    const QString p = QFileDialog::getSaveFileName(this, "Save a screenshot",
+                                                   QString::fromStdString(scene_.name) + ".png", "PNG images (*.png)");
     if (!p.isEmpty()) exportPng(p.endsWith(".png") ? p : p + ".png");
   });
   png->setToolTip("The view as it is now, as a PNG image");
   QAction* movie = exportMenu_->addAction("Movie of the run…", this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, "Save a movie of the run", QString::fromStdString(scene_.name) + ".mp4",
-                                                   "Movies (*.mp4 *.ogv)");
+    const QString p = QFileDialog::getSaveFileName(
+        this, "Save a movie of the run", QString::fromStdString(scene_.name) + ".mp4", "Movies (*.mp4 *.ogv)");
     if (!p.isEmpty()) exportMovie(p, 30);
   });
   movie->setToolTip("Every stored snapshot of the run, one frame each, camera and color range fixed");
@@ -57,7 +57,9 @@ void MainWindow::buildExportMenu() {
     const QString d = QFileDialog::getExistingDirectory(this, "A folder for the VTK series (run.pvd)");
     if (!d.isEmpty()) exportVtkSeries(d);
   });
-  vtk->setToolTip("Every stored snapshot as VTK files (surface with every field, nodes with their gradients) and run.pvd for ParaView, as ancf run --vtk writes them");
+  vtk->setToolTip(
+      "Every stored snapshot as VTK files (surface with every field, nodes with their gradients) and run.pvd for "
+      "ParaView, as ancf run --vtk writes them");
 }
 
 bool MainWindow::exportVtkSeries(const QString& dir) {

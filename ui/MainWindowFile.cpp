@@ -70,7 +70,8 @@ void MainWindow::buildFileMenu() {
   connect(recent, &QMenu::aboutToShow, this, [this, recent] {
     recent->clear();
     for (const QString& p : recentFiles())
-      if (QFileInfo::exists(p)) recent->addAction(QFileInfo(p).fileName(), this, [this, p] { openScene(p); })->setToolTip(p);
+      if (QFileInfo::exists(p))
+        recent->addAction(QFileInfo(p).fileName(), this, [this, p] { openScene(p); })->setToolTip(p);
     if (recent->isEmpty()) recent->addAction("(none yet)")->setEnabled(false);
   });
   QAction* save = file->addAction("&Save", this, [this] { this->save(); });
@@ -105,21 +106,22 @@ bool MainWindow::saveScene(const QString& path, ShapeAs as) {
   lastSaveAs_ = as;
   undo_.setClean();
   updateTitle();
-  status_->setText(QString("saved %1 (%2)").arg(path, as == ShapeAs::Initial ? "shape as the initial state"
-                                                                              : "shape as the new reference"));
+  status_->setText(QString("saved %1 (%2)")
+                       .arg(path, as == ShapeAs::Initial ? "shape as the initial state" : "shape as the new reference"));
   return true;
 }
 
 bool MainWindow::save() {
   // A scene opened from the shipped folder is never written over silently: Save as.
-  if (path_.isEmpty() || QFileInfo(path_).absolutePath() == QFileInfo(scenesFolder()).absoluteFilePath()) return saveAs();
+  if (path_.isEmpty() || QFileInfo(path_).absolutePath() == QFileInfo(scenesFolder()).absoluteFilePath())
+    return saveAs();
   return saveScene(path_, lastSaveAs_);
 }
 
 bool MainWindow::saveAs() {
-  const QString start = path_.isEmpty() ? scenesFolder() + "/" + QString::fromStdString(scene_.name) + "-edited.json"
-                                        : QFileInfo(path_).absolutePath() + "/" + QFileInfo(path_).completeBaseName() +
-                                              "-edited.json";
+  const QString start =
+      path_.isEmpty() ? scenesFolder() + "/" + QString::fromStdString(scene_.name) + "-edited.json"
+                      : QFileInfo(path_).absolutePath() + "/" + QFileInfo(path_).completeBaseName() + "-edited.json";
   QString p = QFileDialog::getSaveFileName(this, "Save the shape as a scene", start, "Scenes (*.json)");
   if (p.isEmpty()) return false;
   if (!p.endsWith(".json")) p += ".json";
@@ -220,9 +222,7 @@ void MainWindow::newFlatPlate() {
   confirmDiscard([this, j] {
     try {
       replaceBy(new MainWindow(sceneFromJson(j)));
-    } catch (const std::exception& e) {
-      report("Cannot make the plate", QString::fromStdString(e.what()));
-    }
+    } catch (const std::exception& e) { report("Cannot make the plate", QString::fromStdString(e.what())); }
   });
 }
 

@@ -28,8 +28,9 @@ void MainWindow::buildPlayback(QToolBar* tools) {
 
   speed_ = new QComboBox(this);
   speed_->addItems({"as computed", "×0.1", "×0.25", "×0.5", "×1", "×2", "×5", "×10"});
-  speed_->setToolTip("Playback speed: as fast as the run computes (the newest snapshot), or a multiple of real time "
-                     "(the run computes ahead; Play on a scrubbed-back or finished run replays it from the slider)");
+  speed_->setToolTip(
+      "Playback speed: as fast as the run computes (the newest snapshot), or a multiple of real time "
+      "(the run computes ahead; Play on a scrubbed-back or finished run replays it from the slider)");
   tools->addWidget(speed_);
   connect(speed_, &QComboBox::currentIndexChanged, this, [this] { restartClock(); });
 
@@ -40,7 +41,8 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(0, 0);
   slider_->setEnabled(false);
-  slider_->setToolTip("Scrub through the stored snapshots (also while the run goes on); at the right end the view follows the run");
+  slider_->setToolTip(
+      "Scrub through the stored snapshots (also while the run goes on); at the right end the view follows the run");
   sliderLabel_ = new QLabel(" no run ", this);
   sliderLabel_->setMinimumWidth(170);
   bar->addWidget(new QLabel(" time ", this));
@@ -75,8 +77,9 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   tools->addSeparator();
   auto* range = new QComboBox(this);
   range->addItems({"range: automatic", "range: fixed", "range: whole run"});
-  range->setToolTip("Automatic: each frame's own range; fixed: the range below, for every frame; whole run: the "
-                    "field's range over every stored snapshot");
+  range->setToolTip(
+      "Automatic: each frame's own range; fixed: the range below, for every frame; whole run: the "
+      "field's range over every stored snapshot");
   range->setObjectName("range");
   auto* lo = new QDoubleSpinBox(this);
   auto* hi = new QDoubleSpinBox(this);
@@ -353,12 +356,15 @@ void MainWindow::updatePanel() {
     lines << QString("energy error %1").arg(s->energy.error, 0, 'g', 3);
     lines << QString("%1 snapshots stored").arg(history_.size());
     if (s->record.inversion.happened())
-      lines << QString("element %1 inverted (det F <= 0) first at t = %2 (red square)").arg(s->record.inversion.element).arg(s->record.inversion.t, 0, 'g', 4);
+      lines << QString("element %1 inverted (det F <= 0) first at t = %2 (red square)")
+                   .arg(s->record.inversion.element)
+                   .arg(s->record.inversion.t, 0, 'g', 4);
   }
   if (!worker_.running() && worker_.lastInvertedElement() >= 0 && !(s && s->record.inversion.happened()))
     lines << QString("element %1 inverted: the run stopped (red square)").arg(worker_.lastInvertedElement());
-  lines << (worker_.running() ? (worker_.paused() ? "paused" : "running")
-                              : (worker_.lastStatus().empty() ? "not started" : QString::fromStdString(worker_.lastStatus())));
+  lines << (worker_.running()
+                ? (worker_.paused() ? "paused" : "running")
+                : (worker_.lastStatus().empty() ? "not started" : QString::fromStdString(worker_.lastStatus())));
   panel_->setWordWrap(true);
   panel_->setText(lines.join("\n"));
 }

@@ -79,7 +79,8 @@ Vec3 dragInViewPlane(const ViewProjection& vp, const Vec3& anchor, double fromX,
   return anchor + hit(toX, toY) - hit(fromX, fromY);
 }
 
-Vec3 dragAlongAxis(const ViewProjection& vp, const Vec3& anchor, int axis, double fromX, double fromY, double toX, double toY) {
+Vec3 dragAlongAxis(const ViewProjection& vp, const Vec3& anchor, int axis, double fromX, double fromY, double toX,
+                   double toY) {
   const Vec3 a = Vec3::Unit(axis);
   const double s0 = nearestOnLine(anchor, a, pixelRay(vp, fromX, fromY));
   const double s1 = nearestOnLine(anchor, a, pixelRay(vp, toX, toY));
@@ -158,7 +159,8 @@ std::vector<Vec3> handlePositions(const VecX& e, int nodes, double scale) {
 std::string nodeName(const Model& m, int node) {
   if (m.mesh.elementCount() == 1)
     for (int k = 0; k < 4; ++k)
-      if (m.mesh.elements[0].nodes[k] == node) return std::string("node ") + kElementNodeNames[k] + " (" + std::to_string(node) + ")";
+      if (m.mesh.elements[0].nodes[k] == node)
+        return std::string("node ") + kElementNodeNames[k] + " (" + std::to_string(node) + ")";
   return "node " + std::to_string(node);
 }
 

@@ -43,7 +43,8 @@ Vec3 dragInViewPlane(const ViewProjection& vp, const Vec3& anchor, double fromX,
 /// Node drag along a world axis (0 x, 1 y, 2 z) through anchor: the point of that line nearest
 /// the mouse ray, offset as it was at the start of the drag (no change where the axis is within
 /// 6° of the line of sight: the mouse cannot say how far).
-Vec3 dragAlongAxis(const ViewProjection& vp, const Vec3& anchor, int axis, double fromX, double fromY, double toX, double toY);
+Vec3 dragAlongAxis(const ViewProjection& vp, const Vec3& anchor, int axis, double fromX, double fromY, double toX,
+                   double toY);
 
 /// Where the mouse ray through pixel (x, y) meets the sphere (centre, radius) on the side facing
 /// the camera (front) or away from it; where it misses, the sphere's point nearest the ray.

@@ -7,9 +7,7 @@
 
 namespace ancf::ui {
 
-QString NodeEditor::columnName(int k) {
-  return QString::fromStdString(coordinateName(vectorOf(k), componentOf(k)));
-}
+QString NodeEditor::columnName(int k) { return QString::fromStdString(coordinateName(vectorOf(k), componentOf(k))); }
 
 NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
     : QTableWidget(nodes, kCoordinatesPerNode, parent), lengthScale_(lengthScale) {
@@ -47,9 +45,7 @@ NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
 
 void NodeEditor::setNode(int n, const VecX& e) {
   updating_ = true;
-  for (int k = 0; k < kCoordinatesPerNode; ++k) {
-    showValue(n, k, e[nodeStart(n) + k]);
-  }
+  for (int k = 0; k < kCoordinatesPerNode; ++k) { showValue(n, k, e[nodeStart(n) + k]); }
   updating_ = false;
 }
 

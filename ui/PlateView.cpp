@@ -37,9 +37,7 @@ void useVtkSurfaceFormat() {
 }
 
 PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget* parent)
-    : QWidget(parent),
-      pipe_(std::make_unique<render::SurfacePipeline>(model, std::move(options))),
-      model_(model) {
+    : QWidget(parent), pipe_(std::make_unique<render::SurfacePipeline>(model, std::move(options))), model_(model) {
   overlay_ = std::make_unique<render::HandleOverlay>(pipe_->renderer());
   pipe_->setTwoSidedLighting(true);
   window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
@@ -70,9 +68,8 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   // The sampler's thread posts a queued call by name: the event is made, delivered and freed
   // inside Qt, whose own locks order it (a functor posted from the thread would be allocated by
   // our code and read on the UI thread through Qt's locks, which ThreadSanitizer cannot see).
-  sampler_ = std::make_unique<FrameSampler>(*pipe_, [this] {
-    QMetaObject::invokeMethod(this, "takeFrame", Qt::QueuedConnection);
-  });
+  sampler_ = std::make_unique<FrameSampler>(
+      *pipe_, [this] { QMetaObject::invokeMethod(this, "takeFrame", Qt::QueuedConnection); });
 }
 
 PlateView::~PlateView() {
@@ -156,7 +153,8 @@ void PlateView::requestRender() {
   if (renderPending_) return;
   renderPending_ = true;
   QMetaObject::invokeMethod(
-      this, [this] {
+      this,
+      [this] {
         if (renderPending_) renderNow();
       },
       Qt::QueuedConnection);
@@ -188,13 +186,14 @@ QImage PlateView::grabFramebuffer() {
   const int* size = window_->GetSize();
   const int w = size[0], h = size[1];
   auto rgba = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  window_->SetReadyForRendering(true);  // VTK reads only from a window ready for rendering
+  window_->SetReadyForRendering(true);                         // VTK reads only from a window ready for rendering
   window_->GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, rgba);  // VTK's render framebuffer
   window_->SetReadyForRendering(false);
   QImage img(w, h, QImage::Format_RGBA8888);
   const unsigned char* src = rgba->GetPointer(0);
   for (int y = 0; y < h; ++y)  // OpenGL's rows go up
-    std::copy(src + 4 * static_cast<size_t>(w) * (h - 1 - y), src + 4 * static_cast<size_t>(w) * (h - y), img.scanLine(y));
+    std::copy(src + 4 * static_cast<size_t>(w) * (h - 1 - y), src + 4 * static_cast<size_t>(w) * (h - y),
+              img.scanLine(y));
   return img;
 }
 
@@ -263,7 +262,7 @@ bool PlateView::waitForFrame(int timeoutMs) {
 void PlateView::takeFrame() {
   const auto r = sampler_->take();
   if (!r || !r->frame) return requestRender();  // the handles may have moved
-  pipe_->show(*r->frame, false);  // the arrows follow e_, which may be newer than the frame
+  pipe_->show(*r->frame, false);                // the arrows follow e_, which may be newer than the frame
   pipe_->setArrows(drawnState());
   lastSampleSeconds_ = r->seconds;
   lastSampling_ = r->sampling;
@@ -476,7 +475,8 @@ void PlateView::mouseMoveEvent(QMouseEvent* e) {
     v = keepFixed(freeComponents(model_, drag_.node, drag_.vector), before, v);
     e_.segment<3>(coordinateIndex(drag_.node, drag_.vector)) = v;
     const std::vector<Vec3> pos = handlePositions(e_, model_.mesh.nodeCount(), pipe_->arrowScale());
-    for (int q = 0; q < kVectorsPerNode; ++q) overlay_->move(nodalColumn(drag_.node, q), pos[nodalColumn(drag_.node, q)]);
+    for (int q = 0; q < kVectorsPerNode; ++q)
+      overlay_->move(nodalColumn(drag_.node, q), pos[nodalColumn(drag_.node, q)]);
     pipe_->setArrows(e_);
     requestFrame(dragSampling_);
     hoverText_ = QString::fromStdString(handleDescription(model_, e_, drag_));
@@ -508,7 +508,8 @@ void PlateView::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void PlateView::wheelEvent(QWheelEvent* e) {
-  interactor_->InvokeEvent(e->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
+  interactor_->InvokeEvent(
+      e->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
   if (!drag_.valid()) setHover(pick(e->position()), e->globalPosition());  // the handles moved under the mouse
   requestRender();
 }

@@ -28,8 +28,7 @@ bool PlateWindow::event(QEvent* e) {
       // take, and a scene dropped here, go on from it to the main window as from any widget.
       QApplication::sendEvent(view_, e);
       return true;
-    default:
-      return QWindow::event(e);
+    default: return QWindow::event(e);
   }
 }
 

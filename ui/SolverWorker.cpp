@@ -66,15 +66,13 @@ void SolverWorker::start(const Scene& scene, bool paused) {
       if (sum.inversion.happened()) {
         status += "; " + sum.inversion.sentence();
         invertedElement_ = sum.inversion.element;
-      } else if (const auto at = sum.message.find("element "); !sum.ok() && at != std::string::npos &&
-                                                               sum.message.find("inverted") != std::string::npos) {
+      } else if (const auto at = sum.message.find("element ");
+                 !sum.ok() && at != std::string::npos && sum.message.find("inverted") != std::string::npos) {
         // analysis.inversion = "stop": the run failed with InvertedElementError, whose message
         // ("element N is inverted: …") is the only place the summary keeps the element.
         invertedElement_ = std::atoi(sum.message.c_str() + at + 8);
       }
-    } catch (const std::exception& e) {
-      status = std::string("failed: ") + e.what();
-    }
+    } catch (const std::exception& e) { status = std::string("failed: ") + e.what(); }
     status_.store(std::make_shared<const std::string>(status));
     holding_ = true;
     running_ = false;

@@ -22,12 +22,12 @@ namespace ancf::ui {
 
 /// One output row of the run, as the worker published it.
 struct Snapshot {
-  long serial = 0;     ///< 1, 2, … in publication order
-  double t = 0;        ///< time [s], or the load factor τ of a static analysis
-  VecX e;              ///< the coordinates at t
-  EnergyRow energy;    ///< the energy account at t
-  double progress = 0; ///< t / t_end (τ for statics), in [0, 1]
-  RunRecord record;    ///< the run record at t (steps, the last step's Newton iterations, step size, inversion)
+  long serial = 0;      ///< 1, 2, … in publication order
+  double t = 0;         ///< time [s], or the load factor τ of a static analysis
+  VecX e;               ///< the coordinates at t
+  EnergyRow energy;     ///< the energy account at t
+  double progress = 0;  ///< t / t_end (τ for statics), in [0, 1]
+  RunRecord record;     ///< the run record at t (steps, the last step's Newton iterations, step size, inversion)
 };
 
 class SolverWorker {

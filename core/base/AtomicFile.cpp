@@ -61,7 +61,8 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     }
     if (!f) {
       const int err = errno;
-      throw std::runtime_error("cannot write " + file.temporaryPath() + (err ? std::string(": ") + std::strerror(err) : ""));
+      throw std::runtime_error("cannot write " + file.temporaryPath() +
+                               (err ? std::string(": ") + std::strerror(err) : ""));
     }
   }
   file.commit();

@@ -50,16 +50,14 @@ inline const char* NumericalError::kindName(Kind k) { return nameOf(kNumericalEr
 class InvertedElementError : public NumericalError {
  public:
   InvertedElementError(int el, double x, double y, double z, double det)
-      : NumericalError(Kind::InvertedElement, message(el, x, y, z, det)),
-        element(el), xi(x), eta(y), zeta(z), detF(det) {}
+      : NumericalError(Kind::InvertedElement, message(el, x, y, z, det)), element(el), xi(x), eta(y), zeta(z), detF(det) {}
   int element;
   double xi, eta, zeta, detF;
 
  private:
   static std::string message(int el, double xi, double eta, double zeta, double detF) {
-    return "element " + std::to_string(el) + " is inverted: det F = " + formatNumber(detF) +
-           " at (xi, eta, zeta) = (" + formatNumber(xi) + ", " + formatNumber(eta) + ", " +
-           formatNumber(zeta) + ")";
+    return "element " + std::to_string(el) + " is inverted: det F = " + formatNumber(detF) + " at (xi, eta, zeta) = (" +
+           formatNumber(xi) + ", " + formatNumber(eta) + ", " + formatNumber(zeta) + ")";
   }
 };
 

@@ -20,8 +20,8 @@ namespace ancf {
 enum class MaterialLaw { Svk, SvkDecoupledThickness };
 
 /// material.law.
-inline constexpr std::array<EnumName<MaterialLaw>, 2> kMaterialLaws{{
-    {MaterialLaw::Svk, "svk"}, {MaterialLaw::SvkDecoupledThickness, "svk-decoupled-thickness"}}};
+inline constexpr std::array<EnumName<MaterialLaw>, 2> kMaterialLaws{
+    {{MaterialLaw::Svk, "svk"}, {MaterialLaw::SvkDecoupledThickness, "svk-decoupled-thickness"}}};
 
 /// Voigt order of strains and stresses: (11, 22, 33, 12, 13, 23); strains with engineering
 /// shears (γ_12 = 2 ε_12), so that W = ½ vᵀ C v and S = C v.
@@ -108,9 +108,7 @@ ANCF_POINTWISE SymmetricTensor greenStrainIncrement(const PointMatrix& F, const 
 /// The same ε and dε as Eigen tensors, for the point loops on 3 × 3 matrices (Eigen sums the
 /// products in its own order: these differ from the forms above in the last bit).
 inline Mat3 greenStrain(const Mat3& F) { return 0.5 * (F.transpose() * F - Mat3::Identity()); }
-inline Mat3 greenStrainIncrement(const Mat3& F, const Mat3& D) {
-  return 0.5 * (F.transpose() * D + D.transpose() * F);
-}
+inline Mat3 greenStrainIncrement(const Mat3& F, const Mat3& D) { return 0.5 * (F.transpose() * D + D.transpose() * F); }
 
 /// St. Venant–Kirchhoff ("svk"), S = λ tr(ε) I + 2 μ ε, W = ½ λ tr(ε)² + μ ε : ε. S is linear
 /// in ε: stress() of a strain increment dε is the tangent action dS = C : dε, and (λ, μ) are the

@@ -18,12 +18,12 @@ enum class ElementNode : int { A = 0, B = 1, C = 2, D = 3 };
 /// The four nodal vectors: the position r and the gradients r_x, r_y, r_z.
 enum class NodalVector : int { r = 0, r_x = 1, r_y = 2, r_z = 3 };
 
-inline constexpr int kComponents = 3;            ///< x, y, z of each nodal vector
-inline constexpr int kVectorsPerNode = 4;        ///< r, r_x, r_y, r_z
-inline constexpr int kNodesPerElement = 4;       ///< A, B, C, D
-inline constexpr int kCoordinatesPerNode = kVectorsPerNode * kComponents;          ///< 12
+inline constexpr int kComponents = 3;                                                  ///< x, y, z of each nodal vector
+inline constexpr int kVectorsPerNode = 4;                                              ///< r, r_x, r_y, r_z
+inline constexpr int kNodesPerElement = 4;                                             ///< A, B, C, D
+inline constexpr int kCoordinatesPerNode = kVectorsPerNode * kComponents;              ///< 12
 inline constexpr int kCoordinatesPerElement = kNodesPerElement * kCoordinatesPerNode;  ///< 48
-inline constexpr int kShapeFunctions = kNodesPerElement * kVectorsPerNode;         ///< 16
+inline constexpr int kShapeFunctions = kNodesPerElement * kVectorsPerNode;             ///< 16
 
 /// The names used in scenes, files and the GUI, indexed by the enum's value.
 inline constexpr std::array<const char*, kVectorsPerNode> kNodalVectorNames = {"r", "r_x", "r_y", "r_z"};

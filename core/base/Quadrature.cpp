@@ -23,7 +23,10 @@ GaussRule makeRule(int n) {
         p0 = p1;
         p1 = p2;
       }
-      if (n == 1) { p1 = x; p0 = 1.0; }
+      if (n == 1) {
+        p1 = x;
+        p0 = 1.0;
+      }
       dp = n * (x * p1 - p0) / (x * x - 1.0);
       double dx = p1 / dp;
       x -= dx;
@@ -47,8 +50,7 @@ GaussRule makeRule(int n) {
 
 const GaussRule& gaussRule01(int n) {
   if (n < 1 || n > 10)
-    throw std::invalid_argument("Gauss rule with " + std::to_string(n) +
-                                " points requested; 1 to 10 are available");
+    throw std::invalid_argument("Gauss rule with " + std::to_string(n) + " points requested; 1 to 10 are available");
   static GaussRule rules[11];
   static std::once_flag flags[11];
   std::call_once(flags[n], [n] { rules[n] = makeRule(n); });

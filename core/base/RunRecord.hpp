@@ -49,11 +49,11 @@ struct StepReport {
 /// The first quadrature point where det F ≤ 0, in a run that went on (analysis.inversion =
 /// "warn"). Written by Simulation::commit for each accepted state.
 struct InversionReport {
-  double t = -1;              ///< time of the first accepted state with det F ≤ 0 [s] (τ for statics); < 0: none
-  int element = -1;           ///< its element (0-based)
+  double t = -1;     ///< time of the first accepted state with det F ≤ 0 [s] (τ for statics); < 0: none
+  int element = -1;  ///< its element (0-based)
   double xi = 0, eta = 0, zeta = 0;  ///< its point in the element's reference cube [1]
-  double detF = 0;            ///< det F there [1]
-  int maxPoints = 0;          ///< most points inverted at once in an accepted state
+  double detF = 0;                   ///< det F there [1]
+  int maxPoints = 0;                 ///< most points inverted at once in an accepted state
   bool happened() const { return t >= 0; }
   std::string sentence() const {
     return "det F <= 0 first at t = " + formatNumber(t, 6) + " s in element " + std::to_string(element) +
@@ -88,8 +88,8 @@ struct RunRecord {
   double maxEnergyError = 0;    ///< largest |energy error| of the output rows [1] (Simulation::writeRow)
   double finalEnergyError = 0;  ///< energy error of the last output row [1] (Simulation::writeRow)
   double stableStep = 0;        ///< explicit: 2/ω_max estimated at t = 0 [s]; 0: not estimated (checkStableStep)
-  double wallSeconds = 0;       ///< computing time, summed over the run and its resumptions [s] (Simulation::chargeTime)
-  int resumes = 0;              ///< times the run was resumed from a checkpoint (the `run --resume` command)
+  double wallSeconds = 0;  ///< computing time, summed over the run and its resumptions [s] (Simulation::chargeTime)
+  int resumes = 0;         ///< times the run was resumed from a checkpoint (the `run --resume` command)
 
   /// Fold in one accepted step: the one place the step counters grow.
   void countStep(const StepReport& r) {

@@ -17,7 +17,11 @@ struct TimeFunction {
   double frequency = 0;  ///< [Hz]
   double phase = 0;      ///< [rad]
 
-  static TimeFunction constant(double c) { TimeFunction f; f.value = c; return f; }
+  static TimeFunction constant(double c) {
+    TimeFunction f;
+    f.value = c;
+    return f;
+  }
   double operator()(double t) const { return eval(t, 0); }
   double rateAt(double t) const { return eval(t, 1); }
   double accelerationAt(double t) const { return eval(t, 2); }
@@ -26,9 +30,10 @@ struct TimeFunction {
 };
 
 /// The kind of a time function: constraints[].motion.kind, loads[].scale.kind.
-inline constexpr std::array<EnumName<TimeFunction::Kind>, 4> kTimeFunctionKinds{{{TimeFunction::Kind::Constant, "constant"},
-                                                                                {TimeFunction::Kind::Linear, "linear"},
-                                                                                {TimeFunction::Kind::Ramp, "ramp"},
-                                                                                {TimeFunction::Kind::Sine, "sine"}}};
+inline constexpr std::array<EnumName<TimeFunction::Kind>, 4> kTimeFunctionKinds{
+    {{TimeFunction::Kind::Constant, "constant"},
+     {TimeFunction::Kind::Linear, "linear"},
+     {TimeFunction::Kind::Ramp, "ramp"},
+     {TimeFunction::Kind::Sine, "sine"}}};
 
 }  // namespace ancf

@@ -22,9 +22,7 @@ using Mat16x3 = Eigen::Matrix<double, 16, 3>;
 using VecX = Eigen::VectorXd;
 
 /// Reshape the 48-vector e into the 3×16 matrix of nodal vectors (column 4 j + q).
-inline Mat3x16 asNodalMatrix(const Vec48& e) {
-  return Eigen::Map<const Mat3x16>(e.data());
-}
+inline Mat3x16 asNodalMatrix(const Vec48& e) { return Eigen::Map<const Mat3x16>(e.data()); }
 inline Vec48 asVector(const Mat3x16& E) {
   Vec48 v;
   Eigen::Map<Mat3x16>(v.data()) = E;

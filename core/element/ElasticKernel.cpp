@@ -50,7 +50,7 @@ void basisTimes(const PointBasis& b, const Mat3x16& X, Eigen::Matrix<double, Eig
 
 /// Q (3 × 16) = Pᵀ G with P 3n × 3: the force gathered from the points' weighted stresses.
 void gatherForce(const PointBasis& b, const Eigen::Matrix<double, Eigen::Dynamic, 3>& PT, double* Q) {
-  Eigen::Map<Eigen::Matrix<double, 16, 3, Eigen::RowMajor>> Qt(Q);  // Qᵀ over Q's storage
+  Eigen::Map<Eigen::Matrix<double, 16, 3, Eigen::RowMajor>> Qt(Q);                // Qᵀ over Q's storage
   for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = b.G.transpose() * PT.col(i);  // three GEMVs
 }
 
@@ -75,8 +75,7 @@ void pointwise(const PointBasis& b, const SvkLaw law, ElasticWorkspace& s) {
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c) Fp.m[i][c] = f[i * ld + c * n + p];
     const auto& F = Fp.m;
-    det[p] = F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
-             F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
+    det[p] = F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) - F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
              F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]);
     const SymmetricTensor e = greenStrain(Fp);
     const double wp = w[p];
@@ -131,8 +130,8 @@ Mat3 gradientAtPoint(const Eigen::Matrix<double, Eigen::Dynamic, 3>& FT, int n, 
 /// symmetric rank-6n update of the stacked Z_p = √w L_pᵀ B_p, where B_p (6 × 48) maps de to
 /// the Voigt strain increment: row (c c) = G(k, c) F(:, c)ᵀ, row (c d) = G(k, d) F(:, c)ᵀ +
 /// G(k, c) F(:, d)ᵀ at columns 3k … 3k + 2. About 2 × the force and 4 × the tangent of "svk".
-void linearLawTerms(const ElementReference& ref, const Mat3x16& E, ElasticWorkspace& s, double* U, Vec48* Q,
-                    Mat48* K, int elementId, InversionCount* inversions) {
+void linearLawTerms(const ElementReference& ref, const Mat3x16& E, ElasticWorkspace& s, double* U, Vec48* Q, Mat48* K,
+                    int elementId, InversionCount* inversions) {
   const PointBasis& b = *ref.basis;
   const std::vector<Mat6>& roots = *ref.stiffnessRoots;
   const int n = b.n, rows = 3 * n;
@@ -187,8 +186,8 @@ void linearLawTerms(const ElementReference& ref, const Mat3x16& E, ElasticWorksp
 
 }  // namespace
 
-void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& s,
-                  double* U, Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
+void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& s, double* U,
+                  Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
   if (!mat.isotropic()) {
     if (!ref.stiffnessRoots) throw std::logic_error("element reference built for another material law");
     return linearLawTerms(ref, E, s, U, Q, K, elementId, inversions);
@@ -253,8 +252,8 @@ void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x1
     }
 }
 
-Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                   const Mat3x16& V, ElasticWorkspace& s) {
+Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E, const Mat3x16& V,
+                   ElasticWorkspace& s) {
   // dQ = Σ_p w (dF S + F dS) G_pᵀ with dF = V G_p, dε = sym(Fᵀ dF) and dS the law's stress of dε
   // (both laws are linear in ε).
   const PointBasis& b = *ref.basis;

@@ -35,8 +35,8 @@ Mat16 integrateMass(const ElementSize& size, const Mat3x16& E0, double rho, bool
 
 }  // namespace
 
-std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat3x16& E0,
-                                              double rho, ElementReferenceCache* cache) {
+std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat3x16& E0, double rho,
+                                              ElementReferenceCache* cache) {
   if (cache) {
     if (std::shared_ptr<const Mat16> same = cache->unitMass(size, rho)) {
       // Valid only for references with det J0 = 1; check at the element centre and corners.
@@ -107,8 +107,7 @@ std::vector<long long> basisKey(const ElementSize& size, const Mat3x16& E0, cons
   return key;
 }
 
-std::shared_ptr<const PointBasis> buildBasis(const ElementSize& size, const Mat3x16& E0,
-                                             const QuadratureOrder& q) {
+std::shared_ptr<const PointBasis> buildBasis(const ElementSize& size, const Mat3x16& E0, const QuadratureOrder& q) {
   const GaussRule& gp = gaussRule01(q.inPlane);
   const GaussRule& gz = gaussRule01(q.thickness);
   const double abt = size.a * size.b * size.t;
@@ -144,9 +143,8 @@ std::shared_ptr<const PointBasis> buildBasis(const ElementSize& size, const Mat3
 
 }  // namespace
 
-ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0,
-                                      const Material& mat, const QuadratureOrder& q,
-                                      ElementReferenceCache* cache) {
+ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0, const Material& mat,
+                                      const QuadratureOrder& q, ElementReferenceCache* cache) {
   std::vector<long long> key;
   if (cache) {
     try {
@@ -163,9 +161,7 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
         ref.E0 = E0;
         return ref;
       }
-    } catch (const std::overflow_error&) {
-      key.clear();
-    }
+    } catch (const std::overflow_error&) { key.clear(); }
   }
   ElementReference ref;
   ref.size = size;
@@ -186,8 +182,8 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
     for (const Vec3& nrm : ref.basis->normal) {
       Eigen::LLT<Mat6> llt(mat.voigtStiffness(nrm));
       if (llt.info() != Eigen::Success)
-        throw SceneError(std::string("the material law ") + Material::lawName(mat.law) + " is not positive definite for E = " +
-                         formatNumber(mat.E) + ", nu = " + formatNumber(mat.nu));
+        throw SceneError(std::string("the material law ") + Material::lawName(mat.law) +
+                         " is not positive definite for E = " + formatNumber(mat.E) + ", nu = " + formatNumber(mat.nu));
       roots->push_back(llt.matrixL());
     }
     ref.stiffnessRoots = std::move(roots);

@@ -28,12 +28,12 @@ struct QuadratureOrder {
 struct PointBasis {
   int n = 0;                                    ///< quadrature points
   Eigen::Matrix<double, Eigen::Dynamic, 16> G;  ///< 3n × 16: G(c n + p, i) = ∂S_i/∂X_c at p [1/m]
-  Eigen::VectorXd weight;       ///< Gauss weight × det J0 × a b t: the reference volume of p [m³]
-  Eigen::VectorXd sqrtWeight;   ///< √weight
-  Eigen::MatrixXd GG;           ///< 136 × n: packed upper triangle (k ≤ l, index l(l+1)/2 + k) of G_p G_pᵀ
-  std::vector<Vec3> at;         ///< (ξ, η, ζ) of each point
-  std::vector<Vec3> normal;     ///< r0_x × r0_y at each point: the reference mid-surface normal direction
-  double volume = 0;            ///< Σ weight [m³]
+  Eigen::VectorXd weight;                       ///< Gauss weight × det J0 × a b t: the reference volume of p [m³]
+  Eigen::VectorXd sqrtWeight;                   ///< √weight
+  Eigen::MatrixXd GG;        ///< 136 × n: packed upper triangle (k ≤ l, index l(l+1)/2 + k) of G_p G_pᵀ
+  std::vector<Vec3> at;      ///< (ξ, η, ζ) of each point
+  std::vector<Vec3> normal;  ///< r0_x × r0_y at each point: the reference mid-surface normal direction
+  double volume = 0;         ///< Σ weight [m³]
   /// ∂S/∂X at point p as a 16 × 3 matrix (row i: ∇S_{i+1}).
   Mat16x3 gradientAt(int p) const {
     Mat16x3 g;
@@ -45,14 +45,14 @@ struct PointBasis {
 /// Everything about one element that does not change during a run (its "model" part).
 struct ElementReference {
   ElementSize size;
-  Mat3x16 E0;                          ///< reference nodal vectors
+  Mat3x16 E0;                               ///< reference nodal vectors
   std::shared_ptr<const PointBasis> basis;  ///< elastic quadrature
   std::shared_ptr<const Mat16> scalarMass;  ///< M̄_ij = ∫ ρ S_i S_j dV0; M = M̄ ⊗ I₃ [kg, m]
-  Vec16 massMoments;                   ///< m_i = ∫ ρ S_i dV0; gravity Q_g,i = m_i g [kg]
+  Vec16 massMoments;                        ///< m_i = ∫ ρ S_i dV0; gravity Q_g,i = m_i g [kg]
   /// For laws other than "svk": L_p with C_p = L_p L_pᵀ (Cholesky of the Voigt stiffness at
   /// each quadrature point, in the reference frame) [√Pa]; null for "svk".
   std::shared_ptr<const std::vector<Mat6>> stiffnessRoots;
-  double volume = 0;                   ///< reference volume [m³]
+  double volume = 0;  ///< reference volume [m³]
 };
 
 /// Elements already built while compiling a mesh, found again for elements whose reference
@@ -67,6 +67,7 @@ class ElementReferenceCache {
   /// The mass of an earlier reference with det J0 = 1 of this size and density, or null.
   std::shared_ptr<const Mat16> unitMass(const ElementSize& size, double rho) const;
   void insertUnitMass(const ElementSize& size, double rho, std::shared_ptr<const Mat16> mass);
+
  private:
   struct Entry {
     std::vector<long long> key;
@@ -83,15 +84,14 @@ class ElementReferenceCache {
 
 /// Scalar mass matrix M̄ by Gauss quadrature (6×6×3 points: exact for flat and rigidly placed
 /// references, whose det J0 = 1). With a cache, shared per (a, b, t, ρ) among such references.
-std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat3x16& E0,
-                                              double rho, ElementReferenceCache* cache = nullptr);
+std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat3x16& E0, double rho,
+                                              ElementReferenceCache* cache = nullptr);
 
 /// Build the constant data of an element; throws InvertedElementError (element −1) where the
 /// reference itself has det J0 ≤ 0. With a cache, the basis and the mass are shared with an
 /// earlier element of the same shape.
-ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0,
-                                      const Material& mat, const QuadratureOrder& q,
-                                      ElementReferenceCache* cache = nullptr);
+ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0, const Material& mat,
+                                      const QuadratureOrder& q, ElementReferenceCache* cache = nullptr);
 
 /// Full 48×48 mass matrix M = M̄ ⊗ I₃ in the local index layout.
 Mat48 expandMass(const Mat16& Mbar);
@@ -120,15 +120,15 @@ struct InversionCount {
 /// assembly keeps one per OpenMP thread in its AssemblyResult). Nothing in it carries over from
 /// one evaluation to the next.
 struct ElasticWorkspace {
-  Eigen::Matrix<double, Eigen::Dynamic, 3> FT;   ///< 3n × 3: FT(c n + p, i) = F_p(i, c)
-  Eigen::Matrix<double, Eigen::Dynamic, 3> PT;   ///< 3n × 3: w_p P_p(i, c), then for tangentTimes
-  Eigen::Matrix<double, Eigen::Dynamic, 3> VT;   ///< 3n × 3: dF for tangentTimes
+  Eigen::Matrix<double, Eigen::Dynamic, 3> FT;  ///< 3n × 3: FT(c n + p, i) = F_p(i, c)
+  Eigen::Matrix<double, Eigen::Dynamic, 3> PT;  ///< 3n × 3: w_p P_p(i, c), then for tangentTimes
+  Eigen::Matrix<double, Eigen::Dynamic, 3> VT;  ///< 3n × 3: dF for tangentTimes
   Eigen::VectorXd det, density;
-  Eigen::Matrix<double, Eigen::Dynamic, 6> SW;   ///< n × 6: w S (00, 11, 22, 01, 02, 12)
-  Eigen::Matrix<double, Eigen::Dynamic, 6> BW;   ///< n × 6: w μ F Fᵀ (same order)
-  Eigen::Matrix<double, Eigen::Dynamic, 48> H;   ///< n × 48: √w H_p(c, k) at column 16 c + k
-  Eigen::Matrix<double, Eigen::Dynamic, 16> Y;   ///< 3n × 16: rows c n + p of G_p (w S_p)
-  Eigen::Matrix<double, Eigen::Dynamic, 48> Z;   ///< 6n × 48: √w L_pᵀ B_p (laws other than "svk")
+  Eigen::Matrix<double, Eigen::Dynamic, 6> SW;  ///< n × 6: w S (00, 11, 22, 01, 02, 12)
+  Eigen::Matrix<double, Eigen::Dynamic, 6> BW;  ///< n × 6: w μ F Fᵀ (same order)
+  Eigen::Matrix<double, Eigen::Dynamic, 48> H;  ///< n × 48: √w H_p(c, k) at column 16 c + k
+  Eigen::Matrix<double, Eigen::Dynamic, 16> Y;  ///< 3n × 16: rows c n + p of G_p (w S_p)
+  Eigen::Matrix<double, Eigen::Dynamic, 48> Z;  ///< 6n × 48: √w L_pᵀ B_p (laws other than "svk")
   Eigen::Matrix<double, 48, 48> M;
   Eigen::Matrix<double, 136, 6> A;
   Mat16 geo;
@@ -140,8 +140,8 @@ struct ElasticWorkspace {
 /// (F = G Eᵀ in one product, the law pointwise on vectors over the points (SvkLaw,
 /// Material.hpp), Q = Pᵀ G in one product; the tangent from one symmetric rank-n update and two
 /// 16 × 16 products, see ElasticKernel.cpp), in the caller's workspace.
-void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& work,
-                  double* U, Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
+void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& work, double* U,
+                  Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
 
 /// The same in a workspace of its own (allocates: for one-off evaluations).
 inline void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, double* U, Vec48* Q,
@@ -153,18 +153,16 @@ inline void elasticTerms(const ElementReference& ref, const Material& mat, const
 /// The same terms point by point in 3 × 3 blocks (the straightforward loop): the reference the
 /// tests hold the batched kernel to, and the baseline of the benchmark. "svk" only (throws
 /// std::logic_error for another law).
-void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                          double* U, Vec48* Q, Mat48* K, int elementId = -1,
-                          InversionCount* inversions = nullptr);
+void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E, double* U, Vec48* Q,
+                          Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
 
 /// K(e) v without forming K: the directional derivative of Q_k along v (for damping), in the
 /// caller's workspace.
-Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                   const Mat3x16& V, ElasticWorkspace& work);
+Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E, const Mat3x16& V,
+                   ElasticWorkspace& work);
 
 /// The same in a workspace of its own (allocates: for one-off evaluations).
-inline Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E,
-                          const Mat3x16& V) {
+inline Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E, const Mat3x16& V) {
   ElasticWorkspace work;
   return tangentTimes(ref, mat, E, V, work);
 }

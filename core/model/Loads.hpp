@@ -21,10 +21,10 @@ struct Load {
   Vec3 vector = Vec3::Zero();  ///< g [m/s²], point force [N], line load [N/m] or moment per length [N·m/m]
   double pressure = 0;         ///< [Pa]; positive along +n (fixed n0 = r_x0 × r_y0 or follower n)
   bool follower = false;
-  int element = 0;             ///< Point: element of the material point; Line, Moment: element of the edge
-  double xi = 0, eta = 0;      ///< Point: location in the element
-  int edge = 0;                ///< Line, Moment: 0 = AB (η=0), 1 = BC (ξ=1), 2 = CD (η=1), 3 = DA (ξ=0)
-  std::vector<int> elements;   ///< Pressure: loaded elements
+  int element = 0;            ///< Point: element of the material point; Line, Moment: element of the edge
+  double xi = 0, eta = 0;     ///< Point: location in the element
+  int edge = 0;               ///< Line, Moment: 0 = AB (η=0), 1 = BC (ξ=1), 2 = CD (η=1), 3 = DA (ξ=0)
+  std::vector<int> elements;  ///< Pressure: loaded elements
   /// Multiplier of the load in time (dynamics) or in pseudo-time τ ∈ [0, 1] (statics).
   /// Absent: 1 in dynamics, τ in statics.
   std::optional<TimeFunction> scale;

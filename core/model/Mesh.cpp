@@ -45,12 +45,10 @@ void Mesh::check() const {
     std::set<int> seen;
     for (int n : elements[el].nodes) {
       if (n < 0 || n >= nodeCount())
-        throw SceneError("element " + std::to_string(el) + " refers to node " +
-                         std::to_string(n) + ", but there are " + std::to_string(nodeCount()) +
-                         " nodes");
+        throw SceneError("element " + std::to_string(el) + " refers to node " + std::to_string(n) + ", but there are " +
+                         std::to_string(nodeCount()) + " nodes");
       if (!seen.insert(n).second)
-        throw SceneError("element " + std::to_string(el) + " uses node " + std::to_string(n) +
-                         " twice");
+        throw SceneError("element " + std::to_string(el) + " uses node " + std::to_string(n) + " twice");
     }
     const ElementSize& s = elements[el].size;
     if (!(s.a > 0 && s.b > 0 && s.t > 0))

@@ -67,11 +67,9 @@ Model Model::compile(ModelSpec spec) {
   for (int el = 0; el < mesh.elementCount(); ++el) {
     checkPositionsResolved(mesh, el);
     try {
-      d.elements.push_back(makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material,
-                                                spec.quadrature, &shapes));
-    } catch (const InvertedElementError& err) {
-      throw InvertedElementError(el, err.xi, err.eta, err.zeta, err.detF);
-    }
+      d.elements.push_back(
+          makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material, spec.quadrature, &shapes));
+    } catch (const InvertedElementError& err) { throw InvertedElementError(el, err.xi, err.eta, err.zeta, err.detF); }
   }
   const int n = mesh.dofCount();
   if (spec.initialPositions.size() == 0) spec.initialPositions = mesh.referenceVector();
@@ -157,8 +155,7 @@ VecX massTimes(const Model& m, const VecX& x) {
 
 double kineticEnergy(const Model& m, const VecX& v) { return 0.5 * v.dot(massTimes(m, v)); }
 
-Vec3 materialPosition(const Model& m, const VecX& e, int el, double xi, double eta,
-                      double zeta) {
+Vec3 materialPosition(const Model& m, const VecX& e, int el, double xi, double eta, double zeta) {
   return position(shapeFunctions(m.mesh.elements[el].size, xi, eta, zeta), m.mesh.gather(el, e));
 }
 

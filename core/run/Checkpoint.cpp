@@ -69,9 +69,15 @@ class Reader {
 };
 
 Json energyRowToJson(const EnergyRow& r) {
-  return {{"t", r.t}, {"kinetic", r.kinetic}, {"strain", r.strain}, {"gravity", r.gravity},
-          {"external_work", r.externalWork}, {"constraint_work", r.constraintWork},
-          {"dissipated", r.dissipated}, {"total", r.total}, {"error", r.error},
+  return {{"t", r.t},
+          {"kinetic", r.kinetic},
+          {"strain", r.strain},
+          {"gravity", r.gravity},
+          {"external_work", r.externalWork},
+          {"constraint_work", r.constraintWork},
+          {"dissipated", r.dissipated},
+          {"total", r.total},
+          {"error", r.error},
           {"inverted_points", r.invertedPoints}};
 }
 
@@ -205,8 +211,9 @@ RunState runStateFromJson(const Json& j) {
   g.failureKind = p.string("failure");
   if (p.has("inversion")) {
     const Reader i = p.object("inversion");
-    g.inversion = {i.number("t"), static_cast<int>(i.integer("element")), i.number("xi"), i.number("eta"),
-                   i.number("zeta"), i.number("det_F"), static_cast<int>(i.integer("max_points"))};
+    g.inversion = {
+        i.number("t"),     static_cast<int>(i.integer("element")),   i.number("xi"), i.number("eta"), i.number("zeta"),
+        i.number("det_F"), static_cast<int>(i.integer("max_points"))};
   }
   return s;
 }
@@ -224,16 +231,13 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, double ever
 
 Checkpoint readCheckpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SceneError(path + ": no checkpoint there (start the run with --checkpoint-every T to write one)");
+  if (!in) throw SceneError(path + ": no checkpoint there (start the run with --checkpoint-every T to write one)");
   std::stringstream ss;
   ss << in.rdbuf();
   Json j;
   try {
     j = Json::parse(ss.str());
-  } catch (const Json::parse_error& e) {
-    throw SceneError(path + ": not a complete checkpoint (" + e.what() + ")");
-  }
+  } catch (const Json::parse_error& e) { throw SceneError(path + ": not a complete checkpoint (" + e.what() + ")"); }
   try {
     const Reader r(j, "");
     if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
@@ -249,9 +253,7 @@ Checkpoint readCheckpoint(const std::string& path) {
     c.scene = j["scene"];
     c.state = runStateFromJson(r.at("state"));
     return c;
-  } catch (const SceneError& e) {
-    throw SceneError(path + ": " + e.what());
-  }
+  } catch (const SceneError& e) { throw SceneError(path + ": " + e.what()); }
 }
 
 Scene checkpointScene(const Checkpoint& c, const std::vector<std::string>& overrides) {

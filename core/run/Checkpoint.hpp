@@ -19,9 +19,9 @@ Json runStateToJson(const RunState& s);
 RunState runStateFromJson(const Json& j);
 
 struct Checkpoint {
-  std::string source;   ///< the scene file the run was started from
-  Json scene;           ///< resolvedSceneJson
-  double every = 0;     ///< the checkpoint interval of the run [s]
+  std::string source;  ///< the scene file the run was started from
+  Json scene;          ///< resolvedSceneJson
+  double every = 0;    ///< the checkpoint interval of the run [s]
   RunState state;
 };
 

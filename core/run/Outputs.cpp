@@ -63,7 +63,8 @@ CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : s
   std::string h = "t";
   for (const TrackedPoint& p : sc.output.points) h += "," + p.name + "_x," + p.name + "_y," + p.name + "_z";
   writeRow(points_, h, "points.csv");
-  writeRow(energy_, "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error,inverted_points", "energy.csv");
+  writeRow(energy_, "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error,inverted_points",
+           "energy.csv");
 }
 
 void CsvOutput::writeRow(std::ofstream& f, const std::string& row, const std::string& name) {
@@ -86,7 +87,8 @@ void CsvOutput::output(const Simulation&, const State& s, const EnergyRow& er) {
   }
   writeRow(points_, row, "points.csv");
   std::string e = exactNumber(er.t);
-  for (double v : {er.kinetic, er.strain, er.gravity, er.externalWork, er.constraintWork, er.dissipated, er.total, er.error})
+  for (double v :
+       {er.kinetic, er.strain, er.gravity, er.externalWork, er.constraintWork, er.dissipated, er.total, er.error})
     e += "," + exactNumber(v);
   e += "," + std::to_string(er.invertedPoints);
   writeRow(energy_, e, "energy.csv");

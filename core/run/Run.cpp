@@ -45,7 +45,7 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
       s.failureKind = "output";
       s.message = std::string("output failed: ") + e.what();
       try {
-        summary->write(s);  // into the space reserved for it
+        summary->write(s);               // into the space reserved for it
       } catch (const std::exception&) {  // that one cannot be written either: the error says it all
       }
     }

@@ -3,7 +3,8 @@
 namespace ancf {
 
 Json inversionToJson(const InversionReport& r, const char* timeKey) {
-  return {{timeKey, r.t}, {"element", r.element}, {"xi", r.xi}, {"eta", r.eta}, {"zeta", r.zeta}, {"det_F", r.detF}, {"max_points", r.maxPoints}};
+  return {{timeKey, r.t},    {"element", r.element},     {"xi", r.xi}, {"eta", r.eta}, {"zeta", r.zeta},
+          {"det_F", r.detF}, {"max_points", r.maxPoints}};
 }
 
 Json RunSummary::toJson() const {

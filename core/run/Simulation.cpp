@@ -27,8 +27,12 @@ Simulation::~Simulation() = default;
 
 NewtonSettings Simulation::newtonSettings() const {
   const AnalysisSettings& an = sc_.analysis;
-  return {an.newtonTol, an.newtonMaxIter, an.jacobian == AnalysisSettings::Jacobian::Reuse, stop_,
-          an.inversion == AnalysisSettings::Inversion::Warn, an.linearSolver};
+  return {an.newtonTol,
+          an.newtonMaxIter,
+          an.jacobian == AnalysisSettings::Jacobian::Reuse,
+          stop_,
+          an.inversion == AnalysisSettings::Inversion::Warn,
+          an.linearSolver};
 }
 
 bool Simulation::finished() const { return st_.record.ended(); }
@@ -77,9 +81,7 @@ void Simulation::notify(F&& call) {
   for (RunObserver* o : observers_) {
     try {
       call(*o);
-    } catch (const NumericalError& e) {
-      throw std::runtime_error(e.what());
-    }
+    } catch (const NumericalError& e) { throw std::runtime_error(e.what()); }
   }
 }
 
@@ -124,8 +126,9 @@ void Simulation::makeSolver() {
       integrator_ = std::make_unique<ExplicitIntegrator>(m, an.inversion == AnalysisSettings::Inversion::Warn);
       break;
     case Kind::Implicit:
-      integrator_ = an.scheme == AnalysisSettings::Scheme::HHT ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
-                                                               : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
+      integrator_ = an.scheme == AnalysisSettings::Scheme::HHT
+                        ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
+                        : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
       break;
   }
 }
@@ -143,14 +146,16 @@ void Simulation::checkStableStep() {
     p.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
   }
   if (p.stableStep > 0 && an.dt > p.stableStep) {
-    const std::string msg = "the time step dt = " + formatNumber(an.dt, 4) + " s exceeds the stable step 2/omega_max = " +
-                            formatNumber(p.stableStep, 4) + " s estimated at t = 0; use dt <= " +
-                            formatNumber(0.8 * p.stableStep, 4) + " s, or the implicit analysis";
+    const std::string msg = "the time step dt = " + formatNumber(an.dt, 4) +
+                            " s exceeds the stable step 2/omega_max = " + formatNumber(p.stableStep, 4) +
+                            " s estimated at t = 0; use dt <= " + formatNumber(0.8 * p.stableStep, 4) +
+                            " s, or the implicit analysis";
     if (an.stability == AnalysisSettings::Stability::Refuse) throw NumericalError(NumericalError::Kind::Unstable, msg);
     p.warnings.push_back(msg);
   } else if (p.stableStep > 0 && an.dt > 0.8 * p.stableStep) {
     p.warnings.push_back("dt = " + formatNumber(an.dt, 4) + " s is above 80% of the stable step estimate " +
-                         formatNumber(p.stableStep, 4) + " s; large deformation stiffens the plate and may lower it further");
+                         formatNumber(p.stableStep, 4) +
+                         " s; large deformation stiffens the plate and may lower it further");
   }
 }
 
@@ -172,9 +177,7 @@ void Simulation::start() {
       return;
     }
     case Kind::Static: account(statics_->initialize(st_.solver)); break;
-    default:
-      integrator_->initialize(st_.solver);
-      account(integrator_->forces());
+    default: integrator_->initialize(st_.solver); account(integrator_->forces());
   }
   writeRow();
 }
@@ -277,9 +280,7 @@ bool Simulation::advance() {
         if (!finished() && atEnd()) end(Status::Completed);
       }
     }
-  } catch (const StopRequested&) {
-    end(Status::Stopped);
-  } catch (const NumericalError& err) {
+  } catch (const StopRequested&) { end(Status::Stopped); } catch (const NumericalError& err) {
     fail(NumericalError::kindName(err.kind()), err.what());
   }
   if (!finished()) chargeTime();
@@ -294,8 +295,7 @@ bool Simulation::advanceToNextOutput() {
 }
 
 RunSummary Simulation::run() {
-  while (advance()) {
-  }
+  while (advance()) {}
   return summary();
 }
 
@@ -305,8 +305,7 @@ void Simulation::restore(const RunState& s) {
   const State& x = s.solver;
   if (x.e.size() != n || x.v.size() != n || x.a.size() != n)
     throw SceneError("the state has " + std::to_string(x.e.size()) + " coordinates; the model has " + std::to_string(n));
-  if (x.residual.size() != 0 && x.residual.size() != n)
-    throw SceneError("the state's residual has the wrong length");
+  if (x.residual.size() != 0 && x.residual.size() != n) throw SceneError("the state's residual has the wrong length");
   if (x.newtonMatrix.valid && x.newtonMatrix.e.size() != n)
     throw SceneError("the state's Newton matrix point has the wrong length");
   if (x.loadStepping.step > 0 && x.loadStepping.previous.size() != n)

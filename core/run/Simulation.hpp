@@ -107,7 +107,7 @@ class Simulation {
   EnergyAccount energy_;
   std::unique_ptr<Integrator> integrator_;  ///< explicit or implicit analyses
   std::unique_ptr<StaticSolver> statics_;   ///< static analyses
-  bool announce_ = false;  ///< a restored run: tell the observers before its next step
+  bool announce_ = false;                   ///< a restored run: tell the observers before its next step
   std::vector<RunObserver*> observers_;
   std::chrono::steady_clock::time_point since_;  ///< start of the time not yet charged
 };

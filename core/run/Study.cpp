@@ -55,9 +55,7 @@ bool isNumber(const std::string& s, double* v) {
     size_t used = 0;
     *v = std::stod(s, &used);
     return used == s.size() && std::isfinite(*v);
-  } catch (const std::exception&) {
-    return false;
-  }
+  } catch (const std::exception&) { return false; }
 }
 
 std::string csvField(const std::string& s) {
@@ -209,12 +207,13 @@ PointHistory parsePointHistory(const std::string& text, const std::string& sourc
     std::vector<double> row;
     while (std::getline(ls, cell, ',')) {
       double v = 0;
-      if (!isNumber(cell, &v)) throw SceneError(source + ":" + std::to_string(lineNo) + ": not a number: \"" + cell + "\"");
+      if (!isNumber(cell, &v))
+        throw SceneError(source + ":" + std::to_string(lineNo) + ": not a number: \"" + cell + "\"");
       row.push_back(v);
     }
     if (row.size() != h.columns.size() + 1)
-      throw SceneError(source + ":" + std::to_string(lineNo) + ": " + std::to_string(row.size()) + " values, expected " +
-                       std::to_string(h.columns.size() + 1));
+      throw SceneError(source + ":" + std::to_string(lineNo) + ": " + std::to_string(row.size()) +
+                       " values, expected " + std::to_string(h.columns.size() + 1));
     h.t.push_back(row.front());
     h.rows.emplace_back(row.begin() + 1, row.end());
   }
@@ -283,14 +282,15 @@ std::string studyCsv(const StudyPlan& plan, const std::vector<StudyCase>& cases)
   std::ostringstream o;
   o << "case";
   for (const StudySweep& s : plan.sweeps) o << "," << csvField(s.key);
-  o << ",status,wall_seconds,steps,newton_iterations,tangent_evaluations,error_max,error_rms,error_final,energy_drift,pareto\n";
+  o << ",status,wall_seconds,steps,newton_iterations,tangent_evaluations,error_max,error_rms,error_final,energy_drift,"
+       "pareto\n";
   for (const StudyCase& c : cases) {
     o << c.index;
     for (const std::string& v : c.values) o << "," << csvField(v);
-    o << "," << runStatusName(c.summary.status) << "," << number(c.summary.wallSeconds, 6) << "," << c.summary.steps << ","
-      << c.summary.newtonIterations << "," << c.summary.tangentEvaluations << "," << number(c.errorMax, 10) << ","
-      << number(c.errorRms, 10) << "," << number(c.errorFinal, 10) << "," << number(c.summary.maxEnergyError, 6) << ","
-      << (c.pareto ? "true" : "false") << "\n";
+    o << "," << runStatusName(c.summary.status) << "," << number(c.summary.wallSeconds, 6) << "," << c.summary.steps
+      << "," << c.summary.newtonIterations << "," << c.summary.tangentEvaluations << "," << number(c.errorMax, 10)
+      << "," << number(c.errorRms, 10) << "," << number(c.errorFinal, 10) << "," << number(c.summary.maxEnergyError, 6)
+      << "," << (c.pareto ? "true" : "false") << "\n";
   }
   return o.str();
 }
@@ -321,12 +321,14 @@ std::string studyMarkdown(const StudyPlan& plan, const std::vector<StudyCase>& c
     const std::string b = c.pareto ? "**" : "";
     o << "| " << b << c.index << b << " |";
     for (const std::string& v : c.values) o << " " << b << v << b << " |";
-    o << " " << runStatusName(c.summary.status) << " | " << number(c.summary.wallSeconds, 3) << " | " << c.summary.steps << " | "
-      << c.summary.newtonIterations << " | " << b << number(c.errorMax, 3) << b << " | " << number(c.errorRms, 3) << " | "
-      << number(c.errorFinal, 3) << " | " << number(c.summary.maxEnergyError, 3) << " |\n";
+    o << " " << runStatusName(c.summary.status) << " | " << number(c.summary.wallSeconds, 3) << " | " << c.summary.steps
+      << " | " << c.summary.newtonIterations << " | " << b << number(c.errorMax, 3) << b << " | "
+      << number(c.errorRms, 3) << " | " << number(c.errorFinal, 3) << " | " << number(c.summary.maxEnergyError, 3)
+      << " |\n";
   }
   for (const StudyCase& c : cases)
-    if (!c.summary.ok()) o << "\nCase " << c.index << " " << runStatusName(c.summary.status) << ": " << c.summary.message << "\n";
+    if (!c.summary.ok())
+      o << "\nCase " << c.index << " " << runStatusName(c.summary.status) << ": " << c.summary.message << "\n";
   return o.str();
 }
 

@@ -96,10 +96,10 @@ void requireFinite(const SampledSurface& s) {
 }
 
 const std::vector<std::string>& surfaceFieldNames() {
-  static const std::vector<std::string> names = {
-      "E", "F", "G", "norm_rx", "norm_ry", "norm_rz", "rx_dot_ry", "ry_dot_rz", "rx_dot_rz",
-      "strain_xx", "strain_yy", "strain_zz", "strain_xy", "strain_yz", "strain_xz",
-      "von_mises", "displacement"};
+  static const std::vector<std::string> names = {"E",         "F",           "G",         "norm_rx",   "norm_ry",
+                                                 "norm_rz",   "rx_dot_ry",   "ry_dot_rz", "rx_dot_rz", "strain_xx",
+                                                 "strain_yy", "strain_zz",   "strain_xy", "strain_yz", "strain_xz",
+                                                 "von_mises", "displacement"};
   return names;
 }
 
@@ -143,9 +143,23 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
         f.r += offset;
         const MaterialPointStress s = stressFrom(m, ref, zeta == 0.0 ? J : gradientAt(svz, En), svz);
         const Mat3& eps = s.greenStrain;
-        values = {f.E, f.F, f.G, f.rx.norm(), f.ry.norm(), f.rz.norm(), f.rx.dot(f.ry),
-                  f.ry.dot(f.rz), f.rx.dot(f.rz), eps(0, 0), eps(1, 1), eps(2, 2), eps(0, 1),
-                  eps(1, 2), eps(0, 2), s.vonMises, (f.r - X0).norm()};
+        values = {f.E,
+                  f.F,
+                  f.G,
+                  f.rx.norm(),
+                  f.ry.norm(),
+                  f.rz.norm(),
+                  f.rx.dot(f.ry),
+                  f.ry.dot(f.rz),
+                  f.rx.dot(f.rz),
+                  eps(0, 0),
+                  eps(1, 1),
+                  eps(2, 2),
+                  eps(0, 1),
+                  eps(1, 2),
+                  eps(0, 2),
+                  s.vonMises,
+                  (f.r - X0).norm()};
         auto it = weld.find(key);
         int id;
         if (it == weld.end()) {
@@ -166,8 +180,7 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
       }
     for (int j = 0; j + 1 < n; ++j)
       for (int i = 0; i + 1 < n; ++i) {
-        const int a = ids[i + n * j], b = ids[i + 1 + n * j], c = ids[i + 1 + n * (j + 1)],
-                  d = ids[i + n * (j + 1)];
+        const int a = ids[i + n * j], b = ids[i + 1 + n * j], c = ids[i + 1 + n * (j + 1)], d = ids[i + n * (j + 1)];
         out.triangles.insert(out.triangles.end(), {a, b, c, a, c, d});
       }
   }

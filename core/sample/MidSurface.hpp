@@ -22,27 +22,26 @@ struct FundamentalForm {
 FundamentalForm fundamentalForm(const ElementSize& size, const Mat3x16& Enodal, double xi, double eta);
 
 struct MaterialPointStress {
-  Mat3 F;           ///< deformation gradient J J0⁻¹
-  Mat3 greenStrain; ///< ε = ½(FᵀF − I), reference frame
-  Mat3 pk2;         ///< second Piola–Kirchhoff stress S [Pa]
-  double vonMises;  ///< von Mises of the Cauchy stress σ = F S Fᵀ / det F [Pa]; kUndefinedStress where det F ≤ 0
+  Mat3 F;            ///< deformation gradient J J0⁻¹
+  Mat3 greenStrain;  ///< ε = ½(FᵀF − I), reference frame
+  Mat3 pk2;          ///< second Piola–Kirchhoff stress S [Pa]
+  double vonMises;   ///< von Mises of the Cauchy stress σ = F S Fᵀ / det F [Pa]; kUndefinedStress where det F ≤ 0
 };
 
 /// The von Mises value written where the Cauchy stress is undefined (det F ≤ 0): −1, which no
 /// von Mises stress can be, so that files hold only finite numbers.
 constexpr double kUndefinedStress = -1.0;
 
-
 /// Strain and stress at (ξ, η, ζ) of element el.
 MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta);
 
 /// Mid-surface sampled as one welded triangle mesh.
 struct SampledSurface {
-  std::vector<double> points;            ///< 3 per point, deformed mid-surface positions [m]
-  std::vector<int> triangles;            ///< 3 point indices per triangle
-  std::vector<std::string> fieldNames;   ///< E, F, G, norm_rx, …, von_mises, displacement
+  std::vector<double> points;               ///< 3 per point, deformed mid-surface positions [m]
+  std::vector<int> triangles;               ///< 3 point indices per triangle
+  std::vector<std::string> fieldNames;      ///< E, F, G, norm_rx, …, von_mises, displacement
   std::vector<std::vector<double>> fields;  ///< one value per point for each field
-  std::vector<int> sourceElement;        ///< per point: an element it was sampled in
+  std::vector<int> sourceElement;           ///< per point: an element it was sampled in
   std::vector<double> sourceXi, sourceEta;  ///< and where in that element
   int pointCount() const { return static_cast<int>(points.size() / 3); }
   const std::vector<double>& field(const std::string& name) const;

@@ -12,13 +12,16 @@ Profile profileAlong(const Model& m, const VecX& e, const std::vector<int>& elem
   if (elements.empty()) throw std::invalid_argument("a profile needs at least one element");
   Profile p;
   for (int q = 1; q < kVectorsPerNode; ++q)  // the gradients r_x, r_y, r_z
-    for (int c = 0; c < kComponents; ++c) p.gradients.push_back({std::string(kNodalVectorNames[q]) + "_" + kComponentNames[c], {}});
-  for (const char* n : {"norm_rx", "norm_ry", "norm_rz", "rx_dot_ry", "ry_dot_rz", "rx_dot_rz"}) p.normsAndDots.push_back({n, {}});
+    for (int c = 0; c < kComponents; ++c)
+      p.gradients.push_back({std::string(kNodalVectorNames[q]) + "_" + kComponentNames[c], {}});
+  for (const char* n : {"norm_rx", "norm_ry", "norm_rz", "rx_dot_ry", "ry_dot_rz", "rx_dot_rz"})
+    p.normsAndDots.push_back({n, {}});
   for (const char* n : {"E", "F", "G"}) p.fundamentalForm.push_back({n, {}});
   double s0 = 0;
   for (size_t k = 0; k < elements.size(); ++k) {
     const int element = elements[k];
-    if (element < 0 || element >= m.mesh.elementCount()) throw std::invalid_argument("no element " + std::to_string(element));
+    if (element < 0 || element >= m.mesh.elementCount())
+      throw std::invalid_argument("no element " + std::to_string(element));
     const Mat3x16 E = m.mesh.gather(element, e);
     const ElementSize& size = m.mesh.elements[element].size;
     const double length = along == "xi" ? size.a : size.b;

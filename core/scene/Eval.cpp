@@ -22,13 +22,17 @@ const std::vector<SpecRule>& evalRules() {
         {.path = "element.b", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
         {.path = "element.t", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
     };
-    for (const SpecRule& rule : materialRules("material", "Isotropic St. Venant–Kirchhoff material.", true)) r.push_back(rule);
+    for (const SpecRule& rule : materialRules("material", "Isotropic St. Venant–Kirchhoff material.", true))
+      r.push_back(rule);
     for (const SpecRule& rule : quadratureRules("quadrature")) r.push_back(rule);
     const std::vector<SpecRule> more = {
         {.path = "e", .type = T::NumberArray, .required = true, .length = kCoordinatesPerElement, .doc = "48 nodal coordinates"},
         {.path = "e0", .type = T::NumberArray, .length = kCoordinatesPerElement, .doc = "48 reference nodal coordinates"},
-        {.path = "compute", .type = T::StringArray, .required = true,
-         .choices = {"mass", "force", "energy", "stiffness", "fundamental_form"}, .doc = "what to compute"},
+        {.path = "compute",
+         .type = T::StringArray,
+         .required = true,
+         .choices = {"mass", "force", "energy", "stiffness", "fundamental_form"},
+         .doc = "what to compute"},
         {.path = "points", .type = T::NumberRows, .length = 2, .doc = "[xi, eta] pairs for fundamental_form"},
     };
     r.insert(r.end(), more.begin(), more.end());
@@ -86,9 +90,7 @@ Json evaluateElementRequest(const Json& request) {
     if (c == "energy") wantU = true;
     if (c == "force") wantQ = true;
     if (c == "stiffness") wantK = true;
-    if (c == "mass") {
-      out["mass"] = matrixRows(expandMass(*ref.scalarMass));
-    }
+    if (c == "mass") { out["mass"] = matrixRows(expandMass(*ref.scalarMass)); }
     if (c == "fundamental_form") {
       Json list = Json::array();
       for (const Json& p : req["points"]) {
@@ -102,8 +104,7 @@ Json evaluateElementRequest(const Json& request) {
     double U = 0;
     Vec48 Q;
     Mat48 K;
-    elasticTerms(ref, mat, asNodalMatrix(e), wantU ? &U : nullptr, wantQ ? &Q : nullptr,
-                 wantK ? &K : nullptr, 0);
+    elasticTerms(ref, mat, asNodalMatrix(e), wantU ? &U : nullptr, wantQ ? &Q : nullptr, wantK ? &K : nullptr, 0);
     if (wantU) out["energy"] = U;
     if (wantQ) out["force"] = std::vector<double>(Q.data(), Q.data() + 48);
     if (wantK) out["stiffness"] = matrixRows(K);
@@ -117,17 +118,18 @@ Json evaluateElementRequest(const Json& request) {
       const Json* v = stack.back();
       stack.pop_back();
       if (v->is_number_float()) finite = std::isfinite(v->get<double>());
-      else if (v->is_structured()) for (const Json& c : *v) stack.push_back(&c);
+      else if (v->is_structured())
+        for (const Json& c : *v) stack.push_back(&c);
     }
     if (!finite) bad.push_back(key);
   }
   if (!bad.empty()) {
     std::string keys;
     for (const std::string& k : bad) keys += (keys.empty() ? "" : ", ") + k;
-    throw NumericalError(NumericalError::Kind::NotFinite,
-                         "the element's " + keys + " overflowed to Inf or NaN for these sizes and coordinates (a, b, t = " +
-                             formatNumber(size.a) + ", " + formatNumber(size.b) + ", " + formatNumber(size.t) +
-                             "): rescale the units");
+    throw NumericalError(
+        NumericalError::Kind::NotFinite,
+        "the element's " + keys + " overflowed to Inf or NaN for these sizes and coordinates (a, b, t = " +
+            formatNumber(size.a) + ", " + formatNumber(size.b) + ", " + formatNumber(size.t) + "): rescale the units");
   }
   return out;
 }

@@ -97,7 +97,9 @@ double physicalMemoryBytes() {
 }
 
 /// The number of coordinates of a grid mesh, 12 per node.
-double gridCoordinates(const Json& mesh) { return 12 * (mesh["nx"].get<double>() + 1) * (mesh["ny"].get<double>() + 1); }
+double gridCoordinates(const Json& mesh) {
+  return 12 * (mesh["nx"].get<double>() + 1) * (mesh["ny"].get<double>() + 1);
+}
 
 /// Refuses (HostMemoryError, with the figures) a grid this machine cannot hold, before it is
 /// built: a property of the host, not of the scene, so no scene issue.
@@ -109,14 +111,16 @@ void checkHostMemory(const Json& j, const std::string& source) {
   const double have = physicalMemoryBytes();
   if (have > 0 && need > 0.8 * have)
     throw HostMemoryError(source + ": a grid of " + formatNumber(elements, 3) + " elements needs about " +
-                          formatNumber(need / 1e9, 3) + " GB to run; this machine has " + formatNumber(have / 1e9, 3) + " GB");
+                          formatNumber(need / 1e9, 3) + " GB to run; this machine has " + formatNumber(have / 1e9, 3) +
+                          " GB");
 }
 
 std::string noNode(int node, int nodeCount) {
   return "node " + std::to_string(node) + " does not exist (there are " + std::to_string(nodeCount) + " nodes)";
 }
 std::string noElement(int element, int elementCount) {
-  return "element " + std::to_string(element) + " does not exist (there are " + std::to_string(elementCount) + " elements)";
+  return "element " + std::to_string(element) + " does not exist (there are " + std::to_string(elementCount) +
+         " elements)";
 }
 
 /// mesh: a grid, or explicit nodes and elements (element node ids checked here).
@@ -126,8 +130,8 @@ Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
     // Coordinates are indexed by int: a grid with more cannot be numbered (on any machine).
     const double coordinates = gridCoordinates(m);
     if (coordinates > std::numeric_limits<int>::max()) {
-      issues.push_back({"mesh", "a grid of " + formatNumber(m["nx"].get<double>() * m["ny"].get<double>(), 3) + " elements has " +
-                                    formatNumber(coordinates, 3) + " coordinates, more than the " +
+      issues.push_back({"mesh", "a grid of " + formatNumber(m["nx"].get<double>() * m["ny"].get<double>(), 3) +
+                                    " elements has " + formatNumber(coordinates, 3) + " coordinates, more than the " +
                                     std::to_string(std::numeric_limits<int>::max()) + " an index can count"});
       return Mesh{};
     }
@@ -154,8 +158,9 @@ Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
     std::sort(sorted.begin(), sorted.end());
     const auto [at, fresh] = seen.emplace(sorted, static_cast<int>(i));
     if (!fresh)
-      issues.push_back({"mesh.elements[" + std::to_string(i) + "].nodes",
-                        "element " + std::to_string(i) + " has the same four nodes as element " + std::to_string(at->second)});
+      issues.push_back(
+          {"mesh.elements[" + std::to_string(i) + "].nodes",
+           "element " + std::to_string(i) + " has the same four nodes as element " + std::to_string(at->second)});
     mesh.elements.push_back(el);
   }
   // A node in no element has no mass: the equations of motion would be singular there.
@@ -182,9 +187,7 @@ Material readMaterial(const Json& j, std::vector<SceneIssue>& issues) {
 }
 
 /// quadrature: the Gauss orders of the elastic terms.
-QuadratureOrder readQuadrature(const Json& j) {
-  return {j["quadrature"]["in_plane"], j["quadrature"]["thickness"]};
-}
+QuadratureOrder readQuadrature(const Json& j) { return {j["quadrature"]["in_plane"], j["quadrature"]["thickness"]}; }
 
 /// initial: e and ė at t = 0, the reference at rest where the scene says nothing.
 void readInitialState(const Json& j, ModelSpec& m, std::vector<SceneIssue>& issues) {
@@ -241,8 +244,7 @@ std::vector<int> constrainedNodes(const Json& c, const std::string& path, const 
   }
   if (!c.contains("nodes") && !c.contains("where"))
     issues.push_back({path, "say which nodes: give \"nodes\" or \"where\""});
-  else if (nodes.empty() && !badId)
-    issues.push_back({path, "selects no node"});
+  else if (nodes.empty() && !badId) issues.push_back({path, "selects no node"});
   return nodes;
 }
 
@@ -258,7 +260,7 @@ std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mes
     if (c.contains("type")) {
       const std::string t = c["type"];
       fix = t == "spherical" ? std::vector<std::string>{"r"}
-          : t == "clamp"     ? std::vector<std::string>{"r", "r_x", "r_y"}
+            : t == "clamp"   ? std::vector<std::string>{"r", "r_x", "r_y"}
                              : std::vector<std::string>{"r", "r_x", "r_y", "r_z"};
     }
     if (c.contains("fix"))
@@ -278,9 +280,9 @@ std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mes
             dup = true;
             // The same coordinate twice is fine when both say the same; not when they disagree.
             if (!sameFunction(prescribed[k].offset, offset) && source[k] != static_cast<int>(i))
-              issues.push_back({path, "coordinate " + coordinateName(q, comp) + " of node " +
-                                          std::to_string(n) + " is also constrained by constraints[" +
-                                          std::to_string(source[k]) + "], with another motion"});
+              issues.push_back({path, "coordinate " + coordinateName(q, comp) + " of node " + std::to_string(n) +
+                                          " is also constrained by constraints[" + std::to_string(source[k]) +
+                                          "], with another motion"});
           }
           if (!dup) {
             prescribed.push_back({dof, offset});
@@ -316,7 +318,8 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
     return true;
   }
   if (!l.contains("element")) {
-    issues.push_back({path + ".element", "required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")"});
+    issues.push_back(
+        {path + ".element", "required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")"});
     return false;
   }
   load.element = l["element"];
@@ -343,7 +346,8 @@ std::vector<int> nodesWhere(const Json& where, const Mesh& mesh) {
     bool match = true;
     int comp = 0;
     for (const char* key : {"x", "y", "z"}) {
-      if (where.contains(key) && std::abs(mesh.nodes[n](comp) - where[key].get<double>()) > 1e-9 * meshSize) match = false;
+      if (where.contains(key) && std::abs(mesh.nodes[n](comp) - where[key].get<double>()) > 1e-9 * meshSize)
+        match = false;
       ++comp;
     }
     if (match) nodes.push_back(n);
@@ -406,7 +410,8 @@ void readLineLoad(const Json& l, const std::string& path, const Mesh& mesh, Load
 }
 
 /// loads[i] of kind `pressure`: on the given elements, or on all.
-void readPressureLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load, std::vector<SceneIssue>& issues) {
+void readPressureLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load,
+                      std::vector<SceneIssue>& issues) {
   const int ne = mesh.elementCount();
   load.kind = Load::Kind::Pressure;
   load.pressure = l["pressure"];
@@ -482,7 +487,8 @@ AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
   an.energyBound = number("energy_bound");
   an.inversion = choice("inversion", kInversions, AnalysisSettings::Inversion::Stop);
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
-    issues.push_back({"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
+    issues.push_back(
+        {"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
   an.dtMin = minStep(a, an);
   an.dtMax = maxStep(a, an, outputInterval(j["output"], an));
   return an;
@@ -532,13 +538,16 @@ OutputSettings readOutput(const Json& j, const AnalysisSettings& an, const Mesh&
     } else {
       issues.push_back({path, "say where: give \"element\", \"xi\" and \"eta\", or \"at\""});
     }
-    const bool plain = !tp.name.empty() && tp.name.find_first_not_of(
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") == std::string::npos;
+    const bool plain = !tp.name.empty() &&
+                       tp.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") ==
+                           std::string::npos;
     if (!plain)
-      issues.push_back({"output.points[" + std::to_string(i) + "].name",
-                        "the name starts the columns of points.csv: use letters, digits, _, - or ., not " + Json(tp.name).dump()});
+      issues.push_back(
+          {"output.points[" + std::to_string(i) + "].name",
+           "the name starts the columns of points.csv: use letters, digits, _, - or ., not " + Json(tp.name).dump()});
     for (const TrackedPoint& q : out.points)
-      if (q.name == tp.name) issues.push_back({"output.points[" + std::to_string(i) + "].name", "the name \"" + tp.name + "\" is used twice"});
+      if (q.name == tp.name)
+        issues.push_back({"output.points[" + std::to_string(i) + "].name", "the name \"" + tp.name + "\" is used twice"});
     out.points.push_back(tp);
   }
   return out;
@@ -549,9 +558,7 @@ Json filledScene(Json j, const std::string& source, const std::vector<std::strin
   for (const std::string& o : overrides) {
     try {
       applyOverride(j, o);
-    } catch (const SceneError& e) {
-      throw SceneLoadError(source, {{"", e.what()}});
-    }
+    } catch (const SceneError& e) { throw SceneLoadError(source, {{"", e.what()}}); }
   }
   const std::vector<SceneIssue> issues = validateScene(j);
   if (!issues.empty()) throw SceneLoadError(source, issues);
@@ -570,9 +577,7 @@ Model compileModel(ModelSpec spec, const std::string& source, const AnalysisSett
     throw SceneLoadError(source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
   } catch (const ReferenceMeshError& e) {
     throw SceneLoadError(source, {{"mesh", std::string("the reference mesh is invalid: ") + e.what()}});
-  } catch (const SceneLoadError&) {
-    throw;
-  } catch (const SceneError& e) {
+  } catch (const SceneLoadError&) { throw; } catch (const SceneError& e) {
     throw SceneLoadError(source, {{"", e.what()}});
   }
 }
@@ -589,8 +594,8 @@ Json parseJsonText(const std::string& text, const std::string& source) {
   };
   const size_t nul = text.find('\0');
   if (nul != std::string::npos)
-    throw SceneLoadError(source, {{"", "invalid JSON at line " + std::to_string(lineOf(nul)) +
-                                           ": a NUL byte (is this a text file?)"}});
+    throw SceneLoadError(
+        source, {{"", "invalid JSON at line " + std::to_string(lineOf(nul)) + ": a NUL byte (is this a text file?)"}});
   // A key given twice in one object: nlohmann keeps the last one silently; refuse it.
   std::vector<std::vector<std::string>> keys;
   std::vector<std::string> duplicates;
@@ -617,22 +622,29 @@ Json parseJsonText(const std::string& text, const std::string& source) {
     // Line and column of the byte where parsing stopped.
     size_t line = 1, col = 1;
     for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
     }
     std::string what = e.what();
     const size_t p = what.find("parse error");
-    throw SceneLoadError(source, {{"", "invalid JSON at line " + std::to_string(line) + ", column " +
-                                           std::to_string(col) + ": " + (p == std::string::npos ? what : what.substr(p))}});
+    throw SceneLoadError(source, {{"", "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
+                                           ": " + (p == std::string::npos ? what : what.substr(p))}});
   } catch (const Json::out_of_range& e) {
     // nlohmann says "number overflow parsing '1e400'" without a place: find the number's line.
     std::string what = e.what();
     const size_t q = what.find('\'');
-    const std::string number = q == std::string::npos ? std::string() : what.substr(q + 1, what.find('\'', q + 1) - q - 1);
+    const std::string number =
+        q == std::string::npos ? std::string() : what.substr(q + 1, what.find('\'', q + 1) - q - 1);
     size_t line = 1;
     const size_t at = number.empty() ? std::string::npos : text.find(number);
     for (size_t i = 0; at != std::string::npos && i < at; ++i) line += text[i] == '\n';
-    throw SceneLoadError(source, {{"", "invalid JSON" + (at == std::string::npos ? std::string() : " at line " + std::to_string(line)) +
-                                           ": the number " + number + " is too large for a double"}});
+    throw SceneLoadError(
+        source, {{"", "invalid JSON" + (at == std::string::npos ? std::string() : " at line " + std::to_string(line)) +
+                          ": the number " + number + " is too large for a double"}});
   }
 }
 
@@ -668,7 +680,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
 }
 
 Scene withModel(const Scene& sc, ModelSpec spec) {
-  return Scene{sc.source, sc.name, sc.description, sc.json, compileModel(std::move(spec), sc.source, sc.analysis),
+  return Scene{sc.source,   sc.name,  sc.description, sc.json, compileModel(std::move(spec), sc.source, sc.analysis),
                sc.analysis, sc.output};
 }
 

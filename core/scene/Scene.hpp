@@ -49,23 +49,23 @@ struct AnalysisSettings {
 };
 
 // The names of the analysis settings in scenes (rules' choices, the reader, kindName).
-inline constexpr std::array<EnumName<AnalysisSettings::Kind>, 4> kAnalysisKinds{{
-    {AnalysisSettings::Kind::Kinematic, "kinematic"},
-    {AnalysisSettings::Kind::Static, "static"},
-    {AnalysisSettings::Kind::Explicit, "explicit"},
-    {AnalysisSettings::Kind::Implicit, "implicit"}}};
-inline constexpr std::array<EnumName<AnalysisSettings::Scheme>, 2> kSchemes{{
-    {AnalysisSettings::Scheme::GeneralizedAlpha, "generalized_alpha"}, {AnalysisSettings::Scheme::HHT, "hht"}}};
-inline constexpr std::array<EnumName<AnalysisSettings::Jacobian>, 2> kJacobians{{
-    {AnalysisSettings::Jacobian::Fresh, "fresh"}, {AnalysisSettings::Jacobian::Reuse, "reuse"}}};
-inline constexpr std::array<EnumName<AnalysisSettings::Stability>, 3> kStabilities{{
-    {AnalysisSettings::Stability::Refuse, "refuse"},
-    {AnalysisSettings::Stability::Warn, "warn"},
-    {AnalysisSettings::Stability::Off, "off"}}};
-inline constexpr std::array<EnumName<AnalysisSettings::StableStep>, 2> kStableSteps{{
-    {AnalysisSettings::StableStep::Bound, "bound"}, {AnalysisSettings::StableStep::Power, "power"}}};
-inline constexpr std::array<EnumName<AnalysisSettings::Inversion>, 2> kInversions{{
-    {AnalysisSettings::Inversion::Stop, "stop"}, {AnalysisSettings::Inversion::Warn, "warn"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Kind>, 4> kAnalysisKinds{
+    {{AnalysisSettings::Kind::Kinematic, "kinematic"},
+     {AnalysisSettings::Kind::Static, "static"},
+     {AnalysisSettings::Kind::Explicit, "explicit"},
+     {AnalysisSettings::Kind::Implicit, "implicit"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Scheme>, 2> kSchemes{
+    {{AnalysisSettings::Scheme::GeneralizedAlpha, "generalized_alpha"}, {AnalysisSettings::Scheme::HHT, "hht"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Jacobian>, 2> kJacobians{
+    {{AnalysisSettings::Jacobian::Fresh, "fresh"}, {AnalysisSettings::Jacobian::Reuse, "reuse"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Stability>, 3> kStabilities{
+    {{AnalysisSettings::Stability::Refuse, "refuse"},
+     {AnalysisSettings::Stability::Warn, "warn"},
+     {AnalysisSettings::Stability::Off, "off"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::StableStep>, 2> kStableSteps{
+    {{AnalysisSettings::StableStep::Bound, "bound"}, {AnalysisSettings::StableStep::Power, "power"}}};
+inline constexpr std::array<EnumName<AnalysisSettings::Inversion>, 2> kInversions{
+    {{AnalysisSettings::Inversion::Stop, "stop"}, {AnalysisSettings::Inversion::Warn, "warn"}}};
 
 /// A line of the mid-surface for profile plots (Figs. 3–5, 11–13). Defaults: the rule table
 /// (output.profile.*), filled before this is read; the fields here are only zero-initialized.
@@ -89,8 +89,8 @@ struct OutputSettings {
 struct Scene {
   std::string source;  ///< file name or "<json>"
   std::string name, description;
-  Json json;           ///< as loaded, overrides applied, defaults filled
-  Model model;         ///< compiled once; all its fields are const
+  Json json;    ///< as loaded, overrides applied, defaults filled
+  Model model;  ///< compiled once; all its fields are const
   AnalysisSettings analysis;
   OutputSettings output;
 };
@@ -109,8 +109,7 @@ class HostMemoryError : public SceneError {
 
 /// Validate, fill defaults, build. Throws SceneLoadError listing every problem, and
 /// HostMemoryError for a grid this machine cannot hold.
-Scene sceneFromJson(Json j, const std::string& source = "<json>",
-                    const std::vector<std::string>& overrides = {});
+Scene sceneFromJson(Json j, const std::string& source = "<json>", const std::vector<std::string>& overrides = {});
 /// The nodes (ascending) whose reference r matches every coordinate given in `where`
 /// ({"x": …, "y": …, "z": …}) within 1e-9 of the mesh size: how constraints[].where selects.
 std::vector<int> nodesWhere(const Json& where, const Mesh& mesh);

@@ -40,20 +40,50 @@ std::vector<SpecRule> materialRules(const std::string& prefix, const std::string
       {.path = prefix, .type = T::Object, .required = required, .doc = objectDoc},
       {.path = prefix + ".E", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Young's modulus [Pa]."},
       // ν = 0.5 makes λ infinite
-      {.path = prefix + ".nu", .type = T::Number, .required = true, .min = 0, .max = 0.5, .maxExclusive = true, .doc = "Poisson's ratio, 0 ≤ ν < 0.5."},
-      {.path = prefix + ".rho", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Mass density [kg/m³]."},
-      {.path = prefix + ".law", .type = T::String, .defaultValue = "svk", .choices = namesOf(kMaterialLaws), .doc = "`svk`: the paper's 3-D St. Venant–Kirchhoff law (bending too stiff by (1 − ν)²/(1 − 2ν) from Poisson "
-                    "thickness locking, 1.225 at ν = 0.3); `svk-decoupled-thickness`: the remedy, plane stress for the in-plane "
-                    "strains, E ε_nn without Poisson coupling for the normal strain, μ for the transverse shears, in the frame of "
-                    "the reference mid-surface (Kirchhoff's bending stiffness; equal to `svk` at ν = 0)."},
+      {.path = prefix + ".nu",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .max = 0.5,
+       .maxExclusive = true,
+       .doc = "Poisson's ratio, 0 ≤ ν < 0.5."},
+      {.path = prefix + ".rho",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .doc = "Mass density [kg/m³]."},
+      {.path = prefix + ".law",
+       .type = T::String,
+       .defaultValue = "svk",
+       .choices = namesOf(kMaterialLaws),
+       .doc =
+           "`svk`: the paper's 3-D St. Venant–Kirchhoff law (bending too stiff by (1 − ν)²/(1 − 2ν) from Poisson "
+           "thickness locking, 1.225 at ν = 0.3); `svk-decoupled-thickness`: the remedy, plane stress for the in-plane "
+           "strains, E ε_nn without Poisson coupling for the normal strain, μ for the transverse shears, in the frame "
+           "of "
+           "the reference mid-surface (Kirchhoff's bending stiffness; equal to `svk` at ν = 0)."},
   };
 }
 
 std::vector<SpecRule> quadratureRules(const std::string& prefix) {
   return {
-      {.path = prefix, .type = T::Object, .defaultValue = Json::object(), .doc = "Gauss orders of the elastic terms (the mass matrix is always exact)."},
-      {.path = prefix + ".in_plane", .type = T::Integer, .defaultValue = 5, .min = 2, .max = 10, .doc = "Points per in-plane direction, 2 to 10 (Chrono: 4)."},
-      {.path = prefix + ".thickness", .type = T::Integer, .defaultValue = 3, .min = 2, .max = 5, .doc = "Points through the thickness, 2 to 5 (Chrono: 2)."},
+      {.path = prefix,
+       .type = T::Object,
+       .defaultValue = Json::object(),
+       .doc = "Gauss orders of the elastic terms (the mass matrix is always exact)."},
+      {.path = prefix + ".in_plane",
+       .type = T::Integer,
+       .defaultValue = 5,
+       .min = 2,
+       .max = 10,
+       .doc = "Points per in-plane direction, 2 to 10 (Chrono: 4)."},
+      {.path = prefix + ".thickness",
+       .type = T::Integer,
+       .defaultValue = 3,
+       .min = 2,
+       .max = 5,
+       .doc = "Points through the thickness, 2 to 5 (Chrono: 2)."},
   };
 }
 
@@ -69,13 +99,33 @@ namespace {
 std::vector<SpecRule> timeFunctionRules(const std::string& p, const std::string& what) {
   return {
       {.path = p, .type = T::Object, .doc = what + " A function of time f(t) with exact derivatives."},
-      {.path = p + ".kind", .type = T::String, .required = true, .choices = namesOf(kTimeFunctionKinds), .doc = "`constant`: f = value; `linear`: f = value + rate t; `ramp`: rises smoothly (3s² − 2s³, s = t/duration) from 0 to `to`, then stays; `sine`: f = amplitude sin(2π frequency t + phase)."},
-      {.path = p + ".value", .type = T::Number, .defaultValue = 0.0, .when = {"constant", "linear"}, .doc = "Value of `constant`, or of `linear` at t = 0."},
+      {.path = p + ".kind",
+       .type = T::String,
+       .required = true,
+       .choices = namesOf(kTimeFunctionKinds),
+       .doc = "`constant`: f = value; `linear`: f = value + rate t; `ramp`: rises smoothly (3s² − 2s³, s = t/duration) "
+              "from 0 to `to`, then stays; `sine`: f = amplitude sin(2π frequency t + phase)."},
+      {.path = p + ".value",
+       .type = T::Number,
+       .defaultValue = 0.0,
+       .when = {"constant", "linear"},
+       .doc = "Value of `constant`, or of `linear` at t = 0."},
       {.path = p + ".rate", .type = T::Number, .required = true, .when = {"linear"}, .doc = "Slope of `linear` [unit/s]."},
       {.path = p + ".to", .type = T::Number, .defaultValue = 1.0, .when = {"ramp"}, .doc = "Final value of `ramp`."},
-      {.path = p + ".duration", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"ramp"}, .doc = "Rise time of `ramp` [s]."},
+      {.path = p + ".duration",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"ramp"},
+       .doc = "Rise time of `ramp` [s]."},
       {.path = p + ".amplitude", .type = T::Number, .required = true, .when = {"sine"}, .doc = "Amplitude of `sine`."},
-      {.path = p + ".frequency", .type = T::Number, .required = true, .min = 0, .when = {"sine"}, .doc = "Frequency of `sine` [Hz]."},
+      {.path = p + ".frequency",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .when = {"sine"},
+       .doc = "Frequency of `sine` [Hz]."},
       {.path = p + ".phase", .type = T::Number, .defaultValue = 0.0, .when = {"sine"}, .doc = "Phase of `sine` [rad]."},
   };
 }
@@ -84,96 +134,375 @@ std::vector<SpecRule> timeFunctionRules(const std::string& p, const std::string&
 std::vector<SpecRule> meshRules() {
   return {
       {.path = "version", .type = T::Integer, .required = true, .min = 1, .max = 1, .doc = "Scene format version; must be 1."},
-      {.path = "name", .type = T::String, .defaultValue = "", .doc = "Short name of the scene, for annotations and summaries."},
+      {.path = "name",
+       .type = T::String,
+       .defaultValue = "",
+       .doc = "Short name of the scene, for annotations and summaries."},
       {.path = "description", .type = T::String, .defaultValue = "", .doc = "What the scene models, and its source."},
       {.path = "mesh", .type = T::Object, .required = true, .doc = "The plate mesh."},
-      {.path = "mesh.kind", .type = T::String, .required = true, .choices = {"grid", "nodes"}, .doc = "`grid`: a flat nx × ny grid in the x–y plane (numbered as in docs/element.md#grid-meshes); `nodes`: explicit nodes and elements."},
+      {.path = "mesh.kind",
+       .type = T::String,
+       .required = true,
+       .choices = {"grid", "nodes"},
+       .doc = "`grid`: a flat nx × ny grid in the x–y plane (numbered as in docs/element.md#grid-meshes); `nodes`: "
+              "explicit nodes and elements."},
       {.path = "mesh.nx", .type = T::Integer, .required = true, .min = 1, .when = {"grid"}, .doc = "Number of elements along x."},
       {.path = "mesh.ny", .type = T::Integer, .required = true, .min = 1, .when = {"grid"}, .doc = "Number of elements along y."},
-      {.path = "mesh.Lx", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"grid"}, .doc = "Plate length along x [m]."},
-      {.path = "mesh.Ly", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"grid"}, .doc = "Plate length along y [m]."},
-      {.path = "mesh.thickness", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Plate thickness t [m]; for `nodes`, of each element that gives none."},
-      {.path = "mesh.origin", .type = T::NumberArray, .defaultValue = Json::array({0.0, 0.0, 0.0}), .length = 3, .when = {"grid"}, .doc = "Reference position of grid node 0 [m]."},
-      {.path = "mesh.nodes", .type = T::NumberRows, .required = true, .length = 12, .when = {"nodes"}, .doc = "Reference coordinates of each node, 12 numbers [r, r_x, r_y, r_z] (r in m, gradients dimensionless)."},
-      {.path = "mesh.elements", .type = T::ObjectArray, .required = true, .when = {"nodes"}, .doc = "Elements, each with nodes A, B, C, D counter-clockwise and its size."},
-      {.path = "mesh.elements[].nodes", .type = T::IntArray, .required = true, .min = 0, .length = 4, .doc = "Node ids of A, B, C, D (zero-based)."},
-      {.path = "mesh.elements[].a", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Element length along x, ξ = x/a [m]."},
-      {.path = "mesh.elements[].b", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Element length along y, η = y/b [m]."},
-      {.path = "mesh.elements[].thickness", .type = T::Number, .min = 0, .minExclusive = true, .doc = "Element thickness [m]; default mesh.thickness."},
+      {.path = "mesh.Lx",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"grid"},
+       .doc = "Plate length along x [m]."},
+      {.path = "mesh.Ly",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"grid"},
+       .doc = "Plate length along y [m]."},
+      {.path = "mesh.thickness",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .doc = "Plate thickness t [m]; for `nodes`, of each element that gives none."},
+      {.path = "mesh.origin",
+       .type = T::NumberArray,
+       .defaultValue = Json::array({0.0, 0.0, 0.0}),
+       .length = 3,
+       .when = {"grid"},
+       .doc = "Reference position of grid node 0 [m]."},
+      {.path = "mesh.nodes",
+       .type = T::NumberRows,
+       .required = true,
+       .length = 12,
+       .when = {"nodes"},
+       .doc = "Reference coordinates of each node, 12 numbers [r, r_x, r_y, r_z] (r in m, gradients dimensionless)."},
+      {.path = "mesh.elements",
+       .type = T::ObjectArray,
+       .required = true,
+       .when = {"nodes"},
+       .doc = "Elements, each with nodes A, B, C, D counter-clockwise and its size."},
+      {.path = "mesh.elements[].nodes",
+       .type = T::IntArray,
+       .required = true,
+       .min = 0,
+       .length = 4,
+       .doc = "Node ids of A, B, C, D (zero-based)."},
+      {.path = "mesh.elements[].a",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .doc = "Element length along x, ξ = x/a [m]."},
+      {.path = "mesh.elements[].b",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .doc = "Element length along y, η = y/b [m]."},
+      {.path = "mesh.elements[].thickness",
+       .type = T::Number,
+       .min = 0,
+       .minExclusive = true,
+       .doc = "Element thickness [m]; default mesh.thickness."},
   };
 }
 
 /// The initial state and the constraints.
 std::vector<SpecRule> constraintRules() {
-  return concat({{
-      {.path = "initial", .type = T::Object, .defaultValue = Json::object(), .doc = "Initial state where it differs from the reference at rest."},
-      {.path = "initial.nodes", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "Per-node initial coordinates and velocities."},
-      {.path = "initial.nodes[].node", .type = T::Integer, .required = true, .min = 0, .doc = "Node id."},
-      {.path = "initial.nodes[].e", .type = T::NumberArray, .length = 12, .doc = "12 initial coordinates of the node (replace its reference values at t = 0)."},
-      {.path = "initial.nodes[].v", .type = T::NumberArray, .length = 12, .doc = "12 initial velocities of the node."},
-      {.path = "initial.velocity", .type = T::NumberArray, .length = 3, .doc = "Uniform initial translational velocity of every node [m/s]."},
-      {.path = "constraints", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "Fixed or prescribed coordinates, eliminated exactly (no penalty)."},
-      {.path = "constraints[].nodes", .type = T::IntArray, .min = 0, .doc = "Node ids the constraint applies to (or use `where`)."},
-      {.path = "constraints[].where", .type = T::Object, .doc = "Select every node whose reference r matches all the given components."},
-      {.path = "constraints[].where.x", .type = T::Number, .doc = "Reference x of the selected nodes [m] (tolerance 1e-9 of the mesh size)."},
-      {.path = "constraints[].where.y", .type = T::Number, .doc = "Reference y of the selected nodes [m]."},
-      {.path = "constraints[].where.z", .type = T::Number, .doc = "Reference z of the selected nodes [m]."},
-      {.path = "constraints[].type", .type = T::String, .choices = {"spherical", "clamp", "clamp_normal"}, .doc = "Shorthand for `fix`: `spherical` fixes r (a spherical joint); `clamp` fixes r, r_x, r_y; `clamp_normal` fixes all 12."},
-      {.path = "constraints[].fix", .type = T::StringArray, .choices = coordinateFieldNames(), .doc = "Coordinates to fix: whole vectors `r`, `r_x`, `r_y`, `r_z`, or components such as `r.z`, `r_x.y`."},
-  }, timeFunctionRules("constraints[].motion", "Prescribed offset from the initial value, the same for every fixed coordinate.")});
+  return concat(
+      {{
+           {.path = "initial",
+            .type = T::Object,
+            .defaultValue = Json::object(),
+            .doc = "Initial state where it differs from the reference at rest."},
+           {.path = "initial.nodes",
+            .type = T::ObjectArray,
+            .defaultValue = Json::array(),
+            .doc = "Per-node initial coordinates and velocities."},
+           {.path = "initial.nodes[].node", .type = T::Integer, .required = true, .min = 0, .doc = "Node id."},
+           {.path = "initial.nodes[].e",
+            .type = T::NumberArray,
+            .length = 12,
+            .doc = "12 initial coordinates of the node (replace its reference values at t = 0)."},
+           {.path = "initial.nodes[].v", .type = T::NumberArray, .length = 12, .doc = "12 initial velocities of the node."},
+           {.path = "initial.velocity",
+            .type = T::NumberArray,
+            .length = 3,
+            .doc = "Uniform initial translational velocity of every node [m/s]."},
+           {.path = "constraints",
+            .type = T::ObjectArray,
+            .defaultValue = Json::array(),
+            .doc = "Fixed or prescribed coordinates, eliminated exactly (no penalty)."},
+           {.path = "constraints[].nodes",
+            .type = T::IntArray,
+            .min = 0,
+            .doc = "Node ids the constraint applies to (or use `where`)."},
+           {.path = "constraints[].where",
+            .type = T::Object,
+            .doc = "Select every node whose reference r matches all the given components."},
+           {.path = "constraints[].where.x",
+            .type = T::Number,
+            .doc = "Reference x of the selected nodes [m] (tolerance 1e-9 of the mesh size)."},
+           {.path = "constraints[].where.y", .type = T::Number, .doc = "Reference y of the selected nodes [m]."},
+           {.path = "constraints[].where.z", .type = T::Number, .doc = "Reference z of the selected nodes [m]."},
+           {.path = "constraints[].type",
+            .type = T::String,
+            .choices = {"spherical", "clamp", "clamp_normal"},
+            .doc = "Shorthand for `fix`: `spherical` fixes r (a spherical joint); `clamp` fixes r, r_x, r_y; "
+                   "`clamp_normal` fixes all 12."},
+           {.path = "constraints[].fix",
+            .type = T::StringArray,
+            .choices = coordinateFieldNames(),
+            .doc = "Coordinates to fix: whole vectors `r`, `r_x`, `r_y`, `r_z`, or components such as `r.z`, `r_x.y`."},
+       },
+       timeFunctionRules("constraints[].motion",
+                         "Prescribed offset from the initial value, the same for every fixed coordinate.")});
 }
 
 /// The loads.
 std::vector<SpecRule> loadRules() {
-  return concat({{
-      {.path = "loads", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "External loads."},
-      {.path = "loads[].kind", .type = T::String, .required = true, .choices = namesOf(kLoadKinds), .doc = "`gravity`: body force ρ g (exact); `point`: force at a material point; `line`: force per reference length along an element edge; `pressure`: on the mid-surface; `moment`: bending moment per reference length along an element edge, about a fixed axis, working on the rotation of the fibre r_z (docs/verification.md)."},
-      {.path = "loads[].g", .type = T::NumberArray, .required = true, .length = 3, .when = {"gravity"}, .doc = "Gravitational acceleration [m/s²]."},
-      {.path = "loads[].force", .type = T::NumberArray, .required = true, .length = 3, .when = {"point", "line"}, .doc = "Force [N] (`point`) or force per unit reference length [N/m] (`line`)."},
-      {.path = "loads[].moment", .type = T::NumberArray, .required = true, .length = 3, .when = {"moment"}, .doc = "Moment vector per unit reference length of the edge [N·m/m] (`moment`): its direction is the fixed axis, right-handed (a moment along −y bends +x towards +z)."},
-      {.path = "loads[].element", .type = T::Integer, .min = 0, .when = {"point", "line", "moment"}, .doc = "Element of the edge (`line`, `moment`, with edge; or give where), or of the material point (`point`, with xi and eta)."},
-      {.path = "loads[].xi", .type = T::Number, .min = 0, .max = 1, .when = {"point"}, .doc = "Material point of `point`: ξ ∈ [0, 1] in `element`."},
-      {.path = "loads[].eta", .type = T::Number, .min = 0, .max = 1, .when = {"point"}, .doc = "Material point of `point`: η ∈ [0, 1] in `element`."},
-      {.path = "loads[].node", .type = T::Integer, .min = 0, .when = {"point"}, .doc = "Node that `point` acts on, instead of element, xi, eta."},
-      {.path = "loads[].edge", .type = T::String, .choices = namesOf(kEdgeNames), .when = {"line", "moment"}, .doc = "Edge: `AB` (η = 0), `BC` (ξ = 1), `CD` (η = 1), `DA` (ξ = 0)."},
-      {.path = "loads[].where", .type = T::Object, .when = {"line", "moment"}, .doc = "`line`, `moment` instead of element and edge: every element edge whose two end nodes have these reference coordinates (each edge once), so that the load stays on its line when the mesh changes."},
-      {.path = "loads[].where.x", .type = T::Number, .doc = "Reference x of the loaded edges' nodes [m] (tolerance 1e-9 of the mesh size)."},
-      {.path = "loads[].where.y", .type = T::Number, .doc = "Reference y of the loaded edges' nodes [m]."},
-      {.path = "loads[].where.z", .type = T::Number, .doc = "Reference z of the loaded edges' nodes [m]."},
-      {.path = "loads[].pressure", .type = T::Number, .required = true, .when = {"pressure"}, .doc = "Pressure [Pa], positive along the normal r_x × r_y."},
-      {.path = "loads[].follower", .type = T::Bool, .defaultValue = false, .when = {"pressure"}, .doc = "The pressure follows the deformed normal (with its load stiffness) instead of the reference one."},
-      {.path = "loads[].elements", .type = T::IntArray, .min = 0, .when = {"pressure"}, .doc = "Loaded elements; default all."},
-  }, timeFunctionRules("loads[].scale", "Load multiplier in time (dynamics) or in pseudo-time τ ∈ [0, 1] (statics); absent: 1 in dynamics, τ in statics.")});
+  return concat(
+      {{
+           {.path = "loads", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "External loads."},
+           {.path = "loads[].kind",
+            .type = T::String,
+            .required = true,
+            .choices = namesOf(kLoadKinds),
+            .doc = "`gravity`: body force ρ g (exact); `point`: force at a material point; `line`: force per reference "
+                   "length along an element edge; `pressure`: on the mid-surface; `moment`: bending moment per "
+                   "reference length along an element edge, about a fixed axis, working on the rotation of the fibre "
+                   "r_z (docs/verification.md)."},
+           {.path = "loads[].g",
+            .type = T::NumberArray,
+            .required = true,
+            .length = 3,
+            .when = {"gravity"},
+            .doc = "Gravitational acceleration [m/s²]."},
+           {.path = "loads[].force",
+            .type = T::NumberArray,
+            .required = true,
+            .length = 3,
+            .when = {"point", "line"},
+            .doc = "Force [N] (`point`) or force per unit reference length [N/m] (`line`)."},
+           {.path = "loads[].moment",
+            .type = T::NumberArray,
+            .required = true,
+            .length = 3,
+            .when = {"moment"},
+            .doc = "Moment vector per unit reference length of the edge [N·m/m] (`moment`): its direction is the fixed "
+                   "axis, right-handed (a moment along −y bends +x towards +z)."},
+           {.path = "loads[].element",
+            .type = T::Integer,
+            .min = 0,
+            .when = {"point", "line", "moment"},
+            .doc = "Element of the edge (`line`, `moment`, with edge; or give where), or of the material point "
+                   "(`point`, with xi and eta)."},
+           {.path = "loads[].xi",
+            .type = T::Number,
+            .min = 0,
+            .max = 1,
+            .when = {"point"},
+            .doc = "Material point of `point`: ξ ∈ [0, 1] in `element`."},
+           {.path = "loads[].eta",
+            .type = T::Number,
+            .min = 0,
+            .max = 1,
+            .when = {"point"},
+            .doc = "Material point of `point`: η ∈ [0, 1] in `element`."},
+           {.path = "loads[].node",
+            .type = T::Integer,
+            .min = 0,
+            .when = {"point"},
+            .doc = "Node that `point` acts on, instead of element, xi, eta."},
+           {.path = "loads[].edge",
+            .type = T::String,
+            .choices = namesOf(kEdgeNames),
+            .when = {"line", "moment"},
+            .doc = "Edge: `AB` (η = 0), `BC` (ξ = 1), `CD` (η = 1), `DA` (ξ = 0)."},
+           {.path = "loads[].where",
+            .type = T::Object,
+            .when = {"line", "moment"},
+            .doc = "`line`, `moment` instead of element and edge: every element edge whose two end nodes have these "
+                   "reference coordinates (each edge once), so that the load stays on its line when the mesh changes."},
+           {.path = "loads[].where.x",
+            .type = T::Number,
+            .doc = "Reference x of the loaded edges' nodes [m] (tolerance 1e-9 of the mesh size)."},
+           {.path = "loads[].where.y", .type = T::Number, .doc = "Reference y of the loaded edges' nodes [m]."},
+           {.path = "loads[].where.z", .type = T::Number, .doc = "Reference z of the loaded edges' nodes [m]."},
+           {.path = "loads[].pressure",
+            .type = T::Number,
+            .required = true,
+            .when = {"pressure"},
+            .doc = "Pressure [Pa], positive along the normal r_x × r_y."},
+           {.path = "loads[].follower",
+            .type = T::Bool,
+            .defaultValue = false,
+            .when = {"pressure"},
+            .doc = "The pressure follows the deformed normal (with its load stiffness) instead of the reference one."},
+           {.path = "loads[].elements", .type = T::IntArray, .min = 0, .when = {"pressure"}, .doc = "Loaded elements; default all."},
+       },
+       timeFunctionRules("loads[].scale",
+                         "Load multiplier in time (dynamics) or in pseudo-time τ ∈ [0, 1] (statics); absent: 1 in "
+                         "dynamics, τ in statics.")});
 }
 
 /// Damping and the analysis.
 std::vector<SpecRule> analysisRules() {
   return {
-      {.path = "damping", .type = T::Object, .defaultValue = Json::object(), .doc = "Rayleigh damping Q_d = α M ė + β K(e) ė."},
+      {.path = "damping",
+       .type = T::Object,
+       .defaultValue = Json::object(),
+       .doc = "Rayleigh damping Q_d = α M ė + β K(e) ė."},
       {.path = "damping.mass", .type = T::Number, .defaultValue = 0.0, .min = 0, .doc = "α [1/s]."},
       {.path = "damping.stiffness", .type = T::Number, .defaultValue = 0.0, .min = 0, .doc = "β [s]."},
       {.path = "analysis", .type = T::Object, .required = true, .doc = "What to compute."},
-      {.path = "analysis.kind", .type = T::String, .required = true, .choices = namesOf(kAnalysisKinds), .doc = "`kinematic`: evaluate the given shape only (no material, no solve); `static`: Newton–Raphson with load stepping; `explicit`: central differences with the mass matrix factorized once; `implicit`: generalized-α or HHT with Newton."},
-      {.path = "analysis.t_end", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"explicit", "implicit"}, .doc = "End time [s]."},
-      {.path = "analysis.dt", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .when = {"explicit", "implicit"}, .doc = "Time step [s] (the initial step when `adaptive`)."},
-      {.path = "analysis.steps", .type = T::Integer, .defaultValue = 10, .min = 1, .when = {"static"}, .doc = "Load steps from τ = 0 to 1."},
-      {.path = "analysis.max_cutbacks", .type = T::Integer, .defaultValue = 8, .min = 0, .when = {"static"}, .doc = "Halvings of a load step that does not converge, before giving up."},
-      {.path = "analysis.line_search", .type = T::Bool, .defaultValue = true, .when = {"static"}, .doc = "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials)."},
-      {.path = "analysis.scheme", .type = T::String, .defaultValue = "generalized_alpha", .choices = namesOf(kSchemes), .when = {"implicit"}, .doc = "`generalized_alpha` (Chung–Hulbert, set by rho_inf) or `hht` (set by alpha)."},
-      {.path = "analysis.rho_inf", .type = T::Number, .defaultValue = 0.8, .min = 0, .max = 1, .when = {"implicit"}, .doc = "Spectral radius at infinite frequency, 0 to 1 (1: no numerical damping)."},
-      {.path = "analysis.alpha", .type = T::Number, .defaultValue = -0.1, .min = -1.0 / 3.0, .max = 0, .when = {"implicit"}, .doc = "HHT α, −1/3 to 0 (0: trapezoidal rule, no numerical damping)."},
-      {.path = "analysis.newton_tol", .type = T::Number, .defaultValue = 1e-08, .min = 0, .minExclusive = true, .when = {"static", "implicit"}, .doc = "Relative residual at which Newton stops."},
-      {.path = "analysis.newton_max_iter", .type = T::Integer, .defaultValue = 20, .min = 1, .when = {"static", "implicit"}, .doc = "Newton iterations per step before the step fails."},
-      {.path = "analysis.jacobian", .type = T::String, .defaultValue = "fresh", .choices = namesOf(kJacobians), .when = {"implicit"}, .doc = "`fresh`: full Newton, the tangent assembled and factorized every iteration; `reuse`: modified Newton, the factorized matrix kept across iterations and steps while it divides the residual by 10 each iteration (refreshed where it does not, or the step length changes): far fewer tangents, the same converged solution."},
-      {.path = "analysis.adaptive", .type = T::Bool, .defaultValue = false, .when = {"implicit"}, .doc = "Variable step with local error control (implicit only)."},
-      {.path = "analysis.error_tol", .type = T::Number, .defaultValue = 1e-05, .min = 0, .minExclusive = true, .when = {"implicit"}, .doc = "Local error tolerance of the adaptive step: positions relative to the mesh size, gradients absolute."},
-      {.path = "analysis.dt_min", .type = T::Number, .min = 0, .minExclusive = true, .when = {"implicit"}, .doc = "Smallest step of the adaptive scheme [s]; default dt/1e4."},
-      {.path = "analysis.dt_max", .type = T::Number, .min = 0, .minExclusive = true, .when = {"implicit"}, .doc = "Largest step of the adaptive scheme [s]; default the output interval."},
-      {.path = "analysis.stability", .type = T::String, .defaultValue = "refuse", .choices = namesOf(kStabilities), .when = {"explicit"}, .doc = "What to do when dt exceeds the estimated stable step 2/ω_max: `refuse`, `warn`, or `off` (no estimate)."},
-      {.path = "analysis.linear_solver", .type = T::String, .defaultValue = "cholmod", .choices = namesOf(kLinearSolvers), .when = {"static", "implicit"}, .doc = "Factorization of the symmetric Newton matrix: `cholmod` (SuiteSparse's supernodal Cholesky) or `eigen` (Eigen's simplicial LDLᵀ); either falls back to LDLᵀ, then LU, where the matrix is not positive definite."},
-      {.path = "analysis.stable_step", .type = T::String, .defaultValue = "bound", .choices = namesOf(kStableSteps), .when = {"explicit"}, .doc = "How the stable step is estimated: `bound` (the largest element eigenvalue, a safe bound; the power iteration only where dt exceeds 80% of it) or `power` (always the global power iteration, sharper and slower)."},
-      {.path = "analysis.energy_bound", .type = T::Number, .defaultValue = 0.05, .min = 0, .when = {"explicit", "implicit"}, .doc = "Stop when the total energy (kinetic + strain + gravity − work in + dissipated) grows past its start by this fraction of the energy scale; 0: no check."},
-      {.path = "analysis.inversion", .type = T::String, .defaultValue = "stop", .choices = namesOf(kInversions), .when = {"static", "explicit", "implicit"}, .doc = "What to do where det F ≤ 0 at a quadrature point (the element turned inside out there): `stop` the run, or `warn` and go on (St. Venant–Kirchhoff stays defined under strong compression, its known weakness), reporting the first inversion in summary.json and the inverted points of each output row in energy.csv."},
+      {.path = "analysis.kind",
+       .type = T::String,
+       .required = true,
+       .choices = namesOf(kAnalysisKinds),
+       .doc = "`kinematic`: evaluate the given shape only (no material, no solve); `static`: Newton–Raphson with load "
+              "stepping; `explicit`: central differences with the mass matrix factorized once; `implicit`: "
+              "generalized-α or HHT with Newton."},
+      {.path = "analysis.t_end",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"explicit", "implicit"},
+       .doc = "End time [s]."},
+      {.path = "analysis.dt",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"explicit", "implicit"},
+       .doc = "Time step [s] (the initial step when `adaptive`)."},
+      {.path = "analysis.steps",
+       .type = T::Integer,
+       .defaultValue = 10,
+       .min = 1,
+       .when = {"static"},
+       .doc = "Load steps from τ = 0 to 1."},
+      {.path = "analysis.max_cutbacks",
+       .type = T::Integer,
+       .defaultValue = 8,
+       .min = 0,
+       .when = {"static"},
+       .doc = "Halvings of a load step that does not converge, before giving up."},
+      {.path = "analysis.line_search",
+       .type = T::Bool,
+       .defaultValue = true,
+       .when = {"static"},
+       .doc = "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials)."},
+      {.path = "analysis.scheme",
+       .type = T::String,
+       .defaultValue = "generalized_alpha",
+       .choices = namesOf(kSchemes),
+       .when = {"implicit"},
+       .doc = "`generalized_alpha` (Chung–Hulbert, set by rho_inf) or `hht` (set by alpha)."},
+      {.path = "analysis.rho_inf",
+       .type = T::Number,
+       .defaultValue = 0.8,
+       .min = 0,
+       .max = 1,
+       .when = {"implicit"},
+       .doc = "Spectral radius at infinite frequency, 0 to 1 (1: no numerical damping)."},
+      {.path = "analysis.alpha",
+       .type = T::Number,
+       .defaultValue = -0.1,
+       .min = -1.0 / 3.0,
+       .max = 0,
+       .when = {"implicit"},
+       .doc = "HHT α, −1/3 to 0 (0: trapezoidal rule, no numerical damping)."},
+      {.path = "analysis.newton_tol",
+       .type = T::Number,
+       .defaultValue = 1e-08,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"static", "implicit"},
+       .doc = "Relative residual at which Newton stops."},
+      {.path = "analysis.newton_max_iter",
+       .type = T::Integer,
+       .defaultValue = 20,
+       .min = 1,
+       .when = {"static", "implicit"},
+       .doc = "Newton iterations per step before the step fails."},
+      {.path = "analysis.jacobian",
+       .type = T::String,
+       .defaultValue = "fresh",
+       .choices = namesOf(kJacobians),
+       .when = {"implicit"},
+       .doc = "`fresh`: full Newton, the tangent assembled and factorized every iteration; `reuse`: modified Newton, "
+              "the factorized matrix kept across iterations and steps while it divides the residual by 10 each "
+              "iteration (refreshed where it does not, or the step length changes): far fewer tangents, the same "
+              "converged solution."},
+      {.path = "analysis.adaptive",
+       .type = T::Bool,
+       .defaultValue = false,
+       .when = {"implicit"},
+       .doc = "Variable step with local error control (implicit only)."},
+      {.path = "analysis.error_tol",
+       .type = T::Number,
+       .defaultValue = 1e-05,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"implicit"},
+       .doc = "Local error tolerance of the adaptive step: positions relative to the mesh size, gradients absolute."},
+      {.path = "analysis.dt_min",
+       .type = T::Number,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"implicit"},
+       .doc = "Smallest step of the adaptive scheme [s]; default dt/1e4."},
+      {.path = "analysis.dt_max",
+       .type = T::Number,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"implicit"},
+       .doc = "Largest step of the adaptive scheme [s]; default the output interval."},
+      {.path = "analysis.stability",
+       .type = T::String,
+       .defaultValue = "refuse",
+       .choices = namesOf(kStabilities),
+       .when = {"explicit"},
+       .doc =
+           "What to do when dt exceeds the estimated stable step 2/ω_max: `refuse`, `warn`, or `off` (no estimate)."},
+      {.path = "analysis.linear_solver",
+       .type = T::String,
+       .defaultValue = "cholmod",
+       .choices = namesOf(kLinearSolvers),
+       .when = {"static", "implicit"},
+       .doc =
+           "Factorization of the symmetric Newton matrix: `cholmod` (SuiteSparse's supernodal Cholesky) or `eigen` "
+           "(Eigen's simplicial LDLᵀ); either falls back to LDLᵀ, then LU, where the matrix is not positive definite."},
+      {.path = "analysis.stable_step",
+       .type = T::String,
+       .defaultValue = "bound",
+       .choices = namesOf(kStableSteps),
+       .when = {"explicit"},
+       .doc = "How the stable step is estimated: `bound` (the largest element eigenvalue, a safe bound; the power "
+              "iteration only where dt exceeds 80% of it) or `power` (always the global power iteration, sharper and "
+              "slower)."},
+      {.path = "analysis.energy_bound",
+       .type = T::Number,
+       .defaultValue = 0.05,
+       .min = 0,
+       .when = {"explicit", "implicit"},
+       .doc = "Stop when the total energy (kinetic + strain + gravity − work in + dissipated) grows past its start by "
+              "this fraction of the energy scale; 0: no check."},
+      {.path = "analysis.inversion",
+       .type = T::String,
+       .defaultValue = "stop",
+       .choices = namesOf(kInversions),
+       .when = {"static", "explicit", "implicit"},
+       .doc =
+           "What to do where det F ≤ 0 at a quadrature point (the element turned inside out there): `stop` the run, or "
+           "`warn` and go on (St. Venant–Kirchhoff stays defined under strong compression, its known weakness), "
+           "reporting the first inversion in summary.json and the inverted points of each output row in energy.csv."},
   };
 }
 
@@ -181,33 +510,85 @@ std::vector<SpecRule> analysisRules() {
 std::vector<SpecRule> outputRules() {
   return {
       {.path = "output", .type = T::Object, .defaultValue = Json::object(), .doc = "What to write."},
-      {.path = "output.interval", .type = T::Number, .min = 0, .minExclusive = true, .doc = "Time between output rows [s]; default t_end/200 (dynamics)."},
-      {.path = "output.points", .type = T::ObjectArray, .defaultValue = Json::array(), .doc = "Material points to track in points.csv."},
+      {.path = "output.interval",
+       .type = T::Number,
+       .min = 0,
+       .minExclusive = true,
+       .doc = "Time between output rows [s]; default t_end/200 (dynamics)."},
+      {.path = "output.points",
+       .type = T::ObjectArray,
+       .defaultValue = Json::array(),
+       .doc = "Material points to track in points.csv."},
       {.path = "output.points[].name", .type = T::String, .required = true, .doc = "Column prefix: NAME_x, NAME_y, NAME_z."},
-      {.path = "output.points[].element", .type = T::Integer, .min = 0, .doc = "Element of the point (with xi and eta; or give at)."},
+      {.path = "output.points[].element",
+       .type = T::Integer,
+       .min = 0,
+       .doc = "Element of the point (with xi and eta; or give at)."},
       {.path = "output.points[].xi", .type = T::Number, .min = 0, .max = 1, .doc = "Element coordinate in [0, 1]."},
       {.path = "output.points[].eta", .type = T::Number, .min = 0, .max = 1, .doc = "Element coordinate in [0, 1]."},
-      {.path = "output.points[].at", .type = T::NumberArray, .length = 3, .doc = "Reference position [x, y, z] of the point on the mid-surface [m], instead of element, xi and eta: the point stays where it is when the mesh changes (found within 1e-6 of the element size)."},
-      {.path = "output.points[].zeta", .type = T::Number, .defaultValue = 0.0, .min = -0.5, .max = 0.5, .doc = "Thickness coordinate in [−½, ½] (0: mid-surface)."},
-      {.path = "output.profile", .type = T::Object, .doc = "A line of the mid-surface along which `ancf run --plots` draws the gradients, their norms and dot products, and E, F, G (the paper's Figs. 3–5, 11–13)."},
+      {.path = "output.points[].at",
+       .type = T::NumberArray,
+       .length = 3,
+       .doc = "Reference position [x, y, z] of the point on the mid-surface [m], instead of element, xi and eta: the "
+              "point stays where it is when the mesh changes (found within 1e-6 of the element size)."},
+      {.path = "output.points[].zeta",
+       .type = T::Number,
+       .defaultValue = 0.0,
+       .min = -0.5,
+       .max = 0.5,
+       .doc = "Thickness coordinate in [−½, ½] (0: mid-surface)."},
+      {.path = "output.profile",
+       .type = T::Object,
+       .doc = "A line of the mid-surface along which `ancf run --plots` draws the gradients, their norms and dot "
+              "products, and E, F, G (the paper's Figs. 3–5, 11–13)."},
       {.path = "output.profile.element", .type = T::Integer, .min = 0, .doc = "Element of the line (or give `elements`)."},
-      {.path = "output.profile.elements", .type = T::IntArray, .min = 0, .doc = "Elements the line runs through, in order, each from ξ (or η) = 0 to 1: a line across the plate, like line I of the paper's Fig. 6."},
-      {.path = "output.profile.along", .type = T::String, .defaultValue = "xi", .choices = {"xi", "eta"}, .doc = "`xi`: ξ from 0 to 1 at η = `at`; `eta`: η from 0 to 1 at ξ = `at`."},
-      {.path = "output.profile.at", .type = T::Number, .defaultValue = 0.5, .min = 0, .max = 1, .doc = "The fixed coordinate of the line."},
-      {.path = "output.profile.time", .type = T::Number, .min = 0, .doc = "Time of the profile [s]: the output step nearest to it; default the last."},
-      {.path = "output.zeta", .type = T::Number, .defaultValue = 0.0, .min = -0.5, .max = 0.5, .doc = "Thickness coordinate ζ at which the strain and von Mises fields of the sampled surface are evaluated (−½ bottom, 0 mid-surface, ½ top)."},
-      {.path = "output.sampling", .type = T::Integer, .defaultValue = 9, .min = 2, .max = 64, .doc = "Samples per element edge of the mid-surface fields (render and VTK export)."},
+      {.path = "output.profile.elements",
+       .type = T::IntArray,
+       .min = 0,
+       .doc = "Elements the line runs through, in order, each from ξ (or η) = 0 to 1: a line across the plate, like "
+              "line I of the paper's Fig. 6."},
+      {.path = "output.profile.along",
+       .type = T::String,
+       .defaultValue = "xi",
+       .choices = {"xi", "eta"},
+       .doc = "`xi`: ξ from 0 to 1 at η = `at`; `eta`: η from 0 to 1 at ξ = `at`."},
+      {.path = "output.profile.at",
+       .type = T::Number,
+       .defaultValue = 0.5,
+       .min = 0,
+       .max = 1,
+       .doc = "The fixed coordinate of the line."},
+      {.path = "output.profile.time",
+       .type = T::Number,
+       .min = 0,
+       .doc = "Time of the profile [s]: the output step nearest to it; default the last."},
+      {.path = "output.zeta",
+       .type = T::Number,
+       .defaultValue = 0.0,
+       .min = -0.5,
+       .max = 0.5,
+       .doc = "Thickness coordinate ζ at which the strain and von Mises fields of the sampled surface are evaluated "
+              "(−½ bottom, 0 mid-surface, ½ top)."},
+      {.path = "output.sampling",
+       .type = T::Integer,
+       .defaultValue = 9,
+       .min = 2,
+       .max = 64,
+       .doc = "Samples per element edge of the mid-surface fields (render and VTK export)."},
   };
 }
 
 std::vector<SpecRule> makeRules() {
   const Json& km = kinematicMaterial();
-  return concat({meshRules(),
-                 materialRules("material", "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` "
-                                           "(where strain and stress fields then use E = " + formatNumber(km["E"].get<double>()) + " Pa, ν = " +
-                                           formatNumber(km["nu"].get<double>()) + ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
-                               false),
-                 quadratureRules("quadrature"), constraintRules(), loadRules(), analysisRules(), outputRules()});
+  return concat(
+      {meshRules(),
+       materialRules("material",
+                     "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` "
+                     "(where strain and stress fields then use E = " +
+                         formatNumber(km["E"].get<double>()) + " Pa, ν = " + formatNumber(km["nu"].get<double>()) +
+                         ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
+                     false),
+       quadratureRules("quadrature"), constraintRules(), loadRules(), analysisRules(), outputRules()});
 }
 
 // ---- paths -------------------------------------------------------------------------------
@@ -329,8 +710,8 @@ class Validator {
         continue;
       }
       if (!applies(*rule)) {
-        issues.push_back({cp, "applies only when " + join(path, "kind") + " is " + quoted(rule->when) +
-                                  ", not \"" + kind + "\""});
+        issues.push_back(
+            {cp, "applies only when " + join(path, "kind") + " is " + quoted(rule->when) + ", not \"" + kind + "\""});
         continue;
       }
       checkValue(*rule, it.value(), cp);
@@ -366,12 +747,12 @@ class Validator {
     // Ids and counts are read as int: anything outside that range would wrap (2^32 + 3 read as 3).
     if (integer && isInteger(v) &&
         !(v.get<double>() >= std::numeric_limits<int>::min() && v.get<double>() <= std::numeric_limits<int>::max()))
-      return (void)issues.push_back({path, "expected an integer from " + std::to_string(std::numeric_limits<int>::min()) +
-                                               " to " + std::to_string(std::numeric_limits<int>::max()) + ", got " + show(v)});
-    if (!v.is_number() || (integer && !isInteger(v)) || !std::isfinite(v.get<double>()) ||
-        !inRange(r, v.get<double>()))
-      bad(path, r, v, std::string(integer ? "an integer" : "a number") +
-                          (rangeText(r).empty() ? "" : " " + rangeText(r)));
+      return (void)issues.push_back({path, "expected an integer from " +
+                                               std::to_string(std::numeric_limits<int>::min()) + " to " +
+                                               std::to_string(std::numeric_limits<int>::max()) + ", got " + show(v)});
+    if (!v.is_number() || (integer && !isInteger(v)) || !std::isfinite(v.get<double>()) || !inRange(r, v.get<double>()))
+      bad(path, r, v,
+          std::string(integer ? "an integer" : "a number") + (rangeText(r).empty() ? "" : " " + rangeText(r)));
   }
 
   void checkValue(const SpecRule& r, const Json& v, const std::string& path) {
@@ -394,8 +775,7 @@ class Validator {
         return;
       case T::String:
         if (!v.is_string()) return bad(path, r, v);
-        if (!r.choices.empty() &&
-            std::find(r.choices.begin(), r.choices.end(), v.get<std::string>()) == r.choices.end())
+        if (!r.choices.empty() && std::find(r.choices.begin(), r.choices.end(), v.get<std::string>()) == r.choices.end())
           issues.push_back({path, "expected one of " + quoted(r.choices) + ", got " + show(v) +
                                       suggestion(v.get<std::string>(), r.choices)});
         return;
@@ -405,8 +785,8 @@ class Validator {
           const std::string ip = path + "[" + std::to_string(i) + "]";
           if (!v[i].is_string()) {
             issues.push_back({ip, "expected a string, got " + show(v[i])});
-          } else if (!r.choices.empty() && std::find(r.choices.begin(), r.choices.end(),
-                                                     v[i].get<std::string>()) == r.choices.end()) {
+          } else if (!r.choices.empty() &&
+                     std::find(r.choices.begin(), r.choices.end(), v[i].get<std::string>()) == r.choices.end()) {
             issues.push_back({ip, "expected one of " + quoted(r.choices) + ", got " + show(v[i]) +
                                       suggestion(v[i].get<std::string>(), r.choices)});
           }
@@ -470,8 +850,8 @@ int editDistance(const std::string& a, const std::string& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = static_cast<int>(i);
     for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1,
-                         prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1)});
+      cur[j] = std::min(
+          {prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1)});
     std::swap(prev, cur);
   }
   return prev[b.size()];
@@ -510,16 +890,15 @@ std::string sceneFormatMarkdown() {
     std::string doc = r.doc;
     if (!r.when.empty()) doc += " *when kind = " + quoted(r.when) + "*";
     os << "| `" << r.path << "` | " << type << " | " << (r.required ? "yes" : "") << " | "
-       << (r.defaultValue.is_null() ? "" : "`" + r.defaultValue.dump() + "`") << " | " << range
-       << " | " << doc << " |\n";
+       << (r.defaultValue.is_null() ? "" : "`" + r.defaultValue.dump() + "`") << " | " << range << " | " << doc
+       << " |\n";
   }
   return os.str();
 }
 
 void applyOverride(Json& scene, const std::string& assignment) {
   const size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw SceneError("--set expects path=value, got \"" + assignment + "\"");
+  if (eq == std::string::npos || eq == 0) throw SceneError("--set expects path=value, got \"" + assignment + "\"");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   Json value;
@@ -527,9 +906,7 @@ void applyOverride(Json& scene, const std::string& assignment) {
     value = Json::parse(text);
   } catch (const Json::out_of_range&) {
     throw SceneError("--set " + path + ": the number " + text + " is too large for a double");
-  } catch (const Json::parse_error&) {
-    value = text;
-  }
+  } catch (const Json::parse_error&) { value = text; }
   // The path is key(.key | .index | [index])*, keys of letters, digits and _.
   {
     auto keyChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
@@ -543,8 +920,7 @@ void applyOverride(Json& scene, const std::string& assignment) {
         ++i;
       } else if (path[i] == '[') {
         const size_t close = path.find(']', i);
-        ok = close != std::string::npos && close > i + 1 &&
-             path.find_first_not_of("0123456789", i + 1) == close &&
+        ok = close != std::string::npos && close > i + 1 && path.find_first_not_of("0123456789", i + 1) == close &&
              (close + 1 == path.size() || path[close + 1] == '.' || path[close + 1] == '[');
         i = close + 1;
       } else {
@@ -581,8 +957,7 @@ void applyOverride(Json& scene, const std::string& assignment) {
       node = &(*node)[idx];
       walked += "[" + t + "]";
     } else {
-      if (!node->is_object())
-        throw SceneError("--set " + path + ": " + walked + " is not an object");
+      if (!node->is_object()) throw SceneError("--set " + path + ": " + walked + " is not an object");
       if (!last && !node->contains(t)) (*node)[t] = Json::object();
       node = &(*node)[t];
       walked = walked.empty() ? t : walked + "." + t;
@@ -603,8 +978,7 @@ void applyOverride(Json& scene, const std::string& assignment) {
 
 SceneLoadError::SceneLoadError(const std::string& source, std::vector<SceneIssue> list)
     : SceneError([&] {
-        std::string s = source + ": " + std::to_string(list.size()) +
-                        (list.size() == 1 ? " problem" : " problems");
+        std::string s = source + ": " + std::to_string(list.size()) + (list.size() == 1 ? " problem" : " problems");
         for (const SceneIssue& i : list) s += "\n  " + i.str();
         return s;
       }()),

@@ -17,7 +17,18 @@ using Json = nlohmann::json;
 /// One rule of a rule table: written as a row with designated initializers,
 /// {.path = "analysis.dt", .type = Type::Number, .required = true, …, .doc = "…"}.
 struct SpecRule {
-  enum class Type { Object, ObjectArray, Number, Integer, String, Bool, NumberArray, IntArray, StringArray, NumberRows };
+  enum class Type {
+    Object,
+    ObjectArray,
+    Number,
+    Integer,
+    String,
+    Bool,
+    NumberArray,
+    IntArray,
+    StringArray,
+    NumberRows
+  };
   std::string path{};  ///< dotted, with [] for array items: "loads[].kind"
   Type type = Type::Object;
   bool required = false;
@@ -25,7 +36,7 @@ struct SpecRule {
   double min = -1e300, max = 1e300;
   bool minExclusive = false;
   bool maxExclusive = false;
-  int length = 0;     ///< fixed length of NumberArray / IntArray / NumberRows rows (0: any)
+  int length = 0;                      ///< fixed length of NumberArray / IntArray / NumberRows rows (0: any)
   std::vector<std::string> choices{};  ///< allowed strings (String); empty: any
   std::vector<std::string> when{};     ///< applies only when the sibling "kind" is one of these
   std::string doc{};

@@ -18,7 +18,6 @@ Json nodal(const VecX& e, int n) {
   return a;
 }
 
-
 }  // namespace
 
 Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {

@@ -28,7 +28,8 @@ Mat3 skew(const Vec3& v) {
 
 void scatterVector(const Mesh& mesh, int el, const Vec48& local, double s, VecX& global) {
   for (int j = 0; j < 4; ++j)
-    global.segment<kCoordinatesPerNode>(nodeStart(mesh.elements[el].nodes[j])) += s * local.segment<kCoordinatesPerNode>(nodeStart(j));
+    global.segment<kCoordinatesPerNode>(nodeStart(mesh.elements[el].nodes[j])) +=
+        s * local.segment<kCoordinatesPerNode>(nodeStart(j));
 }
 
 /// Greedy coloring: each element takes the first group none of whose elements shares a node.
@@ -126,8 +127,8 @@ double loadScale(const Load& l, double t, bool statics) {
   return statics ? t : 1.0;
 }
 
-VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
-                   std::vector<Mat48>* dQde, double* gravityPotential) {
+VecX externalForce(const Model& m, const VecX& e, double t, bool statics, std::vector<Mat48>* dQde,
+                   double* gravityPotential) {
   const Mesh& mesh = m.mesh;
   VecX Q = VecX::Zero(m.dofCount());
   double Vg = 0;
@@ -156,10 +157,26 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
           double xi, eta;
           int dir;  // 0: along ξ, 1: along η
           switch (l.edge) {
-            case 0: xi = u; eta = 0; dir = 0; break;
-            case 1: xi = 1; eta = u; dir = 1; break;
-            case 2: xi = 1 - u; eta = 1; dir = 0; break;
-            default: xi = 0; eta = 1 - u; dir = 1; break;
+            case 0:
+              xi = u;
+              eta = 0;
+              dir = 0;
+              break;
+            case 1:
+              xi = 1;
+              eta = u;
+              dir = 1;
+              break;
+            case 2:
+              xi = 1 - u;
+              eta = 1;
+              dir = 0;
+              break;
+            default:
+              xi = 0;
+              eta = 1 - u;
+              dir = 1;
+              break;
           }
           ShapeValues sv = shapeFunctions(ref.size, xi, eta, 0.0);
           const Mat3 J0 = gradient(sv, ref.E0);
@@ -212,8 +229,8 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
   return Q;
 }
 
-void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
-              const AssemblyRequest& req, AssemblyResult& out) {
+void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const AssemblyRequest& req,
+              AssemblyResult& out) {
   const Mesh& mesh = m.mesh;
   const int ne = mesh.elementCount();
   const int n = m.dofCount();
@@ -222,15 +239,14 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
   const bool follower = req.wantMatrix && m.hasFollowerLoads();
   std::vector<Mat48> dQde;
   if (follower) dQde.assign(ne, Mat48::Zero());
-  out.Qe = externalForce(m, e, req.time, req.statics, follower ? &dQde : nullptr,
-                         &out.gravityPotential);
+  out.Qe = externalForce(m, e, req.time, req.statics, follower ? &dQde : nullptr, &out.gravityPotential);
   out.Qk.setZero(n);
   out.Qd.setZero(n);
-  if (req.wantMatrix && !pattern.hasMatrix) throw std::logic_error("assemble: a matrix asked of a pattern built without one");
+  if (req.wantMatrix && !pattern.hasMatrix)
+    throw std::logic_error("assemble: a matrix asked of a pattern built without one");
   if (req.wantMatrix) {
     // A = k_M M + k_K (K − ∂Q_e/∂e): the mass is already in the pattern's value order.
-    if (out.A.rows() != pattern.matrix.rows() || out.A.nonZeros() != pattern.matrix.nonZeros())
-      out.A = pattern.matrix;
+    if (out.A.rows() != pattern.matrix.rows() || out.A.nonZeros() != pattern.matrix.nonZeros()) out.A = pattern.matrix;
     double* val = out.A.valuePtr();
     for (size_t k = 0; k < pattern.massValues.size(); ++k) val[k] = req.kM * pattern.massValues[k];
   }
@@ -262,7 +278,8 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
         scatterVector(mesh, el, Q, 1.0, out.Qk);  // the group's elements share no node
         if (stiffDamp) {
           const Mat3x16 V = mesh.gather(el, *req.velocity);
-          const Vec48 Qd = m.damping.stiffness * (Kp ? Vec48(K * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V, work));
+          const Vec48 Qd =
+              m.damping.stiffness * (Kp ? Vec48(K * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V, work));
           scatterVector(mesh, el, Qd, 1.0, out.Qd);
         }
         if (Kp) {
@@ -282,8 +299,7 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
   for (int el = 0; el < ne; ++el) out.strainEnergy += Ue[el];
   if (damp && m.damping.mass != 0) out.Qd += m.damping.mass * massTimes(m, *req.velocity);
   if (!std::isfinite(out.strainEnergy) || !out.Qk.allFinite() || !out.Qe.allFinite())
-    throw NumericalError(NumericalError::Kind::NotFinite,
-                         "the elastic or external forces are not finite (NaN or Inf)");
+    throw NumericalError(NumericalError::Kind::NotFinite, "the elastic or external forces are not finite (NaN or Inf)");
 }
 
 }  // namespace ancf

@@ -12,25 +12,25 @@ namespace ancf {
 
 /// What to assemble. Forces are always computed; the matrix only when wantMatrix.
 struct AssemblyRequest {
-  double time = 0;              ///< t (dynamics) or pseudo-time τ ∈ [0, 1] (statics)
-  bool statics = false;         ///< loads without a scale function grow as τ
+  double time = 0;                 ///< t (dynamics) or pseudo-time τ ∈ [0, 1] (statics)
+  bool statics = false;            ///< loads without a scale function grow as τ
   const VecX* velocity = nullptr;  ///< ė, for the damping force; null: no damping force
   bool wantMatrix = false;
-  double kK = 1;                ///< factor on K − ∂Q_e/∂e
-  double kM = 0;                ///< factor on M
+  double kK = 1;  ///< factor on K − ∂Q_e/∂e
+  double kM = 0;  ///< factor on M
   /// det F ≤ 0 at a quadrature point: counted in AssemblyResult::inversions (true) or
   /// InvertedElementError (false).
   bool allowInversion = false;
 };
 
 struct AssemblyResult {
-  double strainEnergy = 0;  ///< U [J]
-  VecX Qk;                  ///< elastic force +∂U/∂e, all coordinates
-  VecX Qd;                  ///< damping force α M ė + β K ė
-  VecX Qe;                  ///< external generalized force
+  double strainEnergy = 0;      ///< U [J]
+  VecX Qk;                      ///< elastic force +∂U/∂e, all coordinates
+  VecX Qd;                      ///< damping force α M ė + β K ė
+  VecX Qe;                      ///< external generalized force
   double gravityPotential = 0;  ///< −Σ scale g · ∫ρ r dV [J]
-  SparseMatrix A;           ///< free × free, when requested
-  InversionCount inversions;  ///< quadrature points with det F ≤ 0 (only with allowInversion)
+  SparseMatrix A;               ///< free × free, when requested
+  InversionCount inversions;    ///< quadrature points with det F ≤ 0 (only with allowInversion)
   /// Scratch of the element kernels, one per OpenMP thread, kept between assemblies into this
   /// result so that they allocate nothing (no results in it).
   std::vector<ElasticWorkspace> workspaces;
@@ -43,9 +43,10 @@ class SystemPattern {
   /// pattern of a 128 × 128 grid would take 0.6 GB).
   explicit SystemPattern(const Model& m, bool withMatrix = true);
   bool hasMatrix = true;
-  SparseMatrix matrix;                   ///< pattern with zero values
-  std::vector<std::vector<int>> valueIndex;  ///< per element: where each of its 48×48 entries goes in the values, −1 = constrained (not "slots": a Qt macro)
-  std::vector<double> massValues;        ///< the free mass M_ff in this pattern's value order
+  SparseMatrix matrix;                       ///< pattern with zero values
+  std::vector<std::vector<int>> valueIndex;  ///< per element: where each of its 48×48 entries goes in the values, −1 =
+                                             ///< constrained (not "slots": a Qt macro)
+  std::vector<double> massValues;  ///< the free mass M_ff in this pattern's value order
   /// Elements in groups that share no node (greedy coloring, element order): the elements of
   /// one group add into disjoint entries, so a group assembles in parallel without locks, and
   /// every entry receives its terms in the same order whatever the threads.
@@ -57,8 +58,8 @@ class SystemPattern {
 
 /// Assemble forces (and optionally the matrix into pattern's copy). Elements run in
 /// parallel (OpenMP) when available. Throws InvertedElementError, NumericalError(NotFinite).
-void assemble(const Model& m, const SystemPattern& pattern, const VecX& e,
-              const AssemblyRequest& req, AssemblyResult& out);
+void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const AssemblyRequest& req,
+              AssemblyResult& out);
 
 /// Load multiplier of load l at time / pseudo-time t.
 double loadScale(const Load& l, double t, bool statics);
@@ -68,7 +69,7 @@ double loadScale(const Load& l, double t, bool statics);
 VecX gravityForce(const Model& m, const Vec3& g);
 
 /// External force of all loads at (e, t), and optionally each element's ∂Q_e/∂e.
-VecX externalForce(const Model& m, const VecX& e, double t, bool statics,
-                   std::vector<Mat48>* dQde = nullptr, double* gravityPotential = nullptr);
+VecX externalForce(const Model& m, const VecX& e, double t, bool statics, std::vector<Mat48>* dQde = nullptr,
+                   double* gravityPotential = nullptr);
 
 }  // namespace ancf

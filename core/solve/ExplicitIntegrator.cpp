@@ -22,9 +22,7 @@ VecX ExplicitIntegrator::accelerations(const State& s, const VecX& vDamp) {
   for (const PrescribedCoordinate& p : m_.prescribed) ap[p.dof] = s.a[p.dof];
   const VecX rhs = forces_.Qe - forces_.Qk - forces_.Qd - massTimes(m_, ap);
   VecX a = ap;
-  if (m_.freeCount() > 0) {
-    m_.setFree(a, massSolver_.solve(m_.freePart(rhs)));
-  }
+  if (m_.freeCount() > 0) { m_.setFree(a, massSolver_.solve(m_.freePart(rhs))); }
   return a;
 }
 
@@ -44,8 +42,7 @@ StepReport ExplicitIntegrator::step(State& s, double h) {
   n.v = vHalf + 0.5 * h * n.a;
   m_.applyPrescribed(n.t, n.e, &n.v, nullptr);
   if (!n.e.allFinite() || !n.v.allFinite() || !n.a.allFinite())
-    throw NumericalError(NumericalError::Kind::NotFinite,
-                         "the explicit step produced NaN or Inf coordinates");
+    throw NumericalError(NumericalError::Kind::NotFinite, "the explicit step produced NaN or Inf coordinates");
   s = std::move(n);
   return {};
 }

@@ -15,7 +15,12 @@
 namespace ancf {
 
 GeneralizedAlpha::GeneralizedAlpha(const Model& m, double am, double af, NewtonSettings ns)
-    : m_(m), am_(am), af_(af), ns_(ns), residualFloor_(1e-12 * m.elasticForceScale()), pattern_(m),
+    : m_(m),
+      am_(am),
+      af_(af),
+      ns_(ns),
+      residualFloor_(1e-12 * m.elasticForceScale()),
+      pattern_(m),
       solver_(!m.hasFollowerLoads(), ns.linearSolver) {
   gamma_ = 0.5 - am + af;
   beta_ = 0.25 * (1 - am + af) * (1 - am + af);
@@ -160,10 +165,9 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     kinematics(n);
   }
   throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                       "Newton did not converge in the step from t = " + formatNumber(s.t) + " to " +
-                           formatNumber(n.t) + " (relative residual " + formatNumber(r0, 3) + " -> " +
-                           formatNumber(rep.residual, 3) + " after " + std::to_string(rep.newtonIterations) +
-                           " iterations)");
+                       "Newton did not converge in the step from t = " + formatNumber(s.t) + " to " + formatNumber(n.t) +
+                           " (relative residual " + formatNumber(r0, 3) + " -> " + formatNumber(rep.residual, 3) +
+                           " after " + std::to_string(rep.newtonIterations) + " iterations)");
 }
 
 }  // namespace ancf

@@ -23,16 +23,15 @@ namespace ancf {
 enum class LinearSolverKind { Cholmod, Eigen };
 
 /// analysis.linear_solver.
-inline constexpr std::array<EnumName<LinearSolverKind>, 2> kLinearSolvers{{
-    {LinearSolverKind::Cholmod, "cholmod"}, {LinearSolverKind::Eigen, "eigen"}}};
+inline constexpr std::array<EnumName<LinearSolverKind>, 2> kLinearSolvers{
+    {{LinearSolverKind::Cholmod, "cholmod"}, {LinearSolverKind::Eigen, "eigen"}}};
 
 class LinearSolver {
  public:
   /// Below this many rows the dense factorizations are faster (bench_solve, factorize/N/…:
   /// dense 0.2 ms against CHOLMOD 0.16 ms at 168 rows, 0.8 against 0.3 ms at 270).
   static constexpr int kDenseBelow = 200;
-  explicit LinearSolver(bool symmetric, LinearSolverKind kind = LinearSolverKind::Cholmod,
-                        int denseBelow = kDenseBelow);
+  explicit LinearSolver(bool symmetric, LinearSolverKind kind = LinearSolverKind::Cholmod, int denseBelow = kDenseBelow);
   ~LinearSolver();
   LinearSolver(const LinearSolver&) = delete;
   LinearSolver& operator=(const LinearSolver&) = delete;

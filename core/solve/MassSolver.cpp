@@ -83,5 +83,4 @@ VecX MassSolver::times(const VecX& x) const {
   return y;
 }
 
-
 }  // namespace ancf

@@ -21,8 +21,9 @@ double frequencyHz(double omega2) { return std::sqrt(std::max(omega2, 0.0)) / (2
 VibrationModes vibrationModes(const Model& model, int count, const VecX* about) {
   ModelSpec spec = model.spec();
   if (about && model.hasFollowerLoads())
-    throw SceneError("modes about a static state: follower loads (pressure with follower = true, moments) make the "
-                     "stiffness unsymmetric, which this symmetric eigensolver cannot take");
+    throw SceneError(
+        "modes about a static state: follower loads (pressure with follower = true, moments) make the "
+        "stiffness unsymmetric, which this symmetric eigensolver cannot take");
   if (about && about->size() != model.dofCount()) throw SceneError("modes: the state has the wrong length");
   spec.loads.clear();  // dead loads add no stiffness; only the state's stress does
   spec.initialPositions.resize(0);
@@ -30,8 +31,8 @@ VibrationModes vibrationModes(const Model& model, int count, const VecX* about) 
   const Model m = Model::compile(std::move(spec));
   const int nf = m.freeCount();
   if (count < 1 || count >= nf)
-    throw SceneError("modes: the count must be in [1, " + std::to_string(nf - 1) + "] (the free coordinates less one), got " +
-                     std::to_string(count));
+    throw SceneError("modes: the count must be in [1, " + std::to_string(nf - 1) +
+                     "] (the free coordinates less one), got " + std::to_string(count));
   const SystemPattern pattern(m);
   const VecX e0 = about ? *about : m.mesh.referenceVector();
   AssemblyResult k, mass;
@@ -59,9 +60,9 @@ VibrationModes vibrationModes(const Model& model, int count, const VecX* about) 
   solver.init();
   solver.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12);
   if (solver.info() != Spectra::CompInfo::Successful)
-    throw NumericalError(NumericalError::Kind::NotFinite,
-                         "modes: the eigensolver did not converge on " + std::to_string(count) + " modes of " +
-                             std::to_string(nf) + " free coordinates");
+    throw NumericalError(NumericalError::Kind::NotFinite, "modes: the eigensolver did not converge on " +
+                                                              std::to_string(count) + " modes of " +
+                                                              std::to_string(nf) + " free coordinates");
   const VecX w2 = solver.eigenvalues();
   const Eigen::MatrixXd phi = solver.eigenvectors();
   std::vector<int> order(static_cast<size_t>(w2.size()));

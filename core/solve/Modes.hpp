@@ -12,8 +12,8 @@
 namespace ancf {
 
 struct VibrationModes {
-  std::vector<double> omega2;   ///< ω² [1/s²], ascending (a rigid-body mode: roundoff about 0)
-  std::vector<VecX> shapes;     ///< φ over all coordinates (0 on constrained ones), φᵀ M φ = 1
+  std::vector<double> omega2;  ///< ω² [1/s²], ascending (a rigid-body mode: roundoff about 0)
+  std::vector<VecX> shapes;    ///< φ over all coordinates (0 on constrained ones), φᵀ M φ = 1
 };
 
 /// The `count` lowest modes of m about its mesh reference, or, with `about`, about that state

@@ -20,8 +20,7 @@ EdgePoint edgePoint(int edge, double u) {
   }
 }
 
-void momentLoad(const ElementReference& ref, int edge, const Vec3& m, const Mat3x16& E, Vec48& Q,
-                Mat48* dQde) {
+void momentLoad(const ElementReference& ref, int edge, const Vec3& m, const Mat3x16& E, Vec48& Q, Mat48* dQde) {
   Q.setZero();
   if (dQde) dQde->setZero();
   const double M = m.norm();

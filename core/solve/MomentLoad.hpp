@@ -25,7 +25,6 @@ EdgePoint edgePoint(int edge, double u);
 /// edge `edge` of an element at nodal coordinates E, and its Jacobian ∂Q/∂e when dQde is not
 /// null. Gauss quadrature with 6 points along the edge. Throws NumericalError(NotFinite) where
 /// the fibre r_z is parallel to the moment axis (θ undefined) at a quadrature point.
-void momentLoad(const ElementReference& ref, int edge, const Vec3& m, const Mat3x16& E, Vec48& Q,
-                Mat48* dQde = nullptr);
+void momentLoad(const ElementReference& ref, int edge, const Vec3& m, const Mat3x16& E, Vec48& Q, Mat48* dQde = nullptr);
 
 }  // namespace ancf

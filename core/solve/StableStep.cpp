@@ -16,7 +16,8 @@ namespace {
 /// Largest eigenvalue of K φ = λ (M̄ ⊗ I₃) φ: with M̄ = L Lᵀ, of (L⁻¹ ⊗ I) K (L⁻ᵀ ⊗ I).
 double elementLargestEigenvalue(const Mat48& K, const Mat16& Mbar) {
   const Eigen::LLT<Mat16> llt(Mbar);
-  if (llt.info() != Eigen::Success) throw NumericalError(NumericalError::Kind::NotFinite, "an element mass matrix is singular");
+  if (llt.info() != Eigen::Success)
+    throw NumericalError(NumericalError::Kind::NotFinite, "an element mass matrix is singular");
   const Mat16 Linv = llt.matrixL().solve(Mat16::Identity());
   Mat48 T = Mat48::Zero();
   for (int i = 0; i < 16; ++i)

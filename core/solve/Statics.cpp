@@ -59,9 +59,8 @@ double lineSearch(double s0, SlopeAt&& slopeAt) {
 
 }  // namespace
 
-bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s,
-                  double tau, const StaticSettings& st, StepReport& rep,
-                  AssemblyResult& forces, std::string* history) {
+bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s, double tau,
+                  const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history) {
   std::ostringstream hist;
   s.t = tau;
   m.applyPrescribed(tau, s.e, nullptr, nullptr);
@@ -149,9 +148,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       s.e = trial.e;
       assemble(m, pattern, s.e, forcesOnly, forces);
     }
-  } catch (const NumericalError& err) {
-    hist << " (" << err.what() << ")";
-  }
+  } catch (const NumericalError& err) { hist << " (" << err.what() << ")"; }
   if (history) *history = hist.str();
   return false;
 }

@@ -40,8 +40,7 @@ class StaticSolver {
 
 /// Converges one load level τ from s (s updated on success). False where Newton fails;
 /// history gets the relative residuals.
-bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s,
-                  double tau, const StaticSettings& st, StepReport& rep,
-                  AssemblyResult& forces, std::string* history);
+bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s, double tau,
+                  const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history);
 
 }  // namespace ancf

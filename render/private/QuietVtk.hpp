@@ -26,8 +26,8 @@ class QuietVtk {
 /// only says "FileWriteError" or "OutOfDiskSpaceError").
 inline std::string vtkWriteFailure(const std::string& path, unsigned long code, int err) {
   std::string why = code == vtkErrorCode::OutOfDiskSpaceError ? "no space left on device"
-                    : err != 0                                   ? std::string(std::strerror(err))
-                                                                 : vtkErrorCode::GetStringFromErrorCode(code);
+                    : err != 0                                ? std::string(std::strerror(err))
+                                                              : vtkErrorCode::GetStringFromErrorCode(code);
   return "cannot write " + path + ": " + why;
 }
 

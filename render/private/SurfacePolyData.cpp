@@ -5,7 +5,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 
-
 namespace ancf::render {
 
 vtkSmartPointer<vtkPolyData> toPolyData(const SampledSurface& s) {

@@ -22,8 +22,7 @@ Mat3x16 deformed(const Mat3x16& E0) {
 
 /// One element of the paper's pendulum, deformed, for the quadrature order in the arguments;
 /// with a tangent where withTangent.
-void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false,
-                  MaterialLaw law = MaterialLaw::Svk) {
+void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false, MaterialLaw law = MaterialLaw::Svk) {
   const ElementSize s{0.3, 0.3, 0.01};
   const Material mat{1e5, 0.3, 7810, law};
   const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
@@ -49,7 +48,9 @@ void elementForceByBlocks(benchmark::State& st) { elementTerms(st, false, true);
 void elementForceAndTangentByBlocks(benchmark::State& st) { elementTerms(st, true, true); }
 
 // The remedy law for Poisson thickness locking (a Voigt stiffness per point, Material.hpp).
-void elementForceDecoupledThickness(benchmark::State& st) { elementTerms(st, false, false, MaterialLaw::SvkDecoupledThickness); }
+void elementForceDecoupledThickness(benchmark::State& st) {
+  elementTerms(st, false, false, MaterialLaw::SvkDecoupledThickness);
+}
 void elementForceAndTangentDecoupledThickness(benchmark::State& st) {
   elementTerms(st, true, false, MaterialLaw::SvkDecoupledThickness);
 }

@@ -120,16 +120,19 @@ int bench(const std::string& path, int node) {
   const int coarse = v->lastSampling();
   send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
   v->waitForFrame();
-  std::cout << w.windowTitle().toStdString() << " (" << w.editor()->rowCount() << " nodes), view 1280x720, dragging r_x of node "
-            << node << " for " << s << " s, " << k << " mouse moves:\n  " << paints / s << " frames per second, " << frames / s
+  std::cout << w.windowTitle().toStdString() << " (" << w.editor()->rowCount()
+            << " nodes), view 1280x720, dragging r_x of node " << node << " for " << s << " s, " << k
+            << " mouse moves:\n  " << paints / s << " frames per second, " << frames / s
             << " of them recolored surfaces; latency mouse move -> recolored surface on screen: mean "
-            << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms, worst " << 1e3 * lat.max << " ms\n  sampling on the worker: "
-            << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging (" << coarse << " per element edge), "
-            << 1e3 * v->lastSampleSeconds() << " ms in full after release (" << v->lastSampling()
-            << " per edge)\n  VTK render (llvmpipe) while dragging: " << 1e3 * dragRender << " ms; at rest: " << 1e3 * repaint << " ms (without handles " << parts[1]
-            << ", also without edges " << parts[2] << ", also without arrows " << parts[3] << ", also without node labels " << parts[4]
+            << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms, worst " << 1e3 * lat.max
+            << " ms\n  sampling on the worker: " << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging ("
+            << coarse << " per element edge), " << 1e3 * v->lastSampleSeconds() << " ms in full after release ("
+            << v->lastSampling() << " per edge)\n  VTK render (llvmpipe) while dragging: " << 1e3 * dragRender
+            << " ms; at rest: " << 1e3 * repaint << " ms (without handles " << parts[1] << ", also without edges "
+            << parts[2] << ", also without arrows " << parts[3] << ", also without node labels " << parts[4]
             << "), a whole frame at rest (render, buffer swap, events) " << 1e3 * frameAtRest
-            << " ms; UI thread per mouse move (handles, arrows, table row): " << 1e3 * moveSum / std::max(1, k) << " ms\n";
+            << " ms; UI thread per mouse move (handles, arrows, table row): " << 1e3 * moveSum / std::max(1, k)
+            << " ms\n";
   return 0;
 }
 
@@ -152,10 +155,12 @@ int benchPlayback(const std::string& path) {
   w.pause();
   w.poll();
   const ui::PlateView::Latency lat = v->latency();
-  std::cout << w.windowTitle().toStdString() << " playing for " << s << " s (view 1280x720): " << (v->paints() - paints0) / s
-            << " frames per second, " << (v->framesShown() - frames0) / s << " snapshots shown per second, "
-            << w.history().size() << " stored, t reached " << (w.history().empty() ? 0.0 : w.history().back()->t)
-            << " s; latency snapshot request -> painted mean " << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms\n";
+  std::cout << w.windowTitle().toStdString() << " playing for " << s
+            << " s (view 1280x720): " << (v->paints() - paints0) / s << " frames per second, "
+            << (v->framesShown() - frames0) / s << " snapshots shown per second, " << w.history().size()
+            << " stored, t reached " << (w.history().empty() ? 0.0 : w.history().back()->t)
+            << " s; latency snapshot request -> painted mean " << (lat.frames ? 1e3 * lat.sum / lat.frames : 0)
+            << " ms\n";
   w.stopAnalysis();
   return 0;
 }

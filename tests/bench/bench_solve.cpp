@@ -81,8 +81,18 @@ std::pair<double, double> kernelSeconds(const Model& m) {
   double U;
   Vec48 Q;
   Mat48 K;
-  const double f = secondsPer([&] { elasticTerms(m.elements[0], m.material, E, &U, &Q, nullptr); benchmark::DoNotOptimize(Q.data()); }, 2000);
-  const double k = secondsPer([&] { elasticTerms(m.elements[0], m.material, E, &U, &Q, &K); benchmark::DoNotOptimize(K.data()); }, 200);
+  const double f = secondsPer(
+      [&] {
+        elasticTerms(m.elements[0], m.material, E, &U, &Q, nullptr);
+        benchmark::DoNotOptimize(Q.data());
+      },
+      2000);
+  const double k = secondsPer(
+      [&] {
+        elasticTerms(m.elements[0], m.material, E, &U, &Q, &K);
+        benchmark::DoNotOptimize(K.data());
+      },
+      200);
   return {f, k};
 }
 
