@@ -397,7 +397,12 @@ std::vector<SpecRule> analysisRules() {
        .type = T::Bool,
        .defaultValue = true,
        .when = {"static"},
-       .doc = "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials)."},
+       .doc = "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials)."}};
+}
+
+/// The implicit integrator and its Newton iteration: scheme, ρ∞/α, tolerances, the Jacobian, adaptivity.
+std::vector<SpecRule> integratorRules() {
+  return {
       {.path = "analysis.scheme",
        .type = T::String,
        .defaultValue = "generalized_alpha",
@@ -463,7 +468,12 @@ std::vector<SpecRule> analysisRules() {
        .min = 0,
        .minExclusive = true,
        .when = {"implicit"},
-       .doc = "Largest step of the adaptive scheme [s]; default the output interval."},
+       .doc = "Largest step of the adaptive scheme [s]; default the output interval."}};
+}
+
+/// The analysis' safeguards and solvers: stability, linear solver, stable step, energy bound, inversion.
+std::vector<SpecRule> safeguardRules() {
+  return {
       {.path = "analysis.stability",
        .type = T::String,
        .defaultValue = "refuse",
@@ -588,7 +598,8 @@ std::vector<SpecRule> makeRules() {
                          formatNumber(km["E"].get<double>()) + " Pa, ν = " + formatNumber(km["nu"].get<double>()) +
                          ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
                      false),
-       quadratureRules("quadrature"), constraintRules(), loadRules(), analysisRules(), outputRules()});
+       quadratureRules("quadrature"), constraintRules(), loadRules(), analysisRules(), integratorRules(),
+       safeguardRules(), outputRules()});
 }
 
 // ---- paths -------------------------------------------------------------------------------
