@@ -19,3 +19,5 @@ if(TARGET ancf_ui)
   target_link_libraries(ancf-gui PRIVATE ancf_ui ancf_warnings)
   target_compile_definitions(ancf-gui PRIVATE ANCF_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/fig2a-reconstruction.json")
 endif()
+
+add_subdirectory(python)

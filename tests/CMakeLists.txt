@@ -106,3 +106,11 @@ if(TARGET ancf_ui)
   ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp LIBS ancf_ui
             DEPENDS ancf TIMEOUT 120 TSAN_TIMEOUT 600)
 endif()
+
+# The Python package (app/python, docs/python.md) under pytest, against the CLI (ANCF_EXE) too.
+if(TARGET _ancf)
+  add_test(NAME python_ancf COMMAND ${ANCF_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_ancf PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;ANCF_EXE=$<TARGET_FILE:ancf>")
+endif()

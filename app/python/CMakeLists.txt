@@ -1,0 +1,32 @@
+# The `ancf` Python package (docs/python.md): the compiled module _ancf (pybind11) and
+# ancf/__init__.py, put together in <build>/python/ancf/ so that PYTHONPATH=<build>/python finds it.
+# ANCF_PYTHON is on where pybind11 and Debian's python3 development files are found, and forced
+# off under ANCF_SANITIZE (an ASan or TSan module cannot load into an uninstrumented python).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, not a pyenv or venv one earlier on PATH
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+set(ANCF_PYTHON_FOUND OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(ANCF_PYTHON_FOUND ON)
+endif()
+option(ANCF_PYTHON "Build the ancf Python package (pybind11)" ${ANCF_PYTHON_FOUND})
+if(ANCF_SANITIZE)
+  set(ANCF_PYTHON OFF CACHE BOOL "Build the ancf Python package (pybind11)" FORCE)
+endif()
+if(NOT ANCF_PYTHON OR NOT ANCF_PYTHON_FOUND)
+  return()
+endif()
+
+# A shared module links the core, so its objects are position-independent.
+set_target_properties(ancf_base ancf_element ancf_model ancf_solve ancf_sample ancf_scene ancf_run ancf_core
+  PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set(ANCF_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/ancf)
+pybind11_add_module(_ancf MODULE NO_EXTRAS Module.cpp PySimulation.cpp)
+target_link_libraries(_ancf PRIVATE ancf_core ancf_warnings)
+set_target_properties(_ancf PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ANCF_PYTHON_DIR})
+configure_file(ancf/__init__.py ${ANCF_PYTHON_DIR}/__init__.py COPYONLY)
+set(ANCF_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "python3 of the ancf package")
+install(TARGETS _ancf LIBRARY DESTINATION lib/python3/dist-packages/ancf)
+install(FILES ancf/__init__.py DESTINATION lib/python3/dist-packages/ancf)
