@@ -198,3 +198,18 @@ def test_modes_match_the_cli():
     assert list(out["frequencies_hz"]) == cli["frequencies_hz"]
     with pytest.raises(ancf.SceneError):
         ancf.modes(ancf.load_scene(scene_file, small), about="nowhere")
+    with pytest.raises(ancf.SceneError, match="needs a static scene"):
+        ancf.modes(pendulum(), about="static")
+
+
+def test_an_observer_error_is_raised_from_the_call_that_stepped():
+    sim = ancf.Simulation(pendulum())
+
+    def observer(s):
+        if s.t > 0.004:
+            raise ValueError("from the observer")
+
+    sim.on_step(observer)
+    with pytest.raises(ValueError, match="from the observer"):
+        sim.run()
+    assert sim.t == pytest.approx(0.0045)
