@@ -28,7 +28,7 @@ py::array PySimulation::view(int which) const {
   const py::ssize_t n = sim_.model().mesh.nodeCount();
   const py::ssize_t d = sizeof(double);
   py::array out(py::dtype::of<double>(), {n, py::ssize_t{kCoordinatesPerNode}}, {kCoordinatesPerNode * d, d},
-                mirror_.row(which).data(), py::cast(this));
+                mirror_.row(which).data(), py::cast(this, py::return_value_policy::reference));
   out.attr("flags").attr("writeable") = false;
   return out;
 }
@@ -43,22 +43,15 @@ bool PySimulation::advance() {
   return more;
 }
 
-bool PySimulation::advanceToNextOutput() {
-  bool more;
-  {
-    py::gil_scoped_release release;
-    more = sim_.advanceToNextOutput();
-  }
-  refresh(sim_.state().solver);
-  return more;
-}
-
-py::object PySimulation::run() {
+template <class Done>
+bool PySimulation::stepUntil(Done done) {
   std::optional<py::error_already_set> interrupt;
+  bool more = true;
   {
     py::gil_scoped_release release;
     auto last = std::chrono::steady_clock::now();
-    while (sim_.advance()) {
+    while (!done()) {
+      if (!(more = sim_.advance())) break;
       const auto now = std::chrono::steady_clock::now();
       if (now - last < std::chrono::milliseconds(20)) continue;
       last = now;
@@ -70,11 +63,21 @@ py::object PySimulation::run() {
     }
     if (interrupt) {
       stop_.store(true);
-      sim_.advance();  // ends the run "stopped", its last state kept
+      more = sim_.advance();  // ends the run "stopped", its last state kept
     }
   }
   refresh(sim_.state().solver);
   if (interrupt) throw *interrupt;
+  return more;
+}
+
+bool PySimulation::advanceToNextOutput() {
+  const long rows = sim_.state().record.rowsWritten;
+  return stepUntil([&] { return sim_.state().record.rowsWritten != rows; });
+}
+
+py::object PySimulation::run() {
+  stepUntil([] { return false; });
   return summary();
 }
 

@@ -115,7 +115,7 @@ def test_stop_from_a_callback_and_from_another_thread():
     sim.on_step(lambda s: s.stop() if s.t >= 0.01 else None)
     assert sim.run()["status"] == "stopped"
     assert sim.t == pytest.approx(0.01)
-    sim = ancf.Simulation(pendulum(2.0))
+    sim = ancf.Simulation(pendulum(2.0, **{"analysis.dt": 1e-5}))  # seconds of work
     runner = threading.Thread(target=sim.run)
     runner.start()
     time.sleep(0.05)  # the GIL is released while it runs
@@ -126,12 +126,18 @@ def test_stop_from_a_callback_and_from_another_thread():
 
 
 def test_keyboard_interrupt_stops_the_run_cleanly():
-    sim = ancf.Simulation(pendulum(2.0))
+    sim = ancf.Simulation(pendulum(2.0, **{"analysis.dt": 1e-5}))  # seconds of work
     threading.Timer(0.1, _thread.interrupt_main).start()
     with pytest.raises(KeyboardInterrupt):
         sim.run()
     assert sim.summary()["status"] == "stopped"
     assert 0 < sim.t < 2.0 and np.all(np.isfinite(sim.e))
+    sim = ancf.Simulation(pendulum(2.0, **{"output.interval": 2.0, "analysis.dt": 1e-5}))
+    assert sim.advance_to_next_output() and sim.t == 0.0
+    threading.Timer(0.1, _thread.interrupt_main).start()
+    with pytest.raises(KeyboardInterrupt):
+        sim.advance_to_next_output()  # the next row is at t = 2 s
+    assert sim.summary()["status"] == "stopped" and 0 < sim.t < 2.0
 
 
 def test_sample_is_the_vtk_sampler():
