@@ -6,10 +6,11 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "ArgParse.hpp"
 #include "Cli.hpp"
-#include "Modes.hpp"
+#include "SceneModes.hpp"
 #include "HelpText.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
@@ -54,7 +55,8 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     err << "ancf modes: --count needs an integer in [1, 100000], got \"" << p.value("--count") << "\"\n";
     return Usage;
   }
-  if (about != "reference" && about != "static") {
+  const std::optional<ModesAbout> aboutKind = findValue(kModesAbout, about);
+  if (!aboutKind) {
     err << "ancf modes: --about takes reference or static, not \"" << about << "\"\n";
     return Usage;
   }
@@ -67,24 +69,19 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   ProgressLine progress;  // one line while the solver works (a 64 x 64 plate takes tens of seconds)
   progress.show("modes: " + std::to_string(count) + " modes of " + std::to_string(sc.model.freeCount()) +
                 " free coordinates (shift-and-invert Lanczos) ...");
-  VecX state;
-  if (about == "static") {
-    if (sc.analysis.kind != AnalysisSettings::Kind::Static) {
-      progress.done();
-      err << "ancf modes: --about static needs a static scene (analysis.kind = \"static\"), not "
-          << AnalysisSettings::kindName(sc.analysis.kind) << "\n";
-      return BadScene;
-    }
-    Simulation sim(sc);
-    sim.run();
-    if (!sim.summary().ok()) {
-      progress.done();
-      err << "ancf modes: the static analysis did not reach its load: " << sim.summary().message << "\n";
-      return AnalysisFailed;
-    }
-    state = sim.state().solver.e;
+  SceneModes found;
+  try {
+    found = sceneModes(sc, count, *aboutKind);
+  } catch (const SceneError& e) {
+    progress.done();
+    err << "ancf modes: " << e.what() << "\n";
+    return BadScene;
+  } catch (const StaticStateError& e) {
+    progress.done();
+    err << "ancf modes: " << e.what() << "\n";
+    return AnalysisFailed;
   }
-  const VibrationModes modes = vibrationModes(sc.model, count, about == "static" ? &state : nullptr);
+  const VibrationModes& modes = found.modes;
   progress.done();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Json j;
@@ -102,7 +99,7 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   j["vtk"] = nullptr;
   if (!dir.empty()) {
     std::filesystem::create_directories(dir);
-    const VecX e0 = about == "static" ? state : sc.model.mesh.referenceVector();
+    const VecX& e0 = found.about;
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
       lo = lo.cwiseMin(e0.segment<3>(positionIndex(n)));

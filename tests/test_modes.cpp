@@ -159,7 +159,7 @@ TEST(Modes, CommandAboutAStaticStateRunsTheStaticAnalysisFirst) {
   EXPECT_GT(loaded.omega2[0], vibrationModes(sc.model, 1).omega2[0]);
   std::ostringstream out2, err2;
   EXPECT_EQ(cli::run({"modes", scenePath("pendulum-1element"), "--about", "static"}, in, out2, err2), 2);
-  EXPECT_NE(err2.str().find("--about static needs a static scene"), std::string::npos) << err2.str();
+  EXPECT_NE(err2.str().find("modes about the static state need a static scene"), std::string::npos) << err2.str();
 }
 
 TEST(Modes, CommandPrintsAscendingFrequenciesAndWritesTheShapes) {

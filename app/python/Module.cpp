@@ -1,13 +1,15 @@
 // The compiled half of the `ancf` Python package (docs/python.md): scenes, the element request
 // of `ancf eval`, vibration modes, and ancf.Simulation (PySimulation.hpp). Bindings only: each
-// function calls the core's (Scene.hpp, Eval.hpp, Modes.hpp) and converts its arguments.
+// function calls the core's (Scene.hpp, Eval.hpp, SceneModes.hpp) and converts its arguments.
+#include <optional>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "AtomicFile.hpp"
 #include "Eval.hpp"
-#include "Modes.hpp"
+#include "SceneModes.hpp"
 #include "NodalCoordinates.hpp"
 #include "PyJson.hpp"
 #include "PySimulation.hpp"
@@ -53,26 +55,15 @@ void saveScene(const Scene& sc, const std::string& path) {
   writeFileAtomically(path, sc.json.dump(2) + "\n");
 }
 
-/// {"frequencies_hz": (count,), "shapes": (count, n_nodes, 12)}; about "static" first runs the
-/// scene's static analysis, as `ancf modes --about static` does (app/ModesCommand.cpp).
+/// {"frequencies_hz": (count,), "shapes": (count, n_nodes, 12)}, about the reference or the
+/// scene's static equilibrium (core/run/SceneModes.hpp, as `ancf modes --about`).
 py::dict modes(const std::shared_ptr<Scene>& sc, int count, const std::string& about) {
-  if (about != "reference" && about != "static")
-    throw SceneError("modes: about takes \"reference\" or \"static\", not \"" + about + "\"");
-  if (about == "static" && sc->analysis.kind != AnalysisSettings::Kind::Static)
-    throw SceneError("modes: about = \"static\" needs a static scene (analysis.kind = \"static\"), not " +
-                     std::string(AnalysisSettings::kindName(sc->analysis.kind)));
+  const std::optional<ModesAbout> aboutKind = findValue(kModesAbout, about);
+  if (!aboutKind) throw SceneError("modes: about takes \"reference\" or \"static\", not \"" + about + "\"");
   VibrationModes vm;
   {
     py::gil_scoped_release release;
-    VecX state;
-    if (about == "static") {
-      Simulation sim(*sc);
-      sim.run();
-      if (!sim.summary().ok())
-        throw std::runtime_error("modes: the static analysis did not reach its load: " + sim.summary().message);
-      state = sim.state().solver.e;
-    }
-    vm = vibrationModes(sc->model, count, about == "static" ? &state : nullptr);
+    vm = sceneModes(*sc, count, *aboutKind).modes;
   }
   const py::ssize_t k = static_cast<py::ssize_t>(vm.omega2.size()), n = sc->model.mesh.nodeCount();
   py::array_t<double> hz(k), shapes({k, n, py::ssize_t{kCoordinatesPerNode}});

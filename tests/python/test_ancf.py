@@ -204,7 +204,7 @@ def test_modes_match_the_cli():
     assert list(out["frequencies_hz"]) == cli["frequencies_hz"]
     with pytest.raises(ancf.SceneError):
         ancf.modes(ancf.load_scene(scene_file, small), about="nowhere")
-    with pytest.raises(ancf.SceneError, match="needs a static scene"):
+    with pytest.raises(ancf.SceneError, match="need a static scene"):
         ancf.modes(pendulum(), about="static")
 
 
