@@ -17,7 +17,8 @@ ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp e
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(ancf_element PRIVATE -fopenmp-simd)
 endif()
-ancf_core_layer(model SOURCES model/Mesh.cpp model/Model.cpp model/Locate.cpp USES ancf_element)
+ancf_core_layer(model SOURCES model/Mesh.cpp model/ParametricMesh.cpp model/Model.cpp model/Locate.cpp
+  USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
   solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp solve/MassSolver.cpp solve/StableStep.cpp
   solve/MomentLoad.cpp solve/Modes.cpp USES ancf_model)
@@ -33,7 +34,8 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(ancf_solve SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(ancf_solve PUBLIC ${CHOLMOD_LIBRARY})
 ancf_core_layer(sample SOURCES sample/MidSurface.cpp sample/Outline.cpp sample/Profile.cpp USES ancf_model)
-ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/Eval.cpp scene/SceneWrite.cpp
+ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/CurvedMesh.cpp scene/Eval.cpp
+  scene/SceneWrite.cpp
   USES ancf_solve ancf_sample nlohmann_json::nlohmann_json)
 ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulation.cpp run/Outputs.cpp
   run/Checkpoint.cpp run/OutputLock.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp

@@ -128,16 +128,21 @@ plate_meshes="${PLATE_MESHES:-4 8 16 32}"
 
 # ---------------------------------------------------------------------------------------------
 # Sze, Liu & Lo (2004) test 3.3: the slit annular plate lifted by a line force (a curved
-# reference). Scenes written by scripts/annular-scene.awk; W_A, W_B (the lift of the loaded
+# reference). scenes/sze-annular-plate.json (mesh.kind annulus) on nr x nc elements: the slit's
+# two edges are distinct nodes at the same place, so the clamp (nodes 0..nr), the line loads (the
+# last ring of elements, edge CD) and the points are set by id; W_A, W_B (the lift of the loaded
 # edge at the inner and outer radius) at every 0.05 of the load, per mesh. About 3 minutes for
 # the default meshes; finer ones by hand: ANNULAR_MESHES="4x32 6x48 8x64 12x96 16x128".
 annular_meshes="${ANNULAR_MESHES:-4x32 6x48 8x64}"
 header="| P/P_max |"; rule="|---|"; wall=""
 for m in $annular_meshes; do
-  nr=${m%x*}; nc=${m#*x}
+  nr=${m%x*}; nc=${m#*x}; last=$((nr * (nc - 1)))
   step "sze 3.3, $nr x $nc"
-  awk -v nr=$nr -v nc=$nc -f scripts/annular-scene.awk > "$work/annular-$m.json"
-  ancf run "$work/annular-$m.json" --quiet --out "$work/annular-$m" > /dev/null
+  loads=""
+  for ((i = 0; i < nr; ++i)); do loads+="${loads:+,}{\"kind\":\"line\",\"element\":$((last + i)),\"edge\":\"CD\",\"force\":[0,0,0.8]}"; done
+  ancf run scenes/sze-annular-plate.json --quiet --out "$work/annular-$m" --set mesh.nx=$nr --set mesh.ny=$nc \
+    --set "constraints[0].nodes=[$(seq -s, 0 $nr)]" --set "loads=[$loads]" \
+    --set "output.points[0].element=$last" --set "output.points[1].element=$((last + nr - 1))" > /dev/null
   # rows: tau,W_A,W_B at the multiples of 0.05
   awk -F, 'NR > 1 { k = $1 * 20; if ((k - int(k + 0.5)) ^ 2 < 1e-14 && int(k + 0.5) > 0) printf "%.2f,%.4f,%.4f\n", $1, $4, $7 }' \
     "$work/annular-$m/points.csv" > "$work/annular-$m.rows"
@@ -170,15 +175,18 @@ ancf plot "$out/sze-annular-curve.csv" --png "$out/sze-annular-curve.png" --size
 
 # ---------------------------------------------------------------------------------------------
 # Sze, Liu & Lo (2004) test 3.4: the hemispherical shell with an 18° hole under four alternating
-# radial point forces (a quarter by symmetry, a doubly curved reference; scripts/hemisphere-scene.awk).
-# u_out (outward load, along +x) and u_in (inward load, along -y) at every 0.1 of the load.
+# radial point forces (a quarter by symmetry, a doubly curved reference: scenes/sze-hemisphere.json,
+# mesh.kind sphere, on n x n elements; its symmetry planes are selected by position, the inward
+# load's node and P_in's element set by id). u_out (outward load, along +x) and u_in (inward
+# load, along -y) at every 0.1 of the load.
 # Finer meshes by hand: HEMISPHERE_MESHES="8 16 24 32" (24: about 2 minutes, 32: about 6).
 hemi_meshes="${HEMISPHERE_MESHES:-8 16}"
+declare -A hemi_set  # n -> the --set arguments of the n x n hemisphere
 header="| P/P_max |"; rule="|---|"; wall=""
 for n in $hemi_meshes; do
   step "sze 3.4, $n x $n"
-  awk -v n=$n -f scripts/hemisphere-scene.awk > "$work/hemi-$n.json"
-  ancf run "$work/hemi-$n.json" --quiet --out "$work/hemi-$n" > /dev/null
+  hemi_set[$n]="--set mesh.nx=$n --set mesh.ny=$n --set loads[1].node=$n --set output.points[1].element=$((n - 1))"
+  ancf run scenes/sze-hemisphere.json --quiet --out "$work/hemi-$n" ${hemi_set[$n]} > /dev/null
   awk -F, 'NR > 1 { k = $1 * 10; if ((k - int(k + 0.5)) ^ 2 < 1e-14 && int(k + 0.5) > 0) printf "%.1f,%.4f,%.4f\n", $1, $2 - 10, 10 - $6 }' \
     "$work/hemi-$n/points.csv" > "$work/hemi-$n.rows"
   header="$header $n × $n: u_out, u_in |"; rule="$rule---|"
@@ -241,9 +249,10 @@ remedy_meshes="${REMEDY_MESHES:-8 16 32}"
     walls="$walls $(json_number "$d/summary.json" wall_seconds | awk '{ printf "%.2f", $1 }')"
   done
   echo "$row $walls |"
-  if [ -f "$work/hemi-16.json" ]; then
+  if [ -n "${hemi_set[16]:-}" ]; then
     step "remedy: hemisphere 16 x 16"
-    ancf run "$work/hemi-16.json" --quiet --out "$work/hemi-16-remedy" --set material.law=svk-decoupled-thickness > /dev/null
+    ancf run scenes/sze-hemisphere.json --quiet --out "$work/hemi-16-remedy" ${hemi_set[16]} \
+      --set material.law=svk-decoupled-thickness > /dev/null
     printf "| Sze 3.4 hemisphere 16 × 16, full load: u_out, u_in | %s | %s | %.1f %.1f |\n" \
       "$(tail -1 "$work/hemi-16/points.csv" | awk -F, '{ printf "%.4f, %.4f", $2 - 10, 10 - $6 }')" \
       "$(tail -1 "$work/hemi-16-remedy/points.csv" | awk -F, '{ printf "%.4f, %.4f", $2 - 10, 10 - $6 }')" \

@@ -65,6 +65,7 @@ endfunction()
 
 ancf_test(NAME test_element SOURCES test_shape_functions.cpp test_element.cpp)
 ancf_test(NAME test_scene SOURCES test_scene.cpp)
+ancf_test(NAME test_parametric_mesh SOURCES test_parametric_mesh.cpp)
 ancf_test(NAME test_dynamics SOURCES test_dynamics.cpp)
 ancf_test(NAME test_solvers SOURCES test_solvers.cpp)
 ancf_test(NAME test_study SOURCES test_study.cpp)

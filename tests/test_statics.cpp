@@ -136,8 +136,8 @@ TEST(Statics, ZeroAndTinyLoadsAreInEquilibrium) {
   EXPECT_NEAR(w, P * 1000 / (3 * EI), 0.01 * P * 1000 / (3 * EI));
 }
 
-// The curved references of Sze 3.3's slit annular plate (scripts/annular-scene.awk: r_x = e_r,
-// r_y = (R/8) e_φ) and 3.4's hemisphere (scripts/hemisphere-scene.awk: doubly curved). Each is
+// The curved references of Sze 3.3's slit annular plate (mesh.kind annulus: r_x = e_r,
+// r_y = (R/8) e_φ) and 3.4's hemisphere (mesh.kind sphere: doubly curved). Each is
 // stress-free (U and Q_k at roundoff, F = J J0⁻¹ = I), and so is any rigid motion of it (frame
 // invariance with a curved J0); the tracked points sit where the benchmarks put them.
 namespace {

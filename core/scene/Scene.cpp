@@ -4,6 +4,7 @@
 // empty selections) to one list, with the JSON path, like the format errors.
 #include "Scene.hpp"
 
+#include "CurvedMesh.hpp"
 #include "Locate.hpp"
 
 #include <unistd.h>
@@ -105,7 +106,8 @@ double gridCoordinates(const Json& mesh) {
 /// built: a property of the host, not of the scene, so no scene issue.
 void checkHostMemory(const Json& j, const std::string& source) {
   const Json& m = j["mesh"];
-  if (m["kind"] != "grid" || gridCoordinates(m) > std::numeric_limits<int>::max()) return;  // readMesh says why
+  if ((m["kind"] != "grid" && !isCurvedMeshKind(m["kind"])) || gridCoordinates(m) > std::numeric_limits<int>::max())
+    return;  // readMesh says why
   const double elements = m["nx"].get<double>() * m["ny"].get<double>();
   const double need = estimatedBytes(elements, j["quadrature"]);
   const double have = physicalMemoryBytes();
@@ -123,10 +125,11 @@ std::string noElement(int element, int elementCount) {
          " elements)";
 }
 
-/// mesh: a grid, or explicit nodes and elements (element node ids checked here).
+/// mesh: a grid, a curved kind (CurvedMesh.hpp), or explicit nodes and elements (element node
+/// ids checked here).
 Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
   const Json& m = j["mesh"];
-  if (m["kind"] == "grid") {
+  if (m["kind"] == "grid" || isCurvedMeshKind(m["kind"])) {
     // Coordinates are indexed by int: a grid with more cannot be numbered (on any machine).
     const double coordinates = gridCoordinates(m);
     if (coordinates > std::numeric_limits<int>::max()) {
@@ -135,6 +138,7 @@ Mesh readMesh(const Json& j, std::vector<SceneIssue>& issues) {
                                     std::to_string(std::numeric_limits<int>::max()) + " an index can count"});
       return Mesh{};
     }
+    if (m["kind"] != "grid") return readCurvedMesh(m, issues);
     return gridMesh(m["nx"], m["ny"], m["Lx"], m["Ly"], m["thickness"], vec3(m["origin"]));
   }
   Mesh mesh;

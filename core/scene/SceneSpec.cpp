@@ -143,11 +143,23 @@ std::vector<SpecRule> meshRules() {
       {.path = "mesh.kind",
        .type = T::String,
        .required = true,
-       .choices = {"grid", "nodes"},
+       .choices = {"grid", "nodes", "cylinder", "sphere", "annulus"},
        .doc = "`grid`: a flat nx × ny grid in the x–y plane (numbered as in docs/element.md#grid-meshes); `nodes`: "
-              "explicit nodes and elements."},
-      {.path = "mesh.nx", .type = T::Integer, .required = true, .min = 1, .when = {"grid"}, .doc = "Number of elements along x."},
-      {.path = "mesh.ny", .type = T::Integer, .required = true, .min = 1, .when = {"grid"}, .doc = "Number of elements along y."},
+              "explicit nodes and elements; `cylinder`, `sphere`, `annulus`: curved nx × ny meshes on the surface, "
+              "numbered as the grid, with the surface's exact nodal gradients (docs/element.md#curved-meshes)."},
+      {.path = "mesh.nx",
+       .type = T::Integer,
+       .required = true,
+       .min = 1,
+       .when = {"grid", "cylinder", "sphere", "annulus"},
+       .doc = "Number of elements along x: `grid` x, `cylinder` around, `sphere` in longitude, `annulus` radially."},
+      {.path = "mesh.ny",
+       .type = T::Integer,
+       .required = true,
+       .min = 1,
+       .when = {"grid", "cylinder", "sphere", "annulus"},
+       .doc = "Number of elements along y: `grid` y, `cylinder` along the axis, `sphere` in latitude, `annulus` "
+              "around."},
       {.path = "mesh.Lx",
        .type = T::Number,
        .required = true,
@@ -208,6 +220,69 @@ std::vector<SpecRule> meshRules() {
        .min = 0,
        .minExclusive = true,
        .doc = "Element thickness [m]; default mesh.thickness."},
+  };
+}
+
+/// The curved meshes: cylinder, sphere and annulus (core/model/ParametricMesh.hpp).
+std::vector<SpecRule> curvedMeshRules() {
+  return {
+      {.path = "mesh.radius",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"cylinder", "sphere"},
+       .doc = "Radius R [m]: `cylinder` about the z axis, `sphere` centred at the origin."},
+      {.path = "mesh.length",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"cylinder"},
+       .doc = "Length of the `cylinder` along z, from z = 0 [m]."},
+      {.path = "mesh.angle",
+       .type = T::Number,
+       .defaultValue = 360.0,
+       .min = 0,
+       .max = 360,
+       .minExclusive = true,
+       .when = {"cylinder", "annulus"},
+       .doc = "Angle φ the mesh spans from the x axis towards y [°], in (0, 360]; a full 360 has a seam (a slit): "
+              "the first and last rows of nodes are distinct at the same place."},
+      {.path = "mesh.longitude",
+       .type = T::NumberArray,
+       .required = true,
+       .min = -360,
+       .max = 360,
+       .length = 2,
+       .when = {"sphere"},
+       .doc = "Longitude range [λ0, λ1] of the `sphere` [°], λ0 < λ1, λ from the x axis towards y."},
+      {.path = "mesh.latitude",
+       .type = T::NumberArray,
+       .required = true,
+       .min = -90,
+       .max = 90,
+       .minExclusive = true,
+       .maxExclusive = true,
+       .length = 2,
+       .when = {"sphere"},
+       .doc = "Latitude range [β0, β1] of the `sphere` [°], β0 < β1, β from the equator (z = 0) towards +z; the "
+              "poles are left out (the mesh would degenerate there): a hemisphere with a hole at its top is "
+              "[0, 72]."},
+      {.path = "mesh.inner_radius",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"annulus"},
+       .doc = "Inner radius of the `annulus` [m], in the x–y plane about the origin."},
+      {.path = "mesh.outer_radius",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"annulus"},
+       .doc = "Outer radius of the `annulus` [m], greater than inner_radius."},
   };
 }
 
@@ -591,7 +666,7 @@ std::vector<SpecRule> outputRules() {
 std::vector<SpecRule> makeRules() {
   const Json& km = kinematicMaterial();
   return concat(
-      {meshRules(),
+      {meshRules(), curvedMeshRules(),
        materialRules("material",
                      "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` "
                      "(where strain and stress fields then use E = " +

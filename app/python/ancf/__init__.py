@@ -7,6 +7,7 @@ import numpy as _np
 
 from ._ancf import Scene, SceneError, Simulation, State, load_scene, modes
 from ._ancf import _eval
+from . import mesh  # ancf.mesh.parametric: a mesh dict on any surface (ancf/mesh.py)
 
 __all__ = ["Scene", "SceneError", "Simulation", "State", "load_scene", "modes", "eval"]
 
