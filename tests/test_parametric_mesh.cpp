@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "ParametricMesh.hpp"
@@ -241,4 +242,20 @@ TEST(ParametricMeshScene, ErrorsNameTheirJsonPaths) {
           "mesh.Lx: applies only when mesh.kind is \"grid\", not \"sphere\"",
           "mesh.longitude: required key is missing (Longitude range [λ0, λ1] of the `sphere` [°], λ0 < λ1, λ "
           "from the x axis towards y.)"}));
+}
+
+TEST(ParametricMeshScene, HemisphereSymmetryPlanesSelectTheColumnsOfNodes) {
+  // The sphere kind's λ = 0 and λ = 90° columns lie on y = 0 and x = 0 (exact cos, sin), so
+  // the shipped scene's `where` selectors take the nodes i = 0 and i = n (ids i + 17 j), and the
+  // r.z fix the one node at λ = 0 on the hole's edge.
+  const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json");
+  const Json j = Json::parse(std::ifstream(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json"));
+  std::vector<int> column0, column16;
+  for (int r = 0; r <= 16; ++r) {
+    column0.push_back(17 * r);
+    column16.push_back(16 + 17 * r);
+  }
+  EXPECT_EQ(nodesWhere(j["constraints"][0]["where"], sc.model.mesh), column0);
+  EXPECT_EQ(nodesWhere(j["constraints"][1]["where"], sc.model.mesh), column16);
+  EXPECT_EQ(nodesWhere(j["constraints"][2]["where"], sc.model.mesh), std::vector<int>{272});
 }
