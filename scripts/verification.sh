@@ -181,12 +181,15 @@ ancf plot "$out/sze-annular-curve.csv" --png "$out/sze-annular-curve.png" --size
 # load, along -y) at every 0.1 of the load.
 # Finer meshes by hand: HEMISPHERE_MESHES="8 16 24 32" (24: about 2 minutes, 32: about 6).
 hemi_meshes="${HEMISPHERE_MESHES:-8 16}"
-declare -A hemi_set  # n -> the --set arguments of the n x n hemisphere
+hemi_run() {  # hemi_run N OUTDIR [ancf run arguments...]: the scene on N x N elements
+  local n=$1 d=$2; shift 2
+  ancf run scenes/sze-hemisphere.json --quiet --out "$d" --set mesh.nx=$n --set mesh.ny=$n --set "loads[1].node=$n" \
+    --set "output.points[1].element=$((n - 1))" "$@" > /dev/null
+}
 header="| P/P_max |"; rule="|---|"; wall=""
 for n in $hemi_meshes; do
   step "sze 3.4, $n x $n"
-  hemi_set[$n]="--set mesh.nx=$n --set mesh.ny=$n --set loads[1].node=$n --set output.points[1].element=$((n - 1))"
-  ancf run scenes/sze-hemisphere.json --quiet --out "$work/hemi-$n" ${hemi_set[$n]} > /dev/null
+  hemi_run $n "$work/hemi-$n"
   awk -F, 'NR > 1 { k = $1 * 10; if ((k - int(k + 0.5)) ^ 2 < 1e-14 && int(k + 0.5) > 0) printf "%.1f,%.4f,%.4f\n", $1, $2 - 10, 10 - $6 }' \
     "$work/hemi-$n/points.csv" > "$work/hemi-$n.rows"
   header="$header $n × $n: u_out, u_in |"; rule="$rule---|"
@@ -249,10 +252,9 @@ remedy_meshes="${REMEDY_MESHES:-8 16 32}"
     walls="$walls $(json_number "$d/summary.json" wall_seconds | awk '{ printf "%.2f", $1 }')"
   done
   echo "$row $walls |"
-  if [ -n "${hemi_set[16]:-}" ]; then
+  if [ -f "$work/hemi-16/points.csv" ]; then
     step "remedy: hemisphere 16 x 16"
-    ancf run scenes/sze-hemisphere.json --quiet --out "$work/hemi-16-remedy" ${hemi_set[16]} \
-      --set material.law=svk-decoupled-thickness > /dev/null
+    hemi_run 16 "$work/hemi-16-remedy" --set material.law=svk-decoupled-thickness
     printf "| Sze 3.4 hemisphere 16 × 16, full load: u_out, u_in | %s | %s | %.1f %.1f |\n" \
       "$(tail -1 "$work/hemi-16/points.csv" | awk -F, '{ printf "%.4f, %.4f", $2 - 10, 10 - $6 }')" \
       "$(tail -1 "$work/hemi-16-remedy/points.csv" | awk -F, '{ printf "%.4f, %.4f", $2 - 10, 10 - $6 }')" \
