@@ -18,7 +18,7 @@
 
 namespace ancf::render {
 
-void writePng(const Frame& f, const std::string& path) {
+std::string encodePng(const Frame& f) {
   auto img = vtkSmartPointer<vtkImageData>::New();
   img->SetDimensions(f.width, f.height, 1);
   img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
@@ -26,8 +26,8 @@ void writePng(const Frame& f, const std::string& path) {
   const size_t row = static_cast<size_t>(f.width) * 3;
   for (int y = 0; y < f.height; ++y)  // VTK images are bottom-up
     std::copy(f.rgb.begin() + (f.height - 1 - y) * row, f.rgb.begin() + (f.height - y) * row, dst + y * row);
-  // Encoded in memory and written by our own checked, atomic write: libpng's file I/O would
-  // print its own "libpng error: Write Error" lines on a full disk.
+  // Encoded in memory: libpng's file I/O would print its own "libpng error: Write Error" lines
+  // on a full disk.
   auto w = vtkSmartPointer<vtkPNGWriter>::New();
   w->WriteToMemoryOn();
   w->SetInputData(img);
@@ -37,9 +37,17 @@ void writePng(const Frame& f, const std::string& path) {
   }
   vtkUnsignedCharArray* bytes = w->GetResult();
   if (w->GetErrorCode() != vtkErrorCode::NoError || !bytes || bytes->GetNumberOfValues() == 0)
-    throw std::runtime_error("cannot write " + path + ": the PNG could not be encoded");
-  writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                        static_cast<size_t>(bytes->GetNumberOfValues())));
+    throw std::runtime_error("the PNG could not be encoded");
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                     static_cast<size_t>(bytes->GetNumberOfValues()));
+}
+
+void writePng(const Frame& f, const std::string& path) {
+  std::string png;
+  try {
+    png = encodePng(f);
+  } catch (const std::runtime_error& e) { throw std::runtime_error("cannot write " + path + ": " + e.what()); }
+  writeFileAtomically(path, png);  // our own checked, atomic write
 }
 
 ImageDifference comparePng(const std::string& a, const std::string& b) {

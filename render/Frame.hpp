@@ -13,6 +13,9 @@ struct Frame {
   std::vector<std::uint8_t> rgb;
 };
 
+/// A frame encoded as PNG (RGB, 8 bits per channel), the bytes of the file writePng writes.
+std::string encodePng(const Frame& f);
+
 /// Write a frame as PNG (atomically: temp file, then rename).
 void writePng(const Frame& f, const std::string& path);
 

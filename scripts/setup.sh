@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libgtest-dev
           libbenchmark-dev libvtk9-dev libosmesa6-dev ffmpeg qt6-base-dev libqt6opengl6-dev
           xvfb xauth libsuitesparse-dev libopenblas0-openmp libopenmpi-dev openmpi-bin libspectra-dev qt6-charts-dev
-          clang-format universal-ctags pybind11-dev python3-dev python3-numpy python3-pytest)
+          clang-format universal-ctags pybind11-dev python3-dev python3-numpy python3-pytest
+          jupyter-nbconvert python3-ipykernel python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -113,4 +113,13 @@ if(TARGET _ancf)
            ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_ancf PROPERTIES TIMEOUT 300 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;ANCF_EXE=$<TARGET_FILE:ancf>")
+  # The notebook (docs/examples/pendulum.ipynb) executed as CI would (Debian's jupyter-nbconvert
+  # and python3-ipykernel); the executed copy and Jupyter's files go to the build tree, never
+  # over the committed notebook.
+  set(notebook_dir ${CMAKE_CURRENT_BINARY_DIR}/notebook)
+  add_test(NAME notebook_pendulum COMMAND ${ANCF_PYTHON_EXECUTABLE} -m jupyter nbconvert --to notebook --execute
+           --ExecutePreprocessor.timeout=300 --output-dir ${notebook_dir}
+           ${CMAKE_SOURCE_DIR}/docs/examples/pendulum.ipynb)
+  set_tests_properties(notebook_pendulum PROPERTIES TIMEOUT 400 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;JUPYTER_RUNTIME_DIR=${notebook_dir}/runtime;IPYTHONDIR=${notebook_dir}/ipython;MPLCONFIGDIR=${notebook_dir}/matplotlib")
 endif()

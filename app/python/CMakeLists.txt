@@ -19,12 +19,16 @@ if(NOT ANCF_PYTHON OR NOT ANCF_PYTHON_FOUND)
   return()
 endif()
 
-# A shared module links the core, so its objects are position-independent.
+# A shared module links the core and the headless renderer (ancf.render_png), so their objects
+# are position-independent.
 set_target_properties(ancf_base ancf_element ancf_model ancf_solve ancf_sample ancf_scene ancf_run ancf_core
-  PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  ancf_render ancf_render_headless ancf_glx_shim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set(ANCF_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/ancf)
-pybind11_add_module(_ancf MODULE NO_EXTRAS Module.cpp PySimulation.cpp)
-target_link_libraries(_ancf PRIVATE ancf_core ancf_warnings)
+pybind11_add_module(_ancf MODULE NO_EXTRAS Module.cpp PySimulation.cpp PyRender.cpp)
+# The GLX shim (docs/building.md#osmesa) is exported by the module: the first object in the
+# lookup scope of the VTK libraries it loads, so that their GLEW finds OSMesa's GL.
+target_sources(_ancf PRIVATE $<TARGET_OBJECTS:ancf_glx_shim>)
+target_link_libraries(_ancf PRIVATE ancf_render_headless ancf_core ancf_warnings)
 set_target_properties(_ancf PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ANCF_PYTHON_DIR})
 configure_file(ancf/__init__.py ${ANCF_PYTHON_DIR}/__init__.py COPYONLY)
 set(ANCF_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "python3 of the ancf package")

@@ -1,6 +1,7 @@
 // The compiled half of the `ancf` Python package (docs/python.md): scenes, the element request
-// of `ancf eval`, vibration modes, and ancf.Simulation (PySimulation.hpp). Bindings only: each
-// function calls the core's (Scene.hpp, Eval.hpp, SceneModes.hpp) and converts its arguments.
+// of `ancf eval`, vibration modes, ancf.Simulation (PySimulation.hpp) and render_png
+// (PyRender.hpp). Bindings only: each function calls the core's (Scene.hpp, Eval.hpp,
+// SceneModes.hpp) or the renderer's and converts its arguments.
 #include <optional>
 
 #include <pybind11/numpy.h>
@@ -12,6 +13,7 @@
 #include "SceneModes.hpp"
 #include "NodalCoordinates.hpp"
 #include "PyJson.hpp"
+#include "PyRender.hpp"
 #include "PySimulation.hpp"
 #include "Scene.hpp"
 
@@ -103,4 +105,5 @@ PYBIND11_MODULE(_ancf, m) {
       py::arg("request"));
   m.def("modes", &modes, py::arg("scene"), py::arg("count") = 6, py::arg("about") = "reference");
   bindSimulation(m);
+  bindRender(m);
 }

@@ -3,14 +3,107 @@
 
 #include <pybind11/stl.h>
 
+#include <csignal>
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 
 #include "MidSurface.hpp"
 #include "NodalCoordinates.hpp"
 #include "PyJson.hpp"
 
 namespace ancf::python {
+
+namespace {
+
+unsigned long mainThread = 0;  ///< Python's id of the main thread, the one SIGINT is handled on
+
+/// The stop flag of the Simulation stepping on the main thread, and whether a SIGINT came.
+std::atomic<std::atomic<bool>*> sigintStop{nullptr};
+volatile std::sig_atomic_t sigintCame = 0;
+
+extern "C" void stopOnSigint(int) {
+  sigintCame = 1;
+  if (std::atomic<bool>* stop = sigintStop.load()) stop->store(true);  // lock-free: signal-safe
+}
+
+/// While alive on the main thread, a SIGINT sets the stop flag at once, so that a long step (a
+/// static load level, a big implicit step) ends "stopped" within one Newton iteration rather
+/// than after the step, when Python's own handler would run; Python's handler is put back
+/// after. Nests (an observer may step another Simulation).
+class SigintStops {
+ public:
+  SigintStops(std::atomic<bool>& stop, bool wanted) {
+    if (!wanted || PyThread_get_thread_ident() != mainThread) return;
+    outerStop_ = sigintStop.exchange(&stop);
+    outerCame_ = sigintCame;
+    sigintCame = 0;
+    struct sigaction mine {};
+    mine.sa_handler = &stopOnSigint;
+    sigemptyset(&mine.sa_mask);
+    installed_ = sigaction(SIGINT, &mine, &previous_) == 0;
+    if (installed_ && !(previous_.sa_flags & SA_SIGINFO) && previous_.sa_handler == SIG_IGN) {
+      sigaction(SIGINT, &previous_, nullptr);  // SIGINT is ignored: leave it so
+      installed_ = false;
+    }
+    if (!installed_) restoreOuter();
+  }
+  ~SigintStops() {
+    if (!installed_) return;
+    sigaction(SIGINT, &previous_, nullptr);
+    restoreOuter();
+  }
+  SigintStops(const SigintStops&) = delete;
+  SigintStops& operator=(const SigintStops&) = delete;
+  /// Whether a SIGINT came since the constructor (read with or without the GIL).
+  bool came() const { return installed_ && sigintCame != 0; }
+
+ private:
+  void restoreOuter() {
+    sigintStop.store(outerStop_);
+    sigintCame = outerCame_;
+  }
+  struct sigaction previous_ {};
+  std::atomic<bool>* outerStop_ = nullptr;
+  std::sig_atomic_t outerCame_ = 0;
+  bool installed_ = false;
+};
+
+[[noreturn]] void raiseKeyboardInterrupt() {
+  PyErr_SetNone(PyExc_KeyboardInterrupt);
+  throw py::error_already_set();
+}
+
+}  // namespace
+
+/// Marks the Simulation as stepped by this thread for the lifetime of a step call; a second
+/// thread, or an observer stepping the Simulation it observes, gets a RuntimeError.
+class PySimulation::Stepping {
+ public:
+  Stepping(PySimulation& sim, const char* what) : sim_(sim) {
+    if (sim.stepper_ == std::this_thread::get_id())
+      throw std::runtime_error(std::string("Simulation.") + what +
+                               ": called by an observer of this Simulation while it steps; an observer may read "
+                               "it or call stop(), not step or restore it");
+    if (sim.stepper_)
+      throw std::runtime_error(std::string("Simulation.") + what +
+                               ": another thread is stepping this Simulation; one thread at a time may step it "
+                               "(any may call stop())");
+    sim.stepper_ = std::this_thread::get_id();
+  }
+  ~Stepping() { sim_.stepper_.reset(); }
+  Stepping(const Stepping&) = delete;
+  Stepping& operator=(const Stepping&) = delete;
+
+ private:
+  PySimulation& sim_;
+};
+
+void PySimulation::checkNotSteppedElsewhere(const char* what) const {
+  if (stepper_ && *stepper_ != std::this_thread::get_id())
+    throw std::runtime_error(std::string("Simulation.") + what +
+                             ": another thread is stepping this Simulation; read e, v, a or t, or wait for it");
+}
 
 PySimulation::PySimulation(std::shared_ptr<const Scene> scene)
     : scene_(std::move(scene)), sim_(*scene_, &stop_), mirror_(3, sim_.model().mesh.nodeCount() * kCoordinatesPerNode) {
@@ -34,24 +127,32 @@ py::array PySimulation::view(int which) const {
 }
 
 bool PySimulation::advance() {
-  bool more;
+  const Stepping stepping(*this, "advance");
+  bool more, interrupted;
   {
+    // An explicit step is short: Python sees a SIGINT between two calls.
+    const SigintStops sigint(stop_, scene_->analysis.kind != AnalysisSettings::Kind::Explicit);
     py::gil_scoped_release release;
     more = sim_.advance();
+    interrupted = sigint.came();
+    if (interrupted && more) more = sim_.advance();  // the step ended first: the run ends "stopped" now
   }
   refresh(sim_.state().solver);
+  if (interrupted) raiseKeyboardInterrupt();
   return more;
 }
 
 template <class Done>
 bool PySimulation::stepUntil(Done done) {
   std::optional<py::error_already_set> interrupt;
-  bool more = true;
+  bool more = true, sigint = false;
   {
+    const SigintStops sigints(stop_, true);
     py::gil_scoped_release release;
     auto last = std::chrono::steady_clock::now();
     while (!done()) {
-      if (!(more = sim_.advance())) break;
+      more = sim_.advance();
+      if ((sigint = sigints.came()) || !more) break;
       const auto now = std::chrono::steady_clock::now();
       if (now - last < std::chrono::milliseconds(20)) continue;
       last = now;
@@ -61,22 +162,25 @@ bool PySimulation::stepUntil(Done done) {
         break;
       }
     }
-    if (interrupt) {
+    if (interrupt || sigint) {
       stop_.store(true);
-      more = sim_.advance();  // ends the run "stopped", its last state kept
+      if (more) more = sim_.advance();  // ends the run "stopped", its last state kept
     }
   }
   refresh(sim_.state().solver);
   if (interrupt) throw *interrupt;
+  if (sigint) raiseKeyboardInterrupt();
   return more;
 }
 
 bool PySimulation::advanceToNextOutput() {
+  const Stepping stepping(*this, "advance_to_next_output");
   const long rows = sim_.state().record.rowsWritten;
   return stepUntil([&] { return sim_.state().record.rowsWritten != rows; });
 }
 
 py::object PySimulation::run() {
+  const Stepping stepping(*this, "run");
   stepUntil([] { return false; });
   return summary();
 }
@@ -84,6 +188,7 @@ py::object PySimulation::run() {
 py::object PySimulation::summary() const { return fromJson(sim_.summary().toJson()); }
 
 py::dict PySimulation::points() const {
+  checkNotSteppedElsewhere("points");
   py::dict out;
   for (const TrackedPoint& p : scene_->output.points) {
     const Vec3 r = materialPosition(sim_.model(), sim_.state().solver.e, p.element, p.xi, p.eta, p.zeta);
@@ -94,13 +199,20 @@ py::dict PySimulation::points() const {
   return out;
 }
 
+RunState PySimulation::state() const {
+  checkNotSteppedElsewhere("state");
+  return sim_.state();
+}
+
 void PySimulation::restore(const RunState& s) {
+  const Stepping stepping(*this, "restore");
   stop_.store(false);
   sim_.restore(s);
   refresh(sim_.state().solver);
 }
 
 py::dict PySimulation::sample(const std::vector<std::string>& fields, int perEdge, double zeta) const {
+  checkNotSteppedElsewhere("sample");
   if (perEdge < 2) throw SceneError("sample: per_edge must be at least 2, got " + std::to_string(perEdge));
   const SampledSurface s = sampleMidSurface(sim_.model(), sim_.state().solver.e, perEdge, zeta);
   const py::ssize_t n = s.pointCount(), tri = static_cast<py::ssize_t>(s.triangles.size() / 3);
@@ -137,6 +249,7 @@ void PySimulation::stepped(const Simulation&) {
 }
 
 void bindSimulation(py::module_& m) {
+  mainThread = py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
   py::class_<RunState>(m, "State", "A copy of a run's whole state (Simulation.state()); give it to restore().")
       .def_property_readonly("t", [](const RunState& s) { return s.solver.t; });
   py::class_<PySimulation>(m, "Simulation", "A run stepped from Python (docs/python.md).")

@@ -1,12 +1,15 @@
 // ancf.Simulation: a core Simulation (core/run/Simulation.hpp) that Python steps, with the
 // state's e, ė, ë as live read-only NumPy views, observers that call Python, a stop flag that
-// another thread or Ctrl+C sets, and the GIL released while the C++ computes.
+// another thread or Ctrl+C sets, and the GIL released while the C++ computes. One thread at a
+// time steps it: a second one gets a RuntimeError instead of a data race.
 #pragma once
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <atomic>
 #include <memory>
+#include <optional>
+#include <thread>
 
 #include "Simulation.hpp"
 
@@ -29,7 +32,7 @@ class PySimulation : public RunObserver {
   py::array v() const { return view(1); }
   py::array a() const { return view(2); }
   py::dict points() const;
-  RunState state() const { return sim_.state(); }
+  RunState state() const;
   void restore(const RunState& s);
   void stop() { stop_.store(true); }
   void onOutput(py::function f) { onOutput_.push_back(std::move(f)); }
@@ -43,8 +46,9 @@ class PySimulation : public RunObserver {
  private:
   py::array view(int which) const;
   void refresh(const State& s);
-  /// Steps with the GIL released until done() or the end of the run; Ctrl+C (checked about
-  /// every 20 ms) stops the run cleanly and raises KeyboardInterrupt.
+  /// Steps with the GIL released until done() or the end of the run; Ctrl+C (a SIGINT on the
+  /// main thread: at once, within one Newton iteration; otherwise checked about every 20 ms)
+  /// stops the run cleanly and raises KeyboardInterrupt.
   template <class Done>
   bool stepUntil(Done done);
 
@@ -54,6 +58,11 @@ class PySimulation : public RunObserver {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> mirror_;  ///< rows e, v, a
   std::vector<py::function> onOutput_, onStep_;
   bool outputSeen_ = false;
+  /// The thread stepping this Simulation, if any (set and cleared with the GIL held).
+  std::optional<std::thread::id> stepper_;
+  class Stepping;
+  /// Throws RuntimeError where another thread is stepping: what reads the core's state.
+  void checkNotSteppedElsewhere(const char* what) const;
 };
 
 /// Adds Simulation and its State to the module.

@@ -2,6 +2,7 @@
 pendulum's exact initial accelerations, the element's total mass, and the CLI's own results."""
 import json
 import os
+import signal
 import subprocess
 import threading
 import _thread
@@ -140,6 +141,56 @@ def test_keyboard_interrupt_stops_the_run_cleanly():
     assert sim.summary()["status"] == "stopped" and 0 < sim.t < 2.0
 
 
+def test_ctrl_c_stops_one_long_static_step():
+    # one load level of Sze's cantilever under its end moment: tens of Newton iterations
+    scene = ancf.load_scene(os.path.join(ROOT, "scenes", "sze-cantilever-moment.json"), {"analysis.steps": 1})
+    sim = ancf.Simulation(scene)
+    assert sim.advance() and sim.t == 0.0  # the start: no load yet
+    threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT)).start()  # a real SIGINT, as Ctrl+C
+    began = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        sim.advance()
+    assert time.perf_counter() - began < 20  # the whole step takes a minute on a loaded machine
+    summary = sim.summary()
+    assert summary["status"] == "stopped" and summary["newton_iterations"] < 30
+    assert sim.t == 0.0 and np.all(np.isfinite(sim.e))  # the interrupted level left no trace
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
+    assert not sim.advance()
+
+
+def test_one_thread_at_a_time_steps_a_simulation():
+    sim = ancf.Simulation(pendulum(2.0, **{"analysis.dt": 1e-5}))  # seconds of work
+    saved = sim.state()
+    stepping = threading.Event()
+    sim.on_step(lambda s: stepping.set())
+    runner = threading.Thread(target=sim.run)
+    runner.start()
+    assert stepping.wait(10)
+    for call in (sim.advance, sim.advance_to_next_output, sim.run, sim.state, sim.points, sim.sample,
+                 lambda: sim.restore(saved)):
+        with pytest.raises(RuntimeError, match="another thread is stepping this Simulation"):
+            call()
+    assert sim.e.shape == (4, 12) and sim.t > 0  # the views and t stay readable
+    sim.stop()
+    runner.join(10)
+    assert not runner.is_alive() and sim.summary()["status"] == "stopped"
+    sim.restore(saved)  # the other thread is done: this one may step it
+    assert sim.advance() and sim.advance()
+
+
+def test_an_observer_may_read_but_not_step_its_simulation():
+    sim = ancf.Simulation(pendulum())
+    seen = []
+    sim.on_step(lambda s: seen.append((s.state().t, s.points()["H"][2])))
+    sim.advance()
+    sim.advance()
+    assert seen[-1][0] == sim.t
+    sim.on_step(lambda s: s.advance())
+    with pytest.raises(RuntimeError, match="called by an observer of this Simulation"):
+        sim.advance()
+    assert sim.t == pytest.approx(0.001)
+
+
 def test_sample_is_the_vtk_sampler():
     sim = ancf.Simulation(pendulum())
     s = sim.sample(fields=("E", "F", "G", "von_mises"), per_edge=5)
@@ -219,3 +270,50 @@ def test_an_observer_error_is_raised_from_the_call_that_stepped():
     with pytest.raises(ValueError, match="from the observer"):
         sim.run()
     assert sim.t == pytest.approx(0.0045)
+
+
+def png_image(data):
+    """(width, height, bit depth, color type, rows): the IHDR and the inflated IDAT of a PNG."""
+    import struct
+    import zlib
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    chunks, at = {}, 8
+    while at < len(data):
+        (length,), kind = struct.unpack(">I", data[at:at + 4]), data[at + 4:at + 8]
+        body = data[at + 8:at + 8 + length]
+        assert struct.unpack(">I", data[at + 8 + length:at + 12 + length])[0] == zlib.crc32(kind + body)
+        chunks[kind] = chunks.get(kind, b"") + body
+        at += 12 + length
+    width, height, depth, color = struct.unpack(">IIBB", chunks[b"IHDR"][:10])
+    return width, height, depth, color, zlib.decompress(chunks[b"IDAT"])
+
+
+def test_render_png_is_a_png_of_the_state(tmp_path):
+    scene = pendulum(0.05)
+    width, height, depth, color, rows = png_image(ancf.render_png(scene, size=(320, 200)))
+    assert (width, height, depth, color) == (320, 200, 8, 2)  # 8-bit RGB
+    assert len(rows) == height * (1 + 3 * width)  # a filter byte, then the pixels, per row
+    assert png_image(ancf.render_png(scene))[:2] == (1280, 720)
+    sim = ancf.Simulation(scene)
+    fixed = {"size": (320, 200), "range": (0.99, 1.01), "view": (-0.1, 0.4, -0.1, 0.4, -0.4, 0.1)}
+    first = ancf.render_png(sim, **fixed)
+    assert first == ancf.render_png(scene, **fixed)  # a fresh Simulation shows the initial state
+    sim.run()
+    last = ancf.render_png(sim, path=tmp_path / "last.png", **fixed)
+    assert open(tmp_path / "last.png", "rb").read() == last
+    assert png_image(last)[4] != png_image(first)[4]  # the plate has swung: other pixels
+    assert ancf.render_png(sim, field="G", **fixed) != last
+
+
+def test_render_png_checks_its_options():
+    scene = pendulum()
+    with pytest.raises(ValueError):
+        ancf.render_png(scene, field="nope", size=(64, 64))
+    with pytest.raises(ValueError, match="camera is iso"):
+        ancf.render_png(scene, camera="above")
+    with pytest.raises(ValueError, match="range expects"):
+        ancf.render_png(scene, range=(1, 0))
+    with pytest.raises(TypeError, match="no option \"colour\""):
+        ancf.render_png(scene, colour="red")
+    with pytest.raises(TypeError):
+        ancf.render_png("scenes/pendulum-1element.json")
