@@ -39,7 +39,10 @@ ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulat
   run/Checkpoint.cpp run/OutputLock.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp
   USES ancf_scene)
 
-# The one library the rest of the project links.
+# The one library the rest of the project links, and the one installed (ancf::core, cmake/Install.cmake):
+# the layers' objects go into it; their include folders and links hold in the build tree only.
 add_library(ancf_core STATIC)
-target_link_libraries(ancf_core PUBLIC ancf_base ancf_element ancf_model ancf_solve ancf_sample
-  ancf_scene ancf_run)
+foreach(layer base element model solve sample scene run)
+  target_link_libraries(ancf_core PUBLIC $<BUILD_INTERFACE:ancf_${layer}>)
+endforeach()
+target_include_directories(ancf_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -28,5 +28,10 @@ target_link_libraries(_ancf PRIVATE ancf_core ancf_warnings)
 set_target_properties(_ancf PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ANCF_PYTHON_DIR})
 configure_file(ancf/__init__.py ${ANCF_PYTHON_DIR}/__init__.py COPYONLY)
 set(ANCF_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "python3 of the ancf package")
-install(TARGETS _ancf LIBRARY DESTINATION lib/python3/dist-packages/ancf)
-install(FILES ancf/__init__.py DESTINATION lib/python3/dist-packages/ancf)
+# Installed where Debian's python3 looks under both /usr and /usr/local (sys.path has
+# <prefix>/lib/python3.N/dist-packages for each); every .py the build put next to the module goes too.
+set(ANCF_INSTALL_PYTHONDIR lib/python3.${Python3_VERSION_MINOR}/dist-packages CACHE STRING
+  "Where cmake --install puts the ancf Python package, under the prefix")
+install(TARGETS _ancf LIBRARY DESTINATION ${ANCF_INSTALL_PYTHONDIR}/ancf)
+install(DIRECTORY ${ANCF_PYTHON_DIR}/ DESTINATION ${ANCF_INSTALL_PYTHONDIR}/ancf
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
