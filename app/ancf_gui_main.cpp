@@ -3,11 +3,25 @@
 // refused with the usage, not taken for a scene path.
 #include <QApplication>
 #include <QMessageBox>
+#include <filesystem>
 #include <iostream>
 
 #include "GuiOptions.hpp"
 #include "MainWindow.hpp"
 #include "Scene.hpp"
+
+namespace {
+
+/// The scene shown when none is given: the installed copy where this program is installed
+/// (<prefix>/bin/ancf-gui next to <prefix>/share/ancf/scenes, cmake/Install.cmake), else the
+/// source tree's.
+std::string defaultScene() {
+  const std::filesystem::path installed = std::filesystem::path(QCoreApplication::applicationDirPath().toStdString()) /
+                                          "../share/ancf/scenes" / std::filesystem::path(ANCF_DEFAULT_SCENE).filename();
+  return std::filesystem::exists(installed) ? installed.lexically_normal().string() : std::string(ANCF_DEFAULT_SCENE);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   ancf::ui::useVtkSurfaceFormat();
@@ -23,7 +37,7 @@ int main(int argc, char** argv) {
     std::cerr << ancf::cli::usageText(spec);
     return 1;
   }
-  const std::string path = parsed.positionals.empty() ? std::string(ANCF_DEFAULT_SCENE) : parsed.positionals[0];
+  const std::string path = parsed.positionals.empty() ? defaultScene() : parsed.positionals[0];
   try {
     auto* w = new ancf::ui::MainWindow(ancf::loadSceneFile(path, parsed.all("--set")));
     w->setAttribute(Qt::WA_DeleteOnClose);  // Open… replaces the window
