@@ -59,6 +59,12 @@ add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(ui)
 add_subdirectory(app)
+# `cmake --install` (docs/building.md#install-and-use-from-your-own-cmake-project): the rules for
+# the programs are in app/, the library's and its CMake package's in core/, the Python package's
+# in app/python/; here the shipped scenes and the docs, into P/share.
+install(DIRECTORY scenes/ DESTINATION share/ancf/scenes)
+install(DIRECTORY docs/ DESTINATION share/doc/ancf)
+install(FILES README.md DESTINATION share/doc/ancf)
 if(ANCF_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

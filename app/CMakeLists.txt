@@ -20,4 +20,13 @@ if(TARGET ancf_ui)
   target_compile_definitions(ancf-gui PRIVATE ANCF_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/fig2a-reconstruction.json")
 endif()
 
+# `cmake --install` (docs/building.md#install-and-use-from-your-own-cmake-project): the programs
+# into P/bin, the GUI's desktop entry and icon into P/share.
+install(TARGETS ancf RUNTIME DESTINATION bin)
+if(TARGET ancf-gui)
+  install(TARGETS ancf-gui RUNTIME DESTINATION bin)
+  install(FILES ancf-gui.desktop DESTINATION share/applications)
+  install(FILES ancf-gui.svg DESTINATION share/icons/hicolor/scalable/apps)
+endif()
+
 add_subdirectory(python)

@@ -41,7 +41,51 @@ ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulat
   run/Checkpoint.cpp run/OutputLock.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp
   USES ancf_scene)
 
-# The one library the rest of the project links.
+# The one library the rest of the project links, and the one installed (ancf::core, its install rules below):
+# the layers' objects go into it; their include folders and links hold in the build tree only.
 add_library(ancf_core STATIC)
-target_link_libraries(ancf_core PUBLIC ancf_base ancf_element ancf_model ancf_solve ancf_sample
-  ancf_scene ancf_run)
+foreach(layer base element model solve sample scene run)
+  target_link_libraries(ancf_core PUBLIC $<BUILD_INTERFACE:ancf_${layer}>)
+endforeach()
+target_include_directories(ancf_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+
+# `cmake --install` of the C++ library (docs/building.md#install-and-use-from-your-own-cmake-project):
+#   P/lib/libancf_core.a, P/include/ancf/*.hpp (<ancf/ancf.hpp> is the umbrella), P/lib/cmake/ancf/
+#   (find_package(ancf CONFIG) → target ancf::core, written from core/ancfConfig.cmake.in).
+set(ANCF_INSTALL_CMAKEDIR lib/cmake/ancf)
+# The core headers include each other by bare names from their layer folders, so they are
+# installed side by side in one folder, include/ancf/ (a name used twice would clash there).
+file(GLOB_RECURSE ANCF_CORE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.hpp)
+set(names)
+foreach(h ${ANCF_CORE_HEADERS})
+  get_filename_component(n ${h} NAME)
+  if(n IN_LIST names)
+    message(FATAL_ERROR "two core headers are named ${n}: they cannot both be installed into include/ancf/")
+  endif()
+  list(APPEND names ${n})
+endforeach()
+install(FILES ${ANCF_CORE_HEADERS} DESTINATION include/ancf)
+
+# ancf::core: the static library with what a program that links it needs (the layers' include
+# folders and links are build-tree only, core/CMakeLists.txt); ancfConfig.cmake finds them again.
+add_library(ancf::core ALIAS ancf_core)
+set_target_properties(ancf_core PROPERTIES EXPORT_NAME core)
+target_include_directories(ancf_core INTERFACE $<INSTALL_INTERFACE:include>)
+target_compile_features(ancf_core INTERFACE $<INSTALL_INTERFACE:cxx_std_20>)
+target_link_libraries(ancf_core INTERFACE $<INSTALL_INTERFACE:Eigen3::Eigen> $<INSTALL_INTERFACE:nlohmann_json::nlohmann_json>
+  $<INSTALL_INTERFACE:ancf::cholmod>)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(ancf_core INTERFACE $<INSTALL_INTERFACE:OpenMP::OpenMP_CXX>)
+endif()
+install(TARGETS ancf_core EXPORT ancfTargets ARCHIVE DESTINATION lib)
+install(EXPORT ancfTargets NAMESPACE ancf:: DESTINATION ${ANCF_INSTALL_CMAKEDIR})
+include(CMakePackageConfigHelpers)
+set(ANCF_CONFIG_OPENMP OFF)
+if(OpenMP_CXX_FOUND)
+  set(ANCF_CONFIG_OPENMP ON)
+endif()
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/ancfConfig.cmake.in ${PROJECT_BINARY_DIR}/ancfConfig.cmake
+  INSTALL_DESTINATION ${ANCF_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ancfConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ancfConfig.cmake ${PROJECT_BINARY_DIR}/ancfConfigVersion.cmake
+  DESTINATION ${ANCF_INSTALL_CMAKEDIR})

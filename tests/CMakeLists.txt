@@ -89,6 +89,14 @@ if(MPIRUN)
            $<TARGET_FILE:ancf> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-out/study-parallel)
   set_tests_properties(study_serial_jobs_and_mpi PROPERTIES TIMEOUT 300)
 endif()
+# The check that a downstream project builds against an installed copy (scripts/embed-check.sh:
+# install into a temporary prefix, build docs/examples/embed, compare with `ancf run`). Not
+# under the sanitizers: the installed library would need them in the downstream link too.
+if(NOT ANCF_SANITIZE)
+  add_test(NAME install_embed COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/embed-check.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(install_embed PROPERTIES LABELS install TIMEOUT 600)
+endif()
+
 add_subdirectory(bench)
 
 # render/ tests: headless, with DISPLAY unset so that a broken OSMesa path fails.
