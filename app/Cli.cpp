@@ -21,6 +21,7 @@
 #include "RenderCommands.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
+#include "StopOnSignals.hpp"
 #include "StudyCommand.hpp"
 
 namespace ancf::cli {
@@ -32,12 +33,6 @@ const char* kExitCodes =
     "'ancf COMMAND --help' describes each command. Exit codes: 0 success, 1 usage error, 2 bad scene or request, 3 "
     "failed "
     "analysis, 4 other errors (a missing tool such as ffmpeg, a file that cannot be written, an internal error).\n";
-
-/// Whether two paths name the same existing file (a link, a relative path, ./x and x alike).
-bool sameFile(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
-}
 
 const OptionSpec kSetOption{"--set", "key=value",
                             "Override any scene value by its JSON path, e.g. `--set analysis.dt=5e-4` or "
@@ -181,42 +176,6 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, const Comm
   return true;
 }
 
-/// SIGINT and SIGTERM ask a run to stop (before its next Newton iteration) while a guard is
-/// alive; the handler resets itself, so a second signal ends the program at once.
-std::atomic<bool> gStopRequested{false};
-volatile std::sig_atomic_t gStopSignal = 0;
-
-extern "C" void onStopSignal(int sig) {
-  gStopSignal = sig;
-  gStopRequested.store(true);
-}
-
-class StopOnSignals {
- public:
-  StopOnSignals() {
-    gStopRequested = false;
-    gStopSignal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = onStopSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &oldInt_);
-    sigaction(SIGTERM, &sa, &oldTerm_);
-  }
-  ~StopOnSignals() {
-    sigaction(SIGINT, &oldInt_, nullptr);
-    sigaction(SIGTERM, &oldTerm_, nullptr);
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-  StopFlag flag() const { return &gStopRequested; }
-  int signal() const { return gStopSignal; }
-
- private:
-  struct sigaction oldInt_ {
-  }, oldTerm_{};
-};
-
 int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) return out << commandHelp(runSpec()), Ok;
   SceneArgs sa;
@@ -231,13 +190,6 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   }
   const Scene sc = resuming ? checkpointScene(checkpoint, sa.sets) : loadSceneFile(sa.scene, sa.sets);
   if (sa.outDir.empty()) sa.outDir = "out/" + std::filesystem::path(sa.scene).stem().string();
-  if (!resuming)
-    for (const char* f : {"points.csv", "energy.csv", "summary.json", "checkpoint.json"})
-      if (sameFile(sa.scene, sa.outDir + "/" + f)) {
-        err << "ancf run: the output " << f << " in " << sa.outDir << " would overwrite the scene " << sa.scene
-            << "; write elsewhere with --out\n";
-        return Usage;
-      }
   StopOnSignals signals;
   ProgressObserver progress(!sa.quiet);
   RunOptions opt;
@@ -247,7 +199,7 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   opt.observers.push_back(&progress);
   PaceWarning pace(err);
   opt.observers.push_back(&pace);
-  const RunSummary s = runWithExtras(sc, opt, {sa.vtkDir, sa.plots}, err, resuming ? &checkpoint.state : nullptr);
+  const RunSummary s = runWithExtras(sc, opt, {sa.vtkDir, sa.plots}, err, resuming ? &checkpoint : nullptr);
   for (const std::string& w : s.warnings) err << "warning: " << w << "\n";
   const std::string resumeHint = opt.checkpointEvery > 0 ? "; continue with: ancf run --resume " + sa.outDir : "";
   if (s.status == RunStatus::Stopped) {

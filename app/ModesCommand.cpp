@@ -6,12 +6,14 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "ArgParse.hpp"
 #include "Cli.hpp"
 #include "SceneModes.hpp"
 #include "HelpText.hpp"
+#include "OutputFolder.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
 #include "Simulation.hpp"
@@ -65,6 +67,10 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     return Usage;
   }
   const Scene sc = loadSceneFile(scene, sets);
+  std::unique_ptr<OutputFolder> folder;  // claimed before the solve: held while it runs
+  if (!dir.empty())
+    folder = std::make_unique<OutputFolder>(dir, "modes of " + (sc.name.empty() ? scene : sc.name), kVtkSeriesFileKinds,
+                                            std::vector<CommandInput>{{"scene", scene}});
   const auto t0 = std::chrono::steady_clock::now();
   ProgressLine progress;  // one line while the solver works (a 64 x 64 plate takes tens of seconds)
   progress.show("modes: " + std::to_string(count) + " modes of " + std::to_string(sc.model.freeCount()) +
@@ -98,7 +104,6 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   j["wall_seconds"] = wall;
   j["vtk"] = nullptr;
   if (!dir.empty()) {
-    std::filesystem::create_directories(dir);
     const VecX& e0 = found.about;
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
@@ -113,6 +118,7 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
       for (int n = 0; n < sc.model.mesh.nodeCount(); ++n)
         largest = std::max(largest, phi.segment<3>(positionIndex(n)).norm());
       const double scale = largest > 0 ? 0.1 * size / largest : 0.0;
+      for (const std::string& f : vtk.nextFiles()) folder->add(f);
       vtk.write(e0 + scale * phi, static_cast<double>(k + 1));
     }
     j["vtk"] = vtk.collection();

@@ -9,6 +9,7 @@
 #include "ArgParse.hpp"
 #include "Cli.hpp"
 #include "HelpText.hpp"
+#include "OutputFolder.hpp"
 #include "Plots.hpp"
 
 namespace ancf::cli {
@@ -58,6 +59,7 @@ int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostre
     err << "ancf plot: give the CSV file and --png FILE\n" << commandHelp(plotSpec());
     return Usage;
   }
+  refuseOverwritingInputs(png, {{"data", data}});
   std::ifstream f(data);
   if (!f) {
     err << "ancf plot: cannot read " << data << "\n";

@@ -295,6 +295,7 @@ void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>
 int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   RenderArgs ra;
   if (!parseRenderArgs(a, ra, err)) return Usage;
+  refuseOverwritingInputs(ra.png.empty() ? ra.movie : ra.png, {{"scene", ra.scenePath}});
   const Scene sc = loadSceneFile(ra.scenePath, ra.sets);
   ra.ro.sampling = ra.sampling ? ra.sampling : sc.output.sampling;
   ra.ro.zeta = ra.zeta <= 0.5 ? ra.zeta : sc.output.zeta;
@@ -321,84 +322,126 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   return sum.ok() ? Ok : AnalysisFailed;
 }
 
-RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err,
-                         const RunState* from) {
-  RunOptions opt = base;
-  std::unique_ptr<render::VtkSeriesWriter> vtk;
-  if (!extras.vtkDir.empty())
-    vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling, sc.output.zeta);
+namespace {
+
+/// What --plots draws, gathered at each output step.
+struct PlotData {
   std::vector<double> t;
-  std::vector<std::vector<double>> pts(3 * sc.output.points.size());
+  std::vector<std::vector<double>> pts;  ///< x, y, z of each tracked point
   std::vector<render::Series> energy = {{"kinetic", {}},       {"strain", {}},          {"gravity", {}},
                                         {"external_work", {}}, {"constraint_work", {}}, {"dissipated", {}},
                                         {"total", {}}};
   VecX profileState;
   double profileTime = -1;
+};
+
+/// The plots of a run into DIR/plots, each file named in the folder's manifest before it is made.
+void writeRunPlots(const Scene& sc, const PlotData& d, OutputFolder& folder, std::ostream& err) {
+  const std::string dir = folder.dir() + "/plots";
+  std::filesystem::create_directories(dir);
+  auto file = [&](const std::string& name) {
+    folder.add("plots/" + name);
+    return dir + "/" + name;
+  };
+  auto png = [&](const std::string& stem) { return file(stem + ".png"); };
+  auto csv = [&](const std::string& stem) { return file(stem + ".csv"); };
+  const std::vector<double>& t = d.t;
+  const ProfileSettings& pf = sc.output.profile;
+  const std::string title = sc.name.empty() ? sc.source : sc.name;
+  const std::string xName = sc.analysis.kind == AnalysisSettings::Kind::Static ? "load_factor" : "t";
+  const std::string xLabel = xName == "t" ? "t [s]" : "load factor";
+  // Curves against time need two rows at least (a kinematic run has one: no time plots).
+  for (size_t k = 0; k < sc.output.points.size() && t.size() >= 2; ++k) {
+    const std::string& n = sc.output.points[k].name;
+    render::linePlot(png("point_" + n), csv("point_" + n), title + ": point " + n, xLabel, "position [m]", xName, t,
+                     {{n + "_x", d.pts[3 * k]}, {n + "_y", d.pts[3 * k + 1]}, {n + "_z", d.pts[3 * k + 2]}});
+  }
+  if (t.size() >= 2)
+    render::linePlot(png("energy"), csv("energy"), title + ": energy", xLabel, "energy [J]", xName, t, d.energy);
+  if (pf.enabled && d.profileState.size()) {
+    const Profile p = profileAlong(sc.model, d.profileState, pf.elements, pf.along, pf.at, 51);
+    std::ostringstream where;
+    where << " along " << pf.along << " (" << (pf.along == "xi" ? "eta" : "xi") << " = " << pf.at << "), elements";
+    for (int el : pf.elements) where << " " << el;
+    where << ", t = " << d.profileTime << " s";
+    render::linePlot(png("profile_gradients"), csv("profile_gradients"), "gradient components" + where.str(), "s [m]",
+                     "component", "s", p.s, p.gradients);
+    render::linePlot(png("profile_norms_dots"), csv("profile_norms_dots"), "norms and dot products" + where.str(),
+                     "s [m]", "value", "s", p.s, p.normsAndDots);
+    render::linePlot(png("profile_fundamental_form"), csv("profile_fundamental_form"), "E, F, G" + where.str(), "s [m]",
+                     "value", "s", p.s, p.fundamentalForm);
+    // The paper's split: norms (Fig. 3), dot products (Fig. 4), and each gradient's components
+    // (Figs. 11–13).
+    const std::vector<Series> norms(p.normsAndDots.begin(), p.normsAndDots.begin() + 3);
+    const std::vector<Series> dots(p.normsAndDots.begin() + 3, p.normsAndDots.end());
+    render::linePlot(png("profile_norms"), csv("profile_norms"), "norms of r_x, r_y, r_z" + where.str(), "s [m]",
+                     "norm", "s", p.s, norms);
+    render::linePlot(png("profile_dots"), csv("profile_dots"), "dot products" + where.str(), "s [m]", "dot product",
+                     "s", p.s, dots);
+    const char* vectors[3] = {"rx", "ry", "rz"};
+    for (int q = 0; q < 3; ++q) {
+      const std::vector<Series> comps(p.gradients.begin() + 3 * q, p.gradients.begin() + 3 * q + 3);
+      render::linePlot(png(std::string("profile_") + vectors[q]), csv(std::string("profile_") + vectors[q]),
+                       std::string("components of r_") + vectors[q][1] + where.str(), "s [m]", "component", "s", p.s,
+                       comps);
+    }
+  }
+  err << "plots in " << dir << "\n";
+}
+
+bool sameFolder(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+}  // namespace
+
+RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err,
+                         const Checkpoint* from) {
+  RunOptions opt = base;
+  const std::string what = "scene " + (sc.name.empty() ? sc.source : sc.name);
+  const std::vector<CommandInput> inputs = {{"scene", sc.source}};
+  // The folders, claimed before anything is written: --out (plots/ in it), and --vtk (its own
+  // folder, or the same one).
+  const bool shared = !base.outDir.empty() && !extras.vtkDir.empty() && sameFolder(base.outDir, extras.vtkDir);
+  std::vector<std::string> kinds = kRunFileKinds;
+  if (shared) kinds.insert(kinds.end(), kVtkSeriesFileKinds.begin(), kVtkSeriesFileKinds.end());
+  std::unique_ptr<OutputFolder> outFolder, vtkFolder;
+  if (!base.outDir.empty() && !base.folder)
+    outFolder = from ? OutputFolder::resume(base.outDir, what, from->run)
+                     : std::make_unique<OutputFolder>(base.outDir, what, kinds, inputs);
+  if (outFolder) opt.folder = outFolder.get();
+  if (!extras.vtkDir.empty() && !shared)
+    vtkFolder = std::make_unique<OutputFolder>(extras.vtkDir, what + " (VTK series)", kVtkSeriesFileKinds, inputs);
+  OutputFolder* vtkInto = shared ? opt.folder : vtkFolder.get();
+  std::unique_ptr<render::VtkSeriesWriter> vtk;
+  if (!extras.vtkDir.empty())
+    vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling, sc.output.zeta);
+  PlotData d;
+  d.pts.resize(3 * sc.output.points.size());
   const ProfileSettings& pf = sc.output.profile;
   opt.onOutput = [&](const State& s, const EnergyRow& e) {
     if (base.onOutput) base.onOutput(s, e);
-    if (vtk) vtk->write(s.e, s.t);
+    if (vtk) {
+      for (const std::string& f : vtk->nextFiles()) vtkInto->add(f);
+      vtk->write(s.e, s.t);
+    }
     if (!extras.plots) return;
-    t.push_back(s.t);
+    d.t.push_back(s.t);
     for (size_t k = 0; k < sc.output.points.size(); ++k) {
       const TrackedPoint& p = sc.output.points[k];
       const Vec3 r = materialPosition(sc.model, s.e, p.element, p.xi, p.eta, p.zeta);
-      for (int c = 0; c < 3; ++c) pts[3 * k + c].push_back(r[c]);
+      for (int c = 0; c < 3; ++c) d.pts[3 * k + c].push_back(r[c]);
     }
     const double v[7] = {e.kinetic, e.strain, e.gravity, e.externalWork, e.constraintWork, e.dissipated, e.total};
-    for (int k = 0; k < 7; ++k) energy[k].y.push_back(v[k]);
-    if (pf.enabled && (pf.time < 0 || profileTime < 0 || std::abs(s.t - pf.time) < std::abs(profileTime - pf.time))) {
-      profileState = s.e;
-      profileTime = s.t;
+    for (int k = 0; k < 7; ++k) d.energy[k].y.push_back(v[k]);
+    if (pf.enabled && (pf.time < 0 || d.profileTime < 0 || std::abs(s.t - pf.time) < std::abs(d.profileTime - pf.time))) {
+      d.profileState = s.e;
+      d.profileTime = s.t;
     }
   };
   const RunSummary sum = from ? resumeScene(sc, *from, opt) : runScene(sc, opt);
-  if (extras.plots && !t.empty()) {
-    const std::string dir = (base.outDir.empty() ? std::string("out") : base.outDir) + "/plots";
-    std::filesystem::create_directories(dir);
-    const std::string title = sc.name.empty() ? sc.source : sc.name;
-    const std::string xName = sc.analysis.kind == AnalysisSettings::Kind::Static ? "load_factor" : "t";
-    const std::string xLabel = xName == "t" ? "t [s]" : "load factor";
-    // Curves against time need two rows at least (a kinematic run has one: no time plots).
-    for (size_t k = 0; k < sc.output.points.size() && t.size() >= 2; ++k) {
-      const std::string& n = sc.output.points[k].name;
-      render::linePlot(dir + "/point_" + n + ".png", dir + "/point_" + n + ".csv", title + ": point " + n, xLabel,
-                       "position [m]", xName, t,
-                       {{n + "_x", pts[3 * k]}, {n + "_y", pts[3 * k + 1]}, {n + "_z", pts[3 * k + 2]}});
-    }
-    if (t.size() >= 2)
-      render::linePlot(dir + "/energy.png", dir + "/energy.csv", title + ": energy", xLabel, "energy [J]", xName, t,
-                       energy);
-    if (pf.enabled && profileState.size()) {
-      const Profile p = profileAlong(sc.model, profileState, pf.elements, pf.along, pf.at, 51);
-      std::ostringstream where;
-      where << " along " << pf.along << " (" << (pf.along == "xi" ? "eta" : "xi") << " = " << pf.at << "), elements";
-      for (int el : pf.elements) where << " " << el;
-      where << ", t = " << profileTime << " s";
-      render::linePlot(dir + "/profile_gradients.png", dir + "/profile_gradients.csv",
-                       "gradient components" + where.str(), "s [m]", "component", "s", p.s, p.gradients);
-      render::linePlot(dir + "/profile_norms_dots.png", dir + "/profile_norms_dots.csv",
-                       "norms and dot products" + where.str(), "s [m]", "value", "s", p.s, p.normsAndDots);
-      render::linePlot(dir + "/profile_fundamental_form.png", dir + "/profile_fundamental_form.csv",
-                       "E, F, G" + where.str(), "s [m]", "value", "s", p.s, p.fundamentalForm);
-      // The paper's split: norms (Fig. 3), dot products (Fig. 4), and each gradient's components
-      // (Figs. 11–13).
-      const std::vector<Series> norms(p.normsAndDots.begin(), p.normsAndDots.begin() + 3);
-      const std::vector<Series> dots(p.normsAndDots.begin() + 3, p.normsAndDots.end());
-      render::linePlot(dir + "/profile_norms.png", dir + "/profile_norms.csv", "norms of r_x, r_y, r_z" + where.str(),
-                       "s [m]", "norm", "s", p.s, norms);
-      render::linePlot(dir + "/profile_dots.png", dir + "/profile_dots.csv", "dot products" + where.str(), "s [m]",
-                       "dot product", "s", p.s, dots);
-      const char* vectors[3] = {"rx", "ry", "rz"};
-      for (int q = 0; q < 3; ++q) {
-        const std::vector<Series> comps(p.gradients.begin() + 3 * q, p.gradients.begin() + 3 * q + 3);
-        render::linePlot(dir + "/profile_" + vectors[q] + ".png", dir + "/profile_" + vectors[q] + ".csv",
-                         std::string("components of r_") + vectors[q][1] + where.str(), "s [m]", "component", "s", p.s,
-                         comps);
-      }
-    }
-    err << "plots in " << dir << "\n";
-  }
+  if (extras.plots && !d.t.empty() && opt.folder) writeRunPlots(sc, d, *opt.folder, err);
   return sum;
 }
 

@@ -21,9 +21,10 @@ struct RunExtras {
   bool plots = false;
 };
 
-/// Runs the scene with the extras attached (from a checkpoint's state where from is given);
-/// plots go to OUTDIR/plots.
+/// Runs the scene with the extras attached (from a checkpoint where from is given), each folder
+/// claimed first (OutputFolder: the lock, the manifest, the scene never overwritten); plots go
+/// to OUTDIR/plots.
 RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtras& extras, std::ostream& err,
-                         const RunState* from = nullptr);
+                         const Checkpoint* from = nullptr);
 
 }  // namespace ancf::cli

@@ -1,6 +1,9 @@
 #include "StudyCommand.hpp"
 
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,9 +17,11 @@
 #include "Cli.hpp"
 #include "Format.hpp"
 #include "HelpText.hpp"
+#include "OutputFolder.hpp"
 #include "Plots.hpp"
 #include "ProgressLine.hpp"
 #include "Scene.hpp"
+#include "StopOnSignals.hpp"
 #include "Study.hpp"
 
 namespace ancf::cli {
@@ -111,6 +116,101 @@ const CommandSpec& studySpec() {
   return spec;
 }
 
+namespace {
+
+/// The exit code of an error, as dispatch() in Cli.cpp gives it.
+int exitCodeOf(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const SceneError&) { return BadScene; } catch (const NumericalError&) {
+    return AnalysisFailed;
+  } catch (const std::invalid_argument&) { return Usage; } catch (...) {
+    return Internal;
+  }
+}
+
+/// Rank 0's part before the cases: the folder claimed (OutputFolder: the lock, the previous
+/// study's files removed, the manifest naming every case folder), the reference run or read.
+struct StudyStart {
+  std::unique_ptr<OutputFolder> folder;
+  std::string refNote, refText;
+};
+
+void startStudy(const StudyPlan& plan, const std::vector<StudyCase>& cases,
+                const std::vector<std::string>& refOverrides, ProgressLine& progress, StudyStart& st) {
+  std::vector<CommandInput> inputs = {{"scene", plan.scenePath}};
+  if (plan.reference != "auto") inputs.push_back({"reference", plan.reference});
+  st.folder = std::make_unique<OutputFolder>(plan.outDir, "study of " + plan.scenePath, kStudyFileKinds, inputs);
+  for (const char* f : {"study.csv", "study.md", "study.png"}) st.folder->add(f);
+  if (plan.reference == "auto") st.folder->add("reference/");
+  for (const StudyCase& c : cases) {
+    char dir[32];
+    std::snprintf(dir, sizeof dir, "cases/%03d/", c.index);
+    st.folder->add(dir);
+  }
+  if (plan.reference == "auto") {
+    progress.show("study: the reference run");
+    StudyCase ref;
+    ref.overrides = refOverrides;
+    runStudyCase(plan, ref, plan.outDir + "/reference");
+    std::string settings;
+    for (size_t k = plan.sets.size(); k < refOverrides.size(); ++k) settings += " `" + refOverrides[k] + "`";
+    st.refNote = "the finest setting refined once more," + settings + " (" + formatNumber(ref.summary.wallSeconds, 3) +
+                 " s, " + runStatusName(ref.summary.status) + ")";
+    if (ref.summary.ok()) st.refText = readTextFile(plan.outDir + "/reference/points.csv");
+    else st.refNote += ": " + ref.summary.message + "; no errors computed";
+  } else {
+    st.refText = readTextFile(plan.reference);
+    st.refNote = "`" + plan.reference + "`";
+  }
+}
+
+/// This rank's cases compared with the reference, as JSON; {"error": …} where that failed.
+Json compareCases(const StudyPlan& plan, std::vector<StudyCase>& cases, const std::vector<int>& mine,
+                  const PointHistory& reference) {
+  try {
+    Json local = Json::array();
+    for (int i : mine) {
+      StudyCase& c = cases[i];
+      char dir[32];
+      std::snprintf(dir, sizeof dir, "/cases/%03d", c.index);
+      if (c.summary.ok() && !reference.t.empty()) {
+        const std::string pts = plan.outDir + dir + "/points.csv";
+        compareWithReference(c, parsePointHistory(readTextFile(pts), pts), reference);
+      }
+      local.push_back(c.toJson());
+    }
+    return local;
+  } catch (const std::exception& e) { return Json{{"error", e.what()}}; }
+}
+
+/// study.csv, study.md, study.png and the closing line, on rank 0.
+void writeStudy(const StudyPlan& plan, std::vector<StudyCase>& cases, const std::string& refNote, const Ranks& ranks,
+                std::ostream& out) {
+  markPareto(cases);
+  writeFileAtomically(plan.outDir + "/study.csv", studyCsv(plan, cases));
+  writeFileAtomically(plan.outDir + "/study.md", studyMarkdown(plan, cases, refNote));
+  std::vector<double> x, y, fx, fy;
+  std::vector<const StudyCase*> front;
+  for (const StudyCase& c : cases) {
+    x.push_back(c.summary.wallSeconds);
+    y.push_back(c.errorMax);
+    if (c.pareto) front.push_back(&c);
+  }
+  std::sort(front.begin(), front.end(), [](auto* p, auto* q) { return p->summary.wallSeconds < q->summary.wallSeconds; });
+  for (const StudyCase* c : front) fx.push_back(c->summary.wallSeconds), fy.push_back(c->errorMax);
+  render::scatterPlotLogLog(plan.outDir + "/study.png",
+                            "Error against cost: " + std::filesystem::path(plan.scenePath).stem().string(),
+                            "wall time [s]", "largest error of the tracked points [m]", x, y, fx, fy);
+  int ok = 0;
+  for (const StudyCase& c : cases) ok += c.summary.ok();
+  out << "study: " << cases.size() << " cases (" << ok << " completed, " << front.size() << " Pareto-optimal"
+      << (ranks.mpi ? ", " + std::to_string(ranks.size) + " MPI ranks" : std::string()) << "); " << plan.outDir
+      << "/study.csv, study.md, study.png\n";
+}
+
+}  // namespace
+
 int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) return out << commandHelp(studySpec()), Ok;
   ParsedArgs opts;
@@ -134,34 +234,32 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   if (plan.outDir.empty()) plan.outDir = "out/study-" + std::filesystem::path(plan.scenePath).stem().string();
 
   Ranks ranks;
+  // Every rank validates the same cases: an error there ends every rank alike.
   std::vector<StudyCase> cases = studyCases(plan);  // every case validated before anything runs
   std::vector<std::string> refOverrides;
   if (plan.reference == "auto") {
     refOverrides = autoReferenceOverrides(plan);
     (void)loadSceneFile(plan.scenePath, refOverrides);
   }
+  StopOnSignals signals;
+  plan.stop = signals.flag();
   ProgressLine progress(!quiet && ranks.rank == 0);
-  // The reference, on rank 0; its points for every rank.
-  std::string refNote, refText;
-  if (ranks.rank == 0) {
-    std::filesystem::create_directories(plan.outDir);
-    if (plan.reference == "auto") {
-      progress.show("study: the reference run");
-      StudyCase ref;
-      ref.overrides = refOverrides;
-      runStudyCase(plan, ref, plan.outDir + "/reference");
-      std::string settings;
-      for (size_t k = plan.sets.size(); k < refOverrides.size(); ++k) settings += " `" + refOverrides[k] + "`";
-      refNote = "the finest setting refined once more," + settings + " (" + formatNumber(ref.summary.wallSeconds, 3) +
-                " s, " + runStatusName(ref.summary.status) + ")";
-      if (ref.summary.ok()) refText = readTextFile(plan.outDir + "/reference/points.csv");
-      else refNote += ": " + ref.summary.message + "; no errors computed";
-    } else {
-      refText = readTextFile(plan.reference);
-      refNote = "`" + plan.reference + "`";
-    }
+  // Rank 0 claims the folder and has the reference; what it found (or its error) goes to every
+  // rank, so that an error on rank 0 alone ends them all instead of leaving them waiting.
+  StudyStart st;
+  std::exception_ptr failure;
+  if (ranks.rank == 0) try {
+      startStudy(plan, cases, refOverrides, progress, st);
+    } catch (...) { failure = std::current_exception(); }
+  const Json start =
+      Json::parse(ranks.broadcast(Json{{"code", failure ? exitCodeOf(failure) : 0}, {"reference", st.refText}}.dump(
+          -1, ' ', false, Json::error_handler_t::replace)));
+  if (failure) {
+    progress.done();
+    std::rethrow_exception(failure);
   }
-  refText = ranks.broadcast(refText);
+  if (start["code"].get<int>() != 0) return start["code"].get<int>();  // rank 0 says why
+  const std::string refText = start["reference"];
   const PointHistory reference =
       refText.empty() ? PointHistory{} : parsePointHistory(refText, "the reference points.csv");
   // This rank's cases.
@@ -174,42 +272,24 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     progress.show("study: " + std::to_string(finished) + "/" + std::to_string(mine.size()) + " cases" +
                   (ranks.mpi ? " on rank 0" : ""));
   });
-  Json local = Json::array();
-  for (int i : mine) {
-    StudyCase& c = cases[i];
-    char dir[32];
-    std::snprintf(dir, sizeof dir, "/cases/%03d", c.index);
-    if (c.summary.ok() && !reference.t.empty()) {
-      const std::string pts = plan.outDir + dir + "/points.csv";
-      compareWithReference(c, parsePointHistory(readTextFile(pts), pts), reference);
-    }
-    local.push_back(c.toJson());
-  }
-  const std::vector<std::string> all = ranks.gather(local.dump());
+  const std::vector<std::string> all = ranks.gather(compareCases(plan, cases, mine, reference).dump());
   progress.done();
   if (ranks.rank != 0) return Ok;
-  for (const std::string& part : all)
-    for (const Json& j : Json::parse(part)) cases[j["index"].get<int>()] = StudyCase::fromJson(j);
-  markPareto(cases);
-  writeFileAtomically(plan.outDir + "/study.csv", studyCsv(plan, cases));
-  writeFileAtomically(plan.outDir + "/study.md", studyMarkdown(plan, cases, refNote));
-  std::vector<double> x, y, fx, fy;
-  std::vector<const StudyCase*> front;
-  for (const StudyCase& c : cases) {
-    x.push_back(c.summary.wallSeconds);
-    y.push_back(c.errorMax);
-    if (c.pareto) front.push_back(&c);
+  for (size_t r = 0; r < all.size(); ++r) {
+    const Json part = Json::parse(all[r]);
+    if (part.is_object())
+      throw std::runtime_error((ranks.mpi ? "rank " + std::to_string(r) + ": " : std::string()) +
+                               part["error"].get<std::string>());
+    for (const Json& j : part) cases[j["index"].get<int>()] = StudyCase::fromJson(j);
   }
-  std::sort(front.begin(), front.end(), [](auto* p, auto* q) { return p->summary.wallSeconds < q->summary.wallSeconds; });
-  for (const StudyCase* c : front) fx.push_back(c->summary.wallSeconds), fy.push_back(c->errorMax);
-  render::scatterPlotLogLog(plan.outDir + "/study.png",
-                            "Error against cost: " + std::filesystem::path(plan.scenePath).stem().string(),
-                            "wall time [s]", "largest error of the tracked points [m]", x, y, fx, fy);
-  int ok = 0;
-  for (const StudyCase& c : cases) ok += c.summary.ok();
-  out << "study: " << cases.size() << " cases (" << ok << " completed, " << front.size() << " Pareto-optimal"
-      << (ranks.mpi ? ", " + std::to_string(ranks.size) + " MPI ranks" : std::string()) << "); " << plan.outDir
-      << "/study.csv, study.md, study.png\n";
+  writeStudy(plan, cases, st.refNote, ranks, out);
+  if (signals.signal()) {
+    int done = 0;
+    for (const StudyCase& c : cases) done += c.summary.status != RunStatus::NotStarted;
+    err << "ancf study: stopped by signal " << signals.signal() << " with " << done << " of " << cases.size()
+        << " cases run (a stopped one ends \"stopped\"); study.csv and study.md in " << plan.outDir << " hold them\n";
+    return 128 + signals.signal();
+  }
   return Ok;
 }
 

@@ -49,6 +49,12 @@ VtkSeriesWriter::VtkSeriesWriter(const Model& m, std::string dir, int sampling, 
   std::filesystem::create_directories(dir_);
 }
 
+std::vector<std::string> VtkSeriesWriter::nextFiles() const {
+  std::ostringstream name;
+  name << std::setw(5) << std::setfill('0') << step_;
+  return {"surface_" + name.str() + ".vtp", "nodes_" + name.str() + ".vtp", "run.pvd"};
+}
+
 void VtkSeriesWriter::write(const VecX& e, double t) {
   std::ostringstream name;
   name << std::setw(5) << std::setfill('0') << step_;

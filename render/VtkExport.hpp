@@ -5,6 +5,7 @@
 // leaves a complete, openable series.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "MidSurface.hpp"
 
@@ -17,6 +18,8 @@ class VtkSeriesWriter {
  public:
   VtkSeriesWriter(const Model& m, std::string dir, int sampling, double zeta = 0);
   void write(const VecX& e, double t);
+  /// The files the next write() makes or replaces (names in the folder), for its manifest.
+  std::vector<std::string> nextFiles() const;
   int steps() const { return step_; }
   std::string collection() const { return dir_ + "/run.pvd"; }
 

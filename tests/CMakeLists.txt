@@ -81,6 +81,7 @@ ancf_test(NAME test_extremes SOURCES test_extremes.cpp LONG_FILTER "ExtremesLong
 ancf_test(NAME test_fuzz SOURCES test_fuzz.cpp)
 ancf_test(NAME test_midsurface SOURCES test_midsurface.cpp)
 ancf_test(NAME test_cli SOURCES test_cli.cpp LIBS ancf_core ancf_cli HEADLESS DEPENDS ancf)
+ancf_test(NAME test_output_folder SOURCES test_output_folder.cpp LIBS ancf_core ancf_cli HEADLESS DEPENDS ancf)
 # `ancf study` serial, with --jobs 2 and under mpirun -n 2: the same study.
 find_program(MPIRUN mpirun)
 if(MPIRUN)

@@ -19,4 +19,14 @@ grep -q ',completed,' "$out/mpi/study.csv"
 for f in study.md study.png cases/000/points.csv cases/003/points.csv reference/points.csv; do
   [ -s "$out/mpi/$f" ] || { echo "missing $out/mpi/$f" >&2; exit 1; }
 done
-echo "study: serial, --jobs 2 and mpirun -n 2 agree"
+# An error that only rank 0 meets ends every rank with its exit code (they waited forever before):
+# a --reference that is missing (2), an --out that cannot be made (4).
+mpi() { timeout 120 mpirun --allow-run-as-root --oversubscribe -n 2 "$ancf" study "${args[@]}" "$@"; }
+set +e
+mpi --out "$out/mpi-noref" --reference "$out/no-such.csv" 2> "$out/noref.log"; rc=$?
+[ $rc -eq 2 ] || { echo "mpirun with a missing --reference: exit $rc, expected 2" >&2; cat "$out/noref.log" >&2; exit 1; }
+: > "$out/a-file"
+mpi --out "$out/a-file/study" 2> "$out/noout.log"; rc=$?
+[ $rc -eq 4 ] || { echo "mpirun with an --out that cannot be made: exit $rc, expected 4" >&2; cat "$out/noout.log" >&2; exit 1; }
+set -e
+echo "study: serial, --jobs 2 and mpirun -n 2 agree; an error on rank 0 ends every rank"

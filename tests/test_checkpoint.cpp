@@ -85,7 +85,7 @@ TEST_P(Resume, SplitRunIsBitIdenticalToAStraightOne) {
   EXPECT_DOUBLE_EQ(c.every, 0.3);
   EXPECT_EQ(c.state.record.rowsWritten, 201);  // t = 0, 0.005, …, 1
   const Scene rest = checkpointScene(c, {"analysis.t_end=2"});
-  const RunSummary s2 = resumeScene(rest, c.state, o1);
+  const RunSummary s2 = resumeScene(rest, c, o1);
   ASSERT_TRUE(s2.ok()) << s2.message;
 
   EXPECT_EQ(readFile(o.outDir + "/points.csv"), readFile(o1.outDir + "/points.csv"));
@@ -169,7 +169,7 @@ TEST(Resume, StaticLoadSteppingResumesBitForBit) {
   EXPECT_EQ(c.state.record.steps, 7);
   o1.stop = nullptr;
   o1.observers.clear();
-  const RunSummary s2 = resumeScene(checkpointScene(c, {}), c.state, o1);
+  const RunSummary s2 = resumeScene(checkpointScene(c, {}), c, o1);
   ASSERT_TRUE(s2.ok()) << s2.message;
   EXPECT_EQ(readFile(o.outDir + "/points.csv"), readFile(o1.outDir + "/points.csv"));
   EXPECT_EQ(readFile(o.outDir + "/energy.csv"), readFile(o1.outDir + "/energy.csv"));
@@ -189,12 +189,12 @@ TEST(Resume, FilesWithExtraRowsAreCutBackAndMissingRowsRefused) {
   // the CSV files, a partial last row too.
   Simulation sim(sc);
   while (sim.state().solver.t < 0.5 - 1e-9 && sim.advance()) {}
-  writeCheckpoint(o.outDir + "/checkpoint.json", sim, 0.5);
+  writeCheckpoint(o.outDir + "/checkpoint.json", sim, 0.5, readCheckpoint(o.outDir + "/checkpoint.json").run);
   std::ofstream(o.outDir + "/points.csv", std::ios::app) << "0.61,1.2";  // a torn row
   const Checkpoint c = readCheckpoint(o.outDir + "/checkpoint.json");
   o.stop = nullptr;
   o.observers.clear();
-  ASSERT_TRUE(resumeScene(sc, c.state, o).ok());
+  ASSERT_TRUE(resumeScene(sc, c, o).ok());
   RunOptions straight;
   straight.outDir = outDir("cut-straight");
   runScene(sc, straight);
@@ -204,7 +204,7 @@ TEST(Resume, FilesWithExtraRowsAreCutBackAndMissingRowsRefused) {
   // Fewer rows than the checkpoint saw: these files are not that run's.
   std::ofstream(o.outDir + "/points.csv", std::ios::trunc) << "t,H_x,H_y,H_z\n0,0,0,0\n";
   try {
-    resumeScene(sc, c.state, o);
+    resumeScene(sc, c, o);
     FAIL() << "resumed onto files that lack rows";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("has 1 complete rows, but the checkpoint was taken after"), std::string::npos)

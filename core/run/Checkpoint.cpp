@@ -218,10 +218,11 @@ RunState runStateFromJson(const Json& j) {
   return s;
 }
 
-void writeCheckpoint(const std::string& path, const Simulation& sim, double every) {
+void writeCheckpoint(const std::string& path, const Simulation& sim, double every, const std::string& run) {
   Json j = {{"format", kFormat},
             {"version", kVersion},
             {"source", sim.scene().source},
+            {"run", run},
             {"checkpoint_every", every},
             {"scene", resolvedSceneJson(sim.scene())},
             {"state", runStateToJson(sim.state())}};
@@ -247,6 +248,7 @@ Checkpoint readCheckpoint(const std::string& path) {
                        std::to_string(kVersion));
     Checkpoint c;
     c.source = r.string("source");
+    if (r.has("run")) c.run = r.string("run");
     c.every = r.number("checkpoint_every");
     if (!(c.every > 0)) throw SceneError("checkpoint_every: expected a time > 0, got " + j["checkpoint_every"].dump());
     r.object("scene");  // an object, or a SceneError naming it
@@ -270,11 +272,11 @@ void CheckpointOutput::started(const Simulation& sim) { lastSlot_ = std::floor(s
 void CheckpointOutput::stepped(const Simulation& sim) {
   const double slot = std::floor(sim.state().solver.t / every_ * (1 + 1e-12));
   if (slot > lastSlot_) {
-    writeCheckpoint(path_, sim, every_);
+    writeCheckpoint(path_, sim, every_, run_);
     lastSlot_ = slot;
   }
 }
 
-void CheckpointOutput::finished(const Simulation& sim, const RunSummary&) { writeCheckpoint(path_, sim, every_); }
+void CheckpointOutput::finished(const Simulation& sim, const RunSummary&) { writeCheckpoint(path_, sim, every_, run_); }
 
 }  // namespace ancf

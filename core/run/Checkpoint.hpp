@@ -22,11 +22,12 @@ struct Checkpoint {
   std::string source;  ///< the scene file the run was started from
   Json scene;          ///< resolvedSceneJson
   double every = 0;    ///< the checkpoint interval of the run [s]
+  std::string run;     ///< the run's id (OutputFolder::run(): its folder's manifest); empty in older ones
   RunState state;
 };
 
-/// Write a checkpoint of sim to path atomically.
-void writeCheckpoint(const std::string& path, const Simulation& sim, double every);
+/// Write a checkpoint of sim to path atomically; run: the run's id (OutputFolder::run()).
+void writeCheckpoint(const std::string& path, const Simulation& sim, double every, const std::string& run = "");
 /// Read one; throws SceneError with the file name and the JSON path of what is wrong.
 Checkpoint readCheckpoint(const std::string& path);
 /// The scene of a checkpoint, with overrides; only analysis.t_end may change (SceneError for
@@ -34,10 +35,11 @@ Checkpoint readCheckpoint(const std::string& path);
 Scene checkpointScene(const Checkpoint& c, const std::vector<std::string>& overrides);
 
 /// Writes DIR/checkpoint.json every `every` of simulated time (load level in statics) and at
-/// the end.
+/// the end, naming the run `run`.
 class CheckpointOutput : public RunObserver {
  public:
-  CheckpointOutput(std::string dir, double every) : path_(dir + "/checkpoint.json"), every_(every) {}
+  CheckpointOutput(std::string dir, double every, std::string run = "")
+      : path_(dir + "/checkpoint.json"), every_(every), run_(std::move(run)) {}
   void started(const Simulation& sim) override;
   void stepped(const Simulation& sim) override;
   void finished(const Simulation& sim, const RunSummary&) override;
@@ -46,6 +48,7 @@ class CheckpointOutput : public RunObserver {
  private:
   std::string path_;
   double every_;
+  std::string run_;
   double lastSlot_ = -1;  ///< floor(t / every) of the last checkpoint
 };
 

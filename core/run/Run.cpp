@@ -4,28 +4,36 @@
 #include <stdexcept>
 
 #include "AtomicFile.hpp"
-#include "OutputLock.hpp"
 
 namespace ancf {
 
 namespace {
 
-RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt) {
+RunSummary runFrom(const Scene& sc, const Checkpoint* from, const RunOptions& opt) {
   Simulation sim(sc, opt.stop);
-  if (from) sim.restore(*from);
-  std::unique_ptr<OutputLock> lock;  // first: released last, after every file is complete
+  if (from) sim.restore(from->state);
+  std::unique_ptr<OutputFolder> own;  // first: released last, after every file is complete
   std::unique_ptr<CsvOutput> csv;
   std::unique_ptr<SummaryOutput> summary;
   std::unique_ptr<CheckpointOutput> checkpoint;
   FunctionObserver callback;
   if (!opt.outDir.empty()) {
-    lock = std::make_unique<OutputLock>(opt.outDir, "scene " + (sc.name.empty() ? sc.source : sc.name));
+    OutputFolder* folder = opt.folder;
+    if (!folder) {
+      const std::string what = "scene " + (sc.name.empty() ? sc.source : sc.name);
+      own = from ? OutputFolder::resume(opt.outDir, what, from->run)
+                 : std::make_unique<OutputFolder>(opt.outDir, what, kRunFileKinds,
+                                                  std::vector<CommandInput>{{"scene", sc.source}});
+      folder = own.get();
+    }
+    for (const char* f : {"points.csv", "energy.csv", "summary.json"}) folder->add(f);
+    if (opt.checkpointEvery > 0) folder->add("checkpoint.json");
     summary = std::make_unique<SummaryOutput>(opt.outDir);  // reserves summary.json's space first
-    csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->record.rowsWritten : -1);
+    csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->state.record.rowsWritten : -1);
     sim.addObserver(*csv);
     sim.addObserver(*summary);
     if (opt.checkpointEvery > 0) {
-      checkpoint = std::make_unique<CheckpointOutput>(opt.outDir, opt.checkpointEvery);
+      checkpoint = std::make_unique<CheckpointOutput>(opt.outDir, opt.checkpointEvery, folder->run());
       sim.addObserver(*checkpoint);
     }
   }
@@ -57,6 +65,8 @@ RunSummary runFrom(const Scene& sc, const RunState* from, const RunOptions& opt)
 
 RunSummary runScene(const Scene& sc, const RunOptions& opt) { return runFrom(sc, nullptr, opt); }
 
-RunSummary resumeScene(const Scene& sc, const RunState& from, const RunOptions& opt) { return runFrom(sc, &from, opt); }
+RunSummary resumeScene(const Scene& sc, const Checkpoint& from, const RunOptions& opt) {
+  return runFrom(sc, &from, opt);
+}
 
 }  // namespace ancf

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Checkpoint.hpp"
+#include "OutputFolder.hpp"
 #include "Outputs.hpp"
 #include "RunSummary.hpp"
 #include "Simulation.hpp"
@@ -25,14 +26,18 @@ struct RunOptions {
   /// the end.
   double checkpointEvery = 0;
   std::vector<RunObserver*> observers;  ///< more observers, called after the files
+  /// outDir already claimed by the caller (to write more files there under the same lock and
+  /// manifest); null: the run claims outDir itself (OutputFolder: the scene is its input).
+  OutputFolder* folder = nullptr;
 };
 
 /// Run the scene's analysis from its initial state. Never throws for numerical trouble: the
 /// summary says so. Throws std::runtime_error where a file cannot be written.
 RunSummary runScene(const Scene& scene, const RunOptions& options);
 
-/// Continue a run from a state (a checkpoint's) to the scene's t_end: the files in
-/// options.outDir are cut back to the rows that state had written and appended to.
-RunSummary resumeScene(const Scene& scene, const RunState& from, const RunOptions& options);
+/// Continue a run from a checkpoint to the scene's t_end: the files in options.outDir, which
+/// must be the checkpoint's run's (SceneError otherwise), are cut back to the rows its state had
+/// written and appended to.
+RunSummary resumeScene(const Scene& scene, const Checkpoint& from, const RunOptions& options);
 
 }  // namespace ancf

@@ -337,6 +337,7 @@ void runStudyCase(const StudyPlan& plan, StudyCase& c, const std::string& dir) {
     const Scene sc = loadSceneFile(plan.scenePath, c.overrides);
     RunOptions o;
     o.outDir = dir;
+    o.stop = plan.stop;
     c.summary = runScene(sc, o);
   } catch (const std::exception& e) {  // a file that cannot be written: the case failed, the study goes on
     c.summary.status = RunStatus::Failed;
@@ -354,6 +355,10 @@ void runStudyCases(const StudyPlan& plan, std::vector<StudyCase>& cases, const s
 #endif
     for (size_t k = next++; k < indices.size(); k = next++) {
       StudyCase& c = cases[indices[k]];
+      if (stopRequested(plan.stop)) {
+        c.summary.message = "not run: the study was stopped first";
+        continue;
+      }
       std::ostringstream dir;
       dir << plan.outDir << "/cases/" << std::setw(3) << std::setfill('0') << c.index;
       runStudyCase(plan, c, dir.str());

@@ -12,6 +12,7 @@
 
 #include "RunSummary.hpp"
 #include "SceneSpec.hpp"
+#include "Stop.hpp"
 
 namespace ancf {
 
@@ -34,6 +35,9 @@ struct StudyPlan {
   std::vector<std::string> sets;   ///< fixed overrides of every case, "path=value"
   std::string reference = "auto";  ///< "auto", or a points.csv to compare with
   std::string outDir;
+  /// Polled by every case's run (a stopped case ends "stopped") and before each case starts
+  /// (cases not started stay "not_started").
+  StopFlag stop = nullptr;
 };
 
 struct StudyCase {
@@ -87,7 +91,8 @@ std::string studyMarkdown(const StudyPlan& plan, const std::vector<StudyCase>& c
 void runStudyCase(const StudyPlan& plan, StudyCase& c, const std::string& dir);
 
 /// Run cases[i] for every i in indices on `jobs` threads (each with one OpenMP thread when
-/// jobs > 1), into plan.outDir/cases/NNN; done(i) after each.
+/// jobs > 1), into plan.outDir/cases/NNN; done(i) after each. Once plan.stop reads true, the
+/// cases not yet started are left "not_started" with a message saying so.
 void runStudyCases(const StudyPlan& plan, std::vector<StudyCase>& cases, const std::vector<int>& indices, int jobs,
                    const std::function<void(int)>& done = {});
 
