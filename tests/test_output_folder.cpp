@@ -89,12 +89,14 @@ TEST(OutputFolder, ANewRunRemovesThePreviousRunsFiles) {
 }
 
 // Item 1, the resume side: a checkpoint that is not the folder's run (copied from another run's
-// folder) is refused with a sentence, and the folder's files stay as they were.
+// folder, taken after fewer rows than the folder's files hold, so that the row check passes and
+// the files were cut back and continued with the other run's rows) is refused with a sentence,
+// and the folder's files stay as they were.
 TEST(OutputFolder, AResumeOntoAnotherRunsFilesIsRefused) {
   const std::string a = freshDir("a"), b = freshDir("b");
   for (const std::string& d : {a, b}) {
     const Result r = ancfCli({"run", scene("pendulum-1element"), "--out", d, "--quiet", "--checkpoint-every", "0.02",
-                              "--set", "analysis.t_end=" + std::string(d == a ? "0.04" : "0.02")});
+                              "--set", "analysis.t_end=" + std::string(d == a ? "0.02" : "0.04")});
     ASSERT_EQ(r.code, 0) << r.err;
   }
   fs::copy_file(a + "/checkpoint.json", b + "/checkpoint.json", fs::copy_options::overwrite_existing);
