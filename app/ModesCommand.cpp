@@ -38,9 +38,14 @@ const CommandSpec& modesSpec() {
       "Free vibration of the scene: solves K phi = omega^2 M phi on the free coordinates (constraints eliminated "
       "exactly) for the lowest modes by shift-and-invert Lanczos (Spectra), and prints one JSON object:\n"
       "  {\"scene\", \"about\", \"free_dofs\", \"count\", \"frequencies_hz\" (ascending), \"omega_rad_s\", "
-      "\"wall_seconds\",\n"
-      "   \"vtk\" (the collection written, or null)}",
-      "A free structure's rigid-body modes come first, at about 0 Hz."};
+      "\"warnings\",\n"
+      "   \"wall_seconds\", \"vtk\" (the collection written, or null)}\n"
+      "The problem is scaled to O(1) first (units, size and material do not matter) and every pair is checked by its "
+      "relative residual |K phi - omega^2 M phi|: a pair that is not an eigenpair of the model is an error (exit 3), "
+      "never a frequency.",
+      "A free structure's rigid-body modes come first, at about 0 Hz. A mode with omega^2 < 0 (about a static state "
+      "that is unstable: compressed past buckling) is printed with a negative frequency, -|omega| / 2 pi (its omega is "
+      "imaginary: it grows as exp(|omega| t)), and \"warnings\" (and stderr) says so."};
   return spec;
 }
 
@@ -92,9 +97,11 @@ int modesCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   j["frequencies_hz"] = Json::array();
   j["omega_rad_s"] = Json::array();
   for (double w2 : modes.omega2) {
-    j["frequencies_hz"].push_back(frequencyHz(w2));
-    j["omega_rad_s"].push_back(2 * M_PI * frequencyHz(w2));
+    j["frequencies_hz"].push_back(signedFrequencyHz(w2, modes.zeroBelow));
+    j["omega_rad_s"].push_back(2 * M_PI * signedFrequencyHz(w2, modes.zeroBelow));
   }
+  j["warnings"] = modeWarnings(modes);
+  for (const std::string& w : modeWarnings(modes)) err << "warning: " << w << "\n";
   j["wall_seconds"] = wall;
   j["vtk"] = nullptr;
   if (!dir.empty()) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "Assembly.hpp"
 #include "Cli.hpp"
@@ -65,6 +66,71 @@ TEST(Modes, AFreePlateHasSixRigidBodyModesAtZero) {
   const VibrationModes modes = vibrationModes(sc.model, 8);
   for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(modes.omega2[i]), 1e-8 * modes.omega2[6]) << i;
   EXPECT_GT(modes.omega2[6], 1.0);
+}
+
+// Similarity (issue 23, item 4): a plate s times as large in every length, of the same material,
+// has every ω² divided by s² exactly (the element is exact in its own geometry: K ~ E s, M ~ ρ s³
+// on the positions, times s² per gradient). A 100 µm × 100 µm × 1 µm silicon plate in SI units
+// against the 1 m × 1 m × 1 cm one: the frequencies ×1e4, to 1e-8. Unscaled, the eigensolver
+// returned frequencies up to 26 % off from mode 4 on, with residuals of order 1.
+TEST(Modes, ASiliconMicroplateHasTheMetrePlatesFrequenciesTimesTenThousand) {
+  const std::vector<std::string> silicon = {"mesh.nx=4", "mesh.ny=4", "material.E=1.69e11", "material.nu=0.28",
+                                            "material.rho=2329"};
+  std::vector<std::string> micro = silicon;
+  micro.insert(micro.end(), {"mesh.Lx=1e-4", "mesh.Ly=1e-4", "mesh.thickness=1e-6"});
+  const VibrationModes big = vibrationModes(loadSceneFile(scenePath("cantilever-plate-modes"), silicon).model, 10);
+  const VibrationModes small = vibrationModes(loadSceneFile(scenePath("cantilever-plate-modes"), micro).model, 10);
+  ASSERT_EQ(small.omega2.size(), 10u);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(std::sqrt(small.omega2[i] / big.omega2[i]) / 1e4, 1, 1e-8) << "mode " << i + 1;
+    EXPECT_LT(small.residual[i], 1e-10) << i;  // measured: 1e-11 at most
+    EXPECT_LT(big.residual[i], 1e-10) << i;
+  }
+  // And the metre plate's pairs are eigenpairs of its K and M as assembled (unscaled).
+  const Scene sc = loadSceneFile(scenePath("cantilever-plate-modes"), silicon);
+  Eigen::MatrixXd K, M;
+  denseKM(sc.model, K, M);
+  for (int i = 0; i < 10; ++i) {
+    const VecX f = sc.model.freePart(big.shapes[i]);
+    EXPECT_LT((K * f - big.omega2[i] * (M * f)).norm(), 1e-8 * (K * f).norm()) << i;
+  }
+}
+
+// The same problem by the material: ω² ∝ E/ρ, so E = 1e6 · 1e8 on the free 1 m plate has every
+// ω² × 1e8; at E/ρ ≥ 1e14 and at E = 1e150 (before the scaling: wrong frequencies, and no
+// rigid-body modes at E = 1e150) the six rigid-body modes stay at zero.
+TEST(Modes, AFreePlateKeepsItsRigidBodyModesAndItsFrequenciesAtExtremeStiffness) {
+  Json j = loadSceneFile(scenePath("cantilever-plate-modes"), {"mesh.nx=4", "mesh.ny=4"}).json;
+  j["constraints"] = Json::array();
+  const VibrationModes soft = vibrationModes(sceneFromJson(j, "free-plate").model, 9);
+  for (double E : {1e14, 1e150}) {
+    j["material"]["E"] = E;
+    const VibrationModes stiff = vibrationModes(sceneFromJson(j, "free-plate").model, 9);
+    for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(stiff.omega2[i]), 1e-8 * stiff.omega2[6]) << E << " mode " << i;
+    for (int i = 6; i < 9; ++i) EXPECT_NEAR(stiff.omega2[i] / soft.omega2[i] / (E / 1e6), 1, 1e-8) << E << " " << i;
+  }
+}
+
+// The residual check itself: a pair that is not an eigenpair (ω² off by 1 %, or a vector
+// that is not the mode) has a relative residual far above the limit; the true pairs, far below.
+TEST(Modes, TheResidualOfAWrongPairIsFarAboveTheLimit) {
+  const Scene sc = loadSceneFile(scenePath("cantilever-plate-modes"), {"mesh.nx=3", "mesh.ny=3"});
+  Eigen::MatrixXd Kd, Md;
+  denseKM(sc.model, Kd, Md);
+  const SparseMatrix K = Kd.sparseView(), M = Md.sparseView();
+  const VibrationModes modes = vibrationModes(sc.model, 3);
+  Eigen::MatrixXd phi(K.rows(), 3);
+  VecX w2(3);
+  for (int i = 0; i < 3; ++i) {
+    phi.col(i) = sc.model.freePart(modes.shapes[i]);
+    w2(i) = modes.omega2[i];
+  }
+  for (double r : modeResiduals(K, M, w2, phi)) EXPECT_LT(r, 1e-10);
+  VecX off = w2 * (1 + 1e-2);
+  for (double r : modeResiduals(K, M, off, phi)) EXPECT_GT(r, 100 * kModeResidualLimit);
+  Eigen::MatrixXd swapped = phi;
+  swapped.col(0) = phi.col(1) + phi.col(2);
+  EXPECT_GT(modeResiduals(K, M, w2, swapped)[0], 100 * kModeResidualLimit);
 }
 
 TEST(Modes, NarrowStripMatchesEulerBernoulli) {
@@ -160,6 +226,82 @@ TEST(Modes, CommandAboutAStaticStateRunsTheStaticAnalysisFirst) {
   std::ostringstream out2, err2;
   EXPECT_EQ(cli::run({"modes", scenePath("pendulum-1element"), "--about", "static"}, in, out2, err2), 2);
   EXPECT_NE(err2.str().find("modes about the static state need a static scene"), std::string::npos) << err2.str();
+}
+
+// Past buckling (issue 23, item 9): the Sze strip (EI = 100, L = 10, ρA = 0.1, ν = 0) simply
+// supported at both ends (the end x = 10 free to move along x) and compressed along its axis by
+// P = 30, 3.04 times its Euler load P_cr = π² EI / L² = 9.87, stays straight in the static
+// analysis (nothing bends it out of its plane), an unstable equilibrium. The beam-column's
+// ω² = ω₀² (1 − P / P_cr) (exact for the pinned strip: the sine mode of both) is −2.04 ω₀². The
+// command gives that mode a negative frequency and a warning, not 0 Hz in silence.
+TEST(Modes, PastBucklingTheNegativeOmegaSquaredIsReportedNotHidden) {
+  const std::vector<std::string> sets = {
+      "mesh.nx=16", "loads[0].force=[-30,0,0]", "analysis.steps=2",
+      R"(constraints=[{"where": {"x": 0}, "type": "spherical"}, {"where": {"x": 10}, "fix": ["r.y", "r.z"]}])"};
+  const Scene sc = loadSceneFile(scenePath("sze-cantilever-strip"), sets);
+  Simulation sim(sc);
+  sim.run();
+  ASSERT_TRUE(sim.summary().ok()) << sim.summary().message;
+  const VecX state = sim.state().solver.e;
+  const VibrationModes loaded = vibrationModes(sc.model, 2, &state);
+  const double pCr = M_PI * M_PI * 100 / 100, omega0Squared = std::pow(M_PI, 4) * 100 / (0.1 * 1e4);
+  EXPECT_NEAR(vibrationModes(sc.model, 1).omega2[0] / omega0Squared, 1, 0.01);
+  EXPECT_LT(loaded.omega2[0], 0);
+  EXPECT_NEAR(loaded.omega2[0] / omega0Squared / (1 - 30 / pCr), 1, 0.02);
+  EXPECT_GT(loaded.omega2[1], 0);  // 16 ω₀² (1 − P / (4 P_cr)) = 3.85 ω₀²
+  std::vector<std::string> args = {"modes", scenePath("sze-cantilever-strip"), "--count", "2", "--about", "static"};
+  for (const std::string& k : sets) args.insert(args.end(), {"--set", k});
+  std::istringstream in;
+  std::ostringstream out, err;
+  ASSERT_EQ(cli::run(args, in, out, err), 0) << err.str();
+  const Json r = Json::parse(out.str());
+  EXPECT_NEAR(r["frequencies_hz"][0].get<double>(), -std::sqrt(-loaded.omega2[0]) / (2 * M_PI),
+              1e-6 * std::sqrt(-loaded.omega2[0]));
+  ASSERT_EQ(r["warnings"].size(), 1u) << r.dump();
+  EXPECT_NE(r["warnings"][0].get<std::string>().find("mode 1 has omega^2 = "), std::string::npos) << r.dump();
+  EXPECT_NE(err.str().find("unstable"), std::string::npos) << err.str();
+  // The unloaded strip: no warning, and a free plate's rigid-body roundoff stays 0 Hz, unflagged.
+  std::ostringstream out2, err2;
+  ASSERT_EQ(cli::run({"modes", scenePath("pendulum-3element"), "--count", "4"}, in, out2, err2), 0) << err2.str();
+  const Json p = Json::parse(out2.str());
+  EXPECT_TRUE(p["warnings"].empty()) << p.dump();
+  for (int i = 0; i < 3; ++i) EXPECT_GE(p["frequencies_hz"][i].get<double>(), 0) << p.dump();
+}
+
+// Materials at the ends of double precision (issue 23, item 14): what the scaling makes
+// solvable gives the frequencies of the similarity (ω ∝ √(E / ρ)); what is beyond double gives
+// ModesError with a sentence, never Spectra's own message ("TridiagEigen: eigen decomposition
+// failed", "SymShiftInvert: factorization failed"), exit 3.
+TEST(Modes, ExtremeMaterialsGiveTheirFrequenciesOrASentence) {
+  const std::vector<std::string> base = {"mesh.nx=4", "mesh.ny=4"};
+  const double f0 =
+      std::sqrt(vibrationModes(loadSceneFile(scenePath("cantilever-plate-modes"), base).model, 1).omega2[0]);
+  for (const auto& [key, value, ratio] : std::vector<std::tuple<std::string, double, double>>{{"E", 1e-300, 1e-153},
+                                                                                              {"rho", 1e-300, 1e150},
+                                                                                              {"rho", 1e300, 1e-150},
+                                                                                              {"E", 1e-150, 1e-78},
+                                                                                              {"rho", 1e150, 1e-75},
+                                                                                              {"rho", 1e-150, 1e75},
+                                                                                              {"E", 1e300, 1e147}}) {
+    std::vector<std::string> sets = base;
+    sets.push_back("material." + key + "=" + formatNumber(value, 17));
+    const VibrationModes m = vibrationModes(loadSceneFile(scenePath("cantilever-plate-modes"), sets).model, 1);
+    EXPECT_NEAR(std::sqrt(m.omega2[0]) / f0 / ratio, 1, 1e-8) << key << " = " << value;
+  }
+  // Beyond double: ω² = E / ρ / size² past 1e308 (ρ = 1e-307), a thickness whose mass t³ ρ
+  // underflows (before: frequencies of 0 and 1e-5 Hz in silence).
+  for (const char* set : {"material.rho=1e-307", "mesh.thickness=1e-200"}) {
+    std::istringstream in;
+    std::ostringstream out, err;
+    const int code = cli::run({"modes", scenePath("cantilever-plate-modes"), "--count", "2", "--set", "mesh.nx=4",
+                               "--set", "mesh.ny=4", "--set", set},
+                              in, out, err);
+    EXPECT_EQ(code, 3) << set << ": " << err.str() << out.str();
+    EXPECT_EQ(err.str().find("TridiagEigen"), std::string::npos) << err.str();
+    EXPECT_EQ(err.str().find("SymShiftInvert"), std::string::npos) << err.str();
+    EXPECT_NE(err.str().find("beyond double precision"), std::string::npos) << err.str();
+    EXPECT_EQ(out.str(), "");
+  }
 }
 
 TEST(Modes, CommandPrintsAscendingFrequenciesAndWritesTheShapes) {
