@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "ArgParse.hpp"
+#include "BoundedRead.hpp"
 #include "GuiOptions.hpp"
 #include "HelpText.hpp"
 #include "Eval.hpp"
@@ -284,20 +286,24 @@ int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& o
     err << "ancf eval: give one request file, or - for standard input (see 'ancf eval --help')\n";
     return Usage;
   }
-  std::stringstream ss;
+  std::optional<std::string> text;
   std::string source = a[1];
   if (a[1] == "-") {
-    ss << in.rdbuf();
+    text = readUpTo(in, kSceneFileLimit);
     source = "<stdin>";
   } else {
-    std::ifstream f(a[1]);
+    std::ifstream f(a[1], std::ios::binary);
     if (!f) {
       err << "ancf eval: cannot open " << a[1] << "\n";
       return BadScene;
     }
-    ss << f.rdbuf();
+    if (!largerThan(a[1], kSceneFileLimit)) text = readUpTo(f, kSceneFileLimit);
   }
-  const Json reply = evaluateElementRequest(parseJsonText(ss.str(), source));
+  if (!text) {
+    err << "ancf eval: " << source << " " << tooLargeSentence(kSceneFileLimit, "a request") << "\n";
+    return BadScene;
+  }
+  const Json reply = evaluateElementRequest(parseJsonText(*text, source));
   out << reply.dump() << "\n";
   return Ok;
 }

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <filesystem>
@@ -366,7 +367,7 @@ void expectCleanOutputFailure(int status, const std::string& d, const std::strin
 
 // A disk that fills during a run (issue 11, defect 4), two ways. (1) A real full file system:
 // a 256 KiB tmpfs, where this machine allows mounting one (root in CI); the VTK series fills
-// it. (2) Everywhere: a per-file size limit (RLIMIT_FSIZE, SIGXFSZ ignored) that a growing
+// it. (2) Everywhere: a per-file size limit (RLIMIT_FSIZE, SIGXFSZ at its default) that a growing
 // energy.csv runs into: the writes fail with "File too large" and the row is cut back.
 TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
   namespace fs = std::filesystem;
@@ -409,14 +410,28 @@ TEST(Cli, ADiskThatFillsDuringARunLeavesCompleteFilesAndASummary) {
   } else {
     std::cerr << "no tmpfs could be mounted here (not root?): the real full-disk half is skipped\n";
   }
+  // Under the limit as a shell sets it, SIGXFSZ at its default (issue 23, item 16): ancf itself
+  // ignores the signal, so that the write fails with EFBIG rather than the program dying by it
+  // (exit 153). A trap in the shell, or an ignored signal inherited from here, would hide that:
+  // neither is set.
+  std::signal(SIGXFSZ, SIG_DFL);
   const std::string d = outDir("file-size-limit");
   fs::remove_all(d);
-  const int status =
-      std::system(("bash -c 'trap \"\" XFSZ; ulimit -f 48; exec " + bin + " run " + scene("pendulum-1element") +
-                   " --out " + d + " --quiet' 2> " + outDir("file-size-limit.err"))
-                      .c_str());
+  const int status = std::system(("bash -c 'ulimit -f 48; exec " + bin + " run " + scene("pendulum-1element") +
+                                  " --out " + d + " --quiet' 2> " + outDir("file-size-limit.err"))
+                                     .c_str());
   expectCleanOutputFailure(status, d, "File too large");
   EXPECT_LE(fs::file_size(d + "/energy.csv"), 48u * 1024);
+  // Another command: a picture past the limit (a 1 KiB limit, a PNG of tens of KiB).
+  const std::string png = outDir("file-size-limit.png");
+  const int render = std::system(("bash -c 'ulimit -f 1; exec " + bin + " render " + scene("fig2a-reconstruction") +
+                                  " --png " + png + "' 2> " + outDir("file-size-limit.err"))
+                                     .c_str());
+  ASSERT_TRUE(WIFEXITED(render)) << "killed by signal " << WTERMSIG(render);
+  EXPECT_EQ(WEXITSTATUS(render), cli::Internal);
+  EXPECT_NE(readFile(outDir("file-size-limit.err")).find("File too large"), std::string::npos)
+      << readFile(outDir("file-size-limit.err"));
+  EXPECT_FALSE(fs::exists(png));
 }
 
 // Numeric options are the whole text, finite, in range: "abc" is not 0, "64x64junk" not 64x64.
@@ -495,6 +510,47 @@ TEST(Cli, MessagesSayWhatIsWrong) {
   }
   const Result nu = ancfCli({"validate", scene("pendulum-1element"), "--set", "material.nu=0.5"});
   EXPECT_NE(nu.err.find("expected a number in [0, 0.5), got 0.5"), std::string::npos) << nu.err;
+}
+
+// Files read without bound (issue 23, item 15): a scene, a checkpoint or an eval request that is
+// /dev/zero (or a link to it, as the GUI's File > Open meets it: the same loadSceneFile) or a
+// file of gigabytes is refused with a sentence, reading at most 256 MiB, instead of growing
+// until std::bad_alloc.
+TEST(Cli, EndlessOrHugeFilesAreRefusedWithASentence) {
+  namespace fs = std::filesystem;
+  const std::string d = outDir("endless");
+  fs::remove_all(d);
+  fs::create_directories(d + "/run");
+  fs::create_symlink("/dev/zero", d + "/zero.json");
+  { std::ofstream huge(d + "/huge.json"); }
+  fs::resize_file(d + "/huge.json", std::uintmax_t(5) << 30);  // sparse: no disk used
+  for (const std::string& f : {std::string("/dev/zero"), d + "/zero.json", d + "/huge.json"}) {
+    try {
+      loadSceneFile(f);
+      ADD_FAILURE() << f << " was read";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("is larger than 256 MiB, more than a scene can be"), std::string::npos)
+          << e.what();
+    }
+    const Result v = ancfCli({"validate", f});
+    EXPECT_EQ(v.code, cli::BadScene) << v.err;
+    EXPECT_NE(v.err.find("larger than 256 MiB"), std::string::npos) << v.err;
+    const Result e = ancfCli({"eval", f});
+    EXPECT_EQ(e.code, cli::BadScene) << e.err;
+    EXPECT_NE(e.err.find("larger than 256 MiB, more than a request can be"), std::string::npos) << e.err;
+  }
+  // A checkpoint is a file ancf wrote: a device is refused before a byte is read, a regular file
+  // past 4 GiB before it is read.
+  fs::create_symlink("/dev/zero", d + "/run/checkpoint.json");
+  const Result r = ancfCli({"run", "--resume", d + "/run"});
+  EXPECT_EQ(r.code, cli::BadScene) << r.err;
+  EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+  fs::remove(d + "/run/checkpoint.json");
+  fs::rename(d + "/huge.json", d + "/run/checkpoint.json");
+  const Result h = ancfCli({"run", "--resume", d + "/run"});
+  EXPECT_EQ(h.code, cli::BadScene) << h.err;
+  EXPECT_NE(h.err.find("is larger than 4096 MiB, more than a checkpoint can be"), std::string::npos) << h.err;
+  fs::remove_all(d);
 }
 
 // Absurd step counts are said up front, and a slow pace once, terminal or not.

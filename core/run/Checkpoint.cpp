@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "AtomicFile.hpp"
+#include "BoundedRead.hpp"
 
 namespace ancf {
 
@@ -14,6 +15,8 @@ namespace {
 
 constexpr const char* kFormat = "ancf-checkpoint";
 constexpr int kVersion = 1;
+/// The largest checkpoint read [bytes]: 4 GiB (a 512 x 512 grid's state is about 1 GiB).
+constexpr std::size_t kCheckpointFileLimit = std::size_t(4) << 30;
 
 Json vec(const VecX& v) { return Json(std::vector<double>(v.data(), v.data() + v.size())); }
 
@@ -232,11 +235,19 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, double ever
 Checkpoint readCheckpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": no checkpoint there (start the run with --checkpoint-every T to write one)");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // A checkpoint is a file that ancf wrote: a device, a FIFO or a file past the limit is refused
+  // before (or while) it is read, with a sentence instead of std::bad_alloc.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw SceneError(path + ": not a checkpoint (not a regular file: a device, a FIFO or a folder)");
+  if (largerThan(path, kCheckpointFileLimit))
+    throw SceneError(path + ": not a checkpoint: it " + tooLargeSentence(kCheckpointFileLimit, "a checkpoint"));
+  const std::optional<std::string> text = readUpTo(in, kCheckpointFileLimit);
+  if (!text)
+    throw SceneError(path + ": not a checkpoint: it " + tooLargeSentence(kCheckpointFileLimit, "a checkpoint"));
   Json j;
   try {
-    j = Json::parse(ss.str());
+    j = Json::parse(*text);
   } catch (const Json::parse_error& e) { throw SceneError(path + ": not a complete checkpoint (" + e.what() + ")"); }
   try {
     const Reader r(j, "");

@@ -15,8 +15,10 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "BoundedRead.hpp"
 #include "Format.hpp"
 
 namespace ancf {
@@ -651,11 +653,12 @@ Json parseJsonText(const std::string& text, const std::string& source) {
 Scene loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw SceneLoadError(path, {{"", "is a folder, not a scene file"}});
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneLoadError(path, {{"", "cannot open the file"}});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return sceneFromJson(parseJsonText(ss.str(), path), path, overrides);
+  const std::optional<std::string> text =
+      largerThan(path, kSceneFileLimit) ? std::nullopt : readUpTo(in, kSceneFileLimit);
+  if (!text) throw SceneLoadError(path, {{"", tooLargeSentence(kSceneFileLimit, "a scene")}});
+  return sceneFromJson(parseJsonText(*text, path), path, overrides);
 }
 
 Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::string>& overrides) {
