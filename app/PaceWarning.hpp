@@ -1,6 +1,6 @@
 // A warning on stderr (terminal or not) for runs that would take absurdly long: up front when
-// t_end/dt asks for more than ten million steps, and once, after a few seconds, when the pace
-// so far projects the run past a quarter of an hour. Ctrl+C still stops a run cleanly.
+// t_end/dt asks for more than ten million steps (dt: the initial step of an adaptive run), and once, after a few
+// seconds, when the pace so far projects the run past a quarter of an hour. Ctrl+C still stops a run cleanly.
 #pragma once
 #include <chrono>
 #include <cmath>
@@ -24,11 +24,13 @@ class PaceWarning : public RunObserver {
     t0_ = sim.state().solver.t;
     const AnalysisSettings& an = sim.scene().analysis;
     if (!an.dynamic() || !(an.dt > 0)) return;
-    const double smallest = an.kind == AnalysisSettings::Kind::Implicit && an.adaptive ? an.dtMin : an.dt;
-    const double steps = (an.tEnd - t0_) / smallest;
+    // From dt, the initial step of an adaptive run (not dt_min, which it seldom takes: issue 23,
+    // item 20); the pace warning below judges an adaptive run by the steps it does take.
+    const bool adaptive = an.kind == AnalysisSettings::Kind::Implicit && an.adaptive;
+    const double steps = (an.tEnd - t0_) / an.dt;
     if (steps > 1e7)
-      err_ << "warning: t_end/dt asks for " << formatNumber(steps, 3) << " steps (dt = " << formatNumber(smallest, 3)
-           << " s" << (smallest != an.dt ? ", the smallest adaptive step" : "")
+      err_ << "warning: t_end/dt asks for " << formatNumber(steps, 3) << " steps (dt = " << formatNumber(an.dt, 3)
+           << " s" << (adaptive ? ", the initial adaptive step" : "")
            << "); this may take very long (Ctrl+C stops it with its files complete)\n";
   }
 

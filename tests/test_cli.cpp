@@ -572,6 +572,19 @@ TEST(Cli, AbsurdRunsAreWarnedAbout) {
   s2.addObserver(normal);
   s2.run();
   EXPECT_EQ(quiet.str(), "");
+  // An adaptive run (issue 23, item 20): the count from its initial step (2 s / 5e-4 s = 4000),
+  // not from dt_min (dt / 1e4: "asks for 4e+07 steps" on every adaptive run before).
+  std::ostringstream adaptive;
+  cli::PaceWarning upFront(adaptive);
+  Simulation s3(loadSceneFile(scene("pendulum-1element"), {"analysis.adaptive=true"}));
+  upFront.started(s3);
+  EXPECT_EQ(adaptive.str(), "");
+  std::ostringstream tiny;
+  cli::PaceWarning tinyStart(tiny);
+  Simulation s4(loadSceneFile(scene("pendulum-1element"), {"analysis.adaptive=true", "analysis.dt=1e-9"}));
+  tinyStart.started(s4);
+  EXPECT_NE(tiny.str().find("asks for 2e+09 steps (dt = 1e-09 s, the initial adaptive step)"), std::string::npos)
+      << tiny.str();
 }
 
 // docs/cli.md is generated from the option tables (`ancf help --markdown`) and kept identical.
