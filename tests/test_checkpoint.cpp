@@ -436,3 +436,33 @@ TEST(Resume, StoppedInsideTheStartStartsOverAndOffGridEndsGoBackOntoTheGrid) {
   b.advance();
   EXPECT_NEAR(b.state().solver.t, 0.0106, 1e-15);  // 53 · 2e-4, not 0.0105 + 2e-4
 }
+
+// A resumed run goes on from its checkpoint; it cannot end before it (issue 23, item 8). A run
+// that failed at t = 1.087 (the pendulum with 5 × 5 × 3 points inverts), resumed with
+// --set analysis.t_end=0.5, became "completed" with t_reached = 1.0865 past its t_end, the
+// failure erased. Now a t_end below the checkpoint's t is refused with a sentence, for a failed
+// run as for a stopped or completed one, and its files keep saying "failed".
+TEST(Resume, ATEndBelowTheCheckpointIsRefusedAndTheFailureKept) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"),
+                                 {"quadrature.in_plane=5", "quadrature.thickness=3", "analysis.inversion=\"stop\""});
+  RunOptions o;
+  o.outDir = outDir("failed");
+  o.checkpointEvery = 0.25;
+  const RunSummary failed = runScene(sc, o);
+  ASSERT_EQ(failed.status, RunStatus::Failed) << failed.message;
+  const Checkpoint c = readCheckpoint(o.outDir + "/checkpoint.json");
+  EXPECT_EQ(c.state.record.status, RunStatus::Failed);
+  const double t = c.state.solver.t;
+  EXPECT_NEAR(t, 1.0865, 1e-3);
+  try {
+    checkpointScene(c, {"analysis.t_end=0.5"});
+    FAIL() << "a t_end of 0.5 below the checkpoint's t = " << t << " was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("analysis.t_end = 0.5 is before the checkpoint's t = 1.0865"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(Json::parse(readFile(o.outDir + "/summary.json"))["status"], "failed");
+  EXPECT_NO_THROW(checkpointScene(c, {"analysis.t_end=" + formatNumber(t, 17)}));  // at t itself: ends there
+  EXPECT_NO_THROW(checkpointScene(c, {"analysis.t_end=3"}));                       // on: it tries again
+  EXPECT_NO_THROW(checkpointScene(c, {}));
+}

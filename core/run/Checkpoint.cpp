@@ -273,7 +273,18 @@ Scene checkpointScene(const Checkpoint& c, const std::vector<std::string>& overr
     if (key != "analysis.t_end")
       throw SceneError("--set " + key + ": a resumed run keeps its scene; only analysis.t_end can change");
   }
-  return sceneFromJson(c.scene, c.source, overrides);
+  Scene sc = sceneFromJson(c.scene, c.source, overrides);
+  // A resumed run goes on from its checkpoint: a t_end before the checkpoint's t (beyond the
+  // tolerance of the end itself) would report a run past its end, and a failed one "completed"
+  // (issue 23, item 8). Refused, so that the files keep saying how the run ended.
+  const AnalysisSettings& an = sc.analysis;
+  const double t = c.state.solver.t;
+  if (an.dynamic() && c.state.record.status != RunStatus::NotStarted && t > an.tEnd + 1e-12 * an.tEnd)
+    throw SceneError("--set analysis.t_end: analysis.t_end = " + formatNumber(an.tEnd) +
+                     " is before the checkpoint's t = " + formatNumber(t) +
+                     " (its status there: " + runStatusName(c.state.record.status) +
+                     "); a resumed run goes on from its checkpoint: give a t_end of at least " + formatNumber(t));
+  return sc;
 }
 
 void CheckpointOutput::started(const Simulation& sim) { lastSlot_ = std::floor(sim.state().solver.t / every_); }

@@ -30,7 +30,8 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, double ever
 /// Read one; throws SceneError with the file name and the JSON path of what is wrong.
 Checkpoint readCheckpoint(const std::string& path);
 /// The scene of a checkpoint, with overrides; only analysis.t_end may change (SceneError for
-/// any other).
+/// any other), and not to before the checkpoint's t (SceneError: the run would end before where
+/// it already is, a failed one "completed").
 Scene checkpointScene(const Checkpoint& c, const std::vector<std::string>& overrides);
 
 /// Writes DIR/checkpoint.json every `every` of simulated time (load level in statics) and at
