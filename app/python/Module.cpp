@@ -57,8 +57,10 @@ void saveScene(const Scene& sc, const std::string& path) {
   writeFileAtomically(path, sc.json.dump(2) + "\n");
 }
 
-/// {"frequencies_hz": (count,), "shapes": (count, n_nodes, 12)}, about the reference or the
-/// scene's static equilibrium (core/run/SceneModes.hpp, as `ancf modes --about`).
+/// {"frequencies_hz": (count,), "shapes": (count, n_nodes, 12), "warnings": [str]}, about the
+/// reference or the scene's static equilibrium (core/run/SceneModes.hpp, as `ancf modes --about`).
+/// An unstable mode (ω² < 0, past buckling) has the negative frequency −|ω|/2π and a warning
+/// sentence, as the command line gives (core/solve/Modes.hpp, signedFrequencyHz, modeWarnings).
 py::dict modes(const std::shared_ptr<Scene>& sc, int count, const std::string& about) {
   const std::optional<ModesAbout> aboutKind = findValue(kModesAbout, about);
   if (!aboutKind) throw SceneError("modes: about takes \"reference\" or \"static\", not \"" + about + "\"");
@@ -70,12 +72,15 @@ py::dict modes(const std::shared_ptr<Scene>& sc, int count, const std::string& a
   const py::ssize_t k = static_cast<py::ssize_t>(vm.omega2.size()), n = sc->model.mesh.nodeCount();
   py::array_t<double> hz(k), shapes({k, n, py::ssize_t{kCoordinatesPerNode}});
   for (py::ssize_t i = 0; i < k; ++i) {
-    hz.mutable_at(i) = frequencyHz(vm.omega2[static_cast<size_t>(i)]);
+    hz.mutable_at(i) = signedFrequencyHz(vm.omega2[static_cast<size_t>(i)], vm.zeroBelow);
     std::copy_n(vm.shapes[static_cast<size_t>(i)].data(), n * kCoordinatesPerNode, shapes.mutable_data(i));
   }
   py::dict out;
   out["frequencies_hz"] = hz;
   out["shapes"] = shapes;
+  py::list warnings;
+  for (const std::string& w : modeWarnings(vm)) warnings.append(w);
+  out["warnings"] = warnings;
   return out;
 }
 

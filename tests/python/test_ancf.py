@@ -259,6 +259,22 @@ def test_modes_match_the_cli():
         ancf.modes(pendulum(), about="static")
 
 
+def test_modes_past_buckling_give_the_clis_negative_frequency_and_warning():
+    # A pinned strip compressed to 3 times its Euler load (as tests/test_modes.cpp's
+    # PastBucklingTheNegativeOmegaSquaredIsReportedNotHidden): omega^2 < 0 must not read 0 Hz.
+    scene_file = os.path.join(ROOT, "scenes", "sze-cantilever-strip.json")
+    sets = {"mesh.nx": 16, "loads[0].force": [-30, 0, 0], "analysis.steps": 2,
+            "constraints": [{"where": {"x": 0}, "type": "spherical"}, {"where": {"x": 10}, "fix": ["r.y", "r.z"]}]}
+    out = ancf.modes(ancf.load_scene(scene_file, sets), count=2, about="static")
+    args = [a for k, v in sets.items() for a in ("--set", f"{k}={json.dumps(v)}")]
+    cli = json.loads(subprocess.run([ancf_cli(), "modes", scene_file, "--count", "2", "--about", "static", *args],
+                                    check=True, capture_output=True, text=True).stdout)
+    assert out["frequencies_hz"][0] < 0 and out["frequencies_hz"][1] > 0
+    assert list(out["frequencies_hz"]) == cli["frequencies_hz"]
+    assert out["warnings"] == cli["warnings"] and len(out["warnings"]) == 1
+    assert ancf.modes(pendulum(), count=4)["warnings"] == []
+
+
 def test_an_observer_error_is_raised_from_the_call_that_stepped():
     sim = ancf.Simulation(pendulum())
 
