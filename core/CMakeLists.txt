@@ -1,7 +1,7 @@
 # The physics: Eigen and nlohmann-json only. No VTK, no Qt.
 # One object library per layer; a layer sees only its own folder and the layers it links, so
 # an include against the direction below fails to compile:
-#   base ← element ← model ← solve, sample ← scene ← run
+#   base ← element ← model ← solve ← multibody, sample ← scene ← run
 function(ancf_core_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;USES" ${ARGN})
   add_library(ancf_${name} OBJECT ${L_SOURCES})
@@ -32,14 +32,18 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(ancf_solve SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(ancf_solve PUBLIC ${CHOLMOD_LIBRARY})
+ancf_core_layer(multibody SOURCES multibody/Constraint.cpp multibody/Multibody.cpp multibody/SaddlePoint.cpp
+  multibody/MultibodyAlpha.cpp multibody/MultibodyStatics.cpp USES ancf_solve)
+# Linked into the Python module too (app/python lists the other layers).
+set_target_properties(ancf_multibody PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ancf_core_layer(sample SOURCES sample/MidSurface.cpp sample/Outline.cpp sample/Profile.cpp USES ancf_model)
-ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/Eval.cpp scene/SceneWrite.cpp
-  USES ancf_solve ancf_sample nlohmann_json::nlohmann_json)
+ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/MultibodyScene.cpp scene/Eval.cpp
+  scene/SceneWrite.cpp USES ancf_multibody ancf_sample nlohmann_json::nlohmann_json)
 ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulation.cpp run/Outputs.cpp
   run/Checkpoint.cpp run/OutputLock.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp
   USES ancf_scene)
 
 # The one library the rest of the project links.
 add_library(ancf_core STATIC)
-target_link_libraries(ancf_core PUBLIC ancf_base ancf_element ancf_model ancf_solve ancf_sample
+target_link_libraries(ancf_core PUBLIC ancf_base ancf_element ancf_model ancf_solve ancf_multibody ancf_sample
   ancf_scene ancf_run)

@@ -90,6 +90,10 @@ struct RunRecord {
   double stableStep = 0;        ///< explicit: 2/ω_max estimated at t = 0 [s]; 0: not estimated (checkStableStep)
   double wallSeconds = 0;  ///< computing time, summed over the run and its resumptions [s] (Simulation::chargeTime)
   int resumes = 0;         ///< times the run was resumed from a checkpoint (the `run --resume` command)
+  /// Multibody scenes: the largest position-level constraint violation max_k |Φ_k| over the
+  /// accepted states [m, or 1 for the rigidity conditions] (Simulation::commit); < 0: no
+  /// multibody constraints.
+  double maxConstraintViolation = -1;
 
   /// Fold in one accepted step: the one place the step counters grow.
   void countStep(const StepReport& r) {

@@ -122,6 +122,10 @@ Json runStateToJson(const RunState& s) {
     solver["load_stepping"] = {{"step", x.loadStepping.step},
                                {"previous_level", x.loadStepping.previousLevel},
                                {"previous", vec(x.loadStepping.previous)}};
+  const MultibodyState& b = x.bodies;
+  if (b.q.size() > 0 || b.lambda.size() > 0)
+    solver["bodies"] = {
+        {"q", vec(b.q)}, {"v", vec(b.v)}, {"a", vec(b.a)}, {"residual", vec(b.residual)}, {"lambda", vec(b.lambda)}};
   const EnergyAccount::Memory& m = s.energy;
   Json energy = {{"started", m.started},
                  {"e_previous", vec(m.ePrevious)},
@@ -136,6 +140,10 @@ Json runStateToJson(const RunState& s) {
                  {"gravity0", m.gravity0},
                  {"scale", m.scale},
                  {"last", energyRowToJson(m.last)}};
+  if (m.qPrevious.size() > 0 || m.linkForcePrevious.size() > 0)
+    energy["bodies"] = {{"q_previous", vec(m.qPrevious)},
+                        {"gravity_previous", vec(m.bodyGravityPrevious)},
+                        {"link_force_previous", vec(m.linkForcePrevious)}};
   const RunRecord& p = s.record;
   Json progress = {{"status", runStatusName(p.status)},
                    {"steps", p.steps},
@@ -154,6 +162,7 @@ Json runStateToJson(const RunState& s) {
                    {"message", p.message},
                    {"failure", p.failureKind}};
   if (p.inversion.happened()) progress["inversion"] = inversionToJson(p.inversion, "t");
+  if (p.maxConstraintViolation >= 0) progress["constraint_violation_max"] = p.maxConstraintViolation;
   return {{"solver", solver}, {"energy", energy}, {"progress", progress}};
 }
 
@@ -174,6 +183,10 @@ RunState runStateFromJson(const Json& j) {
     const Reader l = x.object("load_stepping");
     s.solver.loadStepping = {l.number("step"), l.number("previous_level"), l.vector("previous")};
   }
+  if (x.has("bodies")) {
+    const Reader b = x.object("bodies");
+    s.solver.bodies = {b.vector("q"), b.vector("v"), b.vector("a"), b.vector("residual"), b.vector("lambda")};
+  }
   const Reader e = root.object("energy");
   EnergyAccount::Memory& m = s.energy;
   m.started = e.boolean("started");
@@ -189,6 +202,12 @@ RunState runStateFromJson(const Json& j) {
   m.gravity0 = e.number("gravity0");
   m.scale = e.number("scale");
   m.last = energyRowFromJson(e.object("last"));
+  if (e.has("bodies")) {
+    const Reader b = e.object("bodies");
+    m.qPrevious = b.vector("q_previous");
+    m.bodyGravityPrevious = b.vector("gravity_previous");
+    m.linkForcePrevious = b.vector("link_force_previous");
+  }
   const Reader p = root.object("progress");
   RunRecord& g = s.record;
   g.status = statusFromName(p.string("status"), p.where("status"));
@@ -198,6 +217,7 @@ RunState runStateFromJson(const Json& j) {
   g.tangentEvaluations = p.integer("tangent_evaluations");
   g.rowsWritten = p.integer("rows_written");
   g.nextOutput = p.integer("next_output");
+  if (p.has("constraint_violation_max")) g.maxConstraintViolation = p.number("constraint_violation_max");
   g.stepSize = p.number("step_size");
   g.maxEnergyError = p.number("energy_error_max");
   g.finalEnergyError = p.number("energy_error_final");

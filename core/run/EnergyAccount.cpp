@@ -5,8 +5,8 @@
 
 namespace ancf {
 
-EnergyAccount::EnergyAccount(const Model& m, bool statics)
-    : m_(m), statics_(statics), floor_(1e-24 * m.elasticEnergyScale()) {
+EnergyAccount::EnergyAccount(const Model& m, bool statics, const Multibody* mb)
+    : m_(m), mb_(mb && mb->active() ? mb : nullptr), statics_(statics), floor_(1e-24 * m.elasticEnergyScale()) {
   for (const Load& l : m.loads)
     if (l.kind == Load::Kind::Gravity) {
       gravityLoads_.push_back(l);
@@ -19,6 +19,26 @@ VecX EnergyAccount::gravityForceAt(double t) const {
   VecX Q = VecX::Zero(m_.dofCount());
   for (size_t k = 0; k < gravityLoads_.size(); ++k) Q += loadScale(gravityLoads_[k], t, false) * unitGravity_[k];
   return Q;
+}
+
+std::pair<double, double> EnergyAccount::updateBodies(Memory& M, const State& s) const {
+  const Multibody& mb = *mb_;
+  const VecX& q = s.bodies.q;
+  const VecX Qg = mb.gravityForce(m_, s.t, statics_);
+  VecX plate = VecX::Zero(m_.dofCount()), body = VecX::Zero(mb.coordinateCount());
+  if (s.bodies.lambda.size() == mb.constraintCount()) mb.addForce(s.e, q, s.t, -s.bodies.lambda, plate, body);
+  VecX link(plate.size() + body.size());
+  link << plate, body;
+  if (M.qPrevious.size() == q.size()) {
+    VecX dx(link.size());
+    dx << s.e - M.ePrevious, q - M.qPrevious;
+    M.constraintWork += 0.5 * (link + M.linkForcePrevious).dot(dx);
+    if (gravityAsWork_) M.externalWork += 0.5 * (Qg + M.bodyGravityPrevious).dot(q - M.qPrevious);
+  }
+  M.qPrevious = q;
+  M.bodyGravityPrevious = Qg;
+  M.linkForcePrevious = link;
+  return {mb.kineticEnergy(s.bodies.v), -Qg.dot(q)};
 }
 
 EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult& f) const {
@@ -36,6 +56,7 @@ EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult&
     if (reaction.size()) M.constraintWork += 0.5 * (reaction + M.reactionPrevious).dot(de);
     M.dissipated += 0.5 * (s.t - M.tPrevious) * (pDamp + M.dampingPowerPrevious);
   }
+  const std::pair<double, double> bodies = mb_ ? updateBodies(M, s) : std::pair<double, double>{0.0, 0.0};
   M.ePrevious = s.e;
   M.workForcePrevious = Qwork;
   M.reactionPrevious = reaction;
@@ -49,6 +70,10 @@ EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult&
   r.externalWork = M.externalWork;
   r.constraintWork = M.constraintWork;
   r.dissipated = M.dissipated;
+  if (mb_) {
+    r.kinetic += bodies.first;
+    r.gravity += bodies.second;
+  }
   r.total = r.kinetic + r.strain + (gravityAsWork_ ? 0.0 : r.gravity) - r.externalWork - r.constraintWork + r.dissipated;
   if (!M.started) {
     M.total0 = r.total;

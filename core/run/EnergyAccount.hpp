@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Assembly.hpp"
+#include "Multibody.hpp"
 #include "RunSummary.hpp"
 #include "State.hpp"
 
@@ -24,15 +25,25 @@ class EnergyAccount {
     double total0 = 0, gravity0 = 0;
     double scale = 0;  ///< largest energy seen: the scale of the relative error [J]
     EnergyRow last;
+    /// Multibody models only (empty otherwise): the bodies' q, the gravity force on them (where
+    /// gravity counts as work) and the constraint forces −Φ_xᵀλ on plate and bodies, last step.
+    VecX qPrevious, bodyGravityPrevious, linkForcePrevious;
   };
 
-  EnergyAccount(const Model& m, bool statics);
+  /// mb: the scene's bodies, joints and attachments (null or inactive: none): their kinetic
+  /// energy and gravity join the account, the work of the multipliers' forces (drivers, joints
+  /// and attachments to moving bodies) joins W_c.
+  EnergyAccount(const Model& m, bool statics, const Multibody* mb = nullptr);
   /// Account the accepted state s with its forces f into mem; returns its row (also mem.last).
   EnergyRow update(Memory& mem, const State& s, const AssemblyResult& f) const;
 
  private:
   VecX gravityForceAt(double t) const;
+  /// The bodies' part of the account: their work into M (before M's plate state moves on),
+  /// their kinetic energy and gravity potential returned.
+  std::pair<double, double> updateBodies(Memory& M, const State& s) const;
   const Model& m_;
+  const Multibody* mb_;
   bool statics_;
   std::vector<Load> gravityLoads_;
   std::vector<VecX> unitGravity_;  ///< Q_g of each gravity load at scale 1

@@ -45,15 +45,28 @@ std::string firstRows(const std::string& path, long rows) {
 }  // namespace
 
 CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : sc_(sc), dir_(dir) {
-  const std::string points = dir + "/points.csv", energy = dir + "/energy.csv";
+  const std::string points = dir + "/points.csv", energy = dir + "/energy.csv", bodies = dir + "/bodies.csv";
+  const std::string joints = dir + "/joints.csv";
+  const bool withBodies = sc.multibody.bodyCount() > 0, withJoints = !sc.multibody.spec().joints.empty();
   if (keepRows >= 0) {
-    // Both files checked before either is cut: a refused resume leaves them as they were.
+    // All files checked before any is cut: a refused resume leaves them as they were.
     const std::string p = firstRows(points, keepRows), e = firstRows(energy, keepRows);
+    const std::string b = withBodies ? firstRows(bodies, keepRows) : std::string();
+    const std::string jo = withJoints ? firstRows(joints, keepRows) : std::string();
     writeFileAtomically(points, p);
     writeFileAtomically(energy, e);
     points_.open(points, std::ios::app);
     energy_.open(energy, std::ios::app);
-    if (!points_ || !energy_) throw std::runtime_error("cannot append to the files in " + dir);
+    if (withBodies) {
+      writeFileAtomically(bodies, b);
+      bodies_.open(bodies, std::ios::app);
+    }
+    if (withJoints) {
+      writeFileAtomically(joints, jo);
+      joints_.open(joints, std::ios::app);
+    }
+    if (!points_ || !energy_ || (withBodies && !bodies_) || (withJoints && !joints_))
+      throw std::runtime_error("cannot append to the files in " + dir);
     return;
   }
   fs::create_directories(dir);
@@ -65,6 +78,21 @@ CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : s
   writeRow(points_, h, "points.csv");
   writeRow(energy_, "t,kinetic,strain,gravity,external_work,constraint_work,dissipated,total,error,inverted_points",
            "energy.csv");
+  if (withBodies) {
+    bodies_.open(bodies, std::ios::trunc);
+    if (!bodies_) throw std::runtime_error("cannot write into " + dir);
+    std::string b = "t";
+    for (const RigidBodySpec& body : sc.multibody.spec().bodies)
+      for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz", "wx", "wy", "wz"}) b += "," + body.name + "_" + c;
+    writeRow(bodies_, b, "bodies.csv");
+  }
+  if (!withJoints) return;
+  joints_.open(joints, std::ios::trunc);
+  if (!joints_) throw std::runtime_error("cannot write into " + dir);
+  std::string jh = "t";
+  for (const JointSpec& jt : sc.multibody.spec().joints)
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) jh += "," + jt.name + "_" + c;
+  writeRow(joints_, jh, "joints.csv");
 }
 
 void CsvOutput::writeRow(std::ofstream& f, const std::string& row, const std::string& name) {
@@ -92,6 +120,25 @@ void CsvOutput::output(const Simulation&, const State& s, const EnergyRow& er) {
     e += "," + exactNumber(v);
   e += "," + std::to_string(er.invertedPoints);
   writeRow(energy_, e, "energy.csv");
+  const Multibody& mb = sc_.multibody;
+  if (!mb.spec().joints.empty()) {
+    std::string jr = exactNumber(s.t);
+    for (int k = 0; k < static_cast<int>(mb.spec().joints.size()); ++k) {
+      const auto [f, m] = s.bodies.lambda.size() == mb.constraintCount()
+                              ? mb.jointReaction(s.e, s.bodies.q, s.t, s.bodies.lambda, k)
+                              : std::pair<Vec3, Vec3>{Vec3::Zero(), Vec3::Zero()};
+      for (double v : {f.x(), f.y(), f.z(), m.x(), m.y(), m.z()}) jr += "," + exactNumber(v);
+    }
+    writeRow(joints_, jr, "joints.csv");
+  }
+  if (mb.bodyCount() == 0) return;
+  std::string b = exactNumber(s.t);
+  for (int k = 0; k < mb.bodyCount(); ++k) {
+    const Vec3 r = mb.position(s.bodies.q, k), w = mb.angularVelocity(s.bodies.q, s.bodies.v, k);
+    const Eigen::Vector4d q = mb.quaternion(s.bodies.q, k);
+    for (double v : {r.x(), r.y(), r.z(), q[0], q[1], q[2], q[3], w.x(), w.y(), w.z()}) b += "," + exactNumber(v);
+  }
+  writeRow(bodies_, b, "bodies.csv");
 }
 
 void SummaryOutput::write(const RunSummary& sum) {

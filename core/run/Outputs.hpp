@@ -1,5 +1,8 @@
 // The files of a run, as observers of its Simulation: points.csv (t and each tracked point's
-// position), energy.csv (the energy account) and summary.json. Rows are written whole and
+// position), energy.csv (the energy account), bodies.csv (t and each rigid body's centre of
+// mass, quaternion [w, x, y, z] and world angular velocity, in scenes with bodies), joints.csv
+// (t and each joint's reaction force and moment about its point, world frame, in scenes with
+// joints) and summary.json. Rows are written whole and
 // flushed one by one; summary.json appears atomically at the end. A resumed run appends to the
 // CSV files after cutting them back to the rows its checkpoint had seen, so that they hold no
 // duplicate and no missing row.
@@ -24,7 +27,7 @@ class CsvOutput : public RunObserver {
   void writeRow(std::ofstream& f, const std::string& row, const std::string& name);
   const Scene& sc_;
   std::string dir_;
-  std::ofstream points_, energy_;
+  std::ofstream points_, energy_, bodies_, joints_;
 };
 
 /// summary.json in dir when the run ends, with disk space held back for it from the start

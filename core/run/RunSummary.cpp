@@ -28,6 +28,7 @@ Json RunSummary::toJson() const {
   j["free_dofs"] = freeDofs;
   j["elements"] = elements;
   if (resumes > 0) j["resumes"] = resumes;
+  if (maxConstraintViolation >= 0) j["constraint_violation_max"] = maxConstraintViolation;
   if (inversion.happened()) j["inversion"] = inversionToJson(inversion, "first_t");
   j["warnings"] = warnings;
   return j;

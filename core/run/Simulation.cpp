@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "Format.hpp"
+#include "MultibodyAlpha.hpp"
+#include "MultibodyStatics.hpp"
 
 namespace ancf {
 
@@ -19,8 +21,9 @@ using Kind = AnalysisSettings::Kind;
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, StopFlag stop)
-    : sc_(scene), stop_(stop), energy_(scene.model, scene.analysis.kind == Kind::Static) {
+    : sc_(scene), stop_(stop), energy_(scene.model, scene.analysis.kind == Kind::Static, &scene.multibody) {
   st_.solver = initialState(sc_.model);
+  if (sc_.multibody.active()) sc_.multibody.initialize(st_.solver);
 }
 
 Simulation::~Simulation() = default;
@@ -70,6 +73,12 @@ void Simulation::commit(EnergyAccount::Memory&& energy, const AssemblyResult& f)
   InversionReport& r = st_.record.inversion;
   if (c.points > 0 && !r.happened()) r = {st_.solver.t, c.element, c.xi, c.eta, c.zeta, c.detF, 0};
   r.maxPoints = std::max(r.maxPoints, c.points);
+  const Multibody& mb = sc_.multibody;
+  if (mb.constraintCount() > 0) {
+    const State& x = st_.solver;
+    st_.record.maxConstraintViolation =
+        std::max(st_.record.maxConstraintViolation, mb.values(x.e, x.bodies.q, x.t).lpNorm<Eigen::Infinity>());
+  }
 }
 
 void Simulation::account(const AssemblyResult& f) { commit(accounted(st_.solver, f), f); }
@@ -119,13 +128,21 @@ void Simulation::makeSolver() {
       ss.lineSearch = an.lineSearch;
       ss.newton = newtonSettings();
       ss.newton.reuseJacobian = false;
-      statics_ = std::make_unique<StaticSolver>(m, ss);
+      if (sc_.multibody.active()) statics_ = std::make_unique<MultibodyStatics>(m, sc_.multibody, ss);
+      else statics_ = std::make_unique<StaticSolver>(m, ss);
       break;
     }
     case Kind::Explicit:
       integrator_ = std::make_unique<ExplicitIntegrator>(m, an.inversion == AnalysisSettings::Inversion::Warn);
       break;
     case Kind::Implicit:
+      if (sc_.multibody.active()) {
+        const Multibody& mb = sc_.multibody;
+        integrator_ = an.scheme == AnalysisSettings::Scheme::HHT
+                          ? std::unique_ptr<Integrator>(MultibodyAlpha::hht(m, mb, an.alpha, newtonSettings()))
+                          : std::unique_ptr<Integrator>(MultibodyAlpha::chungHulbert(m, mb, an.rhoInf, newtonSettings()));
+        break;
+      }
       integrator_ = an.scheme == AnalysisSettings::Scheme::HHT
                         ? GeneralizedAlpha::hht(m, an.alpha, newtonSettings())
                         : GeneralizedAlpha::chungHulbert(m, an.rhoInf, newtonSettings());
@@ -165,6 +182,11 @@ void Simulation::start() {
   st_.record.stepSize = an.dt;
   notify([&](RunObserver& o) { o.started(*this); });
   if (an.kind == Kind::Explicit) checkStableStep();
+  const bool undamped = an.scheme == AnalysisSettings::Scheme::HHT ? an.alpha == 0 : an.rhoInf == 1;
+  if (an.kind == Kind::Implicit && sc_.multibody.constraintCount() > 0 && undamped)
+    st_.record.warnings.push_back(
+        "no numerical damping (rho_inf = 1 or alpha = 0) with joints or attachments: the index-3 multipliers' "
+        "oscillation is not damped and may grow; rho_inf <= 0.9 damps it");
   makeSolver();
   switch (an.kind) {
     case Kind::Kinematic: {
@@ -310,6 +332,15 @@ void Simulation::restore(const RunState& s) {
     throw SceneError("the state's Newton matrix point has the wrong length");
   if (x.loadStepping.step > 0 && x.loadStepping.previous.size() != n)
     throw SceneError("the state's load stepping has the wrong length");
+  const Multibody& mb = sc_.multibody;
+  const MultibodyState& b = x.bodies;
+  const long nq = mb.coordinateCount(), nc = mb.constraintCount();
+  if (mb.active() && (b.q.size() != nq || b.v.size() != nq || b.a.size() != nq || b.lambda.size() != nc ||
+                      (b.residual.size() != 0 && b.residual.size() != nq)))
+    throw SceneError("the state's bodies and multipliers do not fit the scene's " + std::to_string(mb.bodyCount()) +
+                     " bodies and " + std::to_string(nc) + " constraints");
+  if (!mb.active() && (b.q.size() != 0 || b.lambda.size() != 0))
+    throw SceneError("the state has rigid bodies or multipliers; the scene has none");
   const EnergyAccount::Memory& en = s.energy;
   if (en.started && (en.ePrevious.size() != n || en.workForcePrevious.size() != n ||
                      en.reactionPrevious.size() != (m.prescribed.empty() ? 0 : n)))
@@ -323,6 +354,7 @@ void Simulation::restore(const RunState& s) {
     // nothing was accepted, so the resumed run starts over, with its checks.
     st_ = RunState{};
     st_.solver = initialState(m);
+    if (sc_.multibody.active()) sc_.multibody.initialize(st_.solver);
     st_.record.resumes = g.resumes;
     return;
   }

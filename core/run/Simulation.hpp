@@ -106,7 +106,7 @@ class Simulation {
   RunState st_;
   EnergyAccount energy_;
   std::unique_ptr<Integrator> integrator_;  ///< explicit or implicit analyses
-  std::unique_ptr<StaticSolver> statics_;   ///< static analyses
+  std::unique_ptr<StaticStepper> statics_;  ///< static analyses
   bool announce_ = false;                   ///< a restored run: tell the observers before its next step
   std::vector<RunObserver*> observers_;
   std::chrono::steady_clock::time_point since_;  ///< start of the time not yet charged

@@ -43,6 +43,9 @@ TimeFunction timeFunction(const Json& j) {
   } else if (f.kind == TimeFunction::Kind::Ramp) {
     f.to = j["to"];
     f.duration = j["duration"];
+  } else if (f.kind == TimeFunction::Kind::Spinup) {
+    f.rate = j["rate"];
+    f.duration = j["duration"];
   } else {
     f.amplitude = j["amplitude"];
     f.frequency = j["frequency"];
@@ -223,7 +226,10 @@ bool sameFunction(const TimeFunction& a, const TimeFunction& b) {
          a.amplitude == b.amplitude && a.frequency == b.frequency && a.phase == b.phase;
 }
 
-/// The nodes constraints[i] selects, by id or by reference position ("where").
+}  // namespace
+
+TimeFunction timeFunctionOf(const Json& j) { return timeFunction(j); }
+
 std::vector<int> constrainedNodes(const Json& c, const std::string& path, const Mesh& mesh,
                                   std::vector<SceneIssue>& issues) {
   const int nn = mesh.nodeCount();
@@ -247,6 +253,8 @@ std::vector<int> constrainedNodes(const Json& c, const std::string& path, const 
   else if (nodes.empty() && !badId) issues.push_back({path, "selects no node"});
   return nodes;
 }
+
+namespace {
 
 /// constraints: the prescribed coordinates (fixed, or moving by `motion`), each dof once.
 std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues) {
@@ -567,10 +575,10 @@ Json filledScene(Json j, const std::string& source, const std::vector<std::strin
 
 /// The model compiled from the read spec (element reference data, free coordinates); throws
 /// SceneLoadError.
-Model compileModel(ModelSpec spec, const std::string& source, const AnalysisSettings& an) {
+Model compileModel(ModelSpec spec, const std::string& source, const AnalysisSettings& an, bool bodies) {
   try {
     Model m = Model::compile(std::move(spec));
-    if (an.dynamic() && m.freeCount() == 0)
+    if (an.dynamic() && m.freeCount() == 0 && !bodies)
       throw SceneLoadError(source, {{"constraints", "every coordinate is constrained: nothing to solve"}});
     return m;
   } catch (const InvertedElementError& e) {
@@ -674,14 +682,19 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   m.damping = readDamping(j);
   AnalysisSettings analysis = readAnalysis(j, issues);
   OutputSettings output = readOutput(j, analysis, m.mesh, issues);
+  const MultibodySpec bodies = readMultibody(j, m.mesh, m.prescribed, issues);
   if (!issues.empty()) throw SceneLoadError(source, issues);
-  Model model = compileModel(std::move(m), source, analysis);
-  return Scene{source, j["name"], j["description"], j, std::move(model), analysis, output};
+  Model model = compileModel(std::move(m), source, analysis, !bodies.bodies.empty());
+  Multibody multibody = Multibody::compile(bodies, model);
+  return Scene{source, j["name"], j["description"], j, std::move(model), analysis, output, std::move(multibody)};
 }
 
 Scene withModel(const Scene& sc, ModelSpec spec) {
-  return Scene{sc.source,   sc.name,  sc.description, sc.json, compileModel(std::move(spec), sc.source, sc.analysis),
-               sc.analysis, sc.output};
+  const MultibodySpec& bodies = sc.multibody.spec();
+  Model model = compileModel(std::move(spec), sc.source, sc.analysis, !bodies.bodies.empty());
+  Multibody multibody = Multibody::compile(bodies, model);
+  return Scene{sc.source,        sc.name,     sc.description, sc.json,
+               std::move(model), sc.analysis, sc.output,      std::move(multibody)};
 }
 
 }  // namespace ancf

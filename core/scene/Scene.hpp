@@ -8,6 +8,7 @@
 #include "Errors.hpp"
 #include "LinearSolver.hpp"
 #include "Model.hpp"
+#include "Multibody.hpp"
 #include "Names.hpp"
 #include "SceneSpec.hpp"
 
@@ -93,6 +94,7 @@ struct Scene {
   Model model;  ///< compiled once; all its fields are const
   AnalysisSettings analysis;
   OutputSettings output;
+  Multibody multibody;  ///< bodies, joints, attachments (inactive where the scene has none)
 };
 
 /// The same scene with its model compiled anew from an edited spec (the GUI's edits of the
@@ -117,6 +119,19 @@ std::vector<int> nodesWhere(const Json& where, const Mesh& mesh);
 /// The element edges (element, edge 0–3 = AB, BC, CD, DA) whose two end nodes are nodesWhere
 /// `where`, each edge once (its first element): how loads[].where is placed.
 std::vector<std::pair<int, int>> edgesWhere(const Json& where, const Mesh& mesh);
+
+/// The nodes an item with `nodes` and/or `where` selects (constraints[i], attachments[i] at
+/// `path`), with its problems (ids out of range, no selection).
+std::vector<int> constrainedNodes(const Json& c, const std::string& path, const Mesh& mesh,
+                                  std::vector<SceneIssue>& issues);
+
+/// A time function object of a filled scene (constraints[].motion, loads[].scale, joints[].motion).
+TimeFunction timeFunctionOf(const Json& j);
+
+/// bodies, joints, attachments (MultibodyScene.cpp): the spec, with every problem of the graph
+/// (names, ids, axes, over-constrained coordinates, an explicit analysis) added to issues.
+MultibodySpec readMultibody(const Json& j, const Mesh& mesh, const std::vector<PrescribedCoordinate>& prescribed,
+                            std::vector<SceneIssue>& issues);
 
 /// Read a scene file (JSON parse errors give line and column), then as sceneFromJson.
 Scene loadSceneFile(const std::string& path, const std::vector<std::string>& overrides = {});

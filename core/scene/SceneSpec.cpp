@@ -11,6 +11,7 @@
 
 #include "Errors.hpp"
 #include "Format.hpp"
+#include "Multibody.hpp"
 #include "Scene.hpp"
 
 namespace ancf {
@@ -104,21 +105,27 @@ std::vector<SpecRule> timeFunctionRules(const std::string& p, const std::string&
        .required = true,
        .choices = namesOf(kTimeFunctionKinds),
        .doc = "`constant`: f = value; `linear`: f = value + rate t; `ramp`: rises smoothly (3s² − 2s³, s = t/duration) "
-              "from 0 to `to`, then stays; `sine`: f = amplitude sin(2π frequency t + phase)."},
+              "from 0 to `to`, then stays; `sine`: f = amplitude sin(2π frequency t + phase); `spinup`: an angle whose "
+              "rate (rate/T)(t − T/(2π) sin(2π t/T)) rises smoothly from 0 to `rate` over T = duration, f = (rate/T) "
+              "(t²/2 + (T/(2π))² (cos(2π t/T) − 1)) for t < T, rate (t − T/2) after (Kane, Ryan & Banerjee 1987)."},
       {.path = p + ".value",
        .type = T::Number,
        .defaultValue = 0.0,
        .when = {"constant", "linear"},
        .doc = "Value of `constant`, or of `linear` at t = 0."},
-      {.path = p + ".rate", .type = T::Number, .required = true, .when = {"linear"}, .doc = "Slope of `linear` [unit/s]."},
+      {.path = p + ".rate",
+       .type = T::Number,
+       .required = true,
+       .when = {"linear", "spinup"},
+       .doc = "Slope of `linear`, or final rate of `spinup` [unit/s]."},
       {.path = p + ".to", .type = T::Number, .defaultValue = 1.0, .when = {"ramp"}, .doc = "Final value of `ramp`."},
       {.path = p + ".duration",
        .type = T::Number,
        .required = true,
        .min = 0,
        .minExclusive = true,
-       .when = {"ramp"},
-       .doc = "Rise time of `ramp` [s]."},
+       .when = {"ramp", "spinup"},
+       .doc = "Rise time of `ramp` or `spinup` [s]."},
       {.path = p + ".amplitude", .type = T::Number, .required = true, .when = {"sine"}, .doc = "Amplitude of `sine`."},
       {.path = p + ".frequency",
        .type = T::Number,
@@ -261,6 +268,130 @@ std::vector<SpecRule> constraintRules() {
        },
        timeFunctionRules("constraints[].motion",
                          "Prescribed offset from the initial value, the same for every fixed coordinate.")});
+}
+
+/// The rigid bodies (core/multibody/, docs/multibody.md).
+std::vector<SpecRule> bodyRules() {
+  return {
+      {.path = "bodies",
+       .type = T::ObjectArray,
+       .defaultValue = Json::array(),
+       .doc = "Rigid bodies (docs/multibody.md); gravity loads act on them too."},
+      {.path = "bodies[].name",
+       .type = T::String,
+       .required = true,
+       .doc = "Unique name (not `ground`): joints and attachments refer to it; bodies.csv columns NAME_x, …"},
+      {.path = "bodies[].mass", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "Mass [kg]."},
+      {.path = "bodies[].inertia",
+       .type = T::Matrix3,
+       .required = true,
+       .doc = "Inertia tensor about the centre of mass in body axes [kg m²]: 3 × 3 (symmetric), or its diagonal "
+              "as 3 numbers; the principal moments must obey the triangle inequality strictly."},
+      {.path = "bodies[].position",
+       .type = T::NumberArray,
+       .defaultValue = Json::array({0.0, 0.0, 0.0}),
+       .length = 3,
+       .doc = "Centre of mass at t = 0, world [m]."},
+      {.path = "bodies[].orientation",
+       .type = T::NumberArray,
+       .defaultValue = Json::array({1.0, 0.0, 0.0, 0.0}),
+       .length = 4,
+       .doc = "Quaternion [w, x, y, z], body axes to world, at t = 0; normalized where its length is not 1."},
+      {.path = "bodies[].velocity",
+       .type = T::NumberArray,
+       .defaultValue = Json::array({0.0, 0.0, 0.0}),
+       .length = 3,
+       .doc = "Velocity of the centre of mass at t = 0 [m/s]."},
+      {.path = "bodies[].angular_velocity",
+       .type = T::NumberArray,
+       .defaultValue = Json::array({0.0, 0.0, 0.0}),
+       .length = 3,
+       .doc = "Angular velocity at t = 0, world frame [rad/s]."},
+      {.path = "bodies[].shape", .type = T::Object, .doc = "For drawing only (body axes, centred on the centre of mass)."},
+      {.path = "bodies[].shape.kind",
+       .type = T::String,
+       .required = true,
+       .choices = {"box", "cylinder", "sphere"},
+       .doc = "`box` (size), `cylinder` along the body z axis (radius, length), `sphere` (radius)."},
+      {.path = "bodies[].shape.size",
+       .type = T::NumberArray,
+       .required = true,
+       .min = 0,
+       .length = 3,
+       .when = {"box"},
+       .doc = "Edge lengths along the body axes [m]."},
+      {.path = "bodies[].shape.radius",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"cylinder", "sphere"},
+       .doc = "Radius [m]."},
+      {.path = "bodies[].shape.length",
+       .type = T::Number,
+       .required = true,
+       .min = 0,
+       .minExclusive = true,
+       .when = {"cylinder"},
+       .doc = "Length along the body z axis [m]."},
+  };
+}
+
+/// The joints and the attachments of plate nodes (core/multibody/, docs/multibody.md).
+std::vector<SpecRule> jointRules() {
+  std::vector<SpecRule> motion =
+      timeFunctionRules("joints[].motion",
+                        "Driver: the relative angle [rad] (`revolute`, right-handed about `axis`) or slide [m] "
+                        "(`prismatic`, along `axis`) of body2 against body1, as f(t) − f(0).");
+  motion.front().when = {"revolute", "prismatic"};
+  return concat(
+      {{
+           {.path = "joints",
+            .type = T::ObjectArray,
+            .defaultValue = Json::array(),
+            .doc = "Joints between two bodies or a body and the ground (Lagrange multipliers)."},
+           {.path = "joints[].kind",
+            .type = T::String,
+            .required = true,
+            .choices = namesOf(kJointKinds),
+            .doc = "`spherical` (the point `at` shared), `revolute` (and the axis), `prismatic` (sliding along the "
+                   "axis, no relative rotation), `fixed` (no relative motion)."},
+           {.path = "joints[].name", .type = T::String, .defaultValue = "", .doc = "Name in joints.csv; default jN."},
+           {.path = "joints[].body1", .type = T::String, .required = true, .doc = "A body's name, or `ground`."},
+           {.path = "joints[].body2", .type = T::String, .required = true, .doc = "A body's name, or `ground`."},
+           {.path = "joints[].at",
+            .type = T::NumberArray,
+            .required = true,
+            .length = 3,
+            .doc = "The joint's point at t = 0, world [m]."},
+           {.path = "joints[].axis",
+            .type = T::NumberArray,
+            .required = true,
+            .length = 3,
+            .when = {"revolute", "prismatic"},
+            .doc = "The joint's axis at t = 0, world (any nonzero length)."},
+       },
+       motion,
+       {
+           {.path = "attachments",
+            .type = T::ObjectArray,
+            .defaultValue = Json::array(),
+            .doc = "Plate nodes tied to a body or the ground as they are at t = 0 (Lagrange multipliers)."},
+           {.path = "attachments[].nodes", .type = T::IntArray, .min = 0, .doc = "Node ids (or use `where`)."},
+           {.path = "attachments[].where",
+            .type = T::Object,
+            .doc = "Select every node whose reference r matches all the given components."},
+           {.path = "attachments[].where.x", .type = T::Number, .doc = "Reference x of the selected nodes [m]."},
+           {.path = "attachments[].where.y", .type = T::Number, .doc = "Reference y of the selected nodes [m]."},
+           {.path = "attachments[].where.z", .type = T::Number, .doc = "Reference z of the selected nodes [m]."},
+           {.path = "attachments[].body", .type = T::String, .required = true, .doc = "A body's name, or `ground`."},
+           {.path = "attachments[].type",
+            .type = T::String,
+            .required = true,
+            .choices = namesOf(kAttachmentKinds),
+            .doc = "`spherical`: r follows the body point; `clamp`: r, r_x, r_y follow the body frame; "
+                   "`clamp_normal`: all 12 coordinates."},
+       }});
 }
 
 /// The loads.
@@ -598,8 +729,8 @@ std::vector<SpecRule> makeRules() {
                          formatNumber(km["E"].get<double>()) + " Pa, ν = " + formatNumber(km["nu"].get<double>()) +
                          ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
                      false),
-       quadratureRules("quadrature"), constraintRules(), loadRules(), analysisRules(), integratorRules(),
-       safeguardRules(), outputRules()});
+       quadratureRules("quadrature"), constraintRules(), bodyRules(), jointRules(), loadRules(), analysisRules(),
+       integratorRules(), safeguardRules(), outputRules()});
 }
 
 // ---- paths -------------------------------------------------------------------------------
@@ -634,6 +765,7 @@ const char* typeName(T t) {
     case T::IntArray: return "an array of integers";
     case T::StringArray: return "an array of strings";
     case T::NumberRows: return "an array of arrays of numbers";
+    case T::Matrix3: return "3 numbers or 3 rows of 3 numbers";
   }
   return "?";
 }
@@ -813,6 +945,16 @@ class Validator {
           SpecRule item = r;
           checkNumber(item, v[i], path + "[" + std::to_string(i) + "]", integer);
         }
+        return;
+      }
+      case T::Matrix3: {
+        auto numbers = [](const Json& row) {
+          return row.is_array() && row.size() == 3 && std::all_of(row.begin(), row.end(), [](const Json& x) {
+                   return x.is_number() && std::isfinite(x.get<double>());
+                 });
+        };
+        if (!numbers(v) && !(v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), numbers)))
+          bad(path, r, v);
         return;
       }
       case T::NumberRows:

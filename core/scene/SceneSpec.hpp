@@ -27,7 +27,8 @@ struct SpecRule {
     NumberArray,
     IntArray,
     StringArray,
-    NumberRows
+    NumberRows,
+    Matrix3  ///< 3 numbers (a diagonal) or 3 rows of 3 numbers
   };
   std::string path{};  ///< dotted, with [] for array items: "loads[].kind"
   Type type = Type::Object;

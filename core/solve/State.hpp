@@ -25,6 +25,14 @@ struct LoadStepping {
   VecX previous;             ///< e at that level (secant predictor)
 };
 
+/// The rigid bodies of a multibody model (core/multibody/): their natural coordinates q (12 per
+/// body: r, a1, a2, a3, world frame), rates, accelerations, the generalized-α residual R_n of
+/// those coordinates and the constraints' Lagrange multipliers λ. All empty in a model without
+/// bodies, joints or attachments.
+struct MultibodyState {
+  VecX q, v, a, residual, lambda;
+};
+
 struct State {
   double t = 0;  ///< time [s], or the load level τ in statics
   VecX e, v, a;  ///< coordinates, velocities, accelerations (all coordinates)
@@ -33,6 +41,7 @@ struct State {
   VecX residual;
   NewtonMatrixPoint newtonMatrix;
   LoadStepping loadStepping;
+  MultibodyState bodies;
 };
 
 /// Initial state of a model (e, ė as given, prescribed coordinates at t = 0, accelerations

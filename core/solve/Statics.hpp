@@ -15,20 +15,33 @@ struct StaticSettings {
   bool lineSearch = true;
 };
 
+/// What steps a static analysis from one load level to the next (the plate's StaticSolver, or
+/// the multibody one of core/multibody/).
+class StaticStepper {
+ public:
+  virtual ~StaticStepper() = default;
+  /// Forces at τ = s.t (for the first output row); also readies s.loadStepping.
+  virtual const AssemblyResult& initialize(State& s) = 0;
+  /// Converge the next load level; s unchanged where it throws.
+  virtual StepReport step(State& s) = 0;
+  /// Forces at the last converged level.
+  virtual const AssemblyResult& forces() const = 0;
+};
+
 /// Steps a static State from one converged load level to the next. Its memory (the next
 /// increment and the secant predictor's previous level) is in State::loadStepping.
-class StaticSolver {
+class StaticSolver : public StaticStepper {
  public:
   StaticSolver(const Model& m, StaticSettings st);
   /// Forces at τ = s.t (for the first output row); also readies s.loadStepping.
-  const AssemblyResult& initialize(State& s);
+  const AssemblyResult& initialize(State& s) override;
   /// Converge the next load level (s.t is then its τ). Throws NumericalError(NewtonDiverged) with the residual
   /// history where a level does not converge after all halvings, StopRequested on a stop;
   /// s is unchanged then.
-  StepReport step(State& s);
+  StepReport step(State& s) override;
   bool finished(const State& s) const { return s.t >= 1.0 - 1e-12; }
   /// Forces at the last converged level.
-  const AssemblyResult& forces() const { return forces_; }
+  const AssemblyResult& forces() const override { return forces_; }
 
  private:
   const Model& m_;
