@@ -45,14 +45,18 @@ Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
       nodes.push_back(entry);
     }
   } else {
-    for (Json& c : j["constraints"]) {
-      if (!c.contains("where")) continue;
-      const std::vector<int> matched = nodesWhere(c["where"], mesh);
-      std::set<int> ids(matched.begin(), matched.end());
-      if (c.contains("nodes"))
-        for (const Json& n : c["nodes"]) ids.insert(n.get<int>());
-      c.erase("where");
-      c["nodes"] = Json(std::vector<int>(ids.begin(), ids.end()));
+    // Nodes selected by position (constraints, attachments) are the old reference's: by id.
+    for (const char* list : {"constraints", "attachments"}) {
+      if (!j.contains(list)) continue;
+      for (Json& c : j[list]) {
+        if (!c.contains("where")) continue;
+        const std::vector<int> matched = nodesWhere(c["where"], mesh);
+        std::set<int> ids(matched.begin(), matched.end());
+        if (c.contains("nodes"))
+          for (const Json& n : c["nodes"]) ids.insert(n.get<int>());
+        c.erase("where");
+        c["nodes"] = Json(std::vector<int>(ids.begin(), ids.end()));
+      }
     }
     // Loads and tracked points placed by position are placed on the old reference: by element.
     Json loads = Json::array();
