@@ -21,7 +21,7 @@ endif()
 
 # A shared module links the core and the headless renderer (ancf.render_png), so their objects
 # are position-independent.
-set_target_properties(ancf_base ancf_element ancf_model ancf_solve ancf_sample ancf_scene ancf_run ancf_core
+set_target_properties(ancf_base ancf_element ancf_model ancf_solve ancf_multibody ancf_sample ancf_scene ancf_run ancf_core
   ancf_render ancf_render_headless ancf_glx_shim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set(ANCF_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/ancf)
 pybind11_add_module(_ancf MODULE NO_EXTRAS Module.cpp PySimulation.cpp PyRender.cpp)
