@@ -20,6 +20,14 @@
 #include <set>
 #include <thread>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <QValueAxis>
+
+#include "EditRules.hpp"
 #include "LivePlot.hpp"
 #include "MidSurface.hpp"
 #include "MainWindow.hpp"
@@ -632,12 +640,32 @@ TEST(Gui, EditsAndResetNeverLeaveAStaleFrame) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  const VecX e0 = w.shape();
   w.play();
+  // Before the first snapshot is drawn the run is already shown: no edit, in the table or the view.
+  w.editor()->edit(2, 2, 0.05);
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_EQ(w.statusText(), QString("cannot edit: ") + ui::kRunShownRefusal) << w.statusText().toStdString();
   ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
-  w.editor()->edit(2, 2, 0.05);  // an edit during the run: the run goes, the edited shape shows
-  QTest::qWait(200);
+  w.editor()->edit(2, 2, 0.05);  // during the run: refused like a drag, the run goes on
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_EQ(w.editor()->value(2, 2), e0[nodeStart(2) + 2]);  // the cell keeps its value
+  EXPECT_EQ(w.editor()->item(2, 2)->text(), ui::NodeEditor::cellText(e0[nodeStart(2) + 2]));
+  EXPECT_EQ(w.statusText(), QString("cannot edit: ") + ui::kRunShownRefusal) << w.statusText().toStdString();
+  EXPECT_TRUE(w.worker().running());
+  EXPECT_FALSE(w.history().empty());
+  EXPECT_EQ(w.undoStack().count(), 0);
+  w.pause();  // a frame held on screen: its free node C refuses a drag with the same sentence
+  ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
   w.poll();
-  EXPECT_FALSE(w.worker().running());
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const QPointF c = w.view()->handleScreenPosition(2, 0);
+  dragInView(w.view(), c, c + QPointF(20, 10));
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_EQ(w.statusText(), QString("cannot drag: ") + ui::kRunShownRefusal) << w.statusText().toStdString();
+  w.resetRun();  // Reset run: the edited shape shows, editable again
+  w.editor()->edit(2, 2, 0.05);
+  EXPECT_EQ(w.shape()[nodeStart(2) + 2], 0.05);
   EXPECT_TRUE(w.history().empty());
   EXPECT_EQ(w.view()->state(), w.shape());
   EXPECT_TRUE(w.view()->editable());
@@ -747,8 +775,183 @@ TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
   EXPECT_EQ(w.worker().lastStatus().rfind("failed", 0), 0u) << w.worker().lastStatus();
   EXPECT_EQ(w.view()->markedElement(), 0);  // the folding corner's element (test_dynamics)
   EXPECT_NE(w.panelText().indexOf("element 0 inverted"), -1) << w.panelText().toStdString();
+  // Scrubbed back to t = 0 (nothing inverted there): no red square; at the last frame again.
+  ASSERT_GT(w.history().size(), 2u);
+  EXPECT_EQ(w.history()[0]->energy.invertedPoints, 0);
+  w.timeSlider()->setValue(0);
+  EXPECT_EQ(w.view()->markedElement(), -1);
+  w.timeSlider()->setValue(1);
+  EXPECT_EQ(w.view()->markedElement(), -1);
+  w.timeSlider()->setValue(w.timeSlider()->maximum());
+  EXPECT_EQ(w.view()->markedElement(), 0);
+  const QLineSeries* kinetic = w.livePlot()->series("kinetic T");
+  ASSERT_NE(kinetic, nullptr);
+  EXPECT_EQ(kinetic->count(), static_cast<int>(w.history().size()));
   w.resetRun();
   EXPECT_EQ(w.view()->markedElement(), -1);
+  // The Run panel and the plots forget the old run: no status, no curve, axes as at the start.
+  EXPECT_EQ(w.panelText().indexOf("failed"), -1) << w.panelText().toStdString();
+  EXPECT_EQ(w.panelText().indexOf("inverted"), -1) << w.panelText().toStdString();
+  EXPECT_NE(w.panelText().indexOf("not started"), -1) << w.panelText().toStdString();
+  EXPECT_EQ(kinetic->count(), 0);
+  const Scene sc = loadSceneFile(scenePath("pendulum-3element"));
+  const ui::LivePlot fresh(sc);  // the axes before any run
+  const auto axes = const_cast<QLineSeries*>(kinetic)->attachedAxes();
+  const auto axes0 = const_cast<QLineSeries*>(fresh.series("kinetic T"))->attachedAxes();
+  ASSERT_EQ(axes.size(), 2);
+  ASSERT_EQ(axes0.size(), 2);
+  for (int i = 0; i < 2; ++i) {
+    auto *v = qobject_cast<QValueAxis*>(axes[i]), *v0 = qobject_cast<QValueAxis*>(axes0[i]);
+    ASSERT_TRUE(v && v0);
+    EXPECT_EQ(v->min(), v0->min()) << i;
+    EXPECT_EQ(v->max(), v0->max()) << i;
+  }
+}
+
+TEST(Gui, SaveNeverWritesOverAShippedScene) {
+  auto w = openFig2a();
+  w->editor()->edit(1, 5, 0.3);
+  auto readAll = [](const std::string& p) {
+    std::string text(std::filesystem::file_size(p), '\0');
+    std::ifstream(p, std::ios::binary).read(text.data(), static_cast<std::streamsize>(text.size()));
+    return text;
+  };
+  const std::string twist = scenePath("fig2b-style-twist");
+  const std::string before = readAll(twist);
+  ASSERT_FALSE(before.empty());
+  // What Save as hands over after Qt's "replace?" prompt was answered Yes: the shipped file.
+  const bool saved = w->saveScene(QString::fromStdString(twist), ShapeAs::Initial);
+  if (readAll(twist) != before) std::ofstream(twist, std::ios::binary) << before;  // put it back at once
+  EXPECT_FALSE(saved);
+  EXPECT_EQ(readAll(twist), before);
+  QApplication::processEvents();
+  QMessageBox* box = visibleBox(w.get(), "report");
+  ASSERT_NE(box, nullptr) << "no dialog";
+  EXPECT_NE(box->text().indexOf("shipped scenes folder"), -1) << box->text().toStdString();
+  EXPECT_NE(box->text().indexOf("never written over"), -1) << box->text().toStdString();
+  EXPECT_NE(w->statusText().indexOf("not saved"), -1) << w->statusText().toStdString();
+  box->accept();
+  QApplication::processEvents();
+  EXPECT_TRUE(w->isWindowModified());  // the edit is still unsaved
+  // A new name in the folder, reached through a symlink to it: refused too, nothing created.
+  const std::filesystem::path link = outPath("scenes-link");
+  std::filesystem::remove(link);
+  std::filesystem::create_directory_symlink(std::string(ANCF_SOURCE_DIR) + "/scenes", link);
+  const std::string fresh = std::string(ANCF_SOURCE_DIR) + "/scenes/zz-never-written.json";
+  const bool saved2 = w->saveScene(QString::fromStdString((link / "zz-never-written.json").string()), ShapeAs::Initial);
+  const bool created = std::filesystem::exists(fresh);
+  std::filesystem::remove(fresh);
+  EXPECT_FALSE(saved2);
+  EXPECT_FALSE(created);
+  for (QMessageBox* b : w->findChildren<QMessageBox*>("report")) b->accept();
+  // Save on a scene opened from the shipped folder goes to Save as, never to the file.
+  EXPECT_EQ(w->path().toStdString(), std::filesystem::absolute(scenePath("fig2a-reconstruction")).string());
+}
+
+TEST(Gui, TheTableRefusesNonFiniteAndAbsurdValues) {
+  auto w = openFig2a();
+  const VecX e0 = w->shape();
+  QTableWidgetItem* cell = w->editor()->item(1, 0);  // r.x of node B
+  for (const char* typed : {"nan", "inf", "-inf", "1e308", "-3e6"}) {
+    cell->setText(typed);  // as the cell's editor commits what was typed
+    EXPECT_EQ(w->shape(), e0) << typed;
+    EXPECT_EQ(w->editor()->value(1, 0), e0[nodeStart(1)]) << typed;
+    EXPECT_EQ(cell->text(), ui::NodeEditor::cellText(e0[nodeStart(1)])) << typed;  // the old value stays
+    EXPECT_EQ(w->statusText().indexOf("cannot edit: node B (1) r.x"), 0)
+        << typed << ": " << w->statusText().toStdString();
+    EXPECT_TRUE(w->statusText().contains("not a finite number") || w->statusText().contains("beyond"))
+        << w->statusText().toStdString();
+    EXPECT_EQ(cell->toolTip(), w->statusText().mid(QString("cannot edit: ").size()));
+  }
+  EXPECT_EQ(w->undoStack().count(), 0);
+  EXPECT_TRUE(w->view()->editable());
+  cell->setText("1.25");  // a sensible value is taken
+  EXPECT_EQ(w->shape()[nodeStart(1)], 1.25);
+  EXPECT_EQ(w->undoStack().count(), 1);
+}
+
+TEST(Gui, TheTableRefusesWhatAConstraintFixesAsTheViewDoes) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-3element")));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const VecX e0 = w.shape();
+  // The spherical joint fixes r of node 0: those three cells are read-only and greyed; the rest not.
+  for (int n = 0; n < w.editor()->rowCount(); ++n)
+    for (int k = 0; k < kCoordinatesPerNode; ++k) {
+      const bool fixed = n == 0 && k < 3;
+      EXPECT_EQ(w.editor()->fixed(n, k), fixed) << n << " " << k;
+      EXPECT_EQ(bool(w.editor()->item(n, k)->flags() & Qt::ItemIsEditable), !fixed) << n << " " << k;
+    }
+  EXPECT_NE(w.editor()->item(0, 0)->background(), w.editor()->item(0, 3)->background());
+  w.editor()->item(0, 1)->setText("0.2");  // typed anyway (the delegate is bypassed)
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_NE(w.statusText().indexOf("fixed by a constraint"), -1) << w.statusText().toStdString();
+  // A table drag of a fixed cell is refused at the press.
+  QWidget* vp = w.editor()->viewport();
+  const QPointF p0 = w.editor()->visualRect(w.editor()->model()->index(0, 2)).center(), p1 = p0 + QPointF(50, 0);
+  QMouseEvent press(QEvent::MouseButtonPress, p0, vp->mapToGlobal(p0), Qt::MiddleButton, Qt::MiddleButton,
+                    Qt::NoModifier);
+  QMouseEvent move(QEvent::MouseMove, p1, vp->mapToGlobal(p1), Qt::NoButton, Qt::MiddleButton, Qt::NoModifier);
+  QMouseEvent release(QEvent::MouseButtonRelease, p1, vp->mapToGlobal(p1), Qt::MiddleButton, Qt::NoButton,
+                      Qt::NoModifier);
+  QApplication::sendEvent(vp, &press);
+  QApplication::sendEvent(vp, &move);
+  QApplication::sendEvent(vp, &release);
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_EQ(w.undoStack().count(), 0);
+  // The view refuses the same node (its r), and both accept the free r_x.
+  const QPointF r0 = w.view()->handleScreenPosition(0, 0);
+  dragInView(w.view(), r0, r0 + QPointF(30, 20));
+  EXPECT_EQ(w.shape(), e0);
+  EXPECT_NE(w.statusText().indexOf("fixed by a constraint"), -1) << w.statusText().toStdString();
+  w.editor()->item(0, 3)->setText("0.9");
+  EXPECT_EQ(w.shape()[nodeStart(0) + 3], 0.9);
+}
+
+TEST(Gui, OpeningAFifoIsRefusedAtOnce) {
+  auto w = openFig2a();
+  const std::string fifo = outPath("fifo-scene.json");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  // Should the window open it (the defect), a writer that comes and goes after 3 s lets it go on.
+  std::atomic<bool> done{false};
+  std::thread unblock([&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!done && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(3)) continue;
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // fails while nobody reads
+      if (fd >= 0) {
+        ::close(fd);
+        return;
+      }
+    }
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  w->openScene(QString::fromStdString(fifo));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  done = true;
+  unblock.join();
+  EXPECT_LT(seconds, 2.0) << "the UI thread was blocked";
+  QApplication::processEvents();
+  QMessageBox* box = visibleBox(w.get(), "report");
+  ASSERT_NE(box, nullptr) << "no dialog";
+  EXPECT_NE(box->text().indexOf("not a regular file"), -1) << box->text().toStdString();
+  EXPECT_TRUE(w->isVisible());
+  EXPECT_TRUE(otherWindows(w.get()).empty());
+  box->accept();
+  // A link to /dev/zero: the same, at once.
+  const std::string zero = outPath("zero-scene.json");
+  std::filesystem::remove(zero);
+  std::filesystem::create_symlink("/dev/zero", zero);
+  w->openScene(QString::fromStdString(zero));
+  QApplication::processEvents();
+  box = visibleBox(w.get(), "report");
+  ASSERT_NE(box, nullptr) << "no dialog";
+  EXPECT_NE(box->text().indexOf("not a regular file"), -1) << box->text().toStdString();
+  box->accept();
+  std::filesystem::remove(fifo);
 }
 
 TEST(Gui, SlowPlaybackGoesOnToTheEndAfterTheRunFinishedComputing) {

@@ -41,6 +41,7 @@ LivePlot::LivePlot(const Scene& scene, QWidget* parent) : QWidget(parent), scene
       byName_[n] = s;
     }
     p.data.resize(p.curves.size());
+    p.x0 = p.x->min(), p.x1 = p.x->max(), p.y0 = p.y->min(), p.y1 = p.y->max();
     auto* view = new QChartView(p.chart, this);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumHeight(190);
@@ -106,6 +107,8 @@ void LivePlot::reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps) 
     p->data.assign(p->curves.size(), {});
     p->empty = true;
     p->tMax = 0;
+    p->x->setRange(p->x0, p->x1);  // no curve of an old run's scale stays
+    p->y->setRange(p->y0, p->y1);
   }
   append(snaps);
 }

@@ -27,7 +27,8 @@ class LivePlot : public QWidget {
   LivePlot(const Scene& scene, QWidget* parent = nullptr);
   /// Add snapshots (in time order) to the curves.
   void append(const std::vector<std::shared_ptr<const Snapshot>>& snaps);
-  /// Replace every curve by these snapshots (after the history was thinned or cleared).
+  /// Replace every curve by these snapshots (after the history was thinned or cleared); none:
+  /// the axes as they were before the first run.
   void reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps);
   /// A curve by its legend name ("kinetic T", "z of C", …), or null.
   const QLineSeries* series(const QString& name) const;
@@ -40,6 +41,7 @@ class LivePlot : public QWidget {
     std::vector<QList<QPointF>> data;  ///< what each curve shows
     double lo = 0, hi = 0, tMax = 0;
     bool empty = true;
+    double x0 = 0, x1 = 1, y0 = 0, y1 = 1;  ///< the axes' ranges before any data
   };
   void add(Panel& p, int curve, double t, double v);
   void fit(Panel& p);

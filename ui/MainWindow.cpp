@@ -11,6 +11,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "EditRules.hpp"
 #include "MidSurface.hpp"
 
 namespace ancf::ui {
@@ -56,6 +57,17 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
 
   editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), scene_.model.mesh.lengthScale(), this);
   editor_->setCoordinates(shape_);
+  // The table refuses what the view refuses: coordinates fixed by a constraint (read-only,
+  // greyed), any edit while a run is shown; and values that are not finite or absurdly large.
+  for (int n = 0; n < scene_.model.mesh.nodeCount(); ++n)
+    for (int k = 0; k < kCoordinatesPerNode; ++k) editor_->setFixed(n, k, coordinateFixed(scene_.model, n, k));
+  editor_->setRefusal([this](int node, int k, double v) {
+    if (!view_->editable()) return QString(kRunShownRefusal);
+    const auto why = coordinateRefusal(scene_.model, node, k, v);
+    return why ? QString::fromStdString(*why) : QString();
+  });
+  connect(editor_, &NodeEditor::editRefused, this,
+          [this](int, int, const QString& why) { status_->setText("cannot edit: " + why); });
   auto* dock = new QDockWidget("Nodal coordinates [r, r_x, r_y, r_z]", this);
   dock->setWidget(editor_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);

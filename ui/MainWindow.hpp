@@ -108,6 +108,9 @@ class MainWindow : public QMainWindow {
   /// View → node labels, constraints, loads, thickness, deformation scale.
   void buildViewOptions(QMenu* viewMenu);
   void clearRun();
+  /// The element to mark red at stored snapshot i (inverted there, or where the run stopped
+  /// right after it because an element inverted); −1: none.
+  int invertedElementAt(int i) const;
   void updatePanel();
   void buildFileMenu();
   void buildExportMenu();

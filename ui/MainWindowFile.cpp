@@ -22,6 +22,7 @@
 #include <QStatusBar>
 
 #include "AtomicFile.hpp"
+#include "EditRules.hpp"
 #include "MainWindow.hpp"
 #include "SceneWrite.hpp"
 
@@ -30,6 +31,15 @@ namespace ancf::ui {
 QString scenesFolder() { return QString(ANCF_SCENES_DIR); }
 
 namespace {
+
+/// Why nothing is saved at path: it is in the shipped scenes folder (empty: it is not).
+QString shippedRefusal(const QString& path) {
+  if (!inShippedFolder(path.toStdString(), scenesFolder().toStdString())) return {};
+  return QString(
+             "%1 is in the shipped scenes folder (%2), which is never written over: save the scene in another "
+             "folder")
+      .arg(path, QFileInfo(scenesFolder()).absoluteFilePath());
+}
 
 QSettings settings() { return QSettings(QSettings::IniFormat, QSettings::UserScope, "ancf-plate", "ancf-gui"); }
 
@@ -93,6 +103,12 @@ void MainWindow::updateTitle() {
 }
 
 bool MainWindow::saveScene(const QString& path, ShapeAs as) {
+  // Whatever led here (Save, Save as after Qt's "replace?" prompt), a shipped scene stays.
+  if (const QString why = shippedRefusal(path); !why.isEmpty()) {
+    status_->setText("not saved: " + why);
+    report("Cannot save the scene", why);
+    return false;
+  }
   try {
     const Json j = sceneWithShape(scene_, shape_, as);
     sceneFromJson(j, path.toStdString());  // what `ancf validate` will say, before writing anything
@@ -113,18 +129,25 @@ bool MainWindow::saveScene(const QString& path, ShapeAs as) {
 
 bool MainWindow::save() {
   // A scene opened from the shipped folder is never written over silently: Save as.
-  if (path_.isEmpty() || QFileInfo(path_).absolutePath() == QFileInfo(scenesFolder()).absoluteFilePath())
-    return saveAs();
+  if (path_.isEmpty() || !shippedRefusal(path_).isEmpty()) return saveAs();
   return saveScene(path_, lastSaveAs_);
 }
 
 bool MainWindow::saveAs() {
-  const QString start =
-      path_.isEmpty() ? scenesFolder() + "/" + QString::fromStdString(scene_.name) + "-edited.json"
-                      : QFileInfo(path_).absolutePath() + "/" + QFileInfo(path_).completeBaseName() + "-edited.json";
-  QString p = QFileDialog::getSaveFileName(this, "Save the shape as a scene", start, "Scenes (*.json)");
+  // The dialog starts beside the scene, or in the working folder (or home) for a shipped one.
+  QString dir = path_.isEmpty() ? QString() : QFileInfo(path_).absolutePath();
+  if (dir.isEmpty() || !shippedRefusal(dir + "/x.json").isEmpty()) dir = QDir::currentPath();
+  if (!shippedRefusal(dir + "/x.json").isEmpty()) dir = QDir::homePath();
+  const QString base = path_.isEmpty() ? QString::fromStdString(scene_.name) : QFileInfo(path_).completeBaseName();
+  QString p = QFileDialog::getSaveFileName(this, "Save the shape as a scene", dir + "/" + base + "-edited.json",
+                                           "Scenes (*.json)");
   if (p.isEmpty()) return false;
   if (!p.endsWith(".json")) p += ".json";
+  if (const QString why = shippedRefusal(p); !why.isEmpty()) {  // before asking anything more
+    status_->setText("not saved: " + why);
+    report("Cannot save the scene", why);
+    return false;
+  }
   QMessageBox ask(QMessageBox::Question, "Save the shape as…",
                   "Save the edited shape as the scene's initial state (the reference mesh stays, strains are "
                   "measured from it), or as its new reference (the plate is at rest in this shape)?",
@@ -166,6 +189,11 @@ void MainWindow::openScene(const QString& path) {
 }
 
 void MainWindow::openSceneNow(const QString& path) {
+  // A FIFO or a device would block this (the UI) thread in open() or read without end.
+  if (const auto why = openRefusal(path.toStdString())) {
+    report("Cannot open the scene", QString::fromStdString(*why));  // this window stays
+    return;
+  }
   std::unique_ptr<Scene> sc;
   try {
     sc = std::make_unique<Scene>(loadSceneFile(path.toStdString()));

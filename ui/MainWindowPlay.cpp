@@ -172,6 +172,7 @@ void MainWindow::play() {
       status_->setText(QString("cannot run: %1").arg(e.what()));
       return;
     }
+    view_->setEditable(false);  // a run is shown from now on: Reset run to edit
     following_ = true;
     status_->setText("running…");
     clockStart_ = std::chrono::steady_clock::now();
@@ -209,6 +210,7 @@ void MainWindow::stepRun() {
       status_->setText(QString("cannot run: %1").arg(e.what()));
       return;
     }
+    view_->setEditable(false);
     wasRunning_ = true;
   }
   following_ = true;
@@ -256,9 +258,11 @@ void MainWindow::showSnapshot(int i) {
   const Snapshot& s = *history_[i];
   if (history_[i] != shownSnapshot_) {  // not sampled again while the run adds snapshots
     shownSnapshot_ = history_[i];
-    view_->setEditable(s.e == shape_);  // a frame of the run is not the shape being edited (t = 0 is)
+    // A frame of the run is not the shape being edited (t = 0 of a finished run is).
+    view_->setEditable(!worker_.running() && s.e == shape_);
     view_->showState(s.e, s.t);
   }
+  view_->markElement(invertedElementAt(i));
   const bool statics = scene_.analysis.kind == AnalysisSettings::Kind::Static;
   sliderLabel_->setText(QString(" %1 = %2%3 (%4/%5) ")
                             .arg(statics ? "τ" : "t")
@@ -320,11 +324,14 @@ void MainWindow::poll() {
       playAction_->setText("Play");
     }
   }
-  if (!history_.empty() && history_.back()->record.inversion.happened() && view_->markedElement() < 0)
-    view_->markElement(history_.back()->record.inversion.element);  // analysis.inversion = "warn"
   if (wasRunning_ && !runningBefore) {
     wasRunning_ = false;
-    if (worker_.lastInvertedElement() >= 0) view_->markElement(worker_.lastInvertedElement());
+    if (shownIndex_ >= 0) {  // the run ended: the square and editability of the frame shown, now final
+      view_->markElement(invertedElementAt(shownIndex_));
+      view_->setEditable(shownSnapshot_ && shownSnapshot_->e == shape_);
+    } else if (history_.empty()) {
+      view_->setEditable(true);  // it ended before its first snapshot: the shape is what is shown
+    }
     status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
     // Real-time playback behind the finished run goes on to its end on the same clock (a
     // replay), not stopping where the computation did.
@@ -334,6 +341,16 @@ void MainWindow::poll() {
     playAction_->setText(replaying_ ? "Pause" : "Play");
     updatePanel();
   }
+}
+
+int MainWindow::invertedElementAt(int i) const {
+  if (i < 0 || i >= static_cast<int>(history_.size())) return -1;
+  const Snapshot& s = *history_[i];
+  // analysis.inversion = "warn": marked at the frames with det F <= 0 somewhere.
+  if (s.energy.invertedPoints > 0 && s.record.inversion.happened()) return s.record.inversion.element;
+  // "stop": the run failed right after its last stored frame.
+  if (i == static_cast<int>(history_.size()) - 1 && !worker_.running()) return worker_.lastInvertedElement();
+  return -1;
 }
 
 QString MainWindow::panelText() const { return panel_ ? panel_->text() : QString(); }

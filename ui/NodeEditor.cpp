@@ -33,6 +33,15 @@ NodeEditor::NodeEditor(int nodes, double lengthScale, QWidget* parent)
       item->setToolTip("not a number");
       return;
     }
+    const double old = item->data(Qt::UserRole).toDouble();
+    if (const QString why = refusal_ ? refusal_(item->row(), item->column(), v) : QString(); !why.isEmpty()) {
+      updating_ = true;  // the cell keeps its old value
+      item->setText(cellText(old));
+      item->setToolTip(why);
+      updating_ = false;
+      emit editRefused(item->row(), item->column(), why);
+      return;
+    }
     item->setBackground(QBrush());
     updating_ = true;
     item->setData(Qt::UserRole, v);
@@ -83,6 +92,11 @@ bool NodeEditor::viewportEvent(QEvent* event) {
       (me->button() == Qt::MiddleButton || (me->button() == Qt::LeftButton && (me->modifiers() & Qt::ControlModifier)))) {
     const QModelIndex idx = indexAt(me->position().toPoint());
     if (idx.isValid()) {
+      const double v0 = value(idx.row(), idx.column());
+      if (const QString why = refusal_ ? refusal_(idx.row(), idx.column(), v0) : QString(); !why.isEmpty()) {
+        emit editRefused(idx.row(), idx.column(), why);  // no drag of a cell that cannot change
+        return true;
+      }
       dragRow_ = idx.row();
       dragColumn_ = idx.column();
       dragStartValue_ = value(dragRow_, dragColumn_);
@@ -109,6 +123,21 @@ void NodeEditor::edit(int node, int k, double v) {
   editing_ = v;
   item(node, k)->setText(cellText(v));
   editing_.reset();
+}
+
+void NodeEditor::setFixed(int node, int k, bool on) {
+  QTableWidgetItem* it = item(node, k);
+  if (!it) return;
+  updating_ = true;
+  it->setFlags(on ? it->flags() & ~Qt::ItemIsEditable : it->flags() | Qt::ItemIsEditable);
+  it->setBackground(on ? QBrush(QColor(228, 228, 228)) : QBrush());
+  it->setForeground(on ? QBrush(QColor(120, 120, 120)) : QBrush());
+  updating_ = false;
+}
+
+bool NodeEditor::fixed(int node, int k) const {
+  const QTableWidgetItem* it = item(node, k);
+  return it && !(it->flags() & Qt::ItemIsEditable);
 }
 
 void NodeEditor::selectNode(int node) {

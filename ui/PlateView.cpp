@@ -1,5 +1,7 @@
 #include "PlateView.hpp"
 
+#include "EditRules.hpp"
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QKeyEvent>
@@ -434,7 +436,7 @@ void PlateView::mousePressEvent(QMouseEvent* e) {
       overlay_->setSelected(HandleId{h.node, 0}.index());
       const auto free = freeComponents(model_, h.node, h.vector);
       if (!editable_) {
-        emit dragRefused("a frame of the run is shown: Reset to edit the initial shape");
+        emit dragRefused(kRunShownRefusal);
       } else if (geometry_.deformationScale != 1) {
         emit dragRefused("the deformation is drawn scaled: set View → Deformation scale to ×1 to drag");
       } else if (!(free[0] || free[1] || free[2])) {

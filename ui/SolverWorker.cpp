@@ -113,6 +113,8 @@ void SolverWorker::clear() {
   std::lock_guard<std::mutex> lock(mutex_);
   untaken_.clear();
   latest_.store(nullptr);
+  status_.store(nullptr);  // nothing of the forgotten run is reported either
+  invertedElement_ = -1;
 }
 
 std::vector<std::shared_ptr<const Snapshot>> SolverWorker::takeNew() {

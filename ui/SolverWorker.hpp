@@ -47,7 +47,8 @@ class SolverWorker {
   void step();
   /// End the run (within one Newton iteration) and wait for it. The snapshots stay.
   void stop();
-  /// Stop, and forget every snapshot (nothing of this run is shown again).
+  /// Stop, and forget every snapshot, the status and the inverted element (nothing of this run
+  /// is shown again).
   void clear();
   /// The run's thread is alive (running or paused).
   bool running() const { return running_.load(); }
