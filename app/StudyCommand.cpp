@@ -96,9 +96,11 @@ const CommandSpec& studySpec() {
        {"--set", "KEY=V", "Override a scene value by its JSON path for every case; repeatable.", Use::Repeatable},
        {"--reference", "FILE|auto",
         "The reference points.csv, or auto (the default): the finest setting of the sweep refined once more (dt and "
-        "dt_max halved, tolerances / 10, mesh counts doubled, quadrature orders + 1; settings without an order at "
-        "their "
-        "first value)."},
+        "dt_max halved, tolerances / 10, mesh counts doubled, quadrature orders + 1, newton_max_iter at its largest; "
+        "a choice of method (scheme, jacobian, kind, rho_inf, adaptive) at its first value). A sweep of anything else "
+        "(a load, a material) has no finer value: then no reference is guessed, the study says so (stderr, study.md) "
+        "and exits 3. A FILE must be a points.csv with one of the scene's tracked points, rows in the order of t "
+        "that overlap the run, values within +-1e150 (exit 2 otherwise)."},
        {"--out", "DIR",
         "Write into DIR (default `out/study-<scene>`): study.csv (one row per case: the swept values, status, "
         "wall_seconds, steps, newton_iterations, tangent_evaluations, error_max, error_rms, error_final [m], "
@@ -108,7 +110,10 @@ const CommandSpec& studySpec() {
        {"--jobs", "N",
         "Run N cases at once on this machine, each with one thread (wall times then share the cores: use 1, the "
         "default, for timings)."},
-       {"--quiet", "", "No progress line on stderr."}},
+       {"--yes", "",
+        "Run a study of more than " + std::to_string(kStudyCaseLimit) +
+            " cases (refused without it; the count is said first)."},
+       {"--quiet", "", "No progress line on stderr (nor the count of cases)."}},
       "Runs SCENE for every combination of the swept settings; every case is validated before anything runs. Each "
       "case's tracked points are compared with a reference (--reference).",
       "Launched by mpirun (mpirun -n 4 ancf study ...) the cases are spread over the ranks and rank 0 writes the "
@@ -134,21 +139,31 @@ int exitCodeOf(const std::exception_ptr& e) {
 struct StudyStart {
   std::unique_ptr<OutputFolder> folder;
   std::string refNote, refText;
+  std::string unsound;  ///< why there is no sound reference (no errors computed); empty when there is
 };
 
 void startStudy(const StudyPlan& plan, const std::vector<StudyCase>& cases,
                 const std::vector<std::string>& refOverrides, ProgressLine& progress, StudyStart& st) {
+  // A given reference is checked before the folder is touched (issue 23, item 10).
+  if (plan.reference != "auto") (void)readReference(plan, cases.front().overrides, st.refText);
   std::vector<CommandInput> inputs = {{"scene", plan.scenePath}};
   if (plan.reference != "auto") inputs.push_back({"reference", plan.reference});
   st.folder = std::make_unique<OutputFolder>(plan.outDir, "study of " + plan.scenePath, kStudyFileKinds, inputs);
   for (const char* f : {"study.csv", "study.md", "study.png"}) st.folder->add(f);
-  if (plan.reference == "auto") st.folder->add("reference/");
+  const std::string refusal = plan.reference == "auto" ? autoReferenceRefusal(plan) : "";
+  if (plan.reference == "auto" && refusal.empty()) st.folder->add("reference/");
   for (const StudyCase& c : cases) {
     char dir[32];
     std::snprintf(dir, sizeof dir, "cases/%03d/", c.index);
     st.folder->add(dir);
   }
-  if (plan.reference == "auto") {
+  if (plan.reference != "auto") {
+    st.refNote = "`" + plan.reference + "`";
+  } else if (!refusal.empty()) {
+    // Issue 23, item 21: no reference guessed for a setting without an order of fineness.
+    st.unsound = "no automatic reference: " + refusal;
+    st.refNote = "none, no errors computed: " + refusal;
+  } else {
     progress.show("study: the reference run");
     StudyCase ref;
     ref.overrides = refOverrides;
@@ -158,10 +173,11 @@ void startStudy(const StudyPlan& plan, const std::vector<StudyCase>& cases,
     st.refNote = "the finest setting refined once more," + settings + " (" + formatNumber(ref.summary.wallSeconds, 3) +
                  " s, " + runStatusName(ref.summary.status) + ")";
     if (ref.summary.ok()) st.refText = readTextFile(plan.outDir + "/reference/points.csv");
-    else st.refNote += ": " + ref.summary.message + "; no errors computed";
-  } else {
-    st.refText = readTextFile(plan.reference);
-    st.refNote = "`" + plan.reference + "`";
+    else {
+      st.refNote += ": " + ref.summary.message + "; no errors computed";
+      st.unsound = "the reference run (" + settings.substr(1) + ") ended " + runStatusName(ref.summary.status) + ": " +
+                   ref.summary.message + "; no errors computed";
+    }
   }
 }
 
@@ -232,8 +248,18 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     return Usage;
   }
   if (plan.outDir.empty()) plan.outDir = "out/study-" + std::filesystem::path(plan.scenePath).stem().string();
+  // The count first, before the cases are made and validated (issue 23, item 11).
+  const unsigned long long count = studyCaseCount(plan);
+  std::string product;
+  for (const StudySweep& sw : plan.sweeps) product += (product.empty() ? "" : " x ") + std::to_string(sw.values.size());
+  if (count > kStudyCaseLimit && !opts.has("--yes")) {
+    err << "ancf study: " << count << " cases (" << product << "), more than " << kStudyCaseLimit
+        << ": give --yes to validate and run them all, or sweep fewer values\n";
+    return Usage;
+  }
 
   Ranks ranks;
+  if (!quiet && ranks.rank == 0) err << "study: " << count << " cases (" << product << "); validating them\n";
   // Every rank validates the same cases: an error there ends every rank alike.
   std::vector<StudyCase> cases = studyCases(plan);  // every case validated before anything runs
   std::vector<std::string> refOverrides;
@@ -283,6 +309,10 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     for (const Json& j : part) cases[j["index"].get<int>()] = StudyCase::fromJson(j);
   }
   writeStudy(plan, cases, st.refNote, ranks, out);
+  if (!st.unsound.empty()) {
+    err << "ancf study: " << st.unsound << " (study.md says so too)\n";
+    if (!signals.signal()) return AnalysisFailed;
+  }
   if (signals.signal()) {
     int done = 0;
     for (const StudyCase& c : cases) done += c.summary.status != RunStatus::NotStarted;

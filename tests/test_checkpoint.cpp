@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -465,4 +466,100 @@ TEST(Resume, ATEndBelowTheCheckpointIsRefusedAndTheFailureKept) {
   EXPECT_NO_THROW(checkpointScene(c, {"analysis.t_end=" + formatNumber(t, 17)}));  // at t itself: ends there
   EXPECT_NO_THROW(checkpointScene(c, {"analysis.t_end=3"}));                       // on: it tries again
   EXPECT_NO_THROW(checkpointScene(c, {}));
+}
+
+// Issue 23, item 7: a checkpoint edited by hand, whose counters disagree with its t, its scene or
+// the CSV files it claims, is refused with the JSON path and a sentence (before: rows deleted,
+// 7 fields under a 4-column header, t = 1e300 "completed", steps = 2^63 - 1 overflowing).
+TEST(Resume, CountersThatDisagreeWithTheSceneOrTheFilesAreRefused) {
+  std::vector<std::string> sets = kExplicit;
+  sets.push_back("analysis.t_end=0.2");
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), sets);
+  RunOptions o;
+  o.outDir = outDir("edited");
+  o.checkpointEvery = 0.1;
+  ASSERT_TRUE(runScene(sc, o).ok());
+  const std::string path = o.outDir + "/checkpoint.json";
+  const Json good = Json::parse(readFile(path));
+  const std::string points = readFile(o.outDir + "/points.csv"), energy = readFile(o.outDir + "/energy.csv");
+  auto expectRefused = [&](const std::function<void(Json&)>& edit, const std::string& words) {
+    Json j = good;
+    edit(j);
+    writeFileAtomically(path, j.dump() + "\n");
+    writeFileAtomically(o.outDir + "/points.csv", points);
+    writeFileAtomically(o.outDir + "/energy.csv", energy);
+    try {
+      const Checkpoint c = readCheckpoint(path);
+      const Scene resumed = checkpointScene(c, {"analysis.t_end=0.3"});
+      const RunSummary s = resumeScene(resumed, c, o);
+      FAIL() << "accepted (" << runStatusName(s.status) << ") a checkpoint edited for: " << words;
+    } catch (const std::exception& e) { EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what(); }
+  };
+  // Rows deleted: fewer rows than the outputs up to t (a gap in the series).
+  expectRefused(
+      [](Json& j) { j["state"]["progress"]["rows_written"] = j["state"]["progress"]["rows_written"].get<long>() - 2; },
+      "state.progress.rows_written");
+  // A point added to the scene: points.csv has the columns of one point.
+  expectRefused(
+      [](Json& j) {
+        Json p = j["scene"]["output"]["points"][0];
+        p["name"] = "K";
+        j["scene"]["output"]["points"].push_back(p);
+      },
+      "points.csv");
+  // t far past the outputs counted.
+  expectRefused([](Json& j) { j["state"]["solver"]["t"] = 1e300; }, "state.solver.t");
+  // A count no run reaches (the next step would overflow it).
+  expectRefused([](Json& j) { j["state"]["progress"]["steps"] = std::numeric_limits<long>::max(); },
+                "state.progress.steps");
+  // The last row of energy.csv is not the one the checkpoint wrote.
+  expectRefused([](Json& j) { j["state"]["energy"]["last"]["t"] = 0.15; }, "state.energy.last.t");
+  // The untouched checkpoint still resumes.
+  writeFileAtomically(path, good.dump() + "\n");
+  writeFileAtomically(o.outDir + "/points.csv", points);
+  writeFileAtomically(o.outDir + "/energy.csv", energy);
+  const Checkpoint c = readCheckpoint(path);
+  EXPECT_TRUE(resumeScene(checkpointScene(c, {"analysis.t_end=0.3"}), c, o).ok());
+}
+
+// Issue 23, item 19: checkpoints as strict as scenes: a key given twice, a negative wall time,
+// a resume count past what an int holds, a checkpoint interval below the run's step.
+TEST(Checkpoint, DuplicateKeysNegativeWallTimeAndOverflowingResumesAreRefused) {
+  std::vector<std::string> sets = kExplicit;
+  sets.push_back("analysis.t_end=0.01");
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), sets);
+  RunOptions o;
+  o.outDir = outDir("strict");
+  o.checkpointEvery = 0.01;
+  ASSERT_TRUE(runScene(sc, o).ok());
+  const std::string path = o.outDir + "/checkpoint.json";
+  const std::string good = readFile(path);
+  auto expectRefused = [&](const std::string& text, const std::string& words) {
+    writeFileAtomically(path, text);
+    try {
+      const Checkpoint c = readCheckpoint(path);
+      (void)checkpointScene(c, {});
+      FAIL() << "accepted a checkpoint with " << words;
+    } catch (const SceneError& e) { EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what(); }
+  };
+  // A key twice: nlohmann would keep the last one silently.
+  std::string twice = good;
+  twice.insert(twice.find("\"wall_seconds\""), "\"steps\":7,");
+  expectRefused(twice, "state.progress.steps: given twice");
+  Json j = Json::parse(good);
+  j["state"]["progress"]["wall_seconds"] = -1.0;
+  expectRefused(j.dump(), "state.progress.wall_seconds");
+  j = Json::parse(good);
+  j["state"]["progress"]["resumes"] = 4294967296LL;
+  expectRefused(j.dump(), "state.progress.resumes");
+  j = Json::parse(good);
+  j["checkpoint_every"] = 1e-300;
+  expectRefused(j.dump(), "checkpoint_every");
+  // And a run asked for checkpoints more often than its steps.
+  RunOptions tiny;
+  tiny.outDir = outDir("tiny");
+  tiny.checkpointEvery = 1e-300;
+  EXPECT_THROW(runScene(sc, tiny), std::invalid_argument);
+  writeFileAtomically(path, good);
+  EXPECT_NO_THROW(checkpointScene(readCheckpoint(path), {}));
 }

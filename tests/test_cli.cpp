@@ -629,3 +629,32 @@ TEST(Cli, UnknownOptionsAreRefusedWithDidYouMean) {
   EXPECT_EQ(q.positionals, std::vector<std::string>{"scene.json"});
   EXPECT_EQ(q.all("--set"), std::vector<std::string>{"analysis.dt=1e-3"});
 }
+
+// Issue 23, items 10, 11 and 21 through the command: a folder as --reference is refused (exit 2)
+// before any case runs; a study of more cases than kStudyCaseLimit says its count and is refused
+// without --yes; a sweep of a material gets no guessed reference: stderr and study.md say so,
+// exit 3.
+TEST(Cli, StudiesSayTheirCountAndRefuseAnUnsoundReference) {
+  const std::string d = outDir("study-sound");
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d + "/folder");
+  Result r = ancfCli({"study", scene("pendulum-1element"), "--out", d + "/a", "--quiet", "--sweep",
+                      "analysis.dt=1e-3,2e-3", "--reference", d + "/folder"});
+  EXPECT_EQ(r.code, cli::BadScene) << r.err;
+  EXPECT_NE(r.err.find("not a file"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d + "/a/cases"));
+  std::string dts = "analysis.dt=", nus = "material.nu=";
+  for (int i = 1; i <= 101; ++i) dts += (i > 1 ? "," : "") + std::to_string(i) + "e-5";
+  for (int i = 1; i <= 100; ++i) nus += (i > 1 ? "," : "") + std::to_string(i) + "e-3";
+  r = ancfCli({"study", scene("pendulum-1element"), "--out", d + "/b", "--sweep", dts, "--sweep", nus});
+  EXPECT_EQ(r.code, cli::Usage) << r.err;
+  EXPECT_NE(r.err.find("10100 cases (101 x 100), more than 10000: give --yes"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d + "/b"));
+  r = ancfCli({"study", scene("pendulum-1element"), "--out", d + "/c", "--set", "analysis.t_end=0.01", "--sweep",
+               "material.E=1e5,2e5"});
+  EXPECT_EQ(r.code, cli::AnalysisFailed) << r.err;
+  EXPECT_NE(r.err.find("study: 2 cases (2); validating them"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no automatic reference: --sweep material.E changes the problem"), std::string::npos) << r.err;
+  EXPECT_NE(readFile(d + "/c/study.md").find("none, no errors computed"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(d + "/c/reference"));
+}

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "Scene.hpp"
 #include "Study.hpp"
@@ -107,4 +109,65 @@ TEST(Study, ParetoFrontHasNoCaseBeatenInBothTimeAndError) {
   const StudyCase back = StudyCase::fromJson(cs[2].toJson());
   EXPECT_EQ(back.errorMax, cs[2].errorMax);
   EXPECT_EQ(back.summary.wallSeconds, cs[2].summary.wallSeconds);
+}
+
+// Issue 23, item 10: a --reference that cannot give errors (a folder, an empty file, other
+// columns, times that do not overlap the run, values near the largest double) is refused with a
+// sentence naming it; a good one is read.
+TEST(Study, AnUnusableReferenceIsRefusedWithASentence) {
+  const std::string d = std::string(ANCF_BINARY_DIR) + "/test-out/study-reference";
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d + "/folder.csv");
+  StudyPlan plan;
+  plan.scenePath = kPendulum;
+  const std::vector<std::string> sets = {"analysis.t_end=0.1"};
+  auto expectRefused = [&](const std::string& name, const std::string& text, const std::string& words) {
+    plan.reference = d + "/" + name;
+    if (name != "folder.csv") std::ofstream(plan.reference, std::ios::trunc) << text;
+    std::string read;
+    try {
+      (void)readReference(plan, sets, read);
+      FAIL() << "accepted " << name;
+    } catch (const SceneError& e) { EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what(); }
+  };
+  expectRefused("folder.csv", "", "not a file");
+  expectRefused("empty.csv", "", "an empty file");
+  expectRefused("other.csv", "t,a,b,c\n0,1,2,3\n", "none of the scene's tracked points (H");
+  expectRefused("late.csv", "t,H_x,H_y,H_z\n5,0,0,0\n6,0,0,0\n", "do not overlap the cases' 0 to 0.1");
+  expectRefused("huge.csv", "t,H_x,H_y,H_z\n0,1e308,0,0\n0.1,-1e308,0,0\n", "a value beyond");
+  expectRefused("backwards.csv", "t,H_x,H_y,H_z\n0.1,0,0,0\n0,0,0,0\n", "does not come after");
+  expectRefused("header.csv", "t,H_x,H_y,H_z\n", "no rows");
+  plan.reference = d + "/good.csv";
+  std::ofstream(plan.reference, std::ios::trunc) << "t,H_x,H_y,H_z\n0,0.3,0.3,0\n0.1,0.3,0.3,-0.05\n";
+  std::string read;
+  EXPECT_EQ(readReference(plan, sets, read).t.size(), 2u);
+}
+
+// Issue 23, item 21: the automatic reference follows a rule per setting (newton_max_iter: its
+// largest, not its first value 1, which fails); a setting with no finer value (a material, a
+// load) gets no guessed reference but a sentence; a choice of method keeps its first value.
+TEST(Study, TheAutomaticReferenceFollowsARuleOrIsNotGuessed) {
+  StudyPlan plan;
+  plan.scenePath = kPendulum;
+  plan.sweeps = {parseSweep("analysis.newton_max_iter=1,20,5")};
+  EXPECT_EQ(autoReferenceOverrides(plan).back(), "analysis.newton_max_iter=20");
+  EXPECT_EQ(autoReferenceRefusal(plan), "");
+  plan.sweeps = {parseSweep("analysis.jacobian=reuse,fresh"), parseSweep("analysis.dt=1e-3,2e-3")};
+  EXPECT_EQ(autoReferenceRefusal(plan), "");
+  plan.sweeps = {parseSweep("analysis.dt=1e-3,2e-3"), parseSweep("material.E=1e5,2e5")};
+  EXPECT_NE(autoReferenceRefusal(plan).find("--sweep material.E changes the problem"), std::string::npos)
+      << autoReferenceRefusal(plan);
+  plan.sweeps = {parseSweep("material.E=1e5")};  // one value: nothing to choose
+  EXPECT_EQ(autoReferenceRefusal(plan), "");
+}
+
+// Issue 23, item 11: the number of cases, before they are made (saturating, no overflow).
+TEST(Study, TheCaseCountIsTheProductOfTheSweeps) {
+  StudyPlan plan;
+  plan.sweeps = {parseSweep("analysis.dt=1,2,3"), parseSweep("quadrature.in_plane=2,3")};
+  EXPECT_EQ(studyCaseCount(plan), 6u);
+  std::string many = "analysis.dt=";
+  for (int i = 1; i <= 1000; ++i) many += (i > 1 ? "," : "") + std::to_string(i);
+  plan.sweeps = std::vector<StudySweep>(8, parseSweep(many));  // 1000^8 = 1e24
+  EXPECT_EQ(studyCaseCount(plan), 1ULL << 62);
 }

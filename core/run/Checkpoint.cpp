@@ -1,9 +1,13 @@
 #include "Checkpoint.hpp"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "AtomicFile.hpp"
@@ -17,6 +21,9 @@ constexpr const char* kFormat = "ancf-checkpoint";
 constexpr int kVersion = 1;
 /// The largest checkpoint read [bytes]: 4 GiB (a 512 x 512 grid's state is about 1 GiB).
 constexpr std::size_t kCheckpointFileLimit = std::size_t(4) << 30;
+
+/// The largest count of steps, rows or iterations a checkpoint may hold: 2^53.
+constexpr long kCountLimit = 1L << 53;
 
 Json vec(const VecX& v) { return Json(std::vector<double>(v.data(), v.data() + v.size())); }
 
@@ -37,6 +44,18 @@ class Reader {
   long integer(const std::string& key) const {
     const Json& v = at(key);
     if (!v.is_number_integer()) throw SceneError(where(key) + ": expected an integer");
+    return v.get<long>();
+  }
+  /// A count of a run (steps, rows, resumes): a whole number from 0 to limit, so that the
+  /// next one does not overflow (the default: 2^53, the counts a double holds exactly).
+  long count(const std::string& key, long limit = kCountLimit) const {
+    const Json& v = at(key);
+    if (!v.is_number_integer()) throw SceneError(where(key) + ": expected a whole number");
+    const bool inRange = v.is_number_unsigned() ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(limit)
+                                                : v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= limit;
+    if (!inRange)
+      throw SceneError(where(key) + ": " + v.dump() + " is outside 0 to " + std::to_string(limit) +
+                       ", a count no run reaches (the next one would overflow)");
     return v.get<long>();
   }
   bool boolean(const std::string& key) const {
@@ -104,7 +123,144 @@ RunStatus statusFromName(const std::string& s, const std::string& where) {
   throw SceneError(where + ": unknown status \"" + s + "\"");
 }
 
+/// The JSON of a checkpoint; a key given twice in one object is refused with its JSON path
+/// (nlohmann would keep the last one silently), as in scenes.
+Json parseCheckpointJson(const std::string& text) {
+  struct Level {
+    bool object;
+    std::string path, key;
+    std::set<std::string> keys;
+    long index = 0;
+  };
+  std::vector<Level> stack;
+  std::string duplicate;
+  auto childPath = [&]() -> std::string {
+    if (stack.empty()) return "";
+    Level& up = stack.back();
+    if (up.object) return up.path.empty() ? up.key : up.path + "." + up.key;
+    return up.path + "[" + std::to_string(up.index++) + "]";
+  };
+  auto callback = [&](int, Json::parse_event_t event, Json& parsed) {
+    using E = Json::parse_event_t;
+    if (event == E::object_start || event == E::array_start) {
+      std::string path = childPath();
+      stack.push_back({event == E::object_start, std::move(path), "", {}, 0});
+    } else if (event == E::object_end || event == E::array_end) {
+      if (!stack.empty()) stack.pop_back();
+    } else if (event == E::key && !stack.empty()) {
+      Level& top = stack.back();
+      top.key = parsed.get<std::string>();
+      if (!top.keys.insert(top.key).second && duplicate.empty())
+        duplicate = top.path.empty() ? top.key : top.path + "." + top.key;
+    } else if (event == E::value && !stack.empty() && !stack.back().object) {
+      ++stack.back().index;
+    }
+    return true;
+  };
+  Json j = Json::parse(text, callback);
+  if (!duplicate.empty())
+    throw SceneError(duplicate + ": given twice in one object (a checkpoint, like a scene, names each key once)");
+  return j;
+}
+
+/// The points.csv header of a scene, as CsvOutput writes it.
+std::string pointsHeader(const Scene& sc) {
+  std::string h = "t";
+  for (const TrackedPoint& p : sc.output.points) h += "," + p.name + "_x," + p.name + "_y," + p.name + "_z";
+  return h;
+}
+
+/// The header and the t of the row-th data row of a CSV file (NaN where it has fewer rows: the
+/// file is refused as too short by CsvOutput).
+std::pair<std::string, double> headerAndRowTime(const std::string& path, long row) {
+  std::ifstream in(path, std::ios::binary);
+  std::string header, line;
+  if (!std::getline(in, header)) return {"", std::nan("")};
+  for (long n = 0; n < row; ++n)
+    if (!std::getline(in, line) || in.eof()) return {header, std::nan("")};
+  char* end = nullptr;
+  const double t = std::strtod(line.c_str(), &end);
+  return {header, end != line.c_str() && *end == ',' ? t : std::nan("")};
+}
+
+/// Throws SceneError where the checkpoint's counters disagree with its t and its scene: rows,
+/// next output and the energy account's last t against the output times up to t (dynamics), the
+/// load level within [0, 1] (statics). A checkpoint edited by hand would otherwise leave a gap in
+/// the series, or report a run past its end "completed".
+void checkCounters(const Checkpoint& c, const Scene& sc) {
+  const RunRecord& g = c.state.record;
+  const double t = c.state.solver.t, last = c.state.energy.last.t;
+  if (g.status == RunStatus::NotStarted || g.rowsWritten == 0) return;  // restore() starts it over
+  const AnalysisSettings& an = sc.analysis;
+  const std::string at = " at state.solver.t = " + formatNumber(t, 17);
+  const std::string edited = ": the counters disagree (a checkpoint edited by hand?); start the run afresh";
+  if (an.kind == AnalysisSettings::Kind::Static && !(t >= 0 && t <= 1 + 1e-12))
+    throw SceneError("state.solver.t: the load level " + formatNumber(t, 17) + " is outside 0 to 1" + edited);
+  if (!an.dynamic()) return;
+  const double I = sc.output.interval, tol = 1e-9 * std::max(I, an.dt) + 1e-12 * std::abs(t);
+  const long n = g.nextOutput;
+  if (!(double(n - 1) * I <= t + tol && double(n) * I > t - tol))
+    throw SceneError("state.solver.t: t = " + formatNumber(t, 17) + " is not before the next output, state.progress." +
+                     "next_output = " + std::to_string(n) + " (t = " + formatNumber(double(n) * I, 17) +
+                     ", outputs every " + formatNumber(I, 17) + " s)" + edited);
+  // A row at t = 0 and at each output time before t, and one more at an end off the output
+  // grid (once for the run and for each resume).
+  if (g.rowsWritten < n || g.rowsWritten > n + g.resumes + 1)
+    throw SceneError("state.progress.rows_written: " + std::to_string(g.rowsWritten) + " rows" + at + ", but " +
+                     std::to_string(n) + " outputs are due by then (outputs every " + formatNumber(I, 17) + " s)" +
+                     edited);
+  if (!(last <= t + tol && last >= double(n - 1) * I - tol))
+    throw SceneError("state.energy.last.t: the energy account's last t = " + formatNumber(last, 17) +
+                     " is not between the last output (t = " + formatNumber(double(n - 1) * I, 17) + ") and t" + at +
+                     edited);
+}
+
 }  // namespace
+
+double checkpointIntervalFloor(const Scene& sc) {
+  const AnalysisSettings& an = sc.analysis;
+  if (an.kind == AnalysisSettings::Kind::Static) return an.steps > 0 ? 1.0 / an.steps : 0;
+  if (!an.dynamic()) return 0;
+  return an.kind == AnalysisSettings::Kind::Implicit && an.adaptive ? an.dtMin : an.dt;
+}
+
+void checkCheckpointInterval(double every, const Scene& sc, const std::string& name) {
+  const double floor = checkpointIntervalFloor(sc);
+  if (every >= floor * (1 - 1e-12)) return;
+  const AnalysisSettings& an = sc.analysis;
+  const std::string step = an.kind == AnalysisSettings::Kind::Static ? "load step (1 / analysis.steps = "
+                           : an.kind == AnalysisSettings::Kind::Implicit && an.adaptive
+                               ? "smallest step (analysis.dt_min = "
+                               : "step (analysis.dt = ";
+  throw std::invalid_argument(
+      name + " " + formatNumber(every, 17) + " is below the run's " + step + formatNumber(floor, 17) +
+      "): a run checkpoints at most once per step, and one at every step slows it many times; give at least " +
+      formatNumber(floor, 17));
+}
+
+void checkCheckpointFiles(const Checkpoint& c, const Scene& sc, const std::string& dir) {
+  const RunRecord& g = c.state.record;
+  if (g.status == RunStatus::NotStarted || g.rowsWritten == 0) return;
+  const auto [header, tPoints] = headerAndRowTime(dir + "/points.csv", g.rowsWritten);
+  const std::string expected = pointsHeader(sc);
+  if (!header.empty() && header != expected)
+    throw SceneError(dir + "/points.csv: its columns are " + header + ", but the checkpoint's scene (scene.output." +
+                     "points) writes " + expected + ": these files are not that checkpoint's run");
+  const auto [energyHeader, tEnergy] = headerAndRowTime(dir + "/energy.csv", g.rowsWritten);
+  (void)energyHeader;
+  const double t = c.state.solver.t;
+  for (const auto& [name, rowT] : {std::pair{"points.csv", tPoints}, std::pair{"energy.csv", tEnergy}}) {
+    if (std::isnan(rowT)) continue;  // too few rows: CsvOutput refuses them
+    const double I = sc.analysis.dynamic() ? sc.output.interval : 0;
+    const double earliest = I > 0 ? double(g.nextOutput - 1) * I : 0;
+    const double tol = 1e-9 * std::max(I, sc.analysis.dt) + 1e-12 * std::abs(t);
+    if (!(rowT <= t + tol && rowT >= earliest - tol))
+      throw SceneError(dir + "/" + name + ": its row " + std::to_string(g.rowsWritten) + " (the last the checkpoint " +
+                       "counts, state.progress.rows_written) is at t = " + formatNumber(rowT, 17) +
+                       ", not at the last output before the checkpoint's t = " + formatNumber(t, 17) +
+                       ": these files are not that checkpoint's run");
+  }
+}
 
 Json resolvedSceneJson(const Scene& sc) {
   Json j = sc.json;
@@ -195,18 +351,20 @@ RunState runStateFromJson(const Json& j) {
   const Reader p = root.object("progress");
   RunRecord& g = s.record;
   g.status = statusFromName(p.string("status"), p.where("status"));
-  g.steps = p.integer("steps");
-  g.rejectedSteps = p.integer("rejected_steps");
-  g.newtonIterations = p.integer("newton_iterations");
-  g.tangentEvaluations = p.integer("tangent_evaluations");
-  g.rowsWritten = p.integer("rows_written");
-  g.nextOutput = p.integer("next_output");
+  g.steps = p.count("steps");
+  g.rejectedSteps = p.count("rejected_steps");
+  g.newtonIterations = p.count("newton_iterations");
+  g.tangentEvaluations = p.count("tangent_evaluations");
+  g.rowsWritten = p.count("rows_written");
+  g.nextOutput = p.count("next_output");
   g.stepSize = p.number("step_size");
   g.maxEnergyError = p.number("energy_error_max");
   g.finalEnergyError = p.number("energy_error_final");
   g.stableStep = p.number("stable_step");
   g.wallSeconds = p.number("wall_seconds");
-  g.resumes = static_cast<int>(p.integer("resumes"));
+  if (!(g.wallSeconds >= 0) || !std::isfinite(g.wallSeconds))
+    throw SceneError(p.where("wall_seconds") + ": expected a time >= 0 [s], got " + p.at("wall_seconds").dump());
+  g.resumes = static_cast<int>(p.count("resumes", INT_MAX - 1));
   const Json& w = p.at("warnings");
   if (!w.is_array()) throw SceneError(p.where("warnings") + ": expected an array of strings");
   for (const Json& s1 : w) g.warnings.push_back(s1.is_string() ? s1.get<std::string>() : s1.dump());
@@ -248,8 +406,10 @@ Checkpoint readCheckpoint(const std::string& path) {
     throw SceneError(path + ": not a checkpoint: it " + tooLargeSentence(kCheckpointFileLimit, "a checkpoint"));
   Json j;
   try {
-    j = Json::parse(*text);
-  } catch (const Json::parse_error& e) { throw SceneError(path + ": not a complete checkpoint (" + e.what() + ")"); }
+    j = parseCheckpointJson(*text);
+  } catch (const Json::parse_error& e) {
+    throw SceneError(path + ": not a complete checkpoint (" + e.what() + ")");
+  } catch (const SceneError& e) { throw SceneError(path + ": " + e.what()); }
   try {
     const Reader r(j, "");
     if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
@@ -276,6 +436,10 @@ Scene checkpointScene(const Checkpoint& c, const std::vector<std::string>& overr
       throw SceneError("--set " + key + ": a resumed run keeps its scene; only analysis.t_end can change");
   }
   Scene sc = sceneFromJson(c.scene, c.source, overrides);
+  checkCounters(c, sc);
+  try {
+    if (c.every > 0) checkCheckpointInterval(c.every, sc, "checkpoint_every:");  // 0: not read from a file
+  } catch (const std::invalid_argument& e) { throw SceneError(e.what()); }
   // A resumed run goes on from its checkpoint: a t_end before the checkpoint's t (beyond the
   // tolerance of the end itself) would report a run past its end, and a failed one "completed"
   // (issue 23, item 8). Refused, so that the files keep saying how the run ended.

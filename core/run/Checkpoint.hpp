@@ -35,6 +35,17 @@ Checkpoint readCheckpoint(const std::string& path);
 /// it already is, a failed one "completed").
 Scene checkpointScene(const Checkpoint& c, const std::vector<std::string>& overrides);
 
+/// The smallest checkpoint interval of a scene's run: its step (analysis.dt, analysis.dt_min
+/// when adaptive) [s], the load step 1 / analysis.steps in statics; 0 where any will do.
+double checkpointIntervalFloor(const Scene& sc);
+/// Throws std::invalid_argument, naming the interval `name`, where every is below that floor (a
+/// checkpoint at every step at most; 1e-300 would write one at each step and slow the run).
+void checkCheckpointInterval(double every, const Scene& sc, const std::string& name);
+/// Throws SceneError where the files in dir are not those of the checkpoint's run: points.csv's
+/// columns not the scene's tracked points, or the row the checkpoint counts last (rows_written)
+/// not at the last output before its t. (Fewer rows than that: CsvOutput refuses them.)
+void checkCheckpointFiles(const Checkpoint& c, const Scene& sc, const std::string& dir);
+
 /// Writes DIR/checkpoint.json every `every` of simulated time (load level in statics) and at
 /// the end, naming the run `run`.
 class CheckpointOutput : public RunObserver {

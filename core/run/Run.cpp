@@ -10,6 +10,7 @@ namespace ancf {
 namespace {
 
 RunSummary runFrom(const Scene& sc, const Checkpoint* from, const RunOptions& opt) {
+  if (opt.checkpointEvery > 0) checkCheckpointInterval(opt.checkpointEvery, sc, "--checkpoint-every");
   Simulation sim(sc, opt.stop);
   if (from) sim.restore(from->state);
   std::unique_ptr<OutputFolder> own;  // first: released last, after every file is complete
@@ -28,6 +29,7 @@ RunSummary runFrom(const Scene& sc, const Checkpoint* from, const RunOptions& op
     }
     for (const char* f : {"points.csv", "energy.csv", "summary.json"}) folder->add(f);
     if (opt.checkpointEvery > 0) folder->add("checkpoint.json");
+    if (from) checkCheckpointFiles(*from, sc, opt.outDir);  // before the files are cut back
     summary = std::make_unique<SummaryOutput>(opt.outDir);  // reserves summary.json's space first
     csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->state.record.rowsWritten : -1);
     sim.addObserver(*csv);

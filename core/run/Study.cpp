@@ -45,9 +45,21 @@ Refinement refinementOf(const std::string& key) {
   if (k == "dt" || k == "dt_max" || k == "dt_min") return {Refinement::Way::Smaller, 2};
   if (k == "error_tol" || k == "newton_tol") return {Refinement::Way::Smaller, 10};
   if (k == "nx" || k == "ny" || k == "steps") return {Refinement::Way::Larger, 2};
+  // More Newton iterations allowed: the largest given (a step that needs more fails, it is not
+  // more accurate; issue 23, item 21: the first value, 1, failed).
+  if (k == "newton_max_iter") return {Refinement::Way::Larger, 1, 0, 1e300};
   if (k == "in_plane") return {Refinement::Way::Larger, 1, 1, 10};
   if (k == "thickness" && key.rfind("quadrature.", 0) == 0) return {Refinement::Way::Larger, 1, 1, 5};
   return {};
+}
+
+/// Settings that choose a method, not the problem: with the step refined, every value tends to
+/// the same answer, so the automatic reference may take any (the first).
+bool choosesAMethod(const std::string& key) {
+  static const std::set<std::string> methods = {"analysis.kind",     "analysis.scheme",   "analysis.rho_inf",
+                                                "analysis.alpha",    "analysis.jacobian", "analysis.adaptive",
+                                                "analysis.inversion"};
+  return methods.count(key) > 0;
 }
 
 bool isNumber(const std::string& s, double* v) {
@@ -187,6 +199,78 @@ std::vector<std::string> autoReferenceOverrides(const StudyPlan& plan) {
     out.push_back(s.key + "=" + value);
   }
   return out;
+}
+
+std::string autoReferenceRefusal(const StudyPlan& plan) {
+  for (const StudySweep& s : plan.sweeps) {
+    if (s.values.size() < 2 || choosesAMethod(s.key)) continue;
+    const Refinement r = refinementOf(s.key);
+    bool numeric = r.way != Refinement::Way::None;
+    double v = 0;
+    for (const std::string& value : s.values) numeric = numeric && isNumber(value, &v);
+    if (!numeric)
+      return "--sweep " + s.key +
+             " changes the problem, not its resolution: no value of it is finer than another, "
+             "so there is no reference to refine; give --reference FILE (a points.csv) to compare the cases";
+  }
+  return "";
+}
+
+unsigned long long studyCaseCount(const StudyPlan& plan) {
+  unsigned long long n = 1;
+  const unsigned long long cap = 1ULL << 62;
+  for (const StudySweep& s : plan.sweeps)
+    n = s.values.empty() ? 0 : n > cap / s.values.size() ? cap : std::min(cap, n * s.values.size());
+  return n;
+}
+
+void checkReference(const PointHistory& ref, const Scene& sc, const std::string& source) {
+  std::string names;
+  bool shared = false;
+  for (const TrackedPoint& p : sc.output.points) {
+    names += (names.empty() ? "" : ", ") + p.name;
+    for (size_t i = 0; i + 2 < ref.columns.size(); i += 3)
+      shared = shared || (ref.columns[i] == p.name + "_x" && ref.columns[i + 1] == p.name + "_y" &&
+                          ref.columns[i + 2] == p.name + "_z");
+  }
+  std::string columns;
+  for (const std::string& c : ref.columns) columns += (columns.empty() ? "" : ",") + c;
+  if (!shared)
+    throw SceneError(source + ": its columns (t," + columns + ") hold none of the scene's tracked points (" + names +
+                     ", as NAME_x,NAME_y,NAME_z): no error could be computed");
+  if (ref.t.empty()) throw SceneError(source + ": a header and no rows: no error could be computed");
+  constexpr double kLargest = 1e150;  // |r - r_ref|^2 stays finite
+  for (size_t r = 0; r < ref.t.size(); ++r) {
+    if (r > 0 && !(ref.t[r] > ref.t[r - 1]))
+      throw SceneError(source + ":" + std::to_string(r + 2) + ": t = " + formatNumber(ref.t[r], 17) +
+                       " does not come after the row before's t = " + formatNumber(ref.t[r - 1], 17) +
+                       " (a reference is in the order of t)");
+    bool small = std::abs(ref.t[r]) <= kLargest;
+    for (double v : ref.rows[r]) small = small && std::abs(v) <= kLargest;
+    if (!small)
+      throw SceneError(source + ":" + std::to_string(r + 2) + ": a value beyond +-" + formatNumber(kLargest) +
+                       ", no position or time of a run: no error could be computed");
+  }
+  const double end = sc.analysis.dynamic() ? sc.analysis.tEnd : 1.0;
+  const double eps = 1e-9 * std::max(1.0, end);
+  if (ref.t.back() < -eps || ref.t.front() > end + eps)
+    throw SceneError(source + ": its times " + formatNumber(ref.t.front()) + " to " + formatNumber(ref.t.back()) +
+                     " do not overlap the cases' 0 to " + formatNumber(end) + ": no error could be computed");
+}
+
+PointHistory readReference(const StudyPlan& plan, const std::vector<std::string>& overrides, std::string& text) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(plan.reference, ec))
+    throw SceneError("--reference " + plan.reference +
+                     (std::filesystem::exists(plan.reference, ec)
+                          ? ": not a file (a folder, a device or a FIFO); give a points.csv"
+                          : ": no such file; give a points.csv, or auto"));
+  text = readTextFile(plan.reference);
+  const std::string source = "--reference " + plan.reference;
+  if (text.empty()) throw SceneError(source + ": an empty file, not a points.csv");
+  const PointHistory ref = parsePointHistory(text, source);
+  checkReference(ref, loadSceneFile(plan.scenePath, overrides), source);
+  return ref;
 }
 
 PointHistory parsePointHistory(const std::string& text, const std::string& source) {

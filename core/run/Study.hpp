@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "RunSummary.hpp"
+#include "Scene.hpp"
 #include "SceneSpec.hpp"
 #include "Stop.hpp"
 
@@ -67,6 +68,17 @@ std::vector<StudyCase> studyCases(const StudyPlan& plan);
 /// elsewhere on the new mesh).
 std::vector<std::string> autoReferenceOverrides(const StudyPlan& plan);
 
+/// Empty where the automatic reference is sound; otherwise the sentence why it is not: a
+/// swept setting with several values that is neither ordered by fineness (refinementRules) nor
+/// a choice of method (scheme, jacobian, kind, ...), e.g. a load or a material: the reference
+/// would be one of the cases' problems, not a finer one.
+std::string autoReferenceRefusal(const StudyPlan& plan);
+
+/// The number of cases of the plan (the product of the sweeps' value counts; saturated at 2^62).
+unsigned long long studyCaseCount(const StudyPlan& plan);
+/// More cases than this are refused unless asked for (--yes).
+constexpr unsigned long long kStudyCaseLimit = 10000;
+
 /// Tracked points of a run: the header and rows of points.csv.
 struct PointHistory {
   std::vector<std::string> columns;  ///< NAME_x, NAME_y, NAME_z, … (without t)
@@ -74,6 +86,14 @@ struct PointHistory {
   std::vector<std::vector<double>> rows;
 };
 PointHistory parsePointHistory(const std::string& csvText, const std::string& source);
+
+/// Throws SceneError naming source where a reference cannot give errors for the scene's cases:
+/// none of the scene's tracked points among its columns, no rows, times out of order, a value
+/// beyond ±1e150 (its squared distances would overflow), or times that do not overlap 0 to t_end.
+void checkReference(const PointHistory& ref, const Scene& sc, const std::string& source);
+/// plan.reference read (into text) and checked against the scene with these overrides: a
+/// regular, non-empty points.csv that checkReference accepts; SceneError otherwise.
+PointHistory readReference(const StudyPlan& plan, const std::vector<std::string>& overrides, std::string& text);
 
 /// The errors of a case against the reference, interpolated linearly in t at the case's rows
 /// (rows outside the reference's time span are skipped).
