@@ -576,12 +576,14 @@ TEST(Cli, AbsurdRunsAreWarnedAbout) {
   // not from dt_min (dt / 1e4: "asks for 4e+07 steps" on every adaptive run before).
   std::ostringstream adaptive;
   cli::PaceWarning upFront(adaptive);
-  Simulation s3(loadSceneFile(scene("pendulum-1element"), {"analysis.adaptive=true"}));
+  const Scene adaptiveScene = loadSceneFile(scene("pendulum-1element"), {"analysis.adaptive=true"});
+  Simulation s3(adaptiveScene);
   upFront.started(s3);
   EXPECT_EQ(adaptive.str(), "");
   std::ostringstream tiny;
   cli::PaceWarning tinyStart(tiny);
-  Simulation s4(loadSceneFile(scene("pendulum-1element"), {"analysis.adaptive=true", "analysis.dt=1e-9"}));
+  const Scene tinyScene = loadSceneFile(scene("pendulum-1element"), {"analysis.adaptive=true", "analysis.dt=1e-9"});
+  Simulation s4(tinyScene);
   tinyStart.started(s4);
   EXPECT_NE(tiny.str().find("asks for 2e+09 steps (dt = 1e-09 s, the initial adaptive step)"), std::string::npos)
       << tiny.str();

@@ -49,6 +49,8 @@ class Simulation {
   /// The scene must outlive the Simulation. stop (may be null) is polled before every step and
   /// inside Newton, power and load-step loops.
   explicit Simulation(const Scene& scene, StopFlag stop = nullptr);
+  /// A temporary scene would die before the Simulation that refers to it: refused at compile time.
+  explicit Simulation(Scene&& scene, StopFlag stop = nullptr) = delete;
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
