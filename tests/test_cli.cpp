@@ -303,6 +303,34 @@ TEST(Cli, SigtermStopsARunThatThenResumesBitForBit) {
   EXPECT_EQ(readFile(straight + "/energy.csv"), readFile(d + "/energy.csv"));
 }
 
+// A multibody run (plate on a swinging arm: body coordinates, multipliers and the reactions'
+// memory in the checkpoint) stopped at t = 0.07 s and resumed twice, to 0.14 s and 0.2 s, writes
+// the same points.csv, bodies.csv, joints.csv and energy.csv as the run that never stopped.
+TEST(Cli, MultibodyRunResumesToTheSameFilesBitForBit) {
+  const std::string d = outDir("resume-multibody"), straight = outDir("resume-multibody-straight");
+  std::filesystem::remove_all(d);
+  std::filesystem::remove_all(straight);
+  const Result first = ancfCli({"run", scene("plate-on-swinging-arm"), "--out", d, "--quiet", "--checkpoint-every",
+                                "0.05", "--set", "analysis.t_end=0.07"});
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_TRUE(Json::parse(readFile(d + "/checkpoint.json"))["state"]["solver"].contains("bodies"));
+  const Result second = ancfCli({"run", "--resume", d, "--quiet", "--set", "analysis.t_end=0.14"});
+  ASSERT_EQ(second.code, 0) << second.err;
+  const Result third = ancfCli({"run", "--resume", d, "--quiet", "--set", "analysis.t_end=0.2"});
+  ASSERT_EQ(third.code, 0) << third.err;
+  EXPECT_EQ(Json::parse(readFile(d + "/summary.json"))["resumes"], 2);
+  const Result whole =
+      ancfCli({"run", scene("plate-on-swinging-arm"), "--out", straight, "--quiet", "--set", "analysis.t_end=0.2"});
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  for (const char* f : {"points.csv", "bodies.csv", "joints.csv", "energy.csv"}) {
+    const std::string a = readFile(straight + "/" + f), b = readFile(d + "/" + f);
+    EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 42) << f;  // the header and t = 0, 0.005, ..., 0.2
+    EXPECT_EQ(a, b) << f;
+  }
+  EXPECT_NE(readFile(d + "/bodies.csv").find("arm_qw"), std::string::npos);
+  EXPECT_NE(readFile(d + "/joints.csv").find("shoulder_fx"), std::string::npos);
+}
+
 // Output that cannot be written is a failure, not exit 0 (issue: `ancf eval … > /dev/full`).
 TEST(Cli, AFullStandardOutputIsAnError) {
   const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
