@@ -50,11 +50,18 @@ double frequencyUnit() {
 /// flapwise velocity in the shape of the uniform-load deflection φ(X) = X²(6 − 4X + X²)/3 (close
 /// to the first mode), then time `halfPeriods` + 1 zero crossings of the tip's z.
 double flapFrequency(int nx, double Omega, int halfPeriods, double dt, double Ts) {
-  const double guess = 2 * M_PI / (3.5 * frequencyUnit());
-  const double tEnd = Ts + 0.05 + (halfPeriods + 2) * guess / 2;
+  // The kick 50 ms after the spin-up; at once without spin (a strip left at rest for long, with
+  // no load at all, meets Newton's relative test at the roundoff of a zero residual).
+  const double tKick = Omega > 0 ? Ts + 0.05 : 0.0, guess = 2 * M_PI / (3.5 * frequencyUnit());
+  const double tEnd = tKick + (halfPeriods + 2) * guess / 2;
   const Scene sc = sceneFromJson(southwellStrip(nx, Omega, Ts, tEnd, dt), "southwell");
   Simulation sim(sc);
-  while (sim.state().solver.t < Ts + 0.05 - 1e-12) EXPECT_TRUE(sim.advance());
+  EXPECT_TRUE(sim.advance());  // the start: t = 0
+  while (sim.state().solver.t < tKick - 1e-12)
+    if (!sim.advance()) {
+      ADD_FAILURE() << "the spin-up ended: " << sim.summary().message;
+      return 0;
+    }
   RunState kicked = sim.state();
   State& s = kicked.solver;
   const VecX e0 = initialState(sc.model).e;

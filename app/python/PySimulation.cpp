@@ -199,6 +199,52 @@ py::dict PySimulation::points() const {
   return out;
 }
 
+namespace {
+
+py::array_t<double> numbers(std::initializer_list<double> values) {
+  py::array_t<double> a(static_cast<py::ssize_t>(values.size()));
+  py::ssize_t i = 0;
+  for (double v : values) a.mutable_at(i++) = v;
+  return a;
+}
+
+}  // namespace
+
+py::dict PySimulation::bodies() const {
+  checkNotSteppedElsewhere("bodies");
+  const Multibody& mb = scene_->multibody;
+  const MultibodyState& s = sim_.state().solver.bodies;
+  py::dict out;
+  for (int k = 0; k < mb.bodyCount(); ++k) {
+    const Vec3 r = mb.position(s.q, k), v = mb.position(s.v, k), w = mb.angularVelocity(s.q, s.v, k);
+    const Eigen::Vector4d q = mb.quaternion(s.q, k);
+    py::dict b;
+    b["position"] = numbers({r.x(), r.y(), r.z()});
+    b["orientation"] = numbers({q[0], q[1], q[2], q[3]});
+    b["velocity"] = numbers({v.x(), v.y(), v.z()});
+    b["angular_velocity"] = numbers({w.x(), w.y(), w.z()});
+    out[py::str(mb.spec().bodies[static_cast<size_t>(k)].name)] = b;
+  }
+  return out;
+}
+
+py::dict PySimulation::joints() const {
+  checkNotSteppedElsewhere("joints");
+  const Multibody& mb = scene_->multibody;
+  const State& s = sim_.state().solver;
+  py::dict out;
+  for (int k = 0; k < static_cast<int>(mb.spec().joints.size()); ++k) {
+    const auto [f, m] = s.bodies.lambda.size() == mb.constraintCount()
+                            ? mb.jointReaction(s.e, s.bodies.q, s.t, s.bodies.lambda, k)
+                            : std::pair<Vec3, Vec3>{Vec3::Zero(), Vec3::Zero()};
+    py::dict j;
+    j["force"] = numbers({f.x(), f.y(), f.z()});
+    j["moment"] = numbers({m.x(), m.y(), m.z()});
+    out[py::str(mb.spec().joints[static_cast<size_t>(k)].name)] = j;
+  }
+  return out;
+}
+
 RunState PySimulation::state() const {
   checkNotSteppedElsewhere("state");
   return sim_.state();
@@ -264,6 +310,9 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly("v", &PySimulation::v)
       .def_property_readonly("a", &PySimulation::a)
       .def("points", &PySimulation::points)
+      .def("bodies", &PySimulation::bodies,
+           "name -> {position, orientation [w, x, y, z], velocity, angular_velocity} of each rigid body now.")
+      .def("joints", &PySimulation::joints, "name -> {force, moment} of each joint's reaction now (joints.csv).")
       .def("state", &PySimulation::state)
       .def("restore", &PySimulation::restore, py::arg("state"))
       .def("stop", &PySimulation::stop, "Ask the run to stop (any thread); it ends \"stopped\".")

@@ -32,6 +32,12 @@ class PySimulation : public RunObserver {
   py::array v() const { return view(1); }
   py::array a() const { return view(2); }
   py::dict points() const;
+  /// name → {"position", "orientation" [w, x, y, z], "velocity", "angular_velocity"} of each
+  /// rigid body now (world frame; bodies.csv's columns and the centre's velocity).
+  py::dict bodies() const;
+  /// name → {"force", "moment"} of each joint now: what body1 exerts on body2, the moment about
+  /// the joint's point, world frame (joints.csv's columns); zero before the run has started.
+  py::dict joints() const;
   RunState state() const;
   void restore(const RunState& s);
   void stop() { stop_.store(true); }
