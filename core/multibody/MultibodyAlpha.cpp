@@ -43,15 +43,7 @@ VecX MultibodyAlpha::solveSaddle(const SparseMatrix& S, const VecX& top, const V
 void MultibodyAlpha::initialize(State& s) {
   const Model& m = m_;
   const int nf = m.freeCount(), nq = mb_.coordinateCount(), nc = mb_.constraintCount();
-  m.applyPrescribed(s.t, s.e, &s.v, &s.a);
-  AssemblyRequest req;
-  req.time = s.t;
-  req.allowInversion = ns_.allowInversion;
-  req.velocity = &s.v;
-  req.wantMatrix = true;
-  req.kK = 0;
-  req.kM = 1;
-  assemble(m, pattern_, s.e, req, forces_);
+  const AssemblyRequest req = assembleAtStart(m, pattern_, s, ns_.allowInversion, forces_);
   const SparseMatrix G = mb_.jacobian(m, s.e, s.bodies.q, s.t);
   const SparseMatrix S = saddleMatrix(m, mb_, forces_.A, G, s.t, 1.0, 0.0, VecX::Zero(nc));
   const SlotReader x = mb_.reader(s.e, s.bodies.q);

@@ -87,26 +87,9 @@ bool MultibodyStatics::newton(State& s, double tau, StepReport& rep, std::string
 }
 
 StepReport MultibodyStatics::step(State& s) {
-  const LoadStepping& ls = s.loadStepping;
-  const double tau = s.t;
-  double dtau = ls.step;
-  for (int cutbacks = 0;; ++cutbacks) {
-    const double target = std::min(1.0, tau + dtau);
-    State trial = s;
-    StepReport rep;
-    std::string history;
-    if (newton(trial, target, rep, history)) {
-      trial.loadStepping = {std::min(1.0 / st_.steps, 1.5 * dtau), tau, s.e};
-      s = std::move(trial);
-      return rep;
-    }
-    if (cutbacks >= st_.maxCutbacks)
-      throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                           "static Newton did not converge from load level " + formatNumber(tau) + " to " +
-                               formatNumber(target) + " after " + std::to_string(st_.maxCutbacks) +
-                               " step halvings; relative residuals of the last try: " + history);
-    dtau *= 0.5;
-  }
+  return stepLoadLevel(s, st_, [this](State& trial, double target, StepReport& rep, std::string& history) {
+    return newton(trial, target, rep, history);
+  });
 }
 
 }  // namespace ancf

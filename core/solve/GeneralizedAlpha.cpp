@@ -36,16 +36,22 @@ std::unique_ptr<GeneralizedAlpha> GeneralizedAlpha::hht(const Model& m, double a
   return std::unique_ptr<GeneralizedAlpha>(new GeneralizedAlpha(m, 0.0, -alpha, ns));
 }
 
-void GeneralizedAlpha::initialize(State& s) {
-  m_.applyPrescribed(s.t, s.e, &s.v, &s.a);
+AssemblyRequest assembleAtStart(const Model& m, const SystemPattern& pattern, State& s, bool allowInversion,
+                                AssemblyResult& out) {
+  m.applyPrescribed(s.t, s.e, &s.v, &s.a);
   AssemblyRequest req;
   req.time = s.t;
-  req.allowInversion = ns_.allowInversion;
+  req.allowInversion = allowInversion;
   req.velocity = &s.v;
   req.wantMatrix = true;
   req.kK = 0;
   req.kM = 1;
-  assemble(m_, pattern_, s.e, req, forces_);
+  assemble(m, pattern, s.e, req, out);
+  return req;
+}
+
+void GeneralizedAlpha::initialize(State& s) {
+  assembleAtStart(m_, pattern_, s, ns_.allowInversion, forces_);
   s.residual = forces_.Qk + forces_.Qd - forces_.Qe;
   VecX ap = VecX::Zero(m_.dofCount());
   for (const PrescribedCoordinate& p : m_.prescribed) ap[p.dof] = s.a[p.dof];

@@ -72,6 +72,12 @@ struct NewtonSettings {
   LinearSolverKind linearSolver = LinearSolverKind::Cholmod;
 };
 
+/// The start of an implicit run (GeneralizedAlpha, MultibodyAlpha): the prescribed coordinates
+/// at s.t, then the forces at (t, e, ė) and the mass matrix (k_K = 0, k_M = 1) into out, for the
+/// initial accelerations M ë = −R. Returns the request (velocity: &s.v), to assemble again.
+AssemblyRequest assembleAtStart(const Model& m, const SystemPattern& pattern, State& s, bool allowInversion,
+                                AssemblyResult& out);
+
 class GeneralizedAlpha : public Integrator {
  public:
   /// rhoInf ∈ [0, 1]: spectral radius at infinite frequency (1: no numerical damping).

@@ -166,30 +166,37 @@ const AssemblyResult& StaticSolver::initialize(State& s) {
   return forces_;
 }
 
-StepReport StaticSolver::step(State& s) {
-  const LoadStepping& ls = s.loadStepping;
+StepReport stepLoadLevel(State& s, const StaticSettings& st, const LevelNewton& newton) {
   const double tau = s.t;
-  double dtau = ls.step;
+  double dtau = s.loadStepping.step;
   for (int cutbacks = 0;; ++cutbacks) {
     const double target = std::min(1.0, tau + dtau);
     State trial = s;
-    // Secant predictor: extrapolate the last converged increment to the next load level.
-    if (tau > ls.previousLevel) trial.e += (target - tau) / (tau - ls.previousLevel) * (s.e - ls.previous);
     StepReport rep;
     std::string history;
-    if (staticNewton(m_, pattern_, solver_, trial, target, st_, rep, forces_, &history)) {
+    if (newton(trial, target, rep, history)) {
       // Grow back towards the nominal increment after a halving.
-      trial.loadStepping = {std::min(1.0 / st_.steps, 1.5 * dtau), tau, s.e};
+      trial.loadStepping = {std::min(1.0 / st.steps, 1.5 * dtau), tau, s.e};
       s = std::move(trial);
       return rep;
     }
-    if (cutbacks >= st_.maxCutbacks)
+    if (cutbacks >= st.maxCutbacks)
       throw NumericalError(NumericalError::Kind::NewtonDiverged,
                            "static Newton did not converge from load level " + formatNumber(tau) + " to " +
-                               formatNumber(target) + " after " + std::to_string(st_.maxCutbacks) +
+                               formatNumber(target) + " after " + std::to_string(st.maxCutbacks) +
                                " step halvings; relative residuals of the last try: " + history);
     dtau *= 0.5;
   }
+}
+
+StepReport StaticSolver::step(State& s) {
+  const LoadStepping& ls = s.loadStepping;
+  const double tau = s.t;
+  return stepLoadLevel(s, st_, [&](State& trial, double target, StepReport& rep, std::string& history) {
+    // Secant predictor: extrapolate the last converged increment to the next load level.
+    if (tau > ls.previousLevel) trial.e += (target - tau) / (tau - ls.previousLevel) * (s.e - ls.previous);
+    return staticNewton(m_, pattern_, solver_, trial, target, st_, rep, forces_, &history);
+  });
 }
 
 }  // namespace ancf

@@ -2,6 +2,7 @@
 // K − ∂Q_e/∂e, load levels τ ∈ (0, 1] with a secant predictor and step halvings where a level
 // does not converge, and a line search on the energy slope Δ·R(e + αΔ) (Crisfield).
 #pragma once
+#include <functional>
 #include <string>
 
 #include "Integrators.hpp"
@@ -55,5 +56,15 @@ class StaticSolver : public StaticStepper {
 /// history gets the relative residuals.
 bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s, double tau,
                   const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history);
+
+/// Converges `trial` (a copy of the last converged state, at its t) at load level `level`;
+/// false where Newton fails, `history` then holding its relative residuals.
+using LevelNewton = std::function<bool(State& trial, double level, StepReport& rep, std::string& history)>;
+
+/// The load stepping of every static solver: the next level min(1, τ + Δτ) by `newton`, Δτ
+/// halved where it fails (at most st.maxCutbacks times) and grown back by 1.5 towards 1/steps
+/// after a halving; s.loadStepping keeps Δτ and the previous level for the next call. Throws
+/// NumericalError(NewtonDiverged) with the last try's residuals; s is unchanged then.
+StepReport stepLoadLevel(State& s, const StaticSettings& st, const LevelNewton& newton);
 
 }  // namespace ancf
