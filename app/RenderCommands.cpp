@@ -9,6 +9,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <tuple>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -41,12 +42,13 @@ bool parseSize(const std::string& s, int& w, int& h) {
 int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::array<double, 6>& view,
                 const std::string& movie, double fps, const std::string& outDir, std::ostream& out, std::ostream& err) {
   render::OffscreenRenderer r(sc.model, ro);
+  r.setBodies(render::BodySet(sc));
   r.fitCamera(view);
   r.setRange(ro.range[0], ro.range[1]);
   render::MovieWriter mw(movie, ro.width, ro.height, fps);
   std::mutex mu;
   std::condition_variable cv;
-  std::deque<std::pair<VecX, double>> queue;
+  std::deque<std::tuple<VecX, double, VecX>> queue;  // e, t, the bodies' q
   bool done = false, abort = false;
   std::exception_ptr solverError;
   RunSummary sum;
@@ -58,7 +60,7 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
         std::unique_lock<std::mutex> lock(mu);
         cv.wait(lock, [&] { return queue.size() < 8 || abort; });
         if (abort) throw std::runtime_error("rendering stopped");
-        queue.emplace_back(s.e, s.t);
+        queue.emplace_back(s.e, s.t, s.bodies.q);
         cv.notify_all();
       };
       sum = runScene(sc, opt);
@@ -70,7 +72,7 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
   ProgressLine progress;
   try {
     for (;;) {
-      std::pair<VecX, double> item;
+      std::tuple<VecX, double, VecX> item;
       {
         std::unique_lock<std::mutex> lock(mu);
         cv.wait(lock, [&] { return !queue.empty() || done; });
@@ -79,8 +81,9 @@ int streamMovie(const Scene& sc, const render::RenderOptions& ro, const std::arr
         queue.pop_front();
         cv.notify_all();
       }
-      mw.add(r.render(item.first, item.second));
-      progress.show("render: frame " + std::to_string(mw.frames()) + ", t = " + std::to_string(item.second) + " s");
+      const auto& [e, t, q] = item;
+      mw.add(r.render(e, t, q));
+      progress.show("render: frame " + std::to_string(mw.frames()) + ", t = " + std::to_string(t) + " s");
     }
   } catch (...) {
     {
@@ -246,26 +249,29 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
 }
 
 /// Pass 2 of a render that is not streamed: the frames of the kept output steps.
+/// bodies: the bodies' coordinates q of each kept step (empty vectors in a scene without bodies).
 void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>& states,
-                  const std::vector<double>& times, std::ostream& out) {
+                  const std::vector<double>& times, const std::vector<VecX>& bodies, std::ostream& out) {
   const render::RenderOptions& ro = ra.ro;
   render::OffscreenRenderer r(sc.model, ro);
-  r.fitCamera(states);
+  r.setBodies(render::BodySet(sc));
+  r.fitCamera(states, bodies);
   if (!ra.fixedRange) {
     const auto range = r.fieldRange(states);
     r.setRange(range[0], range[1]);
   }
   if (!ra.png.empty() && ra.strobe) {
     // Configurations evenly spaced over the output steps, first and last included.
-    std::vector<VecX> shown;
+    std::vector<VecX> shown, shownBodies;
     std::vector<double> at;
     const size_t n = std::min<size_t>(static_cast<size_t>(ra.strobe), states.size());
     for (size_t k = 0; k < n; ++k) {
       const size_t i = n == 1 ? 0 : (k * (states.size() - 1) + (n - 1) / 2) / (n - 1);
       shown.push_back(states[i]);
+      shownBodies.push_back(bodies[i]);
       at.push_back(times[i]);
     }
-    render::writePng(r.renderStrobe(shown, at), ra.png);
+    render::writePng(r.renderStrobe(shown, at, shownBodies), ra.png);
     out << "wrote " << ra.png << " (" << n << " configurations from t = " << at.front() << " to " << at.back() << " s, "
         << ro.width << "x" << ro.height << ", field " << ro.field << ")\n";
   } else if (!ra.png.empty()) {
@@ -273,14 +279,14 @@ void renderFrames(const Scene& sc, const RenderArgs& ra, const std::vector<VecX>
     if (ra.time >= 0)
       for (size_t i = 0; i < times.size(); ++i)
         if (std::abs(times[i] - ra.time) < std::abs(times[k] - ra.time)) k = i;
-    render::writePng(r.render(states[k], times[k]), ra.png);
+    render::writePng(r.render(states[k], times[k], bodies[k]), ra.png);
     out << "wrote " << ra.png << " (t = " << times[k] << " s, " << ro.width << "x" << ro.height << ", field "
         << ro.field << ")\n";
   } else {
     render::MovieWriter mw(ra.movie, ro.width, ro.height, ra.fps);
     ProgressLine progress;
     for (size_t i = 0; i < states.size(); ++i) {
-      mw.add(r.render(states[i], times[i]));
+      mw.add(r.render(states[i], times[i], bodies[i]));
       progress.show("render: frame " + std::to_string(i + 1) + " of " + std::to_string(states.size()));
     }
     progress.done();
@@ -305,7 +311,7 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
     return streamMovie(sc, ra.ro, ra.view, ra.movie, ra.fps, ra.outDir, out, err);
 
   // Pass 1: the analysis, keeping the coordinates of each output step.
-  std::vector<VecX> states;
+  std::vector<VecX> states, bodies;
   std::vector<double> times;
   RunOptions opt;
   opt.outDir = ra.outDir;
@@ -313,12 +319,13 @@ int renderCommand(const std::vector<std::string>& a, std::ostream& out, std::ost
   opt.observers.push_back(&runProgress);
   opt.onOutput = [&](const State& s, const EnergyRow&) {
     states.push_back(s.e);
+    bodies.push_back(s.bodies.q);
     times.push_back(s.t);
   };
   const RunSummary sum = runScene(sc, opt);
   if (!sum.ok()) err << "ancf render: the analysis failed: " << sum.message << "\n";
   if (states.empty()) return AnalysisFailed;
-  renderFrames(sc, ra, states, times, out);  // pass 2
+  renderFrames(sc, ra, states, times, bodies, out);  // pass 2
   return sum.ok() ? Ok : AnalysisFailed;
 }
 
@@ -415,8 +422,10 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
     vtkFolder = std::make_unique<OutputFolder>(extras.vtkDir, what + " (VTK series)", kVtkSeriesFileKinds, inputs);
   OutputFolder* vtkInto = shared ? opt.folder : vtkFolder.get();
   std::unique_ptr<render::VtkSeriesWriter> vtk;
-  if (!extras.vtkDir.empty())
+  if (!extras.vtkDir.empty()) {
     vtk = std::make_unique<render::VtkSeriesWriter>(sc.model, extras.vtkDir, sc.output.sampling, sc.output.zeta);
+    vtk->setBodies(render::BodySet(sc));  // bodies_NNNNN.vtp in a multibody scene
+  }
   PlotData d;
   d.pts.resize(3 * sc.output.points.size());
   const ProfileSettings& pf = sc.output.profile;
@@ -424,7 +433,7 @@ RunSummary runWithExtras(const Scene& sc, const RunOptions& base, const RunExtra
     if (base.onOutput) base.onOutput(s, e);
     if (vtk) {
       for (const std::string& f : vtk->nextFiles()) vtkInto->add(f);
-      vtk->write(s.e, s.t);
+      vtk->write(s.e, s.t, s.bodies.q);
     }
     if (!extras.plots) return;
     d.t.push_back(s.t);

@@ -14,7 +14,7 @@ set(ANCF_RENDER_PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private CACHE INTERNAL "rend
 # ancf_render: the plate scene, VTK files, PNG frames and movies, window-agnostic; safe for the
 # GUI (no OSMesa).
 add_library(ancf_render STATIC private/SurfacePolyData.cpp SurfacePipeline.cpp ColorMap.cpp ModelMarks.cpp
-  HandleOverlay.cpp VtkExport.cpp Frame.cpp Movie.cpp)
+  BodyMarks.cpp HandleOverlay.cpp VtkExport.cpp Frame.cpp Movie.cpp)
 target_include_directories(ancf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${ANCF_RENDER_PRIVATE})
 target_link_libraries(ancf_render PUBLIC ancf_core ${VTK_LIBRARIES} PRIVATE ancf_warnings)
 vtk_module_autoinit(TARGETS ancf_render MODULES ${VTK_LIBRARIES})

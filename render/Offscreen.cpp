@@ -6,6 +6,7 @@
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -46,9 +47,21 @@ std::array<double, 2> OffscreenRenderer::fieldRange(const std::vector<VecX>& sta
   return impl_->pipe.fieldRange(states);
 }
 
-void OffscreenRenderer::fitCamera(const std::vector<VecX>& states) {
+void OffscreenRenderer::setBodies(const BodySet& set) { impl_->pipe.setBodies(set); }
+
+void OffscreenRenderer::fitCamera(const std::vector<VecX>& states, const std::vector<VecX>& qs) {
   impl_->win.makeCurrent();
-  impl_->pipe.fitCamera(states);
+  BodyMarks* bodies = impl_->pipe.bodies();
+  if (!bodies || qs.empty()) return impl_->pipe.fitCamera(states);
+  std::array<double, 6> b = impl_->pipe.statesBounds(states);
+  for (const VecX& q : qs) {
+    const std::array<double, 6> c = bodies->set().bounds(q);
+    for (int k = 0; k < 3; ++k) {
+      b[2 * k] = std::min(b[2 * k], c[2 * k]);
+      b[2 * k + 1] = std::max(b[2 * k + 1], c[2 * k + 1]);
+    }
+  }
+  impl_->pipe.fitCamera(b);
 }
 
 void OffscreenRenderer::fitCamera(const std::array<double, 6>& bounds) {
@@ -56,16 +69,19 @@ void OffscreenRenderer::fitCamera(const std::array<double, 6>& bounds) {
   impl_->pipe.fitCamera(bounds);
 }
 
-const Frame& OffscreenRenderer::render(const VecX& e, double t) {
+const Frame& OffscreenRenderer::render(const VecX& e, double t, const VecX& q) {
   impl_->win.makeCurrent();
   impl_->pipe.update(e, t);
+  if (BodyMarks* bodies = impl_->pipe.bodies()) bodies->place(q);
   impl_->win.renderInto(impl_->frame);
   return impl_->frame;
 }
 
-const Frame& OffscreenRenderer::renderStrobe(const std::vector<VecX>& states, const std::vector<double>& times) {
+const Frame& OffscreenRenderer::renderStrobe(const std::vector<VecX>& states, const std::vector<double>& times,
+                                             const std::vector<VecX>& qs) {
   impl_->win.makeCurrent();
   impl_->pipe.updateStrobe(states, times);
+  if (BodyMarks* bodies = impl_->pipe.bodies()) bodies->placeStrobe(qs);
   impl_->win.renderInto(impl_->frame);
   return impl_->frame;
 }

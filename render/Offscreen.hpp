@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "BodyMarks.hpp"
 #include "Frame.hpp"
 #include "Model.hpp"
 #include "RenderOptions.hpp"
@@ -23,12 +24,19 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  /// Sample the surface at coordinates e and render; the annotation shows time t.
-  const Frame& render(const VecX& e, double t);
-  /// Several states overlaid in one frame (a strobe picture of a motion).
-  const Frame& renderStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
-  /// Fit the camera to the bounds of the given states (call before a movie, so that it holds still).
-  void fitCamera(const std::vector<VecX>& states);
+  /// Draw the rigid bodies and joints of a multibody scene with every frame from now on
+  /// (nothing for an empty set); each frame then takes the bodies' coordinates State::bodies.q.
+  void setBodies(const BodySet& set);
+  /// Sample the surface at coordinates e and render; the annotation shows time t; the bodies
+  /// (where set) at their coordinates q.
+  const Frame& render(const VecX& e, double t, const VecX& q = VecX());
+  /// Several states overlaid in one frame (a strobe picture of a motion); the bodies at qs (one
+  /// per state, where set), the older ones faded.
+  const Frame& renderStrobe(const std::vector<VecX>& states, const std::vector<double>& times,
+                            const std::vector<VecX>& qs = {});
+  /// Fit the camera to the bounds of the given states (call before a movie, so that it holds
+  /// still), and of the bodies at qs where set.
+  void fitCamera(const std::vector<VecX>& states, const std::vector<VecX>& qs = {});
   /// Fit the camera to a box (xmin, xmax, ymin, ymax, zmin, zmax) [m].
   void fitCamera(const std::array<double, 6>& bounds);
   /// Fix the color range for the next frames (a movie keeps one range).

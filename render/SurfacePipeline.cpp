@@ -24,6 +24,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "BodyMarks.hpp"
 #include "ColorMap.hpp"
 #include "MidSurface.hpp"
 #include "ModelMarks.hpp"
@@ -88,6 +89,7 @@ struct SurfacePipeline::Impl {
   vtkSmartPointer<vtkLookupTable> lut, barLut;  ///< barLut: the same colors over the labels' range
   std::string colorMap;                         ///< resolved for the field (never "auto")
   std::unique_ptr<ModelMarks> marks;
+  std::unique_ptr<BodyMarks> bodies;
   vtkSmartPointer<vtkScalarBarActor> bar;
   vtkSmartPointer<vtkTextActor> text;
   bool cameraFixed = false;
@@ -657,8 +659,20 @@ std::array<double, 2> SurfacePipeline::fieldRange(const std::vector<VecX>& state
   return colorRangeFor(impl_->colorMap, impl_->opt.field, lo, hi);
 }
 
+void SurfacePipeline::setBodies(const BodySet& set) {
+  impl_->bodies.reset();
+  if (!set.empty()) impl_->bodies = std::make_unique<BodyMarks>(set, impl_->renderer);
+}
+
+BodyMarks* SurfacePipeline::bodies() { return impl_->bodies.get(); }
+
 void SurfacePipeline::fitCamera(const std::vector<VecX>& states) {
-  double b[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
+  impl_->placeCamera(statesBounds(states).data());
+  impl_->cameraFixed = true;
+}
+
+std::array<double, 6> SurfacePipeline::statesBounds(const std::vector<VecX>& states) const {
+  std::array<double, 6> b = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
   for (const VecX& e : states) {
     const std::vector<double> p =
         sampleMidSurface(impl_->model, drawnState(impl_->model, e, impl_->opt.deformationScale), 5).points;
@@ -668,8 +682,7 @@ void SurfacePipeline::fitCamera(const std::vector<VecX>& states) {
         b[2 * c + 1] = std::max(b[2 * c + 1], p[i + c]);
       }
   }
-  impl_->placeCamera(b);
-  impl_->cameraFixed = true;
+  return b;
 }
 
 void SurfacePipeline::fitCamera(const std::array<double, 6>& bounds) {

@@ -17,6 +17,8 @@ class vtkRenderer;  // VTK stays private: the GUI includes VTK itself to host th
 namespace ancf::render {
 
 class ModelMarks;
+class BodyMarks;
+class BodySet;
 
 /// A state sampled and turned into drawable data (VTK inside, opaque here): made on any thread
 /// by prepare(), shown on the UI thread by show().
@@ -69,6 +71,8 @@ class SurfacePipeline {
   void updateStrobe(const std::vector<VecX>& states, const std::vector<double>& times);
   void fitCamera(const std::vector<VecX>& states);
   void fitCamera(const std::array<double, 6>& bounds);
+  /// Bounds (x0, x1, y0, y1, z0, z1) of the drawn surfaces of the states [m] (what fitCamera fits).
+  std::array<double, 6> statesBounds(const std::vector<VecX>& states) const;
   /// The camera preset of the next fit: iso, top, bottom, front or side (throws std::invalid_argument
   /// for another name).
   void setCameraPreset(const std::string& name);
@@ -105,6 +109,11 @@ class SurfacePipeline {
   std::array<double, 6> shownBounds() const;
   /// Node labels, constraint and load symbols (shown on the next setArrows / frame).
   ModelMarks& marks();
+  /// Draw the rigid bodies and joints of a multibody scene (BodyMarks.hpp) in this renderer
+  /// from now on; placed by bodies()->place(q) with each state.
+  void setBodies(const BodySet& set);
+  /// The bodies drawn, or null (a scene without bodies, or before setBodies).
+  BodyMarks* bodies();
   /// The field's range over the states (symmetric about 0 for a diverging map, as the automatic range).
   std::array<double, 2> fieldRange(const std::vector<VecX>& states) const;
 

@@ -564,3 +564,140 @@ TEST(ModelMarks, PointLoadArrowEndsAtTheLoadedPoint) {
   render::OffscreenRenderer marked(sc.model, o);
   EXPECT_NE(plain.render(sc.model.initialPositions, 0).rgb, marked.render(sc.model.initialPositions, 0).rgb);
 }
+
+// --- Rigid bodies and joints (render/BodyMarks.hpp) -------------------------------------------
+
+#include <vtkCellData.h>
+#include <vtkGenericCell.h>
+
+#include "BodyMarks.hpp"
+#include "BodyPolyData.hpp"
+#include "Run.hpp"
+
+namespace {
+
+/// Bounds (x0, x1, y0, y1, z0, z1) of the cells of polydata pd whose `part` is `part`.
+std::array<double, 6> partBounds(vtkPolyData* pd, render::BodyPart part) {
+  std::array<double, 6> b{1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
+  vtkDataArray* parts = pd->GetCellData()->GetArray("part");
+  EXPECT_NE(parts, nullptr);
+  if (!parts) return b;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c) {
+    if (static_cast<int>(parts->GetTuple1(c)) != static_cast<int>(part)) continue;
+    double cb[6];
+    pd->GetCell(c)->GetBounds(cb);
+    for (int k = 0; k < 3; ++k) {
+      b[2 * k] = std::min(b[2 * k], cb[2 * k]);
+      b[2 * k + 1] = std::max(b[2 * k + 1], cb[2 * k + 1]);
+    }
+  }
+  return b;
+}
+
+/// The complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
+double ellipticK(double k) {
+  double a = 1, g = std::sqrt(1 - k * k);
+  for (int i = 0; i < 30; ++i) {
+    const double an = 0.5 * (a + g);
+    g = std::sqrt(a * g);
+    a = an;
+  }
+  return std::acos(-1.0) / (2 * a);
+}
+
+}  // namespace
+
+// The rigid pendulum released from 90° (bob 1 m from a revolute pivot about y, I_O = 1.02 kg m²):
+// a quarter period later, T/4 with T = 4 √(I_O/(m g d)) K(sin 45°), its bob is straight below
+// the pivot with a1 pointing down; half a period later it is level on the other side, a1 along −x.
+// The drawn sphere (radius 0.3464) and the a1 arrow of the exported polydata must be there.
+TEST(BodyMarks, RigidPendulumIsDrawnWhereTheClosedFormPutsIt) {
+  const double T = 4 * std::sqrt(1.02 / 9.81) * ellipticK(std::sqrt(0.5));
+  const double n = 600;  // steps per quarter period: the outputs fall on T/4 and T/2
+  auto exact = [](double x) {
+    std::ostringstream s;
+    s.precision(17);
+    s << x;
+    return s.str();
+  };
+  const Scene sc = loadSceneFile(scenePath("rigid-pendulum"),
+                                 {"analysis.t_end=" + exact(T / 2 + 0.1 * T / (4 * n)),
+                                  "analysis.dt=" + exact(T / (4 * n)), "output.interval=" + exact(T / 4)});
+  std::vector<VecX> qs;
+  std::vector<double> ts;
+  RunOptions opt;
+  opt.onOutput = [&](const State& s, const EnergyRow&) {
+    qs.push_back(s.bodies.q);
+    ts.push_back(s.t);
+  };
+  ASSERT_TRUE(runScene(sc, opt).ok());
+  ASSERT_GE(qs.size(), 3u);
+  const render::BodySet set(sc);
+  ASSERT_EQ(set.bodyCount(), 1);
+  EXPECT_EQ(set.shapes()[0].kind, render::BodyShape::Kind::Sphere);
+  const double r = 0.3464, arrow = set.triadLength(0);
+  EXPECT_NEAR(arrow, 0.7 * 2 * r, 1e-12);
+  // t = 0 (level, +x), T/4 (down), T/2 (level, −x): centre and a1 direction.
+  const Vec3 centre[3] = {{1, 0, 0}, {0, 0, -1}, {-1, 0, 0}};
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE("t = " + std::to_string(ts[k]));
+    ASSERT_NEAR(ts[k], k * T / 4, 1e-6 * T);
+    const std::string file = outPath("bodies_" + std::to_string(k) + ".vtp");
+    render::writeBodiesVtp(set, qs[k], file);
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* pd = reader->GetOutput();
+    const auto ball = partBounds(pd, render::BodyPart::Shape);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(0.5 * (ball[2 * c] + ball[2 * c + 1]), centre[k][c], 2e-3) << "component " << c;
+      EXPECT_NEAR(0.5 * (ball[2 * c + 1] - ball[2 * c]), r, 2e-3) << "component " << c;
+    }
+    // The a1 arrow runs from the centre outwards, radially: its far end is 1 + 0.7·2r from the pivot.
+    const auto a1 = partBounds(pd, render::BodyPart::TriadX);
+    const Vec3 lo(a1[0], a1[2], a1[4]), hi(a1[1], a1[3], a1[5]);
+    const Vec3 far = centre[k] * (1 + arrow);
+    for (int c = 0; c < 3; ++c)
+      if (centre[k][c] != 0) { EXPECT_NEAR(centre[k][c] > 0 ? hi[c] : lo[c], far[c], 3e-3) << "component " << c; }
+    // The revolute pivot: a short cylinder at the origin along y, and the anchor below it.
+    const auto pivot = partBounds(pd, render::BodyPart::Joint);
+    EXPECT_NEAR(pivot[2] + pivot[3], 0, 1e-6);  // VTK keeps points in float
+    EXPECT_GT(pivot[3] - pivot[2], 4 * (pivot[1] - pivot[0]));
+    EXPECT_NEAR(partBounds(pd, render::BodyPart::Anchor)[5], 0, 1e-6);  // its tip touches the joint
+  }
+  // Drawn in a picture: the bodies change it, and the camera takes them in.
+  render::RenderOptions ro;
+  ro.width = 160;
+  ro.height = 120;
+  render::OffscreenRenderer plain(sc.model, ro), drawn(sc.model, ro);
+  drawn.setBodies(set);
+  const VecX& e = sc.model.initialPositions;
+  plain.fitCamera({e});
+  drawn.fitCamera({e}, qs);
+  const render::Frame a = plain.render(e, ts[1]);
+  const render::Frame b = drawn.render(e, ts[1], qs[1]);
+  EXPECT_NE(a.rgb, b.rgb);
+}
+
+// A series of a multibody scene also writes bodies_NNNNN.vtp, listed in run.pvd and in nextFiles().
+TEST(VtkExport, SeriesOfAMultibodySceneWritesTheBodies) {
+  const Scene sc = loadSceneFile(scenePath("plate-on-swinging-arm"));
+  const std::string dir = outPath("series-bodies");
+  fs::remove_all(dir);
+  render::VtkSeriesWriter w(sc.model, dir, 3);
+  const render::BodySet set(sc);
+  w.setBodies(set);
+  EXPECT_EQ(w.nextFiles(),
+            (std::vector<std::string>{"surface_00000.vtp", "nodes_00000.vtp", "bodies_00000.vtp", "run.pvd"}));
+  w.write(sc.model.initialPositions, 0, set.initial());
+  ASSERT_TRUE(fs::exists(dir + "/bodies_00000.vtp"));
+  std::ifstream in(w.collection());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find("part=\"2\" file=\"bodies_00000.vtp\""), std::string::npos);
+  // The arm's box (0.5 × 0.04 × 0.04, centre (−0.25, 0, 0)) at t = 0.
+  const auto box = partBounds(render::bodiesPolyData(set, set.initial()), render::BodyPart::Shape);
+  EXPECT_NEAR(box[0], -0.5, 1e-6);  // VTK keeps points in float
+  EXPECT_NEAR(box[1], 0, 1e-6);
+  EXPECT_NEAR(box[3] - box[2], 0.04, 1e-6);
+}

@@ -53,6 +53,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   updateTitle();
   shape_ = scene_.model.initialPositions;
   view_ = new PlateView(scene_.model, viewOptions(scene_), this);
+  view_->setBodies(render::BodySet(scene_));
   setCentralWidget(view_);
 
   editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), scene_.model.mesh.lengthScale(), this);
@@ -287,6 +288,7 @@ void MainWindow::showShape() {
   shownSnapshot_ = nullptr;
   view_->setEditable(true);
   view_->showState(shape_, 0.0);
+  view_->showBodies(VecX());
 }
 
 void MainWindow::resetShape() {

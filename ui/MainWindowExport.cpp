@@ -124,6 +124,7 @@ bool MainWindow::exportMovie(const QString& path, double fps) {
     render::MovieWriter mw(path.toStdString(), first.width, first.height, fps);
     for (size_t i = 0; i < snaps.size() && ok; ++i) {
       view_->showStateNow(snaps[i]->e, snaps[i]->t);
+      view_->showBodies(snaps[i]->bodies);
       mw.add(grabFrame());
       progress.setValue(static_cast<int>(i + 1));
       if (progress.wasCanceled()) ok = false;

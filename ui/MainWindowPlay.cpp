@@ -261,6 +261,7 @@ void MainWindow::showSnapshot(int i) {
     // A frame of the run is not the shape being edited (t = 0 of a finished run is).
     view_->setEditable(!worker_.running() && s.e == shape_);
     view_->showState(s.e, s.t);
+    view_->showBodies(s.bodies);
   }
   view_->markElement(invertedElementAt(i));
   const bool statics = scene_.analysis.kind == AnalysisSettings::Kind::Static;

@@ -242,10 +242,37 @@ void PlateView::showStateNow(const VecX& e, double t) {
   pipe_->show(*pipe_->prepare(e, t, fullSampling_, geometry_), false);
   pipe_->setArrows(drawnState());
   if (pendingFit_) {
-    pipe_->fitCamera(std::vector<VecX>{drawnState()});
+    fitShown();
     pendingFit_ = false;
   }
   requestRender();
+}
+
+void PlateView::setBodies(const render::BodySet& set) {
+  pipe_->setBodies(set);
+  bodies_.resize(0);
+  showBodies(VecX());
+}
+
+void PlateView::showBodies(const VecX& q) {
+  render::BodyMarks* b = pipe_->bodies();
+  if (!b) return;
+  bodies_ = q.size() ? q : b->set().initial();
+  b->place(bodies_);
+  requestRender();
+}
+
+void PlateView::fitShown() {
+  const std::vector<VecX> shown{drawnState()};
+  render::BodyMarks* b = pipe_->bodies();
+  if (!b || bodies_.size() == 0) return pipe_->fitCamera(shown);
+  std::array<double, 6> box = pipe_->statesBounds(shown);
+  const std::array<double, 6> c = b->set().bounds(bodies_);
+  for (int k = 0; k < 3; ++k) {
+    box[2 * k] = std::min(box[2 * k], c[2 * k]);
+    box[2 * k + 1] = std::max(box[2 * k + 1], c[2 * k + 1]);
+  }
+  pipe_->fitCamera(box);
 }
 
 bool PlateView::waitForFrame(int timeoutMs) {
@@ -271,7 +298,7 @@ void PlateView::takeFrame() {
   unpaintedFrameAt_ = r->requestedAt;
   ++framesShown_;
   if (pendingFit_) {  // fit the camera once, then leave it to the user
-    pipe_->fitCamera(std::vector<VecX>{drawnState()});
+    fitShown();
     pendingFit_ = false;
   }
   // Queued, not drawn here: the mouse moves waiting now go first, so that the worker samples
@@ -366,7 +393,7 @@ void PlateView::setCameraPreset(const std::string& name) {
 }
 
 void PlateView::fitView() {
-  pipe_->fitCamera(std::vector<VecX>{drawnState()});
+  fitShown();
   requestRender();
 }
 

@@ -27,6 +27,7 @@
 #include <vtkSmartPointer.h>
 
 #include "FrameSampler.hpp"
+#include "BodyMarks.hpp"
 #include "HandleOverlay.hpp"
 #include "Manipulation.hpp"
 #include "ModelMarks.hpp"
@@ -52,6 +53,11 @@ class PlateView : public QWidget {
   void showState(const VecX& e, double t);
   /// The same, sampled here and now (exports, tests).
   void showStateNow(const VecX& e, double t);
+  /// Draw the rigid bodies and joints of a multibody scene (render::BodyMarks; nothing for a
+  /// scene without them), where they are at t = 0 until showBodies.
+  void setBodies(const render::BodySet& set);
+  /// The bodies at their coordinates q (a run's State::bodies.q; empty: where they are at t = 0).
+  void showBodies(const VecX& q);
   /// Wait (processing events) until the newest requested frame is on screen; false on timeout.
   bool waitForFrame(int timeoutMs = 10000);
   /// Draw a frame soon (once for any number of requests before it), or now: VTK's render, then
@@ -188,6 +194,9 @@ class PlateView : public QWidget {
   bool follow_ = false;
   int markedElement_ = -1;
   void placeMarker();
+  VecX bodies_;  ///< the bodies' coordinates drawn (empty: no bodies)
+  /// Fit the camera to the drawn shape and the bodies.
+  void fitShown();
   int fullSampling_ = 9, dragSampling_ = 9, maxDragSampling_ = 9;
   static constexpr double kSlowDrag = 0.040, kFastDrag = 0.020;  ///< [s], see dragSampling()
   double dragLatency_ = 0;

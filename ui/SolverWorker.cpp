@@ -33,6 +33,7 @@ void SolverWorker::start(const Scene& scene, bool paused) {
       snap->serial = ++serial;
       snap->t = s.t;
       snap->e = s.e;
+      snap->bodies = s.bodies.q;
       snap->energy = row;
       snap->progress = tEnd > 0 ? std::clamp(s.t / tEnd, 0.0, 1.0) : 1.0;
       snap->record = sim.state().record;

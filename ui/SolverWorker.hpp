@@ -25,6 +25,7 @@ struct Snapshot {
   long serial = 0;      ///< 1, 2, … in publication order
   double t = 0;         ///< time [s], or the load factor τ of a static analysis
   VecX e;               ///< the coordinates at t
+  VecX bodies;          ///< the rigid bodies' coordinates at t (State::bodies.q; empty without bodies)
   EnergyRow energy;     ///< the energy account at t
   double progress = 0;  ///< t / t_end (τ for statics), in [0, 1]
   RunRecord record;     ///< the run record at t (steps, the last step's Newton iterations, step size, inversion)

@@ -41,7 +41,7 @@ void refuseOverwritingInputs(const std::string& output, const std::vector<Comman
 /// The kinds of files a writer owns in its folder, for the check of files that no manifest
 /// names: plain names, "prefix*suffix" patterns, and "sub/" for everything under a subfolder.
 extern const std::vector<std::string> kRunFileKinds;  ///< points.csv, energy.csv, summary.json, checkpoint.json, plots/
-extern const std::vector<std::string> kVtkSeriesFileKinds;  ///< run.pvd, surface_*.vtp, nodes_*.vtp
+extern const std::vector<std::string> kVtkSeriesFileKinds;  ///< run.pvd, surface_*.vtp, nodes_*.vtp, bodies_*.vtp
 extern const std::vector<std::string> kStudyFileKinds;      ///< study.csv, .md, .png, reference/, cases/
 
 class OutputFolder {
