@@ -512,6 +512,36 @@ TEST(Cli, MessagesSayWhatIsWrong) {
   EXPECT_NE(nu.err.find("expected a number in [0, 0.5), got 0.5"), std::string::npos) << nu.err;
 }
 
+// A multibody scene's bodies in a strobe picture and in the VTK series (bodies_NNNNN.vtp, each
+// listed in the folder's manifest and in run.pvd as part 2; a plate-only series has none).
+TEST(Cli, MultibodyStrobeAndVtkSeriesCarryTheBodies) {
+  namespace fs = std::filesystem;
+  const std::string png = outDir("rigid-pendulum-strobe.png");
+  const Result st = ancfCli({"render", scene("rigid-pendulum"), "--png", png, "--strobe", "3", "--size", "160x120",
+                             "--camera", "front", "--set", "analysis.t_end=0.6"});
+  ASSERT_EQ(st.code, 0) << st.err;
+  EXPECT_NE(st.out.find("3 configurations from t = 0 to 0.6 s"), std::string::npos) << st.out;
+  EXPECT_TRUE(fs::exists(png));
+  const std::string out = outDir("rigid-pendulum-vtk"), vtk = out + "/vtk";
+  fs::remove_all(out);
+  const Result r =
+      ancfCli({"run", scene("rigid-pendulum"), "--out", out, "--vtk", vtk, "--quiet", "--set", "analysis.t_end=0.02"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string manifest = readFile(vtk + "/.ancf-manifest"), pvd = readFile(vtk + "/run.pvd");
+  for (const char* f : {"bodies_00000.vtp", "bodies_00001.vtp", "bodies_00002.vtp"}) {
+    EXPECT_TRUE(fs::exists(vtk + "/" + f)) << f;
+    EXPECT_NE(manifest.find(f), std::string::npos) << f << " not in the manifest:\n" << manifest;
+    EXPECT_NE(pvd.find(std::string("part=\"2\" file=\"") + f), std::string::npos) << f;
+  }
+  EXPECT_FALSE(fs::exists(vtk + "/bodies_00003.vtp"));
+  const std::string plain = outDir("pendulum-vtk-plain");
+  fs::remove_all(plain);
+  ASSERT_EQ(
+      ancfCli({"run", scene("pendulum-1element"), "--vtk", plain, "--quiet", "--set", "analysis.t_end=0.01"}).code, 0);
+  EXPECT_FALSE(fs::exists(plain + "/bodies_00000.vtp"));
+  EXPECT_TRUE(fs::exists(plain + "/surface_00000.vtp"));
+}
+
 // Files read without bound (issue 23, item 15): a scene, a checkpoint or an eval request that is
 // /dev/zero (or a link to it, as the GUI's File > Open meets it: the same loadSceneFile) or a
 // file of gigabytes is refused with a sentence, reading at most 256 MiB, instead of growing
