@@ -141,7 +141,7 @@ const CommandSpec& renderSpec() {
        {"--time", "T", "For --png: the output step nearest to T [s]."},
        {"--strobe", "N",
         "For --png: N configurations evenly spaced over the run, overlaid in one picture (the paper's \"motion "
-        "simulation\" figures)."},
+        "simulation\" figures); a multibody scene's bodies and joints in each, the older ones faded."},
        {"--sampling", "N", "Samples per element edge (default: output.sampling of the scene)."},
        {"--zeta", "Z",
         "Thickness coordinate of the strain and von Mises fields, -0.5..0.5 (default: output.zeta of the scene, 0 = "
@@ -159,7 +159,8 @@ const CommandSpec& renderSpec() {
        {"--out", "DIR", "Also write points.csv, energy.csv, summary.json there (as `ancf run --out`)."},
        {"--set", "key=value", "Override a scene value by its JSON path (as for run); repeatable.", Use::Repeatable}},
       "Runs the scene and renders its deformed mid-surface headless (OSMesa; no X server, DISPLAY may be unset), "
-      "colored by a field with a scalar bar and an annotation (scene, time, field).",
+      "colored by a field with a scalar bar and an annotation (scene, time, field); in a multibody scene also its "
+      "rigid bodies (their shapes and frame triads) and joints.",
       "With --range and --view a movie streams: the solver runs in a worker thread and each output step is rendered "
       "and "
       "encoded as it comes (at most 8 steps wait). Without them the analysis runs first, keeping the coordinates of "

@@ -337,7 +337,10 @@ struct BodyMarks::Impl {
       const double n = static_cast<double>(qs.size());
       const double fade = qs.size() > 1 ? 0.8 * (n - 1 - static_cast<double>(i)) / (n - 1) : 0;
       vtkActor* a = actor(i);
-      vtkPolyDataMapper::SafeDownCast(a->GetMapper())->SetInputData(bodiesPolyData(set, *qs[i], fade, i + 1 == qs.size()));
+      auto* mapper = vtkPolyDataMapper::SafeDownCast(a->GetMapper());
+      mapper->SetInputData(bodiesPolyData(set, *qs[i], fade, i + 1 == qs.size()));
+      // Where an older state covers the same surface (a hub spinning in place), it lies behind.
+      mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(0, 4 * (n - 1 - static_cast<double>(i)));
       a->SetVisibility(visible);
     }
     for (size_t i = qs.size(); i < actors.size(); ++i) actors[i]->SetVisibility(false);
