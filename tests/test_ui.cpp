@@ -1191,6 +1191,36 @@ TEST(Gui, MainWindowMatchesItsScreenshotBaseline) {
   EXPECT_LE(off / pixels, 0.01) << actual << " differs from " << baseline;
 }
 
+// The rigid bodies of a multibody scene drawn during playback (render::BodyMarks in the view):
+// the rigid pendulum's plate never moves, and its bob (steel blue) is where the shown snapshot's
+// natural coordinates put it, no longer where it was released.
+TEST(Gui, PlaybackDrawsTheRigidBodiesWhereTheSnapshotPutsThem) {
+  ui::MainWindow w(loadSceneFile(scenePath("rigid-pendulum"), {"analysis.t_end=0.6"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] {
+    w.poll();
+    return !w.worker().running() && w.history().size() > 50;
+  }));
+  w.timeSlider()->setValue(w.timeSlider()->maximum());
+  const ui::Snapshot& last = *w.history().back();
+  ASSERT_EQ(last.bodies.size(), 12);
+  const Vec3 bob = last.bodies.head<3>();
+  ASSERT_LT(bob.z(), -0.8);  // a quarter period after its release from level: near the bottom
+  w.view()->fitView();       // the camera fitted at t = 0 did not see the bottom
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const QImage img = w.view()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  auto bluish = [&](const Vec3& p) {
+    const Eigen::Vector3d s = ui::project(w.view()->viewProjection(), p);
+    const QColor c = img.pixelColor(static_cast<int>(s.x()), static_cast<int>(s.y()));
+    return c.red() < 170 && c.blue() - c.red() > 40;
+  };
+  EXPECT_TRUE(bluish(bob)) << "no body at the bob's centre";
+  EXPECT_FALSE(bluish(Vec3(1, 0, 0))) << "a body left where the bob was released";
+  img.save(QString::fromStdString(std::string(ANCF_BINARY_DIR) + "/test-out/ui/rigid-pendulum-playback.png"));
+}
+
 int main(int argc, char** argv) {
   ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);

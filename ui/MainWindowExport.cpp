@@ -74,8 +74,9 @@ bool MainWindow::exportVtkSeries(const QString& dir) {
   try {
     std::filesystem::create_directories(dir.toStdString());
     render::VtkSeriesWriter writer(scene_.model, dir.toStdString(), scene_.output.sampling, scene_.output.zeta);
+    writer.setBodies(render::BodySet(scene_));  // bodies_NNNNN.vtp in a multibody scene
     for (size_t i = 0; i < snaps.size(); ++i) {
-      writer.write(snaps[i]->e, snaps[i]->t);
+      writer.write(snaps[i]->e, snaps[i]->t, snaps[i]->bodies);
       progress.setValue(static_cast<int>(i + 1));
       if (progress.wasCanceled()) break;  // what is written is a complete, openable series
     }
