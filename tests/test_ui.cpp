@@ -1218,7 +1218,9 @@ TEST(Gui, PlaybackDrawsTheRigidBodiesWhereTheSnapshotPutsThem) {
   };
   EXPECT_TRUE(bluish(bob)) << "no body at the bob's centre";
   EXPECT_FALSE(bluish(Vec3(1, 0, 0))) << "a body left where the bob was released";
-  img.save(QString::fromStdString(std::string(ANCF_BINARY_DIR) + "/test-out/ui/rigid-pendulum-playback.png"));
+  const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
+  std::filesystem::create_directories(dir);
+  img.save(QString::fromStdString(dir + "/rigid-pendulum-playback.png"));
 }
 
 int main(int argc, char** argv) {
