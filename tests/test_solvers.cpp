@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "Assembly.hpp"
 #include "LinearSolver.hpp"
@@ -127,4 +131,47 @@ TEST(LinearSolver, CholmodForDefiniteMatricesLdltForIndefiniteOnes) {
       EXPECT_FALSE(f.factorize(F));  // the dense pivots see it; the sparse ones only exact zeros
     }
   }
+}
+
+// The assembly's groups of elements share no node, so every entry receives its terms in element
+// order whatever the threads: one thread, two threads, and the thread governor's own choices
+// (ThreadGovernor.hpp, which switches between them) give the same bits.
+TEST(Assembly, BitIdenticalAcrossThreadCounts) {
+  const Model m = clampedGrid(12, 8);  // groups of 24 elements: parallel
+  const SystemPattern pattern(m, true);
+  VecX e = m.initialPositions, v = VecX::Zero(m.dofCount());
+  for (int i = 0; i < e.size(); ++i) {
+    e[i] += 1e-3 * std::sin(0.31 * i);
+    v[i] = std::cos(0.7 * i);
+  }
+  AssemblyRequest req;
+  req.velocity = &v;
+  req.wantMatrix = true;
+  req.kM = 3.0;
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+#endif
+  auto run = [&](int threads, bool adaptive, int calls) {
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#endif
+    AssemblyResult r;
+    if (!adaptive) r.governor.fix();
+    for (int k = 0; k < calls; ++k) assemble(m, pattern, e, req, r);
+    return r;
+  };
+  const AssemblyResult one = run(1, false, 1);
+  auto same = [&](const AssemblyResult& r) {
+    EXPECT_EQ(r.strainEnergy, one.strainEnergy);
+    EXPECT_TRUE(r.Qk == one.Qk);
+    EXPECT_TRUE(r.Qd == one.Qd);
+    ASSERT_EQ(r.A.nonZeros(), one.A.nonZeros());
+    EXPECT_TRUE(std::equal(r.A.valuePtr(), r.A.valuePtr() + r.A.nonZeros(), one.A.valuePtr()));
+  };
+  same(run(2, false, 1));
+  same(run(4, false, 1));
+  same(run(2, true, 9));  // through a trial of one and two threads
+#ifdef _OPENMP
+  omp_set_num_threads(saved);
+#endif
 }

@@ -2,6 +2,7 @@
 #include "Assembly.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -259,9 +260,19 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const
   std::vector<InversionCount> inv(req.allowInversion ? ne : 0);
   int failedElement = ne;  // the lowest failing element's NumericalError is thrown after the loops
   std::exception_ptr failure;
+  // Groups of fewer elements than this run on one thread (the team costs more than it gains).
+  constexpr int kParallelGroup = 16;
+  bool parallel = false;
+  for (const std::vector<int>& group : pattern.colors) parallel = parallel || group.size() >= kParallelGroup;
+#ifdef _OPENMP
+  const int threads = parallel ? out.governor.threads(omp_get_max_threads()) : 1;
+#else
+  const int threads = 1;
+#endif
+  const auto loopsStart = std::chrono::steady_clock::now();
   for (const std::vector<int>& group : pattern.colors) {
     const int ng = static_cast<int>(group.size());
-#pragma omp parallel for schedule(dynamic, 4) if (ng >= 16)
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (ng >= kParallelGroup && threads > 1)
     for (int g = 0; g < ng; ++g) {
       const int el = group[g];
 #ifdef _OPENMP
@@ -293,6 +304,8 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const
     }
     if (failure) std::rethrow_exception(failure);
   }
+  if (parallel)
+    out.governor.record(threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - loopsStart).count());
   out.inversions = {};
   for (const InversionCount& c : inv) out.inversions.merge(c);  // element order: deterministic
   out.strainEnergy = 0;

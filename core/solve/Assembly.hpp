@@ -7,6 +7,7 @@
 
 #include "Model.hpp"
 #include "SparseMatrix.hpp"
+#include "ThreadGovernor.hpp"
 
 namespace ancf {
 
@@ -34,6 +35,9 @@ struct AssemblyResult {
   /// Scratch of the element kernels, one per OpenMP thread, kept between assemblies into this
   /// result so that they allocate nothing (no results in it).
   std::vector<ElasticWorkspace> workspaces;
+  /// How many threads the element loops of the next assembly into this result use
+  /// (ThreadGovernor.hpp); the bits do not depend on it.
+  ThreadGovernor governor;
 };
 
 /// Sparsity pattern of the free × free system and where each element entry goes.

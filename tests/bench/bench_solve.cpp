@@ -14,6 +14,8 @@
 #include "Integrators.hpp"
 #include "Mesh.hpp"
 #include "Model.hpp"
+#include "Scene.hpp"
+#include "Simulation.hpp"
 
 using namespace ancf;
 
@@ -161,6 +163,32 @@ void implicitIteration(benchmark::State& st) {
 }
 void pendulumIteration(benchmark::State& st) { newtonIteration(st, pendulumModel(), 1e-3); }
 
+/// The one-element pendulum scene (4 × 4 × 2 points, dt = 5e-4), explicit (range(0) = 0) or
+/// implicit (1), run for 1 s in memory with no observers: the cost of one accepted step of the
+/// whole Simulation (integrator, energy account, output bookkeeping), as a multiple of the
+/// force kernel (explicit) or of the force-and-tangent kernel per Newton iteration (implicit).
+void pendulumRun(benchmark::State& st) {
+  const bool implicit = st.range(0) != 0;
+  const Scene scene = loadSceneFile(ANCF_SOURCE_DIR "/scenes/pendulum-1element.json",
+                                    {"analysis.t_end=1", implicit ? "analysis.kind=implicit" : "analysis.kind=explicit"});
+  long steps = 0, iterations = 0;
+  double seconds = 0;
+  for (auto _ : st) {
+    Simulation sim(scene);
+    sim.advance();  // the start: initial accelerations, the row at t = 0
+    const auto t0 = std::chrono::steady_clock::now();
+    while (sim.advance()) {}
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const RunSummary sum = sim.summary();
+    steps += sum.steps;
+    iterations += sum.newtonIterations;
+  }
+  const auto [kf, kk] = kernelSeconds(scene.model);
+  st.counters["us_per_step"] = 1e6 * seconds / steps;
+  st.counters["x_force_kernel"] = seconds / steps / kf;
+  if (implicit) st.counters["x_tangent_kernel_per_iteration"] = seconds / iterations / kk;
+}
+
 /// Factorization and one solve of the Newton matrix of an N × N grid (range(0)), dense
 /// (range(1) = 1) or sparse by CHOLMOD (0): where the dense one stops paying (kDenseBelow).
 void factorize(benchmark::State& st) {
@@ -198,4 +226,5 @@ BENCHMARK(explicitSetup)->ArgsProduct({{8, 16, 32, 64}, {1}})->Iterations(1)->Un
 BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32, 64}, {0}})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32}, {1}})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(pendulumIteration)->Unit(benchmark::kMicrosecond);
+BENCHMARK(pendulumRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
