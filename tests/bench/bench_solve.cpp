@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -169,8 +170,13 @@ void pendulumIteration(benchmark::State& st) { newtonIteration(st, pendulumModel
 /// force kernel (explicit) or of the force-and-tangent kernel per Newton iteration (implicit).
 void pendulumRun(benchmark::State& st) {
   const bool implicit = st.range(0) != 0;
-  const Scene scene = loadSceneFile(ANCF_SOURCE_DIR "/scenes/pendulum-1element.json",
-                                    {"analysis.t_end=1", implicit ? "analysis.kind=implicit" : "analysis.kind=explicit"});
+  std::ifstream file(ANCF_SOURCE_DIR "/scenes/pendulum-1element.json");
+  Json j = Json::parse(file);
+  // ANCF_BENCH_T_END: a longer run, for a profiler (the set-up then weighs less).
+  const double tEnd = std::getenv("ANCF_BENCH_T_END") ? std::atof(std::getenv("ANCF_BENCH_T_END")) : 1.0;
+  j["analysis"]["t_end"] = tEnd;
+  if (!implicit) j["analysis"] = {{"kind", "explicit"}, {"t_end", tEnd}, {"dt", 5e-4}, {"inversion", "warn"}};
+  const Scene scene = sceneFromJson(j);
   long steps = 0, iterations = 0;
   double seconds = 0;
   for (auto _ : st) {
