@@ -19,9 +19,12 @@ class BlasThreads {
   BlasThreads() {
 #ifdef _OPENMP
     saved_ = omp_get_max_threads();
-    const char* env = std::getenv("ANCF_BLAS_THREADS");
-    const int n = env ? std::atoi(env) : 1;
-    omp_set_num_threads(n > 0 ? n : 1);
+    static const int n = [] {  // read once: a mass solve of a small model takes microseconds
+      const char* env = std::getenv("ANCF_BLAS_THREADS");
+      const int k = env ? std::atoi(env) : 1;
+      return k > 0 ? k : 1;
+    }();
+    omp_set_num_threads(n);
 #endif
   }
   ~BlasThreads() {

@@ -12,7 +12,23 @@
 namespace ancf {
 
 struct MassSolver::Factor {
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
+  /// CHOLMOD's supernodal LLᵀ, its factor reachable for cholmod_solve2.
+  struct Llt : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+    cholmod_factor* factor() const { return m_cholmodFactor; }
+  } llt;
+  // cholmod_solve2's result and workspaces, kept between solves: a solve allocates nothing
+  // (the arithmetic is cholmod_solve's, which calls cholmod_solve2 with fresh ones).
+  cholmod_dense* X = nullptr;
+  cholmod_dense* Y = nullptr;
+  cholmod_dense* E = nullptr;
+  VecX b;  ///< this component's right-hand side
+  Factor() = default;
+  Factor(const Factor&) = delete;
+  Factor& operator=(const Factor&) = delete;
+  ~Factor() {
+    for (cholmod_dense** d : {&X, &Y, &E})
+      if (*d) cholmod_free_dense(d, &llt.cholmod());
+  }
 };
 
 MassSolver::~MassSolver() = default;
@@ -62,11 +78,21 @@ VecX MassSolver::solve(const VecX& b) const {
   VecX x(b.size());
   for (const Component& k : comp_) {
     if (k.free.empty()) continue;
-    VecX bc(k.free.size());
-    for (size_t i = 0; i < k.free.size(); ++i) bc[i] = b[k.free[i]];
+    Factor& f = *k.factor;
+    const int n = static_cast<int>(k.free.size());
+    f.b.resize(n);
+    for (int i = 0; i < n; ++i) f.b[i] = b[k.free[i]];
+    cholmod_dense B{};
+    B.nrow = B.nzmax = B.d = static_cast<size_t>(n);
+    B.ncol = 1;
+    B.x = f.b.data();
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
     const BlasThreads serial;
-    const VecX xc = k.factor->llt.solve(bc);
-    for (size_t i = 0; i < k.free.size(); ++i) x[k.free[i]] = xc[i];
+    if (!cholmod_solve2(CHOLMOD_A, f.llt.factor(), &B, nullptr, &f.X, nullptr, &f.Y, &f.E, &f.llt.cholmod()))
+      throw NumericalError(NumericalError::Kind::NotFinite, "the mass solve failed (CHOLMOD)");
+    const double* xc = static_cast<const double*>(f.X->x);
+    for (int i = 0; i < n; ++i) x[k.free[i]] = xc[i];
   }
   return x;
 }

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -13,6 +14,7 @@
 #include "Assembly.hpp"
 #include "Element.hpp"
 #include "Integrators.hpp"
+#include "MassSolver.hpp"
 #include "Mesh.hpp"
 #include "Model.hpp"
 #include "Scene.hpp"
@@ -62,6 +64,13 @@ double residentMegabytes() {
     std::getline(f, key);
   }
   return 0;
+}
+
+/// CPU time of this thread [s].
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 /// Seconds of one call of f, best of a few repetitions of a timed loop.
@@ -178,21 +187,63 @@ void pendulumRun(benchmark::State& st) {
   if (!implicit) j["analysis"] = {{"kind", "explicit"}, {"t_end", tEnd}, {"dt", 5e-4}, {"inversion", "warn"}};
   const Scene scene = sceneFromJson(j);
   long steps = 0, iterations = 0;
-  double seconds = 0;
+  double seconds = 0, cpu = 0;
   for (auto _ : st) {
     Simulation sim(scene);
     sim.advance();  // the start: initial accelerations, the row at t = 0
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuSeconds();
     while (sim.advance()) {}
+    cpu += threadCpuSeconds() - c0;
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const RunSummary sum = sim.summary();
     steps += sum.steps;
     iterations += sum.newtonIterations;
   }
-  const auto [kf, kk] = kernelSeconds(scene.model);
+  // The kernels and the bare explicit integrator in this thread's CPU time too (a busy machine's
+  // wall time is noise).
+  const Model& m = scene.model;
+  const Mat3x16 E = m.mesh.referenceOf(0);
+  double U;
+  Vec48 Q;
+  Mat48 K;
+  double c0 = threadCpuSeconds();
+  for (int k = 0; k < 4000; ++k)
+    elasticTerms(m.elements[0], m.material, E, &U, &Q, nullptr), benchmark::DoNotOptimize(Q.data());
+  const double kfCpu = (threadCpuSeconds() - c0) / 4000;
+  c0 = threadCpuSeconds();
+  for (int k = 0; k < 400; ++k)
+    elasticTerms(m.elements[0], m.material, E, &U, &Q, &K), benchmark::DoNotOptimize(K.data());
+  const double kkCpu = (threadCpuSeconds() - c0) / 400;
+  st.counters["force_kernel_cpu_us"] = 1e6 * kfCpu;
+  st.counters["tangent_kernel_cpu_us"] = 1e6 * kkCpu;
   st.counters["us_per_step"] = 1e6 * seconds / steps;
-  st.counters["x_force_kernel"] = seconds / steps / kf;
-  if (implicit) st.counters["x_tangent_kernel_per_iteration"] = seconds / iterations / kk;
+  st.counters["cpu_us_per_step"] = 1e6 * cpu / steps;
+  st.counters["x_force_kernel"] = cpu / steps / kfCpu;
+  if (implicit) {
+    st.counters["x_tangent_kernel_per_iteration"] = cpu / iterations / kkCpu;
+  } else {
+    ExplicitIntegrator integ(scene.model, true);
+    State s = initialState(scene.model);
+    integ.initialize(s);
+    const double c1 = threadCpuSeconds();
+    for (int k = 0; k < 2000; ++k) integ.step(s, 5e-4);
+    st.counters["integrator_cpu_us_per_step"] = 1e6 * (threadCpuSeconds() - c1) / 2000;
+    // Its two parts: the assembly (force kernel, external forces, bookkeeping) and the mass solve.
+    const SystemPattern pattern(scene.model, false);
+    AssemblyRequest req;
+    req.allowInversion = true;
+    req.velocity = &s.v;
+    AssemblyResult r;
+    const double c2 = threadCpuSeconds();
+    for (int k = 0; k < 2000; ++k) assemble(scene.model, pattern, s.e, req, r);
+    st.counters["assembly_cpu_us"] = 1e6 * (threadCpuSeconds() - c2) / 2000;
+    const MassSolver mass(scene.model);
+    const VecX b = scene.model.freePart(r.Qe - r.Qk);
+    const double c3 = threadCpuSeconds();
+    for (int k = 0; k < 2000; ++k) benchmark::DoNotOptimize(mass.solve(b).data());
+    st.counters["mass_solve_cpu_us"] = 1e6 * (threadCpuSeconds() - c3) / 2000;
+  }
 }
 
 /// Factorization and one solve of the Newton matrix of an N × N grid (range(0)), dense
