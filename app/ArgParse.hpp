@@ -9,13 +9,14 @@
 
 namespace ancf::cli {
 
-/// A finite double that is the whole of s.
+/// A finite double that is the whole of s. A subnormal number (4.9e-324) is a number: strtod's
+/// ERANGE counts only where the value overflows, not where it underflows (issue 23, item 17).
 inline bool parseNumber(const std::string& s, double& v) {
   if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
   char* end = nullptr;
   errno = 0;
   v = std::strtod(s.c_str(), &end);
-  return *end == '\0' && errno != ERANGE && std::isfinite(v);
+  return *end == '\0' && !(errno == ERANGE && std::abs(v) > 1) && std::isfinite(v);
 }
 
 /// An int in [lo, hi] that is the whole of s.

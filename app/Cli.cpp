@@ -244,18 +244,25 @@ int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& o
     text = readUpTo(in, kSceneFileLimit);
     source = "<stdin>";
   } else {
-    std::ifstream f(a[1], std::ios::binary);
-    if (!f) {
-      err << "ancf eval: cannot open " << a[1] << "\n";
+    const FileText f = readFileUpTo(a[1], kSceneFileLimit);  // never waits on a FIFO without a writer
+    if (f.status == FileText::Status::CannotOpen || f.status == FileText::Status::FifoWithoutWriter) {
+      err << "ancf eval: " << a[1] << (f.status == FileText::Status::CannotOpen ? ": cannot open the file" : " ")
+          << (f.status == FileText::Status::CannotOpen ? "" : fifoWithoutWriterSentence()) << "\n";
       return BadScene;
     }
-    if (!largerThan(a[1], kSceneFileLimit)) text = readUpTo(f, kSceneFileLimit);
+    if (f.status == FileText::Status::Read) text = f.text;
   }
   if (!text) {
     err << "ancf eval: " << source << " " << tooLargeSentence(kSceneFileLimit, "a request") << "\n";
     return BadScene;
   }
-  const Json reply = evaluateElementRequest(parseJsonText(*text, source));
+  Json request;
+  try {
+    request = parseJsonText(*text, source);
+  } catch (const SceneLoadError& e) {  // a request, not a scene (issue 23, item 17)
+    throw SceneLoadError(source, e.issues, "(request)");
+  }
+  const Json reply = evaluateElementRequest(request);
   out << reply.dump() << "\n";
   return Ok;
 }

@@ -66,7 +66,12 @@ int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostre
     return Internal;
   }
   std::string line;
-  if (!std::getline(f, line)) {
+  auto nextLine = [&] {  // a CRLF line end is a line end (issue 23, item 17)
+    if (!std::getline(f, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!nextLine()) {
     err << "ancf plot: " << data << " is empty\n";
     return BadScene;
   }
@@ -79,17 +84,22 @@ int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostre
   std::vector<Series> series;
   for (size_t k = 1; k < names.size(); ++k) series.push_back({names[k], {}});
   int row = 1;
-  while (std::getline(f, line)) {
+  while (nextLine()) {
     ++row;
     if (line.empty()) continue;
     const std::vector<std::string> cells = splitCsv(line);
     std::vector<double> v(cells.size());
-    bool ok = cells.size() == names.size();
-    for (size_t k = 0; ok && k < cells.size(); ++k) ok = parseNumber(cells[k], v[k]);
-    if (!ok) {
-      err << "ancf plot: " << data << " line " << row << ": expected " << names.size() << " finite numbers\n";
+    if (cells.size() != names.size()) {
+      err << "ancf plot: " << data << " line " << row << ": " << cells.size() << " values, expected " << names.size()
+          << "\n";
       return BadScene;
     }
+    for (size_t k = 0; k < cells.size(); ++k)
+      if (!parseNumber(cells[k], v[k])) {
+        err << "ancf plot: " << data << " line " << row << ", column " << names[k] << ": \"" << cells[k]
+            << "\" is not a finite number\n";
+        return BadScene;
+      }
     x.push_back(v[0]);
     for (size_t k = 1; k < v.size(); ++k) series[k - 1].y.push_back(v[k]);
   }
@@ -97,7 +107,12 @@ int plotCommand(const std::vector<std::string>& a, std::ostream& out, std::ostre
     err << "ancf plot: " << data << " needs two rows of numbers at least\n";
     return BadScene;
   }
-  render::linePlot(png, "", title, xlabel.empty() ? names[0] : xlabel, ylabel, names[0], x, series, width, height);
+  try {
+    render::linePlot(png, "", title, xlabel.empty() ? names[0] : xlabel, ylabel, names[0], x, series, width, height);
+  } catch (const render::UnplottableData& e) {  // refused, not an empty chart (issue 23, item 18)
+    err << "ancf plot: " << data << ": " << e.what() << "; nothing written\n";
+    return BadScene;
+  }
   out << png << "\n";
   return Ok;
 }

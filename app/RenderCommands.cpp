@@ -33,7 +33,8 @@ namespace {
 
 bool parseSize(const std::string& s, int& w, int& h) {
   const size_t x = s.find('x');
-  return x != std::string::npos && parseInt(s.substr(0, x), 1, 16384, w) && parseInt(s.substr(x + 1), 1, 16384, h);
+  // The renderer's limits (OsMesaWindow), said before the run instead of after it.
+  return x != std::string::npos && parseInt(s.substr(0, x), 16, 8192, w) && parseInt(s.substr(x + 1), 16, 8192, h);
 }
 
 /// The solver in a worker thread publishes each output step into a bounded queue (it holds the
@@ -124,7 +125,7 @@ const CommandSpec& renderSpec() {
       {{"--png", "FILE", "One picture: the state at --time (default: the last output).", Use::OneOf},
        {"--movie", "FILE", "Every output step as a frame, streamed to ffmpeg (FILE.mp4: libx264, FILE.ogv: libtheora).",
         Use::OneOf},
-       {"--size", "WxH", "Image size (default 1280x720)."},
+       {"--size", "WxH", "Image size, 16 to 8192 each (default 1280x720)."},
        {"--field", "NAME", "The field the surface is colored by: " + nameList(surfaceFieldNames(), defaults.field) + "."},
        {"--range", "LO,HI",
         "Fixed color range (default: the field's range over the whole run, symmetric about 0 for a signed field on a "
@@ -207,7 +208,7 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
       (!parseNumber(p.value("--thickness"), ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)))
     return bad("--thickness expects a factor in (0, 1000]");
   if (p.has("--size") && !parseSize(p.value("--size"), ro.width, ro.height))
-    return bad("--size expects WxH, e.g. 1280x720");
+    return bad("--size expects WxH, 16 to 8192 each, e.g. 1280x720");
   if (p.has("--range")) {
     std::vector<double> v;
     if (!parseNumbers(p.value("--range"), ',', 2, v) || !(v[1] > v[0]))
@@ -237,6 +238,12 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
   if (r.scenePath.empty() || (r.png.empty() == r.movie.empty()))
     return bad("give a scene and one of --png FILE or --movie FILE (see 'ancf render --help')");
   if (r.strobe && r.png.empty()) return bad("--strobe draws one picture: use it with --png");
+  if (!r.movie.empty()) {  // said before the run, as a usage error (issue 23, item 17)
+    const std::string ext = std::filesystem::path(r.movie).extension().string();
+    if (ext != ".mp4" && ext != ".ogv")
+      return err << "ancf render: --movie writes FILE.mp4 or FILE.ogv, not \"" << ext << "\"\n", false;
+    if (ro.width % 2 || ro.height % 2) return bad("--movie needs an even --size width and height");
+  }
   if (ro.camera != "iso" && ro.camera != "top" && ro.camera != "bottom" && ro.camera != "front" && ro.camera != "side")
     return err << "ancf render: --camera is iso, top, bottom, front or side, not \"" << ro.camera << "\"\n", false;
   try {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #ifdef ANCF_HAVE_MPI
 #include <mpi.h>
@@ -232,7 +233,18 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
   ParsedArgs opts;
   if (!parseArgs(studySpec(), a, 1, opts, err)) return Usage;
   StudyPlan plan;
-  for (const std::string& s : opts.all("--sweep")) plan.sweeps.push_back(parseSweep(s));
+  // A malformed --sweep is a usage error (exit 1), as every other malformed option (issue 23, item 17).
+  try {
+    std::set<std::string> keys;
+    for (const std::string& s : opts.all("--sweep")) {
+      plan.sweeps.push_back(parseSweep(s));
+      if (!keys.insert(plan.sweeps.back().key).second)
+        throw SceneError("--sweep " + plan.sweeps.back().key + " is given twice");
+    }
+  } catch (const SceneError& e) {
+    err << "ancf study: " << e.what() << " (see 'ancf study --help')\n";
+    return Usage;
+  }
   plan.sets = opts.all("--set");
   plan.reference = opts.value("--reference", plan.reference);
   plan.outDir = opts.value("--out");

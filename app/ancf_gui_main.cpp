@@ -44,7 +44,10 @@ int main(int argc, char** argv) {
     w->show();
     return app.exec();
   } catch (const std::exception& e) {
+    // Said on stderr for a shell, and in a dialog for a launcher or file manager that shows no
+    // terminal (issue 23, item 28).
     std::cerr << e.what() << "\n";
+    QMessageBox::critical(nullptr, "ancf-gui: cannot open the scene", QString::fromStdString(e.what()));
     return 2;
   }
 }

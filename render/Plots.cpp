@@ -12,6 +12,7 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -20,6 +21,7 @@
 
 #include "OsMesaWindow.hpp"
 #include "AtomicFile.hpp"
+#include "Format.hpp"
 #include "ShapeFunctions.hpp"
 
 namespace ancf::render {
@@ -56,6 +58,22 @@ void writeChart(OsMesaWindow& win, vtkChartXY* chart, const std::string& pngPath
   writePng(f, pngPath);
 }
 
+/// Throws UnplottableData where the values (one axis) are not finite or span past kLargestSpan.
+void requirePlottable(const std::vector<double>& v, const std::string& what) {
+  constexpr double kLargestSpan = 1e300;  // the chart's scale (pixels per unit) stays a normal double
+  double lo = 0, hi = 0;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i]))
+      throw UnplottableData("the values of " + what + " include one that is not finite (row " + std::to_string(i + 1) +
+                            ")");
+    lo = i ? std::min(lo, v[i]) : v[i];
+    hi = i ? std::max(hi, v[i]) : v[i];
+  }
+  if (!(std::abs(lo) <= kLargestSpan && std::abs(hi) <= kLargestSpan && hi - lo <= kLargestSpan))
+    throw UnplottableData("the values of " + what + " span " + formatNumber(lo) + " to " + formatNumber(hi) +
+                          ", more than a chart can show (values within +-1e300)");
+}
+
 }  // namespace
 
 void linePlot(const std::string& pngPath, const std::string& csvPath, const std::string& title,
@@ -74,6 +92,10 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
     csv << "\n";
   }
   if (!csvPath.empty()) writeFileAtomically(csvPath, csv.str());
+  requirePlottable(x, xName);
+  std::vector<double> ys;
+  for (const Series& s : series) ys.insert(ys.end(), s.y.begin(), s.y.end());
+  requirePlottable(ys, series.size() == 1 ? series[0].name : std::string("the plotted series"));
 
   OsMesaWindow win(width, height);
   auto table = vtkSmartPointer<vtkTable>::New();
@@ -95,10 +117,10 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
   const unsigned char colors[9][3] = {{31, 119, 180}, {214, 39, 40},   {44, 160, 44},   {255, 127, 14}, {148, 103, 189},
                                       {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {23, 190, 207}};
   for (size_t k = 0; k < series.size(); ++k) {
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    vtkPlot* line = chart->AddPlot(x.size() < 2 ? vtkChart::POINTS : vtkChart::LINE);  // a line needs two
     line->SetInputData(table, 0, static_cast<vtkIdType>(k + 1));
     line->SetColor(colors[k % 9][0], colors[k % 9][1], colors[k % 9][2], 255);
-    line->SetWidth(2.0);
+    line->SetWidth(x.size() < 2 ? 6.0 : 2.0);
   }
   writeChart(win, chart, pngPath, false);
 }
@@ -133,7 +155,7 @@ void scatterPlotLogLog(const std::string& pngPath, const std::string& title, con
     pts->SetColor(31, 119, 180, 255);
     pts->SetWidth(6.0);
   }
-  if (front->GetNumberOfRows() > 0) {
+  if (front->GetNumberOfRows() > 1) {  // a line through one point is none (VTK: "<2 points")
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(front, 0, 1);
     line->SetColor(214, 39, 40, 255);

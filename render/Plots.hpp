@@ -2,6 +2,7 @@
 // beside them: tracked points against time (the paper's Figs. 8 and 10), energies against time,
 // and profiles along a line of the mid-surface (Figs. 3–5, 11–13).
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,17 @@ namespace ancf::render {
 
 using ancf::Series;
 
+/// Data that a chart cannot show: a value or a span of values past what the chart's axes hold
+/// (±1e308, whose span overflows a double). Thrown with a sentence before anything is drawn,
+/// instead of an empty chart and VTK's log lines.
+class UnplottableData : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A line chart of the series against x, written as PNG (atomically) and as CSV (x, series…;
-/// none where csvPath is empty).
+/// none where csvPath is empty). One point is drawn as a point. Throws UnplottableData where a
+/// value is not finite or the values span more than 1e300 (the CSV is written first).
 void linePlot(const std::string& pngPath, const std::string& csvPath, const std::string& title,
               const std::string& xLabel, const std::string& yLabel, const std::string& xName,
               const std::vector<double>& x, const std::vector<Series>& series, int width = 900, int height = 560);

@@ -80,9 +80,10 @@ ancf_test(NAME test_benchmarks_long SOURCES test_benchmarks_long.cpp LABELS long
 ancf_test(NAME test_checkpoint SOURCES test_checkpoint.cpp)
 # Stability at the extremes (docs/extremes.md); ExtremesLong.* take tens of seconds: label `long`.
 ancf_test(NAME test_extremes SOURCES test_extremes.cpp LONG_FILTER "ExtremesLong.*")
-ancf_test(NAME test_fuzz SOURCES test_fuzz.cpp)
+ancf_test(NAME test_fuzz SOURCES test_fuzz.cpp LIBS ancf_core ancf_cli HEADLESS DEPENDS ancf)
 ancf_test(NAME test_midsurface SOURCES test_midsurface.cpp)
 ancf_test(NAME test_cli SOURCES test_cli.cpp LIBS ancf_core ancf_cli HEADLESS DEPENDS ancf)
+ancf_test(NAME test_cli_messages SOURCES test_cli_messages.cpp LIBS ancf_core ancf_cli HEADLESS DEPENDS ancf)
 ancf_test(NAME test_output_folder SOURCES test_output_folder.cpp LIBS ancf_core ancf_cli HEADLESS DEPENDS ancf)
 # `ancf study` serial, with --jobs 2 and under mpirun -n 2: the same study.
 find_program(MPIRUN mpirun)
@@ -115,7 +116,7 @@ if(TARGET ancf_ui)
             TIMEOUT 300 TSAN_TIMEOUT 3000)
   # The direct-manipulation maths and Save's scene writer, without a window or X.
   ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp LIBS ancf_ui
-            DEPENDS ancf TIMEOUT 120 TSAN_TIMEOUT 600)
+            DEPENDS ancf ancf-gui TIMEOUT 120 TSAN_TIMEOUT 600)
 endif()
 
 # The Python package (app/python, docs/python.md) under pytest, against the CLI (ANCF_EXE) too.

@@ -6,9 +6,14 @@
 // sanitizer build, a non-finite state) is a finding. Deterministic: a fixed seed per scene.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <random>
+#include <sstream>
 
+#include "Cli.hpp"
 #include "Scene.hpp"
 #include "Simulation.hpp"
 #include "TestHelpers.hpp"
@@ -114,4 +119,150 @@ TEST(Fuzz, MutatedShippedScenesAreRefusedWithAPathOrRunFinite) {
   EXPECT_GT(o.refused, 1000);
   EXPECT_GT(o.ran + o.stopped, 400);
   std::printf("fuzz: %d refused, %d ran, %d stopped with a sentence\n", o.refused, o.ran, o.stopped);
+}
+
+// `ancf run --resume` and `ancf study` join the sweep (issue 23): a mutated checkpoint (a key
+// deleted, a value replaced as above) is resumed to the end with finite files, or refused
+// with a sentence (exit 2, or 3 for an analysis that then fails); a mutated --sweep line is a
+// usage error, a bad scene, or a study; a signal at any moment of a study ends it by exit
+// 130/143 with complete tables, or it completes. Never exit 4 (a raw exception), never a crash.
+namespace {
+
+struct CliResult {
+  int code;
+  std::string err;
+};
+
+CliResult ancfCli(const std::vector<std::string>& args) {
+  std::istringstream in;
+  std::ostringstream out, err;
+  const int code = cli::run(args, in, out, err);
+  return {code, err.str()};
+}
+
+std::string fuzzDir(const std::string& name) {
+  const std::string d = std::string(ANCF_BINARY_DIR) + "/test-out/fuzz-" + name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(Fuzz, MutatedCheckpointsResumeFiniteOrAreRefusedWithASentence) {
+  namespace fs = std::filesystem;
+  const std::string base = fuzzDir("checkpoint-base"), work = fuzzDir("checkpoint");
+  const std::string scenePath = std::string(ANCF_SOURCE_DIR) + "/scenes/pendulum-1element.json";
+  // Stopped at t = 0.02 of 0.04 by its t_end, with a checkpoint: the resume runs to 0.04.
+  ASSERT_EQ(
+      ancfCli({"run", scenePath, "--out", base, "--quiet", "--checkpoint-every", "0.01", "--set", "analysis.t_end=0.02"})
+          .code,
+      0);
+  const Json original = parseJsonText(test::readFile(base + "/checkpoint.json"), "checkpoint.json");
+  std::vector<Json::json_pointer> paths;
+  collectPaths(original, Json::json_pointer(), paths);
+  std::mt19937 gen(4242u);
+  std::map<int, int> codes;
+  for (int k = 0; k < 150; ++k) {
+    Json j = original;
+    const Json::json_pointer at = paths[std::uniform_int_distribution<size_t>(1, paths.size() - 1)(gen)];
+    if (gen() % 4 == 0) {
+      const Json::json_pointer parent = at.parent_pointer();
+      if (j[parent].is_object()) j[parent].erase(at.back());
+      else j[parent].erase(static_cast<size_t>(std::stoul(at.back())));
+    } else {
+      j[at] = replacement(gen);
+    }
+    SCOPED_TRACE(at.to_string() + " = " + j.value(at, Json("(deleted)")).dump().substr(0, 60));
+    fs::remove_all(work);
+    fs::copy(base, work, fs::copy_options::recursive);
+    std::ofstream(work + "/checkpoint.json") << j.dump();
+    const CliResult r = ancfCli({"run", "--resume", work, "--quiet", "--set", "analysis.t_end=0.04"});
+    ++codes[r.code];
+    ASSERT_TRUE(r.code == 0 || r.code == 2 || r.code == 3) << "exit " << r.code << ": " << r.err;
+    if (r.code != 0) {
+      ASSERT_FALSE(r.err.empty());
+      continue;
+    }
+    // Resumed: every number it wrote is finite, and the run says it completed.
+    for (const char* f : {"points.csv", "energy.csv"})
+      for (const char* bad : {"nan", "inf"}) ASSERT_EQ(test::readFile(work + "/" + f).find(bad), std::string::npos);
+    ASSERT_EQ(Json::parse(test::readFile(work + "/summary.json"))["status"], "completed");
+  }
+  // Both classes were exercised.
+  EXPECT_GT(codes[2], 50);
+  EXPECT_GT(codes[0], 5);
+  std::printf("fuzz resume: %d resumed, %d refused, %d failed with a sentence\n", codes[0], codes[2], codes[3]);
+  fs::remove_all(work);
+  fs::remove_all(base);
+}
+
+TEST(Fuzz, MutatedSweepLinesAreUsageErrorsBadScenesOrStudies) {
+  const std::string d = fuzzDir("sweep");
+  const std::string scenePath = std::string(ANCF_SOURCE_DIR) + "/scenes/pendulum-1element.json";
+  const std::vector<std::string> lines = {"analysis.dt=1e-3,5e-4", "analysis.newton_tol=1e-8,1e-10",
+                                          "material.E=1e6,2e6", "analysis.scheme=\"hht\",\"generalized_alpha\""};
+  const std::string structural = ",=[]{}\" .";
+  std::mt19937 gen(777u);
+  std::map<int, int> codes;
+  for (int k = 0; k < 60; ++k) {
+    std::string s = lines[gen() % lines.size()];
+    for (int m = static_cast<int>(gen() % 3); m > 0 && !s.empty(); --m) {  // 0 to 2 mutations
+      const size_t at = gen() % s.size();
+      switch (gen() % 3) {
+        case 0: s.erase(at, 1); break;                                            // a character dropped
+        case 1: s.insert(at, 1, structural[gen() % structural.size()]); break;    // a separator added
+        default: s.insert(at, s.substr(at, std::min<size_t>(4, s.size() - at)));  // a piece repeated
+      }
+    }
+    SCOPED_TRACE("--sweep " + s);
+    const CliResult r = ancfCli({"study", scenePath, "--sweep", s, "--set", "analysis.t_end=0.004", "--out", d + "/s",
+                                 "--quiet", "--reference", "auto"});
+    ++codes[r.code];
+    if (std::getenv("ANCF_FUZZ_VERBOSE")) std::printf("--sweep %s: exit %d: %s\n", s.c_str(), r.code, r.err.c_str());
+    ASSERT_TRUE(r.code >= 0 && r.code <= 3) << "exit " << r.code << ": " << r.err;
+    if (r.code != 0) { ASSERT_FALSE(r.err.empty()); }
+  }
+  EXPECT_GT(codes[1] + codes[2], 15);
+  EXPECT_GT(codes[0] + codes[3], 3);
+  std::printf("fuzz sweep: %d ran, %d usage errors, %d bad scenes, %d without a sound reference\n", codes[0], codes[1],
+              codes[2], codes[3]);
+  std::filesystem::remove_all(d);
+}
+
+TEST(Fuzz, ASignalAtAnyMomentOfAStudyLeavesCompleteTables) {
+  namespace fs = std::filesystem;
+  const std::string bin = std::string(ANCF_BINARY_DIR) + "/app/ancf";
+  const std::string scenePath = std::string(ANCF_SOURCE_DIR) + "/scenes/pendulum-1element.json";
+  const std::string d = fuzzDir("signal");
+  std::mt19937 gen(99u);
+  for (int k = 0; k < 4; ++k) {
+    const std::string out = d + "/s" + std::to_string(k), log = d + "/log" + std::to_string(k);
+    const int signal = k % 2 ? SIGTERM : SIGINT;
+    const double delay = 0.1 * static_cast<double>(gen() % 6);  // 0 to 0.5 s: before, during and after cases
+    SCOPED_TRACE("signal " + std::to_string(signal) + " after " + std::to_string(delay) + " s");
+    const std::string cmd = "bash -c '" + bin + " study " + scenePath + " --out " + out +
+                            " --quiet --sweep analysis.dt=1e-3,5e-4,2.5e-4 --set analysis.t_end=0.2 > " + log +
+                            ".out 2>&1 & p=$!; sleep " + std::to_string(delay) + "; kill -" + std::to_string(signal) +
+                            " $p 2>/dev/null; wait $p; echo $? > " + log + ".rc'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const int rc = std::stoi(test::readFile(log + ".rc"));
+    const std::string err = test::readFile(log + ".out");
+    ASSERT_TRUE(rc == 0 || rc == 128 + signal) << "exit " << rc << ": " << err;
+    ASSERT_EQ(err.find("vtk"), std::string::npos) << err;
+    if (!fs::exists(out + "/study.csv")) {
+      // Stopped before the folder was claimed: nothing is there but what the lock left.
+      ASSERT_EQ(rc, 128 + signal) << err;
+      continue;
+    }
+    std::istringstream csv(test::readFile(out + "/study.csv"));
+    std::string line;
+    int rows = 0;
+    while (std::getline(csv, line)) ++rows;
+    ASSERT_EQ(rows, 4) << test::readFile(out + "/study.csv");  // the header and every case, run or not
+    ASSERT_TRUE(fs::exists(out + "/study.md"));
+    for (const auto& e : fs::recursive_directory_iterator(out))
+      ASSERT_NE(e.path().filename(), ".ancf-reserve") << e.path();
+  }
+  fs::remove_all(d);
 }

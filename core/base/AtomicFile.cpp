@@ -50,6 +50,26 @@ void AtomicFile::discard() noexcept {
   done_ = true;
 }
 
+void makeFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
+    throw std::runtime_error("cannot make the folder " + dir + ": it is a link to " + fs::read_symlink(dir, ec).string() +
+                             ", which does not exist (make the link's target, or give another folder)");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::runtime_error("cannot make the folder " + dir + ": a file of that name is in the way");
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot make the folder " + dir + ": " + ec.message());
+}
+
+std::string cannotWriteSentence(const std::string& path) {
+  const int err = errno;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    return "cannot write " + path + ": it is a folder, not a file (move it away, or write elsewhere)";
+  return "cannot write " + path + (err ? std::string(": ") + std::strerror(err) : std::string());
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
   AtomicFile file(path);
   {
@@ -61,8 +81,8 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     }
     if (!f) {
       const int err = errno;
-      throw std::runtime_error("cannot write " + file.temporaryPath() +
-                               (err ? std::string(": ") + std::strerror(err) : ""));
+      // The file asked for, not its temporary name (issue 23, item 28: a GUI save named the .tmp).
+      throw std::runtime_error("cannot write " + file.path() + (err ? std::string(": ") + std::strerror(err) : ""));
     }
   }
   file.commit();

@@ -32,6 +32,15 @@ class AtomicFile {
   bool done_ = false;
 };
 
+/// Create the folder dir and its parents. Where that cannot be done the sentence says why: a
+/// link to a place that does not exist (not "File exists"), a file in the way, or the
+/// system's reason. Throws std::runtime_error.
+void makeFolder(const std::string& dir);
+
+/// Why a file at path cannot be opened for writing, in a sentence ("… is a folder, not a
+/// file"), from the state of path and errno just after the failure.
+std::string cannotWriteSentence(const std::string& path);
+
 /// Write text to path atomically; throws std::runtime_error("cannot write …") on any failure.
 void writeFileAtomically(const std::string& path, const std::string& text);
 

@@ -412,13 +412,21 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, double ever
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": no checkpoint there (start the run with --checkpoint-every T to write one)");
-  // A checkpoint is a file that ancf wrote: a device, a FIFO or a file past the limit is refused
-  // before (or while) it is read, with a sentence instead of std::bad_alloc.
+  // A checkpoint is a file that ancf wrote: a folder, a device, a FIFO (checked before it is
+  // opened, which would wait for a writer) or a file past the limit is refused with a sentence
+  // that says which, instead of std::bad_alloc or a wait without end.
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw SceneError(path + ": not a checkpoint (not a regular file: a device, a FIFO or a folder)");
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st))
+    throw SceneError(path + ": no checkpoint there (start the run with --checkpoint-every T to write one)");
+  if (fs::is_directory(st))
+    throw SceneError(path + ": not a checkpoint: it is a folder (not a regular file), not a file that ancf wrote");
+  if (!fs::is_regular_file(st))
+    throw SceneError(path + ": not a checkpoint (not a regular file: " +
+                     (fs::is_fifo(st) ? std::string("a FIFO") : std::string("a device or a socket")) + ")");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the checkpoint");
   if (largerThan(path, kCheckpointFileLimit))
     throw SceneError(path + ": not a checkpoint: it " + tooLargeSentence(kCheckpointFileLimit, "a checkpoint"));
   const std::optional<std::string> text = readUpTo(in, kCheckpointFileLimit);

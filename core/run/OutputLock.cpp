@@ -1,5 +1,7 @@
 #include "OutputLock.hpp"
 
+#include "AtomicFile.hpp"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -16,7 +18,7 @@ namespace ancf {
 // process ends in any way (a killed run leaves no lock behind, and no two runs can both take
 // over a stale one). The file's text (process id, scene) is only for the message.
 OutputLock::OutputLock(const std::string& dir, const std::string& what) : path_(dir + "/.ancf-lock") {
-  std::filesystem::create_directories(dir);
+  makeFolder(dir);
   fd_ = open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot lock " + dir + ": " + std::strerror(errno));
   if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {

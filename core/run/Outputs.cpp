@@ -26,6 +26,9 @@ std::string exactNumber(double v) {
 
 /// The header and first `rows` complete rows of a CSV file; throws where it has fewer.
 std::string firstRows(const std::string& path, long rows) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + " is a folder, not the CSV file of the checkpoint's run: it cannot be continued");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + " to continue it");
   std::string kept, line;
@@ -69,10 +72,11 @@ CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : s
       throw std::runtime_error("cannot append to the files in " + dir);
     return;
   }
-  fs::create_directories(dir);
+  makeFolder(dir);
   points_.open(points, std::ios::trunc);
+  if (!points_) throw std::runtime_error(cannotWriteSentence(points));
   energy_.open(energy, std::ios::trunc);
-  if (!points_ || !energy_) throw std::runtime_error("cannot write into " + dir);
+  if (!energy_) throw std::runtime_error(cannotWriteSentence(energy));
   std::string h = "t";
   for (const TrackedPoint& p : sc.output.points) h += "," + p.name + "_x," + p.name + "_y," + p.name + "_z";
   writeRow(points_, h, "points.csv");
@@ -80,7 +84,7 @@ CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : s
            "energy.csv");
   if (withBodies) {
     bodies_.open(bodies, std::ios::trunc);
-    if (!bodies_) throw std::runtime_error("cannot write into " + dir);
+    if (!bodies_) throw std::runtime_error(cannotWriteSentence(bodies));
     std::string b = "t";
     for (const RigidBodySpec& body : sc.multibody.spec().bodies)
       for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz", "wx", "wy", "wz"}) b += "," + body.name + "_" + c;
@@ -88,7 +92,7 @@ CsvOutput::CsvOutput(const Scene& sc, const std::string& dir, long keepRows) : s
   }
   if (!withJoints) return;
   joints_.open(joints, std::ios::trunc);
-  if (!joints_) throw std::runtime_error("cannot write into " + dir);
+  if (!joints_) throw std::runtime_error(cannotWriteSentence(joints));
   std::string jh = "t";
   for (const JointSpec& jt : sc.multibody.spec().joints)
     for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) jh += "," + jt.name + "_" + c;

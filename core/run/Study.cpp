@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -62,12 +64,19 @@ bool choosesAMethod(const std::string& key) {
   return methods.count(key) > 0;
 }
 
+/// A finite number that is the whole of s; a subnormal one (4.9e-324) included, which std::stod
+/// refuses as out of range.
 bool isNumber(const std::string& s, double* v) {
-  try {
-    size_t used = 0;
-    *v = std::stod(s, &used);
-    return used == s.size() && std::isfinite(*v);
-  } catch (const std::exception&) { return false; }
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  char* end = nullptr;
+  errno = 0;
+  *v = std::strtod(s.c_str(), &end);
+  return *end == '\0' && !(errno == ERANGE && std::abs(*v) > 1) && std::isfinite(*v);
+}
+
+/// A line without the carriage return of a CRLF line end.
+void dropCarriageReturn(std::string& line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
 }
 
 std::string csvField(const std::string& s) {
@@ -278,6 +287,7 @@ PointHistory parsePointHistory(const std::string& text, const std::string& sourc
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw SceneError(source + ": empty points file");
+  dropCarriageReturn(line);
   std::istringstream hs(line);
   std::string cell;
   std::getline(hs, cell, ',');
@@ -286,6 +296,7 @@ PointHistory parsePointHistory(const std::string& text, const std::string& sourc
   int lineNo = 1;
   while (std::getline(in, line)) {
     ++lineNo;
+    dropCarriageReturn(line);
     if (line.empty()) continue;
     std::istringstream ls(line);
     std::vector<double> row;

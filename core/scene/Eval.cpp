@@ -71,7 +71,7 @@ Json evaluateElementRequest(const Json& request) {
                               "expected a number in [0, 1], got " + Json(v).dump()});
         }
   }
-  if (!issues.empty()) throw SceneLoadError("eval request", issues);
+  if (!issues.empty()) throw SceneLoadError("eval request", issues, "(request)");
   const Json req = withDefaultsAgainst(evalRules(), request);
   const ElementSize size{req["element"]["a"], req["element"]["b"], req["element"]["t"]};
   const Material mat{req["material"]["E"], req["material"]["nu"], req["material"]["rho"], materialLaw(req["material"])};

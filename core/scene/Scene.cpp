@@ -21,6 +21,7 @@
 
 #include "BoundedRead.hpp"
 #include "Format.hpp"
+#include "MomentLoad.hpp"
 
 namespace ancf {
 
@@ -442,9 +443,11 @@ void readPressureLoad(const Json& l, const std::string& path, const Mesh& mesh, 
 }
 
 /// loads: gravity, point, line, pressure and moment loads, each with its optional time scale.
-std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues) {
+/// origin: for each load placed, the index of its item in `loads`.
+std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIssue>& issues,
+                            std::vector<size_t>& origin) {
   std::vector<Load> loads;
-  for (size_t i = 0; i < j["loads"].size(); ++i) {
+  for (size_t i = 0; i < j["loads"].size(); origin.resize(loads.size(), i), ++i) {
     const Json& l = j["loads"][i];
     const std::string path = "loads[" + std::to_string(i) + "]";
     const Load::Kind kind = valueOf(kLoadKinds, l["kind"].get<std::string>());
@@ -465,6 +468,27 @@ std::vector<Load> readLoads(const Json& j, const Mesh& mesh, std::vector<SceneIs
     if (placed) loads.push_back(load);
   }
   return loads;
+}
+
+/// A moment load whose axis lies along the fibre r_z of its edge at t = 0 (a moment about the
+/// plate's normal: MomentLoad.hpp's θ is undefined there) is a bad scene, said with its path
+/// by validate and before a run, not an analysis that fails at its first step.
+void refuseMomentsAboutTheFibre(const Model& model, const std::vector<size_t>& origin, const std::string& source) {
+  std::vector<SceneIssue> issues;
+  for (size_t k = 0; k < model.loads.size(); ++k) {
+    const Load& l = model.loads[k];
+    const std::string path = "loads[" + std::to_string(origin[k]) + "].moment";
+    if (l.kind != Load::Kind::Moment || (!issues.empty() && issues.back().path == path)) continue;
+    try {
+      Vec48 q;
+      momentLoad(model.elements[l.element], l.edge, l.vector, model.mesh.gather(l.element, model.initialPositions), q);
+    } catch (const NumericalError&) {
+      issues.push_back({path, "lies along the fibre r_z of element " + std::to_string(l.element) +
+                                  "'s edge at t = 0 (a moment about the plate's normal), which a moment load cannot "
+                                  "apply: it turns the fibre, so give an axis in the plane of the plate"});
+    }
+  }
+  if (!issues.empty()) throw SceneLoadError(source, issues);
 }
 
 /// damping: the Rayleigh coefficients α, β.
@@ -665,12 +689,12 @@ Json parseJsonText(const std::string& text, const std::string& source) {
 Scene loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw SceneLoadError(path, {{"", "is a folder, not a scene file"}});
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneLoadError(path, {{"", "cannot open the file"}});
-  const std::optional<std::string> text =
-      largerThan(path, kSceneFileLimit) ? std::nullopt : readUpTo(in, kSceneFileLimit);
-  if (!text) throw SceneLoadError(path, {{"", tooLargeSentence(kSceneFileLimit, "a scene")}});
-  return sceneFromJson(parseJsonText(*text, path), path, overrides);
+  const FileText f = readFileUpTo(path, kSceneFileLimit);  // never waits on a FIFO without a writer
+  if (f.status == FileText::Status::CannotOpen) throw SceneLoadError(path, {{"", "cannot open the file"}});
+  if (f.status == FileText::Status::FifoWithoutWriter) throw SceneLoadError(path, {{"", fifoWithoutWriterSentence()}});
+  if (f.status == FileText::Status::TooLarge)
+    throw SceneLoadError(path, {{"", tooLargeSentence(kSceneFileLimit, "a scene")}});
+  return sceneFromJson(parseJsonText(f.text, path), path, overrides);
 }
 
 Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::string>& overrides) {
@@ -685,13 +709,15 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   m.quadrature = readQuadrature(j);
   readInitialState(j, m, issues);
   m.prescribed = readConstraints(j, m.mesh, issues);
-  m.loads = readLoads(j, m.mesh, issues);
+  std::vector<size_t> loadOrigin;
+  m.loads = readLoads(j, m.mesh, issues, loadOrigin);
   m.damping = readDamping(j);
   AnalysisSettings analysis = readAnalysis(j, issues);
   OutputSettings output = readOutput(j, analysis, m.mesh, issues);
   const MultibodySpec bodies = readMultibody(j, m.mesh, m.prescribed, issues);
   if (!issues.empty()) throw SceneLoadError(source, issues);
   Model model = compileModel(std::move(m), source, analysis, !bodies.bodies.empty());
+  refuseMomentsAboutTheFibre(model, loadOrigin, source);
   Multibody multibody = Multibody::compile(bodies, model);
   return Scene{source, j["name"], j["description"], j, std::move(model), analysis, output, std::move(multibody)};
 }

@@ -1204,10 +1204,10 @@ void applyOverride(Json& scene, const std::string& assignment) {
   *node = value;
 }
 
-SceneLoadError::SceneLoadError(const std::string& source, std::vector<SceneIssue> list)
+SceneLoadError::SceneLoadError(const std::string& source, std::vector<SceneIssue> list, const std::string& whole)
     : SceneError([&] {
         std::string s = source + ": " + std::to_string(list.size()) + (list.size() == 1 ? " problem" : " problems");
-        for (const SceneIssue& i : list) s += "\n  " + i.str();
+        for (const SceneIssue& i : list) s += "\n  " + i.str(whole);
         return s;
       }()),
       issues(std::move(list)) {}

@@ -64,13 +64,15 @@ const Json& kinematicMaterial();
 struct SceneIssue {
   std::string path;
   std::string message;
-  std::string str() const { return (path.empty() ? std::string("(scene)") : path) + ": " + message; }
+  /// "path: message"; a problem of the whole document is called `whole` ("(scene)", "(request)").
+  std::string str(const std::string& whole = "(scene)") const { return (path.empty() ? whole : path) + ": " + message; }
 };
 
 /// A scene that cannot be used: every problem, each with its JSON path.
 class SceneLoadError : public SceneError {
  public:
-  SceneLoadError(const std::string& source, std::vector<SceneIssue> issues);
+  /// whole: what a problem without a path is called in the message ("(request)" for ancf eval).
+  SceneLoadError(const std::string& source, std::vector<SceneIssue> issues, const std::string& whole = "(scene)");
   std::vector<SceneIssue> issues;
 };
 

@@ -2,11 +2,23 @@
 
 #include <GL/osmesa.h>
 
+#include <vtkLogger.h>
+#include <vtkObject.h>
+
 #include <stdexcept>
 
 namespace ancf::render {
 
+void silenceVtkLog() {
+  // VTK's log lines ("ERR| vtkContext2D ...", "WARN| vtkMath::Jacobi ...") are not messages for
+  // our users: what goes wrong is checked and said by us (issue 23, item 18).
+  // Each time (a QuietVtk around a writer may have restored the display since).
+  vtkObject::GlobalWarningDisplayOff();
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
 OsMesaWindow::OsMesaWindow(int width, int height) : width_(width), height_(height) {
+  silenceVtkLog();
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     throw std::invalid_argument("image size must be between 16x16 and 8192x8192");
   ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);

@@ -14,6 +14,9 @@ typedef struct osmesa_context* OSMesaContext;
 
 namespace ancf::render {
 
+/// Switch VTK's warnings and its logger's stderr lines off (called by every OsMesaWindow).
+void silenceVtkLog();
+
 class OsMesaWindow {
  public:
   OsMesaWindow(int width, int height);
