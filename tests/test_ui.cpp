@@ -31,6 +31,7 @@
 #include "LivePlot.hpp"
 #include "MidSurface.hpp"
 #include "MainWindow.hpp"
+#include "NodeEditor.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
 #include "SolverWorker.hpp"
@@ -449,6 +450,29 @@ TEST(Gui, UndoRedoRestoresExactCoordinatesOneCommandPerDrag) {
   EXPECT_EQ(w->shape(), e3);
 }
 
+// After an undo the table shows the restored values without a refused text's error color, and
+// the status line says what was undone instead of the last drag's readout (issue 23, item 28).
+TEST(Gui, UndoClearsRefusedCellsAndTheDragReadout) {
+  auto w = openFig2a();
+  ui::PlateView* v = w->view();
+  const VecX e0 = w->shape();
+  const QPointF tip = v->handleScreenPosition(1, 1);
+  dragInView(v, tip, tip + QPointF(-25, -35));
+  const QString readout = w->statusText();
+  ASSERT_FALSE(readout.isEmpty());
+  QTableWidgetItem* cell = w->editor()->item(2, 4);
+  cell->setText("abc");  // typed: not a number, shown in the error color
+  ASSERT_EQ(cell->background().style(), Qt::SolidPattern);
+  w->undoStack().undo();
+  EXPECT_EQ(w->shape(), e0);
+  EXPECT_EQ(cell->text(), ui::NodeEditor::cellText(e0[nodeStart(2) + 4]));
+  EXPECT_EQ(cell->background().style(), Qt::NoBrush);
+  EXPECT_NE(w->statusText(), readout);
+  EXPECT_TRUE(w->statusText().startsWith("undone: ")) << w->statusText().toStdString();
+  w->undoStack().redo();
+  EXPECT_TRUE(w->statusText().startsWith("redone: ")) << w->statusText().toStdString();
+}
+
 TEST(Gui, SaveAsInitialStateRoundTrip) {
   auto w = openFig2a();
   ui::PlateView* v = w->view();
@@ -591,21 +615,24 @@ TEST(Gui, StepRunsToTheNextOutputAndHolds) {
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.05"}));
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
-  w.stepRun();  // starts the run: the row at t = 0
+  w.stepRun();  // starts the run and shows its first step: the rows at t = 0 and 0.005 (issue 23, item 28)
   ASSERT_TRUE(waitFor([&] {
     w.poll();
-    return w.history().size() == 1 && w.worker().holding();
+    return w.history().size() >= 2 && w.worker().holding();
   }));
+  EXPECT_EQ(w.history().size(), 2u);
+  EXPECT_NEAR(w.history()[1]->t, 0.005, 1e-12);
+  EXPECT_EQ(w.view()->state(), w.history()[1]->e);
   w.stepRun();
   ASSERT_TRUE(waitFor([&] {
     w.poll();
-    return w.history().size() == 2 && w.worker().holding();
+    return w.history().size() == 3 && w.worker().holding();
   }));
-  EXPECT_NEAR(w.history()[1]->t, 0.005, 1e-12);
+  EXPECT_NEAR(w.history()[2]->t, 0.01, 1e-12);
   QTest::qWait(200);
   w.poll();
-  EXPECT_EQ(w.history().size(), 2u);
-  EXPECT_EQ(w.view()->state(), w.history()[1]->e);
+  EXPECT_EQ(w.history().size(), 3u);
+  EXPECT_EQ(w.view()->state(), w.history()[2]->e);
   w.stopAnalysis();
   EXPECT_FALSE(w.worker().running());
 }

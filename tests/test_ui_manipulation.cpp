@@ -3,10 +3,19 @@
 // sphere drag of an arrow tip, snapping, the model-scaled table step, constrained coordinates.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
 
 #include "Manipulation.hpp"
+#include "Format.hpp"
 #include "Scene.hpp"
+#include "SolverWorker.hpp"
+#include "TestHelpers.hpp"
 
 using namespace ancf;
 using namespace ancf::ui;
@@ -180,4 +189,38 @@ TEST(Manipulation, PlaybackIndexFollowsTheClockAtTheChosenSpeed) {
   EXPECT_EQ(playbackIndex(t, 0, 1.0, 5.0), 5);     // past the end: the last
   EXPECT_EQ(playbackIndex(t, 0, 0.0, 0.0), 5);     // as fast as it computes: the newest
   EXPECT_EQ(playbackIndex({}, 0, 1.0, 1.0), -1);
+}
+
+// A failed run's status names the last frame the GUI stored, not the solver's last good state
+// between two output steps, which it never stored (issue 23, item 28).
+TEST(SolverWorker, AFailureNamesTheLastStoredFrame) {
+  EXPECT_EQ(ui::failureAsShown("element 2 is inverted (last good state: t = 0.4625)", true, 0.46),
+            "element 2 is inverted (the last stored frame: t = 0.46)");
+  EXPECT_EQ(ui::failureAsShown("no convergence (last good state: t = 0)", false, 0),
+            "no convergence (no frame stored)");
+  EXPECT_EQ(ui::failureAsShown("no convergence", true, 0.1), "no convergence");
+  ui::SolverWorker w;
+  w.start(loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.6", "analysis.inversion=\"stop\""}));
+  for (int i = 0; i < 6000 && w.running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_FALSE(w.running());
+  const auto frames = w.takeNew();
+  ASSERT_FALSE(frames.empty());
+  const std::string status = w.lastStatus();
+  EXPECT_EQ(status.find("last good state"), std::string::npos) << status;
+  EXPECT_NE(status.find("(the last stored frame: t = " + formatNumber(frames.back()->t, 4) + ")"), std::string::npos)
+      << status;
+}
+
+// A bad scene on the GUI's command line is said in a dialog as well as on stderr: the program
+// waits for the dialog to be closed (before: it ended at once, exit 2, with stderr only).
+TEST(GuiCommandLine, ABadSceneIsSaidInADialogToo) {
+  const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out";
+  std::filesystem::create_directories(dir);
+  const std::string log = dir + "/gui-bad-scene.log";
+  const std::string cmd = "timeout 4 env QT_QPA_PLATFORM=offscreen " + std::string(ANCF_BINARY_DIR) +
+                          "/app/ancf-gui /nonexistent/scene.json > " + log + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 124) << "ended without waiting on a dialog";
+  const std::string text = ancf::test::readFile(log);
+  EXPECT_NE(text.find("/nonexistent/scene.json"), std::string::npos) << text;
 }

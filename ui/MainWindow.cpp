@@ -36,12 +36,18 @@ class ShapeEdit : public QUndoCommand {
  public:
   ShapeEdit(MainWindow* w, VecX before, VecX after, const QString& text)
       : QUndoCommand(text), w_(w), before_(std::move(before)), after_(std::move(after)) {}
-  void undo() override { w_->applyShape(before_); }
-  void redo() override { w_->applyShape(after_); }
+  // The status line says what was undone or redone, not the readout of the last drag (issue 23,
+  // item 28); the first redo is the edit itself, whose readout stays.
+  void undo() override { w_->applyShape(before_, "undone: " + text()); }
+  void redo() override {
+    w_->applyShape(after_, pushed_ ? "redone: " + text() : QString());
+    pushed_ = true;
+  }
 
  private:
   MainWindow* w_;
   VecX before_, after_;
+  bool pushed_ = false;
 };
 
 QString vectorName(int q) { return kNodalVectorNames[q]; }
@@ -259,11 +265,12 @@ void MainWindow::pushEdit(const QString& text) {
   undo_.push(new ShapeEdit(this, editBefore_, shape_, text));  // its redo() applies what is shown
 }
 
-void MainWindow::applyShape(const VecX& e) {
+void MainWindow::applyShape(const VecX& e, const QString& said) {
   clearRun();
   shape_ = e;
   editor_->setCoordinates(shape_);
   showShape();
+  if (!said.isEmpty()) status_->setText(said);
 }
 
 void MainWindow::setCoordinate(int node, int k, double value) {

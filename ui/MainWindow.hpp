@@ -90,7 +90,7 @@ class MainWindow : public QMainWindow {
   void poll();
   QString statusText() const { return status_->text(); }
   /// Show shape e as the edited shape (the table, the view): what undo and redo call.
-  void applyShape(const VecX& e);
+  void applyShape(const VecX& e, const QString& said = QString());  ///< said: for the status line, if any
   QUndoStack& undoStack() { return undo_; }
 
  protected:

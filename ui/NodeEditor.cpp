@@ -72,6 +72,8 @@ void NodeEditor::showValue(int n, int k, double v) {
   it->setText(cellText(v));
   it->setData(Qt::UserRole, v);
   it->setToolTip(QString::number(v, 'g', 17));
+  // A value shown (an undo, a redo, a new shape) ends a refused text's error color (issue 23, item 28).
+  it->setBackground(fixed(n, k) ? QBrush(QColor(228, 228, 228)) : QBrush());
 }
 
 double NodeEditor::value(int n, int k) const {

@@ -3,7 +3,19 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "Format.hpp"
+
 namespace ancf::ui {
+
+std::string failureAsShown(const std::string& message, bool anyFrame, double lastFrame) {
+  // The solver's last good state lies between two output steps, and the GUI never stored it:
+  // the sentence names the last frame the GUI holds instead (issue 23, item 28).
+  const std::string good = " (last good state: t = ";
+  const size_t at = message.rfind(good);
+  if (at == std::string::npos || message.back() != ')') return message;
+  return message.substr(0, at) +
+         (anyFrame ? " (the last stored frame: t = " + formatNumber(lastFrame, 4) + ")" : " (no frame stored)");
+}
 
 SolverWorker::~SolverWorker() { stop(); }
 
@@ -25,13 +37,14 @@ void SolverWorker::start(const Scene& scene, bool paused) {
   thread_ = std::thread([this] {
     // The GUI shows, it does not write: no file observers, only the snapshot publisher.
     long serial = 0;
+    double lastFrame = 0;
     const bool statics = scene_->analysis.kind == AnalysisSettings::Kind::Static;
     const double tEnd = statics ? 1.0 : scene_->analysis.tEnd;
     FunctionObserver publisher;
     publisher.onOutput = [&](const Simulation& sim, const State& s, const EnergyRow& row) {
       auto snap = std::make_shared<Snapshot>();
       snap->serial = ++serial;
-      snap->t = s.t;
+      snap->t = lastFrame = s.t;
       snap->e = s.e;
       snap->energy = row;
       snap->progress = tEnd > 0 ? std::clamp(s.t / tEnd, 0.0, 1.0) : 1.0;
@@ -58,11 +71,16 @@ void SolverWorker::start(const Scene& scene, bool paused) {
         }
         if (stopRequested_) break;
         more = one ? sim.advanceToNextOutput() : sim.advance();
+        // The first Step of a run shows its first step, not only the t = 0 frame of its start.
+        if (one && more && serial == 1) more = sim.advanceToNextOutput();
         if (one) paused_ = true;
       }
       const RunSummary sum = sim.summary();
       if (!sim.finished()) status = "stopped";  // stopped while paused, between steps
-      else status = sum.ok() ? "completed" : sum.status == RunStatus::Stopped ? "stopped" : "failed: " + sum.message;
+      else
+        status = sum.ok()                           ? "completed"
+                 : sum.status == RunStatus::Stopped ? "stopped"
+                                                    : "failed: " + failureAsShown(sum.message, serial > 0, lastFrame);
       if (sum.inversion.happened()) {
         status += "; " + sum.inversion.sentence();
         invertedElement_ = sum.inversion.element;

@@ -30,6 +30,10 @@ struct Snapshot {
   RunRecord record;     ///< the run record at t (steps, the last step's Newton iterations, step size, inversion)
 };
 
+/// A failed run's sentence as the GUI shows it: "(last good state: t = …)", a solver state
+/// between output steps that the GUI never stored, becomes "(the last stored frame: t = …)".
+std::string failureAsShown(const std::string& message, bool anyFrame, double lastFrame);
+
 class SolverWorker {
  public:
   SolverWorker() = default;
