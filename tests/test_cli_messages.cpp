@@ -104,8 +104,8 @@ TEST(CliMessages, FoldersAndDanglingLinksWhereFilesBelongAreSaidSo) {
 // .mp4 or .ogv (before: exit 4 after the whole run), a --sweep without KEY=VALUES (before: exit 2).
 TEST(CliMessages, MalformedMoviesAndSweepsAreUsageErrors) {
   const std::string d = freshDir("usage");
-  const Result avi = ancfCli({"render", scene("pendulum-1element"), "--movie", d + "/x.avi", "--set",
-                              "analysis.t_end=0.01"});
+  const Result avi =
+      ancfCli({"render", scene("pendulum-1element"), "--movie", d + "/x.avi", "--set", "analysis.t_end=0.01"});
   EXPECT_EQ(avi.code, cli::Usage) << avi.err;
   EXPECT_NE(avi.err.find("--movie writes FILE.mp4 or FILE.ogv, not \".avi\""), std::string::npos) << avi.err;
   const Result odd = ancfCli({"render", scene("pendulum-1element"), "--movie", d + "/x.mp4", "--size", "321x200"});
