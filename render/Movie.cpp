@@ -25,8 +25,8 @@ MovieWriter::MovieWriter(const std::string& path, int width, int height, double 
   std::string codec;
   if (ext == ".mp4") codec = "-c:v libx264 -preset veryfast -crf 20 -pix_fmt yuv420p -movflags +faststart -f mp4";
   else if (ext == ".ogv") codec = "-c:v libtheora -q:v 7 -pix_fmt yuv420p -f ogg";
-  else throw std::invalid_argument("a movie must end in .mp4 or .ogv, not \"" + ext + "\"");  // a usage error
-  if (width % 2 || height % 2) throw std::invalid_argument("movie frames need an even width and height");
+  else throw std::runtime_error("a movie must end in .mp4 or .ogv, not \"" + ext + "\"");
+  if (width % 2 || height % 2) throw std::runtime_error("movie frames need an even width and height");
   if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0)
     throw std::runtime_error("ffmpeg is not installed (Debian: apt-get install ffmpeg); no movie can be written");
   // A dead encoder must not kill us with SIGPIPE: a failed write reports it instead.
