@@ -68,6 +68,12 @@ const CommandSpec& runSpec() {
         "`--set analysis.t_end=T`, appending to DIR's points.csv and energy.csv: the files and the state are the same "
         "as those of a run that never stopped. --vtk and --plots are not available with --resume.",
         Use::InsteadOfOperand},
+       {"--replay-pulls", "FILE",
+        "Apply the pull events of FILE (a pulls.csv that a run with pulls wrote: "
+        "t,event,element,xi,eta,target_x,target_y,target_z,k,c; the spring-damper from a material point of the "
+        "mid-surface to a target point that the GUI's Ctrl+drag gives) to this run of an explicit or implicit "
+        "analysis: the run is bit-identical to the one recorded, and writes its pulls.csv again. Not with --resume "
+        "(a checkpoint carries its pulls)."},
        kSetOption,
        {"--quiet", "", "No progress line on stderr (without it, one is shown when stderr is a terminal)."}},
       "Runs the scene's analysis (kinematic, static, explicit or implicit), or continues a checkpointed run, and "
@@ -130,7 +136,7 @@ const CommandSpec& helpSpec() {
 }
 
 struct SceneArgs {
-  std::string scene, outDir, vtkDir, resumeDir;
+  std::string scene, outDir, vtkDir, resumeDir, replayPulls;
   std::vector<std::string> sets;
   bool quiet = false, plots = false;
   double checkpointEvery = 0;
@@ -144,6 +150,7 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, const Comm
   sa.outDir = p.value("--out");
   sa.vtkDir = p.value("--vtk");
   sa.resumeDir = p.value("--resume");
+  sa.replayPulls = p.value("--replay-pulls");
   sa.quiet = p.has("--quiet");
   sa.plots = p.has("--plots");
   if (p.has("--checkpoint-every")) {
@@ -162,6 +169,10 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, const Comm
     if (!sa.outDir.empty() && sa.outDir != sa.resumeDir) {
       err << "ancf " << a[0] << ": a resumed run writes into its own directory " << sa.resumeDir << ", not --out "
           << sa.outDir << "\n";
+      return false;
+    }
+    if (!sa.replayPulls.empty()) {
+      err << "ancf " << a[0] << ": --replay-pulls is not available with --resume (the checkpoint carries its pulls)\n";
       return false;
     }
     if (!sa.vtkDir.empty() || sa.plots) {
@@ -198,6 +209,7 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   opt.outDir = sa.outDir;
   opt.stop = signals.flag();
   opt.checkpointEvery = sa.checkpointEvery;
+  if (!sa.replayPulls.empty()) opt.pulls = readPullsCsv(sa.replayPulls);
   opt.observers.push_back(&progress);
   PaceWarning pace(err);
   opt.observers.push_back(&pace);

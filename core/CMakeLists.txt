@@ -21,7 +21,7 @@ ancf_core_layer(model SOURCES model/Mesh.cpp model/ParametricMesh.cpp model/Mode
   USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
   solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp solve/MassSolver.cpp solve/StableStep.cpp
-  solve/MomentLoad.cpp solve/Modes.cpp USES ancf_model)
+  solve/MomentLoad.cpp solve/Modes.cpp solve/Pull.cpp solve/PullSpring.cpp USES ancf_model)
 # Spectra (header-only, on Eigen) for the eigenmodes of solve/Modes.cpp.
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 target_include_directories(ancf_solve SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
@@ -39,7 +39,7 @@ ancf_core_layer(sample SOURCES sample/MidSurface.cpp sample/Outline.cpp sample/P
 ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/CurvedMesh.cpp scene/MultibodyScene.cpp
   scene/Eval.cpp scene/SceneWrite.cpp USES ancf_multibody ancf_sample nlohmann_json::nlohmann_json)
 ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulation.cpp run/Outputs.cpp
-  run/Checkpoint.cpp run/OutputLock.cpp run/OutputFolder.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp
+  run/Checkpoint.cpp run/OutputLock.cpp run/OutputFolder.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp run/PullsCsv.cpp
   USES ancf_scene)
 
 # The one library the rest of the project links, and the one installed (ancf::core, its install rules below):

@@ -78,6 +78,7 @@ ancf_test(NAME test_modes SOURCES test_modes.cpp LIBS ancf_core ancf_cli HEADLES
 # Benchmarks that take seconds: label `long` (ctest -L long / -LE long); CI runs them too.
 ancf_test(NAME test_benchmarks_long SOURCES test_benchmarks_long.cpp LABELS long)
 ancf_test(NAME test_checkpoint SOURCES test_checkpoint.cpp)
+ancf_test(NAME test_pull SOURCES test_pull.cpp)
 # Stability at the extremes (docs/extremes.md); ExtremesLong.* take tens of seconds: label `long`.
 ancf_test(NAME test_extremes SOURCES test_extremes.cpp LONG_FILTER "ExtremesLong.*")
 ancf_test(NAME test_fuzz SOURCES test_fuzz.cpp)

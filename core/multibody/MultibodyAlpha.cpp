@@ -51,6 +51,7 @@ void MultibodyAlpha::initialize(State& s) {
   req.wantMatrix = true;
   req.kK = 0;
   req.kM = 1;
+  req.pull = pull_;
   assemble(m, pattern_, s.e, req, forces_);
   const SparseMatrix G = mb_.jacobian(m, s.e, s.bodies.q, s.t);
   const SparseMatrix S = saddleMatrix(m, mb_, forces_.A, G, s.t, 1.0, 0.0, VecX::Zero(nc));
@@ -109,6 +110,9 @@ StepReport MultibodyAlpha::step(State& s, double h) {
   req.allowInversion = ns_.allowInversion;
   req.kK = (1 - af_) * (bh2 + gamma_ * h * m.damping.stiffness);
   req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m.damping.mass;
+  req.pull = pull_;
+  req.kE = (1 - af_) * bh2;
+  req.kV = (1 - af_) * gamma_ * h;
   const VecX Ma_n = massTimes(m, s.a), Mba_n = mb_.massTimes(s.bodies.a);
   const VecX Rb1 = -mb_.gravityForce(m, n.t, false);
   const double ctol = ns_.tolerance * std::max(1.0, m.mesh.lengthScale());

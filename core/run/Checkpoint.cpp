@@ -272,6 +272,65 @@ Json resolvedSceneJson(const Scene& sc) {
   return j;
 }
 
+namespace {
+
+Json pullLoadToJson(const PullLoad& p) {
+  return {{"element", p.element},
+          {"xi", p.xi},
+          {"eta", p.eta},
+          {"target", {p.target.x(), p.target.y(), p.target.z()}},
+          {"k", p.stiffness},
+          {"c", p.damping}};
+}
+
+PullLoad pullLoadFromJson(const Reader& r) {
+  PullLoad p;
+  p.element = static_cast<int>(r.integer("element"));
+  p.xi = r.number("xi");
+  p.eta = r.number("eta");
+  const VecX x = r.vector("target");
+  if (x.size() != 3) throw SceneError(r.where("target") + ": expected 3 numbers [m]");
+  p.target = x;
+  p.stiffness = r.number("k");
+  p.damping = r.number("c");
+  return p;
+}
+
+/// The pulls of a run (solve/Pull.hpp): every event, how many applied, the one acting.
+Json pullsToJson(const PullRecord& r) {
+  Json events = Json::array();
+  for (const PullEvent& ev : r.events) {
+    Json j = pullLoadToJson(ev.pull);
+    j["t"] = ev.t;
+    j["event"] = nameOf(kPullEventKinds, ev.kind);
+    events.push_back(j);
+  }
+  Json out = {{"events", events}, {"applied", r.applied}};
+  if (r.active) out["active"] = pullLoadToJson(*r.active);
+  return out;
+}
+
+PullRecord pullsFromJson(const Reader& r) {
+  PullRecord out;
+  const Json& evs = r.at("events");
+  if (!evs.is_array()) throw SceneError(r.where("events") + ": expected an array of pull events");
+  for (size_t i = 0; i < evs.size(); ++i) {
+    const Reader e(evs[i], r.where("events") + "[" + std::to_string(i) + "]");
+    PullEvent ev;
+    ev.pull = pullLoadFromJson(e);
+    ev.t = e.number("t");
+    const std::optional<PullEvent::Kind> kind = findValue(kPullEventKinds, e.string("event"));
+    if (!kind) throw SceneError(e.where("event") + ": expected start, move or release");
+    ev.kind = *kind;
+    out.events.push_back(ev);
+  }
+  out.applied = r.count("applied", static_cast<long>(out.events.size()));
+  if (r.has("active")) out.active = pullLoadFromJson(r.object("active"));
+  return out;
+}
+
+}  // namespace
+
 Json runStateToJson(const RunState& s) {
   const State& x = s.solver;
   Json solver = {{"t", x.t}, {"e", vec(x.e)}, {"v", vec(x.v)}, {"a", vec(x.a)}, {"residual", vec(x.residual)}};
@@ -322,7 +381,9 @@ Json runStateToJson(const RunState& s) {
                    {"failure", p.failureKind}};
   if (p.inversion.happened()) progress["inversion"] = inversionToJson(p.inversion, "t");
   if (p.maxConstraintViolation >= 0) progress["constraint_violation_max"] = p.maxConstraintViolation;
-  return {{"solver", solver}, {"energy", energy}, {"progress", progress}};
+  Json out = {{"solver", solver}, {"energy", energy}, {"progress", progress}};
+  if (!s.pulls.events.empty()) out["pulls"] = pullsToJson(s.pulls);
+  return out;
 }
 
 RunState runStateFromJson(const Json& j) {
@@ -367,6 +428,7 @@ RunState runStateFromJson(const Json& j) {
     m.bodyGravityPrevious = b.vector("gravity_previous");
     m.linkForcePrevious = b.vector("link_force_previous");
   }
+  if (root.has("pulls")) s.pulls = pullsFromJson(root.object("pulls"));
   const Reader p = root.object("progress");
   RunRecord& g = s.record;
   g.status = statusFromName(p.string("status"), p.where("status"));

@@ -2,7 +2,7 @@
 // While it runs it holds the folder's lock (OutputLock), and it keeps DIR/.ancf-manifest, the
 // list of every file it writes there, each name added before its file is made. A new run into
 // the folder first removes exactly the files of the previous manifest, so nothing of an earlier
-// run stays beside the new files (a stale checkpoint.json, plots/, surface_NNNNN.vtp beyond the
+// run stays beside the new files (a stale checkpoint.json, pulls.csv, plots/, surface_NNNNN.vtp beyond the
 // new series, cases/NNN of a bigger study). A folder that holds files of the kinds the new run
 // writes which no manifest names (an older ancf's, or put there by hand) is refused, and so is
 // an output that would overwrite or remove one of the command's inputs. A resumed run continues

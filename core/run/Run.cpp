@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "AtomicFile.hpp"
+#include "Errors.hpp"
 
 namespace ancf {
 
@@ -13,10 +14,17 @@ RunSummary runFrom(const Scene& sc, const Checkpoint* from, const RunOptions& op
   if (opt.checkpointEvery > 0) checkCheckpointInterval(opt.checkpointEvery, sc, "--checkpoint-every");
   Simulation sim(sc, opt.stop);
   if (from) sim.restore(from->state);
+  if (from && !opt.pulls.empty())
+    throw SceneError("a resumed run carries the pulls of its checkpoint; replay pulls into a fresh run only");
+  for (const PullEvent& ev : opt.pulls) try {
+      sim.addPullEvent(ev);
+    } catch (const std::invalid_argument& e) { throw SceneError(std::string("the replayed pulls: ") + e.what()); }
+  const bool pulls = !sim.pulls().events.empty();
   std::unique_ptr<OutputFolder> own;  // first: released last, after every file is complete
   std::unique_ptr<CsvOutput> csv;
   std::unique_ptr<SummaryOutput> summary;
   std::unique_ptr<CheckpointOutput> checkpoint;
+  std::unique_ptr<PullsOutput> pullsCsv;
   FunctionObserver callback;
   if (!opt.outDir.empty()) {
     OutputFolder* folder = opt.folder;
@@ -29,11 +37,16 @@ RunSummary runFrom(const Scene& sc, const Checkpoint* from, const RunOptions& op
     }
     for (const char* f : {"points.csv", "energy.csv", "summary.json"}) folder->add(f);
     if (opt.checkpointEvery > 0) folder->add("checkpoint.json");
+    if (pulls) folder->add("pulls.csv");
     if (from) checkCheckpointFiles(*from, sc, opt.outDir);  // before the files are cut back
     summary = std::make_unique<SummaryOutput>(opt.outDir);  // reserves summary.json's space first
     csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->state.record.rowsWritten : -1);
     sim.addObserver(*csv);
     sim.addObserver(*summary);
+    if (pulls) {
+      pullsCsv = std::make_unique<PullsOutput>(opt.outDir);
+      sim.addObserver(*pullsCsv);
+    }
     if (opt.checkpointEvery > 0) {
       checkpoint = std::make_unique<CheckpointOutput>(opt.outDir, opt.checkpointEvery, folder->run());
       sim.addObserver(*checkpoint);

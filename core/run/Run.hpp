@@ -10,6 +10,7 @@
 #include "Checkpoint.hpp"
 #include "OutputFolder.hpp"
 #include "Outputs.hpp"
+#include "PullsCsv.hpp"
 #include "RunSummary.hpp"
 #include "Simulation.hpp"
 
@@ -29,6 +30,9 @@ struct RunOptions {
   /// outDir already claimed by the caller (to write more files there under the same lock and
   /// manifest); null: the run claims outDir itself (OutputFolder: the scene is its input).
   OutputFolder* folder = nullptr;
+  /// Pull events given to a fresh run before its first step (a replay of pulls.csv,
+  /// PullsCsv.hpp); a resumed run carries its own in its checkpoint (SceneError if given here).
+  std::vector<PullEvent> pulls;
 };
 
 /// Run the scene's analysis from its initial state. Never throws for numerical trouble: the

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "Format.hpp"
 #include "MultibodyAlpha.hpp"
@@ -215,6 +216,40 @@ void Simulation::stepStatics() {
   notify([&](RunObserver& o) { o.stepped(*this); });
 }
 
+void Simulation::applyPulls() {
+  PullRecord& p = st_.pulls;
+  const long n = static_cast<long>(p.events.size());
+  bool changed = false;
+  while (p.applied < n && p.events[static_cast<size_t>(p.applied)].t <= st_.solver.t) {
+    const PullEvent& ev = p.events[static_cast<size_t>(p.applied++)];
+    if (ev.kind == PullEvent::Kind::Release) p.active.reset();
+    else p.active = ev.pull;
+    changed = true;
+  }
+  // A kept Newton matrix holds the old pull's tangent: assemble it anew (and so a restored
+  // state rebuilds the same matrix, NewtonMatrixPoint).
+  if (changed) st_.solver.newtonMatrix = {};
+  integrator_->setPull(p.active ? &*p.active : nullptr);
+}
+
+void Simulation::addPullEvent(const PullEvent& ev) {
+  if (!sc_.analysis.dynamic())
+    throw std::invalid_argument("pulls act in explicit and implicit analyses only; this one is " +
+                                std::string(AnalysisSettings::kindName(sc_.analysis.kind)));
+  if (!std::isfinite(ev.t) || ev.t < 0) throw std::invalid_argument("pull event: t must be finite and >= 0");
+  const std::vector<PullEvent>& evs = st_.pulls.events;
+  if (!evs.empty() && ev.t < evs.back().t)
+    throw std::invalid_argument("pull event at t = " + formatNumber(ev.t, 17) + " comes before the last one at t = " +
+                                formatNumber(evs.back().t, 17) + ": events must be in time order");
+  checkPull(sc_.model, ev.pull);
+  st_.pulls.events.push_back(ev);
+}
+
+void Simulation::pullNow(PullEvent::Kind kind, const PullLoad& p) {
+  const std::vector<PullEvent>& evs = st_.pulls.events;
+  addPullEvent({std::max(st_.solver.t, evs.empty() ? 0.0 : evs.back().t), kind, p});
+}
+
 void Simulation::stepDynamics() {
   const Model& m = sc_.model;
   const AnalysisSettings& an = sc_.analysis;
@@ -222,6 +257,7 @@ void Simulation::stepDynamics() {
   State& last = st_.solver;
   const double tEnd = an.tEnd, interval = sc_.output.interval;
   const bool adaptive = an.kind == Kind::Implicit && an.adaptive;
+  applyPulls();
   // Error scale per coordinate: positions relative to the mesh size, gradients absolute.
   const double L = m.mesh.lengthScale();
   for (;;) {  // until a step is accepted
@@ -339,6 +375,11 @@ void Simulation::restore(const RunState& s) {
                       (b.residual.size() != 0 && b.residual.size() != nq)))
     throw SceneError("the state's bodies and multipliers do not fit the scene's " + std::to_string(mb.bodyCount()) +
                      " bodies and " + std::to_string(nc) + " constraints");
+  if (s.pulls.applied < 0 || s.pulls.applied > static_cast<long>(s.pulls.events.size()))
+    throw SceneError("the state's pulls say more events applied than it holds");
+  for (const PullEvent& ev : s.pulls.events) try {
+      checkPull(m, ev.pull);
+    } catch (const std::invalid_argument& err) { throw SceneError(std::string("the state's ") + err.what()); }
   if (!mb.active() && (b.q.size() != 0 || b.lambda.size() != 0))
     throw SceneError("the state has rigid bodies or multipliers; the scene has none");
   const EnergyAccount::Memory& en = s.energy;

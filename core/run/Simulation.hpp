@@ -28,6 +28,7 @@ struct RunState {
   State solver;                  ///< t, e, ė, ë and the integrator's memory
   EnergyAccount::Memory energy;  ///< the work integrals
   RunRecord record;              ///< how far the run has come (core/base/RunRecord.hpp)
+  PullRecord pulls;              ///< the pulls given so far and the one acting (solve/Pull.hpp)
 };
 
 /// Sees a run's outputs. Every method has an empty default.
@@ -80,6 +81,16 @@ class Simulation {
   /// The run record with what was run (summary.json).
   RunSummary summary() const;
 
+  /// Give a pull event (solve/Pull.hpp) of a dynamic run: it acts from the first step that
+  /// starts at or after ev.t (piecewise constant until the next event); its force enters the
+  /// energy account as external work. Events must come in time order. Throws
+  /// std::invalid_argument with a sentence for a static or kinematic analysis, an event
+  /// earlier than the last one, or a pull that does not fit the model (checkPull).
+  void addPullEvent(const PullEvent& ev);
+  /// An event now: at the time the run has reached (not before the last event).
+  void pullNow(PullEvent::Kind kind, const PullLoad& p);
+  const PullRecord& pulls() const { return st_.pulls; }
+
  private:
   void start();
   /// The integrator or static solver of the analysis (no initialize()).
@@ -87,6 +98,8 @@ class Simulation {
   /// Explicit runs: the stable-step estimate 2/ω_max and what the scene says to do past it.
   void checkStableStep();
   void stepDynamics();
+  /// The events due at the current t take effect; the integrator is given the acting pull.
+  void applyPulls();
   void stepStatics();
   void account(const AssemblyResult& f);
   /// The energy account with state s accepted (st_ unchanged); NumericalError if non-finite.

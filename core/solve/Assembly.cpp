@@ -240,6 +240,7 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const
   std::vector<Mat48> dQde;
   if (follower) dQde.assign(ne, Mat48::Zero());
   out.Qe = externalForce(m, e, req.time, req.statics, follower ? &dQde : nullptr, &out.gravityPotential);
+  if (req.pull) addPullForce(m, *req.pull, e, req.velocity, out.Qe);
   out.Qk.setZero(n);
   out.Qd.setZero(n);
   if (req.wantMatrix && !pattern.hasMatrix)
@@ -292,6 +293,10 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const
       }
     }
     if (failure) std::rethrow_exception(failure);
+  }
+  if (req.pull && req.wantMatrix) {
+    const double w = req.kE * req.pull->stiffness + req.kV * req.pull->damping;
+    if (w != 0) pattern.scatter(req.pull->element, pullShapeProduct(m, *req.pull), out.A, w);
   }
   out.inversions = {};
   for (const InversionCount& c : inv) out.inversions.merge(c);  // element order: deterministic

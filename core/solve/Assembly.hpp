@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Model.hpp"
+#include "Pull.hpp"
 #include "SparseMatrix.hpp"
 
 namespace ancf {
@@ -21,6 +22,12 @@ struct AssemblyRequest {
   /// det F ≤ 0 at a quadrature point: counted in AssemblyResult::inversions (true) or
   /// InvertedElementError (false).
   bool allowInversion = false;
+  /// A pull acting now (Pull.hpp; null: none): its force joins Q_e, and with wantMatrix
+  /// kE k SᵀS + kV c SᵀS joins A (its −∂Q_e/∂e and −∂Q_e/∂ė weighted as the integrator
+  /// weighs positions and velocities, ∂e/∂ë and ∂ė/∂ë).
+  const PullLoad* pull = nullptr;
+  double kE = 0;  ///< factor on the pull's −∂Q_e/∂e = k SᵀS
+  double kV = 0;  ///< factor on the pull's −∂Q_e/∂ė = c SᵀS
 };
 
 struct AssemblyResult {

@@ -16,6 +16,7 @@ VecX ExplicitIntegrator::accelerations(const State& s, const VecX& vDamp) {
   req.time = s.t;
   req.allowInversion = allowInversion_;
   req.velocity = &vDamp;
+  req.pull = pull_;
   assemble(m_, pattern_, s.e, req, forces_);
   // Free rows: M_ff a_f = (Q_e − Q_k − Q_d)_f − (M a_p)_f with a_p prescribed.
   VecX ap = VecX::Zero(m_.dofCount());

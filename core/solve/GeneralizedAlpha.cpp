@@ -45,6 +45,7 @@ void GeneralizedAlpha::initialize(State& s) {
   req.wantMatrix = true;
   req.kK = 0;
   req.kM = 1;
+  req.pull = pull_;
   assemble(m_, pattern_, s.e, req, forces_);
   s.residual = forces_.Qk + forces_.Qd - forces_.Qe;
   VecX ap = VecX::Zero(m_.dofCount());
@@ -69,6 +70,9 @@ AssemblyRequest GeneralizedAlpha::matrixRequest(double t, double h) const {
   req.wantMatrix = true;
   req.kK = (1 - af_) * (beta_ * h * h + gamma_ * h * m_.damping.stiffness);
   req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m_.damping.mass;
+  req.pull = pull_;
+  req.kE = (1 - af_) * beta_ * h * h;
+  req.kV = (1 - af_) * gamma_ * h;
   return req;
 }
 

@@ -38,10 +38,14 @@ class Integrator {
   /// Local error estimate of the last successful step, all coordinates (empty where the
   /// scheme has none).
   const VecX& lastErrorEstimate() const { return errorEstimate_; }
+  /// The pull acting in the following steps (Pull.hpp; null: none). Not owned: it must stay
+  /// alive while set.
+  void setPull(const PullLoad* p) { pull_ = p; }
 
  protected:
   AssemblyResult forces_;
   VecX errorEstimate_;
+  const PullLoad* pull_ = nullptr;
 };
 
 class ExplicitIntegrator : public Integrator {
