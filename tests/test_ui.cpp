@@ -31,6 +31,8 @@
 #include "LivePlot.hpp"
 #include "MidSurface.hpp"
 #include "MainWindow.hpp"
+#include "PullTool.hpp"
+#include "Run.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
 #include "SolverWorker.hpp"
@@ -585,6 +587,100 @@ TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
   EXPECT_EQ(w.history().back()->e, want->e);  // bit for bit the uninterrupted run
   EXPECT_EQ(w.worker().lastStatus(), "completed");
   EXPECT_NE(w.panelText().indexOf("completed"), -1);
+}
+
+namespace {
+
+const std::vector<std::string> kPullRun = {"analysis.t_end=0.3", "analysis.dt=2e-5"};
+
+/// A run of the pendulum in the window, pulled by Ctrl+drag at its free corner C while paused
+/// after three snapshots, the run resumed with the pull held, released ten snapshots later.
+/// Returns the last snapshot (the run completed).
+std::shared_ptr<const ui::Snapshot> pulledRun(ui::MainWindow& w) {
+  w.show();
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  EXPECT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.pause();
+  EXPECT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
+  ui::PlateView* v = w.view();
+  const QPointF from = v->handleScreenPosition(2, 0);  // node C, the free corner
+  const QPointF to = from + QPointF(-40, -60);
+  const auto mods = Qt::ControlModifier;
+  QMouseEvent press(QEvent::MouseButtonPress, from, v->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton, mods);
+  QApplication::sendEvent(v, &press);
+  EXPECT_TRUE(w.pullTool()->active()) << "Ctrl+press on the plate during a run grabs it";
+  for (int k = 1; k <= 6; ++k) {
+    const QPointF p = from + (to - from) * (k / 6.0);
+    QMouseEvent move(QEvent::MouseMove, p, v->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, mods);
+    QApplication::sendEvent(v, &move);
+  }
+  const size_t held = w.history().size();
+  w.togglePlay();  // resume, the pull held
+  EXPECT_TRUE(waitFor([&] { return w.history().size() >= held + 10 || !w.worker().running(); }));
+  EXPECT_GT(w.pullTool()->shownForce().norm(), 0);
+  QMouseEvent release(QEvent::MouseButtonRelease, to, v->mapToGlobal(to), Qt::LeftButton, Qt::NoButton, mods);
+  QApplication::sendEvent(v, &release);
+  EXPECT_FALSE(w.pullTool()->active());
+  EXPECT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  return w.worker().newest();
+}
+
+std::string readFileText(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+Vec3 cornerC(const Model& m, const VecX& e) { return pullPoint(m, {0, 1, 1, Vec3::Zero(), 0, 0}, e); }
+
+}  // namespace
+
+TEST(Gui, PullDuringARunMovesThePlateAndEntersTheEnergyBalance) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), kPullRun);
+  ui::SolverWorker ref;  // the same run, not pulled
+  ref.start(sc);
+  ASSERT_TRUE(waitFor([&] { return !ref.running(); }));
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), kPullRun));
+  const auto last = pulledRun(w);
+  ASSERT_NE(last, nullptr);
+  EXPECT_EQ(w.worker().lastStatus(), "completed");
+  EXPECT_NEAR(last->t, 0.3, 1e-9);
+  const std::vector<PullEvent> pulls = w.worker().recordedPulls();
+  ASSERT_GE(pulls.size(), 3u);
+  EXPECT_EQ(pulls.front().kind, PullEvent::Kind::Start);
+  EXPECT_EQ(pulls.back().kind, PullEvent::Kind::Release);
+  EXPECT_GT(pulls.front().pull.stiffness, 0);
+  // The plate went elsewhere than the unpulled one, and the pull's work is in the balance.
+  EXPECT_GT((cornerC(sc.model, last->e) - cornerC(sc.model, ref.newest()->e)).norm(), 0.01);
+  EXPECT_NE(ref.newest()->energy.externalWork, last->energy.externalWork);
+  EXPECT_GT(std::abs(last->energy.externalWork), 1e-3 * std::abs(last->energy.kinetic + last->energy.strain));
+  EXPECT_LT(std::abs(last->energy.error), 0.01);
+}
+
+TEST(Gui, PullsAreRecordedAndReplayBitIdentically) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), kPullRun));
+  const auto last = pulledRun(w);
+  ASSERT_NE(last, nullptr);
+  const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui/pulls";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  writePullsCsv(dir + "/pulls.csv", w.worker().recordedPulls());
+  // Replayed without the window, as `ancf run --replay-pulls pulls.csv` does.
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), kPullRun);
+  RunOptions opt;
+  opt.outDir = dir + "/replay";
+  opt.pulls = readPullsCsv(dir + "/pulls.csv");
+  std::optional<State> end;
+  opt.onOutput = [&](const State& s, const EnergyRow&) { end = s; };
+  ASSERT_TRUE(runScene(sc, opt).ok());
+  ASSERT_TRUE(end);
+  EXPECT_EQ(end->t, last->t);
+  EXPECT_TRUE(end->e == last->e) << "the replay is bit-identical to the run pulled by the mouse";
+  EXPECT_EQ(readFileText(dir + "/pulls.csv"), readFileText(dir + "/replay/pulls.csv"));
 }
 
 TEST(Gui, StepRunsToTheNextOutputAndHolds) {

@@ -13,6 +13,7 @@
 
 #include "EditRules.hpp"
 #include "MidSurface.hpp"
+#include "PullTool.hpp"
 
 namespace ancf::ui {
 
@@ -113,6 +114,9 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   QAction* fit = tools->addAction("Fit view", view_, &PlateView::fitView);
   fit->setShortcut(QKeySequence(Qt::Key_F));
   fit->setToolTip("Fit the camera to the plate (F)");
+  pullTool_ = new PullTool(view_, worker_, this);  // Ctrl+drag during a run; its strength slider here
+  tools->addWidget(pullTool_->strengthSlider());
+  connect(pullTool_, &PullTool::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction(fit);
   const char* presets[4][3] = {

@@ -50,6 +50,8 @@ class MainWindow : public QMainWindow {
   /// Show stored snapshot i (the slider does this); −1: the newest, following the run.
   void showSnapshot(int i);
   QString panelText() const;
+  /// The pull (Ctrl+drag during a run, PullTool.hpp).
+  class PullTool* pullTool() { return pullTool_; }
   class LivePlot* livePlot() {
     return plot_;
   }
@@ -146,6 +148,7 @@ class MainWindow : public QMainWindow {
   QLabel* sliderLabel_ = nullptr;
   QLabel* panel_ = nullptr;
   class LivePlot* plot_ = nullptr;
+  class PullTool* pullTool_ = nullptr;
   QAction* playAction_ = nullptr;
   bool updatingSlider_ = false;
   QComboBox* speed_ = nullptr;

@@ -429,6 +429,7 @@ void PlateView::forward(QMouseEvent* e, unsigned long vtkEvent) {
 }
 
 void PlateView::mousePressEvent(QMouseEvent* e) {
+  if (mouseHook_ && mouseHook_->viewMouse(0, e)) return;
   if (e->button() == Qt::LeftButton) {
     const HandleId h = pick(e->position());
     if (h.valid()) {
@@ -462,6 +463,7 @@ void PlateView::mousePressEvent(QMouseEvent* e) {
 }
 
 void PlateView::mouseMoveEvent(QMouseEvent* e) {
+  if (mouseHook_ && mouseHook_->viewMouse(1, e)) return;
   if (drag_.valid()) {
     const ViewProjection vp = viewProjection();
     const QPointF p = e->position();
@@ -493,6 +495,7 @@ void PlateView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void PlateView::mouseReleaseEvent(QMouseEvent* e) {
+  if (mouseHook_ && mouseHook_->viewMouse(2, e)) return;
   if (drag_.valid() && e->button() == Qt::LeftButton) {
     const HandleId h = drag_;
     drag_ = {};

@@ -106,6 +106,15 @@ class PlateView : public QWidget {
   ViewProjection viewProjection() const;
   QPointF handleScreenPosition(int node, int vector) const;
   HandleId hovered() const { return hover_; }
+  /// A filter of the mouse before the handles and the camera (the pull, PullTool): phase 0
+  /// press, 1 move, 2 release; returns true where it took the event. Not owned (null: none).
+  struct MouseHook {
+    virtual bool viewMouse(int phase, QMouseEvent* e) = 0;
+
+   protected:
+    ~MouseHook() = default;
+  };
+  void setMouseHook(MouseHook* hook) { mouseHook_ = hook; }
   QString hoverText() const { return hoverText_; }
   /// Samples per element edge while dragging: at first about 10k points in all (≤ the full
   /// sampling), then adapted to the machine: one less (down to 2, and only while a frame has
@@ -204,6 +213,7 @@ class PlateView : public QWidget {
   double lastPaintSeconds_ = 0, paintSecondsTotal_ = 0;
   Latency latency_;
   std::optional<std::chrono::steady_clock::time_point> unpaintedFrameAt_;
+  MouseHook* mouseHook_ = nullptr;
   std::unique_ptr<FrameSampler> sampler_;  ///< last: stopped first
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace ancf::ui {
 
@@ -22,6 +23,8 @@ void SolverWorker::start(const Scene& scene, bool paused) {
   latest_.store(nullptr);
   status_.store(nullptr);
   invertedElement_ = -1;
+  pulls_.clear();
+  pullRecord_.store(nullptr);
   thread_ = std::thread([this] {
     // The GUI shows, it does not write: no file observers, only the snapshot publisher.
     long serial = 0;
@@ -36,6 +39,10 @@ void SolverWorker::start(const Scene& scene, bool paused) {
       snap->energy = row;
       snap->progress = tEnd > 0 ? std::clamp(s.t / tEnd, 0.0, 1.0) : 1.0;
       snap->record = sim.state().record;
+      if (const std::optional<PullLoad>& p = sim.pulls().active) {
+        snap->pull = p;
+        snap->pullForce = pullForceVector(sim.model(), *p, s.e, &s.v);
+      }
       std::shared_ptr<const Snapshot> published = std::move(snap);
       latest_.store(published);
       std::lock_guard<std::mutex> lock(mutex_);
@@ -57,6 +64,7 @@ void SolverWorker::start(const Scene& scene, bool paused) {
           stepRequested_ = false;
         }
         if (stopRequested_) break;
+        if (pulls_.pending()) takePulls(sim);
         more = one ? sim.advanceToNextOutput() : sim.advance();
         if (one) paused_ = true;
       }
@@ -122,6 +130,21 @@ std::vector<std::shared_ptr<const Snapshot>> SolverWorker::takeNew() {
   std::lock_guard<std::mutex> lock(mutex_);
   out.swap(untaken_);
   return out;
+}
+
+void SolverWorker::takePulls(Simulation& sim) {
+  bool taken = false;
+  for (const PullRequest& r : pulls_.take()) try {
+      sim.pullNow(r.kind, r.pull);
+      taken = true;
+    } catch (const std::invalid_argument&) {  // a static run, or a pull off the model: not a pull
+    }
+  if (taken) pullRecord_.store(std::make_shared<const std::vector<PullEvent>>(sim.pulls().events));
+}
+
+std::vector<PullEvent> SolverWorker::recordedPulls() const {
+  const auto r = pullRecord_.load();
+  return r ? *r : std::vector<PullEvent>{};
 }
 
 std::string SolverWorker::lastStatus() const {

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "Pull.hpp"
 #include "SharedSlot.hpp"
 
 #include "Scene.hpp"
@@ -28,6 +29,8 @@ struct Snapshot {
   EnergyRow energy;     ///< the energy account at t
   double progress = 0;  ///< t / t_end (τ for statics), in [0, 1]
   RunRecord record;     ///< the run record at t (steps, the last step's Newton iterations, step size, inversion)
+  std::optional<PullLoad> pull;  ///< the pull acting at t (Pull.hpp), if any
+  Vec3 pullForce = Vec3::Zero();  ///< its force k (p − r) − c ṙ on the grabbed point at t [N]
 };
 
 class SolverWorker {
@@ -63,6 +66,13 @@ class SolverWorker {
   std::string lastStatus() const;
   /// The element a finished run found inverted (first det F <= 0; −1: none).
   int lastInvertedElement() const { return invertedElement_.load(); }
+  /// Pull events for the run (Pull.hpp): the worker takes them between two steps, each acting
+  /// from the next step (Simulation::pullNow); dropped where the analysis is not dynamic.
+  void postPull(const PullRequest& r) { pulls_.post(r); }
+  /// The pull events of this run so far, as recorded (pulls.csv: writePullsCsv).
+  std::vector<PullEvent> recordedPulls() const;
+  /// The scene of the run in progress or last run (null before the first).
+  const Scene* scene() const { return scene_.get(); }
 
  private:
   std::unique_ptr<Scene> scene_;
@@ -75,6 +85,10 @@ class SolverWorker {
   SharedSlot<const Snapshot> latest_;
   SharedSlot<const std::string> status_;
   std::atomic<int> invertedElement_{-1};
+  PullMailbox pulls_;
+  SharedSlot<const std::vector<PullEvent>> pullRecord_;
+  /// Give the mailbox's pull events to sim (worker thread, between steps).
+  void takePulls(Simulation& sim);
 };
 
 }  // namespace ancf::ui
