@@ -114,9 +114,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   QAction* fit = tools->addAction("Fit view", view_, &PlateView::fitView);
   fit->setShortcut(QKeySequence(Qt::Key_F));
   fit->setToolTip("Fit the camera to the plate (F)");
-  pullTool_ = new PullTool(view_, worker_, this);  // Ctrl+drag during a run; its strength slider here
-  tools->addWidget(pullTool_->strengthSlider());
-  connect(pullTool_, &PullTool::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  pullTool_ = PullTool::install(view_, worker_, tools, this);  // Ctrl+drag during a run
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction(fit);
   const char* presets[4][3] = {

@@ -51,7 +51,9 @@ class MainWindow : public QMainWindow {
   void showSnapshot(int i);
   QString panelText() const;
   /// The pull (Ctrl+drag during a run, PullTool.hpp).
-  class PullTool* pullTool() { return pullTool_; }
+  class PullTool* pullTool() {
+    return pullTool_;
+  }
   class LivePlot* livePlot() {
     return plot_;
   }

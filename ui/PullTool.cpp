@@ -1,8 +1,11 @@
 // The pull in the window (PullTool.hpp): the gesture, the mailbox, the rubber band.
 #include "PullTool.hpp"
 
+#include <QMainWindow>
 #include <QMouseEvent>
 #include <QSlider>
+#include <QStatusBar>
+#include <QToolBar>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -97,6 +100,13 @@ PullTool::PullTool(PlateView* view, SolverWorker& worker, QWidget* parent)
 bool PullTool::viewMouse(int phase, QMouseEvent* e) {
   const QPointF p = e->position();
   return mouse(phase, p.x(), p.y(), e->modifiers() & Qt::ControlModifier, e->button() == Qt::LeftButton);
+}
+
+PullTool* PullTool::install(PlateView* view, SolverWorker& worker, QToolBar* tools, QMainWindow* window) {
+  auto* tool = new PullTool(view, worker, window);
+  tools->addWidget(tool->strengthSlider());
+  connect(tool, &PullTool::message, window, [window](const QString& m) { window->statusBar()->showMessage(m, 8000); });
+  return tool;
 }
 
 PullTool::~PullTool() {

@@ -15,7 +15,9 @@
 #include "Pull.hpp"
 
 class QMouseEvent;
+class QMainWindow;
 class QSlider;
+class QToolBar;
 class QWidget;
 
 namespace ancf::ui {
@@ -27,6 +29,9 @@ class PullTool : public QObject, public PlateView::MouseHook {
   Q_OBJECT
  public:
   PullTool(PlateView* view, SolverWorker& worker, QWidget* parent);
+  /// Made for window's view and worker, its slider added to tools, its messages in the window's
+  /// status bar.
+  static PullTool* install(PlateView* view, SolverWorker& worker, QToolBar* tools, QMainWindow* window);
   ~PullTool() override;
   /// The strength slider (log scale, PullSpringRule::kMinStrength … kMaxStrength, 1 in the middle).
   QSlider* strengthSlider() const { return slider_; }

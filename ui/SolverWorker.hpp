@@ -29,7 +29,7 @@ struct Snapshot {
   EnergyRow energy;     ///< the energy account at t
   double progress = 0;  ///< t / t_end (τ for statics), in [0, 1]
   RunRecord record;     ///< the run record at t (steps, the last step's Newton iterations, step size, inversion)
-  std::optional<PullLoad> pull;  ///< the pull acting at t (Pull.hpp), if any
+  std::optional<PullLoad> pull;   ///< the pull acting at t (Pull.hpp), if any
   Vec3 pullForce = Vec3::Zero();  ///< its force k (p − r) − c ṙ on the grabbed point at t [N]
 };
 

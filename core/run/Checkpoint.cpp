@@ -275,12 +275,9 @@ Json resolvedSceneJson(const Scene& sc) {
 namespace {
 
 Json pullLoadToJson(const PullLoad& p) {
-  return {{"element", p.element},
-          {"xi", p.xi},
-          {"eta", p.eta},
-          {"target", {p.target.x(), p.target.y(), p.target.z()}},
-          {"k", p.stiffness},
-          {"c", p.damping}};
+  return {{"element", p.element}, {"xi", p.xi},
+          {"eta", p.eta},         {"target", {p.target.x(), p.target.y(), p.target.z()}},
+          {"k", p.stiffness},     {"c", p.damping}};
 }
 
 PullLoad pullLoadFromJson(const Reader& r) {
