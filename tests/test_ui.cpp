@@ -593,7 +593,7 @@ namespace {
 
 const std::vector<std::string> kPullRun = {"analysis.t_end=0.3", "analysis.dt=2e-5"};
 
-/// A run of the pendulum in the window, pulled by Ctrl+drag at its free corner C while paused
+/// A run of the pendulum in the window, pulled by Ctrl+drag at its free corner D while paused
 /// after three snapshots, the run resumed with the pull held, released ten snapshots later.
 /// Returns the last snapshot (the run completed).
 std::shared_ptr<const ui::Snapshot> pulledRun(ui::MainWindow& w) {
@@ -605,7 +605,7 @@ std::shared_ptr<const ui::Snapshot> pulledRun(ui::MainWindow& w) {
   EXPECT_TRUE(waitFor([&] { return w.worker().holding(); }));
   w.poll();
   ui::PlateView* v = w.view();
-  const QPointF from = v->handleScreenPosition(2, 0);  // node C, the free corner
+  const QPointF from = v->handleScreenPosition(2, 0);  // node 2 (D): free, the joint is at A
   const QPointF to = from + QPointF(-40, -60);
   const auto mods = Qt::ControlModifier;
   QMouseEvent press(QEvent::MouseButtonPress, from, v->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton, mods);
