@@ -13,6 +13,7 @@
 
 #include "EditRules.hpp"
 #include "MidSurface.hpp"
+#include "PullTool.hpp"
 
 namespace ancf::ui {
 
@@ -120,6 +121,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   QAction* fit = tools->addAction("Fit view", view_, &PlateView::fitView);
   fit->setShortcut(QKeySequence(Qt::Key_F));
   fit->setToolTip("Fit the camera to the plate (F)");
+  pullTool_ = PullTool::install(view_, worker_, tools, this);  // Ctrl+drag during a run
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction(fit);
   const char* presets[4][3] = {

@@ -43,7 +43,7 @@ VecX MultibodyAlpha::solveSaddle(const SparseMatrix& S, const VecX& top, const V
 void MultibodyAlpha::initialize(State& s) {
   const Model& m = m_;
   const int nf = m.freeCount(), nq = mb_.coordinateCount(), nc = mb_.constraintCount();
-  const AssemblyRequest req = assembleAtStart(m, pattern_, s, ns_.allowInversion, forces_);
+  const AssemblyRequest req = assembleAtStart(m, pattern_, s, ns_.allowInversion, pull_, forces_);
   const SparseMatrix G = mb_.jacobian(m, s.e, s.bodies.q, s.t);
   const SparseMatrix S = saddleMatrix(m, mb_, forces_.A, G, s.t, 1.0, 0.0, VecX::Zero(nc));
   const SlotReader x = mb_.reader(s.e, s.bodies.q);
@@ -101,6 +101,9 @@ StepReport MultibodyAlpha::step(State& s, double h) {
   req.allowInversion = ns_.allowInversion;
   req.kK = (1 - af_) * (bh2 + gamma_ * h * m.damping.stiffness);
   req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m.damping.mass;
+  req.pull = pull_;
+  req.kE = (1 - af_) * bh2;
+  req.kV = (1 - af_) * gamma_ * h;
   const VecX Ma_n = massTimes(m, s.a), Mba_n = mb_.massTimes(s.bodies.a);
   const VecX Rb1 = -mb_.gravityForce(m, n.t, false);
   const double ctol = ns_.tolerance * std::max(1.0, m.mesh.lengthScale());

@@ -37,7 +37,7 @@ std::unique_ptr<GeneralizedAlpha> GeneralizedAlpha::hht(const Model& m, double a
 }
 
 AssemblyRequest assembleAtStart(const Model& m, const SystemPattern& pattern, State& s, bool allowInversion,
-                                AssemblyResult& out) {
+                                const PullLoad* pull, AssemblyResult& out) {
   m.applyPrescribed(s.t, s.e, &s.v, &s.a);
   AssemblyRequest req;
   req.time = s.t;
@@ -46,12 +46,13 @@ AssemblyRequest assembleAtStart(const Model& m, const SystemPattern& pattern, St
   req.wantMatrix = true;
   req.kK = 0;
   req.kM = 1;
+  req.pull = pull;
   assemble(m, pattern, s.e, req, out);
   return req;
 }
 
 void GeneralizedAlpha::initialize(State& s) {
-  assembleAtStart(m_, pattern_, s, ns_.allowInversion, forces_);
+  assembleAtStart(m_, pattern_, s, ns_.allowInversion, pull_, forces_);
   s.residual = forces_.Qk + forces_.Qd - forces_.Qe;
   VecX ap = VecX::Zero(m_.dofCount());
   for (const PrescribedCoordinate& p : m_.prescribed) ap[p.dof] = s.a[p.dof];
@@ -75,6 +76,9 @@ AssemblyRequest GeneralizedAlpha::matrixRequest(double t, double h) const {
   req.wantMatrix = true;
   req.kK = (1 - af_) * (beta_ * h * h + gamma_ * h * m_.damping.stiffness);
   req.kM = (1 - am_) + (1 - af_) * gamma_ * h * m_.damping.mass;
+  req.pull = pull_;
+  req.kE = (1 - af_) * beta_ * h * h;
+  req.kV = (1 - af_) * gamma_ * h;
   return req;
 }
 

@@ -38,10 +38,14 @@ class Integrator {
   /// Local error estimate of the last successful step, all coordinates (empty where the
   /// scheme has none).
   const VecX& lastErrorEstimate() const { return errorEstimate_; }
+  /// The pull acting in the following steps (Pull.hpp; null: none). Not owned: it must stay
+  /// alive while set.
+  void setPull(const PullLoad* p) { pull_ = p; }
 
  protected:
   AssemblyResult forces_;
   VecX errorEstimate_;
+  const PullLoad* pull_ = nullptr;
 };
 
 class ExplicitIntegrator : public Integrator {
@@ -74,9 +78,10 @@ struct NewtonSettings {
 
 /// The start of an implicit run (GeneralizedAlpha, MultibodyAlpha): the prescribed coordinates
 /// at s.t, then the forces at (t, e, ė) and the mass matrix (k_K = 0, k_M = 1) into out, for the
-/// initial accelerations M ë = −R. Returns the request (velocity: &s.v), to assemble again.
+/// initial accelerations M ë = −R, with the acting pull (may be null) in Q_e. Returns the request
+/// (velocity: &s.v), to assemble again.
 AssemblyRequest assembleAtStart(const Model& m, const SystemPattern& pattern, State& s, bool allowInversion,
-                                AssemblyResult& out);
+                                const PullLoad* pull, AssemblyResult& out);
 
 class GeneralizedAlpha : public Integrator {
  public:
