@@ -12,7 +12,7 @@ endfunction()
 ancf_core_layer(base SOURCES base/AtomicFile.cpp base/Material.cpp base/Quadrature.cpp base/TimeFunction.cpp
   USES Eigen3::Eigen)
 ancf_core_layer(element SOURCES element/ShapeFunctions.cpp element/Element.cpp element/ElasticKernel.cpp
-  element/ElasticByBlocks.cpp USES ancf_base)
+  element/ElasticByBlocks.cpp element/AssumedStrain.cpp USES ancf_base)
 # The batched kernel's pointwise loops are vectorized by `#pragma omp simd` (no OpenMP runtime).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(ancf_element PRIVATE -fopenmp-simd)

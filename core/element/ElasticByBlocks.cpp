@@ -16,6 +16,8 @@ namespace ancf {
 void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E, double* U, Vec48* Q,
                           Mat48* K, int elementId, InversionCount* inversions) {
   if (!mat.isotropic()) throw std::logic_error("elasticTermsByBlocks is the \"svk\" reference only");
+  if (ref.formulation != ElementFormulation::Paper)
+    throw std::logic_error("elasticTermsByBlocks is the \"paper\" formulation only");
   const SvkLaw law(mat);
   const double lam = law.lambda, mu = law.mu;  // the material tangent C = λ I ⊗ I + 2 μ 𝕀
   const PointBasis& basis = *ref.basis;

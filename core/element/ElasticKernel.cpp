@@ -12,6 +12,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "AssumedStrain.hpp"
 #include "Element.hpp"
 #include "Errors.hpp"
 
@@ -188,6 +189,8 @@ void linearLawTerms(const ElementReference& ref, const Mat3x16& E, ElasticWorksp
 
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& s, double* U,
                   Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
+  if (ref.formulation != ElementFormulation::Paper)
+    return assumedStrainTerms(*ref.assumed, E, U, Q, K, elementId, inversions);
   if (!mat.isotropic()) {
     if (!ref.stiffnessRoots) throw std::logic_error("element reference built for another material law");
     return linearLawTerms(ref, E, s, U, Q, K, elementId, inversions);
@@ -256,6 +259,12 @@ Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x
                    ElasticWorkspace& s) {
   // dQ = Σ_p w (dF S + F dS) G_pᵀ with dF = V G_p, dε = sym(Fᵀ dF) and dS the law's stress of dε
   // (both laws are linear in ε).
+  if (ref.formulation != ElementFormulation::Paper) {
+    Mat48 K;
+    InversionCount ignored;  // as below, the product is taken wherever det F stands
+    assumedStrainTerms(*ref.assumed, E, nullptr, nullptr, &K, -1, &ignored);
+    return K * asVector(V);
+  }
   const PointBasis& b = *ref.basis;
   const int n = b.n;
   basisTimes(b, E, s.FT);

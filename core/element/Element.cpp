@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "AssumedStrain.hpp"
 #include "Errors.hpp"
 #include "Quadrature.hpp"
 #include "ShapeFunctions.hpp"
@@ -144,13 +145,15 @@ std::shared_ptr<const PointBasis> buildBasis(const ElementSize& size, const Mat3
 }  // namespace
 
 ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0, const Material& mat,
-                                      const QuadratureOrder& q, ElementReferenceCache* cache) {
+                                      const QuadratureOrder& q, ElementReferenceCache* cache,
+                                      ElementFormulation formulation) {
   std::vector<long long> key;
   if (cache) {
     try {
       key = basisKey(size, E0, q);
       // The law's stiffness roots are shared too: same law and constants.
       key.push_back(static_cast<long long>(mat.law));
+      key.push_back(static_cast<long long>(formulation));
       for (const double v : {mat.E, mat.nu}) {
         long long bits;
         std::memcpy(&bits, &v, sizeof bits);
@@ -201,6 +204,9 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
         double det = gradient(sv, E0).determinant();
         ref.massMoments += mp.w[i] * mp.w[j] * mz.w[k] * abt * det * mat.rho * sv.S;
       }
+  ref.formulation = formulation;
+  if (formulation == ElementFormulation::Ans)
+    ref.assumed = std::make_shared<const AnsBasis>(makeAnsBasis(size, E0, mat, q));
   if (cache && !key.empty()) cache->insert(std::move(key), mat.rho, ref);
   return ref;
 }

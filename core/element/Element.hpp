@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "Formulation.hpp"
 #include "Material.hpp"
 #include "Types.hpp"
 
@@ -42,6 +43,8 @@ struct PointBasis {
   }
 };
 
+struct AnsBasis;  // AssumedStrain.hpp
+
 /// Everything about one element that does not change during a run (its "model" part).
 struct ElementReference {
   ElementSize size;
@@ -53,6 +56,10 @@ struct ElementReference {
   /// each quadrature point, in the reference frame) [√Pa]; null for "svk".
   std::shared_ptr<const std::vector<Mat6>> stiffnessRoots;
   double volume = 0;  ///< reference volume [m³]
+  /// How the strains are formed (element.formulation): "paper" uses basis (and stiffnessRoots);
+  /// "ans" the assumed natural strains of `assumed` (AssumedStrain.hpp).
+  ElementFormulation formulation = ElementFormulation::Paper;
+  std::shared_ptr<const AnsBasis> assumed;  ///< the tying data of "ans"; null for "paper"
 };
 
 /// Elements already built while compiling a mesh, found again for elements whose reference
@@ -89,9 +96,10 @@ std::shared_ptr<const Mat16> scalarMassMatrix(const ElementSize& size, const Mat
 
 /// Build the constant data of an element; throws InvertedElementError (element −1) where the
 /// reference itself has det J0 ≤ 0. With a cache, the basis and the mass are shared with an
-/// earlier element of the same shape.
+/// earlier element of the same shape (and formulation).
 ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0, const Material& mat,
-                                      const QuadratureOrder& q, ElementReferenceCache* cache = nullptr);
+                                      const QuadratureOrder& q, ElementReferenceCache* cache = nullptr,
+                                      ElementFormulation formulation = ElementFormulation::Paper);
 
 /// Full 48×48 mass matrix M = M̄ ⊗ I₃ in the local index layout.
 Mat48 expandMass(const Mat16& Mbar);
@@ -139,7 +147,8 @@ struct ElasticWorkspace {
 /// elementId); otherwise counts the point there and goes on. Batched over the quadrature points
 /// (F = G Eᵀ in one product, the law pointwise on vectors over the points (SvkLaw,
 /// Material.hpp), Q = Pᵀ G in one product; the tangent from one symmetric rank-n update and two
-/// 16 × 16 products, see ElasticKernel.cpp), in the caller's workspace.
+/// 16 × 16 products, see ElasticKernel.cpp), in the caller's workspace. For the "ans"
+/// formulation, assumedStrainTerms (AssumedStrain.hpp; the workspace is unused).
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& work, double* U,
                   Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
 
@@ -151,13 +160,13 @@ inline void elasticTerms(const ElementReference& ref, const Material& mat, const
 }
 
 /// The same terms point by point in 3 × 3 blocks (the straightforward loop): the reference the
-/// tests hold the batched kernel to, and the baseline of the benchmark. "svk" only (throws
-/// std::logic_error for another law).
+/// tests hold the batched kernel to, and the baseline of the benchmark. "svk" and "paper" only
+/// (throws std::logic_error for another law or formulation).
 void elasticTermsByBlocks(const ElementReference& ref, const Material& mat, const Mat3x16& E, double* U, Vec48* Q,
                           Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
 
 /// K(e) v without forming K: the directional derivative of Q_k along v (for damping), in the
-/// caller's workspace.
+/// caller's workspace ("ans": forms K, then the product).
 Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x16& E, const Mat3x16& V,
                    ElasticWorkspace& work);
 

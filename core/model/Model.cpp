@@ -24,13 +24,14 @@ Model::Model(ModelSpec&& s, Derived&& d)
       prescribed(std::move(s.prescribed)),
       initialPositions(std::move(s.initialPositions)),
       initialVelocities(std::move(s.initialVelocities)),
+      formulation(s.formulation),
       elements(std::move(d.elements)),
       freeDofs(std::move(d.freeDofs)),
       freeIndex(std::move(d.freeIndex)),
       prescribedOffset0(std::move(d.prescribedOffset0)) {}
 
 ModelSpec Model::spec() const {
-  return {mesh, material, quadrature, loads, damping, prescribed, initialPositions, initialVelocities};
+  return {mesh, material, quadrature, loads, damping, prescribed, initialPositions, initialVelocities, formulation};
 }
 
 namespace {
@@ -68,7 +69,8 @@ Model Model::compile(ModelSpec spec) {
     checkPositionsResolved(mesh, el);
     try {
       d.elements.push_back(
-          makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material, spec.quadrature, &shapes));
+          makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material, spec.quadrature, &shapes,
+                               spec.formulation));
     } catch (const InvertedElementError& err) { throw InvertedElementError(el, err.xi, err.eta, err.zeta, err.detF); }
   }
   const int n = mesh.dofCount();

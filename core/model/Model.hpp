@@ -45,6 +45,7 @@ struct ModelSpec {
   std::vector<PrescribedCoordinate> prescribed;  ///< any order; compile() sorts them
   VecX initialPositions;                         ///< e at t = 0; empty: the reference
   VecX initialVelocities;                        ///< ė at t = 0; empty: zero
+  ElementFormulation formulation = ElementFormulation::Paper;  ///< element.formulation
 };
 
 class Model {
@@ -64,6 +65,7 @@ class Model {
   const std::vector<PrescribedCoordinate> prescribed;  ///< sorted by dof, unique
   const VecX initialPositions;                         ///< e at t = 0 (may differ from the reference)
   const VecX initialVelocities;                        ///< ė at t = 0
+  const ElementFormulation formulation;                ///< how every element forms its strains
   // Derived by compile():
   const std::vector<ElementReference> elements;  ///< one per mesh element
   const std::vector<int> freeDofs;               ///< global index of each free coordinate

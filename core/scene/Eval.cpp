@@ -21,6 +21,7 @@ const std::vector<SpecRule>& evalRules() {
         {.path = "element.a", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
         {.path = "element.b", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
         {.path = "element.t", .type = T::Number, .required = true, .min = 0, .minExclusive = true, .doc = "element size [m]"},
+        formulationRule("element"),
     };
     for (const SpecRule& rule : materialRules("material", "Isotropic St. Venant–Kirchhoff material.", true))
       r.push_back(rule);
@@ -83,7 +84,8 @@ Json evaluateElementRequest(const Json& request) {
   } else {
     e0 = asVector(gridMesh(1, 1, size.a, size.b, size.t).referenceOf(0));
   }
-  const ElementReference ref = makeElementReference(size, asNodalMatrix(e0), mat, q);
+  const ElementReference ref =
+      makeElementReference(size, asNodalMatrix(e0), mat, q, nullptr, elementFormulation(req["element"]));
   bool wantU = false, wantQ = false, wantK = false;
   Json out = Json::object();
   for (const Json& c : req["compute"]) {

@@ -683,6 +683,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   if (m.mesh.elementCount() == 0 && !issues.empty()) throw SceneLoadError(source, issues);  // nothing to go on with
   m.material = readMaterial(j, issues);
   m.quadrature = readQuadrature(j);
+  m.formulation = j.contains("element") ? elementFormulation(j["element"]) : ElementFormulation::Paper;
   readInitialState(j, m, issues);
   m.prescribed = readConstraints(j, m.mesh, issues);
   m.loads = readLoads(j, m.mesh, issues);

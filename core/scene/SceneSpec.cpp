@@ -88,6 +88,23 @@ std::vector<SpecRule> quadratureRules(const std::string& prefix) {
   };
 }
 
+ElementFormulation elementFormulation(const Json& element) {
+  return element.contains("formulation") ? valueOf(kElementFormulations, element["formulation"].get<std::string>())
+                                         : ElementFormulation::Paper;
+}
+
+SpecRule formulationRule(const std::string& prefix) {
+  return {.path = prefix + ".formulation",
+          .type = T::String,
+          .defaultValue = "paper",
+          .choices = namesOf(kElementFormulations),
+          .doc = "How the element forms its strains: `paper`, every strain from F = J J0⁻¹ (Mikkola & Shabana, as "
+                 "published; locks in transverse shear on thin and curved meshes); `ans`, assumed natural strains: "
+                 "the transverse shears tied at three points on each edge and the thickness strain at the corners, in the "
+                 "element's natural frame, per thickness layer (after MITC4 / Dvorkin–Bathe and the ANCF 3423 shell; "
+                 "docs/element.md#formulations)."};
+}
+
 const Json& kinematicMaterial() {
   static const Json m = {{"E", 1.0}, {"nu", 0.0}, {"rho", 1.0}};
   return m;
@@ -804,7 +821,10 @@ std::vector<SpecRule> makeRules() {
                          formatNumber(km["E"].get<double>()) + " Pa, ν = " + formatNumber(km["nu"].get<double>()) +
                          ", ρ = " + formatNumber(km["rho"].get<double>()) + ").",
                      false),
-       quadratureRules("quadrature"), constraintRules(), bodyRules(), jointRules(), loadRules(), analysisRules(),
+       quadratureRules("quadrature"),
+       {{.path = "element", .type = T::Object, .doc = "The element's formulation (absent: `paper`)."},
+        formulationRule("element")},
+       constraintRules(), bodyRules(), jointRules(), loadRules(), analysisRules(),
        integratorRules(), safeguardRules(), outputRules()});
 }
 

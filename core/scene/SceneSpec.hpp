@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Errors.hpp"
+#include "Formulation.hpp"
 #include "Material.hpp"
 
 namespace ancf {
@@ -48,6 +49,11 @@ const std::vector<SpecRule>& sceneRules();
 
 /// material.law read from a validated material object ("svk" where absent).
 MaterialLaw materialLaw(const Json& material);
+
+/// element.formulation read from a validated element object ("paper" where absent).
+ElementFormulation elementFormulation(const Json& element);
+/// The rule of `prefix`.formulation: the scene's `element.formulation` and the eval request's.
+SpecRule formulationRule(const std::string& prefix);
 
 /// The rules of a material object under `prefix` (the object, with objectDoc and required as
 /// given, and its keys E, nu, rho, law): the scene's `material` and the eval request's

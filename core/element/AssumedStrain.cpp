@@ -1,0 +1,246 @@
+// Assumed natural strains for the Mikkola–Shabana plate (see AssumedStrain.hpp for the method and
+// its sources: Dvorkin & Bathe 1984; Betsch & Stein 1995; Yamashita et al. 2015). A clear point
+// loop on the covariant strain Ē = ½(JᵀJ − J0ᵀJ0): per point its six components and their
+// derivative B̄ (6 × 48), the tied rows taken from the layer's tying points, then
+//   U = Σ ½ Ēᵀ C̄ Ē,  Q = Σ B̄ᵀ s (s = C̄ Ē),  K = Σ B̄ᵀ C̄ B̄ + (Σ g σ gᵀ) ⊗ I₃,
+// σ the symmetric 3 × 3 of s (off-diagonal halved), g = ∂S/∂(x, y, z) at the point for the
+// untied rows and at the tying points for the tied ones (∂²Ē_cd/∂e_ki∂e_lj = ½ δ_ij (g_kc g_ld + g_kd g_lc)).
+#include "AssumedStrain.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "Element.hpp"
+#include "Errors.hpp"
+#include "Quadrature.hpp"
+#include "ShapeFunctions.hpp"
+
+namespace ancf {
+
+namespace {
+
+// The covariant Voigt order: (00, 11, 22, 01, 02, 12), tensor components.
+constexpr int kC[6] = {0, 1, 2, 0, 0, 1};
+constexpr int kD[6] = {0, 1, 2, 1, 2, 2};
+constexpr int kZZ = 2, kXZ = 4, kYZ = 5;
+
+NaturalPoint naturalPoint(const ElementSize& size, const Mat3x16& E0, double xi, double eta, double zeta, Mat3* J0) {
+  const ShapeValues sv = shapeFunctions(size, xi, eta, zeta);
+  NaturalPoint p;
+  p.g = sv.dS;
+  const Mat3 J = gradient(sv, E0);
+  p.metric0 = J.transpose() * J;
+  if (J0) *J0 = J;
+  return p;
+}
+
+/// T (6 × 6): the Cartesian engineering Voigt strain of the covariant tensor Voigt strain,
+/// ε = Aᵀ Ē A with A = J0⁻¹.
+Mat6 covariantToCartesian(const Mat3& A) {
+  Mat6 T;
+  for (int q = 0; q < 6; ++q) {
+    const int a = kC[q], b = kD[q];
+    for (int r = 0; r < 6; ++r) {
+      const int c = kC[r], d = kD[r];
+      double v = A(c, a) * A(d, b);
+      if (c != d) v += A(d, a) * A(c, b);
+      T(q, r) = (a != b ? 2.0 : 1.0) * v;
+    }
+  }
+  return T;
+}
+
+/// Ē and B̄ = ∂Ē/∂e at a point (B̄ column 3 k + i: coordinate i of nodal vector k), and J.
+struct CovariantStrain {
+  Vec6 value;
+  Eigen::Matrix<double, 6, 48> B;
+  Mat3 J;
+};
+
+void covariantStrain(const NaturalPoint& p, const Mat3x16& E, CovariantStrain& s) {
+  s.J.noalias() = E * p.g;
+  for (int r = 0; r < 6; ++r) {
+    const int c = kC[r], d = kD[r];
+    s.value(r) = 0.5 * (s.J.col(c).dot(s.J.col(d)) - p.metric0(c, d));
+    for (int k = 0; k < 16; ++k)
+      for (int i = 0; i < 3; ++i) s.B(r, 3 * k + i) = 0.5 * (p.g(k, c) * s.J(i, d) + p.g(k, d) * s.J(i, c));
+  }
+}
+
+/// geo += g σ gᵀ with σ the symmetric tensor of the covariant stress components s on `rows`.
+void addGeometric(const Mat16x3& g, const Vec6& s, const bool rows[6], Mat16& geo) {
+  Mat3 sigma = Mat3::Zero();
+  for (int r = 0; r < 6; ++r) {
+    if (!rows[r]) continue;
+    const int c = kC[r], d = kD[r];
+    if (c == d) sigma(c, c) += s(r);
+    else sigma(c, d) += 0.5 * s(r), sigma(d, c) += 0.5 * s(r);
+  }
+  geo.noalias() += g * sigma * g.transpose();
+}
+
+void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, InversionCount* inversions) {
+  const double d = J.determinant() / p.detJ0;
+  if (std::isfinite(d) && d > 0) return;
+  if (!std::isfinite(d))
+    throw NumericalError(NumericalError::Kind::NotFinite,
+                         "the deformation gradient of element " + std::to_string(elementId) +
+                             " is NaN or Inf: the coordinates are beyond what double precision can evaluate");
+  if (!inversions) throw InvertedElementError(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
+  inversions->add(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
+}
+
+}  // namespace
+
+namespace {
+
+/// Lagrange basis function i of `nodes` at x.
+double lagrange(const std::vector<double>& nodes, size_t i, double x) {
+  double v = 1;
+  for (size_t j = 0; j < nodes.size(); ++j)
+    if (j != i) v *= (x - nodes[j]) / (nodes[i] - nodes[j]);
+  return v;
+}
+
+/// A tying grid: points (u_i, v_j) with the tensor Lagrange interpolation of its nodes; for
+/// Ē_xz, u = ξ and v = η; for Ē_yz the same grid transposed (u = η, v = ξ).
+struct TyingGrid {
+  std::vector<double> u, v;
+};
+
+/// The tying grid of Ē_xz: ξ at the three Gauss points, η at the two edges (Ē_yz transposed):
+/// six points per component and layer. MITC4's two (ξ = ½, η = 0, 1) leave this element's cubic
+/// deflection unconstrained (spurious zero-energy modes), and so does the MITC9-like 2 × 3 grid;
+/// this one leaves exactly the six rigid modes (tests/test_formulation.cpp).
+TyingGrid shearGrid() {
+  const double g3 = 0.5 - 0.5 * std::sqrt(0.6);
+  return {{g3, 0.5, 1 - g3}, {0, 1}};
+}
+
+}  // namespace
+
+AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material& mat, const QuadratureOrder& q,
+                      bool tieThickness) {
+  const GaussRule& gp = gaussRule01(q.inPlane);
+  const GaussRule& gz = gaussRule01(q.thickness);
+  const double abt = size.a * size.b * size.t;
+  AnsBasis b;
+  b.tieThickness = tieThickness;
+  const TyingGrid grid = shearGrid();
+  const TyingGrid corners{{0, 1}, {0, 1}};
+  // (ξ, η) of the tying points of each component, and their weights at (ξ, η).
+  auto tyingAt = [&](int comp, std::vector<std::pair<double, double>>& at) {
+    at.clear();
+    const TyingGrid& g = comp == 2 ? corners : grid;
+    for (size_t j = 0; j < g.v.size(); ++j)
+      for (size_t i = 0; i < g.u.size(); ++i)
+        at.push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
+  };
+  auto weightsAt = [&](int comp, double xi, double eta) {
+    const TyingGrid& g = comp == 2 ? corners : grid;
+    const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
+    std::vector<double> w;
+    for (size_t j = 0; j < g.v.size(); ++j)
+      for (size_t i = 0; i < g.u.size(); ++i) w.push_back(lagrange(g.u, i, u) * lagrange(g.v, j, v));
+    return w;
+  };
+  const int tied = tieThickness ? 3 : 2;
+  std::vector<std::pair<double, double>> at;
+  for (size_t k = 0; k < gz.x.size(); ++k) {
+    AnsBasis::Layer layer;
+    for (int comp = 0; comp < tied; ++comp) {
+      tyingAt(comp, at);
+      for (const auto& [xi, eta] : at)
+        layer.tying[comp].push_back(naturalPoint(size, E0, xi, eta, gz.x[k] - 0.5, nullptr));
+    }
+    b.layers.push_back(layer);
+  }
+  for (size_t i = 0; i < gp.x.size(); ++i)
+    for (size_t j = 0; j < gp.x.size(); ++j)
+      for (size_t k = 0; k < gz.x.size(); ++k) {  // the order of buildBasis (Element.cpp)
+        const double xi = gp.x[i], eta = gp.x[j], zeta = gz.x[k] - 0.5;
+        AnsBasis::Point p;
+        Mat3 J0;
+        p.at = naturalPoint(size, E0, xi, eta, zeta, &J0);
+        p.detJ0 = J0.determinant();
+        if (!(p.detJ0 > 0)) throw InvertedElementError(-1, xi, eta, zeta, p.detJ0);
+        const double w = gp.w[i] * gp.w[j] * gz.w[k] * abt * p.detJ0;
+        const Mat6 T = covariantToCartesian(J0.inverse());
+        const Mat6 C = T.transpose() * mat.voigtStiffness(J0.col(0).cross(J0.col(1))) * T;
+        p.C = 0.5 * w * (C + C.transpose());
+        p.xez = Vec3(xi, eta, zeta);
+        p.layer = static_cast<int>(k);
+        for (int comp = 0; comp < tied; ++comp) p.weight[comp] = weightsAt(comp, xi, eta);
+        b.points.push_back(p);
+      }
+  return b;
+}
+
+void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q, Mat48* K, int elementId,
+                        InversionCount* inversions) {
+  constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};
+  const int tied = b.tieThickness ? 3 : 2;
+  // The tying points' strains, layer by layer, and Σ over the points of (weight × s) of each
+  // tying point's component (for the geometric part).
+  std::vector<std::array<std::vector<CovariantStrain>, kTiedComponents>> strains(b.layers.size());
+  std::vector<std::array<std::vector<double>, kTiedComponents>> tiedStress(b.layers.size());
+  for (size_t l = 0; l < b.layers.size(); ++l)
+    for (int comp = 0; comp < tied; ++comp) {
+      const std::vector<NaturalPoint>& tp = b.layers[l].tying[comp];
+      strains[l][comp].resize(tp.size());
+      tiedStress[l][comp].assign(tp.size(), 0.0);
+      for (size_t t = 0; t < tp.size(); ++t) covariantStrain(tp[t], E, strains[l][comp][t]);
+    }
+  const bool untiedRows[6] = {true, true, !b.tieThickness, true, false, false};
+  double u = 0;
+  Vec48 q = Vec48::Zero();
+  Mat48 km;
+  if (K) km.setZero();
+  Mat16 geo = Mat16::Zero();
+  CovariantStrain s;
+  for (const AnsBasis::Point& p : b.points) {
+    covariantStrain(p.at, E, s);
+    checkPoint(p, s.J, elementId, inversions);
+    for (int comp = 0; comp < tied; ++comp) {
+      const int row = kRow[comp];
+      const std::vector<CovariantStrain>& ts = strains[p.layer][comp];
+      s.value(row) = 0;
+      s.B.row(row).setZero();
+      for (size_t t = 0; t < ts.size(); ++t) {
+        s.value(row) += p.weight[comp][t] * ts[t].value(row);
+        s.B.row(row) += p.weight[comp][t] * ts[t].B.row(row);
+      }
+    }
+    const Vec6 stress = p.C * s.value;
+    u += 0.5 * s.value.dot(stress);
+    if (Q) q.noalias() += s.B.transpose() * stress;
+    if (!K) continue;
+    const Eigen::Matrix<double, 6, 48> CB = p.C * s.B;
+    km.noalias() += s.B.transpose() * CB;
+    addGeometric(p.at.g, stress, untiedRows, geo);
+    for (int comp = 0; comp < tied; ++comp)
+      for (size_t t = 0; t < p.weight[comp].size(); ++t)
+        tiedStress[p.layer][comp][t] += p.weight[comp][t] * stress(kRow[comp]);
+  }
+  if (U) *U = u;
+  if (Q) *Q = q;
+  if (!K) return;
+  for (size_t l = 0; l < b.layers.size(); ++l)
+    for (int comp = 0; comp < tied; ++comp) {
+      bool rows[6] = {false, false, false, false, false, false};
+      rows[kRow[comp]] = true;
+      for (size_t t = 0; t < b.layers[l].tying[comp].size(); ++t) {
+        Vec6 st = Vec6::Zero();
+        st(kRow[comp]) = tiedStress[l][comp][t];
+        addGeometric(b.layers[l].tying[comp][t].g, st, rows, geo);
+      }
+    }
+  geo = 0.5 * (geo + geo.transpose());
+  km = 0.5 * (km + km.transpose());
+  for (int l = 0; l < 16; ++l)
+    for (int k = 0; k < 16; ++k)
+      for (int c = 0; c < 3; ++c) km(3 * k + c, 3 * l + c) += geo(k, l);
+  *K = km;
+}
+
+}  // namespace ancf
