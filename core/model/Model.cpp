@@ -68,9 +68,8 @@ Model Model::compile(ModelSpec spec) {
   for (int el = 0; el < mesh.elementCount(); ++el) {
     checkPositionsResolved(mesh, el);
     try {
-      d.elements.push_back(
-          makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material, spec.quadrature, &shapes,
-                               spec.formulation));
+      d.elements.push_back(makeElementReference(mesh.elements[el].size, mesh.referenceOf(el), spec.material,
+                                                spec.quadrature, &shapes, spec.formulation));
     } catch (const InvertedElementError& err) { throw InvertedElementError(el, err.xi, err.eta, err.zeta, err.detF); }
   }
   const int n = mesh.dofCount();

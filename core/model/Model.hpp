@@ -45,7 +45,8 @@ struct ModelSpec {
   std::vector<PrescribedCoordinate> prescribed;  ///< any order; compile() sorts them
   VecX initialPositions;                         ///< e at t = 0; empty: the reference
   VecX initialVelocities;                        ///< ė at t = 0; empty: zero
-  ElementFormulation formulation = ElementFormulation::Paper;  ///< element.formulation
+  /// element.formulation
+  ElementFormulation formulation = ElementFormulation::Paper;
 };
 
 class Model {

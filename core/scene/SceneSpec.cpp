@@ -98,11 +98,12 @@ SpecRule formulationRule(const std::string& prefix) {
           .type = T::String,
           .defaultValue = "paper",
           .choices = namesOf(kElementFormulations),
-          .doc = "How the element forms its strains: `paper`, every strain from F = J J0⁻¹ (Mikkola & Shabana, as "
-                 "published; locks in transverse shear on thin and curved meshes); `ans`, assumed natural strains: "
-                 "the transverse shears tied at three points on each edge and the thickness strain at the corners, in the "
-                 "element's natural frame, per thickness layer (after MITC4 / Dvorkin–Bathe and the ANCF 3423 shell; "
-                 "docs/element.md#formulations)."};
+          .doc =
+              "How the element forms its strains: `paper`, every strain from F = J J0⁻¹ (Mikkola & Shabana, as "
+              "published; locks in transverse shear on thin and curved meshes); `ans`, assumed natural strains: "
+              "the transverse shears tied at three points on each edge and the thickness strain at the corners, in the "
+              "element's natural frame, per thickness layer (after MITC4 / Dvorkin–Bathe and the ANCF 3423 shell; "
+              "docs/element.md#formulations)."};
 }
 
 const Json& kinematicMaterial() {
@@ -814,7 +815,8 @@ std::vector<SpecRule> outputRules() {
 std::vector<SpecRule> makeRules() {
   const Json& km = kinematicMaterial();
   return concat(
-      {meshRules(), curvedMeshRules(),
+      {meshRules(),
+       curvedMeshRules(),
        materialRules("material",
                      "Isotropic St. Venant–Kirchhoff material; required unless analysis.kind is `kinematic` "
                      "(where strain and stress fields then use E = " +
@@ -824,8 +826,14 @@ std::vector<SpecRule> makeRules() {
        quadratureRules("quadrature"),
        {{.path = "element", .type = T::Object, .doc = "The element's formulation (absent: `paper`)."},
         formulationRule("element")},
-       constraintRules(), bodyRules(), jointRules(), loadRules(), analysisRules(),
-       integratorRules(), safeguardRules(), outputRules()});
+       constraintRules(),
+       bodyRules(),
+       jointRules(),
+       loadRules(),
+       analysisRules(),
+       integratorRules(),
+       safeguardRules(),
+       outputRules()});
 }
 
 // ---- paths -------------------------------------------------------------------------------
