@@ -55,14 +55,7 @@ QString vectorName(int q) { return kNodalVectorNames[q]; }
 
 }  // namespace
 
-MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scene_(std::move(scene)) {
-  if (scene_.source != "<json>") path_ = QFileInfo(QString::fromStdString(scene_.source)).absoluteFilePath();
-  updateTitle();
-  shape_ = scene_.model.initialPositions;
-  view_ = new PlateView(scene_.model, viewOptions(scene_), this);
-  view_->setBodies(render::BodySet(scene_));
-  setCentralWidget(view_);
-
+void MainWindow::buildNodeEditor() {
   editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), scene_.model.mesh.lengthScale(), this);
   editor_->setCoordinates(shape_);
   // The table refuses what the view refuses: coordinates fixed by a constraint (read-only,
@@ -80,6 +73,17 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   dock->setWidget(editor_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   connect(editor_, &NodeEditor::coordinateEdited, this, &MainWindow::setCoordinate);
+}
+
+MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scene_(std::move(scene)) {
+  if (scene_.source != "<json>") path_ = QFileInfo(QString::fromStdString(scene_.source)).absoluteFilePath();
+  updateTitle();
+  shape_ = scene_.model.initialPositions;
+  view_ = new PlateView(scene_.model, viewOptions(scene_), this);
+  view_->setBodies(render::BodySet(scene_));
+  setCentralWidget(view_);
+
+  buildNodeEditor();
   // The table follows a drag in the view and selects the node's row; a selected row marks the node.
   connect(view_, &PlateView::dragStarted, this, [this](int node, int) {
     editor_->selectNode(node);

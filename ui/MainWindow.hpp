@@ -116,6 +116,8 @@ class MainWindow : public QMainWindow {
   /// right after it because an element inverted); −1: none.
   int invertedElementAt(int i) const;
   void updatePanel();
+  /// The nodal-coordinate table, docked below the view, with the view's refusal rules.
+  void buildNodeEditor();
   void buildFileMenu();
   void buildExportMenu();
   void updateTitle();
