@@ -22,6 +22,7 @@
 #include "PaceWarning.hpp"
 #include "Eval.hpp"
 #include "SceneSpec.hpp"
+#include "CliHelpers.hpp"
 #include "TestHelpers.hpp"
 
 using namespace ancf;
@@ -29,17 +30,8 @@ using ancf::test::readFile;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result ancfCli(const std::vector<std::string>& args, const std::string& input = "") {
-  std::istringstream in(input);
-  std::ostringstream out, err;
-  const int code = cli::run(args, in, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = ancf::test::CliResult;
+using ancf::test::ancfCli;
 
 std::string scene(const std::string& name) { return std::string(ANCF_SOURCE_DIR) + "/scenes/" + name + ".json"; }
 std::string outDir(const std::string& name) { return std::string(ANCF_BINARY_DIR) + "/test-out/" + name; }

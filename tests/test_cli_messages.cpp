@@ -16,6 +16,7 @@
 #include "Cli.hpp"
 #include "Scene.hpp"
 #include "Study.hpp"
+#include "CliHelpers.hpp"
 #include "TestHelpers.hpp"
 
 using namespace ancf;
@@ -24,17 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result ancfCli(const std::vector<std::string>& args, const std::string& input = "") {
-  std::istringstream in(input);
-  std::ostringstream out, err;
-  const int code = cli::run(args, in, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = ancf::test::CliResult;
+using ancf::test::ancfCli;
 
 /// The binary run by the shell: its exit status (124 where `timeout` ended it) and its stderr.
 Result ancfBinary(const std::string& args, const std::string& dir) {

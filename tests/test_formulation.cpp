@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <array>
 
+#include "SceneProblems.hpp"
 #include "Element.hpp"
 #include "ElementChecks.hpp"
 #include "Eval.hpp"
@@ -228,16 +229,7 @@ Json plateScene() {
     "analysis": {"kind": "static", "steps": 1}
   })");
 }
-std::vector<std::string> problems(const Json& j) {
-  try {
-    sceneFromJson(j, "test.json");
-  } catch (const SceneLoadError& e) {
-    std::vector<std::string> out;
-    for (const SceneIssue& i : e.issues) out.push_back(i.str());
-    return out;
-  }
-  return {};
-}
+using ancf::test::problems;
 }  // namespace
 
 TEST(AnsFormulation, SceneKeyIsValidatedAndCarriedToTheModel) {

@@ -13,6 +13,7 @@
 #include "Cli.hpp"
 #include "OutputLock.hpp"
 #include "SceneSpec.hpp"
+#include "CliHelpers.hpp"
 #include "TestHelpers.hpp"
 
 using namespace ancf;
@@ -21,17 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result ancfCli(const std::vector<std::string>& args) {
-  std::istringstream in;
-  std::ostringstream out, err;
-  const int code = cli::run(args, in, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = ancf::test::CliResult;
+using ancf::test::ancfCli;
 
 std::string scene(const std::string& name) { return std::string(ANCF_SOURCE_DIR) + "/scenes/" + name + ".json"; }
 /// A fresh folder of this test's own.

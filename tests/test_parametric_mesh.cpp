@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "SceneProblems.hpp"
 #include "ParametricMesh.hpp"
 #include "Scene.hpp"
 #include "ShapeFunctions.hpp"
@@ -170,16 +171,7 @@ Json curvedScene(const Json& mesh) {
   return j;
 }
 
-std::vector<std::string> problems(const Json& j) {
-  try {
-    sceneFromJson(j, "test.json", {});
-  } catch (const SceneLoadError& e) {
-    std::vector<std::string> out;
-    for (const SceneIssue& i : e.issues) out.push_back(i.str());
-    return out;
-  }
-  return {};
-}
+using ancf::test::problems;
 
 }  // namespace
 

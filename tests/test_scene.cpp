@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "SceneProblems.hpp"
 #include "Assembly.hpp"
 #include "Eval.hpp"
 #include "Scene.hpp"
@@ -29,17 +30,7 @@ Json minimal() {
   })");
 }
 
-/// All messages of a scene that must fail, one string per problem.
-std::vector<std::string> problems(const Json& j, const std::vector<std::string>& sets = {}) {
-  try {
-    sceneFromJson(j, "test.json", sets);
-  } catch (const SceneLoadError& e) {
-    std::vector<std::string> out;
-    for (const SceneIssue& i : e.issues) out.push_back(i.str());
-    return out;
-  }
-  return {};
-}
+using ancf::test::problems;
 
 }  // namespace
 
