@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 
+#include "CliHelpers.hpp"
 #include "Cli.hpp"
 #include "Scene.hpp"
 #include "Simulation.hpp"
@@ -55,6 +56,18 @@ Json replacement(std::mt19937& gen) {
   return values[std::uniform_int_distribution<size_t>(0, values.size() - 1)(gen)];
 }
 
+/// One mutation at `at`: one time in four the key or entry is deleted, otherwise its value is
+/// replaced by one of replacement()'s.
+void mutate(Json& j, const Json::json_pointer& at, std::mt19937& gen) {
+  if (gen() % 4 == 0) {
+    const Json::json_pointer parent = at.parent_pointer();
+    if (j[parent].is_object()) j[parent].erase(at.back());
+    else j[parent].erase(static_cast<size_t>(std::stoul(at.back())));
+  } else {
+    j[at] = replacement(gen);
+  }
+}
+
 struct Outcome {
   int refused = 0, ran = 0, stopped = 0;
 };
@@ -68,13 +81,7 @@ void sweep(const std::string& name, int mutations, bool step, Outcome& o) {
   for (int k = 0; k < mutations; ++k) {
     Json j = original;
     const Json::json_pointer at = paths[std::uniform_int_distribution<size_t>(1, paths.size() - 1)(gen)];
-    if (gen() % 4 == 0) {
-      const Json::json_pointer parent = at.parent_pointer();
-      if (j[parent].is_object()) j[parent].erase(at.back());
-      else j[parent].erase(static_cast<size_t>(std::stoul(at.back())));
-    } else {
-      j[at] = replacement(gen);
-    }
+    mutate(j, at, gen);
     SCOPED_TRACE(name + " " + at.to_string() + " = " + j.value(at, Json("(deleted)")).dump().substr(0, 60));
     std::unique_ptr<Scene> sc;
     try {
@@ -128,17 +135,8 @@ TEST(Fuzz, MutatedShippedScenesAreRefusedWithAPathOrRunFinite) {
 // 130/143 with complete tables, or it completes. Never exit 4 (a raw exception), never a crash.
 namespace {
 
-struct CliResult {
-  int code;
-  std::string err;
-};
-
-CliResult ancfCli(const std::vector<std::string>& args) {
-  std::istringstream in;
-  std::ostringstream out, err;
-  const int code = cli::run(args, in, out, err);
-  return {code, err.str()};
-}
+using ancf::test::ancfCli;
+using ancf::test::CliResult;
 
 std::string fuzzDir(const std::string& name) {
   const std::string d = std::string(ANCF_BINARY_DIR) + "/test-out/fuzz-" + name;
@@ -166,13 +164,7 @@ TEST(Fuzz, MutatedCheckpointsResumeFiniteOrAreRefusedWithASentence) {
   for (int k = 0; k < 150; ++k) {
     Json j = original;
     const Json::json_pointer at = paths[std::uniform_int_distribution<size_t>(1, paths.size() - 1)(gen)];
-    if (gen() % 4 == 0) {
-      const Json::json_pointer parent = at.parent_pointer();
-      if (j[parent].is_object()) j[parent].erase(at.back());
-      else j[parent].erase(static_cast<size_t>(std::stoul(at.back())));
-    } else {
-      j[at] = replacement(gen);
-    }
+    mutate(j, at, gen);
     SCOPED_TRACE(at.to_string() + " = " + j.value(at, Json("(deleted)")).dump().substr(0, 60));
     fs::remove_all(work);
     fs::copy(base, work, fs::copy_options::recursive);
