@@ -1,5 +1,6 @@
 #include "RenderCommands.hpp"
 
+#include "CameraPresets.hpp"
 #include "ColorMap.hpp"
 
 #include <cmath>
@@ -136,7 +137,9 @@ const CommandSpec& renderSpec() {
        {"--colormap", "NAME",
         "auto (default: viridis, or cool-warm for a signed field: F, the dot products, the strains), " +
             nameList(render::colorMapNames(), "") + "."},
-       {"--camera", "NAME", "iso (default), top, bottom, front, side; fitted to the whole run."},
+       {"--camera", "NAME",
+        render::cameraPresetList() + " (default " + std::string(render::kCameraPresets[0].name) +
+            "); fitted to the whole run."},
        {"--view", "X0,X1,Y0,Y1,Z0,Z1", "Fit the camera to this box [m] instead."},
        {"--fps", "N", "Movie frame rate (default 30)."},
        {"--time", "T", "For --png: the output step nearest to T [s]."},
@@ -248,8 +251,9 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
       return err << "ancf render: --movie writes FILE.mp4 or FILE.ogv, not \"" << ext << "\"\n", false;
     if (ro.width % 2 || ro.height % 2) return bad("--movie needs an even --size width and height");
   }
-  if (ro.camera != "iso" && ro.camera != "top" && ro.camera != "bottom" && ro.camera != "front" && ro.camera != "side")
-    return err << "ancf render: --camera is iso, top, bottom, front or side, not \"" << ro.camera << "\"\n", false;
+  if (!render::findCameraPreset(ro.camera))
+    return err << "ancf render: --camera is " << render::cameraPresetList(" or ") << ", not \"" << ro.camera << "\"\n",
+           false;
   try {
     render::checkColorMap(ro.colorMap);
   } catch (const std::invalid_argument& x) { return err << "ancf render: --colormap: " << x.what() << "\n", false; }

@@ -22,7 +22,7 @@ struct RenderOptions {
   std::array<double, 2> range{0, 1};
   std::string colorMap = "auto";  ///< auto (viridis, or cool-warm for a signed field) or a
                                   ///< name of colorMapNames() (ColorMap.hpp)
-  std::string camera = "iso";     ///< iso, top, bottom, front, side
+  std::string camera = "iso";     ///< a name of kCameraPresets (CameraPresets.hpp)
   int sampling = 9;               ///< samples per element edge
   double zeta = 0;                ///< ζ of the strain and von Mises fields
   bool edges = true;              ///< element boundaries

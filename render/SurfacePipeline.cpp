@@ -25,6 +25,7 @@
 #include <stdexcept>
 
 #include "BodyMarks.hpp"
+#include "CameraPresets.hpp"
 #include "ColorMap.hpp"
 #include "MidSurface.hpp"
 #include "ModelMarks.hpp"
@@ -293,33 +294,9 @@ struct SurfacePipeline::Impl {
     vtkCamera* cam = renderer->GetActiveCamera();
     const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]),
                  cz = 0.5 * (bounds[4] + bounds[5]);
-    double dir[3] = {1.0, -1.3, 0.9}, up[3] = {0, 0, 1};
-    if (opt.camera == "top") {
-      dir[0] = 0;
-      dir[1] = 0;
-      dir[2] = 1;
-      up[0] = 0;
-      up[1] = 1;
-      up[2] = 0;
-    }
-    if (opt.camera == "bottom") {
-      dir[0] = 0;
-      dir[1] = 0;
-      dir[2] = -1;
-      up[0] = 0;
-      up[1] = 1;
-      up[2] = 0;
-    }
-    if (opt.camera == "front") {
-      dir[0] = 0;
-      dir[1] = -1;
-      dir[2] = 0;
-    }
-    if (opt.camera == "side") {
-      dir[0] = 1;
-      dir[1] = 0;
-      dir[2] = 0;
-    }
+    const CameraPreset& preset = cameraPreset(opt.camera);
+    const auto& dir = preset.direction;
+    double up[3] = {preset.up[0], preset.up[1], preset.up[2]};
     cam->SetFocalPoint(cx, cy, cz);
     cam->SetPosition(cx + dir[0], cy + dir[1], cz + dir[2]);
     cam->SetViewUp(up);
@@ -575,8 +552,7 @@ void SurfacePipeline::setAutoRange() {
 }
 
 void SurfacePipeline::setCameraPreset(const std::string& name) {
-  if (name != "iso" && name != "top" && name != "bottom" && name != "front" && name != "side")
-    throw std::invalid_argument("unknown camera \"" + name + "\"; the cameras are iso, top, bottom, front, side");
+  cameraPreset(name);  // throws for an unknown name
   impl_->opt.camera = name;
 }
 

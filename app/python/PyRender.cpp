@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "CameraPresets.hpp"
 #include "ColorMap.hpp"
 #include "Offscreen.hpp"
 #include "PySimulation.hpp"
@@ -84,9 +85,8 @@ render::RenderOptions renderOptions(const Scene& sc, const py::kwargs& kw, const
   check(ro.zeta >= -0.5 && ro.zeta <= 0.5, "zeta expects a number in [-0.5, 0.5]");
   check(ro.thickness >= 0 && ro.thickness <= 1000, "thickness expects a factor in (0, 1000]");
   check(ro.deformationScale > 0 && ro.deformationScale <= 1e6, "deformation_scale expects a factor in (0, 1e6]");
-  const std::string& c = ro.camera;
-  check(c == "iso" || c == "top" || c == "bottom" || c == "front" || c == "side",
-        "camera is iso, top, bottom, front or side, not \"" + c + "\"");
+  check(render::findCameraPreset(ro.camera) != nullptr,
+        "camera is " + render::cameraPresetList(" or ") + ", not \"" + ro.camera + "\"");
   try {
     render::checkColorMap(ro.colorMap);
   } catch (const std::invalid_argument& x) { check(false, std::string("colormap: ") + x.what()); }
