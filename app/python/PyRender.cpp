@@ -19,10 +19,11 @@
 namespace ancf::python {
 namespace {
 
-/// What to draw: the model, the coordinates e and the time t of the annotation.
+/// What to draw: the model, the coordinates e, the rigid bodies' coordinates q (empty without
+/// bodies) and the time t of the annotation.
 struct Drawn {
   const Scene* scene = nullptr;
-  VecX e;
+  VecX e, q;
   double t = 0;
 };
 
@@ -35,10 +36,14 @@ Drawn drawnState(const py::object& source) {
     d.scene = &sim.scene();
     const py::array e = sim.e();
     d.e = Eigen::Map<const VecX>(static_cast<const double*>(e.data()), e.size());
+    d.q = sim.bodyCoordinates();
     d.t = sim.t();
   } else if (py::isinstance<Scene>(source)) {
     d.scene = &source.cast<const Scene&>();
     d.e = d.scene->model.initialPositions;
+    State s;
+    d.scene->multibody.initialize(s);
+    d.q = s.bodies.q;
   } else {
     throw py::type_error("render_png: give an ancf.Scene or an ancf.Simulation, not " +
                          std::string(py::str(py::type::of(source).attr("__name__"))));
@@ -115,15 +120,16 @@ py::bytes renderPng(const py::object& source, const std::string& field, const st
     static std::mutex oneAtATime;  // OSMesa and VTK's GL state: one renderer at a time
     std::lock_guard<std::mutex> lock(oneAtATime);
     render::OffscreenRenderer r(d.scene->model, ro);
+    r.setBodies(render::BodySet(*d.scene));
     if (view) r.fitCamera(*view);
-    else r.fitCamera(std::vector<VecX>{d.e});
+    else r.fitCamera(std::vector<VecX>{d.e}, std::vector<VecX>{d.q});
     if (ro.autoRange) {
       const auto range = r.fieldRange({d.e});
       r.setRange(range[0], range[1]);
     } else {
       r.setRange(ro.range[0], ro.range[1]);
     }
-    png = render::encodePng(r.render(d.e, d.t));
+    png = render::encodePng(r.render(d.e, d.t, d.q));
   }
   return py::bytes(png);
 }

@@ -228,6 +228,12 @@ py::dict PySimulation::bodies() const {
   return out;
 }
 
+VecX PySimulation::bodyCoordinates() const {
+  if (scene_->multibody.bodyCount() == 0) return {};
+  checkNotSteppedElsewhere("render_png");  // no mirror of q: reading it during a step would tear it
+  return sim_.state().solver.bodies.q;
+}
+
 py::dict PySimulation::joints() const {
   checkNotSteppedElsewhere("joints");
   const Multibody& mb = scene_->multibody;

@@ -35,6 +35,8 @@ class PySimulation : public RunObserver {
   /// name → {"position", "orientation" [w, x, y, z], "velocity", "angular_velocity"} of each
   /// rigid body now (world frame; bodies.csv's columns and the centre's velocity).
   py::dict bodies() const;
+  /// The rigid bodies' coordinates q now (12 per body; empty without bodies), for render_png.
+  VecX bodyCoordinates() const;
   /// name → {"force", "moment"} of each joint now: what body1 exerts on body2, the moment about
   /// the joint's point, world frame (joints.csv's columns); zero before the run has started.
   py::dict joints() const;

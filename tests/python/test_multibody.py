@@ -82,3 +82,26 @@ def test_a_scene_without_bodies_has_empty_views():
                                           {"analysis.t_end": 0.001}))
     sim.advance()
     assert sim.bodies() == {} and sim.joints() == {}
+
+
+def test_render_png_draws_the_bodies_where_they_are():
+    """The bob (a sphere of radius 0.35 at x = 1, released from there) fills the centre of a view
+    of the box around its start at t = 0; after 0.5 s it has swung down and away, and the centre
+    shows the background. With the bodies left out both pictures would be the same there."""
+    import io
+
+    import matplotlib.image
+
+    scene = ancf.load_scene(PENDULUM)
+    box = {"size": (200, 200), "camera": "top", "view": (0.7, 1.3, -0.3, 0.3, -0.3, 0.3)}
+
+    def centre(source):
+        return matplotlib.image.imread(io.BytesIO(ancf.render_png(source, **box)))[100, 100, :3]
+
+    sim = ancf.Simulation(scene)
+    at_start = centre(scene)
+    assert np.array_equal(centre(sim), at_start)  # a fresh Simulation draws the same bodies
+    while sim.t < 0.5 and sim.advance():
+        pass
+    assert sim.bodies()["bob"]["position"][2] < -0.5  # it has swung down
+    assert np.abs(centre(sim) - at_start).max() > 0.1
