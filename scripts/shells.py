@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Shell benchmarks of issue 20 (docs/verification.md#shell-benchmarks-issue-20-sze-35-36-and-the-macnealharder-obstacle-course), per element
-formulation and mesh:
+"""Shell benchmarks of issue 20, per element formulation and mesh
+(docs/verification.md#shell-benchmarks-issue-20-sze-35-36-and-the-macnealharder-obstacle-course):
 
   PYTHONPATH=build/python python3 scripts/shells.py [--full] [--only NAME,...] [--out DIR] [--no-docs]
 
@@ -227,7 +227,7 @@ def benchmarks():
                   [4, 8], [4, 8, 16, 32], roof, [("−u_vert at the free edge's mid-side", disp("M", 0, -1, s))],
                   [("−u_vert", 0.3024, "MacNeal & Harder 1985 (0.3086 is the deep-shell value often quoted)")]),
         Benchmark("macneal-pinched-cylinder", "Pinched cylinder with diaphragms (MacNeal & Harder 1985)",
-                  [4, 8], [4, 8, 16, 32], pinched_mh, [("−u_r under the load", disp("A", 0, -1))],
+                  [4, 8], [4, 8, 16, 32, 64], pinched_mh, [("−u_r under the load", disp("A", 0, -1))],
                   [("−u_r", 1.8248e-5, "MacNeal & Harder 1985")], scale=1.0),
         Benchmark("macneal-hemisphere", "Pinched hemisphere with an 18° hole (MacNeal & Harder 1985)",
                   [4, 8], [4, 8, 16, 32], hemisphere_mh,
@@ -327,6 +327,10 @@ def fmt(x):
 def write_outputs(bench, meshes, vs, runs, out):
     """NAME.csv, NAME.md, NAME.png (and the curves of the nonlinear ones)."""
     qlabels = [q for q, _ in bench.quantities]
+    for m in meshes:  # a variant left out on a mesh (--variants) shows as "not run"
+        for label, _, _ in vs:
+            runs.setdefault((mesh_label(m), label),
+                            {"status": "not run", "curve": [], "newton": 0, "wall": 0.0, "elements": 0})
     with open(os.path.join(out, bench.name + ".csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["mesh", "elements", "variant", "formulation", "law", "status", "load", *qlabels,
@@ -368,7 +372,8 @@ def write_outputs(bench, meshes, vs, runs, out):
                 lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
     lines.append("Wall time of each run [s]: " + "; ".join(
-        f"{mesh_label(m)} " + ", ".join(f"{label} {runs[(mesh_label(m), label)]['wall']:.1f}" for label, _, _ in vs)
+        f"{mesh_label(m)} " + ", ".join(f"{label} {runs[(mesh_label(m), label)]['wall']:.1f}" for label, _, _ in vs
+                                        if runs[(mesh_label(m), label)]["status"] != "not run")
         for m in meshes) + ".")
     with open(os.path.join(out, bench.name + ".md"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -414,11 +419,12 @@ def plot(bench, meshes, vs, runs, out):
             for c in runs[(mesh_label(m), label)]["curve"]:
                 w.writerow([label, f"{c[0]:.6g}", *[f"{x:.8g}" for x in c[1:]]])
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    for label, _, _ in vs:
+    for j, (label, _, _) in enumerate(vs):  # a colour per variant, a line style per quantity
         c = np.array(runs[(mesh_label(m), label)]["curve"])
         for k, q in enumerate(qlabels):
             if len(c):
-                ax.plot(np.r_[0, c[:, 1 + k]], np.r_[0, c[:, 0]], ["-", "--", ":"][k % 3], label=f"{label}: {q}")
+                ax.plot(np.r_[0, c[:, 1 + k]], np.r_[0, c[:, 0]], ["-", "--", ":"][k % 3], color=f"C{j}",
+                        label=f"{label}: {q}")
     ax.set_xlabel("displacement")
     ax.set_ylabel("P / P_max")
     ax.set_title(f"{bench.title}, {mesh_label(m)}", fontsize=10)
@@ -427,6 +433,22 @@ def plot(bench, meshes, vs, runs, out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, bench.name + "-curve.png"), dpi=90)
     plt.close(fig)
+
+
+def load_runs(bench, path):
+    """The meshes and runs of bench from its NAME.csv (as write_outputs wrote it)."""
+    meshes, runs = [], {}
+    labels = {mesh_label(m): m for m in bench.full + bench.ci}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            m = labels[row["mesh"]]
+            if m not in meshes:
+                meshes.append(m)
+            r = runs.setdefault((row["mesh"], row["variant"]), {
+                "status": row["status"], "curve": [], "newton": int(row["newton_iterations"]),
+                "wall": float(row["wall_s"]), "elements": int(row["elements"])})
+            r["curve"].append((float(row["load"]), *[float(row[q]) for q, _ in bench.quantities]))
+    return meshes, runs
 
 
 def fill_docs(names, out, note):
@@ -452,6 +474,9 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated benchmark names")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "verification", "shells"))
     ap.add_argument("--no-docs", action="store_true", help="do not fill docs/verification.md")
+    ap.add_argument("--variants", default="", help="comma-separated variants to run (default all), e.g. ans")
+    ap.add_argument("--meshes", default="", help="only these meshes of the list, e.g. 24x24")
+    ap.add_argument("--from-csv", metavar="DIR", help="write the tables and plots from DIR/NAME.csv of earlier runs")
     ap.add_argument("--write-scenes", action="store_true", help="write scenes/macneal-twisted-beam.json and stop")
     args = ap.parse_args()
     if args.write_scenes:
@@ -462,24 +487,34 @@ def main():
     vs = variants(formulations())
     chosen = [b for b in benchmarks() if not args.only or b.name in args.only.split(",")]
     start = time.perf_counter()
-    for bench in chosen:
+    if args.from_csv:  # tables and plots again from the CSV of earlier runs, nothing run
+        for bench in chosen:
+            meshes, runs = load_runs(bench, os.path.join(args.from_csv, bench.name + ".csv"))
+            kept = [v for v in vs if any((mesh_label(m), v[0]) in runs for m in meshes)]
+            write_outputs(bench, meshes, kept, runs, args.out)
+    names = [b.name for b in chosen]
+    for bench in [] if args.from_csv else chosen:
         meshes = bench.full if args.full else bench.ci
+        if args.meshes:
+            meshes = [m for m in meshes if mesh_label(m).replace(" × ", "x") in args.meshes.split(",")]
         # CI: the nonlinear ones in 20 load steps instead of the scene's 40.
         extra = {} if args.full or bench.linear else {"analysis.steps": CI_STEPS}
         runs = {}
         for k, m in enumerate(meshes):
             for label, form, law in vs:
+                if args.variants and label not in args.variants.split(","):
+                    continue
                 print(f"shells: {bench.name} {mesh_label(m)} {label}", file=sys.stderr, flush=True)
                 runs[(mesh_label(m), label)] = run_one(bench, m, form, law, extra)
             write_outputs(bench, meshes[:k + 1], vs, runs, args.out)  # after each mesh: a long run keeps its coarse ones
     wall = time.perf_counter() - start
-    print(f"shells: {len(chosen)} benchmarks in {wall:.0f} s, tables and plots in {args.out}", file=sys.stderr)
+    print(f"shells: {len(names)} benchmarks in {wall:.0f} s, tables and plots in {args.out}", file=sys.stderr)
     default_out = os.path.abspath(args.out) == os.path.join(ROOT, "docs", "verification", "shells")
     if not args.no_docs and default_out:
-        mode = "--full" if args.full else "the default (CI) meshes"
-        note = (f"\n(`scripts/shells.py{' --full' if args.full else ''}`, {mode}; formulations "
-                f"{', '.join(v[0] for v in vs)}; every benchmark of this run together {wall:.0f} s.)")
-        fill_docs([b.name for b in chosen], args.out, note)
+        how = ("the refinements" if args.full else "the coarse CI meshes") + f", variants {', '.join(v[0] for v in vs)}"
+        note = (f"\n(Tables from {'earlier runs (--from-csv)' if args.from_csv else how}: `scripts/shells.py"
+                f"{' --full' if args.full else ''}`{'' if args.from_csv else f'; {wall:.0f} s for {len(names)} benchmarks'}.)")
+        fill_docs(names, args.out, note)
     return 0
 
 

@@ -1,4 +1,5 @@
-"""The shell benchmarks of scripts/shells.py (docs/verification.md#shell-benchmarks-issue-20-sze-35-36-and-the-macnealharder-obstacle-course):
+"""The shell benchmarks of scripts/shells.py
+(docs/verification.md#shell-benchmarks-issue-20-sze-35-36-and-the-macnealharder-obstacle-course):
 the shipped twisted beam is the helicoid the script meshes, and its linear tip deflections agree
 with the closed form of the naturally twisted Euler-Bernoulli cantilever."""
 import json
