@@ -3,6 +3,11 @@
 (docs/verification.md#shell-benchmarks-issue-20-sze-35-36-and-the-macnealharder-obstacle-course):
 
   PYTHONPATH=build/python python3 scripts/shells.py [--full] [--only NAME,...] [--out DIR] [--no-docs]
+      [--variants LABEL,...] [--meshes 24x24,...] [--from-csv DIR] [--write-scenes]
+
+(python3 with NumPy and matplotlib: Debian's, which scripts/setup.sh installs.) --variants and
+--meshes run a part of a refinement; --from-csv DIR writes the tables, plots and docs again from
+DIR/NAME.csv of earlier runs (rows of several runs may be concatenated into one file).
 
 Sze, Liu & Lo (2004) 3.5 (pull-out of an open-ended cylinder) and 3.6 (pinched cylinder with
 rigid diaphragms), geometrically nonlinear, and the linear MacNeal & Harder (1985) obstacle
@@ -248,7 +253,7 @@ def benchmarks():
                   [("u_r,A", disp("A", 0)), ("u_r,B", disp("B", 0)), ("u_r,C", disp("C", 1))],
                   linear=False, curve_loads=(0.25, 0.5, 0.75, 1.0)),
         Benchmark("sze-pinched-cylinder", "Sze 3.6: pinched cylinder with rigid diaphragms",
-                  [(8, 8)], [(8, 8), (16, 16), (24, 24)], pinched_sze,
+                  [(6, 6)], [(8, 8), (16, 16), (24, 24)], pinched_sze,
                   [("−u_r,A", disp("A", 0, -1)), ("u_r,B", disp("B", 1))],
                   linear=False, curve_loads=(0.25, 0.5, 0.75, 1.0)),
     ]
