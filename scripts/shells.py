@@ -230,7 +230,7 @@ def benchmarks():
     return [
         Benchmark("macneal-scordelis-lo-roof", "Scordelis–Lo roof (MacNeal & Harder 1985)",
                   [4, 8], [4, 8, 16, 32], roof, [("−u_vert at the free edge's mid-side", disp("M", 0, -1, s))],
-                  [("−u_vert", 0.3024, "MacNeal & Harder 1985 (0.3086 is the deep-shell value often quoted)")]),
+                  [("−u_vert", 0.3024, "MacNeal & Harder 1985 (0.3086 also quoted)")]),
         Benchmark("macneal-pinched-cylinder", "Pinched cylinder with diaphragms (MacNeal & Harder 1985)",
                   [4, 8], [4, 8, 16, 32, 64], pinched_mh, [("−u_r under the load", disp("A", 0, -1))],
                   [("−u_r", 1.8248e-5, "MacNeal & Harder 1985")], scale=1.0),
