@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <array>
+#include <cstdio>
 
 #include "SceneProblems.hpp"
 #include "Element.hpp"
@@ -69,48 +71,55 @@ Mat3x16 referenceOf(Shape s) {
   return {};
 }
 const char* nameOf(Shape s) { return s == Shape::Flat ? "flat" : s == Shape::Distorted ? "distorted" : "curved"; }
+const char* nameOf(ElementFormulation f) { return nameOf(kElementFormulations, f); }
 
-ElementReference ansRef(Shape s, const Material& mat, QuadratureOrder q = {}) {
-  return makeElementReference(sizeOf(s), referenceOf(s), mat, q, nullptr, ElementFormulation::Ans);
+ElementReference ansRef(Shape s, const Material& mat, QuadratureOrder q = {},
+                        ElementFormulation f = ElementFormulation::Ans) {
+  return makeElementReference(sizeOf(s), referenceOf(s), mat, q, nullptr, f);
 }
+
+constexpr ElementFormulation kAssumed[] = {ElementFormulation::Ans, ElementFormulation::AnsEas};
 
 }  // namespace
 
 TEST(AnsFormulation, TangentMatchesFiniteDifferencesOfTheForce) {
   for (Shape s : {Shape::Flat, Shape::Distorted, Shape::Curved})
-    for (const Material* mat : {&kSvk, &kDecoupled}) {
-      SCOPED_TRACE(std::string(nameOf(s)) + " " + Material::lawName(mat->law));
-      const ElementReference ref = ansRef(s, *mat, {4, 3});
-      const Mat3x16 E = perturbed(rigidlyMoved(ref.E0, rotation(0.8, Vec3(1, 1, 0)), Vec3(0.2, 0, 0)), 0.04, 7);
-      EXPECT_GT(expectDerivativesMatchFiniteDifferences(ref, *mat, E), 0);
-    }
+    for (const Material* mat : {&kSvk, &kDecoupled})
+      for (ElementFormulation f : kAssumed) {
+        SCOPED_TRACE(std::string(nameOf(s)) + " " + Material::lawName(mat->law) + " " + nameOf(f));
+        const ElementReference ref = ansRef(s, *mat, {4, 3}, f);
+        const Mat3x16 E = perturbed(rigidlyMoved(ref.E0, rotation(0.8, Vec3(1, 1, 0)), Vec3(0.2, 0, 0)), 0.04, 7);
+        EXPECT_GT(expectDerivativesMatchFiniteDifferences(ref, *mat, E), 0);
+      }
 }
 
 TEST(AnsFormulation, CurvedElementMovedRigidlyHasNoForce) {
-  for (const Material* mat : {&kSvk, &kDecoupled}) {
-    const ElementReference ref = ansRef(Shape::Curved, *mat);
-    for (double angle : {0.3, 4.0, 7 * 2 * M_PI + 0.9}) {
-      const Mat3x16 E = rigidlyMoved(ref.E0, rotation(angle, Vec3(0, 1, 1)), Vec3(5, -3, 2));
-      double U;
-      Vec48 Q;
-      elasticTerms(ref, *mat, E, &U, &Q, nullptr);
-      EXPECT_LT(std::abs(U), 1e-10 * mat->E * ref.volume) << angle;
-      EXPECT_LT(Q.cwiseAbs().maxCoeff(), 1e-9 * mat->E * kSize.b * kSize.t) << angle;
-      // A deformation is not free: the check above can fail.
-      elasticTerms(ref, *mat, perturbed(E, 1e-3, 3), &U, &Q, nullptr);
-      EXPECT_GT(Q.cwiseAbs().maxCoeff(), 1e-3 * mat->E * kSize.b * kSize.t * 1e-3);
+  for (ElementFormulation f : kAssumed)
+    for (const Material* mat : {&kSvk, &kDecoupled}) {
+      SCOPED_TRACE(nameOf(f));
+      const ElementReference ref = ansRef(Shape::Curved, *mat, {}, f);
+      for (double angle : {0.3, 4.0, 7 * 2 * M_PI + 0.9}) {
+        const Mat3x16 E = rigidlyMoved(ref.E0, rotation(angle, Vec3(0, 1, 1)), Vec3(5, -3, 2));
+        double U;
+        Vec48 Q;
+        elasticTerms(ref, *mat, E, &U, &Q, nullptr);
+        EXPECT_LT(std::abs(U), 1e-10 * mat->E * ref.volume) << angle;
+        EXPECT_LT(Q.cwiseAbs().maxCoeff(), 1e-9 * mat->E * kSize.b * kSize.t) << angle;
+        // A deformation is not free: the check above can fail.
+        elasticTerms(ref, *mat, perturbed(E, 1e-3, 3), &U, &Q, nullptr);
+        EXPECT_GT(Q.cwiseAbs().maxCoeff(), 1e-3 * mat->E * kSize.b * kSize.t * 1e-3);
+      }
     }
-  }
 }
 
 // Six rigid-body modes and no more: the seventh eigenvalue of the free element's stiffness is
 // far above the roundoff of the six (the ANS tying must not open a zero-energy mode).
 TEST(AnsFormulation, FreeElementHasExactlySixZeroEigenvalues) {
   for (Shape s : {Shape::Flat, Shape::Distorted, Shape::Curved})
-    for (ElementFormulation f : {ElementFormulation::Paper, ElementFormulation::Ans})
-      for (const QuadratureOrder q : {QuadratureOrder{5, 3}, QuadratureOrder{3, 2}}) {
-        SCOPED_TRACE(std::string(nameOf(s)) + (f == ElementFormulation::Ans ? " ans " : " paper ") +
-                     std::to_string(q.inPlane));
+    for (ElementFormulation f : {ElementFormulation::Paper, ElementFormulation::Ans, ElementFormulation::AnsEas})
+      for (QuadratureOrder q : {QuadratureOrder{5, 3}, QuadratureOrder{3, 2}}) {
+        if (f == ElementFormulation::AnsEas && q.inPlane == 3) q.inPlane = 4;  // its least
+        SCOPED_TRACE(std::string(nameOf(s)) + " " + nameOf(f) + " " + std::to_string(q.inPlane));
         const ElementReference ref = makeElementReference(sizeOf(s), referenceOf(s), kSvk, q, nullptr, f);
         Mat48 K;
         elasticTerms(ref, kSvk, ref.E0, nullptr, nullptr, &K);
@@ -122,15 +131,83 @@ TEST(AnsFormulation, FreeElementHasExactlySixZeroEigenvalues) {
       }
 }
 
+namespace {
+
+using NodalMatrix = Eigen::Matrix<double, 3, 4>;  // r, r_x, r_y, r_z of a node
+
+/// A 2 × 2 patch: nine nodes (row by row), four elements of size (a, b, t) over them.
+struct Patch {
+  std::vector<NodalMatrix> ref = std::vector<NodalMatrix>(9);
+  double a = 0, b = 0, t = 0.02;
+  static constexpr std::array<std::array<int, 4>, 4> kNodes{{{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}}};
+  std::vector<ElementReference> elements(const Material& mat, ElementFormulation f) const {
+    std::vector<ElementReference> out;
+    for (const auto& n : kNodes) out.push_back(makeElementReference({a, b, t}, nodal(ref, n), mat, {}, nullptr, f));
+    return out;
+  }
+  static Mat3x16 nodal(const std::vector<NodalMatrix>& at, const std::array<int, 4>& n) {
+    Mat3x16 E;
+    for (int j = 0; j < 4; ++j) E.middleCols<4>(4 * j) = at[n[j]];
+    return E;
+  }
+  /// The interior node 4's force (twelve coordinates) and its block of the tangent at `cur`.
+  static void interior(const std::vector<ElementReference>& els, const Material& mat, const std::vector<NodalMatrix>& cur,
+                       Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 12, 12>& k) {
+    q.setZero();
+    k.setZero();
+    for (size_t el = 0; el < els.size(); ++el) {
+      const int local = static_cast<int>(std::find(kNodes[el].begin(), kNodes[el].end(), 4) - kNodes[el].begin());
+      Vec48 Q;
+      Mat48 K;
+      elasticTerms(els[el], mat, nodal(cur, kNodes[el]), nullptr, &Q, &K);
+      q += Q.segment<12>(12 * local);
+      k += K.block<12, 12>(12 * local, 12 * local);
+    }
+  }
+};
+
+/// The patch test: with the boundary nodes at `cur` (a homogeneous state of the continuum), the
+/// interior node's force vanishes at its own `cur` and Newton's method from a perturbed interior
+/// node returns to it (to 1e-10).
+void expectPatchReproduces(const Patch& patch, const std::vector<NodalMatrix>& exact, const Material& mat,
+                           ElementFormulation f) {
+  const std::vector<ElementReference> elements = patch.elements(mat, f);
+  std::vector<NodalMatrix> cur = exact;
+  const double scale = mat.E * patch.t * 2 * patch.a;  // force of a unit strain
+  Eigen::Matrix<double, 12, 1> q;
+  Eigen::Matrix<double, 12, 12> k;
+  Patch::interior(elements, mat, cur, q, k);
+  EXPECT_LT(q.norm(), 1e-12 * scale);
+  cur[4] += 0.01 * NodalMatrix::Random();
+  for (int it = 0; it < 30 && (Patch::interior(elements, mat, cur, q, k), q.norm() > 1e-13 * scale); ++it) {
+    const Eigen::Matrix<double, 12, 1> dx = k.lu().solve(q);
+    cur[4] -= Eigen::Map<const NodalMatrix>(dx.data());
+  }
+  EXPECT_LT(q.norm(), 1e-12 * scale);
+  EXPECT_LT((cur[4] - exact[4]).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+/// The interior node's force at the homogeneous state `exact`, relative to the force of a unit strain.
+double patchResidual(const Patch& patch, const std::vector<NodalMatrix>& exact, const Material& mat,
+                     ElementFormulation f) {
+  Eigen::Matrix<double, 12, 1> q;
+  Eigen::Matrix<double, 12, 12> k;
+  Patch::interior(patch.elements(mat, f), mat, exact, q, k);
+  return q.norm() / (mat.E * patch.t * 2 * patch.a);
+}
+
+constexpr ElementFormulation kAll[] = {ElementFormulation::Paper, ElementFormulation::Ans, ElementFormulation::AnsEas};
+
+}  // namespace
+
 // Patch test: a homogeneous in-plane deformation (with the thickness stretch that makes S_zz = 0)
-// of a distorted 2 × 2 patch, boundary nodes prescribed, is the solution: the interior node's
-// force vanishes there and Newton's method from a perturbed interior node returns to it.
+// of a distorted 2 × 2 patch (irregular, curved edges), boundary nodes prescribed, is the solution.
 TEST(AnsFormulation, DistortedPatchReproducesConstantMembraneStrain) {
   for (const Material* mat : {&kSvk, &kDecoupled})
-    for (ElementFormulation f : {ElementFormulation::Paper, ElementFormulation::Ans}) {
-      SCOPED_TRACE(std::string(Material::lawName(mat->law)) + (f == ElementFormulation::Ans ? " ans" : " paper"));
-      const double a = kMap.Lx / 2, b = kMap.Ly / 2, t = 0.02;
-      std::vector<Eigen::Matrix<double, 3, 4>> ref(9), cur(9);
+    for (ElementFormulation f : kAll) {
+      SCOPED_TRACE(std::string(Material::lawName(mat->law)) + " " + nameOf(f));
+      Patch patch;
+      patch.a = kMap.Lx / 2, patch.b = kMap.Ly / 2;
       Mat3 F;
       F << 1.02, 0.015, 0, -0.01, 0.97, 0, 0, 0, 1;
       // S_zz = 0: C(2, 0) ε_xx + C(2, 1) ε_yy + C(2, 3) γ_xy + C(2, 2) ε_zz = 0 (flat: normal z).
@@ -138,52 +215,104 @@ TEST(AnsFormulation, DistortedPatchReproducesConstantMembraneStrain) {
       const Mat6 C = mat->voigtStiffness(Vec3(0, 0, 1));
       const double ezz = -(C(2, 0) * e2(0, 0) + C(2, 1) * e2(1, 1) + C(2, 3) * 2 * e2(0, 1)) / C(2, 2);
       F(2, 2) = std::sqrt(1 + 2 * ezz);
+      std::vector<NodalMatrix> cur(9);
       for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 3; ++i) {
-          ref[i + 3 * j] = kMap.at(i * a, j * b);
-          cur[i + 3 * j] = F * ref[i + 3 * j];
+          patch.ref[i + 3 * j] = kMap.at(i * patch.a, j * patch.b);
+          cur[i + 3 * j] = F * patch.ref[i + 3 * j];
         }
-      std::vector<ElementReference> elements;
-      std::vector<std::array<int, 4>> nodes;
-      for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i) {
-          const int A = i + 3 * j;
-          nodes.push_back({A, A + 1, A + 4, A + 3});
-          elements.push_back(
-              makeElementReference({a, b, t}, mappedElement(kMap, i * a, j * b, a, b), *mat, {}, nullptr, f));
-        }
-      // Force and tangent on the interior node 4's twelve coordinates.
-      auto interior = [&](Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 12, 12>& k) {
-        q.setZero();
-        k.setZero();
-        for (size_t el = 0; el < elements.size(); ++el) {
-          Mat3x16 E;
-          int local = -1;
-          for (int n = 0; n < 4; ++n) {
-            E.middleCols<4>(4 * n) = cur[nodes[el][n]];
-            if (nodes[el][n] == 4) local = n;
-          }
-          Vec48 Q;
-          Mat48 K;
-          elasticTerms(elements[el], *mat, E, nullptr, &Q, &K);
-          q += Q.segment<12>(12 * local);
-          k += K.block<12, 12>(12 * local, 12 * local);
-        }
-      };
-      const double scale = mat->E * t * kMap.Lx;  // force of a unit strain
-      Eigen::Matrix<double, 12, 1> q;
-      Eigen::Matrix<double, 12, 12> k;
-      interior(q, k);
-      EXPECT_LT(q.norm(), 1e-12 * scale);
-      const Eigen::Matrix<double, 3, 4> exact = cur[4];
-      cur[4] += 0.01 * Eigen::Matrix<double, 3, 4>::Random();
-      for (int it = 0; it < 30 && (interior(q, k), q.norm() > 1e-13 * scale); ++it) {
-        const Eigen::Matrix<double, 12, 1> dx = k.lu().solve(q);
-        cur[4] -= Eigen::Map<const Eigen::Matrix<double, 3, 4>>(dx.data());
-      }
-      EXPECT_LT(q.norm(), 1e-12 * scale);
-      EXPECT_LT((cur[4] - exact).cwiseAbs().maxCoeff(), 1e-10);
+      expectPatchReproduces(patch, cur, *mat, f);
     }
+}
+
+// The same on a curved reference: a cylindrical 2 × 2 patch (radius 0.5, axis y, rotated in
+// space) under uniaxial stress along its axis, F = Q diag(λ, μ, λ) Qᵀ with μ² = 1 + 2e,
+// λ² = 1 − 2νe (St. Venant–Kirchhoff: ε = diag(−νe, e, −νe), S = E e along the axis only, so the
+// free faces, whose normals lie across the axis, carry no traction). "paper" reproduces it
+// exactly. The tied covariant components of "ans" (and "ans-eas") do not: Ē = J0ᵀ ε J0 follows
+// the reference metric, which on the interpolated cylinder is not in the tying's interpolation
+// space (r0_x · r0_z cubic, |r0_z|² quadratic in ξ against quadratic and bilinear tying), so the
+// homogeneous state leaves a force of the metric's interpolation error; it vanishes as the patch
+// is refined (halving the arc: 8 × smaller), and the enhanced strains add nothing.
+TEST(AnsFormulation, CurvedPatchReproducesConstantMembraneStrain) {
+  const double R = 0.5, e = 0.02;
+  const Mat3 Qr = rotation(0.7, Vec3(1, 2, 3));
+  auto patchOf = [&](double a, double b) {
+    Patch patch;
+    patch.a = a, patch.b = b;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        const double th = i * a / R;
+        NodalMatrix n;
+        n << Vec3(R * std::sin(th), j * b, R * (1 - std::cos(th))), Vec3(std::cos(th), 0, std::sin(th)), Vec3(0, 1, 0),
+            Vec3(-std::sin(th), 0, std::cos(th));
+        n.col(0) += Vec3(0.1, -0.2, 0.3);
+        patch.ref[i + 3 * j] = Qr * n;
+      }
+    return patch;
+  };
+  const double lam = std::sqrt(1 - 2 * kSvk.nu * e), mu = std::sqrt(1 + 2 * e);
+  const Mat3 F = Qr * Vec3(lam, mu, lam).asDiagonal() * Qr.transpose();
+  auto deformed = [&](const Patch& patch) {
+    std::vector<NodalMatrix> cur(9);
+    for (int n = 0; n < 9; ++n) cur[n] = F * patch.ref[n];
+    return cur;
+  };
+  const Patch coarse = patchOf(0.3, 0.2), fine = patchOf(0.15, 0.1);
+  expectPatchReproduces(coarse, deformed(coarse), kSvk, ElementFormulation::Paper);
+  const double ans = patchResidual(coarse, deformed(coarse), kSvk, ElementFormulation::Ans);
+  const double ansFine = patchResidual(fine, deformed(fine), kSvk, ElementFormulation::Ans);
+  const double eas = patchResidual(coarse, deformed(coarse), kSvk, ElementFormulation::AnsEas);
+  std::printf("curved patch residual / unit-strain force: ans %.3e (half the arc: %.3e), ans-eas %.3e\n", ans, ansFine,
+              eas);
+  EXPECT_LT(ans, 1e-2 * e);     // measured 3.6e-3 e
+  EXPECT_LT(ansFine, ans / 6);  // measured 8.2: third order
+  EXPECT_NEAR(eas, ans, 0.01 * ans);
+}
+
+// Constant bending curvature: the plate's exact linear solution of pure bending, u = (−κ x z,
+// ν κ y z, ½ κ (x² − ν y²)), σ_xx = −E κ z the only stress, for the decoupled-thickness law (plane
+// stress in-plane, ε_zz = 0; the plain law's Poisson thickness locking keeps it from being
+// exact there), on a skewed patch (a parallelogram: the fields are quadratic in the element
+// coordinates, within its incomplete bicubic; a general quadrilateral's map would make them
+// quartic). The linear stiffness at the reference times the nodal displacements has no
+// interior-node force, and it does have boundary forces (so the check can fail).
+TEST(AnsFormulation, SkewedPatchReproducesConstantBendingCurvature) {
+  const double kappa = 0.05, nu = kDecoupled.nu;
+  Patch patch;
+  patch.a = 0.3, patch.b = 0.2;
+  const Vec3 ex(1, 0, 0), ey(0.25 / 0.4, 1, 0);  // X = x ex + y ey (element coordinates x, y)
+  auto gradU = [&](const Vec3& X, double z) {    // ∇u at (X, z)
+    Mat3 G;
+    G << -kappa * z, 0, -kappa * X.x(), 0, nu * kappa * z, nu * kappa * X.y(), kappa * X.x(), -nu * kappa * X.y(), 0;
+    return G;
+  };
+  std::vector<NodalMatrix> disp(9);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 X = i * patch.a * ex + j * patch.b * ey;
+      patch.ref[i + 3 * j] << X, ex, ey, Vec3(0, 0, 1);
+      const Mat3 G = gradU(X, 0);
+      const Vec3 u(0, 0, 0.5 * kappa * (X.x() * X.x() - nu * X.y() * X.y()));
+      disp[i + 3 * j] << u, G * ex, G * ey, G.col(2);
+    }
+  for (ElementFormulation f : kAll) {
+    SCOPED_TRACE(nameOf(f));
+    const std::vector<ElementReference> els = patch.elements(kDecoupled, f);
+    Eigen::Matrix<double, 12, 1> inner = Eigen::Matrix<double, 12, 1>::Zero();
+    double boundary = 0;
+    for (size_t el = 0; el < els.size(); ++el) {
+      Mat48 K;
+      elasticTerms(els[el], kDecoupled, els[el].E0, nullptr, nullptr, &K);
+      const Vec48 q = K * asVector(Patch::nodal(disp, Patch::kNodes[el]));
+      for (int n = 0; n < 4; ++n) {
+        if (Patch::kNodes[el][n] == 4) inner += q.segment<12>(12 * n);
+        else boundary = std::max(boundary, q.segment<12>(12 * n).norm());
+      }
+    }
+    EXPECT_GT(boundary, 1e-3 * kDecoupled.E * patch.t * patch.t * patch.t * kappa);
+    EXPECT_LT(inner.norm(), 1e-10 * boundary);
+  }
 }
 
 // "paper" is the element as before (the same code path, to the bit), and "ans" agrees with it
@@ -244,7 +373,9 @@ TEST(AnsFormulation, SceneKeyIsValidatedAndCarriedToTheModel) {
   j["element"]["formulation"] = "anss";
   std::vector<std::string> p = problems(j);
   ASSERT_EQ(p.size(), 1u);
-  EXPECT_EQ(p[0], "element.formulation: expected one of \"paper\", \"ans\", got \"anss\"; did you mean \"ans\"?");
+  EXPECT_EQ(
+      p[0],
+      "element.formulation: expected one of \"paper\", \"ans\", \"ans-eas\", got \"anss\"; did you mean \"ans\"?");
   j["element"] = Json{{"formulaton", "ans"}};
   p = problems(j);
   ASSERT_EQ(p.size(), 1u);

@@ -8,6 +8,8 @@
 #include "AssumedStrain.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 #include "Element.hpp"
@@ -119,8 +121,75 @@ TyingGrid shearGrid() {
 
 }  // namespace
 
+namespace {
+
+/// Legendre P_m(s), m ≤ 4.
+double legendre(int m, double s) {
+  switch (m) {
+    case 0: return 1;
+    case 1: return s;
+    case 2: return 0.5 * (3 * s * s - 1);
+    case 3: return 0.5 * (5 * s * s - 3) * s;
+    default: return (35 * s * s * s * s - 30 * s * s + 3) / 8;
+  }
+}
+
+std::vector<EnhancedMode> enhancedModes() {
+  std::vector<EnhancedMode> modes(kEnhancedModes.begin(), kEnhancedModes.end());
+  if (const char* env = std::getenv("ANCF_EAS_MODES")) {  // EXPERIMENT ONLY
+    modes.clear();
+    std::string str(env);
+    for (size_t pos = 0; pos + 4 < str.size() + 1;) {
+      EnhancedMode m{str[pos] - '0', str[pos + 1] - '0', str[pos + 2] - '0', str[pos + 3] - '0'};
+      modes.push_back(m);
+      pos += 5;
+    }
+  }
+  return modes;
+}
+
+/// The enhanced strains of "ans-eas" at every point of b (see AssumedStrain.hpp): C̄ G per point and
+/// H⁻¹. `gauss` is the in-plane × thickness Gauss weight of each point, `C` its Voigt stiffness
+/// and `T` its covariant-to-Cartesian map.
+void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::vector<double>& gauss,
+                        const std::vector<Mat6>& C, const std::vector<Mat6>& T, AnsBasis& b) {
+  const std::vector<EnhancedMode> modes = enhancedModes();
+  const int n = static_cast<int>(modes.size());
+  Mat3 J0c;
+  naturalPoint(size, E0, 0.5, 0.5, 0.0, &J0c);
+  const double detc = J0c.determinant();
+  const Mat6 Tc = covariantToCartesian(J0c.inverse());
+  const double abt = size.a * size.b * size.t;
+  EnhancedSquare H = EnhancedSquare::Zero(n, n);
+  b.enhanced = n;
+  for (size_t p = 0; p < b.points.size(); ++p) {
+    AnsBasis::Point& pt = b.points[p];
+    const double xb = 2 * pt.xez.x() - 1, yb = 2 * pt.xez.y() - 1, zb = 2 * pt.xez.z();
+    EnhancedColumns M = EnhancedColumns::Zero(6, n);
+    for (int a = 0; a < n; ++a)
+      M(modes[a].row, a) = legendre(modes[a].m, xb) * legendre(modes[a].n, yb) * legendre(modes[a].k, zb);
+    // ε̃ per unit α (Cartesian): (det J0(c)/det J0) T_c M; the point's volume w = gauss a b t det J0.
+    const EnhancedColumns eps = (detc / pt.detJ0) * (Tc * M);
+    const double w = gauss[p] * abt * pt.detJ0;
+    pt.CG = w * (T[p].transpose() * C[p] * eps);
+    H.noalias() += w * (eps.transpose() * C[p] * eps);
+  }
+  H = 0.5 * (H + H.transpose());
+  const Eigen::LLT<EnhancedSquare> llt(H);
+  if (llt.info() != Eigen::Success) throw std::logic_error("ans-eas: the enhanced modes are not independent");
+  b.Hinv = llt.solve(EnhancedSquare::Identity(n, n));
+  b.Hinv = 0.5 * (b.Hinv + b.Hinv.transpose());
+}
+
+}  // namespace
+
 AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material& mat, const QuadratureOrder& q,
-                      bool tieThickness) {
+                      bool tieThickness, bool enhanced) {
+  if (enhanced && q.inPlane < 4)
+    throw SceneError(
+        "element.formulation \"ans-eas\" needs quadrature.in_plane >= 4 (its enhanced modes are cubic "
+        "and vanish at 3 or fewer Gauss points); got " +
+        std::to_string(q.inPlane));
   const GaussRule& gp = gaussRule01(q.inPlane);
   const GaussRule& gz = gaussRule01(q.thickness);
   const double abt = size.a * size.b * size.t;
@@ -146,6 +215,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
   };
   const int tied = tieThickness ? 3 : 2;
   std::vector<std::pair<double, double>> at;
+  std::vector<double> gauss;  // for the enhanced strains
+  std::vector<Mat6> stiffness, maps;
   for (size_t k = 0; k < gz.x.size(); ++k) {
     AnsBasis::Layer layer;
     for (int comp = 0; comp < tied; ++comp) {
@@ -166,65 +237,44 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
         if (!(p.detJ0 > 0)) throw InvertedElementError(-1, xi, eta, zeta, p.detJ0);
         const double w = gp.w[i] * gp.w[j] * gz.w[k] * abt * p.detJ0;
         const Mat6 T = covariantToCartesian(J0.inverse());
-        const Mat6 C = T.transpose() * mat.voigtStiffness(J0.col(0).cross(J0.col(1))) * T;
+        const Mat6 Cv = mat.voigtStiffness(J0.col(0).cross(J0.col(1)));
+        const Mat6 C = T.transpose() * Cv * T;
         p.C = 0.5 * w * (C + C.transpose());
+        if (enhanced) {
+          gauss.push_back(gp.w[i] * gp.w[j] * gz.w[k]);
+          stiffness.push_back(0.5 * (Cv + Cv.transpose()));
+          maps.push_back(T);
+        }
         p.xez = Vec3(xi, eta, zeta);
         p.layer = static_cast<int>(k);
         for (int comp = 0; comp < tied; ++comp) p.weight[comp] = weightsAt(comp, xi, eta);
         b.points.push_back(p);
       }
+  if (enhanced) addEnhancedStrains(size, E0, gauss, stiffness, maps, b);
   return b;
 }
 
-void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q, Mat48* K, int elementId,
-                        InversionCount* inversions) {
+namespace {
+
+/// The geometric part of the tangent, (Σ g σ gᵀ) ⊗ I₃, from each point's full stress
+/// s = C̄ Ē_ans + C̄ G α, added to the symmetrized km: g at the point for the untied components and
+/// at the tying points, with the interpolation weights, for the tied ones.
+template <class Alpha>
+void addGeometricPart(const AnsBasis& b, const Alpha& alpha, const std::vector<Vec6>& stresses,
+                      std::vector<std::array<std::vector<double>, kTiedComponents>>& tiedStress, Mat48& km) {
   constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};
   const int tied = b.tieThickness ? 3 : 2;
-  // The tying points' strains, layer by layer, and Σ over the points of (weight × s) of each
-  // tying point's component (for the geometric part).
-  std::vector<std::array<std::vector<CovariantStrain>, kTiedComponents>> strains(b.layers.size());
-  std::vector<std::array<std::vector<double>, kTiedComponents>> tiedStress(b.layers.size());
-  for (size_t l = 0; l < b.layers.size(); ++l)
-    for (int comp = 0; comp < tied; ++comp) {
-      const std::vector<NaturalPoint>& tp = b.layers[l].tying[comp];
-      strains[l][comp].resize(tp.size());
-      tiedStress[l][comp].assign(tp.size(), 0.0);
-      for (size_t t = 0; t < tp.size(); ++t) covariantStrain(tp[t], E, strains[l][comp][t]);
-    }
   const bool untiedRows[6] = {true, true, !b.tieThickness, true, false, false};
-  double u = 0;
-  Vec48 q = Vec48::Zero();
-  Mat48 km;
-  if (K) km.setZero();
   Mat16 geo = Mat16::Zero();
-  CovariantStrain s;
-  for (const AnsBasis::Point& p : b.points) {
-    covariantStrain(p.at, E, s);
-    checkPoint(p, s.J, elementId, inversions);
-    for (int comp = 0; comp < tied; ++comp) {
-      const int row = kRow[comp];
-      const std::vector<CovariantStrain>& ts = strains[p.layer][comp];
-      s.value(row) = 0;
-      s.B.row(row).setZero();
-      for (size_t t = 0; t < ts.size(); ++t) {
-        s.value(row) += p.weight[comp][t] * ts[t].value(row);
-        s.B.row(row) += p.weight[comp][t] * ts[t].B.row(row);
-      }
-    }
-    const Vec6 stress = p.C * s.value;
-    u += 0.5 * s.value.dot(stress);
-    if (Q) q.noalias() += s.B.transpose() * stress;
-    if (!K) continue;
-    const Eigen::Matrix<double, 6, 48> CB = p.C * s.B;
-    km.noalias() += s.B.transpose() * CB;
+  for (size_t pi = 0; pi < b.points.size(); ++pi) {
+    const AnsBasis::Point& p = b.points[pi];
+    Vec6 stress = stresses[pi];
+    if (b.enhanced) stress.noalias() += p.CG * alpha;
     addGeometric(p.at.g, stress, untiedRows, geo);
     for (int comp = 0; comp < tied; ++comp)
       for (size_t t = 0; t < p.weight[comp].size(); ++t)
         tiedStress[p.layer][comp][t] += p.weight[comp][t] * stress(kRow[comp]);
   }
-  if (U) *U = u;
-  if (Q) *Q = q;
-  if (!K) return;
   for (size_t l = 0; l < b.layers.size(); ++l)
     for (int comp = 0; comp < tied; ++comp) {
       bool rows[6] = {false, false, false, false, false, false};
@@ -240,6 +290,69 @@ void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q
   for (int l = 0; l < 16; ++l)
     for (int k = 0; k < 16; ++k)
       for (int c = 0; c < 3; ++c) km(3 * k + c, 3 * l + c) += geo(k, l);
+}
+
+}  // namespace
+
+void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q, Mat48* K, int elementId,
+                        InversionCount* inversions) {
+  constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};
+  const int tied = b.tieThickness ? 3 : 2;
+  const int ne = b.enhanced;
+  // The tying points' strains, layer by layer, and Σ over the points of (weight × s) of each
+  // tying point's component (for the geometric part).
+  std::vector<std::array<std::vector<CovariantStrain>, kTiedComponents>> strains(b.layers.size());
+  std::vector<std::array<std::vector<double>, kTiedComponents>> tiedStress(b.layers.size());
+  for (size_t l = 0; l < b.layers.size(); ++l)
+    for (int comp = 0; comp < tied; ++comp) {
+      const std::vector<NaturalPoint>& tp = b.layers[l].tying[comp];
+      strains[l][comp].resize(tp.size());
+      tiedStress[l][comp].assign(tp.size(), 0.0);
+      for (size_t t = 0; t < tp.size(); ++t) covariantStrain(tp[t], E, strains[l][comp][t]);
+    }
+  double u = 0;
+  Vec48 q = Vec48::Zero();
+  Mat48 km;
+  if (K) km.setZero();
+  std::vector<Vec6> stresses(K ? b.points.size() : 0);  // s = C̄ Ē_ans, for the geometric part
+  // "ans-eas": r = Σ (C̄ G)ᵀ Ē and K_eα = Σ B̄ᵀ C̄ G.
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxEnhanced, 1> r = Eigen::VectorXd::Zero(ne);
+  Eigen::Matrix<double, 48, Eigen::Dynamic, 0, 48, kMaxEnhanced> Kea = Eigen::MatrixXd::Zero(48, ne);
+  CovariantStrain s;
+  for (size_t pi = 0; pi < b.points.size(); ++pi) {
+    const AnsBasis::Point& p = b.points[pi];
+    covariantStrain(p.at, E, s);
+    checkPoint(p, s.J, elementId, inversions);
+    for (int comp = 0; comp < tied; ++comp) {
+      const int row = kRow[comp];
+      const std::vector<CovariantStrain>& ts = strains[p.layer][comp];
+      s.value(row) = 0;
+      s.B.row(row).setZero();
+      for (size_t t = 0; t < ts.size(); ++t) {
+        s.value(row) += p.weight[comp][t] * ts[t].value(row);
+        s.B.row(row) += p.weight[comp][t] * ts[t].B.row(row);
+      }
+    }
+    const Vec6 stress = p.C * s.value;
+    u += 0.5 * s.value.dot(stress);
+    if (Q) q.noalias() += s.B.transpose() * stress;
+    if (ne) {
+      r.noalias() += p.CG.transpose() * s.value;
+      if (Q || K) Kea.noalias() += s.B.transpose() * p.CG;
+    }
+    if (!K) continue;
+    const Eigen::Matrix<double, 6, 48> CB = p.C * s.B;
+    km.noalias() += s.B.transpose() * CB;
+    stresses[pi] = stress;
+  }
+  // α = −H⁻¹ r: the enhanced parameters condensed (AssumedStrain.hpp).
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxEnhanced, 1> alpha = -(b.Hinv * r);
+  if (U) *U = ne ? u + 0.5 * alpha.dot(r) : u;
+  if (Q && ne) q.noalias() += Kea * alpha;
+  if (Q) *Q = q;
+  if (!K) return;
+  if (ne) km.noalias() -= Kea * (b.Hinv * Kea.transpose());  // K_ee − K_eα H⁻¹ K_αe
+  addGeometricPart(b, alpha, stresses, tiedStress, km);
   *K = km;
 }
 

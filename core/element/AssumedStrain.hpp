@@ -22,6 +22,40 @@
 // Q_k = ∂U/∂e = ∫ (∂Ē/∂e)ᵀ s dV0 with s the stress conjugate to Ē, tangent K = ∂Q_k/∂e exact:
 // ∫ (∂Ē/∂e)ᵀ C̄ (∂Ē/∂e) dV0 + Σ s · ∂²Ē/∂e², the second derivatives of the tied components taken
 // at their tying points. Rigid motions (J = R J0 everywhere) give Ē = 0 exactly, curved or not.
+//
+// "ans-eas" adds enhanced assumed membrane strains (Simo & Rifai 1990, "A class of mixed assumed
+// strain methods and the method of incompatible modes", Int. J. Numer. Meth. Eng. 29; in Green–
+// Lagrange form for shells Büchter, Ramm & Roehl 1994, "Three-dimensional extension of non-linear
+// shell formulation based on the enhanced assumed strain concept", IJNME 37; Andelfinger & Ramm
+// 1993 for the choice of membrane modes; EAS with ANS in an ANCF shell as in Yamashita et al.'s
+// element and Chrono's ChElementShellANCF_3423): the Cartesian strain at a point is
+//   ε = T Ē_ans + ε̃,   ε̃ = (det J0(c) / det J0) T_c M(ξ̄, η̄) α,
+// T the covariant-to-Cartesian map of the point, T_c the same at the element centre c (ξ = η = ½,
+// ζ = 0), ξ̄ = 2ξ − 1, η̄ = 2η − 1 the centred coordinates, and M (6 × n_α) the modes of
+// kEnhancedModes: covariant components at the centre times Legendre polynomials P_m(ξ̄) P_n(η̄).
+// Referring ε̃ to the centre and scaling by det J0(c)/det J0 makes Σ_p w_p ε̃_p = det J0(c) a b t
+// T_c Σ w_ξη M α = 0 for any α (every mode has zero mean under the in-plane Gauss rule), so a
+// constant stress does no work on ε̃ and the patch tests of "ans" are kept (Simo & Rifai's
+// orthogonality condition, in the form of Andelfinger & Ramm).
+// The modes: this element's membrane strains are not those of a bilinear element. Its position
+// field is an incomplete bicubic, so Ē_xx already contains 1, x, y, x², xy, y², x²y, y³: the usual
+// EAS-4/5 modes (ξ̄, η̄ in Ē_xx, Ē_yy, Ē_xy) would release the genuine strains of u = x², y², xy
+// (zero-energy modes; measured). What a curved element cannot balance in inextensional bending
+// is the normal deflection's cubic part: w/R with w ∋ x³, x³y (Ē_xx) and y³, xy³ (Ē_yy), which no
+// u_x,x (u_y,y) of the element matches. Those are the modes (P3(ξ̄), P3(ξ̄) η̄ in Ē_xx and their
+// transposes in Ē_yy), the smallest set that frees the hemisphere (docs/element.md#formulations).
+//
+// Where α lives: every law of Material.hpp has a constant Voigt stiffness, so the element energy
+// U(e, α) = Σ ½ (Ē + G α)ᵀ C̄ (Ē + G α) (G_p = T_p⁻¹ ε̃_p/α, C̄ as above) is quadratic in α with a
+// constant Hessian H = Σ Gᵀ C̄ G, and the element's local equation ∂U/∂α = r + H α = 0,
+// r = Σ (C̄ G)ᵀ Ē, is solved exactly by α = −H⁻¹ r(e) (one Newton step from α = 0 is converged) in
+// every evaluation. The element force is a pure function of e: nothing is cached between calls,
+// the State stays complete (bit-identical resume and checkpoints, results independent of the
+// thread count) and the Model stays const. Then
+//   U = U_ans + ½ αᵀ r,   Q = Σ B̄ᵀ C̄ Ē + K_eα α  (∂U/∂α = 0),
+//   K = K_ee − K_eα H⁻¹ K_αe,  K_eα = Σ B̄ᵀ C̄ G, K_ee = Σ B̄ᵀ C̄ B̄ + geometric part with the point's
+// full stress s = C̄ (Ē + G α): the consistent condensed tangent (exact derivative of Q(e)).
+// A law with a stress nonlinear in ε would need a local Newton loop here instead.
 #pragma once
 #include <array>
 #include <vector>
@@ -42,6 +76,19 @@ struct NaturalPoint {
   Mat3 metric0;  ///< J0ᵀ J0 at the point (the reference covariant metric)
 };
 
+/// An enhanced membrane strain mode of "ans-eas": the covariant tensor component `row` (Voigt
+/// order 00, 11, 22, 01, 02, 12) at the element centre times P_m(ξ̄) P_n(η̄) P_k(ζ̄) (Legendre;
+/// ζ̄ = 2ζ).
+struct EnhancedMode {
+  int row, m, n, k = 0;
+};
+/// The modes of "ans-eas" (see the header comment): P3(ξ̄), P3(ξ̄) η̄ in Ē_xx; P3(η̄), ξ̄ P3(η̄) in Ē_yy.
+inline constexpr std::array<EnhancedMode, 4> kEnhancedModes{{{0, 3, 0}, {0, 3, 1}, {1, 0, 3}, {1, 1, 3}}};
+inline constexpr int kMaxEnhanced = 12;
+/// C̄ G of a point (6 × n_α).
+using EnhancedColumns = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxEnhanced>;
+using EnhancedSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxEnhanced, kMaxEnhanced>;
+
 /// The tied components, in this order: Ē_xz, Ē_yz, Ē_zz.
 inline constexpr int kTiedComponents = 3;
 
@@ -57,6 +104,7 @@ struct AnsBasis {
     Vec3 xez;                                                 ///< (ξ, η, ζ)
     int layer = 0;                                            ///< thickness layer of the quadrature
     std::array<std::vector<double>, kTiedComponents> weight;  ///< of each tying point of its layer
+    EnhancedColumns CG;  ///< "ans-eas": C̄ G, the stress of each enhanced parameter [Pa m³]
   };
   /// The tying points of one layer (at its ζ), for each tied component.
   struct Layer {
@@ -65,6 +113,8 @@ struct AnsBasis {
   std::vector<Point> points;  ///< in the order of PointBasis
   std::vector<Layer> layers;
   bool tieThickness = kAnsTiesThickness;
+  int enhanced = 0;     ///< n_α: 0 for "ans"
+  EnhancedSquare Hinv;  ///< H⁻¹ = (Σ Gᵀ C̄ G)⁻¹ [1/(Pa m³)]
 };
 
 struct ElementReference;
@@ -73,10 +123,12 @@ struct InversionCount;
 
 /// The assumed-strain data of an element of reference E0 with the law `mat` (its Voigt stiffness
 /// at each point) and the quadrature of `q` (the points of ref's PointBasis, same order).
+/// With `enhanced`, the modes of kEnhancedModes too ("ans-eas"; throws SceneError for fewer than 4
+/// in-plane Gauss points, at which P3 vanishes).
 AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material& mat, const QuadratureOrder& q,
-                      bool tieThickness = kAnsTiesThickness);
+                      bool tieThickness = kAnsTiesThickness, bool enhanced = false);
 
-/// U, Q_k, K of "ans" at nodal coordinates E (any may be null); det F ≤ 0 at a point throws
+/// U, Q_k, K of "ans" (or "ans-eas", α condensed) at nodal coordinates E (any may be null); det F ≤ 0 at a point throws
 /// InvertedElementError (elementId) or, with inversions, is counted (as elasticTerms does).
 void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q, Mat48* K, int elementId,
                         InversionCount* inversions);

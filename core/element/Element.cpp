@@ -205,8 +205,9 @@ ElementReference makeElementReference(const ElementSize& size, const Mat3x16& E0
         ref.massMoments += mp.w[i] * mp.w[j] * mz.w[k] * abt * det * mat.rho * sv.S;
       }
   ref.formulation = formulation;
-  if (formulation == ElementFormulation::Ans)
-    ref.assumed = std::make_shared<const AnsBasis>(makeAnsBasis(size, E0, mat, q));
+  if (formulation != ElementFormulation::Paper)
+    ref.assumed = std::make_shared<const AnsBasis>(
+        makeAnsBasis(size, E0, mat, q, kAnsTiesThickness, formulation == ElementFormulation::AnsEas));
   if (cache && !key.empty()) cache->insert(std::move(key), mat.rho, ref);
   return ref;
 }
