@@ -8,7 +8,6 @@
 #include "AssumedStrain.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -134,27 +133,13 @@ double legendre(int m, double s) {
   }
 }
 
-std::vector<EnhancedMode> enhancedModes() {
-  std::vector<EnhancedMode> modes(kEnhancedModes.begin(), kEnhancedModes.end());
-  if (const char* env = std::getenv("ANCF_EAS_MODES")) {  // EXPERIMENT ONLY
-    modes.clear();
-    std::string str(env);
-    for (size_t pos = 0; pos + 4 < str.size() + 1;) {
-      EnhancedMode m{str[pos] - '0', str[pos + 1] - '0', str[pos + 2] - '0', str[pos + 3] - '0'};
-      modes.push_back(m);
-      pos += 5;
-    }
-  }
-  return modes;
-}
-
 /// The enhanced strains of "ans-eas" at every point of b (see AssumedStrain.hpp): C̄ G per point and
 /// H⁻¹. `gauss` is the in-plane × thickness Gauss weight of each point, `C` its Voigt stiffness
 /// and `T` its covariant-to-Cartesian map.
 void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::vector<double>& gauss,
                         const std::vector<Mat6>& C, const std::vector<Mat6>& T, AnsBasis& b) {
-  const std::vector<EnhancedMode> modes = enhancedModes();
-  const int n = static_cast<int>(modes.size());
+  const auto& modes = kEnhancedModes;
+  const int n = kMaxEnhanced;
   Mat3 J0c;
   naturalPoint(size, E0, 0.5, 0.5, 0.0, &J0c);
   const double detc = J0c.determinant();
@@ -187,7 +172,7 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
                       bool tieThickness, bool enhanced) {
   if (enhanced && q.inPlane < 4)
     throw SceneError(
-        "element.formulation \"ans-eas\" needs quadrature.in_plane >= 4 (its enhanced modes are cubic "
+        "element.formulation \"ans-eas\" needs quadrature.in_plane >= 4 (its membrane modes are cubic "
         "and vanish at 3 or fewer Gauss points); got " +
         std::to_string(q.inPlane));
   const GaussRule& gp = gaussRule01(q.inPlane);

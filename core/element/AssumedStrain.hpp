@@ -23,7 +23,7 @@
 // ∫ (∂Ē/∂e)ᵀ C̄ (∂Ē/∂e) dV0 + Σ s · ∂²Ē/∂e², the second derivatives of the tied components taken
 // at their tying points. Rigid motions (J = R J0 everywhere) give Ē = 0 exactly, curved or not.
 //
-// "ans-eas" adds enhanced assumed membrane strains (Simo & Rifai 1990, "A class of mixed assumed
+// "ans-eas" adds enhanced assumed membrane and thickness strains (Simo & Rifai 1990, "A class of mixed assumed
 // strain methods and the method of incompatible modes", Int. J. Numer. Meth. Eng. 29; in Green–
 // Lagrange form for shells Büchter, Ramm & Roehl 1994, "Three-dimensional extension of non-linear
 // shell formulation based on the enhanced assumed strain concept", IJNME 37; Andelfinger & Ramm
@@ -37,13 +37,20 @@
 // T_c Σ w_ξη M α = 0 for any α (every mode has zero mean under the in-plane Gauss rule), so a
 // constant stress does no work on ε̃ and the patch tests of "ans" are kept (Simo & Rifai's
 // orthogonality condition, in the form of Andelfinger & Ramm).
-// The modes: this element's membrane strains are not those of a bilinear element. Its position
-// field is an incomplete bicubic, so Ē_xx already contains 1, x, y, x², xy, y², x²y, y³: the usual
-// EAS-4/5 modes (ξ̄, η̄ in Ē_xx, Ē_yy, Ē_xy) would release the genuine strains of u = x², y², xy
-// (zero-energy modes; measured). What a curved element cannot balance in inextensional bending
-// is the normal deflection's cubic part: w/R with w ∋ x³, x³y (Ē_xx) and y³, xy³ (Ē_yy), which no
-// u_x,x (u_y,y) of the element matches. Those are the modes (P3(ξ̄), P3(ξ̄) η̄ in Ē_xx and their
-// transposes in Ē_yy), the smallest set that frees the hemisphere (docs/element.md#formulations).
+// The modes. Membrane: this element's membrane strains are not those of a bilinear element. Its
+// position field is an incomplete bicubic, so Ē_xx already contains 1, x, y, x², xy, y², x²y,
+// y³: the usual EAS-4/5 modes (ξ̄, η̄ in Ē_xx, Ē_yy, Ē_xy) would release the genuine strains of
+// u = x², y², xy (zero-energy modes). What a curved element cannot balance in inextensional
+// bending is the normal deflection's cubic part, w/R with w ∋ x³, x³y (Ē_xx) and y³, xy³ (Ē_yy),
+// which no u_x,x (u_y,y) of the element matches: P3(ξ̄), P3(ξ̄) η̄ in Ē_xx and their transposes in
+// Ē_yy. Thickness: Ē_zz of this element is constant through the thickness (r_z does not depend
+// on ζ), so the plain 3-D law has the Poisson thickness locking of docs/element.md#locking; the
+// 7-parameter shell's remedy (Büchter, Ramm & Roehl 1994) is an enhanced Ē_zz linear in ζ, here
+// times the in-plane variation of this element's curvatures (bilinear: w_xx, w_yy ∋ 1, x, y, xy):
+// P1(ζ̄) {1, ξ̄, η̄, ξ̄ η̄} in Ē_zz. None of the eight is a strain of a displacement of the flat
+// element (so no zero-energy mode opens: six zero eigenvalues, tests), and all have zero mean.
+// Measured on the hemisphere (docs/element.md#formulations): the thickness modes pay, the
+// membrane ones change its displacements by less than 1e-4.
 //
 // Where α lives: every law of Material.hpp has a constant Voigt stiffness, so the element energy
 // U(e, α) = Σ ½ (Ē + G α)ᵀ C̄ (Ē + G α) (G_p = T_p⁻¹ ε̃_p/α, C̄ as above) is quadratic in α with a
@@ -82,9 +89,11 @@ struct NaturalPoint {
 struct EnhancedMode {
   int row, m, n, k = 0;
 };
-/// The modes of "ans-eas" (see the header comment): P3(ξ̄), P3(ξ̄) η̄ in Ē_xx; P3(η̄), ξ̄ P3(η̄) in Ē_yy.
-inline constexpr std::array<EnhancedMode, 4> kEnhancedModes{{{0, 3, 0}, {0, 3, 1}, {1, 0, 3}, {1, 1, 3}}};
-inline constexpr int kMaxEnhanced = 12;
+/// The modes of "ans-eas" (see the header comment): P3(ξ̄), P3(ξ̄) η̄ in Ē_xx; P3(η̄), ξ̄ P3(η̄) in
+/// Ē_yy; ζ̄, ξ̄ ζ̄, η̄ ζ̄, ξ̄ η̄ ζ̄ in Ē_zz.
+inline constexpr std::array<EnhancedMode, 8> kEnhancedModes{
+    {{0, 3, 0, 0}, {0, 3, 1, 0}, {1, 0, 3, 0}, {1, 1, 3, 0}, {2, 0, 0, 1}, {2, 1, 0, 1}, {2, 0, 1, 1}, {2, 1, 1, 1}}};
+inline constexpr int kMaxEnhanced = static_cast<int>(kEnhancedModes.size());
 /// C̄ G of a point (6 × n_α).
 using EnhancedColumns = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxEnhanced>;
 using EnhancedSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxEnhanced, kMaxEnhanced>;

@@ -103,9 +103,9 @@ SpecRule formulationRule(const std::string& prefix) {
               "published; locks in transverse shear on thin and curved meshes); `ans`, assumed natural strains: "
               "the transverse shears tied at three points on each edge and the thickness strain at the corners, in the "
               "element's natural frame, per thickness layer (after MITC4 / Dvorkin–Bathe and the ANCF 3423 shell); "
-              "`ans-eas`, ans with enhanced assumed membrane strains (four cubic modes condensed in the element, "
-              "Simo–Rifai / Büchter–Ramm; against membrane locking of curved meshes; needs quadrature.in_plane >= 4; "
-              "docs/element.md#formulations)."};
+              "`ans-eas`, ans with enhanced assumed strains condensed in the element (Simo–Rifai, Büchter–Ramm–Roehl: "
+              "four cubic membrane modes and four thickness-strain modes linear through the thickness; needs "
+              "quadrature.in_plane >= 4; docs/element.md#formulations)."};
 }
 
 const Json& kinematicMaterial() {

@@ -22,12 +22,13 @@ Mat3x16 deformed(const Mat3x16& E0) {
 
 /// One element of the paper's pendulum, deformed, for the quadrature order in the arguments;
 /// with a tangent where withTangent.
-void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false, MaterialLaw law = MaterialLaw::Svk) {
+void elementTerms(benchmark::State& st, bool withTangent, bool byBlocks = false, MaterialLaw law = MaterialLaw::Svk,
+                  ElementFormulation formulation = ElementFormulation::Paper) {
   const ElementSize s{0.3, 0.3, 0.01};
   const Material mat{1e5, 0.3, 7810, law};
   const QuadratureOrder q{static_cast<int>(st.range(0)), static_cast<int>(st.range(1))};
   const Mat3x16 E0 = gridMesh(1, 1, s.a, s.b, s.t).referenceOf(0);
-  const ElementReference ref = makeElementReference(s, E0, mat, q);
+  const ElementReference ref = makeElementReference(s, E0, mat, q, nullptr, formulation);
   const Mat3x16 E = deformed(E0);
   double U;
   Vec48 Q;
@@ -53,6 +54,21 @@ void elementForceDecoupledThickness(benchmark::State& st) {
 }
 void elementForceAndTangentDecoupledThickness(benchmark::State& st) {
   elementTerms(st, true, false, MaterialLaw::SvkDecoupledThickness);
+}
+
+// The formulations of docs/element.md#formulations (their ratios to elementForce and
+// elementForceAndTangent, same run, are the figures of issue 20).
+void elementForceAns(benchmark::State& st) {
+  elementTerms(st, false, false, MaterialLaw::Svk, ElementFormulation::Ans);
+}
+void elementForceAndTangentAns(benchmark::State& st) {
+  elementTerms(st, true, false, MaterialLaw::Svk, ElementFormulation::Ans);
+}
+void elementForceAnsEas(benchmark::State& st) {
+  elementTerms(st, false, false, MaterialLaw::Svk, ElementFormulation::AnsEas);
+}
+void elementForceAndTangentAnsEas(benchmark::State& st) {
+  elementTerms(st, true, false, MaterialLaw::Svk, ElementFormulation::AnsEas);
 }
 
 void assembly(benchmark::State& st) {
@@ -101,5 +117,9 @@ BENCHMARK(elementForceByBlocks)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMi
 BENCHMARK(elementForceAndTangentByBlocks)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceDecoupledThickness)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceAndTangentDecoupledThickness)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceAns)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceAndTangentAns)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceAnsEas)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(elementForceAndTangentAnsEas)->Args({4, 2})->Args({5, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK(assembly)->Args({16, 0})->Args({16, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
