@@ -32,10 +32,15 @@ namespace ancf::cli {
 
 namespace {
 
+/// The renderer's limits (render::kImageSideMin, kImageSideMax), said before the run instead of after it.
+std::string sizeRange() {
+  return std::to_string(render::kImageSideMin) + " to " + std::to_string(render::kImageSideMax);
+}
+
 bool parseSize(const std::string& s, int& w, int& h) {
   const size_t x = s.find('x');
-  // The renderer's limits (OsMesaWindow), said before the run instead of after it.
-  return x != std::string::npos && parseInt(s.substr(0, x), 16, 8192, w) && parseInt(s.substr(x + 1), 16, 8192, h);
+  return x != std::string::npos && parseInt(s.substr(0, x), render::kImageSideMin, render::kImageSideMax, w) &&
+         parseInt(s.substr(x + 1), render::kImageSideMin, render::kImageSideMax, h);
 }
 
 /// The solver in a worker thread publishes each output step into a bounded queue (it holds the
@@ -128,7 +133,7 @@ const CommandSpec& renderSpec() {
       {{"--png", "FILE", "One picture: the state at --time (default: the last output).", Use::OneOf},
        {"--movie", "FILE", "Every output step as a frame, streamed to ffmpeg (FILE.mp4: libx264, FILE.ogv: libtheora).",
         Use::OneOf},
-       {"--size", "WxH", "Image size, 16 to 8192 each (default 1280x720)."},
+       {"--size", "WxH", "Image size, " + sizeRange() + " each (default 1280x720)."},
        {"--field", "NAME", "The field the surface is colored by: " + nameList(surfaceFieldNames(), defaults.field) + "."},
        {"--range", "LO,HI",
         "Fixed color range (default: the field's range over the whole run, symmetric about 0 for a signed field on a "
@@ -191,7 +196,7 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
   ParsedArgs p;
   if (!parseArgs(renderSpec(), a, 1, p, err)) return false;
   render::RenderOptions& ro = r.ro;
-  auto bad = [&](const char* sentence) { return err << "ancf render: " << sentence << "\n", false; };
+  auto bad = [&](const std::string& sentence) { return err << "ancf render: " << sentence << "\n", false; };
   r.scenePath = p.positionals.empty() ? "" : p.positionals[0];
   r.png = p.value("--png");
   r.movie = p.value("--movie");
@@ -212,7 +217,7 @@ bool parseRenderArgs(const std::vector<std::string>& a, RenderArgs& r, std::ostr
       (!parseNumber(p.value("--thickness"), ro.thickness) || !(ro.thickness > 0 && ro.thickness <= 1000)))
     return bad("--thickness expects a factor in (0, 1000]");
   if (p.has("--size") && !parseSize(p.value("--size"), ro.width, ro.height))
-    return bad("--size expects WxH, 16 to 8192 each, e.g. 1280x720");
+    return bad("--size expects WxH, " + sizeRange() + " each, e.g. 1280x720");
   if (p.has("--range")) {
     std::vector<double> v;
     if (!parseNumbers(p.value("--range"), ',', 2, v) || !(v[1] > v[0]))

@@ -16,6 +16,10 @@
 
 namespace ancf::render {
 
+/// The image sizes the headless renderer draws, each side in pixels: OSMesa's window checks
+/// them, and `ancf render --size` and ancf.render_png refuse others before anything runs.
+constexpr int kImageSideMin = 16, kImageSideMax = 8192;
+
 /// Renders frames of one model into an OSMesa buffer. Not thread-safe; one per thread.
 class OffscreenRenderer {
  public:

@@ -56,8 +56,11 @@ render::RenderOptions renderOptions(const Scene& sc, const py::kwargs& kw, const
   ro.field = field;
   ro.width = size[0];
   ro.height = size[1];
-  check(ro.width >= 1 && ro.width <= 16384 && ro.height >= 1 && ro.height <= 16384,
-        "size expects (width, height) in pixels, each 1 to 16384");
+  // The limits of `ancf render --size` (render::kImageSideMin, kImageSideMax), before the run.
+  check(ro.width >= render::kImageSideMin && ro.width <= render::kImageSideMax && ro.height >= render::kImageSideMin &&
+            ro.height <= render::kImageSideMax,
+        "size expects (width, height) in pixels, each " + std::to_string(render::kImageSideMin) + " to " +
+            std::to_string(render::kImageSideMax));
   ro.sampling = sc.output.sampling;
   ro.zeta = sc.output.zeta;
   ro.title = sc.name.empty() ? std::filesystem::path(sc.source).stem().string() : sc.name;

@@ -6,6 +6,7 @@
 #include <vtkObject.h>
 
 #include <stdexcept>
+#include <string>
 
 namespace ancf::render {
 
@@ -19,8 +20,10 @@ void silenceVtkLog() {
 
 OsMesaWindow::OsMesaWindow(int width, int height) : width_(width), height_(height) {
   silenceVtkLog();
-  if (width < 16 || height < 16 || width > 8192 || height > 8192)
-    throw std::invalid_argument("image size must be between 16x16 and 8192x8192");
+  if (width < kImageSideMin || height < kImageSideMin || width > kImageSideMax || height > kImageSideMax)
+    throw std::invalid_argument("image size must be between " + std::to_string(kImageSideMin) + "x" +
+                                std::to_string(kImageSideMin) + " and " + std::to_string(kImageSideMax) + "x" +
+                                std::to_string(kImageSideMax));
   ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!ctx_) throw std::runtime_error("OSMesa could not create an OpenGL context");
   buffer_.assign(static_cast<size_t>(width) * height * 4, 0);

@@ -321,6 +321,15 @@ def test_render_png_is_a_png_of_the_state(tmp_path):
     assert ancf.render_png(sim, field="G", **fixed) != last
 
 
+def test_render_png_takes_the_sizes_of_ancf_render():
+    scene = pendulum()
+    assert png_image(ancf.render_png(scene, size=(16, 16)))[:2] == (16, 16)  # the smallest
+    for size in ((15, 100), (100, 15), (8193, 100), (100, 8193), (0, 0)):
+        # refused before rendering, with the limits `ancf render --size` says
+        with pytest.raises(ValueError, match="each 16 to 8192"):
+            ancf.render_png(scene, size=size)
+
+
 def test_render_png_checks_its_options():
     scene = pendulum()
     with pytest.raises(ValueError):

@@ -31,12 +31,13 @@ def render_png(scene_or_sim, path=None, field="E", size=(1280, 720), **options):
     Also written to `path` (atomically) when given. IPython.display.Image(data=...) shows it.
 
     field: the surface's color (E, F, G, norm_rx, ..., von_mises, displacement); size: (width,
-    height) [px]. options, as the CLI's: range=(lo, hi) (default: the field's range on this
-    state), view=(x0, x1, y0, y1, z0, z1) [m] (default: the camera fitted to this state),
-    colormap="auto", camera="iso" (top, bottom, front, side), sampling and zeta (default: the
-    scene's output.sampling and output.zeta), edges=True, gradients=False, thickness=0 (> 0: the
-    faces, thickness exaggerated so many times), deformation_scale=1, labels=False,
-    constraints=False, loads=False, title (default: the scene's name).
+    height) [px], each within the limits of `ancf render --size` (16 to 8192). options, as the
+    CLI's: range=(lo, hi) (default: the field's range on this state), view=(x0, x1, y0, y1, z0,
+    z1) [m] (default: the camera fitted to this state), colormap="auto", camera="iso" (top,
+    bottom, front, side), sampling and zeta (default: the scene's output.sampling and
+    output.zeta), edges=True, gradients=False, thickness=0 (> 0: the faces, thickness exaggerated
+    so many times), deformation_scale=1, labels=False, constraints=False, loads=False, title
+    (default: the scene's name).
     """
     data = _render_png(scene_or_sim, field, tuple(size), **options)
     if path is not None:
