@@ -1,5 +1,5 @@
 // Stability at the extremes (issue 9, section 3; docs/extremes.md has the tables and plots,
-// scripts/extremes.sh regenerates them). Each test states its outcome:
+// scripts/extremes.py regenerates them). Each test states its outcome:
 //  - the element's thickness ratio a/t from 10 to 1e4, Young's modulus from 1e5 to 2e11 Pa and
 //    Poisson's ratio from 0 to 0.499 on the static clamped plate and cantilever strip, against
 //    the Kirchhoff and beam closed forms: Newton converges (in how many iterations) and how far
