@@ -69,7 +69,7 @@ for at in AT:
     h = "%.10g" % (0.125 / at)
     r = plate(f"plate-at-{at}", 8, h, 0, "1e6", "1e-3")
     ratio = "%.4g" % (tip_z(r) / 1e-3)
-    rows.append([str(at), h, outcome(r), r.text("newton_iterations"), ratio, "%.3f" % float(g(float(ratio) * at * at)),
+    rows.append([str(at), h, outcome(r), r.text("newton_iterations"), ratio, "%.3f" % (float(ratio) * at * at),
                  "%.2f" % r.number("wall_seconds")])
     curve.append(["%g" % log10(at), "%.6f" % log10(float(ratio)), "%.6f" % log10(0.7328 * 100 / (at * at))])
 page.write("thickness-plate.md", table(["a/t", "h [m]", "outcome", "Newton iterations", "w_c / Kirchhoff",
@@ -94,8 +94,8 @@ for at in AT:
     h = "%.10g" % (0.3125 / at)
     r = strip(f"strip-at-{at}", h, "1.2e6", "1e-3")
     P = "%.3g" % (3 * 1.2e6 * float(h) ** 3 / 12 * 1e-2 / 1000)
-    rows.append([str(at), h, P, "%.2g" % float(g(float(P) / (1e-13 * 1.2e6 * float(h) * 1))), outcome(r), r.text("steps"),
-                 r.text("newton_iterations"), "%.5f" % float(g(tip_z(r) / 1e-2)), "%.2f" % r.number("wall_seconds")])
+    rows.append([str(at), h, P, "%.2g" % (float(P) / (1e-13 * 1.2e6 * float(h) * 1)), outcome(r), r.text("steps"),
+                 r.text("newton_iterations"), "%.5f" % (tip_z(r) / 1e-2), "%.2f" % r.number("wall_seconds")])
 page.write("thickness-strip.md", table(["a/t", "h [m]", "load P [N]", "P / (1e-13 E t ℓ), the old load floor", "outcome",
                                         "load steps", "Newton iterations", "W / beam theory", "wall [s]"], rows))
 
@@ -134,7 +134,7 @@ for nu in ("0", "0.1", "0.2", "0.3", "0.4", "0.45", "0.49", "0.495", "0.499"):
     v = float(nu)
     f = "%.6g" % ((1 - 2 * v) / (1 - v) ** 2)
     rows.append([nu, outcome(r), r.text("newton_iterations"), ratio, f,
-                 "%.4f" % float(g(float(ratio) / (float(r0) * float(f)))), "%.2f" % r.number("wall_seconds")])
+                 "%.4f" % (float(ratio) / (float(r0) * float(f))), "%.2f" % r.number("wall_seconds")])
     curve.append([nu, ratio, g(float(r0) * float(f))])
 page.write("poisson.md", table(["ν", "outcome", "Newton iterations", "w_c / Kirchhoff", "(1 − 2ν)/(1 − ν)²",
                                 "w_c / Kirchhoff over (its ν = 0 value × the factor)", "wall [s]"], rows))
@@ -161,7 +161,7 @@ for rho in ("0.5", "0.9", "1.0"):
                                                        ("analysis.t_end", "%.17g" % (20 * T))))
         energy = [num(e[8]) for e in r.csv("energy")]  # the header as 0
         turns = ["%.3g" % energy[2], "%.3g" % ((energy[21] - energy[11]) / 10)] if len(energy) >= 22 else ["—", "—"]
-        rows.append([rho, str(n), "%.0f" % float(g(T / n / 1.1379575900040955e-06)), outcome(r), *turns,
+        rows.append([rho, str(n), "%.0f" % (T / n / 1.1379575900040955e-06), outcome(r), *turns,
                      "%.3g" % energy[-1], "%.5f" % stretch(r.last()) if r.get("status") == "completed" else "—",
                      r.text("newton_iterations"), "%.2f" % r.number("wall_seconds")])
 page.write("spinning-20-turns.md", table(["ρ∞", "steps a turn", "dt / explicit stable step", "outcome (20 turns)",
