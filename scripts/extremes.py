@@ -9,7 +9,6 @@ is one `ancf run` of a shipped scene with --set overrides. The same outcomes are
 tests/test_extremes.cpp. Run time on the 2-core development machine: about 2 minutes (the 1000
 turns of the spinning strip: 35 s; 1e6 explicit steps: 11 s).
 """
-import itertools
 import json
 import math
 import subprocess
@@ -176,9 +175,9 @@ page.write("spinning-1000-turns.md",
                  [["1000", outcome(r), r.text("steps"), r.text("newton_iterations"), "%.3g" % r.last("energy")[8],
                    "%.5f" % stretch(r.last()), "%.1f" % r.number("wall_seconds")]]))
 write_csv(out / "spinning-1000-turns.csv", ["turn", "tip stretch / closed form", "1 + 100 (energy change / energy)"],
-          [[a, b] for a, b in itertools.zip_longest(
+          [[a, b] for a, b in zip(
               ("%.6g,%.6f" % (num(p[0]) / T, stretch([num(x) for x in p])) for p in r.csv("points")[1:]),
-              ("%.8f" % (1 + 100 * num(e[8])) for e in r.csv("energy")[1:]), fillvalue="")])
+              ("%.8f" % (1 + 100 * num(e[8])) for e in r.csv("energy")[1:]))])
 page.plot(out / "spinning-1000-turns.csv", out / "spinning-1000-turns.png",
           "Strip spun at 100 rad/s, 1000 turns, 80 steps a turn, rho_inf = 0.9", "turn", "ratio")
 
@@ -209,10 +208,11 @@ for k in (100, 1000):
     z = [num(p[3]) for p in r.csv("points")[1:]]
     result = "lowest tip %.3f, mean %.3f of the static %.4f m" % (-min(z + [0]) / static, -sum(z) / len(z) / static, static)
     rows.append(large_step_row("steel strip under gravity (8 elements)", dts, k, dt, "0.9", r, result))
+# (the rows both runs have: one stopped by the cap, on a loaded machine, has fewer)
 write_csv(out / "large-steps-steel.csv", ["t [s]", "tip z / static 100x", "tip z / static 1000x"],
-          [[a, b] for a, b in itertools.zip_longest(
+          [[a, b] for a, b in zip(
               ("%.4f,%.6f" % (num(p[0]), num(p[3]) / static) for p in steel[100].csv("points")[1:]),
-              ("%.6f" % (num(p[3]) / static) for p in steel[1000].csv("points")[1:]), fillvalue="")])
+              ("%.6f" % (num(p[3]) / static) for p in steel[1000].csv("points")[1:]))])
 dts = stable(SPIN)
 for k in (100, 690):
     page.step(f"spinning strip at {k}x the explicit step")
