@@ -1,5 +1,6 @@
 # The command line: headless (OSMesa through the GLX shim), no Qt.
-add_library(ancf_cli STATIC Cli.cpp RenderCommands.cpp StudyCommand.cpp PlotCommand.cpp ModesCommand.cpp)
+add_library(ancf_cli STATIC Cli.cpp RenderCommands.cpp StudyCommand.cpp PlotCommand.cpp ModesCommand.cpp
+  BenchCommand.cpp)
 target_include_directories(ancf_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ancf_cli PUBLIC ancf_core ancf_render_headless PRIVATE ancf_warnings)
 # `ancf study` under mpirun: Open MPI (Debian libopenmpi-dev, which VTK already pulls in).

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ArgParse.hpp"
+#include "BenchCommand.hpp"
 #include "BoundedRead.hpp"
 #include "GuiOptions.hpp"
 #include "HelpText.hpp"
@@ -283,8 +284,8 @@ int cmdEval(const std::vector<std::string>& a, std::istream& in, std::ostream& o
 
 /// Every command's table, in the order of docs/cli.md.
 std::vector<const CommandSpec*> commandSpecs() {
-  return {&runSpec(),    &renderSpec(), &evalSpec(),  &studySpec(), &validateSpec(),
-          &schemaSpec(), &plotSpec(),   &modesSpec(), &helpSpec(),  &guiSpec()};
+  return {&runSpec(),  &renderSpec(), &evalSpec(),  &studySpec(), &validateSpec(), &schemaSpec(),
+          &plotSpec(), &modesSpec(),  &benchSpec(), &helpSpec(),  &guiSpec()};
 }
 
 namespace {
@@ -349,6 +350,10 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
       if (wantsHelp(args)) return out << commandHelp(plotSpec()), Ok;
       return plotCommand(args, out, err);
     }
+    if (cmd == "bench") {
+      if (wantsHelp(args)) return out << commandHelp(benchSpec()), Ok;
+      return benchCommand(args, out, err);
+    }
     if (cmd == "schema") {
       if (wantsHelp(args)) return out << commandHelp(schemaSpec()), Ok;
       ParsedArgs p;
@@ -357,7 +362,7 @@ int dispatch(const std::vector<std::string>& args, std::istream& in, std::ostrea
       return Ok;
     }
     err << "ancf: unknown command \"" << cmd << "\"";
-    for (const char* c : {"run", "render", "eval", "validate", "schema", "study", "plot", "modes"})
+    for (const char* c : {"run", "render", "eval", "validate", "schema", "study", "plot", "modes", "bench"})
       if (editDistance(cmd, c) <= 2) err << "; did you mean \"" << c << "\"?";
     err << "\n" << programUsage();
     return Usage;

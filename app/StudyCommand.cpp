@@ -106,7 +106,8 @@ const CommandSpec& studySpec() {
         "Write into DIR (default `out/study-<scene>`): study.csv (one row per case: the swept values, status, "
         "wall_seconds, steps, newton_iterations, tangent_evaluations, error_max, error_rms, error_final [m], "
         "energy_drift, pareto), study.md (the same table, the Pareto-optimal cases in bold), study.png (error_max "
-        "against wall time, log-log, with the Pareto front), and cases/NNN/ and reference/ (each run's points.csv, "
+        "against wall time, log-log, with the Pareto front; each point labelled by its swept values, or by its case "
+        "number where there are more than 12 cases), and cases/NNN/ and reference/ (each run's points.csv, "
         "energy.csv, summary.json)."},
        {"--jobs", "N",
         "Run N cases at once on this machine, each with one thread (wall times then share the cores: use 1, the "
@@ -216,9 +217,9 @@ void writeStudy(const StudyPlan& plan, std::vector<StudyCase>& cases, const std:
   }
   std::sort(front.begin(), front.end(), [](auto* p, auto* q) { return p->summary.wallSeconds < q->summary.wallSeconds; });
   for (const StudyCase* c : front) fx.push_back(c->summary.wallSeconds), fy.push_back(c->errorMax);
-  render::scatterPlotLogLog(plan.outDir + "/study.png",
-                            "Error against cost: " + std::filesystem::path(plan.scenePath).stem().string(),
-                            "wall time [s]", "largest error of the tracked points [m]", x, y, fx, fy);
+  render::scatterPlotLogLog(
+      plan.outDir + "/study.png", "Error against cost: " + std::filesystem::path(plan.scenePath).stem().string(),
+      "wall time [s]", "largest error of the tracked points [m]", x, y, fx, fy, studyPointLabels(plan, cases));
   int ok = 0;
   for (const StudyCase& c : cases) ok += c.summary.ok();
   out << "study: " << cases.size() << " cases (" << ok << " completed, " << front.size() << " Pareto-optimal"

@@ -40,7 +40,16 @@ ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/CurvedMe
   scene/Eval.cpp scene/SceneWrite.cpp USES ancf_multibody ancf_sample nlohmann_json::nlohmann_json)
 ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulation.cpp run/Outputs.cpp
   run/Checkpoint.cpp run/OutputLock.cpp run/OutputFolder.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp run/PullsCsv.cpp
-  USES ancf_scene)
+  run/Bench.cpp USES ancf_scene)
+# What `ancf bench` reports of the build it measures.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" ANCF_BUILD_TYPE_UPPER)
+set(ANCF_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ANCF_BUILD_TYPE_UPPER}}")
+if(ANCF_NATIVE)
+  string(APPEND ANCF_BUILD_FLAGS " -march=native")
+endif()
+string(STRIP "${ANCF_BUILD_FLAGS}" ANCF_BUILD_FLAGS)
+set_source_files_properties(run/Bench.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ANCF_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";ANCF_BUILD_FLAGS=\"${ANCF_BUILD_FLAGS}\";ANCF_VERSION=\"${PROJECT_VERSION}\"")
 
 # The one library the rest of the project links, and the one installed (ancf::core, its install rules below):
 # the layers' objects go into it; their include folders and links hold in the build tree only.

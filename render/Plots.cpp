@@ -7,7 +7,11 @@
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
 #include <vtkPen.h>
+#include <vtkContext2D.h>
+#include <vtkObjectFactory.h>
 #include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkStringArray.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
@@ -28,8 +32,51 @@ namespace ancf::render {
 
 namespace {
 
-/// A chart with its title, axis titles and legend placed (top right).
-vtkSmartPointer<vtkChartXY> titledChart(const std::string& title, const std::string& xLabel, const std::string& yLabel) {
+/// Points with a text label beside each: vtkPlotPoints draws the marks, and here its indexed
+/// labels (one per row of its table) are drawn at the points, in the plot's coordinates (log10
+/// of the value on a log axis, as vtkPlotPoints places its marks).
+class LabelledPoints : public vtkPlotPoints {
+ public:
+  static LabelledPoints* New();
+  vtkTypeMacro(LabelledPoints, vtkPlotPoints)  // no ";": -Wpedantic calls it an extra one
+      bool Paint(vtkContext2D* painter) override {
+    if (!vtkPlotPoints::Paint(painter)) return false;
+    vtkStringArray* labels = GetIndexedLabels();
+    vtkTable* t = GetInput();
+    if (!labels || !t || t->GetNumberOfColumns() < 2) return true;
+    const bool logX = GetXAxis() && GetXAxis()->GetLogScaleActive();
+    const bool logY = GetYAxis() && GetYAxis()->GetLogScaleActive();
+    vtkTextProperty* text = painter->GetTextProp();
+    text->SetFontSize(12);
+    text->SetColor(0.15, 0.15, 0.15);
+    // Beside the point, on the side where the plot has room: left of points in its right half,
+    // below points in its top fifth.
+    const double xMid = 0.5 * (GetXAxis()->GetMinimum() + GetXAxis()->GetMaximum());
+    const double yHigh = GetYAxis()->GetMinimum() + 0.8 * (GetYAxis()->GetMaximum() - GetYAxis()->GetMinimum());
+    for (vtkIdType i = 0; i < t->GetNumberOfRows() && i < labels->GetNumberOfValues(); ++i) {
+      if (labels->GetValue(i).empty()) continue;
+      const double x = t->GetValue(i, 0).ToDouble(), y = t->GetValue(i, 1).ToDouble();
+      const double px = logX ? std::log10(x) : x, py = logY ? std::log10(y) : y;
+      const bool left = px > xMid, below = py > yHigh;
+      if (left) text->SetJustificationToRight();
+      else text->SetJustificationToLeft();
+      if (below) text->SetVerticalJustificationToTop();
+      else text->SetVerticalJustificationToBottom();
+      const std::string pad = "  ";
+      painter->DrawString(static_cast<float>(px), static_cast<float>(py),
+                          left ? labels->GetValue(i) + pad : pad + labels->GetValue(i));
+    }
+    return true;
+  }
+
+ protected:
+  LabelledPoints() = default;
+};
+vtkStandardNewMacro(LabelledPoints)  // no ";" (a function definition)
+
+    /// A chart with its title, axis titles and legend placed (top right).
+    vtkSmartPointer<vtkChartXY> titledChart(const std::string& title, const std::string& xLabel,
+                                            const std::string& yLabel) {
   auto chart = vtkSmartPointer<vtkChartXY>::New();
   chart->SetTitle(title);
   chart->GetTitleProperties()->SetFontSize(16);
@@ -125,35 +172,88 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
   writeChart(win, chart, pngPath, false);
 }
 
+std::vector<double> logAxisTicks(double lo, double hi) {
+  if (!(lo > 0) || !(hi >= lo) || !std::isfinite(hi)) return {};
+  const double a = lo * (1 - 1e-9), b = hi * (1 + 1e-9);
+  const int e0 = static_cast<int>(std::floor(std::log10(lo))), e1 = static_cast<int>(std::ceil(std::log10(hi)));
+  const std::vector<std::vector<int>> digits = {{1}, {1, 2, 5}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
+  for (const std::vector<int>& ds : digits) {
+    std::vector<double> ticks;
+    for (int e = e0; e <= e1; ++e)
+      for (const int d : ds) {
+        const double v = d * std::pow(10.0, e);
+        if (v >= a && v <= b) ticks.push_back(v);
+      }
+    if (ticks.size() >= 4) return ticks;
+  }
+  // A narrow range: round values evenly spaced, the largest round step that puts four or more in it.
+  const double raw = (hi - lo) / 4 * (1 + 1e-9), decade = std::pow(10.0, std::floor(std::log10(raw > 0 ? raw : hi)));
+  const double step = raw >= 5 * decade ? 5 * decade : raw >= 2 * decade ? 2 * decade : decade;
+  std::vector<double> ticks;
+  for (double k = std::ceil(a / step); k * step <= b; ++k) ticks.push_back(k * step);
+  return ticks;
+}
+
 void scatterPlotLogLog(const std::string& pngPath, const std::string& title, const std::string& xLabel,
                        const std::string& yLabel, const std::vector<double>& x, const std::vector<double>& y,
-                       const std::vector<double>& frontX, const std::vector<double>& frontY, int width, int height) {
-  auto table = [](const std::vector<double>& xs, const std::vector<double>& ys, const char* yName) {
+                       const std::vector<double>& frontX, const std::vector<double>& frontY,
+                       const std::vector<std::string>& labels, int width, int height) {
+  auto shown = [](double u, double v) { return std::isfinite(u) && std::isfinite(v) && u > 0 && v > 0; };
+  auto table = [&](const std::vector<double>& xs, const std::vector<double>& ys, const char* yName) {
     auto t = vtkSmartPointer<vtkTable>::New();
     auto xa = vtkSmartPointer<vtkDoubleArray>::New();
     xa->SetName("x");
     auto ya = vtkSmartPointer<vtkDoubleArray>::New();
     ya->SetName(yName);
     for (size_t i = 0; i < xs.size() && i < ys.size(); ++i)
-      if (std::isfinite(xs[i]) && std::isfinite(ys[i]) && xs[i] > 0 && ys[i] > 0)
-        xa->InsertNextValue(xs[i]), ya->InsertNextValue(ys[i]);
+      if (shown(xs[i], ys[i])) xa->InsertNextValue(xs[i]), ya->InsertNextValue(ys[i]);
     t->AddColumn(xa);
     t->AddColumn(ya);
     return t;
   };
   OsMesaWindow win(width, height);
   auto chart = titledChart(title, xLabel, yLabel);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+  bottom->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::AUTO);
+  bottom->SetBehavior(vtkAxis::AUTO);
   chart->SetShowLegend(true);
   auto all = table(x, y, "cases");
   auto front = table(frontX, frontY, "Pareto front");
   if (all->GetNumberOfRows() > 0) {
-    vtkPlot* pts = chart->AddPlot(vtkChart::POINTS);
+    auto pts = vtkSmartPointer<LabelledPoints>::New();
+    chart->AddPlot(pts);
     pts->SetInputData(all, 0, 1);
     pts->SetColor(31, 119, 180, 255);
     pts->SetWidth(6.0);
+    if (!labels.empty()) {
+      auto names = vtkSmartPointer<vtkStringArray>::New();
+      for (size_t i = 0; i < x.size() && i < y.size(); ++i)
+        if (shown(x[i], y[i])) names->InsertNextValue(i < labels.size() ? labels[i] : std::string());
+      pts->SetIndexedLabels(names);
+    }
+    // Ranges a little wider than the points' (room for the marks and labels at the edges); the
+    // time axis ticked enough to read it.
+    auto padded = [&](vtkAxis* axis, int column, double least) {
+      double lo = 1e300, hi = 0;
+      for (vtkIdType i = 0; i < all->GetNumberOfRows(); ++i)
+        lo = std::min(lo, all->GetValue(i, column).ToDouble()), hi = std::max(hi, all->GetValue(i, column).ToDouble());
+      const double pad = std::max(least, std::pow(hi / lo, 0.08));
+      axis->SetBehavior(vtkAxis::FIXED);
+      axis->SetUnscaledRange(lo / pad, hi * pad);
+      return std::pair<double, double>{lo / pad, hi * pad};
+    };
+    const auto [lo, hi] = padded(bottom, 0, 1.15);
+    padded(chart->GetAxis(vtkAxis::LEFT), 1, 1.5);
+    auto positions = vtkSmartPointer<vtkDoubleArray>::New();
+    auto tickLabels = vtkSmartPointer<vtkStringArray>::New();
+    for (const double v : logAxisTicks(lo, hi)) {
+      positions->InsertNextValue(std::log10(v));  // a log axis places its ticks by exponent
+      std::ostringstream o;
+      o << v;
+      tickLabels->InsertNextValue(o.str());
+    }
+    bottom->SetCustomTickPositions(positions, tickLabels);
   }
   if (front->GetNumberOfRows() > 1) {  // a line through one point is none (VTK: "<2 points")
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);

@@ -28,11 +28,19 @@ void linePlot(const std::string& pngPath, const std::string& csvPath, const std:
               const std::vector<double>& x, const std::vector<Series>& series, int width = 900, int height = 560);
 
 /// A scatter of points (x, y) on log–log axes with a line through the front (given in order),
-/// labelled by label[i] beside each point, written as PNG: error against wall time in
-/// `ancf study`. Points with x or y ≤ 0 or not finite are left out.
+/// labelled by labels[i] beside point i (labels may be empty: no labels; an empty label: none
+/// for that point), written as PNG: error against wall time in `ancf study`. The x axis is
+/// ticked by logAxisTicks over the points' range. Points with x or y ≤ 0 or not finite are left
+/// out.
 void scatterPlotLogLog(const std::string& pngPath, const std::string& title, const std::string& xLabel,
                        const std::string& yLabel, const std::vector<double>& x, const std::vector<double>& y,
-                       const std::vector<double>& frontX, const std::vector<double>& frontY, int width = 900,
-                       int height = 600);
+                       const std::vector<double>& frontX, const std::vector<double>& frontY,
+                       const std::vector<std::string>& labels = {}, int width = 900, int height = 600);
+
+/// Ticks for a log axis over [lo, hi] (0 < lo ≤ hi), enough to read it: the powers of ten, or
+/// 1, 2, 5 × 10^k, or every digit × 10^k, the first of these that puts at least 4 ticks in the
+/// range; where even every digit gives fewer (a range narrower than about a factor of 2), evenly
+/// spaced round values (1, 2 or 5 × 10^k apart). Ascending; empty where lo or hi is not positive.
+std::vector<double> logAxisTicks(double lo, double hi);
 
 }  // namespace ancf::render

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Regenerates docs/performance/ (docs/performance.md quotes it): the element kernels and the
-# solvers (tests/bench/bench_element, bench_solve; console tables) and the shipped studies of
-# the speed–accuracy trade (ancf study). Timings: run it on an idle machine; it is not part
+# Regenerates docs/performance/ (docs/performance.md quotes it): `ancf bench` (bench.md,
+# bench.json), the element kernels and the solvers (tests/bench/bench_element, bench_solve;
+# console tables) and the shipped studies of the speed–accuracy trade (ancf study). Timings: run it on an idle machine; it is not part
 # of CI (a timing is not a test). Needs a build (scripts/setup.sh); a -march=native build in
 # build-native/ (cmake -DANCF_NATIVE=ON) is measured too when it exists. About 10 minutes.
 # Usage: scripts/performance.sh [OUTDIR]
@@ -10,6 +10,10 @@ cd "$(dirname "$0")/.."
 out=${1:-docs/performance}
 ancf=build/app/ancf
 mkdir -p "$out"
+# `ancf bench`: this machine's rates and ratios as tables (bench.md, which docs/performance.md
+# quotes) and as data (bench.json: CPU, compiler flags, library versions included).
+echo "performance: ancf bench" >&2
+$ancf bench --quiet --out "$out/bench.json" > "$out/bench.md"
 echo "performance: kernels (one thread)" >&2
 OMP_NUM_THREADS=1 build/tests/bench/bench_element --benchmark_min_time=0.5 > "$out/bench_element.txt"
 if [ -x build-native/tests/bench/bench_element ]; then

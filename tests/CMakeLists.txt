@@ -77,6 +77,7 @@ ancf_test(NAME test_element_autodiff SOURCES test_element_autodiff.cpp)
 ancf_test(NAME test_material_law SOURCES test_material_law.cpp)
 ancf_test(NAME test_formulation SOURCES test_formulation.cpp)
 ancf_test(NAME test_modes SOURCES test_modes.cpp LIBS ancf_core ancf_cli HEADLESS)
+ancf_test(NAME test_bench SOURCES test_bench.cpp LIBS ancf_core ancf_cli HEADLESS)
 # Benchmarks that take seconds: label `long` (ctest -L long / -LE long); CI runs them too.
 ancf_test(NAME test_benchmarks_long SOURCES test_benchmarks_long.cpp LABELS long)
 ancf_test(NAME test_checkpoint SOURCES test_checkpoint.cpp)

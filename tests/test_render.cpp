@@ -249,6 +249,38 @@ TEST(Plots, LinePlotWritesPngAndCsv) {
   EXPECT_THROW(render::linePlot(png, csv, "t", "x", "y", "x", x, {{"short", {1.0}}}), std::invalid_argument);
 }
 
+TEST(Plots, LogAxisTicksAreEnoughToReadTheAxis) {
+  auto near = [](const std::vector<double>& got, const std::vector<double>& want) {
+    if (got.size() != want.size()) return false;
+    for (size_t i = 0; i < got.size(); ++i)
+      if (std::abs(got[i] - want[i]) > 1e-12 * want[i]) return false;
+    return true;
+  };
+  // Five decades: the powers of ten are enough.
+  EXPECT_TRUE(near(render::logAxisTicks(1e-3, 10), {1e-3, 1e-2, 0.1, 1, 10}));
+  // A factor of 30: 1, 2, 5 x 10^k.
+  EXPECT_TRUE(near(render::logAxisTicks(0.015, 0.45), {0.02, 0.05, 0.1, 0.2}));
+  // A factor of 6 (a study's wall times, 0.05 to 0.3 s): every digit.
+  EXPECT_TRUE(near(render::logAxisTicks(0.05, 0.3), {0.05, 0.06, 0.07, 0.08, 0.09, 0.1, 0.2, 0.3}));
+  // Narrower than any two digits: evenly spaced round values.
+  EXPECT_TRUE(near(render::logAxisTicks(0.11, 0.13), {0.11, 0.115, 0.12, 0.125, 0.13}));
+  EXPECT_TRUE(render::logAxisTicks(0, 1).empty());
+  EXPECT_TRUE(render::logAxisTicks(2, 1).empty());
+}
+
+TEST(Plots, StudyScatterLabelsItsPoints) {
+  const std::vector<double> x = {0.05, 0.1, 0.2}, y = {1e-2, 1e-3, 2e-4};
+  const std::string bare = outPath("scatter-bare.png"), blank = outPath("scatter-blank.png"),
+                    labelled = outPath("scatter-labelled.png");
+  render::scatterPlotLogLog(bare, "study", "wall time [s]", "error [m]", x, y, x, y, {}, 480, 320);
+  render::scatterPlotLogLog(blank, "study", "wall time [s]", "error [m]", x, y, x, y, {"", "", ""}, 480, 320);
+  render::scatterPlotLogLog(labelled, "study", "wall time [s]", "error [m]", x, y, x, y,
+                            {"dt=4e-3 in_plane=3", "dt=2e-3 in_plane=4", "dt=1e-3 in_plane=5"}, 480, 320);
+  // Empty labels draw nothing; the labels draw text beside the points.
+  EXPECT_EQ(render::comparePng(bare, blank).meanAbs, 0.0);
+  EXPECT_GT(render::comparePng(bare, labelled).fractionChanged, 0.002);
+}
+
 TEST(Plots, ProfileOfTheTwistMatchesTheShape) {
   const Scene sc = loadSceneFile(scenePath("fig2b-style-twist"));
   const Profile p = profileAlong(sc.model, sc.model.initialPositions, {0}, "xi", 0.5, 11);

@@ -171,3 +171,20 @@ TEST(Study, TheCaseCountIsTheProductOfTheSweeps) {
   plan.sweeps = std::vector<StudySweep>(8, parseSweep(many));  // 1000^8 = 1e24
   EXPECT_EQ(studyCaseCount(plan), 1ULL << 62);
 }
+
+TEST(Study, PointLabelsAreTheSweptValuesOrTheCaseNumbers) {
+  StudyPlan plan;
+  plan.scenePath = kPendulum;
+  plan.sweeps = {parseSweep("analysis.dt=2e-3,1e-3"), parseSweep("quadrature.in_plane=3,4")};
+  const std::vector<StudyCase> cases = studyCases(plan);
+  ASSERT_EQ(cases.size(), 4u);
+  EXPECT_EQ(studyPointLabels(plan, cases), (std::vector<std::string>{"dt=2e-3 in_plane=3", "dt=2e-3 in_plane=4",
+                                                                     "dt=1e-3 in_plane=3", "dt=1e-3 in_plane=4"}));
+  // More than kStudyValueLabels cases: the case numbers of study.csv.
+  plan.sweeps = {parseSweep("analysis.dt=4e-3,2e-3,1e-3,5e-4,2.5e-4"), parseSweep("quadrature.in_plane=3,4,5")};
+  const std::vector<StudyCase> many = studyCases(plan);
+  ASSERT_GT(many.size(), kStudyValueLabels);
+  const std::vector<std::string> labels = studyPointLabels(plan, many);
+  ASSERT_EQ(labels.size(), many.size());
+  for (size_t i = 0; i < many.size(); ++i) EXPECT_EQ(labels[i], std::to_string(many[i].index));
+}

@@ -142,7 +142,13 @@ void Model::applyPrescribed(double t, VecX& e, VecX* v, VecX* a) const {
 }
 
 VecX massTimes(const Model& m, const VecX& x) {
-  VecX y = VecX::Zero(x.size());
+  VecX y;
+  massTimes(m, x, y);
+  return y;
+}
+
+void massTimes(const Model& m, const VecX& x, VecX& y) {
+  y.setZero(x.size());
   for (int el = 0; el < m.mesh.elementCount(); ++el) {
     const Mat3x16 X = m.mesh.gather(el, x);
     const Mat3x16 Y = X * (*m.elements[el].scalarMass);  // M̄ symmetric
@@ -151,7 +157,6 @@ VecX massTimes(const Model& m, const VecX& x) {
       for (int k = 0; k < 4; ++k) y.segment<3>(coordinateIndex(node, k)) += Y.col(nodalColumn(j, k));
     }
   }
-  return y;
 }
 
 double kineticEnergy(const Model& m, const VecX& v) { return 0.5 * v.dot(massTimes(m, v)); }

@@ -106,6 +106,8 @@ class Model {
 
 /// Mass-matrix product y = M x for global vectors (element by element, M̄ ⊗ I₃).
 VecX massTimes(const Model& m, const VecX& x);
+/// The same into y (resized; its storage reused from call to call: no allocation per step).
+void massTimes(const Model& m, const VecX& x, VecX& y);
 
 /// Kinetic energy ½ ėᵀ M ė [J].
 double kineticEnergy(const Model& m, const VecX& v);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ancf {
 
@@ -13,6 +14,7 @@ EnergyAccount::EnergyAccount(const Model& m, bool statics, const Multibody* mb)
       unitGravity_.push_back(gravityForce(m, l.vector));
       if (statics || (l.scale && l.scale->kind != TimeFunction::Kind::Constant)) gravityAsWork_ = true;
     }
+  if (!gravityAsWork_) gravityConstant_ = gravityForceAt(0);  // the same at every t
 }
 
 VecX EnergyAccount::gravityForceAt(double t) const {
@@ -42,29 +44,36 @@ std::pair<double, double> EnergyAccount::updateBodies(Memory& M, const State& s)
 }
 
 EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult& f) const {
-  const VecX Qwork = gravityAsWork_ ? f.Qe : VecX(f.Qe - gravityForceAt(s.t));
-  VecX reaction;
+  // The same arithmetic as the vector expressions Q_e − Q_g, (M ë + Q_k + Q_d − Q_e) at the
+  // prescribed coordinates and ½ ėᵀ(M ė), into the scratch vectors.
+  if (gravityAsWork_) work_ = f.Qe;
+  else work_ = f.Qe - gravityConstant_;
+  reaction_.resize(0);
   if (!m_.prescribed.empty()) {
-    const VecX r = (statics_ ? VecX::Zero(m_.dofCount()) : massTimes(m_, s.a)) + f.Qk + f.Qd - f.Qe;
-    reaction = VecX::Zero(m_.dofCount());
-    for (const PrescribedCoordinate& p : m_.prescribed) reaction[p.dof] = r[p.dof];
+    if (!statics_) massTimes(m_, s.a, massA_);
+    reaction_.setZero(m_.dofCount());
+    for (const PrescribedCoordinate& p : m_.prescribed) {
+      const int d = p.dof;
+      reaction_[d] = (statics_ ? 0.0 : massA_[d]) + f.Qk[d] + f.Qd[d] - f.Qe[d];
+    }
   }
   const double pDamp = f.Qd.dot(s.v);
   if (M.started) {
-    const VecX de = s.e - M.ePrevious;
-    M.externalWork += 0.5 * (Qwork + M.workForcePrevious).dot(de);
-    if (reaction.size()) M.constraintWork += 0.5 * (reaction + M.reactionPrevious).dot(de);
+    de_ = s.e - M.ePrevious;
+    M.externalWork += 0.5 * (work_ + M.workForcePrevious).dot(de_);
+    if (reaction_.size()) M.constraintWork += 0.5 * (reaction_ + M.reactionPrevious).dot(de_);
     M.dissipated += 0.5 * (s.t - M.tPrevious) * (pDamp + M.dampingPowerPrevious);
   }
   const std::pair<double, double> bodies = mb_ ? updateBodies(M, s) : std::pair<double, double>{0.0, 0.0};
   M.ePrevious = s.e;
-  M.workForcePrevious = Qwork;
-  M.reactionPrevious = reaction;
+  std::swap(M.workForcePrevious, work_);
+  std::swap(M.reactionPrevious, reaction_);
   M.tPrevious = s.t;
   M.dampingPowerPrevious = pDamp;
+  massTimes(m_, s.v, massV_);
   EnergyRow r;
   r.t = s.t;
-  r.kinetic = kineticEnergy(m_, s.v);
+  r.kinetic = 0.5 * s.v.dot(massV_);  // kineticEnergy(m_, s.v)
   r.strain = f.strainEnergy;
   r.gravity = f.gravityPotential;
   r.externalWork = M.externalWork;

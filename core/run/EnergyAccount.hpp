@@ -49,6 +49,10 @@ class EnergyAccount {
   std::vector<VecX> unitGravity_;  ///< Q_g of each gravity load at scale 1
   bool gravityAsWork_ = false;
   double floor_;  ///< smallest energy scale: 1e-24 E V, the energy of a strain of about 1e-12 (roundoff is far below)
+  VecX gravityConstant_;  ///< gravityForceAt(t) where gravity counts as a potential (its scale is constant)
+  /// Scratch of update(), kept so that a step allocates nothing (no state: an account serves one
+  /// run at a time): the work force, the reactions, M ë, M ė and the coordinate increment.
+  mutable VecX work_, reaction_, massA_, massV_, de_;
 };
 
 }  // namespace ancf

@@ -56,8 +56,9 @@ void Simulation::chargeTime() {
   since_ = now;
 }
 
-EnergyAccount::Memory Simulation::accounted(const State& s, const AssemblyResult& f) const {
-  EnergyAccount::Memory next = st_.energy;
+void Simulation::accounted(const State& s, const AssemblyResult& f) {
+  EnergyAccount::Memory& next = energyNext_;
+  next = st_.energy;  // into the storage kept from earlier steps
   energy_.update(next, s, f);
   const EnergyRow& row = next.last;
   // Nothing non-finite is written: such a state ends the run before anything of it is kept.
@@ -65,11 +66,10 @@ EnergyAccount::Memory Simulation::accounted(const State& s, const AssemblyResult
     if (!std::isfinite(v))
       throw NumericalError(NumericalError::Kind::NotFinite,
                            "the energy account became NaN or Inf at t = " + formatNumber(s.t, 4));
-  return next;
 }
 
-void Simulation::commit(EnergyAccount::Memory&& energy, const AssemblyResult& f) {
-  st_.energy = std::move(energy);
+void Simulation::commit(const AssemblyResult& f) {
+  std::swap(st_.energy, energyNext_);
   const InversionCount& c = f.inversions;
   InversionReport& r = st_.record.inversion;
   if (c.points > 0 && !r.happened()) r = {st_.solver.t, c.element, c.xi, c.eta, c.zeta, c.detF, 0};
@@ -82,7 +82,10 @@ void Simulation::commit(EnergyAccount::Memory&& energy, const AssemblyResult& f)
   }
 }
 
-void Simulation::account(const AssemblyResult& f) { commit(accounted(st_.solver, f), f); }
+void Simulation::account(const AssemblyResult& f) {
+  accounted(st_.solver, f);
+  commit(f);
+}
 
 template <class F>
 void Simulation::notify(F&& call) {
@@ -208,9 +211,9 @@ void Simulation::start() {
 void Simulation::stepStatics() {
   State trial = st_.solver;
   const StepReport rep = statics_->step(trial);
-  EnergyAccount::Memory energy = accounted(trial, statics_->forces());
+  accounted(trial, statics_->forces());
   st_.solver = std::move(trial);
-  commit(std::move(energy), statics_->forces());
+  commit(statics_->forces());
   st_.record.countStep(rep);
   writeRow();
   notify([&](RunObserver& o) { o.stepped(*this); });
@@ -269,7 +272,8 @@ void Simulation::stepDynamics() {
     const double target = adaptive ? std::min(last.t + p.stepSize, nextOut)
                                    : std::min(tEnd, (std::floor(last.t / an.dt + 1e-9) + 1) * an.dt);
     const double step = target - last.t;
-    State trial = last;
+    State& trial = trial_;
+    trial = last;  // into the storage kept from earlier steps
     StepReport rep;
     try {
       rep = integrator_->step(trial, step);
@@ -298,9 +302,9 @@ void Simulation::stepDynamics() {
       throw NumericalError(NumericalError::Kind::NotFinite,
                            "the coordinates became NaN or Inf at t = " + formatNumber(target, 4));
     trial.t = target;
-    EnergyAccount::Memory energy = accounted(trial, integrator_->forces());
-    last = std::move(trial);
-    commit(std::move(energy), integrator_->forces());
+    accounted(trial, integrator_->forces());
+    std::swap(last, trial);
+    commit(integrator_->forces());
     p.countStep(rep);
     if (last.t >= nextOut - 1e-9 * std::max(an.dt, 1e-300) || last.t >= tEnd - 1e-12 * tEnd) {
       while (p.nextOutput * interval <= last.t + 1e-9 * an.dt) ++p.nextOutput;  // before the row's observers

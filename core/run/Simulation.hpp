@@ -102,10 +102,11 @@ class Simulation {
   void applyPulls();
   void stepStatics();
   void account(const AssemblyResult& f);
-  /// The energy account with state s accepted (st_ unchanged); NumericalError if non-finite.
-  EnergyAccount::Memory accounted(const State& s, const AssemblyResult& f) const;
-  /// Keep the accounted memory and the inversion report of the state now in st_.solver.
-  void commit(EnergyAccount::Memory&& energy, const AssemblyResult& f);
+  /// The energy account with state s accepted, into energyNext_ (st_ unchanged); NumericalError
+  /// if non-finite.
+  void accounted(const State& s, const AssemblyResult& f);
+  /// Keep the accounted memory (energyNext_) and the inversion report of the state now in st_.solver.
+  void commit(const AssemblyResult& f);
   /// Call every observer; an observer's NumericalError becomes std::runtime_error.
   template <class F>
   void notify(F&& call);
@@ -125,6 +126,10 @@ class Simulation {
   bool announce_ = false;                   ///< a restored run: tell the observers before its next step
   std::vector<RunObserver*> observers_;
   std::chrono::steady_clock::time_point since_;  ///< start of the time not yet charged
+  // Kept between steps so that a step allocates nothing: the state a step is tried on, and the
+  // energy account with it accepted (swapped with st_'s when the step is).
+  State trial_;
+  EnergyAccount::Memory energyNext_;
 };
 
 /// An observer made of functions (any may be empty).

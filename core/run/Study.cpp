@@ -373,6 +373,23 @@ void markPareto(std::vector<StudyCase>& cases) {
   }
 }
 
+std::vector<std::string> studyPointLabels(const StudyPlan& plan, const std::vector<StudyCase>& cases) {
+  std::vector<std::string> labels;
+  for (const StudyCase& c : cases) {
+    if (cases.size() > kStudyValueLabels) {
+      labels.push_back(std::to_string(c.index));
+      continue;
+    }
+    std::string label;
+    for (size_t k = 0; k < plan.sweeps.size() && k < c.values.size(); ++k) {
+      const std::string& key = plan.sweeps[k].key;
+      label += (k ? " " : "") + key.substr(key.find_last_of('.') + 1) + "=" + c.values[k];
+    }
+    labels.push_back(label);
+  }
+  return labels;
+}
+
 std::string studyCsv(const StudyPlan& plan, const std::vector<StudyCase>& cases) {
   std::ostringstream o;
   o << "case";

@@ -103,6 +103,12 @@ void compareWithReference(StudyCase& c, const PointHistory& run, const PointHist
 /// time and error_max.
 void markPareto(std::vector<StudyCase>& cases);
 
+/// The label of each case's point in study.png: its swept values ("dt=1e-3 in_plane=4", each
+/// key by its last name) where there are at most kStudyValueLabels cases, otherwise its case
+/// number as in study.csv ("3").
+std::vector<std::string> studyPointLabels(const StudyPlan& plan, const std::vector<StudyCase>& cases);
+constexpr size_t kStudyValueLabels = 12;
+
 /// study.csv and study.md.
 std::string studyCsv(const StudyPlan& plan, const std::vector<StudyCase>& cases);
 std::string studyMarkdown(const StudyPlan& plan, const std::vector<StudyCase>& cases, const std::string& referenceNote);

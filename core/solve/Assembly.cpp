@@ -271,37 +271,42 @@ void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const
   const int threads = 1;
 #endif
   const auto loopsStart = std::chrono::steady_clock::now();
+  // One element's terms into out (and its failure into failure, the lowest element's kept).
+  auto element = [&](int el) {
+#ifdef _OPENMP
+    ElasticWorkspace& work = out.workspaces[omp_get_thread_num()];
+#else
+    ElasticWorkspace& work = out.workspaces[0];
+#endif
+    try {
+      const Mat3x16 E = mesh.gather(el, e);
+      Vec48 Q;
+      Mat48 K;
+      Mat48* Kp = req.wantMatrix ? &K : nullptr;
+      elasticTerms(m.elements[el], m.material, E, work, &Ue[el], &Q, Kp, el, req.allowInversion ? &inv[el] : nullptr);
+      scatterVector(mesh, el, Q, 1.0, out.Qk);  // the group's elements share no node
+      if (stiffDamp) {
+        const Mat3x16 V = mesh.gather(el, *req.velocity);
+        const Vec48 Qd =
+            m.damping.stiffness * (Kp ? Vec48(K * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V, work));
+        scatterVector(mesh, el, Qd, 1.0, out.Qd);
+      }
+      if (Kp) {
+        pattern.scatter(el, K, out.A, req.kK);
+        if (follower) pattern.scatter(el, dQde[el], out.A, -req.kK);
+      }
+    } catch (const NumericalError&) {
+#pragma omp critical
+      if (el < failedElement) failedElement = el, failure = std::current_exception();
+    }
+  };
   for (const std::vector<int>& group : pattern.colors) {
     const int ng = static_cast<int>(group.size());
-#pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (ng >= kParallelGroup && threads > 1)
-    for (int g = 0; g < ng; ++g) {
-      const int el = group[g];
-#ifdef _OPENMP
-      ElasticWorkspace& work = out.workspaces[omp_get_thread_num()];
-#else
-      ElasticWorkspace& work = out.workspaces[0];
-#endif
-      try {
-        const Mat3x16 E = mesh.gather(el, e);
-        Vec48 Q;
-        Mat48 K;
-        Mat48* Kp = req.wantMatrix ? &K : nullptr;
-        elasticTerms(m.elements[el], m.material, E, work, &Ue[el], &Q, Kp, el, req.allowInversion ? &inv[el] : nullptr);
-        scatterVector(mesh, el, Q, 1.0, out.Qk);  // the group's elements share no node
-        if (stiffDamp) {
-          const Mat3x16 V = mesh.gather(el, *req.velocity);
-          const Vec48 Qd =
-              m.damping.stiffness * (Kp ? Vec48(K * asVector(V)) : tangentTimes(m.elements[el], m.material, E, V, work));
-          scatterVector(mesh, el, Qd, 1.0, out.Qd);
-        }
-        if (Kp) {
-          pattern.scatter(el, K, out.A, req.kK);
-          if (follower) pattern.scatter(el, dQde[el], out.A, -req.kK);
-        }
-      } catch (const NumericalError&) {
-#pragma omp critical
-        if (el < failedElement) failedElement = el, failure = std::current_exception();
-      }
+    if (ng >= kParallelGroup && threads > 1) {
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
+      for (int g = 0; g < ng; ++g) element(group[g]);
+    } else {  // no parallel region at all: even an inactive one costs a small model's step measurable time
+      for (int g = 0; g < ng; ++g) element(group[g]);
     }
     if (failure) std::rethrow_exception(failure);
   }

@@ -41,6 +41,9 @@ class Integrator {
   /// The pull acting in the following steps (Pull.hpp; null: none). Not owned: it must stay
   /// alive while set.
   void setPull(const PullLoad* p) { pull_ = p; }
+  /// Assemble on omp_get_max_threads() threads always, the ThreadGovernor off (the thread
+  /// scaling of `ancf bench`; the bits do not depend on it).
+  void fixThreadCount() { forces_.governor.fix(); }
 
  protected:
   AssemblyResult forces_;
@@ -56,11 +59,17 @@ class ExplicitIntegrator : public Integrator {
   StepReport step(State& s, double h) override;
 
  private:
-  VecX accelerations(const State& s, const VecX& vDamp);
+  /// a = ë at s (damping from vDamp): the forces into forces_, then the mass solve. a may be s.a
+  /// (only its prescribed entries are read, before it is written).
+  void accelerations(const State& s, const VecX& vDamp, VecX& a);
   const Model& m_;
   bool allowInversion_;
   SystemPattern pattern_;
   MassSolver massSolver_;
+  // Scratch kept between steps (a step allocates nothing): the prescribed accelerations, M
+  // times them, the right-hand side, the half-step velocity, and the state being built.
+  VecX ap_, massAp_, rhs_, vHalf_;
+  State next_;
 };
 
 struct NewtonSettings {

@@ -104,4 +104,9 @@ const char* LinearSolver::method() const {
   return "none";
 }
 
+std::string cholmodVersion() {
+  return std::to_string(CHOLMOD_MAIN_VERSION) + "." + std::to_string(CHOLMOD_SUB_VERSION) + "." +
+         std::to_string(CHOLMOD_SUBSUB_VERSION);
+}
+
 }  // namespace ancf

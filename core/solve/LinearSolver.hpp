@@ -13,6 +13,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <memory>
+#include <string>
 
 #include "SparseMatrix.hpp"
 #include "Types.hpp"
@@ -55,5 +56,8 @@ class LinearSolver {
   Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
 };
+
+/// The version of CHOLMOD this was compiled against ("3.0.14"), for `ancf bench`.
+std::string cholmodVersion();
 
 }  // namespace ancf

@@ -44,6 +44,7 @@ MassSolver::MassSolver(const Model& m) {
       if (fi < 0) continue;
       local[c][s] = static_cast<int>(comp_[c].free.size());
       comp_[c].free.push_back(fi);
+      comp_[c].dof.push_back(coordinateIndex(nodeOfColumn(s), vectorOfColumn(s), c));
     }
   }
   for (int c = 0; c < 3; ++c) {
@@ -74,27 +75,46 @@ MassSolver::MassSolver(const Model& m) {
   }
 }
 
+void MassSolver::solveComponent(const Component& k) const {
+  Factor& f = *k.factor;
+  cholmod_dense B{};
+  B.nrow = B.nzmax = B.d = static_cast<size_t>(f.b.size());
+  B.ncol = 1;
+  B.x = f.b.data();
+  B.xtype = CHOLMOD_REAL;
+  B.dtype = CHOLMOD_DOUBLE;
+  if (!cholmod_solve2(CHOLMOD_A, f.llt.factor(), &B, nullptr, &f.X, nullptr, &f.Y, &f.E, &f.llt.cholmod()))
+    throw NumericalError(NumericalError::Kind::NotFinite, "the mass solve failed (CHOLMOD)");
+}
+
 VecX MassSolver::solve(const VecX& b) const {
   VecX x(b.size());
+  const BlasThreads serial;
   for (const Component& k : comp_) {
     if (k.free.empty()) continue;
-    Factor& f = *k.factor;
     const int n = static_cast<int>(k.free.size());
-    f.b.resize(n);
-    for (int i = 0; i < n; ++i) f.b[i] = b[k.free[i]];
-    cholmod_dense B{};
-    B.nrow = B.nzmax = B.d = static_cast<size_t>(n);
-    B.ncol = 1;
-    B.x = f.b.data();
-    B.xtype = CHOLMOD_REAL;
-    B.dtype = CHOLMOD_DOUBLE;
-    const BlasThreads serial;
-    if (!cholmod_solve2(CHOLMOD_A, f.llt.factor(), &B, nullptr, &f.X, nullptr, &f.Y, &f.E, &f.llt.cholmod()))
-      throw NumericalError(NumericalError::Kind::NotFinite, "the mass solve failed (CHOLMOD)");
-    const double* xc = static_cast<const double*>(f.X->x);
+    VecX& kb = k.factor->b;
+    kb.resize(n);
+    for (int i = 0; i < n; ++i) kb[i] = b[k.free[i]];
+    solveComponent(k);
+    const double* xc = static_cast<const double*>(k.factor->X->x);
     for (int i = 0; i < n; ++i) x[k.free[i]] = xc[i];
   }
   return x;
+}
+
+void MassSolver::solveFree(const VecX& rhs, VecX& a) const {
+  const BlasThreads serial;
+  for (const Component& k : comp_) {
+    if (k.free.empty()) continue;
+    const int n = static_cast<int>(k.dof.size());
+    VecX& kb = k.factor->b;
+    kb.resize(n);
+    for (int i = 0; i < n; ++i) kb[i] = rhs[k.dof[i]];
+    solveComponent(k);
+    const double* xc = static_cast<const double*>(k.factor->X->x);
+    for (int i = 0; i < n; ++i) a[k.dof[i]] = xc[i];
+  }
 }
 
 VecX MassSolver::times(const VecX& x) const {

@@ -20,6 +20,10 @@ class MassSolver {
   explicit MassSolver(const Model& m);
   /// x = M_ff⁻¹ b on the free coordinates (free order).
   VecX solve(const VecX& b) const;
+  /// The same on vectors of all coordinates: a_f = M_ff⁻¹ rhs_f, reading rhs at the free
+  /// coordinates and writing a there (a's prescribed entries are left as they are); the numbers
+  /// of solve(), with no vector allocated.
+  void solveFree(const VecX& rhs, VecX& a) const;
   /// y = M_ff x on the free coordinates.
   VecX times(const VecX& x) const;
   ~MassSolver();
@@ -30,9 +34,12 @@ class MassSolver {
   struct Factor;  // CHOLMOD's, kept out of this header
   struct Component {
     std::vector<int> free;  ///< free index of each scalar unknown of this component
+    std::vector<int> dof;   ///< its coordinate (Model::freeDofs of free)
     SparseMatrix Mbar;      ///< M̄_c
     std::unique_ptr<Factor> factor;
   };
+  /// Solve component k for the right-hand side in its Factor's b; the solution in its Factor's X.
+  void solveComponent(const Component& k) const;
   std::array<Component, 3> comp_;
 };
 

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "Assembly.hpp"
+#include "Bench.hpp"
 #include "Element.hpp"
 #include "Integrators.hpp"
 #include "MassSolver.hpp"
@@ -24,20 +25,8 @@ using namespace ancf;
 
 namespace {
 
-Model gridModel(int n) {
-  ModelSpec spec;
-  spec.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
-  spec.material = {2e8, 0.3, 1000};
-  for (int j = 0; j <= n; ++j)
-    for (int c = 0; c < kCoordinatesPerNode; ++c)
-      if (vectorOf(c) == toInt(NodalVector::r) || vectorOf(c) == toInt(NodalVector::r_y))  // r, r_y at x = 0
-        spec.prescribed.push_back({nodeStart(j * (n + 1)) + c, {}});
-  Load g;
-  g.kind = Load::Kind::Gravity;
-  g.vector = Vec3(0, 0, -9.81);
-  spec.loads.push_back(g);
-  return Model::compile(spec);
-}
+/// The grid of `ancf bench` (core/run/Bench.hpp).
+Model gridModel(int n) { return benchGridModel(n); }
 
 Model pendulumModel() {
   ModelSpec spec;
