@@ -34,8 +34,10 @@ const CommandSpec& benchSpec() {
       "Newton, dt = 1e-3) on flat N x N grids clamped along one side under gravity, on one thread; and the explicit "
       "step of the largest grid on each thread count. Each figure is a time and its ratio to the kernels of the same "
       "model measured in the same run: explicit ratio = step / (elements x force kernel), Newton ratio = iteration / "
-      "(elements x force-and-tangent kernel). A time is the best of three timed loops (wall clock); compare ratios "
-      "of one run, not times of runs on a busy machine. docs/performance.md quotes it (scripts/performance.sh).",
+      "(elements x force-and-tangent kernel). A time is the best of three timed loops, in this thread's CPU time (on a "
+      "busy machine the wall time of one thread is mostly its wait for a core), the thread scaling in wall time; "
+      "compare ratios of one run rather than times of runs on a busy machine. docs/performance.md quotes it "
+      "(scripts/performance.sh).",
       "The JSON object: \"format\" (\"ancf-bench-1\"); \"machine\" {cpu, logical_cores, omp_max_threads, "
       "load_average, compiler, build_type, cxx_flags, simd, versions {ancf, eigen, cholmod, nlohmann_json, openmp}}; "
       "\"options\" {quick, grids, threads, budget_s}; \"kernels\" [{in_plane, thickness, points, force_s, tangent_s, "

@@ -147,9 +147,12 @@ TEST(Bench, TheTableShowsTheFiguresOfTheReport) {
 }
 
 TEST(Bench, BadArgumentsAreRefusedWithASentence) {
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"bench", "--grid", "0"}, {"bench", "--grid", "8,x"}, {"bench", "--grid", "8,"}, {"bench", "--threads", "0"},
-           {"bench", "--quick=1"}, {"bench", "extra"}}) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{{"bench", "--grid", "0"},
+                                                                                    {"bench", "--grid", "8,x"},
+                                                                                    {"bench", "--grid", "8,"},
+                                                                                    {"bench", "--threads", "0"},
+                                                                                    {"bench", "--quick=1"},
+                                                                                    {"bench", "extra"}}) {
     const test::CliResult r = test::ancfCli(args);
     EXPECT_EQ(r.code, 1) << args.back();
     EXPECT_NE(r.err.find("ancf bench"), std::string::npos) << r.err;

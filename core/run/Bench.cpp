@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <time.h>
 
 #include "Integrators.hpp"
 #include "LinearSolver.hpp"
@@ -58,14 +59,27 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// What a figure is timed by: this thread's CPU time (the one-thread figures: on a busy
+/// machine the wall time of one thread is mostly the time it waits for a core), or the wall
+/// clock (the thread scaling, where the other threads' time counts).
+enum class Clock { ThreadCpu, Wall };
+
+double clockSeconds(Clock c) {
+  if (c == Clock::Wall)
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 /// Seconds of one call of f: loops of reps calls, reps grown until a loop takes a third of the
 /// budget, then the best of three such loops.
 template <class F>
-double secondsPerCall(F&& f, double budget) {
+double secondsPerCall(F&& f, double budget, Clock clock = Clock::ThreadCpu) {
   auto loop = [&](long reps) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = clockSeconds(clock);
     for (long i = 0; i < reps; ++i) f();
-    return secondsSince(t0);
+    return clockSeconds(clock) - t0;
   };
   long reps = 1;
   double t = loop(reps);
@@ -108,12 +122,12 @@ BenchKernel kernelOf(const Model& m, double budget) {
 }
 
 /// Seconds of one explicit step of m (h = 1e-6: the state hardly moves while timed).
-double explicitStepSeconds(const Model& m, double budget, bool fixThreads) {
+double explicitStepSeconds(const Model& m, double budget, bool fixThreads, Clock clock = Clock::ThreadCpu) {
   ExplicitIntegrator integ(m);
   if (fixThreads) integ.fixThreadCount();
   State s = initialState(m);
   integ.initialize(s);
-  return secondsPerCall([&] { integ.step(s, 1e-6); }, budget);
+  return secondsPerCall([&] { integ.step(s, 1e-6); }, budget, clock);
 }
 
 BenchGrid gridFigures(int n, double budget) {
@@ -156,10 +170,10 @@ Scene pendulumScene(bool implicit, double tEnd) {
             {"loads", {{{"kind", "gravity"}, {"g", {0, 0, -9.81}}}}},
             {"output", {{"interval", tEnd}, {"points", {{{"name", "H"}, {"element", 0}, {"xi", 1}, {"eta", 1}}}}}}};
   if (implicit)
-    j["analysis"] = {{"kind", "implicit"}, {"scheme", "generalized_alpha"}, {"rho_inf", 0.9}, {"t_end", tEnd},
+    j["analysis"] = {{"kind", "implicit"}, {"scheme", "generalized_alpha"},
+                     {"rho_inf", 0.9},     {"t_end", tEnd},
                      {"dt", 5e-4},         {"inversion", "warn"}};
-  else
-    j["analysis"] = {{"kind", "explicit"}, {"t_end", tEnd}, {"dt", 5e-4}, {"inversion", "warn"}};
+  else j["analysis"] = {{"kind", "explicit"}, {"t_end", tEnd}, {"dt", 5e-4}, {"inversion", "warn"}};
   return sceneFromJson(j, "<bench>");
 }
 
@@ -170,9 +184,9 @@ std::pair<double, double> simulationStep(const Scene& scene) {
   for (int r = 0; r < 3; ++r) {
     Simulation sim(scene);
     sim.advance();  // the start: initial accelerations, the row at t = 0
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = clockSeconds(Clock::ThreadCpu);
     while (sim.advance()) {}
-    const double seconds = secondsSince(t0);
+    const double seconds = clockSeconds(Clock::ThreadCpu) - t0;
     const RunSummary sum = sim.summary();
     best = std::min(best, seconds / std::max(sum.steps, 1L));
     iterations = static_cast<double>(sum.newtonIterations) / std::max(sum.steps, 1L);
@@ -223,11 +237,11 @@ BenchThreads threadFigures(int n, const std::vector<int>& counts, double budget)
   const ThreadsKept kept;
   for (const int c : counts) {
     setThreads(c);
-    t.explicitStep.push_back(explicitStepSeconds(m, budget, true));
+    t.explicitStep.push_back(explicitStepSeconds(m, budget, true, Clock::Wall));
     t.speedup.push_back(t.explicitStep.front() / t.explicitStep.back());
   }
   setThreads(kept.kept);
-  t.governed = explicitStepSeconds(m, budget, false);
+  t.governed = explicitStepSeconds(m, budget, false, Clock::Wall);
   return t;
 }
 
@@ -371,10 +385,15 @@ Json BenchReport::toJson() const {
                   {"cxx_flags", m.cxxFlags},
                   {"simd", m.simd},
                   {"versions",
-                   {{"ancf", m.ancf}, {"eigen", m.eigen}, {"cholmod", m.cholmod}, {"nlohmann_json", m.nlohmannJson},
+                   {{"ancf", m.ancf},
+                    {"eigen", m.eigen},
+                    {"cholmod", m.cholmod},
+                    {"nlohmann_json", m.nlohmannJson},
                     {"openmp", m.openmp}}}};
-  j["options"] = {
-      {"quick", options.quick}, {"grids", options.grids}, {"threads", options.threads}, {"budget_s", options.budgetSeconds}};
+  j["options"] = {{"quick", options.quick},
+                  {"grids", options.grids},
+                  {"threads", options.threads},
+                  {"budget_s", options.budgetSeconds}};
   j["kernels"] = Json::array();
   for (const BenchKernel& k : kernels) j["kernels"].push_back(kernelJson(k));
   const BenchOneElement& e = oneElement;
@@ -442,7 +461,8 @@ std::string BenchReport::table() const {
       << shortTime(threads.explicitStep[i]) << " | " << fixed(threads.speedup[i], 2) << " |\n";
   s << "| " << m.ompMaxThreads << " threads governed (the default) | " << shortTime(threads.governed) << " | "
     << fixed(threads.explicitStep.front() / threads.governed, 2) << " |\n";
-  s << "\nMeasured in " << fixed(wallSeconds, 1) << " s (the best of three timed loops each).\n";
+  s << "\nMeasured in " << fixed(wallSeconds, 1)
+    << " s: each figure the best of three timed loops, this thread's CPU time (the thread scaling: wall time).\n";
   return s.str();
 }
 

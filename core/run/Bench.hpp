@@ -5,9 +5,10 @@
 // under gravity, one thread, each as a time and as a multiple of its kernels measured in the
 // same run; the whole Simulation step of the one-element pendulum of Mikkola & Shabana (2000,
 // Sec. 8); and the thread scaling of the explicit step on the largest grid. A time is the best
-// of three timed loops, each at least a third of the budget long (wall clock: the best of a few
-// loops is what a busy machine's noise leaves least of). No benchmark library: the measuring is
-// here, for the tests and the command.
+// of three timed loops, each at least a third of the budget long, in this thread's CPU time
+// (on a busy machine the wall time of one thread is mostly its wait for a core), the thread
+// scaling in wall time. No benchmark library: the measuring is here, for the tests and the
+// command.
 #pragma once
 #include <functional>
 #include <string>
@@ -34,14 +35,14 @@ struct BenchOptions {
 
 /// Where the figures were taken.
 struct BenchMachine {
-  std::string cpu;           ///< /proc/cpuinfo's model name
-  int logicalCores = 0;      ///< std::thread::hardware_concurrency()
-  int ompMaxThreads = 1;     ///< omp_get_max_threads() (1 without OpenMP)
-  double loadAverage = -1;   ///< the 1-minute load average at the start (/proc/loadavg; −1 unknown)
-  std::string compiler;      ///< "GCC 12.2.0"
-  std::string buildType;     ///< CMAKE_BUILD_TYPE
-  std::string cxxFlags;      ///< the flags of that build type, -march=native included when set
-  std::string simd;          ///< Eigen's instruction sets in use ("SSE, SSE2")
+  std::string cpu;          ///< /proc/cpuinfo's model name
+  int logicalCores = 0;     ///< std::thread::hardware_concurrency()
+  int ompMaxThreads = 1;    ///< omp_get_max_threads() (1 without OpenMP)
+  double loadAverage = -1;  ///< the 1-minute load average at the start (/proc/loadavg; −1 unknown)
+  std::string compiler;     ///< "GCC 12.2.0"
+  std::string buildType;    ///< CMAKE_BUILD_TYPE
+  std::string cxxFlags;     ///< the flags of that build type, -march=native included when set
+  std::string simd;         ///< Eigen's instruction sets in use ("SSE, SSE2")
   std::string eigen, cholmod, nlohmannJson, openmp, ancf;  ///< library versions
 };
 
@@ -68,18 +69,19 @@ struct BenchGrid {
 /// no observers), dt = 5e-4, 4 × 4 × 2 points.
 struct BenchOneElement {
   BenchKernel kernel;
-  double explicitStep = 0;       ///< one Simulation step, explicit (central difference) [s]
-  double explicitRatio = 0;      ///< explicitStep / kernel.force
-  double integratorStep = 0;     ///< ExplicitIntegrator::step alone [s]
-  double assembly = 0;           ///< its force assembly [s]
-  double massSolve = 0;          ///< its mass solve [s]
-  double newtonIteration = 0;    ///< one Newton iteration of an implicit Simulation step [s]
-  double newtonRatio = 0;        ///< newtonIteration / kernel.tangent
-  double newtonIterations = 0;   ///< per step
+  double explicitStep = 0;      ///< one Simulation step, explicit (central difference) [s]
+  double explicitRatio = 0;     ///< explicitStep / kernel.force
+  double integratorStep = 0;    ///< ExplicitIntegrator::step alone [s]
+  double assembly = 0;          ///< its force assembly [s]
+  double massSolve = 0;         ///< its mass solve [s]
+  double newtonIteration = 0;   ///< one Newton iteration of an implicit Simulation step [s]
+  double newtonRatio = 0;       ///< newtonIteration / kernel.tangent
+  double newtonIterations = 0;  ///< per step
 };
 
 /// The explicit step of the largest grid at each thread count (the thread count fixed: the
-/// assembly's ThreadGovernor off), and at the OpenMP maximum with the governor (the default).
+/// assembly's ThreadGovernor off), and at the OpenMP maximum with the governor (the default);
+/// wall time.
 struct BenchThreads {
   int n = 0, elements = 0;
   std::vector<int> threads;
