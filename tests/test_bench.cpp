@@ -158,3 +158,11 @@ TEST(Bench, BadArgumentsAreRefusedWithASentence) {
     EXPECT_NE(r.err.find("ancf bench"), std::string::npos) << r.err;
   }
 }
+
+TEST(Bench, HelpNamesEveryOptionAndTheCommandIsListed) {
+  const test::CliResult r = test::ancfCli({"bench", "--help"});
+  EXPECT_EQ(r.code, 0);
+  for (const cli::OptionSpec& o : cli::benchSpec().options) EXPECT_NE(r.out.find(o.name), std::string::npos) << o.name;
+  EXPECT_NE(test::ancfCli({"--help"}).out.find("bench"), std::string::npos);
+  EXPECT_NE(test::ancfCli({"bnech"}).err.find("did you mean \"bench\"?"), std::string::npos);
+}
