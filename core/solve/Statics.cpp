@@ -63,7 +63,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
                   const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history) {
   std::ostringstream hist;
   s.t = tau;
-  m.applyPrescribed(tau, s.e, nullptr, nullptr);
+  if (!st.keepPrescribed) m.applyPrescribed(tau, s.e, nullptr, nullptr);
   AssemblyRequest req;
   req.time = tau;
   req.statics = true;
@@ -116,7 +116,9 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       if (it == st.newton.maxIterations) break;
       ++rep.tangentEvaluations;
       assemble(m, pattern, s.e, req, forces);
+      throwIfStopRequested(st.newton.stop);
       if (!solver.factorize(forces.A)) break;
+      throwIfStopRequested(st.newton.stop);
       const VecX dx = solver.solve(-rf);
       // Converged also where the residual sits at its roundoff floor (stiff membranes far from
       // the origin): the Newton increment is then at the roundoff level of the coordinates.
@@ -129,6 +131,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       State trial = s;
       AssemblyResult trialForces;
       auto slopeAt = [&](double alpha, double& slope) {
+        throwIfStopRequested(st.newton.stop);
         trial.e = s.e;
         m.addFree(trial.e, dx, alpha);
         try {

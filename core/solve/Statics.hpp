@@ -14,6 +14,9 @@ struct StaticSettings {
   int maxCutbacks = 8;  ///< halvings of a load step that does not converge
   NewtonSettings newton{1e-9, 30};
   bool lineSearch = true;
+  /// The prescribed coordinates of the state already hold their values (a prescribed node of
+  /// StaticDrag.hpp): staticNewton leaves them as they are instead of setting them at τ.
+  bool keepPrescribed = false;
 };
 
 /// What steps a static analysis from one load level to the next (the plate's StaticSolver, or
@@ -53,7 +56,10 @@ class StaticSolver : public StaticStepper {
 };
 
 /// Converges one load level τ from s (s updated on success). False where Newton fails;
-/// history gets the relative residuals.
+/// history gets the relative residuals. Throws StopRequested where st.newton.stop is set: it is
+/// checked before every iteration, between the tangent's assembly and its factorization, after
+/// the factorization and before each line-search trial (a 128 × 128 plate spends seconds in
+/// each, issue 23); s is then part-way (callers pass a copy).
 bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s, double tau,
                   const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history);
 

@@ -1,0 +1,117 @@
+// A static equilibrium with a node's position prescribed (StaticDrag.hpp): the node's r
+// eliminated as a fixed coordinate, Newton of Statics.hpp at the full loads from the last
+// equilibrium, continuation in the prescribed displacement, reaction R = Q_k − Q_e on r.
+#include "StaticDrag.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "Format.hpp"
+
+namespace ancf {
+
+namespace {
+
+/// The scene's spec with the free components of node's r (and of each held node's) prescribed.
+ModelSpec withHeldNodes(const Model& m, int node, const std::vector<HeldNode>& held, std::array<bool, 3>& free) {
+  if (node < 0 || node >= m.mesh.nodeCount())
+    throw std::invalid_argument("static drag: node " + std::to_string(node) + " does not exist (the model has " +
+                                std::to_string(m.mesh.nodeCount()) + " nodes)");
+  ModelSpec spec = m.spec();
+  auto hold = [&](int n, std::array<bool, 3>* freeOut) {
+    for (int c = 0; c < 3; ++c) {
+      const bool f = m.freeIndex[positionIndex(n, c)] >= 0;
+      if (freeOut) (*freeOut)[c] = f;
+      if (f) spec.prescribed.push_back({positionIndex(n, c), TimeFunction{}});
+    }
+  };
+  hold(node, &free);
+  if (!(free[0] || free[1] || free[2]))
+    throw std::invalid_argument("static drag: the position of node " + std::to_string(node) +
+                                " is fixed by a constraint");
+  for (const HeldNode& h : held)
+    if (h.node != node && h.node >= 0 && h.node < m.mesh.nodeCount()) hold(h.node, nullptr);
+  return spec;
+}
+
+}  // namespace
+
+StaticDrag::StaticDrag(const Model& m, const VecX& equilibrium, int node, const std::vector<HeldNode>& held,
+                       StaticSettings st)
+    : node_(node), st_(st), maxStep_(0.5 * m.mesh.lengthScale()) {
+  model_ = std::make_unique<const Model>(Model::compile(withHeldNodes(m, node, held, free_)));
+  // The prescribed coordinates of the state hold their values (the target, the held positions,
+  // the scene's constraints at τ = 1): Newton must not overwrite them from the model's offsets.
+  st_.keepPrescribed = true;
+  state_.t = 1.0;
+  state_.e = equilibrium;
+  for (const HeldNode& h : held)
+    if (h.node != node && h.node >= 0 && h.node < m.mesh.nodeCount())
+      for (int c = 0; c < 3; ++c)
+        if (m.freeIndex[positionIndex(h.node, c)] >= 0) state_.e[positionIndex(h.node, c)] = h.position[c];
+  pattern_ = std::make_unique<SystemPattern>(*model_);
+  solver_ = std::make_unique<LinearSolver>(!model_->hasFollowerLoads(), st_.newton.linearSolver);
+  AssemblyRequest req;
+  req.time = 1.0;
+  req.statics = true;
+  req.allowInversion = st_.newton.allowInversion;
+  assemble(*model_, *pattern_, state_.e, req, forces_);
+}
+
+StaticDrag::~StaticDrag() = default;
+
+Vec3 StaticDrag::position() const { return state_.e.segment<3>(positionIndex(node_)); }
+
+Vec3 StaticDrag::reaction() const {
+  return forces_.Qk.segment<3>(positionIndex(node_)) - forces_.Qe.segment<3>(positionIndex(node_));
+}
+
+bool StaticDrag::solveAt(const Vec3& p, Report& rep) {
+  State trial = state_;
+  for (int c = 0; c < 3; ++c)
+    if (free_[c]) trial.e[positionIndex(node_, c)] = p[c];
+  StepReport step;
+  AssemblyResult forces;
+  const bool ok = staticNewton(*model_, *pattern_, *solver_, trial, 1.0, st_, step, forces, nullptr);
+  rep.newtonIterations += step.newtonIterations;
+  if (!ok) return false;
+  state_ = std::move(trial);
+  forces_ = std::move(forces);
+  rep.residual = step.residual;
+  ++rep.substeps;
+  return true;
+}
+
+StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop) {
+  st_.newton.stop = stop;
+  Report rep;
+  Vec3 to = position();
+  for (int c = 0; c < 3; ++c)
+    if (free_[c]) to[c] = target[c];
+  // Substeps of at most maxStep_; a substep that fails is halved (at most maxCutbacks times in
+  // a row), and the next grows back by 1.5 up to maxStep_.
+  double step = maxStep_;
+  int halvingsInARow = 0;
+  for (;;) {
+    const Vec3 from = position();
+    const double left = (to - from).norm();
+    if (left <= 1e-15 * std::max(1.0, to.norm()) && rep.substeps > 0) return rep;
+    const Vec3 p = left <= step ? to : Vec3(from + (step / left) * (to - from));
+    if (solveAt(p, rep)) {
+      if (p == to) return rep;
+      halvingsInARow = 0;
+      step = std::min(maxStep_, 1.5 * step);
+      continue;
+    }
+    if (++halvingsInARow > st_.maxCutbacks)
+      throw NumericalError(NumericalError::Kind::NewtonDiverged,
+                           "static drag: Newton did not converge moving node " + std::to_string(node_) + " by " +
+                               formatNumber((p - from).norm()) + " m after " + std::to_string(st_.maxCutbacks) +
+                               " halvings");
+    ++rep.halvings;
+    step = 0.5 * std::min(step, left);
+  }
+}
+
+}  // namespace ancf

@@ -1,0 +1,80 @@
+// A static equilibrium with one node's position prescribed (the GUI's static drag, issue 19):
+// the node's r is eliminated like any fixed coordinate (Model.hpp: constraints are eliminated
+// exactly), its value is the drag's target, and the equilibrium Q_k(e) = Q_e(e) of the free
+// coordinates (the scene's loads at their full level, τ = 1) is re-solved by the static Newton of
+// Statics.hpp warm-started from the last equilibrium. A target farther than maxStep from the
+// node's position, or one whose Newton fails, is reached by continuation in the prescribed
+// displacement: substeps p_k = p_0 + (k/n)(p − p_0), each halved where it does not converge.
+// The reaction is the force the prescription exerts on the plate at the node,
+//   R = Q_k − Q_e  on the node's three position coordinates  [N, world frame],
+// the constraint force of the eliminated coordinates (Lagrange's multiplier of r_node = p).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "Model.hpp"
+#include "State.hpp"
+#include "Statics.hpp"
+
+namespace ancf {
+
+/// A node whose position r is held at `position` [m] (a node kept where an earlier drag left it).
+struct HeldNode {
+  int node = 0;
+  Vec3 position = Vec3::Zero();
+};
+
+class StaticDrag {
+ public:
+  /// m: the scene's model (not kept: the drag compiles its own, with the node's r prescribed);
+  /// equilibrium: the last equilibrium at the full loads (the start of the drag); node: the node
+  /// dragged; held: nodes held where they are too. The components of r that a constraint already
+  /// fixes stay fixed (a simply supported node drags in its plane). Throws std::invalid_argument
+  /// where the node does not exist or every component of its r is fixed.
+  StaticDrag(const Model& m, const VecX& equilibrium, int node, const std::vector<HeldNode>& held = {},
+             StaticSettings st = {});
+  ~StaticDrag();
+  StaticDrag(const StaticDrag&) = delete;
+  StaticDrag& operator=(const StaticDrag&) = delete;
+
+  struct Report {
+    int substeps = 0;          ///< converged equilibria on the way (1: Newton went there directly)
+    int newtonIterations = 0;  ///< over all substeps and failed tries
+    int halvings = 0;          ///< substeps halved because Newton did not converge
+    double residual = 0;       ///< relative residual at the equilibrium reached
+  };
+  /// Prescribe the node's position `target` [m] (fixed components keep their values) and
+  /// re-solve from the last equilibrium. Throws StopRequested where stop is set (checked before
+  /// every Newton iteration, between the tangent's assembly and its factorization, and in the
+  /// line search): the equilibrium is then the last converged substep, on the way to target.
+  /// Throws NumericalError(NewtonDiverged) where a substep fails after all halvings (the last
+  /// equilibrium kept).
+  Report moveTo(const Vec3& target, StopFlag stop = nullptr);
+
+  /// The last converged equilibrium (all coordinates).
+  const VecX& equilibrium() const { return state_.e; }
+  int node() const { return node_; }
+  /// The node's r at the last equilibrium.
+  Vec3 position() const;
+  /// R = Q_k − Q_e on the node's r at the last equilibrium [N]: the force that holds the node
+  /// there (zero where the node sits where the loads alone would put it).
+  Vec3 reaction() const;
+  /// The model with the node's (and the held nodes') r prescribed.
+  const Model& model() const { return *model_; }
+  /// Largest distance [m] the prescribed point moves in one substep: half the largest element side.
+  double maxStep() const { return maxStep_; }
+
+ private:
+  bool solveAt(const Vec3& p, Report& rep);
+  std::unique_ptr<const Model> model_;
+  int node_;
+  std::array<bool, 3> free_{};  ///< components of r the scene leaves free (the ones the drag prescribes)
+  StaticSettings st_;
+  double maxStep_;
+  State state_;
+  std::unique_ptr<SystemPattern> pattern_;
+  std::unique_ptr<LinearSolver> solver_;
+  AssemblyResult forces_;  ///< at the last equilibrium
+};
+
+}  // namespace ancf
