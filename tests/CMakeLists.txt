@@ -119,7 +119,7 @@ if(TARGET ancf_ui)
   ancf_test(NAME test_ui SOURCES test_ui.cpp LIBS ancf_ui Qt6::Test OWN_MAIN DEPENDS ancf XVFB TEST_NAME ui_under_xvfb
             TIMEOUT 300 TSAN_TIMEOUT 3000)
   # The direct-manipulation maths and Save's scene writer, without a window or X.
-  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp LIBS ancf_ui
+  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp test_ui_static_drag_worker.cpp LIBS ancf_ui
             DEPENDS ancf ancf-gui TIMEOUT 120 TSAN_TIMEOUT 600)
 endif()
 

@@ -38,8 +38,7 @@ VecX finalState(const Scene& sc) {
 
 /// The clamped plate of scenes/clamped-plate-pressure.json on an n × n mesh.
 Scene clampedPlate(int n, std::vector<std::string> more = {}) {
-  std::vector<std::string> sets = {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n),
-                                   "output.points=[]"};
+  std::vector<std::string> sets = {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "output.points=[]"};
   sets.insert(sets.end(), more.begin(), more.end());
   return loadSceneFile(scenePath("clamped-plate-pressure"), sets);
 }

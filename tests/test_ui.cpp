@@ -33,6 +33,8 @@
 #include "MainWindow.hpp"
 #include "NodeEditor.hpp"
 #include "PullTool.hpp"
+#include "StaticDrag.hpp"
+#include "StaticDragTool.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
@@ -1344,6 +1346,81 @@ TEST(Gui, PlaybackDrawsTheRigidBodiesWhereTheSnapshotPutsThem) {
   const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
   std::filesystem::create_directories(dir);
   img.save(QString::fromStdString(dir + "/rigid-pendulum-playback.png"));
+}
+
+namespace {
+
+/// The clamped plate of scenes/clamped-plate-pressure.json on n × n, its static run finished and
+/// its equilibrium shown.
+Scene clampedPlate(int n) {
+  return loadSceneFile(
+      scenePath("clamped-plate-pressure"),
+      {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "output.points=[]", "loads[0].pressure=0.5"});
+}
+
+std::unique_ptr<ui::MainWindow> clampedPlateEquilibrium(int n) {
+  auto w = std::make_unique<ui::MainWindow>(clampedPlate(n));
+  w->show();
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(w.get(), 30000));
+  w->runAnalysis();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (w->worker().running() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) QTest::qWait(20);
+  w->poll();
+  EXPECT_TRUE(w->view()->waitForFrame());
+  return w;
+}
+
+}  // namespace
+
+TEST(Gui, StaticDragReachesTheEquilibriumOfThePrescribedNode) {
+  auto w = clampedPlateEquilibrium(8);
+  ui::PlateView* v = w->view();
+  ui::StaticDragTool* tool = w->staticDragTool();
+  ASSERT_NE(tool, nullptr);
+  ASSERT_TRUE(tool->available()) << w->statusText().toStdString();
+  const VecX start = v->state();  // the run's equilibrium under the pressure
+  const VecX shape0 = w->shape();
+  const int centre = 40;
+  const QPointF p0 = v->handleScreenPosition(centre, 0), to = p0 + QPointF(0, -60);
+  const QImage before = shot(*w, "static-drag-before");
+  const long undoBefore = w->undoStack().count();
+  dragInView(v, p0, to, Qt::NoModifier, 12);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !tool->dragging(); }, 60000));
+  // Kept: one undoable edit, the shape is the equilibrium with the centre where the mouse put it.
+  EXPECT_EQ(w->undoStack().count(), undoBefore + 1);
+  const VecX kept = w->shape();
+  const Vec3 target = kept.segment<3>(positionIndex(centre));
+  const Vec3 d = target - start.segment<3>(positionIndex(centre));
+  EXPECT_GT(d.norm(), 1e-3);
+  EXPECT_NEAR(d.dot(ui::viewDirection(v->viewProjection())), 0.0, 1e-9 * d.norm());  // in the view plane
+  const QPointF now = v->handleScreenPosition(centre, 0);
+  EXPECT_NEAR(now.x(), to.x(), 1e-3);
+  EXPECT_NEAR(now.y(), to.y(), 1e-3);
+  // Independent truth: the drag solved again, away from the GUI, from the run's equilibrium.
+  const Scene sc = clampedPlate(8);
+  StaticDrag truth(sc.model, start, centre);
+  truth.moveTo(target);
+  EXPECT_LT((truth.equilibrium() - kept).lpNorm<Eigen::Infinity>(), 1e-9 * d.norm());
+  // The rest followed: the centre's neighbour moved too, and the readout gives the reaction.
+  EXPECT_GT((kept - start).segment<3>(positionIndex(centre + 1)).norm(), 0.1 * d.norm());
+  ASSERT_NE(tool->shown(), nullptr);
+  EXPECT_LT((tool->shown()->reaction - truth.reaction()).norm(), 1e-6 * truth.reaction().norm());
+  EXPECT_NE(w->statusText().indexOf("reaction"), -1) << w->statusText().toStdString();
+  EXPECT_NE(w->statusText().indexOf(" N"), -1) << w->statusText().toStdString();
+  EXPECT_GT(tool->equilibriaShown(), 0);
+  EXPECT_NE(shot(*w, "static-drag-after"), before);
+  // Dragging the kept equilibrium again holds the first node where it was left; Shift on
+  // release springs back: nothing kept, the state before shown again.
+  ASSERT_TRUE(tool->available());
+  const int other = 30;
+  const QPointF q0 = v->handleScreenPosition(other, 0);
+  dragInView(v, q0, q0 + QPointF(30, 0), Qt::ShiftModifier, 6);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !tool->dragging(); }, 60000));
+  EXPECT_EQ(w->undoStack().count(), undoBefore + 1);
+  EXPECT_EQ(v->state(), kept);
+  // Undo: the shape before the drag.
+  w->undoStack().undo();
+  EXPECT_EQ(w->shape(), shape0);
 }
 
 int main(int argc, char** argv) {

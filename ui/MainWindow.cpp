@@ -14,6 +14,7 @@
 #include "EditRules.hpp"
 #include "MidSurface.hpp"
 #include "PullTool.hpp"
+#include "StaticDragTool.hpp"
 
 namespace ancf::ui {
 
@@ -174,6 +175,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
                        .arg(QString::fromStdString(scene_.name))
                        .arg(scene_.model.mesh.elementCount())
                        .arg(AnalysisSettings::kindName(scene_.analysis.kind)));
+  buildStaticDrag();
   view_->showState(shape_, 0.0);
   if (scene_.analysis.kind == AnalysisSettings::Kind::Static) view_->pipeline().setTimeLabel("load factor τ");
   connect(&timer_, &QTimer::timeout, this, &MainWindow::poll);
@@ -183,7 +185,8 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
 
 MainWindow::~MainWindow() {
   worker_.stop();
-  delete view_;  // before scene_ goes: the view's sampler reads scene_.model
+  delete staticDrag_;  // its worker's thread ends before scene_ goes
+  delete view_;        // before scene_ goes: the view's sampler reads scene_.model
 }
 
 void MainWindow::buildViewOptions(QMenu* viewMenu) {

@@ -54,6 +54,11 @@ class MainWindow : public QMainWindow {
   class PullTool* pullTool() {
     return pullTool_;
   }
+  /// The static drag (a plain drag of a node where a static scene's equilibrium is shown,
+  /// StaticDragTool.hpp).
+  class StaticDragTool* staticDragTool() {
+    return staticDrag_;
+  }
   class LivePlot* livePlot() {
     return plot_;
   }
@@ -104,6 +109,10 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildPlayback(QToolBar* tools);
+  /// The static drag's tool and its wiring (MainWindowDrag.cpp).
+  void buildStaticDrag();
+  /// The state shown is the equilibrium of a finished static run (its last frame, τ = 1).
+  bool staticEquilibriumShown() const;
   /// Playback speed: 0 as computed, else the multiple of real time; the clock restarts at the
   /// snapshot shown.
   double playbackSpeed() const;
@@ -153,6 +162,7 @@ class MainWindow : public QMainWindow {
   QLabel* panel_ = nullptr;
   class LivePlot* plot_ = nullptr;
   class PullTool* pullTool_ = nullptr;
+  class StaticDragTool* staticDrag_ = nullptr;
   QAction* playAction_ = nullptr;
   bool updatingSlider_ = false;
   QComboBox* speed_ = nullptr;

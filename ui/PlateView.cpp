@@ -23,10 +23,6 @@
 
 namespace ancf::ui {
 
-namespace {
-constexpr double kPickRadius = 9;  ///< pixels
-}
-
 void useVtkSurfaceFormat() {
   QSurfaceFormat fmt;
   fmt.setRenderableType(QSurfaceFormat::OpenGL);

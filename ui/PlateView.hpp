@@ -121,6 +121,11 @@ class PlateView : public QWidget {
     ~MouseHook() = default;
   };
   void setMouseHook(MouseHook* hook) { mouseHook_ = hook; }
+  MouseHook* mouseHook() const { return mouseHook_; }
+  /// The axis a node drag follows while X, Y or Z is held (0, 1, 2), or −1 (the view plane).
+  int heldAxis() const { return axis_; }
+  /// How near the mouse a handle is picked [pixels].
+  static constexpr double kPickRadius = 9;
   QString hoverText() const { return hoverText_; }
   /// Samples per element edge while dragging: at first about 10k points in all (≤ the full
   /// sampling), then adapted to the machine: one less (down to 2, and only while a frame has

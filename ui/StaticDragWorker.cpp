@@ -1,0 +1,121 @@
+// The static drag's solver thread (StaticDragWorker.hpp).
+#include "StaticDragWorker.hpp"
+
+#include <chrono>
+
+namespace ancf::ui {
+
+StaticDragWorker::~StaticDragWorker() { end(); }
+
+void StaticDragWorker::begin(const Model& m, const VecX& equilibrium, int node, std::vector<HeldNode> held,
+                             StaticSettings st) {
+  end();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = false;
+    targetSerial_ = 1;  // the first solve: the node held where it is
+    solvedSerial_ = 0;
+    target_ = equilibrium.segment<3>(positionIndex(node));
+  }
+  supersede_ = false;
+  reached_ = 0;
+  superseded_ = 0;
+  latest_.store(nullptr);
+  thread_ = std::thread(
+      [this, &m, equilibrium, node, held = std::move(held), st] { loop(m, equilibrium, node, held, st); });
+}
+
+void StaticDragWorker::moveTo(const Vec3& target) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    target_ = target;
+    ++targetSerial_;
+    supersede_ = true;
+  }
+  wake_.notify_all();
+}
+
+void StaticDragWorker::end() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+    supersede_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  done_.notify_all();
+}
+
+bool StaticDragWorker::idle() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return solvedSerial_ >= targetSerial_ || !thread_.joinable();
+}
+
+bool StaticDragWorker::waitIdle(double timeoutSeconds) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return done_.wait_for(lock, std::chrono::duration<double>(timeoutSeconds),
+                        [this] { return solvedSerial_ >= targetSerial_ || quit_; });
+}
+
+void StaticDragWorker::publish(const StaticDrag& d, const Vec3& target, bool reached, const StaticDrag::Report& rep,
+                               const std::string& error) {
+  auto s = std::make_shared<DragSolution>();
+  s->serial = ++serial_;
+  s->e = d.equilibrium();
+  s->node = d.node();
+  s->target = target;
+  s->position = d.position();
+  s->reaction = d.reaction();
+  s->reached = reached;
+  s->report = rep;
+  s->error = error;
+  latest_.store(std::move(s));
+}
+
+void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vector<HeldNode> held,
+                            StaticSettings st) {
+  std::unique_ptr<StaticDrag> drag;
+  std::string failure;
+  try {
+    drag = std::make_unique<StaticDrag>(m, equilibrium, node, held, st);  // the model's compile: off the UI thread
+  } catch (const std::exception& e) { failure = e.what(); }
+  for (;;) {
+    Vec3 target;
+    long serial = 0;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return quit_ || targetSerial_ > solvedSerial_; });
+      if (quit_) return;
+      target = target_;
+      serial = targetSerial_;
+      supersede_ = false;  // a target given from here on stops this solve
+    }
+    bool answered = true;
+    if (drag) {
+      try {
+        const StaticDrag::Report rep = drag->moveTo(target, &supersede_);
+        ++reached_;
+        publish(*drag, target, true, rep, "");
+      } catch (const StopRequested&) {
+        ++superseded_;
+        answered = false;
+        publish(*drag, target, false, {}, "");  // the substeps reached on the way
+      } catch (const std::exception& e) { publish(*drag, target, false, {}, e.what()); }
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (answered || !drag) solvedSerial_ = std::max(solvedSerial_, serial);
+    }
+    if (!drag && !failure.empty()) {
+      auto s = std::make_shared<DragSolution>();
+      s->serial = ++serial_;
+      s->e = equilibrium;
+      s->node = node;
+      s->error = failure;
+      latest_.store(std::move(s));
+    }
+    done_.notify_all();
+  }
+}
+
+}  // namespace ancf::ui
