@@ -5,7 +5,8 @@
 // the mean and worst time from a mouse move to the buffer swap of the frame that first shows
 // its recolored surface (latency), the worker's sampling time while dragging (coarse) and after
 // the release (full), the VTK render time at rest (and without handles, edges, arrows), and the
-// UI thread's time per mouse move. Then the three-element pendulum playing for 4 s.
+// UI thread's time per mouse move. Then the static drag of the 16 × 16 clamped plate's centre
+// (equilibria re-solved per second), and the three-element pendulum playing for 4 s.
 // Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui [SCENE ...]
 #include <QApplication>
 #include <QElapsedTimer>
@@ -18,6 +19,7 @@
 #include <iostream>
 
 #include "MainWindow.hpp"
+#include "StaticDragTool.hpp"
 #include "Scene.hpp"
 
 using namespace ancf;
@@ -165,6 +167,61 @@ int benchPlayback(const std::string& path) {
   return 0;
 }
 
+/// The static drag (issue 19) on the clamped plate refined to n × n: its static run finished,
+/// the centre node's dot dragged up and down along z (Z held) for 4 s by mouse moves every 8 ms:
+/// equilibria re-solved per second (each at the newest mouse position, superseded solves not
+/// counted), equilibria shown per second, Newton iterations per equilibrium.
+int benchStaticDrag(const std::string& path, int n) {
+  ui::MainWindow w(loadSceneFile(path, {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n),
+                                        "output.points=[]", "loads[0].pressure=0.5"}));
+  w.resize(1280, 720 + 260);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  ui::PlateView* v = w.view();
+  v->setMinimumSize(1280, 720);
+  w.runAnalysis();
+  while (w.worker().running()) QTest::qWait(20);
+  w.poll();
+  v->waitForFrame();
+  ui::StaticDragTool* tool = w.staticDragTool();
+  if (!tool->available()) {
+    std::cerr << "static drag: the equilibrium is not shown (" << w.statusText().toStdString() << ")\n";
+    return 1;
+  }
+  const int node = (n + 1) * (n + 1) / 2;  // the centre
+  const QPointF centre = v->handleScreenPosition(node, 0);
+  QTest::keyPress(v, Qt::Key_Z);
+  send(v, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  int k = 0;
+  long iterations = 0, lastSerial = 0;
+  QTimer mouse;
+  QObject::connect(&mouse, &QTimer::timeout, [&] {
+    const double a = 2 * M_PI * (++k) / 250.0;  // up and down, 2 s a period
+    send(v, QEvent::MouseMove, centre + QPointF(0, -60 * std::sin(a)), Qt::NoButton, Qt::LeftButton);
+    if (const auto s = tool->worker().newest(); s && s->serial != lastSerial && s->reached) {
+      lastSerial = s->serial;
+      iterations += s->report.newtonIterations;
+    }
+  });
+  const long shown0 = tool->equilibriaShown();
+  const auto t0 = Clock::now();
+  mouse.start(8);
+  QTest::qWait(4000);
+  mouse.stop();
+  const double s = seconds(t0, Clock::now());
+  const long reached = tool->worker().reached(), superseded = tool->worker().superseded();
+  const long shown = tool->equilibriaShown() - shown0;
+  send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
+  QTest::keyRelease(v, Qt::Key_Z);
+  while (tool->dragging()) QTest::qWait(10);
+  std::cout << "static drag of the centre of the " << n << "x" << n << " clamped plate (" << w.editor()->rowCount()
+            << " nodes) for " << s << " s, " << k << " mouse moves: " << reached / s
+            << " equilibria re-solved per second (" << superseded << " solves superseded by a newer move), "
+            << shown / s << " shown per second, " << (lastSerial ? double(iterations) / std::max(1L, reached) : 0)
+            << " Newton iterations per equilibrium\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -172,6 +229,8 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   std::string here = __FILE__;  // …/tests/bench/bench_gui.cpp (CMake passes absolute paths)
   const std::string scenes = here.substr(0, here.rfind("/tests/bench/")) + "/scenes/";
+  if (argc > 2 && std::string(argv[1]) == "--static-drag")
+    return benchStaticDrag(scenes + "clamped-plate-pressure.json", std::stoi(argv[2]));
   if (argc > 1) {
     for (int i = 1; i < argc; ++i)
       if (bench(argv[i], -1)) return 1;
@@ -179,5 +238,6 @@ int main(int argc, char** argv) {
   }
   if (bench(scenes + "fig2a-reconstruction.json", 1)) return 1;
   if (bench(scenes + "clamped-plate-pressure.json", -1)) return 1;
+  if (benchStaticDrag(scenes + "clamped-plate-pressure.json", 16)) return 1;
   return benchPlayback(scenes + "pendulum-3element.json");
 }
