@@ -14,7 +14,8 @@ bool MainWindow::staticEquilibriumShown() const {
 }
 
 void MainWindow::buildStaticDrag() {
-  staticDrag_ = StaticDragTool::install(view_, scene_.model, [this] { return staticEquilibriumShown(); }, this);
+  staticDrag_ = StaticDragTool::install(
+      view_, scene_.model, [this] { return staticEquilibriumShown(); }, this);
   connect(staticDrag_, &StaticDragTool::message, status_, &QLabel::setText);
   connect(staticDrag_, &StaticDragTool::kept, this, [this](const VecX&, const VecX& after, int node) {
     const QString said = status_->text();

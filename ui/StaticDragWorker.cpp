@@ -5,6 +5,14 @@
 
 namespace ancf::ui {
 
+namespace {
+
+long long nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
 StaticDragWorker::~StaticDragWorker() { end(); }
 
 void StaticDragWorker::begin(const Model& m, const VecX& equilibrium, int node, std::vector<HeldNode> held,
@@ -21,8 +29,8 @@ void StaticDragWorker::begin(const Model& m, const VecX& equilibrium, int node, 
   reached_ = 0;
   superseded_ = 0;
   latest_.store(nullptr);
-  thread_ = std::thread(
-      [this, &m, equilibrium, node, held = std::move(held), st] { loop(m, equilibrium, node, held, st); });
+  thread_ =
+      std::thread([this, &m, equilibrium, node, held = std::move(held), st] { loop(m, equilibrium, node, held, st); });
 }
 
 void StaticDragWorker::moveTo(const Vec3& target) {
@@ -30,7 +38,8 @@ void StaticDragWorker::moveTo(const Vec3& target) {
     std::lock_guard<std::mutex> lock(mutex_);
     target_ = target;
     ++targetSerial_;
-    supersede_ = true;
+    const long long started = solveStart_.load();
+    if (started && nowNs() - started > static_cast<long long>(kSupersedeAfter * 1e9)) supersede_ = true;
   }
   wake_.notify_all();
 }
@@ -72,8 +81,7 @@ void StaticDragWorker::publish(const StaticDrag& d, const Vec3& target, bool rea
   latest_.store(std::move(s));
 }
 
-void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vector<HeldNode> held,
-                            StaticSettings st) {
+void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vector<HeldNode> held, StaticSettings st) {
   std::unique_ptr<StaticDrag> drag;
   std::string failure;
   try {
@@ -88,7 +96,8 @@ void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vec
       if (quit_) return;
       target = target_;
       serial = targetSerial_;
-      supersede_ = false;  // a target given from here on stops this solve
+      supersede_ = false;  // a target given from here on may stop this solve
+      solveStart_ = nowNs();
     }
     bool answered = true;
     if (drag) {
@@ -104,6 +113,7 @@ void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vec
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      solveStart_ = 0;
       if (answered || !drag) solvedSerial_ = std::max(solvedSerial_, serial);
     }
     if (!drag && !failure.empty()) {

@@ -2,9 +2,11 @@
 // gives the newest target of the dragged node, the thread re-solves the equilibrium with the node
 // there (core/solve/StaticDrag.hpp, warm-started from the last one), and publishes each
 // equilibrium it reaches as an immutable snapshot; the UI takes the newest. A newer target
-// supersedes the solve in progress: it sets the solve's stop flag, which Newton checks between
-// its iterations (and between assembly, factorization and line search), and the thread goes on
-// from the last converged substep towards the newer target. No lock is held while computing.
+// supersedes a solve that has run longer than kSupersedeAfter: it sets the solve's stop flag,
+// which Newton checks between its iterations (and between assembly, factorization and line
+// search), and the thread goes on from the last converged substep towards the newer target. A
+// shorter solve finishes first (a mouse reports every 8 ms: superseding every solve younger than
+// that would starve them all), then the newest target is solved. No lock is held while computing.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -21,19 +23,21 @@ namespace ancf::ui {
 
 /// One equilibrium of the drag, as the worker published it.
 struct DragSolution {
-  long serial = 0;                ///< 1, 2, … in publication order
-  VecX e;                         ///< the equilibrium (all coordinates)
-  int node = -1;                  ///< the dragged node
-  Vec3 target = Vec3::Zero();     ///< the target being solved for when it was published
-  Vec3 position = Vec3::Zero();   ///< where the node is in e (target, or on the way there)
-  Vec3 reaction = Vec3::Zero();   ///< R = Q_k − Q_e on the node's r [N] (StaticDrag::reaction)
-  bool reached = false;           ///< e is the equilibrium at target (not a substep on the way)
-  StaticDrag::Report report;      ///< of the solve that reached it
-  std::string error;              ///< where the solve failed: why (e is then the last equilibrium)
+  long serial = 0;               ///< 1, 2, … in publication order
+  VecX e;                        ///< the equilibrium (all coordinates)
+  int node = -1;                 ///< the dragged node
+  Vec3 target = Vec3::Zero();    ///< the target being solved for when it was published
+  Vec3 position = Vec3::Zero();  ///< where the node is in e (target, or on the way there)
+  Vec3 reaction = Vec3::Zero();  ///< R = Q_k − Q_e on the node's r [N] (StaticDrag::reaction)
+  bool reached = false;          ///< e is the equilibrium at target (not a substep on the way)
+  StaticDrag::Report report;     ///< of the solve that reached it
+  std::string error;             ///< where the solve failed: why (e is then the last equilibrium)
 };
 
 class StaticDragWorker {
  public:
+  /// A solve older than this is stopped by a newer target [s].
+  static constexpr double kSupersedeAfter = 0.05;
   StaticDragWorker() = default;
   ~StaticDragWorker();
   StaticDragWorker(const StaticDragWorker&) = delete;
@@ -41,8 +45,7 @@ class StaticDragWorker {
 
   /// Begin a drag of node from equilibrium (the model must outlive the drag), the held nodes held
   /// where they are; the first solve holds the node where it is. Ends a drag in progress first.
-  void begin(const Model& m, const VecX& equilibrium, int node, std::vector<HeldNode> held = {},
-             StaticSettings st = {});
+  void begin(const Model& m, const VecX& equilibrium, int node, std::vector<HeldNode> held = {}, StaticSettings st = {});
   /// The newest target of the node [m] (supersedes the one being solved for).
   void moveTo(const Vec3& target);
   /// Stop the solve in progress and end the thread (the snapshots stay).
@@ -66,11 +69,12 @@ class StaticDragWorker {
   std::thread thread_;
   mutable std::mutex mutex_;  ///< the target handshake only; never held while computing
   mutable std::condition_variable wake_, done_;
-  Vec3 target_ = Vec3::Zero();  ///< guarded by mutex_
-  long targetSerial_ = 0;       ///< guarded by mutex_: targets given
-  long solvedSerial_ = 0;       ///< guarded by mutex_: the newest target answered
-  bool quit_ = false;           ///< guarded by mutex_
-  std::atomic<bool> supersede_{false};  ///< the running solve's stop flag
+  Vec3 target_ = Vec3::Zero();            ///< guarded by mutex_
+  long targetSerial_ = 0;                 ///< guarded by mutex_: targets given
+  long solvedSerial_ = 0;                 ///< guarded by mutex_: the newest target answered
+  bool quit_ = false;                     ///< guarded by mutex_
+  std::atomic<bool> supersede_{false};    ///< the running solve's stop flag
+  std::atomic<long long> solveStart_{0};  ///< steady-clock ns when the running solve began (0: none)
   std::atomic<long> reached_{0}, superseded_{0};
   long serial_ = 0;  ///< worker thread only
   SharedSlot<const DragSolution> latest_;
