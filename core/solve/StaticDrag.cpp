@@ -105,10 +105,10 @@ StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop) {
       continue;
     }
     if (++halvingsInARow > st_.maxCutbacks)
-      throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                           "static drag: Newton did not converge moving node " + std::to_string(node_) + " by " +
-                               formatNumber((p - from).norm()) + " m after " + std::to_string(st_.maxCutbacks) +
-                               " halvings");
+      throw NumericalError(NumericalError::Kind::NewtonDiverged, "static drag: Newton did not converge moving node " +
+                                                                     std::to_string(node_) + " by " +
+                                                                     formatNumber((p - from).norm()) + " m after " +
+                                                                     std::to_string(st_.maxCutbacks) + " halvings");
     ++rep.halvings;
     step = 0.5 * std::min(step, left);
   }
