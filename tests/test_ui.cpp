@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <QTest>
 #include <chrono>
@@ -1421,6 +1422,27 @@ TEST(Gui, StaticDragReachesTheEquilibriumOfThePrescribedNode) {
   // Undo: the shape before the drag.
   w->undoStack().undo();
   EXPECT_EQ(w->shape(), shape0);
+}
+
+TEST(Gui, ClosingDuringALongStaticRunHidesTheWindowAtOnceAndStops) {
+  // Issue 23, item 28: a 32 x 32 static run in a hundred load steps, closed while it computes.
+  ui::MainWindow w(loadSceneFile(scenePath("clamped-plate-pressure"),
+                                 {"mesh.nx=32", "mesh.ny=32", "output.points=[]", "analysis.steps=100"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.runAnalysis();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.worker().newest() != nullptr; }, 60000));  // in its Newton iterations
+  ASSERT_TRUE(w.worker().running());
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_TRUE(w.close());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The window went and said why before the stop was answered (a hidden window with this line:
+  // closeEvent hides it before it waits for the solver).
+  EXPECT_TRUE(w.isHidden());
+  EXPECT_TRUE(w.statusText().startsWith("closing: stopping the analysis")) << w.statusText().toStdString();
+  EXPECT_FALSE(w.worker().running());
+  EXPECT_EQ(w.worker().lastStatus(), "stopped");
+  std::cout << "closed a 32 x 32 static run in " << s << " s\n";
 }
 
 int main(int argc, char** argv) {

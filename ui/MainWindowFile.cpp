@@ -256,6 +256,12 @@ void MainWindow::newFlatPlate() {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (discardConfirmed_ || undo_.isClean()) {
+    if (worker_.running()) {
+      // Feedback at once (issue 23, item 28): the window goes while the solver answers the stop,
+      // within one assembly, factorization or line-search trial of its Newton iteration.
+      status_->setText("closing: stopping the analysis…");
+      hide();
+    }
     worker_.stop();
     e->accept();
     return;
