@@ -254,6 +254,8 @@ void MainWindow::showHelp() {
                               "  drag a node (dot): r in the view plane; hold X, Y or Z: along that axis\n"
                               "  drag an arrow tip: the gradient on a sphere around its node\n"
                               "    Shift: its length only;  Ctrl: snapped to 0.05\n"
+                              "  a static run's equilibrium shown: drag a node to prescribe it, the equilibrium follows\n"
+                              "    (release keeps it, Shift on release or Esc springs back)\n"
                               "  grey squares: fixed by a constraint (not draggable)\n"
                               "  drag elsewhere: rotate;  Shift+drag: pan;  wheel: zoom\n"
                               "  F: fit view;  1 2 3 4: iso, top, front, side\n"
