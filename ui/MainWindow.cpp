@@ -248,24 +248,25 @@ void MainWindow::setDeformationScale(double s) {
 }
 
 void MainWindow::showHelp() {
-  auto* box = new QMessageBox(QMessageBox::Information, "ancf-gui: mouse and keys",
-                              "In the view\n"
-                              "  hover a handle: its node, vector and value\n"
-                              "  drag a node (dot): r in the view plane; hold X, Y or Z: along that axis\n"
-                              "  drag an arrow tip: the gradient on a sphere around its node\n"
-                              "    Shift: its length only;  Ctrl: snapped to 0.05\n"
-                              "  a static run's equilibrium shown: drag a node to prescribe it, the equilibrium follows\n"
-                              "    (release keeps it, Shift on release or Esc springs back)\n"
-                              "  grey squares: fixed by a constraint (not draggable)\n"
-                              "  drag elsewhere: rotate;  Shift+drag: pan;  wheel: zoom\n"
-                              "  F: fit view;  1 2 3 4: iso, top, front, side\n"
-                              "  View menu: node labels, constraints, loads, thickness, deformation scale\n"
-                              "  (handles drag only at deformation ×1);  map box: the color map\n\n"
-                              "In the table: type a value, or middle-drag (Ctrl+left-drag) a cell sideways\n\n"
-                              "Space: play / pause;  the time slider scrubs the stored snapshots\n"
-                              "Ctrl+Z: undo;  Ctrl+Shift+Z or Ctrl+Y: redo\n"
-                              "Ctrl+O: open;  Ctrl+S: save;  Ctrl+Shift+S: save as;  Ctrl+Q: quit;  F1: this help",
-                              QMessageBox::Close, this);
+  auto* box =
+      new QMessageBox(QMessageBox::Information, "ancf-gui: mouse and keys",
+                      "In the view\n"
+                      "  hover a handle: its node, vector and value\n"
+                      "  drag a node (dot): r in the view plane; hold X, Y or Z: along that axis\n"
+                      "  drag an arrow tip: the gradient on a sphere around its node\n"
+                      "    Shift: its length only;  Ctrl: snapped to 0.05\n"
+                      "  a static run's equilibrium shown: drag a node to prescribe it, the equilibrium follows\n"
+                      "    (release keeps it, Shift on release or Esc springs back)\n"
+                      "  grey squares: fixed by a constraint (not draggable)\n"
+                      "  drag elsewhere: rotate;  Shift+drag: pan;  wheel: zoom\n"
+                      "  F: fit view;  1 2 3 4: iso, top, front, side\n"
+                      "  View menu: node labels, constraints, loads, thickness, deformation scale\n"
+                      "  (handles drag only at deformation ×1);  map box: the color map\n\n"
+                      "In the table: type a value, or middle-drag (Ctrl+left-drag) a cell sideways\n\n"
+                      "Space: play / pause;  the time slider scrubs the stored snapshots\n"
+                      "Ctrl+Z: undo;  Ctrl+Shift+Z or Ctrl+Y: redo\n"
+                      "Ctrl+O: open;  Ctrl+S: save;  Ctrl+Shift+S: save as;  Ctrl+Q: quit;  F1: this help",
+                      QMessageBox::Close, this);
   box->setObjectName("help");
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->setModal(false);
