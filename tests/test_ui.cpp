@@ -1385,18 +1385,18 @@ TEST(Gui, StaticDragReachesTheEquilibriumOfThePrescribedNode) {
   const QPointF p0 = v->handleScreenPosition(centre, 0), to = p0 + QPointF(0, -60);
   const QImage before = shot(*w, "static-drag-before");
   const long undoBefore = w->undoStack().count();
+  QTest::keyPress(v, Qt::Key_Z);  // along z
   dragInView(v, p0, to, Qt::NoModifier, 12);
+  QTest::keyRelease(v, Qt::Key_Z);
   ASSERT_TRUE(QTest::qWaitFor([&] { return !tool->dragging(); }, 60000));
   // Kept: one undoable edit, the shape is the equilibrium with the centre where the mouse put it.
   EXPECT_EQ(w->undoStack().count(), undoBefore + 1);
   const VecX kept = w->shape();
   const Vec3 target = kept.segment<3>(positionIndex(centre));
   const Vec3 d = target - start.segment<3>(positionIndex(centre));
-  EXPECT_GT(d.norm(), 1e-3);
-  EXPECT_NEAR(d.dot(ui::viewDirection(v->viewProjection())), 0.0, 1e-9 * d.norm());  // in the view plane
-  const QPointF now = v->handleScreenPosition(centre, 0);
-  EXPECT_NEAR(now.x(), to.x(), 1e-3);
-  EXPECT_NEAR(now.y(), to.y(), 1e-3);
+  EXPECT_GT(d.z(), 1e-3);  // up, as the mouse went
+  EXPECT_NEAR(d.x(), 0.0, 1e-12);
+  EXPECT_NEAR(d.y(), 0.0, 1e-12);
   // Independent truth: the drag solved again, away from the GUI, from the run's equilibrium.
   const Scene sc = clampedPlate(8);
   StaticDrag truth(sc.model, start, centre);
