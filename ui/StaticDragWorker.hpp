@@ -2,7 +2,7 @@
 // gives the newest target of the dragged node, the thread re-solves the equilibrium with the node
 // there (core/solve/StaticDrag.hpp, warm-started from the last one), and publishes each
 // equilibrium it reaches as an immutable snapshot; the UI takes the newest. A newer target
-// supersedes a solve that has run longer than kSupersedeAfter: it sets the solve's stop flag,
+// supersedes a solve that has run longer than kSupersedeAfter (1 s: a long continuation): it sets the solve's stop flag,
 // which Newton checks between its iterations (and between assembly, factorization and line
 // search), and the thread goes on from the last converged substep towards the newer target. A
 // shorter solve finishes first (a mouse reports every 8 ms: superseding every solve younger than
@@ -37,7 +37,7 @@ struct DragSolution {
 class StaticDragWorker {
  public:
   /// A solve older than this is stopped by a newer target [s].
-  static constexpr double kSupersedeAfter = 0.05;
+  static constexpr double kSupersedeAfter = 1.0;
   StaticDragWorker() = default;
   ~StaticDragWorker();
   StaticDragWorker(const StaticDragWorker&) = delete;
