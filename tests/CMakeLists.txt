@@ -70,6 +70,7 @@ ancf_test(NAME test_dynamics SOURCES test_dynamics.cpp)
 ancf_test(NAME test_solvers SOURCES test_solvers.cpp)
 ancf_test(NAME test_study SOURCES test_study.cpp)
 ancf_test(NAME test_statics SOURCES test_statics.cpp)
+ancf_test(NAME test_static_drag SOURCES test_static_drag.cpp)
 ancf_test(NAME test_multibody SOURCES test_multibody.cpp)
 ancf_test(NAME test_multibody_southwell SOURCES test_multibody_southwell.cpp LONG_FILTER "MultibodySouthwellLong.*")
 ancf_test(NAME test_moment_load SOURCES test_moment_load.cpp)
@@ -119,7 +120,7 @@ if(TARGET ancf_ui)
   ancf_test(NAME test_ui SOURCES test_ui.cpp LIBS ancf_ui Qt6::Test OWN_MAIN DEPENDS ancf XVFB TEST_NAME ui_under_xvfb
             TIMEOUT 300 TSAN_TIMEOUT 3000)
   # The direct-manipulation maths and Save's scene writer, without a window or X.
-  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp LIBS ancf_ui
+  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp test_ui_static_drag_worker.cpp LIBS ancf_ui
             DEPENDS ancf ancf-gui TIMEOUT 120 TSAN_TIMEOUT 600)
 endif()
 

@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <QTest>
 #include <chrono>
@@ -33,6 +34,8 @@
 #include "MainWindow.hpp"
 #include "NodeEditor.hpp"
 #include "PullTool.hpp"
+#include "StaticDrag.hpp"
+#include "StaticDragTool.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
@@ -1344,6 +1347,102 @@ TEST(Gui, PlaybackDrawsTheRigidBodiesWhereTheSnapshotPutsThem) {
   const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out/ui";
   std::filesystem::create_directories(dir);
   img.save(QString::fromStdString(dir + "/rigid-pendulum-playback.png"));
+}
+
+namespace {
+
+/// The clamped plate of scenes/clamped-plate-pressure.json on n × n, its static run finished and
+/// its equilibrium shown.
+Scene clampedPlate(int n) {
+  return loadSceneFile(
+      scenePath("clamped-plate-pressure"),
+      {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "output.points=[]", "loads[0].pressure=0.5"});
+}
+
+std::unique_ptr<ui::MainWindow> clampedPlateEquilibrium(int n) {
+  auto w = std::make_unique<ui::MainWindow>(clampedPlate(n));
+  w->show();
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(w.get(), 30000));
+  w->runAnalysis();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (w->worker().running() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) QTest::qWait(20);
+  w->poll();
+  EXPECT_TRUE(w->view()->waitForFrame());
+  return w;
+}
+
+}  // namespace
+
+TEST(Gui, StaticDragReachesTheEquilibriumOfThePrescribedNode) {
+  auto w = clampedPlateEquilibrium(8);
+  ui::PlateView* v = w->view();
+  ui::StaticDragTool* tool = w->staticDragTool();
+  ASSERT_NE(tool, nullptr);
+  ASSERT_TRUE(tool->available()) << w->statusText().toStdString();
+  const VecX start = v->state();  // the run's equilibrium under the pressure
+  const VecX shape0 = w->shape();
+  const int centre = 40;
+  const QPointF p0 = v->handleScreenPosition(centre, 0), to = p0 + QPointF(0, -60);
+  const QImage before = shot(*w, "static-drag-before");
+  const long undoBefore = w->undoStack().count();
+  QTest::keyPress(v, Qt::Key_Z);  // along z
+  dragInView(v, p0, to, Qt::NoModifier, 12);
+  QTest::keyRelease(v, Qt::Key_Z);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !tool->dragging(); }, 60000));
+  // Kept: one undoable edit, the shape is the equilibrium with the centre where the mouse put it.
+  EXPECT_EQ(w->undoStack().count(), undoBefore + 1);
+  const VecX kept = w->shape();
+  const Vec3 target = kept.segment<3>(positionIndex(centre));
+  const Vec3 d = target - start.segment<3>(positionIndex(centre));
+  EXPECT_GT(d.z(), 1e-3);  // up, as the mouse went
+  EXPECT_NEAR(d.x(), 0.0, 1e-12);
+  EXPECT_NEAR(d.y(), 0.0, 1e-12);
+  // Independent truth: the drag solved again, away from the GUI, from the run's equilibrium.
+  const Scene sc = clampedPlate(8);
+  StaticDrag truth(sc.model, start, centre);
+  truth.moveTo(target);
+  EXPECT_LT((truth.equilibrium() - kept).lpNorm<Eigen::Infinity>(), 1e-9 * d.norm());
+  // The rest followed: the centre's neighbour moved too, and the readout gives the reaction.
+  EXPECT_GT((kept - start).segment<3>(positionIndex(centre + 1)).norm(), 0.1 * d.norm());
+  ASSERT_NE(tool->shown(), nullptr);
+  EXPECT_LT((tool->shown()->reaction - truth.reaction()).norm(), 1e-6 * truth.reaction().norm());
+  EXPECT_NE(w->statusText().indexOf("reaction"), -1) << w->statusText().toStdString();
+  EXPECT_NE(w->statusText().indexOf(" N"), -1) << w->statusText().toStdString();
+  EXPECT_GT(tool->equilibriaShown(), 0);
+  EXPECT_NE(shot(*w, "static-drag-after"), before);
+  // Dragging the kept equilibrium again holds the first node where it was left; Shift on
+  // release springs back: nothing kept, the state before shown again.
+  ASSERT_TRUE(tool->available());
+  const int other = 30;
+  const QPointF q0 = v->handleScreenPosition(other, 0);
+  dragInView(v, q0, q0 + QPointF(30, 0), Qt::ShiftModifier, 6);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !tool->dragging(); }, 60000));
+  EXPECT_EQ(w->undoStack().count(), undoBefore + 1);
+  EXPECT_EQ(v->state(), kept);
+  // Undo: the shape before the drag.
+  w->undoStack().undo();
+  EXPECT_EQ(w->shape(), shape0);
+}
+
+TEST(Gui, ClosingDuringALongStaticRunHidesTheWindowAtOnceAndStops) {
+  // Issue 23, item 28: a 32 x 32 static run in a hundred load steps, closed while it computes.
+  ui::MainWindow w(loadSceneFile(scenePath("clamped-plate-pressure"),
+                                 {"mesh.nx=32", "mesh.ny=32", "output.points=[]", "analysis.steps=100"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.runAnalysis();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.worker().newest() != nullptr; }, 60000));  // in its Newton iterations
+  ASSERT_TRUE(w.worker().running());
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_TRUE(w.close());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The window went and said why before the stop was answered (a hidden window with this line:
+  // closeEvent hides it before it waits for the solver).
+  EXPECT_TRUE(w.isHidden());
+  EXPECT_TRUE(w.statusText().startsWith("closing: stopping the analysis")) << w.statusText().toStdString();
+  EXPECT_FALSE(w.worker().running());
+  EXPECT_EQ(w.worker().lastStatus(), "stopped");
+  std::cout << "closed a 32 x 32 static run in " << s << " s\n";
 }
 
 int main(int argc, char** argv) {
