@@ -74,6 +74,12 @@ const CommandSpec& runSpec() {
         "mid-surface to a target point that the GUI's Ctrl+drag gives) to this run of an explicit or implicit "
         "analysis: the run is bit-identical to the one recorded, and writes its pulls.csv again. Not with --resume "
         "(a checkpoint carries its pulls)."},
+       {"--replay-edits", "FILE",
+        "Apply the live edits of FILE (an edits.csv that a run with edits wrote, or the GUI's Save run record: "
+        "t,edit,value_1,value_2,value_3 with edit gravity (g_x, g_y, g_z), load_scale (s) or damping (alpha, beta)) "
+        "to this run of an explicit or implicit analysis, each from the first step at or after its t: with the same "
+        "--replay-pulls the run is bit-identical to the one recorded, and writes its edits.csv again. Not with "
+        "--resume (a checkpoint carries its edits)."},
        kSetOption,
        {"--quiet", "", "No progress line on stderr (without it, one is shown when stderr is a terminal)."}},
       "Runs the scene's analysis (kinematic, static, explicit or implicit), or continues a checkpointed run, and "
@@ -136,7 +142,7 @@ const CommandSpec& helpSpec() {
 }
 
 struct SceneArgs {
-  std::string scene, outDir, vtkDir, resumeDir, replayPulls;
+  std::string scene, outDir, vtkDir, resumeDir, replayPulls, replayEdits;
   std::vector<std::string> sets;
   bool quiet = false, plots = false;
   double checkpointEvery = 0;
@@ -151,6 +157,7 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, const Comm
   sa.vtkDir = p.value("--vtk");
   sa.resumeDir = p.value("--resume");
   sa.replayPulls = p.value("--replay-pulls");
+  sa.replayEdits = p.value("--replay-edits");
   sa.quiet = p.has("--quiet");
   sa.plots = p.has("--plots");
   if (p.has("--checkpoint-every")) {
@@ -171,8 +178,9 @@ bool parseSceneArgs(const std::vector<std::string>& a, SceneArgs& sa, const Comm
           << sa.outDir << "\n";
       return false;
     }
-    if (!sa.replayPulls.empty()) {
-      err << "ancf " << a[0] << ": --replay-pulls is not available with --resume (the checkpoint carries its pulls)\n";
+    if (!sa.replayPulls.empty() || !sa.replayEdits.empty()) {
+      err << "ancf " << a[0] << ": --replay-pulls and --replay-edits are not available with --resume (the checkpoint "
+          << "carries its pulls and edits)\n";
       return false;
     }
     if (!sa.vtkDir.empty() || sa.plots) {
@@ -210,6 +218,7 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
   opt.stop = signals.flag();
   opt.checkpointEvery = sa.checkpointEvery;
   if (!sa.replayPulls.empty()) opt.pulls = readPullsCsv(sa.replayPulls);
+  if (!sa.replayEdits.empty()) opt.edits = readEditsCsv(sa.replayEdits);
   opt.observers.push_back(&progress);
   PaceWarning pace(err);
   opt.observers.push_back(&pace);

@@ -39,7 +39,7 @@ ancf_core_layer(sample SOURCES sample/MidSurface.cpp sample/Outline.cpp sample/P
 ancf_core_layer(scene SOURCES scene/SceneSpec.cpp scene/Scene.cpp scene/CurvedMesh.cpp scene/MultibodyScene.cpp
   scene/Eval.cpp scene/SceneWrite.cpp USES ancf_multibody ancf_sample nlohmann_json::nlohmann_json)
 ancf_core_layer(run SOURCES run/RunSummary.cpp run/EnergyAccount.cpp run/Simulation.cpp run/Outputs.cpp
-  run/Checkpoint.cpp run/OutputLock.cpp run/OutputFolder.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp run/PullsCsv.cpp
+  run/Checkpoint.cpp run/OutputLock.cpp run/OutputFolder.cpp run/SpaceReserve.cpp run/Run.cpp run/Study.cpp run/SceneModes.cpp run/PullsCsv.cpp run/LiveEdits.cpp
   USES ancf_scene)
 
 # The one library the rest of the project links, and the one installed (ancf::core, its install rules below):

@@ -71,7 +71,7 @@ struct HandleOverlay::Impl {
   std::vector<HandleMark> marks;
   std::vector<int> slot;  ///< index of each mark in free or fixed
   int highlighted = -1, selectedIndex = -1;
-  vtkSmartPointer<vtkTextActor> legend[4];
+  bool hasFixed = false;
 
   explicit Impl(vtkRenderer* scene) {
     layer->SetLayer(1);
@@ -83,26 +83,6 @@ struct HandleOverlay::Impl {
     layer->AddActor(highlight.actor);
     layer->AddActor(marker.actor);
     marker.finish();
-    const char* text[4] = {"o  node r", "->  r_x", "->  r_y", "->  r_z"};
-    for (int q = 0; q < 4; ++q) {
-      legend[q] = vtkSmartPointer<vtkTextActor>::New();
-      legend[q]->SetInput(text[q]);
-      vtkTextProperty* p = legend[q]->GetTextProperty();
-      p->SetColor(kColor[q][0] / 255.0, kColor[q][1] / 255.0, kColor[q][2] / 255.0);
-      p->SetFontSize(15);
-      p->BoldOn();
-      legend[q]->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-      legend[q]->GetPositionCoordinate()->SetValue(0.01, 0.02 + 0.04 * (3 - q));
-      layer->AddViewProp(legend[q]);
-    }
-    auto note = vtkSmartPointer<vtkTextActor>::New();
-    note->SetInput("grey squares: fixed by a constraint");
-    note->GetTextProperty()->SetColor(0.45, 0.45, 0.45);
-    note->GetTextProperty()->SetFontSize(12);
-    note->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    note->GetPositionCoordinate()->SetValue(0.01, 0.185);
-    layer->AddViewProp(note);
-    noteActor = note;
     label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
     label->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 0.86);
     label->GetTextProperty()->SetBackgroundOpacity(0.9);
@@ -113,7 +93,6 @@ struct HandleOverlay::Impl {
     label->SetVisibility(false);
     layer->AddViewProp(label);
   }
-  vtkSmartPointer<vtkTextActor> noteActor;
   vtkSmartPointer<vtkTextActor> label = vtkSmartPointer<vtkTextActor>::New();
 
   void rebuild() {
@@ -135,7 +114,7 @@ struct HandleOverlay::Impl {
     }
     free.finish();
     fixed.finish();
-    noteActor->SetVisibility(anyFixed);
+    hasFixed = anyFixed;
     place(highlight, highlighted, 255, 200, 0);
     place(selected, selectedIndex, 255, 0, 200);
   }
@@ -201,6 +180,13 @@ void HandleOverlay::setMarker(const Vec3* p) {
   if (p) impl_->marker.add(*p, red);
   impl_->marker.finish();
 }
+
+std::array<unsigned char, 3> handleColor(int vector) {
+  const unsigned char* c = vector < 0 ? kFixed : kColor[vector];
+  return {c[0], c[1], c[2]};
+}
+
+bool HandleOverlay::anyFixed() const { return impl_->hasFixed; }
 
 int HandleOverlay::count() const { return static_cast<int>(impl_->marks.size()); }
 

@@ -1,9 +1,10 @@
 // Pickable handles of the GUI drawn over the plate: a point at every node and at the tip of
 // every nodal gradient arrow (r_x red, r_y green, r_z blue, as SurfacePipeline's arrows), a
 // grey square where a constraint fixes the coordinates, a highlighted handle (hover) and a
-// selected node, and a legend. Drawn in a layer above the plate's renderer with the same camera,
+// selected node (the legend of the colors is the GUI's, beside the view: ui/PlateView). Drawn in a layer above the plate's renderer with the same camera,
 // so that a handle behind the sheet can still be seen and grabbed. VTK stays private.
 #pragma once
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,10 @@ struct HandleMark {
   int vector = 0;                ///< 0: the node (r), 1, 2, 3: the tip of r_x, r_y, r_z
   bool fixed = false;            ///< a constraint fixes every coordinate it would move
 };
+
+/// The color of the handles of vector 0 (the node r), 1, 2, 3 (the tips of r_x, r_y, r_z), the
+/// arrows' colors; −1: a handle fixed by a constraint (grey). RGB, 0–255.
+std::array<unsigned char, 3> handleColor(int vector);
 
 class HandleOverlay {
  public:
@@ -46,6 +51,8 @@ class HandleOverlay {
   /// A warning marker (a large red square) at a point, e.g. an inverted element; none: hidden.
   void setMarker(const Vec3* position);
   int count() const;
+  /// Some handle is fixed by a constraint (a grey square).
+  bool anyFixed() const;
 
  private:
   struct Impl;

@@ -80,7 +80,7 @@ ancf_test(NAME test_modes SOURCES test_modes.cpp LIBS ancf_core ancf_cli HEADLES
 # Benchmarks that take seconds: label `long` (ctest -L long / -LE long); CI runs them too.
 ancf_test(NAME test_benchmarks_long SOURCES test_benchmarks_long.cpp LABELS long)
 ancf_test(NAME test_checkpoint SOURCES test_checkpoint.cpp)
-ancf_test(NAME test_pull SOURCES test_pull.cpp)
+ancf_test(NAME test_pull SOURCES test_pull.cpp test_live_edits.cpp)
 # Stability at the extremes (docs/extremes.md); ExtremesLong.* take tens of seconds: label `long`.
 ancf_test(NAME test_extremes SOURCES test_extremes.cpp LONG_FILTER "ExtremesLong.*")
 ancf_test(NAME test_fuzz SOURCES test_fuzz.cpp LIBS ancf_core ancf_cli HEADLESS DEPENDS ancf)
@@ -118,7 +118,7 @@ if(TARGET ancf_ui)
   ancf_test(NAME test_ui SOURCES test_ui.cpp LIBS ancf_ui Qt6::Test OWN_MAIN DEPENDS ancf XVFB TEST_NAME ui_under_xvfb
             TIMEOUT 300 TSAN_TIMEOUT 3000)
   # The direct-manipulation maths and Save's scene writer, without a window or X.
-  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp LIBS ancf_ui
+  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp test_ui_playback.cpp LIBS ancf_ui
             DEPENDS ancf ancf-gui TIMEOUT 120 TSAN_TIMEOUT 600)
 endif()
 

@@ -6,15 +6,19 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QImage>
+#include <QLabel>
 #include <QLineSeries>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QUrl>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <fstream>
 #include <sstream>
 #include <QTest>
+#include <QTimer>
+#include <functional>
 #include <chrono>
 #include <filesystem>
 #include <set>
@@ -28,11 +32,14 @@
 #include <QValueAxis>
 
 #include "EditRules.hpp"
+#include "LiveControls.hpp"
 #include "LivePlot.hpp"
 #include "MidSurface.hpp"
+#include "ModelMarks.hpp"
 #include "MainWindow.hpp"
 #include "NodeEditor.hpp"
 #include "PullTool.hpp"
+#include "PullsCsv.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
 #include "SceneWrite.hpp"
@@ -338,7 +345,7 @@ TEST(Gui, DragGradientTipSwingsExactlyThatGradientAndRecolors) {
   // The view recolors: E = r_x·r_x changes near B.
   const QImage after = shot(*w, "drag-after");
   EXPECT_NE(before, after);
-  EXPECT_EQ(v->lastSampling(), 33);  // in full after the release
+  EXPECT_EQ(v->stats().lastSampling, 33);  // in full after the release
 }
 
 TEST(Gui, ShiftDragChangesTheLengthOnlyAndCtrlSnaps) {
@@ -683,6 +690,60 @@ TEST(Gui, PullDuringARunMovesThePlateAndEntersTheEnergyBalance) {
   EXPECT_NE(ref.newest()->energy.externalWork, last->energy.externalWork);
   EXPECT_GT(std::abs(last->energy.externalWork), 1e-3 * std::abs(last->energy.kinetic + last->energy.strain));
   EXPECT_LT(std::abs(last->energy.error), 0.01);
+  // The live plots carry the pull: its force while it acted (0 before and after) and W_ext.
+  const QLineSeries* force = w.livePlot()->series("pull force |F| [N]");
+  ASSERT_NE(force, nullptr);
+  double most = 0;
+  for (const QPointF& p : force->points()) most = std::max(most, p.y());
+  EXPECT_GT(most, 0);
+  EXPECT_EQ(force->points().front().y(), 0);
+  EXPECT_EQ(force->points().back().y(), 0);
+  const QLineSeries* work = w.livePlot()->series("work in W_ext (pull, loads, edits) [J]");
+  ASSERT_NE(work, nullptr);
+  EXPECT_EQ(work->points().back().y(), last->energy.externalWork);
+  EXPECT_NE(w.panelText().indexOf("external work W_ext"), -1) << w.panelText().toStdString();
+}
+
+TEST(Gui, LegendsNameEveryCurveInFullTheTableNamesTheNodesAsTheViewAndRunsFollowThePlate) {
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {});
+  ui::MainWindow w(sc);
+  // The live plots' legends: every name in full (Qt's own legend cut them to "kin…").
+  const QLabel* legend = w.livePlot()->findChild<QLabel*>("legend energy");
+  ASSERT_NE(legend, nullptr);
+  for (const char* name : {"kinetic T", "strain U", "gravity V_g", "balance"})
+    EXPECT_NE(legend->text().indexOf(name), -1) << name;
+  EXPECT_TRUE(legend->wordWrap());
+  // The table's rows carry the view's node labels: A–D for one element.
+  QStringList rows;
+  for (int n = 0; n < 4; ++n) {
+    rows << w.editor()->verticalHeaderItem(n)->text();
+    EXPECT_EQ(rows.back(), "node " + QString::fromStdString(render::nodeLabel(sc.model, n)));
+  }
+  rows.sort();
+  EXPECT_EQ(rows, QStringList({"node A", "node B", "node C", "node D"}));
+  // The handles' legend and the grey squares' note sit under the 3D view, not over the plate, in
+  // a small window too.
+  w.resize(480, 360);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  ASSERT_TRUE(w.view()->waitForFrame());
+  const QLabel* handles = w.view()->legend();
+  ASSERT_NE(handles, nullptr);
+  EXPECT_TRUE(handles->isVisible());
+  EXPECT_NE(handles->text().indexOf("grey squares: fixed by a constraint"), -1);  // the joint at A
+  EXPECT_NE(handles->text().indexOf("r_z"), -1);
+  const QWidget* gl = nullptr;
+  for (const QWidget* c : w.view()->findChildren<QWidget*>())
+    if (c->inherits("QWindowContainer")) gl = c;
+  ASSERT_NE(gl, nullptr);
+  EXPECT_FALSE(handles->geometry().intersects(gl->geometry()));
+  EXPECT_GT(gl->height(), 100);
+  // A dynamic scene follows the plate by default (the pendulum stays in the frame); a shape does not.
+  EXPECT_TRUE(w.view()->follows());
+  auto fig = openFig2a();
+  EXPECT_FALSE(fig->view()->follows());
+  ui::MainWindow plate(sceneFromJson(flatPlateScene(2, 2, 1, 1, 0.01)));
+  EXPECT_EQ(plate.editor()->verticalHeaderItem(8)->text(), "node 8");
 }
 
 TEST(Gui, PullsAreRecordedAndReplayBitIdentically) {
@@ -1353,4 +1414,185 @@ int main(int argc, char** argv) {
   QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString(ANCF_BINARY_DIR) + "/test-out/ui/settings");
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+namespace {
+
+void stepTo(Simulation& sim, double t) {
+  while (sim.state().solver.t < t - 1e-12 && sim.advance()) {}
+}
+
+/// The pendulum in the window, paused after three snapshots, its gravity changed to g1 through
+/// the Run panel's controls, then one Step. Returns the gravity edit as recorded.
+LiveEdit liveGravityEdit(ui::MainWindow& w, const Vec3& g1) {
+  w.show();
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  EXPECT_FALSE(w.liveControls()->isEnabled()) << "no run: nothing to edit live";
+  w.play();
+  EXPECT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  w.pause();
+  EXPECT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
+  EXPECT_TRUE(w.liveControls()->isEnabled());
+  const double tHeld = w.worker().newest()->t;
+  w.liveControls()->setGravity(g1);
+  EXPECT_TRUE(w.worker().recordedEdits().empty()) << "taken between two steps, not at once";
+  w.stepRun();
+  EXPECT_TRUE(waitFor([&] { return w.worker().newest()->t > tHeld + 1e-9 && w.worker().holding(); }));
+  w.poll();
+  const std::vector<LiveEdit> edits = w.worker().recordedEdits();
+  EXPECT_EQ(edits.size(), 1u);
+  return edits.empty() ? LiveEdit{} : edits[0];
+}
+
+}  // namespace
+
+TEST(Gui, LiveGravityChangeTakesEffectAtTheNextStep) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), kPullRun));
+  const Vec3 g1(0, 2, -3);
+  const LiveEdit edit = liveGravityEdit(w, g1);
+  ASSERT_EQ(edit.kind, LiveEdit::Kind::Gravity);
+  EXPECT_EQ(edit.gravity, g1);
+  const auto shown = w.worker().newest();
+  // Stamped with the t the run had reached when the worker took it: after the frames before the
+  // pause, before the frame the Step made.
+  EXPECT_GE(edit.t, w.history()[w.history().size() - 2]->t);
+  EXPECT_LT(edit.t, shown->t);
+  // The run in the window is the core run with that edit acting from the next step on: the
+  // same bits; the edit one step later (or none) gives others.
+  const Scene& sc = *w.worker().scene();
+  Simulation now(sc), late(sc), none(sc);
+  now.addEdit(edit);
+  LiveEdit later = edit;
+  later.t = edit.t + sc.analysis.dt;
+  late.addEdit(later);
+  for (Simulation* s : {&now, &late, &none}) stepTo(*s, shown->t);
+  EXPECT_EQ(now.state().solver.t, shown->t);
+  EXPECT_TRUE(now.state().solver.e == shown->e) << "the edit acts from the step after it was taken";
+  EXPECT_FALSE(late.state().solver.e == shown->e);
+  EXPECT_FALSE(none.state().solver.e == shown->e);
+  EXPECT_EQ(now.model().loads[0].vector, g1);
+  // The potential's jump is the edit's work: the balance holds.
+  EXPECT_NE(shown->energy.externalWork, 0.0);
+  EXPECT_LT(std::abs(shown->energy.error), 0.01);
+  w.stopAnalysis();
+}
+
+TEST(Gui, SaveRunRecordWritesWhatReplaysTheRunBitForBit) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), kPullRun));
+  const std::string dir = outPath("run-record");
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(w.saveRunRecord(QString::fromStdString(dir))) << "no run yet";
+  QApplication::processEvents();
+  for (QWidget* top : QApplication::topLevelWidgets())
+    if (auto* box = qobject_cast<QMessageBox*>(top)) box->close();
+  liveGravityEdit(w, Vec3(0, 0, -4));
+  w.togglePlay();  // on to the end
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  const auto last = w.worker().newest();
+  ASSERT_TRUE(w.saveRunRecord(QString::fromStdString(dir)));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/scene.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/edits.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/pulls.csv"));  // no pull in this run
+  EXPECT_NE(w.statusText().indexOf("--replay-edits"), -1) << w.statusText().toStdString();
+  // `ancf run dir/scene.json --replay-edits dir/edits.csv`, without the window.
+  const Scene sc = loadSceneFile(dir + "/scene.json", {});
+  RunOptions opt;
+  opt.outDir = dir + "/replay";
+  opt.edits = readEditsCsv(dir + "/edits.csv");
+  std::optional<State> end;
+  opt.onOutput = [&](const State& s, const EnergyRow&) { end = s; };
+  ASSERT_TRUE(runScene(sc, opt).ok());
+  ASSERT_TRUE(end);
+  EXPECT_EQ(end->t, last->t);
+  EXPECT_TRUE(end->e == last->e) << "the record replays bit for bit";
+  EXPECT_EQ(readFileText(dir + "/edits.csv"), readFileText(dir + "/replay/edits.csv"));
+}
+
+TEST(Gui, UndoRedoAndResetShapeDuringARunAreRefusedAndTheRunGoesOn) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=100", "analysis.dt=2e-5"}));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  const VecX e0 = w.shape();
+  w.editor()->edit(2, 2, 0.05);
+  const VecX edited = w.shape();
+  ASSERT_EQ(edited[nodeStart(2) + 2], 0.05);
+  ASSERT_EQ(w.undoStack().count(), 1);
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
+  for (const auto& [what, act] : std::vector<std::pair<QString, std::function<void()>>>{
+           {"undo", [&] { w.undoEdit(); }}, {"reset the shape", [&] { w.resetShape(); }}}) {
+    act();
+    EXPECT_EQ(w.shape(), edited) << what.toStdString();
+    EXPECT_EQ(w.statusText(), "cannot " + what + ": " + ui::kRunShownRefusal) << w.statusText().toStdString();
+    EXPECT_TRUE(w.worker().running()) << "the run goes on";
+    EXPECT_EQ(w.undoStack().index(), 1);
+  }
+  const size_t n = w.history().size();
+  ASSERT_TRUE(waitFor([&] {
+    w.poll();
+    return w.history().size() > n;
+  }));
+  w.resetRun();  // the shape editable again: undo and redo act
+  w.undoEdit();
+  EXPECT_EQ(w.shape(), e0);
+  w.redoEdit();
+  EXPECT_EQ(w.shape(), edited);
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 2; }));
+  w.redoEdit();  // nothing to redo, and refused all the same while the run is shown
+  EXPECT_EQ(w.statusText(), QString("cannot redo: ") + ui::kRunShownRefusal);
+  w.stopAnalysis();
+}
+
+TEST(Gui, ClosingTheWindowDuringAMovieExportCancelsItAndSaysSo) {
+  std::vector<std::string> sets = {"analysis.kind=\"explicit\"", "analysis.scheme=null", "analysis.rho_inf=null",
+                                   "analysis.dt=2e-4",           "analysis.t_end=0.3",   "output.interval=0.001"};
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), sets));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return !w.worker().running(); }));
+  w.poll();
+  ASSERT_GE(w.history().size(), 300u);
+  const std::string dir = outPath("export-closed");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string mp4 = dir + "/closed.mp4";
+  // Alt+F4 goes to the active window, the export's progress dialog: closing it cancels the
+  // export, and the status line says so; nothing is left under the name or beside it.
+  bool dialogClosed = false;
+  QTimer closeDialog;
+  QObject::connect(&closeDialog, &QTimer::timeout, [&] {
+    auto* d = w.findChild<QProgressDialog*>();
+    if (!w.exporting() || dialogClosed || !d || !d->isVisible()) return;
+    dialogClosed = true;
+    d->close();
+  });
+  closeDialog.start(20);
+  EXPECT_FALSE(w.exportMovie(QString::fromStdString(mp4), 30));
+  closeDialog.stop();
+  ASSERT_TRUE(dialogClosed) << "the export ended before the dialog could be closed";
+  EXPECT_EQ(w.statusText(), QString::fromStdString("movie export cancelled: " + mp4 + " was not written"));
+  EXPECT_FALSE(std::filesystem::exists(mp4));
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  EXPECT_TRUE(w.isVisible());
+  // The window closed during an export (a session's end, a Quit): cancelled, said, then closed.
+  bool closedDuring = false;
+  // Alt+F4 while the frames are written: a close event to the window once the export runs.
+  QTimer poke;
+  QObject::connect(&poke, &QTimer::timeout, [&] {
+    if (!w.exporting() || closedDuring) return;
+    closedDuring = true;
+    w.close();
+  });
+  poke.start(20);
+  EXPECT_FALSE(w.exportMovie(QString::fromStdString(mp4), 30));
+  poke.stop();
+  ASSERT_TRUE(closedDuring) << "the export ended before the close could come";
+  EXPECT_NE(w.statusText().indexOf("cancelled by closing the window"), -1) << w.statusText().toStdString();
+  ASSERT_TRUE(waitFor([&] { return !w.isVisible(); })) << "the close goes on after the cancel";
+  EXPECT_FALSE(std::filesystem::exists(mp4)) << "no movie under the final name";
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "and no temporary file left";
 }

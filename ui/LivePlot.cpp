@@ -2,6 +2,8 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QLabel>
+#include <QLegend>
 #include <QLineSeries>
 #include <QValueAxis>
 #include <QVBoxLayout>
@@ -12,6 +14,8 @@ namespace ancf::ui {
 namespace {
 
 const char* kEnergyNames[4] = {"kinetic T", "strain U", "gravity V_g", "balance"};
+const char* kPullForce = "pull force |F| [N]";
+const char* kExternalWork = "work in W_ext (pull, loads, edits) [J]";
 
 }  // namespace
 
@@ -21,7 +25,8 @@ LivePlot::LivePlot(const Scene& scene, QWidget* parent) : QWidget(parent), scene
   auto make = [&](Panel& p, const QString& title, const QString& yTitle, const QStringList& names) {
     p.chart = new QChart;
     p.chart->setTitle(title);
-    p.chart->legend()->setAlignment(Qt::AlignBottom);
+    // Qt's legend cuts its names to fit one row ("kin…, str…"): a wrapping label of the full names instead.
+    p.chart->legend()->hide();
     p.chart->setMargins(QMargins(2, 2, 2, 2));
     p.x = new QValueAxis;
     p.y = new QValueAxis;
@@ -44,13 +49,23 @@ LivePlot::LivePlot(const Scene& scene, QWidget* parent) : QWidget(parent), scene
     p.x0 = p.x->min(), p.x1 = p.x->max(), p.y0 = p.y->min(), p.y1 = p.y->max();
     auto* view = new QChartView(p.chart, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(190);
+    view->setMinimumHeight(170);
     layout->addWidget(view);
+    QStringList items;
+    for (QLineSeries* c : p.curves)
+      items << QString("<span style=\"color:%1\">&#9632;</span>&nbsp;%2").arg(c->color().name(), c->name().toHtmlEscaped());
+    auto* legend = new QLabel(items.join(" &nbsp; "), this);
+    legend->setObjectName("legend " + title);
+    legend->setTextFormat(Qt::RichText);
+    legend->setWordWrap(true);
+    legend->setContentsMargins(6, 0, 6, 4);
+    layout->addWidget(legend);
   };
   make(energy_, "energy", "[J]", {kEnergyNames[0], kEnergyNames[1], kEnergyNames[2], kEnergyNames[3]});
   QStringList pts;
   for (const TrackedPoint& p : scene.output.points) pts << QString("z of %1").arg(QString::fromStdString(p.name));
   make(points_, "tracked points", "z [m]", pts);
+  if (scene.analysis.dynamic()) make(pull_, "pull", "[N], [J]", {kPullForce, kExternalWork});
   setMinimumWidth(260);
 }
 
@@ -79,11 +94,15 @@ void LivePlot::append(const std::vector<std::shared_ptr<const Snapshot>>& snaps)
       const TrackedPoint& p = scene_.output.points[k];
       add(points_, static_cast<int>(k), s->t, materialPosition(scene_.model, s->e, p.element, p.xi, p.eta, p.zeta).z());
     }
+    if (pull_.chart) {
+      add(pull_, 0, s->t, s->pull ? s->pullForce.norm() : 0.0);
+      add(pull_, 1, s->t, r.externalWork);
+    }
   }
-  publish(energy_);
-  publish(points_);
-  fit(energy_);
-  fit(points_);
+  for (Panel* p : panels()) {
+    publish(*p);
+    fit(*p);
+  }
 }
 
 void LivePlot::publish(Panel& p) {
@@ -102,7 +121,7 @@ void LivePlot::publish(Panel& p) {
 }
 
 void LivePlot::reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps) {
-  for (Panel* p : {&energy_, &points_}) {
+  for (Panel* p : panels()) {
     for (QLineSeries* s : p->curves) s->clear();
     p->data.assign(p->curves.size(), {});
     p->empty = true;
@@ -111,6 +130,12 @@ void LivePlot::reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps) 
     p->y->setRange(p->y0, p->y1);
   }
   append(snaps);
+}
+
+std::vector<LivePlot::Panel*> LivePlot::panels() {
+  std::vector<Panel*> out = {&energy_, &points_};
+  if (pull_.chart) out.push_back(&pull_);
+  return out;
 }
 
 const QLineSeries* LivePlot::series(const QString& name) const {

@@ -1,6 +1,8 @@
 // The Run dock's live plots (Qt6 Charts): the energy terms against time (kinetic T, strain U,
 // gravity V_g, and the balance T + U + V_g − W_ext − W_c + D) and the z coordinate of every
-// tracked point of the scene (output.points) against time, a point added per stored snapshot.
+// tracked point of the scene (output.points) against time, and in a dynamic analysis the pull's
+// force |F| and the external work W_ext (the pull's, the loads', the live edits'), a point added per
+// stored snapshot. Each plot's legend is a wrapping line of the full names under it.
 #pragma once
 #include <QList>
 #include <QPointF>
@@ -30,7 +32,7 @@ class LivePlot : public QWidget {
   /// Replace every curve by these snapshots (after the history was thinned or cleared); none:
   /// the axes as they were before the first run.
   void reset(const std::vector<std::shared_ptr<const Snapshot>>& snaps);
-  /// A curve by its legend name ("kinetic T", "z of C", …), or null.
+  /// A curve by its legend name ("kinetic T", "z of C", "pull force |F| [N]", …), or null.
   const QLineSeries* series(const QString& name) const;
 
  private:
@@ -48,7 +50,8 @@ class LivePlot : public QWidget {
   /// Thin each curve of p to the bound and give it to its series.
   void publish(Panel& p);
   const Scene& scene_;
-  Panel energy_, points_;
+  std::vector<Panel*> panels();
+  Panel energy_, points_, pull_;  ///< pull_: dynamic analyses only (else no chart)
   std::map<QString, QLineSeries*> byName_;
 };
 

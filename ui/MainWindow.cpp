@@ -13,6 +13,7 @@
 
 #include "EditRules.hpp"
 #include "MidSurface.hpp"
+#include "ModelMarks.hpp"
 #include "PullTool.hpp"
 
 namespace ancf::ui {
@@ -58,6 +59,10 @@ QString vectorName(int q) { return kNodalVectorNames[q]; }
 void MainWindow::buildNodeEditor() {
   editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), scene_.model.mesh.lengthScale(), this);
   editor_->setCoordinates(shape_);
+  QStringList rows;  // the names the view's labels give (A–D for one element, as in the paper)
+  for (int n = 0; n < scene_.model.mesh.nodeCount(); ++n)
+    rows << QString("node %1").arg(QString::fromStdString(render::nodeLabel(scene_.model, n)));
+  editor_->setVerticalHeaderLabels(rows);
   // The table refuses what the view refuses: coordinates fixed by a constraint (read-only,
   // greyed), any edit while a run is shown; and values that are not finite or absurdly large.
   for (int n = 0; n < scene_.model.mesh.nodeCount(); ++n)
@@ -112,12 +117,19 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   buildFileMenu();
   buildExportMenu();
   QMenu* editMenu = menuBar()->addMenu("&Edit");
-  QAction* undo = undo_.createUndoAction(this, "&Undo");
+  // Undo and redo go through the window, which refuses them while a run is shown.
+  QAction* undo = editMenu->addAction("&Undo", this, &MainWindow::undoEdit);
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_.createRedoAction(this, "&Redo");
+  QAction* redo = editMenu->addAction("&Redo", this, &MainWindow::redoEdit);
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
-  editMenu->addAction(undo);
-  editMenu->addAction(redo);
+  undo->setEnabled(false);
+  redo->setEnabled(false);
+  connect(&undo_, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+  connect(&undo_, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
+  connect(&undo_, &QUndoStack::undoTextChanged, undo,
+          [undo](const QString& t) { undo->setText(t.isEmpty() ? "&Undo" : "&Undo " + t); });
+  connect(&undo_, &QUndoStack::redoTextChanged, redo,
+          [redo](const QString& t) { redo->setText(t.isEmpty() ? "&Redo" : "&Redo " + t); });
   editMenu->addAction("Reset shape", this, &MainWindow::resetShape);
 
   auto* tools = addToolBar("Analysis");
@@ -146,6 +158,8 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   QAction* follow = viewMenu->addAction("Follow the plate during a run", view_, &PlateView::setFollow);
   follow->setCheckable(true);
   follow->setToolTip("The camera moves with the plate, so that a pendulum never swings off screen");
+  follow->setChecked(scene_.analysis.dynamic());  // on by default where the plate moves: it stays in the frame
+  view_->setFollow(follow->isChecked());
   QMenu* helpMenu = menuBar()->addMenu("&Help");
   QAction* help = helpMenu->addAction("Mouse and keys…", this, &MainWindow::showHelp);
   help->setShortcut(QKeySequence(Qt::Key_F1));
@@ -304,7 +318,22 @@ void MainWindow::showShape() {
   view_->showBodies(VecX());
 }
 
+bool MainWindow::shapeEditAllowed(const QString& what) {
+  if (view_->editable()) return true;
+  status_->setText(QString("cannot %1: %2").arg(what, kRunShownRefusal));
+  return false;
+}
+
+void MainWindow::undoEdit() {
+  if (shapeEditAllowed("undo")) undo_.undo();
+}
+
+void MainWindow::redoEdit() {
+  if (shapeEditAllowed("redo")) undo_.redo();
+}
+
 void MainWindow::resetShape() {
+  if (!shapeEditAllowed("reset the shape")) return;
   editBefore_ = shape_;
   applyShape(scene_.model.initialPositions);
   pushEdit("reset the shape");

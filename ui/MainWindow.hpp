@@ -17,6 +17,7 @@
 #include "SceneWrite.hpp"
 #include <chrono>
 #include <functional>
+#include "Playback.hpp"
 #include "SolverWorker.hpp"
 
 namespace ancf::ui {
@@ -43,10 +44,10 @@ class MainWindow : public QMainWindow {
   void resetRun();
   /// Every snapshot of the run so far (bounded: past the bound every second one is dropped,
   /// the first kept, so that the whole run stays scrubbable at a coarser spacing).
-  const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
+  const std::vector<std::shared_ptr<const Snapshot>>& history() const { return play_.history(); }
   QSlider* timeSlider() { return slider_; }
   QComboBox* speedBox() { return speed_; }
-  bool replaying() const { return replaying_; }
+  bool replaying() const { return play_.replaying; }
   /// Show stored snapshot i (the slider does this); −1: the newest, following the run.
   void showSnapshot(int i);
   QString panelText() const;
@@ -57,6 +58,21 @@ class MainWindow : public QMainWindow {
   class LivePlot* livePlot() {
     return plot_;
   }
+  /// The live edits of a running dynamic analysis (gravity, load scale, damping: LiveControls.hpp).
+  class LiveControls* liveControls() {
+    return live_;
+  }
+  /// File → Save run record: the run's scene (its initial shape), pulls.csv and edits.csv into
+  /// folder dir, so that `ancf run dir/scene.json --replay-pulls dir/pulls.csv --replay-edits
+  /// dir/edits.csv` repeats the run bit for bit. False (with a dialog) where there is no run or
+  /// a file cannot be written.
+  bool saveRunRecord(const QString& dir);
+  /// Edit → Undo / Redo / Reset shape: refused while a run is shown, as a drag is (the status
+  /// line says why; the run goes on, the undo stack stays).
+  void undoEdit();
+  void redoEdit();
+  /// A movie export is being written (exportMovie); closing the window then cancels it.
+  bool exporting() const { return exporting_; }
   /// Export: the view as a PNG; a movie (.mp4, .ogv) of every stored snapshot, camera and color
   /// range fixed over the run. Through render::writePng / render::MovieWriter, as `ancf render`.
   /// False (with a dialog) where it cannot.
@@ -134,6 +150,9 @@ class MainWindow : public QMainWindow {
   void pushEdit(const QString& text);
   /// Show the edited shape (not a frame of a run): draggable.
   void showShape();
+  /// Whether an edit of the shape (what = "undo", "redo", "reset the shape") may go ahead now;
+  /// where not, the status line says why.
+  bool shapeEditAllowed(const QString& what);
   Scene scene_;
   VecX shape_;
   PlateView* view_;
@@ -143,22 +162,19 @@ class MainWindow : public QMainWindow {
   QLabel* status_;
   QTimer timer_;
   SolverWorker worker_;
-  std::vector<std::shared_ptr<const Snapshot>> history_;
-  size_t maxHistory_ = 2000;
-  bool following_ = true;  ///< the view shows the newest snapshot as it comes
-  int shownIndex_ = -1;    ///< the snapshot on screen, −1: the shape
+  Playback play_;  ///< the stored snapshots, the one shown, the playback clock (Playback.hpp)
   std::shared_ptr<const Snapshot> shownSnapshot_;
   QSlider* slider_ = nullptr;
   QLabel* sliderLabel_ = nullptr;
   QLabel* panel_ = nullptr;
   class LivePlot* plot_ = nullptr;
   class PullTool* pullTool_ = nullptr;
+  class LiveControls* live_ = nullptr;
+  bool exporting_ = false;       ///< exportMovie's loop runs
+  bool closeRequested_ = false;  ///< the window was closed during an export: cancel it, then close
   QAction* playAction_ = nullptr;
   bool updatingSlider_ = false;
   QComboBox* speed_ = nullptr;
-  bool replaying_ = false;  ///< playing a finished run's history back
-  std::chrono::steady_clock::time_point clockStart_;
-  double clockT0_ = 0;
   QUndoStack undo_;
   VecX editBefore_;
   bool tableDragging_ = false;

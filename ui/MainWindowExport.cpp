@@ -10,6 +10,8 @@
 #include <QProgressDialog>
 #include <QStatusBar>
 
+#include <cstdio>
+
 #include "MainWindow.hpp"
 #include "Movie.hpp"
 #include "VtkExport.hpp"
@@ -63,11 +65,11 @@ void MainWindow::buildExportMenu() {
 }
 
 bool MainWindow::exportVtkSeries(const QString& dir) {
-  if (history_.empty()) {
+  if (play_.empty()) {
     report("No run to export", "Play the analysis first: the series holds its stored snapshots.");
     return false;
   }
-  const auto snaps = history_;
+  const auto snaps = play_.history();
   QProgressDialog progress("Writing the VTK series to " + dir, "Cancel", 0, static_cast<int>(snaps.size()), this);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(500);
@@ -100,12 +102,12 @@ bool MainWindow::exportPng(const QString& path) {
 }
 
 bool MainWindow::exportMovie(const QString& path, double fps) {
-  if (history_.empty()) {
+  if (play_.empty()) {
     report("No run to record", "Play the analysis first: the movie shows its stored snapshots.");
     return false;
   }
   if (worker_.running()) pause();
-  const auto snaps = history_;  // the run may not add to what is recorded
+  const auto snaps = play_.history();  // the run may not add to what is recorded
   std::vector<VecX> states;
   for (const auto& s : snaps) states.push_back(s->e);
   render::SurfacePipeline& pipe = view_->pipeline();
@@ -119,7 +121,9 @@ bool MainWindow::exportMovie(const QString& path, double fps) {
   QProgressDialog progress("Writing " + path, "Cancel", 0, static_cast<int>(snaps.size()), this);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(500);
-  bool ok = true;
+  bool ok = true, cancelled = false;
+  exporting_ = true;  // closing the window now cancels the export (closeEvent)
+  closeRequested_ = false;
   try {
     const render::Frame first = grabFrame();
     render::MovieWriter mw(path.toStdString(), first.width, first.height, fps);
@@ -128,21 +132,32 @@ bool MainWindow::exportMovie(const QString& path, double fps) {
       view_->showBodies(snaps[i]->bodies);
       mw.add(grabFrame());
       progress.setValue(static_cast<int>(i + 1));
-      if (progress.wasCanceled()) ok = false;
+      if (progress.wasCanceled() || closeRequested_) {
+        cancelled = true;
+        ok = false;
+      }
     }
-    if (ok) mw.close();  // else the writer abandons the file
+    if (ok) mw.close();  // else the writer abandons its temporary file: nothing under path
   } catch (const std::exception& e) {
     report("Cannot write the movie", QString::fromStdString(e.what()));
     ok = false;
   }
+  exporting_ = false;
   view_->setHandlesVisible(true);
   pipe.setCamera(camera);
   if (wasAuto) pipe.setAutoRange();
   else pipe.setRange(oldRange[0], oldRange[1]);
   shownSnapshot_ = nullptr;  // the movie drew other states: show this one again
-  if (shownIndex_ >= 0) showSnapshot(shownIndex_);
+  if (play_.shown >= 0) showSnapshot(play_.shown);
   else showShape();
   if (ok) status_->setText(QString("wrote %1 (%2 frames at %3 fps)").arg(path).arg(snaps.size()).arg(fps));
+  else if (closeRequested_) {
+    // Closed during the export: it is cancelled, said where the user still looks, and the close goes on.
+    const QString said = QString("the movie export was cancelled by closing the window: %1 was not written").arg(path);
+    status_->setText(said);
+    std::fprintf(stderr, "ancf-gui: %s\n", said.toLocal8Bit().constData());
+    QTimer::singleShot(0, this, &QWidget::close);
+  } else if (cancelled) status_->setText(QString("movie export cancelled: %1 was not written").arg(path));
   return ok;
 }
 

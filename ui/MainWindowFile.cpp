@@ -21,8 +21,11 @@
 #include <QSpinBox>
 #include <QStatusBar>
 
+#include <filesystem>
+
 #include "AtomicFile.hpp"
 #include "EditRules.hpp"
+#include "PullsCsv.hpp"
 #include "MainWindow.hpp"
 #include "SceneWrite.hpp"
 
@@ -89,6 +92,14 @@ void MainWindow::buildFileMenu() {
   save->setToolTip("Save the edited shape as a scene (Ctrl+S)");
   QAction* saveAs = file->addAction("Save &as…", this, [this] { this->saveAs(); });
   saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  QAction* record = file->addAction("Save run &record…", this, [this] {
+    const QString d =
+        QFileDialog::getExistingDirectory(this, "A folder for the run record (scene.json, pulls.csv, edits.csv)");
+    if (!d.isEmpty()) saveRunRecord(d);
+  });
+  record->setToolTip(
+      "The run's scene, its pulls and live edits, to repeat it bit for bit with ancf run "
+      "--replay-pulls --replay-edits");
   exportMenu_ = file->addMenu("&Export");
   file->addSeparator();
   QAction* quit = file->addAction("&Quit", this, &QWidget::close);
@@ -254,7 +265,50 @@ void MainWindow::newFlatPlate() {
   });
 }
 
+bool MainWindow::saveRunRecord(const QString& dir) {
+  const Scene* run = worker_.scene();
+  if (play_.empty() || !run) {
+    report("No run to save", "Play the analysis first: the record holds its scene, pulls and live edits.");
+    return false;
+  }
+  const QString scenePath = dir + "/scene.json";
+  if (const QString why = shippedRefusal(scenePath); !why.isEmpty()) {
+    report("Cannot save the run record", why);
+    return false;
+  }
+  const std::vector<PullEvent> pulls = worker_.recordedPulls();
+  const std::vector<LiveEdit> edits = worker_.recordedEdits();
+  QString command = "ancf run " + scenePath;
+  try {
+    std::filesystem::create_directories(dir.toStdString());
+    const Json j = sceneWithShape(*run, run->model.initialPositions, ShapeAs::Initial);
+    sceneFromJson(j, scenePath.toStdString());  // the loader takes it back
+    writeFileAtomically(scenePath.toStdString(), j.dump(2) + "\n");
+    // A record written before over this one loses its files of what this run did not have.
+    for (const char* f : {"/pulls.csv", "/edits.csv"}) std::filesystem::remove(dir.toStdString() + f);
+    if (!pulls.empty()) {
+      writePullsCsv((dir + "/pulls.csv").toStdString(), pulls);
+      command += " --replay-pulls " + dir + "/pulls.csv";
+    }
+    if (!edits.empty()) {
+      writeEditsCsv((dir + "/edits.csv").toStdString(), edits);
+      command += " --replay-edits " + dir + "/edits.csv";
+    }
+  } catch (const std::exception& e) {
+    report("Cannot save the run record", QString::fromStdString(e.what()));
+    return false;
+  }
+  status_->setText(
+      QString("saved the run record (%1 pulls, %2 edits): %3").arg(pulls.size()).arg(edits.size()).arg(command));
+  return true;
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (exporting_) {  // a movie is being written: cancel it (nothing is left under its name), then close
+    closeRequested_ = true;
+    e->ignore();
+    return;
+  }
   if (discardConfirmed_ || undo_.isClean()) {
     worker_.stop();
     e->accept();

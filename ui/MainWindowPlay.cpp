@@ -8,6 +8,7 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
+#include "LiveControls.hpp"
 #include "LivePlot.hpp"
 #include <QStatusBar>
 
@@ -49,11 +50,9 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   bar->addWidget(slider_);
   bar->addWidget(sliderLabel_);
   connect(slider_, &QSlider::valueChanged, this, [this](int i) {
-    if (updatingSlider_ || history_.empty()) return;
-    following_ = i == static_cast<int>(history_.size()) - 1;
-    replaying_ = false;
-    showSnapshot(i);
-    restartClock();
+    if (updatingSlider_ || play_.empty()) return;
+    play_.scrub(i, std::chrono::steady_clock::now());
+    showSnapshot(play_.shown);
   });
 
   // The live panel.
@@ -67,6 +66,13 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   auto* column = new QVBoxLayout(side);
   column->setContentsMargins(0, 0, 0, 0);
   column->addWidget(panel_);
+  live_ = new LiveControls(this);
+  live_->reset(scene_);
+  live_->onEdit = [this](const LiveEdit& e) {
+    worker_.postEdit(e);  // taken between two steps, acting from the next one (SolverWorker.hpp)
+    status_->setText(QString("%1 edit given: it acts from the next step").arg(nameOf(kLiveEditKinds, e.kind)));
+  };
+  column->addWidget(live_);
   column->addWidget(plot_, 1);
   auto* dock = new QDockWidget("Run", this);
   dock->setObjectName("run");
@@ -98,7 +104,7 @@ void MainWindow::buildPlayback(QToolBar* tools) {
     if (i == 0) return setAutoRange();
     if (i == 2) {
       std::vector<VecX> states;
-      for (const auto& s : history_) states.push_back(s->e);
+      for (const auto& s : play_.history()) states.push_back(s->e);
       if (states.empty()) states.push_back(view_->state());
       const auto r = view_->pipeline().fieldRange(states);
       lo->setValue(r[0]);
@@ -116,8 +122,7 @@ void MainWindow::buildPlayback(QToolBar* tools) {
   connect(lo, &QDoubleSpinBox::editingFinished, this, apply);
   connect(hi, &QDoubleSpinBox::editingFinished, this, apply);
 
-  const size_t bytes = sizeof(Snapshot) + 8 * static_cast<size_t>(scene_.model.dofCount());
-  maxHistory_ = std::clamp<size_t>((256u << 20) / bytes, 100, 20000);  // about 256 MB
+  play_ = Playback(Playback::historyBound(scene_.model.dofCount()));
   updatePanel();
 }
 
@@ -142,24 +147,21 @@ double MainWindow::playbackSpeed() const {
 }
 
 void MainWindow::restartClock() {
-  clockStart_ = std::chrono::steady_clock::now();
-  clockT0_ = shownIndex_ >= 0 && shownIndex_ < static_cast<int>(history_.size()) ? history_[shownIndex_]->t
-             : history_.empty()                                                  ? 0.0
-                                                                                 : history_.back()->t;
+  play_.speed = playbackSpeed();
+  play_.restartClock(std::chrono::steady_clock::now());
 }
 
 void MainWindow::play() {
-  const bool scrubbedBack = !history_.empty() && shownIndex_ >= 0 && shownIndex_ < static_cast<int>(history_.size()) - 1;
-  if (!worker_.running() && scrubbedBack) {  // a finished run: replay it from the slider
-    replaying_ = true;
-    following_ = true;
+  if (!worker_.running() && play_.scrubbedBack()) {  // a finished run: replay it from the slider
+    play_.replaying = true;
+    play_.following = true;
     restartClock();
     playAction_->setText("Pause");
     return;
   }
   if (worker_.running()) {  // paused: on from where it held
     worker_.resume();
-    following_ = true;
+    play_.following = true;
     restartClock();
   } else {
     clearRun();
@@ -173,12 +175,11 @@ void MainWindow::play() {
       return;
     }
     view_->setEditable(false);  // a run is shown from now on: Reset run to edit
-    following_ = true;
+    play_.following = true;
     status_->setText("running…");
-    clockStart_ = std::chrono::steady_clock::now();
-    clockT0_ = 0;
+    restartClock();  // at t = 0: no snapshot yet
   }
-  replaying_ = false;
+  play_.replaying = false;
   wasRunning_ = true;
   playAction_->setText("Pause");
   updatePanel();
@@ -186,16 +187,16 @@ void MainWindow::play() {
 
 void MainWindow::pause() {
   worker_.pause();
-  if (replaying_) {
-    replaying_ = false;
-    following_ = false;  // hold on the frame shown
+  if (play_.replaying) {
+    play_.replaying = false;
+    play_.following = false;  // hold on the frame shown
   }
   playAction_->setText("Play");
   updatePanel();
 }
 
 void MainWindow::togglePlay() {
-  if ((worker_.running() && !worker_.paused()) || replaying_) pause();
+  if ((worker_.running() && !worker_.paused()) || play_.replaying) pause();
   else play();
 }
 
@@ -213,7 +214,7 @@ void MainWindow::stepRun() {
     view_->setEditable(false);
     wasRunning_ = true;
   }
-  following_ = true;
+  play_.following = true;
   worker_.step();
   playAction_->setText("Play");
 }
@@ -232,10 +233,7 @@ void MainWindow::resetRun() {
 
 void MainWindow::clearRun() {
   worker_.clear();
-  history_.clear();
-  following_ = true;
-  replaying_ = false;
-  shownIndex_ = -1;
+  play_.clear();
   shownSnapshot_ = nullptr;
   wasRunning_ = false;
   view_->markElement(-1);
@@ -247,17 +245,18 @@ void MainWindow::clearRun() {
     sliderLabel_->setText(" no run ");
     playAction_->setText("Play");
     plot_->reset({});
+    live_->reset(scene_);  // a fresh run starts from the scene's values
     updatePanel();
   }
 }
 
 void MainWindow::showSnapshot(int i) {
-  if (history_.empty()) return;
-  if (i < 0 || i >= static_cast<int>(history_.size())) i = static_cast<int>(history_.size()) - 1;
-  shownIndex_ = i;
-  const Snapshot& s = *history_[i];
-  if (history_[i] != shownSnapshot_) {  // not sampled again while the run adds snapshots
-    shownSnapshot_ = history_[i];
+  if (play_.empty()) return;
+  if (i < 0 || i >= static_cast<int>(play_.history().size())) i = static_cast<int>(play_.history().size()) - 1;
+  play_.shown = i;
+  const Snapshot& s = *play_.history()[i];
+  if (play_.history()[i] != shownSnapshot_) {  // not sampled again while the run adds snapshots
+    shownSnapshot_ = play_.history()[i];
     // A frame of the run is not the shape being edited (t = 0 of a finished run is).
     view_->setEditable(!worker_.running() && s.e == shape_);
     view_->showState(s.e, s.t);
@@ -270,7 +269,7 @@ void MainWindow::showSnapshot(int i) {
                             .arg(s.t, 0, 'f', 4)
                             .arg(statics ? "" : " s")
                             .arg(i + 1)
-                            .arg(history_.size()));
+                            .arg(play_.history().size()));
   if (slider_->value() != i) {
     updatingSlider_ = true;
     slider_->setValue(i);
@@ -284,26 +283,17 @@ void MainWindow::poll() {
   // published in between would overwrite the end status on the next poll).
   const bool runningBefore = worker_.running();
   auto fresh = worker_.takeNew();
+  play_.speed = playbackSpeed();
   if (!fresh.empty()) {
-    for (auto& s : fresh) history_.push_back(s);
-    bool thinned = false;
-    if (history_.size() > maxHistory_) {
-      thinned = true;  // every second one goes; the first and the newest stay
-      std::vector<std::shared_ptr<const Snapshot>> kept;
-      for (size_t i = 0; i < history_.size(); i += 2) kept.push_back(history_[i]);
-      if (kept.back() != history_.back()) kept.push_back(history_.back());
-      history_.swap(kept);
-      if (!following_) shownIndex_ = std::min<int>(shownIndex_ / 2, static_cast<int>(history_.size()) - 1);
-    }
-    if (thinned) plot_->reset(history_);
+    if (play_.append(fresh)) plot_->reset(play_.history());  // thinned
     else plot_->append(fresh);
     updatingSlider_ = true;
     slider_->setEnabled(true);
-    slider_->setRange(0, static_cast<int>(history_.size()) - 1);
+    slider_->setRange(0, static_cast<int>(play_.history().size()) - 1);
     updatingSlider_ = false;
-    if (!following_) showSnapshot(shownIndex_);
-    else if (playbackSpeed() <= 0 && !replaying_) showSnapshot(-1);
-    const Snapshot& s = *history_.back();
+    if (!play_.following) showSnapshot(play_.shown);
+    else if (playbackSpeed() <= 0 && !play_.replaying) showSnapshot(-1);
+    const Snapshot& s = *play_.history().back();
     QString line = QString("%1 = %2, energy error %3")
                        .arg(scene_.analysis.kind == AnalysisSettings::Kind::Static ? "τ" : "t")
                        .arg(s.t, 0, 'f', 4)
@@ -314,43 +304,38 @@ void MainWindow::poll() {
     updatePanel();
   }
   // Playback at a multiple of real time (or a replay): the snapshot the clock has reached.
-  if (following_ && !history_.empty() && (replaying_ || (playbackSpeed() > 0 && worker_.running() && !worker_.paused()))) {
-    std::vector<double> times(history_.size());
-    for (size_t k = 0; k < history_.size(); ++k) times[k] = history_[k]->t;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart_).count();
-    const int i = playbackIndex(times, clockT0_, playbackSpeed() > 0 ? playbackSpeed() : 1.0, elapsed);
-    if (i != shownIndex_) showSnapshot(i);
-    if (replaying_ && i == static_cast<int>(history_.size()) - 1) {
-      replaying_ = false;
+  if (play_.clockDrives(worker_.running() && !worker_.paused())) {
+    const int i = play_.clockIndex(std::chrono::steady_clock::now());
+    if (i != play_.shown) showSnapshot(i);
+    if (play_.replaying && i == static_cast<int>(play_.history().size()) - 1) {
+      play_.replaying = false;
       playAction_->setText("Play");
     }
   }
   if (wasRunning_ && !runningBefore) {
     wasRunning_ = false;
-    if (shownIndex_ >= 0) {  // the run ended: the square and editability of the frame shown, now final
-      view_->markElement(invertedElementAt(shownIndex_));
+    if (play_.shown >= 0) {  // the run ended: the square and editability of the frame shown, now final
+      view_->markElement(invertedElementAt(play_.shown));
       view_->setEditable(shownSnapshot_ && shownSnapshot_->e == shape_);
-    } else if (history_.empty()) {
+    } else if (play_.empty()) {
       view_->setEditable(true);  // it ended before its first snapshot: the shape is what is shown
     }
     status_->setText(status_->text() + " — " + QString::fromStdString(worker_.lastStatus()));
     // Real-time playback behind the finished run goes on to its end on the same clock (a
     // replay), not stopping where the computation did.
-    const bool behind = following_ && playbackSpeed() > 0 && !worker_.paused() && !history_.empty() &&
-                        shownIndex_ < static_cast<int>(history_.size()) - 1;  // −1: none shown yet
-    if (behind && !replaying_) replaying_ = true;
-    playAction_->setText(replaying_ ? "Pause" : "Play");
+    if (play_.behindAtEnd(worker_.paused())) play_.replaying = true;
+    playAction_->setText(play_.replaying ? "Pause" : "Play");
     updatePanel();
   }
 }
 
 int MainWindow::invertedElementAt(int i) const {
-  if (i < 0 || i >= static_cast<int>(history_.size())) return -1;
-  const Snapshot& s = *history_[i];
+  if (i < 0 || i >= static_cast<int>(play_.history().size())) return -1;
+  const Snapshot& s = *play_.history()[i];
   // analysis.inversion = "warn": marked at the frames with det F <= 0 somewhere.
   if (s.energy.invertedPoints > 0 && s.record.inversion.happened()) return s.record.inversion.element;
   // "stop": the run failed right after its last stored frame.
-  if (i == static_cast<int>(history_.size()) - 1 && !worker_.running()) return worker_.lastInvertedElement();
+  if (i == static_cast<int>(play_.history().size()) - 1 && !worker_.running()) return worker_.lastInvertedElement();
   return -1;
 }
 
@@ -358,11 +343,12 @@ QString MainWindow::panelText() const { return panel_ ? panel_->text() : QString
 
 void MainWindow::updatePanel() {
   if (!panel_) return;
+  live_->setEnabled(worker_.running() && scene_.analysis.dynamic());
   const bool statics = scene_.analysis.kind == AnalysisSettings::Kind::Static;
   QStringList lines;
   lines << QString("%1 analysis").arg(AnalysisSettings::kindName(scene_.analysis.kind));
   if (scene_.analysis.kind == AnalysisSettings::Kind::Kinematic) lines << "(the shape only: nothing to run)";
-  const auto s = history_.empty() ? nullptr : history_.back();
+  const auto s = play_.empty() ? nullptr : play_.history().back();
   if (s) {
     if (statics) lines << QString("load factor τ = %1").arg(s->t, 0, 'f', 4);
     else lines << QString("t = %1 s of %2 s").arg(s->t, 0, 'f', 4).arg(scene_.analysis.tEnd, 0, 'g', 6);
@@ -372,7 +358,14 @@ void MainWindow::updatePanel() {
     lines << QString("Newton iterations %1 (last step)").arg(s->record.lastStep.newtonIterations);
     lines << QString("steps %1").arg(s->record.steps);
     lines << QString("energy error %1").arg(s->energy.error, 0, 'g', 3);
-    lines << QString("%1 snapshots stored").arg(history_.size());
+    if (s->pull)  // the pull acting at the snapshot (Ctrl+drag)
+      lines << QString("pull |F| = %1 N at element %2 (ξ, η) = (%3, %4)")
+                   .arg(s->pullForce.norm(), 0, 'g', 4)
+                   .arg(s->pull->element)
+                   .arg(s->pull->xi, 0, 'f', 3)
+                   .arg(s->pull->eta, 0, 'f', 3);
+    if (scene_.analysis.dynamic()) lines << QString("external work W_ext %1 J").arg(s->energy.externalWork, 0, 'g', 4);
+    lines << QString("%1 snapshots stored").arg(play_.history().size());
     if (s->record.inversion.happened())
       lines << QString("element %1 inverted (det F <= 0) first at t = %2 (red square)")
                    .arg(s->record.inversion.element)

@@ -9,6 +9,8 @@
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <QToolTip>
+#include <QColor>
+#include <QLabel>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
@@ -60,7 +62,16 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   setFocusProxy(container);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(container);
+  layout->setSpacing(0);
+  layout->addWidget(container, 1);
+  // The handles' legend in a line under the 3D view, never over the plate (drawn in the view it
+  // covered the plate of a small window).
+  legend_ = new QLabel(this);
+  legend_->setObjectName("handle legend");
+  legend_->setTextFormat(Qt::RichText);
+  legend_->setWordWrap(true);
+  legend_->setContentsMargins(6, 2, 6, 2);
+  layout->addWidget(legend_);
   fullSampling_ = std::max(2, pipe_->options().sampling);
   // About 10k sampled points while dragging: n² per element.
   const int els = std::max(1, model.mesh.elementCount());
@@ -134,8 +145,8 @@ void PlateView::renderVtk() {
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
-  lastPaintSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  paintSecondsTotal_ += lastPaintSeconds_;
+  stats_.lastPaintSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats_.paintSecondsTotal += stats_.lastPaintSeconds;
 }
 
 void PlateView::adaptDragSampling(double latency) {
@@ -170,13 +181,13 @@ bool PlateView::renderNow() {
   const auto t1 = std::chrono::steady_clock::now();
   if (unpaintedFrameAt_) {
     const double l = std::chrono::duration<double>(t1 - *unpaintedFrameAt_).count();
-    if (drag_.valid() && lastSampling_ == dragSampling_) adaptDragSampling(l);
-    ++latency_.frames;
-    latency_.sum += l;
-    latency_.max = std::max(latency_.max, l);
+    if (drag_.valid() && stats_.lastSampling == dragSampling_) adaptDragSampling(l);
+    ++stats_.latency.frames;
+    stats_.latency.sum += l;
+    stats_.latency.max = std::max(stats_.latency.max, l);
     unpaintedFrameAt_.reset();
   }
-  ++paints_;
+  ++stats_.paints;
   return true;
 }
 
@@ -222,6 +233,20 @@ void PlateView::placeHandles() {
     marks[i] = {pos[i], q, !(free[0] || free[1] || free[2])};
   }
   overlay_->set(marks);
+  updateLegend();
+}
+
+void PlateView::updateLegend() {
+  auto color = [](int q) {
+    const auto c = render::handleColor(q);
+    return QColor(c[0], c[1], c[2]).name();
+  };
+  QStringList items = {QString("<span style=\"color:%1\">&#9679;</span>&nbsp;node r").arg(color(0))};
+  for (int q = 1; q < 4; ++q)
+    items << QString("<span style=\"color:%1\">&#8594;&nbsp;%2</span>").arg(color(q), kNodalVectorNames[q]);
+  if (overlay_->anyFixed())
+    items << QString("<span style=\"color:%1\">&#9632;</span>&nbsp;grey squares: fixed by a constraint").arg(color(-1));
+  legend_->setText(items.join(" &nbsp; "));
 }
 
 void PlateView::showState(const VecX& e, double t) {
@@ -293,10 +318,10 @@ void PlateView::takeFrame() {
   if (!r || !r->frame) return requestRender();  // the handles may have moved
   pipe_->show(*r->frame, false);                // the arrows follow e_, which may be newer than the frame
   pipe_->setArrows(drawnState());
-  lastSampleSeconds_ = r->seconds;
-  lastSampling_ = r->sampling;
+  stats_.lastSampleSeconds = r->seconds;
+  stats_.lastSampling = r->sampling;
   unpaintedFrameAt_ = r->requestedAt;
-  ++framesShown_;
+  ++stats_.framesShown;
   if (pendingFit_) {  // fit the camera once, then leave it to the user
     fitShown();
     pendingFit_ = false;

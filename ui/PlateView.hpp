@@ -17,6 +17,7 @@
 #pragma once
 #include <QElapsedTimer>
 #include <QImage>
+#include <QLabel>
 #include <QWidget>
 #include <chrono>
 #include <memory>
@@ -108,6 +109,9 @@ class PlateView : public QWidget {
   void setCameraPreset(const std::string& name);
   /// Keep the plate in view during a run (the camera moves with the centre of the nodes).
   void setFollow(bool on) { follow_ = on; }
+  bool follows() const { return follow_; }
+  /// The legend of the handles' colors, under the 3D view (the grey squares named where there are any).
+  const QLabel* legend() const { return legend_; }
   /// The camera as a projection to widget pixels, and where handle (node, vector) is on screen.
   ViewProjection viewProjection() const;
   QPointF handleScreenPosition(int node, int vector) const;
@@ -130,22 +134,24 @@ class PlateView : public QWidget {
   int dragSampling() const { return dragSampling_; }
   /// Take the latency of one drag frame into the adaptation above (called as each is shown).
   void adaptDragSampling(double latency);
-  /// Sampling time of the last frame shown, and its sampling.
-  double lastSampleSeconds() const { return lastSampleSeconds_; }
-  int lastSampling() const { return lastSampling_; }
-  long framesShown() const { return framesShown_; }
   /// Latency of the recolored frames painted so far: from the request (the mouse move, the
-  /// snapshot) to the buffer swap of the frame that first showed it [s]; reset clears.
+  /// snapshot) to the buffer swap of the frame that first showed it [s]; resetLatency clears.
   struct Latency {
     long frames = 0;
     double sum = 0, max = 0;
   };
-  Latency latency() const { return latency_; }
-  void resetLatency() { latency_ = {}; }
-  /// Time of the last VTK render (without the swap), and how many frames were drawn.
-  double lastPaintSeconds() const { return lastPaintSeconds_; }
-  double paintSecondsTotal() const { return paintSecondsTotal_; }
-  long paints() const { return paints_; }
+  /// What the benchmarks read (bench_gui): the view's telemetry in one value.
+  struct Stats {
+    double lastSampleSeconds = 0;  ///< sampling time of the last frame shown [s]
+    int lastSampling = 0;          ///< its samples per element edge
+    long framesShown = 0;          ///< recolored frames shown
+    double lastPaintSeconds = 0;   ///< the last VTK render, without the swap [s]
+    double paintSecondsTotal = 0;  ///< every render so far [s]
+    long paints = 0;               ///< frames drawn
+    Latency latency;
+  };
+  const Stats& stats() const { return stats_; }
+  void resetLatency() { stats_.latency = {}; }
 
  signals:
   void dragStarted(int node, int vector);
@@ -216,11 +222,9 @@ class PlateView : public QWidget {
   Vec3 dragAnchor_, dragVector0_;
   int axis_ = -1;  ///< X, Y or Z held: 0, 1, 2
   QString hoverText_;
-  double lastSampleSeconds_ = 0;
-  int lastSampling_ = 0;
-  long framesShown_ = 0, paints_ = 0;
-  double lastPaintSeconds_ = 0, paintSecondsTotal_ = 0;
-  Latency latency_;
+  Stats stats_;
+  QLabel* legend_ = nullptr;
+  void updateLegend();
   std::optional<std::chrono::steady_clock::time_point> unpaintedFrameAt_;
   MouseHook* mouseHook_ = nullptr;
   std::unique_ptr<FrameSampler> sampler_;  ///< last: stopped first

@@ -63,24 +63,6 @@ std::optional<MaterialPick> pickMaterialPoint(const Model& m, const VecX& e, con
   return best;
 }
 
-void PullMailbox::post(const PullRequest& r) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (r.kind == PullEvent::Kind::Move && !queue_.empty() && queue_.back().kind == PullEvent::Kind::Move)
-    queue_.back() = r;
-  else queue_.push_back(r);
-  pending_.store(true, std::memory_order_release);
-}
-
-std::vector<PullRequest> PullMailbox::take() {
-  std::vector<PullRequest> out;
-  std::lock_guard<std::mutex> lock(mutex_);
-  out.swap(queue_);
-  pending_.store(false, std::memory_order_release);
-  return out;
-}
-
-void PullMailbox::clear() { take(); }
-
 std::optional<PullRequest> PullGesture::grab(const VecX& e, const ViewProjection& vp, double x, double y,
                                              double strength, double dampingRatio) {
   const std::optional<MaterialPick> p = pickMaterialPoint(m_, e, vp, x, y);

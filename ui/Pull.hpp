@@ -5,11 +5,10 @@
 // events to the solver's thread (SolverWorker), which takes them between two steps.
 // Pixels: Qt widget coordinates, origin top-left, y down (Manipulation.hpp).
 #pragma once
-#include <atomic>
-#include <mutex>
 #include <optional>
 #include <vector>
 
+#include "Mailbox.hpp"
 #include "Manipulation.hpp"
 #include "Pull.hpp"
 #include "PullSpring.hpp"
@@ -36,21 +35,13 @@ struct PullRequest {
   PullLoad pull;
 };
 
-/// From the GUI thread to the solver's: post() appends (a move replaces a move not yet taken, so
-/// that a fast mouse does not queue up); the worker checks pending() between steps, an atomic
-/// load, and takes the lock only when something is there.
-class PullMailbox {
- public:
-  void post(const PullRequest& r);
-  bool pending() const { return pending_.load(std::memory_order_acquire); }
-  std::vector<PullRequest> take();
-  void clear();
+/// A move replaces a move not yet taken (Mailbox.hpp).
+inline bool replaces(const PullRequest& newer, const PullRequest& older) {
+  return newer.kind == PullEvent::Kind::Move && older.kind == PullEvent::Kind::Move;
+}
 
- private:
-  std::atomic<bool> pending_{false};
-  std::mutex mutex_;
-  std::vector<PullRequest> queue_;
-};
+/// From the GUI thread to the solver's (Mailbox.hpp).
+using PullMailbox = Mailbox<PullRequest>;
 
 /// The Ctrl+drag: grab(), move() while the button is held, release() on its release. Each
 /// returns the request to post (none where nothing changed).

@@ -37,6 +37,8 @@ void SolverWorker::start(const Scene& scene, bool paused) {
   invertedElement_ = -1;
   pulls_.clear();
   pullRecord_.store(nullptr);
+  edits_.clear();
+  editRecord_.store(nullptr);
   thread_ = std::thread([this] {
     // The GUI shows, it does not write: no file observers, only the snapshot publisher.
     long serial = 0;
@@ -79,6 +81,7 @@ void SolverWorker::start(const Scene& scene, bool paused) {
         }
         if (stopRequested_) break;
         if (pulls_.pending()) takePulls(sim);
+        if (edits_.pending()) takeEdits(sim);
         more = one ? sim.advanceToNextOutput() : sim.advance();
         // The first Step of a run shows its first step, not only the t = 0 frame of its start.
         if (one && more && serial == 1) more = sim.advanceToNextOutput();
@@ -142,6 +145,8 @@ void SolverWorker::clear() {
   latest_.store(nullptr);
   status_.store(nullptr);  // nothing of the forgotten run is reported either
   invertedElement_ = -1;
+  pullRecord_.store(nullptr);
+  editRecord_.store(nullptr);
 }
 
 std::vector<std::shared_ptr<const Snapshot>> SolverWorker::takeNew() {
@@ -159,6 +164,21 @@ void SolverWorker::takePulls(Simulation& sim) {
     } catch (const std::invalid_argument&) {  // a static run, or a pull off the model: not a pull
     }
   if (taken) pullRecord_.store(std::make_shared<const std::vector<PullEvent>>(sim.pulls().events));
+}
+
+void SolverWorker::takeEdits(Simulation& sim) {
+  bool taken = false;
+  for (const EditRequest& r : edits_.take()) try {
+      sim.editNow(r.edit);
+      taken = true;
+    } catch (const std::invalid_argument&) {  // a static run, or a value the model cannot take: not an edit
+    }
+  if (taken) editRecord_.store(std::make_shared<const std::vector<LiveEdit>>(sim.edits().events));
+}
+
+std::vector<LiveEdit> SolverWorker::recordedEdits() const {
+  const auto r = editRecord_.load();
+  return r ? *r : std::vector<LiveEdit>{};
 }
 
 std::vector<PullEvent> SolverWorker::recordedPulls() const {

@@ -21,6 +21,13 @@
 
 namespace ancf::ui {
 
+/// A live edit as the GUI gives it (core/run/LiveEdits.hpp); the worker stamps its time
+/// (Simulation::editNow). An edit of a kind replaces one of the same kind not yet taken.
+struct EditRequest {
+  LiveEdit edit;
+};
+inline bool replaces(const EditRequest& newer, const EditRequest& older) { return newer.edit.kind == older.edit.kind; }
+
 /// One output row of the run, as the worker published it.
 struct Snapshot {
   long serial = 0;      ///< 1, 2, … in publication order
@@ -76,6 +83,12 @@ class SolverWorker {
   void postPull(const PullRequest& r) { pulls_.post(r); }
   /// The pull events of this run so far, as recorded (pulls.csv: writePullsCsv).
   std::vector<PullEvent> recordedPulls() const;
+  /// A live edit (gravity, load scale, damping) for the run, through the same kind of mailbox
+  /// as the pulls: taken between two steps, acting from the next one (Simulation::editNow);
+  /// dropped where the analysis is not dynamic.
+  void postEdit(const LiveEdit& e) { edits_.post({e}); }
+  /// The live edits of this run so far, as recorded (edits.csv: writeEditsCsv).
+  std::vector<LiveEdit> recordedEdits() const;
   /// The scene of the run in progress or last run (null before the first).
   const Scene* scene() const { return scene_.get(); }
 
@@ -92,8 +105,12 @@ class SolverWorker {
   std::atomic<int> invertedElement_{-1};
   PullMailbox pulls_;
   SharedSlot<const std::vector<PullEvent>> pullRecord_;
+  Mailbox<EditRequest> edits_;
+  SharedSlot<const std::vector<LiveEdit>> editRecord_;
   /// Give the mailbox's pull events to sim (worker thread, between steps).
   void takePulls(Simulation& sim);
+  /// Give the mailbox's edits to sim (worker thread, between steps).
+  void takeEdits(Simulation& sim);
 };
 
 }  // namespace ancf::ui

@@ -326,6 +326,32 @@ PullRecord pullsFromJson(const Reader& r) {
   return out;
 }
 
+/// The live edits of a run (run/LiveEdits.hpp): every edit (its three numbers) and how many applied.
+Json editsToJson(const EditRecord& r) {
+  Json events = Json::array();
+  for (const LiveEdit& e : r.events) {
+    const std::array<double, 3> v = editValues(e);
+    events.push_back({{"t", e.t}, {"edit", nameOf(kLiveEditKinds, e.kind)}, {"values", {v[0], v[1], v[2]}}});
+  }
+  return {{"events", events}, {"applied", r.applied}};
+}
+
+EditRecord editsFromJson(const Reader& r) {
+  EditRecord out;
+  const Json& evs = r.at("events");
+  if (!evs.is_array()) throw SceneError(r.where("events") + ": expected an array of live edits");
+  for (size_t i = 0; i < evs.size(); ++i) {
+    const Reader e(evs[i], r.where("events") + "[" + std::to_string(i) + "]");
+    const std::optional<LiveEdit::Kind> kind = findValue(kLiveEditKinds, e.string("edit"));
+    if (!kind) throw SceneError(e.where("edit") + ": expected gravity, load_scale or damping");
+    const VecX v = e.vector("values");
+    if (v.size() != 3) throw SceneError(e.where("values") + ": expected 3 numbers");
+    out.events.push_back(editFromValues(e.number("t"), *kind, {v[0], v[1], v[2]}));
+  }
+  out.applied = r.count("applied", static_cast<long>(out.events.size()));
+  return out;
+}
+
 }  // namespace
 
 Json runStateToJson(const RunState& s) {
@@ -380,6 +406,7 @@ Json runStateToJson(const RunState& s) {
   if (p.maxConstraintViolation >= 0) progress["constraint_violation_max"] = p.maxConstraintViolation;
   Json out = {{"solver", solver}, {"energy", energy}, {"progress", progress}};
   if (!s.pulls.events.empty()) out["pulls"] = pullsToJson(s.pulls);
+  if (!s.edits.events.empty()) out["edits"] = editsToJson(s.edits);
   return out;
 }
 
@@ -426,6 +453,7 @@ RunState runStateFromJson(const Json& j) {
     m.linkForcePrevious = b.vector("link_force_previous");
   }
   if (root.has("pulls")) s.pulls = pullsFromJson(root.object("pulls"));
+  if (root.has("edits")) s.edits = editsFromJson(root.object("edits"));
   const Reader p = root.object("progress");
   RunRecord& g = s.record;
   g.status = statusFromName(p.string("status"), p.where("status"));

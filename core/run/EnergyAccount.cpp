@@ -21,7 +21,7 @@ VecX EnergyAccount::gravityForceAt(double t) const {
   return Q;
 }
 
-std::pair<double, double> EnergyAccount::updateBodies(Memory& M, const State& s) const {
+std::pair<double, double> EnergyAccount::updateBodies(Memory& M, const State& s, bool accumulate) const {
   const Multibody& mb = *mb_;
   const VecX& q = s.bodies.q;
   const VecX Qg = mb.gravityForce(m_, s.t, statics_);
@@ -29,7 +29,7 @@ std::pair<double, double> EnergyAccount::updateBodies(Memory& M, const State& s)
   if (s.bodies.lambda.size() == mb.constraintCount()) mb.addForce(s.e, q, s.t, -s.bodies.lambda, plate, body);
   VecX link(plate.size() + body.size());
   link << plate, body;
-  if (M.qPrevious.size() == q.size()) {
+  if (accumulate && M.qPrevious.size() == q.size()) {
     VecX dx(link.size());
     dx << s.e - M.ePrevious, q - M.qPrevious;
     M.constraintWork += 0.5 * (link + M.linkForcePrevious).dot(dx);
@@ -42,6 +42,35 @@ std::pair<double, double> EnergyAccount::updateBodies(Memory& M, const State& s)
 }
 
 EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult& f) const {
+  return record(M, s, f, true);
+}
+
+EnergyRow EnergyAccount::rebase(Memory& M, const State& s, const AssemblyResult& f) const {
+  // The stored energies at the same coordinates under the new model, against the old total:
+  // what they jumped by (ΔV_g for a new gravity) is the edit's work, into W_ext.
+  const double before = M.last.total;
+  EnergyRow r = record(M, s, f, false);
+  M.externalWork += r.total - before;
+  r.externalWork = M.externalWork;
+  close(M, r);
+  return r;
+}
+
+void EnergyAccount::close(Memory& M, EnergyRow& r) const {
+  r.total = r.kinetic + r.strain + (gravityAsWork_ ? 0.0 : r.gravity) - r.externalWork - r.constraintWork + r.dissipated;
+  if (!M.started) {
+    M.total0 = r.total;
+    M.gravity0 = r.gravity;
+    M.started = true;
+  }
+  M.scale = std::max({M.scale, r.kinetic + r.strain + std::abs(r.gravity - M.gravity0) + std::abs(r.externalWork) +
+                                   std::abs(r.constraintWork) + r.dissipated});
+  const double scale = std::max(M.scale, floor_);
+  r.error = scale > 0 ? (r.total - M.total0) / scale : 0.0;
+  M.last = r;
+}
+
+EnergyRow EnergyAccount::record(Memory& M, const State& s, const AssemblyResult& f, bool accumulate) const {
   const VecX Qwork = gravityAsWork_ ? f.Qe : VecX(f.Qe - gravityForceAt(s.t));
   VecX reaction;
   if (!m_.prescribed.empty()) {
@@ -50,13 +79,13 @@ EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult&
     for (const PrescribedCoordinate& p : m_.prescribed) reaction[p.dof] = r[p.dof];
   }
   const double pDamp = f.Qd.dot(s.v);
-  if (M.started) {
+  if (M.started && accumulate) {
     const VecX de = s.e - M.ePrevious;
     M.externalWork += 0.5 * (Qwork + M.workForcePrevious).dot(de);
     if (reaction.size()) M.constraintWork += 0.5 * (reaction + M.reactionPrevious).dot(de);
     M.dissipated += 0.5 * (s.t - M.tPrevious) * (pDamp + M.dampingPowerPrevious);
   }
-  const std::pair<double, double> bodies = mb_ ? updateBodies(M, s) : std::pair<double, double>{0.0, 0.0};
+  const std::pair<double, double> bodies = mb_ ? updateBodies(M, s, accumulate) : std::pair<double, double>{0.0, 0.0};
   M.ePrevious = s.e;
   M.workForcePrevious = Qwork;
   M.reactionPrevious = reaction;
@@ -74,18 +103,8 @@ EnergyRow EnergyAccount::update(Memory& M, const State& s, const AssemblyResult&
     r.kinetic += bodies.first;
     r.gravity += bodies.second;
   }
-  r.total = r.kinetic + r.strain + (gravityAsWork_ ? 0.0 : r.gravity) - r.externalWork - r.constraintWork + r.dissipated;
-  if (!M.started) {
-    M.total0 = r.total;
-    M.gravity0 = r.gravity;
-    M.started = true;
-  }
-  M.scale = std::max({M.scale, r.kinetic + r.strain + std::abs(r.gravity - M.gravity0) + std::abs(r.externalWork) +
-                                   std::abs(r.constraintWork) + r.dissipated});
-  const double scale = std::max(M.scale, floor_);
-  r.error = scale > 0 ? (r.total - M.total0) / scale : 0.0;
   r.invertedPoints = f.inversions.points;
-  M.last = r;
+  close(M, r);
   return r;
 }
 

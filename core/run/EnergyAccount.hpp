@@ -36,12 +36,22 @@ class EnergyAccount {
   EnergyAccount(const Model& m, bool statics, const Multibody* mb = nullptr);
   /// Account the accepted state s with its forces f into mem; returns its row (also mem.last).
   EnergyRow update(Memory& mem, const State& s, const AssemblyResult& f) const;
+  /// A live edit changed the model at the accepted state s (RunState::edits): mem is carried on
+  /// with f, the forces at s under this (the new) account's model, without a step: the next
+  /// step's work integrals start from them, and whatever the stored energies jumped by at the
+  /// fixed coordinates (for a new gravity g' the potential's ΔV_g = −(Q_g' − Q_g) · e) is work
+  /// the edit did, added to W_ext, so the total stays where it was. Returns the row at s.
+  EnergyRow rebase(Memory& mem, const State& s, const AssemblyResult& f) const;
 
  private:
   VecX gravityForceAt(double t) const;
-  /// The bodies' part of the account: their work into M (before M's plate state moves on),
-  /// their kinetic energy and gravity potential returned.
-  std::pair<double, double> updateBodies(Memory& M, const State& s) const;
+  /// update (accumulate: the step's work integrals added) or rebase's recount (not added).
+  EnergyRow record(Memory& M, const State& s, const AssemblyResult& f, bool accumulate) const;
+  /// The bodies' part of the account: their work into M (before M's plate state moves on;
+  /// accumulate false: none), their kinetic energy and gravity potential returned.
+  /// r's total and error (against the first row's total, over the largest energy seen) and M.last.
+  void close(Memory& M, EnergyRow& r) const;
+  std::pair<double, double> updateBodies(Memory& M, const State& s, bool accumulate) const;
   const Model& m_;
   const Multibody* mb_;
   bool statics_;

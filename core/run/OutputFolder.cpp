@@ -16,8 +16,8 @@ namespace ancf {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kRunFileKinds = {"points.csv",      "energy.csv", "summary.json",
-                                                "checkpoint.json", "pulls.csv",  "plots/"};
+const std::vector<std::string> kRunFileKinds = {"points.csv", "energy.csv", "summary.json", "checkpoint.json",
+                                                "pulls.csv",  "edits.csv",  "plots/"};
 const std::vector<std::string> kVtkSeriesFileKinds = {"run.pvd", "surface_*.vtp", "nodes_*.vtp", "bodies_*.vtp"};
 const std::vector<std::string> kStudyFileKinds = {"study.csv", "study.md", "study.png", "reference/", "cases/"};
 

@@ -13,6 +13,7 @@
 namespace ancf {
 
 const char* const kPullsCsvHeader = "t,event,element,xi,eta,target_x,target_y,target_z,k,c";
+const char* const kEditsCsvHeader = "t,edit,value_1,value_2,value_3";
 
 void writePullsCsv(const std::string& path, const std::vector<PullEvent>& events) {
   std::string text = std::string(kPullsCsvHeader) + "\n";
@@ -37,22 +38,32 @@ double numberCell(const std::string& cell, const std::string& where) {
   return v;
 }
 
-}  // namespace
-
-std::vector<PullEvent> readPullsCsv(const std::string& path) {
+/// Calls row(where, cells) for every non-empty line after the header of a file of `columns`
+/// columns (what: "pulls", "edits" in the messages).
+template <class Row>
+void readCsvRows(const std::string& path, const char* header, size_t columns, const char* what, Row&& row) {
   std::ifstream f(path);
-  if (!f) throw SceneError(path + ": cannot open the pulls file");
+  if (!f) throw SceneError(path + ": cannot open the " + what + " file");
   std::string line;
-  if (!std::getline(f, line) || line != kPullsCsvHeader)
-    throw SceneError(path + ":1: expected the header \"" + std::string(kPullsCsvHeader) + "\"");
-  std::vector<PullEvent> events;
-  for (int row = 2; std::getline(f, line); ++row) {
+  if (!std::getline(f, line) || line != header)
+    throw SceneError(path + ":1: expected the header \"" + std::string(header) + "\"");
+  for (int n = 2; std::getline(f, line); ++n) {
     if (line.empty()) continue;
-    const std::string where = path + ":" + std::to_string(row);
+    const std::string where = path + ":" + std::to_string(n);
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    if (cells.size() != 10) throw SceneError(where + ": expected 10 values, got " + std::to_string(cells.size()));
+    if (cells.size() != columns)
+      throw SceneError(where + ": expected " + std::to_string(columns) + " values, got " + std::to_string(cells.size()));
+    row(where, cells);
+  }
+}
+
+}  // namespace
+
+std::vector<PullEvent> readPullsCsv(const std::string& path) {
+  std::vector<PullEvent> events;
+  readCsvRows(path, kPullsCsvHeader, 10, "pulls", [&](const std::string& where, const std::vector<std::string>& cells) {
     PullEvent ev;
     ev.t = numberCell(cells[0], where);
     const std::optional<PullEvent::Kind> kind = findValue(kPullEventKinds, cells[1]);
@@ -70,12 +81,37 @@ std::vector<PullEvent> readPullsCsv(const std::string& path) {
     if (!events.empty() && ev.t < events.back().t)
       throw SceneError(where + ": t = " + cells[0] + " comes before the row above: events must be in time order");
     events.push_back(ev);
-  }
+  });
   return events;
+}
+
+void writeEditsCsv(const std::string& path, const std::vector<LiveEdit>& edits) {
+  std::string text = std::string(kEditsCsvHeader) + "\n";
+  for (const LiveEdit& e : edits) {
+    text += formatNumber(e.t, 17) + "," + nameOf(kLiveEditKinds, e.kind);
+    for (double v : editValues(e)) text += "," + formatNumber(v, 17);
+    text += "\n";
+  }
+  writeFileAtomically(path, text);
+}
+
+std::vector<LiveEdit> readEditsCsv(const std::string& path) {
+  std::vector<LiveEdit> edits;
+  readCsvRows(path, kEditsCsvHeader, 5, "edits", [&](const std::string& where, const std::vector<std::string>& cells) {
+    const double t = numberCell(cells[0], where);
+    const std::optional<LiveEdit::Kind> kind = findValue(kLiveEditKinds, cells[1]);
+    if (!kind) throw SceneError(where + ": unknown edit \"" + cells[1] + "\" (gravity, load_scale or damping)");
+    if (!edits.empty() && t < edits.back().t)
+      throw SceneError(where + ": t = " + cells[0] + " comes before the row above: edits must be in time order");
+    edits.push_back(editFromValues(
+        t, *kind, {numberCell(cells[2], where), numberCell(cells[3], where), numberCell(cells[4], where)}));
+  });
+  return edits;
 }
 
 void PullsOutput::finished(const Simulation& sim, const RunSummary&) {
   if (!sim.pulls().events.empty()) writePullsCsv(dir_ + "/pulls.csv", sim.pulls().events);
+  if (!sim.edits().events.empty()) writeEditsCsv(dir_ + "/edits.csv", sim.edits().events);
 }
 
 }  // namespace ancf

@@ -19,8 +19,14 @@ RunSummary runFrom(const Scene& sc, const Checkpoint* from, const RunOptions& op
   for (const PullEvent& ev : opt.pulls) try {
       sim.addPullEvent(ev);
     } catch (const std::invalid_argument& e) { throw SceneError(std::string("the replayed pulls: ") + e.what()); }
-  const bool pulls = !sim.pulls().events.empty();
-  std::unique_ptr<OutputFolder> own;  // first: released last, after every file is complete
+  if (from && !opt.edits.empty())
+    throw SceneError("a resumed run carries the edits of its checkpoint; replay edits into a fresh run only");
+  for (const LiveEdit& ev : opt.edits) try {
+      sim.addEdit(ev);
+    } catch (const std::invalid_argument& e) { throw SceneError(std::string("the replayed edits: ") + e.what()); }
+  const bool edits = !sim.edits().events.empty();
+  const bool records = !sim.pulls().events.empty() || edits;  // pulls.csv, edits.csv
+  std::unique_ptr<OutputFolder> own;                          // first: released last, after every file is complete
   std::unique_ptr<CsvOutput> csv;
   std::unique_ptr<SummaryOutput> summary;
   std::unique_ptr<CheckpointOutput> checkpoint;
@@ -37,13 +43,14 @@ RunSummary runFrom(const Scene& sc, const Checkpoint* from, const RunOptions& op
     }
     for (const char* f : {"points.csv", "energy.csv", "summary.json"}) folder->add(f);
     if (opt.checkpointEvery > 0) folder->add("checkpoint.json");
-    if (pulls) folder->add("pulls.csv");
+    if (!sim.pulls().events.empty()) folder->add("pulls.csv");
+    if (edits) folder->add("edits.csv");
     if (from) checkCheckpointFiles(*from, sc, opt.outDir);  // before the files are cut back
     summary = std::make_unique<SummaryOutput>(opt.outDir);  // reserves summary.json's space first
     csv = std::make_unique<CsvOutput>(sc, opt.outDir, from ? from->state.record.rowsWritten : -1);
     sim.addObserver(*csv);
     sim.addObserver(*summary);
-    if (pulls) {
+    if (records) {
       pullsCsv = std::make_unique<PullsOutput>(opt.outDir);
       sim.addObserver(*pullsCsv);
     }

@@ -33,6 +33,8 @@ struct RunOptions {
   /// Pull events given to a fresh run before its first step (a replay of pulls.csv,
   /// PullsCsv.hpp); a resumed run carries its own in its checkpoint (SceneError if given here).
   std::vector<PullEvent> pulls;
+  /// Live edits given to a fresh run before its first step (a replay of edits.csv), as pulls.
+  std::vector<LiveEdit> edits;
 };
 
 /// Run the scene's analysis from its initial state. Never throws for numerical trouble: the

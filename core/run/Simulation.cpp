@@ -21,8 +21,8 @@ using Kind = AnalysisSettings::Kind;
 
 }  // namespace
 
-Simulation::Simulation(const Scene& scene, StopFlag stop)
-    : sc_(scene), stop_(stop), energy_(scene.model, scene.analysis.kind == Kind::Static, &scene.multibody) {
+Simulation::Simulation(const Scene& scene, StopFlag stop) : sc_(scene), stop_(stop) {
+  energy_.emplace(scene.model, scene.analysis.kind == Kind::Static, &scene.multibody);
   st_.solver = initialState(sc_.model);
   if (sc_.multibody.active()) sc_.multibody.initialize(st_.solver);
 }
@@ -58,7 +58,7 @@ void Simulation::chargeTime() {
 
 EnergyAccount::Memory Simulation::accounted(const State& s, const AssemblyResult& f) const {
   EnergyAccount::Memory next = st_.energy;
-  energy_.update(next, s, f);
+  energy_->update(next, s, f);
   const EnergyRow& row = next.last;
   // Nothing non-finite is written: such a state ends the run before anything of it is kept.
   for (double v : {row.kinetic, row.strain, row.gravity, row.externalWork, row.constraintWork, row.dissipated, row.total})
@@ -118,7 +118,7 @@ void Simulation::fail(const std::string& kind, const std::string& message) {
 }
 
 void Simulation::makeSolver() {
-  const Model& m = sc_.model;
+  const Model& m = model();
   const AnalysisSettings& an = sc_.analysis;
   switch (an.kind) {
     case Kind::Kinematic: break;
@@ -157,10 +157,10 @@ void Simulation::checkStableStep() {
   if (an.stability == AnalysisSettings::Stability::Off) return;
   // The element bound proves stability wherever dt stays below 80 % of its step; beyond, or
   // when asked, the global power iteration decides (StableStep.hpp).
-  const double bound = elementFrequencyBound(sc_.model, st_.solver.e, stop_);
+  const double bound = elementFrequencyBound(model(), st_.solver.e, stop_);
   p.stableStep = bound > 0 ? 2.0 / std::sqrt(bound) : 0.0;
   if (an.stableStep == AnalysisSettings::StableStep::Power || (p.stableStep > 0 && an.dt > 0.8 * p.stableStep)) {
-    const double w2 = maxEigenFrequencySquared(sc_.model, st_.solver.e, 0.0, stop_);
+    const double w2 = maxEigenFrequencySquared(model(), st_.solver.e, 0.0, stop_);
     p.stableStep = w2 > 0 ? 2.0 / std::sqrt(w2) : 0.0;
   }
   if (p.stableStep > 0 && an.dt > p.stableStep) {
@@ -193,7 +193,7 @@ void Simulation::start() {
     case Kind::Kinematic: {
       // The given shape only: no material terms, no solve.
       AssemblyResult f;
-      f.Qk = f.Qd = f.Qe = VecX::Zero(sc_.model.dofCount());
+      f.Qk = f.Qd = f.Qe = VecX::Zero(model().dofCount());
       account(f);
       writeRow();
       end(Status::Completed);
@@ -241,7 +241,7 @@ void Simulation::addPullEvent(const PullEvent& ev) {
   if (!evs.empty() && ev.t < evs.back().t)
     throw std::invalid_argument("pull event at t = " + formatNumber(ev.t, 17) + " comes before the last one at t = " +
                                 formatNumber(evs.back().t, 17) + ": events must be in time order");
-  checkPull(sc_.model, ev.pull);
+  checkPull(model(), ev.pull);
   st_.pulls.events.push_back(ev);
 }
 
@@ -250,14 +250,60 @@ void Simulation::pullNow(PullEvent::Kind kind, const PullLoad& p) {
   addPullEvent({std::max(st_.solver.t, evs.empty() ? 0.0 : evs.back().t), kind, p});
 }
 
+void Simulation::applyEdits() {
+  EditRecord& r = st_.edits;
+  const long before = r.applied, n = static_cast<long>(r.events.size());
+  while (r.applied < n && r.events[static_cast<size_t>(r.applied)].t <= st_.solver.t) ++r.applied;
+  if (r.applied == before) return;
+  useEditedModel();
+  makeSolver();
+  integrator_->setPull(st_.pulls.active ? &*st_.pulls.active : nullptr);
+  // The restart: accelerations (and an implicit scheme's R_n) at the state reached, under the
+  // new model, so that the next step is the new model's from its start.
+  integrator_->initialize(st_.solver);
+  st_.solver.newtonMatrix = {};
+  st_.energy.last = energy_->rebase(st_.energy, st_.solver, integrator_->forces());
+}
+
+void Simulation::useEditedModel() {
+  const EditRecord& r = st_.edits;
+  if (r.applied == 0) edited_.reset();
+  else edited_ = std::make_unique<const Model>(Model::compile(editedSpec(sc_.model.spec(), r.events, r.applied)));
+  energy_.emplace(model(), sc_.analysis.kind == Kind::Static, &sc_.multibody);
+}
+
+void Simulation::addEdit(const LiveEdit& e) {
+  if (!sc_.analysis.dynamic())
+    throw std::invalid_argument("live edits act in explicit and implicit analyses only; this one is " +
+                                std::string(AnalysisSettings::kindName(sc_.analysis.kind)));
+  checkLiveEdit(e);
+  const std::vector<LiveEdit>& evs = st_.edits.events;
+  if (!evs.empty() && e.t < evs.back().t)
+    throw std::invalid_argument("edit at t = " + formatNumber(e.t, 17) + " comes before the last one at t = " +
+                                formatNumber(evs.back().t, 17) + ": edits must be in time order");
+  try {  // the model the edit makes must compile (a load the scene's rules would refuse)
+    std::vector<LiveEdit> all = evs;
+    all.push_back(e);
+    (void)Model::compile(editedSpec(sc_.model.spec(), all, static_cast<long>(all.size())));
+  } catch (const std::exception& err) { throw std::invalid_argument(std::string("edit refused: ") + err.what()); }
+  st_.edits.events.push_back(e);
+}
+
+void Simulation::editNow(LiveEdit e) {
+  const std::vector<LiveEdit>& evs = st_.edits.events;
+  e.t = std::max(st_.solver.t, evs.empty() ? 0.0 : evs.back().t);
+  addEdit(e);
+}
+
 void Simulation::stepDynamics() {
-  const Model& m = sc_.model;
   const AnalysisSettings& an = sc_.analysis;
   RunRecord& p = st_.record;
   State& last = st_.solver;
   const double tEnd = an.tEnd, interval = sc_.output.interval;
   const bool adaptive = an.kind == Kind::Implicit && an.adaptive;
   applyPulls();
+  applyEdits();
+  const Model& m = model();
   // Error scale per coordinate: positions relative to the mesh size, gradients absolute.
   const double L = m.mesh.lengthScale();
   for (;;) {  // until a step is accepted
@@ -380,6 +426,11 @@ void Simulation::restore(const RunState& s) {
   for (const PullEvent& ev : s.pulls.events) try {
       checkPull(m, ev.pull);
     } catch (const std::invalid_argument& err) { throw SceneError(std::string("the state's ") + err.what()); }
+  if (s.edits.applied < 0 || s.edits.applied > static_cast<long>(s.edits.events.size()))
+    throw SceneError("the state's edits say more applied than it holds");
+  for (const LiveEdit& e : s.edits.events) try {
+      checkLiveEdit(e);
+    } catch (const std::invalid_argument& err) { throw SceneError(std::string("the state's ") + err.what()); }
   if (!mb.active() && (b.q.size() != 0 || b.lambda.size() != 0))
     throw SceneError("the state has rigid bodies or multipliers; the scene has none");
   const EnergyAccount::Memory& en = s.energy;
@@ -397,6 +448,7 @@ void Simulation::restore(const RunState& s) {
     st_.solver = initialState(m);
     if (sc_.multibody.active()) sc_.multibody.initialize(st_.solver);
     st_.record.resumes = g.resumes;
+    useEditedModel();
     return;
   }
   const AnalysisSettings& an = sc_.analysis;
@@ -408,6 +460,7 @@ void Simulation::restore(const RunState& s) {
   }
   st_ = s;
   st_.record.lastStep = {};
+  useEditedModel();  // the model of the edits the state has applied; the solver is made on it
   if (st_.record.status == Status::NotStarted) return;
   announce_ = true;
   // The solver is a cache: made here, without initialize() (the state has it all).

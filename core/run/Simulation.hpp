@@ -10,11 +10,13 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "EnergyAccount.hpp"
 #include "Integrators.hpp"
+#include "LiveEdits.hpp"
 #include "Scene.hpp"
 #include "Statics.hpp"
 #include "Stop.hpp"
@@ -29,6 +31,7 @@ struct RunState {
   EnergyAccount::Memory energy;  ///< the work integrals
   RunRecord record;              ///< how far the run has come (core/base/RunRecord.hpp)
   PullRecord pulls;              ///< the pulls given so far and the one acting (solve/Pull.hpp)
+  EditRecord edits;              ///< the live edits given so far (run/LiveEdits.hpp)
 };
 
 /// Sees a run's outputs. Every method has an empty default.
@@ -70,7 +73,8 @@ class Simulation {
 
   bool finished() const;
   const Scene& scene() const { return sc_; }
-  const Model& model() const { return sc_.model; }
+  /// The model the run steps now: the scene's, or the one its live edits made (LiveEdits.hpp).
+  const Model& model() const { return edited_ ? *edited_ : sc_.model; }
   /// The whole run state: copy it to resume later (restore()).
   const RunState& state() const { return st_; }
   /// Continue from a state taken from a Simulation of the same scene (t_end may differ). A
@@ -91,6 +95,18 @@ class Simulation {
   void pullNow(PullEvent::Kind kind, const PullLoad& p);
   const PullRecord& pulls() const { return st_.pulls; }
 
+  /// Give a live edit (run/LiveEdits.hpp) of a dynamic run: from the first step that starts at
+  /// or after e.t the run steps the edited model. The integrator restarts there (its
+  /// accelerations and memory computed anew at the state reached, under the new model, as at
+  /// t = 0), and the energy account carries on (EnergyAccount::rebase: a jump of the gravity
+  /// potential is the edit's work). Edits must come in time order. Throws std::invalid_argument
+  /// with a sentence for a static or kinematic analysis, an edit earlier than the last one, a
+  /// value checkLiveEdit refuses, or one the scene's model cannot take.
+  void addEdit(const LiveEdit& e);
+  /// An edit now: at the time the run has reached (not before the last edit).
+  void editNow(LiveEdit e);
+  const EditRecord& edits() const { return st_.edits; }
+
  private:
   void start();
   /// The integrator or static solver of the analysis (no initialize()).
@@ -100,6 +116,10 @@ class Simulation {
   void stepDynamics();
   /// The events due at the current t take effect; the integrator is given the acting pull.
   void applyPulls();
+  /// The edits due at the current t take effect (a new model, the integrator restarted on it).
+  void applyEdits();
+  /// edited_ and energy_ for the edits applied in st_ (the scene's model where none).
+  void useEditedModel();
   void stepStatics();
   void account(const AssemblyResult& f);
   /// The energy account with state s accepted (st_ unchanged); NumericalError if non-finite.
@@ -119,7 +139,8 @@ class Simulation {
   const Scene& sc_;
   StopFlag stop_;
   RunState st_;
-  EnergyAccount energy_;
+  std::unique_ptr<const Model> edited_;     ///< the model after the applied live edits; null: the scene's
+  std::optional<EnergyAccount> energy_;     ///< on model()
   std::unique_ptr<Integrator> integrator_;  ///< explicit or implicit analyses
   std::unique_ptr<StaticStepper> statics_;  ///< static analyses
   bool announce_ = false;                   ///< a restored run: tell the observers before its next step

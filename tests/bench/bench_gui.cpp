@@ -49,7 +49,7 @@ int bench(const std::string& path, int node) {
     v->requestRender();
     QApplication::processEvents();
     v->renderNow();
-    repaint += v->lastPaintSeconds();
+    repaint += v->stats().lastPaintSeconds;
   }
   repaint /= 30;
   // Where a render goes: the same without the handles, then also without the element edges,
@@ -58,7 +58,7 @@ int bench(const std::string& path, int node) {
     double sum = 0;
     for (int k = 0; k < 20; ++k) {
       v->renderNow();
-      sum += v->lastPaintSeconds();
+      sum += v->stats().lastPaintSeconds;
     }
     return 1e3 * sum / 20;
   };
@@ -85,14 +85,14 @@ int bench(const std::string& path, int node) {
     QApplication::processEvents();
   }
   const double frameAtRest = seconds(f0, Clock::now()) / 30;
-  const long paints0 = v->paints();
-  const double paintTotal0 = v->paintSecondsTotal();
+  const long paints0 = v->stats().paints;
+  const double paintTotal0 = v->stats().paintSecondsTotal;
 
   send(v, QEvent::MouseButtonPress, tip, Qt::LeftButton, Qt::LeftButton);
   // A mouse reports about every 8 ms: moves come from a timer while the event loop runs as in
   // the application (updates coalesce; the worker samples the newest request).
   v->resetLatency();
-  const long frames0 = v->framesShown();
+  const long frames0 = v->stats().framesShown;
   int k = 0;
   double moveSum = 0, sampleSum = 0;
   long samples = 0, lastFrame = frames0;
@@ -103,9 +103,9 @@ int bench(const std::string& path, int node) {
     const auto m0 = Clock::now();
     send(v, QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton);
     moveSum += seconds(m0, Clock::now());
-    if (v->framesShown() != lastFrame) {
-      lastFrame = v->framesShown();
-      sampleSum += v->lastSampleSeconds();
+    if (v->stats().framesShown != lastFrame) {
+      lastFrame = v->stats().framesShown;
+      sampleSum += v->stats().lastSampleSeconds;
       ++samples;
     }
   });
@@ -114,10 +114,10 @@ int bench(const std::string& path, int node) {
   QTest::qWait(4000);
   mouse.stop();
   const double s = seconds(t0, Clock::now());
-  const long paints = v->paints() - paints0, frames = v->framesShown() - frames0;
-  const double dragRender = (v->paintSecondsTotal() - paintTotal0) / std::max(1L, paints);
-  const ui::PlateView::Latency lat = v->latency();
-  const int coarse = v->lastSampling();
+  const long paints = v->stats().paints - paints0, frames = v->stats().framesShown - frames0;
+  const double dragRender = (v->stats().paintSecondsTotal - paintTotal0) / std::max(1L, paints);
+  const ui::PlateView::Latency lat = v->stats().latency;
+  const int coarse = v->stats().lastSampling;
   send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
   v->waitForFrame();
   std::cout << w.windowTitle().toStdString() << " (" << w.editor()->rowCount()
@@ -126,8 +126,8 @@ int bench(const std::string& path, int node) {
             << " of them recolored surfaces; latency mouse move -> recolored surface on screen: mean "
             << (lat.frames ? 1e3 * lat.sum / lat.frames : 0) << " ms, worst " << 1e3 * lat.max
             << " ms\n  sampling on the worker: " << (samples ? 1e3 * sampleSum / samples : 0) << " ms while dragging ("
-            << coarse << " per element edge), " << 1e3 * v->lastSampleSeconds() << " ms in full after release ("
-            << v->lastSampling() << " per edge)\n  VTK render (llvmpipe) while dragging: " << 1e3 * dragRender
+            << coarse << " per element edge), " << 1e3 * v->stats().lastSampleSeconds << " ms in full after release ("
+            << v->stats().lastSampling << " per edge)\n  VTK render (llvmpipe) while dragging: " << 1e3 * dragRender
             << " ms; at rest: " << 1e3 * repaint << " ms (without handles " << parts[1] << ", also without edges "
             << parts[2] << ", also without arrows " << parts[3] << ", also without node labels " << parts[4]
             << "), a whole frame at rest (render, buffer swap, events) " << 1e3 * frameAtRest
@@ -146,7 +146,7 @@ int benchPlayback(const std::string& path) {
   ui::PlateView* v = w.view();
   v->setMinimumSize(1280, 720);
   v->waitForFrame();
-  const long paints0 = v->paints(), frames0 = v->framesShown();
+  const long paints0 = v->stats().paints, frames0 = v->stats().framesShown;
   v->resetLatency();
   const auto t0 = Clock::now();
   w.play();
@@ -154,10 +154,10 @@ int benchPlayback(const std::string& path) {
   const double s = seconds(t0, Clock::now());
   w.pause();
   w.poll();
-  const ui::PlateView::Latency lat = v->latency();
+  const ui::PlateView::Latency lat = v->stats().latency;
   std::cout << w.windowTitle().toStdString() << " playing for " << s
-            << " s (view 1280x720): " << (v->paints() - paints0) / s << " frames per second, "
-            << (v->framesShown() - frames0) / s << " snapshots shown per second, " << w.history().size()
+            << " s (view 1280x720): " << (v->stats().paints - paints0) / s << " frames per second, "
+            << (v->stats().framesShown - frames0) / s << " snapshots shown per second, " << w.history().size()
             << " stored, t reached " << (w.history().empty() ? 0.0 : w.history().back()->t)
             << " s; latency snapshot request -> painted mean " << (lat.frames ? 1e3 * lat.sum / lat.frames : 0)
             << " ms\n";
