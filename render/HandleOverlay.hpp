@@ -1,8 +1,8 @@
 // Pickable handles of the GUI drawn over the plate: a point at every node and at the tip of
 // every nodal gradient arrow (r_x red, r_y green, r_z blue, as SurfacePipeline's arrows), a
 // grey square where a constraint fixes the coordinates, a highlighted handle (hover) and a
-// selected node (the legend of the colors is the GUI's, beside the view: ui/PlateView). Drawn in a layer above the plate's renderer with the same camera,
-// so that a handle behind the sheet can still be seen and grabbed. VTK stays private.
+// selected node (the legend of the colors is the GUI's, beside the view: ui/PlateView). Drawn in a layer above the plate's
+// renderer with the same camera, so that a handle behind the sheet can still be seen and grabbed. VTK stays private.
 #pragma once
 #include <array>
 #include <memory>

@@ -34,7 +34,7 @@ TEST(Playback, PastItsBoundTheHistoryDropsEverySecondSnapshotKeepingTheFirstAndT
   EXPECT_FALSE(p.append(snapshots(0, 4, 1.0)));
   EXPECT_EQ(times(p), (std::vector<double>{0, 1, 2, 3}));
   p.following = false;
-  p.shown = 3;  // t = 3, held on screen
+  p.shown = 3;                                  // t = 3, held on screen
   EXPECT_TRUE(p.append(snapshots(4, 6, 1.0)));  // 6 > 4: 0, 2, 4 and the newest 5
   EXPECT_EQ(times(p), (std::vector<double>{0, 2, 4, 5}));
   EXPECT_EQ(p.shown, 1);  // the shown one moved with the thinning (t = 2, the one kept before it)
@@ -66,7 +66,7 @@ TEST(Playback, TheClockPlaysFromTheSnapshotShownAtTheChosenSpeed) {
   p.speed = 10;
   EXPECT_EQ(p.clockIndex(t0 + std::chrono::milliseconds(5)), 12);  // ×10: 0.05 s on
   EXPECT_EQ(p.clockIndex(t0 + std::chrono::seconds(5)), 20);       // past the end: the newest
-  p.speed = 0;  // as computed: a replay runs at real time
+  p.speed = 0;                                                     // as computed: a replay runs at real time
   EXPECT_EQ(p.clockIndex(t0 + std::chrono::milliseconds(10)), 4);
   p.scrub(20, t0);  // the right end: following again
   EXPECT_TRUE(p.following);

@@ -35,8 +35,9 @@ QDoubleSpinBox* box(QWidget* parent, double lo, double hi, int decimals, double 
 }  // namespace
 
 LiveControls::LiveControls(QWidget* parent) : QWidget(parent) {
-  setToolTip("Live edits of the running plate: each acts from the next step and is recorded with the run "
-             "(File → Save run record; `ancf run --replay-edits`)");
+  setToolTip(
+      "Live edits of the running plate: each acts from the next step and is recorded with the run "
+      "(File → Save run record; `ancf run --replay-edits`)");
   auto* form = new QFormLayout(this);
   form->setContentsMargins(6, 0, 6, 0);
   gravityOn_ = new QCheckBox("gravity", this);
