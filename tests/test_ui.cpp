@@ -732,12 +732,10 @@ TEST(Gui, LegendsNameEveryCurveInFullTheTableNamesTheNodesAsTheViewAndRunsFollow
   EXPECT_TRUE(handles->isVisible());
   EXPECT_NE(handles->text().indexOf("grey squares: fixed by a constraint"), -1);  // the joint at A
   EXPECT_NE(handles->text().indexOf("r_z"), -1);
-  const QWidget* gl = nullptr;
-  for (const QWidget* c : w.view()->findChildren<QWidget*>())
-    if (c->inherits("QWindowContainer")) gl = c;
-  ASSERT_NE(gl, nullptr);
-  EXPECT_FALSE(handles->geometry().intersects(gl->geometry()));
-  EXPECT_GT(gl->height(), 100);
+  const QRect view(w.view()->mapTo(&w, QPoint(0, 0)), w.view()->size());
+  const QRect legendAt(handles->mapTo(&w, QPoint(0, 0)), handles->size());
+  EXPECT_FALSE(legendAt.intersects(view));
+  EXPECT_GT(w.view()->height(), 100);
   // A dynamic scene follows the plate by default (the pendulum stays in the frame); a shape does not.
   EXPECT_TRUE(w.view()->follows());
   auto fig = openFig2a();
@@ -883,6 +881,7 @@ TEST(Gui, ExportsAScreenshotAndAMovieOfTheRecordedRun) {
   EXPECT_GT(distinctColors(written), 100);
   const std::string mp4 = outPath("export.mp4");
   std::filesystem::remove(mp4);
+  w.view()->setFollow(false);        // the user's own camera (following would move it to the plate)
   w.timeSlider()->setValue(4);       // the view is on snapshot 4 when the movie is made
   w.view()->setCameraPreset("top");  // a camera of the user's own, not the movie's fit
   const auto cameraBefore = w.view()->pipeline().worldToClip(1.5);

@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 #include "EditRules.hpp"
 #include "MidSurface.hpp"
@@ -86,7 +87,14 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   shape_ = scene_.model.initialPositions;
   view_ = new PlateView(scene_.model, viewOptions(scene_), this);
   view_->setBodies(render::BodySet(scene_));
-  setCentralWidget(view_);
+  auto* centre = new QWidget(this);  // the view, and its handles' legend in a line under it
+  auto* centreLayout = new QVBoxLayout(centre);
+  centreLayout->setContentsMargins(0, 0, 0, 0);
+  centreLayout->setSpacing(0);
+  centreLayout->addWidget(view_, 1);
+  centreLayout->addWidget(view_->legend());
+  view_->legend()->show();
+  setCentralWidget(centre);
 
   buildNodeEditor();
   // The table follows a drag in the view and selects the node's row; a selected row marks the node.

@@ -72,6 +72,7 @@ void MainWindow::buildPlayback(QToolBar* tools) {
     worker_.postEdit(e);  // taken between two steps, acting from the next one (SolverWorker.hpp)
     status_->setText(QString("%1 edit given: it acts from the next step").arg(nameOf(kLiveEditKinds, e.kind)));
   };
+  live_->setVisible(scene_.analysis.dynamic());  // nothing runs live in a static or kinematic analysis
   column->addWidget(live_);
   column->addWidget(plot_, 1);
   auto* dock = new QDockWidget("Run", this);

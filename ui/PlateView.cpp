@@ -62,16 +62,16 @@ PlateView::PlateView(const Model& model, render::RenderOptions options, QWidget*
   setFocusProxy(container);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(0);
-  layout->addWidget(container, 1);
-  // The handles' legend in a line under the 3D view, never over the plate (drawn in the view it
-  // covered the plate of a small window).
+  layout->addWidget(container);
+  // The handles' legend, for a line beside the 3D view (the window puts it under the view), never
+  // over the plate (drawn in the view it covered the plate of a small window). Not in this
+  // widget's layout: the view's size is the native window's, which its projection uses.
   legend_ = new QLabel(this);
+  legend_->hide();
   legend_->setObjectName("handle legend");
   legend_->setTextFormat(Qt::RichText);
   legend_->setWordWrap(true);
   legend_->setContentsMargins(6, 2, 6, 2);
-  layout->addWidget(legend_);
   fullSampling_ = std::max(2, pipe_->options().sampling);
   // About 10k sampled points while dragging: n² per element.
   const int els = std::max(1, model.mesh.elementCount());

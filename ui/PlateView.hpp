@@ -110,8 +110,9 @@ class PlateView : public QWidget {
   /// Keep the plate in view during a run (the camera moves with the centre of the nodes).
   void setFollow(bool on) { follow_ = on; }
   bool follows() const { return follow_; }
-  /// The legend of the handles' colors, under the 3D view (the grey squares named where there are any).
-  const QLabel* legend() const { return legend_; }
+  /// The legend of the handles' colors (the grey squares named where there are any), for the
+  /// window to place beside the view (hidden until it does; a child of the view until then).
+  QLabel* legend() const { return legend_; }
   /// The camera as a projection to widget pixels, and where handle (node, vector) is on screen.
   ViewProjection viewProjection() const;
   QPointF handleScreenPosition(int node, int vector) const;
