@@ -55,6 +55,18 @@ class ShapeEdit : public QUndoCommand {
 
 QString vectorName(int q) { return kNodalVectorNames[q]; }
 
+/// The view, and its handles' legend in a line under it (never over the plate).
+QWidget* withLegendBelow(PlateView* view, QWidget* parent) {
+  auto* centre = new QWidget(parent);
+  auto* layout = new QVBoxLayout(centre);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(view, 1);
+  layout->addWidget(view->legend());
+  view->legend()->show();
+  return centre;
+}
+
 }  // namespace
 
 void MainWindow::buildNodeEditor() {
@@ -87,14 +99,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   shape_ = scene_.model.initialPositions;
   view_ = new PlateView(scene_.model, viewOptions(scene_), this);
   view_->setBodies(render::BodySet(scene_));
-  auto* centre = new QWidget(this);  // the view, and its handles' legend in a line under it
-  auto* centreLayout = new QVBoxLayout(centre);
-  centreLayout->setContentsMargins(0, 0, 0, 0);
-  centreLayout->setSpacing(0);
-  centreLayout->addWidget(view_, 1);
-  centreLayout->addWidget(view_->legend());
-  view_->legend()->show();
-  setCentralWidget(centre);
+  setCentralWidget(withLegendBelow(view_, this));
 
   buildNodeEditor();
   // The table follows a drag in the view and selects the node's row; a selected row marks the node.
