@@ -10,9 +10,11 @@
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 #include "EditRules.hpp"
 #include "MidSurface.hpp"
+#include "ModelMarks.hpp"
 #include "PullTool.hpp"
 #include "StaticDragTool.hpp"
 
@@ -54,11 +56,27 @@ class ShapeEdit : public QUndoCommand {
 
 QString vectorName(int q) { return kNodalVectorNames[q]; }
 
+/// The view, and its handles' legend in a line under it (never over the plate).
+QWidget* withLegendBelow(PlateView* view, QWidget* parent) {
+  auto* centre = new QWidget(parent);
+  auto* layout = new QVBoxLayout(centre);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(view, 1);
+  layout->addWidget(view->legend());
+  view->legend()->show();
+  return centre;
+}
+
 }  // namespace
 
 void MainWindow::buildNodeEditor() {
   editor_ = new NodeEditor(scene_.model.mesh.nodeCount(), scene_.model.mesh.lengthScale(), this);
   editor_->setCoordinates(shape_);
+  QStringList rows;  // the names the view's labels give (A–D for one element, as in the paper)
+  for (int n = 0; n < scene_.model.mesh.nodeCount(); ++n)
+    rows << QString("node %1").arg(QString::fromStdString(render::nodeLabel(scene_.model, n)));
+  editor_->setVerticalHeaderLabels(rows);
   // The table refuses what the view refuses: coordinates fixed by a constraint (read-only,
   // greyed), any edit while a run is shown; and values that are not finite or absurdly large.
   for (int n = 0; n < scene_.model.mesh.nodeCount(); ++n)
@@ -82,7 +100,7 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   shape_ = scene_.model.initialPositions;
   view_ = new PlateView(scene_.model, viewOptions(scene_), this);
   view_->setBodies(render::BodySet(scene_));
-  setCentralWidget(view_);
+  setCentralWidget(withLegendBelow(view_, this));
 
   buildNodeEditor();
   // The table follows a drag in the view and selects the node's row; a selected row marks the node.
@@ -113,12 +131,19 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   buildFileMenu();
   buildExportMenu();
   QMenu* editMenu = menuBar()->addMenu("&Edit");
-  QAction* undo = undo_.createUndoAction(this, "&Undo");
+  // Undo and redo go through the window, which refuses them while a run is shown.
+  QAction* undo = editMenu->addAction("&Undo", this, &MainWindow::undoEdit);
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_.createRedoAction(this, "&Redo");
+  QAction* redo = editMenu->addAction("&Redo", this, &MainWindow::redoEdit);
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
-  editMenu->addAction(undo);
-  editMenu->addAction(redo);
+  undo->setEnabled(false);
+  redo->setEnabled(false);
+  connect(&undo_, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+  connect(&undo_, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
+  connect(&undo_, &QUndoStack::undoTextChanged, undo,
+          [undo](const QString& t) { undo->setText(t.isEmpty() ? "&Undo" : "&Undo " + t); });
+  connect(&undo_, &QUndoStack::redoTextChanged, redo,
+          [redo](const QString& t) { redo->setText(t.isEmpty() ? "&Redo" : "&Redo " + t); });
   editMenu->addAction("Reset shape", this, &MainWindow::resetShape);
 
   auto* tools = addToolBar("Analysis");
@@ -147,6 +172,8 @@ MainWindow::MainWindow(Scene scene, QWidget* parent) : QMainWindow(parent), scen
   QAction* follow = viewMenu->addAction("Follow the plate during a run", view_, &PlateView::setFollow);
   follow->setCheckable(true);
   follow->setToolTip("The camera moves with the plate, so that a pendulum never swings off screen");
+  follow->setChecked(scene_.analysis.dynamic());  // on by default where the plate moves: it stays in the frame
+  view_->setFollow(follow->isChecked());
   QMenu* helpMenu = menuBar()->addMenu("&Help");
   QAction* help = helpMenu->addAction("Mouse and keys…", this, &MainWindow::showHelp);
   help->setShortcut(QKeySequence(Qt::Key_F1));
@@ -310,7 +337,22 @@ void MainWindow::showShape() {
   view_->showBodies(VecX());
 }
 
+bool MainWindow::shapeEditAllowed(const QString& what) {
+  if (view_->editable()) return true;
+  status_->setText(QString("cannot %1: %2").arg(what, kRunShownRefusal));
+  return false;
+}
+
+void MainWindow::undoEdit() {
+  if (shapeEditAllowed("undo")) undo_.undo();
+}
+
+void MainWindow::redoEdit() {
+  if (shapeEditAllowed("redo")) undo_.redo();
+}
+
 void MainWindow::resetShape() {
+  if (!shapeEditAllowed("reset the shape")) return;
   editBefore_ = shape_;
   applyShape(scene_.model.initialPositions);
   pushEdit("reset the shape");
