@@ -87,35 +87,28 @@ void MassSolver::solveComponent(const Component& k) const {
     throw NumericalError(NumericalError::Kind::NotFinite, "the mass solve failed (CHOLMOD)");
 }
 
-VecX MassSolver::solve(const VecX& b) const {
-  VecX x(b.size());
+void MassSolver::solveThrough(const VecX& in, VecX& out, std::vector<int> Component::*index) const {
   const BlasThreads serial;
   for (const Component& k : comp_) {
     if (k.free.empty()) continue;
-    const int n = static_cast<int>(k.free.size());
+    const std::vector<int>& idx = k.*index;
+    const int n = static_cast<int>(idx.size());
     VecX& kb = k.factor->b;
     kb.resize(n);
-    for (int i = 0; i < n; ++i) kb[i] = b[k.free[i]];
+    for (int i = 0; i < n; ++i) kb[i] = in[idx[i]];
     solveComponent(k);
     const double* xc = static_cast<const double*>(k.factor->X->x);
-    for (int i = 0; i < n; ++i) x[k.free[i]] = xc[i];
+    for (int i = 0; i < n; ++i) out[idx[i]] = xc[i];
   }
+}
+
+VecX MassSolver::solve(const VecX& b) const {
+  VecX x(b.size());
+  solveThrough(b, x, &Component::free);
   return x;
 }
 
-void MassSolver::solveFree(const VecX& rhs, VecX& a) const {
-  const BlasThreads serial;
-  for (const Component& k : comp_) {
-    if (k.free.empty()) continue;
-    const int n = static_cast<int>(k.dof.size());
-    VecX& kb = k.factor->b;
-    kb.resize(n);
-    for (int i = 0; i < n; ++i) kb[i] = rhs[k.dof[i]];
-    solveComponent(k);
-    const double* xc = static_cast<const double*>(k.factor->X->x);
-    for (int i = 0; i < n; ++i) a[k.dof[i]] = xc[i];
-  }
-}
+void MassSolver::solveFree(const VecX& rhs, VecX& a) const { solveThrough(rhs, a, &Component::dof); }
 
 VecX MassSolver::times(const VecX& x) const {
   VecX y(x.size());

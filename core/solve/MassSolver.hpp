@@ -40,6 +40,9 @@ class MassSolver {
   };
   /// Solve component k for the right-hand side in its Factor's b; the solution in its Factor's X.
   void solveComponent(const Component& k) const;
+  /// out[index[i]] = (M̄_c⁻¹ in[index])_i for every component c, with index its `free` (free
+  /// vectors) or its `dof` (full coordinate vectors).
+  void solveThrough(const VecX& in, VecX& out, std::vector<int> Component::*index) const;
   std::array<Component, 3> comp_;
 };
 
