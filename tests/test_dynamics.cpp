@@ -157,7 +157,8 @@ TEST(Pendulum, ExplicitAndImplicitIntegratorsAgree) {
 
 TEST(Pendulum, ModifiedNewtonReachesTheSameSolutionWithFewerTangents) {
   // Up to 0.45 s, before the first inversion: both converge to the same smooth motion.
-  const Scene fresh = loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45"});
+  const Scene fresh =
+      loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45", "analysis.jacobian=\"fresh\""});
   const Scene reuse =
       loadSceneFile(scenePath("pendulum-3element"), {"analysis.t_end=0.45", "analysis.jacobian=\"reuse\""});
   const Recorded rf = record(fresh), rr = record(reuse);
@@ -169,6 +170,28 @@ TEST(Pendulum, ModifiedNewtonReachesTheSameSolutionWithFewerTangents) {
   EXPECT_LT(maxDiff, 1e-6);  // both converge each step to the Newton tolerance
   EXPECT_EQ(rf.summary.tangentEvaluations, rf.summary.newtonIterations);
   EXPECT_LT(rr.summary.tangentEvaluations, rf.summary.tangentEvaluations / 4);
+}
+
+TEST(Pendulum, ModifiedNewtonFallsBackToFullNewtonWhereItStalls) {
+  // The one-element pendulum at 100 times its explicit stable step (dt = 0.139 s), rho_inf = 0:
+  // full Newton takes every step; modified Newton alone stalled at t = 0.42 s (relative residual
+  // 0.68 -> 0.042 after 20 iterations, "newton_diverged"). The failed step is now taken again by
+  // full Newton, so the run completes with the same motion to the Newton tolerance.
+  const std::string dt = "0.13894550298075327";
+  const std::vector<std::string> big = {"analysis.dt=" + dt, "output.interval=" + dt, "analysis.rho_inf=0"};
+  std::vector<std::string> fullNewton = big, modified = big;
+  fullNewton.push_back("analysis.jacobian=\"fresh\"");
+  modified.push_back("analysis.jacobian=\"reuse\"");
+  const Scene f = loadSceneFile(scenePath("pendulum-1element"), fullNewton);
+  const Scene r = loadSceneFile(scenePath("pendulum-1element"), modified);
+  const Recorded rf = record(f), rr = record(r);
+  ASSERT_TRUE(rf.summary.ok()) << rf.summary.message;
+  ASSERT_TRUE(rr.summary.ok()) << rr.summary.message;
+  ASSERT_EQ(rf.states.size(), rr.states.size());
+  double maxDiff = 0;
+  for (size_t k = 0; k < rf.states.size(); ++k)
+    maxDiff = std::max(maxDiff, (cornerH(f, rf.states[k]) - cornerH(r, rr.states[k])).norm());
+  EXPECT_LT(maxDiff, 1e-6);
 }
 
 TEST(Pendulum, AdaptiveStepFollowsTheFineSolutionWithFewerSteps) {

@@ -342,8 +342,9 @@ TEST(Extremes, OneElementPendulumTo10Seconds) {
   // 20 000 steps, about 2 s. Outcome: completes, every output finite, H stays within the reach
   // of the joint (stretched by at most 60 %), the energy never grows: within 1e-4 of its scale
   // until Gauss points start to invert at t = 3.18 s (at most 18 at once; the 2 s run's
-  // description says the default quadrature inverts at 1.087 s), then falling to -0.99 % at
-  // 10 s, -1.35 % at most.
+  // description says the default quadrature inverts at 1.087 s), then falling to -0.89 % at
+  // 10 s, -0.96 % at most, with the default modified Newton (full Newton's path through the
+  // inversions differs: -0.99 % at 10 s, -1.35 % at most).
   const Outcome o = runTracked(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=10"}));
   ASSERT_TRUE(o.summary.ok()) << o.summary.message;
   EXPECT_NEAR(o.t.back(), 10.0, 1e-9);
@@ -355,7 +356,7 @@ TEST(Extremes, OneElementPendulumTo10Seconds) {
     EXPECT_LE(o.energy[i].error, 1e-9) << "t = " << o.t[i];
     if (o.t[i] < 3.17) { EXPECT_LT(std::abs(o.energy[i].error), 1e-4) << "t = " << o.t[i]; }
   }
-  EXPECT_NEAR(o.summary.maxEnergyError, 0.01345, 5e-4);
+  EXPECT_NEAR(o.summary.maxEnergyError, 0.00965, 5e-4);
   ASSERT_TRUE(o.summary.inversion.happened());
   EXPECT_NEAR(o.summary.inversion.t, 3.179, 2e-3);
   EXPECT_EQ(o.summary.inversion.maxPoints, 18);

@@ -254,8 +254,9 @@ INSTANTIATE_TEST_SUITE_P(Integrators, PullRun,
 
 TEST(Pulls, ImplicitNewtonStaysQuadraticWithAStiffPull) {
   // The strongest spring: without its tangent in the Newton matrix, Newton needs many more
-  // iterations (or diverges); with it, about as many as without a pull.
-  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.1"});
+  // iterations (or diverges); with it, about as many as without a pull. Full Newton, whose
+  // quadratic convergence is what the tangent decides.
+  const Scene sc = loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=0.1", "analysis.jacobian=\"fresh\""});
   Simulation free(sc), pulled(sc);
   for (const PullEvent& ev : pendulumPulls(sc.model, PullSpringRule::kMaxStrength)) pulled.addPullEvent(ev);
   const RunSummary a = free.run(), b = pulled.run();

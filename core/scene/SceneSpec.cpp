@@ -664,13 +664,14 @@ std::vector<SpecRule> integratorRules() {
        .doc = "Newton iterations per step before the step fails."},
       {.path = "analysis.jacobian",
        .type = T::String,
-       .defaultValue = "fresh",
+       .defaultValue = "reuse",
        .choices = namesOf(kJacobians),
        .when = {"implicit"},
-       .doc = "`fresh`: full Newton, the tangent assembled and factorized every iteration; `reuse`: modified Newton, "
-              "the factorized matrix kept across iterations and steps while it divides the residual by 10 each "
-              "iteration (refreshed where it does not, or the step length changes): far fewer tangents, the same "
-              "converged solution."},
+       .doc = "`reuse` (the default): modified Newton, the factorized matrix kept across iterations and steps while "
+              "it divides the residual by 10 each iteration (refreshed where it does not, or the step length "
+              "changes): far fewer tangents, the same converged solution, 1.6-2.7 times faster on the shipped "
+              "implicit scenes (docs/performance.md); `fresh`: full Newton, the tangent assembled and factorized "
+              "every iteration. Scenes with rigid bodies or joints always take full Newton."},
       {.path = "analysis.adaptive",
        .type = T::Bool,
        .defaultValue = false,

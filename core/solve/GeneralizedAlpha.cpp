@@ -98,6 +98,23 @@ void GeneralizedAlpha::useMatrixAt(const NewtonMatrixPoint& p) {
 }
 
 StepReport GeneralizedAlpha::step(State& s, double h) {
+  if (!ns_.reuseJacobian) return newtonStep(s, h, false);
+  StepReport modified;
+  try {
+    return newtonStep(s, h, true, &modified);
+  } catch (const NumericalError&) {
+    // Modified Newton failed (it stalled, diverged, or wandered into an inverted or non-finite
+    // state): the same step again with full Newton from the same state s (left as it was), so
+    // that the kept matrix never makes a step fail that full Newton takes.
+  }
+  StepReport full;
+  full.tangentEvaluations = modified.tangentEvaluations;
+  full = newtonStep(s, h, false, &full);
+  full.newtonIterations += modified.newtonIterations + 1;
+  return full;
+}
+
+StepReport GeneralizedAlpha::newtonStep(State& s, double h, bool reuse, StepReport* report) {
   const Model& m = m_;
   if (s.residual.size() != m.dofCount())
     throw std::logic_error("GeneralizedAlpha::step on a state that initialize() has not prepared");
@@ -115,10 +132,11 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
   AssemblyRequest req = matrixRequest(n.t, h);
   const VecX Ma_n = massTimes(m, s.a);
   const VecX& Rn = s.residual;
-  StepReport rep;
+  StepReport local;
+  StepReport& rep = report ? *report : local;
   double r0 = -1, prevRel = -1;
   AssemblyResult out;
-  bool fresh = !(ns_.reuseJacobian && s.newtonMatrix.valid && s.newtonMatrix.h == h);
+  bool fresh = !(reuse && s.newtonMatrix.valid && s.newtonMatrix.h == h);
   if (!fresh) useMatrixAt(s.newtonMatrix);
   NewtonMatrixPoint kept = fresh ? NewtonMatrixPoint{} : s.newtonMatrix;  // the solver's matrix
   for (int it = 0; it <= ns_.maxIterations; ++it) {
@@ -141,7 +159,7 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
     rep.newtonIterations = it;
     auto accept = [&]() {
       n.residual = Rn1;
-      n.newtonMatrix = ns_.reuseJacobian ? std::move(kept) : NewtonMatrixPoint{};
+      n.newtonMatrix = reuse ? std::move(kept) : NewtonMatrixPoint{};
       forces_ = std::move(out);
       errorEstimate_ = h * h * (beta_ - 1.0 / 6.0) * (n.a - s.a);
       s = std::move(n);
@@ -159,11 +177,11 @@ StepReport GeneralizedAlpha::step(State& s, double h) {
       if (!solver_.factorize(out.A))
         throw NumericalError(NumericalError::Kind::NewtonDiverged,
                              "the Newton matrix is singular at t = " + formatNumber(n.t));
-      if (ns_.reuseJacobian) {
+      if (reuse) {
         kept = {true, n.t, h, n.e};
         factored_ = kept;
       }
-      fresh = !ns_.reuseJacobian;
+      fresh = !reuse;
     }
     prevRel = rel;
     const VecX da = solver_.solve(-rf);

@@ -107,6 +107,10 @@ class GeneralizedAlpha : public Integrator {
   AssemblyRequest matrixRequest(double t, double h) const;
   /// Make the solver hold the factors of the matrix at point p (rebuilt where it holds others).
   void useMatrixAt(const NewtonMatrixPoint& p);
+  /// One step by Newton's method: modified (the kept matrix, refreshed where it stops
+  /// contracting) where reuse, else full. Counts into *report where given (its tangents survive
+  /// a failed attempt); s is changed only on success.
+  StepReport newtonStep(State& s, double h, bool reuse, StepReport* report = nullptr);
   const Model& m_;
   double am_, af_, beta_, gamma_;
   NewtonSettings ns_;
