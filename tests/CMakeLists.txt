@@ -76,7 +76,7 @@ ancf_test(NAME test_multibody_southwell SOURCES test_multibody_southwell.cpp LON
 ancf_test(NAME test_moment_load SOURCES test_moment_load.cpp)
 ancf_test(NAME test_element_autodiff SOURCES test_element_autodiff.cpp)
 ancf_test(NAME test_material_law SOURCES test_material_law.cpp)
-ancf_test(NAME test_formulation SOURCES test_formulation.cpp)
+ancf_test(NAME test_formulation SOURCES test_formulation.cpp AnsReference.cpp)
 ancf_test(NAME test_modes SOURCES test_modes.cpp LIBS ancf_core ancf_cli HEADLESS)
 ancf_test(NAME test_bench SOURCES test_bench.cpp LIBS ancf_core ancf_cli HEADLESS)
 # Benchmarks that take seconds: label `long` (ctest -L long / -LE long); CI runs them too.

@@ -10,7 +10,9 @@
 #include <array>
 #include <cstdio>
 
+#include "AnsReference.hpp"
 #include "SceneProblems.hpp"
+#include "AssumedStrain.hpp"
 #include "Element.hpp"
 #include "ElementChecks.hpp"
 #include "Eval.hpp"
@@ -91,6 +93,54 @@ TEST(AnsFormulation, TangentMatchesFiniteDifferencesOfTheForce) {
         const Mat3x16 E = perturbed(rigidlyMoved(ref.E0, rotation(0.8, Vec3(1, 1, 0)), Vec3(0.2, 0, 0)), 0.04, 7);
         EXPECT_GT(expectDerivativesMatchFiniteDifferences(ref, *mat, E), 0);
       }
+}
+
+// The batched kernel (core/element/AssumedStrain.cpp) against the first, point-by-point
+// implementation kept in tests/AnsReference.cpp: U, Q_k and K agree to round-off for every shape,
+// law, quadrature and formulation, with the thickness strain tied or not, and the inverted
+// points are counted alike.
+TEST(AnsFormulation, BatchedKernelEqualsThePointByPointReference) {
+  for (Shape s : {Shape::Flat, Shape::Distorted, Shape::Curved})
+    for (const Material* mat : {&kSvk, &kDecoupled})
+      for (bool eas : {false, true})
+        for (bool tie : {true, false})
+          for (QuadratureOrder q : {QuadratureOrder{4, 2}, QuadratureOrder{5, 3}, QuadratureOrder{3, 2}}) {
+            if (eas && q.inPlane < 4) continue;
+            SCOPED_TRACE(std::string(nameOf(s)) + " " + Material::lawName(mat->law) + (eas ? " ans-eas" : " ans") +
+                         (tie ? " tied" : " untied") + " " + std::to_string(q.inPlane) + "x" +
+                         std::to_string(q.thickness));
+            const AnsBasis fast = makeAnsBasis(sizeOf(s), referenceOf(s), *mat, q, tie, eas);
+            const ansref::AnsBasis slow = ansref::makeAnsBasis(sizeOf(s), referenceOf(s), *mat, q, tie, eas);
+            const Mat3x16 E =
+                perturbed(rigidlyMoved(referenceOf(s), rotation(0.7, Vec3(1, 2, 0)), Vec3(0.1, 0, 0)), 0.05, 3);
+            ElasticWorkspace work;
+            double U1, U2;
+            Vec48 Q1, Q2;
+            Mat48 K1, K2;
+            assumedStrainTerms(fast, E, work, &U1, &Q1, &K1, 0, nullptr);
+            ansref::assumedStrainTerms(slow, E, &U2, &Q2, &K2, 0, nullptr);
+            EXPECT_GT(std::abs(U2), 0);
+            EXPECT_NEAR(U1, U2, 1e-12 * std::abs(U2));
+            EXPECT_LT((Q1 - Q2).cwiseAbs().maxCoeff(), 1e-11 * Q2.cwiseAbs().maxCoeff());
+            EXPECT_LT((K1 - K2).cwiseAbs().maxCoeff(), 1e-11 * K2.cwiseAbs().maxCoeff());
+            // Force alone, energy alone: the same numbers as with the tangent.
+            Vec48 Q3;
+            double U3;
+            assumedStrainTerms(fast, E, work, nullptr, &Q3, nullptr, 0, nullptr);
+            assumedStrainTerms(fast, E, work, &U3, nullptr, nullptr, 0, nullptr);
+            EXPECT_EQ(Q3, Q1);
+            EXPECT_EQ(U3, U1);
+            // An inverted element: the same points counted, the first at the same place.
+            Mat3x16 folded = E;
+            for (int k = 3; k < 16; k += 4) folded.col(k) *= -1;  // r_z reversed: det J < 0
+            InversionCount c1, c2;
+            assumedStrainTerms(fast, folded, work, &U1, &Q1, nullptr, 0, &c1);
+            ansref::assumedStrainTerms(slow, folded, &U2, &Q2, nullptr, 0, &c2);
+            EXPECT_GT(c2.points, 0);
+            EXPECT_EQ(c1.points, c2.points);
+            EXPECT_EQ(c1.xi, c2.xi);
+            EXPECT_EQ(c1.zeta, c2.zeta);
+          }
 }
 
 TEST(AnsFormulation, CurvedElementMovedRigidlyHasNoForce) {

@@ -1,12 +1,22 @@
 // Assumed natural strains for the Mikkola–Shabana plate (see AssumedStrain.hpp for the method and
-// its sources: Dvorkin & Bathe 1984; Betsch & Stein 1995; Yamashita et al. 2015). A clear point
-// loop on the covariant strain Ē = ½(JᵀJ − J0ᵀJ0): per point its six components and their
-// derivative B̄ (6 × 48), the tied rows taken from the layer's tying points, then
-//   U = Σ ½ Ēᵀ C̄ Ē,  Q = Σ B̄ᵀ s (s = C̄ Ē),  K = Σ B̄ᵀ C̄ B̄ + (Σ g σ gᵀ) ⊗ I₃,
-// σ the symmetric 3 × 3 of s (off-diagonal halved), g = ∂S/∂(x, y, z) at the point for the
-// untied rows and at the tying points for the tied ones (∂²Ē_cd/∂e_ki∂e_lj = ½ δ_ij (g_kc g_ld + g_kd g_lc)).
+// its sources: Dvorkin & Bathe 1984; Betsch & Stein 1995; Yamashita et al. 2015; Simo & Rifai
+// 1990; Büchter, Ramm & Roehl 1994), batched over the points like the paper's kernel
+// (ElasticKernel.cpp). Every natural gradient the strains read, J_c = E ∂S/∂c at the quadrature
+// points and at the tying points, is one row of the product G Eᵀ; the covariant strain
+// Ē = ½(JᵀJ − J0ᵀJ0) is formed only in the components that are used (the tying points' own), and
+//   U = Σ ½ Ēᵀ C̄ Ē (+ ½ αᵀ r),   Q = Σ B̄ᵀ s = Σ_columns P_j g_jᵀ,  P = J σ (one product Gᵀ P),
+// σ the symmetric 3 × 3 of s on the untied rows (off-diagonal halved) at a quadrature point and the
+// interpolated Σ weight × s of the tied row at a tying point, s = C̄ Ē + C̄ G α. The tangent
+//   K = Σ B̄ᵀ C̄ B̄ − K_eα H⁻¹ K_αe + (Σ g σ gᵀ) ⊗ I₃
+// is one symmetric rank-6n update of the stacked Z_p = L_pᵀ B̄_p (C̄_p = L_p L_pᵀ, precomputed), a
+// rank-n_α downdate with (K_eα R) = Σ Z_pᵀ V_p (V_p = L_p⁻¹ C̄_p G_p R, R Rᵀ = H⁻¹, precomputed),
+// and the geometric part as one 16 × 16 product Gᵀ Y (Y_j = Σ σ g). B̄_p's tied rows are the
+// weighted sums of the tying points' rows (∂²Ē_cd/∂e_ki∂e_lj = ½ δ_ij (g_kc g_ld + g_kd g_lc)).
+// Inside, the 48 coordinates run i-major (16 i + k: coordinate i of nodal vector k).
+// tests/AnsReference.cpp keeps the first, point-by-point implementation as the tests' reference.
 #include "AssumedStrain.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -24,15 +34,17 @@ namespace {
 constexpr int kC[6] = {0, 1, 2, 0, 0, 1};
 constexpr int kD[6] = {0, 1, 2, 1, 2, 2};
 constexpr int kZZ = 2, kXZ = 4, kYZ = 5;
+constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};  // the Voigt row of each tied component
 
-NaturalPoint naturalPoint(const ElementSize& size, const Mat3x16& E0, double xi, double eta, double zeta, Mat3* J0) {
+/// ∂S/∂(x, y, z) and J0 at a point of the reference.
+struct ReferencePoint {
+  Mat16x3 g;
+  Mat3 J0;
+};
+
+ReferencePoint referencePoint(const ElementSize& size, const Mat3x16& E0, double xi, double eta, double zeta) {
   const ShapeValues sv = shapeFunctions(size, xi, eta, zeta);
-  NaturalPoint p;
-  p.g = sv.dS;
-  const Mat3 J = gradient(sv, E0);
-  p.metric0 = J.transpose() * J;
-  if (J0) *J0 = J;
-  return p;
+  return {sv.dS, gradient(sv, E0)};
 }
 
 /// T (6 × 6): the Cartesian engineering Voigt strain of the covariant tensor Voigt strain,
@@ -49,35 +61,6 @@ Mat6 covariantToCartesian(const Mat3& A) {
     }
   }
   return T;
-}
-
-/// Ē and B̄ = ∂Ē/∂e at a point (B̄ column 3 k + i: coordinate i of nodal vector k), and J.
-struct CovariantStrain {
-  Vec6 value;
-  Eigen::Matrix<double, 6, 48> B;
-  Mat3 J;
-};
-
-void covariantStrain(const NaturalPoint& p, const Mat3x16& E, CovariantStrain& s) {
-  s.J.noalias() = E * p.g;
-  for (int r = 0; r < 6; ++r) {
-    const int c = kC[r], d = kD[r];
-    s.value(r) = 0.5 * (s.J.col(c).dot(s.J.col(d)) - p.metric0(c, d));
-    for (int k = 0; k < 16; ++k)
-      for (int i = 0; i < 3; ++i) s.B(r, 3 * k + i) = 0.5 * (p.g(k, c) * s.J(i, d) + p.g(k, d) * s.J(i, c));
-  }
-}
-
-/// geo += g σ gᵀ with σ the symmetric tensor of the covariant stress components s on `rows`.
-void addGeometric(const Mat16x3& g, const Vec6& s, const bool rows[6], Mat16& geo) {
-  Mat3 sigma = Mat3::Zero();
-  for (int r = 0; r < 6; ++r) {
-    if (!rows[r]) continue;
-    const int c = kC[r], d = kD[r];
-    if (c == d) sigma(c, c) += s(r);
-    else sigma(c, d) += 0.5 * s(r), sigma(d, c) += 0.5 * s(r);
-  }
-  geo.noalias() += g * sigma * g.transpose();
 }
 
 void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, InversionCount* inversions) {
@@ -133,25 +116,27 @@ double legendre(int m, double s) {
   }
 }
 
-/// The enhanced strains of "ans-eas" at every point of b (see AssumedStrain.hpp): C̄ G per point and
-/// H⁻¹. `gauss` is the in-plane × thickness Gauss weight of each point, `C` its Voigt stiffness
-/// and `T` its covariant-to-Cartesian map.
+}  // namespace
+
+namespace {
+
+/// The enhanced strains of "ans-eas" at every point of b (see AssumedStrain.hpp): C̄ G per point,
+/// H⁻¹ and the stacked V. `gauss` is the in-plane × thickness Gauss weight of each point, `C` its
+/// Voigt stiffness and `T` its covariant-to-Cartesian map.
 void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::vector<double>& gauss,
                         const std::vector<Mat6>& C, const std::vector<Mat6>& T, AnsBasis& b) {
   const auto& modes = kEnhancedModes;
-  const int n = kMaxEnhanced;
-  Mat3 J0c;
-  naturalPoint(size, E0, 0.5, 0.5, 0.0, &J0c);
+  const Mat3 J0c = referencePoint(size, E0, 0.5, 0.5, 0.0).J0;
   const double detc = J0c.determinant();
   const Mat6 Tc = covariantToCartesian(J0c.inverse());
   const double abt = size.a * size.b * size.t;
-  EnhancedSquare H = EnhancedSquare::Zero(n, n);
-  b.enhanced = n;
+  EnhancedSquare H = EnhancedSquare::Zero();
+  b.enhanced = kMaxEnhanced;
   for (size_t p = 0; p < b.points.size(); ++p) {
     AnsBasis::Point& pt = b.points[p];
     const double xb = 2 * pt.xez.x() - 1, yb = 2 * pt.xez.y() - 1, zb = 2 * pt.xez.z();
-    EnhancedColumns M = EnhancedColumns::Zero(6, n);
-    for (int a = 0; a < n; ++a)
+    EnhancedColumns M = EnhancedColumns::Zero();
+    for (int a = 0; a < kMaxEnhanced; ++a)
       M(modes[a].row, a) = legendre(modes[a].m, xb) * legendre(modes[a].n, yb) * legendre(modes[a].k, zb);
     // ε̃ per unit α (Cartesian): (det J0(c)/det J0) T_c M; the point's volume w = gauss a b t det J0.
     const EnhancedColumns eps = (detc / pt.detJ0) * (Tc * M);
@@ -162,8 +147,16 @@ void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::v
   H = 0.5 * (H + H.transpose());
   const Eigen::LLT<EnhancedSquare> llt(H);
   if (llt.info() != Eigen::Success) throw std::logic_error("ans-eas: the enhanced modes are not independent");
-  b.Hinv = llt.solve(EnhancedSquare::Identity(n, n));
+  b.Hinv = llt.solve(EnhancedSquare::Identity());
   b.Hinv = 0.5 * (b.Hinv + b.Hinv.transpose());
+  const Eigen::LLT<EnhancedSquare> root(b.Hinv);
+  if (root.info() != Eigen::Success) throw std::logic_error("ans-eas: H⁻¹ is not positive definite");
+  const EnhancedSquare R = root.matrixL();
+  b.V.resize(6 * b.points.size(), kMaxEnhanced);
+  for (size_t p = 0; p < b.points.size(); ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    b.V.middleRows<6>(6 * p) = pt.L.triangularView<Eigen::Lower>().solve(pt.CG * R);
+  }
 }
 
 }  // namespace
@@ -193,31 +186,47 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
   auto weightsAt = [&](int comp, double xi, double eta) {
     const TyingGrid& g = comp == 2 ? corners : grid;
     const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
-    std::vector<double> w;
+    std::array<double, kMaxTyingPoints> w{};
+    int t = 0;
     for (size_t j = 0; j < g.v.size(); ++j)
-      for (size_t i = 0; i < g.u.size(); ++i) w.push_back(lagrange(g.u, i, u) * lagrange(g.v, j, v));
+      for (size_t i = 0; i < g.u.size(); ++i) w[t++] = lagrange(g.u, i, u) * lagrange(g.v, j, v);
     return w;
   };
   const int tied = tieThickness ? 3 : 2;
+  const int n = static_cast<int>(gp.x.size() * gp.x.size() * gz.x.size());
+  b.nq = n;
+  std::vector<Vec16> rows(3 * n);  // of G: the quadrature points' first, then the tying points'
+  std::vector<std::array<int, kTiedComponents>> firstTie(gz.x.size());
   std::vector<std::pair<double, double>> at;
+  for (size_t k = 0; k < gz.x.size(); ++k)
+    for (int comp = 0; comp < tied; ++comp) {
+      firstTie[k][comp] = static_cast<int>(b.ties.size());
+      tyingAt(comp, at);
+      const int c = kC[kRow[comp]], d = kD[kRow[comp]];
+      for (const auto& [xi, eta] : at) {
+        const ReferencePoint rp = referencePoint(size, E0, xi, eta, gz.x[k] - 0.5);
+        AnsBasis::Tie t;
+        t.a = static_cast<int>(rows.size());
+        rows.push_back(rp.g.col(c));
+        t.b = t.a;
+        if (d != c) t.b = static_cast<int>(rows.size()), rows.push_back(rp.g.col(d));
+        t.metric0 = rp.J0.col(c).dot(rp.J0.col(d));
+        b.ties.push_back(t);
+      }
+    }
   std::vector<double> gauss;  // for the enhanced strains
   std::vector<Mat6> stiffness, maps;
-  for (size_t k = 0; k < gz.x.size(); ++k) {
-    AnsBasis::Layer layer;
-    for (int comp = 0; comp < tied; ++comp) {
-      tyingAt(comp, at);
-      for (const auto& [xi, eta] : at)
-        layer.tying[comp].push_back(naturalPoint(size, E0, xi, eta, gz.x[k] - 0.5, nullptr));
-    }
-    b.layers.push_back(layer);
-  }
   for (size_t i = 0; i < gp.x.size(); ++i)
     for (size_t j = 0; j < gp.x.size(); ++j)
       for (size_t k = 0; k < gz.x.size(); ++k) {  // the order of buildBasis (Element.cpp)
         const double xi = gp.x[i], eta = gp.x[j], zeta = gz.x[k] - 0.5;
+        const int pi = static_cast<int>(b.points.size());
         AnsBasis::Point p;
-        Mat3 J0;
-        p.at = naturalPoint(size, E0, xi, eta, zeta, &J0);
+        const ReferencePoint rp = referencePoint(size, E0, xi, eta, zeta);
+        const Mat3& J0 = rp.J0;
+        p.g = rp.g;
+        for (int c = 0; c < 3; ++c) rows[c * n + pi] = rp.g.col(c);
+        for (int r = 0; r < 6; ++r) p.metric0(r) = J0.col(kC[r]).dot(J0.col(kD[r]));
         p.detJ0 = J0.determinant();
         if (!(p.detJ0 > 0)) throw InvertedElementError(-1, xi, eta, zeta, p.detJ0);
         const double w = gp.w[i] * gp.w[j] * gz.w[k] * abt * p.detJ0;
@@ -225,6 +234,11 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
         const Mat6 Cv = mat.voigtStiffness(J0.col(0).cross(J0.col(1)));
         const Mat6 C = T.transpose() * Cv * T;
         p.C = 0.5 * w * (C + C.transpose());
+        const Eigen::LLT<Mat6> llt(p.C);
+        if (llt.info() != Eigen::Success)
+          throw SceneError(std::string("the material law ") + Material::lawName(mat.law) +
+                           " is not positive definite for E = " + formatNumber(mat.E) + ", nu = " + formatNumber(mat.nu));
+        p.L = llt.matrixL();
         if (enhanced) {
           gauss.push_back(gp.w[i] * gp.w[j] * gz.w[k]);
           stiffness.push_back(0.5 * (Cv + Cv.transpose()));
@@ -232,113 +246,200 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
         }
         p.xez = Vec3(xi, eta, zeta);
         p.layer = static_cast<int>(k);
+        p.firstTie = firstTie[k];
         for (int comp = 0; comp < tied; ++comp) p.weight[comp] = weightsAt(comp, xi, eta);
         b.points.push_back(p);
       }
+  b.G.resize(static_cast<int>(rows.size()), 16);
+  for (size_t r = 0; r < rows.size(); ++r) b.G.row(static_cast<int>(r)) = rows[r].transpose();
   if (enhanced) addEnhancedStrains(size, E0, gauss, stiffness, maps, b);
   return b;
 }
 
 namespace {
 
-/// The geometric part of the tangent, (Σ g σ gᵀ) ⊗ I₃, from each point's full stress
-/// s = C̄ Ē_ans + C̄ G α, added to the symmetrized km: g at the point for the untied components and
-/// at the tying points, with the interpolation weights, for the tied ones.
-template <class Alpha>
-void addGeometricPart(const AnsBasis& b, const Alpha& alpha, const std::vector<Vec6>& stresses,
-                      std::vector<std::array<std::vector<double>, kTiedComponents>>& tiedStress, Mat48& km) {
-  constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};
-  const int tied = b.tieThickness ? 3 : 2;
-  const bool untiedRows[6] = {true, true, !b.tieThickness, true, false, false};
-  Mat16 geo = Mat16::Zero();
-  for (size_t pi = 0; pi < b.points.size(); ++pi) {
-    const AnsBasis::Point& p = b.points[pi];
-    Vec6 stress = stresses[pi];
-    if (b.enhanced) stress.noalias() += p.CG * alpha;
-    addGeometric(p.at.g, stress, untiedRows, geo);
-    for (int comp = 0; comp < tied; ++comp)
-      for (size_t t = 0; t < p.weight[comp].size(); ++t)
-        tiedStress[p.layer][comp][t] += p.weight[comp][t] * stress(kRow[comp]);
+/// J at quadrature point p from s.FT (J(i, c) = FT(c n + p, i)).
+Mat3 gradientAt(const ElasticWorkspace& s, int n, int p) {
+  Mat3 J;
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) J(i, c) = s.FT(c * n + p, i);
+  return J;
+}
+
+/// σ (3 × 3, symmetric) of the covariant stress s on the untied rows.
+Mat3 untiedStress(const Vec6& s, bool tieThickness) {
+  Mat3 sigma;
+  sigma << s(0), 0.5 * s(3), 0, 0.5 * s(3), s(1), 0, 0, 0, tieThickness ? 0.0 : s(2);
+  return sigma;
+}
+
+/// Ē at every quadrature point (s.strain), s = C̄ Ē (s.stress), U; for "ans-eas" α condensed and
+/// s.stress the full C̄ Ē + C̄ G α.
+template <bool kEnhanced>
+double strainsAndStresses(const AnsBasis& b, ElasticWorkspace& s, int elementId, InversionCount* inversions) {
+  const int n = b.nq, tied = b.tieThickness ? 3 : 2;
+  const int nt = static_cast<int>(b.ties.size());
+  s.tied.resize(nt);
+  for (int t = 0; t < nt; ++t) {
+    const AnsBasis::Tie& tie = b.ties[t];
+    s.tied(t) = 0.5 * (s.FT.row(tie.a).dot(s.FT.row(tie.b)) - tie.metric0);
   }
-  for (size_t l = 0; l < b.layers.size(); ++l)
+  s.strain.resize(n, 6);
+  s.stress.resize(n, 6);
+  double u = 0;
+  Eigen::Matrix<double, kMaxEnhanced, 1> r = Eigen::Matrix<double, kMaxEnhanced, 1>::Zero();
+  for (int p = 0; p < n; ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    const Mat3 J = gradientAt(s, n, p);
+    checkPoint(pt, J, elementId, inversions);
+    Vec6 e;
+    for (int row = 0; row < 6; ++row) e(row) = 0.5 * (J.col(kC[row]).dot(J.col(kD[row])) - pt.metric0(row));
     for (int comp = 0; comp < tied; ++comp) {
-      bool rows[6] = {false, false, false, false, false, false};
-      rows[kRow[comp]] = true;
-      for (size_t t = 0; t < b.layers[l].tying[comp].size(); ++t) {
-        Vec6 st = Vec6::Zero();
-        st(kRow[comp]) = tiedStress[l][comp][t];
-        addGeometric(b.layers[l].tying[comp][t].g, st, rows, geo);
-      }
+      double v = 0;
+      for (int t = 0; t < kTyingPoints[comp]; ++t) v += pt.weight[comp][t] * s.tied(pt.firstTie[comp] + t);
+      e(kRow[comp]) = v;
     }
-  geo = 0.5 * (geo + geo.transpose());
-  km = 0.5 * (km + km.transpose());
+    const Vec6 sp = pt.C * e;
+    u += 0.5 * e.dot(sp);
+    if constexpr (kEnhanced) r.noalias() += pt.CG.transpose() * e;
+    s.strain.row(p) = e.transpose();
+    s.stress.row(p) = sp.transpose();
+  }
+  if constexpr (kEnhanced) {
+    // α = −H⁻¹ r: the enhanced parameters condensed (AssumedStrain.hpp).
+    const Eigen::Matrix<double, kMaxEnhanced, 1> alpha = -(b.Hinv * r);
+    u += 0.5 * alpha.dot(r);
+    for (int p = 0; p < n; ++p) s.stress.row(p) += (b.points[p].CG * alpha).transpose();
+  }
+  return u;
+}
+
+/// Σ weight × s of each tying point's component (s.tiedStress).
+void gatherTiedStress(const AnsBasis& b, ElasticWorkspace& s) {
+  const int tied = b.tieThickness ? 3 : 2;
+  s.tiedStress.setZero(static_cast<int>(b.ties.size()));
+  for (int p = 0; p < b.nq; ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    for (int comp = 0; comp < tied; ++comp) {
+      const double sp = s.stress(p, kRow[comp]);
+      for (int t = 0; t < kTyingPoints[comp]; ++t) s.tiedStress(pt.firstTie[comp] + t) += pt.weight[comp][t] * sp;
+    }
+  }
+}
+
+/// Rows of out (columns × m) for X (columns × m, rows as J_c or g_c): at a quadrature point
+/// Σ_d σ_cd X_d, at a tying point its tied stress times the other column (both halved unless
+/// a = b).
+template <class In, class Out>
+void stressTimes(const AnsBasis& b, const ElasticWorkspace& s, const In& X, Out& out) {
+  const int n = b.nq;
+  for (int p = 0; p < n; ++p) {
+    const Mat3 sigma = untiedStress(s.stress.row(p).transpose(), b.tieThickness);
+    for (int c = 0; c < 3; ++c)
+      out.row(c * n + p) = sigma(c, 0) * X.row(p) + sigma(c, 1) * X.row(n + p) + sigma(c, 2) * X.row(2 * n + p);
+  }
+  for (size_t t = 0; t < b.ties.size(); ++t) {
+    const AnsBasis::Tie& tie = b.ties[t];
+    const double S = s.tiedStress(static_cast<int>(t));
+    if (tie.a == tie.b) {
+      out.row(tie.a) = S * X.row(tie.a);
+    } else {
+      out.row(tie.a) = (0.5 * S) * X.row(tie.b);
+      out.row(tie.b) = (0.5 * S) * X.row(tie.a);
+    }
+  }
+}
+
+/// Z (6n × 48, i-major) of the material tangent: Z_p = L_pᵀ B̄_p, B̄_p's tied rows from the tying
+/// points' rows s.Bt.
+void stackedStrainDerivatives(const AnsBasis& b, ElasticWorkspace& s) {
+  const int n = b.nq, tied = b.tieThickness ? 3 : 2;
+  const int nt = static_cast<int>(b.ties.size());
+  s.Bt.resize(nt, 48);
+  for (int t = 0; t < nt; ++t) {
+    const AnsBasis::Tie& tie = b.ties[t];
+    for (int i = 0; i < 3; ++i)
+      s.Bt.row(t).segment<16>(16 * i) = 0.5 * (s.FT(tie.b, i) * b.G.row(tie.a) + s.FT(tie.a, i) * b.G.row(tie.b));
+  }
+  s.Z.resize(6 * n, 48);
+  Eigen::Matrix<double, 6, 48, Eigen::RowMajor> B;
+  for (int p = 0; p < n; ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    const Mat3 J = gradientAt(s, n, p);
+    for (int row = 0; row < 6; ++row) {
+      const int c = kC[row], d = kD[row];
+      for (int i = 0; i < 3; ++i)
+        B.row(row).segment<16>(16 * i) =
+            (0.5 * J(i, d)) * pt.g.col(c).transpose() + (0.5 * J(i, c)) * pt.g.col(d).transpose();
+    }
+    for (int comp = 0; comp < tied; ++comp) {
+      auto row = B.row(kRow[comp]);
+      row.setZero();
+      for (int t = 0; t < kTyingPoints[comp]; ++t) row += pt.weight[comp][t] * s.Bt.row(pt.firstTie[comp] + t);
+    }
+    s.Z.middleRows<6>(6 * p).noalias() = pt.L.transpose() * B;
+  }
+}
+
+#ifndef ANCF_ANS_SLICE
+#define ANCF_ANS_SLICE 96
+#endif
+constexpr int kSlice = ANCF_ANS_SLICE;  // rows of Z per rank update (16 points)
+
+template <bool kEnhanced>
+void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, Vec48* Q, Mat48* K, int elementId,
+           InversionCount* inversions) {
+  const int cols = static_cast<int>(b.G.rows());
+  s.FT.resize(cols, 3);
+  for (int i = 0; i < 3; ++i) s.FT.col(i).noalias() = b.G * E.row(i).transpose();  // J at every column
+  const double u = strainsAndStresses<kEnhanced>(b, s, elementId, inversions);
+  if (U) *U = u;
+  if (!Q && !K) return;
+  gatherTiedStress(b, s);
+  if (Q) {
+    s.PT.resize(cols, 3);
+    stressTimes(b, s, s.FT, s.PT);
+    Eigen::Map<Eigen::Matrix<double, 16, 3, Eigen::RowMajor>> Qt(Q->data());  // Qᵀ over Q's storage
+    for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = b.G.transpose() * s.PT.col(i);
+  }
+  if (!K) return;
+  s.Y.resize(cols, 16);
+  stressTimes(b, s, b.G, s.Y);
+  s.geo.noalias() = b.G.transpose() * s.Y;
+  const Mat16 geo = 0.5 * (s.geo + s.geo.transpose());
+  stackedStrainDerivatives(b, s);
+  // Σ Z_pᵀ Z_p in slices of kSlice rows: Eigen packs both operands of a product on the stack
+  // only up to 128 KiB and maps fresh pages beyond (5 × 5 × 3 points, 450 rows: 3 × slower).
+  s.M.setZero();
+  Eigen::Matrix<double, 48, kMaxEnhanced> KR = Eigen::Matrix<double, 48, kMaxEnhanced>::Zero();
+  const int rows = static_cast<int>(s.Z.rows());
+  for (int r0 = 0; r0 < rows; r0 += kSlice) {
+    const int m = std::min(kSlice, rows - r0);
+    s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.Z.middleRows(r0, m).transpose());
+    if constexpr (kEnhanced) KR.noalias() += s.Z.middleRows(r0, m).transpose() * b.V.middleRows(r0, m);
+  }
+  if constexpr (kEnhanced)  // − K_eα H⁻¹ K_αe = − (K_eα R)(K_eα R)ᵀ
+    s.M.selfadjointView<Eigen::Lower>().rankUpdate(KR, -1.0);
+  // K(3k + c, 3l + d) = M(16c + k, 16d + l) + δ_cd geo(k, l), M's lower triangle.
+  Mat48& Kout = *K;
+  for (int l = 0; l < 16; ++l)
+    for (int d = 0; d < 3; ++d)
+      for (int k = 0; k < 16; ++k)
+        for (int c = 0; c < 3; ++c) {
+          const int row = 16 * c + k, col = 16 * d + l;
+          Kout(3 * k + c, 3 * l + d) = row >= col ? s.M(row, col) : s.M(col, row);
+        }
   for (int l = 0; l < 16; ++l)
     for (int k = 0; k < 16; ++k)
-      for (int c = 0; c < 3; ++c) km(3 * k + c, 3 * l + c) += geo(k, l);
+      for (int c = 0; c < 3; ++c) Kout(3 * k + c, 3 * l + c) += geo(k, l);
 }
 
 }  // namespace
 
-void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q, Mat48* K, int elementId,
-                        InversionCount* inversions) {
-  constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};
-  const int tied = b.tieThickness ? 3 : 2;
-  const int ne = b.enhanced;
-  // The tying points' strains, layer by layer, and Σ over the points of (weight × s) of each
-  // tying point's component (for the geometric part).
-  std::vector<std::array<std::vector<CovariantStrain>, kTiedComponents>> strains(b.layers.size());
-  std::vector<std::array<std::vector<double>, kTiedComponents>> tiedStress(b.layers.size());
-  for (size_t l = 0; l < b.layers.size(); ++l)
-    for (int comp = 0; comp < tied; ++comp) {
-      const std::vector<NaturalPoint>& tp = b.layers[l].tying[comp];
-      strains[l][comp].resize(tp.size());
-      tiedStress[l][comp].assign(tp.size(), 0.0);
-      for (size_t t = 0; t < tp.size(); ++t) covariantStrain(tp[t], E, strains[l][comp][t]);
-    }
-  double u = 0;
-  Vec48 q = Vec48::Zero();
-  Mat48 km;
-  if (K) km.setZero();
-  std::vector<Vec6> stresses(K ? b.points.size() : 0);  // s = C̄ Ē_ans, for the geometric part
-  // "ans-eas": r = Σ (C̄ G)ᵀ Ē and K_eα = Σ B̄ᵀ C̄ G.
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxEnhanced, 1> r = Eigen::VectorXd::Zero(ne);
-  Eigen::Matrix<double, 48, Eigen::Dynamic, 0, 48, kMaxEnhanced> Kea = Eigen::MatrixXd::Zero(48, ne);
-  CovariantStrain s;
-  for (size_t pi = 0; pi < b.points.size(); ++pi) {
-    const AnsBasis::Point& p = b.points[pi];
-    covariantStrain(p.at, E, s);
-    checkPoint(p, s.J, elementId, inversions);
-    for (int comp = 0; comp < tied; ++comp) {
-      const int row = kRow[comp];
-      const std::vector<CovariantStrain>& ts = strains[p.layer][comp];
-      s.value(row) = 0;
-      s.B.row(row).setZero();
-      for (size_t t = 0; t < ts.size(); ++t) {
-        s.value(row) += p.weight[comp][t] * ts[t].value(row);
-        s.B.row(row) += p.weight[comp][t] * ts[t].B.row(row);
-      }
-    }
-    const Vec6 stress = p.C * s.value;
-    u += 0.5 * s.value.dot(stress);
-    if (Q) q.noalias() += s.B.transpose() * stress;
-    if (ne) {
-      r.noalias() += p.CG.transpose() * s.value;
-      if (Q || K) Kea.noalias() += s.B.transpose() * p.CG;
-    }
-    if (!K) continue;
-    const Eigen::Matrix<double, 6, 48> CB = p.C * s.B;
-    km.noalias() += s.B.transpose() * CB;
-    stresses[pi] = stress;
-  }
-  // α = −H⁻¹ r: the enhanced parameters condensed (AssumedStrain.hpp).
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxEnhanced, 1> alpha = -(b.Hinv * r);
-  if (U) *U = ne ? u + 0.5 * alpha.dot(r) : u;
-  if (Q && ne) q.noalias() += Kea * alpha;
-  if (Q) *Q = q;
-  if (!K) return;
-  if (ne) km.noalias() -= Kea * (b.Hinv * Kea.transpose());  // K_ee − K_eα H⁻¹ K_αe
-  addGeometricPart(b, alpha, stresses, tiedStress, km);
-  *K = km;
+void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& work, double* U, Vec48* Q, Mat48* K,
+                        int elementId, InversionCount* inversions) {
+  if (b.enhanced) terms<true>(b, E, work, U, Q, K, elementId, inversions);
+  else terms<false>(b, E, work, U, Q, K, elementId, inversions);
 }
 
 }  // namespace ancf

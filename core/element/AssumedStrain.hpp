@@ -76,13 +76,6 @@ namespace ancf {
 /// for the measurement behind the choice).
 inline constexpr bool kAnsTiesThickness = true;
 
-/// Where the shape functions' derivatives and the reference metric are known: a quadrature or a
-/// tying point.
-struct NaturalPoint {
-  Mat16x3 g;     ///< ∂S_i/∂(x, y, z) at the point (row i) [1/m, except r-gradient rows]
-  Mat3 metric0;  ///< J0ᵀ J0 at the point (the reference covariant metric)
-};
-
 /// An enhanced membrane strain mode of "ans-eas": the covariant tensor component `row` (Voigt
 /// order 00, 11, 22, 01, 02, 12) at the element centre times P_m(ξ̄) P_n(η̄) P_k(ζ̄) (Legendre;
 /// ζ̄ = 2ζ).
@@ -94,41 +87,62 @@ struct EnhancedMode {
 inline constexpr std::array<EnhancedMode, 8> kEnhancedModes{
     {{0, 3, 0, 0}, {0, 3, 1, 0}, {1, 0, 3, 0}, {1, 1, 3, 0}, {2, 0, 0, 1}, {2, 1, 0, 1}, {2, 0, 1, 1}, {2, 1, 1, 1}}};
 inline constexpr int kMaxEnhanced = static_cast<int>(kEnhancedModes.size());
-/// C̄ G of a point (6 × n_α).
-using EnhancedColumns = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxEnhanced>;
-using EnhancedSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxEnhanced, kMaxEnhanced>;
+/// C̄ G of a point (6 × n_α), and H⁻¹ (n_α × n_α).
+using EnhancedColumns = Eigen::Matrix<double, 6, kMaxEnhanced>;
+using EnhancedSquare = Eigen::Matrix<double, kMaxEnhanced, kMaxEnhanced>;
 
 /// The tied components, in this order: Ē_xz, Ē_yz, Ē_zz.
 inline constexpr int kTiedComponents = 3;
 
-/// The constant data of the assumed strains of one element.
+/// The tying points of each tied component in a layer (the 3 × 2 grids of Ē_xz, Ē_yz and the
+/// four corners of Ē_zz).
+inline constexpr int kTyingPoints[kTiedComponents] = {6, 6, 4};
+inline constexpr int kMaxTyingPoints = 6;
+
+/// The constant data of the assumed strains of one element, laid out for the batched kernel
+/// (AssumedStrain.cpp). The kernel needs the natural gradient J(:, c) = E ∂S/∂c (c = x, y, z) at
+/// the quadrature points (all three) and at the tying points (the two, or one for Ē_zz, that
+/// their tied component reads): each such gradient is a "column" j, and row j of G is its ∂S/∂c,
+/// so that all of them are the one product G Eᵀ. Columns c nq + p are those of quadrature point
+/// p; the tying points' follow.
 struct AnsBasis {
-  /// A quadrature point: its natural data, the stiffness C̄ = w Tᵀ C T on the covariant Voigt
-  /// strain (tensor components 00, 11, 22, 01, 02, 12; T maps them to the Cartesian engineering
-  /// Voigt strain), and the interpolation weights of its tied components.
+  /// A quadrature point: the stiffness C̄ = w Tᵀ C T on the covariant Voigt strain (tensor
+  /// components 00, 11, 22, 01, 02, 12; T maps them to the Cartesian engineering Voigt strain) and
+  /// its Cholesky root, the reference metric, and the interpolation weights of its tied components.
   struct Point {
-    NaturalPoint at;
-    Mat6 C;                                                   ///< w Tᵀ C T [Pa m³]
-    double detJ0 = 1;                                         ///< det J0 (det F = det J / det J0)
-    Vec3 xez;                                                 ///< (ξ, η, ζ)
-    int layer = 0;                                            ///< thickness layer of the quadrature
-    std::array<std::vector<double>, kTiedComponents> weight;  ///< of each tying point of its layer
-    EnhancedColumns CG;  ///< "ans-eas": C̄ G, the stress of each enhanced parameter [Pa m³]
+    Mat6 C;                                       ///< w Tᵀ C T [Pa m³]
+    Mat6 L;                                       ///< C = L Lᵀ (lower) [√(Pa m³)]
+    Mat16x3 g;                                    ///< ∂S_i/∂(x, y, z) at the point (row i)
+    Vec6 metric0;                                 ///< J0ᵀ J0 in the covariant Voigt order
+    double detJ0 = 1;                             ///< det J0 (det F = det J / det J0)
+    Vec3 xez;                                     ///< (ξ, η, ζ)
+    int layer = 0;                                ///< thickness layer of the quadrature
+    std::array<int, kTiedComponents> firstTie{};  ///< index in `ties` of the component's first tying point
+    std::array<std::array<double, kMaxTyingPoints>, kTiedComponents> weight{};  ///< of each tying point
+    EnhancedColumns CG = EnhancedColumns::Zero();  ///< "ans-eas": C̄ G, the stress of each enhanced parameter [Pa m³]
   };
-  /// The tying points of one layer (at its ζ), for each tied component.
-  struct Layer {
-    std::array<std::vector<NaturalPoint>, kTiedComponents> tying;
+  /// A tying point of one component: Ē_cd = ½ (J_c · J_d − J0_c · J0_d) from columns a and b
+  /// (a = b for Ē_zz).
+  struct Tie {
+    int a = 0, b = 0;
+    double metric0 = 0;  ///< J0_c · J0_d
   };
-  std::vector<Point> points;  ///< in the order of PointBasis
-  std::vector<Layer> layers;
+  int nq = 0;                                   ///< quadrature points
+  Eigen::Matrix<double, Eigen::Dynamic, 16> G;  ///< columns × 16: row j = ∂S/∂c of column j
+  std::vector<Point> points;                    ///< in the order of PointBasis
+  std::vector<Tie> ties;                        ///< layer by layer, component by component
   bool tieThickness = kAnsTiesThickness;
-  int enhanced = 0;     ///< n_α: 0 for "ans"
-  EnhancedSquare Hinv;  ///< H⁻¹ = (Σ Gᵀ C̄ G)⁻¹ [1/(Pa m³)]
+  int enhanced = 0;                              ///< n_α: 0 for "ans", kMaxEnhanced for "ans-eas"
+  EnhancedSquare Hinv = EnhancedSquare::Zero();  ///< H⁻¹ = (Σ Gᵀ C̄ G)⁻¹ [1/(Pa m³)]
+  /// "ans-eas": rows 6 p … 6 p + 5 are L_p⁻¹ C̄_p G_p R with R Rᵀ = H⁻¹, so that with Z_p = L_pᵀ B̄_p
+  /// K_eα R = Σ Z_pᵀ V_p and K_eα H⁻¹ K_αe = (K_eα R)(K_eα R)ᵀ.
+  Eigen::Matrix<double, Eigen::Dynamic, kMaxEnhanced> V;
 };
 
 struct ElementReference;
 struct QuadratureOrder;
 struct InversionCount;
+struct ElasticWorkspace;
 
 /// The assumed-strain data of an element of reference E0 with the law `mat` (its Voigt stiffness
 /// at each point) and the quadrature of `q` (the points of ref's PointBasis, same order).
@@ -139,7 +153,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
 
 /// U, Q_k, K of "ans" (or "ans-eas", α condensed) at nodal coordinates E (any may be null); det F ≤ 0 at a point throws
 /// InvertedElementError (elementId) or, with inversions, is counted (as elasticTerms does).
-void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q, Mat48* K, int elementId,
-                        InversionCount* inversions);
+/// Batched over the points in the caller's workspace (allocates nothing once it is sized).
+void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& work, double* U, Vec48* Q, Mat48* K,
+                        int elementId, InversionCount* inversions);
 
 }  // namespace ancf

@@ -190,7 +190,7 @@ void linearLawTerms(const ElementReference& ref, const Mat3x16& E, ElasticWorksp
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& s, double* U,
                   Vec48* Q, Mat48* K, int elementId, InversionCount* inversions) {
   if (ref.formulation != ElementFormulation::Paper)
-    return assumedStrainTerms(*ref.assumed, E, U, Q, K, elementId, inversions);
+    return assumedStrainTerms(*ref.assumed, E, s, U, Q, K, elementId, inversions);
   if (!mat.isotropic()) {
     if (!ref.stiffnessRoots) throw std::logic_error("element reference built for another material law");
     return linearLawTerms(ref, E, s, U, Q, K, elementId, inversions);
@@ -262,7 +262,7 @@ Vec48 tangentTimes(const ElementReference& ref, const Material& mat, const Mat3x
   if (ref.formulation != ElementFormulation::Paper) {
     Mat48 K;
     InversionCount ignored;  // as below, the product is taken wherever det F stands
-    assumedStrainTerms(*ref.assumed, E, nullptr, nullptr, &K, -1, &ignored);
+    assumedStrainTerms(*ref.assumed, E, s, nullptr, nullptr, &K, -1, &ignored);
     return K * asVector(V);
   }
   const PointBasis& b = *ref.basis;

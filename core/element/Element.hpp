@@ -140,6 +140,11 @@ struct ElasticWorkspace {
   Eigen::Matrix<double, 48, 48> M;
   Eigen::Matrix<double, 136, 6> A;
   Mat16 geo;
+  // "ans" and "ans-eas" (AssumedStrain.cpp) use FT, PT (over the basis' columns), Y, Z, M, geo
+  // and these:
+  Eigen::Matrix<double, Eigen::Dynamic, 6> strain, stress;  ///< nq × 6: Ē and s = C̄ Ē (+ C̄ G α)
+  Eigen::VectorXd tied, tiedStress;                         ///< per tying point: Ē_t, Σ weight × s
+  Eigen::Matrix<double, Eigen::Dynamic, 48> Bt;             ///< per tying point: ∂Ē_t/∂e (i-major)
 };
 
 /// Elastic terms at nodal coordinates E (3×16). Any of U, Q, K may be null. Where det F ≤ 0 at
@@ -148,7 +153,7 @@ struct ElasticWorkspace {
 /// (F = G Eᵀ in one product, the law pointwise on vectors over the points (SvkLaw,
 /// Material.hpp), Q = Pᵀ G in one product; the tangent from one symmetric rank-n update and two
 /// 16 × 16 products, see ElasticKernel.cpp), in the caller's workspace. For the "ans"
-/// formulation, assumedStrainTerms (AssumedStrain.hpp; the workspace is unused).
+/// formulation, assumedStrainTerms (AssumedStrain.hpp).
 void elasticTerms(const ElementReference& ref, const Material& mat, const Mat3x16& E, ElasticWorkspace& work, double* U,
                   Vec48* Q, Mat48* K, int elementId = -1, InversionCount* inversions = nullptr);
 
