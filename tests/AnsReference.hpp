@@ -21,12 +21,6 @@ struct InversionCount;
 /// The straightforward "ans" / "ans-eas" evaluation (see the file comment).
 namespace ansref {
 
-/// C̄ G of a point (6 × n_α, n_α = 0 for "ans"), and H⁻¹.
-using EnhancedColumns = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxEnhanced>;
-using EnhancedSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxEnhanced, kMaxEnhanced>;
-
-
-
 /// Where the shape functions' derivatives and the reference metric are known: a quadrature or a
 /// tying point.
 struct NaturalPoint {
@@ -37,7 +31,6 @@ struct NaturalPoint {
 /// C̄ G of a point (6 × n_α).
 using EnhancedColumns = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxEnhanced>;
 using EnhancedSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxEnhanced, kMaxEnhanced>;
-
 
 /// The constant data of the assumed strains of one element.
 struct AnsBasis {

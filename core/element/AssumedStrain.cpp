@@ -8,14 +8,19 @@
 // σ the symmetric 3 × 3 of s on the untied rows (off-diagonal halved) at a quadrature point and the
 // interpolated Σ weight × s of the tied row at a tying point, s = C̄ Ē + C̄ G α. The tangent
 //   K = Σ B̄ᵀ C̄ B̄ − K_eα H⁻¹ K_αe + (Σ g σ gᵀ) ⊗ I₃
-// is one symmetric rank-6n update of the stacked Z_p = L_pᵀ B̄_p (C̄_p = L_p L_pᵀ, precomputed), a
-// rank-n_α downdate with (K_eα R) = Σ Z_pᵀ V_p (V_p = L_p⁻¹ C̄_p G_p R, R Rᵀ = H⁻¹, precomputed),
+// is one symmetric rank update of stacked rows Z: per quadrature point the untied rows of
+// L_pᵀ B̄'_p (C̄'_p = L_p L_pᵀ, C̄_p with the untied rows first, precomputed), and per layer Λᵀ B̄_t,
+// B̄_t the tying points' rows and Λ Λᵀ = Σ_p W_pᵀ S_p W_p (W_p the interpolation weights, S_p the
+// Schur complement of the untied rows: precomputed), since the tied rows of B̄_p are W_p B̄_t;
+// at 4 × 4 × 2 points that is 128 rows instead of 192. Then a rank-n_α downdate with
+// K_eα R = Σ Z_pᵀ V_p + B̄_tᵀ Xt (precomputed from C̄ G and R Rᵀ = H⁻¹, AssumedStrain.hpp),
 // and the geometric part as one 16 × 16 product Gᵀ Y (Y_j = Σ σ g). B̄_p's tied rows are the
 // weighted sums of the tying points' rows (∂²Ē_cd/∂e_ki∂e_lj = ½ δ_ij (g_kc g_ld + g_kd g_lc)).
 // Inside, the 48 coordinates run i-major (16 i + k: coordinate i of nodal vector k).
 // tests/AnsReference.cpp keeps the first, point-by-point implementation as the tests' reference.
 #include "AssumedStrain.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -120,6 +125,32 @@ double legendre(int m, double s) {
 
 namespace {
 
+/// W (tied × tiesPerLayer): the weights of point p's tied rows on its layer's tying points.
+Eigen::MatrixXd tyingWeights(const AnsBasis& b, const AnsBasis::Point& pt) {
+  const int tied = 6 - b.untied, first = pt.layer * b.tiesPerLayer;
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(tied, b.tiesPerLayer);
+  for (int comp = 0; comp < tied; ++comp)
+    for (int t = 0; t < kTyingPoints[comp]; ++t) W(comp, pt.firstTie[comp] - first + t) = pt.weight[comp][t];
+  return W;
+}
+
+/// b.tiedRoot: per layer Λᵀ, Λ Λᵀ = Σ_p W_pᵀ S_p W_p (positive semidefinite: Λ from its
+/// eigenvectors, so that a rule with too few points to determine every tying point is fine).
+void addTiedRoots(AnsBasis& b, int layers) {
+  const int tied = 6 - b.untied;
+  std::vector<Eigen::MatrixXd> D(layers, Eigen::MatrixXd::Zero(b.tiesPerLayer, b.tiesPerLayer));
+  for (const AnsBasis::Point& pt : b.points) {
+    const Eigen::MatrixXd Ltt = pt.LT.transpose().bottomRightCorner(tied, tied);
+    const Eigen::MatrixXd W = tyingWeights(b, pt);
+    D[pt.layer] += W.transpose() * (Ltt * Ltt.transpose()) * W;
+  }
+  for (int l = 0; l < layers; ++l) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (D[l] + D[l].transpose()));
+    const Eigen::VectorXd root = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+    b.tiedRoot.push_back((es.eigenvectors() * root.asDiagonal()).transpose());
+  }
+}
+
 /// The enhanced strains of "ans-eas" at every point of b (see AssumedStrain.hpp): C̄ G per point,
 /// H⁻¹ and the stacked V. `gauss` is the in-plane × thickness Gauss weight of each point, `C` its
 /// Voigt stiffness and `T` its covariant-to-Cartesian map.
@@ -152,10 +183,18 @@ void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::v
   const Eigen::LLT<EnhancedSquare> root(b.Hinv);
   if (root.info() != Eigen::Success) throw std::logic_error("ans-eas: H⁻¹ is not positive definite");
   const EnhancedSquare R = root.matrixL();
-  b.V.resize(6 * b.points.size(), kMaxEnhanced);
+  const int nu = b.untied, tied = 6 - nu;
+  b.V.resize(nu * static_cast<int>(b.points.size()), kMaxEnhanced);
+  b.Xt.setZero(static_cast<int>(b.ties.size()), kMaxEnhanced);
   for (size_t p = 0; p < b.points.size(); ++p) {
     const AnsBasis::Point& pt = b.points[p];
-    b.V.middleRows<6>(6 * p) = pt.L.triangularView<Eigen::Lower>().solve(pt.CG * R);
+    EnhancedColumns CGR;  // (C̄ G)' R, rows in b.order
+    for (int q = 0; q < 6; ++q) CGR.row(q) = pt.CG.row(b.order[q]) * R;
+    const EnhancedColumns Vp = pt.LT.transpose().triangularView<Eigen::Lower>().solve(CGR);
+    b.V.middleRows(nu * static_cast<int>(p), nu) = Vp.topRows(nu);
+    const Eigen::MatrixXd Ltt = pt.LT.transpose().bottomRightCorner(tied, tied);
+    b.Xt.middleRows(pt.layer * b.tiesPerLayer, b.tiesPerLayer) +=
+        tyingWeights(b, pt).transpose() * (Ltt * Vp.bottomRows(tied));
   }
 }
 
@@ -195,6 +234,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
   const int tied = tieThickness ? 3 : 2;
   const int n = static_cast<int>(gp.x.size() * gp.x.size() * gz.x.size());
   b.nq = n;
+  b.untied = 6 - tied;
+  b.order = tieThickness ? std::array<int, 6>{0, 1, 3, kXZ, kYZ, kZZ} : std::array<int, 6>{0, 1, 2, 3, kXZ, kYZ};
   std::vector<Vec16> rows(3 * n);  // of G: the quadrature points' first, then the tying points'
   std::vector<std::array<int, kTiedComponents>> firstTie(gz.x.size());
   std::vector<std::pair<double, double>> at;
@@ -234,11 +275,14 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
         const Mat6 Cv = mat.voigtStiffness(J0.col(0).cross(J0.col(1)));
         const Mat6 C = T.transpose() * Cv * T;
         p.C = 0.5 * w * (C + C.transpose());
-        const Eigen::LLT<Mat6> llt(p.C);
+        Mat6 Cp;  // C̄ in b.order
+        for (int r = 0; r < 6; ++r)
+          for (int c = 0; c < 6; ++c) Cp(r, c) = p.C(b.order[r], b.order[c]);
+        const Eigen::LLT<Mat6> llt(Cp);
         if (llt.info() != Eigen::Success)
           throw SceneError(std::string("the material law ") + Material::lawName(mat.law) +
                            " is not positive definite for E = " + formatNumber(mat.E) + ", nu = " + formatNumber(mat.nu));
-        p.L = llt.matrixL();
+        p.LT = llt.matrixU();
         if (enhanced) {
           gauss.push_back(gp.w[i] * gp.w[j] * gz.w[k]);
           stiffness.push_back(0.5 * (Cv + Cv.transpose()));
@@ -250,6 +294,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
         for (int comp = 0; comp < tied; ++comp) p.weight[comp] = weightsAt(comp, xi, eta);
         b.points.push_back(p);
       }
+  b.tiesPerLayer = static_cast<int>(b.ties.size() / gz.x.size());
+  addTiedRoots(b, static_cast<int>(gz.x.size()));
   b.G.resize(static_cast<int>(rows.size()), 16);
   for (size_t r = 0; r < rows.size(); ++r) b.G.row(static_cast<int>(r)) = rows[r].transpose();
   if (enhanced) addEnhancedStrains(size, E0, gauss, stiffness, maps, b);
@@ -350,34 +396,39 @@ void stressTimes(const AnsBasis& b, const ElasticWorkspace& s, const In& X, Out&
   }
 }
 
-/// Z (6n × 48, i-major) of the material tangent: Z_p = L_pᵀ B̄_p, B̄_p's tied rows from the tying
-/// points' rows s.Bt.
+/// Z (i-major) of the material tangent: rows untied p … of Z_p = (top rows of Lᵀ) B̄'_p, B̄'_p's
+/// tied rows from the tying points' rows s.Bt; then per layer Λᵀ B̄_t.
 void stackedStrainDerivatives(const AnsBasis& b, ElasticWorkspace& s) {
-  const int n = b.nq, tied = b.tieThickness ? 3 : 2;
-  const int nt = static_cast<int>(b.ties.size());
+  const int n = b.nq, nu = b.untied, tied = 6 - nu;
+  const int nt = static_cast<int>(b.ties.size()), ntl = b.tiesPerLayer;
   s.Bt.resize(nt, 48);
   for (int t = 0; t < nt; ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
     for (int i = 0; i < 3; ++i)
       s.Bt.row(t).segment<16>(16 * i) = 0.5 * (s.FT(tie.b, i) * b.G.row(tie.a) + s.FT(tie.a, i) * b.G.row(tie.b));
   }
-  s.Z.resize(6 * n, 48);
-  Eigen::Matrix<double, 6, 48, Eigen::RowMajor> B;
+  s.Z.resize(nu * n + nt, 48);
+  Eigen::Matrix<double, 6, 48, Eigen::RowMajor> B;  // B̄' (rows in b.order)
   for (int p = 0; p < n; ++p) {
     const AnsBasis::Point& pt = b.points[p];
     const Mat3 J = gradientAt(s, n, p);
-    for (int row = 0; row < 6; ++row) {
-      const int c = kC[row], d = kD[row];
+    for (int q = 0; q < nu; ++q) {
+      const int c = kC[b.order[q]], d = kD[b.order[q]];
       for (int i = 0; i < 3; ++i)
-        B.row(row).segment<16>(16 * i) =
+        B.row(q).segment<16>(16 * i) =
             (0.5 * J(i, d)) * pt.g.col(c).transpose() + (0.5 * J(i, c)) * pt.g.col(d).transpose();
     }
-    for (int comp = 0; comp < tied; ++comp) {
-      auto row = B.row(kRow[comp]);
-      row.setZero();
-      for (int t = 0; t < kTyingPoints[comp]; ++t) row += pt.weight[comp][t] * s.Bt.row(pt.firstTie[comp] + t);
+    for (int comp = 0; comp < tied; ++comp) {  // (weights) × (the tying points' rows): a GEMV down Bt's columns
+      const int k = kTyingPoints[comp];
+      const Eigen::Map<const Eigen::Matrix<double, 1, Eigen::Dynamic>> w(pt.weight[comp].data(), k);
+      B.row(nu + comp).noalias() = w * s.Bt.middleRows(pt.firstTie[comp], k);
     }
-    s.Z.middleRows<6>(6 * p).noalias() = pt.L.transpose() * B;
+    if (nu == 3) s.Z.middleRows<3>(3 * p).noalias() = pt.LT.topRows<3>() * B;
+    else s.Z.middleRows(nu * p, nu).noalias() = pt.LT.topRows(nu) * B;
+  }
+  for (size_t l = 0; l < b.tiedRoot.size(); ++l) {
+    const int r0 = nu * n + static_cast<int>(l) * ntl;
+    s.Z.middleRows(r0, ntl).noalias() = b.tiedRoot[l] * s.Bt.middleRows(static_cast<int>(l) * ntl, ntl);
   }
 }
 
@@ -416,7 +467,14 @@ void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, 
   for (int r0 = 0; r0 < rows; r0 += kSlice) {
     const int m = std::min(kSlice, rows - r0);
     s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.Z.middleRows(r0, m).transpose());
-    if constexpr (kEnhanced) KR.noalias() += s.Z.middleRows(r0, m).transpose() * b.V.middleRows(r0, m);
+  }
+  if constexpr (kEnhanced) {
+    const int zu = static_cast<int>(b.V.rows());
+    for (int r0 = 0; r0 < zu; r0 += kSlice) {
+      const int m = std::min(kSlice, zu - r0);
+      KR.noalias() += s.Z.middleRows(r0, m).transpose() * b.V.middleRows(r0, m);
+    }
+    KR.noalias() += s.Bt.transpose() * b.Xt;
   }
   if constexpr (kEnhanced)  // − K_eα H⁻¹ K_αe = − (K_eα R)(K_eα R)ᵀ
     s.M.selfadjointView<Eigen::Lower>().rankUpdate(KR, -1.0);

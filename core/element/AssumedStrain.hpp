@@ -110,8 +110,10 @@ struct AnsBasis {
   /// components 00, 11, 22, 01, 02, 12; T maps them to the Cartesian engineering Voigt strain) and
   /// its Cholesky root, the reference metric, and the interpolation weights of its tied components.
   struct Point {
-    Mat6 C;                                       ///< w Tᵀ C T [Pa m³]
-    Mat6 L;                                       ///< C = L Lᵀ (lower) [√(Pa m³)]
+    Mat6 C;  ///< w Tᵀ C T [Pa m³]
+    /// Lᵀ with C̄' = L Lᵀ, C̄' = C̄ with its rows and columns in `order` (the untied ones first):
+    /// Z_p = (top rows of Lᵀ) B̄'_p [√(Pa m³)]
+    Mat6 LT;
     Mat16x3 g;                                    ///< ∂S_i/∂(x, y, z) at the point (row i)
     Vec6 metric0;                                 ///< J0ᵀ J0 in the covariant Voigt order
     double detJ0 = 1;                             ///< det J0 (det F = det J / det J0)
@@ -127,16 +129,25 @@ struct AnsBasis {
     int a = 0, b = 0;
     double metric0 = 0;  ///< J0_c · J0_d
   };
-  int nq = 0;                                   ///< quadrature points
+  int nq = 0;                  ///< quadrature points
+  int untied = 3;              ///< rows of Ē taken at the point
+  std::array<int, 6> order{};  ///< Voigt rows: the untied ones, then kRow's
+  int tiesPerLayer = 0;        ///< consecutive in `ties`, layer by layer
+  /// Per layer Λᵀ with Λ Λᵀ = Σ_p W_pᵀ S_p W_p (W_p the tied rows' weights on the layer's tying
+  /// points, S_p = L_tt L_ttᵀ the Schur complement of the untied rows in C̄'_p): the tied rows'
+  /// share of the material tangent is Σ_l (Λᵀ B̄_t)ᵀ (Λᵀ B̄_t), a rank update of one row per
+  /// tying point instead of one per quadrature point and tied component.
+  std::vector<Eigen::MatrixXd> tiedRoot;
   Eigen::Matrix<double, Eigen::Dynamic, 16> G;  ///< columns × 16: row j = ∂S/∂c of column j
   std::vector<Point> points;                    ///< in the order of PointBasis
   std::vector<Tie> ties;                        ///< layer by layer, component by component
   bool tieThickness = kAnsTiesThickness;
   int enhanced = 0;                              ///< n_α: 0 for "ans", kMaxEnhanced for "ans-eas"
   EnhancedSquare Hinv = EnhancedSquare::Zero();  ///< H⁻¹ = (Σ Gᵀ C̄ G)⁻¹ [1/(Pa m³)]
-  /// "ans-eas": rows 6 p … 6 p + 5 are L_p⁻¹ C̄_p G_p R with R Rᵀ = H⁻¹, so that with Z_p = L_pᵀ B̄_p
-  /// K_eα R = Σ Z_pᵀ V_p and K_eα H⁻¹ K_αe = (K_eα R)(K_eα R)ᵀ.
-  Eigen::Matrix<double, Eigen::Dynamic, kMaxEnhanced> V;
+  /// "ans-eas", with V'_p = L⁻¹ (C̄ G)'_p R (R Rᵀ = H⁻¹): rows untied p … untied (p + 1) − 1
+  /// of V are V'_p's untied rows, row t of Xt is Σ_p (W_pᵀ L_tt V'_t,p)_t, so that
+  /// K_eα R = Σ Z_pᵀ V_p + B̄_tᵀ Xt and K_eα H⁻¹ K_αe = (K_eα R)(K_eα R)ᵀ.
+  Eigen::Matrix<double, Eigen::Dynamic, kMaxEnhanced> V, Xt;
 };
 
 struct ElementReference;
