@@ -112,12 +112,15 @@ const CommandSpec& evalSpec() {
       "Evaluates one Mikkola-Shabana plate element. The request (a file, or - for standard input):\n"
       "  {\"element\": {\"a\": .., \"b\": .., \"t\": ..}, \"material\": {\"E\": .., \"nu\": .., \"rho\": ..},\n"
       "   \"quadrature\": {\"in_plane\": 5, \"thickness\": 3}, \"e\": [48 numbers], \"e0\": [48 numbers],\n"
-      "   \"compute\": [\"mass\", \"force\", \"energy\", \"stiffness\", \"fundamental_form\"],\n"
-      "   \"points\": [[xi, eta], ...]}\n"
-      "e0 is optional (default: flat, node A at the origin, identity gradients); points only for fundamental_form. "
+      "   \"compute\": [\"mass\", \"force\", \"energy\", \"stiffness\", \"fundamental_form\", \"stress\"],\n"
+      "   \"points\": [[xi, eta], ...], \"zeta\": 0}\n"
+      "e0 is optional (default: flat, node A at the origin, identity gradients); points only for fundamental_form "
+      "and stress, zeta (the stress points' thickness coordinate, -0.5..0.5) only for stress. "
       "Layout of e: nodes A, B, C, D, each [r, r_x, r_y, r_z].",
       "Prints one JSON object: mass and stiffness as 48 rows of 48, force (Q_k = +dU/de) as 48 numbers, energy (U), "
-      "fundamental_form as [{\"xi\", \"eta\", \"E\", \"F\", \"G\"}], with full double precision.",
+      "fundamental_form as [{\"xi\", \"eta\", \"E\", \"F\", \"G\"}], stress as [{\"xi\", \"eta\", \"zeta\", "
+      "\"green_strain\", \"pk2\", \"von_mises\"}] (tensors as [xx, yy, zz, xy, yz, xz]: the strain of "
+      "element.formulation and its second Piola-Kirchhoff stress), with full double precision.",
       "REQUEST.json | -"};
   return spec;
 }

@@ -1,11 +1,14 @@
 // The explicit scheme's solvers against independent truth: the component-wise mass solve
 // against the global mass product (M̄ ⊗ I₃ element by element), the element bound of ω²_max
 // against the global power iteration (equal for one free element, an upper bound with
-// constraints).
+// constraints) and against the dense generalized eigenproblem of the assembly in every element
+// formulation.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cstdio>
+#include <string>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -14,6 +17,7 @@
 #include "LinearSolver.hpp"
 #include "MassSolver.hpp"
 #include "Model.hpp"
+#include "Scene.hpp"
 #include "StableStep.hpp"
 #include "TestHelpers.hpp"
 
@@ -80,6 +84,104 @@ TEST(StableStep, ElementBoundIsAnUpperBoundOfTheAssembly) {
     RecordProperty("bound_over_power_nu" + std::to_string(static_cast<int>(10 * nu)), std::to_string(bound / power));
     std::printf("nu = %.1f: element bound / power iteration = %.3f\n", nu, bound / power);
   }
+}
+
+namespace {
+
+/// The largest eigenvalue of K_ff φ = λ M_ff φ at e by the dense generalized eigenproblem of the
+/// assembled matrices (the truth, for small models).
+double exactLargestEigenvalue(const Model& m, const VecX& e) {
+  const SystemPattern p(m);
+  AssemblyRequest req;
+  req.wantMatrix = true;
+  AssemblyResult r;
+  assemble(m, p, e, req, r);
+  const Eigen::MatrixXd K(r.A);
+  req.kK = 0;
+  req.kM = 1;
+  assemble(m, p, e, req, r);
+  const Eigen::MatrixXd M(r.A);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(
+      0.5 * (K + K.transpose()), 0.5 * (M + M.transpose()), Eigen::EigenvaluesOnly);
+  return ges.eigenvalues().maxCoeff();
+}
+
+/// A small scene: a flat grid clamped at x = 0, a free annulus sector (flat, distorted elements
+/// with curved edges) or a free spherical cap (curved and distorted), in formulation f.
+Json smallScene(const std::string& kind, const char* f) {
+  Json j = {{"version", 1},
+            {"material", {{"E", 2e8}, {"nu", 0.3}, {"rho", 1000}}},
+            {"element", {{"formulation", f}}},
+            {"analysis", {{"kind", "kinematic"}}}};
+  if (kind == "flat") {
+    j["mesh"] = {{"kind", "grid"}, {"nx", 4}, {"ny", 3}, {"Lx", 1.0}, {"Ly", 0.6}, {"thickness", 0.02}};
+    j["constraints"] = Json::array({{{"where", {{"x", 0}}}, {"type", "clamp"}}});
+  } else if (kind == "distorted") {
+    j["mesh"] = {{"kind", "annulus"}, {"inner_radius", 0.3}, {"outer_radius", 0.6}, {"angle", 90}, {"nx", 2},
+                 {"ny", 3},           {"thickness", 0.02}};
+  } else {
+    j["mesh"] = {{"kind", "sphere"}, {"radius", 1.0}, {"longitude", {0, 90}}, {"latitude", {0, 72}},
+                 {"nx", 3},          {"ny", 3},       {"thickness", 0.03}};
+  }
+  return j;
+}
+
+}  // namespace
+
+// The element bound is an upper bound of ω²_max in every formulation: the element tangents of
+// "ans" and of "ans-eas" (condensed at the element) assemble to the global tangent like the
+// paper's, so StableStep.hpp's Rayleigh-quotient argument holds for them; checked against the
+// dense eigenproblem at rest and in a strained state, with the power iteration below both.
+TEST(StableStep, ElementBoundIsAnUpperBoundInEveryFormulation) {
+  for (const std::string kind : {"flat", "distorted", "curved"})
+    for (const char* f : {"paper", "ans", "ans-eas"})
+      for (double amp : {0.0, 3e-3}) {
+        SCOPED_TRACE(kind + " " + f + " " + std::to_string(amp));
+        const Scene sc = sceneFromJson(smallScene(kind, f));
+        const Model& m = sc.model;
+        VecX e = m.initialPositions;
+        for (int i = 0; i < e.size(); ++i)
+          if (m.freeIndex[i] >= 0) e[i] += amp * std::sin(0.3 * i + 0.2);
+        const double bound = elementFrequencyBound(m, e);
+        const double truth = exactLargestEigenvalue(m, e);
+        const double power = maxEigenFrequencySquared(m, e, 0.0);
+        EXPECT_GE(bound, truth * (1 - 1e-9));
+        EXPECT_LT(bound, 4 * truth);  // and not loose
+        EXPECT_LE(power, truth * (1 + 1e-9));
+        std::printf("%-9s %-7s amp %.0e: bound / exact = %.4f, power / exact = %.4f\n", kind.c_str(), f, amp,
+                    bound / truth, power / truth);
+      }
+}
+
+// The same on the shipped shell benchmarks (loads removed: the bound is of the elastic tangent;
+// meshes coarsened to at most 8 × 8 for the dense eigenproblem), at rest and strained: the ratios
+// bound / exact of docs/element.md#formulations.
+TEST(StableStepLong, ShippedScenesInEveryFormulation) {
+  for (const char* name : {"macneal-scordelis-lo-roof", "macneal-twisted-beam", "macneal-hemisphere", "sze-hemisphere",
+                           "sze-annular-plate", "sze-cantilever-strip", "clamped-plate-pressure"})
+    for (const char* f : {"paper", "ans", "ans-eas"}) {
+      Json j = parseJsonText(test::readFile(std::string(ANCF_SOURCE_DIR) + "/scenes/" + name + ".json"), name);
+      j.erase("loads");
+      j.erase("output");
+      for (const char* n : {"nx", "ny"})
+        if (j["mesh"].contains(n)) j["mesh"][n] = std::min(j["mesh"][n].get<int>(), 8);
+      j["element"]["formulation"] = f;
+      const Scene sc = sceneFromJson(j, name);
+      const Model& m = sc.model;
+      for (double amp : {0.0, 1e-3}) {
+        SCOPED_TRACE(std::string(name) + " " + f + " " + std::to_string(amp));
+        VecX e = m.initialPositions;
+        for (int i = 0; i < e.size(); ++i)
+          if (m.freeIndex[i] >= 0) e[i] += amp * std::sin(0.3 * i + 0.2);
+        const double bound = elementFrequencyBound(m, e);
+        const double truth = exactLargestEigenvalue(m, e);
+        const double power = maxEigenFrequencySquared(m, e, 0.0);
+        EXPECT_GE(bound, truth * (1 - 1e-9));
+        EXPECT_LE(power, truth * (1 + 1e-9));
+        std::printf("%-26s %-7s amp %.0e (%d free): bound / exact = %.4f, power / exact = %.4f\n", name, f, amp,
+                    m.freeCount(), bound / truth, power / truth);
+      }
+    }
 }
 
 TEST(LinearSolver, CholmodForDefiniteMatricesLdltForIndefiniteOnes) {

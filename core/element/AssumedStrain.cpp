@@ -341,4 +341,108 @@ void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q
   *K = km;
 }
 
+// ---- The assumed strain at any point, for output (AssumedStrain.hpp: AssumedLayerStrains). Built
+// on the functions above; the force does not use it.
+
+namespace {
+
+constexpr int kTiedRow[kTiedComponents] = {kXZ, kYZ, kZZ};
+
+/// The tying grid of tied component comp (0: Ē_xz, 1: Ē_yz, 2: Ē_zz), with u along η for Ē_yz,
+/// as in makeAnsBasis.
+TyingGrid tyingGridOf(int comp) { return comp == 2 ? TyingGrid{{0, 1}, {0, 1}} : shearGrid(); }
+
+/// (ξ, η) of the tying points of comp, in makeAnsBasis's order.
+std::vector<std::pair<double, double>> tyingPositions(int comp) {
+  const TyingGrid g = tyingGridOf(comp);
+  std::vector<std::pair<double, double>> at;
+  for (size_t j = 0; j < g.v.size(); ++j)
+    for (size_t i = 0; i < g.u.size(); ++i)
+      at.push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
+  return at;
+}
+
+/// The interpolation weights of comp's tying points at (ξ, η).
+std::vector<double> tyingWeights(int comp, double xi, double eta) {
+  const TyingGrid g = tyingGridOf(comp);
+  const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
+  std::vector<double> w;
+  for (size_t j = 0; j < g.v.size(); ++j)
+    for (size_t i = 0; i < g.u.size(); ++i) w.push_back(lagrange(g.u, i, u) * lagrange(g.v, j, v));
+  return w;
+}
+
+}  // namespace
+
+EnhancedVector enhancedParameters(const AnsBasis& b, const Mat3x16& E) {
+  EnhancedVector r = EnhancedVector::Zero(b.enhanced);
+  if (!b.enhanced) return r;
+  const int tied = b.tieThickness ? 3 : 2;
+  CovariantStrain s;
+  std::vector<std::array<std::vector<double>, kTiedComponents>> tying(b.layers.size());
+  for (size_t l = 0; l < b.layers.size(); ++l)
+    for (int comp = 0; comp < tied; ++comp)
+      for (const NaturalPoint& tp : b.layers[l].tying[comp]) {
+        covariantStrain(tp, E, s);
+        tying[l][comp].push_back(s.value(kTiedRow[comp]));
+      }
+  for (const AnsBasis::Point& p : b.points) {
+    covariantStrain(p.at, E, s);
+    for (int comp = 0; comp < tied; ++comp) {
+      double v = 0;
+      for (size_t t = 0; t < p.weight[comp].size(); ++t) v += p.weight[comp][t] * tying[p.layer][comp][t];
+      s.value(kTiedRow[comp]) = v;
+    }
+    r.noalias() += p.CG.transpose() * s.value;
+  }
+  return -(b.Hinv * r);
+}
+
+AssumedLayerStrains assumedLayerStrains(const ElementReference& ref, const Mat3x16& E, double zeta) {
+  if (!ref.assumed) throw std::logic_error("assumedLayerStrains: the element's formulation is \"paper\"");
+  const AnsBasis& b = *ref.assumed;
+  AssumedLayerStrains layer;
+  layer.zeta = zeta;
+  CovariantStrain s;
+  for (int comp = 0; comp < (b.tieThickness ? 3 : 2); ++comp)
+    for (const auto& [xi, eta] : tyingPositions(comp)) {
+      covariantStrain(naturalPoint(ref.size, ref.E0, xi, eta, zeta, nullptr), E, s);
+      layer.tied[comp].push_back(s.value(kTiedRow[comp]));
+    }
+  if (b.enhanced) {
+    layer.alpha = enhancedParameters(b, E);
+    Mat3 J0c;
+    naturalPoint(ref.size, ref.E0, 0.5, 0.5, 0.0, &J0c);
+    layer.detJ0c = J0c.determinant();
+    layer.Tc = covariantToCartesian(J0c.inverse());
+  }
+  return layer;
+}
+
+Mat3 assumedGreenStrain(const AssumedLayerStrains& layer, double xi, double eta, const Mat3& J, const Mat3& J0) {
+  Vec6 ebar;  // the compatible covariant strain ½ (Jᵀ J − J0ᵀ J0), then the tied rows
+  for (int r = 0; r < 6; ++r) ebar(r) = 0.5 * (J.col(kC[r]).dot(J.col(kD[r])) - J0.col(kC[r]).dot(J0.col(kD[r])));
+  for (int comp = 0; comp < kTiedComponents; ++comp) {
+    if (layer.tied[comp].empty()) continue;
+    const std::vector<double> w = tyingWeights(comp, xi, eta);
+    double v = 0;
+    for (size_t t = 0; t < w.size(); ++t) v += w[t] * layer.tied[comp][t];
+    ebar(kTiedRow[comp]) = v;
+  }
+  Vec6 eps = covariantToCartesian(J0.inverse()) * ebar;  // Cartesian, engineering shears
+  const int n = static_cast<int>(layer.alpha.size());
+  if (n > 0) {
+    const double xb = 2 * xi - 1, yb = 2 * eta - 1, zb = 2 * layer.zeta;
+    EnhancedColumns M = EnhancedColumns::Zero(6, n);
+    for (int a = 0; a < n; ++a) {
+      const EnhancedMode& mode = kEnhancedModes[a];
+      M(mode.row, a) = legendre(mode.m, xb) * legendre(mode.n, yb) * legendre(mode.k, zb);
+    }
+    eps.noalias() += (layer.detJ0c / J0.determinant()) * (layer.Tc * (M * layer.alpha));
+  }
+  Mat3 e;
+  e << eps(0), 0.5 * eps(3), 0.5 * eps(4), 0.5 * eps(3), eps(1), 0.5 * eps(5), 0.5 * eps(4), 0.5 * eps(5), eps(2);
+  return e;
+}
+
 }  // namespace ancf

@@ -142,4 +142,34 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
 void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q, Mat48* K, int elementId,
                         InversionCount* inversions);
 
+// ---- The strain of "ans" and "ans-eas" where it is shown (sampling, stressAt in
+// core/sample/MidSurface.hpp): the same assumed strain as the force's, at any point. On the layer
+// ζ, Ē_xz, Ē_yz (and Ē_zz) are interpolated from the tying points on that layer (at a layer of
+// the quadrature: the force's own tying points), and "ans-eas" adds ε̃ = (det J0(c) / det J0) T_c
+// M(ξ̄, η̄, ζ̄) α with α = −H⁻¹ r(e), the element's condensed parameters at its state.
+
+using EnhancedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxEnhanced, 1>;
+
+/// What the assumed strain at any (ξ, η) of one layer ζ of one element needs besides the point's
+/// own gradient: the tied components at the layer's tying points, and α.
+struct AssumedLayerStrains {
+  double zeta = 0;                                        ///< ζ ∈ [−½, ½]
+  std::array<std::vector<double>, kTiedComponents> tied;  ///< Ē_xz, Ē_yz, Ē_zz at their tying points on ζ
+  EnhancedVector alpha;                                   ///< "ans-eas": α = −H⁻¹ r(e); empty for "ans"
+  Mat6 Tc = Mat6::Identity();                             ///< T at the element centre
+  double detJ0c = 1;                                      ///< det J0 at the element centre
+};
+
+/// α = −H⁻¹ r(E) of "ans-eas" (the enhanced parameters assumedStrainTerms condenses); empty for "ans".
+EnhancedVector enhancedParameters(const AnsBasis& b, const Mat3x16& E);
+
+/// The layer data of element `ref` (formulation "ans" or "ans-eas": ref.assumed set) at nodal
+/// coordinates E on the layer ζ.
+AssumedLayerStrains assumedLayerStrains(const ElementReference& ref, const Mat3x16& E, double zeta);
+
+/// The Cartesian Green–Lagrange strain ε (tensor, reference frame) of "ans"/"ans-eas" at (ξ, η) of
+/// the layer of `layer`, where the compatible gradients are J = ∂r/∂(x, y, z) (current) and J0
+/// (reference): ε = J0⁻ᵀ Ē_ans J0⁻¹ + ε̃. At a quadrature point it is the strain of the force.
+Mat3 assumedGreenStrain(const AssumedLayerStrains& layer, double xi, double eta, const Mat3& J, const Mat3& J0);
+
 }  // namespace ancf

@@ -6,8 +6,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "AssumedStrain.hpp"
 #include "Format.hpp"
-
 #include "ShapeFunctions.hpp"
 
 namespace ancf {
@@ -32,13 +32,16 @@ FundamentalForm formFrom(const ShapeValues& sv, const Mat3x16& En, const Mat3& J
   return f;
 }
 
-/// The stress at a point where the current gradient is J = gradientAt(sv, En).
-MaterialPointStress stressFrom(const Model& m, const ElementReference& ref, const Mat3& J, const ShapeValues& sv) {
+/// The stress at (ξ, η) of a layer where the current gradient is J = gradientAt(sv, En): the strain
+/// of the element's formulation, "paper" from F, "ans"/"ans-eas" from `assumed` (that layer's
+/// AssumedLayerStrains, null for "paper").
+MaterialPointStress stressFrom(const Material& mat, const ElementReference& ref, const Mat3& J, const ShapeValues& sv,
+                               const AssumedLayerStrains* assumed, double xi, double eta) {
   const Mat3 J0 = gradientAt(sv, ref.E0);
   MaterialPointStress s;
   s.F = J * J0.inverse();
-  s.greenStrain = ancf::greenStrain(s.F);
-  s.pk2 = m.material.secondPiolaKirchhoff(s.greenStrain, J0.col(0).cross(J0.col(1)));
+  s.greenStrain = assumed ? assumedGreenStrain(*assumed, xi, eta, J, J0) : ancf::greenStrain(s.F);
+  s.pk2 = mat.secondPiolaKirchhoff(s.greenStrain, J0.col(0).cross(J0.col(1)));
   const double detF = s.F.determinant();
   if (!(detF > 0)) {
     // Cauchy stress σ = F S Fᵀ / det F is undefined where the material is inverted or
@@ -73,10 +76,16 @@ FundamentalForm fundamentalForm(const ElementSize& size, const Mat3x16& En, doub
   return formFrom(sv, En, gradientAt(sv, En));
 }
 
-MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta) {
-  const ElementReference& ref = m.elements[el];
+MaterialPointStress stressAt(const ElementReference& ref, const Material& mat, const Mat3x16& En, double xi, double eta,
+                             double zeta) {
   const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
-  return stressFrom(m, ref, gradientAt(sv, m.mesh.gather(el, e)), sv);
+  if (!ref.assumed) return stressFrom(mat, ref, gradientAt(sv, En), sv, nullptr, xi, eta);
+  const AssumedLayerStrains layer = assumedLayerStrains(ref, En, zeta);
+  return stressFrom(mat, ref, gradientAt(sv, En), sv, &layer, xi, eta);
+}
+
+MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta) {
+  return stressAt(m.elements[el], m.material, m.mesh.gather(el, e), xi, eta, zeta);
 }
 
 void requireFinite(const SampledSurface& s) {
@@ -124,6 +133,8 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
   for (int el = 0; el < m.mesh.elementCount(); ++el) {
     const ElementReference& ref = m.elements[el];
     const Mat3x16 En = m.mesh.gather(el, e);
+    AssumedLayerStrains layer;  // "ans", "ans-eas": the tied strains and α of the element on ζ
+    if (ref.assumed) layer = assumedLayerStrains(ref, En, zeta);
     std::vector<int> ids(n * n);
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
@@ -141,7 +152,8 @@ SampledSurface sampleMidSurface(const Model& m, const VecX& e, int n, double zet
         const Mat3 J = gradientAt(sv0, En);
         FundamentalForm f = formFrom(sv0, En, J);
         f.r += offset;
-        const MaterialPointStress s = stressFrom(m, ref, zeta == 0.0 ? J : gradientAt(svz, En), svz);
+        const MaterialPointStress s = stressFrom(m.material, ref, zeta == 0.0 ? J : gradientAt(svz, En), svz,
+                                                 ref.assumed ? &layer : nullptr, xi, eta);
         const Mat3& eps = s.greenStrain;
         values = {f.E,
                   f.F,

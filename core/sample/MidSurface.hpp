@@ -1,9 +1,9 @@
 // Mid-surface and material-point quantities of the deformed plate (Mikkola & Shabana 2000,
 // Sec. 5): r, r_x, r_y, r_z; the first fundamental form E = r_x·r_x, F = r_x·r_y,
 // G = r_y·r_y at ζ = 0 (Eq. 9–10); the norms and dot products of the gradients (Figs. 3–4);
-// Green strain, second Piola–Kirchhoff and von Mises stress at any ζ. Sampled on an n × n
-// grid per element into plain arrays, shared element edges welded into one surface, so that
-// render/ can draw them without knowing the element.
+// Green strain (the element's formulation's: docs/element.md#formulations), second Piola–Kirchhoff
+// and von Mises stress at any ζ. Sampled on an n × n grid per element into plain arrays, shared
+// element edges welded into one surface, so that render/ can draw them without knowing the element.
 #pragma once
 #include <string>
 #include <vector>
@@ -21,10 +21,14 @@ struct FundamentalForm {
 /// Eq. 9–10 at (ξ, η) of an element with nodal vectors Enodal.
 FundamentalForm fundamentalForm(const ElementSize& size, const Mat3x16& Enodal, double xi, double eta);
 
+/// At a material point, the strain of the element's formulation (docs/element.md#formulations):
+/// "paper" ε = ½(FᵀF − I); "ans" the same with the tied transverse shear and thickness strains
+/// (assumedGreenStrain, AssumedStrain.hpp); "ans-eas" those plus the condensed enhanced strains:
+/// the strain whose energy the force differentiates.
 struct MaterialPointStress {
-  Mat3 F;            ///< deformation gradient J J0⁻¹
-  Mat3 greenStrain;  ///< ε = ½(FᵀF − I), reference frame
-  Mat3 pk2;          ///< second Piola–Kirchhoff stress S [Pa]
+  Mat3 F;            ///< deformation gradient J J0⁻¹ (compatible, of the displacement field)
+  Mat3 greenStrain;  ///< ε of the formulation (½(FᵀF − I) for "paper"), reference frame
+  Mat3 pk2;          ///< second Piola–Kirchhoff stress S(ε) [Pa]
   double vonMises;   ///< von Mises of the Cauchy stress σ = F S Fᵀ / det F [Pa]; kUndefinedStress where det F ≤ 0
 };
 
@@ -34,6 +38,9 @@ constexpr double kUndefinedStress = -1.0;
 
 /// Strain and stress at (ξ, η, ζ) of element el.
 MaterialPointStress stressAt(const Model& m, const VecX& e, int el, double xi, double eta, double zeta);
+/// The same for one element of reference ref and law mat at nodal coordinates En.
+MaterialPointStress stressAt(const ElementReference& ref, const Material& mat, const Mat3x16& En, double xi, double eta,
+                             double zeta);
 
 /// Mid-surface sampled as one welded triangle mesh.
 struct SampledSurface {

@@ -32,9 +32,15 @@ const std::vector<SpecRule>& evalRules() {
         {.path = "compute",
          .type = T::StringArray,
          .required = true,
-         .choices = {"mass", "force", "energy", "stiffness", "fundamental_form"},
+         .choices = {"mass", "force", "energy", "stiffness", "fundamental_form", "stress"},
          .doc = "what to compute"},
-        {.path = "points", .type = T::NumberRows, .length = 2, .doc = "[xi, eta] pairs for fundamental_form"},
+        {.path = "points", .type = T::NumberRows, .length = 2, .doc = "[xi, eta] pairs for fundamental_form and stress"},
+        {.path = "zeta",
+         .type = T::Number,
+         .defaultValue = 0.0,
+         .min = -0.5,
+         .max = 0.5,
+         .doc = "thickness coordinate of the stress points (-0.5..0.5)"},
     };
     r.insert(r.end(), more.begin(), more.end());
     return r;
@@ -54,15 +60,33 @@ Json matrixRows(const Mat48& M) {
   return rows;
 }
 
+/// The symmetric tensor t as [xx, yy, zz, xy, yz, xz] (the sampled fields' order).
+Json tensorComponents(const Mat3& t) { return {t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(0, 2)}; }
+
+/// "stress": stressAt at each [xi, eta] of points on the layer zeta (the formulation's strain).
+Json stressList(const ElementReference& ref, const Material& mat, const Mat3x16& E, const Json& points, double zeta) {
+  Json list = Json::array();
+  for (const Json& p : points) {
+    const MaterialPointStress s = stressAt(ref, mat, E, p[0], p[1], zeta);
+    list.push_back({{"xi", p[0]},
+                    {"eta", p[1]},
+                    {"zeta", zeta},
+                    {"green_strain", tensorComponents(s.greenStrain)},
+                    {"pk2", tensorComponents(s.pk2)},
+                    {"von_mises", s.vonMises}});
+  }
+  return list;
+}
+
 }  // namespace
 
 Json evaluateElementRequest(const Json& request) {
   std::vector<SceneIssue> issues = validateAgainst(evalRules(), request);
   if (issues.empty()) {
     bool wantsFF = false;
-    for (const Json& c : request["compute"]) wantsFF = wantsFF || c == "fundamental_form";
+    for (const Json& c : request["compute"]) wantsFF = wantsFF || c == "fundamental_form" || c == "stress";
     if (wantsFF && !request.contains("points"))
-      issues.push_back({"points", "required when compute has \"fundamental_form\""});
+      issues.push_back({"points", "required when compute has \"fundamental_form\" or \"stress\""});
     if (request.contains("points"))
       for (size_t i = 0; i < request["points"].size(); ++i)
         for (int k = 0; k < 2; ++k) {
@@ -101,6 +125,7 @@ Json evaluateElementRequest(const Json& request) {
       }
       out["fundamental_form"] = list;
     }
+    if (c == "stress") out["stress"] = stressList(ref, mat, asNodalMatrix(e), req["points"], req["zeta"]);
   }
   if (wantU || wantQ || wantK) {
     double U = 0;

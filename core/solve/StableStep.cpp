@@ -49,7 +49,7 @@ double elementFrequencyBound(const Model& m, const VecX& e, StopFlag stop) {
     const Mat3x16 E = relativeCoordinates(m, el, e);
     if (previous >= 0) {
       const ElementReference& pr = m.elements[previous];
-      if (pr.basis == ref.basis && pr.scalarMass == ref.scalarMass &&
+      if (pr.basis == ref.basis && pr.assumed == ref.assumed && pr.scalarMass == ref.scalarMass &&
           (previousE - E).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, E.cwiseAbs().maxCoeff())) {
         bound = std::max(bound, previousValue);
         continue;

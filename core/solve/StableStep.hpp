@@ -5,7 +5,9 @@
 //    The Rayleigh quotient of the assembly, Σ xₑᵀKₑxₑ / Σ xₑᵀMₑxₑ, never exceeds the largest
 //    element quotient, and constraints restrict x to a subspace, so this bounds ω²_max from
 //    above (the step it gives is safe), at the cost of one 48 × 48 eigenproblem per distinct
-//    element (Irons & Treharne 1971; Belytschko, Liu & Moran, Nonlinear FE, §6.3).
+//    element (Irons & Treharne 1971; Belytschko, Liu & Moran, Nonlinear FE, §6.3). K_e is the
+//    tangent of the element's formulation (for "ans-eas" condensed at the element, so still the
+//    element's share of the assembly): the argument holds for all three (tests/test_solvers.cpp).
 //  - maxEigenFrequencySquared: power iteration on M⁻¹K over the whole model: sharper (it is
 //    ω²_max itself, up to its tolerance), up to 1000 global solves.
 #pragma once

@@ -17,7 +17,7 @@ __all__ = ["Scene", "SceneError", "Simulation", "State", "load_scene", "modes", 
 
 def eval(request):
     """The answer of `ancf eval` for a request dict (core/scene/Eval.hpp), with NumPy arrays:
-    mass and stiffness (48, 48), force (48,), fundamental_form a list of dicts."""
+    mass and stiffness (48, 48), force (48,), fundamental_form and stress lists of dicts."""
     answer = _eval(request)
     for key in ("mass", "stiffness", "force"):
         if key in answer:
