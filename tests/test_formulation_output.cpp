@@ -32,8 +32,8 @@ Json meshScene(const std::string& kind, const char* formulation, const char* law
   if (kind == "flat")
     j["mesh"] = {{"kind", "grid"}, {"nx", 3}, {"ny", 2}, {"Lx", 0.6}, {"Ly", 0.4}, {"thickness", 0.02}};
   else if (kind == "distorted")
-    j["mesh"] = {{"kind", "annulus"}, {"inner_radius", 0.3}, {"outer_radius", 0.6}, {"angle", 90},
-                 {"nx", 2},           {"ny", 3},             {"thickness", 0.02}};
+    j["mesh"] = {{"kind", "annulus"}, {"inner_radius", 0.3}, {"outer_radius", 0.6}, {"angle", 90}, {"nx", 2},
+                 {"ny", 3},           {"thickness", 0.02}};
   else
     j["mesh"] = {{"kind", "sphere"}, {"radius", 1.0}, {"longitude", {0, 90}}, {"latitude", {0, 72}},
                  {"nx", 3},          {"ny", 3},       {"thickness", 0.03}};
@@ -84,9 +84,7 @@ TEST(FormulationOutput, EnergyOfTheShownStrainIsTheElementEnergy) {
         const double u = elementEnergy(sc.model, e);
         EXPECT_NEAR(shownStrainEnergy(sc.model, e), u, 1e-11 * u);
         // The formulations differ at this state, so the paper strain would fail the check above.
-        if (std::string(f) != "paper") {
-          EXPECT_GT(std::abs(u - uPaper), 1e-3 * uPaper);
-        }
+        if (std::string(f) != "paper") { EXPECT_GT(std::abs(u - uPaper), 1e-3 * uPaper); }
       }
     }
 }
@@ -187,7 +185,8 @@ TEST(FormulationOutput, SampledFieldsAreTheQueriedStrain) {
       const int rows[6] = {0, 1, 2, 0, 1, 0}, cols[6] = {0, 1, 2, 1, 2, 2};
       for (int p = 0; p < s.pointCount(); ++p) {
         const MaterialPointStress st = stressAt(sc.model, e, 0, s.sourceXi[p], s.sourceEta[p], zeta);
-        for (int k = 0; k < 6; ++k) EXPECT_NEAR(s.field(names[k])[p], st.greenStrain(rows[k], cols[k]), 1e-15) << names[k];
+        for (int k = 0; k < 6; ++k)
+          EXPECT_NEAR(s.field(names[k])[p], st.greenStrain(rows[k], cols[k]), 1e-15) << names[k];
         EXPECT_NEAR(s.field("von_mises")[p], st.vonMises, 1e-9 * st.vonMises);
       }
     }

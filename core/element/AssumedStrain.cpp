@@ -348,6 +348,14 @@ namespace {
 
 constexpr int kTiedRow[kTiedComponents] = {kXZ, kYZ, kZZ};
 
+/// Ē = ½ (Jᵀ J − J0ᵀ J0) alone (no B̄: the output needs no derivative), metric0 = J0ᵀ J0.
+Vec6 covariantValue(const Mat3& J, const Mat3& metric0) {
+  Vec6 v;
+  for (int r = 0; r < 6; ++r) v(r) = 0.5 * (J.col(kC[r]).dot(J.col(kD[r])) - metric0(kC[r], kD[r]));
+  return v;
+}
+Vec6 covariantValue(const NaturalPoint& p, const Mat3x16& E) { return covariantValue(E * p.g, p.metric0); }
+
 /// The tying grid of tied component comp (0: Ē_xz, 1: Ē_yz, 2: Ē_zz), with u along η for Ē_yz,
 /// as in makeAnsBasis.
 TyingGrid tyingGridOf(int comp) { return comp == 2 ? TyingGrid{{0, 1}, {0, 1}} : shearGrid(); }
@@ -378,22 +386,19 @@ EnhancedVector enhancedParameters(const AnsBasis& b, const Mat3x16& E) {
   EnhancedVector r = EnhancedVector::Zero(b.enhanced);
   if (!b.enhanced) return r;
   const int tied = b.tieThickness ? 3 : 2;
-  CovariantStrain s;
   std::vector<std::array<std::vector<double>, kTiedComponents>> tying(b.layers.size());
   for (size_t l = 0; l < b.layers.size(); ++l)
     for (int comp = 0; comp < tied; ++comp)
-      for (const NaturalPoint& tp : b.layers[l].tying[comp]) {
-        covariantStrain(tp, E, s);
-        tying[l][comp].push_back(s.value(kTiedRow[comp]));
-      }
+      for (const NaturalPoint& tp : b.layers[l].tying[comp])
+        tying[l][comp].push_back(covariantValue(tp, E)(kTiedRow[comp]));
   for (const AnsBasis::Point& p : b.points) {
-    covariantStrain(p.at, E, s);
+    Vec6 ebar = covariantValue(p.at, E);
     for (int comp = 0; comp < tied; ++comp) {
       double v = 0;
       for (size_t t = 0; t < p.weight[comp].size(); ++t) v += p.weight[comp][t] * tying[p.layer][comp][t];
-      s.value(kTiedRow[comp]) = v;
+      ebar(kTiedRow[comp]) = v;
     }
-    r.noalias() += p.CG.transpose() * s.value;
+    r.noalias() += p.CG.transpose() * ebar;
   }
   return -(b.Hinv * r);
 }
@@ -403,12 +408,10 @@ AssumedLayerStrains assumedLayerStrains(const ElementReference& ref, const Mat3x
   const AnsBasis& b = *ref.assumed;
   AssumedLayerStrains layer;
   layer.zeta = zeta;
-  CovariantStrain s;
   for (int comp = 0; comp < (b.tieThickness ? 3 : 2); ++comp)
-    for (const auto& [xi, eta] : tyingPositions(comp)) {
-      covariantStrain(naturalPoint(ref.size, ref.E0, xi, eta, zeta, nullptr), E, s);
-      layer.tied[comp].push_back(s.value(kTiedRow[comp]));
-    }
+    for (const auto& [xi, eta] : tyingPositions(comp))
+      layer.tied[comp].push_back(
+          covariantValue(naturalPoint(ref.size, ref.E0, xi, eta, zeta, nullptr), E)(kTiedRow[comp]));
   if (b.enhanced) {
     layer.alpha = enhancedParameters(b, E);
     Mat3 J0c;
@@ -420,8 +423,7 @@ AssumedLayerStrains assumedLayerStrains(const ElementReference& ref, const Mat3x
 }
 
 Mat3 assumedGreenStrain(const AssumedLayerStrains& layer, double xi, double eta, const Mat3& J, const Mat3& J0) {
-  Vec6 ebar;  // the compatible covariant strain ½ (Jᵀ J − J0ᵀ J0), then the tied rows
-  for (int r = 0; r < 6; ++r) ebar(r) = 0.5 * (J.col(kC[r]).dot(J.col(kD[r])) - J0.col(kC[r]).dot(J0.col(kD[r])));
+  Vec6 ebar = covariantValue(J, J0.transpose() * J0);  // the compatible covariant strain, then the tied rows
   for (int comp = 0; comp < kTiedComponents; ++comp) {
     if (layer.tied[comp].empty()) continue;
     const std::vector<double> w = tyingWeights(comp, xi, eta);

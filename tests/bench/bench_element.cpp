@@ -108,8 +108,27 @@ void sampleSurface(benchmark::State& st) {
   st.counters["points"] = benchmark::Counter(double(n * n * s * s), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+/// The same in formulation "ans" (range(1) = 1) or "ans-eas" (2) on 32 × 32, s = range(0): the
+/// tied strains (and α) once per element, then the assumed strain at every sample point.
+void sampleSurfaceAssumed(benchmark::State& st) {
+  ModelSpec spec;
+  const int n = 32, s = static_cast<int>(st.range(0));
+  spec.mesh = gridMesh(n, n, 1.0, 1.0, 0.01);
+  spec.material = {1e6, 0.3, 1000};
+  spec.formulation = st.range(1) == 1 ? ElementFormulation::Ans : ElementFormulation::AnsEas;
+  const Model m = Model::compile(spec);
+  VecX e = m.initialPositions;
+  for (int i = 0; i < e.size(); ++i) e[i] += 1e-3 * std::sin(0.3 * i);
+  for (auto _ : st) {
+    const SampledSurface out = sampleMidSurface(m, e, s);
+    benchmark::DoNotOptimize(out.points.data());
+  }
+  st.counters["points"] = benchmark::Counter(double(n * n * s * s), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 }  // namespace
 
+BENCHMARK(sampleSurfaceAssumed)->Args({3, 1})->Args({3, 2})->Args({9, 1})->Args({9, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(sampleSurface)->Args({1, 33})->Args({32, 3})->Args({32, 9})->Unit(benchmark::kMillisecond);
 BENCHMARK(elementForce)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(elementForceAndTangent)->Args({4, 2})->Args({5, 3})->Args({10, 5})->Unit(benchmark::kMicrosecond);
