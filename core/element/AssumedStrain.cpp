@@ -342,80 +342,96 @@ void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, double* U, Vec48* Q
 }
 
 // ---- The assumed strain at any point, for output (AssumedStrain.hpp: AssumedLayerStrains). Built
-// on the functions above; the force does not use it.
+// on the tying grids, covariantToCartesian and the Legendre modes above and on the public shape
+// functions, and of AnsBasis only on each point's (ξ, η, ζ), C̄ G and H⁻¹: the force does not use it.
 
 namespace {
 
 constexpr int kTiedRow[kTiedComponents] = {kXZ, kYZ, kZZ};
 
-/// Ē = ½ (Jᵀ J − J0ᵀ J0) alone (no B̄: the output needs no derivative), metric0 = J0ᵀ J0.
-Vec6 covariantValue(const Mat3& J, const Mat3& metric0) {
+/// Ē = ½ (Jᵀ J − J0ᵀ J0) alone (no B̄: the output needs no derivative).
+Vec6 covariantValue(const Mat3& J, const Mat3& J0) {
   Vec6 v;
-  for (int r = 0; r < 6; ++r) v(r) = 0.5 * (J.col(kC[r]).dot(J.col(kD[r])) - metric0(kC[r], kD[r]));
+  for (int r = 0; r < 6; ++r) v(r) = 0.5 * (J.col(kC[r]).dot(J.col(kD[r])) - J0.col(kC[r]).dot(J0.col(kD[r])));
   return v;
 }
-Vec6 covariantValue(const NaturalPoint& p, const Mat3x16& E) { return covariantValue(E * p.g, p.metric0); }
 
 /// The tying grid of tied component comp (0: Ē_xz, 1: Ē_yz, 2: Ē_zz), with u along η for Ē_yz,
 /// as in makeAnsBasis.
 TyingGrid tyingGridOf(int comp) { return comp == 2 ? TyingGrid{{0, 1}, {0, 1}} : shearGrid(); }
 
-/// (ξ, η) of the tying points of comp, in makeAnsBasis's order.
-std::vector<std::pair<double, double>> tyingPositions(int comp) {
-  const TyingGrid g = tyingGridOf(comp);
-  std::vector<std::pair<double, double>> at;
-  for (size_t j = 0; j < g.v.size(); ++j)
-    for (size_t i = 0; i < g.u.size(); ++i)
-      at.push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
-  return at;
-}
-
-/// The interpolation weights of comp's tying points at (ξ, η).
-std::vector<double> tyingWeights(int comp, double xi, double eta) {
+/// The interpolation weights of comp's tying points at (ξ, η), and with positions the tying points'
+/// own (ξ, η), in makeAnsBasis's order.
+std::vector<double> tyingWeights(int comp, double xi, double eta,
+                                 std::vector<std::pair<double, double>>* positions = nullptr) {
   const TyingGrid g = tyingGridOf(comp);
   const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
   std::vector<double> w;
   for (size_t j = 0; j < g.v.size(); ++j)
-    for (size_t i = 0; i < g.u.size(); ++i) w.push_back(lagrange(g.u, i, u) * lagrange(g.v, j, v));
+    for (size_t i = 0; i < g.u.size(); ++i) {
+      w.push_back(lagrange(g.u, i, u) * lagrange(g.v, j, v));
+      if (positions) positions->push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
+    }
   return w;
+}
+
+/// The tied components at their tying points on the layer ζ.
+std::array<std::vector<double>, kTiedComponents> tiedValues(const ElementReference& ref, const Mat3x16& E, double zeta) {
+  std::array<std::vector<double>, kTiedComponents> tied;
+  for (int comp = 0; comp < (ref.assumed->tieThickness ? 3 : 2); ++comp) {
+    std::vector<std::pair<double, double>> at;
+    tyingWeights(comp, 0, 0, &at);
+    for (const auto& [xi, eta] : at) {
+      const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
+      tied[comp].push_back(covariantValue(gradient(sv, E), gradient(sv, ref.E0))(kTiedRow[comp]));
+    }
+  }
+  return tied;
+}
+
+/// Ē_ans at (ξ, η) of a layer whose tied values are `tied`, the point's compatible gradients J, J0.
+Vec6 assumedCovariant(const std::array<std::vector<double>, kTiedComponents>& tied, double xi, double eta,
+                      const Mat3& J, const Mat3& J0) {
+  Vec6 ebar = covariantValue(J, J0);
+  for (int comp = 0; comp < kTiedComponents; ++comp) {
+    if (tied[comp].empty()) continue;
+    const std::vector<double> w = tyingWeights(comp, xi, eta);
+    double v = 0;
+    for (size_t t = 0; t < w.size(); ++t) v += w[t] * tied[comp][t];
+    ebar(kTiedRow[comp]) = v;
+  }
+  return ebar;
 }
 
 }  // namespace
 
-EnhancedVector enhancedParameters(const AnsBasis& b, const Mat3x16& E) {
-  EnhancedVector r = EnhancedVector::Zero(b.enhanced);
-  if (!b.enhanced) return r;
-  const int tied = b.tieThickness ? 3 : 2;
-  std::vector<std::array<std::vector<double>, kTiedComponents>> tying(b.layers.size());
-  for (size_t l = 0; l < b.layers.size(); ++l)
-    for (int comp = 0; comp < tied; ++comp)
-      for (const NaturalPoint& tp : b.layers[l].tying[comp])
-        tying[l][comp].push_back(covariantValue(tp, E)(kTiedRow[comp]));
+EnhancedVector enhancedParameters(const ElementReference& ref, const Mat3x16& E) {
+  if (!ref.assumed) throw std::logic_error("enhancedParameters: the element's formulation is \"paper\"");
+  const AnsBasis& b = *ref.assumed;
+  const int n = b.enhanced;
+  EnhancedVector r = EnhancedVector::Zero(n);
+  if (!n) return r;
+  std::vector<std::pair<double, std::array<std::vector<double>, kTiedComponents>>> layers;  // by ζ
   for (const AnsBasis::Point& p : b.points) {
-    Vec6 ebar = covariantValue(p.at, E);
-    for (int comp = 0; comp < tied; ++comp) {
-      double v = 0;
-      for (size_t t = 0; t < p.weight[comp].size(); ++t) v += p.weight[comp][t] * tying[p.layer][comp][t];
-      ebar(kTiedRow[comp]) = v;
-    }
-    r.noalias() += p.CG.transpose() * ebar;
+    const double xi = p.xez.x(), eta = p.xez.y(), zeta = p.xez.z();
+    size_t l = 0;
+    while (l < layers.size() && layers[l].first != zeta) ++l;
+    if (l == layers.size()) layers.emplace_back(zeta, tiedValues(ref, E, zeta));
+    const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
+    const Vec6 ebar = assumedCovariant(layers[l].second, xi, eta, gradient(sv, E), gradient(sv, ref.E0));
+    r.noalias() += p.CG.leftCols(n).transpose() * ebar;
   }
-  return -(b.Hinv * r);
+  return -(b.Hinv.topLeftCorner(n, n) * r);
 }
 
 AssumedLayerStrains assumedLayerStrains(const ElementReference& ref, const Mat3x16& E, double zeta) {
   if (!ref.assumed) throw std::logic_error("assumedLayerStrains: the element's formulation is \"paper\"");
-  const AnsBasis& b = *ref.assumed;
   AssumedLayerStrains layer;
   layer.zeta = zeta;
-  for (int comp = 0; comp < (b.tieThickness ? 3 : 2); ++comp)
-    for (const auto& [xi, eta] : tyingPositions(comp))
-      layer.tied[comp].push_back(
-          covariantValue(naturalPoint(ref.size, ref.E0, xi, eta, zeta, nullptr), E)(kTiedRow[comp]));
-  if (b.enhanced) {
-    layer.alpha = enhancedParameters(b, E);
-    Mat3 J0c;
-    naturalPoint(ref.size, ref.E0, 0.5, 0.5, 0.0, &J0c);
+  layer.tied = tiedValues(ref, E, zeta);
+  if (ref.assumed->enhanced) {
+    layer.alpha = enhancedParameters(ref, E);
+    const Mat3 J0c = gradient(shapeFunctions(ref.size, 0.5, 0.5, 0.0), ref.E0);
     layer.detJ0c = J0c.determinant();
     layer.Tc = covariantToCartesian(J0c.inverse());
   }
@@ -423,19 +439,12 @@ AssumedLayerStrains assumedLayerStrains(const ElementReference& ref, const Mat3x
 }
 
 Mat3 assumedGreenStrain(const AssumedLayerStrains& layer, double xi, double eta, const Mat3& J, const Mat3& J0) {
-  Vec6 ebar = covariantValue(J, J0.transpose() * J0);  // the compatible covariant strain, then the tied rows
-  for (int comp = 0; comp < kTiedComponents; ++comp) {
-    if (layer.tied[comp].empty()) continue;
-    const std::vector<double> w = tyingWeights(comp, xi, eta);
-    double v = 0;
-    for (size_t t = 0; t < w.size(); ++t) v += w[t] * layer.tied[comp][t];
-    ebar(kTiedRow[comp]) = v;
-  }
-  Vec6 eps = covariantToCartesian(J0.inverse()) * ebar;  // Cartesian, engineering shears
+  // Cartesian, engineering shears
+  Vec6 eps = covariantToCartesian(J0.inverse()) * assumedCovariant(layer.tied, xi, eta, J, J0);
   const int n = static_cast<int>(layer.alpha.size());
   if (n > 0) {
     const double xb = 2 * xi - 1, yb = 2 * eta - 1, zb = 2 * layer.zeta;
-    EnhancedColumns M = EnhancedColumns::Zero(6, n);
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxEnhanced> M = Eigen::MatrixXd::Zero(6, n);
     for (int a = 0; a < n; ++a) {
       const EnhancedMode& mode = kEnhancedModes[a];
       M(mode.row, a) = legendre(mode.m, xb) * legendre(mode.n, yb) * legendre(mode.k, zb);

@@ -160,8 +160,9 @@ struct AssumedLayerStrains {
   double detJ0c = 1;                                      ///< det J0 at the element centre
 };
 
-/// α = −H⁻¹ r(E) of "ans-eas" (the enhanced parameters assumedStrainTerms condenses); empty for "ans".
-EnhancedVector enhancedParameters(const AnsBasis& b, const Mat3x16& E);
+/// α = −H⁻¹ r(E) of "ans-eas" of element `ref` at nodal coordinates E (the enhanced parameters
+/// assumedStrainTerms condenses); empty for "ans".
+EnhancedVector enhancedParameters(const ElementReference& ref, const Mat3x16& E);
 
 /// The layer data of element `ref` (formulation "ans" or "ans-eas": ref.assumed set) at nodal
 /// coordinates E on the layer ζ.
