@@ -500,4 +500,119 @@ void assumedStrainTerms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& w
   else terms<false>(b, E, work, U, Q, K, elementId, inversions);
 }
 
+// ---- The assumed strain at any point, for output (AssumedStrain.hpp: AssumedLayerStrains). Built
+// on the tying grids, covariantToCartesian and the Legendre modes above and on the public shape
+// functions, and of AnsBasis only on each point's (ξ, η, ζ), C̄ G and H⁻¹: the force does not use it.
+
+namespace {
+
+constexpr int kTiedRow[kTiedComponents] = {kXZ, kYZ, kZZ};
+
+/// Ē = ½ (Jᵀ J − J0ᵀ J0) alone (no B̄: the output needs no derivative).
+Vec6 covariantValue(const Mat3& J, const Mat3& J0) {
+  Vec6 v;
+  for (int r = 0; r < 6; ++r) v(r) = 0.5 * (J.col(kC[r]).dot(J.col(kD[r])) - J0.col(kC[r]).dot(J0.col(kD[r])));
+  return v;
+}
+
+/// The tying grid of tied component comp (0: Ē_xz, 1: Ē_yz, 2: Ē_zz), with u along η for Ē_yz,
+/// as in makeAnsBasis.
+TyingGrid tyingGridOf(int comp) { return comp == 2 ? TyingGrid{{0, 1}, {0, 1}} : shearGrid(); }
+
+/// The interpolation weights of comp's tying points at (ξ, η), and with positions the tying points'
+/// own (ξ, η), in makeAnsBasis's order.
+std::vector<double> tyingWeights(int comp, double xi, double eta,
+                                 std::vector<std::pair<double, double>>* positions = nullptr) {
+  const TyingGrid g = tyingGridOf(comp);
+  const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
+  std::vector<double> w;
+  for (size_t j = 0; j < g.v.size(); ++j)
+    for (size_t i = 0; i < g.u.size(); ++i) {
+      w.push_back(lagrange(g.u, i, u) * lagrange(g.v, j, v));
+      if (positions) positions->push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
+    }
+  return w;
+}
+
+/// The tied components at their tying points on the layer ζ.
+std::array<std::vector<double>, kTiedComponents> tiedValues(const ElementReference& ref, const Mat3x16& E, double zeta) {
+  std::array<std::vector<double>, kTiedComponents> tied;
+  for (int comp = 0; comp < (ref.assumed->tieThickness ? 3 : 2); ++comp) {
+    std::vector<std::pair<double, double>> at;
+    tyingWeights(comp, 0, 0, &at);
+    for (const auto& [xi, eta] : at) {
+      const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
+      tied[comp].push_back(covariantValue(gradient(sv, E), gradient(sv, ref.E0))(kTiedRow[comp]));
+    }
+  }
+  return tied;
+}
+
+/// Ē_ans at (ξ, η) of a layer whose tied values are `tied`, the point's compatible gradients J, J0.
+Vec6 assumedCovariant(const std::array<std::vector<double>, kTiedComponents>& tied, double xi, double eta,
+                      const Mat3& J, const Mat3& J0) {
+  Vec6 ebar = covariantValue(J, J0);
+  for (int comp = 0; comp < kTiedComponents; ++comp) {
+    if (tied[comp].empty()) continue;
+    const std::vector<double> w = tyingWeights(comp, xi, eta);
+    double v = 0;
+    for (size_t t = 0; t < w.size(); ++t) v += w[t] * tied[comp][t];
+    ebar(kTiedRow[comp]) = v;
+  }
+  return ebar;
+}
+
+}  // namespace
+
+EnhancedVector enhancedParameters(const ElementReference& ref, const Mat3x16& E) {
+  if (!ref.assumed) throw std::logic_error("enhancedParameters: the element's formulation is \"paper\"");
+  const AnsBasis& b = *ref.assumed;
+  const int n = b.enhanced;
+  EnhancedVector r = EnhancedVector::Zero(n);
+  if (!n) return r;
+  std::vector<std::pair<double, std::array<std::vector<double>, kTiedComponents>>> layers;  // by ζ
+  for (const AnsBasis::Point& p : b.points) {
+    const double xi = p.xez.x(), eta = p.xez.y(), zeta = p.xez.z();
+    size_t l = 0;
+    while (l < layers.size() && layers[l].first != zeta) ++l;
+    if (l == layers.size()) layers.emplace_back(zeta, tiedValues(ref, E, zeta));
+    const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
+    const Vec6 ebar = assumedCovariant(layers[l].second, xi, eta, gradient(sv, E), gradient(sv, ref.E0));
+    r.noalias() += p.CG.leftCols(n).transpose() * ebar;
+  }
+  return -(b.Hinv.topLeftCorner(n, n) * r);
+}
+
+AssumedLayerStrains assumedLayerStrains(const ElementReference& ref, const Mat3x16& E, double zeta) {
+  if (!ref.assumed) throw std::logic_error("assumedLayerStrains: the element's formulation is \"paper\"");
+  AssumedLayerStrains layer;
+  layer.zeta = zeta;
+  layer.tied = tiedValues(ref, E, zeta);
+  if (ref.assumed->enhanced) {
+    layer.alpha = enhancedParameters(ref, E);
+    const Mat3 J0c = gradient(shapeFunctions(ref.size, 0.5, 0.5, 0.0), ref.E0);
+    layer.detJ0c = J0c.determinant();
+    layer.Tc = covariantToCartesian(J0c.inverse());
+  }
+  return layer;
+}
+
+Mat3 assumedGreenStrain(const AssumedLayerStrains& layer, double xi, double eta, const Mat3& J, const Mat3& J0) {
+  // Cartesian, engineering shears
+  Vec6 eps = covariantToCartesian(J0.inverse()) * assumedCovariant(layer.tied, xi, eta, J, J0);
+  const int n = static_cast<int>(layer.alpha.size());
+  if (n > 0) {
+    const double xb = 2 * xi - 1, yb = 2 * eta - 1, zb = 2 * layer.zeta;
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxEnhanced> M = Eigen::MatrixXd::Zero(6, n);
+    for (int a = 0; a < n; ++a) {
+      const EnhancedMode& mode = kEnhancedModes[a];
+      M(mode.row, a) = legendre(mode.m, xb) * legendre(mode.n, yb) * legendre(mode.k, zb);
+    }
+    eps.noalias() += (layer.detJ0c / J0.determinant()) * (layer.Tc * (M * layer.alpha));
+  }
+  Mat3 e;
+  e << eps(0), 0.5 * eps(3), 0.5 * eps(4), 0.5 * eps(3), eps(1), 0.5 * eps(5), 0.5 * eps(4), 0.5 * eps(5), eps(2);
+  return e;
+}
+
 }  // namespace ancf
