@@ -2,13 +2,12 @@
 // The arguments are read against the GUI's option table (GuiOptions.hpp): an unknown option is
 // refused with the usage, not taken for a scene path.
 #include <QApplication>
-#include <QMessageBox>
 #include <filesystem>
 #include <iostream>
 
 #include "GuiOptions.hpp"
+#include "GuiStartup.hpp"
 #include "MainWindow.hpp"
-#include "Scene.hpp"
 
 namespace {
 
@@ -38,16 +37,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   const std::string path = parsed.positionals.empty() ? defaultScene() : parsed.positionals[0];
-  try {
-    auto* w = new ancf::ui::MainWindow(ancf::loadSceneFile(path, parsed.all("--set")));
-    w->setAttribute(Qt::WA_DeleteOnClose);  // Open… replaces the window
-    w->show();
-    return app.exec();
-  } catch (const std::exception& e) {
-    // Said on stderr for a shell, and in a dialog for a launcher or file manager that shows no
-    // terminal (issue 23, item 28).
-    std::cerr << e.what() << "\n";
-    QMessageBox::critical(nullptr, "ancf-gui: cannot open the scene", QString::fromStdString(e.what()));
-    return 2;
-  }
+  // A scene that cannot be opened is said on stderr for a shell, and in a dialog for a launcher or
+  // file manager that shows no terminal (issue 23, item 28); exit 2 once the dialog is closed.
+  if (!ancf::ui::openStartupScene(path, parsed.all("--set"), std::cerr)) return 2;
+  return app.exec();
 }

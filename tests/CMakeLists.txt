@@ -117,10 +117,10 @@ ancf_test(NAME test_render SOURCES test_render.cpp LIBS ancf_core ${VTK_LIBRARIE
 if(TARGET ancf_ui)
   find_package(Qt6 COMPONENTS Test REQUIRED)
   # DEPENDS ancf: Save's test runs `ancf validate`.
-  ancf_test(NAME test_ui SOURCES test_ui.cpp LIBS ancf_ui Qt6::Test OWN_MAIN DEPENDS ancf XVFB TEST_NAME ui_under_xvfb
+  ancf_test(NAME test_ui SOURCES test_ui.cpp test_ui_open.cpp LIBS ancf_ui Qt6::Test OWN_MAIN DEPENDS ancf XVFB TEST_NAME ui_under_xvfb
             TIMEOUT 300 TSAN_TIMEOUT 3000)
   # The direct-manipulation maths and Save's scene writer, without a window or X.
-  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp test_ui_static_drag_worker.cpp test_ui_playback.cpp LIBS ancf_ui
+  ancf_test(NAME test_ui_manipulation SOURCES test_ui_manipulation.cpp test_ui_scene_write.cpp test_ui_edit_rules.cpp test_ui_static_drag_worker.cpp test_ui_playback.cpp test_ui_scene_load.cpp LIBS ancf_ui
             DEPENDS ancf ancf-gui TIMEOUT 120 TSAN_TIMEOUT 600)
 endif()
 

@@ -1484,25 +1484,60 @@ TEST(Gui, StaticDragReachesTheEquilibriumOfThePrescribedNode) {
   EXPECT_EQ(w->shape(), shape0);
 }
 
+namespace {
+
+/// When a widget first got its Hide event (sent inside hide(), before close() returns), and what
+/// probe() said then.
+class HideClock : public QObject {
+ public:
+  std::chrono::steady_clock::time_point at{};
+  bool seen = false, probed = false;
+  std::function<bool()> probe = [] { return false; };
+
+ protected:
+  bool eventFilter(QObject* o, QEvent* e) override {
+    if (e->type() == QEvent::Hide && !seen) {
+      at = std::chrono::steady_clock::now();
+      seen = true;
+      probed = probe();
+    }
+    return QObject::eventFilter(o, e);
+  }
+};
+
+}  // namespace
+
 TEST(Gui, ClosingDuringALongStaticRunHidesTheWindowAtOnceAndStops) {
-  // Issue 23, item 28: a 32 x 32 static run in a hundred load steps, closed while it computes.
+  // Issue 23, item 28: a static run whose Newton iterations take seconds each (64 x 64 in one load
+  // step, 65 x 65 nodes, 50 700 coordinates: 48 s for its two iterations on the 2-core development machine
+  // under load), closed while it computes. The promise is responsiveness, not speed: the window
+  // is hidden, and says why, within 1 s of the close, however long the solver takes to answer the
+  // stop (before the fix it stayed on screen, unchanged, until the solver answered: 3-6 s at
+  // 128 x 128).
   ui::MainWindow w(loadSceneFile(scenePath("clamped-plate-pressure"),
-                                 {"mesh.nx=32", "mesh.ny=32", "output.points=[]", "analysis.steps=100"}));
+                                 {"mesh.nx=64", "mesh.ny=64", "output.points=[]", "analysis.steps=1"}));
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  HideClock hidden;
+  hidden.probe = [&] { return w.worker().running(); };  // the solver not yet stopped
+  w.installEventFilter(&hidden);
   w.runAnalysis();
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.worker().newest() != nullptr; }, 60000));  // in its Newton iterations
   ASSERT_TRUE(w.worker().running());
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_TRUE(w.close());
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // The window went and said why before the stop was answered (a hidden window with this line:
-  // closeEvent hides it before it waits for the solver).
+  const auto t1 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(hidden.seen);
+  const double hideS = std::chrono::duration<double>(hidden.at - t0).count();
+  const double closeS = std::chrono::duration<double>(t1 - t0).count();
+  EXPECT_LT(hideS, 1.0) << "the window stayed on screen while the solver answered the stop (close took " << closeS
+                        << " s)";
+  EXPECT_TRUE(hidden.probed) << "hidden only once the solver had stopped";
   EXPECT_TRUE(w.isHidden());
   EXPECT_TRUE(w.statusText().startsWith("closing: stopping the analysis")) << w.statusText().toStdString();
   EXPECT_FALSE(w.worker().running());
   EXPECT_EQ(w.worker().lastStatus(), "stopped");
-  std::cout << "closed a 32 x 32 static run in " << s << " s\n";
+  std::cout << "closed a 64 x 64 static run: hidden after " << hideS << " s, close() returned after " << closeS << " s\n";
 }
 
 int main(int argc, char** argv) {

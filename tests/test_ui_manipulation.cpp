@@ -211,9 +211,11 @@ TEST(SolverWorker, AFailureNamesTheLastStoredFrame) {
       << status;
 }
 
-// A bad scene on the GUI's command line is said in a dialog as well as on stderr: the program
-// waits for the dialog to be closed (before: it ended at once, exit 2, with stderr only).
-TEST(GuiCommandLine, ABadSceneIsSaidInADialogToo) {
+// The program itself, on Qt's offscreen platform: with a bad scene it does not end at once but
+// waits on its dialog (before: exit 2 at once, stderr only). That the wait is the dialog, with the
+// file's name in it, is tested in the GUI tests' process: GuiCommandLine.ABadSceneIsSaidInADialogToo
+// (tests/test_ui_open.cpp, under Xvfb).
+TEST(GuiCommandLine, TheProgramWaitsOnTheDialogOfABadScene) {
   const std::string dir = std::string(ANCF_BINARY_DIR) + "/test-out";
   std::filesystem::create_directories(dir);
   const std::string log = dir + "/gui-bad-scene.log";

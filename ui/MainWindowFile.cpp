@@ -20,6 +20,7 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTimer>
 
 #include <filesystem>
 
@@ -27,6 +28,7 @@
 #include "EditRules.hpp"
 #include "PullsCsv.hpp"
 #include "MainWindow.hpp"
+#include "SceneLoad.hpp"
 #include "SceneWrite.hpp"
 
 namespace ancf::ui {
@@ -205,15 +207,38 @@ void MainWindow::openSceneNow(const QString& path) {
     report("Cannot open the scene", QString::fromStdString(*why));  // this window stays
     return;
   }
-  std::unique_ptr<Scene> sc;
-  try {
-    sc = std::make_unique<Scene>(loadSceneFile(path.toStdString()));
-  } catch (const std::exception& e) {
-    report("Cannot open the scene", QString::fromStdString(e.what()));  // this window stays
+  // Read and checked off the UI thread (SceneLoad; issue 23, item 22): a large regular file takes
+  // seconds to parse. Files up to SceneLoad::kWaitAtOnceBytes are waited for at once.
+  if (findChild<QTimer*>("openingScene")) {
+    report("Cannot open the scene", path + ": another scene is still being opened; try again when it is");
     return;
   }
-  addRecentFile(path);
-  replaceBy(new MainWindow(std::move(*sc)));
+  auto load = std::make_shared<SceneLoad>(path.toStdString());
+  auto finish = [this, load, path] {
+    std::unique_ptr<Scene> sc;
+    try {
+      sc = load->take();
+    } catch (const std::exception& e) {
+      status_->setText("not opened: " + path);
+      report("Cannot open the scene", QString::fromStdString(e.what()));  // this window stays
+      return;
+    }
+    addRecentFile(path);
+    replaceBy(new MainWindow(std::move(*sc)));
+  };
+  std::error_code ec;
+  if (std::filesystem::file_size(path.toStdString(), ec) <= SceneLoad::kWaitAtOnceBytes && !ec) return finish();
+  status_->setText("opening " + path + "…");
+  auto* poll = new QTimer(this);  // a window closed meanwhile waits for the bounded load
+  poll->setObjectName("openingScene");
+  connect(poll, &QTimer::timeout, this, [poll, load, finish] {
+    if (!load->done()) return;
+    poll->stop();
+    poll->setObjectName({});
+    poll->deleteLater();
+    finish();
+  });
+  poll->start(20);
 }
 
 void MainWindow::replaceBy(MainWindow* w) {
