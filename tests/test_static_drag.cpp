@@ -2,7 +2,7 @@
 // cantilever whose tip is moved a little against beam theory's 3 E I / L³, the reaction where a
 // node is held at the loaded equilibrium against the load itself, the equilibrium against a
 // static run of the same scene with the node's motion prescribed there, continuation for a large
-// move, and a stop that interrupts a solve.
+// move, a stop that interrupts a solve, and modified Newton against full Newton.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -152,6 +152,33 @@ TEST(StaticDrag, AStopSupersedesTheSolveAndKeepsTheLastEquilibrium) {
   stop = false;
   EXPECT_NO_THROW(drag.moveTo(star.segment<3>(positionIndex(40)) + Vec3(0, 0, 0.05), &stop));
   EXPECT_NEAR(drag.position().z(), star[positionIndex(40, 2)] + 0.05, 1e-15);
+}
+
+TEST(StaticDrag, ModifiedNewtonReachesFullNewtonsEquilibriaWithFewerTangents) {
+  // The centre of the clamped 8 × 8 plate under its pressure moved in small steps, as a mouse
+  // does: modified Newton (the kept tangent) against full Newton (a tangent per iteration), each
+  // at the scene's tolerance; and a looser tolerance first, then the scene's from there.
+  const Scene sc = clampedPlate(8, {"loads[0].pressure=0.5"});
+  const VecX star = finalState(sc);
+  StaticDrag modified(sc.model, star, 40), full(sc.model, star, 40), loose(sc.model, star, 40);
+  full.setModifiedNewton(false);
+  const Vec3 p0 = star.segment<3>(positionIndex(40));
+  int tangentsModified = 0, tangentsFull = 0;
+  for (int k = 1; k <= 4; ++k) {
+    const Vec3 target = p0 + Vec3(0, 0, 0.02 * std::sin(0.6 * k));
+    tangentsModified += modified.moveTo(target).tangents;
+    tangentsFull += full.moveTo(target).tangents;
+    const StaticDrag::Report l = loose.moveTo(target, nullptr, 1e-6);
+    EXPECT_LE(l.residual, 1e-6);
+    EXPECT_GT(l.residual, 1e-10);  // it stopped early
+    const StaticDrag::Report polished = loose.moveTo(target);
+    EXPECT_LE(polished.residual, StaticSettings{}.newton.tolerance);
+    const double move = 0.02;
+    EXPECT_LT((modified.equilibrium() - full.equilibrium()).lpNorm<Eigen::Infinity>(), 1e-9 * move) << k;
+    EXPECT_LT((loose.equilibrium() - full.equilibrium()).lpNorm<Eigen::Infinity>(), 1e-9 * move) << k;
+    EXPECT_LT((modified.reaction() - full.reaction()).norm(), 1e-6 * full.reaction().norm()) << k;
+  }
+  EXPECT_LT(2 * tangentsModified, tangentsFull) << tangentsModified << " against " << tangentsFull;
 }
 
 TEST(StaticDrag, AFixedNodeIsRefused) {

@@ -52,6 +52,7 @@ StaticDrag::StaticDrag(const Model& m, const VecX& equilibrium, int node, const 
         if (m.freeIndex[positionIndex(h.node, c)] >= 0) state_.e[positionIndex(h.node, c)] = h.position[c];
   pattern_ = std::make_unique<SystemPattern>(*model_);
   solver_ = std::make_unique<LinearSolver>(!model_->hasFollowerLoads(), st_.newton.linearSolver);
+  residual_ = std::make_unique<StaticResidual>(*model_, *pattern_);
   AssemblyRequest req;
   req.time = 1.0;
   req.statics = true;
@@ -67,24 +68,92 @@ Vec3 StaticDrag::reaction() const {
   return forces_.Qk.segment<3>(positionIndex(node_)) - forces_.Qe.segment<3>(positionIndex(node_));
 }
 
-bool StaticDrag::solveAt(const Vec3& p, Report& rep) {
-  State trial = state_;
+bool StaticDrag::factorizeAt(const VecX& e, Report& rep) {
+  AssemblyRequest req;
+  req.time = 1.0;
+  req.statics = true;
+  req.allowInversion = st_.newton.allowInversion;
+  req.wantMatrix = true;
+  factorized_ = false;
+  assemble(*model_, *pattern_, e, req, tangent_);
+  ++rep.tangents;
+  throwIfStopRequested(st_.newton.stop);
+  factorized_ = solver_->factorize(tangent_.A);
+  throwIfStopRequested(st_.newton.stop);
+  return factorized_;
+}
+
+bool StaticDrag::modifiedNewton(State& trial, AssemblyResult& forces, Report& rep, double tol) {
+  AssemblyRequest req;
+  req.time = 1.0;
+  req.statics = true;
+  req.allowInversion = st_.newton.allowInversion;
+  // At the scene's tolerance, on to kMargin of it while the iterations still contract.
+  const double goal = tol > st_.newton.tolerance ? tol : kMargin * tol;
+  VecX rf;
+  double previous = 0;
+  bool freshStep = false;  // the last step was taken with a tangent of this solve's previous iterate
+  try {
+    assemble(*model_, *pattern_, trial.e, req, forces);
+    for (int it = 0; it <= st_.newton.maxIterations; ++it) {
+      throwIfStopRequested(st_.newton.stop);
+      const double rn = residual_->free(forces, rf), rel = rn / residual_->scale(forces);
+      if (!std::isfinite(rel)) return false;
+      const double ratio = it == 0 ? 0.0 : rn / previous;
+      // Converged: at the goal, or under the tolerance where the iterations stall (the roundoff
+      // floor); as in staticNewton, a residual at the roundoff of the elastic forces that no
+      // longer falls (a tiny load).
+      if (rel <= goal || (ratio > kContraction && rel <= tol) ||
+          (it > 0 && rn <= 1e-14 * model_->elasticForceScale() && ratio >= 0.1)) {
+        rep.residual = rel;
+        return true;
+      }
+      if (it == st_.newton.maxIterations) return false;
+      if (ratio > kContraction && freshStep) return false;  // Newton itself struggles: its line search
+      // A fresh tangent where there is none, where the kept one no longer contracts, or where
+      // at its rate the goal is more than kRefreshBeyond iterations away.
+      freshStep = !factorized_ || ratio > kContraction ||
+                  (it > 1 && std::log(goal / rel) / std::log(std::max(ratio, 1e-300)) > kRefreshBeyond);
+      if (freshStep && !factorizeAt(trial.e, rep)) return false;
+      previous = rn;
+      const VecX dx = solver_->solve(-rf);
+      if (!dx.allFinite()) return false;
+      model_->addFree(trial.e, dx);
+      ++rep.newtonIterations;
+      assemble(*model_, *pattern_, trial.e, req, forces);
+    }
+  } catch (const NumericalError&) {}  // inverted or not finite: the step was too long
+  return false;
+}
+
+bool StaticDrag::solveAt(const Vec3& p, Report& rep, double tol) {
+  State start = state_;
   for (int c = 0; c < 3; ++c)
-    if (free_[c]) trial.e[positionIndex(node_, c)] = p[c];
-  StepReport step;
-  AssemblyResult forces;
-  const bool ok = staticNewton(*model_, *pattern_, *solver_, trial, 1.0, st_, step, forces, nullptr);
-  rep.newtonIterations += step.newtonIterations;
+    if (free_[c]) start.e[positionIndex(node_, c)] = p[c];
+  State trial = start;
+  AssemblyResult& forces = iterate_;  // kept: its kernels' scratch and its thread governor
+  bool ok = modified_ && modifiedNewton(trial, forces, rep, tol);
+  if (!ok) {  // full Newton with its line search, from the start again
+    trial = std::move(start);
+    StaticSettings st = st_;
+    st.newton.tolerance = tol;
+    StepReport step;
+    ok = staticNewton(*model_, *pattern_, *solver_, trial, 1.0, st, step, forces, nullptr, residual_.get());
+    rep.newtonIterations += step.newtonIterations;
+    rep.tangents += step.tangentEvaluations;
+    rep.residual = step.residual;
+    factorized_ = step.tangentEvaluations > 0 || factorized_;  // the solver holds its last tangent
+  }
   if (!ok) return false;
   state_ = std::move(trial);
-  forces_ = std::move(forces);
-  rep.residual = step.residual;
+  std::swap(forces_, iterate_);
   ++rep.substeps;
   return true;
 }
 
-StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop) {
+StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop, double tolerance) {
   st_.newton.stop = stop;
+  const double tol = tolerance > 0 ? std::max(tolerance, st_.newton.tolerance) : st_.newton.tolerance;
   Report rep;
   Vec3 to = position();
   for (int c = 0; c < 3; ++c)
@@ -98,7 +167,7 @@ StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop) {
     const double left = (to - from).norm();
     if (left <= 1e-15 * std::max(1.0, to.norm()) && rep.substeps > 0) return rep;
     const Vec3 p = left <= step ? to : Vec3(from + (step / left) * (to - from));
-    if (solveAt(p, rep)) {
+    if (solveAt(p, rep, tol)) {
       if (p == to) return rep;
       halvingsInARow = 0;
       step = std::min(maxStep_, 1.5 * step);

@@ -5,6 +5,15 @@
 // Statics.hpp warm-started from the last equilibrium. A target farther than maxStep from the
 // node's position, or one whose Newton fails, is reached by continuation in the prescribed
 // displacement: substeps p_k = p_0 + (k/n)(p − p_0), each halved where it does not converge.
+// Each equilibrium is first sought by modified Newton (Crisfield, Non-linear Finite Element
+// Analysis of Solids and Structures, vol. 1, §9.2): the factorized tangent of an earlier iterate
+// is kept from solve to solve while it halves the residual each iteration and reaches the goal
+// within kRefreshBeyond more, and refreshed at the iterate where it does not; where even a fresh
+// tangent does not, the full Newton of Statics.hpp with its line search takes over. A small move
+// of the mouse then costs a few force assemblies and triangular solves instead of a tangent and
+// a factorization per iteration. Modified Newton converges linearly: it stops at kMargin of the
+// tolerance (or at the tolerance where it no longer contracts), so that its equilibria are as
+// close to the exact one as full Newton's.
 // The reaction is the force the prescription exerts on the plate at the node,
 //   R = Q_k − Q_e  on the node's three position coordinates  [N, world frame],
 // the constraint force of the eliminated coordinates (Lagrange's multiplier of r_node = p).
@@ -40,6 +49,7 @@ class StaticDrag {
   struct Report {
     int substeps = 0;          ///< converged equilibria on the way (1: Newton went there directly)
     int newtonIterations = 0;  ///< over all substeps and failed tries
+    int tangents = 0;          ///< tangents assembled and factorized (modified and full Newton)
     int halvings = 0;          ///< substeps halved because Newton did not converge
     double residual = 0;       ///< relative residual at the equilibrium reached
   };
@@ -49,7 +59,9 @@ class StaticDrag {
   /// line search): the equilibrium is then the last converged substep, on the way to target.
   /// Throws NumericalError(NewtonDiverged) where a substep fails after all halvings (the last
   /// equilibrium kept).
-  Report moveTo(const Vec3& target, StopFlag stop = nullptr);
+  /// tolerance: a relative residual looser than the scene's to stop at (while the mouse moves;
+  /// 0 or anything tighter: the scene's, st.newton.tolerance).
+  Report moveTo(const Vec3& target, StopFlag stop = nullptr, double tolerance = 0);
 
   /// The last converged equilibrium (all coordinates).
   const VecX& equilibrium() const { return state_.e; }
@@ -63,9 +75,24 @@ class StaticDrag {
   const Model& model() const { return *model_; }
   /// Largest distance [m] the prescribed point moves in one substep: half the largest element side.
   double maxStep() const { return maxStep_; }
+  /// Off: every equilibrium by full Newton (a tangent and a factorization per iteration), for
+  /// comparisons (bench_solve).
+  void setModifiedNewton(bool on) { modified_ = on; }
+  /// Modified Newton contracts the residual at least this much per iteration with a kept tangent.
+  static constexpr double kContraction = 0.5;
+  /// It stops at this fraction of the tolerance (or at the tolerance where it stops contracting).
+  static constexpr double kMargin = 0.01;
+  /// A fresh tangent where the kept one's rate puts the goal more than this many iterations away
+  /// (a tangent and its factorization cost about 20 force assemblies on a 16 × 16 plate).
+  static constexpr double kRefreshBeyond = 12;
 
  private:
-  bool solveAt(const Vec3& p, Report& rep);
+  bool solveAt(const Vec3& p, Report& rep, double tol);
+  /// Modified Newton from trial to the relative residual tol (forces: those at its end); false
+  /// where it fails.
+  bool modifiedNewton(State& trial, AssemblyResult& forces, Report& rep, double tol);
+  /// Assemble and factorize the tangent at e; false where it is singular.
+  bool factorizeAt(const VecX& e, Report& rep);
   std::unique_ptr<const Model> model_;
   int node_;
   std::array<bool, 3> free_{};  ///< components of r the scene leaves free (the ones the drag prescribes)
@@ -74,7 +101,12 @@ class StaticDrag {
   State state_;
   std::unique_ptr<SystemPattern> pattern_;
   std::unique_ptr<LinearSolver> solver_;
-  AssemblyResult forces_;  ///< at the last equilibrium
+  std::unique_ptr<StaticResidual> residual_;
+  bool modified_ = true;
+  bool factorized_ = false;  ///< solver_ holds the factors of a tangent of this model
+  AssemblyResult tangent_;   ///< the last tangent's assembly (its matrix kept between solves)
+  AssemblyResult forces_;    ///< at the last equilibrium
+  AssemblyResult iterate_;   ///< at the iterates of a solve (swapped with forces_ where it converges)
 };
 
 }  // namespace ancf

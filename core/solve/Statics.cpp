@@ -4,6 +4,7 @@
 #include "Statics.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "Format.hpp"
@@ -11,14 +12,6 @@
 namespace ancf {
 
 namespace {
-
-/// Force scale of the equilibrium: the applied loads, or the reactions where loads are zero
-/// (prescribed displacements).
-double forceScale(const Model& m, const AssemblyResult& r) {
-  double reaction = 0;
-  for (const PrescribedCoordinate& p : m.prescribed) reaction += std::pow(r.Qk[p.dof] - r.Qe[p.dof], 2);
-  return std::max({r.Qe.norm(), std::sqrt(reaction), 1e-30});
-}
 
 /// The step length α of a line search on the energy slope s(α) = Δ·R(e + αΔ) (Crisfield),
 /// from s0 = s(0) < 0: the full step when |s(1)| ≤ ½|s(0)| or the energy still decreases
@@ -59,8 +52,33 @@ double lineSearch(double s0, SlopeAt&& slopeAt) {
 
 }  // namespace
 
+StaticResidual::StaticResidual(const Model& m, const SystemPattern& pattern) : m_(m) {
+  // The elastic forces the reference itself computes: pure roundoff (it is stress free by
+  // construction), about 1e-16 E t L, and as large as a tiny load on a stiff plate (steel,
+  // 1 cm, 7e-3 Pa: 0.8 of the load). Taken out of the residual as the known bias it is, so
+  // that such a load is resolved instead of drowning in it; negligible anywhere else.
+  AssemblyRequest req;
+  req.statics = true;
+  AssemblyResult atReference;
+  assemble(m, pattern, m.mesh.referenceVector(), req, atReference);
+  referenceRoundoff_ = m.freePart(atReference.Qk);
+}
+
+double StaticResidual::free(const AssemblyResult& r, VecX& rf) const {
+  rf = m_.freePart(r.Qk - r.Qe) - referenceRoundoff_;
+  return rf.norm();
+}
+
+double StaticResidual::scale(const AssemblyResult& r) const {
+  // The applied loads, or the reactions where loads are zero (prescribed displacements).
+  double reaction = 0;
+  for (const PrescribedCoordinate& p : m_.prescribed) reaction += std::pow(r.Qk[p.dof] - r.Qe[p.dof], 2);
+  return std::max({r.Qe.norm(), std::sqrt(reaction), 1e-30});
+}
+
 bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s, double tau,
-                  const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history) {
+                  const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history,
+                  const StaticResidual* residual) {
   std::ostringstream hist;
   s.t = tau;
   if (!st.keepPrescribed) m.applyPrescribed(tau, s.e, nullptr, nullptr);
@@ -73,25 +91,17 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
   forcesOnly.wantMatrix = false;
   VecX rf;
   try {
-    // The elastic forces the reference itself computes: pure roundoff (it is stress free by
-    // construction), about 1e-16 E t L, and as large as a tiny load on a stiff plate (steel,
-    // 1 cm, 7e-3 Pa: 0.8 of the load). Taken out of the residual as the known bias it is, so
-    // that such a load is resolved instead of drowning in it; negligible anywhere else.
-    AssemblyResult atReference;
-    assemble(m, pattern, m.mesh.referenceVector(), forcesOnly, atReference);
-    const VecX referenceRoundoff = m.freePart(atReference.Qk);
-    auto freeResidual = [&](const Model& model, const AssemblyResult& r, VecX& out) {
-      out = model.freePart(r.Qk - r.Qe) - referenceRoundoff;
-      return out.norm();
-    };
+    std::optional<StaticResidual> own;
+    if (!residual) residual = &own.emplace(m, pattern);
+    auto freeResidual = [&](const AssemblyResult& r, VecX& out) { return residual->free(r, out); };
     // Forces first at every iterate; the tangent only where a Newton step follows (not at the
     // iterate that turns out converged).
     assemble(m, pattern, s.e, forcesOnly, forces);
     double previousResidual = 0;
     for (int it = 0; it <= st.newton.maxIterations; ++it) {
       throwIfStopRequested(st.newton.stop);
-      const double rn = freeResidual(m, forces, rf);
-      const double scale = forceScale(m, forces);
+      const double rn = freeResidual(forces, rf);
+      const double scale = residual->scale(forces);
       const double rel = rn / scale;
       hist << (it ? ", " : "") << formatNumber(rel, 3);
       rep.newtonIterations = it;
@@ -140,7 +150,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
           return false;  // inverted or non-finite: too long
         }
         VecX tr;
-        freeResidual(m, trialForces, tr);
+        freeResidual(trialForces, tr);
         slope = dx.dot(tr);
         return true;
       };

@@ -55,13 +55,33 @@ class StaticSolver : public StaticStepper {
   AssemblyResult forces_;
 };
 
+/// The residual of the equilibrium Q_k(e) = τ Q_e(e) on the free coordinates as staticNewton
+/// measures it: the free part of Q_k − Q_e less the elastic forces the reference computes (its
+/// roundoff: it is stress free), relative to the force scale (the applied loads, or the
+/// reactions of the prescribed coordinates where there are none).
+class StaticResidual {
+ public:
+  /// Assembles the forces at the reference once (the roundoff taken out of every residual).
+  StaticResidual(const Model& m, const SystemPattern& pattern);
+  /// rf = the free residual at forces r; returns its norm |rf| [N].
+  double free(const AssemblyResult& r, VecX& rf) const;
+  /// The force scale of r [N] (never below 1e-30).
+  double scale(const AssemblyResult& r) const;
+
+ private:
+  const Model& m_;
+  VecX referenceRoundoff_;
+};
+
 /// Converges one load level τ from s (s updated on success). False where Newton fails;
 /// history gets the relative residuals. Throws StopRequested where st.newton.stop is set: it is
 /// checked before every iteration, between the tangent's assembly and its factorization, after
 /// the factorization and before each line-search trial (a 128 × 128 plate spends seconds in
 /// each, issue 23); s is then part-way (callers pass a copy).
+/// residual: the model's StaticResidual where the caller keeps one (null: made here, one assembly).
 bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& solver, State& s, double tau,
-                  const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history);
+                  const StaticSettings& st, StepReport& rep, AssemblyResult& forces, std::string* history,
+                  const StaticResidual* residual = nullptr);
 
 /// Converges `trial` (a copy of the last converged state, at its t) at load level `level`;
 /// false where Newton fails, `history` then holding its relative residuals.

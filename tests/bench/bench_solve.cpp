@@ -20,6 +20,8 @@
 #include "Model.hpp"
 #include "Scene.hpp"
 #include "Simulation.hpp"
+#include "StaticDrag.hpp"
+#include "Statics.hpp"
 
 using namespace ancf;
 
@@ -60,6 +62,25 @@ double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// CPU time of this process, all its threads [s] (a loaded machine's wall time is noise).
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Process CPU seconds of one call of f, best of a few repetitions of a loop.
+template <class F>
+double cpuSecondsPer(F&& f, int reps) {
+  double best = 1e300;
+  for (int r = 0; r < 3; ++r) {
+    const double c0 = processCpuSeconds();
+    for (int i = 0; i < reps; ++i) f();
+    best = std::min(best, (processCpuSeconds() - c0) / reps);
+  }
+  return best;
 }
 
 /// Seconds of one call of f, best of a few repetitions of a timed loop.
@@ -262,6 +283,66 @@ void compileModel(benchmark::State& st) {
   st.counters["elements"] = n * n;
 }
 
+/// The GUI's static drag (issue 19) without the GUI: the clamped plate of
+/// scenes/clamped-plate-pressure.json on an N × N mesh (range(0)) at the bench_gui pressure
+/// (0.5 Pa), its equilibrium by the static solver, then the centre node moved along z on
+/// 2 cm · sin(2π k / 20), one move per benchmark iteration (consecutive targets up to 6 mm
+/// apart, as bench_gui's mouse gives them), by StaticDrag.hpp at the scene's tolerance. Counters: the time of
+/// one drag solve, its Newton iterations and tangents, and the parts of one iteration measured apart on the
+/// drag's model: the forces-only assembly, the assembly with the tangent, the factorization
+/// (numeric, its pattern analyzed once) and one solve.
+void staticDragSolve(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  const double tolerance = st.range(1) == 2 ? 1e-6 : 0.0;
+  const Scene sc = loadSceneFile(
+      ANCF_SOURCE_DIR "/scenes/clamped-plate-pressure.json",
+      {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "output.points=[]", "loads[0].pressure=0.5"});
+  StaticSolver statics(sc.model, {});
+  State s = initialState(sc.model);
+  statics.initialize(s);
+  while (!statics.finished(s)) statics.step(s);
+  const int node = (n + 1) * (n + 1) / 2;
+  StaticDrag drag(sc.model, s.e, node);
+  drag.setModifiedNewton(st.range(1) != 0);
+  const Vec3 p0 = drag.position();
+  long solves = 0, iterations = 0, tangents = 0;
+  double seconds = 0, cpu = 0;
+  for (auto _ : st) {
+    const Vec3 target = p0 + Vec3(0, 0, 0.02 * std::sin(2 * M_PI * (solves + 1) / 20.0));
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = processCpuSeconds();
+    const StaticDrag::Report r = drag.moveTo(target, nullptr, tolerance);
+    cpu += processCpuSeconds() - c0;
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    iterations += r.newtonIterations;
+    tangents += r.tangents;
+    ++solves;
+  }
+  const Model& m = drag.model();
+  const SystemPattern pattern(m);
+  AssemblyRequest req;
+  req.time = 1;
+  req.statics = true;
+  AssemblyResult r;
+  const double forces = cpuSecondsPer([&] { assemble(m, pattern, drag.equilibrium(), req, r); }, 5);
+  req.wantMatrix = true;
+  const double tangent = cpuSecondsPer([&] { assemble(m, pattern, drag.equilibrium(), req, r); }, 3);
+  LinearSolver solver(!m.hasFollowerLoads());
+  solver.factorize(r.A);
+  const double factor = cpuSecondsPer([&] { solver.factorize(r.A); }, 3);
+  const VecX b = VecX::Ones(m.freeCount());
+  const double solve = cpuSecondsPer([&] { benchmark::DoNotOptimize(solver.solve(b).data()); }, 5);
+  st.counters["ms_per_drag_solve"] = 1e3 * seconds / std::max(1L, solves);
+  st.counters["cpu_ms_per_drag_solve"] = 1e3 * cpu / std::max(1L, solves);
+  st.counters["newton_iterations"] = static_cast<double>(iterations) / std::max(1L, solves);
+  st.counters["tangents"] = static_cast<double>(tangents) / std::max(1L, solves);
+  st.counters["cpu_ms_forces"] = 1e3 * forces;
+  st.counters["cpu_ms_forces_and_tangent"] = 1e3 * tangent;
+  st.counters["cpu_ms_factorize"] = 1e3 * factor;
+  st.counters["cpu_ms_solve"] = 1e3 * solve;
+  st.counters["rows"] = m.freeCount();
+}
+
 }  // namespace
 
 BENCHMARK(compileModel)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
@@ -273,4 +354,5 @@ BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32, 64}, {0}})->Iterations(2)
 BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32}, {1}})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(pendulumIteration)->Unit(benchmark::kMicrosecond);
 BENCHMARK(pendulumRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(staticDragSolve)->ArgsProduct({{16}, {0, 1, 2}})->Iterations(20)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
