@@ -1,17 +1,10 @@
 // The static drag's solver thread (StaticDragWorker.hpp).
 #include "StaticDragWorker.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace ancf::ui {
-
-namespace {
-
-long long nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 StaticDragWorker::~StaticDragWorker() { end(); }
 
@@ -26,6 +19,7 @@ void StaticDragWorker::begin(const Model& m, const VecX& equilibrium, int node, 
     target_ = equilibrium.segment<3>(positionIndex(node));
   }
   supersede_ = false;
+  ending_ = false;
   reached_ = 0;
   superseded_ = 0;
   latest_.store(nullptr);
@@ -38,8 +32,7 @@ void StaticDragWorker::moveTo(const Vec3& target) {
     std::lock_guard<std::mutex> lock(mutex_);
     target_ = target;
     ++targetSerial_;
-    const long long started = solveStart_.load();
-    if (started && nowNs() - started > static_cast<long long>(kSupersedeAfter * 1e9)) supersede_ = true;
+    supersede_ = true;  // acts between substeps, or on the way to the scene's tolerance
   }
   wake_.notify_all();
 }
@@ -49,6 +42,7 @@ void StaticDragWorker::end() {
     std::lock_guard<std::mutex> lock(mutex_);
     quit_ = true;
     supersede_ = true;
+    ending_ = true;
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
@@ -96,13 +90,28 @@ void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vec
       if (quit_) return;
       target = target_;
       serial = targetSerial_;
-      supersede_ = false;  // a target given from here on may stop this solve
-      solveStart_ = nowNs();
+      supersede_ = false;  // a target given from here on redirects this solve
     }
     bool answered = true;
     if (drag) {
       try {
-        const StaticDrag::Report rep = drag->moveTo(target, &supersede_);
+        StaticDrag::Report rep =
+            drag->moveTo(target, &ending_, std::max(kMovingTolerance, st.newton.tolerance), &supersede_);
+        // No newer target: on to the scene's tolerance (what release keeps), stopped at once by
+        // a newer target (the equilibrium at the looser tolerance is then the one published).
+        bool polish = false;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          polish = st.newton.tolerance < kMovingTolerance && targetSerial_ == serial;
+        }
+        if (polish) {
+          try {
+            const StaticDrag::Report more = drag->moveTo(target, &supersede_);
+            rep.newtonIterations += more.newtonIterations;
+            rep.tangents += more.tangents;
+            rep.residual = more.residual;
+          } catch (const StopRequested&) { supersede_ = false; }
+        }
         ++reached_;
         publish(*drag, target, true, rep, "");
       } catch (const StopRequested&) {
@@ -113,7 +122,6 @@ void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vec
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      solveStart_ = 0;
       if (answered || !drag) solvedSerial_ = std::max(solvedSerial_, serial);
     }
     if (!drag && !failure.empty()) {

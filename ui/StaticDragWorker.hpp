@@ -2,11 +2,14 @@
 // gives the newest target of the dragged node, the thread re-solves the equilibrium with the node
 // there (core/solve/StaticDrag.hpp, warm-started from the last one), and publishes each
 // equilibrium it reaches as an immutable snapshot; the UI takes the newest. A newer target
-// supersedes a solve that has run longer than kSupersedeAfter (1 s: a long continuation): it sets the solve's stop flag,
-// which Newton checks between its iterations (and between assembly, factorization and line
-// search), and the thread goes on from the last converged substep towards the newer target. A
-// shorter solve finishes first (a mouse reports every 8 ms: superseding every solve younger than
-// that would starve them all), then the newest target is solved. No lock is held while computing.
+// redirects a continuation between its substeps (StaticDrag::moveTo's redirect flag): the
+// substep reached is published and the thread goes on from there towards the newer target, so
+// that no converged work is lost; a solve of one substep finishes first, then the newest target
+// is solved. While targets come, each is solved to a relative residual of kMovingTolerance (the
+// view cannot tell it from the exact equilibrium); where no newer target has come when it is
+// reached, the solve goes on to the scene's tolerance (stopped at once by a newer target), so
+// that the equilibrium kept on release is at the scene's tolerance. end() stops a solve within
+// a Newton iteration. No lock is held while computing.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -36,8 +39,8 @@ struct DragSolution {
 
 class StaticDragWorker {
  public:
-  /// A solve older than this is stopped by a newer target [s].
-  static constexpr double kSupersedeAfter = 1.0;
+  /// The relative residual each target is first solved to.
+  static constexpr double kMovingTolerance = 1e-6;
   StaticDragWorker() = default;
   ~StaticDragWorker();
   StaticDragWorker(const StaticDragWorker&) = delete;
@@ -69,12 +72,12 @@ class StaticDragWorker {
   std::thread thread_;
   mutable std::mutex mutex_;  ///< the target handshake only; never held while computing
   mutable std::condition_variable wake_, done_;
-  Vec3 target_ = Vec3::Zero();            ///< guarded by mutex_
-  long targetSerial_ = 0;                 ///< guarded by mutex_: targets given
-  long solvedSerial_ = 0;                 ///< guarded by mutex_: the newest target answered
-  bool quit_ = false;                     ///< guarded by mutex_
-  std::atomic<bool> supersede_{false};    ///< the running solve's stop flag
-  std::atomic<long long> solveStart_{0};  ///< steady-clock ns when the running solve began (0: none)
+  Vec3 target_ = Vec3::Zero();          ///< guarded by mutex_
+  long targetSerial_ = 0;               ///< guarded by mutex_: targets given
+  long solvedSerial_ = 0;               ///< guarded by mutex_: the newest target answered
+  bool quit_ = false;                   ///< guarded by mutex_
+  std::atomic<bool> supersede_{false};  ///< the running solve's stop flag
+  std::atomic<bool> ending_{false};     ///< end(): stops the running solve within a Newton iteration
   std::atomic<long> reached_{0}, superseded_{0};
   long serial_ = 0;  ///< worker thread only
   SharedSlot<const DragSolution> latest_;

@@ -151,7 +151,7 @@ bool StaticDrag::solveAt(const Vec3& p, Report& rep, double tol) {
   return true;
 }
 
-StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop, double tolerance) {
+StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop, double tolerance, StopFlag redirect) {
   st_.newton.stop = stop;
   const double tol = tolerance > 0 ? std::max(tolerance, st_.newton.tolerance) : st_.newton.tolerance;
   Report rep;
@@ -169,6 +169,7 @@ StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop, double 
     const Vec3 p = left <= step ? to : Vec3(from + (step / left) * (to - from));
     if (solveAt(p, rep, tol)) {
       if (p == to) return rep;
+      throwIfStopRequested(redirect);
       halvingsInARow = 0;
       step = std::min(maxStep_, 1.5 * step);
       continue;

@@ -61,7 +61,10 @@ class StaticDrag {
   /// equilibrium kept).
   /// tolerance: a relative residual looser than the scene's to stop at (while the mouse moves;
   /// 0 or anything tighter: the scene's, st.newton.tolerance).
-  Report moveTo(const Vec3& target, StopFlag stop = nullptr, double tolerance = 0);
+  /// redirect: checked after each converged substep short of the target; where set,
+  /// StopRequested with that substep as the equilibrium (no converged work is lost: a newer
+  /// target of the mouse goes on from there).
+  Report moveTo(const Vec3& target, StopFlag stop = nullptr, double tolerance = 0, StopFlag redirect = nullptr);
 
   /// The last converged equilibrium (all coordinates).
   const VecX& equilibrium() const { return state_.e; }

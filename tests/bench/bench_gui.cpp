@@ -7,7 +7,9 @@
 // the release (full), the VTK render time at rest (and without handles, edges, arrows), and the
 // UI thread's time per mouse move. Then the static drag of the 16 × 16 clamped plate's centre
 // (equilibria re-solved per second), and the three-element pendulum playing for 4 s.
-// Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui [SCENE ...]
+// --static-drag N: the static drag alone on the N × N plate; --pull N: the pull of the N × N
+// clamped plate during an explicit run (benchPull).
+// Run: xvfb-run -a -s "-screen 0 1920x1080x24" build/tests/bench/bench_gui [SCENE ... | --static-drag N | --pull N]
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
@@ -18,9 +20,12 @@
 #include <cmath>
 #include <iostream>
 
+#include "Format.hpp"
 #include "MainWindow.hpp"
-#include "StaticDragTool.hpp"
+#include "PullTool.hpp"
 #include "Scene.hpp"
+#include "StableStep.hpp"
+#include "StaticDragTool.hpp"
 
 using namespace ancf;
 using Clock = std::chrono::steady_clock;
@@ -193,7 +198,7 @@ int benchStaticDrag(const std::string& path, int n) {
   QTest::keyPress(v, Qt::Key_Z);
   send(v, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
   int k = 0;
-  long iterations = 0, lastSerial = 0;
+  long iterations = 0, tangents = 0, lastSerial = 0;
   QTimer mouse;
   QObject::connect(&mouse, &QTimer::timeout, [&] {
     const double a = 2 * M_PI * (++k) / 250.0;  // up and down, 2 s a period
@@ -201,6 +206,7 @@ int benchStaticDrag(const std::string& path, int n) {
     if (const auto s = tool->worker().newest(); s && s->serial != lastSerial && s->reached) {
       lastSerial = s->serial;
       iterations += s->report.newtonIterations;
+      tangents += s->report.tangents;
     }
   });
   const long shown0 = tool->equilibriaShown();
@@ -218,7 +224,92 @@ int benchStaticDrag(const std::string& path, int n) {
             << " nodes) for " << s << " s, " << k << " mouse moves: " << reached / s
             << " equilibria re-solved per second (" << superseded << " solves superseded by a newer move), "
             << shown / s << " shown per second, " << (lastSerial ? double(iterations) / std::max(1L, reached) : 0)
-            << " Newton iterations per equilibrium\n";
+            << " Newton iterations and " << (lastSerial ? double(tangents) / std::max(1L, reached) : 0)
+            << " tangents per equilibrium\n";
+  return 0;
+}
+
+/// The pull (issue 19) on the clamped plate refined to n × n, run explicitly (dt half the stable
+/// step by the element bound, a frame every 20 steps): 3 s of the run alone, then 4 s with its
+/// centre pulled by Ctrl+drag (PullTool) up and down on screen by mouse moves every 8 ms.
+/// Reported: frames drawn per second while pulling, the mouse-to-screen latency (from a mouse
+/// move to the first frame shown whose snapshot's pull has that move's target; ±8 ms, the
+/// timer's period), and the run's steps per second while pulling against before.
+int benchPull(const std::string& path, int n) {
+  const std::vector<std::string> mesh = {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n),
+                                         "output.points=[]"};
+  const Scene plain = loadSceneFile(path, mesh);
+  const double dt = 0.5 * 2 / std::sqrt(elementFrequencyBound(plain.model, plain.model.initialPositions));
+  std::vector<std::string> sets = mesh;
+  for (const std::string& a : {"analysis={\"kind\": \"explicit\", \"t_end\": 1e6, \"dt\": " + formatNumber(dt, 17) + "}",
+                               "output.interval=" + formatNumber(20 * dt, 17)})
+    sets.push_back(a);
+  ui::MainWindow w(loadSceneFile(path, sets));
+  w.resize(1280, 720 + 260);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return 1;
+  ui::PlateView* v = w.view();
+  v->setMinimumSize(1280, 720);
+  v->waitForFrame();
+  const int node = (n + 1) * (n + 1) / 2;                                   // the centre
+  const QPointF centre = v->handleScreenPosition(node, 0) + QPointF(3, 3);  // on the plate, off the dot
+  w.runAnalysis();
+  auto steps = [&] {
+    const auto s = w.worker().newest();
+    return s ? s->record.steps : 0L;
+  };
+  QTest::qWait(500);  // the run's start
+  const long s0 = steps();
+  const auto a0 = Clock::now();
+  QTest::qWait(3000);
+  const double alone = (steps() - s0) / seconds(a0, Clock::now());
+  ui::PullTool* tool = w.pullTool();
+  if (!tool->mouse(0, centre.x(), centre.y(), true, true)) {
+    std::cerr << "pull: nothing grabbed at the centre\n";
+    return 1;
+  }
+  std::vector<std::pair<Vec3, Clock::time_point>> moves;  // each move's target and when it was given
+  std::vector<bool> seen;
+  double latencySum = 0, latencyMax = 0;
+  long latencies = 0, lastFrame = v->stats().framesShown;
+  int k = 0;
+  QTimer mouse;
+  QObject::connect(&mouse, &QTimer::timeout, [&] {
+    const auto now = Clock::now();
+    if (v->stats().framesShown != lastFrame) {  // a frame was shown: which move does it show?
+      lastFrame = v->stats().framesShown;
+      const auto s = w.worker().newest();
+      for (size_t i = moves.size(); s && s->pull && i-- > 0;)
+        if (moves[i].first == s->pull->target) {
+          if (!seen[i]) {
+            const double l = seconds(moves[i].second, now);
+            latencySum += l, latencyMax = std::max(latencyMax, l), ++latencies;
+            std::fill(seen.begin(), seen.begin() + static_cast<long>(i) + 1, true);
+          }
+          break;
+        }
+    }
+    const double a = 2 * M_PI * (++k) / 250.0;  // up and down, 2 s a period
+    tool->mouse(1, centre.x(), centre.y() - 60 * std::sin(a), true, true);
+    moves.emplace_back(tool->gesture()->pull().target, now);
+    seen.push_back(false);
+  });
+  const long paints0 = v->stats().paints, frames0 = v->stats().framesShown, p0 = steps();
+  const auto t0 = Clock::now();
+  mouse.start(8);
+  QTest::qWait(4000);
+  mouse.stop();
+  const double s = seconds(t0, Clock::now());
+  const double pulled = (steps() - p0) / s;
+  const long paints = v->stats().paints - paints0, frames = v->stats().framesShown - frames0;
+  tool->mouse(2, centre.x(), centre.y(), true, true);
+  w.stopAnalysis();
+  std::cout << "pull of the centre of the " << n << "x" << n << " clamped plate, explicit (dt " << dt << " s), for "
+            << s << " s, " << k << " mouse moves: " << paints / s << " frames per second (" << frames / s
+            << " new states), latency mouse move -> first frame with its target: mean "
+            << (latencies ? 1e3 * latencySum / latencies : 0) << " ms, worst " << 1e3 * latencyMax << " ms ("
+            << latencies << " moves seen); steps per second " << pulled << " pulling, " << alone << " before (ratio "
+            << (alone > 0 ? pulled / alone : 0) << ")\n";
   return 0;
 }
 
@@ -229,6 +320,8 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   std::string here = __FILE__;  // …/tests/bench/bench_gui.cpp (CMake passes absolute paths)
   const std::string scenes = here.substr(0, here.rfind("/tests/bench/")) + "/scenes/";
+  if (argc > 2 && std::string(argv[1]) == "--pull")
+    return benchPull(scenes + "clamped-plate-pressure.json", std::stoi(argv[2]));
   if (argc > 2 && std::string(argv[1]) == "--static-drag")
     return benchStaticDrag(scenes + "clamped-plate-pressure.json", std::stoi(argv[2]));
   if (argc > 1) {
