@@ -32,7 +32,16 @@
 #include <atomic>
 #include <QValueAxis>
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+
 #include "EditRules.hpp"
+#include "ForceArrow.hpp"
+#include "Format.hpp"
 #include "LiveControls.hpp"
 #include "LivePlot.hpp"
 #include "MidSurface.hpp"
@@ -1484,6 +1493,177 @@ TEST(Gui, StaticDragReachesTheEquilibriumOfThePrescribedNode) {
   EXPECT_EQ(w->shape(), shape0);
 }
 
+namespace {
+
+void mouseInView(ui::PlateView* v, QEvent::Type type, QPointF p, Qt::KeyboardModifiers mods = Qt::NoModifier) {
+  const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
+  const Qt::MouseButtons held = type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton;
+  QMouseEvent e(type, p, v->mapToGlobal(p), button, held, mods);
+  QApplication::sendEvent(v, &e);
+}
+
+/// Press on node's dot, move up by `up` pixels with Z held (along z), and wait until the drag's
+/// newest equilibrium is shown (the button still down).
+bool dragUpAndHold(ui::MainWindow& w, int node, double up) {
+  ui::PlateView* v = w.view();
+  ui::StaticDragTool* tool = w.staticDragTool();
+  const QPointF p0 = v->handleScreenPosition(node, 0);
+  QTest::keyPress(v, Qt::Key_Z);
+  mouseInView(v, QEvent::MouseButtonPress, p0);
+  for (int k = 1; k <= 8; ++k) {
+    mouseInView(v, QEvent::MouseMove, p0 + QPointF(0, -up * k / 8));
+    QApplication::processEvents();
+  }
+  QTest::keyRelease(v, Qt::Key_Z);
+  return QTest::qWaitFor(
+      [&] { return tool->worker().idle() && tool->shown() && tool->shown() == tool->worker().newest(); }, 60000);
+}
+
+int actorCount(ui::PlateView* v) { return v->pipeline().renderer()->GetActors()->GetNumberOfItems(); }
+
+/// The window as a screenshot for the docs: into $ANCF_GUI_SHOTS (scripts/gui-screenshots.sh)
+/// where it is set, and test-out/ui always.
+void docShot(ui::MainWindow& w, const std::string& name) {
+  EXPECT_TRUE(w.view()->waitForFrame());
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+  const QImage img = w.windowImage();
+  img.save(QString::fromStdString(outPath(name + ".png")));
+  if (const char* dir = std::getenv("ANCF_GUI_SHOTS")) {
+    std::filesystem::create_directories(dir);
+    EXPECT_TRUE(img.save(QString::fromStdString(std::string(dir) + "/" + name + ".png")));
+  }
+}
+
+/// Pixels of the view's image within r pixels of screen point p whose color is near c.
+int pixelsNear(const QImage& img, QPointF p, int r, QColor c) {
+  int n = 0;
+  for (int y = int(p.y()) - r; y <= int(p.y()) + r; ++y)
+    for (int x = int(p.x()) - r; x <= int(p.x()) + r; ++x) {
+      if (x < 0 || y < 0 || x >= img.width() || y >= img.height()) continue;
+      const QColor q = img.pixelColor(x, y);
+      if (std::abs(q.red() - c.red()) + std::abs(q.green() - c.green()) + std::abs(q.blue() - c.blue()) < 90) ++n;
+    }
+  return n;
+}
+
+}  // namespace
+
+TEST(Gui, TheStaticDragDrawsItsReactionAsAnArrowUntilReleaseOrSpringBack) {
+  auto w = clampedPlateEquilibrium(8);
+  ui::PlateView* v = w->view();
+  ui::StaticDragTool* tool = w->staticDragTool();
+  ASSERT_TRUE(tool->available()) << w->statusText().toStdString();
+  const int centre = 40, actors0 = actorCount(v);
+  EXPECT_EQ(tool->reactionArrow(), nullptr) << "no drag: no arrow";
+  ASSERT_TRUE(dragUpAndHold(*w, centre, 50));
+  ASSERT_TRUE(tool->dragging());
+  const ui::ForceArrow* arrow = tool->reactionArrow();
+  ASSERT_NE(arrow, nullptr);
+  const ui::DragSolution& s = *tool->shown();
+  // The reaction that holds the centre lifted along z: up, and by the plate's symmetry nothing
+  // in plane; the arrow goes from the node along it, its value in N beside it.
+  ASSERT_GT(s.reaction.z(), 0);
+  EXPECT_LT(s.reaction.head<2>().norm(), 1e-6 * s.reaction.norm());
+  const ui::ForceArrowGeometry& g = arrow->geometry();
+  EXPECT_EQ(g.tail, s.position);
+  EXPECT_EQ(g.force, s.reaction);
+  const Vec3 along = g.tip - g.tail;
+  EXPECT_GT(along.normalized().dot(s.reaction.normalized()), 1 - 1e-12);
+  EXPECT_GT(along.norm(), 0.05 * tool->reactionArrowLength());
+  EXPECT_LE(along.norm(), tool->reactionArrowLength() * (1 + 1e-12));
+  EXPECT_EQ(g.label, "R = " + formatNumber(s.reaction.norm(), 3) + " N");
+  // In the renderer: one actor more, visible, whose matrix takes the unit arrow (+x from the
+  // origin) onto tail → tip; the label at the tip with the value.
+  EXPECT_EQ(actorCount(v), actors0 + 1);
+  vtkActor* actor = arrow->actor();
+  EXPECT_TRUE(v->pipeline().renderer()->GetActors()->IsItemPresent(actor));
+  EXPECT_TRUE(actor->GetVisibility());
+  double o[4] = {0, 0, 0, 1}, x[4] = {1, 0, 0, 1}, mo[4], mx[4];
+  actor->GetUserMatrix()->MultiplyPoint(o, mo);
+  actor->GetUserMatrix()->MultiplyPoint(x, mx);
+  EXPECT_LT((Vec3(mo[0], mo[1], mo[2]) - g.tail).norm(), 1e-12);
+  EXPECT_LT((Vec3(mx[0], mx[1], mx[2]) - g.tip).norm(), 1e-12);
+  EXPECT_TRUE(arrow->label()->GetVisibility());
+  EXPECT_EQ(std::string(arrow->label()->GetInput()), g.label);
+  // Drawn: the arrow's purple about its middle, on screen.
+  ASSERT_TRUE(v->waitForFrame());
+  const QImage img = v->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  const Eigen::Vector3d mid = ui::project(v->viewProjection(), 0.5 * (g.tail + g.tip));
+  EXPECT_GT(pixelsNear(img, QPointF(mid.x(), mid.y()), 4, QColor::fromRgbF(0.55, 0.15, 0.8)), 0);
+  // Release: kept, and the arrow is gone (the status line keeps the reaction).
+  const QPointF at = v->handleScreenPosition(centre, 0);
+  mouseInView(v, QEvent::MouseButtonRelease, at);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !tool->dragging(); }, 60000));
+  EXPECT_EQ(tool->reactionArrow(), nullptr);
+  EXPECT_EQ(actorCount(v), actors0);
+  EXPECT_NE(w->statusText().indexOf("reaction"), -1) << w->statusText().toStdString();
+  // Spring back (Esc during the drag): the arrow goes with the drag.
+  ASSERT_TRUE(tool->available());
+  ASSERT_TRUE(dragUpAndHold(*w, centre + 1, 30));
+  ASSERT_NE(tool->reactionArrow(), nullptr);
+  EXPECT_EQ(actorCount(v), actors0 + 1);
+  tool->cancel();
+  EXPECT_EQ(tool->reactionArrow(), nullptr);
+  EXPECT_EQ(actorCount(v), actors0);
+  mouseInView(v, QEvent::MouseButtonRelease, v->handleScreenPosition(centre + 1, 0));
+}
+
+// The README's and docs/gui.md's screenshots (scripts/gui-screenshots.sh copies them into
+// docs/gui/): the 16 x 16 clamped plate's centre dragged up with its reaction drawn, and a pull
+// on the swinging pendulum with the rubber band and its force.
+TEST(GuiShots, TheSixteenBySixteenClampedPlateDraggedWithItsReaction) {
+  auto w = clampedPlateEquilibrium(16);
+  w->resize(1100, 800);
+  ASSERT_TRUE(w->staticDragTool()->available()) << w->statusText().toStdString();
+  const int centre = 8 * 17 + 8;
+  ASSERT_TRUE(dragUpAndHold(*w, centre, 70));
+  const ui::ForceArrow* arrow = w->staticDragTool()->reactionArrow();
+  ASSERT_NE(arrow, nullptr);
+  EXPECT_GT(arrow->geometry().force.z(), 0);
+  docShot(*w, "gui-static-drag-reaction");
+  mouseInView(w->view(), QEvent::MouseButtonRelease, w->view()->handleScreenPosition(centre, 0));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w->staticDragTool()->dragging(); }, 60000));
+}
+
+TEST(GuiShots, APullOnTheSwingingPendulumWithItsRubberBandAndForce) {
+  // The paper's one-element pendulum 0.06 s into its swing, grabbed near its free corner C and
+  // pulled up for a hundredth of a second (the spring at strength 1).
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=1", "analysis.dt=2e-5"}));
+  w.resize(1100, 800);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  w.play();
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 12; }));
+  w.pause();
+  ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
+  ui::PlateView* v = w.view();
+  v->pipeline().renderer()->GetActiveCamera()->Zoom(0.5);  // room for the band (Follow keeps it)
+  v->requestRender();
+  ASSERT_TRUE(v->waitForFrame());
+  w.pullTool()->setStrength(0.05);  // a softer spring: the plate lags, the band stays long
+  // Near corner C (opposite the joint at A), at one of the pull's pick samples (ξ = η = 7/8).
+  const Scene& sc = *w.worker().scene();
+  const Eigen::Vector3d s0 =
+      ui::project(v->viewProjection(), pullPoint(sc.model, {0, 0.875, 0.875, Vec3::Zero(), 0, 0}, v->state()));
+  const QPointF from(s0.x(), s0.y()), to = from + QPointF(-230, -40);
+  mouseInView(v, QEvent::MouseButtonPress, from, Qt::ControlModifier);
+  ASSERT_TRUE(w.pullTool()->active()) << "Ctrl+press on the plate during a run grabs it";
+  for (int k = 1; k <= 6; ++k) mouseInView(v, QEvent::MouseMove, from + (to - from) * (k / 6.0), Qt::ControlModifier);
+  const size_t held = w.history().size();
+  w.togglePlay();  // resume, the pull held
+  ASSERT_TRUE(waitFor([&] { return w.history().size() >= held + 2 || !w.worker().running(); }));
+  w.pause();
+  ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
+  w.poll();
+  QTest::qWait(100);  // the band's redraw (30 per second)
+  EXPECT_GT(w.pullTool()->shownForce().norm(), 0);
+  docShot(w, "gui-pull");
+  mouseInView(v, QEvent::MouseButtonRelease, to, Qt::ControlModifier);
+  EXPECT_FALSE(w.pullTool()->active());
+  w.stopAnalysis();
+}
+
 TEST(Gui, ClosingDuringALongStaticRunHidesTheWindowAtOnceAndStops) {
   // Issue 23, item 28: a 32 x 32 static run in a hundred load steps, closed while it computes.
   ui::MainWindow w(loadSceneFile(scenePath("clamped-plate-pressure"),
@@ -1573,6 +1753,29 @@ TEST(Gui, LiveGravityChangeTakesEffectAtTheNextStep) {
   // The potential's jump is the edit's work: the balance holds.
   EXPECT_NE(shown->energy.externalWork, 0.0);
   EXPECT_LT(std::abs(shown->energy.error), 0.01);
+  w.stopAnalysis();
+}
+
+TEST(Gui, TheSpeedOfPlayIsRecordedWithTheRunAndChangesNoNumber) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), kPullRun));
+  w.speedBox()->setCurrentIndex(2);  // ×0.25 before the run: the box's, not a row
+  liveGravityEdit(w, Vec3(0, 0, -4));
+  w.speedBox()->setCurrentIndex(6);  // ×5 during the run (paused)
+  const double held = w.worker().newest()->t;
+  w.stepRun();
+  ASSERT_TRUE(waitFor([&] { return w.worker().newest()->t > held + 1e-9 && w.worker().holding(); }));
+  w.poll();
+  const std::vector<LiveEdit> edits = w.worker().recordedEdits();
+  ASSERT_EQ(edits.size(), 2u);
+  EXPECT_EQ(edits[1].kind, LiveEdit::Kind::PlaySpeed);
+  EXPECT_EQ(edits[1].playSpeed, 5);
+  EXPECT_GE(edits[1].t, edits[0].t);
+  // The run with it is the run without it: the same bits as the core run of the gravity edit alone.
+  const Scene& sc = *w.worker().scene();
+  Simulation gravityOnly(sc);
+  gravityOnly.addEdit(edits[0]);
+  stepTo(gravityOnly, w.worker().newest()->t);
+  EXPECT_TRUE(gravityOnly.state().solver.e == w.worker().newest()->e);
   w.stopAnalysis();
 }
 

@@ -33,7 +33,15 @@ void MainWindow::buildPlayback(QToolBar* tools) {
       "Playback speed: as fast as the run computes (the newest snapshot), or a multiple of real time "
       "(the run computes ahead; Play on a scrubbed-back or finished run replays it from the slider)");
   tools->addWidget(speed_);
-  connect(speed_, &QComboBox::currentIndexChanged, this, [this] { restartClock(); });
+  connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
+    restartClock();
+    // Recorded with a running dynamic run, as an edit that changes no number (LiveEdits.hpp).
+    if (!worker_.running() || !scene_.analysis.dynamic()) return;
+    LiveEdit e;
+    e.kind = LiveEdit::Kind::PlaySpeed;
+    e.playSpeed = playbackSpeed();
+    worker_.postEdit(e);
+  });
 
   // The time slider, under the view.
   auto* bar = new QToolBar("Time", this);

@@ -10,7 +10,6 @@
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
-#include <vtkCoordinate.h>
 #include <vtkLineSource.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
@@ -18,8 +17,8 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
-#include <vtkTextProperty.h>
 
+#include "ForceArrow.hpp"
 #include "Format.hpp"
 #include "PlateView.hpp"
 #include "SolverWorker.hpp"
@@ -36,10 +35,7 @@ class PullBand {
     actor_->SetMapper(mapper_);
     actor_->GetProperty()->SetColor(1.0, 0.45, 0.0);
     actor_->GetProperty()->SetLineWidth(3);
-    label_->GetTextProperty()->SetColor(0.6, 0.2, 0.0);
-    label_->GetTextProperty()->SetFontSize(14);
-    label_->GetTextProperty()->SetBold(true);
-    label_->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    styleForceLabel(label_, 0.6, 0.2, 0.0);
     show(false);
     renderer_->AddActor(actor_);
     renderer_->AddActor2D(label_);

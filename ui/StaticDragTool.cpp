@@ -5,7 +5,9 @@
 #include <QMouseEvent>
 #include <QShortcut>
 
+#include "ForceArrow.hpp"
 #include "Manipulation.hpp"
+#include "ModelMarks.hpp"
 
 namespace ancf::ui {
 
@@ -39,6 +41,7 @@ StaticDragTool* StaticDragTool::install(PlateView* view, const Model& model, std
 
 StaticDragTool::~StaticDragTool() {
   worker_.end();
+  arrow_.reset();  // before the view (its renderer is kept alive by the arrow)
   if (PlateView* v = view_.data(); v && v->mouseHook() == this) v->setMouseHook(next_);
 }
 
@@ -82,6 +85,7 @@ bool StaticDragTool::mouse(int phase, double x, double y, bool leftButton, bool 
     anchor_ = e.segment<3>(positionIndex(node_));
     fromX_ = x, fromY_ = y;
     shown_ = nullptr;
+    largestReaction_ = 0;
     worker_.begin(model_, e, node_, held_);
     timer_.start();
     emit message(QString("dragging %1: the equilibrium follows (Shift on release or Esc: spring back)")
@@ -115,8 +119,26 @@ void StaticDragTool::take() {
     shown_ = s;
     ++equilibriaShown_;
     if (PlateView* v = view_.data()) v->showState(s->e, 1.0);
+    if (dragging()) showReaction(*s);
     emit message(readout(model_, *s));
   }
+}
+
+double StaticDragTool::reactionArrowLength() const { return 1.5 * render::markScale(model_); }
+
+void StaticDragTool::showReaction(const DragSolution& s) {
+  PlateView* const v = view_.data();
+  if (!v) return;
+  if (!arrow_) arrow_ = std::make_unique<ForceArrow>(v->pipeline().renderer(), Vec3(0.55, 0.15, 0.8));
+  largestReaction_ = std::max(largestReaction_, s.reaction.norm());
+  arrow_->place(forceArrowGeometry(s.position, s.reaction, largestReaction_, reactionArrowLength(), "R"));
+  v->requestRender();
+}
+
+void StaticDragTool::hideReaction() {
+  if (!arrow_) return;
+  arrow_.reset();
+  if (PlateView* v = view_.data()) v->requestRender();
 }
 
 void StaticDragTool::finish() {
@@ -124,6 +146,7 @@ void StaticDragTool::finish() {
   take();  // the newest (the worker is idle: it is the last)
   timer_.stop();
   worker_.end();
+  hideReaction();
   const int node = node_;
   node_ = -1;
   releasing_ = false;
@@ -141,6 +164,7 @@ void StaticDragTool::cancel() {
   if (!dragging()) return;
   timer_.stop();
   worker_.end();
+  hideReaction();
   node_ = -1;
   releasing_ = false;
   shown_ = nullptr;

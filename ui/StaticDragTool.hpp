@@ -2,7 +2,9 @@
 // drag on a node's dot prescribes that node's position (in the view plane through it; X, Y or Z
 // held: along that axis) and the
 // equilibrium is re-solved live from the last one on StaticDragWorker's thread; the view shows
-// the newest equilibrium (its fields follow) and the status line the reaction at the node in N.
+// the newest equilibrium (its fields follow), the reaction at the node as an arrow from it with
+// its value in N (ForceArrow: 1.5 render::markScale() long for the largest reaction of the drag),
+// and the status line the node's position and the reaction. The arrow goes at release or spring back.
 // Release keeps the equilibrium (kept(): MainWindow makes it an undoable edit of the shape, and a
 // later drag from it holds the nodes dragged before where they were left); Shift on release, or
 // Esc during the drag, lets it spring back to the state before the drag. Other gestures (the
@@ -12,6 +14,7 @@
 #include <QPointer>
 #include <QTimer>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "PlateView.hpp"
@@ -21,6 +24,8 @@ class QMouseEvent;
 class QMainWindow;
 
 namespace ancf::ui {
+
+class ForceArrow;
 
 class StaticDragTool : public QObject, public PlateView::MouseHook {
   Q_OBJECT
@@ -46,6 +51,10 @@ class StaticDragTool : public QObject, public PlateView::MouseHook {
   std::shared_ptr<const DragSolution> shown() const { return shown_; }
   /// Equilibria shown in the view since the tool was made.
   long equilibriaShown() const { return equilibriaShown_; }
+  /// The reaction's arrow in the view while a drag shows an equilibrium (null otherwise).
+  const ForceArrow* reactionArrow() const { return arrow_.get(); }
+  /// The length of the arrow of the drag's largest reaction [m]: 1.5 render::markScale().
+  double reactionArrowLength() const;
   /// The readout of a solution: where the node is, the reaction, the Newton iterations.
   static QString readout(const Model& m, const DragSolution& s);
 
@@ -75,7 +84,11 @@ class StaticDragTool : public QObject, public PlateView::MouseHook {
   double fromX_ = 0, fromY_ = 0;
   std::shared_ptr<const DragSolution> shown_;
   long equilibriaShown_ = 0;
-  std::vector<Kept> kept_;  ///< equilibria kept, with the nodes held in each
+  std::vector<Kept> kept_;             ///< equilibria kept, with the nodes held in each
+  std::unique_ptr<ForceArrow> arrow_;  ///< the reaction, while a drag shows an equilibrium
+  double largestReaction_ = 0;         ///< the largest |R| of this drag [N]
+  void showReaction(const DragSolution& s);
+  void hideReaction();
 };
 
 }  // namespace ancf::ui

@@ -12,6 +12,7 @@ std::array<double, 3> editValues(const LiveEdit& e) {
     case LiveEdit::Kind::Gravity: return {e.gravity.x(), e.gravity.y(), e.gravity.z()};
     case LiveEdit::Kind::LoadScale: return {e.loadScale, 0, 0};
     case LiveEdit::Kind::Damping: return {e.damping.mass, e.damping.stiffness, 0};
+    case LiveEdit::Kind::PlaySpeed: return {e.playSpeed, 0, 0};
   }
   return {0, 0, 0};
 }
@@ -24,6 +25,7 @@ LiveEdit editFromValues(double t, LiveEdit::Kind kind, const std::array<double, 
     case LiveEdit::Kind::Gravity: e.gravity = Vec3(v[0], v[1], v[2]); break;
     case LiveEdit::Kind::LoadScale: e.loadScale = v[0]; break;
     case LiveEdit::Kind::Damping: e.damping = {v[0], v[1]}; break;
+    case LiveEdit::Kind::PlaySpeed: e.playSpeed = v[0]; break;
   }
   return e;
 }
@@ -35,6 +37,14 @@ void checkLiveEdit(const LiveEdit& e) {
     if (!std::isfinite(v)) throw std::invalid_argument(what + ": its values must be finite");
   if (e.kind == LiveEdit::Kind::Damping && (e.damping.mass < 0 || e.damping.stiffness < 0))
     throw std::invalid_argument(what + ": alpha and beta must be >= 0");
+  if (e.kind == LiveEdit::Kind::PlaySpeed && e.playSpeed < 0)
+    throw std::invalid_argument(what + ": the speed must be >= 0 (0: as fast as the run computes)");
+}
+
+bool changesModel(const std::vector<LiveEdit>& events, long applied) {
+  for (long i = 0; i < applied && i < static_cast<long>(events.size()); ++i)
+    if (changesModel(events[static_cast<size_t>(i)])) return true;
+  return false;
 }
 
 ModelSpec editedSpec(ModelSpec spec, const std::vector<LiveEdit>& events, long applied) {
@@ -47,6 +57,7 @@ ModelSpec editedSpec(ModelSpec spec, const std::vector<LiveEdit>& events, long a
       case LiveEdit::Kind::Gravity: g = e.gravity; break;
       case LiveEdit::Kind::LoadScale: scale = e.loadScale; break;
       case LiveEdit::Kind::Damping: damping = e.damping; break;
+      case LiveEdit::Kind::PlaySpeed: break;  // changes no number
     }
   }
   std::vector<Load> loads;
@@ -54,9 +65,8 @@ ModelSpec editedSpec(ModelSpec spec, const std::vector<LiveEdit>& events, long a
   for (Load l : spec.loads) {
     if (l.kind == Load::Kind::Gravity) {
       if (!g) loads.push_back(l);
-      else if (!gravityPlaced) {  // the first gravity load's place, constant from now on
+      else if (!gravityPlaced) {  // the first gravity load's place and time function, the new vector
         l.vector = *g;
-        l.scale.reset();
         loads.push_back(l);
         gravityPlaced = true;
       }

@@ -256,8 +256,10 @@ void Simulation::pullNow(PullEvent::Kind kind, const PullLoad& p) {
 void Simulation::applyEdits() {
   EditRecord& r = st_.edits;
   const long before = r.applied, n = static_cast<long>(r.events.size());
-  while (r.applied < n && r.events[static_cast<size_t>(r.applied)].t <= st_.solver.t) ++r.applied;
-  if (r.applied == before) return;
+  bool model = false;
+  for (; r.applied < n && r.events[static_cast<size_t>(r.applied)].t <= st_.solver.t; ++r.applied)
+    model = model || changesModel(r.events[static_cast<size_t>(r.applied)]);
+  if (r.applied == before || !model) return;  // a speed of play: recorded, nothing restarts
   useEditedModel();
   makeSolver();
   integrator_->setPull(st_.pulls.active ? &*st_.pulls.active : nullptr);
@@ -270,7 +272,7 @@ void Simulation::applyEdits() {
 
 void Simulation::useEditedModel() {
   const EditRecord& r = st_.edits;
-  if (r.applied == 0) edited_.reset();
+  if (!changesModel(r.events, r.applied)) edited_.reset();
   else edited_ = std::make_unique<const Model>(Model::compile(editedSpec(sc_.model.spec(), r.events, r.applied)));
   energy_.emplace(model(), sc_.analysis.kind == Kind::Static, &sc_.multibody);
 }
