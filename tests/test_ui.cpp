@@ -1608,10 +1608,19 @@ TEST(Gui, TheStaticDragDrawsItsReactionAsAnArrowUntilReleaseOrSpringBack) {
   mouseInView(v, QEvent::MouseButtonRelease, v->handleScreenPosition(centre + 1, 0));
 }
 
-// The README's and docs/gui.md's screenshots (scripts/gui-screenshots.sh copies them into
+// The README's and docs/gui.md's screenshots (scripts/gui-screenshots.sh sets ANCF_GUI_SHOTS to
 // docs/gui/): the 16 x 16 clamped plate's centre dragged up with its reaction drawn, and a pull
-// on the swinging pendulum with the rubber band and its force.
+// on the swinging pendulum with the rubber band and its force. Skipped without ANCF_GUI_SHOTS:
+// the 16 x 16 static run and drag take longer than a test of the suite may (the 8 x 8 tests
+// above check the same drawing).
+namespace {
+
+bool makingShots() { return std::getenv("ANCF_GUI_SHOTS") != nullptr; }
+
+}  // namespace
+
 TEST(GuiShots, TheSixteenBySixteenClampedPlateDraggedWithItsReaction) {
+  if (!makingShots()) GTEST_SKIP() << "screenshots for the docs: scripts/gui-screenshots.sh";
   auto w = clampedPlateEquilibrium(16);
   w->resize(1100, 800);
   ASSERT_TRUE(w->staticDragTool()->available()) << w->statusText().toStdString();
@@ -1626,6 +1635,7 @@ TEST(GuiShots, TheSixteenBySixteenClampedPlateDraggedWithItsReaction) {
 }
 
 TEST(GuiShots, APullOnTheSwingingPendulumWithItsRubberBandAndForce) {
+  if (!makingShots()) GTEST_SKIP() << "screenshots for the docs: scripts/gui-screenshots.sh";
   // The paper's one-element pendulum 0.06 s into its swing, grabbed near its free corner C and
   // pulled up for a hundredth of a second (the spring at strength 1).
   ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), {"analysis.t_end=1", "analysis.dt=2e-5"}));

@@ -2,6 +2,9 @@
 // the actor's matrix (columns: the force's direction and two normals to it, times the length).
 #include "ForceArrow.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCoordinate.h>

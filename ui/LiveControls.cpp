@@ -46,7 +46,10 @@ LiveControls::LiveControls(QWidget* parent) : QWidget(parent) {
   gl->setContentsMargins(0, 0, 0, 0);
   const char* axes[] = {"g_x [m/s²]", "g_y [m/s²]", "g_z [m/s²]"};
   for (int i = 0; i < 3; ++i) {
-    g_[i] = box(row, -1e3, 1e3, 3, 0.5, axes[i]);
+    g_[i] = box(row, -1e3, 1e3, 3, 0.5,
+                QString(axes[i]) +
+                    ": the gravity vector; a scene's time function of gravity (loads[].scale, a ramp) "
+                    "goes on multiplying it");
     gl->addWidget(g_[i]);
     connect(g_[i], &QDoubleSpinBox::valueChanged, this, [this] { emitGravity(); });
   }
