@@ -77,7 +77,8 @@ const CommandSpec& runSpec() {
         "(a checkpoint carries its pulls)."},
        {"--replay-edits", "FILE",
         "Apply the live edits of FILE (an edits.csv that a run with edits wrote, or the GUI's Save run record: "
-        "t,edit,value_1,value_2,value_3 with edit gravity (g_x, g_y, g_z), load_scale (s) or damping (alpha, beta)) "
+        "t,edit,value_1,value_2,value_3 with edit gravity (g_x, g_y, g_z), load_scale (s), damping (alpha, beta) or "
+        "play_speed (the GUI's speed of play: recorded, changing nothing)) "
         "to this run of an explicit or implicit analysis, each from the first step at or after its t: with the same "
         "--replay-pulls the run is bit-identical to the one recorded, and writes its edits.csv again. Not with "
         "--resume (a checkpoint carries its edits)."},
