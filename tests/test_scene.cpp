@@ -201,6 +201,25 @@ TEST(Scene, EveryOtherSemanticMessage) {
   EXPECT_EQ(one(j), "constraints: every coordinate is constrained: nothing to solve");
 }
 
+// linear_solver "pcg" needs a symmetric Newton matrix: with a follower pressure (an unsymmetric
+// load stiffness) the scene is refused with the key's path, before a run; with a fixed-direction
+// pressure, or in an explicit run (no Newton matrix), it loads.
+TEST(Scene, PcgIsRefusedWithFollowerLoads) {
+  Json j = minimal();
+  j["analysis"]["linear_solver"] = "pcg";
+  j["loads"] = Json::parse(R"([{"kind": "pressure", "pressure": 10, "follower": true}])");
+  try {
+    (void)sceneFromJson(j);
+    FAIL() << "pcg with a follower load was accepted";
+  } catch (const SceneLoadError& e) {
+    ASSERT_EQ(e.issues.size(), 1u);
+    EXPECT_EQ(e.issues[0].path, "analysis.linear_solver");
+    EXPECT_NE(e.issues[0].message.find("symmetric"), std::string::npos) << e.issues[0].message;
+  }
+  j["loads"][0]["follower"] = false;
+  EXPECT_EQ(sceneFromJson(j).analysis.linearSolver, LinearSolverKind::Pcg);
+}
+
 TEST(Scene, InvalidJsonGivesLineAndColumn) {
   try {
     parseJsonText("{\n  \"version\": 1,\n  \"mesh\": {,\n}", "bad.json");

@@ -11,10 +11,12 @@
 #endif
 
 #include "Assembly.hpp"
+#include "Errors.hpp"
 #include "LinearSolver.hpp"
 #include "MassSolver.hpp"
 #include "Model.hpp"
 #include "StableStep.hpp"
+#include "Statics.hpp"
 #include "TestHelpers.hpp"
 
 using namespace ancf;
@@ -131,6 +133,100 @@ TEST(LinearSolver, CholmodForDefiniteMatricesLdltForIndefiniteOnes) {
       EXPECT_FALSE(f.factorize(F));  // the dense pivots see it; the sparse ones only exact zeros
     }
   }
+}
+
+// PCG (conjugate gradients, incomplete Cholesky) on the five-point Laplacian of a 20 × 20 grid
+// (SPD; incomplete Cholesky is inexact there, so CG iterates): the residual it was asked for;
+// an unreachable tolerance (below roundoff) is not met, and PCG says so as a
+// NumericalError; an unsymmetric system is refused at construction.
+TEST(LinearSolver, PcgMeetsItsToleranceOrSaysItDidNot) {
+  const int k = 20, n = k * k;
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) {
+      const int r = i * k + j;
+      t.emplace_back(r, r, 4.0);
+      if (i > 0) t.emplace_back(r, r - k, -1.0), t.emplace_back(r - k, r, -1.0);
+      if (j > 0) t.emplace_back(r, r - 1, -1.0), t.emplace_back(r - 1, r, -1.0);
+    }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  VecX b(n);
+  for (int i = 0; i < n; ++i) b[i] = std::sin(0.3 * i) + 0.2 * std::cos(2.1 * i);
+  LinearSolver s(true, LinearSolverKind::Pcg, 0);
+  s.setTolerance(1e-10);
+  ASSERT_TRUE(s.factorize(A));
+  EXPECT_STREQ(s.method(), "pcg-block-jacobi");
+  const VecX x = s.solve(b);
+  EXPECT_LE((A * x - b).norm(), 1e-10 * b.norm());
+  EXPECT_GT(s.pcgIterations(), 0);
+  s.setTolerance(1e-300);
+  try {
+    (void)s.solve(b);
+    FAIL() << "a tolerance below roundoff was met";
+  } catch (const NumericalError& e) {
+    EXPECT_EQ(e.kind(), NumericalError::Kind::NewtonDiverged);
+    EXPECT_NE(std::string(e.what()).find("PCG did not converge in "), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LinearSolver(false, LinearSolverKind::Pcg), std::invalid_argument);
+}
+
+namespace {
+
+/// A 5 × 3 cantilever (1 × 0.6 × 0.02 m, clamped along x = 0) under gravity: 240 free
+/// coordinates, above the dense solvers' threshold.
+Model cantileverUnderGravity() {
+  ModelSpec spec;
+  spec.mesh = gridMesh(5, 3, 1.0, 0.6, 0.02);
+  spec.material = {2e8, 0.3, 1000};
+  for (int j = 0; j <= 3; ++j)
+    for (int c = 0; c < kCoordinatesPerNode; ++c) spec.prescribed.push_back({nodeStart(j * 6) + c, {}});
+  Load g;
+  g.kind = Load::Kind::Gravity;
+  g.vector = Vec3(0, 0, -9.81);
+  spec.loads.push_back(g);
+  return Model::compile(spec);
+}
+
+/// The largest difference of two states' coordinates against the largest displacement of a.
+double relativeDifference(const Model& m, const State& a, const State& b) {
+  return (a.e - b.e).lpNorm<Eigen::Infinity>() / (a.e - m.initialPositions).lpNorm<Eigen::Infinity>();
+}
+
+}  // namespace
+
+// The converged answer does not depend on the linear solver: PCG's Newton iterations reach the
+// equilibrium (statics: a large deflection, 0.1 m on 1 m) and the generalized-α steps of CHOLMOD's
+// to the Newton tolerance. The bound 1e-6 is the Newton tolerance (1e-9 statics, 1e-8 dynamics)
+// times the system's conditioning headroom; a solver that stopped early, or solved the wrong
+// system, is off by the size of a Newton increment (1e-2 and more).
+TEST(LinearSolver, PcgConvergesToCholmodsAnswerInStaticsAndDynamics) {
+  const Model m = cantileverUnderGravity();
+  ASSERT_EQ(m.freeCount(), 240);
+  auto statics = [&](LinearSolverKind kind) {
+    StaticSettings st;
+    st.steps = 2;
+    st.newton.linearSolver = kind;
+    StaticSolver solver(m, st);
+    State s = initialState(m);
+    solver.initialize(s);
+    while (!solver.finished(s)) solver.step(s);
+    return s;
+  };
+  const State sc = statics(LinearSolverKind::Cholmod), sp = statics(LinearSolverKind::Pcg);
+  EXPECT_GT((sc.e - m.initialPositions).lpNorm<Eigen::Infinity>(), 0.05);
+  EXPECT_LT(relativeDifference(m, sc, sp), 1e-6);
+  auto dynamics = [&](LinearSolverKind kind) {
+    NewtonSettings ns;
+    ns.linearSolver = kind;
+    auto integ = GeneralizedAlpha::chungHulbert(m, 0.8, ns);
+    State s = initialState(m);
+    integ->initialize(s);
+    for (int k = 0; k < 5; ++k) integ->step(s, 2e-3);
+    return s;
+  };
+  const State dc = dynamics(LinearSolverKind::Cholmod), dp = dynamics(LinearSolverKind::Pcg);
+  EXPECT_LT(relativeDifference(m, dc, dp), 1e-6);
 }
 
 // The assembly's groups of elements share no node, so every entry receives its terms in element

@@ -36,7 +36,8 @@ NewtonSettings Simulation::newtonSettings() const {
           an.jacobian == AnalysisSettings::Jacobian::Reuse,
           stop_,
           an.inversion == AnalysisSettings::Inversion::Warn,
-          an.linearSolver};
+          an.linearSolver,
+          an.ordering};
 }
 
 bool Simulation::finished() const { return st_.record.ended(); }

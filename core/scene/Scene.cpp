@@ -491,6 +491,16 @@ void refuseMomentsAboutTheFibre(const Model& model, const std::vector<size_t>& o
   if (!issues.empty()) throw SceneLoadError(source, issues);
 }
 
+/// linear_solver "pcg" where follower loads (pressure with follower, moments) make the Newton
+/// matrix unsymmetric: conjugate gradients cannot solve it, said before a run.
+void refusePcgForFollowerLoads(const Model& model, const AnalysisSettings& an, const std::string& source) {
+  if (an.linearSolver == LinearSolverKind::Pcg && model.hasFollowerLoads() &&
+      (an.kind == AnalysisSettings::Kind::Static || an.kind == AnalysisSettings::Kind::Implicit))
+    throw SceneLoadError(source, {{"analysis.linear_solver",
+                                   "\"pcg\" needs a symmetric Newton matrix, and the follower loads (follower "
+                                   "pressure, moments) make it unsymmetric: use \"cholmod\" (it falls back to LU)"}});
+}
+
 /// damping: the Rayleigh coefficients α, β.
 Damping readDamping(const Json& j) { return {j["damping"]["mass"], j["damping"]["stiffness"]}; }
 
@@ -522,6 +532,7 @@ AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
   an.stability = choice("stability", kStabilities, AnalysisSettings::Stability::Refuse);
   an.stableStep = choice("stable_step", kStableSteps, AnalysisSettings::StableStep::Bound);
   an.linearSolver = choice("linear_solver", kLinearSolvers, LinearSolverKind::Cholmod);
+  an.ordering = choice("ordering", kSparseOrderings, SparseOrdering::Cholmod);
   an.energyBound = number("energy_bound");
   an.inversion = choice("inversion", kInversions, AnalysisSettings::Inversion::Stop);
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
@@ -719,6 +730,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   if (!issues.empty()) throw SceneLoadError(source, issues);
   Model model = compileModel(std::move(m), source, analysis, !bodies.bodies.empty());
   refuseMomentsAboutTheFibre(model, loadOrigin, source);
+  refusePcgForFollowerLoads(model, analysis, source);
   Multibody multibody = Multibody::compile(bodies, model);
   return Scene{source, j["name"], j["description"], j, std::move(model), analysis, output, std::move(multibody)};
 }

@@ -43,6 +43,7 @@ struct AnalysisSettings {
   Stability stability = Stability::Refuse;
   StableStep stableStep = StableStep::Bound;
   LinearSolverKind linearSolver = LinearSolverKind::Cholmod;
+  SparseOrdering ordering = SparseOrdering::Cholmod;
   double energyBound = 0;
   Inversion inversion = Inversion::Stop;
   bool dynamic() const { return kind == Kind::Explicit || kind == Kind::Implicit; }

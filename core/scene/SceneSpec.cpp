@@ -713,8 +713,18 @@ std::vector<SpecRule> safeguardRules() {
        .choices = namesOf(kLinearSolvers),
        .when = {"static", "implicit"},
        .doc =
-           "Factorization of the symmetric Newton matrix: `cholmod` (SuiteSparse's supernodal Cholesky) or `eigen` "
-           "(Eigen's simplicial LDLᵀ); either falls back to LDLᵀ, then LU, where the matrix is not positive definite."},
+           "Solution of the symmetric Newton matrix: `cholmod` (SuiteSparse's supernodal Cholesky) or `eigen` "
+           "(Eigen's simplicial LDLᵀ), either falling back to LDLᵀ, then LU, where the matrix is not positive "
+           "definite; or `pcg` (conjugate gradients with a block-Jacobi preconditioner of nodal blocks, to the Newton "
+           "tolerance, at most 5000 iterations: for a positive definite matrix only, refused with follower loads; "
+           "see docs/performance.md for where it pays)."},
+      {.path = "analysis.ordering",
+       .type = T::String,
+       .defaultValue = "cholmod",
+       .choices = namesOf(kSparseOrderings),
+       .when = {"static", "implicit"},
+       .doc = "CHOLMOD's fill-reducing ordering: `cholmod` (its own choice: AMD, and METIS too where AMD fills much), "
+              "`amd`, `metis` (nested dissection) or `nesdis` (CHOLMOD's nested dissection)."},
       {.path = "analysis.stable_step",
        .type = T::String,
        .defaultValue = "bound",

@@ -22,6 +22,7 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& m, double am, double af, NewtonS
       residualFloor_(1e-12 * m.elasticForceScale()),
       pattern_(m),
       solver_(!m.hasFollowerLoads(), ns.linearSolver) {
+  configureSolver(solver_, ns, m);
   gamma_ = 0.5 - am + af;
   beta_ = 0.25 * (1 - am + af) * (1 - am + af);
 }
@@ -34,6 +35,23 @@ std::unique_ptr<GeneralizedAlpha> GeneralizedAlpha::chungHulbert(const Model& m,
 std::unique_ptr<GeneralizedAlpha> GeneralizedAlpha::hht(const Model& m, double alpha, NewtonSettings ns) {
   if (!(alpha >= -1.0 / 3.0 && alpha <= 0)) throw std::invalid_argument("HHT alpha must lie in [-1/3, 0]");
   return std::unique_ptr<GeneralizedAlpha>(new GeneralizedAlpha(m, 0.0, -alpha, ns));
+}
+
+void configureSolver(LinearSolver& s, const NewtonSettings& ns, const Model& m) {
+  s.setOrdering(ns.ordering);
+  s.setTolerance(ns.tolerance);
+  if (ns.linearSolver != LinearSolverKind::Pcg) return;
+  // Free indices follow the global order (Model::compile): a node's free coordinates are a run.
+  std::vector<int> starts;
+  int lastNode = -1;
+  for (int dof = 0; dof < m.dofCount(); ++dof) {
+    const int f = m.freeIndex[dof], node = dof / kCoordinatesPerNode;
+    if (f < 0) continue;
+    if (node != lastNode) starts.push_back(f);
+    lastNode = node;
+  }
+  starts.push_back(m.freeCount());
+  s.setBlocks(std::move(starts));
 }
 
 AssemblyRequest assembleAtStart(const Model& m, const SystemPattern& pattern, State& s, bool allowInversion,

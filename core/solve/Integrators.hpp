@@ -83,7 +83,15 @@ struct NewtonSettings {
   bool allowInversion = false;
   /// Factorization of the (symmetric) Newton matrix.
   LinearSolverKind linearSolver = LinearSolverKind::Cholmod;
+  /// CHOLMOD's fill-reducing ordering.
+  SparseOrdering ordering = SparseOrdering::Cholmod;
 };
+
+/// The Newton solvers' linear solver for m as ns asks: CHOLMOD's ordering, PCG's tolerance (the
+/// Newton tolerance: an increment that leaves a linear residual of the tolerance's relative
+/// size, so that PCG never limits the Newton iteration's accuracy) and its preconditioner's
+/// blocks (each node's free coordinates).
+void configureSolver(LinearSolver& s, const NewtonSettings& ns, const Model& m);
 
 /// The start of an implicit run (GeneralizedAlpha, MultibodyAlpha): the prescribed coordinates
 /// at s.t, then the forces at (t, e, ė) and the mass matrix (k_K = 0, k_M = 1) into out, for the

@@ -52,6 +52,7 @@ StaticDrag::StaticDrag(const Model& m, const VecX& equilibrium, int node, const 
         if (m.freeIndex[positionIndex(h.node, c)] >= 0) state_.e[positionIndex(h.node, c)] = h.position[c];
   pattern_ = std::make_unique<SystemPattern>(*model_);
   solver_ = std::make_unique<LinearSolver>(!model_->hasFollowerLoads(), st_.newton.linearSolver);
+  configureSolver(*solver_, st_.newton, *model_);
   AssemblyRequest req;
   req.time = 1.0;
   req.statics = true;

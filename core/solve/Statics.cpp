@@ -157,7 +157,9 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
 }
 
 StaticSolver::StaticSolver(const Model& m, StaticSettings st)
-    : m_(m), st_(st), pattern_(m), solver_(!m.hasFollowerLoads(), st.newton.linearSolver) {}
+    : m_(m), st_(st), pattern_(m), solver_(!m.hasFollowerLoads(), st.newton.linearSolver) {
+  configureSolver(solver_, st.newton, m);
+}
 
 const AssemblyResult& StaticSolver::initialize(State& s) {
   AssemblyRequest req;

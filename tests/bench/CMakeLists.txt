@@ -1,4 +1,6 @@
 # Benchmarks (not tests: timings are noisy, compare ratios within one run).
+add_executable(bench_newton bench_newton.cpp)
+target_link_libraries(bench_newton PRIVATE ancf_core)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_element bench_element.cpp)
