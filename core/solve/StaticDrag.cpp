@@ -53,6 +53,7 @@ StaticDrag::StaticDrag(const Model& m, const VecX& equilibrium, int node, const 
   pattern_ = std::make_unique<SystemPattern>(*model_);
   solver_ = std::make_unique<LinearSolver>(!model_->hasFollowerLoads(), st_.newton.linearSolver);
   residual_ = std::make_unique<StaticResidual>(*model_, *pattern_);
+  configureSolver(*solver_, st_.newton, *model_);
   AssemblyRequest req;
   req.time = 1.0;
   req.statics = true;
