@@ -110,7 +110,9 @@ namespace {
 void chooseOrdering(cholmod_common& c, SparseOrdering o) {
   if (o == SparseOrdering::Cholmod) return;  // nmethods = 0: CHOLMOD's own strategy
   c.nmethods = 1;
-  c.method[0].ordering = o == SparseOrdering::Amd ? CHOLMOD_AMD : o == SparseOrdering::Metis ? CHOLMOD_METIS : CHOLMOD_NESDIS;
+  c.method[0].ordering = o == SparseOrdering::Amd     ? CHOLMOD_AMD
+                         : o == SparseOrdering::Metis ? CHOLMOD_METIS
+                                                      : CHOLMOD_NESDIS;
   c.postorder = 1;
 }
 

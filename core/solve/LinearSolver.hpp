@@ -43,9 +43,9 @@ enum class SparseOrdering { Cholmod, Amd, Metis, Nesdis };
 
 /// analysis.ordering.
 inline constexpr std::array<EnumName<SparseOrdering>, 4> kSparseOrderings{{{SparseOrdering::Cholmod, "cholmod"},
-                                                                          {SparseOrdering::Amd, "amd"},
-                                                                          {SparseOrdering::Metis, "metis"},
-                                                                          {SparseOrdering::Nesdis, "nesdis"}}};
+                                                                           {SparseOrdering::Amd, "amd"},
+                                                                           {SparseOrdering::Metis, "metis"},
+                                                                           {SparseOrdering::Nesdis, "nesdis"}}};
 
 class LinearSolver {
  public:

@@ -139,8 +139,9 @@ void grid(int n, const Options& o) {
   const double tSymbolic = std::max(tFirst - tNumeric, 0.0);
   const double perIteration = tSteps / std::max(iterations, 1);
   const double parts = tAssembly + tNumeric + tSolve;
-  std::printf("| %d × %d | %d | %s %s | %.3f | %.3f | %.3f | %.3f | %.4f | %s | %.3f | %.2f | %.2f | %.0f |\n",
-              n, n, m.freeCount(), method.c_str(), ordering.c_str(), tForces, tAssembly, tSymbolic, tNumeric, tSolve, pcg ? std::to_string(pcg).c_str() : "–", perIteration, perIteration / parts,
+  std::printf("| %d × %d | %d | %s %s | %.3f | %.3f | %.3f | %.3f | %.4f | %s | %.3f | %.2f | %.2f | %.0f |\n", n, n,
+              m.freeCount(), method.c_str(), ordering.c_str(), tForces, tAssembly, tSymbolic, tNumeric, tSolve,
+              pcg ? std::to_string(pcg).c_str() : "–", perIteration, perIteration / parts,
               static_cast<double>(iterations) / o.steps, peakMegabytes());
   std::fflush(stdout);
 }
