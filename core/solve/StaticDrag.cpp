@@ -54,10 +54,7 @@ StaticDrag::StaticDrag(const Model& m, const VecX& equilibrium, int node, const 
   solver_ = std::make_unique<LinearSolver>(!model_->hasFollowerLoads(), st_.newton.linearSolver);
   residual_ = std::make_unique<StaticResidual>(*model_, *pattern_);
   configureSolver(*solver_, st_.newton, *model_);
-  AssemblyRequest req;
-  req.time = 1.0;
-  req.statics = true;
-  req.allowInversion = st_.newton.allowInversion;
+  AssemblyRequest req = equilibriumRequest();
   assemble(*model_, *pattern_, state_.e, req, forces_);
 }
 
@@ -69,11 +66,16 @@ Vec3 StaticDrag::reaction() const {
   return forces_.Qk.segment<3>(positionIndex(node_)) - forces_.Qe.segment<3>(positionIndex(node_));
 }
 
-bool StaticDrag::factorizeAt(const VecX& e, Report& rep) {
+AssemblyRequest StaticDrag::equilibriumRequest() const {
   AssemblyRequest req;
   req.time = 1.0;
   req.statics = true;
   req.allowInversion = st_.newton.allowInversion;
+  return req;
+}
+
+bool StaticDrag::factorizeAt(const VecX& e, Report& rep) {
+  AssemblyRequest req = equilibriumRequest();
   req.wantMatrix = true;
   factorized_ = false;
   assemble(*model_, *pattern_, e, req, tangent_);
@@ -85,10 +87,7 @@ bool StaticDrag::factorizeAt(const VecX& e, Report& rep) {
 }
 
 bool StaticDrag::modifiedNewton(State& trial, AssemblyResult& forces, Report& rep, double tol) {
-  AssemblyRequest req;
-  req.time = 1.0;
-  req.statics = true;
-  req.allowInversion = st_.newton.allowInversion;
+  AssemblyRequest req = equilibriumRequest();
   // At the scene's tolerance, on to kMargin of it while the iterations still contract.
   const double goal = tol > st_.newton.tolerance ? tol : kMargin * tol;
   VecX rf;

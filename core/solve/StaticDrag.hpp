@@ -94,6 +94,8 @@ class StaticDrag {
   /// Modified Newton from trial to the relative residual tol (forces: those at its end); false
   /// where it fails.
   bool modifiedNewton(State& trial, AssemblyResult& forces, Report& rep, double tol);
+  /// The forces of a static equilibrium at the full load (τ = 1) as this drag assembles them.
+  AssemblyRequest equilibriumRequest() const;
   /// Assemble and factorize the tangent at e; false where it is singular.
   bool factorizeAt(const VecX& e, Report& rep);
   std::unique_ptr<const Model> model_;
