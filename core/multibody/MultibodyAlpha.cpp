@@ -109,7 +109,7 @@ StepReport MultibodyAlpha::step(State& s, double h) {
   const double ctol = ns_.tolerance * std::max(1.0, m.mesh.lengthScale());
   StepReport rep;
   double r0 = -1, lastIncrement = 1e300, coordinateSize = 1;
-  AssemblyResult out;
+  AssemblyResult& out = work_;
   for (int it = 0; it <= ns_.maxIterations; ++it) {
     throwIfStopRequested(ns_.stop);
     req.velocity = &n.v;
@@ -139,7 +139,7 @@ StepReport MultibodyAlpha::step(State& s, double h) {
       n.residual = Rn1 + Fp;
       n.bodies.residual = Rb1 + Fb;
       n.newtonMatrix = {};
-      forces_ = std::move(out);
+      swapResults(forces_, out);
       errorEstimate_ = h * h * (beta_ - 1.0 / 6.0) * (n.a - s.a);
       s = std::move(n);
       return rep;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -228,6 +229,16 @@ VecX externalForce(const Model& m, const VecX& e, double t, bool statics, std::v
   }
   if (gravityPotential) *gravityPotential = Vg;
   return Q;
+}
+
+void swapResults(AssemblyResult& a, AssemblyResult& b) {
+  std::swap(a.strainEnergy, b.strainEnergy);
+  a.Qk.swap(b.Qk);
+  a.Qd.swap(b.Qd);
+  a.Qe.swap(b.Qe);
+  std::swap(a.gravityPotential, b.gravityPotential);
+  a.A.swap(b.A);
+  std::swap(a.inversions, b.inversions);
 }
 
 void assemble(const Model& m, const SystemPattern& pattern, const VecX& e, const AssemblyRequest& req,

@@ -47,6 +47,13 @@ struct AssemblyResult {
   ThreadGovernor governor;
 };
 
+/// Exchange the results of a and b (energies, forces, matrix, inversions); each keeps its own
+/// kernel scratch and thread governor. An implicit step assembles its iterates into a result
+/// kept from step to step and swaps them into the integrator's forces where the step succeeds:
+/// no copy of the matrix pattern per step (about 1 GB at 128 × 128) and a governor whose
+/// measurements last.
+void swapResults(AssemblyResult& a, AssemblyResult& b);
+
 /// Sparsity pattern of the free × free system and where each element entry goes.
 class SystemPattern {
  public:

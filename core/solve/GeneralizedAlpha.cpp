@@ -106,10 +106,9 @@ void GeneralizedAlpha::useMatrixAt(const NewtonMatrixPoint& p) {
     return;
   // A restored State: rebuild the kept matrix where it was assembled (the same bits, since A
   // depends on (e, t, h) only). Not counted as a tangent evaluation: it repeats one.
-  AssemblyResult out;
   factored_ = {};  // whatever happens below, the solver no longer holds the old factors
-  assemble(m_, pattern_, p.e, matrixRequest(p.t, p.h), out);
-  if (!solver_.factorize(out.A))
+  assemble(m_, pattern_, p.e, matrixRequest(p.t, p.h), work_);
+  if (!solver_.factorize(work_.A))
     throw NumericalError(NumericalError::Kind::NewtonDiverged,
                          "the kept Newton matrix is singular at t = " + formatNumber(p.t));
   factored_ = p;
@@ -153,7 +152,7 @@ StepReport GeneralizedAlpha::newtonStep(State& s, double h, bool reuse, StepRepo
   StepReport local;
   StepReport& rep = report ? *report : local;
   double r0 = -1, prevRel = -1;
-  AssemblyResult out;
+  AssemblyResult& out = work_;
   bool fresh = !(reuse && s.newtonMatrix.valid && s.newtonMatrix.h == h);
   if (!fresh) useMatrixAt(s.newtonMatrix);
   NewtonMatrixPoint kept = fresh ? NewtonMatrixPoint{} : s.newtonMatrix;  // the solver's matrix
@@ -178,7 +177,7 @@ StepReport GeneralizedAlpha::newtonStep(State& s, double h, bool reuse, StepRepo
     auto accept = [&]() {
       n.residual = Rn1;
       n.newtonMatrix = reuse ? std::move(kept) : NewtonMatrixPoint{};
-      forces_ = std::move(out);
+      swapResults(forces_, out);
       errorEstimate_ = h * h * (beta_ - 1.0 / 6.0) * (n.a - s.a);
       s = std::move(n);
       return rep;

@@ -43,10 +43,16 @@ class Integrator {
   void setPull(const PullLoad* p) { pull_ = p; }
   /// Assemble on omp_get_max_threads() threads always, the ThreadGovernor off (the thread
   /// scaling of `ancf bench`; the bits do not depend on it).
-  void fixThreadCount() { forces_.governor.fix(); }
+  void fixThreadCount() {
+    forces_.governor.fix();
+    work_.governor.fix();
+  }
 
  protected:
   AssemblyResult forces_;
+  /// The iterates of an implicit step (kept between steps: its matrix storage, scratch and
+  /// thread governor); swapResults(forces_, work_) where the step succeeds.
+  AssemblyResult work_;
   VecX errorEstimate_;
   const PullLoad* pull_ = nullptr;
 };

@@ -97,6 +97,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
     // Forces first at every iterate; the tangent only where a Newton step follows (not at the
     // iterate that turns out converged).
     assemble(m, pattern, s.e, forcesOnly, forces);
+    AssemblyResult trialForces;  // the line search's, kept across iterations (scratch and governor)
     double previousResidual = 0;
     for (int it = 0; it <= st.newton.maxIterations; ++it) {
       throwIfStopRequested(st.newton.stop);
@@ -139,7 +140,6 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       }
       // Line search on the energy slope s(α) = Δ·R(e + αΔ) (lineSearch above).
       State trial = s;
-      AssemblyResult trialForces;
       auto slopeAt = [&](double alpha, double& slope) {
         throwIfStopRequested(st.newton.stop);
         trial.e = s.e;
