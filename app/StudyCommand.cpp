@@ -92,13 +92,15 @@ const CommandSpec& studySpec() {
       "speed against accuracy over swept settings (CSV, markdown, PNG)",
       {{"--sweep", "KEY=V1,V2,...",
         "A scene path, as --set takes it (quadrature.in_plane, mesh.nx, analysis.kind, analysis.dt, "
-        "analysis.error_tol, analysis.jacobian, ...), and its values; repeatable (every combination runs).",
+        "analysis.error_tol, analysis.jacobian, ...), and its values; repeatable (every combination runs). Paths "
+        "joined by + take each value together: --sweep mesh.nx+mesh.ny=8,16,32 refines a square mesh in step.",
         Use::RequiredRepeatable},
        {"--set", "KEY=V", "Override a scene value by its JSON path for every case; repeatable.", Use::Repeatable},
        {"--reference", "FILE|auto",
         "The reference points.csv, or auto (the default): the finest setting of the sweep refined once more (dt and "
         "dt_max halved, tolerances / 10, mesh counts doubled, quadrature orders + 1, newton_max_iter at its largest; "
-        "a choice of method (scheme, jacobian, kind, rho_inf, adaptive) at its first value). A sweep of anything else "
+        "a choice of method (scheme, jacobian, kind, rho_inf, adaptive, element.formulation) at its first value). A "
+        "sweep of anything else "
         "(a load, a material) has no finer value: then no reference is guessed, the study says so (stderr, study.md) "
         "and exits 3. A FILE must be a points.csv with one of the scene's tracked points, rows in the order of t "
         "that overlap the run, values within +-1e150 (exit 2 otherwise)."},
@@ -239,8 +241,8 @@ int studyCommand(const std::vector<std::string>& a, std::ostream& out, std::ostr
     std::set<std::string> keys;
     for (const std::string& s : opts.all("--sweep")) {
       plan.sweeps.push_back(parseSweep(s));
-      if (!keys.insert(plan.sweeps.back().key).second)
-        throw SceneError("--sweep " + plan.sweeps.back().key + " is given twice");
+      for (const std::string& k : plan.sweeps.back().keys)
+        if (!keys.insert(k).second) throw SceneError("--sweep " + k + " is given twice");
     }
   } catch (const SceneError& e) {
     err << "ancf study: " << e.what() << " (see 'ancf study --help')\n";

@@ -257,14 +257,12 @@ page.plot(out / "sze-annular-curve.csv", out / "sze-annular-curve.png",
 # ---------------------------------------------------------------------------------------------
 # Sze, Liu & Lo (2004) test 3.4: the hemispherical shell with an 18° hole under four alternating
 # radial point forces (a quarter by symmetry, a doubly curved reference: scenes/sze-hemisphere.json,
-# mesh.kind sphere, on n x n elements; its symmetry planes are selected by position, the inward
-# load's node and P_in's element set by id). u_out (outward load, along +x) and u_in (inward
-# load, along -y) at every 0.1 of the load.
+# mesh.kind sphere, on n x n elements; its symmetry planes, loads and tracked points are placed
+# by position). u_out (outward load, along +x) and u_in (inward load, along -y) at every 0.1 of
+# the load.
 # Finer meshes by hand: HEMISPHERE_MESHES="8 16 24 32" (24: about 2 minutes, 32: about 6).
 def hemisphere(n, name, *args):
-    return page.run("scenes/sze-hemisphere.json", work / name,
-                    *overrides(("mesh.nx", n), ("mesh.ny", n), ("loads[1].node", n),
-                               ("output.points[1].element", n - 1)), *args)
+    return page.run("scenes/sze-hemisphere.json", work / name, *overrides(("mesh.nx", n), ("mesh.ny", n)), *args)
 
 
 def u_out_in(row):

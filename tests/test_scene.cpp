@@ -142,7 +142,46 @@ TEST(Scene, PointLoadAtANodeOrAtAMaterialPoint) {
   const auto p = problems(bad);
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0], "loads[1]: give either \"node\" or \"element\", \"xi\" and \"eta\", not both");
-  EXPECT_EQ(p[1], "loads[2].element: required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")");
+  EXPECT_EQ(p[1],
+            "loads[2].element: required key is missing (give \"element\", \"xi\" and \"eta\", \"node\", or \"at\")");
+}
+
+TEST(Scene, PointLoadPlacedByPosition) {
+  // On a 4 × 2 grid of 0.25 × 0.25 elements, a point load `at` a reference position acts where
+  // the same load given by element, xi and eta (or by node, at a node) acts.
+  auto forceOf = [](const Json& scene) {
+    const Scene sc = sceneFromJson(scene);
+    ModelSpec spec = sc.model.spec();
+    spec.loads = {sc.model.loads.back()};
+    const Model only = Model::compile(spec);
+    return VecX(externalForce(only, only.initialPositions, 0.0, false));
+  };
+  Json j = minimal();
+  j["mesh"]["nx"] = 4;
+  j["mesh"]["ny"] = 2;
+  Json byIndex = j, byNode = j, atNode = j;
+  j["loads"].push_back(Json::parse(R"({"kind": "point", "at": [0.6, 0.3, 0], "force": [0, 1, -2]})"));
+  byIndex["loads"].push_back(
+      Json::parse(R"({"kind": "point", "element": 6, "xi": 0.4, "eta": 0.2, "force": [0, 1, -2]})"));
+  const Scene sc = sceneFromJson(j);
+  EXPECT_EQ(sc.model.loads.back().element, 2 + 4 * 1);  // i = 2, j = 1
+  EXPECT_NEAR(sc.model.loads.back().xi, 0.4, 1e-12);
+  EXPECT_NEAR(sc.model.loads.back().eta, 0.2, 1e-12);
+  const VecX Q = forceOf(j);
+  EXPECT_GT(Q.norm(), 0.5);
+  EXPECT_LT((Q - forceOf(byIndex)).norm(), 1e-12);
+  atNode["loads"].push_back(Json::parse(R"({"kind": "point", "at": [1, 0.5, 0], "force": [0, 0, 3]})"));
+  byNode["loads"].push_back(Json::parse(R"({"kind": "point", "node": 14, "force": [0, 0, 3]})"));  // the far corner
+  const VecX Qn = forceOf(atNode);
+  EXPECT_NEAR(Qn[12 * 14 + 2], 3.0, 1e-12);
+  EXPECT_LT((Qn - forceOf(byNode)).norm(), 1e-12);
+  // Off the plate, and given twice.
+  j["loads"].back()["at"] = Json::array({0.6, 0.3, 0.1});
+  j["loads"].push_back(Json::parse(R"({"kind": "point", "at": [0.6, 0.3, 0], "node": 3, "force": [0, 0, 1]})"));
+  const std::vector<std::string> pr = problems(j);
+  ASSERT_EQ(pr.size(), 2u);
+  EXPECT_EQ(pr[0], "loads[1].at: no element's reference mid-surface passes through [0.6,0.3,0.1]");
+  EXPECT_EQ(pr[1], "loads[2]: give either \"at\", \"node\" or \"element\", \"xi\" and \"eta\", not two of them");
 }
 
 TEST(Scene, EmptySelectionAndMissingFix) {

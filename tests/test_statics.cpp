@@ -175,10 +175,24 @@ TEST(CurvedBenchmarks, HemisphereReferenceIsStressFreeAndStaysSoUnderRigidMotion
   const Scene sc = loadSceneFile(std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json");
   expectStressFreeUnderRigidMotion(sc.model);
   const VecX e0 = sc.model.mesh.referenceVector();
-  const Vec3 out = materialPosition(sc.model, e0, sc.output.points.at(0).element, 0, 0, 0);
-  const Vec3 in = materialPosition(sc.model, e0, sc.output.points.at(1).element, 1, 0, 0);
+  const TrackedPoint &pOut = sc.output.points.at(0), &pIn = sc.output.points.at(1);  // placed by position
+  const Vec3 out = materialPosition(sc.model, e0, pOut.element, pOut.xi, pOut.eta, 0);
+  const Vec3 in = materialPosition(sc.model, e0, pIn.element, pIn.xi, pIn.eta, 0);
   EXPECT_LT((out - Vec3(10, 0, 0)).norm(), 1e-12);
   EXPECT_LT((in - Vec3(0, 10, 0)).norm(), 1e-12);
+  // On the nodes of the equator at λ = 0 and 90° (corners A of element 0 and B of element 15), as
+  // the loads, which act there (so that the mesh can change: ancf study --sweep mesh.nx+mesh.ny).
+  EXPECT_EQ(pOut.element, 0);
+  EXPECT_EQ(pIn.element, 15);
+  EXPECT_EQ(pOut.xi, 0.0);
+  EXPECT_EQ(pIn.xi, 1.0);
+  EXPECT_EQ(pOut.eta, 0.0);
+  EXPECT_EQ(pIn.eta, 0.0);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(sc.model.loads.at(k).element, sc.output.points.at(k).element);
+    EXPECT_EQ(sc.model.loads.at(k).xi, sc.output.points.at(k).xi);
+    EXPECT_EQ(sc.model.loads.at(k).eta, sc.output.points.at(k).eta);
+  }
   // Every node on the sphere R = 10, its r_z the outward normal.
   for (int n = 0; n < sc.model.mesh.nodeCount(); ++n) {
     const Vec3 r = e0.segment<3>(positionIndex(n)), rz = e0.segment<3>(coordinateIndex(n, NodalVector::r_z));
@@ -196,8 +210,9 @@ TEST(CurvedBenchmarks, HemisphereQuarterRespondsAlikeToItsOutwardAndInwardLoadsI
   Vec3 out = Vec3::Zero(), in = Vec3::Zero();
   RunOptions o;
   o.onOutput = [&](const State& s, const EnergyRow&) {
-    out = materialPosition(sc.model, s.e, sc.output.points.at(0).element, 0, 0, 0);
-    in = materialPosition(sc.model, s.e, sc.output.points.at(1).element, 1, 0, 0);
+    const TrackedPoint &pOut = sc.output.points.at(0), &pIn = sc.output.points.at(1);
+    out = materialPosition(sc.model, s.e, pOut.element, pOut.xi, pOut.eta, 0);
+    in = materialPosition(sc.model, s.e, pIn.element, pIn.xi, pIn.eta, 0);
   };
   const RunSummary sum = runScene(sc, o);
   ASSERT_TRUE(sum.ok()) << sum.message;

@@ -188,3 +188,47 @@ TEST(Study, PointLabelsAreTheSweptValuesOrTheCaseNumbers) {
   ASSERT_EQ(labels.size(), many.size());
   for (size_t i = 0; i < many.size(); ++i) EXPECT_EQ(labels[i], std::to_string(many[i].index));
 }
+
+// Paired keys ("mesh.nx+mesh.ny=8,16"): one sweep whose keys take each value together, so that a
+// square mesh is refined in step (n cases, not n²); each key refined by its own rule.
+TEST(Study, PairedKeysTakeEachValueTogether) {
+  const StudySweep s = parseSweep("mesh.nx+mesh.ny=4,8");
+  EXPECT_EQ(s.key, "mesh.nx+mesh.ny");
+  EXPECT_EQ(s.keys, (std::vector<std::string>{"mesh.nx", "mesh.ny"}));
+  EXPECT_EQ(s.values, (std::vector<std::string>{"4", "8"}));
+  EXPECT_EQ(parseSweep("analysis.dt=1e-3").keys, std::vector<std::string>{"analysis.dt"});
+  EXPECT_THROW(parseSweep("mesh.nx+=4,8"), SceneError);
+  EXPECT_THROW(parseSweep("+mesh.ny=4,8"), SceneError);
+  StudyPlan plan;
+  plan.scenePath = std::string(ANCF_SOURCE_DIR) + "/scenes/sze-hemisphere.json";  // loads and points by position
+  plan.sweeps = {parseSweep("element.formulation=paper,ans"), s};
+  const std::vector<StudyCase> cases = studyCases(plan);
+  ASSERT_EQ(cases.size(), 4u);
+  EXPECT_EQ(cases[3].values, (std::vector<std::string>{"ans", "8"}));
+  EXPECT_EQ(cases[3].overrides, (std::vector<std::string>{"element.formulation=ans", "mesh.nx=8", "mesh.ny=8"}));
+  EXPECT_EQ(studyPointLabels(plan, cases)[1], "formulation=paper nx+ny=8");
+  // The reference: both keys doubled; the formulation, a choice of method, at its first value.
+  EXPECT_EQ(autoReferenceOverrides(plan),
+            (std::vector<std::string>{"element.formulation=paper", "mesh.nx=16", "mesh.ny=16"}));
+  EXPECT_EQ(autoReferenceRefusal(plan), "");
+  // A key swept twice, once paired, is refused.
+  plan.sweeps = {s, parseSweep("mesh.ny=2,3")};
+  try {
+    studyCases(plan);
+    ADD_FAILURE() << "no SceneError";
+  } catch (const SceneError& e) { EXPECT_EQ(std::string(e.what()), "--sweep mesh.ny is given twice"); }
+  // A scene with a load on a node by its id is refused a mesh sweep, as one placed by element.
+  const std::string d = std::string(ANCF_BINARY_DIR) + "/test-out/study-paired";
+  std::filesystem::create_directories(d);
+  Json byNode = Json::parse(readTextFile(kSze));
+  byNode["loads"] = Json::parse(R"([{"kind": "point", "node": 1, "force": [0, 0, 1]}])");
+  std::ofstream(d + "/by-node.json", std::ios::trunc) << byNode.dump();
+  plan.scenePath = d + "/by-node.json";
+  plan.sweeps = {parseSweep("mesh.nx=8,16")};
+  try {
+    studyCases(plan);
+    ADD_FAILURE() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("by element or node index"), std::string::npos) << e.what();
+  }
+}

@@ -55,12 +55,12 @@ Refinement refinementOf(const std::string& key) {
   return {};
 }
 
-/// Settings that choose a method, not the problem: with the step refined, every value tends to
-/// the same answer, so the automatic reference may take any (the first).
+/// Settings that choose a method, not the problem: with the step (or the mesh) refined, every
+/// value tends to the same answer, so the automatic reference may take any (the first).
 bool choosesAMethod(const std::string& key) {
-  static const std::set<std::string> methods = {"analysis.kind",     "analysis.scheme",   "analysis.rho_inf",
-                                                "analysis.alpha",    "analysis.jacobian", "analysis.adaptive",
-                                                "analysis.inversion"};
+  static const std::set<std::string> methods = {"analysis.kind",      "analysis.scheme",    "analysis.rho_inf",
+                                                "analysis.alpha",     "analysis.jacobian",  "analysis.adaptive",
+                                                "analysis.inversion", "element.formulation"};
   return methods.count(key) > 0;
 }
 
@@ -72,6 +72,20 @@ bool isNumber(const std::string& s, double* v) {
   errno = 0;
   *v = std::strtod(s.c_str(), &end);
   return *end == '\0' && !(errno == ERANGE && std::abs(*v) > 1) && std::isfinite(*v);
+}
+
+/// The value of the automatic reference for one swept key: the finest of its values refined
+/// once more (refinementOf), or the first value where it has no order of fineness.
+std::string refinedValue(const std::string& key, const std::vector<std::string>& values) {
+  const Refinement r = refinementOf(key);
+  std::vector<double> v(values.size());
+  bool numeric = r.way != Refinement::Way::None;
+  for (size_t i = 0; i < v.size() && numeric; ++i) numeric = isNumber(values[i], &v[i]);
+  if (!numeric) return values.front();
+  if (r.way == Refinement::Way::Smaller) return Json(*std::min_element(v.begin(), v.end()) / r.factor).dump();
+  const double top = *std::max_element(v.begin(), v.end());
+  const double refined = std::min(r.step > 0 ? top + r.step : top * r.factor, r.limit);
+  return Json(static_cast<long long>(std::llround(refined))).dump();
 }
 
 /// A line without the carriage return of a CRLF line end.
@@ -88,29 +102,36 @@ std::string csvField(const std::string& s) {
 
 std::string number(double v, int digits) { return std::isfinite(v) ? formatNumber(v, digits) : std::string(); }
 
-/// Scene parts placed by element index (they do not follow a change of the mesh).
+/// Scene parts placed by element or node index (they do not follow a change of the mesh).
 bool placedByElementIndex(const Json& scene) {
   if (scene.contains("output") && scene["output"].contains("points"))
     for (const Json& p : scene["output"]["points"])
       if (p.contains("element")) return true;
   if (scene.contains("loads"))
     for (const Json& l : scene["loads"])
-      if (l.contains("element") || l.contains("elements")) return true;
+      if (l.contains("element") || l.contains("elements") || l.contains("node")) return true;
   return false;
 }
 
-/// A mesh sweep of a scene that places its tracked points or loads by element index would
-/// compare points that sit elsewhere on each mesh: refused, whatever the reference.
+bool changesTheMesh(const StudySweep& s) {
+  for (const std::string& k : s.keys)
+    if (k.rfind("mesh.", 0) == 0) return true;
+  return false;
+}
+
+/// A mesh sweep of a scene that places its tracked points or loads by element or node index
+/// would compare points that sit elsewhere on each mesh: refused, whatever the reference.
 void refuseMeshSweepOfElementIndexedScene(const StudyPlan& plan) {
   bool meshSwept = false;
-  for (const StudySweep& s : plan.sweeps) meshSwept = meshSwept || s.key.rfind("mesh.", 0) == 0;
+  for (const StudySweep& s : plan.sweeps) meshSwept = meshSwept || changesTheMesh(s);
   if (!meshSwept) return;
   const Json scene = parseJsonText(readTextFile(plan.scenePath), plan.scenePath);
   for (const StudySweep& s : plan.sweeps)
-    if (s.key.rfind("mesh.", 0) == 0 && placedByElementIndex(scene))
+    if (changesTheMesh(s) && placedByElementIndex(scene))
       throw SceneError("--sweep " + s.key + ": " + plan.scenePath +
-                       " places its tracked points or loads by element index, which would land elsewhere on "
-                       "another mesh; place them by position (output.points[].at, loads[].where) to sweep the mesh");
+                       " places its tracked points or loads by element or node index, which would land elsewhere "
+                       "on another mesh; place them by position (output.points[].at, loads[].at, loads[].where) to "
+                       "sweep the mesh");
 }
 
 }  // namespace
@@ -129,6 +150,13 @@ StudySweep parseSweep(const std::string& argument) {
     throw SceneError("--sweep expects KEY=V1,V2,..., got \"" + argument + "\"");
   StudySweep s;
   s.key = argument.substr(0, eq);
+  for (size_t start = 0;;) {  // the paired keys, split at '+' (no scene path holds one)
+    const size_t plus = s.key.find('+', start);
+    s.keys.push_back(s.key.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+    if (s.keys.back().empty()) throw SceneError("--sweep " + s.key + ": an empty key in \"" + argument + "\"");
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
   // Split at the commas outside brackets and quotes (a value may be a JSON array).
   std::string cur;
   int depth = 0;
@@ -157,7 +185,8 @@ std::vector<StudyCase> studyCases(const StudyPlan& plan) {
   refuseMeshSweepOfElementIndexedScene(plan);
   std::set<std::string> keys;
   for (const StudySweep& s : plan.sweeps)
-    if (!keys.insert(s.key).second) throw SceneError("--sweep " + s.key + " is given twice");
+    for (const std::string& k : s.keys)
+      if (!keys.insert(k).second) throw SceneError("--sweep " + k + " is given twice");
   std::vector<StudyCase> cases(1);
   for (const StudySweep& s : plan.sweeps) {
     std::vector<StudyCase> next;
@@ -175,7 +204,7 @@ std::vector<StudyCase> studyCases(const StudyPlan& plan) {
     c.overrides = plan.sets;
     std::string label;
     for (size_t k = 0; k < plan.sweeps.size(); ++k) {
-      c.overrides.push_back(plan.sweeps[k].key + "=" + c.values[k]);
+      for (const std::string& key : plan.sweeps[k].keys) c.overrides.push_back(key + "=" + c.values[k]);
       label += (k ? ", " : "") + plan.sweeps[k].key + "=" + c.values[k];
     }
     try {
@@ -190,38 +219,24 @@ std::vector<StudyCase> studyCases(const StudyPlan& plan) {
 std::vector<std::string> autoReferenceOverrides(const StudyPlan& plan) {
   refuseMeshSweepOfElementIndexedScene(plan);
   std::vector<std::string> out = plan.sets;
-  for (const StudySweep& s : plan.sweeps) {
-    const Refinement r = refinementOf(s.key);
-    std::vector<double> v(s.values.size());
-    bool numeric = r.way != Refinement::Way::None;
-    for (size_t i = 0; i < v.size() && numeric; ++i) numeric = isNumber(s.values[i], &v[i]);
-    std::string value = s.values.front();
-    if (numeric) {
-      if (r.way == Refinement::Way::Smaller) {
-        value = Json(*std::min_element(v.begin(), v.end()) / r.factor).dump();
-      } else {
-        const double top = *std::max_element(v.begin(), v.end());
-        const double refined = std::min(r.step > 0 ? top + r.step : top * r.factor, r.limit);
-        value = Json(static_cast<long long>(std::llround(refined))).dump();
-      }
-    }
-    out.push_back(s.key + "=" + value);
-  }
+  for (const StudySweep& s : plan.sweeps)
+    for (const std::string& key : s.keys) out.push_back(key + "=" + refinedValue(key, s.values));
   return out;
 }
 
 std::string autoReferenceRefusal(const StudyPlan& plan) {
-  for (const StudySweep& s : plan.sweeps) {
-    if (s.values.size() < 2 || choosesAMethod(s.key)) continue;
-    const Refinement r = refinementOf(s.key);
-    bool numeric = r.way != Refinement::Way::None;
-    double v = 0;
-    for (const std::string& value : s.values) numeric = numeric && isNumber(value, &v);
-    if (!numeric)
-      return "--sweep " + s.key +
-             " changes the problem, not its resolution: no value of it is finer than another, "
-             "so there is no reference to refine; give --reference FILE (a points.csv) to compare the cases";
-  }
+  for (const StudySweep& s : plan.sweeps)
+    for (const std::string& key : s.keys) {
+      if (s.values.size() < 2 || choosesAMethod(key)) continue;
+      const Refinement r = refinementOf(key);
+      bool numeric = r.way != Refinement::Way::None;
+      double v = 0;
+      for (const std::string& value : s.values) numeric = numeric && isNumber(value, &v);
+      if (!numeric)
+        return "--sweep " + key +
+               " changes the problem, not its resolution: no value of it is finer than another, "
+               "so there is no reference to refine; give --reference FILE (a points.csv) to compare the cases";
+    }
   return "";
 }
 
@@ -382,8 +397,10 @@ std::vector<std::string> studyPointLabels(const StudyPlan& plan, const std::vect
     }
     std::string label;
     for (size_t k = 0; k < plan.sweeps.size() && k < c.values.size(); ++k) {
-      const std::string& key = plan.sweeps[k].key;
-      label += (k ? " " : "") + key.substr(key.find_last_of('.') + 1) + "=" + c.values[k];
+      label += k ? " " : "";
+      for (size_t i = 0; i < plan.sweeps[k].keys.size(); ++i)
+        label += (i ? "+" : "") + lastComponent(plan.sweeps[k].keys[i]);
+      label += "=" + c.values[k];
     }
     labels.push_back(label);
   }

@@ -21,13 +21,16 @@ namespace ancf {
 /// cannot be opened.
 std::string readTextFile(const std::string& path);
 
-/// One swept setting: a scene path and its values (as --set would read them).
+/// One swept setting: a scene path and its values (as --set would read them), or several paths
+/// that take the same value together ("mesh.nx+mesh.ny": a square mesh refined in step).
 struct StudySweep {
-  std::string key;
+  std::string key;                ///< as given: one path, or the paths joined by '+'
+  std::vector<std::string> keys;  ///< the scene paths each case sets to its value
   std::vector<std::string> values;
 };
 
-/// "KEY=V1,V2,…"; throws SceneError naming the argument where it is malformed.
+/// "KEY=V1,V2,…" or "KEY1+KEY2+…=V1,V2,…" (the keys paired: every case gives each of them the
+/// same value); throws SceneError naming the argument where it is malformed.
 StudySweep parseSweep(const std::string& argument);
 
 struct StudyPlan {
@@ -55,17 +58,18 @@ struct StudyCase {
   static StudyCase fromJson(const Json& j);
 };
 
-/// The cases of the plan (cartesian product, the first sweep varying slowest), each one
-/// loaded and validated: a case that the rules refuse throws SceneError naming the case, and
-/// so does a mesh sweep of a scene placed by element index (see autoReferenceOverrides).
+/// The cases of the plan (cartesian product of the sweeps, the first varying slowest; the
+/// paired keys of one sweep move together), each one loaded and validated: a case that the
+/// rules refuse throws SceneError naming the case, and so does a scene path swept twice or a
+/// mesh sweep of a scene placed by element or node index (see autoReferenceOverrides).
 std::vector<StudyCase> studyCases(const StudyPlan& plan);
 
 /// The overrides of the automatic reference: every swept setting at its finest value, refined
 /// once more (dt, dt_max, error_tol halved or divided by 10; mesh counts doubled; quadrature
 /// orders one more, within their ranges; a setting without an order of fineness (a scheme, a
-/// Jacobian policy) at its first value). Throws SceneError for a sweep that changes the mesh
-/// of a scene whose tracked points or loads are placed by element index (they would land
-/// elsewhere on the new mesh).
+/// Jacobian policy) at its first value); each key of a paired sweep by its own rule. Throws
+/// SceneError for a sweep that changes the mesh of a scene whose tracked points or loads are
+/// placed by element or node index (they would land elsewhere on the new mesh).
 std::vector<std::string> autoReferenceOverrides(const StudyPlan& plan);
 
 /// Empty where the automatic reference is sound; otherwise the sentence why it is not: a
@@ -104,8 +108,8 @@ void compareWithReference(StudyCase& c, const PointHistory& run, const PointHist
 void markPareto(std::vector<StudyCase>& cases);
 
 /// The label of each case's point in study.png: its swept values ("dt=1e-3 in_plane=4", each
-/// key by its last name) where there are at most kStudyValueLabels cases, otherwise its case
-/// number as in study.csv ("3").
+/// key by its last name, paired keys joined by '+': "nx+ny=16") where there are at most kStudyValueLabels cases,
+/// otherwise its case number as in study.csv ("3").
 std::vector<std::string> studyPointLabels(const StudyPlan& plan, const std::vector<StudyCase>& cases);
 constexpr size_t kStudyValueLabels = 12;
 

@@ -309,12 +309,26 @@ std::vector<PrescribedCoordinate> readConstraints(const Json& j, const Mesh& mes
   return prescribed;
 }
 
-/// loads[i] of kind `point`: at a node (the corner of the first element that has it) or at
+/// loads[i] of kind `point`: at a node (the corner of the first element that has it), at a
+/// reference position of the mid-surface (`at`, found as output.points[].at is), or at
 /// (element, xi, eta). False where the load cannot be placed.
 bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Load& load, std::vector<SceneIssue>& issues) {
   const int ne = mesh.elementCount();
   load.kind = Load::Kind::Point;
   load.vector = vec3(l["force"]);
+  if (l.contains("at")) {
+    if (l.contains("node") || l.contains("element") || l.contains("xi") || l.contains("eta"))
+      issues.push_back({path, "give either \"at\", \"node\" or \"element\", \"xi\" and \"eta\", not two of them"});
+    const auto found = locateOnMidSurface(mesh, vec3(l["at"]), 1e-6 * mesh.lengthScale());
+    if (!found) {
+      issues.push_back({path + ".at", "no element's reference mid-surface passes through " + l["at"].dump()});
+      return false;
+    }
+    load.element = found->element;
+    load.xi = found->xi;
+    load.eta = found->eta;
+    return true;
+  }
   if (l.contains("node")) {
     if (l.contains("element") || l.contains("xi") || l.contains("eta"))
       issues.push_back({path, "give either \"node\" or \"element\", \"xi\" and \"eta\", not both"});
@@ -334,7 +348,7 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
   }
   if (!l.contains("element")) {
     issues.push_back(
-        {path + ".element", "required key is missing (give \"element\", \"xi\" and \"eta\", or \"node\")"});
+        {path + ".element", "required key is missing (give \"element\", \"xi\" and \"eta\", \"node\", or \"at\")"});
     return false;
   }
   load.element = l["element"];

@@ -544,6 +544,13 @@ std::vector<SpecRule> loadRules() {
             .min = 0,
             .when = {"point"},
             .doc = "Node that `point` acts on, instead of element, xi, eta."},
+           {.path = "loads[].at",
+            .type = T::NumberArray,
+            .length = 3,
+            .when = {"point"},
+            .doc = "Reference position [x, y, z] on the mid-surface [m] that `point` acts at, instead of node or "
+                   "element, xi, eta: the load stays where it is when the mesh changes (found as output.points[].at "
+                   "is, within 1e-6 of the element size)."},
            {.path = "loads[].edge",
             .type = T::String,
             .choices = namesOf(kEdgeNames),
