@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "Locate.hpp"
 #include "Names.hpp"
 
 namespace ancf {
@@ -61,6 +62,18 @@ Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
     // Loads and tracked points placed by position are placed on the old reference: by element.
     Json loads = Json::array();
     for (const Json& l : j["loads"]) {
+      if (l.contains("at")) {  // a point load: the material point it acts at on the old reference
+        Json placed = l;
+        const Vec3 X(l["at"][0].get<double>(), l["at"][1].get<double>(), l["at"][2].get<double>());
+        if (const auto found = locateOnMidSurface(mesh, X, 1e-6 * mesh.lengthScale())) {
+          placed.erase("at");
+          placed["element"] = found->element;
+          placed["xi"] = found->xi;
+          placed["eta"] = found->eta;
+        }
+        loads.push_back(placed);
+        continue;
+      }
       if (!l.contains("where")) {
         loads.push_back(l);
         continue;

@@ -15,7 +15,8 @@ enum class ShapeAs {
 
 /// The scene's JSON (as loaded, defaults filled) with coordinates e (12 per node) as its initial
 /// state or as its new reference. For Reference, constraints that select nodes by reference
-/// position ("where") are given their nodes by id instead (the positions move), and initial
+/// position ("where") are given their nodes by id instead (the positions move), loads and tracked
+/// points placed by position (`where`, `at`) their elements (and xi, eta, or edges), and initial
 /// coordinates are dropped (initial velocities stay). Throws std::invalid_argument where e does
 /// not have 12 numbers per node or holds a NaN or Inf.
 Json sceneWithShape(const Scene& scene, const VecX& e, ShapeAs as);
