@@ -2,7 +2,8 @@
 // cantilever whose tip is moved a little against beam theory's 3 E I / L³, the reaction where a
 // node is held at the loaded equilibrium against the load itself, the equilibrium against a
 // static run of the same scene with the node's motion prescribed there, continuation for a large
-// move, a stop that interrupts a solve, and modified Newton against full Newton.
+// move, a stop that interrupts a solve, modified Newton against full Newton, and the tangent
+// predictor against Newton from the node alone moved.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -179,6 +180,36 @@ TEST(StaticDrag, ModifiedNewtonReachesFullNewtonsEquilibriaWithFewerTangents) {
     EXPECT_LT((modified.reaction() - full.reaction()).norm(), 1e-6 * full.reaction().norm()) << k;
   }
   EXPECT_LT(2 * tangentsModified, tangentsFull) << tangentsModified << " against " << tangentsFull;
+}
+
+TEST(StaticDrag, TheTangentPredictorReachesTheSameEquilibriaWithFewerTangents) {
+  // The centre of the clamped 8 × 8 plate moved as a fast mouse does (up to 5 cm a move, 0.4 of
+  // an element side, four times the plate's thickness): Newton from the last equilibrium plus
+  // its linear response to the move, against Newton from the last equilibrium with the node
+  // alone moved. The same equilibria at the scene's tolerance, and at the moving tolerance the
+  // predictor takes fewer tangents.
+  const Scene sc = clampedPlate(8, {"loads[0].pressure=0.5"});
+  const VecX star = finalState(sc);
+  StaticDrag tangent(sc.model, star, 40), node(sc.model, star, 40), movingT(sc.model, star, 40),
+      movingN(sc.model, star, 40);
+  node.setPredictor(StaticDrag::Predictor::Node);
+  movingN.setPredictor(StaticDrag::Predictor::Node);
+  const Vec3 p0 = star.segment<3>(positionIndex(40));
+  int tangentsT = 0, tangentsN = 0;
+  double largest = 0;  // |R| is about 0 where the node is back at p0
+  for (int k = 1; k <= 7; ++k) {
+    const double move = 0.1;
+    const Vec3 target = p0 + Vec3(0, 0, move * std::sin(2 * M_PI * k / 12));
+    tangent.moveTo(target);
+    node.moveTo(target);
+    EXPECT_LT((tangent.equilibrium() - node.equilibrium()).lpNorm<Eigen::Infinity>(), 1e-9 * move) << k;
+    largest = std::max(largest, node.reaction().norm());
+    EXPECT_LT((tangent.reaction() - node.reaction()).norm(), 1e-6 * largest) << k;
+    tangentsT += movingT.moveTo(target, nullptr, 1e-6).tangents;
+    tangentsN += movingN.moveTo(target, nullptr, 1e-6).tangents;
+    EXPECT_LT((movingT.equilibrium() - tangent.equilibrium()).lpNorm<Eigen::Infinity>(), 1e-5 * move) << k;
+  }
+  EXPECT_LT(tangentsT, tangentsN) << tangentsT << " against " << tangentsN;
 }
 
 TEST(StaticDrag, AFixedNodeIsRefused) {

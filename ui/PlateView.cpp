@@ -177,7 +177,7 @@ bool PlateView::renderNow() {
   const auto t1 = std::chrono::steady_clock::now();
   if (unpaintedFrameAt_) {
     const double l = std::chrono::duration<double>(t1 - *unpaintedFrameAt_).count();
-    if (drag_.valid() && stats_.lastSampling == dragSampling_) adaptDragSampling(l);
+    if ((drag_.valid() || liveDrag_) && stats_.lastSampling == dragSampling_) adaptDragSampling(l);
     ++stats_.latency.frames;
     stats_.latency.sum += l;
     stats_.latency.max = std::max(stats_.latency.max, l);
@@ -250,7 +250,15 @@ void PlateView::showState(const VecX& e, double t) {
   t_ = t;
   if (follow_ && !editable_) pipe_->centreCameraOn(drawnState());
   placeOverlays();
-  requestFrame(fullSampling_);
+  requestFrame(liveDrag_ ? dragSampling_ : fullSampling_);
+  requestRender();
+}
+
+void PlateView::setLiveDrag(bool on) {
+  if (on == liveDrag_) return;
+  liveDrag_ = on;
+  if (on) return;
+  requestFrame(fullSampling_);  // in full now
   requestRender();
 }
 
@@ -315,6 +323,7 @@ void PlateView::takeFrame() {
   pipe_->show(*r->frame, false);                // the arrows follow e_, which may be newer than the frame
   pipe_->setArrows(drawnState());
   stats_.lastSampleSeconds = r->seconds;
+  stats_.sampleSecondsTotal += r->seconds;
   stats_.lastSampling = r->sampling;
   unpaintedFrameAt_ = r->requestedAt;
   ++stats_.framesShown;

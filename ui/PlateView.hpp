@@ -52,6 +52,11 @@ class PlateView : public QWidget {
   /// Show coordinates e at time t: handles and arrows at once, the surface when the worker has
   /// sampled it (in full).
   void showState(const VecX& e, double t);
+  /// A tool drives the shape shown (the static drag, the pull): while on, showState samples at
+  /// dragSampling() (adapted to the frames' latency as a handle drag is); off, the shape shown
+  /// is sampled in full again.
+  void setLiveDrag(bool on);
+  bool liveDrag() const { return liveDrag_; }
   /// The same, sampled here and now (exports, tests).
   void showStateNow(const VecX& e, double t);
   /// Draw the rigid bodies and joints of a multibody scene (render::BodyMarks; nothing for a
@@ -148,12 +153,13 @@ class PlateView : public QWidget {
   };
   /// What the benchmarks read (bench_gui): the view's telemetry in one value.
   struct Stats {
-    double lastSampleSeconds = 0;  ///< sampling time of the last frame shown [s]
-    int lastSampling = 0;          ///< its samples per element edge
-    long framesShown = 0;          ///< recolored frames shown
-    double lastPaintSeconds = 0;   ///< the last VTK render, without the swap [s]
-    double paintSecondsTotal = 0;  ///< every render so far [s]
-    long paints = 0;               ///< frames drawn
+    double lastSampleSeconds = 0;   ///< sampling time of the last frame shown [s]
+    double sampleSecondsTotal = 0;  ///< the sampling time of every frame shown so far [s]
+    int lastSampling = 0;           ///< its samples per element edge
+    long framesShown = 0;           ///< recolored frames shown
+    double lastPaintSeconds = 0;    ///< the last VTK render, without the swap [s]
+    double paintSecondsTotal = 0;   ///< every render so far [s]
+    long paints = 0;                ///< frames drawn
     Latency latency;
   };
   const Stats& stats() const { return stats_; }
@@ -213,6 +219,7 @@ class PlateView : public QWidget {
   void placeOverlays();
   bool editable_ = true;
   bool follow_ = false;
+  bool liveDrag_ = false;
   int markedElement_ = -1;
   void placeMarker();
   VecX bodies_;  ///< the bodies' coordinates drawn (empty: no bodies)

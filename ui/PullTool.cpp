@@ -138,6 +138,7 @@ bool PullTool::mouse(int phase, double x, double y, bool ctrl, bool leftButton) 
                      .arg(k.damping, 0, 'g', 4)
                      .arg(k.grabbedMass, 0, 'g', 4));
     if (!band_) band_ = std::make_unique<PullBand>(v->pipeline().renderer());
+    v->setLiveDrag(true);  // the run's frames at the drag's sampling while pulling
     timer_.start();
     refresh();
     return true;
@@ -151,6 +152,7 @@ bool PullTool::mouse(int phase, double x, double y, bool ctrl, bool leftButton) 
   if (const std::optional<PullRequest> r = gesture_->release()) worker_.postPull(*r);
   timer_.stop();
   if (band_) band_->show(false);
+  v->setLiveDrag(false);
   emit message("pull released");
   v->requestRender();
   return true;

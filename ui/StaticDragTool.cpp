@@ -87,6 +87,7 @@ bool StaticDragTool::mouse(int phase, double x, double y, bool leftButton, bool 
     shown_ = nullptr;
     largestReaction_ = 0;
     worker_.begin(model_, e, node_, held_);
+    v->setLiveDrag(true);  // the equilibria drawn at the drag's sampling, in full at the end
     timer_.start();
     emit message(QString("dragging %1: the equilibrium follows (Shift on release or Esc: spring back)")
                      .arg(QString::fromStdString(nodeName(model_, node_))));
@@ -146,6 +147,7 @@ void StaticDragTool::finish() {
   take();  // the newest (the worker is idle: it is the last)
   timer_.stop();
   worker_.end();
+  if (PlateView* v = view_.data()) v->setLiveDrag(false);
   hideReaction();
   const int node = node_;
   node_ = -1;
@@ -164,6 +166,7 @@ void StaticDragTool::cancel() {
   if (!dragging()) return;
   timer_.stop();
   worker_.end();
+  if (PlateView* v = view_.data()) v->setLiveDrag(false);
   hideReaction();
   node_ = -1;
   releasing_ = false;

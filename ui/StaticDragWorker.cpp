@@ -3,6 +3,11 @@
 
 #include <algorithm>
 #include <chrono>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "CpuTime.hpp"
 
 namespace ancf::ui {
 
@@ -22,6 +27,10 @@ void StaticDragWorker::begin(const Model& m, const VecX& equilibrium, int node, 
   ending_ = false;
   reached_ = 0;
   superseded_ = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_ = {};
+  }
   latest_.store(nullptr);
   thread_ =
       std::thread([this, &m, equilibrium, node, held = std::move(held), st] { loop(m, equilibrium, node, held, st); });
@@ -49,6 +58,11 @@ void StaticDragWorker::end() {
   done_.notify_all();
 }
 
+StaticDragWorker::Stats StaticDragWorker::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
 bool StaticDragWorker::idle() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return solvedSerial_ >= targetSerial_ || !thread_.joinable();
@@ -61,7 +75,7 @@ bool StaticDragWorker::waitIdle(double timeoutSeconds) const {
 }
 
 void StaticDragWorker::publish(const StaticDrag& d, const Vec3& target, bool reached, const StaticDrag::Report& rep,
-                               const std::string& error) {
+                               const std::string& error, double cpuSeconds) {
   auto s = std::make_shared<DragSolution>();
   s->serial = ++serial_;
   s->e = d.equilibrium();
@@ -72,10 +86,16 @@ void StaticDragWorker::publish(const StaticDrag& d, const Vec3& target, bool rea
   s->reached = reached;
   s->report = rep;
   s->error = error;
+  s->cpuSeconds = cpuSeconds;
   latest_.store(std::move(s));
 }
 
 void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vector<HeldNode> held, StaticSettings st) {
+#ifdef _OPENMP
+  // One thread for the element loops: the view's sampling and llvmpipe's rendering need the
+  // other core of a small machine while the solver runs (the bits do not depend on it).
+  omp_set_num_threads(kSolverThreads);
+#endif
   std::unique_ptr<StaticDrag> drag;
   std::string failure;
   try {
@@ -93,6 +113,19 @@ void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vec
       supersede_ = false;  // a target given from here on redirects this solve
     }
     bool answered = true;
+    const double cpu0 = threadCpuSeconds();
+    const StaticDrag::Report work0 = drag ? drag->totals() : StaticDrag::Report{};
+    auto spent = [&] {  // this solve's CPU time, into the drag's stats
+      const double cpu = threadCpuSeconds() - cpu0;
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++stats_.solves;
+      stats_.cpuSeconds += cpu;
+      StaticDrag::Report w = drag->totals();
+      w.substeps -= work0.substeps, w.newtonIterations -= work0.newtonIterations, w.tangents -= work0.tangents;
+      w.halvings -= work0.halvings, w.assemblies -= work0.assemblies;
+      stats_.work += w;
+      return cpu;
+    };
     if (drag) {
       try {
         StaticDrag::Report rep =
@@ -113,12 +146,12 @@ void StaticDragWorker::loop(const Model& m, VecX equilibrium, int node, std::vec
           } catch (const StopRequested&) { supersede_ = false; }
         }
         ++reached_;
-        publish(*drag, target, true, rep, "");
+        publish(*drag, target, true, rep, "", spent());
       } catch (const StopRequested&) {
         ++superseded_;
         answered = false;
-        publish(*drag, target, false, {}, "");  // the substeps reached on the way
-      } catch (const std::exception& e) { publish(*drag, target, false, {}, e.what()); }
+        publish(*drag, target, false, {}, "", spent());  // the substeps reached on the way
+      } catch (const std::exception& e) { publish(*drag, target, false, {}, e.what(), spent()); }
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);

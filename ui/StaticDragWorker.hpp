@@ -34,6 +34,7 @@ struct DragSolution {
   Vec3 reaction = Vec3::Zero();  ///< R = Q_k − Q_e on the node's r [N] (StaticDrag::reaction)
   bool reached = false;          ///< e is the equilibrium at target (not a substep on the way)
   StaticDrag::Report report;     ///< of the solve that reached it
+  double cpuSeconds = 0;         ///< the solver thread's CPU time for that solve [s]
   std::string error;             ///< where the solve failed: why (e is then the last equilibrium)
 };
 
@@ -41,6 +42,8 @@ class StaticDragWorker {
  public:
   /// The relative residual each target is first solved to.
   static constexpr double kMovingTolerance = 1e-6;
+  /// OpenMP threads of the solver's element loops.
+  static constexpr int kSolverThreads = 1;
   StaticDragWorker() = default;
   ~StaticDragWorker();
   StaticDragWorker(const StaticDragWorker&) = delete;
@@ -60,6 +63,13 @@ class StaticDragWorker {
   long reached() const { return reached_.load(); }
   /// Solves stopped by a newer target.
   long superseded() const { return superseded_.load(); }
+  /// The work of this drag's solves so far, stopped ones too (bench_gui reads it).
+  struct Stats {
+    long solves = 0;          ///< solves begun (a target each, and the polish of one)
+    double cpuSeconds = 0;    ///< the solver thread's CPU time in them [s]
+    StaticDrag::Report work;  ///< their Newton iterations, tangents, substeps, force assemblies
+  };
+  Stats stats() const;
   /// True once the newest target's equilibrium is published (or its solve failed).
   bool idle() const;
   /// Wait until idle() (true) or timeoutSeconds passed (false).
@@ -68,7 +78,7 @@ class StaticDragWorker {
  private:
   void loop(const Model& m, VecX equilibrium, int node, std::vector<HeldNode> held, StaticSettings st);
   void publish(const StaticDrag& d, const Vec3& target, bool reached, const StaticDrag::Report& rep,
-               const std::string& error);
+               const std::string& error, double cpuSeconds);
   std::thread thread_;
   mutable std::mutex mutex_;  ///< the target handshake only; never held while computing
   mutable std::condition_variable wake_, done_;
@@ -80,6 +90,7 @@ class StaticDragWorker {
   std::atomic<bool> ending_{false};     ///< end(): stops the running solve within a Newton iteration
   std::atomic<long> reached_{0}, superseded_{0};
   long serial_ = 0;  ///< worker thread only
+  Stats stats_;      ///< guarded by mutex_
   SharedSlot<const DragSolution> latest_;
 };
 

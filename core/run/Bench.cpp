@@ -10,6 +10,7 @@
 #include <thread>
 #include <time.h>
 
+#include "CpuTime.hpp"
 #include "Integrators.hpp"
 #include "LinearSolver.hpp"
 #include "Scene.hpp"
@@ -67,9 +68,7 @@ enum class Clock { ThreadCpu, Wall };
 double clockSeconds(Clock c) {
   if (c == Clock::Wall)
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  return threadCpuSeconds();
 }
 
 /// Seconds of one call of f: loops of reps calls, reps grown until a loop takes a third of the

@@ -95,6 +95,7 @@ bool StaticDrag::modifiedNewton(State& trial, AssemblyResult& forces, Report& re
   bool freshStep = false;  // the last step was taken with a tangent of this solve's previous iterate
   try {
     assemble(*model_, *pattern_, trial.e, req, forces);
+    ++rep.assemblies;
     for (int it = 0; it <= st_.newton.maxIterations; ++it) {
       throwIfStopRequested(st_.newton.stop);
       const double rn = residual_->free(forces, rf), rel = rn / residual_->scale(forces);
@@ -121,20 +122,47 @@ bool StaticDrag::modifiedNewton(State& trial, AssemblyResult& forces, Report& re
       model_->addFree(trial.e, dx);
       ++rep.newtonIterations;
       assemble(*model_, *pattern_, trial.e, req, forces);
+      ++rep.assemblies;
     }
   } catch (const NumericalError&) {}  // inverted or not finite: the step was too long
   return false;
 }
 
-bool StaticDrag::solveAt(const Vec3& p, Report& rep, double tol) {
+State StaticDrag::predict(const Vec3& p, Report& rep) {
   State start = state_;
-  for (int c = 0; c < 3; ++c)
-    if (free_[c]) start.e[positionIndex(node_, c)] = p[c];
+  auto placeNode = [&](VecX& e, const Vec3& at) {
+    for (int c = 0; c < 3; ++c)
+      if (free_[c]) e[positionIndex(node_, c)] = at[c];
+  };
+  placeNode(start.e, p);
+  const Vec3 dp = p - position();
+  if (predictor_ == Predictor::Node || dp.norm() == 0 || !modified_) return start;
+  // The linear response of the free coordinates to the move dp of the node:
+  //   r(e + Δe, p + dp) ≈ r + K Δe + (∂r/∂p) dp = 0,  Δe = −K⁻¹ (r + (∂r/∂p) dp),
+  // with (∂r/∂p) dp by a forward difference over a move of 1e-4 of maxStep (the residual is
+  // smooth there: its roundoff, relative 1e-16, is far below), K the kept tangent.
+  try {
+    if (!factorized_ && !factorizeAt(state_.e, rep)) return start;
+    const double h = std::min(1.0, 1e-4 * maxStep_ / dp.norm());
+    VecX probe = state_.e, r0, r1;
+    placeNode(probe, position() + h * dp);
+    assemble(*model_, *pattern_, probe, equilibriumRequest(), iterate_);
+    ++rep.assemblies;
+    residual_->free(forces_, r0);
+    residual_->free(iterate_, r1);
+    const VecX dx = solver_->solve(-(r0 + (r1 - r0) / h));
+    if (dx.allFinite()) model_->addFree(start.e, dx);
+  } catch (const NumericalError&) {}  // the probe inverted an element: no prediction
+  return start;
+}
+
+bool StaticDrag::solveAt(const Vec3& p, Report& rep, double tol) {
+  State start = predict(p, rep);
   State trial = start;
   AssemblyResult& forces = iterate_;  // kept: its kernels' scratch and its thread governor
   bool ok = modified_ && modifiedNewton(trial, forces, rep, tol);
   if (!ok) {  // full Newton with its line search, from the start again
-    trial = std::move(start);
+    trial = start;
     StaticSettings st = st_;
     st.newton.tolerance = tol;
     StepReport step;
@@ -151,10 +179,25 @@ bool StaticDrag::solveAt(const Vec3& p, Report& rep, double tol) {
   return true;
 }
 
+StaticDrag::Report& StaticDrag::Report::operator+=(const Report& o) {
+  substeps += o.substeps;
+  newtonIterations += o.newtonIterations;
+  tangents += o.tangents;
+  halvings += o.halvings;
+  assemblies += o.assemblies;
+  residual = o.residual;
+  return *this;
+}
+
 StaticDrag::Report StaticDrag::moveTo(const Vec3& target, StopFlag stop, double tolerance, StopFlag redirect) {
   st_.newton.stop = stop;
   const double tol = tolerance > 0 ? std::max(tolerance, st_.newton.tolerance) : st_.newton.tolerance;
   Report rep;
+  struct AddToTotals {  // also where a stop or a failure leaves by an exception
+    Report& rep;
+    Report& totals;
+    ~AddToTotals() { totals += rep; }
+  } addToTotals{rep, totals_};
   Vec3 to = position();
   for (int c = 0; c < 3; ++c)
     if (free_[c]) to[c] = target[c];

@@ -51,7 +51,10 @@ class StaticDrag {
     int newtonIterations = 0;  ///< over all substeps and failed tries
     int tangents = 0;          ///< tangents assembled and factorized (modified and full Newton)
     int halvings = 0;          ///< substeps halved because Newton did not converge
+    int assemblies = 0;        ///< force assemblies (residual evaluations; a tangent's not counted)
     double residual = 0;       ///< relative residual at the equilibrium reached
+    /// Add another's counts (the residual: the other's).
+    Report& operator+=(const Report& o);
   };
   /// Prescribe the node's position `target` [m] (fixed components keep their values) and
   /// re-solve from the last equilibrium. Throws StopRequested where stop is set (checked before
@@ -74,6 +77,8 @@ class StaticDrag {
   /// R = Q_k − Q_e on the node's r at the last equilibrium [N]: the force that holds the node
   /// there (zero where the node sits where the loads alone would put it).
   Vec3 reaction() const;
+  /// The counts of every moveTo so far, also of those stopped or failed (their work spent).
+  const Report& totals() const { return totals_; }
   /// The model with the node's (and the held nodes') r prescribed.
   const Model& model() const { return *model_; }
   /// Largest distance [m] the prescribed point moves in one substep: half the largest element side.
@@ -81,6 +86,12 @@ class StaticDrag {
   /// Off: every equilibrium by full Newton (a tangent and a factorization per iteration), for
   /// comparisons (bench_solve).
   void setModifiedNewton(bool on) { modified_ = on; }
+  /// Where Newton starts from for a new position of the node.
+  enum class Predictor {
+    Node,     ///< the last equilibrium with the node alone moved there (a spike in the plate)
+    Tangent,  ///< the last equilibrium plus its linear response to the move (Euler predictor)
+  };
+  void setPredictor(Predictor p) { predictor_ = p; }
   /// Modified Newton contracts the residual at least this much per iteration with a kept tangent.
   static constexpr double kContraction = 0.5;
   /// It stops at this fraction of the tolerance (or at the tolerance where it stops contracting).
@@ -91,6 +102,9 @@ class StaticDrag {
 
  private:
   bool solveAt(const Vec3& p, Report& rep, double tol);
+  /// The start of Newton for the node at p (its prescribed coordinates set to p): the last
+  /// equilibrium, and with Predictor::Tangent its linear response to the move.
+  State predict(const Vec3& p, Report& rep);
   /// Modified Newton from trial to the relative residual tol (forces: those at its end); false
   /// where it fails.
   bool modifiedNewton(State& trial, AssemblyResult& forces, Report& rep, double tol);
@@ -107,7 +121,9 @@ class StaticDrag {
   std::unique_ptr<SystemPattern> pattern_;
   std::unique_ptr<LinearSolver> solver_;
   std::unique_ptr<StaticResidual> residual_;
+  Report totals_;
   bool modified_ = true;
+  Predictor predictor_ = Predictor::Tangent;
   bool factorized_ = false;  ///< solver_ holds the factors of a tangent of this model
   AssemblyResult tangent_;   ///< the last tangent's assembly (its matrix kept between solves)
   AssemblyResult forces_;    ///< at the last equilibrium

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "CpuTime.hpp"
 #include "Format.hpp"
 #include "MainWindow.hpp"
 #include "PullTool.hpp"
@@ -195,6 +196,7 @@ int benchStaticDrag(const std::string& path, int n) {
   }
   const int node = (n + 1) * (n + 1) / 2;  // the centre
   const QPointF centre = v->handleScreenPosition(node, 0);
+  const Vec3 anchor = v->state().segment<3>(positionIndex(node));
   QTest::keyPress(v, Qt::Key_Z);
   send(v, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
   int k = 0;
@@ -210,11 +212,16 @@ int benchStaticDrag(const std::string& path, int n) {
     }
   });
   const long shown0 = tool->equilibriaShown();
+  const ui::PlateView::Stats view0 = v->stats();
+  const double ui0 = threadCpuSeconds(), process0 = processCpuSeconds();
   const auto t0 = Clock::now();
   mouse.start(8);
   QTest::qWait(4000);
   mouse.stop();
   const double s = seconds(t0, Clock::now());
+  const double uiCpu = threadCpuSeconds() - ui0, processCpu = processCpuSeconds() - process0;
+  const ui::PlateView::Stats view1 = v->stats();
+  const ui::StaticDragWorker::Stats work = tool->worker().stats();
   const long reached = tool->worker().reached(), superseded = tool->worker().superseded();
   const long shown = tool->equilibriaShown() - shown0;
   send(v, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
@@ -226,6 +233,23 @@ int benchStaticDrag(const std::string& path, int n) {
             << shown / s << " shown per second, " << (lastSerial ? double(iterations) / std::max(1L, reached) : 0)
             << " Newton iterations and " << (lastSerial ? double(tangents) / std::max(1L, reached) : 0)
             << " tangents per equilibrium\n";
+  // Where the time goes, in CPU time (what a loaded machine does not change much).
+  const double solves = std::max(1L, work.solves);
+  const long paints = view1.paints - view0.paints, frames = view1.framesShown - view0.framesShown;
+  std::cout << "  solver thread: " << work.solves << " solves, " << 1e3 * work.cpuSeconds / solves
+            << " ms CPU per solve; per solve " << work.work.substeps / solves << " substeps, "
+            << work.work.newtonIterations / solves << " Newton iterations, " << work.work.tangents / solves
+            << " tangents, " << work.work.assemblies / solves << " force assemblies, " << work.work.halvings / solves
+            << " halvings; the mouse's 60 pixels move the node by "
+            << (ui::dragAlongAxis(v->viewProjection(), anchor, 2, centre.x(), centre.y(), centre.x(), centre.y() - 60) -
+                anchor)
+                   .norm()
+            << " m\n  UI thread: " << 1e3 * uiCpu / s << " ms CPU per second, " << (shown ? 1e3 * uiCpu / shown : 0)
+            << " ms per equilibrium shown; VTK render "
+            << 1e3 * (view1.paintSecondsTotal - view0.paintSecondsTotal) / std::max(1L, paints) << " ms per frame ("
+            << paints / s << " frames per second); sampling (its thread) "
+            << 1e3 * (view1.sampleSecondsTotal - view0.sampleSecondsTotal) / std::max(1L, frames) << " ms per surface ("
+            << view1.lastSampling << " per element edge); the process " << processCpu / s << " CPU seconds per second\n";
   return 0;
 }
 

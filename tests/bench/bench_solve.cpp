@@ -13,6 +13,7 @@
 
 #include "Assembly.hpp"
 #include "Bench.hpp"
+#include "CpuTime.hpp"
 #include "Element.hpp"
 #include "Integrators.hpp"
 #include "MassSolver.hpp"
@@ -55,20 +56,6 @@ double residentMegabytes() {
     std::getline(f, key);
   }
   return 0;
-}
-
-/// CPU time of this thread [s].
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-/// CPU time of this process, all its threads [s] (a loaded machine's wall time is noise).
-double processCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 /// Process CPU seconds of one call of f, best of a few repetitions of a loop.
@@ -283,6 +270,22 @@ void compileModel(benchmark::State& st) {
   st.counters["elements"] = n * n;
 }
 
+/// The clamped plate of scenes/clamped-plate-pressure.json on an N × N mesh at the bench_gui
+/// pressure (0.5 Pa), and its equilibrium by the static solver.
+Scene dragScene(int n) {
+  return loadSceneFile(
+      ANCF_SOURCE_DIR "/scenes/clamped-plate-pressure.json",
+      {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "output.points=[]", "loads[0].pressure=0.5"});
+}
+
+VecX staticEquilibrium(const Scene& sc) {
+  StaticSolver statics(sc.model, {});
+  State s = initialState(sc.model);
+  statics.initialize(s);
+  while (!statics.finished(s)) statics.step(s);
+  return s.e;
+}
+
 /// The GUI's static drag (issue 19) without the GUI: the clamped plate of
 /// scenes/clamped-plate-pressure.json on an N × N mesh (range(0)) at the bench_gui pressure
 /// (0.5 Pa), its equilibrium by the static solver, then the centre node moved along z on
@@ -294,15 +297,9 @@ void compileModel(benchmark::State& st) {
 void staticDragSolve(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const double tolerance = st.range(1) == 2 ? 1e-6 : 0.0;
-  const Scene sc = loadSceneFile(
-      ANCF_SOURCE_DIR "/scenes/clamped-plate-pressure.json",
-      {"mesh.nx=" + std::to_string(n), "mesh.ny=" + std::to_string(n), "output.points=[]", "loads[0].pressure=0.5"});
-  StaticSolver statics(sc.model, {});
-  State s = initialState(sc.model);
-  statics.initialize(s);
-  while (!statics.finished(s)) statics.step(s);
+  const Scene sc = dragScene(n);
   const int node = (n + 1) * (n + 1) / 2;
-  StaticDrag drag(sc.model, s.e, node);
+  StaticDrag drag(sc.model, staticEquilibrium(sc), node);
   drag.setModifiedNewton(st.range(1) != 0);
   const Vec3 p0 = drag.position();
   long solves = 0, iterations = 0, tangents = 0;
@@ -343,6 +340,37 @@ void staticDragSolve(benchmark::State& st) {
   st.counters["rows"] = m.freeCount();
 }
 
+/// The static drag as bench_gui's mouse asks for it at a given rate: the centre of the N × N
+/// plate (range(0)) moved along z on 0.148 m · sin(2π k / K) (bench_gui's 60 pixels, up and down
+/// in 2 s), K = range(1) solves a period (30: what 15 equilibria a second see; consecutive
+/// targets up to 31 mm apart), each to the worker's moving tolerance (StaticDragWorker,
+/// 1e-6), two periods; range(2): the predictor (StaticDrag::Predictor: 0 the node alone moved,
+/// 1 the tangent's linear response). Counters per solve: the CPU time of this thread, Newton iterations,
+/// tangents, force assemblies, substeps.
+void staticDragMouse(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0)), perPeriod = static_cast<int>(st.range(1));
+  const Scene sc = dragScene(n);
+  StaticDrag drag(sc.model, staticEquilibrium(sc), (n + 1) * (n + 1) / 2);
+  drag.setPredictor(static_cast<StaticDrag::Predictor>(st.range(2)));
+  const Vec3 p0 = drag.position();
+  long solves = 0;
+  double cpu = 0;
+  StaticDrag::Report work;
+  for (auto _ : st) {
+    const Vec3 target = p0 + Vec3(0, 0, 0.148 * std::sin(2 * M_PI * static_cast<double>(++solves) / perPeriod));
+    const double c0 = threadCpuSeconds();
+    work += drag.moveTo(target, nullptr, 1e-6);
+    cpu += threadCpuSeconds() - c0;
+  }
+  const double k = static_cast<double>(std::max(1L, solves));
+  st.counters["cpu_ms_per_solve"] = 1e3 * cpu / k;
+  st.counters["newton_iterations"] = work.newtonIterations / k;
+  st.counters["tangents"] = work.tangents / k;
+  st.counters["assemblies"] = work.assemblies / k;
+  st.counters["substeps"] = work.substeps / k;
+  st.counters["halvings"] = work.halvings / k;
+}
+
 }  // namespace
 
 BENCHMARK(compileModel)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
@@ -355,4 +383,5 @@ BENCHMARK(implicitIteration)->ArgsProduct({{8, 16, 32}, {1}})->Iterations(2)->Un
 BENCHMARK(pendulumIteration)->Unit(benchmark::kMicrosecond);
 BENCHMARK(pendulumRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(staticDragSolve)->ArgsProduct({{16}, {0, 1, 2}})->Iterations(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(staticDragMouse)->ArgsProduct({{16}, {10, 30, 60}, {0, 1}})->Iterations(60)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
