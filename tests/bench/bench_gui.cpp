@@ -319,11 +319,15 @@ int benchPull(const std::string& path, int n) {
     seen.push_back(false);
   });
   const long paints0 = v->stats().paints, frames0 = v->stats().framesShown, p0 = steps();
+  const ui::PlateView::Stats view0 = v->stats();
+  const double ui0 = threadCpuSeconds(), process0 = processCpuSeconds();
   const auto t0 = Clock::now();
   mouse.start(8);
   QTest::qWait(4000);
   mouse.stop();
   const double s = seconds(t0, Clock::now());
+  const double uiCpu = threadCpuSeconds() - ui0, processCpu = processCpuSeconds() - process0;
+  const ui::PlateView::Stats view1 = v->stats();
   const double pulled = (steps() - p0) / s;
   const long paints = v->stats().paints - paints0, frames = v->stats().framesShown - frames0;
   tool->mouse(2, centre.x(), centre.y(), true, true);
@@ -334,6 +338,13 @@ int benchPull(const std::string& path, int n) {
             << (latencies ? 1e3 * latencySum / latencies : 0) << " ms, worst " << 1e3 * latencyMax << " ms ("
             << latencies << " moves seen); steps per second " << pulled << " pulling, " << alone << " before (ratio "
             << (alone > 0 ? pulled / alone : 0) << ")\n";
+  // Where the time goes, in CPU time (what a loaded machine does not change much).
+  std::cout << "  UI thread: " << 1e3 * uiCpu / s << " ms CPU per second, " << 1e3 * uiCpu / std::max(1L, paints)
+            << " ms per frame; VTK render "
+            << 1e3 * (view1.paintSecondsTotal - view0.paintSecondsTotal) / std::max(1L, paints)
+            << " ms per frame; sampling (its thread) "
+            << 1e3 * (view1.sampleSecondsTotal - view0.sampleSecondsTotal) / std::max(1L, frames) << " ms per surface ("
+            << view1.lastSampling << " per element edge); the process " << processCpu / s << " CPU seconds per second\n";
   return 0;
 }
 
