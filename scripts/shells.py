@@ -393,14 +393,15 @@ def plot(bench, meshes, vs, runs, out):
     qlabels = [q for q, _ in bench.quantities]
     fig, axes = plt.subplots(1, len(qlabels), figsize=(6.5 * len(qlabels), 4.5), squeeze=False)
     for k, ax in enumerate(axes[0]):
-        for label, _, _ in vs:
+        for j, (label, _, _) in enumerate(vs):  # marker and line style per variant: coinciding ones stay visible
             xs, ys = [], []
             for m in meshes:
                 v = final(runs[(mesh_label(m), label)])
                 if v is not None:
                     xs.append(mesh_size(m))
                     ys.append(v[k])
-            ax.plot(xs, ys, "o-", label=label)
+            ax.plot(xs, ys, ["-", "--", "-.", ":"][j % 4], marker="osD^v"[j % 5], ms=7 - 1.2 * (j % 4),
+                    mfc="none" if j % 2 else None, label=label)
         if bench.linear:
             for (q, v, src), ls in zip(bench.published, ["--", ":", "-."]):
                 ax.axhline(v, ls=ls, lw=0.8, color="grey", label=src.split(" (")[0] + f" ({q}, for the reader)")

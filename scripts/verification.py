@@ -234,24 +234,45 @@ def by_load(name, runs, header, count, digits, values):
 # last ring of elements, edge CD) and the points are set by id; W_A, W_B (the lift of the loaded
 # edge at the inner and outer radius) at every 0.05 of the load, per mesh. About 3 minutes for
 # the default meshes; finer ones by hand: ANNULAR_MESHES="4x32 6x48 8x64 12x96 16x128".
-annular = {}
-for m in meshes("ANNULAR_MESHES", "4x32 6x48 8x64"):
+# ANNULAR_FORMULATIONS (default "paper") picks the element.formulation values to run on every
+# mesh: "paper" writes sze-annular.md (and its curves), the others side by side in
+# sze-annular-formulations.md, e.g. ANNULAR_MESHES="8x64 12x96" ANNULAR_FORMULATIONS="ans ans-eas".
+def annular_run(m, formulation):
     nr, nc = map(int, m.split("x"))
     last = nr * (nc - 1)
-    page.step(f"sze 3.3, {nr} x {nc}")
+    page.step(f"sze 3.3, {nr} x {nc}, {formulation}")
     line = ",".join(f'{{"kind":"line","element":{last + i},"edge":"CD","force":[0,0,0.8]}}' for i in range(nr))
-    annular[m] = page.run("scenes/sze-annular-plate.json", work / f"annular-{m}",
-                          *overrides(("mesh.nx", nr), ("mesh.ny", nc),
-                                     ("constraints[0].nodes", "[" + ",".join(map(str, range(nr + 1))) + "]"),
-                                     ("loads", f"[{line}]"), ("output.points[0].element", last),
-                                     ("output.points[1].element", last + nr - 1)))
-taus, found = by_load("sze-annular.md", annular, lambda m: f"{m}: W_A, W_B", 20, 2, lambda r: (r[3], r[6]))
-# The curves W_A, W_B against P/P_max of every mesh, with the origin.
-write_csv(out / "sze-annular-curve.csv", ["P/P_max", *(f"W_{p} {m}" for m in annular for p in "AB")],
-          [["0", *("0" for _ in annular for _ in "AB")]] +
-          [[t, *(v for f in found.values() for v in f.get(t, []))] for t in taus])
-page.plot(out / "sze-annular-curve.csv", out / "sze-annular-curve.png",
-          "Sze 3.3: slit annular plate, lift of the loaded edge", "P / P_max", "W [m]")
+    form = overrides(("element.formulation", formulation)) if formulation != "paper" else []
+    return page.run("scenes/sze-annular-plate.json", work / f"annular-{m}-{formulation}",
+                    *overrides(("mesh.nx", nr), ("mesh.ny", nc),
+                               ("constraints[0].nodes", "[" + ",".join(map(str, range(nr + 1))) + "]"),
+                               ("loads", f"[{line}]"), ("output.points[0].element", last),
+                               ("output.points[1].element", last + nr - 1)), *form)
+
+
+def annular_curves(name, found, title):
+    """NAME.csv and NAME.png: the curves W_A, W_B against P/P_max of every column, with the origin."""
+    write_csv(out / f"{name}.csv", ["P/P_max", *(f"W_{p} {m}" for m in found for p in "AB")],
+              [["0", *("0" for _ in found for _ in "AB")]] +
+              [[t, *(v for f in found.values() for v in f.get(t, []))] for t in taus])
+    page.plot(out / f"{name}.csv", out / f"{name}.png", title, "P / P_max", "W [m]")
+
+
+annular_forms = meshes("ANNULAR_FORMULATIONS", "paper")
+annular = {}
+for m in meshes("ANNULAR_MESHES", "4x32 6x48 8x64"):
+    for formulation in annular_forms:
+        annular[m, formulation] = annular_run(m, formulation)
+if "paper" in annular_forms:
+    paper_runs = {m: r for (m, f), r in annular.items() if f == "paper"}
+    taus, found = by_load("sze-annular.md", paper_runs, lambda m: f"{m}: W_A, W_B", 20, 2, lambda r: (r[3], r[6]))
+    annular_curves("sze-annular-curve", found, "Sze 3.3: slit annular plate, lift of the loaded edge")
+others = {f"{m} {f}": r for (m, f), r in annular.items() if f != "paper"}
+if others:
+    taus, found = by_load("sze-annular-formulations.md", others, lambda c: f"{c}: W_A, W_B", 20, 2,
+                          lambda r: (r[3], r[6]))
+    annular_curves("sze-annular-formulations-curve", found,
+                   "Sze 3.3: slit annular plate, lift of the loaded edge, " + ", ".join(annular_forms))
 
 
 # ---------------------------------------------------------------------------------------------
