@@ -5,7 +5,8 @@ Builds first (scripts/setup.sh) unless ANCF=path/to/ancf is given. Writes, per b
 CSV behind each table and plot, the table as markdown (NAME.md) and the plot as PNG, and for the
 default OUTDIR fills the tables into docs/verification.md between their markers (scripts/pages.py).
 Each run is an `ancf run` (or `ancf modes`) of a shipped scene with --set overrides. Meshes:
-SZE32_MESHES, MODES_MESHES, PLATE_MESHES, ANNULAR_MESHES, HEMISPHERE_MESHES, REMEDY_MESHES.
+SZE32_MESHES, MODES_MESHES, PLATE_MESHES, ANNULAR_MESHES, HEMISPHERE_MESHES, REMEDY_MESHES; the
+element formulations of Sze 3.3: ANNULAR_FORMULATIONS (default "paper").
 Run time on the 2-core development machine: about 5 minutes (3 of them Sze 3.3); CI runs it.
 """
 import json
