@@ -251,7 +251,7 @@ def annular_run(m, formulation):
                                ("output.points[1].element", last + nr - 1)), *form)
 
 
-def annular_curves(name, found, title):
+def annular_curves(name, taus, found, title):
     """NAME.csv and NAME.png: the curves W_A, W_B against P/P_max of every column, with the origin."""
     write_csv(out / f"{name}.csv", ["P/P_max", *(f"W_{p} {m}" for m in found for p in "AB")],
               [["0", *("0" for _ in found for _ in "AB")]] +
@@ -267,12 +267,12 @@ for m in meshes("ANNULAR_MESHES", "4x32 6x48 8x64"):
 if "paper" in annular_forms:
     paper_runs = {m: r for (m, f), r in annular.items() if f == "paper"}
     taus, found = by_load("sze-annular.md", paper_runs, lambda m: f"{m}: W_A, W_B", 20, 2, lambda r: (r[3], r[6]))
-    annular_curves("sze-annular-curve", found, "Sze 3.3: slit annular plate, lift of the loaded edge")
+    annular_curves("sze-annular-curve", taus, found, "Sze 3.3: slit annular plate, lift of the loaded edge")
 others = {f"{m} {f}": r for (m, f), r in annular.items() if f != "paper"}
 if others:
     taus, found = by_load("sze-annular-formulations.md", others, lambda c: f"{c}: W_A, W_B", 20, 2,
                           lambda r: (r[3], r[6]))
-    annular_curves("sze-annular-formulations-curve", found,
+    annular_curves("sze-annular-formulations-curve", taus, found,
                    "Sze 3.3: slit annular plate, lift of the loaded edge, " + ", ".join(annular_forms))
 
 
