@@ -20,7 +20,7 @@ endif()
 ancf_core_layer(model SOURCES model/Mesh.cpp model/ParametricMesh.cpp model/Model.cpp model/Locate.cpp
   USES ancf_element)
 ancf_core_layer(solve SOURCES solve/Assembly.cpp solve/LinearSolver.cpp solve/ExplicitIntegrator.cpp
-  solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/State.cpp solve/MassSolver.cpp solve/StableStep.cpp
+  solve/GeneralizedAlpha.cpp solve/Statics.cpp solve/ArcLength.cpp solve/State.cpp solve/MassSolver.cpp solve/StableStep.cpp
   solve/MomentLoad.cpp solve/Modes.cpp solve/Pull.cpp solve/PullSpring.cpp solve/StaticDrag.cpp USES ancf_model)
 # Spectra (header-only, on Eigen) for the eigenmodes of solve/Modes.cpp.
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)

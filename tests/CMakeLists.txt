@@ -71,6 +71,7 @@ ancf_test(NAME test_solvers SOURCES test_solvers.cpp LONG_FILTER "StableStepLong
 ancf_test(NAME test_study SOURCES test_study.cpp)
 ancf_test(NAME test_statics SOURCES test_statics.cpp)
 ancf_test(NAME test_static_drag SOURCES test_static_drag.cpp)
+ancf_test(NAME test_arc_length SOURCES test_arc_length.cpp)
 ancf_test(NAME test_multibody SOURCES test_multibody.cpp)
 ancf_test(NAME test_multibody_southwell SOURCES test_multibody_southwell.cpp LONG_FILTER "MultibodySouthwellLong.*")
 ancf_test(NAME test_moment_load SOURCES test_moment_load.cpp)

@@ -185,8 +185,8 @@ std::pair<std::string, double> headerAndRowTime(const std::string& path, long ro
 
 /// Throws SceneError where the checkpoint's counters disagree with its t and its scene: rows,
 /// next output and the energy account's last t against the output times up to t (dynamics), the
-/// load level within [0, 1] (statics). A checkpoint edited by hand would otherwise leave a gap in
-/// the series, or report a run past its end "completed".
+/// load level within [0, 1] (statics; at most 1 on an arc-length path). A checkpoint edited by hand would otherwise
+/// leave a gap in the series, or report a run past its end "completed".
 void checkCounters(const Checkpoint& c, const Scene& sc) {
   const RunRecord& g = c.state.record;
   const double t = c.state.solver.t, last = c.state.energy.last.t;
@@ -194,8 +194,11 @@ void checkCounters(const Checkpoint& c, const Scene& sc) {
   const AnalysisSettings& an = sc.analysis;
   const std::string at = " at state.solver.t = " + formatNumber(t, 17);
   const std::string edited = ": the counters disagree (a checkpoint edited by hand?); start the run afresh";
-  if (an.kind == AnalysisSettings::Kind::Static && !(t >= 0 && t <= 1 + 1e-12))
-    throw SceneError("state.solver.t: the load level " + formatNumber(t, 17) + " is outside 0 to 1" + edited);
+  // (An arc-length path may fall below τ = 0 past a limit point: only its end is bounded.)
+  const bool arcLength = an.continuation == StaticSettings::Continuation::ArcLength;
+  if (an.kind == AnalysisSettings::Kind::Static && !((t >= 0 || arcLength) && t <= 1 + 1e-12))
+    throw SceneError("state.solver.t: the load level " + formatNumber(t, 17) + " is outside " +
+                     (arcLength ? "the path's end 1" : "0 to 1") + edited);
   if (!an.dynamic()) return;
   const double I = sc.output.interval, tol = 1e-9 * std::max(I, an.dt) + 1e-12 * std::abs(t);
   const long n = g.nextOutput;

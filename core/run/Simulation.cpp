@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ArcLength.hpp"
 #include "Format.hpp"
 #include "MultibodyAlpha.hpp"
 #include "MultibodyStatics.hpp"
@@ -133,7 +134,13 @@ void Simulation::makeSolver() {
       ss.lineSearch = an.lineSearch;
       ss.newton = newtonSettings();
       ss.newton.reuseJacobian = false;
+      ss.continuation = an.continuation;
+      ss.maxSteps = an.maxSteps;
+      ss.targetIterations = an.arcLengthIterations;
+      ss.maxGrowth = an.arcLengthGrowth;
       if (sc_.multibody.active()) statics_ = std::make_unique<MultibodyStatics>(m, sc_.multibody, ss);
+      else if (ss.continuation == StaticSettings::Continuation::ArcLength)
+        statics_ = std::make_unique<ArcLengthSolver>(m, ss);
       else statics_ = std::make_unique<StaticSolver>(m, ss);
       break;
     }

@@ -501,6 +501,20 @@ void refusePcgForFollowerLoads(const Model& model, const AnalysisSettings& an, c
                                    "pressure, moments) make it unsymmetric: use \"cholmod\" (it falls back to LU)"}});
 }
 
+/// analysis.continuation = "arc-length" where it does not apply: rigid bodies (their static
+/// solver steps the load only) and pcg (the tangent is indefinite past a limit point).
+void refuseArcLengthWhereItCannot(const AnalysisSettings& an, bool bodies, std::vector<SceneIssue>& issues) {
+  if (an.kind != AnalysisSettings::Kind::Static || an.continuation != StaticSettings::Continuation::ArcLength) return;
+  if (bodies)
+    issues.push_back({"analysis.continuation",
+                      "\"arc-length\" follows plate-only scenes: the static solver of rigid bodies and joints steps "
+                      "the load (use \"load\")"});
+  if (an.linearSolver == LinearSolverKind::Pcg)
+    issues.push_back({"analysis.linear_solver",
+                      "\"pcg\" needs a positive definite Newton matrix, and an arc-length path past a limit point "
+                      "has an indefinite one: use \"cholmod\" or \"eigen\""});
+}
+
 /// damping: the Rayleigh coefficients α, β.
 Damping readDamping(const Json& j) { return {j["damping"]["mass"], j["damping"]["stiffness"]}; }
 
@@ -535,6 +549,10 @@ AnalysisSettings readAnalysis(const Json& j, std::vector<SceneIssue>& issues) {
   an.ordering = choice("ordering", kSparseOrderings, SparseOrdering::Cholmod);
   an.energyBound = number("energy_bound");
   an.inversion = choice("inversion", kInversions, AnalysisSettings::Inversion::Stop);
+  an.continuation = choice("continuation", kContinuations, StaticSettings::Continuation::Load);
+  an.maxSteps = integer("max_steps");
+  an.arcLengthIterations = integer("arc_length_iterations");
+  an.arcLengthGrowth = number("arc_length_growth");
   if (an.dt > 0 && an.tEnd > 0 && an.dt > an.tEnd)
     issues.push_back(
         {"analysis.dt", "the step " + Json(an.dt).dump() + " s is longer than t_end = " + Json(an.tEnd).dump() + " s"});
@@ -727,6 +745,7 @@ Scene sceneFromJson(Json j, const std::string& source, const std::vector<std::st
   AnalysisSettings analysis = readAnalysis(j, issues);
   OutputSettings output = readOutput(j, analysis, m.mesh, issues);
   const MultibodySpec bodies = readMultibody(j, m.mesh, m.prescribed, issues);
+  refuseArcLengthWhereItCannot(analysis, !bodies.bodies.empty(), issues);
   if (!issues.empty()) throw SceneLoadError(source, issues);
   Model model = compileModel(std::move(m), source, analysis, !bodies.bodies.empty());
   refuseMomentsAboutTheFibre(model, loadOrigin, source);

@@ -11,6 +11,7 @@
 #include "Multibody.hpp"
 #include "Names.hpp"
 #include "SceneSpec.hpp"
+#include "Statics.hpp"
 
 namespace ancf {
 
@@ -46,6 +47,11 @@ struct AnalysisSettings {
   SparseOrdering ordering = SparseOrdering::Cholmod;
   double energyBound = 0;
   Inversion inversion = Inversion::Stop;
+  /// Statics: load control or arc length (ArcLength.hpp), with the arc length's step limit,
+  /// target Newton iterations per step and largest growth of Δs.
+  StaticSettings::Continuation continuation = StaticSettings::Continuation::Load;
+  int maxSteps = 0, arcLengthIterations = 0;
+  double arcLengthGrowth = 0;
   bool dynamic() const { return kind == Kind::Explicit || kind == Kind::Implicit; }
   static const char* kindName(Kind k);
 };
@@ -66,6 +72,8 @@ inline constexpr std::array<EnumName<AnalysisSettings::Stability>, 3> kStabiliti
      {AnalysisSettings::Stability::Off, "off"}}};
 inline constexpr std::array<EnumName<AnalysisSettings::StableStep>, 2> kStableSteps{
     {{AnalysisSettings::StableStep::Bound, "bound"}, {AnalysisSettings::StableStep::Power, "power"}}};
+inline constexpr std::array<EnumName<StaticSettings::Continuation>, 2> kContinuations{
+    {{StaticSettings::Continuation::Load, "load"}, {StaticSettings::Continuation::ArcLength, "arc-length"}}};
 inline constexpr std::array<EnumName<AnalysisSettings::Inversion>, 2> kInversions{
     {{AnalysisSettings::Inversion::Stop, "stop"}, {AnalysisSettings::Inversion::Warn, "warn"}}};
 

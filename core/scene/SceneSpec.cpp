@@ -623,7 +623,39 @@ std::vector<SpecRule> analysisRules() {
        .type = T::Bool,
        .defaultValue = true,
        .when = {"static"},
-       .doc = "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials)."}};
+       .doc = "Line search on the energy slope Δ·R(e + αΔ) (Illinois secant, at most 6 trials; load control)."},
+      {.path = "analysis.continuation",
+       .type = T::String,
+       .defaultValue = "load",
+       .choices = namesOf(kContinuations),
+       .when = {"static"},
+       .doc = "How the path is followed: `load` (load control: τ = k/steps, halved where a level fails; it jumps "
+              "across a limit point) or `arc-length` (Crisfield's cylindrical arc length, 1981: τ an unknown, each "
+              "step a fixed length Δs of the free coordinates' increment, so the path is traced through limit points "
+              "where τ falls; Δs starts at the first load step's linear increment, 1/steps of the load, is adapted "
+              "to `arc_length_iterations`, kept to load increments of about 1/steps, and halved where a step fails; "
+              "the run stops at the path's first crossing "
+              "of τ = 1, landed on exactly; proportional, follower and time-function loads and prescribed motions; "
+              "not with rigid bodies or joints, nor with `pcg`). The outputs' t is τ either way."},
+      {.path = "analysis.max_steps",
+       .type = T::Integer,
+       .defaultValue = 500,
+       .min = 1,
+       .when = {"static"},
+       .doc = "Arc length: steps before the run stops short of τ = 1 (a path that turns back, say)."},
+      {.path = "analysis.arc_length_iterations",
+       .type = T::Integer,
+       .defaultValue = 5,
+       .min = 1,
+       .when = {"static"},
+       .doc = "Arc length: the Newton iterations per step that Δs is adapted to (Δs × √(this / iterations), "
+              "within ½ and 2 per step)."},
+      {.path = "analysis.arc_length_growth",
+       .type = T::Number,
+       .defaultValue = 4.0,
+       .min = 1,
+       .when = {"static"},
+       .doc = "Arc length: the largest Δs, a multiple of the initial one."}};
 }
 
 /// The implicit integrator and its Newton iteration: scheme, ρ∞/α, tolerances, the Jacobian, adaptivity.

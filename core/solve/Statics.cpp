@@ -118,7 +118,7 @@ bool staticNewton(const Model& m, const SystemPattern& pattern, LinearSolver& so
       // load on a slender plate (bending forces scale as E t³/L², below that floor at a/t = 1e4)
       // must still be solved (a start accepted as the equilibrium returned zero deflection for
       // the strip at a/t = 3000; one step accepted left it 2 % short at a/t = 1e4).
-      if (it > 0 && rn <= 1e-14 * m.elasticForceScale() && rn >= 0.1 * previousResidual) {
+      if (it > 0 && residualAtRoundoff(m, rn, previousResidual)) {
         if (history) *history = hist.str() + " (residual at the roundoff of the elastic forces)";
         return true;
       }

@@ -17,6 +17,13 @@ struct StaticSettings {
   /// The prescribed coordinates of the state already hold their values (a prescribed node of
   /// StaticDrag.hpp): staticNewton leaves them as they are instead of setting them at τ.
   bool keepPrescribed = false;
+  /// Path following (analysis.continuation, ArcLength.hpp): load control (τ prescribed) or
+  /// Crisfield's cylindrical arc length (τ an unknown).
+  enum class Continuation { Load, ArcLength };
+  Continuation continuation = Continuation::Load;
+  int maxSteps = 500;        ///< arc length: steps before the run gives up short of τ = 1
+  int targetIterations = 5;  ///< arc length: Newton iterations per step that Δs is adapted to
+  double maxGrowth = 4.0;    ///< arc length: the largest Δs, a multiple of the initial one
 };
 
 /// What steps a static analysis from one load level to the next (the plate's StaticSolver, or
@@ -72,6 +79,12 @@ class StaticResidual {
   const Model& m_;
   VecX referenceRoundoff_;
 };
+
+/// A Newton residual rn [N] that no longer falls (at least 0.1 of the previous iterate's) and
+/// lies at the roundoff of the elastic forces (1e-14 E t L): converged (staticNewton says why).
+inline bool residualAtRoundoff(const Model& m, double rn, double previous) {
+  return rn <= 1e-14 * m.elasticForceScale() && rn >= 0.1 * previous;
+}
 
 /// Converges one load level τ from s (s updated on success). False where Newton fails;
 /// history gets the relative residuals. Throws StopRequested where st.newton.stop is set: it is
