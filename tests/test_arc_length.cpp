@@ -4,6 +4,7 @@
 // load control jumps across while arc length traces its limit point and falling branch.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -11,6 +12,7 @@
 #include "Assembly.hpp"
 #include "Run.hpp"
 #include "Scene.hpp"
+#include "Simulation.hpp"
 
 using namespace ancf;
 
@@ -40,23 +42,18 @@ Scene strip(const std::vector<std::string>& sets) {
 /// the crown y = 0 a symmetry plane; nx elements from the crown to the clamp.
 Scene arch(int nx, const std::string& continuation, int steps = 20) {
   const double R = 100, angle = 10;
-  Json j = {{"version", 1},
-            {"name", "shallow-arch"},
-            {"mesh",
-             {{"kind", "cylinder"},
-              {"radius", R},
-              {"length", 1.0},
-              {"angle", angle},
-              {"nx", nx},
-              {"ny", 1},
-              {"thickness", 0.2}}},
-            {"material", {{"E", 1e7}, {"nu", 0.0}, {"rho", 1.0}}},
-            {"constraints",
-             {{{"where", {{"y", 0}}}, {"fix", {"r.y", "r_y.y", "r_z.y", "r_x.x", "r_x.z"}}},
-              {{"where", {{"y", R * std::sin(angle * std::numbers::pi / 180)}}}, {"type", "clamp_normal"}}}},
-            {"loads", {{{"kind", "line"}, {"where", {{"y", 0}}}, {"force", {-60.0, 0, 0}}}}},
-            {"analysis", {{"kind", "static"}, {"steps", steps}, {"continuation", continuation}}},
-            {"output", {{"points", {{{"name", "CROWN"}, {"at", {R, 0, 0.5}}}}}}}};
+  Json j = {
+      {"version", 1},
+      {"name", "shallow-arch"},
+      {"mesh",
+       {{"kind", "cylinder"}, {"radius", R}, {"length", 1.0}, {"angle", angle}, {"nx", nx}, {"ny", 1}, {"thickness", 0.2}}},
+      {"material", {{"E", 1e7}, {"nu", 0.0}, {"rho", 1.0}}},
+      {"constraints",
+       {{{"where", {{"y", 0}}}, {"fix", {"r.y", "r_y.y", "r_z.y", "r_x.x", "r_x.z"}}},
+        {{"where", {{"y", R * std::sin(angle * std::numbers::pi / 180)}}}, {"type", "clamp_normal"}}}},
+      {"loads", {{{"kind", "line"}, {"where", {{"y", 0}}}, {"force", {-60.0, 0, 0}}}}},
+      {"analysis", {{"kind", "static"}, {"steps", steps}, {"continuation", continuation}}},
+      {"output", {{"points", {{{"name", "CROWN"}, {"at", {R, 0, 0.5}}}}}}}};
   return sceneFromJson(j, "shallow-arch");
 }
 
@@ -212,4 +209,29 @@ TEST(ArcLength, RefusedWithConjugateGradients) {
     EXPECT_NE(std::string(e.what()).find("analysis.linear_solver"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("indefinite"), std::string::npos) << e.what();
   }
+}
+
+// The arc length's memory (Δs, the previous point) is all in the State: a run restored past the
+// limit point, where τ falls, goes on bit for bit; and a stop between iterations keeps the last
+// converged point.
+TEST(ArcLength, RestoredPastTheLimitPointContinuesBitForBitAndStops) {
+  const Scene sc = arch(8, "arc-length", 40);
+  Simulation a(sc);
+  double peak = 0;
+  while (a.advance() && !(a.state().solver.t < peak - 0.05)) peak = std::max(peak, a.state().solver.t);
+  ASSERT_LT(a.state().solver.t, peak - 0.05) << "never past the limit point";
+  const RunState mid = a.state();
+  a.run();
+  Simulation b(sc);
+  b.restore(mid);
+  b.run();
+  ASSERT_EQ(b.summary().status, RunStatus::Completed) << b.summary().message;
+  EXPECT_EQ(b.state().solver.t, 1.0);
+  EXPECT_TRUE((a.state().solver.e.array() == b.state().solver.e.array()).all());
+  EXPECT_EQ(a.state().record.newtonIterations, b.state().record.newtonIterations);
+  std::atomic<bool> stop{true};
+  Simulation c(sc, &stop);
+  c.run();
+  EXPECT_EQ(c.summary().status, RunStatus::Stopped);
+  EXPECT_EQ(c.state().solver.t, 0.0);
 }

@@ -11,11 +11,7 @@
 namespace ancf {
 
 ArcLengthSolver::ArcLengthSolver(const Model& m, StaticSettings st)
-    : m_(m),
-      st_(st),
-      pattern_(m),
-      solver_(!m.hasFollowerLoads(), st.newton.linearSolver),
-      residual_(m, pattern_) {
+    : m_(m), st_(st), pattern_(m), solver_(!m.hasFollowerLoads(), st.newton.linearSolver), residual_(m, pattern_) {
   if (st.keepPrescribed) throw std::invalid_argument("the arc-length method follows a load path, not a dragged node");
   configureSolver(solver_, st.newton, m);
 }
@@ -52,10 +48,11 @@ double ArcLengthSolver::initialArcLength() {
   const VecX rt = loadDerivative(s0.e, 0.0, rf);
   const double n = solver_.factorize(f.A) ? solver_.solve(rt).norm() : 0.0;
   if (!(n > 0) || !std::isfinite(n))
-    throw NumericalError(NumericalError::Kind::NewtonDiverged,
-                         "arc length: the loads and prescribed motions do not move the free coordinates at load factor 0 "
-                         "(|K^-1 dR/dtau| = " +
-                             formatNumber(n) + "), so there is no path to follow");
+    throw NumericalError(
+        NumericalError::Kind::NewtonDiverged,
+        "arc length: the loads and prescribed motions do not move the free coordinates at load factor 0 "
+        "(|K^-1 dR/dtau| = " +
+            formatNumber(n) + "), so there is no path to follow");
   ds0_ = n / st_.steps;
   return ds0_;
 }
@@ -159,7 +156,7 @@ StepReport ArcLengthSolver::step(State& s) {
   if (steps_ >= st_.maxSteps)
     throw NumericalError(NumericalError::Kind::NewtonDiverged,
                          "the arc-length path did not reach the load factor 1 in analysis.max_steps = " +
-                             std::to_string(st_.maxSteps) + " steps (it is at "  + formatNumber(s.t, 6) + ")");
+                             std::to_string(st_.maxSteps) + " steps (it is at " + formatNumber(s.t, 6) + ")");
   const double ds0 = initialArcLength();
   double ds = s.loadStepping.step;
   const VecX previousIncrement = m_.freePart(s.e - s.loadStepping.previous);  // zero at the start
