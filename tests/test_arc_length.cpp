@@ -76,16 +76,14 @@ double relativeResidual(const Model& m, const VecX& e, double tau) {
   return residual.free(f, rf) / residual.scale(f);
 }
 
-}  // namespace
-
-// (a) Without a limit point the arc-length points lie on load control's path: at each point's τ,
-// load control's equilibrium (Newton at that τ from the previous one) is the same state.
-TEST(ArcLength, StripPathLiesOnTheLoadControlledPath) {
-  const Scene sc = strip({"analysis.continuation=\"arc-length\""});
+/// (a) The arc-length points of `sc` (a path without a limit point) lie on load control's path:
+/// at each point's τ, load control's equilibrium (Newton at that τ from the previous one) is the
+/// same state; returns the largest difference of a free coordinate.
+double offTheLoadControlledPath(const Scene& sc) {
   RunSummary sum;
   const std::vector<PathPoint> path = trace(sc, sum);
-  ASSERT_TRUE(sum.ok()) << sum.message;
-  ASSERT_GE(path.size(), 5u);
+  EXPECT_TRUE(sum.ok()) << sum.message;
+  EXPECT_GE(path.size(), 5u);
   EXPECT_EQ(path.back().tau, 1.0);  // landed on τ = 1 exactly
   const Model& m = sc.model;
   const SystemPattern pattern(m);
@@ -99,12 +97,28 @@ TEST(ArcLength, StripPathLiesOnTheLoadControlledPath) {
     StepReport rep;
     AssemblyResult f;
     std::string hist;
-    ASSERT_TRUE(staticNewton(m, pattern, solver, lc, path[k].tau, st, rep, f, &hist)) << hist;
+    EXPECT_TRUE(staticNewton(m, pattern, solver, lc, path[k].tau, st, rep, f, &hist)) << hist;
     worst = std::max(worst, (m.freePart(lc.e) - m.freePart(path[k].e)).lpNorm<Eigen::Infinity>());
   }
-  // Both converged to the relative residual 1e-8: the states agree to that scale of the 10 m
-  // strip's deflections (measured 1.4e-9 in the largest free coordinate).
-  EXPECT_LT(worst, 1e-7);
+  return worst;
+}
+
+}  // namespace
+
+// (a) Sze 3.1's strip under its end shear. Both converged to the relative residual 1e-8: the
+// states agree to that scale of the 10 m strip's deflections (measured 1.4e-9 in the largest
+// free coordinate).
+TEST(ArcLength, StripPathLiesOnTheLoadControlledPath) {
+  EXPECT_LT(offTheLoadControlledPath(strip({"analysis.continuation=\"arc-length\""})), 1e-7);
+}
+
+// (a) The same strip with no load, its tip edge moved up by 3τ (a prescribed motion: ∂R/∂τ
+// comes from the prescribed coordinates alone).
+TEST(ArcLength, PrescribedTipMotionFollowsTheLoadControlledPath) {
+  Json j = strip({"analysis.continuation=\"arc-length\""}).json;
+  j["loads"] = Json::array();
+  j["constraints"].push_back({{"where", {{"x", 10}}}, {"fix", {"r.z"}}, {"motion", {{"kind", "linear"}, {"rate", 3.0}}}});
+  EXPECT_LT(offTheLoadControlledPath(sceneFromJson(j, "strip-lifted")), 1e-7);
 }
 
 // (b) Every converged point of both paths satisfies R(e, τ) = 0 to the Newton tolerance.
