@@ -9,16 +9,14 @@
 #include "Errors.hpp"
 #include "Quadrature.hpp"
 #include "ShapeFunctions.hpp"
+#include "TyingGrid.hpp"
 
 namespace ancf {
+
+using namespace assumed;  // the formulations' definitions (TyingGrid.hpp)
 namespace ansref {
 
 namespace {
-
-// The covariant Voigt order: (00, 11, 22, 01, 02, 12), tensor components.
-constexpr int kC[6] = {0, 1, 2, 0, 0, 1};
-constexpr int kD[6] = {0, 1, 2, 1, 2, 2};
-constexpr int kZZ = 2, kXZ = 4, kYZ = 5;
 
 NaturalPoint naturalPoint(const ElementSize& size, const Mat3x16& E0, double xi, double eta, double zeta, Mat3* J0) {
   const ShapeValues sv = shapeFunctions(size, xi, eta, zeta);
@@ -28,22 +26,6 @@ NaturalPoint naturalPoint(const ElementSize& size, const Mat3x16& E0, double xi,
   p.metric0 = J.transpose() * J;
   if (J0) *J0 = J;
   return p;
-}
-
-/// T (6 × 6): the Cartesian engineering Voigt strain of the covariant tensor Voigt strain,
-/// ε = Aᵀ Ē A with A = J0⁻¹.
-Mat6 covariantToCartesian(const Mat3& A) {
-  Mat6 T;
-  for (int q = 0; q < 6; ++q) {
-    const int a = kC[q], b = kD[q];
-    for (int r = 0; r < 6; ++r) {
-      const int c = kC[r], d = kD[r];
-      double v = A(c, a) * A(d, b);
-      if (c != d) v += A(d, a) * A(c, b);
-      T(q, r) = (a != b ? 2.0 : 1.0) * v;
-    }
-  }
-  return T;
 }
 
 /// Ē and B̄ = ∂Ē/∂e at a point (B̄ column 3 k + i: coordinate i of nodal vector k), and J.
@@ -89,44 +71,6 @@ void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, Inversio
 }  // namespace
 
 namespace {
-
-/// Lagrange basis function i of `nodes` at x.
-double lagrange(const std::vector<double>& nodes, size_t i, double x) {
-  double v = 1;
-  for (size_t j = 0; j < nodes.size(); ++j)
-    if (j != i) v *= (x - nodes[j]) / (nodes[i] - nodes[j]);
-  return v;
-}
-
-/// A tying grid: points (u_i, v_j) with the tensor Lagrange interpolation of its nodes; for
-/// Ē_xz, u = ξ and v = η; for Ē_yz the same grid transposed (u = η, v = ξ).
-struct TyingGrid {
-  std::vector<double> u, v;
-};
-
-/// The tying grid of Ē_xz: ξ at the three Gauss points, η at the two edges (Ē_yz transposed):
-/// six points per component and layer. MITC4's two (ξ = ½, η = 0, 1) leave this element's cubic
-/// deflection unconstrained (spurious zero-energy modes), and so does the MITC9-like 2 × 3 grid;
-/// this one leaves exactly the six rigid modes (tests/test_formulation.cpp).
-TyingGrid shearGrid() {
-  const double g3 = 0.5 - 0.5 * std::sqrt(0.6);
-  return {{g3, 0.5, 1 - g3}, {0, 1}};
-}
-
-}  // namespace
-
-namespace {
-
-/// Legendre P_m(s), m ≤ 4.
-double legendre(int m, double s) {
-  switch (m) {
-    case 0: return 1;
-    case 1: return s;
-    case 2: return 0.5 * (3 * s * s - 1);
-    case 3: return 0.5 * (5 * s * s - 3) * s;
-    default: return (35 * s * s * s * s - 30 * s * s + 3) / 8;
-  }
-}
 
 /// The enhanced strains of "ans-eas" at every point of b (see AssumedStrain.hpp): C̄ G per point and
 /// H⁻¹. `gauss` is the in-plane × thickness Gauss weight of each point, `C` its Voigt stiffness
@@ -175,18 +119,16 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
   const double abt = size.a * size.b * size.t;
   AnsBasis b;
   b.tieThickness = tieThickness;
-  const TyingGrid grid = shearGrid();
-  const TyingGrid corners{{0, 1}, {0, 1}};
   // (ξ, η) of the tying points of each component, and their weights at (ξ, η).
   auto tyingAt = [&](int comp, std::vector<std::pair<double, double>>& at) {
     at.clear();
-    const TyingGrid& g = comp == 2 ? corners : grid;
+    const TyingGrid g = tyingGridOf(comp);
     for (size_t j = 0; j < g.v.size(); ++j)
       for (size_t i = 0; i < g.u.size(); ++i)
         at.push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
   };
   auto weightsAt = [&](int comp, double xi, double eta) {
-    const TyingGrid& g = comp == 2 ? corners : grid;
+    const TyingGrid g = tyingGridOf(comp);
     const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
     std::vector<double> w;
     for (size_t j = 0; j < g.v.size(); ++j)

@@ -4,7 +4,11 @@
 // forms, at every tying and quadrature point, all six covariant strain rows and their 6 × 48
 // derivative, ties the transverse rows, and accumulates Σ B̄ᵀ C̄ B̄ point by point. Same method and
 // sources as core/element/AssumedStrain.hpp (Dvorkin & Bathe 1984; Betsch & Stein 1995; Yamashita
-// et al. 2015; Simo & Rifai 1990; Büchter, Ramm & Roehl 1994).
+// et al. 2015; Simo & Rifai 1990; Büchter, Ramm & Roehl 1994). What it checks is the batched
+// kernel's arithmetic (the precomputed per-point data, the stacked rank update, the Schur
+// complement of the tied rows, the condensation of the enhanced strains); the definitions both
+// build on (the tying grids and their interpolation, the covariant Voigt order and its
+// Cartesian map, the Legendre modes) are shared, from core/element/TyingGrid.hpp.
 #pragma once
 #include <array>
 #include <vector>

@@ -17,7 +17,8 @@
 // and the geometric part as one 16 × 16 product Gᵀ Y (Y_j = Σ σ g). B̄_p's tied rows are the
 // weighted sums of the tying points' rows (∂²Ē_cd/∂e_ki∂e_lj = ½ δ_ij (g_kc g_ld + g_kd g_lc)).
 // Inside, the 48 coordinates run i-major (16 i + k: coordinate i of nodal vector k).
-// tests/AnsReference.cpp keeps the first, point-by-point implementation as the tests' reference.
+// tests/AnsReference.cpp keeps the first, point-by-point implementation as the tests' reference;
+// the definitions both build on (tying grids, Voigt order, Legendre modes) are TyingGrid.hpp's.
 #include "AssumedStrain.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -30,15 +31,14 @@
 #include "Errors.hpp"
 #include "Quadrature.hpp"
 #include "ShapeFunctions.hpp"
+#include "TyingGrid.hpp"
 
 namespace ancf {
 
+using namespace assumed;  // the formulations' definitions (TyingGrid.hpp)
+
 namespace {
 
-// The covariant Voigt order: (00, 11, 22, 01, 02, 12), tensor components.
-constexpr int kC[6] = {0, 1, 2, 0, 0, 1};
-constexpr int kD[6] = {0, 1, 2, 1, 2, 2};
-constexpr int kZZ = 2, kXZ = 4, kYZ = 5;
 constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};  // the Voigt row of each tied component
 
 /// ∂S/∂(x, y, z) and J0 at a point of the reference.
@@ -52,22 +52,6 @@ ReferencePoint referencePoint(const ElementSize& size, const Mat3x16& E0, double
   return {sv.dS, gradient(sv, E0)};
 }
 
-/// T (6 × 6): the Cartesian engineering Voigt strain of the covariant tensor Voigt strain,
-/// ε = Aᵀ Ē A with A = J0⁻¹.
-Mat6 covariantToCartesian(const Mat3& A) {
-  Mat6 T;
-  for (int q = 0; q < 6; ++q) {
-    const int a = kC[q], b = kD[q];
-    for (int r = 0; r < 6; ++r) {
-      const int c = kC[r], d = kD[r];
-      double v = A(c, a) * A(d, b);
-      if (c != d) v += A(d, a) * A(c, b);
-      T(q, r) = (a != b ? 2.0 : 1.0) * v;
-    }
-  }
-  return T;
-}
-
 void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, InversionCount* inversions) {
   const double d = J.determinant() / p.detJ0;
   if (std::isfinite(d) && d > 0) return;
@@ -77,48 +61,6 @@ void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, Inversio
                              " is NaN or Inf: the coordinates are beyond what double precision can evaluate");
   if (!inversions) throw InvertedElementError(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
   inversions->add(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
-}
-
-}  // namespace
-
-namespace {
-
-/// Lagrange basis function i of `nodes` at x.
-double lagrange(const std::vector<double>& nodes, size_t i, double x) {
-  double v = 1;
-  for (size_t j = 0; j < nodes.size(); ++j)
-    if (j != i) v *= (x - nodes[j]) / (nodes[i] - nodes[j]);
-  return v;
-}
-
-/// A tying grid: points (u_i, v_j) with the tensor Lagrange interpolation of its nodes; for
-/// Ē_xz, u = ξ and v = η; for Ē_yz the same grid transposed (u = η, v = ξ).
-struct TyingGrid {
-  std::vector<double> u, v;
-};
-
-/// The tying grid of Ē_xz: ξ at the three Gauss points, η at the two edges (Ē_yz transposed):
-/// six points per component and layer. MITC4's two (ξ = ½, η = 0, 1) leave this element's cubic
-/// deflection unconstrained (spurious zero-energy modes), and so does the MITC9-like 2 × 3 grid;
-/// this one leaves exactly the six rigid modes (tests/test_formulation.cpp).
-TyingGrid shearGrid() {
-  const double g3 = 0.5 - 0.5 * std::sqrt(0.6);
-  return {{g3, 0.5, 1 - g3}, {0, 1}};
-}
-
-}  // namespace
-
-namespace {
-
-/// Legendre P_m(s), m ≤ 4.
-double legendre(int m, double s) {
-  switch (m) {
-    case 0: return 1;
-    case 1: return s;
-    case 2: return 0.5 * (3 * s * s - 1);
-    case 3: return 0.5 * (5 * s * s - 3) * s;
-    default: return (35 * s * s * s * s - 30 * s * s + 3) / 8;
-  }
 }
 
 }  // namespace
@@ -212,18 +154,16 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
   const double abt = size.a * size.b * size.t;
   AnsBasis b;
   b.tieThickness = tieThickness;
-  const TyingGrid grid = shearGrid();
-  const TyingGrid corners{{0, 1}, {0, 1}};
   // (ξ, η) of the tying points of each component, and their weights at (ξ, η).
   auto tyingAt = [&](int comp, std::vector<std::pair<double, double>>& at) {
     at.clear();
-    const TyingGrid& g = comp == 2 ? corners : grid;
+    const TyingGrid g = tyingGridOf(comp);
     for (size_t j = 0; j < g.v.size(); ++j)
       for (size_t i = 0; i < g.u.size(); ++i)
         at.push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
   };
   auto weightsAt = [&](int comp, double xi, double eta) {
-    const TyingGrid& g = comp == 2 ? corners : grid;
+    const TyingGrid g = tyingGridOf(comp);
     const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
     std::array<double, kMaxTyingPoints> w{};
     int t = 0;
@@ -515,31 +455,12 @@ Vec6 covariantValue(const Mat3& J, const Mat3& J0) {
   return v;
 }
 
-/// The tying grid of tied component comp (0: Ē_xz, 1: Ē_yz, 2: Ē_zz), with u along η for Ē_yz,
-/// as in makeAnsBasis.
-TyingGrid tyingGridOf(int comp) { return comp == 2 ? TyingGrid{{0, 1}, {0, 1}} : shearGrid(); }
-
-/// The interpolation weights of comp's tying points at (ξ, η), and with positions the tying points'
-/// own (ξ, η), in makeAnsBasis's order.
-std::vector<double> tyingWeights(int comp, double xi, double eta,
-                                 std::vector<std::pair<double, double>>* positions = nullptr) {
-  const TyingGrid g = tyingGridOf(comp);
-  const double u = comp == 1 ? eta : xi, v = comp == 1 ? xi : eta;
-  std::vector<double> w;
-  for (size_t j = 0; j < g.v.size(); ++j)
-    for (size_t i = 0; i < g.u.size(); ++i) {
-      w.push_back(lagrange(g.u, i, u) * lagrange(g.v, j, v));
-      if (positions) positions->push_back(comp == 1 ? std::make_pair(g.v[j], g.u[i]) : std::make_pair(g.u[i], g.v[j]));
-    }
-  return w;
-}
-
 /// The tied components at their tying points on the layer ζ.
 std::array<std::vector<double>, kTiedComponents> tiedValues(const ElementReference& ref, const Mat3x16& E, double zeta) {
   std::array<std::vector<double>, kTiedComponents> tied;
   for (int comp = 0; comp < (ref.assumed->tieThickness ? 3 : 2); ++comp) {
     std::vector<std::pair<double, double>> at;
-    tyingWeights(comp, 0, 0, &at);
+    assumed::tyingWeights(comp, 0, 0, &at);
     for (const auto& [xi, eta] : at) {
       const ShapeValues sv = shapeFunctions(ref.size, xi, eta, zeta);
       tied[comp].push_back(covariantValue(gradient(sv, E), gradient(sv, ref.E0))(kTiedRow[comp]));
@@ -554,7 +475,7 @@ Vec6 assumedCovariant(const std::array<std::vector<double>, kTiedComponents>& ti
   Vec6 ebar = covariantValue(J, J0);
   for (int comp = 0; comp < kTiedComponents; ++comp) {
     if (tied[comp].empty()) continue;
-    const std::vector<double> w = tyingWeights(comp, xi, eta);
+    const std::vector<double> w = assumed::tyingWeights(comp, xi, eta);
     double v = 0;
     for (size_t t = 0; t < w.size(); ++t) v += w[t] * tied[comp][t];
     ebar(kTiedRow[comp]) = v;
