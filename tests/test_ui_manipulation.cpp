@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "Manipulation.hpp"
+#include "Pull.hpp"
 #include "Format.hpp"
 #include "Scene.hpp"
 #include "SolverWorker.hpp"
@@ -225,4 +226,25 @@ TEST(GuiCommandLine, TheProgramWaitsOnTheDialogOfABadScene) {
   EXPECT_EQ(WEXITSTATUS(status), 124) << "ended without waiting on a dialog";
   const std::string text = ancf::test::readFile(log);
   EXPECT_NE(text.find("/nonexistent/scene.json"), std::string::npos) << text;
+}
+
+// The pull's pick (Pull.hpp) on a zoomed-in plate: a press between the 9 × 9 samples of an
+// element, farther than the pick radius from all of them, grabs the material point under the
+// mouse (before, only presses within the radius of a sample did); a press off the plate, far
+// from it, grabs nothing.
+TEST(Manipulation, APressBetweenThePickSamplesGrabsThePointUnderTheMouse) {
+  const Scene plate = loadSceneFile(scenePath("clamped-plate-pressure"), {"mesh.nx=1", "mesh.ny=1", "output.points=[]"});
+  const Model& m = plate.model;
+  const ViewProjection vp = camera();                       // the 1 m plate spans about 224 pixels: samples 28 apart
+  const Eigen::Vector2d at = pixel(1.0 / 16, 1.0 / 16, 0);  // the middle of the first cell
+  for (const Eigen::Vector2d& sample : {pixel(0, 0, 0), pixel(0.125, 0, 0), pixel(0, 0.125, 0), pixel(0.125, 0.125, 0)})
+    ASSERT_GT((sample - at).norm(), 12.0) << "the precondition: the mouse is off every sample's radius";
+  const std::optional<MaterialPick> p = pickMaterialPoint(m, m.initialPositions, vp, at.x(), at.y());
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->element, 0);
+  EXPECT_NEAR(p->xi, 1.0 / 16, 1e-4);
+  EXPECT_NEAR(p->eta, 1.0 / 16, 1e-4);
+  EXPECT_LT((p->point - Vec3(1.0 / 16, 1.0 / 16, 0)).norm(), 1e-4);
+  const Eigen::Vector2d off = pixel(-0.3, 0.5, 0);  // about 67 pixels left of the plate
+  EXPECT_FALSE(pickMaterialPoint(m, m.initialPositions, vp, off.x(), off.y()).has_value());
 }

@@ -2,8 +2,10 @@
 #include "Pull.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "ShapeFunctions.hpp"
 
@@ -25,13 +27,16 @@ std::optional<MaterialPick> pickMaterialPoint(const Model& m, const VecX& e, con
   const Eigen::Vector2d mouse(x, y);
   std::optional<MaterialPick> best;
   double bestDistance = radius, bestDepth = std::numeric_limits<double>::infinity();
-  for (int el = 0; el < m.mesh.elementCount(); ++el)
+  std::optional<MaterialPick> under;  // in a sampled cell's screen triangle: the mouse is on the plate
+  double underDepth = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Vector3d> s(n * n);
+  for (int el = 0; el < m.mesh.elementCount(); ++el) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
         const double xi = i / double(n - 1), eta = j / double(n - 1);
         const Vec3 p = midSurfacePoint(m, e, el, xi, eta);
-        const Eigen::Vector3d s = project(vp, p);
-        const double d = (s.head<2>() - mouse).norm(), depth = s.z();
+        s[n * i + j] = project(vp, p);
+        const double d = (s[n * i + j].head<2>() - mouse).norm(), depth = s[n * i + j].z();
         if (depth < -1 || depth > 1) continue;  // outside the view's depth range
         if (d < bestDistance - 1e-9 || (d <= bestDistance + 1e-9 && depth < bestDepth)) {
           bestDistance = d;
@@ -39,6 +44,32 @@ std::optional<MaterialPick> pickMaterialPoint(const Model& m, const VecX& e, con
           best = MaterialPick{el, xi, eta, p};
         }
       }
+    // Each cell of the sampling as two screen triangles: where one holds the mouse, the
+    // material point there (barycentric in (ξ, η)), the nearest to the camera; so that a press
+    // anywhere on a zoomed-in plate grabs it, however far the samples lie apart on screen.
+    for (int i = 0; i + 1 < n; ++i)
+      for (int j = 0; j + 1 < n; ++j) {
+        const int corner[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+        for (const auto& tri : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
+          const Eigen::Vector3d& a = s[n * corner[tri[0]][0] + corner[tri[0]][1]];
+          const Eigen::Vector3d& b = s[n * corner[tri[1]][0] + corner[tri[1]][1]];
+          const Eigen::Vector3d& c = s[n * corner[tri[2]][0] + corner[tri[2]][1]];
+          Eigen::Matrix2d T;
+          T << b.x() - a.x(), c.x() - a.x(), b.y() - a.y(), c.y() - a.y();
+          if (std::abs(T.determinant()) < 1e-12) continue;  // seen edge-on
+          const Eigen::Vector2d uv = T.inverse() * (mouse - a.head<2>());
+          if (uv.minCoeff() < -1e-9 || uv.sum() > 1 + 1e-9) continue;
+          const double depth = a.z() + uv[0] * (b.z() - a.z()) + uv[1] * (c.z() - a.z());
+          if (depth < -1 || depth > 1 || depth >= underDepth) continue;
+          underDepth = depth;
+          auto at = [&](int k, int q) { return corner[tri[k]][q] / double(n - 1); };
+          const double xi = at(0, 0) + uv[0] * (at(1, 0) - at(0, 0)) + uv[1] * (at(2, 0) - at(0, 0));
+          const double eta = at(0, 1) + uv[0] * (at(1, 1) - at(0, 1)) + uv[1] * (at(2, 1) - at(0, 1));
+          under = MaterialPick{el, std::clamp(xi, 0.0, 1.0), std::clamp(eta, 0.0, 1.0), Vec3::Zero()};
+        }
+      }
+  }
+  if (!best) best = under;  // a sample within the radius keeps the old pick (where it grabbed, it still does)
   if (!best) return best;
   // Gauss–Newton on (ξ, η): the screen position of the point onto the mouse (a few iterations,
   // central differences, clamped to the element).

@@ -24,8 +24,10 @@ struct MaterialPick {
 
 /// The material point of the mid-surface at e whose projection lies at pixel (x, y): the nearest
 /// of a 9 × 9 sampling of every element within radius pixels (the nearest to the camera among
-/// those equally near), refined by Gauss–Newton on (ξ, η) in screen space; none where no sample
-/// is within radius.
+/// those equally near); where no sample is that near (a zoomed-in plate, its samples far apart
+/// on screen), the point under the mouse in the plate's screen image (each cell of the sampling
+/// as two triangles), the nearest to the camera; then refined by Gauss–Newton on (ξ, η) in
+/// screen space. None where neither holds (off the plate, farther than radius from it).
 std::optional<MaterialPick> pickMaterialPoint(const Model& m, const VecX& e, const ViewProjection& vp, double x,
                                               double y, double radius = 12);
 
