@@ -18,4 +18,10 @@ struct MaterialPoint {
 /// of X, and the point of it nearest X; none where no element does.
 std::optional<MaterialPoint> locateOnMidSurface(const Mesh& mesh, const Vec3& X, double tolerance);
 
+/// The same for a position a scene gives (`output.points[].at`, `loads[].at`): within 1e-6 of
+/// the mesh's length scale, as read and as written back.
+inline std::optional<MaterialPoint> locateScenePosition(const Mesh& mesh, const Vec3& X) {
+  return locateOnMidSurface(mesh, X, 1e-6 * mesh.lengthScale());
+}
+
 }  // namespace ancf

@@ -319,7 +319,7 @@ bool readPointLoad(const Json& l, const std::string& path, const Mesh& mesh, Loa
   if (l.contains("at")) {
     if (l.contains("node") || l.contains("element") || l.contains("xi") || l.contains("eta"))
       issues.push_back({path, "give either \"at\", \"node\" or \"element\", \"xi\" and \"eta\", not two of them"});
-    const auto found = locateOnMidSurface(mesh, vec3(l["at"]), 1e-6 * mesh.lengthScale());
+    const auto found = locateScenePosition(mesh, vec3(l["at"]));
     if (!found) {
       issues.push_back({path + ".at", "no element's reference mid-surface passes through " + l["at"].dump()});
       return false;
@@ -608,7 +608,7 @@ OutputSettings readOutput(const Json& j, const AnalysisSettings& an, const Mesh&
       if (p.contains("element") || p.contains("xi") || p.contains("eta"))
         issues.push_back({path, "give either \"at\" or \"element\", \"xi\" and \"eta\", not both"});
       const Vec3 X = vec3(p["at"]);
-      const auto found = locateOnMidSurface(mesh, X, 1e-6 * mesh.lengthScale());
+      const auto found = locateScenePosition(mesh, X);
       if (found) tp.element = found->element, tp.xi = found->xi, tp.eta = found->eta;
       else issues.push_back({path + ".at", "no element's reference mid-surface passes through " + p["at"].dump()});
     } else if (p.contains("element") && p.contains("xi") && p.contains("eta")) {

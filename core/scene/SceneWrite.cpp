@@ -65,7 +65,7 @@ Json sceneWithShape(const Scene& sc, const VecX& e, ShapeAs as) {
       if (l.contains("at")) {  // a point load: the material point it acts at on the old reference
         Json placed = l;
         const Vec3 X(l["at"][0].get<double>(), l["at"][1].get<double>(), l["at"][2].get<double>());
-        if (const auto found = locateOnMidSurface(mesh, X, 1e-6 * mesh.lengthScale())) {
+        if (const auto found = locateScenePosition(mesh, X)) {
           placed.erase("at");
           placed["element"] = found->element;
           placed["xi"] = found->xi;

@@ -162,7 +162,7 @@ bool StaticDrag::solveAt(const Vec3& p, Report& rep, double tol) {
   AssemblyResult& forces = iterate_;  // kept: its kernels' scratch and its thread governor
   bool ok = modified_ && modifiedNewton(trial, forces, rep, tol);
   if (!ok) {  // full Newton with its line search, from the start again
-    trial = start;
+    trial = std::move(start);
     StaticSettings st = st_;
     st.newton.tolerance = tol;
     StepReport step;
