@@ -61,7 +61,7 @@ bool MultibodyStatics::newton(State& s, double tau, StepReport& rep, std::string
       // A residual that Newton no longer reduces, at the roundoff of the elastic forces
       // (1e-14 E t L), is converged (the plate's criterion, Statics.cpp).
       const double rn = res.norm();
-      if (it > 0 && viol <= ctol && rn <= 1e-14 * m.elasticForceScale() && rn >= 0.1 * previous) return true;
+      if (it > 0 && viol <= ctol && residualAtRoundoff(m, rn, previous)) return true;
       previous = rn;
       if (it == st_.newton.maxIterations) return false;
       req.wantMatrix = true;

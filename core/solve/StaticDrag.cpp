@@ -104,8 +104,7 @@ bool StaticDrag::modifiedNewton(State& trial, AssemblyResult& forces, Report& re
       // Converged: at the goal, or under the tolerance where the iterations stall (the roundoff
       // floor); as in staticNewton, a residual at the roundoff of the elastic forces that no
       // longer falls (a tiny load).
-      if (rel <= goal || (ratio > kContraction && rel <= tol) ||
-          (it > 0 && rn <= 1e-14 * model_->elasticForceScale() && ratio >= 0.1)) {
+      if (rel <= goal || (ratio > kContraction && rel <= tol) || (it > 0 && residualAtRoundoff(*model_, rn, previous))) {
         rep.residual = rel;
         return true;
       }
