@@ -593,6 +593,30 @@ bool waitFor(F cond) {
   return true;
 }
 
+/// One Step (the toolbar's): the run goes on to its next output and holds there.
+void stepAndHold(ui::MainWindow& w) {
+  const size_t n = w.history().size();
+  w.stepRun();
+  EXPECT_TRUE(waitFor([&] {
+    w.poll();
+    return w.history().size() > n && w.worker().holding();
+  }));
+}
+
+/// Pauses a run left to go on as soon as the worker has published its snapshot at t ≥ t0,
+/// read on the worker's side without handling the window's events (the window's history lags
+/// by the frames it draws, and a short run can end while it draws one).
+void pauseOnceAt(ui::MainWindow& w, double t0) {
+  const auto start = std::chrono::steady_clock::now();
+  for (;;) {
+    const auto s = w.worker().newest();
+    if ((s && s->t >= t0 - 1e-12) || !w.worker().running()) break;
+    if (std::chrono::steady_clock::now() - start > std::chrono::seconds(60)) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  w.pause();
+}
+
 }  // namespace
 
 TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
@@ -610,8 +634,7 @@ TEST(Gui, PauseAndResumeContinueFromThePausedStateBitForBit) {
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   w.play();
-  ASSERT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
-  w.pause();
+  pauseOnceAt(w, 0.01);  // after three snapshots
   ASSERT_TRUE(waitFor([&] { return w.worker().holding(); }));
   w.poll();
   const size_t n = w.history().size();
@@ -636,17 +659,16 @@ namespace {
 
 const std::vector<std::string> kPullRun = {"analysis.t_end=0.3", "analysis.dt=2e-5"};
 
-/// A run of the pendulum in the window, pulled by Ctrl+drag at its free corner D while paused
-/// after three snapshots, the run resumed with the pull held, released ten snapshots later.
-/// Returns the last snapshot (the run completed).
+/// A run of the pendulum in the window, pulled by Ctrl+drag at its free corner D. Stepped, so
+/// that where the pull starts and ends does not depend on the machine's speed (a run left to
+/// go on could end before a pause or a release reaches it): held after three snapshots, grabbed
+/// and dragged, ten steps with the pull held, released, then resumed to its end. Returns the
+/// last snapshot (the run completed).
 std::shared_ptr<const ui::Snapshot> pulledRun(ui::MainWindow& w) {
   w.show();
   EXPECT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
-  w.play();
-  EXPECT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
-  w.pause();
-  EXPECT_TRUE(waitFor([&] { return w.worker().holding(); }));
-  w.poll();
+  for (int k = 0; k < 2; ++k) stepAndHold(w);  // the first Step starts the run: t = 0, 0.005, 0.01
+  EXPECT_EQ(w.history().size(), 3u);
   ui::PlateView* v = w.view();
   const QPointF from = v->handleScreenPosition(2, 0);  // node 2 (D): free, the joint is at A
   const QPointF to = from + QPointF(-40, -60);
@@ -659,13 +681,13 @@ std::shared_ptr<const ui::Snapshot> pulledRun(ui::MainWindow& w) {
     QMouseEvent move(QEvent::MouseMove, p, v->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, mods);
     QApplication::sendEvent(v, &move);
   }
-  const size_t held = w.history().size();
-  w.togglePlay();  // resume, the pull held
-  EXPECT_TRUE(waitFor([&] { return w.history().size() >= held + 10 || !w.worker().running(); }));
+  for (int k = 0; k < 10; ++k) stepAndHold(w);  // the pull held
+  EXPECT_TRUE(w.worker().running());
   EXPECT_GT(w.pullTool()->shownForce().norm(), 0);
   QMouseEvent release(QEvent::MouseButtonRelease, to, v->mapToGlobal(to), Qt::LeftButton, Qt::NoButton, mods);
   QApplication::sendEvent(v, &release);
   EXPECT_FALSE(w.pullTool()->active());
+  w.togglePlay();  // resume, released
   EXPECT_TRUE(waitFor([&] { return !w.worker().running(); }));
   w.poll();
   return w.worker().newest();
@@ -697,10 +719,17 @@ TEST(Gui, PullDuringARunMovesThePlateAndEntersTheEnergyBalance) {
   EXPECT_EQ(pulls.front().kind, PullEvent::Kind::Start);
   EXPECT_EQ(pulls.back().kind, PullEvent::Kind::Release);
   EXPECT_GT(pulls.front().pull.stiffness, 0);
-  // The plate went elsewhere than the unpulled one, and the pull's work is in the balance.
+  // The plate went elsewhere than the unpulled one, and the pull's work is in the balance: the
+  // balance T + U + V_g − W_ext − W_c + D stays within a thousandth of the largest |W_ext| the
+  // pull reached (the net work at release can be near 0 as the pendulum swings through).
   EXPECT_GT((cornerC(sc.model, last->e) - cornerC(sc.model, ref.newest()->e)).norm(), 0.01);
-  EXPECT_NE(ref.newest()->energy.externalWork, last->energy.externalWork);
-  EXPECT_GT(std::abs(last->energy.externalWork), 1e-3 * std::abs(last->energy.kinetic + last->energy.strain));
+  EXPECT_EQ(ref.newest()->energy.externalWork, 0) << "the pendulum has no loads but gravity";
+  double pullWork = 0, drift = 0;
+  for (const auto& s : w.history()) {
+    pullWork = std::max(pullWork, std::abs(s->energy.externalWork));
+    drift = std::max(drift, std::abs(s->energy.total - w.history().front()->energy.total));
+  }
+  EXPECT_GT(pullWork, 1000 * drift) << "W_ext up to " << pullWork << " J, balance drift up to " << drift << " J";
   EXPECT_LT(std::abs(last->energy.error), 0.01);
   // The live plots carry the pull: its force while it acted (0 before and after) and W_ext.
   const QLineSeries* force = w.livePlot()->series("pull force |F| [N]");
@@ -1741,17 +1770,13 @@ void stepTo(Simulation& sim, double t) {
   while (sim.state().solver.t < t - 1e-12 && sim.advance()) {}
 }
 
-/// The pendulum in the window, paused after three snapshots, its gravity changed to g1 through
-/// the Run panel's controls, then one Step. Returns the gravity edit as recorded.
+/// The pendulum in the window, stepped to its third snapshot (a run left to go on could end first), its gravity changed
+/// to g1 through the Run panel's controls, then one Step. Returns the gravity edit as recorded.
 LiveEdit liveGravityEdit(ui::MainWindow& w, const Vec3& g1) {
   w.show();
   EXPECT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
   EXPECT_FALSE(w.liveControls()->isEnabled()) << "no run: nothing to edit live";
-  w.play();
-  EXPECT_TRUE(waitFor([&] { return w.history().size() >= 3; }));
-  w.pause();
-  EXPECT_TRUE(waitFor([&] { return w.worker().holding(); }));
-  w.poll();
+  for (int k = 0; k < 2; ++k) stepAndHold(w);  // the first Step starts the run: t = 0, 0.005, 0.01
   EXPECT_TRUE(w.liveControls()->isEnabled());
   const double tHeld = w.worker().newest()->t;
   w.liveControls()->setGravity(g1);
