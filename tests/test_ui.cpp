@@ -31,6 +31,8 @@
 
 #include <atomic>
 #include <QValueAxis>
+#include <QWheelEvent>
+#include <array>
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
@@ -985,6 +987,70 @@ TEST(Gui, CameraPresetsFollowAndHelp) {
   ASSERT_TRUE(QTest::qWaitForWindowActive(&w, 30000));
   QTest::keyClick(&w, Qt::Key_F1);
   EXPECT_NE(visibleBox(&w, "help"), nullptr);
+}
+
+namespace {
+
+/// The screen box of the plate's nodes in the view [px]: {min x, min y, max x, max y}.
+std::array<double, 4> nodesOnScreen(ui::PlateView* v) {
+  std::array<double, 4> b = {1e300, 1e300, -1e300, -1e300};
+  for (int n = 0; n < static_cast<int>(v->state().size() / 12); ++n) {
+    const QPointF p = v->handleScreenPosition(n, 0);
+    b = {std::min(b[0], p.x()), std::min(b[1], p.y()), std::max(b[2], p.x()), std::max(b[3], p.y())};
+  }
+  return b;
+}
+
+}  // namespace
+
+// Fit view (the toolbar's) during a paused run, after the wheel zoomed far out: the plate fills
+// the view again, at its shown (paused) state.
+TEST(Gui, FitViewDuringAPausedRunFramesThePlateAgain) {
+  ui::MainWindow w(loadSceneFile(scenePath("pendulum-1element"), kPullRun));
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w, 30000));
+  for (int k = 0; k < 12; ++k) stepAndHold(w);  // paused 0.06 s into the swing
+  ASSERT_TRUE(w.worker().running());
+  ui::PlateView* v = w.view();
+  ASSERT_TRUE(v->waitForFrame());
+  const QPointF mid(0.5 * v->width(), 0.5 * v->height());
+  for (int k = 0; k < 15; ++k) {
+    QWheelEvent out(mid, v->mapToGlobal(mid), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+    QApplication::sendEvent(v, &out);
+  }
+  ASSERT_TRUE(v->waitForFrame());
+  const auto far = nodesOnScreen(v);
+  const double farSize = std::max(far[2] - far[0], far[3] - far[1]);
+  QAction* fit = nullptr;
+  for (QAction* a : w.findChildren<QAction*>())
+    if (a->text() == "Fit view") fit = a;
+  ASSERT_NE(fit, nullptr);
+  fit->trigger();
+  ASSERT_TRUE(v->waitForFrame());
+  w.poll();
+  const auto near = nodesOnScreen(v);
+  const double nearSize = std::max(near[2] - near[0], near[3] - near[1]);
+  EXPECT_GT(nearSize, 3 * farSize) << "zoomed out: " << farSize << " px, after Fit view: " << nearSize << " px";
+  EXPECT_GT(nearSize, 0.3 * std::min(v->width(), v->height()));
+  EXPECT_GE(near[0], 0);
+  EXPECT_GE(near[1], 0);
+  EXPECT_LE(near[2], v->width());
+  EXPECT_LE(near[3], v->height());
+  EXPECT_TRUE(w.worker().holding()) << "still paused";
+  // The F key in the view does the same.
+  for (int k = 0; k < 15; ++k) {
+    QWheelEvent out(mid, v->mapToGlobal(mid), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+    QApplication::sendEvent(v, &out);
+  }
+  ASSERT_TRUE(v->waitForFrame());
+  EXPECT_LT(std::max(nodesOnScreen(v)[2] - nodesOnScreen(v)[0], nodesOnScreen(v)[3] - nodesOnScreen(v)[1]),
+            0.5 * nearSize);
+  QTest::keyClick(v, Qt::Key_F);
+  ASSERT_TRUE(v->waitForFrame());
+  const auto again = nodesOnScreen(v);
+  EXPECT_NEAR(std::max(again[2] - again[0], again[3] - again[1]), nearSize, 1.0);
 }
 
 TEST(Gui, AnInvertedElementIsMarkedAndNamed) {
