@@ -5,8 +5,9 @@ include(GoogleTest)
 #           [HEADLESS] [OWN_MAIN] [XVFB [TEST_NAME name]] [TIMEOUT s] [TSAN_TIMEOUT s] [LABELS label...]
 #           [ENV VAR=value...] [ENV_MODIFICATION op...] [LONG_FILTER pattern])
 # One test executable (f3d's f3d_test() is the model): linked to ancf_core and GTest's main
-# unless LIBS / OWN_MAIN say otherwise, its tests discovered one by one (TIMEOUT, default 900;
-# LABELS; ENV / ENV_MODIFICATION as ctest's ENVIRONMENT / ENVIRONMENT_MODIFICATION). HEADLESS:
+# unless LIBS / OWN_MAIN say otherwise, its tests discovered one by one (TIMEOUT, default 900,
+# 1800 in a sanitized build; LABELS; ENV / ENV_MODIFICATION as ctest's ENVIRONMENT /
+# ENVIRONMENT_MODIFICATION). HEADLESS:
 # OSMesa rendering. XVFB: one test (TEST_NAME, default NAME) under xvfb-run instead of discovery (a native OpenGL
 # window). LONG_FILTER: the tests that match the gtest pattern are labelled `long`. Under
 # -DANCF_SANITIZE=thread the suppressions' environment is added, with TSAN_TIMEOUT where given.
@@ -22,7 +23,13 @@ function(ancf_test)
     list(APPEND T_LIBS GTest::gtest_main)
   endif()
   if(NOT T_TIMEOUT)
-    set(T_TIMEOUT 900)
+    # A sanitized build runs about ten times slower: its long tests take minutes each, more on a
+    # machine that is busy with other work (MultibodySouthwellLong.MeshStudy passed 900 s there).
+    if(ANCF_SANITIZE)
+      set(T_TIMEOUT 1800)
+    else()
+      set(T_TIMEOUT 900)
+    endif()
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} ancf_warnings)

@@ -5,6 +5,9 @@
 // positive, as in LinearSolver.cpp).
 #pragma GCC diagnostic ignored "-Wnull-dereference"
 #include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <optional>
 
 #include "BlasThreads.hpp"
 #include "Errors.hpp"
@@ -12,6 +15,27 @@
 namespace ancf {
 
 struct MassSolver::Factor {
+  /// A small component's dense Cholesky factor L (M̄_c = L Lᵀ, dense() true) and the reciprocals
+  /// of its diagonal (a product where a division would be a chain of 20-cycle latencies); its
+  /// solve is the two triangular solves in b, by columns of L (solveDense).
+  Eigen::MatrixXd L;
+  VecX inverseDiagonal;
+  bool dense() const { return L.rows() > 0; }
+  void solveDense() {
+    const int n = static_cast<int>(L.rows());
+    double* y = b.data();
+    for (int j = 0; j < n; ++j) {  // L y = b, column by column
+      const double* col = L.col(j).data();
+      y[j] *= inverseDiagonal[j];
+      for (int i = j + 1; i < n; ++i) y[i] -= col[i] * y[j];
+    }
+    for (int i = n - 1; i >= 0; --i) {  // Lᵀ x = y, row i of Lᵀ being column i of L
+      const double* col = L.col(i).data();
+      double s = y[i];
+      for (int j = i + 1; j < n; ++j) s -= col[j] * y[j];
+      y[i] = s * inverseDiagonal[i];
+    }
+  }
   /// CHOLMOD's supernodal LLᵀ, its factor reachable for cholmod_solve2.
   struct Llt : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
     cholmod_factor* factor() const { return m_cholmodFactor; }
@@ -67,16 +91,28 @@ MassSolver::MassSolver(const Model& m) {
     comp_[c].Mbar.setFromTriplets(t.begin(), t.end());
     if (n == 0) continue;
     comp_[c].factor = std::make_unique<Factor>();
-    comp_[c].factor->llt.cholmod().print = 0;
-    const BlasThreads serial;
-    comp_[c].factor->llt.compute(comp_[c].Mbar);
-    if (comp_[c].factor->llt.info() != Eigen::Success)  // not positive definite: singular
+    Factor& f = *comp_[c].factor;
+    const bool ok = [&] {
+      if (n <= kDenseUnknowns) {
+        const Eigen::MatrixXd dense = comp_[c].Mbar;
+        const Eigen::LLT<Eigen::MatrixXd> llt(dense);
+        if (llt.info() != Eigen::Success) return false;
+        f.L = llt.matrixL();
+        f.inverseDiagonal = f.L.diagonal().cwiseInverse();
+        return true;
+      }
+      f.llt.cholmod().print = 0;
+      const BlasThreads serial;
+      return f.llt.compute(comp_[c].Mbar).info() == Eigen::Success;
+    }();
+    if (!ok)  // not positive definite: singular
       throw NumericalError(NumericalError::Kind::NotFinite, "the mass matrix is singular");
   }
 }
 
 void MassSolver::solveComponent(const Component& k) const {
   Factor& f = *k.factor;
+  if (f.dense()) return f.solveDense();
   cholmod_dense B{};
   B.nrow = B.nzmax = B.d = static_cast<size_t>(f.b.size());
   B.ncol = 1;
@@ -88,7 +124,10 @@ void MassSolver::solveComponent(const Component& k) const {
 }
 
 void MassSolver::solveThrough(const VecX& in, VecX& out, std::vector<int> Component::*index) const {
-  const BlasThreads serial;
+  const std::optional<BlasThreads> serial =
+      std::any_of(comp_.begin(), comp_.end(), [](const Component& k) { return k.factor && !k.factor->dense(); })
+          ? std::make_optional<BlasThreads>()
+          : std::nullopt;
   for (const Component& k : comp_) {
     if (k.free.empty()) continue;
     const std::vector<int>& idx = k.*index;
@@ -97,7 +136,7 @@ void MassSolver::solveThrough(const VecX& in, VecX& out, std::vector<int> Compon
     kb.resize(n);
     for (int i = 0; i < n; ++i) kb[i] = in[idx[i]];
     solveComponent(k);
-    const double* xc = static_cast<const double*>(k.factor->X->x);
+    const double* xc = k.factor->dense() ? kb.data() : static_cast<const double*>(k.factor->X->x);
     for (int i = 0; i < n; ++i) out[idx[i]] = xc[i];
   }
 }
