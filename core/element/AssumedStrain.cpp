@@ -24,6 +24,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -140,6 +141,34 @@ void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::v
   }
 }
 
+/// b.G from the gradients' rows (the quadrature points' c n + p, then the tying points' as their
+/// Tie says): one row per distinct ∂S/∂c, those that carry stress first; the points' and the
+/// ties' indices renumbered to G's rows.
+void shareRows(const std::vector<Vec16>& rows, int n, AnsBasis& b) {
+  std::vector<char> carries(rows.size(), 1);
+  if (b.tieThickness)
+    for (int p = 0; p < n; ++p) carries[2 * n + p] = 0;  // J_z at the points: only for det J
+  std::map<std::array<double, 16>, int> seen;
+  std::vector<int> rowOf(rows.size());
+  std::vector<int> unique;
+  for (const char pass : {1, 0}) {
+    for (size_t j = 0; j < rows.size(); ++j) {
+      if (carries[j] != pass) continue;
+      std::array<double, 16> key;
+      for (int k = 0; k < 16; ++k) key[k] = rows[j](k);
+      const auto [it, fresh] = seen.emplace(key, static_cast<int>(unique.size()));
+      if (fresh) unique.push_back(static_cast<int>(j));
+      rowOf[j] = it->second;
+    }
+    if (pass) b.active = static_cast<int>(unique.size());
+  }
+  b.G.resize(static_cast<int>(unique.size()), 16);
+  for (size_t r = 0; r < unique.size(); ++r) b.G.row(static_cast<int>(r)) = rows[unique[r]].transpose();
+  for (int p = 0; p < n; ++p)
+    for (int c = 0; c < 3; ++c) b.points[p].row[c] = rowOf[c * n + p];
+  for (AnsBasis::Tie& t : b.ties) t.a = rowOf[t.a], t.b = rowOf[t.b];
+}
+
 }  // namespace
 
 AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material& mat, const QuadratureOrder& q,
@@ -192,6 +221,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
         t.b = t.a;
         if (d != c) t.b = static_cast<int>(rows.size()), rows.push_back(rp.g.col(d));
         t.metric0 = rp.J0.col(c).dot(rp.J0.col(d));
+        t.ga = rp.g.col(c);
+        t.gb = rp.g.col(d);
         b.ties.push_back(t);
       }
     }
@@ -223,6 +254,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
           throw SceneError(std::string("the material law ") + Material::lawName(mat.law) +
                            " is not positive definite for E = " + formatNumber(mat.E) + ", nu = " + formatNumber(mat.nu));
         p.LT = llt.matrixU();
+        for (int comp = 0; comp < tied; ++comp)
+          p.couples[comp] = (p.LT.block(0, b.untied + comp, b.untied, 1).array() != 0.0).any();
         if (enhanced) {
           gauss.push_back(gp.w[i] * gp.w[j] * gz.w[k]);
           stiffness.push_back(0.5 * (Cv + Cv.transpose()));
@@ -236,19 +269,18 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
       }
   b.tiesPerLayer = static_cast<int>(b.ties.size() / gz.x.size());
   addTiedRoots(b, static_cast<int>(gz.x.size()));
-  b.G.resize(static_cast<int>(rows.size()), 16);
-  for (size_t r = 0; r < rows.size(); ++r) b.G.row(static_cast<int>(r)) = rows[r].transpose();
+  shareRows(rows, n, b);
   if (enhanced) addEnhancedStrains(size, E0, gauss, stiffness, maps, b);
   return b;
 }
 
 namespace {
 
-/// J at quadrature point p from s.FT (J(i, c) = FT(c n + p, i)).
-Mat3 gradientAt(const ElasticWorkspace& s, int n, int p) {
+/// J at quadrature point pt from s.FT (J(i, c) = FT(row c of pt, i)).
+Mat3 gradientAt(const ElasticWorkspace& s, const AnsBasis::Point& pt) {
   Mat3 J;
-  for (int i = 0; i < 3; ++i)
-    for (int c = 0; c < 3; ++c) J(i, c) = s.FT(c * n + p, i);
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < 3; ++i) J(i, c) = s.FT(pt.row[c], i);
   return J;
 }
 
@@ -259,27 +291,29 @@ Mat3 untiedStress(const Vec6& s, bool tieThickness) {
   return sigma;
 }
 
-/// Ē at every quadrature point (s.strain), s = C̄ Ē (s.stress), U; for "ans-eas" α condensed and
-/// s.stress the full C̄ Ē + C̄ G α.
+/// Ē at every quadrature point, s = C̄ Ē (s.stress), U; for "ans-eas" α condensed and s.stress the
+/// full C̄ Ē + C̄ G α.
 template <bool kEnhanced>
 double strainsAndStresses(const AnsBasis& b, ElasticWorkspace& s, int elementId, InversionCount* inversions) {
-  const int n = b.nq, tied = b.tieThickness ? 3 : 2;
+  const int n = b.nq, nu = b.untied, tied = 6 - nu;
   const int nt = static_cast<int>(b.ties.size());
   s.tied.resize(nt);
   for (int t = 0; t < nt; ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
     s.tied(t) = 0.5 * (s.FT.row(tie.a).dot(s.FT.row(tie.b)) - tie.metric0);
   }
-  s.strain.resize(n, 6);
   s.stress.resize(n, 6);
   double u = 0;
   Eigen::Matrix<double, kMaxEnhanced, 1> r = Eigen::Matrix<double, kMaxEnhanced, 1>::Zero();
   for (int p = 0; p < n; ++p) {
     const AnsBasis::Point& pt = b.points[p];
-    const Mat3 J = gradientAt(s, n, p);
+    const Mat3 J = gradientAt(s, pt);
     checkPoint(pt, J, elementId, inversions);
     Vec6 e;
-    for (int row = 0; row < 6; ++row) e(row) = 0.5 * (J.col(kC[row]).dot(J.col(kD[row])) - pt.metric0(row));
+    for (int q = 0; q < nu; ++q) {
+      const int row = b.order[q];
+      e(row) = 0.5 * (J.col(kC[row]).dot(J.col(kD[row])) - pt.metric0(row));
+    }
     for (int comp = 0; comp < tied; ++comp) {
       double v = 0;
       for (int t = 0; t < kTyingPoints[comp]; ++t) v += pt.weight[comp][t] * s.tied(pt.firstTie[comp] + t);
@@ -288,7 +322,6 @@ double strainsAndStresses(const AnsBasis& b, ElasticWorkspace& s, int elementId,
     const Vec6 sp = pt.C * e;
     u += 0.5 * e.dot(sp);
     if constexpr (kEnhanced) r.noalias() += pt.CG.transpose() * e;
-    s.strain.row(p) = e.transpose();
     s.stress.row(p) = sp.transpose();
   }
   if constexpr (kEnhanced) {
@@ -313,62 +346,83 @@ void gatherTiedStress(const AnsBasis& b, ElasticWorkspace& s) {
   }
 }
 
-/// Rows of out (columns × m) for X (columns × m, rows as J_c or g_c): at a quadrature point
-/// Σ_d σ_cd X_d, at a tying point its tied stress times the other column (both halved unless
-/// a = b).
+/// out (b.active × m) for X (G's rows × m, rows as J_c or ∂S/∂c): the stress times X summed over
+/// the gradients of each row, at a quadrature point Σ_d σ_cd X_d into the row of c, at a tying
+/// point its tied stress times the other row (both halved unless a = b).
 template <class In, class Out>
 void stressTimes(const AnsBasis& b, const ElasticWorkspace& s, const In& X, Out& out) {
-  const int n = b.nq;
-  for (int p = 0; p < n; ++p) {
+  out.setZero();
+  for (int p = 0; p < b.nq; ++p) {
     const Mat3 sigma = untiedStress(s.stress.row(p).transpose(), b.tieThickness);
-    for (int c = 0; c < 3; ++c)
-      out.row(c * n + p) = sigma(c, 0) * X.row(p) + sigma(c, 1) * X.row(n + p) + sigma(c, 2) * X.row(2 * n + p);
+    const std::array<int, 3>& r = b.points[p].row;
+    if (b.tieThickness) {  // σ on x and y only
+      for (int c = 0; c < 2; ++c) out.row(r[c]) += sigma(c, 0) * X.row(r[0]) + sigma(c, 1) * X.row(r[1]);
+    } else {
+      for (int c = 0; c < 3; ++c)
+        out.row(r[c]) += sigma(c, 0) * X.row(r[0]) + sigma(c, 1) * X.row(r[1]) + sigma(c, 2) * X.row(r[2]);
+    }
   }
   for (size_t t = 0; t < b.ties.size(); ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
     const double S = s.tiedStress(static_cast<int>(t));
     if (tie.a == tie.b) {
-      out.row(tie.a) = S * X.row(tie.a);
+      out.row(tie.a) += S * X.row(tie.a);
     } else {
-      out.row(tie.a) = (0.5 * S) * X.row(tie.b);
-      out.row(tie.b) = (0.5 * S) * X.row(tie.a);
+      out.row(tie.a) += (0.5 * S) * X.row(tie.b);
+      out.row(tie.b) += (0.5 * S) * X.row(tie.a);
     }
   }
 }
 
-/// Z (i-major) of the material tangent: rows untied p … of Z_p = (top rows of Lᵀ) B̄'_p, B̄'_p's
-/// tied rows from the tying points' rows s.Bt; then per layer Λᵀ B̄_t.
+/// The stacked rows Z (i-major) of the material tangent: rows untied p … of Z_p = (top rows of
+/// Lᵀ) B̄'_p, B̄'_p's tied rows from the tying points' rows s.Bt; then per layer Λᵀ B̄_t. B̄'s
+/// untied row (c d) is ½ (J(i, d) g_c + J(i, c) g_d) in block i, so Z_p's row r is
+/// Σ_c Φ(r, i, c) g_c in block i (Φ from Lᵀ's upper triangle and J) plus Lᵀ's tied columns times
+/// the tied rows, which only the components that Lᵀ couples need.
 void stackedStrainDerivatives(const AnsBasis& b, ElasticWorkspace& s) {
   const int n = b.nq, nu = b.untied, tied = 6 - nu;
   const int nt = static_cast<int>(b.ties.size()), ntl = b.tiesPerLayer;
+  const int reach = b.tieThickness ? 2 : 3;  // the c of the untied rows
   s.Bt.resize(nt, 48);
   for (int t = 0; t < nt; ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
     for (int i = 0; i < 3; ++i)
-      s.Bt.row(t).segment<16>(16 * i) = 0.5 * (s.FT(tie.b, i) * b.G.row(tie.a) + s.FT(tie.a, i) * b.G.row(tie.b));
+      s.Bt.row(t).segment<16>(16 * i) =
+          (0.5 * s.FT(tie.b, i)) * tie.ga.transpose() + (0.5 * s.FT(tie.a, i)) * tie.gb.transpose();
   }
-  s.Z.resize(nu * n + nt, 48);
-  Eigen::Matrix<double, 6, 48, Eigen::RowMajor> B;  // B̄' (rows in b.order)
+  s.rowsZ.resize(nu * n + nt, 48);
+  Eigen::Matrix<double, kTiedComponents, 48, Eigen::RowMajor> T;  // the point's tied rows of B̄
   for (int p = 0; p < n; ++p) {
     const AnsBasis::Point& pt = b.points[p];
-    const Mat3 J = gradientAt(s, n, p);
+    const Mat3 J = gradientAt(s, pt);
+    double phi[4][3][3] = {};  // Φ(r, i, c)
     for (int q = 0; q < nu; ++q) {
       const int c = kC[b.order[q]], d = kD[b.order[q]];
-      for (int i = 0; i < 3; ++i)
-        B.row(q).segment<16>(16 * i) =
-            (0.5 * J(i, d)) * pt.g.col(c).transpose() + (0.5 * J(i, c)) * pt.g.col(d).transpose();
+      for (int r = 0; r <= q; ++r) {
+        const double l = 0.5 * pt.LT(r, q);
+        for (int i = 0; i < 3; ++i) phi[r][i][c] += l * J(i, d), phi[r][i][d] += l * J(i, c);
+      }
     }
-    for (int comp = 0; comp < tied; ++comp) {  // (weights) × (the tying points' rows): a GEMV down Bt's columns
-      const int k = kTyingPoints[comp];
-      const Eigen::Map<const Eigen::Matrix<double, 1, Eigen::Dynamic>> w(pt.weight[comp].data(), k);
-      B.row(nu + comp).noalias() = w * s.Bt.middleRows(pt.firstTie[comp], k);
+    for (int comp = 0; comp < tied; ++comp) {
+      if (!pt.couples[comp]) continue;
+      const int first = pt.firstTie[comp];
+      T.row(comp) = pt.weight[comp][0] * s.Bt.row(first);
+      for (int t = 1; t < kTyingPoints[comp]; ++t) T.row(comp) += pt.weight[comp][t] * s.Bt.row(first + t);
     }
-    if (nu == 3) s.Z.middleRows<3>(3 * p).noalias() = pt.LT.topRows<3>() * B;
-    else s.Z.middleRows(nu * p, nu).noalias() = pt.LT.topRows(nu) * B;
+    for (int r = 0; r < nu; ++r) {
+      auto z = s.rowsZ.row(nu * p + r);
+      for (int i = 0; i < 3; ++i) {
+        Vec16 v = phi[r][i][0] * pt.g.col(0) + phi[r][i][1] * pt.g.col(1);
+        if (reach == 3) v += phi[r][i][2] * pt.g.col(2);
+        z.segment<16>(16 * i) = v.transpose();
+      }
+      for (int comp = 0; comp < tied; ++comp)
+        if (pt.couples[comp]) z += pt.LT(r, nu + comp) * T.row(comp);
+    }
   }
   for (size_t l = 0; l < b.tiedRoot.size(); ++l) {
     const int r0 = nu * n + static_cast<int>(l) * ntl;
-    s.Z.middleRows(r0, ntl).noalias() = b.tiedRoot[l] * s.Bt.middleRows(static_cast<int>(l) * ntl, ntl);
+    s.rowsZ.middleRows(r0, ntl).noalias() = b.tiedRoot[l] * s.Bt.middleRows(static_cast<int>(l) * ntl, ntl);
   }
 }
 
@@ -380,45 +434,44 @@ constexpr int kSlice = ANCF_ANS_SLICE;  // rows of Z per rank update (16 points)
 template <bool kEnhanced>
 void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, Vec48* Q, Mat48* K, int elementId,
            InversionCount* inversions) {
-  const int cols = static_cast<int>(b.G.rows());
-  s.FT.resize(cols, 3);
-  for (int i = 0; i < 3; ++i) s.FT.col(i).noalias() = b.G * E.row(i).transpose();  // J at every column
+  s.FT.resize(b.G.rows(), 3);
+  for (int i = 0; i < 3; ++i) s.FT.col(i).noalias() = b.G * E.row(i).transpose();  // every gradient
   const double u = strainsAndStresses<kEnhanced>(b, s, elementId, inversions);
   if (U) *U = u;
   if (!Q && !K) return;
   gatherTiedStress(b, s);
+  const auto Ga = b.G.topRows(b.active);  // the rows that carry stress
   if (Q) {
-    s.PT.resize(cols, 3);
+    s.PT.resize(b.active, 3);
     stressTimes(b, s, s.FT, s.PT);
     Eigen::Map<Eigen::Matrix<double, 16, 3, Eigen::RowMajor>> Qt(Q->data());  // Qᵀ over Q's storage
-    for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = b.G.transpose() * s.PT.col(i);
+    for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = Ga.transpose() * s.PT.col(i);
   }
   if (!K) return;
-  s.Y.resize(cols, 16);
+  s.Y.resize(b.active, 16);
   stressTimes(b, s, b.G, s.Y);
-  s.geo.noalias() = b.G.transpose() * s.Y;
-  const Mat16 geo = 0.5 * (s.geo + s.geo.transpose());
+  s.geo.triangularView<Eigen::Lower>() = Ga.transpose() * s.Y;  // symmetric: the lower triangle
   stackedStrainDerivatives(b, s);
   // Σ Z_pᵀ Z_p in slices of kSlice rows: Eigen packs both operands of a product on the stack
   // only up to 128 KiB and maps fresh pages beyond (5 × 5 × 3 points, 450 rows: 3 × slower).
   s.M.setZero();
   Eigen::Matrix<double, 48, kMaxEnhanced> KR = Eigen::Matrix<double, 48, kMaxEnhanced>::Zero();
-  const int rows = static_cast<int>(s.Z.rows());
+  const int rows = static_cast<int>(s.rowsZ.rows());
   for (int r0 = 0; r0 < rows; r0 += kSlice) {
     const int m = std::min(kSlice, rows - r0);
-    s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.Z.middleRows(r0, m).transpose());
+    s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.rowsZ.middleRows(r0, m).transpose());
   }
   if constexpr (kEnhanced) {
     const int zu = static_cast<int>(b.V.rows());
     for (int r0 = 0; r0 < zu; r0 += kSlice) {
       const int m = std::min(kSlice, zu - r0);
-      KR.noalias() += s.Z.middleRows(r0, m).transpose() * b.V.middleRows(r0, m);
+      KR.noalias() += s.rowsZ.middleRows(r0, m).transpose() * b.V.middleRows(r0, m);
     }
     KR.noalias() += s.Bt.transpose() * b.Xt;
-  }
-  if constexpr (kEnhanced)  // − K_eα H⁻¹ K_αe = − (K_eα R)(K_eα R)ᵀ
+    // − K_eα H⁻¹ K_αe = − (K_eα R)(K_eα R)ᵀ
     s.M.selfadjointView<Eigen::Lower>().rankUpdate(KR, -1.0);
-  // K(3k + c, 3l + d) = M(16c + k, 16d + l) + δ_cd geo(k, l), M's lower triangle.
+  }
+  // K(3k + c, 3l + d) = M(16c + k, 16d + l) + δ_cd geo(k, l), M's and geo's lower triangles.
   Mat48& Kout = *K;
   for (int l = 0; l < 16; ++l)
     for (int d = 0; d < 3; ++d)
@@ -428,8 +481,10 @@ void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, 
           Kout(3 * k + c, 3 * l + d) = row >= col ? s.M(row, col) : s.M(col, row);
         }
   for (int l = 0; l < 16; ++l)
-    for (int k = 0; k < 16; ++k)
-      for (int c = 0; c < 3; ++c) Kout(3 * k + c, 3 * l + c) += geo(k, l);
+    for (int k = 0; k < 16; ++k) {
+      const double g = k >= l ? s.geo(k, l) : s.geo(l, k);
+      for (int c = 0; c < 3; ++c) Kout(3 * k + c, 3 * l + c) += g;
+    }
 }
 
 }  // namespace

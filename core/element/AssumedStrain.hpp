@@ -102,9 +102,10 @@ inline constexpr int kMaxTyingPoints = 6;
 /// The constant data of the assumed strains of one element, laid out for the batched kernel
 /// (AssumedStrain.cpp). The kernel needs the natural gradient J(:, c) = E ∂S/∂c (c = x, y, z) at
 /// the quadrature points (all three) and at the tying points (the two, or one for Ē_zz, that
-/// their tied component reads): each such gradient is a "column" j, and row j of G is its ∂S/∂c,
-/// so that all of them are the one product G Eᵀ. Columns c nq + p are those of quadrature point
-/// p; the tying points' follow.
+/// their tied component reads): each such gradient is a row j of G, its ∂S/∂c, so that all of
+/// them are the one product G Eᵀ. Gradients with the same ∂S/∂c (J_z, which does not depend on
+/// ζ, on every layer) share one row. The first `active` rows are those that carry stress (all
+/// but the quadrature points' J_z where Ē_zz is tied, which only the det J check reads).
 struct AnsBasis {
   /// A quadrature point: the stiffness C̄ = w Tᵀ C T on the covariant Voigt strain (tensor
   /// components 00, 11, 22, 01, 02, 12; T maps them to the Cartesian engineering Voigt strain) and
@@ -115,6 +116,8 @@ struct AnsBasis {
     /// Z_p = (top rows of Lᵀ) B̄'_p [√(Pa m³)]
     Mat6 LT;
     Mat16x3 g;                                    ///< ∂S_i/∂(x, y, z) at the point (row i)
+    std::array<int, 3> row{};                     ///< the rows of G of J_x, J_y, J_z
+    std::array<bool, kTiedComponents> couples{};  ///< whether the untied rows of Lᵀ reach the tied component
     Vec6 metric0;                                 ///< J0ᵀ J0 in the covariant Voigt order
     double detJ0 = 1;                             ///< det J0 (det F = det J / det J0)
     Vec3 xez;                                     ///< (ξ, η, ζ)
@@ -123,11 +126,12 @@ struct AnsBasis {
     std::array<std::array<double, kMaxTyingPoints>, kTiedComponents> weight{};  ///< of each tying point
     EnhancedColumns CG = EnhancedColumns::Zero();  ///< "ans-eas": C̄ G, the stress of each enhanced parameter [Pa m³]
   };
-  /// A tying point of one component: Ē_cd = ½ (J_c · J_d − J0_c · J0_d) from columns a and b
+  /// A tying point of one component: Ē_cd = ½ (J_c · J_d − J0_c · J0_d) from rows a and b of G
   /// (a = b for Ē_zz).
   struct Tie {
     int a = 0, b = 0;
     double metric0 = 0;  ///< J0_c · J0_d
+    Vec16 ga, gb;        ///< rows a and b of G
   };
   int nq = 0;                  ///< quadrature points
   int untied = 3;              ///< rows of Ē taken at the point
@@ -138,7 +142,8 @@ struct AnsBasis {
   /// share of the material tangent is Σ_l (Λᵀ B̄_t)ᵀ (Λᵀ B̄_t), a rank update of one row per
   /// tying point instead of one per quadrature point and tied component.
   std::vector<Eigen::MatrixXd> tiedRoot;
-  Eigen::Matrix<double, Eigen::Dynamic, 16> G;  ///< columns × 16: row j = ∂S/∂c of column j
+  Eigen::Matrix<double, Eigen::Dynamic, 16> G;  ///< gradients × 16: row j = ∂S/∂c of gradient j
+  int active = 0;                               ///< rows of G that carry stress (the first)
   std::vector<Point> points;                    ///< in the order of PointBasis
   std::vector<Tie> ties;                        ///< layer by layer, component by component
   bool tieThickness = kAnsTiesThickness;

@@ -140,11 +140,11 @@ struct ElasticWorkspace {
   Eigen::Matrix<double, 48, 48> M;
   Eigen::Matrix<double, 136, 6> A;
   Mat16 geo;
-  // "ans" and "ans-eas" (AssumedStrain.cpp) use FT, PT (over the basis' columns), Y, Z, M, geo
-  // and these:
-  Eigen::Matrix<double, Eigen::Dynamic, 6> strain, stress;  ///< nq × 6: Ē and s = C̄ Ē (+ C̄ G α)
-  Eigen::VectorXd tied, tiedStress;                         ///< per tying point: Ē_t, Σ weight × s
-  Eigen::Matrix<double, Eigen::Dynamic, 48> Bt;             ///< per tying point: ∂Ē_t/∂e (i-major)
+  // "ans" and "ans-eas" (AssumedStrain.cpp) use FT, PT (over the basis' rows), Y, M, geo and these:
+  Eigen::Matrix<double, Eigen::Dynamic, 6> stress;                   ///< nq × 6: s = C̄ Ē (+ C̄ G α)
+  Eigen::VectorXd tied, tiedStress;                                  ///< per tying point: Ē_t, Σ weight × s
+  Eigen::Matrix<double, Eigen::Dynamic, 48, Eigen::RowMajor> Bt;     ///< per tying point: ∂Ē_t/∂e (i-major)
+  Eigen::Matrix<double, Eigen::Dynamic, 48, Eigen::RowMajor> rowsZ;  ///< the stacked rows of the material tangent
 };
 
 /// Elastic terms at nodal coordinates E (3×16). Any of U, Q, K may be null. Where det F ≤ 0 at
