@@ -41,6 +41,8 @@ using namespace assumed;  // the formulations' definitions (TyingGrid.hpp)
 namespace {
 
 constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};  // the Voigt row of each tied component
+// AnsBasis::order: the untied rows first, with Ē_zz tied and untied.
+constexpr std::array<int, 6> kOrderTied{0, 1, 3, kXZ, kYZ, kZZ}, kOrderUntied{0, 1, 2, 3, kXZ, kYZ};
 
 /// ∂S/∂(x, y, z) and J0 at a point of the reference.
 struct ReferencePoint {
@@ -204,7 +206,7 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
   const int n = static_cast<int>(gp.x.size() * gp.x.size() * gz.x.size());
   b.nq = n;
   b.untied = 6 - tied;
-  b.order = tieThickness ? std::array<int, 6>{0, 1, 3, kXZ, kYZ, kZZ} : std::array<int, 6>{0, 1, 2, 3, kXZ, kYZ};
+  b.order = tieThickness ? kOrderTied : kOrderUntied;
   std::vector<Vec16> rows(3 * n);  // of G: the quadrature points' first, then the tying points'
   std::vector<std::array<int, kTiedComponents>> firstTie(gz.x.size());
   std::vector<std::pair<double, double>> at;
@@ -374,15 +376,30 @@ void stressTimes(const AnsBasis& b, const ElasticWorkspace& s, const In& X, Out&
   }
 }
 
+/// One 16-block of a row of Z: z = a_0 g_0 + a_1 g_1 (+ a_2 g_2) + Σ_j l_j t_j in one pass.
+template <int kReach, int kM>
+void rowBlock(double* __restrict z, const double* g, const double (&a)[3], const double* l, const double* const* t,
+              int offset) {
+  for (int k = 0; k < 16; ++k) {
+    double v = a[0] * g[k] + a[1] * g[16 + k];
+    if constexpr (kReach == 3) v += a[2] * g[32 + k];
+    for (int j = 0; j < kM; ++j) v += l[j] * t[j][offset + k];
+    z[k] = v;
+  }
+}
+
 /// The stacked rows Z (i-major) of the material tangent: rows untied p … of Z_p = (top rows of
 /// Lᵀ) B̄'_p, B̄'_p's tied rows from the tying points' rows s.Bt; then per layer Λᵀ B̄_t. B̄'s
 /// untied row (c d) is ½ (J(i, d) g_c + J(i, c) g_d) in block i, so Z_p's row r is
-/// Σ_c Φ(r, i, c) g_c in block i (Φ from Lᵀ's upper triangle and J) plus Lᵀ's tied columns times
-/// the tied rows, which only the components that Lᵀ couples need.
+/// Σ_c a(r, i, c) g_c in block i (a from Lᵀ's upper triangle and J) plus Lᵀ's tied columns times
+/// the tied rows, which only the components that Lᵀ couples need. kNu: b.untied.
+template <int kNu>
 void stackedStrainDerivatives(const AnsBasis& b, ElasticWorkspace& s) {
-  const int n = b.nq, nu = b.untied, tied = 6 - nu;
-  const int nt = static_cast<int>(b.ties.size()), ntl = b.tiesPerLayer;
-  const int reach = b.tieThickness ? 2 : 3;  // the c of the untied rows
+  constexpr int tied = 6 - kNu, reach = kNu == 3 ? 2 : 3;  // reach: the c of the untied rows
+  constexpr const std::array<int, 6>& order = kNu == 3 ? kOrderTied : kOrderUntied;
+  constexpr int q01 = kNu == 3 ? 2 : 3;  // the untied rows: 00, 11, (22,) 01
+  static_assert(order[0] == 0 && order[1] == 1 && order[q01] == 3 && (kNu == 3 || order[2] == 2));
+  const int n = b.nq, nt = static_cast<int>(b.ties.size()), ntl = b.tiesPerLayer;
   s.Bt.resize(nt, 48);
   for (int t = 0; t < nt; ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
@@ -390,38 +407,40 @@ void stackedStrainDerivatives(const AnsBasis& b, ElasticWorkspace& s) {
       s.Bt.row(t).segment<16>(16 * i) =
           (0.5 * s.FT(tie.b, i)) * tie.ga.transpose() + (0.5 * s.FT(tie.a, i)) * tie.gb.transpose();
   }
-  s.rowsZ.resize(nu * n + nt, 48);
-  Eigen::Matrix<double, kTiedComponents, 48, Eigen::RowMajor> T;  // the point's tied rows of B̄
+  s.rowsZ.resize(kNu * n + nt, 48);
+  Eigen::Matrix<double, tied, 48, Eigen::RowMajor> T;  // the point's tied rows of B̄
   for (int p = 0; p < n; ++p) {
     const AnsBasis::Point& pt = b.points[p];
     const Mat3 J = gradientAt(s, pt);
-    double phi[4][3][3] = {};  // Φ(r, i, c)
-    for (int q = 0; q < nu; ++q) {
-      const int c = kC[b.order[q]], d = kD[b.order[q]];
-      for (int r = 0; r <= q; ++r) {
-        const double l = 0.5 * pt.LT(r, q);
-        for (int i = 0; i < 3; ++i) phi[r][i][c] += l * J(i, d), phi[r][i][d] += l * J(i, c);
-      }
-    }
     for (int comp = 0; comp < tied; ++comp) {
       if (!pt.couples[comp]) continue;
       const int first = pt.firstTie[comp];
       T.row(comp) = pt.weight[comp][0] * s.Bt.row(first);
       for (int t = 1; t < kTyingPoints[comp]; ++t) T.row(comp) += pt.weight[comp][t] * s.Bt.row(first + t);
     }
-    for (int r = 0; r < nu; ++r) {
-      auto z = s.rowsZ.row(nu * p + r);
-      for (int i = 0; i < 3; ++i) {
-        Vec16 v = phi[r][i][0] * pt.g.col(0) + phi[r][i][1] * pt.g.col(1);
-        if (reach == 3) v += phi[r][i][2] * pt.g.col(2);
-        z.segment<16>(16 * i) = v.transpose();
-      }
+    for (int r = 0; r < kNu; ++r) {
+      double l[tied];
+      const double* t[tied];
+      int m = 0;
       for (int comp = 0; comp < tied; ++comp)
-        if (pt.couples[comp]) z += pt.LT(r, nu + comp) * T.row(comp);
+        if (pt.couples[comp]) l[m] = pt.LT(r, kNu + comp), t[m++] = T.row(comp).data();
+      double* z = s.rowsZ.row(kNu * p + r).data();
+      // a(r, i, c) = Σ_q Lᵀ(r, q) ½ (J(i, d_q) δ(c, c_q) + J(i, c_q) δ(c, d_q)), q over the untied rows
+      const double l00 = pt.LT(r, 0), l11 = pt.LT(r, 1), h01 = 0.5 * pt.LT(r, q01), l22 = kNu == 4 ? pt.LT(r, 2) : 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double a[3] = {l00 * J(i, 0) + h01 * J(i, 1), l11 * J(i, 1) + h01 * J(i, 0), l22 * J(i, 2)};
+        double* zi = z + 16 * i;
+        switch (m) {
+          case 0: rowBlock<reach, 0>(zi, pt.g.data(), a, l, t, 16 * i); break;
+          case 1: rowBlock<reach, 1>(zi, pt.g.data(), a, l, t, 16 * i); break;
+          case 2: rowBlock<reach, 2>(zi, pt.g.data(), a, l, t, 16 * i); break;
+          default: rowBlock<reach, 3>(zi, pt.g.data(), a, l, t, 16 * i); break;
+        }
+      }
     }
   }
   for (size_t l = 0; l < b.tiedRoot.size(); ++l) {
-    const int r0 = nu * n + static_cast<int>(l) * ntl;
+    const int r0 = kNu * n + static_cast<int>(l) * ntl;
     s.rowsZ.middleRows(r0, ntl).noalias() = b.tiedRoot[l] * s.Bt.middleRows(static_cast<int>(l) * ntl, ntl);
   }
 }
@@ -451,7 +470,8 @@ void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, 
   s.Y.resize(b.active, 16);
   stressTimes(b, s, b.G, s.Y);
   s.geo.triangularView<Eigen::Lower>() = Ga.transpose() * s.Y;  // symmetric: the lower triangle
-  stackedStrainDerivatives(b, s);
+  if (b.untied == 3) stackedStrainDerivatives<3>(b, s);
+  else stackedStrainDerivatives<4>(b, s);
   // Σ Z_pᵀ Z_p in slices of kSlice rows: Eigen packs both operands of a product on the stack
   // only up to 128 KiB and maps fresh pages beyond (5 × 5 × 3 points, 450 rows: 3 × slower).
   s.M.setZero();
