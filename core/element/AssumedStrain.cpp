@@ -128,18 +128,16 @@ void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::v
   const Eigen::LLT<EnhancedSquare> root(b.Hinv);
   if (root.info() != Eigen::Success) throw std::logic_error("ans-eas: H⁻¹ is not positive definite");
   const EnhancedSquare R = root.matrixL();
-  const int nu = b.untied, tied = 6 - nu;
-  b.V.resize(nu * static_cast<int>(b.points.size()), kMaxEnhanced);
+  const int tied = 6 - b.untied, reach = b.tieThickness ? 2 : 3, n = static_cast<int>(b.points.size());
   b.Xt.setZero(static_cast<int>(b.ties.size()), kMaxEnhanced);
-  for (size_t p = 0; p < b.points.size(); ++p) {
-    const AnsBasis::Point& pt = b.points[p];
-    EnhancedColumns CGR;  // (C̄ G)' R, rows in b.order
-    for (int q = 0; q < 6; ++q) CGR.row(q) = pt.CG.row(b.order[q]) * R;
-    const EnhancedColumns Vp = pt.LT.transpose().triangularView<Eigen::Lower>().solve(CGR);
-    b.V.middleRows(nu * static_cast<int>(p), nu) = Vp.topRows(nu);
-    const Eigen::MatrixXd Ltt = pt.LT.transpose().bottomRightCorner(tied, tied);
-    b.Xt.middleRows(pt.layer * b.tiesPerLayer, b.tiesPerLayer) +=
-        tyingWeights(b, pt).transpose() * (Ltt * Vp.bottomRows(tied));
+  b.gq.resize(reach * n, 16);
+  for (int p = 0; p < n; ++p) {
+    AnsBasis::Point& pt = b.points[p];
+    pt.CGR = pt.CG * R;
+    for (int comp = 0; comp < tied; ++comp)
+      for (int t = 0; t < kTyingPoints[comp]; ++t)
+        b.Xt.row(pt.firstTie[comp] + t) += pt.weight[comp][t] * pt.CGR.row(kRow[comp]);
+    for (int c = 0; c < reach; ++c) b.gq.row(reach * p + c) = pt.g.col(c).transpose();
   }
 }
 
@@ -445,6 +443,23 @@ void stackedStrainDerivatives(const AnsBasis& b, ElasticWorkspace& s) {
   }
 }
 
+/// s.enhancedKR (16 × 3 n_α): column n_α i + α, row k of the quadrature points' share of K_eα R
+/// (AnsBasis::Xt), gqᵀ Ξ with Ξ(reach p + c, n_α i + α) = Σ_d σ^α_cd J(i, d).
+void enhancedForces(const AnsBasis& b, ElasticWorkspace& s) {
+  const int reach = b.tieThickness ? 2 : 3;
+  s.enhancedP.resize(reach * b.nq, 3 * kMaxEnhanced);
+  for (int p = 0; p < b.nq; ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    const Mat3 J = gradientAt(s, pt);
+    for (int a = 0; a < kMaxEnhanced; ++a) {
+      const Mat3 P = J * untiedStress(pt.CGR.col(a), b.tieThickness);
+      for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < reach; ++c) s.enhancedP(reach * p + c, kMaxEnhanced * i + a) = P(i, c);
+    }
+  }
+  s.enhancedKR.noalias() = b.gq.transpose() * s.enhancedP;
+}
+
 #ifndef ANCF_ANS_SLICE
 #define ANCF_ANS_SLICE 96
 #endif
@@ -482,12 +497,9 @@ void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, 
     s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.rowsZ.middleRows(r0, m).transpose());
   }
   if constexpr (kEnhanced) {
-    const int zu = static_cast<int>(b.V.rows());
-    for (int r0 = 0; r0 < zu; r0 += kSlice) {
-      const int m = std::min(kSlice, zu - r0);
-      KR.noalias() += s.rowsZ.middleRows(r0, m).transpose() * b.V.middleRows(r0, m);
-    }
-    KR.noalias() += s.Bt.transpose() * b.Xt;
+    enhancedForces(b, s);
+    KR.noalias() = s.Bt.transpose() * b.Xt;
+    for (int i = 0; i < 3; ++i) KR.middleRows<16>(16 * i) += s.enhancedKR.middleCols<kMaxEnhanced>(kMaxEnhanced * i);
     // − K_eα H⁻¹ K_αe = − (K_eα R)(K_eα R)ᵀ
     s.M.selfadjointView<Eigen::Lower>().rankUpdate(KR, -1.0);
   }

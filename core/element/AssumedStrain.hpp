@@ -125,6 +125,7 @@ struct AnsBasis {
     std::array<int, kTiedComponents> firstTie{};  ///< index in `ties` of the component's first tying point
     std::array<std::array<double, kMaxTyingPoints>, kTiedComponents> weight{};  ///< of each tying point
     EnhancedColumns CG = EnhancedColumns::Zero();  ///< "ans-eas": C̄ G, the stress of each enhanced parameter [Pa m³]
+    EnhancedColumns CGR = EnhancedColumns::Zero();  ///< "ans-eas": C̄ G R (R Rᵀ = H⁻¹) [√(Pa m³)]
   };
   /// A tying point of one component: Ē_cd = ½ (J_c · J_d − J0_c · J0_d) from rows a and b of G
   /// (a = b for Ē_zz).
@@ -149,10 +150,13 @@ struct AnsBasis {
   bool tieThickness = kAnsTiesThickness;
   int enhanced = 0;                              ///< n_α: 0 for "ans", kMaxEnhanced for "ans-eas"
   EnhancedSquare Hinv = EnhancedSquare::Zero();  ///< H⁻¹ = (Σ Gᵀ C̄ G)⁻¹ [1/(Pa m³)]
-  /// "ans-eas", with V'_p = L⁻¹ (C̄ G)'_p R (R Rᵀ = H⁻¹): rows untied p … untied (p + 1) − 1
-  /// of V are V'_p's untied rows, row t of Xt is Σ_p (W_pᵀ L_tt V'_t,p)_t, so that
-  /// K_eα R = Σ Z_pᵀ V_p + B̄_tᵀ Xt and K_eα H⁻¹ K_αe = (K_eα R)(K_eα R)ᵀ.
-  Eigen::Matrix<double, Eigen::Dynamic, kMaxEnhanced> V, Xt;
+  /// "ans-eas", with R Rᵀ = H⁻¹: K_eα R = Σ_p B̄_pᵀ (C̄ G)_p R is the force of the eight constant
+  /// stresses s^α = (C̄ G R)_α (Point::CGR): at the quadrature points Σ_p Σ_c g_c (J σ^α)_cᵀ
+  /// (σ^α of s^α's untied rows, c over the untied rows' reach), one product gqᵀ Ξ; at the tying
+  /// points B̄_tᵀ Xt, row t of Xt the tied stress Σ_p weight × s^α of tying point t. Then
+  /// K_eα H⁻¹ K_αe = (K_eα R)(K_eα R)ᵀ.
+  Eigen::Matrix<double, Eigen::Dynamic, kMaxEnhanced> Xt;
+  Eigen::Matrix<double, Eigen::Dynamic, 16> gq;  ///< "ans-eas": row reach p + c = ∂S/∂c at point p
 };
 
 struct ElementReference;

@@ -145,6 +145,8 @@ struct ElasticWorkspace {
   Eigen::VectorXd tied, tiedStress;                                  ///< per tying point: Ē_t, Σ weight × s
   Eigen::Matrix<double, Eigen::Dynamic, 48, Eigen::RowMajor> Bt;     ///< per tying point: ∂Ē_t/∂e (i-major)
   Eigen::Matrix<double, Eigen::Dynamic, 48, Eigen::RowMajor> rowsZ;  ///< the stacked rows of the material tangent
+  Eigen::Matrix<double, Eigen::Dynamic, 24> enhancedP;               ///< "ans-eas": J σ^α at the points (n_α = 8)
+  Eigen::Matrix<double, 16, 24> enhancedKR;                          ///< "ans-eas": their share of K_eα R
 };
 
 /// Elastic terms at nodal coordinates E (3×16). Any of U, Q, K may be null. Where det F ≤ 0 at
