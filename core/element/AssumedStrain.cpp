@@ -55,15 +55,19 @@ ReferencePoint referencePoint(const ElementSize& size, const Mat3x16& E0, double
   return {sv.dS, gradient(sv, E0)};
 }
 
-void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, InversionCount* inversions) {
-  const double d = J.determinant() / p.detJ0;
-  if (std::isfinite(d) && d > 0) return;
+/// det F = d ≤ 0 or not finite at point p: throw, or count it.
+void badPoint(const AnsBasis::Point& p, double d, int elementId, InversionCount* inversions) {
   if (!std::isfinite(d))
     throw NumericalError(NumericalError::Kind::NotFinite,
                          "the deformation gradient of element " + std::to_string(elementId) +
                              " is NaN or Inf: the coordinates are beyond what double precision can evaluate");
   if (!inversions) throw InvertedElementError(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
   inversions->add(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
+}
+
+inline void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, InversionCount* inversions) {
+  const double d = J.determinant() / p.detJ0;
+  if (!(std::isfinite(d) && d > 0)) badPoint(p, d, elementId, inversions);
 }
 
 }  // namespace
@@ -305,20 +309,23 @@ double strainsAndStresses(const AnsBasis& b, ElasticWorkspace& s, int elementId,
   s.stress.resize(n, 6);
   double u = 0;
   Eigen::Matrix<double, kMaxEnhanced, 1> r = Eigen::Matrix<double, kMaxEnhanced, 1>::Zero();
-  for (int p = 0; p < n; ++p) {
+  for (int p = 0; p < n; ++p) {  // Ē, into s.stress until the second pass (apart: no store-to-load stall)
     const AnsBasis::Point& pt = b.points[p];
     const Mat3 J = gradientAt(s, pt);
     checkPoint(pt, J, elementId, inversions);
-    Vec6 e;
     for (int q = 0; q < nu; ++q) {
       const int row = b.order[q];
-      e(row) = 0.5 * (J.col(kC[row]).dot(J.col(kD[row])) - pt.metric0(row));
+      s.stress(p, row) = 0.5 * (J.col(kC[row]).dot(J.col(kD[row])) - pt.metric0(row));
     }
     for (int comp = 0; comp < tied; ++comp) {
       double v = 0;
       for (int t = 0; t < kTyingPoints[comp]; ++t) v += pt.weight[comp][t] * s.tied(pt.firstTie[comp] + t);
-      e(kRow[comp]) = v;
+      s.stress(p, kRow[comp]) = v;
     }
+  }
+  for (int p = 0; p < n; ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    const Vec6 e = s.stress.row(p).transpose();
     const Vec6 sp = pt.C * e;
     u += 0.5 * e.dot(sp);
     if constexpr (kEnhanced) r.noalias() += pt.CG.transpose() * e;
