@@ -2,19 +2,25 @@
 // its sources: Dvorkin & Bathe 1984; Betsch & Stein 1995; Yamashita et al. 2015; Simo & Rifai
 // 1990; Büchter, Ramm & Roehl 1994), batched over the points like the paper's kernel
 // (ElasticKernel.cpp). Every natural gradient the strains read, J_c = E ∂S/∂c at the quadrature
-// points and at the tying points, is one row of the product G Eᵀ; the covariant strain
+// points and at the tying points, is one row of the product G Eᵀ (rows with the same ∂S/∂c shared:
+// J_z does not depend on ζ, 120 rows instead of 152 at 4 × 4 × 2); the covariant strain
 // Ē = ½(JᵀJ − J0ᵀJ0) is formed only in the components that are used (the tying points' own), and
-//   U = Σ ½ Ēᵀ C̄ Ē (+ ½ αᵀ r),   Q = Σ B̄ᵀ s = Σ_columns P_j g_jᵀ,  P = J σ (one product Gᵀ P),
+//   U = Σ ½ Ēᵀ C̄ Ē (+ ½ αᵀ r),   Q = Σ B̄ᵀ s = Σ_rows P_j g_jᵀ,  P = J σ (one product Gᵀ P),
 // σ the symmetric 3 × 3 of s on the untied rows (off-diagonal halved) at a quadrature point and the
-// interpolated Σ weight × s of the tied row at a tying point, s = C̄ Ē + C̄ G α. The tangent
+// interpolated Σ weight × s of the tied row at a tying point, s = C̄ Ē + C̄ G α; the rows that carry
+// no stress (the quadrature points' J_z, where Ē_zz is tied) are left out of the products. The
+// tangent
 //   K = Σ B̄ᵀ C̄ B̄ − K_eα H⁻¹ K_αe + (Σ g σ gᵀ) ⊗ I₃
 // is one symmetric rank update of stacked rows Z: per quadrature point the untied rows of
 // L_pᵀ B̄'_p (C̄'_p = L_p L_pᵀ, C̄_p with the untied rows first, precomputed), and per layer Λᵀ B̄_t,
 // B̄_t the tying points' rows and Λ Λᵀ = Σ_p W_pᵀ S_p W_p (W_p the interpolation weights, S_p the
 // Schur complement of the untied rows: precomputed), since the tied rows of B̄_p are W_p B̄_t;
-// at 4 × 4 × 2 points that is 128 rows instead of 192. Then a rank-n_α downdate with
-// K_eα R = Σ Z_pᵀ V_p + B̄_tᵀ Xt (precomputed from C̄ G and R Rᵀ = H⁻¹, AssumedStrain.hpp),
-// and the geometric part as one 16 × 16 product Gᵀ Y (Y_j = Σ σ g). B̄_p's tied rows are the
+// at 4 × 4 × 2 points that is 128 rows instead of 192. Z_p's untied rows are formed as
+// Σ_c a_c g_c per coordinate block plus Lᵀ's tied columns times the tied rows, only for the tied
+// components Lᵀ couples (Ē_zz alone on a flat element). Then a rank-n_α downdate with
+// K_eα R = Σ_p B̄_pᵀ (C̄ G R)_p, the force of eight constant stresses (R Rᵀ = H⁻¹; one product
+// gᵀ Ξ at the points, B̄_tᵀ Xt at the tying points, AssumedStrain.hpp), and the geometric part as
+// the lower triangle of one 16 × 16 product Gᵀ Y (Y_j = Σ σ g). B̄_p's tied rows are the
 // weighted sums of the tying points' rows (∂²Ē_cd/∂e_ki∂e_lj = ½ δ_ij (g_kc g_ld + g_kd g_lc)).
 // Inside, the 48 coordinates run i-major (16 i + k: coordinate i of nodal vector k).
 // tests/AnsReference.cpp keeps the first, point-by-point implementation as the tests' reference;
