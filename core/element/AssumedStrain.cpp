@@ -2,19 +2,25 @@
 // its sources: Dvorkin & Bathe 1984; Betsch & Stein 1995; Yamashita et al. 2015; Simo & Rifai
 // 1990; Büchter, Ramm & Roehl 1994), batched over the points like the paper's kernel
 // (ElasticKernel.cpp). Every natural gradient the strains read, J_c = E ∂S/∂c at the quadrature
-// points and at the tying points, is one row of the product G Eᵀ; the covariant strain
+// points and at the tying points, is one row of the product G Eᵀ (rows with the same ∂S/∂c shared:
+// J_z does not depend on ζ, 120 rows instead of 152 at 4 × 4 × 2); the covariant strain
 // Ē = ½(JᵀJ − J0ᵀJ0) is formed only in the components that are used (the tying points' own), and
-//   U = Σ ½ Ēᵀ C̄ Ē (+ ½ αᵀ r),   Q = Σ B̄ᵀ s = Σ_columns P_j g_jᵀ,  P = J σ (one product Gᵀ P),
+//   U = Σ ½ Ēᵀ C̄ Ē (+ ½ αᵀ r),   Q = Σ B̄ᵀ s = Σ_rows P_j g_jᵀ,  P = J σ (one product Gᵀ P),
 // σ the symmetric 3 × 3 of s on the untied rows (off-diagonal halved) at a quadrature point and the
-// interpolated Σ weight × s of the tied row at a tying point, s = C̄ Ē + C̄ G α. The tangent
+// interpolated Σ weight × s of the tied row at a tying point, s = C̄ Ē + C̄ G α; the rows that carry
+// no stress (the quadrature points' J_z, where Ē_zz is tied) are left out of the products. The
+// tangent
 //   K = Σ B̄ᵀ C̄ B̄ − K_eα H⁻¹ K_αe + (Σ g σ gᵀ) ⊗ I₃
 // is one symmetric rank update of stacked rows Z: per quadrature point the untied rows of
 // L_pᵀ B̄'_p (C̄'_p = L_p L_pᵀ, C̄_p with the untied rows first, precomputed), and per layer Λᵀ B̄_t,
 // B̄_t the tying points' rows and Λ Λᵀ = Σ_p W_pᵀ S_p W_p (W_p the interpolation weights, S_p the
 // Schur complement of the untied rows: precomputed), since the tied rows of B̄_p are W_p B̄_t;
-// at 4 × 4 × 2 points that is 128 rows instead of 192. Then a rank-n_α downdate with
-// K_eα R = Σ Z_pᵀ V_p + B̄_tᵀ Xt (precomputed from C̄ G and R Rᵀ = H⁻¹, AssumedStrain.hpp),
-// and the geometric part as one 16 × 16 product Gᵀ Y (Y_j = Σ σ g). B̄_p's tied rows are the
+// at 4 × 4 × 2 points that is 128 rows instead of 192. Z_p's untied rows are formed as
+// Σ_c a_c g_c per coordinate block plus Lᵀ's tied columns times the tied rows, only for the tied
+// components Lᵀ couples (Ē_zz alone on a flat element). Then a rank-n_α downdate with
+// K_eα R = Σ_p B̄_pᵀ (C̄ G R)_p, the force of eight constant stresses (R Rᵀ = H⁻¹; one product
+// gᵀ Ξ at the points, B̄_tᵀ Xt at the tying points, AssumedStrain.hpp), and the geometric part as
+// the lower triangle of one 16 × 16 product Gᵀ Y (Y_j = Σ σ g). B̄_p's tied rows are the
 // weighted sums of the tying points' rows (∂²Ē_cd/∂e_ki∂e_lj = ½ δ_ij (g_kc g_ld + g_kd g_lc)).
 // Inside, the 48 coordinates run i-major (16 i + k: coordinate i of nodal vector k).
 // tests/AnsReference.cpp keeps the first, point-by-point implementation as the tests' reference;
@@ -24,6 +30,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +47,8 @@ using namespace assumed;  // the formulations' definitions (TyingGrid.hpp)
 namespace {
 
 constexpr int kRow[kTiedComponents] = {kXZ, kYZ, kZZ};  // the Voigt row of each tied component
+// AnsBasis::order: the untied rows first, with Ē_zz tied and untied.
+constexpr std::array<int, 6> kOrderTied{0, 1, 3, kXZ, kYZ, kZZ}, kOrderUntied{0, 1, 2, 3, kXZ, kYZ};
 
 /// ∂S/∂(x, y, z) and J0 at a point of the reference.
 struct ReferencePoint {
@@ -52,15 +61,19 @@ ReferencePoint referencePoint(const ElementSize& size, const Mat3x16& E0, double
   return {sv.dS, gradient(sv, E0)};
 }
 
-void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, InversionCount* inversions) {
-  const double d = J.determinant() / p.detJ0;
-  if (std::isfinite(d) && d > 0) return;
+/// det F = d ≤ 0 or not finite at point p: throw, or count it.
+void badPoint(const AnsBasis::Point& p, double d, int elementId, InversionCount* inversions) {
   if (!std::isfinite(d))
     throw NumericalError(NumericalError::Kind::NotFinite,
                          "the deformation gradient of element " + std::to_string(elementId) +
                              " is NaN or Inf: the coordinates are beyond what double precision can evaluate");
   if (!inversions) throw InvertedElementError(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
   inversions->add(elementId, p.xez.x(), p.xez.y(), p.xez.z(), d);
+}
+
+inline void checkPoint(const AnsBasis::Point& p, const Mat3& J, int elementId, InversionCount* inversions) {
+  const double d = J.determinant() / p.detJ0;
+  if (!(std::isfinite(d) && d > 0)) badPoint(p, d, elementId, inversions);
 }
 
 }  // namespace
@@ -125,19 +138,45 @@ void addEnhancedStrains(const ElementSize& size, const Mat3x16& E0, const std::v
   const Eigen::LLT<EnhancedSquare> root(b.Hinv);
   if (root.info() != Eigen::Success) throw std::logic_error("ans-eas: H⁻¹ is not positive definite");
   const EnhancedSquare R = root.matrixL();
-  const int nu = b.untied, tied = 6 - nu;
-  b.V.resize(nu * static_cast<int>(b.points.size()), kMaxEnhanced);
+  const int tied = 6 - b.untied, reach = b.tieThickness ? 2 : 3, n = static_cast<int>(b.points.size());
   b.Xt.setZero(static_cast<int>(b.ties.size()), kMaxEnhanced);
-  for (size_t p = 0; p < b.points.size(); ++p) {
-    const AnsBasis::Point& pt = b.points[p];
-    EnhancedColumns CGR;  // (C̄ G)' R, rows in b.order
-    for (int q = 0; q < 6; ++q) CGR.row(q) = pt.CG.row(b.order[q]) * R;
-    const EnhancedColumns Vp = pt.LT.transpose().triangularView<Eigen::Lower>().solve(CGR);
-    b.V.middleRows(nu * static_cast<int>(p), nu) = Vp.topRows(nu);
-    const Eigen::MatrixXd Ltt = pt.LT.transpose().bottomRightCorner(tied, tied);
-    b.Xt.middleRows(pt.layer * b.tiesPerLayer, b.tiesPerLayer) +=
-        tyingWeights(b, pt).transpose() * (Ltt * Vp.bottomRows(tied));
+  b.gq.resize(reach * n, 16);
+  for (int p = 0; p < n; ++p) {
+    AnsBasis::Point& pt = b.points[p];
+    pt.CGR = pt.CG * R;
+    for (int comp = 0; comp < tied; ++comp)
+      for (int t = 0; t < kTyingPoints[comp]; ++t)
+        b.Xt.row(pt.firstTie[comp] + t) += pt.weight[comp][t] * pt.CGR.row(kRow[comp]);
+    for (int c = 0; c < reach; ++c) b.gq.row(reach * p + c) = pt.g.col(c).transpose();
   }
+}
+
+/// b.G from the gradients' rows (the quadrature points' c n + p, then the tying points' as their
+/// Tie says): one row per distinct ∂S/∂c, those that carry stress first; the points' and the
+/// ties' indices renumbered to G's rows.
+void shareRows(const std::vector<Vec16>& rows, int n, AnsBasis& b) {
+  std::vector<char> carries(rows.size(), 1);
+  if (b.tieThickness)
+    for (int p = 0; p < n; ++p) carries[2 * n + p] = 0;  // J_z at the points: only for det J
+  std::map<std::array<double, 16>, int> seen;
+  std::vector<int> rowOf(rows.size());
+  std::vector<int> unique;
+  for (const char pass : {1, 0}) {
+    for (size_t j = 0; j < rows.size(); ++j) {
+      if (carries[j] != pass) continue;
+      std::array<double, 16> key;
+      for (int k = 0; k < 16; ++k) key[k] = rows[j](k);
+      const auto [it, fresh] = seen.emplace(key, static_cast<int>(unique.size()));
+      if (fresh) unique.push_back(static_cast<int>(j));
+      rowOf[j] = it->second;
+    }
+    if (pass) b.active = static_cast<int>(unique.size());
+  }
+  b.G.resize(static_cast<int>(unique.size()), 16);
+  for (size_t r = 0; r < unique.size(); ++r) b.G.row(static_cast<int>(r)) = rows[unique[r]].transpose();
+  for (int p = 0; p < n; ++p)
+    for (int c = 0; c < 3; ++c) b.points[p].row[c] = rowOf[c * n + p];
+  for (AnsBasis::Tie& t : b.ties) t.a = rowOf[t.a], t.b = rowOf[t.b];
 }
 
 }  // namespace
@@ -175,7 +214,7 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
   const int n = static_cast<int>(gp.x.size() * gp.x.size() * gz.x.size());
   b.nq = n;
   b.untied = 6 - tied;
-  b.order = tieThickness ? std::array<int, 6>{0, 1, 3, kXZ, kYZ, kZZ} : std::array<int, 6>{0, 1, 2, 3, kXZ, kYZ};
+  b.order = tieThickness ? kOrderTied : kOrderUntied;
   std::vector<Vec16> rows(3 * n);  // of G: the quadrature points' first, then the tying points'
   std::vector<std::array<int, kTiedComponents>> firstTie(gz.x.size());
   std::vector<std::pair<double, double>> at;
@@ -192,6 +231,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
         t.b = t.a;
         if (d != c) t.b = static_cast<int>(rows.size()), rows.push_back(rp.g.col(d));
         t.metric0 = rp.J0.col(c).dot(rp.J0.col(d));
+        t.ga = rp.g.col(c);
+        t.gb = rp.g.col(d);
         b.ties.push_back(t);
       }
     }
@@ -223,6 +264,8 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
           throw SceneError(std::string("the material law ") + Material::lawName(mat.law) +
                            " is not positive definite for E = " + formatNumber(mat.E) + ", nu = " + formatNumber(mat.nu));
         p.LT = llt.matrixU();
+        for (int comp = 0; comp < tied; ++comp)
+          p.couples[comp] = (p.LT.block(0, b.untied + comp, b.untied, 1).array() != 0.0).any();
         if (enhanced) {
           gauss.push_back(gp.w[i] * gp.w[j] * gz.w[k]);
           stiffness.push_back(0.5 * (Cv + Cv.transpose()));
@@ -236,19 +279,18 @@ AnsBasis makeAnsBasis(const ElementSize& size, const Mat3x16& E0, const Material
       }
   b.tiesPerLayer = static_cast<int>(b.ties.size() / gz.x.size());
   addTiedRoots(b, static_cast<int>(gz.x.size()));
-  b.G.resize(static_cast<int>(rows.size()), 16);
-  for (size_t r = 0; r < rows.size(); ++r) b.G.row(static_cast<int>(r)) = rows[r].transpose();
+  shareRows(rows, n, b);
   if (enhanced) addEnhancedStrains(size, E0, gauss, stiffness, maps, b);
   return b;
 }
 
 namespace {
 
-/// J at quadrature point p from s.FT (J(i, c) = FT(c n + p, i)).
-Mat3 gradientAt(const ElasticWorkspace& s, int n, int p) {
+/// J at quadrature point pt from s.FT (J(i, c) = FT(row c of pt, i)).
+Mat3 gradientAt(const ElasticWorkspace& s, const AnsBasis::Point& pt) {
   Mat3 J;
-  for (int i = 0; i < 3; ++i)
-    for (int c = 0; c < 3; ++c) J(i, c) = s.FT(c * n + p, i);
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < 3; ++i) J(i, c) = s.FT(pt.row[c], i);
   return J;
 }
 
@@ -259,36 +301,40 @@ Mat3 untiedStress(const Vec6& s, bool tieThickness) {
   return sigma;
 }
 
-/// Ē at every quadrature point (s.strain), s = C̄ Ē (s.stress), U; for "ans-eas" α condensed and
-/// s.stress the full C̄ Ē + C̄ G α.
+/// Ē at every quadrature point, s = C̄ Ē (s.stress), U; for "ans-eas" α condensed and s.stress the
+/// full C̄ Ē + C̄ G α.
 template <bool kEnhanced>
 double strainsAndStresses(const AnsBasis& b, ElasticWorkspace& s, int elementId, InversionCount* inversions) {
-  const int n = b.nq, tied = b.tieThickness ? 3 : 2;
+  const int n = b.nq, nu = b.untied, tied = 6 - nu;
   const int nt = static_cast<int>(b.ties.size());
   s.tied.resize(nt);
   for (int t = 0; t < nt; ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
     s.tied(t) = 0.5 * (s.FT.row(tie.a).dot(s.FT.row(tie.b)) - tie.metric0);
   }
-  s.strain.resize(n, 6);
   s.stress.resize(n, 6);
   double u = 0;
   Eigen::Matrix<double, kMaxEnhanced, 1> r = Eigen::Matrix<double, kMaxEnhanced, 1>::Zero();
-  for (int p = 0; p < n; ++p) {
+  for (int p = 0; p < n; ++p) {  // Ē, into s.stress until the second pass (apart: no store-to-load stall)
     const AnsBasis::Point& pt = b.points[p];
-    const Mat3 J = gradientAt(s, n, p);
+    const Mat3 J = gradientAt(s, pt);
     checkPoint(pt, J, elementId, inversions);
-    Vec6 e;
-    for (int row = 0; row < 6; ++row) e(row) = 0.5 * (J.col(kC[row]).dot(J.col(kD[row])) - pt.metric0(row));
+    for (int q = 0; q < nu; ++q) {
+      const int row = b.order[q];
+      s.stress(p, row) = 0.5 * (J.col(kC[row]).dot(J.col(kD[row])) - pt.metric0(row));
+    }
     for (int comp = 0; comp < tied; ++comp) {
       double v = 0;
       for (int t = 0; t < kTyingPoints[comp]; ++t) v += pt.weight[comp][t] * s.tied(pt.firstTie[comp] + t);
-      e(kRow[comp]) = v;
+      s.stress(p, kRow[comp]) = v;
     }
+  }
+  for (int p = 0; p < n; ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    const Vec6 e = s.stress.row(p).transpose();
     const Vec6 sp = pt.C * e;
     u += 0.5 * e.dot(sp);
     if constexpr (kEnhanced) r.noalias() += pt.CG.transpose() * e;
-    s.strain.row(p) = e.transpose();
     s.stress.row(p) = sp.transpose();
   }
   if constexpr (kEnhanced) {
@@ -313,63 +359,118 @@ void gatherTiedStress(const AnsBasis& b, ElasticWorkspace& s) {
   }
 }
 
-/// Rows of out (columns × m) for X (columns × m, rows as J_c or g_c): at a quadrature point
-/// Σ_d σ_cd X_d, at a tying point its tied stress times the other column (both halved unless
-/// a = b).
+/// out (b.active × m) for X (G's rows × m, rows as J_c or ∂S/∂c): the stress times X summed over
+/// the gradients of each row, at a quadrature point Σ_d σ_cd X_d into the row of c, at a tying
+/// point its tied stress times the other row (both halved unless a = b).
 template <class In, class Out>
 void stressTimes(const AnsBasis& b, const ElasticWorkspace& s, const In& X, Out& out) {
-  const int n = b.nq;
-  for (int p = 0; p < n; ++p) {
+  out.setZero();
+  for (int p = 0; p < b.nq; ++p) {
     const Mat3 sigma = untiedStress(s.stress.row(p).transpose(), b.tieThickness);
-    for (int c = 0; c < 3; ++c)
-      out.row(c * n + p) = sigma(c, 0) * X.row(p) + sigma(c, 1) * X.row(n + p) + sigma(c, 2) * X.row(2 * n + p);
+    const std::array<int, 3>& r = b.points[p].row;
+    if (b.tieThickness) {  // σ on x and y only
+      for (int c = 0; c < 2; ++c) out.row(r[c]) += sigma(c, 0) * X.row(r[0]) + sigma(c, 1) * X.row(r[1]);
+    } else {
+      for (int c = 0; c < 3; ++c)
+        out.row(r[c]) += sigma(c, 0) * X.row(r[0]) + sigma(c, 1) * X.row(r[1]) + sigma(c, 2) * X.row(r[2]);
+    }
   }
   for (size_t t = 0; t < b.ties.size(); ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
     const double S = s.tiedStress(static_cast<int>(t));
     if (tie.a == tie.b) {
-      out.row(tie.a) = S * X.row(tie.a);
+      out.row(tie.a) += S * X.row(tie.a);
     } else {
-      out.row(tie.a) = (0.5 * S) * X.row(tie.b);
-      out.row(tie.b) = (0.5 * S) * X.row(tie.a);
+      out.row(tie.a) += (0.5 * S) * X.row(tie.b);
+      out.row(tie.b) += (0.5 * S) * X.row(tie.a);
     }
   }
 }
 
-/// Z (i-major) of the material tangent: rows untied p … of Z_p = (top rows of Lᵀ) B̄'_p, B̄'_p's
-/// tied rows from the tying points' rows s.Bt; then per layer Λᵀ B̄_t.
+/// One 16-block of a row of Z: z = a_0 g_0 + a_1 g_1 (+ a_2 g_2) + Σ_j l_j t_j in one pass.
+template <int kReach, int kM>
+void rowBlock(double* __restrict z, const double* g, const double (&a)[3], const double* l, const double* const* t,
+              int offset) {
+  for (int k = 0; k < 16; ++k) {
+    double v = a[0] * g[k] + a[1] * g[16 + k];
+    if constexpr (kReach == 3) v += a[2] * g[32 + k];
+    for (int j = 0; j < kM; ++j) v += l[j] * t[j][offset + k];
+    z[k] = v;
+  }
+}
+
+/// The stacked rows Z (i-major) of the material tangent: rows untied p … of Z_p = (top rows of
+/// Lᵀ) B̄'_p, B̄'_p's tied rows from the tying points' rows s.Bt; then per layer Λᵀ B̄_t. B̄'s
+/// untied row (c d) is ½ (J(i, d) g_c + J(i, c) g_d) in block i, so Z_p's row r is
+/// Σ_c a(r, i, c) g_c in block i (a from Lᵀ's upper triangle and J) plus Lᵀ's tied columns times
+/// the tied rows, which only the components that Lᵀ couples need. kNu: b.untied.
+template <int kNu>
 void stackedStrainDerivatives(const AnsBasis& b, ElasticWorkspace& s) {
-  const int n = b.nq, nu = b.untied, tied = 6 - nu;
-  const int nt = static_cast<int>(b.ties.size()), ntl = b.tiesPerLayer;
+  constexpr int tied = 6 - kNu, reach = kNu == 3 ? 2 : 3;  // reach: the c of the untied rows
+  constexpr const std::array<int, 6>& order = kNu == 3 ? kOrderTied : kOrderUntied;
+  constexpr int q01 = kNu == 3 ? 2 : 3;  // the untied rows: 00, 11, (22,) 01
+  static_assert(order[0] == 0 && order[1] == 1 && order[q01] == 3 && (kNu == 3 || order[2] == 2));
+  const int n = b.nq, nt = static_cast<int>(b.ties.size()), ntl = b.tiesPerLayer;
   s.Bt.resize(nt, 48);
   for (int t = 0; t < nt; ++t) {
     const AnsBasis::Tie& tie = b.ties[t];
     for (int i = 0; i < 3; ++i)
-      s.Bt.row(t).segment<16>(16 * i) = 0.5 * (s.FT(tie.b, i) * b.G.row(tie.a) + s.FT(tie.a, i) * b.G.row(tie.b));
+      s.Bt.row(t).segment<16>(16 * i) =
+          (0.5 * s.FT(tie.b, i)) * tie.ga.transpose() + (0.5 * s.FT(tie.a, i)) * tie.gb.transpose();
   }
-  s.Z.resize(nu * n + nt, 48);
-  Eigen::Matrix<double, 6, 48, Eigen::RowMajor> B;  // B̄' (rows in b.order)
+  s.rowsZ.resize(kNu * n + nt, 48);
+  Eigen::Matrix<double, tied, 48, Eigen::RowMajor> T;  // the point's tied rows of B̄
   for (int p = 0; p < n; ++p) {
     const AnsBasis::Point& pt = b.points[p];
-    const Mat3 J = gradientAt(s, n, p);
-    for (int q = 0; q < nu; ++q) {
-      const int c = kC[b.order[q]], d = kD[b.order[q]];
-      for (int i = 0; i < 3; ++i)
-        B.row(q).segment<16>(16 * i) =
-            (0.5 * J(i, d)) * pt.g.col(c).transpose() + (0.5 * J(i, c)) * pt.g.col(d).transpose();
+    const Mat3 J = gradientAt(s, pt);
+    for (int comp = 0; comp < tied; ++comp) {
+      if (!pt.couples[comp]) continue;
+      const int first = pt.firstTie[comp];
+      T.row(comp) = pt.weight[comp][0] * s.Bt.row(first);
+      for (int t = 1; t < kTyingPoints[comp]; ++t) T.row(comp) += pt.weight[comp][t] * s.Bt.row(first + t);
     }
-    for (int comp = 0; comp < tied; ++comp) {  // (weights) × (the tying points' rows): a GEMV down Bt's columns
-      const int k = kTyingPoints[comp];
-      const Eigen::Map<const Eigen::Matrix<double, 1, Eigen::Dynamic>> w(pt.weight[comp].data(), k);
-      B.row(nu + comp).noalias() = w * s.Bt.middleRows(pt.firstTie[comp], k);
+    for (int r = 0; r < kNu; ++r) {
+      double l[tied];
+      const double* t[tied];
+      int m = 0;
+      for (int comp = 0; comp < tied; ++comp)
+        if (pt.couples[comp]) l[m] = pt.LT(r, kNu + comp), t[m++] = T.row(comp).data();
+      double* z = s.rowsZ.row(kNu * p + r).data();
+      // a(r, i, c) = Σ_q Lᵀ(r, q) ½ (J(i, d_q) δ(c, c_q) + J(i, c_q) δ(c, d_q)), q over the untied rows
+      const double l00 = pt.LT(r, 0), l11 = pt.LT(r, 1), h01 = 0.5 * pt.LT(r, q01), l22 = kNu == 4 ? pt.LT(r, 2) : 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double a[3] = {l00 * J(i, 0) + h01 * J(i, 1), l11 * J(i, 1) + h01 * J(i, 0), l22 * J(i, 2)};
+        double* zi = z + 16 * i;
+        switch (m) {
+          case 0: rowBlock<reach, 0>(zi, pt.g.data(), a, l, t, 16 * i); break;
+          case 1: rowBlock<reach, 1>(zi, pt.g.data(), a, l, t, 16 * i); break;
+          case 2: rowBlock<reach, 2>(zi, pt.g.data(), a, l, t, 16 * i); break;
+          default: rowBlock<reach, 3>(zi, pt.g.data(), a, l, t, 16 * i); break;
+        }
+      }
     }
-    if (nu == 3) s.Z.middleRows<3>(3 * p).noalias() = pt.LT.topRows<3>() * B;
-    else s.Z.middleRows(nu * p, nu).noalias() = pt.LT.topRows(nu) * B;
   }
   for (size_t l = 0; l < b.tiedRoot.size(); ++l) {
-    const int r0 = nu * n + static_cast<int>(l) * ntl;
-    s.Z.middleRows(r0, ntl).noalias() = b.tiedRoot[l] * s.Bt.middleRows(static_cast<int>(l) * ntl, ntl);
+    const int r0 = kNu * n + static_cast<int>(l) * ntl;
+    s.rowsZ.middleRows(r0, ntl).noalias() = b.tiedRoot[l] * s.Bt.middleRows(static_cast<int>(l) * ntl, ntl);
   }
+}
+
+/// s.enhancedKR (16 × 3 n_α): column n_α i + α, row k of the quadrature points' share of K_eα R
+/// (AnsBasis::Xt), gqᵀ Ξ with Ξ(reach p + c, n_α i + α) = Σ_d σ^α_cd J(i, d).
+void enhancedForces(const AnsBasis& b, ElasticWorkspace& s) {
+  const int reach = b.tieThickness ? 2 : 3;
+  s.enhancedP.resize(reach * b.nq, 3 * kMaxEnhanced);
+  for (int p = 0; p < b.nq; ++p) {
+    const AnsBasis::Point& pt = b.points[p];
+    const Mat3 J = gradientAt(s, pt);
+    for (int a = 0; a < kMaxEnhanced; ++a) {
+      const Mat3 P = J * untiedStress(pt.CGR.col(a), b.tieThickness);
+      for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < reach; ++c) s.enhancedP(reach * p + c, kMaxEnhanced * i + a) = P(i, c);
+    }
+  }
+  s.enhancedKR.noalias() = b.gq.transpose() * s.enhancedP;
 }
 
 #ifndef ANCF_ANS_SLICE
@@ -380,45 +481,42 @@ constexpr int kSlice = ANCF_ANS_SLICE;  // rows of Z per rank update (16 points)
 template <bool kEnhanced>
 void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, Vec48* Q, Mat48* K, int elementId,
            InversionCount* inversions) {
-  const int cols = static_cast<int>(b.G.rows());
-  s.FT.resize(cols, 3);
-  for (int i = 0; i < 3; ++i) s.FT.col(i).noalias() = b.G * E.row(i).transpose();  // J at every column
+  s.FT.resize(b.G.rows(), 3);
+  for (int i = 0; i < 3; ++i) s.FT.col(i).noalias() = b.G * E.row(i).transpose();  // every gradient
   const double u = strainsAndStresses<kEnhanced>(b, s, elementId, inversions);
   if (U) *U = u;
   if (!Q && !K) return;
   gatherTiedStress(b, s);
+  const auto Ga = b.G.topRows(b.active);  // the rows that carry stress
   if (Q) {
-    s.PT.resize(cols, 3);
+    s.PT.resize(b.active, 3);
     stressTimes(b, s, s.FT, s.PT);
     Eigen::Map<Eigen::Matrix<double, 16, 3, Eigen::RowMajor>> Qt(Q->data());  // Qᵀ over Q's storage
-    for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = b.G.transpose() * s.PT.col(i);
+    for (int i = 0; i < 3; ++i) Qt.col(i).noalias() = Ga.transpose() * s.PT.col(i);
   }
   if (!K) return;
-  s.Y.resize(cols, 16);
+  s.Y.resize(b.active, 16);
   stressTimes(b, s, b.G, s.Y);
-  s.geo.noalias() = b.G.transpose() * s.Y;
-  const Mat16 geo = 0.5 * (s.geo + s.geo.transpose());
-  stackedStrainDerivatives(b, s);
+  s.geo.triangularView<Eigen::Lower>() = Ga.transpose() * s.Y;  // symmetric: the lower triangle
+  if (b.untied == 3) stackedStrainDerivatives<3>(b, s);
+  else stackedStrainDerivatives<4>(b, s);
   // Σ Z_pᵀ Z_p in slices of kSlice rows: Eigen packs both operands of a product on the stack
   // only up to 128 KiB and maps fresh pages beyond (5 × 5 × 3 points, 450 rows: 3 × slower).
   s.M.setZero();
   Eigen::Matrix<double, 48, kMaxEnhanced> KR = Eigen::Matrix<double, 48, kMaxEnhanced>::Zero();
-  const int rows = static_cast<int>(s.Z.rows());
+  const int rows = static_cast<int>(s.rowsZ.rows());
   for (int r0 = 0; r0 < rows; r0 += kSlice) {
     const int m = std::min(kSlice, rows - r0);
-    s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.Z.middleRows(r0, m).transpose());
+    s.M.selfadjointView<Eigen::Lower>().rankUpdate(s.rowsZ.middleRows(r0, m).transpose());
   }
   if constexpr (kEnhanced) {
-    const int zu = static_cast<int>(b.V.rows());
-    for (int r0 = 0; r0 < zu; r0 += kSlice) {
-      const int m = std::min(kSlice, zu - r0);
-      KR.noalias() += s.Z.middleRows(r0, m).transpose() * b.V.middleRows(r0, m);
-    }
-    KR.noalias() += s.Bt.transpose() * b.Xt;
-  }
-  if constexpr (kEnhanced)  // − K_eα H⁻¹ K_αe = − (K_eα R)(K_eα R)ᵀ
+    enhancedForces(b, s);
+    KR.noalias() = s.Bt.transpose() * b.Xt;
+    for (int i = 0; i < 3; ++i) KR.middleRows<16>(16 * i) += s.enhancedKR.middleCols<kMaxEnhanced>(kMaxEnhanced * i);
+    // − K_eα H⁻¹ K_αe = − (K_eα R)(K_eα R)ᵀ
     s.M.selfadjointView<Eigen::Lower>().rankUpdate(KR, -1.0);
-  // K(3k + c, 3l + d) = M(16c + k, 16d + l) + δ_cd geo(k, l), M's lower triangle.
+  }
+  // K(3k + c, 3l + d) = M(16c + k, 16d + l) + δ_cd geo(k, l), M's and geo's lower triangles.
   Mat48& Kout = *K;
   for (int l = 0; l < 16; ++l)
     for (int d = 0; d < 3; ++d)
@@ -428,8 +526,10 @@ void terms(const AnsBasis& b, const Mat3x16& E, ElasticWorkspace& s, double* U, 
           Kout(3 * k + c, 3 * l + d) = row >= col ? s.M(row, col) : s.M(col, row);
         }
   for (int l = 0; l < 16; ++l)
-    for (int k = 0; k < 16; ++k)
-      for (int c = 0; c < 3; ++c) Kout(3 * k + c, 3 * l + c) += geo(k, l);
+    for (int k = 0; k < 16; ++k) {
+      const double g = k >= l ? s.geo(k, l) : s.geo(l, k);
+      for (int c = 0; c < 3; ++c) Kout(3 * k + c, 3 * l + c) += g;
+    }
 }
 
 }  // namespace
